@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs (with apt-get, on Debian 12) every package eomgen needs to build, test,
+# benchmark and render its documents. Packages already present are left alone.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libginac-dev libcln-dev ginac-tools libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
+  liburdfdom-dev libboost-dev
+  googletest libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev valgrind
+  texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
+  poppler-utils gnuplot-nox
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,59 @@
+#include "model/model.hpp"
+
+#include <algorithm>
+
+namespace eomgen {
+
+int Model::coordinate_index(int link) const {
+    for (size_t i = 0; i < coordinate_links.size(); ++i)
+        if (coordinate_links[i] == link) return static_cast<int>(i);
+    return -1;
+}
+
+const Parameter* Model::find_parameter(const std::string& n) const {
+    for (const auto& p : parameters)
+        if (p.name == n) return &p;
+    return nullptr;
+}
+
+GiNaC::exmap Model::default_values(const std::vector<std::string>* names) const {
+    GiNaC::exmap m;
+    for (const auto& p : parameters) {
+        if (!p.value) continue;
+        if (names && std::find(names->begin(), names->end(), p.name) == names->end()) continue;
+        m[p.symbol] = p.exact_value;
+    }
+    return m;
+}
+
+std::vector<GiNaC::symbol> Model::q() const {
+    std::vector<GiNaC::symbol> v;
+    for (int l : coordinate_links) v.push_back(links[l].joint.q);
+    return v;
+}
+
+std::vector<GiNaC::symbol> Model::qd() const {
+    std::vector<GiNaC::symbol> v;
+    for (int l : coordinate_links) v.push_back(links[l].joint.qd);
+    return v;
+}
+
+std::vector<GiNaC::symbol> Model::qdd() const {
+    std::vector<GiNaC::symbol> v;
+    for (int l : coordinate_links) v.push_back(links[l].joint.qdd);
+    return v;
+}
+
+GiNaC::symtab Model::symbols() const {
+    GiNaC::symtab t;
+    for (const auto& p : parameters) t[p.name] = p.symbol;
+    for (int l : coordinate_links) {
+        const Joint& j = links[l].joint;
+        t[j.name] = j.q;
+        t[j.name + "_dot"] = j.qd;
+        t[j.name + "_ddot"] = j.qdd;
+    }
+    return t;
+}
+
+}  // namespace eomgen

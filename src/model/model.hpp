@@ -1,0 +1,128 @@
+// The mechanism description: parsed, validated and immutable once built.
+//
+// A model is a tree of rigid links (contract §1). Each link hangs from its parent
+// through a constant placement and one joint:
+//   X_link = X_parent · pre · Joint(q) · post
+// where Joint(q) rotates by q about `axis` (revolute) or translates by q along it
+// (prismatic). `origin` gives pre = Origin, post = I; standard and modified
+// Denavit–Hartenberg tables are reduced to the same (pre, axis = z, post) form, so
+// the kinematics never needs to know which convention the file used.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace eomgen {
+
+using Vec3 = std::array<GiNaC::ex, 3>;
+using Mat3 = std::array<std::array<GiNaC::ex, 3>, 3>;
+
+/// Where a piece of input came from, for `FILE:LINE:COL: error: ...` messages.
+struct SourceLocation {
+    std::string file;
+    int line = 0;    // 1-based; 0 when unknown
+    int column = 0;  // 1-based; 0 when unknown
+};
+
+/// Bad input: the message is printed as `FILE:LINE:COL: error: MESSAGE` and the
+/// program exits with status 2 without writing any output.
+class ModelError : public std::runtime_error {
+public:
+    ModelError(SourceLocation where, const std::string& message);
+    const SourceLocation& where() const { return where_; }
+    const std::string& message() const { return message_; }
+
+private:
+    SourceLocation where_;
+    std::string message_;
+};
+
+struct Parameter {
+    std::string name;
+    GiNaC::symbol symbol;
+    std::optional<double> value;  // default value, if the file gives one
+    GiNaC::ex exact_value;        // the default as an exact GiNaC number (rational where typed so)
+    std::string latex;            // TeX name ("" = derive one from the name)
+    std::string doc;
+};
+
+enum class JointType { Revolute, Prismatic, Fixed };
+
+/// A rigid transform (rotation R, translation p): x_parent = R x_child + p.
+struct Transform {
+    Mat3 R;
+    Vec3 p;
+    static Transform identity();
+};
+
+struct Joint {
+    std::string name;  // the generalized coordinate's name (empty for a fixed joint)
+    JointType type = JointType::Revolute;
+    Vec3 axis;         // unit vector in the joint frame (exact where possible)
+    // Generalized coordinate, velocity and acceleration symbols (name, name_dot, name_ddot).
+    GiNaC::symbol q, qd, qdd;
+    std::optional<GiNaC::ex> spring_stiffness;  // adds 1/2 k (q - rest)^2 to V
+    GiNaC::ex spring_rest = 0;
+    std::optional<GiNaC::ex> damping;  // viscous: generalized force -b qdot
+};
+
+enum class PlacementKind { Origin, DH, MDH };
+
+struct Link {
+    std::string name;
+    int parent = -1;  // index into Model::links, -1 for the base
+    Joint joint;
+    PlacementKind placement = PlacementKind::Origin;
+    Transform pre;   // parent frame -> joint frame
+    Transform post;  // moved joint frame -> link frame
+    GiNaC::ex mass = 0;
+    Vec3 com{0, 0, 0};  // centre of mass, link frame
+    Mat3 inertia;       // about the centre of mass, link-frame axes
+    bool has_inertia = false;
+    SourceLocation where;
+};
+
+struct Model {
+    std::string name;
+    std::string title;
+    std::string source;  // the file it was read from ("<built-in>" for the default)
+    std::vector<Parameter> parameters;
+    std::vector<Link> links;
+    Vec3 gravity;
+    /// Indices into `links` of the links whose joint is not fixed, in link order:
+    /// the generalized coordinates q_0 ... q_{n-1}.
+    std::vector<int> coordinate_links;
+
+    int dof() const { return static_cast<int>(coordinate_links.size()); }
+    const Joint& coordinate(int i) const { return links[coordinate_links[i]].joint; }
+    /// Index of link `l`'s coordinate in q, or -1 for a fixed joint.
+    int coordinate_index(int link) const;
+    const Parameter* find_parameter(const std::string& name) const;
+    /// Substitutions parameter symbol -> default value (exact numbers), for every
+    /// parameter that has one (or only those in `names`, when given).
+    GiNaC::exmap default_values(const std::vector<std::string>* names = nullptr) const;
+    /// All coordinate, velocity and acceleration symbols in coordinate order.
+    std::vector<GiNaC::symbol> q() const;
+    std::vector<GiNaC::symbol> qd() const;
+    std::vector<GiNaC::symbol> qdd() const;
+    /// Every symbol name a model expression may use: parameters, coordinates and
+    /// their _dot/_ddot names.
+    GiNaC::symtab symbols() const;
+};
+
+/// Reads and validates a model file (YAML, contract §1). Throws ModelError.
+Model load_model(const std::string& path);
+/// The same from text; `filename` is used in messages only.
+Model parse_model(const std::string& text, const std::string& filename);
+/// Lecture 1's planar two-link arm with slender uniform links.
+Model builtin_model();
+/// The YAML text of the built-in model (shipped as models/two_link_planar.yaml too).
+const std::string& builtin_model_yaml();
+
+}  // namespace eomgen

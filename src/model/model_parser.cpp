@@ -1,0 +1,420 @@
+// Reading and validating the model file of contract §1.
+//
+// Every check reports the YAML node it concerns (`FILE:LINE:COL: error: ...`);
+// nothing is written by the callers until the whole model has been accepted.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "model/expression.hpp"
+#include "model/geometry.hpp"
+#include "model/model.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+class Reader {
+public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    SourceLocation at(const YAML::Node& node) const {
+        const YAML::Mark m = node.Mark();
+        if (m.is_null()) return SourceLocation{file_, 0, 0};
+        return SourceLocation{file_, m.line + 1, m.column + 1};
+    }
+
+    [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
+        throw ModelError(at(node), message);
+    }
+
+    void allow_keys(const YAML::Node& map, const std::set<std::string>& keys, const std::string& what) const {
+        for (auto it = map.begin(); it != map.end(); ++it) {
+            const std::string key = it->first.Scalar();
+            if (!keys.count(key)) {
+                std::string list;
+                for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
+                fail(it->first, "unknown key '" + key + "' in " + what + " (expected one of: " + list + ")");
+            }
+        }
+    }
+
+    void require_map(const YAML::Node& node, const std::string& what) const {
+        if (!node.IsMap()) fail(node, what + " must be a mapping");
+    }
+
+    std::string scalar(const YAML::Node& node, const std::string& what) const {
+        if (!node.IsScalar()) fail(node, what + " must be a scalar");
+        return node.Scalar();
+    }
+
+    std::string identifier(const YAML::Node& node, const std::string& what) const {
+        const std::string s = scalar(node, what);
+        if (!is_identifier(s)) fail(node, what + " '" + s + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+        return s;
+    }
+
+    ex expression(const YAML::Node& node, const GiNaC::symtab& table, const std::string& what) const {
+        if (!node.IsScalar()) fail(node, what + " must be a number or an expression");
+        std::string s = node.Scalar();
+        std::string lower;
+        for (char c : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        static const std::set<std::string> non_finite{".inf", "+.inf", "-.inf", ".nan", "inf", "-inf",
+                                                      "+inf", "nan", "infinity", "-infinity"};
+        if (non_finite.count(lower)) fail(node, what + " is not a finite number ('" + s + "')");
+        ex e = parse_expression(s, table, at(node));
+        // A literal that overflows a double is not finite either.
+        if (GiNaC::is_a<GiNaC::numeric>(e)) {
+            const double d = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double();
+            if (!std::isfinite(d)) fail(node, what + " is not a finite number ('" + s + "')");
+        }
+        return e;
+    }
+
+    Vec3 vector3(const YAML::Node& node, const GiNaC::symtab& table, const std::string& what) const {
+        if (!node.IsSequence() || node.size() != 3) fail(node, what + " must be a list of 3 values");
+        return Vec3{expression(node[0], table, what), expression(node[1], table, what),
+                    expression(node[2], table, what)};
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    std::string file_;
+};
+
+bool reserved_name(const std::string& s) {
+    auto ends_with = [&](const std::string& suffix) {
+        return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    return s == "t" || s == "pi" || s == "Pi" || s == "I" || ends_with("_dot") || ends_with("_ddot");
+}
+
+// Values of an expression at the parameters' defaults, or nullopt when some
+// parameter it uses has none.
+std::optional<double> at_defaults(const ex& e, const GiNaC::exmap& defaults) {
+    const ex v = GiNaC::evalf(e.subs(defaults));
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nullopt;
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(v);
+    if (!n.is_real()) return std::nullopt;
+    return n.to_double();
+}
+
+struct LinkDraft {
+    YAML::Node node;
+    std::string parent_name;
+    YAML::Node parent_node;
+    bool parent_given = false;
+};
+
+}  // namespace
+
+ModelError::ModelError(SourceLocation where, const std::string& message)
+    : std::runtime_error([&] {
+          std::ostringstream s;
+          s << (where.file.empty() ? "<input>" : where.file);
+          if (where.line > 0) s << ":" << where.line << ":" << where.column;
+          s << ": error: " << message;
+          return s.str();
+      }()),
+      where_(std::move(where)),
+      message_(message) {}
+
+Model parse_model(const std::string& text, const std::string& filename) {
+    Reader r(filename);
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        throw ModelError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+    }
+    if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
+    r.require_map(root, "the model");
+    r.allow_keys(root, {"name", "title", "gravity", "parameters", "links"}, "the model");
+
+    Model m;
+    m.source = filename;
+    if (!root["name"]) throw ModelError(r.at(root), "missing key 'name'");
+    m.name = r.identifier(root["name"], "name");
+    if (root["title"]) m.title = r.scalar(root["title"], "title");
+
+    // Parameters.
+    GiNaC::symtab table;
+    std::map<std::string, YAML::Node> parameter_nodes;
+    if (root["parameters"] && !root["parameters"].IsNull()) {
+        const YAML::Node params = root["parameters"];
+        r.require_map(params, "parameters");
+        for (auto it = params.begin(); it != params.end(); ++it) {
+            const std::string name = r.identifier(it->first, "parameter name");
+            if (reserved_name(name)) r.fail(it->first, "parameter name '" + name + "' is reserved");
+            if (table.count(name)) r.fail(it->first, "duplicate parameter '" + name + "'");
+            Parameter p;
+            p.name = name;
+            p.symbol = GiNaC::symbol(name);
+            YAML::Node value = it->second;
+            if (value.IsMap()) {
+                r.allow_keys(value, {"value", "latex", "doc"}, "parameter '" + name + "'");
+                if (value["latex"]) p.latex = r.scalar(value["latex"], "latex");
+                if (value["doc"]) p.doc = r.scalar(value["doc"], "doc");
+                value = value["value"];
+            }
+            if (value && !value.IsNull()) {
+                const ex e = r.expression(value, GiNaC::symtab{}, "the value of parameter '" + name + "'");
+                p.value = numeric_value(e, r.at(value), "the value of parameter '" + name + "'");
+                p.exact_value = e;
+            }
+            table[name] = p.symbol;
+            parameter_nodes[name] = it->first;
+            m.parameters.push_back(std::move(p));
+        }
+    }
+
+    // Links: first names and coordinates (so that any expression may use them), then the rest.
+    if (!root["links"]) throw ModelError(r.at(root), "missing key 'links'");
+    const YAML::Node links = root["links"];
+    if (!links.IsSequence() || links.size() == 0) r.fail(links, "links must be a non-empty list");
+    std::set<std::string> link_names{"base"};
+    std::set<std::string> coordinate_names;
+    for (size_t i = 0; i < links.size(); ++i) {
+        const YAML::Node ln = links[i];
+        r.require_map(ln, "a link");
+        r.allow_keys(ln, {"name", "parent", "joint", "origin", "dh", "mdh", "mass", "com", "inertia"}, "a link");
+        Link link;
+        link.where = r.at(ln);
+        if (!ln["name"]) r.fail(ln, "link " + std::to_string(i + 1) + " has no 'name'");
+        link.name = r.identifier(ln["name"], "link name");
+        if (!link_names.insert(link.name).second) r.fail(ln["name"], "duplicate link name '" + link.name + "'");
+        if (!ln["joint"]) r.fail(ln, "link '" + link.name + "' has no 'joint'");
+        const YAML::Node jn = ln["joint"];
+        r.require_map(jn, "joint");
+        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping"}, "a joint");
+        std::string type = "revolute";
+        if (jn["type"]) type = r.scalar(jn["type"], "joint type");
+        if (type == "revolute" || type == "continuous")
+            link.joint.type = JointType::Revolute;
+        else if (type == "prismatic")
+            link.joint.type = JointType::Prismatic;
+        else if (type == "fixed")
+            link.joint.type = JointType::Fixed;
+        else
+            r.fail(jn["type"], "unknown joint type '" + type + "' (expected revolute, prismatic or fixed)");
+        if (link.joint.type != JointType::Fixed) {
+            if (!jn["name"]) r.fail(jn, "joint of link '" + link.name + "' has no 'name' (the coordinate's name)");
+            const std::string q = r.identifier(jn["name"], "joint name");
+            if (reserved_name(q)) r.fail(jn["name"], "coordinate name '" + q + "' is reserved");
+            if (table.count(q)) {
+                if (coordinate_names.count(q)) r.fail(jn["name"], "duplicate coordinate name '" + q + "'");
+                r.fail(jn["name"], "coordinate name '" + q + "' is already a parameter");
+            }
+            link.joint.name = q;
+            link.joint.q = GiNaC::symbol(q);
+            link.joint.qd = GiNaC::symbol(q + "_dot");
+            link.joint.qdd = GiNaC::symbol(q + "_ddot");
+            table[q] = link.joint.q;
+            table[q + "_dot"] = link.joint.qd;
+            table[q + "_ddot"] = link.joint.qdd;
+            coordinate_names.insert(q);
+        } else if (jn["name"]) {
+            link.joint.name = r.identifier(jn["name"], "joint name");
+        } else if (jn["spring"] || jn["damping"]) {
+            r.fail(jn, "a fixed joint cannot have a spring or damping");
+        }
+        m.links.push_back(std::move(link));
+    }
+    // Coordinates may appear in spring rest values only as constants; geometry and inertia
+    // must not depend on them, so those use the parameter table alone.
+    GiNaC::symtab parameter_table;
+    for (const auto& p : m.parameters) parameter_table[p.name] = p.symbol;
+
+    std::map<std::string, int> link_index;
+    for (size_t i = 0; i < m.links.size(); ++i) link_index[m.links[i].name] = static_cast<int>(i);
+
+    for (size_t i = 0; i < links.size(); ++i) {
+        const YAML::Node ln = links[i];
+        Link& link = m.links[i];
+        // Parent.
+        if (ln["parent"]) {
+            const std::string parent = r.scalar(ln["parent"], "parent");
+            if (parent == "base") {
+                link.parent = -1;
+            } else {
+                auto it = link_index.find(parent);
+                if (it == link_index.end()) r.fail(ln["parent"], "parent '" + parent + "' does not exist");
+                if (it->second == static_cast<int>(i)) r.fail(ln["parent"], "link '" + link.name + "' is its own parent (a cycle)");
+                if (it->second > static_cast<int>(i))
+                    r.fail(ln["parent"], "parent '" + parent + "' of link '" + link.name +
+                                             "' comes later in the file (a cycle, or links out of order: list parents first)");
+                link.parent = it->second;
+            }
+        } else {
+            link.parent = static_cast<int>(i) - 1;
+        }
+
+        // Joint axis, spring, damping.
+        const YAML::Node jn = ln["joint"];
+        const int placements = (ln["origin"] ? 1 : 0) + (ln["dh"] ? 1 : 0) + (ln["mdh"] ? 1 : 0);
+        if (placements > 1) r.fail(ln, "link '" + link.name + "' gives more than one of origin, dh, mdh");
+        const bool denavit = ln["dh"] || ln["mdh"];
+        Vec3 axis{0, 0, 1};
+        if (jn["axis"]) {
+            if (denavit) r.fail(jn["axis"], "a joint placed by dh/mdh moves along z: 'axis' is not given");
+            const YAML::Node an = jn["axis"];
+            axis = r.vector3(an, GiNaC::symtab{}, "axis");
+            double norm2 = 0;
+            for (int k = 0; k < 3; ++k) {
+                const double v = numeric_value(axis[k], r.at(an), "an axis component");
+                norm2 += v * v;
+            }
+            if (!(norm2 > 1e-24)) r.fail(an, "the joint axis is zero");
+            ex n2 = 0;
+            for (int k = 0; k < 3; ++k) n2 += axis[k] * axis[k];
+            if (!n2.is_equal(1)) {
+                const ex inv = 1 / GiNaC::sqrt(n2);
+                for (int k = 0; k < 3; ++k) axis[k] = axis[k] * inv;
+            }
+        }
+        link.joint.axis = axis;
+        if (jn["spring"]) {
+            if (link.joint.type == JointType::Fixed) r.fail(jn["spring"], "a fixed joint cannot have a spring");
+            const YAML::Node sn = jn["spring"];
+            if (sn.IsScalar()) {
+                link.joint.spring_stiffness = r.expression(sn, parameter_table, "spring stiffness");
+            } else {
+                r.require_map(sn, "spring");
+                r.allow_keys(sn, {"stiffness", "rest"}, "a spring");
+                if (!sn["stiffness"]) r.fail(sn, "spring has no 'stiffness'");
+                link.joint.spring_stiffness = r.expression(sn["stiffness"], parameter_table, "spring stiffness");
+                if (sn["rest"]) link.joint.spring_rest = r.expression(sn["rest"], parameter_table, "spring rest");
+            }
+        }
+        if (jn["damping"]) {
+            if (link.joint.type == JointType::Fixed) r.fail(jn["damping"], "a fixed joint cannot have damping");
+            link.joint.damping = r.expression(jn["damping"], parameter_table, "damping");
+        }
+
+        // Placement.
+        const bool prismatic = link.joint.type == JointType::Prismatic;
+        if (ln["origin"]) {
+            const YAML::Node on = ln["origin"];
+            r.require_map(on, "origin");
+            r.allow_keys(on, {"xyz", "rpy"}, "origin");
+            Vec3 xyz{0, 0, 0}, rpy{0, 0, 0};
+            if (on["xyz"]) xyz = r.vector3(on["xyz"], parameter_table, "origin xyz");
+            if (on["rpy"]) rpy = r.vector3(on["rpy"], parameter_table, "origin rpy");
+            link.placement = PlacementKind::Origin;
+            link.pre = Transform{rot_rpy(rpy), xyz};
+            link.post = Transform::identity();
+        } else if (denavit) {
+            const bool modified = static_cast<bool>(ln["mdh"]);
+            const YAML::Node dn = modified ? ln["mdh"] : ln["dh"];
+            const std::string what = modified ? "mdh" : "dh";
+            r.require_map(dn, what);
+            r.allow_keys(dn, {"a", "alpha", "d", "theta"}, what);
+            auto get = [&](const char* key) -> ex {
+                return dn[key] ? r.expression(dn[key], parameter_table, what + " " + key) : ex(0);
+            };
+            const ex a = get("a"), alpha = get("alpha"), d = get("d"), theta = get("theta");
+            const Vec3 ez{0, 0, d};
+            const Vec3 ex_{a, 0, 0};
+            link.placement = modified ? PlacementKind::MDH : PlacementKind::DH;
+            if (!modified) {
+                // X = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (prismatic: Tz(d + q))
+                link.pre = prismatic ? compose(rotation(rot_z(theta)), translation(ez)) : rotation(rot_z(theta));
+                const Transform tail = compose(translation(ex_), rotation(rot_x(alpha)));
+                link.post = prismatic ? tail : compose(translation(ez), tail);
+            } else {
+                // X = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)   (prismatic: Tz(d + q))
+                const Transform head = compose(compose(rotation(rot_x(alpha)), translation(ex_)), rotation(rot_z(theta)));
+                link.pre = prismatic ? compose(head, translation(ez)) : head;
+                link.post = prismatic ? Transform::identity() : translation(ez);
+            }
+        } else {
+            link.placement = PlacementKind::Origin;
+            link.pre = Transform::identity();
+            link.post = Transform::identity();
+        }
+
+        // Inertial properties.
+        if (ln["mass"]) link.mass = r.expression(ln["mass"], parameter_table, "mass");
+        if (ln["com"]) link.com = r.vector3(ln["com"], parameter_table, "com");
+        link.inertia = mat3_zero();
+        if (ln["inertia"]) {
+            const YAML::Node in = ln["inertia"];
+            r.require_map(in, "inertia");
+            r.allow_keys(in, {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"}, "inertia");
+            auto get = [&](const char* key) -> ex {
+                return in[key] ? r.expression(in[key], parameter_table, std::string("inertia ") + key) : ex(0);
+            };
+            const ex ixx = get("ixx"), iyy = get("iyy"), izz = get("izz");
+            const ex ixy = get("ixy"), ixz = get("ixz"), iyz = get("iyz");
+            link.inertia = Mat3{{{ixx, ixy, ixz}, {ixy, iyy, iyz}, {ixz, iyz, izz}}};
+            link.has_inertia = true;
+        }
+    }
+
+    // Gravity.
+    if (root["gravity"]) {
+        m.gravity = r.vector3(root["gravity"], parameter_table, "gravity");
+    } else {
+        if (!parameter_table.count("g")) {
+            Parameter p;
+            p.name = "g";
+            p.symbol = GiNaC::symbol("g");
+            p.value = 9.81;
+            p.exact_value = GiNaC::numeric(981, 100);
+            p.doc = "acceleration of gravity (added: the model names no gravity)";
+            parameter_table["g"] = p.symbol;
+            m.parameters.push_back(p);
+        }
+        m.gravity = Vec3{0, 0, -GiNaC::ex_to<GiNaC::symbol>(parameter_table["g"])};
+    }
+
+    // Physical checks on the defaults.
+    const GiNaC::exmap defaults = m.default_values();
+    for (size_t i = 0; i < m.links.size(); ++i) {
+        const YAML::Node ln = links[i];
+        const Link& link = m.links[i];
+        if (auto mass = at_defaults(link.mass, defaults); mass && *mass < 0)
+            r.fail(ln["mass"], "negative mass of link '" + link.name + "' (" + std::to_string(*mass) + ")");
+        if (!link.has_inertia) continue;
+        Eigen::Matrix3d I;
+        bool known = true;
+        for (int a = 0; a < 3 && known; ++a)
+            for (int b = 0; b < 3 && known; ++b) {
+                auto v = at_defaults(link.inertia[a][b], defaults);
+                if (!v) known = false;
+                else I(a, b) = *v;
+            }
+        if (!known) continue;
+        const double tol = 1e-12 * std::max(1.0, I.cwiseAbs().maxCoeff());
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+        if (eig.eigenvalues().minCoeff() < -tol)
+            r.fail(ln["inertia"], "inertia of link '" + link.name + "' is not positive semi-definite");
+        const Eigen::Vector3d p = eig.eigenvalues();
+        if (p[0] + p[1] < p[2] - tol || p[0] + p[2] < p[1] - tol || p[1] + p[2] < p[0] - tol)
+            r.fail(ln["inertia"], "inertia of link '" + link.name +
+                                      "' breaks the triangle inequality (each principal moment must be at most the sum of the other two)");
+    }
+    for (size_t i = 0; i < m.links.size(); ++i)
+        if (m.links[i].joint.type != JointType::Fixed) m.coordinate_links.push_back(static_cast<int>(i));
+    if (m.coordinate_links.empty()) r.fail(links, "the model has no moving joint");
+    return m;
+}
+
+Model load_model(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw ModelError(SourceLocation{path, 0, 0}, "cannot open the model file");
+    std::stringstream buf;
+    buf << in.rdbuf();
+    return parse_model(buf.str(), path);
+}
+
+}  // namespace eomgen
