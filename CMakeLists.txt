@@ -17,6 +17,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET CONFIG)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB_RECURSE EOMGEN_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/model/*.cpp
@@ -29,7 +30,7 @@ target_include_directories(eomgen_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(eomgen_core PUBLIC
   EOMGEN_VERSION="${PROJECT_VERSION}"
   EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
-target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC Eigen3::Eigen yaml-cpp fmt::fmt)
+target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(eomgen_core PRIVATE -Wall -Wextra)
 
 file(GLOB EOMGEN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

@@ -109,7 +109,9 @@ GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
     GiNaC::parser reader(t, true);
     try {
         return reader(rewritten);
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+        if (std::string(e.what()).find("division by zero") != std::string::npos)
+            throw ModelError(where, "division by zero in '" + text + "'");
         throw ModelError(where, "cannot parse expression '" + text + "'");
     }
 }

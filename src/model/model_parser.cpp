@@ -26,7 +26,25 @@ class Reader {
 public:
     explicit Reader(std::string file) : file_(std::move(file)) {}
 
+    // yaml-cpp marks an empty value (`mass:` with nothing after it) at the next token,
+    // often on a later line; such values are reported at their key instead.
+    void index_empty_values(const YAML::Node& node) {
+        if (node.IsMap()) {
+            for (auto it = node.begin(); it != node.end(); ++it) {
+                if (it->second.IsNull())
+                    empty_values_.emplace_back(it->second, it->first.Mark());
+                else
+                    index_empty_values(it->second);
+            }
+        } else if (node.IsSequence()) {
+            for (const auto& item : node) index_empty_values(item);
+        }
+    }
+
     SourceLocation at(const YAML::Node& node) const {
+        if (node.IsDefined() && node.IsNull())
+            for (const auto& [value, key_mark] : empty_values_)
+                if (value.is(node)) return SourceLocation{file_, key_mark.line + 1, key_mark.column + 1};
         const YAML::Mark m = node.Mark();
         if (m.is_null()) return SourceLocation{file_, 0, 0};
         return SourceLocation{file_, m.line + 1, m.column + 1};
@@ -37,8 +55,11 @@ public:
     }
 
     void allow_keys(const YAML::Node& map, const std::set<std::string>& keys, const std::string& what) const {
+        std::set<std::string> seen;
         for (auto it = map.begin(); it != map.end(); ++it) {
             const std::string key = it->first.Scalar();
+            if (keys.count(key) && !seen.insert(key).second)
+                fail(it->first, "duplicate key '" + key + "' in " + what);
             if (!keys.count(key)) {
                 std::string list;
                 for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
@@ -89,6 +110,7 @@ public:
 
 private:
     std::string file_;
+    std::vector<std::pair<YAML::Node, YAML::Mark>> empty_values_;
 };
 
 bool reserved_name(const std::string& s) {
@@ -137,6 +159,7 @@ Model parse_model(const std::string& text, const std::string& filename) {
         throw ModelError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
     }
     if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
+    r.index_empty_values(root);
     r.require_map(root, "the model");
     r.allow_keys(root, {"name", "title", "gravity", "parameters", "links"}, "the model");
 
@@ -152,6 +175,12 @@ Model parse_model(const std::string& text, const std::string& filename) {
     if (root["parameters"] && !root["parameters"].IsNull()) {
         const YAML::Node params = root["parameters"];
         r.require_map(params, "parameters");
+        // Values are numbers; the names are known only so that a value using another
+        // parameter is reported as "must be a number" rather than as an unknown name.
+        GiNaC::symtab names_only;
+        for (auto it = params.begin(); it != params.end(); ++it)
+            if (it->first.IsScalar() && is_identifier(it->first.Scalar()))
+                names_only[it->first.Scalar()] = GiNaC::symbol(it->first.Scalar());
         for (auto it = params.begin(); it != params.end(); ++it) {
             const std::string name = r.identifier(it->first, "parameter name");
             if (reserved_name(name)) r.fail(it->first, "parameter name '" + name + "' is reserved");
@@ -159,15 +188,16 @@ Model parse_model(const std::string& text, const std::string& filename) {
             Parameter p;
             p.name = name;
             p.symbol = GiNaC::symbol(name);
-            YAML::Node value = it->second;
-            if (value.IsMap()) {
-                r.allow_keys(value, {"value", "latex", "doc"}, "parameter '" + name + "'");
-                if (value["latex"]) p.latex = r.scalar(value["latex"], "latex");
-                if (value["doc"]) p.doc = r.scalar(value["doc"], "doc");
-                value = value["value"];
+            // (A yaml-cpp Node is not re-seated by `=`: that would overwrite the document.)
+            const YAML::Node entry = it->second;
+            if (entry.IsMap()) {
+                r.allow_keys(entry, {"value", "latex", "doc"}, "parameter '" + name + "'");
+                if (entry["latex"]) p.latex = r.scalar(entry["latex"], "latex");
+                if (entry["doc"]) p.doc = r.scalar(entry["doc"], "doc");
             }
+            const YAML::Node value = entry.IsMap() ? entry["value"] : entry;
             if (value && !value.IsNull()) {
-                const ex e = r.expression(value, GiNaC::symtab{}, "the value of parameter '" + name + "'");
+                const ex e = r.expression(value, names_only, "the value of parameter '" + name + "'");
                 p.value = numeric_value(e, r.at(value), "the value of parameter '" + name + "'");
                 p.exact_value = e;
             }
@@ -267,10 +297,10 @@ Model parse_model(const std::string& text, const std::string& filename) {
         if (jn["axis"]) {
             if (denavit) r.fail(jn["axis"], "a joint placed by dh/mdh moves along z: 'axis' is not given");
             const YAML::Node an = jn["axis"];
-            axis = r.vector3(an, GiNaC::symtab{}, "axis");
+            axis = r.vector3(an, parameter_table, "axis");
             double norm2 = 0;
             for (int k = 0; k < 3; ++k) {
-                const double v = numeric_value(axis[k], r.at(an), "an axis component");
+                const double v = numeric_value(axis[k], r.at(an[k]), "an axis component");
                 norm2 += v * v;
             }
             if (!(norm2 > 1e-24)) r.fail(an, "the joint axis is zero");

@@ -1,0 +1,17 @@
+// The subcommands of the eomgen program (contract §2).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace eomgen {
+
+/// Each registers its options on `app` and returns the handler to run when the
+/// subcommand was chosen; the handler returns the exit status.
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<int()> run;
+};
+
+Command add_derive_command(CLI::App& app);
+
+}  // namespace eomgen

@@ -1,0 +1,185 @@
+#include "dynamics/lagrange.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "kinematics/kinematics.hpp"
+#include "model/geometry.hpp"
+#include "simplification/trig_canonical.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+ex quadratic_form(const Vec3& a, const Mat3& I, const Vec3& b) { return dot(a, mul(I, b)); }
+
+}  // namespace
+
+ex time_derivative(const Model& model, const ex& e) {
+    ex r = 0;
+    const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
+    for (int j = 0; j < model.dof(); ++j) r += e.diff(q[j]) * qd[j] + e.diff(qd[j]) * qdd[j];
+    return r;
+}
+
+bool small_enough_to_simplify(const Model& model) {
+    if (model.dof() <= 4) return true;
+    if (model.dof() > 12) return false;
+    // A planar (or SCARA-like) chain: every joint axis parallel to the first.
+    const Kinematics k = forward_kinematics(model);
+    const Vec3& first = k.links[model.coordinate_links[0]].joint_axis;
+    for (int l : model.coordinate_links)
+        if (!equal(k.links[l].joint_axis, first)) return false;
+    return true;
+}
+
+Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
+    const auto t_start = Clock::now();
+    const int n = model.dof();
+    const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
+    Dynamics d;
+    d.method = "lagrange";
+    d.simplified = options.simplify == SimplifyMode::Always ||
+                   (options.simplify == SimplifyMode::Auto && small_enough_to_simplify(model));
+
+    auto t0 = Clock::now();
+    const Kinematics kin = forward_kinematics(model);
+    d.timings.emplace_back("kinematics", seconds_since(t0));
+
+    // Mass matrix from the link Jacobians (lower triangle, mirrored).
+    t0 = Clock::now();
+    d.M.assign(n, ExVector(n, 0));
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b <= a; ++b) {
+            ex m = 0;
+            for (size_t i = 0; i < model.links.size(); ++i) {
+                const Link& link = model.links[i];
+                const LinkKinematics& lk = kin.links[i];
+                if (!kin.moves[i][a] || !kin.moves[i][b]) continue;
+                if (!link.mass.is_zero()) m += link.mass * dot(lk.Jv[a], lk.Jv[b]);
+                if (link.has_inertia) m += quadratic_form(lk.Jw_body[a], link.inertia, lk.Jw_body[b]);
+            }
+            if (d.simplified) m = trig_canonical(m);
+            d.M[a][b] = m;
+            d.M[b][a] = m;
+        }
+    d.timings.emplace_back("mass matrix", seconds_since(t0));
+
+    // Potential energy: gravity and springs.
+    t0 = Clock::now();
+    ex V = 0;
+    for (size_t i = 0; i < model.links.size(); ++i) {
+        const Link& link = model.links[i];
+        if (!link.mass.is_zero()) V -= link.mass * dot(model.gravity, kin.links[i].com);
+        if (link.joint.spring_stiffness) {
+            const ex stretch = link.joint.q - link.joint.spring_rest;
+            V += *link.joint.spring_stiffness * stretch * stretch / 2;
+        }
+    }
+    d.V = d.simplified ? trig_canonical(V) : V;
+    d.G.assign(n, 0);
+    for (int i = 0; i < n; ++i) d.G[i] = d.simplified ? trig_canonical(d.V.diff(q[i])) : d.V.diff(q[i]);
+    d.timings.emplace_back("potential energy and G", seconds_since(t0));
+
+    // Christoffel symbols of M: C_ij = Σ_k Γ_ijk q̇_k, H = C q̇.
+    t0 = Clock::now();
+    std::vector<ExMatrix> dM(n, ExMatrix(n, ExVector(n, 0)));  // dM[k][i][j] = ∂M_ij/∂q_k
+    for (int k = 0; k < n; ++k)
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j <= i; ++j) {
+                dM[k][i][j] = d.M[i][j].diff(q[k]);
+                dM[k][j][i] = dM[k][i][j];
+            }
+    d.C.assign(n, ExVector(n, 0));
+    d.H.assign(n, 0);
+    d.centripetal.assign(n, ExVector(n, 0));
+    d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
+    for (int i = 0; i < n; ++i) {
+        ex h = 0;
+        for (int j = 0; j < n; ++j) {
+            ex c = 0;
+            for (int k = 0; k < n; ++k) {
+                const ex gamma = (dM[k][i][j] + dM[j][i][k] - dM[i][j][k]) / 2;
+                c += gamma * qd[k];
+                if (k == j)
+                    d.centripetal[i][j] = d.simplified ? trig_canonical(gamma) : gamma;
+                else if (k > j)
+                    d.coriolis[i][coriolis_pair_index(n, j, k)] = d.simplified ? trig_canonical(2 * gamma) : 2 * gamma;
+            }
+            if (d.simplified) c = trig_canonical(c);
+            d.C[i][j] = c;
+            h += c * qd[j];
+        }
+        d.H[i] = d.simplified ? trig_canonical(h) : h;
+    }
+    d.timings.emplace_back("Christoffel symbols, C and H", seconds_since(t0));
+
+    // Damping and the torques.
+    d.D.assign(n, 0);
+    for (int i = 0; i < n; ++i)
+        if (model.coordinate(i).damping) d.D[i] = *model.coordinate(i).damping * qd[i];
+    d.tau.assign(n, 0);
+    for (int i = 0; i < n; ++i) {
+        ex t = d.H[i] + d.G[i] + d.D[i];
+        for (int j = 0; j < n; ++j) t += d.M[i][j] * qdd[j];
+        d.tau[i] = d.simplified ? trig_canonical(t) : t;
+    }
+
+    // Kinetic energy.
+    t0 = Clock::now();
+    if (d.simplified) {
+        // T = Σ ½ m v·v + ½ ωᵀ I ω with v and ω from the time derivatives of the
+        // link placements (independent of the Jacobians that built M).
+        ex T = 0;
+        for (size_t i = 0; i < model.links.size(); ++i) {
+            const Link& link = model.links[i];
+            const LinkKinematics& lk = kin.links[i];
+            if (!link.mass.is_zero()) {
+                Vec3 v;
+                for (int c = 0; c < 3; ++c) v[c] = time_derivative(model, lk.com[c]);
+                T += link.mass * dot(v, v) / 2;
+            }
+            if (link.has_inertia) {
+                Mat3 Rdot;
+                for (int r = 0; r < 3; ++r)
+                    for (int c = 0; c < 3; ++c) Rdot[r][c] = time_derivative(model, lk.R[r][c]);
+                const Mat3 W = mul(transpose(lk.R), Rdot);  // [ω]× in link axes
+                const Vec3 w{W[2][1], W[0][2], W[1][0]};
+                T += quadratic_form(w, link.inertia, w) / 2;
+            }
+        }
+        d.T = trig_canonical(T);
+
+        // The literal Euler–Lagrange steps, checked against the structured result.
+        const ex L = d.T - d.V;
+        for (int i = 0; i < n; ++i) {
+            LagrangeSteps s;
+            s.dL_dqd = trig_canonical(L.diff(qd[i]));
+            s.ddt_dL_dqd = trig_canonical(time_derivative(model, s.dL_dqd));
+            s.dL_dq = trig_canonical(L.diff(q[i]));
+            s.tau = trig_canonical(s.ddt_dL_dqd - s.dL_dq + d.D[i]);
+            if (!trig_is_zero(s.tau - d.tau[i]))
+                throw std::logic_error("internal error: the literal Lagrange equation " + std::to_string(i + 1) +
+                                       " disagrees with the structured derivation");
+            d.steps.push_back(s);
+        }
+    } else {
+        ex T = 0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) T += qd[i] * d.M[i][j] * qd[j];
+        d.T = T / 2;
+    }
+    d.timings.emplace_back("kinetic energy", seconds_since(t0));
+    d.timings.emplace_back("total", seconds_since(t_start));
+    return d;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,124 @@
+#include "emitters/json.hpp"
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "simplification/cse.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+std::string str(const ex& e) {
+    std::ostringstream s;
+    s << e;
+    return s.str();
+}
+
+}  // namespace
+
+std::string temporary_prefix(const Model& model, const std::string& wanted) {
+    std::string prefix = wanted;
+    auto clashes = [&](const std::string& p) {
+        for (const auto& [name, sym] : model.symbols()) {
+            (void)sym;
+            if (name.compare(0, p.size(), p) == 0) {
+                const std::string rest = name.substr(p.size());
+                if (!rest.empty() && rest.find_first_not_of("0123456789") == std::string::npos) return true;
+            }
+        }
+        return false;
+    };
+    while (clashes(prefix)) prefix += "_";
+    return prefix;
+}
+
+std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options) {
+    const int n = model.dof();
+    nlohmann::ordered_json j;
+    j["name"] = model.name;
+    if (!model.title.empty()) j["title"] = model.title;
+    j["method"] = d.method;
+    std::vector<std::string> coords;
+    for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
+    j["coordinates"] = coords;
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const auto& p : model.parameters) {
+        if (p.value)
+            params[p.name] = *p.value;
+        else
+            params[p.name] = nullptr;
+    }
+    j["parameters"] = params;
+    j["gravity"] = {str(model.gravity[0]), str(model.gravity[1]), str(model.gravity[2])};
+
+    // Collect every output, share subexpressions when the result is not small.
+    std::vector<ex> all;
+    all.push_back(d.T);
+    all.push_back(d.V);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) all.push_back(d.M[a][b]);
+    for (int a = 0; a < n; ++a) all.push_back(d.H[a]);
+    for (int a = 0; a < n; ++a) all.push_back(d.G[a]);
+    for (int a = 0; a < n; ++a) all.push_back(d.D[a]);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) all.push_back(d.C[a][b]);
+    for (int a = 0; a < n; ++a) all.push_back(d.tau[a]);
+    const bool share = options.force_subexpressions || !d.simplified;
+    std::vector<ex> out = all;
+    if (share) {
+        const Program p = eliminate_common_subexpressions(all, temporary_prefix(model, "x"));
+        nlohmann::ordered_json subs = nlohmann::ordered_json::array();
+        for (size_t i = 0; i < p.temps.size(); ++i) subs.push_back({p.temps[i].get_name(), str(p.definitions[i])});
+        out = p.outputs;
+        j["subexpressions"] = subs;
+    }
+    size_t k = 0;
+    j["T"] = str(out[k++]);
+    j["V"] = str(out[k++]);
+    auto matrix = [&]() {
+        nlohmann::ordered_json m = nlohmann::ordered_json::array();
+        for (int a = 0; a < n; ++a) {
+            nlohmann::ordered_json row = nlohmann::ordered_json::array();
+            for (int b = 0; b < n; ++b) row.push_back(str(out[k++]));
+            m.push_back(row);
+        }
+        return m;
+    };
+    auto vector = [&]() {
+        nlohmann::ordered_json v = nlohmann::ordered_json::array();
+        for (int a = 0; a < n; ++a) v.push_back(str(out[k++]));
+        return v;
+    };
+    j["M"] = matrix();
+    j["H"] = vector();
+    j["G"] = vector();
+    j["D"] = vector();
+    j["C"] = matrix();
+    j["tau"] = vector();
+    if (!d.centripetal.empty()) {
+        nlohmann::ordered_json cent = nlohmann::ordered_json::array();
+        nlohmann::ordered_json cor = nlohmann::ordered_json::array();
+        if (d.simplified) {
+            for (int a = 0; a < n; ++a) {
+                nlohmann::ordered_json row = nlohmann::ordered_json::array();
+                for (int b = 0; b < n; ++b) row.push_back(str(d.centripetal[a][b]));
+                cent.push_back(row);
+                nlohmann::ordered_json crow = nlohmann::ordered_json::array();
+                for (const auto& c : d.coriolis[a]) crow.push_back(str(c));
+                cor.push_back(crow);
+            }
+            j["centripetal"] = cent;
+            j["coriolis"] = cor;
+            nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+            for (int a = 0; a < n; ++a)
+                for (int b = a + 1; b < n; ++b) pairs.push_back({coords[a], coords[b]});
+            j["coriolis_pairs"] = pairs;
+        }
+    }
+    return j.dump(2) + "\n";
+}
+
+}  // namespace eomgen

@@ -1,0 +1,64 @@
+// The lecture's compact notation, shared by the text summary and the LaTeX
+// document: S1 = sin(theta1), C12 = cos(theta1 + theta2), terms collected by
+// parameter, e.g. M11 = (m1/3 + m2)*L1^2 + m2*L2^2/3 + m2*L1*L2*C2.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "model/model.hpp"
+
+namespace eomgen {
+
+/// A product of factors, as the lecture writes it: sign, rational number and
+/// symbol powers in a fixed order, plus a trig abbreviation.
+struct Factor {
+    std::string name;   // symbol name, or an abbreviation such as C12, or a raw expression
+    bool is_trig = false;
+    GiNaC::ex base;     // the symbol or trig function
+    long power = 1;
+};
+
+/// One printed group: number · (polynomial in the mass parameters, if more than one
+/// term) · factors. e.g. (m1/3 + m2) · L1^2.
+struct NotationTerm {
+    GiNaC::numeric number = 1;                 // overall rational factor
+    std::vector<std::pair<GiNaC::numeric, std::vector<Factor>>> grouped;  // the bracket, if any
+    std::vector<Factor> factors;
+};
+
+class Notation {
+public:
+    explicit Notation(const Model& model);
+
+    /// The terms of a (simplified) expression in lecture order.
+    std::vector<NotationTerm> terms(const GiNaC::ex& e) const;
+
+    /// Plain-text rendering (eomgen's summary): "(m1/3 + m2)*L1^2 + m2*L1*L2*C2".
+    std::string text(const GiNaC::ex& e) const;
+
+    /// The abbreviation of sin/cos of a sum of coordinates, or "" if none applies.
+    std::string abbreviation(const GiNaC::ex& trig) const;
+    /// Every abbreviation used so far with its meaning, e.g. {"C12", "cos(theta1+theta2)"}.
+    const std::map<std::string, std::string>& legend() const { return legend_; }
+
+    /// Rank of a symbol in printing order (parameters in file order, then q, q̇, q̈).
+    int rank(const GiNaC::ex& symbol) const;
+    bool is_mass_symbol(const GiNaC::ex& symbol) const;
+    const Model& model() const { return model_; }
+
+private:
+    const Model& model_;
+    std::map<std::string, int> rank_;
+    std::vector<GiNaC::ex> mass_symbols_;
+    std::vector<GiNaC::symbol> split_symbols_;  // q̇ and q̈
+    mutable std::map<std::string, std::string> legend_;
+};
+
+/// "1/3" etc. for the summary.
+std::string rational_text(const GiNaC::numeric& n);
+
+}  // namespace eomgen

@@ -1,0 +1,44 @@
+// Common-subexpression elimination: a set of expressions (a GiNaC DAG with much
+// shared and repeated structure) becomes a straight-line program of named
+// temporaries, evaluated in order, and outputs over those temporaries.
+//
+// Every structurally repeated subexpression is computed once; every sine and
+// cosine is a temporary of its own (computed once per argument). The program is
+// what the JSON "subexpressions", the generated C++ and the numeric evaluator
+// are made from.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace eomgen {
+
+struct Program {
+    std::vector<GiNaC::symbol> temps;      // x0, x1, ...
+    std::vector<GiNaC::ex> definitions;    // temps[i] = definitions[i]; may use temps[< i]
+    std::vector<GiNaC::ex> outputs;        // over the temporaries and the free symbols
+};
+
+/// Options: `prefix` names the temporaries (prefix0, prefix1, ...).
+Program eliminate_common_subexpressions(const std::vector<GiNaC::ex>& outputs, const std::string& prefix = "x");
+
+/// Operation counts of straight-line code: a sum of k terms is k-1 additions, a
+/// product of k factors k-1 multiplications (a factor -1 is a negation, counted as
+/// an addition), x^n with integer n as repeated multiplications (plus a division
+/// when n < 0), other powers and functions as calls.
+struct OperationCount {
+    long multiplications = 0;
+    long additions = 0;
+    long divisions = 0;
+    long calls = 0;  // sin, cos, sqrt, pow, ...
+    OperationCount& operator+=(const OperationCount& o);
+};
+OperationCount count_operations(const GiNaC::ex& e);
+OperationCount count_operations(const Program& p);
+
+/// Substitutes the temporaries back (for small programs and for tests).
+std::vector<GiNaC::ex> inline_program(const Program& p);
+
+}  // namespace eomgen

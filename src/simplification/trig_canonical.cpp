@@ -1,0 +1,321 @@
+#include "simplification/trig_canonical.hpp"
+
+#include <algorithm>
+#include <map>
+#include <unordered_map>
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+using Freq = std::vector<numeric>;
+
+struct FreqLess {
+    bool operator()(const Freq& a, const Freq& b) const {
+        const size_t n = std::max(a.size(), b.size());
+        for (size_t i = 0; i < n; ++i) {
+            const numeric x = i < a.size() ? a[i] : numeric(0);
+            const numeric y = i < b.size() ? b[i] : numeric(0);
+            const int c = x.compare(y);
+            if (c != 0) return c < 0;
+        }
+        return false;
+    }
+};
+
+using Poly = std::map<Freq, ex, FreqLess>;
+
+bool freq_is_zero(const Freq& f) {
+    for (const auto& x : f)
+        if (!x.is_zero()) return false;
+    return true;
+}
+
+Freq trimmed(Freq f) {
+    while (!f.empty() && f.back().is_zero()) f.pop_back();
+    return f;
+}
+
+// The linear decomposition of a trig argument: Σ k_j atom_j + p·π (atom "1" holds
+// rational radians).
+struct Linear {
+    std::vector<std::pair<ex, numeric>> parts;  // atom, rational coefficient
+    numeric pi_multiple = 0;
+    bool ok = true;
+};
+
+Linear decompose(const ex& arg) {
+    Linear lin;
+    const ex e = arg.expand();
+    auto add_term = [&](const ex& t) {
+        if (GiNaC::is_a<numeric>(t)) {
+            const numeric& n = GiNaC::ex_to<numeric>(t);
+            if (!n.is_rational()) {
+                lin.ok = false;
+                return;
+            }
+            lin.parts.emplace_back(ex(1), n);
+            return;
+        }
+        if (t.is_equal(GiNaC::Pi)) {
+            lin.pi_multiple += 1;
+            return;
+        }
+        if (GiNaC::is_a<GiNaC::symbol>(t)) {
+            lin.parts.emplace_back(t, numeric(1));
+            return;
+        }
+        if (GiNaC::is_a<GiNaC::mul>(t) && t.nops() == 2) {
+            ex a = t.op(0), b = t.op(1);
+            if (GiNaC::is_a<numeric>(a)) std::swap(a, b);
+            if (GiNaC::is_a<numeric>(b) && GiNaC::ex_to<numeric>(b).is_rational()) {
+                const numeric& c = GiNaC::ex_to<numeric>(b);
+                if (a.is_equal(GiNaC::Pi)) {
+                    lin.pi_multiple += c;
+                    return;
+                }
+                if (GiNaC::is_a<GiNaC::symbol>(a)) {
+                    lin.parts.emplace_back(a, c);
+                    return;
+                }
+            }
+        }
+        lin.ok = false;
+    };
+    if (GiNaC::is_a<GiNaC::add>(e))
+        for (size_t i = 0; i < e.nops(); ++i) add_term(e.op(i));
+    else
+        add_term(e);
+    return lin;
+}
+
+bool is_sin(const ex& e) { return GiNaC::is_the_function<GiNaC::sin_SERIAL>(e); }
+bool is_cos(const ex& e) { return GiNaC::is_the_function<GiNaC::cos_SERIAL>(e); }
+bool is_trig(const ex& e) { return is_sin(e) || is_cos(e) || GiNaC::is_the_function<GiNaC::tan_SERIAL>(e); }
+const GiNaC::basic* node(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
+
+class Converter {
+public:
+    Poly convert(const ex& e) {
+        auto it = memo_.find(node(e));
+        if (it != memo_.end()) return it->second.second;
+        Poly p = compute(e);
+        memo_.emplace(node(e), std::make_pair(e, p));
+        return p;
+    }
+
+    const std::vector<ex>& atoms() const { return atoms_; }
+
+private:
+    std::vector<ex> atoms_;
+    std::map<ex, size_t, GiNaC::ex_is_less> atom_index_;
+    // Keyed by node address; the stored ex keeps the node alive.
+    std::unordered_map<const GiNaC::basic*, std::pair<ex, Poly>> memo_;
+
+    size_t atom(const ex& a) {
+        auto it = atom_index_.find(a);
+        if (it != atom_index_.end()) return it->second;
+        atoms_.push_back(a);
+        atom_index_[a] = atoms_.size() - 1;
+        return atoms_.size() - 1;
+    }
+
+    static Poly constant(const ex& e) { return Poly{{Freq{}, e}}; }
+
+    static void accumulate(Poly& into, const Freq& f, const ex& c) {
+        auto it = into.find(f);
+        if (it == into.end())
+            into.emplace(f, c);
+        else
+            it->second = it->second + c;
+    }
+
+    static Poly product(const Poly& a, const Poly& b) {
+        Poly r;
+        for (const auto& [fa, ca] : a)
+            for (const auto& [fb, cb] : b) {
+                Freq f(std::max(fa.size(), fb.size()), numeric(0));
+                for (size_t i = 0; i < fa.size(); ++i) f[i] += fa[i];
+                for (size_t i = 0; i < fb.size(); ++i) f[i] += fb[i];
+                accumulate(r, trimmed(f), (ca * cb).expand());
+            }
+        return r;
+    }
+
+    bool has_trig(const ex& e) {
+        if (is_trig(e)) return true;
+        for (size_t i = 0; i < e.nops(); ++i)
+            if (has_trig(e.op(i))) return true;
+        return false;
+    }
+
+    Poly compute(const ex& e) {
+        if (GiNaC::is_a<GiNaC::add>(e)) {
+            Poly r;
+            for (size_t i = 0; i < e.nops(); ++i)
+                for (const auto& [f, c] : convert(e.op(i))) accumulate(r, f, c);
+            return r;
+        }
+        if (GiNaC::is_a<GiNaC::mul>(e)) {
+            Poly r = constant(1);
+            for (size_t i = 0; i < e.nops(); ++i) r = product(r, convert(e.op(i)));
+            return r;
+        }
+        if (GiNaC::is_a<GiNaC::power>(e)) {
+            const ex expo = e.op(1);
+            if (GiNaC::is_a<numeric>(expo) && GiNaC::ex_to<numeric>(expo).is_pos_integer()) {
+                long n = GiNaC::ex_to<numeric>(expo).to_long();
+                Poly base = convert(e.op(0)), r = constant(1);
+                while (n > 0) {
+                    if (n & 1) r = product(r, base);
+                    n >>= 1;
+                    if (n) base = product(base, base);
+                }
+                return r;
+            }
+            return constant(e);
+        }
+        if (is_sin(e) || is_cos(e)) {
+            const Linear lin = decompose(e.op(0));
+            if (!lin.ok) return constant(e);
+            Freq f;
+            for (const auto& [a, k] : lin.parts) {
+                const size_t i = atom(a);
+                if (f.size() <= i) f.resize(i + 1, numeric(0));
+                f[i] += k;
+            }
+            f = trimmed(f);
+            Freq neg = f;
+            for (auto& x : neg) x = -x;
+            // exp(±i p π), exactly where GiNaC knows the values.
+            const ex phase = lin.pi_multiple * GiNaC::Pi;
+            const ex c = GiNaC::cos(phase), s = GiNaC::sin(phase);
+            const ex plus = c + GiNaC::I * s, minus = c - GiNaC::I * s;
+            Poly r;
+            if (is_cos(e)) {
+                accumulate(r, f, plus / 2);
+                accumulate(r, neg, minus / 2);
+            } else {
+                accumulate(r, f, plus / (2 * GiNaC::I));
+                accumulate(r, neg, -minus / (2 * GiNaC::I));
+            }
+            return r;
+        }
+        return constant(e);
+    }
+};
+
+ex normal_form(const ex& c) {
+    ex e = GiNaC::normal(c.expand());
+    // normal() returns numerator/denominator; expand the numerator for a stable shape.
+    const ex nd = GiNaC::numer_denom(e);
+    return (nd.op(0).expand() / nd.op(1).expand());
+}
+
+// Canonical representative of ±k: its first non-zero component is positive.
+bool is_canonical_sign(const Freq& f) {
+    for (const auto& x : f)
+        if (!x.is_zero()) return x.is_positive();
+    return true;
+}
+
+int order_weight(const Freq& f) {
+    numeric w = 0;
+    for (const auto& x : f) w += abs(x);
+    return static_cast<int>(w.to_double() * 1000);
+}
+
+}  // namespace
+
+std::vector<TrigTerm> trig_terms(const ex& e) {
+    Converter conv;
+    const Poly p = conv.convert(e);
+    const auto& atoms = conv.atoms();
+    std::vector<std::pair<Freq, std::vector<TrigTerm>>> grouped;
+    for (const auto& [f, c] : p) {
+        if (!is_canonical_sign(f)) continue;
+        if (freq_is_zero(f)) {
+            const ex k = normal_form(c);
+            if (!k.is_zero()) grouped.push_back({f, {TrigTerm{k, 1}}});
+            continue;
+        }
+        Freq neg = f;
+        for (auto& x : neg) x = -x;
+        const auto itn = p.find(neg);
+        const ex b = itn == p.end() ? ex(0) : itn->second;
+        ex arg = 0;
+        for (size_t i = 0; i < f.size(); ++i) arg += f[i] * atoms[i];
+        const ex cos_coeff = normal_form(c + b);
+        const ex sin_coeff = normal_form(GiNaC::I * (c - b));
+        std::vector<TrigTerm> ts;
+        if (!cos_coeff.is_zero()) ts.push_back(TrigTerm{cos_coeff, GiNaC::cos(arg)});
+        if (!sin_coeff.is_zero()) ts.push_back(TrigTerm{sin_coeff, GiNaC::sin(arg)});
+        if (!ts.empty()) grouped.push_back({f, ts});
+    }
+    std::stable_sort(grouped.begin(), grouped.end(), [](const auto& a, const auto& b) {
+        const int wa = order_weight(a.first), wb = order_weight(b.first);
+        if (wa != wb) return wa < wb;
+        return FreqLess{}(b.first, a.first);  // theta1 before theta2
+    });
+    std::vector<TrigTerm> out;
+    for (auto& g : grouped)
+        for (auto& t : g.second) out.push_back(t);
+    return out;
+}
+
+ex trig_canonical(const ex& e) {
+    ex r = 0;
+    for (const auto& t : trig_terms(e)) r += t.coefficient * t.basis;
+    return r;
+}
+
+bool trig_is_zero(const ex& e) { return trig_terms(e).empty(); }
+
+std::vector<MonomialTerms> split_by_monomials(const ex& e, const std::vector<GiNaC::symbol>& symbols) {
+    std::vector<MonomialTerms> out;
+    std::map<ex, size_t, GiNaC::ex_is_less> index;
+    auto is_split_symbol = [&](const ex& s) {
+        for (const auto& x : symbols)
+            if (s.is_equal(x)) return true;
+        return false;
+    };
+    for (const auto& t : trig_terms(e)) {
+        const ex nd = GiNaC::numer_denom(t.coefficient);
+        const ex num = nd.op(0).expand(), den = nd.op(1);
+        std::map<ex, ex, GiNaC::ex_is_less> by_monomial;
+        std::vector<ex> order;
+        auto add_part = [&](const ex& term) {
+            ex mono = 1, rest = 1;
+            const ex factors = GiNaC::is_a<GiNaC::mul>(term) ? term : GiNaC::ex(GiNaC::lst{term});
+            for (size_t i = 0; i < factors.nops(); ++i) {
+                const ex f = factors.op(i);
+                const ex base = GiNaC::is_a<GiNaC::power>(f) ? f.op(0) : f;
+                if (is_split_symbol(base))
+                    mono *= f;
+                else
+                    rest *= f;
+            }
+            if (!by_monomial.count(mono)) order.push_back(mono);
+            by_monomial[mono] += rest;
+        };
+        if (GiNaC::is_a<GiNaC::add>(num))
+            for (size_t i = 0; i < num.nops(); ++i) add_part(num.op(i));
+        else
+            add_part(num);
+        for (const auto& mono : order) {
+            auto it = index.find(mono);
+            if (it == index.end()) {
+                index[mono] = out.size();
+                out.push_back(MonomialTerms{mono, {}});
+                it = index.find(mono);
+            }
+            out[it->second].terms.push_back(TrigTerm{normal_form(by_monomial[mono] / den), t.basis});
+        }
+    }
+    return out;
+}
+
+}  // namespace eomgen
