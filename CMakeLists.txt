@@ -32,6 +32,30 @@ target_compile_definitions(eomgen_core PUBLIC
   EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
 target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(eomgen_core PRIVATE -Wall -Wextra)
+# The frames of the generated files, embedded into the binary (no files needed at run time).
+set(EOMGEN_TEMPLATES ${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in)
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/generated_src/cpp_header_template.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in
+          -DOUTPUT=${PROJECT_BINARY_DIR}/generated_src/cpp_header_template.cpp -DFUNCTION=cpp_header_template
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+  COMMENT "Embedding templates/cpp_header.hpp.in")
+target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/cpp_header_template.cpp)
+# The symbolic Newton-Euler program, when its implementation is present.
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/dynamics/newton_euler.cpp)
+  target_compile_definitions(eomgen_core PUBLIC EOMGEN_HAVE_NEWTON_EULER)
+endif()
+
+# The LaTeX document frame (src/emitters/latex.cpp), embedded the same way.
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/generated_src/latex_document_template.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/templates/latex_document.tex
+          -DOUTPUT=${PROJECT_BINARY_DIR}/generated_src/latex_document_template.cpp -DFUNCTION=latex_document_template
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/templates/latex_document.tex ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+  COMMENT "Embedding templates/latex_document.tex")
+target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/latex_document_template.cpp)
 
 file(GLOB EOMGEN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(eomgen ${EOMGEN_CLI_SOURCES})
@@ -40,6 +64,9 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(eomgen PRIVATE CLI11::CLI11)
 endif()
 target_compile_options(eomgen PRIVATE -Wall -Wextra)
+
+include(${PROJECT_SOURCE_DIR}/cmake/eomgen_generate.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/generated_files.cmake)
 
 if(EOMGEN_BUILD_TESTS)
   enable_testing()

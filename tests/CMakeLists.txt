@@ -21,3 +21,47 @@ foreach(test_source ${EOMGEN_TESTS})
   add_dependencies(${test_name} eomgen)
   gtest_discover_tests(${test_name} TEST_PREFIX "${test_name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+
+# Generated C++ (issue 3). For every shipped model and 20 seeded random chains:
+# generate the header twice at build time with eomgen_generate (runtime parameters,
+# and every parameter baked), compile both into one checker with
+# -Wall -Wextra -Wpedantic -Werror (-O1 keeps the build short), and run it as a
+# CTest test against the numeric Newton–Euler and KDL (cpp_emitter_check.cpp).
+add_executable(random_chain_writer ${CMAKE_CURRENT_SOURCE_DIR}/tools/random_chain_writer.cpp
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/support/random_chain.cpp)
+target_include_directories(random_chain_writer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(random_chain_writer PRIVATE Eigen3::Eigen)
+
+# Extra arguments are eomgen options (the random chains skip the lecture-form
+# simplification, which is slow for them and irrelevant to the generated code).
+function(eomgen_cpp_check model)
+  get_filename_component(stem "${model}" NAME_WE)
+  eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp OPTIONS ${ARGN})
+  eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp OPTIONS ${ARGN})
+  add_executable(cpp_emitter_check_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check.cpp)
+  target_compile_options(cpp_emitter_check_${stem} PRIVATE -O1 -Wall -Wextra -Wpedantic -Werror)
+  target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOM_MODEL_PATH="${model}")
+  target_link_libraries(cpp_emitter_check_${stem} PRIVATE cpp_check_${stem}_runtime cpp_check_${stem}_baked
+                        eomgen_test_support GTest::gtest_main)
+  add_test(NAME cpp_emitter_check.${stem} COMMAND cpp_emitter_check_${stem})
+  set_tests_properties(cpp_emitter_check.${stem} PROPERTIES TIMEOUT 300)
+endfunction()
+
+foreach(model two_link_planar two_link_general cart_spring_pendulum three_link_planar scara puma560)
+  eomgen_cpp_check(${PROJECT_SOURCE_DIR}/models/${model}.yaml)
+endforeach()
+foreach(seed RANGE 1 20)
+  math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints
+  set(yaml ${CMAKE_CURRENT_BINARY_DIR}/random_chains/random_chain_${seed}.yaml)
+  add_custom_command(OUTPUT ${yaml}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/random_chains
+    COMMAND random_chain_writer ${seed} ${joints} ${yaml}
+    DEPENDS random_chain_writer
+    COMMENT "random chain ${seed} (${joints} joints)")
+  eomgen_cpp_check(${yaml} --simplify never)
+endforeach()
+
+# generated/ is what the current engine emits (cmake --build build --target regenerate).
+add_test(NAME generated_files_up_to_date
+  COMMAND ${CMAKE_COMMAND} -DEOMGEN=$<TARGET_FILE:eomgen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DMODE=check
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_check -P ${PROJECT_SOURCE_DIR}/cmake/check_generated.cmake)

@@ -39,7 +39,8 @@ std::vector<std::string> files_in(const std::string& dir, const std::string& ext
     std::vector<std::string> files;
     if (fs::is_directory(dir))
         for (const auto& entry : fs::directory_iterator(dir))
-            if (entry.is_regular_file() && entry.path().extension() == extension)
+            if (entry.is_regular_file() && entry.path().extension() == extension &&
+                entry.path().string().find(".expected.") == std::string::npos)  // eomgen check files
                 files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
     return files;

@@ -13,5 +13,7 @@ struct Command {
 };
 
 Command add_derive_command(CLI::App& app);
+/// eomgen check MODEL EXPECTED (check_command.cpp)
+Command add_check_command(CLI::App& app);
 
 }  // namespace eomgen

@@ -2,13 +2,23 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/output_file.hpp"
 #include "dynamics/lagrange.hpp"
+#include "dynamics/method_agreement.hpp"
+#include "dynamics/newton_euler.hpp"
+#include "emitters/cpp_emitter.hpp"
 #include "emitters/json.hpp"
+#include "emitters/latex.hpp"
+#include "emitters/linearize_summary.hpp"
+#include "emitters/pdf.hpp"
+#include "dynamics/link_energy.hpp"
+#include "dynamics/linearize.hpp"
 #include "emitters/summary.hpp"
+#include "model/bake.hpp"
 #include "simplification/cse.hpp"
 
 namespace eomgen {
@@ -21,8 +31,38 @@ struct DeriveArgs {
     std::string method = "lagrange";
     std::string simplify = "auto";
     bool stats = false;
+    std::string cpp;            // --cpp FILE
+    std::string bake;           // --bake NAMES
+    std::string cpp_namespace;  // --namespace NS
     bool quiet = false;
+    std::string latex;       // --latex FILE
+    std::string pdf;         // --pdf FILE
+    bool linearize = false;  // --linearize
+    std::string at;          // --at NAME=VALUE,...
 };
+
+// Operation counts of the generated C++ functions (--stats with or without --cpp).
+std::string cpp_stats_text(const CppCode& code) {
+    std::ostringstream s;
+    s << "  generated C++ (per function):\n";
+    for (const auto& f : code.functions)
+        s << "    " << f.function << ": " << f.operations.multiplications << " mul, " << f.operations.additions
+          << " add, " << f.operations.divisions << " div, " << f.operations.calls << " calls, " << f.temporaries
+          << " temporaries (" << f.formulation << ")\n";
+    return s.str();
+}
+
+std::vector<std::string> split_names(const std::string& list) {
+    std::vector<std::string> out;
+    std::string item;
+    std::istringstream in(list);
+    while (std::getline(in, item, ',')) {
+        item.erase(0, item.find_first_not_of(" \t"));
+        item.erase(item.find_last_not_of(" \t") + 1);
+        if (!item.empty()) out.push_back(item);
+    }
+    return out;
+}
 
 std::string stats_text(const Model& model, const Dynamics& d, double load_seconds) {
     std::ostringstream s;
@@ -59,14 +99,34 @@ Command add_derive_command(CLI::App& app) {
                     "Model file (YAML, contract section 1). Without it: the built-in lecture arm, the planar "
                     "two-link arm with slender uniform links");
     sub->add_option("--json", args->json, "Write the JSON result (contract section 3) to FILE ('-' for stdout)");
-    sub->add_option("--method", args->method, "Derivation: lagrange")
-        ->check(CLI::IsMember({"lagrange"}));
+    sub->add_option("--method", args->method,
+                    "Derivation: lagrange (Lagrange-Euler), newton-euler (recursive Newton-Euler; the JSON also gets "
+                    "the joint reactions), or both: derive both ways, write the Lagrange results and report whether "
+                    "M, H, G and tau agree, symbolically for models up to 3 dof (or small enough to simplify) and "
+                    "numerically at 100 random states for every model; exit status 1 if they do not")
+        ->check(CLI::IsMember({"lagrange", "newton-euler", "both"}));
     sub->add_option("--simplify", args->simplify,
                     "auto: bring small models (up to 4 dof, or planar chains) to the lecture's compact form and keep "
                     "larger ones as shared subexpressions; always; never")
         ->check(CLI::IsMember({"auto", "always", "never"}));
+    sub->add_option("--cpp", args->cpp,
+                    "Write the optimized C++ header (contract section 5) to FILE ('-' for stdout)");
+    sub->add_option("--bake", args->bake,
+                    "Comma-separated parameters whose default values are folded into the generated C++ as "
+                    "constants (dropped from its Parameters); 'all' for every parameter, 'non-inertial' for every "
+                    "parameter not in a link's mass, centre of mass or inertia");
+    sub->add_option("--namespace", args->cpp_namespace, "Namespace of the generated C++ (default eom::NAME)");
     sub->add_flag("--stats", args->stats, "Print sizes, operation counts and times (on stderr)");
     sub->add_flag("-q,--quiet", args->quiet, "Do not print the summary");
+    sub->add_option("--latex", args->latex,
+                    "Write the step-by-step derivation as a LaTeX document to FILE ('-' for stdout)");
+    sub->add_option("--pdf", args->pdf, "Write the derivation document as PDF (compiled with pdflatex) to FILE");
+    sub->add_flag("--linearize", args->linearize,
+                  "Small oscillations about an equilibrium: M0 dq'' + K dq = 0 and the natural frequencies "
+                  "(in the summary and the LaTeX document)");
+    sub->add_option("--at", args->at,
+                    "The equilibrium for --linearize as NAME=VALUE,... (values may use the parameters and pi); "
+                    "coordinates not named are 0");
     Command c;
     c.app = sub;
     c.run = [args]() -> int {
@@ -77,13 +137,43 @@ Command add_derive_command(CLI::App& app) {
         options.simplify = args->simplify == "always"  ? SimplifyMode::Always
                            : args->simplify == "never" ? SimplifyMode::Never
                                                        : SimplifyMode::Auto;
-        const Dynamics d = derive_lagrange(model, options);
+        const Dynamics d = args->method == "newton-euler" ? derive_newton_euler(model, options)
+                                                          : derive_lagrange(model, options);
+        std::optional<Agreement> agreement;
+        std::string agreement_text;
+        if (args->method == "both") {
+            const Dynamics ne = derive_newton_euler(model, options);
+            AgreementOptions ao;
+            ao.symbolic = model.dof() <= 3 || small_enough_to_simplify(model);
+            agreement = compare_methods(model, d, ne, ao);
+            agreement_text = describe(*agreement, d, ne);
+        }
         std::vector<PendingOutput> outputs;
         if (!args->json.empty()) outputs.push_back({args->json, emit_json(model, d)});
+        std::optional<Linearization> lin;
+        if (args->linearize || !args->at.empty()) lin = linearize(model, d, parse_operating_point(model, args->at));
+        if (!args->latex.empty() || !args->pdf.empty()) {
+            const std::vector<LinkEnergy> links = latex_shows_steps(model, d) ? link_energies(model)
+                                                                              : std::vector<LinkEnergy>{};
+            const std::string tex = emit_latex(model, d, links, lin ? &*lin : nullptr);
+            if (!args->latex.empty()) outputs.push_back({args->latex, tex});
+            if (!args->pdf.empty()) outputs.push_back({args->pdf, render_pdf(tex)});
+        }
+        std::optional<CppCode> cpp;
+        if (!args->cpp.empty() || args->stats) {
+            const auto bake = resolve_bake_names(model, split_names(args->bake));
+            cpp = emit_cpp(derive_cpp_inputs(model, bake, d.method == "lagrange" ? &d : nullptr, args->cpp_namespace));
+            if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
+        }
         const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
         write_outputs(outputs);
-        if (!args->quiet && !stdout_taken) std::cout << emit_summary(model, d);
+        if (!args->quiet && !stdout_taken) std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "");
         if (args->stats) std::cerr << stats_text(model, d, load_seconds);
+        if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
+        if (agreement) {
+            (stdout_taken ? std::cerr : std::cout) << agreement_text;
+            if (!agreement->ok()) return 1;
+        }
         return 0;
     };
     return c;

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "eomgen " EOMGEN_VERSION);
     std::vector<eomgen::Command> commands;
     commands.push_back(eomgen::add_derive_command(app));
+    commands.push_back(eomgen::add_check_command(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

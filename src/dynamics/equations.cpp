@@ -1,5 +1,10 @@
 #include "dynamics/equations.hpp"
 
+#include "kinematics/kinematics.hpp"
+#include "model/geometry.hpp"
+#include "simplification/program_derivative.hpp"
+#include "simplification/trig_canonical.hpp"
+
 namespace eomgen {
 
 int coriolis_pair_index(int n, int j, int k) {
@@ -21,6 +26,61 @@ void split_centripetal_coriolis(const Model& model, Dynamics& d) {
             for (int k = j + 1; k < n; ++k) d.coriolis[i][coriolis_pair_index(n, j, k)] = first[j].diff(qd[k]);
         }
     }
+}
+
+void christoffel_terms(const Model& model, Dynamics& d) {
+    const int n = model.dof();
+    const auto q = model.q(), qd = model.qd();
+    auto canon = [&](const GiNaC::ex& e) { return d.simplified ? trig_canonical(e) : e; };
+    std::vector<ExMatrix> dM(n, ExMatrix(n, ExVector(n, 0)));  // dM[k][i][j] = ∂M_ij/∂q_k
+    if (d.simplified) {
+        for (int k = 0; k < n; ++k)
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j <= i; ++j) {
+                    dM[k][i][j] = d.M[i][j].diff(q[k]);
+                    dM[k][j][i] = dM[k][i][j];
+                }
+    } else {
+        // Shared (unexpanded) M: differentiate it as a program, keeping the sharing.
+        ExVector lower;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j <= i; ++j) lower.push_back(d.M[i][j]);
+        const auto dlower = differentiate_shared(lower, q);
+        for (int k = 0; k < n; ++k) {
+            size_t e = 0;
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j <= i; ++j, ++e) dM[k][i][j] = dM[k][j][i] = dlower[k][e];
+        }
+    }
+    d.C.assign(n, ExVector(n, 0));
+    d.centripetal.assign(n, ExVector(n, 0));
+    d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            GiNaC::ex c = 0;
+            for (int k = 0; k < n; ++k) {
+                const GiNaC::ex gamma = (dM[k][i][j] + dM[j][i][k] - dM[i][j][k]) / 2;
+                c += gamma * qd[k];
+                if (k == j)
+                    d.centripetal[i][j] = canon(gamma);
+                else if (k > j)
+                    d.coriolis[i][coriolis_pair_index(n, j, k)] = canon(2 * gamma);
+            }
+            d.C[i][j] = canon(c);
+        }
+}
+
+GiNaC::ex potential_energy(const Model& model, const Kinematics& kin) {
+    GiNaC::ex V = 0;
+    for (size_t i = 0; i < model.links.size(); ++i) {
+        const Link& link = model.links[i];
+        if (!link.mass.is_zero()) V -= link.mass * dot(model.gravity, kin.links[i].com);
+        if (link.joint.spring_stiffness) {
+            const GiNaC::ex stretch = link.joint.q - link.joint.spring_rest;
+            V += *link.joint.spring_stiffness * stretch * stretch / 2;
+        }
+    }
+    return V;
 }
 
 }  // namespace eomgen

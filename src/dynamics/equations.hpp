@@ -39,6 +39,14 @@ struct Dynamics {
     /// models); otherwise they are kept as shared, unexpanded expressions.
     bool simplified = false;
     std::vector<LagrangeSteps> steps;  // filled when simplified
+    /// Newton–Euler only: per link (model link order), the force and moment the
+    /// parent exerts on the link, base-frame components, moment about the link
+    /// frame origin.
+    struct Reaction {
+        Vec3 force;
+        Vec3 moment;
+    };
+    std::vector<Reaction> reactions;
     std::vector<std::pair<std::string, double>> timings;  // phase, seconds
 };
 
@@ -47,5 +55,16 @@ int coriolis_pair_index(int n, int j, int k);
 
 /// Splits H into lecture 2's centripetal and Coriolis coefficient matrices.
 void split_centripetal_coriolis(const Model& model, Dynamics& d);
+
+/// From d.M (shared by both derivations): C_ij = Σ_k Γ_ijk q̇_k with the Christoffel
+/// symbols Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i), so that Ṁ − 2C is
+/// skew-symmetric, and lecture 2's coefficients centripetal[i][j] = Γ_ijj and
+/// coriolis[i][(j,k)] = 2 Γ_ijk (j < k). In trig_canonical form when d.simplified.
+void christoffel_terms(const Model& model, Dynamics& d);
+
+/// V = −Σ_i m_i g·c_i + Σ ½ k (q − rest)² (gravity and springs), c_i the centres
+/// of mass of `kin` (kinematics/kinematics.hpp; forward_kinematics(model)).
+struct Kinematics;
+GiNaC::ex potential_energy(const Model& model, const Kinematics& kin);
 
 }  // namespace eomgen

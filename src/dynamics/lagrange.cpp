@@ -5,6 +5,7 @@
 
 #include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
+#include "simplification/program_derivative.hpp"
 #include "simplification/trig_canonical.hpp"
 
 namespace eomgen {
@@ -41,14 +42,17 @@ bool small_enough_to_simplify(const Model& model) {
     return true;
 }
 
-Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
+namespace {
+
+// The derivation proper; `budget` > 0 bounds the canonical forms (TrigFormTooLarge).
+Dynamics derive(const Model& model, bool simplify, size_t budget) {
     const auto t_start = Clock::now();
+    auto canonical = [budget](const ex& e) { return trig_canonical(e, budget); };
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
     Dynamics d;
     d.method = "lagrange";
-    d.simplified = options.simplify == SimplifyMode::Always ||
-                   (options.simplify == SimplifyMode::Auto && small_enough_to_simplify(model));
+    d.simplified = simplify;
 
     auto t0 = Clock::now();
     const Kinematics kin = forward_kinematics(model);
@@ -67,7 +71,7 @@ Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
                 if (!link.mass.is_zero()) m += link.mass * dot(lk.Jv[a], lk.Jv[b]);
                 if (link.has_inertia) m += quadratic_form(lk.Jw_body[a], link.inertia, lk.Jw_body[b]);
             }
-            if (d.simplified) m = trig_canonical(m);
+            if (d.simplified) m = canonical(m);
             d.M[a][b] = m;
             d.M[b][a] = m;
         }
@@ -75,50 +79,26 @@ Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
 
     // Potential energy: gravity and springs.
     t0 = Clock::now();
-    ex V = 0;
-    for (size_t i = 0; i < model.links.size(); ++i) {
-        const Link& link = model.links[i];
-        if (!link.mass.is_zero()) V -= link.mass * dot(model.gravity, kin.links[i].com);
-        if (link.joint.spring_stiffness) {
-            const ex stretch = link.joint.q - link.joint.spring_rest;
-            V += *link.joint.spring_stiffness * stretch * stretch / 2;
-        }
-    }
-    d.V = d.simplified ? trig_canonical(V) : V;
+    const ex V = potential_energy(model, kin);
+    d.V = d.simplified ? canonical(V) : V;
     d.G.assign(n, 0);
-    for (int i = 0; i < n; ++i) d.G[i] = d.simplified ? trig_canonical(d.V.diff(q[i])) : d.V.diff(q[i]);
+    if (d.simplified) {
+        for (int i = 0; i < n; ++i) d.G[i] = canonical(d.V.diff(q[i]));
+    } else {
+        // V is shared (unexpanded): differentiate it without unsharing it.
+        const auto dV = differentiate_shared({d.V}, q);
+        for (int i = 0; i < n; ++i) d.G[i] = dV[i][0];
+    }
     d.timings.emplace_back("potential energy and G", seconds_since(t0));
 
     // Christoffel symbols of M: C_ij = Σ_k Γ_ijk q̇_k, H = C q̇.
     t0 = Clock::now();
-    std::vector<ExMatrix> dM(n, ExMatrix(n, ExVector(n, 0)));  // dM[k][i][j] = ∂M_ij/∂q_k
-    for (int k = 0; k < n; ++k)
-        for (int i = 0; i < n; ++i)
-            for (int j = 0; j <= i; ++j) {
-                dM[k][i][j] = d.M[i][j].diff(q[k]);
-                dM[k][j][i] = dM[k][i][j];
-            }
-    d.C.assign(n, ExVector(n, 0));
+    christoffel_terms(model, d);
     d.H.assign(n, 0);
-    d.centripetal.assign(n, ExVector(n, 0));
-    d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
     for (int i = 0; i < n; ++i) {
         ex h = 0;
-        for (int j = 0; j < n; ++j) {
-            ex c = 0;
-            for (int k = 0; k < n; ++k) {
-                const ex gamma = (dM[k][i][j] + dM[j][i][k] - dM[i][j][k]) / 2;
-                c += gamma * qd[k];
-                if (k == j)
-                    d.centripetal[i][j] = d.simplified ? trig_canonical(gamma) : gamma;
-                else if (k > j)
-                    d.coriolis[i][coriolis_pair_index(n, j, k)] = d.simplified ? trig_canonical(2 * gamma) : 2 * gamma;
-            }
-            if (d.simplified) c = trig_canonical(c);
-            d.C[i][j] = c;
-            h += c * qd[j];
-        }
-        d.H[i] = d.simplified ? trig_canonical(h) : h;
+        for (int j = 0; j < n; ++j) h += d.C[i][j] * qd[j];
+        d.H[i] = d.simplified ? canonical(h) : h;
     }
     d.timings.emplace_back("Christoffel symbols, C and H", seconds_since(t0));
 
@@ -130,7 +110,7 @@ Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
     for (int i = 0; i < n; ++i) {
         ex t = d.H[i] + d.G[i] + d.D[i];
         for (int j = 0; j < n; ++j) t += d.M[i][j] * qdd[j];
-        d.tau[i] = d.simplified ? trig_canonical(t) : t;
+        d.tau[i] = d.simplified ? canonical(t) : t;
     }
 
     // Kinetic energy.
@@ -156,16 +136,16 @@ Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
                 T += quadratic_form(w, link.inertia, w) / 2;
             }
         }
-        d.T = trig_canonical(T);
+        d.T = canonical(T);
 
         // The literal Euler–Lagrange steps, checked against the structured result.
         const ex L = d.T - d.V;
         for (int i = 0; i < n; ++i) {
             LagrangeSteps s;
-            s.dL_dqd = trig_canonical(L.diff(qd[i]));
-            s.ddt_dL_dqd = trig_canonical(time_derivative(model, s.dL_dqd));
-            s.dL_dq = trig_canonical(L.diff(q[i]));
-            s.tau = trig_canonical(s.ddt_dL_dqd - s.dL_dq + d.D[i]);
+            s.dL_dqd = canonical(L.diff(qd[i]));
+            s.ddt_dL_dqd = canonical(time_derivative(model, s.dL_dqd));
+            s.dL_dq = canonical(L.diff(q[i]));
+            s.tau = canonical(s.ddt_dL_dqd - s.dL_dq + d.D[i]);
             if (!trig_is_zero(s.tau - d.tau[i]))
                 throw std::logic_error("internal error: the literal Lagrange equation " + std::to_string(i + 1) +
                                        " disagrees with the structured derivation");
@@ -180,6 +160,20 @@ Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
     d.timings.emplace_back("kinetic energy", seconds_since(t0));
     d.timings.emplace_back("total", seconds_since(t_start));
     return d;
+}
+
+}  // namespace
+
+Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
+    if (options.simplify == SimplifyMode::Always) return derive(model, true, 0);
+    if (options.simplify == SimplifyMode::Auto && small_enough_to_simplify(model)) {
+        // Simplify when the canonical forms stay small; otherwise keep the results shared.
+        try {
+            return derive(model, true, 400);
+        } catch (const TrigFormTooLarge&) {
+        }
+    }
+    return derive(model, false, 0);
 }
 
 }  // namespace eomgen

@@ -66,6 +66,8 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b) all.push_back(d.C[a][b]);
     for (int a = 0; a < n; ++a) all.push_back(d.tau[a]);
+    for (const auto& r : d.reactions)  // Newton–Euler: force, moment per link
+        for (const auto* v : {&r.force, &r.moment}) all.insert(all.end(), v->begin(), v->end());
     const bool share = options.force_subexpressions || !d.simplified;
     std::vector<ex> out = all;
     if (share) {
@@ -98,6 +100,22 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     j["D"] = vector();
     j["C"] = matrix();
     j["tau"] = vector();
+    if (!d.reactions.empty()) {
+        // Per joint: the force and moment (about the link frame's origin) the parent
+        // exerts on the child link, base-frame components.
+        nlohmann::ordered_json reactions = nlohmann::ordered_json::array();
+        for (size_t l = 0; l < d.reactions.size(); ++l) {
+            const Link& link = model.links[l];
+            nlohmann::ordered_json r;
+            r["joint"] = link.joint.name.empty() ? link.name : link.joint.name;
+            r["link"] = link.name;
+            r["force"] = {str(out[k]), str(out[k + 1]), str(out[k + 2])};
+            r["moment"] = {str(out[k + 3]), str(out[k + 4]), str(out[k + 5])};
+            k += 6;
+            reactions.push_back(r);
+        }
+        j["reactions"] = reactions;
+    }
     if (!d.centripetal.empty()) {
         nlohmann::ordered_json cent = nlohmann::ordered_json::array();
         nlohmann::ordered_json cor = nlohmann::ordered_json::array();

@@ -1,4 +1,9 @@
 // The JSON result of contract §3.
+// With --method newton-euler, "reactions" lists per link (model order)
+// {"joint": coordinate name (the link's name for a fixed joint), "link": name,
+//  "force": [x, y, z], "moment": [x, y, z]}: the force and the moment the parent
+// exerts on the link, base-frame components, the moment about the link frame's
+// origin; like every expression they may use the "subexpressions".
 #pragma once
 
 #include <string>

@@ -55,18 +55,35 @@ Mat3 add(const Mat3& A, const Mat3& B) {
     return r;
 }
 
+namespace {
+
+// sin and cos of a placement angle. Angles GiNaC knows exactly (0, π/2, π/3, a
+// symbol, ...) stay exact; a numeric angle without a closed form (0.294 rad) is
+// evaluated in floating point, since carrying cos(147/500) symbolically only
+// multiplies the size of every result without making it any more exact.
+std::pair<ex, ex> cos_sin(const ex& a) {
+    ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+    if (GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(a)) && (GiNaC::is_a<GiNaC::function>(c) || GiNaC::is_a<GiNaC::function>(s))) {
+        c = GiNaC::evalf(c);
+        s = GiNaC::evalf(s);
+    }
+    return {c, s};
+}
+
+}  // namespace
+
 Mat3 rot_x(const ex& a) {
-    const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+    const auto [c, s] = cos_sin(a);
     return Mat3{{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
 }
 
 Mat3 rot_y(const ex& a) {
-    const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+    const auto [c, s] = cos_sin(a);
     return Mat3{{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
 }
 
 Mat3 rot_z(const ex& a) {
-    const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+    const auto [c, s] = cos_sin(a);
     return Mat3{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
 }
 
@@ -83,7 +100,8 @@ Mat3 rot_axis(const Vec3& u, const ex& a) {
         if (u[1].is_equal(1)) return rot_y(a);
         if (u[1].is_equal(-1)) return rot_y(-a);
     }
-    const ex c = GiNaC::cos(a), s = GiNaC::sin(a), v = 1 - c;
+    const auto [c, s] = cos_sin(a);
+    const ex v = 1 - c;
     const ex x = u[0], y = u[1], z = u[2];
     return Mat3{{{c + x * x * v, x * y * v - z * s, x * z * v + y * s},
                  {y * x * v + z * s, c + y * y * v, y * z * v - x * s},

@@ -307,7 +307,12 @@ Model parse_model(const std::string& text, const std::string& filename) {
             ex n2 = 0;
             for (int k = 0; k < 3; ++k) n2 += axis[k] * axis[k];
             if (!n2.is_equal(1)) {
-                const ex inv = 1 / GiNaC::sqrt(n2);
+                // Exact for simple norms (sqrt(2), 3/5), floating point otherwise.
+                ex inv = 1 / GiNaC::sqrt(n2);
+                const bool small_integer = GiNaC::is_a<GiNaC::numeric>(n2) &&
+                                           GiNaC::ex_to<GiNaC::numeric>(n2).is_integer() &&
+                                           GiNaC::ex_to<GiNaC::numeric>(n2) <= 100;
+                if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::sqrt(n2)) && !small_integer) inv = GiNaC::evalf(inv);
                 for (int k = 0; k < 3; ++k) axis[k] = axis[k] * inv;
             }
         }

@@ -192,9 +192,12 @@ OperationCount count_operations(const Program& p) {
 
 std::vector<ex> inline_program(const Program& p) {
     GiNaC::exmap values;
-    for (size_t i = 0; i < p.temps.size(); ++i) values[p.temps[i]] = p.definitions[i].subs(values);
+    // no_pattern: the keys are symbols; pattern matching against every key at
+    // every node makes substitution quadratic and very slow on large programs.
+    const auto opt = GiNaC::subs_options::no_pattern;
+    for (size_t i = 0; i < p.temps.size(); ++i) values[p.temps[i]] = p.definitions[i].subs(values, opt);
     std::vector<ex> out;
-    for (const auto& o : p.outputs) out.push_back(o.subs(values));
+    for (const auto& o : p.outputs) out.push_back(o.subs(values, opt));
     return out;
 }
 

@@ -9,10 +9,18 @@ namespace eomgen {
 
 using GiNaC::ex;
 
-Evaluator::Evaluator(const std::vector<ex>& outputs, const std::vector<GiNaC::symbol>& inputs) {
+Evaluator::Evaluator(const std::vector<ex>& outputs, const std::vector<GiNaC::symbol>& inputs,
+                     const GiNaC::exmap& constants) {
     input_count_ = inputs.size();
     slot_count_ = inputs.size();
     for (size_t i = 0; i < inputs.size(); ++i) slots_[inputs[i]] = static_cast<int>(i);
+    for (const auto& [symbol, value] : constants) {
+        if (slots_.count(symbol)) continue;  // an input wins over a constant
+        const ex v = GiNaC::evalf(value);
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+            throw std::invalid_argument("a constant's value is not a real number");
+        slots_[symbol] = constant(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
+    }
     const Program p = eliminate_common_subexpressions(outputs, "__eval_t");
     for (size_t i = 0; i < p.temps.size(); ++i) {
         const int s = compile(p.definitions[i]);

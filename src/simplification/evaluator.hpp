@@ -17,7 +17,10 @@ class Evaluator {
 public:
     /// `inputs`: the symbols whose values are given at each call, in order. Any other
     /// free symbol in `outputs` is an error (std::invalid_argument naming it).
-    Evaluator(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
+    /// `constants`: symbols with fixed values (typically parameter defaults), folded
+    /// in without substituting into the (possibly huge, shared) expressions.
+    Evaluator(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs,
+              const GiNaC::exmap& constants = {});
 
     /// Evaluates every output; `values` are the inputs in the order given.
     void evaluate(const double* values, double* outputs) const;

@@ -99,6 +99,8 @@ const GiNaC::basic* node(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
 
 class Converter {
 public:
+    explicit Converter(size_t max_terms) : max_terms_(max_terms) {}
+
     Poly convert(const ex& e) {
         auto it = memo_.find(node(e));
         if (it != memo_.end()) return it->second.second;
@@ -110,6 +112,7 @@ public:
     const std::vector<ex>& atoms() const { return atoms_; }
 
 private:
+    size_t max_terms_;
     std::vector<ex> atoms_;
     std::map<ex, size_t, GiNaC::ex_is_less> atom_index_;
     // Keyed by node address; the stored ex keeps the node alive.
@@ -133,15 +136,19 @@ private:
             it->second = it->second + c;
     }
 
-    static Poly product(const Poly& a, const Poly& b) {
+    Poly product(const Poly& a, const Poly& b) const {
+        if (max_terms_ && a.size() * b.size() > 4 * max_terms_) throw TrigFormTooLarge();
         Poly r;
         for (const auto& [fa, ca] : a)
             for (const auto& [fb, cb] : b) {
                 Freq f(std::max(fa.size(), fb.size()), numeric(0));
                 for (size_t i = 0; i < fa.size(); ++i) f[i] += fa[i];
                 for (size_t i = 0; i < fb.size(); ++i) f[i] += fb[i];
-                accumulate(r, trimmed(f), (ca * cb).expand());
+                const ex c = (ca * cb).expand();
+                if (max_terms_ && GiNaC::is_a<GiNaC::add>(c) && c.nops() > 20 * max_terms_) throw TrigFormTooLarge();
+                accumulate(r, trimmed(f), c);
             }
+        if (max_terms_ && r.size() > max_terms_) throw TrigFormTooLarge();
         return r;
     }
 
@@ -208,11 +215,44 @@ private:
     }
 };
 
+bool has_float(const ex& e) {
+    if (GiNaC::is_a<numeric>(e)) return !GiNaC::ex_to<numeric>(e).is_rational() && !GiNaC::ex_to<numeric>(e).is_zero();
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_float(e.op(i))) return true;
+    return false;
+}
+
+// The numeric factor of a product term.
+numeric term_number(const ex& t) {
+    if (GiNaC::is_a<numeric>(t)) return GiNaC::ex_to<numeric>(t);
+    if (GiNaC::is_a<GiNaC::mul>(t))
+        for (size_t i = 0; i < t.nops(); ++i)
+            if (GiNaC::is_a<numeric>(t.op(i))) return GiNaC::ex_to<numeric>(t.op(i));
+    return 1;
+}
+
+// Drops round-off (|number| < 1e-12) from an expanded polynomial with floats.
+ex drop_round_off(const ex& e) {
+    if (!has_float(e)) return e;
+    const ex x = e.expand();
+    auto tiny = [](const ex& t) {
+        const numeric n = term_number(t);
+        return !n.is_rational() && abs(n).to_double() < 1e-12;
+    };
+    if (!GiNaC::is_a<GiNaC::add>(x)) return tiny(x) ? ex(0) : x;
+    GiNaC::exvector kept;
+    for (size_t i = 0; i < x.nops(); ++i)
+        if (!tiny(x.op(i))) kept.push_back(x.op(i));
+    return GiNaC::add(kept);
+}
+
 ex normal_form(const ex& c) {
-    ex e = GiNaC::normal(c.expand());
+    const ex cleaned = drop_round_off(c.expand());
+    if (cleaned.is_zero()) return 0;
+    ex e = GiNaC::normal(cleaned);
     // normal() returns numerator/denominator; expand the numerator for a stable shape.
     const ex nd = GiNaC::numer_denom(e);
-    return (nd.op(0).expand() / nd.op(1).expand());
+    return drop_round_off(nd.op(0).expand()) / nd.op(1).expand();
 }
 
 // Canonical representative of ±k: its first non-zero component is positive.
@@ -230,8 +270,8 @@ int order_weight(const Freq& f) {
 
 }  // namespace
 
-std::vector<TrigTerm> trig_terms(const ex& e) {
-    Converter conv;
+std::vector<TrigTerm> trig_terms(const ex& e, size_t max_terms) {
+    Converter conv(max_terms);
     const Poly p = conv.convert(e);
     const auto& atoms = conv.atoms();
     std::vector<std::pair<Freq, std::vector<TrigTerm>>> grouped;
@@ -266,9 +306,9 @@ std::vector<TrigTerm> trig_terms(const ex& e) {
     return out;
 }
 
-ex trig_canonical(const ex& e) {
+ex trig_canonical(const ex& e, size_t max_terms) {
     ex r = 0;
-    for (const auto& t : trig_terms(e)) r += t.coefficient * t.basis;
+    for (const auto& t : trig_terms(e, max_terms)) r += t.coefficient * t.basis;
     return r;
 }
 

@@ -17,6 +17,7 @@
 
 #include <ginac/ginac.h>
 
+#include <stdexcept>
 #include <vector>
 
 namespace eomgen {
@@ -28,12 +29,20 @@ struct TrigTerm {
     GiNaC::ex basis;        // 1, cos(arg) or sin(arg)
 };
 
+/// Thrown when a canonical form would exceed the term budget given.
+struct TrigFormTooLarge : std::runtime_error {
+    TrigFormTooLarge() : std::runtime_error("canonical trigonometric form too large") {}
+};
+
 /// The canonical terms of `e`, constant term first, then by frequency. Coefficients
-/// are brought to normal form (rational functions, expanded numerators).
-std::vector<TrigTerm> trig_terms(const GiNaC::ex& e);
+/// are brought to normal form (rational functions, expanded numerators); in
+/// coefficients with floating-point numbers, terms below 1e-12 (round-off left by
+/// cancellation) are dropped. `max_terms` > 0 bounds the number of frequency terms
+/// and the size of each coefficient (TrigFormTooLarge).
+std::vector<TrigTerm> trig_terms(const GiNaC::ex& e, size_t max_terms = 0);
 
 /// Σ coefficient · basis of trig_terms(e).
-GiNaC::ex trig_canonical(const GiNaC::ex& e);
+GiNaC::ex trig_canonical(const GiNaC::ex& e, size_t max_terms = 0);
 
 /// True iff `e` is identically zero as a function of its symbols (exact for
 /// polynomials in sin/cos of linear arguments with rational-function coefficients).

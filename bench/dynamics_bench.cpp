@@ -1,0 +1,147 @@
+// Generated dynamics (eomgen --bake non-inertial) against Orocos KDL on the same
+// models, in one process: inverse dynamics (KDL ChainIdSolver_RNE), mass matrix,
+// gravity (KDL ChainDynParam) and forward dynamics. Run: build/bench/bench
+#include <benchmark/benchmark.h>
+
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <random>
+
+#include "kuka_iiwa7.hpp"
+#include "model/model.hpp"
+#include "puma560.hpp"
+#include "support/kdl_oracle.hpp"
+#include "support/numeric_model.hpp"
+
+namespace {
+
+template <class Vector>
+Vector random_vector(std::mt19937& e, double range) {
+    std::uniform_real_distribution<double> u(-range, range);
+    Vector v;
+    for (int i = 0; i < v.size(); ++i) v[i] = u(e);
+    return v;
+}
+
+// KDL on the model file `file`.
+struct Kdl {
+    explicit Kdl(const std::string& file)
+        : numeric(eomgen::load_model(std::string(EOMGEN_MODELS) + "/" + file)),
+          chain(eomgen::test::kdl_chain(numeric)),
+          gravity(numeric.gravity[0], numeric.gravity[1], numeric.gravity[2]),
+          rne(chain, gravity),
+          param(chain, gravity),
+          q(chain.getNrOfJoints()), qd(chain.getNrOfJoints()), qdd(chain.getNrOfJoints()),
+          tau(chain.getNrOfJoints()), g(chain.getNrOfJoints()), M(chain.getNrOfJoints()),
+          wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()) {
+        std::mt19937 e(1);
+        for (unsigned i = 0; i < q.rows(); ++i) {
+            q(i) = std::uniform_real_distribution<double>(-3, 3)(e);
+            qd(i) = 1.0 - 0.1 * i;
+            qdd(i) = 0.5 + 0.1 * i;
+        }
+    }
+    eomgen::test::NumericModel numeric;
+    KDL::Chain chain;
+    KDL::Vector gravity;
+    KDL::ChainIdSolver_RNE rne;
+    KDL::ChainDynParam param;
+    KDL::JntArray q, qd, qdd, tau, g;
+    KDL::JntSpaceInertiaMatrix M;
+    KDL::Wrenches wrenches;
+};
+
+template <class NS>
+struct State {
+    typename NS::Vector q, qd, qdd, tau;
+    typename NS::Parameters p;
+    State() {
+        std::mt19937 e(1);
+        q = random_vector<typename NS::Vector>(e, 3);
+        qd = random_vector<typename NS::Vector>(e, 1);
+        qdd = random_vector<typename NS::Vector>(e, 1);
+        tau = random_vector<typename NS::Vector>(e, 10);
+    }
+};
+
+struct Puma {
+    using Vector = eom::puma560::Vector;
+    using Parameters = eom::puma560::Parameters;
+};
+struct Kuka {
+    using Vector = eom::kuka_iiwa7::Vector;
+    using Parameters = eom::kuka_iiwa7::Parameters;
+};
+
+#define GENERATED_BENCHMARKS(NAME, NS, TAG)                                                      \
+    void NAME##_inverse_dynamics(benchmark::State& st) {                                         \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::inverse_dynamics(s.q, s.qd, s.qdd, s.p);                                \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_mass_matrix(benchmark::State& st) {                                              \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::mass_matrix(s.q, s.p);                                                  \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_gravity(benchmark::State& st) {                                                  \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::gravity(s.q, s.p);                                                      \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_forward_dynamics(benchmark::State& st) {                                         \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::forward_dynamics(s.q, s.qd, s.tau, s.p);                                \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
+    BENCHMARK(NAME##_inverse_dynamics);                                                          \
+    BENCHMARK(NAME##_mass_matrix);                                                               \
+    BENCHMARK(NAME##_gravity);                                                                   \
+    BENCHMARK(NAME##_forward_dynamics);
+
+#define KDL_BENCHMARKS(NAME, FILE)                                                               \
+    void NAME##_kdl_rne(benchmark::State& st) {                                                  \
+        Kdl k(FILE);                                                                             \
+        for (auto _ : st) {                                                                      \
+            k.rne.CartToJnt(k.q, k.qd, k.qdd, k.wrenches, k.tau);                                \
+            benchmark::DoNotOptimize(k.tau.data);                                                \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_kdl_mass_matrix(benchmark::State& st) {                                          \
+        Kdl k(FILE);                                                                             \
+        for (auto _ : st) {                                                                      \
+            k.param.JntToMass(k.q, k.M);                                                         \
+            benchmark::DoNotOptimize(k.M.data);                                                  \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_kdl_gravity(benchmark::State& st) {                                              \
+        Kdl k(FILE);                                                                             \
+        for (auto _ : st) {                                                                      \
+            k.param.JntToGravity(k.q, k.g);                                                      \
+            benchmark::DoNotOptimize(k.g.data);                                                  \
+        }                                                                                        \
+    }                                                                                            \
+    BENCHMARK(NAME##_kdl_rne);                                                                   \
+    BENCHMARK(NAME##_kdl_mass_matrix);                                                           \
+    BENCHMARK(NAME##_kdl_gravity);
+
+GENERATED_BENCHMARKS(puma560, eom::puma560, Puma)
+KDL_BENCHMARKS(puma560, "puma560.yaml")
+GENERATED_BENCHMARKS(kuka_iiwa7, eom::kuka_iiwa7, Kuka)
+KDL_BENCHMARKS(kuka_iiwa7, "kuka_iiwa7.yaml")
+
+}  // namespace
+
+BENCHMARK_MAIN();

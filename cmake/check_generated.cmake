@@ -1,0 +1,50 @@
+# For each models/*.yaml: `eomgen derive MODEL --cpp NAME.hpp --json NAME.json`.
+#   MODE=write: into SOURCE_DIR/generated (the regenerate target);
+#   MODE=check: into WORK_DIR, then compared byte for byte with SOURCE_DIR/generated
+#               (fails, naming the files, when they differ or are missing).
+# cmake -DEOMGEN=... -DSOURCE_DIR=... -DMODE=write|check [-DWORK_DIR=...] -P check_generated.cmake
+file(GLOB models "${SOURCE_DIR}/models/*.yaml")
+list(FILTER models EXCLUDE REGEX "\\.[^/]*\\.yaml$")  # models/NAME.expected.yaml etc. are not models
+list(SORT models)
+if(MODE STREQUAL "write")
+  set(out "${SOURCE_DIR}/generated")
+else()
+  set(out "${WORK_DIR}")
+endif()
+file(MAKE_DIRECTORY "${out}")
+# GiNaC orders terms by address-based hashes, so parts of the output that are
+# printed in GiNaC's order (the JSON, and closed forms of the large Lagrange
+# results) vary with address-space randomisation; run eomgen without it.
+find_program(SETARCH setarch)
+set(launcher)
+if(SETARCH)
+  execute_process(COMMAND ${SETARCH} -R true RESULT_VARIABLE setarch_rc OUTPUT_QUIET ERROR_QUIET)
+  if(setarch_rc EQUAL 0)
+    set(launcher ${SETARCH} -R)
+  endif()
+endif()
+set(stale)
+foreach(model ${models})
+  get_filename_component(stem "${model}" NAME_WE)
+  execute_process(
+    COMMAND ${launcher} "${EOMGEN}" derive "${model}" --cpp "${out}/${stem}.hpp" --json "${out}/${stem}.json" --quiet
+    RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "eomgen failed on ${model} (exit ${rc})")
+  endif()
+  if(NOT MODE STREQUAL "write")
+    foreach(ext hpp json)
+      execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files
+                        "${out}/${stem}.${ext}" "${SOURCE_DIR}/generated/${stem}.${ext}"
+                      RESULT_VARIABLE differ)
+      if(NOT differ EQUAL 0)
+        list(APPEND stale "generated/${stem}.${ext}")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+if(stale)
+  string(REPLACE ";" ", " stale "${stale}")
+  message(FATAL_ERROR "stale: ${stale} differ from what the current engine emits; "
+                      "run `cmake --build build --target regenerate` and commit generated/")
+endif()

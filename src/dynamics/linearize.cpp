@@ -1,0 +1,174 @@
+#include "dynamics/linearize.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "model/expression.hpp"
+#include "simplification/trig_canonical.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+std::string trim(const std::string& s) {
+    const size_t a = s.find_first_not_of(" \t");
+    if (a == std::string::npos) return "";
+    const size_t b = s.find_last_not_of(" \t");
+    return s.substr(a, b - a + 1);
+}
+
+// Parameter-only symbol table: an operating point may use parameters and pi.
+GiNaC::symtab parameter_table(const Model& model) {
+    GiNaC::symtab t;
+    for (const auto& p : model.parameters) t[p.name] = p.symbol;
+    return t;
+}
+
+std::vector<std::vector<double>> numeric_matrix(const ExMatrix& A, const GiNaC::exmap& values, bool& ok) {
+    std::vector<std::vector<double>> out(A.size(), std::vector<double>(A.size(), 0));
+    for (size_t i = 0; i < A.size(); ++i)
+        for (size_t j = 0; j < A.size(); ++j) {
+            const ex v = GiNaC::evalf(A[i][j].subs(values));
+            if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+                ok = false;
+                return out;
+            }
+            out[i][j] = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        }
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, ex>> parse_operating_point(const Model& model, const std::string& spec) {
+    std::vector<std::pair<std::string, ex>> point;
+    for (int i = 0; i < model.dof(); ++i) point.emplace_back(model.coordinate(i).name, ex(0));
+    const GiNaC::symtab table = parameter_table(model);
+    const SourceLocation where{"--at", 0, 0};
+    std::stringstream in(spec);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        item = trim(item);
+        if (item.empty()) continue;
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos)
+            throw ModelError(where, "expected NAME=VALUE, got '" + item + "'");
+        const std::string name = trim(item.substr(0, eq));
+        auto it = std::find_if(point.begin(), point.end(), [&](const auto& p) { return p.first == name; });
+        if (it == point.end()) throw ModelError(where, "'" + name + "' is not a coordinate of " + model.name);
+        it->second = parse_expression(item.substr(eq + 1), table, where);
+    }
+    return point;
+}
+
+std::vector<double> generalized_frequencies_squared(const std::vector<std::vector<double>>& Kv,
+                                                    const std::vector<std::vector<double>>& Mv) {
+    const int n = static_cast<int>(Kv.size());
+    Eigen::MatrixXd K(n, n), M(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            K(i, j) = Kv[i][j];
+            M(i, j) = Mv[i][j];
+        }
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> out;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
+    if (lu.isInvertible()) {
+        // K⁻¹ M0 v = μ v with μ = 1/ω²: a singular M0 gives μ = 0, an infinite ω.
+        const Eigen::MatrixXd A = lu.solve(M);
+        Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+        const Eigen::VectorXd mu = es.eigenvalues().real();
+        const double scale = std::max(mu.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+        for (int i = 0; i < n; ++i) out.push_back(std::abs(mu(i)) <= 1e-10 * scale ? inf : 1.0 / mu(i));
+    } else {
+        // K singular (a zero frequency): QZ on the pencil (K, M0); β = 0 is infinite.
+        Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> ges(K, M, false);
+        const double scale = std::max(M.cwiseAbs().maxCoeff(), 1.0);
+        for (int i = 0; i < n; ++i) {
+            const double beta = ges.betas()(i);
+            out.push_back(std::abs(beta) <= 1e-12 * scale ? inf : ges.alphas()(i).real() / beta);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+Linearization linearize(const Model& model, const Dynamics& d, const std::vector<std::pair<std::string, ex>>& point) {
+    const int n = model.dof();
+    const auto q = model.q();
+    Linearization lin;
+    lin.point = point;
+    GiNaC::exmap at;
+    for (int i = 0; i < n; ++i) at[q[i]] = point[i].second;
+
+    // The point must be an equilibrium: G(q0) = 0 (with q̇ = 0, H and D vanish too).
+    std::string offending;
+    for (int i = 0; i < n; ++i)
+        if (!trig_is_zero(d.G[i].subs(at))) {
+            std::ostringstream s;
+            s << (offending.empty() ? "" : ", ") << "G" << i + 1 << " = " << trig_canonical(d.G[i].subs(at));
+            offending += s.str();
+        }
+    if (!offending.empty()) {
+        std::ostringstream s;
+        s << "the point (";
+        for (int i = 0; i < n; ++i) s << (i ? ", " : "") << point[i].first << " = " << point[i].second;
+        s << ") is not an equilibrium: " << offending << " (G(q0) must vanish; choose the point with --at)";
+        throw ModelError(SourceLocation{model.source, 0, 0}, s.str());
+    }
+
+    lin.M0.assign(n, ExVector(n, 0));
+    lin.K.assign(n, ExVector(n, 0));
+    GiNaC::matrix pencil(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            lin.M0[i][j] = trig_canonical(d.M[i][j].subs(at));
+            lin.K[i][j] = trig_canonical(d.G[i].diff(q[j]).subs(at));
+            pencil(i, j) = lin.K[i][j] - lin.lambda * lin.M0[i][j];
+        }
+
+    // det(K − λ M0) as a polynomial in λ; the degree drop is the number of
+    // infinite frequencies.
+    const ex det = GiNaC::normal(pencil.determinant());
+    const ex P = GiNaC::expand(GiNaC::numer(det));
+    std::vector<ex> c(n + 1, 0);
+    int degree = -1;
+    for (int k = 0; k <= n; ++k) {
+        c[k] = trig_canonical(P.coeff(lin.lambda, k));
+        if (!trig_is_zero(c[k])) degree = k;
+    }
+    lin.characteristic = 0;
+    for (int k = 0; k <= n; ++k) lin.characteristic += c[k] * GiNaC::pow(lin.lambda, k);
+    if (degree >= 0) {
+        lin.infinite = n - degree;
+        if (degree == 1) {
+            lin.omega2.push_back(GiNaC::normal(-c[0] / c[1]));
+        } else if (degree == 2) {
+            const ex disc = GiNaC::normal(c[1] * c[1] - 4 * c[2] * c[0]);
+            for (int sign : {-1, 1})
+                lin.omega2.push_back(GiNaC::normal((-c[1] + sign * GiNaC::sqrt(disc)) / (2 * c[2])));
+        }
+        lin.symbolic = degree <= 2;
+    }
+
+    bool ok = true;
+    const GiNaC::exmap defaults = model.default_values();
+    const auto Kn = numeric_matrix(lin.K, defaults, ok);
+    const auto Mn = numeric_matrix(lin.M0, defaults, ok);
+    if (ok) {
+        lin.omega2_numeric = generalized_frequencies_squared(Kn, Mn);
+        if (degree < 0)
+            lin.infinite = static_cast<int>(std::count(lin.omega2_numeric.begin(), lin.omega2_numeric.end(),
+                                                       std::numeric_limits<double>::infinity()));
+    }
+    return lin;
+}
+
+}  // namespace eomgen

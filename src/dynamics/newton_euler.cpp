@@ -1,0 +1,409 @@
+// Symbolic recursive Newton–Euler (Luh, Walker & Paul, "On-line computational
+// scheme for mechanical manipulators", ASME J. Dyn. Sys. Meas. Control 102, 1980;
+// J. J. Craig, "Introduction to Robotics", 3rd ed., §6.5, eqs. 6.45–6.53), over a
+// tree of revolute, prismatic and fixed joints, every quantity of link i in link
+// frame i. Craig's recursion assumes modified DH (joint axis i = z_i, the joint
+// frame's origin fixed in the parent); here each link is placed by the model's
+// general X_i = X_parent · pre · Joint(q) · post, which is handled by two fixed
+// offsets:
+//   s = pre.p               parent origin -> joint point J, parent frame (fixed in the parent),
+//   r = post.Rᵀ post.p      moved joint origin M -> link origin o_i, link frame (fixed in the link),
+//   z = post.Rᵀ axis        the joint axis in the link frame (constant: Joint(q) leaves it fixed),
+//   ⁱR_p = post.Rᵀ · Joint(q)ᵀ · pre.Rᵀ, applied factor by factor (a rotation about
+//                          a coordinate axis costs 4 multiplications; constant
+//                          factors are usually signed permutations, costing none).
+// Outward (base acceleration −g carries gravity, Craig §6.5):
+//   ω_i = ⁱR_p ω_p + q̇ z,   ω̇_i = ⁱR_p ω̇_p + (ⁱR_p ω_p) × q̇ z + q̈ z        (revolute)
+//   a_J = a_p + U_p s,  U = [ω̇×] + [ω×]²                                    (parent frame)
+//   a_M = ⁱR_p a_J  (+ U_i q z + 2 ω_i × q̇ z + q̈ z for a prismatic joint)
+//   a_i = a_M + U_i r,   a_ci = a_i + U_i c_i
+//   F_i = m_i a_ci,   N_i = I_i ω̇_i + ω_i × (I_i ω_i)                         (about the centre)
+// Inward (children first):
+//   f_i = F_i + Σ_ch ⁱR_ch f_ch
+//   n_i = N_i + c_i × F_i + Σ_ch [ⁱR_ch n_M,ch + (M_ch − o_i) × ⁱR_ch f_ch]  (about o_i)
+//   n_M,i = n_i + r × f_i                                                    (about the joint point)
+//   τ_i = z · n_M,i (revolute) or z · f_i (prismatic).
+// U packs the products ω_a ω_b once per link (Khalil & Dombre, "Modeling,
+// Identification and Control of Robots", §9.5); with a diagonal inertia tensor the
+// gyroscopic term reuses them: ω × Iω = ((I_zz − I_yy) ω_y ω_z, ...).
+#include "dynamics/newton_euler.hpp"
+
+#include <chrono>
+#include <set>
+
+#include "kinematics/kinematics.hpp"
+#include "model/geometry.hpp"
+#include "simplification/program_builder.hpp"
+#include "simplification/trig_canonical.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+
+long cost(const ex& e) {
+    const OperationCount c = count_operations(e);
+    return c.multiplications + c.additions + c.divisions + 10 * c.calls;
+}
+
+bool has_negative_coefficient(const ex& e) {
+    if (!GiNaC::is_a<GiNaC::mul>(e)) return false;
+    const ex c = e.op(e.nops() - 1);  // a mul's numeric coefficient comes last
+    return GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative();
+}
+
+// How the recursion keeps an intermediate: as a temporary of a program being
+// built, or (without a builder) as the plain expression, shared in a DAG.
+// Before a definition is recorded it is expanded where that is cheaper (products
+// of numeric constants cancel, a − a vanishes), and −(a·b) is recorded as a·b and
+// used negated, so that sign-flipped copies share one temporary.
+class Keep {
+public:
+    explicit Keep(ProgramBuilder* builder) : builder_(builder) {}
+    ex operator()(const ex& e) const {
+        if (!builder_ || is_trivial(e)) return e;
+        ex best = e;
+        if (!GiNaC::is_a<GiNaC::function>(e)) {
+            const ex x = e.expand();
+            if (cost(x) < cost(e)) best = x;
+        }
+        if (has_negative_coefficient(best) && !is_trivial(best)) return -(*this)(-best);
+        return builder_->define(best);
+    }
+    Vec3 operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
+    Mat3 operator()(const Mat3& m) const { return {(*this)(m[0]), (*this)(m[1]), (*this)(m[2])}; }
+
+private:
+    static bool is_trivial(const ex& e) {
+        if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::constant>(e))
+            return true;
+        return GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2 && e.op(1).is_equal(-1) &&
+               GiNaC::is_a<GiNaC::symbol>(e.op(0));
+    }
+    ProgramBuilder* builder_;
+};
+
+void collect_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+        out.insert(e);
+        return;
+    }
+    for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+}
+
+// The program restricted to the temporaries `outputs` need (every component of
+// the recursion is defined, τ uses only some), renamed prefix0, prefix1, ...
+Program live_part(const Program& p, const std::vector<ex>& outputs, const std::string& prefix) {
+    std::set<ex, GiNaC::ex_is_less> live;
+    for (const auto& o : outputs) collect_symbols(o, live);
+    std::vector<bool> needed(p.temps.size(), false);
+    for (size_t k = p.temps.size(); k-- > 0;) {
+        if (!live.count(p.temps[k])) continue;
+        needed[k] = true;
+        collect_symbols(p.definitions[k], live);
+    }
+    Program out;
+    GiNaC::exmap rename;
+    for (size_t k = 0; k < p.temps.size(); ++k) {
+        if (!needed[k]) continue;
+        GiNaC::symbol t(prefix + std::to_string(out.temps.size()));
+        out.definitions.push_back(p.definitions[k].subs(rename, GiNaC::subs_options::no_pattern));
+        out.temps.push_back(t);
+        rename[p.temps[k]] = t;
+    }
+    for (const auto& o : outputs) out.outputs.push_back(o.subs(rename, GiNaC::subs_options::no_pattern));
+    return out;
+}
+
+// The state the recursion is run at: q̇ and q̈ may be the symbols, zeros or a unit
+// vector (Walker & Orin's method for the mass matrix columns).
+struct State {
+    ExVector qd, qdd;
+    bool gravity = true;
+    bool springs = true;
+    bool damping = true;
+};
+
+struct Result {
+    ExVector tau;
+    std::vector<Vec3> f, n;  // per link, link frame: the parent's force on it and moment about o_i
+};
+
+Vec3 subs(const Vec3& v, const GiNaC::exmap& m) { return {v[0].subs(m), v[1].subs(m), v[2].subs(m)}; }
+Mat3 subs(const Mat3& a, const GiNaC::exmap& m) { return {subs(a[0], m), subs(a[1], m), subs(a[2], m)}; }
+
+// The model with baked parameters substituted in every expression.
+Model substituted(const Model& model, const GiNaC::exmap& values) {
+    if (values.empty()) return model;
+    Model m = model;
+    for (Link& l : m.links) {
+        l.pre = Transform{subs(l.pre.R, values), subs(l.pre.p, values)};
+        l.post = Transform{subs(l.post.R, values), subs(l.post.p, values)};
+        l.joint.axis = subs(l.joint.axis, values);
+        if (l.joint.spring_stiffness) l.joint.spring_stiffness = l.joint.spring_stiffness->subs(values);
+        l.joint.spring_rest = l.joint.spring_rest.subs(values);
+        if (l.joint.damping) l.joint.damping = l.joint.damping->subs(values);
+        l.mass = l.mass.subs(values);
+        l.com = subs(l.com, values);
+        l.inertia = subs(l.inertia, values);
+    }
+    m.gravity = subs(m.gravity, values);
+    return m;
+}
+
+Vec3 apply(const Mat3& R, const Vec3& v, const Keep& keep) { return is_identity(R) ? v : keep(mul(R, v)); }
+
+// The constant offsets and the rotation factors between a link and its parent.
+struct JointFrames {
+    Mat3 pre_R, post_R, joint_R;  // joint_R = Joint(q), its sine and cosine kept once
+    Mat3 pre_Rt, post_Rt, joint_Rt;
+    Vec3 z, r, s;
+    Vec3 slide;  // prismatic: q · axis in the joint frame; else 0
+
+    JointFrames(const Link& link, const Keep& keep) {
+        pre_R = keep(link.pre.R);
+        post_R = keep(link.post.R);
+        joint_R = mat3_identity();
+        slide = {0, 0, 0};
+        if (link.joint.type == JointType::Revolute) {
+            const ex q = link.joint.q;
+            const ex c = keep(GiNaC::cos(q)), sn = keep(GiNaC::sin(q));
+            GiNaC::exmap trig{{GiNaC::cos(q), c}, {GiNaC::sin(q), sn}};
+            joint_R = keep(subs(rot_axis(link.joint.axis, q), trig));
+        } else if (link.joint.type == JointType::Prismatic) {
+            slide = scale(link.joint.q, link.joint.axis);
+        }
+        pre_Rt = transpose(pre_R);
+        post_Rt = transpose(post_R);
+        joint_Rt = transpose(joint_R);
+        z = keep(mul(post_Rt, link.joint.axis));
+        r = keep(mul(post_Rt, link.post.p));
+        s = keep(link.pre.p);
+    }
+    // ⁱR_p v and ᵖR_i v, one factor at a time.
+    Vec3 to_child(const Vec3& v, const Keep& keep) const {
+        return apply(post_Rt, apply(joint_Rt, apply(pre_Rt, v, keep), keep), keep);
+    }
+    Vec3 to_parent(const Vec3& v, const Keep& keep) const {
+        return apply(pre_R, apply(joint_R, apply(post_R, v, keep), keep), keep);
+    }
+    // The moved joint point M relative to the parent's origin, parent frame.
+    Vec3 arm(const Keep& keep) const { return is_zero(slide) ? s : keep(add(s, mul(pre_R, slide))); }
+};
+
+// U = [ω̇×] + [ω×]², so that ω̇ × v + ω × (ω × v) = U v; also the products ω_a ω_b.
+struct Spin {
+    Mat3 U = mat3_zero();
+    Mat3 P = mat3_zero();  // P[a][b] = ω_a ω_b
+
+    Spin() = default;
+    Spin(const Vec3& w, const Vec3& wd, const Keep& keep) {
+        for (int a = 0; a < 3; ++a)
+            for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = keep(w[a] * w[b]);
+        U = Mat3{{{-(P[1][1] + P[2][2]), P[0][1] - wd[2], P[0][2] + wd[1]},
+                  {P[0][1] + wd[2], -(P[0][0] + P[2][2]), P[1][2] - wd[0]},
+                  {P[0][2] - wd[1], P[1][2] + wd[0], -(P[0][0] + P[1][1])}}};
+    }
+    Vec3 times(const Vec3& v, const Keep& keep) const {
+        if (is_zero(v)) return {0, 0, 0};
+        Vec3 out;
+        for (int a = 0; a < 3; ++a) {
+            ex e = 0;
+            for (int b = 0; b < 3; ++b)
+                if (!v[b].is_zero()) e += keep(U[a][b]) * v[b];
+            out[a] = keep(e);
+        }
+        return out;
+    }
+};
+
+bool is_diagonal(const Mat3& I) {
+    return I[0][1].is_zero() && I[0][2].is_zero() && I[1][2].is_zero() && I[1][0].is_zero() && I[2][0].is_zero() &&
+           I[2][1].is_zero();
+}
+
+// ω × (I ω).
+Vec3 gyroscopic(const Mat3& I, const Vec3& w, const Spin& spin, const Keep& keep) {
+    if (is_diagonal(I))
+        return keep(Vec3{keep(I[2][2] - I[1][1]) * spin.P[1][2], keep(I[0][0] - I[2][2]) * spin.P[0][2],
+                         keep(I[1][1] - I[0][0]) * spin.P[0][1]});
+    return keep(cross(w, keep(mul(I, w))));
+}
+
+Result recursion(const Model& model, const State& st, const Keep& keep) {
+    const size_t nl = model.links.size();
+    std::vector<JointFrames> frames;
+    frames.reserve(nl);
+    for (const Link& l : model.links) frames.emplace_back(l, keep);
+
+    // Outward.
+    std::vector<Vec3> w(nl), wd(nl), a(nl), F(nl), n(nl);
+    std::vector<Spin> spin(nl);
+    const Vec3 zero{0, 0, 0};
+    const Vec3 a_base = st.gravity ? keep(scale(-1, model.gravity)) : zero;
+    const Spin base_spin;
+    for (size_t i = 0; i < nl; ++i) {
+        const Link& link = model.links[i];
+        const JointFrames& fr = frames[i];
+        const int p = link.parent;
+        const Vec3& wp = p >= 0 ? w[p] : zero;
+        const Vec3& wdp = p >= 0 ? wd[p] : zero;
+        const Vec3& ap = p >= 0 ? a[p] : a_base;
+        const Spin& sp = p >= 0 ? spin[p] : base_spin;
+        const int qi = model.coordinate_index(static_cast<int>(i));
+        const ex qd = qi >= 0 ? st.qd[qi] : ex(0), qdd = qi >= 0 ? st.qdd[qi] : ex(0);
+
+        const Vec3 aJ = keep(add(ap, sp.times(fr.s, keep)));
+        const Vec3 wp_i = fr.to_child(wp, keep);
+        const Vec3 wdp_i = fr.to_child(wdp, keep);
+        Vec3 aM = fr.to_child(aJ, keep);
+        if (link.joint.type == JointType::Revolute) {
+            w[i] = keep(add(wp_i, scale(qd, fr.z)));
+            wd[i] = keep(add(add(wdp_i, cross(wp_i, scale(qd, fr.z))), scale(qdd, fr.z)));
+            spin[i] = Spin(w[i], wd[i], keep);
+        } else {
+            w[i] = wp_i;
+            wd[i] = wdp_i;
+            spin[i] = Spin(w[i], wd[i], keep);
+            if (link.joint.type == JointType::Prismatic) {
+                const ex q = link.joint.q;
+                aM = keep(add(add(aM, spin[i].times(scale(q, fr.z), keep)),
+                              add(scale(2, cross(w[i], scale(qd, fr.z))), scale(qdd, fr.z))));
+            }
+        }
+        a[i] = keep(add(aM, spin[i].times(fr.r, keep)));
+        const Vec3 ac = keep(add(a[i], spin[i].times(link.com, keep)));
+        F[i] = keep(scale(link.mass, ac));
+        const Vec3 N = link.has_inertia ? keep(add(keep(mul(link.inertia, wd[i])), gyroscopic(link.inertia, w[i], spin[i], keep)))
+                                        : zero;
+        n[i] = add(N, keep(cross(link.com, F[i])));  // completed by the children below
+    }
+
+    // Inward.
+    Result res;
+    res.f.assign(nl, zero);
+    res.n.assign(nl, zero);
+    res.tau.assign(model.dof(), 0);
+    std::vector<Vec3> f = F;
+    for (size_t i = nl; i-- > 0;) {
+        const Link& link = model.links[i];
+        const JointFrames& fr = frames[i];
+        f[i] = keep(f[i]);
+        n[i] = keep(n[i]);
+        res.f[i] = f[i];
+        res.n[i] = n[i];
+        const Vec3 nM = keep(add(n[i], cross(fr.r, f[i])));
+        const int qi = model.coordinate_index(static_cast<int>(i));
+        if (qi >= 0) {
+            ex t = link.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, f[i]);
+            if (st.springs && link.joint.spring_stiffness)
+                t += *link.joint.spring_stiffness * (link.joint.q - link.joint.spring_rest);
+            if (st.damping && link.joint.damping) t += *link.joint.damping * st.qd[qi];
+            res.tau[qi] = keep(t);
+        }
+        if (link.parent >= 0) {
+            const Vec3 fp = fr.to_parent(f[i], keep);
+            const Vec3 nMp = fr.to_parent(nM, keep);
+            const Vec3 arm = fr.arm(keep);
+            f[link.parent] = add(f[link.parent], fp);
+            n[link.parent] = add(n[link.parent], add(nMp, keep(cross(arm, fp))));
+        }
+    }
+    return res;
+}
+
+}  // namespace
+
+Program newton_euler_tau_program(const Model& model_in, const NewtonEulerOptions& options) {
+    const Model model = substituted(model_in, options.substitutions);
+    ProgramBuilder builder("_ne");
+    const Keep keep(&builder);
+    State st;
+    const auto qd = model.qd(), qdd = model.qdd();
+    st.qd.assign(qd.begin(), qd.end());
+    st.qdd.assign(qdd.begin(), qdd.end());
+    st.gravity = st.springs = st.damping = options.with_gravity;
+    const Result r = recursion(model, st, keep);
+    return live_part(builder.program(), r.tau, options.prefix);
+}
+
+Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
+    const auto t_start = Clock::now();
+    const int n = model.dof();
+    const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
+    Dynamics d;
+    d.method = "newton-euler";
+    d.simplified = options.simplify == SimplifyMode::Always ||
+                   (options.simplify == SimplifyMode::Auto && small_enough_to_simplify(model));
+    auto canon = [&](const ex& e) { return d.simplified ? trig_canonical(e) : e; };
+    const Keep plain(nullptr);
+    const ExVector zeros(n, ex(0));
+    const ExVector qd_v(qd.begin(), qd.end()), qdd_v(qdd.begin(), qdd.end());
+
+    // τ and the reactions at the full state.
+    auto t0 = Clock::now();
+    const Result full = recursion(model, State{qd_v, qdd_v, true, true, true}, plain);
+    d.tau.resize(n);
+    for (int i = 0; i < n; ++i) d.tau[i] = canon(full.tau[i]);
+    const Kinematics kin = forward_kinematics(model);
+    d.reactions.resize(model.links.size());
+    for (size_t i = 0; i < model.links.size(); ++i) {
+        const Mat3& R = kin.links[i].R;  // link frame -> base frame
+        const Vec3 f = mul(R, full.f[i]), m = mul(R, full.n[i]);
+        for (int c = 0; c < 3; ++c) {
+            d.reactions[i].force[c] = canon(f[c]);
+            d.reactions[i].moment[c] = canon(m[c]);
+        }
+    }
+    d.timings.emplace_back("recursion at (q, qd, qdd) and reactions", seconds_since(t0));
+
+    // G = τ(q, 0, 0): gravity and springs; H = τ(q, q̇, 0) without gravity.
+    t0 = Clock::now();
+    const Result g = recursion(model, State{zeros, zeros, true, true, false}, plain);
+    const Result h = recursion(model, State{qd_v, zeros, false, false, false}, plain);
+    d.G.resize(n);
+    d.H.resize(n);
+    for (int i = 0; i < n; ++i) {
+        d.G[i] = canon(g.tau[i]);
+        d.H[i] = canon(h.tau[i]);
+    }
+    d.timings.emplace_back("G and H", seconds_since(t0));
+
+    // M by unit accelerations (Walker & Orin's method 1): column j = τ(q, 0, e_j)
+    // without gravity; the lower triangle, mirrored.
+    t0 = Clock::now();
+    d.M.assign(n, ExVector(n, 0));
+    for (int j = 0; j < n; ++j) {
+        ExVector e(n, ex(0));
+        e[j] = 1;
+        const Result col = recursion(model, State{zeros, e, false, false, false}, plain);
+        for (int i = j; i < n; ++i) d.M[i][j] = d.M[j][i] = canon(col.tau[i]);
+    }
+    d.timings.emplace_back("mass matrix", seconds_since(t0));
+
+    d.D.assign(n, 0);
+    for (int i = 0; i < n; ++i)
+        if (model.coordinate(i).damping) d.D[i] = *model.coordinate(i).damping * qd[i];
+
+    t0 = Clock::now();
+    christoffel_terms(model, d);
+    d.timings.emplace_back("Christoffel symbols and C", seconds_since(t0));
+
+    t0 = Clock::now();
+    ex T = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) T += qd[i] * d.M[i][j] * qd[j];
+    d.T = canon(T / 2);
+    d.V = canon(potential_energy(model, kin));
+    d.timings.emplace_back("energies", seconds_since(t0));
+    d.timings.emplace_back("total", seconds_since(t_start));
+    return d;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,471 @@
+#include "emitters/latex.hpp"
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+
+#include "emitters/latex_notation.hpp"
+#include "emitters/notation.hpp"
+#include "emitters/templates.hpp"
+#include "simplification/cse.hpp"
+#include "simplification/trig_canonical.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+// The text width (17.4 cm at 10 pt) in italic-letter units, with a safety margin:
+// LatexNotation's widths are estimates.
+constexpr double kLineWidth = 70;
+constexpr int kMaxStepsDof = 3;
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+    for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+    return s;
+}
+
+// Names in \texttt that may break after underscores.
+std::string tt(const std::string& name) {
+    return "\\texttt{" + replace_all(latex_escape_text(name), "\\_", "\\_\\allowbreak{}") + "}";
+}
+
+std::string number_text(double v) {
+    std::ostringstream s;
+    s << std::setprecision(6) << v;
+    return s.str();
+}
+
+class Writer {
+public:
+    Writer(const Model& model, const Dynamics& d) : model_(model), d_(d), notation_(model), ln_(notation_) {}
+
+    struct Eq {
+        std::string lhs;
+        ex rhs;
+    };
+
+    std::string name(const std::string& n) const { return latex_name(model_, n); }
+    std::string q(int i) const { return name(model_.coordinate(i).name); }
+    std::string qd(int i) const { return name(model_.coordinate(i).name + "_dot"); }
+    std::string qdd(int i) const { return name(model_.coordinate(i).name + "_ddot"); }
+    std::string math(const ex& e) const { return ln_.inline_math(e); }
+
+    /// A block of equations lhs = rhs, long right-hand sides broken into rows.
+    void equations(const std::vector<Eq>& eqs) {
+        if (eqs.empty()) return;
+        out << "\\begin{align*}\n";
+        for (size_t k = 0; k < eqs.size(); ++k) {
+            const double lhs_width = latex_width(eqs[k].lhs);
+            const auto rows = ln_.rows(eqs[k].rhs, kLineWidth - lhs_width - 4);
+            for (size_t r = 0; r < rows.size(); ++r) {
+                out << (r == 0 ? eqs[k].lhs + " &= " : "&\\quad ") << rows[r];
+                out << (r + 1 < rows.size() || k + 1 < eqs.size() ? " \\\\\n" : "\n");
+            }
+        }
+        out << "\\end{align*}\n";
+    }
+
+    /// Whether a matrix of these entries fits on a line after `lhs`.
+    bool fits(const std::string& lhs, const ExMatrix& A) const {
+        double widest = 0;
+        for (const auto& row : A) {
+            double w = 0;
+            for (const auto& e : row) w += ln_.width(e) + 2;
+            widest = std::max(widest, w);
+        }
+        return widest + latex_width(lhs) + 4 <= kLineWidth;
+    }
+
+    /// lhs = [entries] as a matrix when it fits, else one equation per entry named
+    /// entry_name(i, j).
+    void matrix(const std::string& lhs, const ExMatrix& A,
+                const std::function<std::string(int, int)>& entry_name, bool symmetric) {
+        if (fits(lhs, A)) {
+            out << "\\[\n" << lhs << " = \\begin{bmatrix}";
+            for (size_t i = 0; i < A.size(); ++i) {
+                for (size_t j = 0; j < A[i].size(); ++j) out << (j ? " & " : "") << math(A[i][j]);
+                out << (i + 1 < A.size() ? " \\\\ " : "");
+            }
+            out << "\\end{bmatrix}\n\\]\n";
+            return;
+        }
+        std::vector<Eq> eqs;
+        for (size_t i = 0; i < A.size(); ++i)
+            for (size_t j = symmetric ? i : 0; j < A[i].size(); ++j) {
+                std::string l = entry_name(static_cast<int>(i), static_cast<int>(j));
+                if (symmetric && i != j) l += " = " + entry_name(static_cast<int>(j), static_cast<int>(i));
+                eqs.push_back({l, A[i][j]});
+            }
+        equations(eqs);
+    }
+
+    void vector(const std::string& lhs, const ExVector& v, const std::function<std::string(int)>& entry_name) {
+        ExMatrix column;
+        for (const auto& e : v) column.push_back({e});
+        matrix(lhs, column, [&](int i, int) { return entry_name(i); }, false);
+    }
+
+    /// A column vector of symbols: [s(0); s(1); ...].
+    std::string column(int n, const std::function<std::string(int)>& s) const {
+        std::string c = "\\begin{bmatrix}";
+        for (int i = 0; i < n; ++i) c += (i ? " \\\\ " : "") + s(i);
+        return c + "\\end{bmatrix}";
+    }
+    std::string symbol_matrix(int rows, int cols, const std::function<std::string(int, int)>& s) const {
+        std::string c = "\\begin{bmatrix}";
+        for (int i = 0; i < rows; ++i) {
+            for (int j = 0; j < cols; ++j) c += (j ? " & " : "") + s(i, j);
+            c += i + 1 < rows ? " \\\\ " : "";
+        }
+        return c + "\\end{bmatrix}";
+    }
+
+    /// Size of an unsimplified expression, for results too large to print.
+    static std::string size_text(const ex& e) {
+        const Program p = eliminate_common_subexpressions({e});
+        const OperationCount c = count_operations(p);
+        std::ostringstream s;
+        s << c.multiplications << " multiplications, " << c.additions << " additions, " << c.calls
+          << " function calls (" << p.temps.size() << " shared subexpressions)";
+        return s.str();
+    }
+
+    /// The abbreviations used so far, as a sentence.
+    std::string legend() const {
+        if (notation_.legend().empty()) return "";
+        std::string s = "Abbreviations: ";
+        bool first = true;
+        for (const auto& [abbr, meaning] : notation_.legend()) {
+            // meaning is "sin(theta1 + theta2)"
+            const bool is_sin = meaning.rfind("sin(", 0) == 0;
+            std::string args = meaning.substr(4, meaning.size() - 5), tex;
+            size_t at = 0;
+            while (at <= args.size()) {
+                size_t plus = args.find(" + ", at);
+                const std::string coord = args.substr(at, plus == std::string::npos ? std::string::npos : plus - at);
+                tex += (tex.empty() ? "" : " + ") + name(coord);
+                if (plus == std::string::npos) break;
+                at = plus + 3;
+            }
+            const bool sum = args.find('+') != std::string::npos;
+            s += std::string(first ? "" : ", ") + "$" + LatexNotation::abbreviation_latex(abbr) + " = " +
+                 (is_sin ? "\\sin" : "\\cos") + (sum ? "(" + tex + ")" : " " + tex) + "$";
+            first = false;
+        }
+        return s + ".\n\n";
+    }
+
+    const Model& model_;
+    const Dynamics& d_;
+    Notation notation_;
+    LatexNotation ln_;
+    std::ostringstream out;
+};
+
+std::string joint_type(JointType t) {
+    switch (t) {
+        case JointType::Revolute: return "revolute";
+        case JointType::Prismatic: return "prismatic";
+        default: return "fixed";
+    }
+}
+
+void model_section(Writer& w) {
+    const Model& m = w.model_;
+    auto& out = w.out;
+    out << "\\section{The model}\n";
+    out << "Model \\texttt{" << latex_escape_text(m.name) << "}";
+    if (!m.source.empty() && m.source != "<built-in>") out << ", read from " << tt(m.source);
+    out << ". Gravity: $\\mathbf{g} = (" << w.math(m.gravity[0]) << ",\\ " << w.math(m.gravity[1]) << ",\\ "
+        << w.math(m.gravity[2]) << ")$ in the base frame.\n\n";
+    out << "{\\small\\setlength{\\tabcolsep}{3pt}\n"
+           "\\begin{longtable}{P{2.2cm}P{1.8cm}P{3.3cm}P{1.6cm}P{3.0cm}P{4.0cm}}\n\\toprule\n"
+           "Link & Parent & Joint & Mass & Centre of mass (link frame) & Inertia about the centre of mass\\\\\n"
+           "\\midrule\\endhead\n";
+    for (const auto& link : m.links) {
+        out << tt(link.name) << " & " << (link.parent < 0 ? "base" : tt(m.links[link.parent].name)) << " & ";
+        if (link.joint.type == JointType::Fixed) {
+            out << "fixed";
+        } else {
+            out << "$" << w.name(link.joint.name) << "$, " << joint_type(link.joint.type) << " along $("
+                << w.math(link.joint.axis[0]) << ",\\," << w.math(link.joint.axis[1]) << ",\\,"
+                << w.math(link.joint.axis[2]) << ")$";
+            if (link.placement != PlacementKind::Origin)
+                out << " (" << (link.placement == PlacementKind::DH ? "DH" : "modified DH") << ")";
+            if (link.joint.spring_stiffness) out << "; spring $" << w.math(*link.joint.spring_stiffness) << "$";
+            if (link.joint.damping) out << "; damping $" << w.math(*link.joint.damping) << "$";
+        }
+        out << " & $" << w.math(link.mass) << "$ & $(" << w.math(link.com[0]) << ",\\allowbreak\\ "
+            << w.math(link.com[1]) << ",\\allowbreak\\ " << w.math(link.com[2]) << ")$ & ";
+        if (!link.has_inertia) {
+            out << "point mass";
+        } else {
+            static const char* axes[3] = {"x", "y", "z"};
+            bool any = false;
+            for (int i = 0; i < 3; ++i)
+                for (int j = i; j < 3; ++j)
+                    if (!link.inertia[i][j].is_zero()) {
+                        out << (any ? ", " : "") << "$I_{" << axes[i] << axes[j] << "} = " << w.math(link.inertia[i][j])
+                            << "$";
+                        any = true;
+                    }
+            if (!any) out << "0";
+        }
+        out << "\\\\\n";
+    }
+    out << "\\bottomrule\n\\end{longtable}}\n\n";
+    out << "{\\small\\setlength{\\tabcolsep}{3pt}\n"
+           "\\begin{longtable}{P{2.4cm}P{2.6cm}P{2.2cm}P{9.2cm}}\n\\toprule\n"
+           "Parameter & Name & Default & Meaning\\\\\n\\midrule\\endhead\n";
+    for (const auto& p : m.parameters)
+        out << "$" << w.name(p.name) << "$ & " << tt(p.name) << " & " << (p.value ? number_text(*p.value) : "---")
+            << " & " << latex_escape_text(p.doc) << "\\\\\n";
+    out << "\\bottomrule\n\\end{longtable}}\n\n";
+    out << "\\subsection*{Generalized coordinates}\n";
+    out << "$q = (";
+    for (int i = 0; i < m.dof(); ++i) out << (i ? ",\\allowbreak\\ " : "") << w.q(i);
+    out << ")$: ";
+    for (int i = 0; i < m.dof(); ++i) {
+        const auto& link = m.links[m.coordinate_links[i]];
+        out << (i ? "; " : "") << "$" << w.q(i) << "$, the " << joint_type(link.joint.type) << " joint of "
+            << tt(link.name);
+    }
+    out << ". Velocities $" << w.qd(0) << ", \\dots$, accelerations $" << w.qdd(0) << ", \\dots$.\n\n";
+    out << "@LEGEND@";
+}
+
+void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
+    auto& out = w.out;
+    out << "\\section{Kinetic and potential energy of each link}\n";
+    out << "For link $i$ with mass $m_i$, centre of mass $\\mathbf{p}_{ci}$ and inertia $\\mathbf{I}_i$ about it, "
+           "$T_i = \\frac{1}{2} m_i v_{ci}^2 + \\frac{1}{2}\\boldsymbol{\\omega}_i^T \\mathbf{I}_i \\boldsymbol{\\omega}_i$ "
+           "and $V_i = -m_i\\,\\mathbf{g}\\cdot\\mathbf{p}_{ci}$ (plus $\\frac{1}{2}k(q-q_0)^2$ for a spring at its joint); "
+           "the velocity is the time derivative of the position by the chain rule.\n\n";
+    static const char* comp[3] = {"x", "y", "z"};
+    for (size_t i = 0; i < links.size(); ++i) {
+        const LinkEnergy& e = links[i];
+        const std::string k = std::to_string(i + 1);
+        out << "\\subsection*{Link " << k << ": " << tt(e.link) << "}\n";
+        if (!e.has_mass && !e.has_inertia) out << "A massless link: it carries no kinetic or gravitational energy.\n";
+        std::vector<Writer::Eq> eqs;
+        if (e.has_mass || e.has_inertia) {
+            for (int c = 0; c < 3; ++c) eqs.push_back({std::string(comp[c]) + "_{c" + k + "}", e.com[c]});
+            for (int c = 0; c < 3; ++c) eqs.push_back({std::string("\\dot{") + comp[c] + "}_{c" + k + "}", e.velocity[c]});
+            eqs.push_back({"v_{c" + k + "}^2", e.v2});
+            if (e.has_inertia)
+                for (int c = 0; c < 3; ++c)
+                    if (!e.omega[c].is_zero()) eqs.push_back({std::string("\\omega_{" + k + comp[c] + "}"), e.omega[c]});
+        }
+        eqs.push_back({"T_{" + k + "}", e.T});
+        eqs.push_back({"V_{" + k + "}", e.V});
+        w.equations(eqs);
+    }
+}
+
+void lagrange_section(Writer& w, bool steps) {
+    const Model& m = w.model_;
+    const Dynamics& d = w.d_;
+    auto& out = w.out;
+    const int n = m.dof();
+    out << "\\section{The Lagrangian and the Lagrange equations}\n";
+    if (steps) {
+        out << "Summing over the links, $T = \\sum_i T_i$ and $V = \\sum_i V_i$:\n";
+        w.equations({{"T", d.T}, {"V", d.V}, {"\\mathcal{L} = T - V", trig_canonical(d.T - d.V)}});
+        out << "For each coordinate, $\\tau_i = \\frac{d}{dt}\\frac{\\partial\\mathcal{L}}{\\partial\\dot q_i} - "
+               "\\frac{\\partial\\mathcal{L}}{\\partial q_i}"
+            << "$ (plus the damping force where a joint has one).\n";
+        for (int i = 0; i < n; ++i) {
+            const LagrangeSteps& s = d.steps[i];
+            out << "\\subsection*{Coordinate $" << w.q(i) << "$}\n";
+            const std::string qdi = w.qd(i), qi = w.q(i);
+            w.equations({{"\\frac{\\partial\\mathcal{L}}{\\partial " + qdi + "}", s.dL_dqd},
+                         {"\\frac{d}{dt}\\frac{\\partial\\mathcal{L}}{\\partial " + qdi + "}", s.ddt_dL_dqd},
+                         {"\\frac{\\partial\\mathcal{L}}{\\partial " + qi + "}", s.dL_dq},
+                         {"\\tau_{" + std::to_string(i + 1) + "}", s.tau}});
+        }
+    } else {
+        out << "\\emph{The intermediate steps (the per-link energies and the literal Lagrange derivatives) are left "
+               "out";
+        if (!d.simplified)
+            out << ": the expressions are too large to print and are kept as shared subexpressions (see "
+                   "\\texttt{--json} or \\texttt{--cpp})";
+        else
+            out << " for a model of " << n << " coordinates; the results follow";
+        out << ".}\n\n";
+        if (!d.simplified) {
+            out << "{\\small\\begin{longtable}{P{2cm}P{14cm}}\n\\toprule\nResult & Size\\\\\n\\midrule\\endhead\n";
+            for (int i = 0; i < n; ++i)
+                for (int j = i; j < n; ++j)
+                    out << "$M_{" << i + 1 << j + 1 << "}$ & " << Writer::size_text(d.M[i][j]) << "\\\\\n";
+            for (int i = 0; i < n; ++i) out << "$H_{" << i + 1 << "}$ & " << Writer::size_text(d.H[i]) << "\\\\\n";
+            for (int i = 0; i < n; ++i) out << "$G_{" << i + 1 << "}$ & " << Writer::size_text(d.G[i]) << "\\\\\n";
+            out << "$T$ & " << Writer::size_text(d.T) << "\\\\\n$V$ & " << Writer::size_text(d.V) << "\\\\\n";
+            out << "\\bottomrule\n\\end{longtable}}\n";
+        }
+    }
+}
+
+void results_section(Writer& w) {
+    const Model& m = w.model_;
+    const Dynamics& d = w.d_;
+    auto& out = w.out;
+    const int n = m.dof();
+    bool damped = false;
+    for (const auto& e : d.D) damped = damped || !e.is_zero();
+    out << "\\section{Equations of motion}\n";
+    auto idx = [](int i) { return std::to_string(i + 1); };
+    auto Mij = [&](int i, int j) { return "M_{" + idx(i) + idx(j) + "}"; };
+    const std::string tau = w.column(n, [&](int i) { return "\\tau_{" + idx(i) + "}"; });
+    const std::string qdd = w.column(n, [&](int i) { return w.qdd(i); });
+    if (n <= 6) {
+        out << "\\[\n" << tau << " = " << w.symbol_matrix(n, n, Mij) << qdd << " + "
+            << w.column(n, [&](int i) { return "H_{" + idx(i) + "}"; }) << " + "
+            << w.column(n, [&](int i) { return "G_{" + idx(i) + "}"; });
+        if (damped) out << " + " << w.column(n, [&](int i) { return "D_{" + idx(i) + "}"; });
+        out << "\n\\]\n";
+    } else {
+        out << "\\[ \\tau = M(q)\\,\\ddot q + H(q,\\dot q) + G(q)" << (damped ? " + D(\\dot q)" : "") << " \\]\n";
+    }
+    out << "with the mass matrix $M$ (effective and coupling inertias), the centrifugal and Coriolis terms $H$ and the "
+           "gravity (and spring) terms $G$"
+        << (damped ? ", and the damping $D$" : "") << ":\n";
+    if (!d.simplified) {
+        out << "\\emph{(not printed: see the sizes above)}\n\n";
+        return;
+    }
+    w.matrix("M(q)", d.M, Mij, true);
+    w.vector("H(q, \\dot q)", d.H, [&](int i) { return "H_{" + idx(i) + "}"; });
+    w.vector("G(q)", d.G, [&](int i) { return "G_{" + idx(i) + "}"; });
+    if (damped) w.vector("D(\\dot q)", d.D, [&](int i) { return "D_{" + idx(i) + "}"; });
+
+    // Lecture 2's form.
+    const int pairs = n * (n - 1) / 2;
+    std::vector<std::pair<int, int>> pair_of(pairs);
+    for (int j = 0; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) pair_of[coriolis_pair_index(n, j, k)] = {j, k};
+    out << "\\subsection*{In the form of the generalized inertia, centripetal and Coriolis matrices}\n";
+    out << "Collecting $H$ by the squares $\\dot q_j^2$ (centripetal terms) and the products $\\dot q_j \\dot q_k$, "
+           "$j<k$ (Coriolis terms):\n";
+    if (n <= kMaxStepsDof) {
+        out << "\\[\n" << tau << " = " << w.symbol_matrix(n, n, Mij) << qdd << " + "
+            << w.symbol_matrix(n, n, [&](int i, int j) { return "h_{" + idx(i) + idx(j) + "}"; })
+            << w.column(n, [&](int j) { return w.qd(j) + "^{2}"; });
+        if (pairs > 0)
+            out << " + "
+                << w.symbol_matrix(n, pairs, [&](int i, int p) { return "c_{" + idx(i) + idx(p) + "}"; })
+                << w.column(pairs, [&](int p) { return w.qd(pair_of[p].first) + " " + w.qd(pair_of[p].second); });
+        out << " + " << w.column(n, [&](int i) { return "\\gamma_{" + idx(i) + "}"; }) << "\n\\]\n";
+    }
+    std::vector<Writer::Eq> eqs;
+    std::vector<std::string> zeros;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const std::string l = "h_{" + idx(i) + idx(j) + "}";
+            if (n > kMaxStepsDof && d.centripetal[i][j].is_zero())
+                zeros.push_back(l);
+            else
+                eqs.push_back({l, d.centripetal[i][j]});
+        }
+    for (int i = 0; i < n; ++i)
+        for (int p = 0; p < pairs; ++p) {
+            const std::string l = "c_{" + idx(i) + idx(p) + "}";
+            if (n > kMaxStepsDof && d.coriolis[i][p].is_zero())
+                zeros.push_back(l);
+            else
+                eqs.push_back({l, d.coriolis[i][p]});
+        }
+    for (int i = 0; i < n; ++i) eqs.push_back({"\\gamma_{" + idx(i) + "}", d.G[i]});
+    out << "The generalized inertia matrix is $M$ above; the centripetal coefficients $h_{ij}$ (of "
+           "$\\dot q_j^2$ in $\\tau_i$), the Coriolis coefficients $c_{ip}$ (of the $p$-th product)"
+           " and the gravity vector $\\gamma = G$ are\n";
+    w.equations(eqs);
+    if (!zeros.empty()) out << "and the other " << zeros.size() << " coefficients are zero.\n";
+    bool diagonal_zero = true;
+    for (int i = 0; i < n; ++i) diagonal_zero = diagonal_zero && d.centripetal[i][i].is_zero();
+    if (diagonal_zero && n > 1)
+        out << "Note that $h_{ii} = 0$ for every $i$: a joint's own velocity squared never enters its own equation "
+               "($\\Gamma_{iii} = \\frac{1}{2}\\partial M_{ii}/\\partial q_i$, and $M_{ii}$ does not depend on $q_i$ "
+               "here), so the centripetal matrix is not a full matrix of distinct terms.\n\n";
+}
+
+void linearize_section(Writer& w, const Linearization& lin) {
+    const Model& m = w.model_;
+    auto& out = w.out;
+    const int n = m.dof();
+    auto idx = [](int i) { return std::to_string(i + 1); };
+    out << "\\section{Small oscillations}\n";
+    out << "About the equilibrium $";
+    for (int i = 0; i < n; ++i) out << (i ? ",\\ " : "") << w.q(i) << " = " << w.ln_.ginac_latex(lin.point[i].second);
+    out << "$ (where $G(q_0) = 0$), with $\\dot q = 0$ and $q = q_0 + \\delta q$, the equations of motion become to "
+           "first order (the velocity terms are quadratic and drop out; damping is left out)\n"
+           "\\[ M_0\\,\\delta\\ddot q + K\\,\\delta q = 0,\\qquad M_0 = M(q_0),\\quad K = \\left.\\frac{\\partial G}{"
+           "\\partial q}\\right|_{q_0}, \\]\n";
+    w.matrix("M_0", lin.M0, [&](int i, int j) { return "M_{0," + idx(i) + idx(j) + "}"; }, true);
+    w.matrix("K", lin.K, [&](int i, int j) { return "K_{" + idx(i) + idx(j) + "}"; }, false);
+    out << "Trying $\\delta q = v\\cos\\omega t$ gives $(K - \\omega^2 M_0)\\,v = 0$, so the natural frequencies are the "
+           "roots of\n";
+    const GiNaC::symbol omega("omega");
+    w.equations({{"\\det(K - \\omega^2 M_0)", lin.characteristic.subs(lin.lambda == GiNaC::pow(omega, 2))}});
+    out << "(of degree " << n - lin.infinite << " in $\\omega^2$";
+    if (lin.infinite > 0)
+        out << ": $M_0$ is singular, so " << lin.infinite << " of the " << n
+            << " frequencies " << (lin.infinite == 1 ? "is" : "are")
+            << " infinite, a massless coordinate following the others instantly";
+    out << ").\n";
+    if (lin.symbolic && !lin.omega2.empty()) {
+        out << "\\begin{align*}\n";
+        for (size_t k = 0; k < lin.omega2.size(); ++k)
+            out << "\\omega_{" << k + 1 << "}^2 &= " << w.ln_.ginac_latex(lin.omega2[k])
+                << (k + 1 < lin.omega2.size() ? " \\\\\n" : "\n");
+        out << "\\end{align*}\n";
+    } else if (!lin.symbolic) {
+        out << "The characteristic polynomial has degree above 2; its roots are given numerically only.\n\n";
+    }
+    if (!lin.omega2_numeric.empty()) {
+        out << "At the parameters' default values:\n\n\\begin{center}\\begin{tabular}{rrrr}\n\\toprule\n"
+               "& $\\omega^2$ (1/s$^2$) & $\\omega$ (rad/s) & $f$ (Hz)\\\\\n\\midrule\n";
+        for (size_t k = 0; k < lin.omega2_numeric.size(); ++k) {
+            const double w2 = lin.omega2_numeric[k];
+            out << k + 1 << " & ";
+            if (std::isinf(w2))
+                out << "$\\infty$ & $\\infty$ & $\\infty$";
+            else if (w2 < 0)
+                out << number_text(w2) << " & \\multicolumn{2}{l}{unstable}";
+            else
+                out << number_text(w2) << " & " << number_text(std::sqrt(w2)) << " & "
+                    << number_text(std::sqrt(w2) / (2 * M_PI));
+            out << "\\\\\n";
+        }
+        out << "\\bottomrule\n\\end{tabular}\\end{center}\n";
+    }
+}
+
+}  // namespace
+
+bool latex_shows_steps(const Model& model, const Dynamics& d) {
+    return d.simplified && model.dof() <= kMaxStepsDof && static_cast<int>(d.steps.size()) == model.dof();
+}
+
+std::string emit_latex(const Model& model, const Dynamics& d, const std::vector<LinkEnergy>& links,
+                       const Linearization* lin) {
+    Writer w(model, d);
+    const bool steps = latex_shows_steps(model, d) && links.size() == model.links.size();
+    model_section(w);
+    if (steps) links_section(w, links);
+    lagrange_section(w, steps);
+    results_section(w);
+    if (lin) linearize_section(w, *lin);
+    std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
+    const std::string doc = fill_template(
+        latex_document_template(),
+        {{"title", latex_escape_text(model.title.empty() ? model.name : model.title)},
+         {"subtitle", "Generated by eomgen " EOMGEN_VERSION " (" +
+                          std::string(d.method == "lagrange" ? "Lagrange--Euler" : "Newton--Euler") + ")"},
+         {"body", body}});
+    return "% Generated by eomgen " EOMGEN_VERSION " from " + latex_escape_text(model.name) + ": do not edit.\n" + doc;
+}
+
+}  // namespace eomgen

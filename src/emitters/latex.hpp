@@ -1,0 +1,36 @@
+// The step-by-step derivation document of `eomgen derive --latex` (and --pdf), laid
+// out as a textbook would (ME G511 Lecture 24, NPTEL Cobots week 6 lecture 27):
+//   1. the model: links, joints, parameters; the generalized coordinates;
+//   2. per link: centre-of-mass position, velocity, v², T_i, V_i;
+//   3. the Lagrangian; per coordinate ∂L/∂q̇_i, d/dt ∂L/∂q̇_i, ∂L/∂q_i, τ_i;
+//   4. M, H, G in matrix form in the lecture's abbreviations (S_1, C_{12});
+//   5. lecture 2's form: generalized inertia matrix, centripetal and Coriolis
+//      matrices, gravity vector;
+//   6. with --linearize, the small oscillations.
+// Sections 2–3 need the per-link energies and Dynamics::steps; they are shown for
+// simplified models of at most 3 coordinates (latex_shows_steps), otherwise the
+// document says that the intermediate steps are left out. Long sums are broken
+// into aligned rows (LatexNotation::rows) so that nothing overflows the line.
+// The frame (preamble) is templates/latex_document.tex, embedded at build time
+// (emitters/templates.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dynamics/equations.hpp"
+#include "dynamics/link_energy.hpp"
+#include "dynamics/linearize.hpp"
+#include "model/model.hpp"
+
+namespace eomgen {
+
+/// Whether the document shows the intermediate steps for this result.
+bool latex_shows_steps(const Model& model, const Dynamics& d);
+
+/// The complete LaTeX document. `links` (from link_energies) is used when the steps
+/// are shown; `lin` adds the small-oscillation section when not null.
+std::string emit_latex(const Model& model, const Dynamics& d, const std::vector<LinkEnergy>& links,
+                       const Linearization* lin = nullptr);
+
+}  // namespace eomgen

@@ -1,0 +1,80 @@
+#include "emitters/pdf.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace eomgen {
+
+namespace {
+
+std::string read_file(const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+// The TeX error lines of a log ("! ..." and the two lines after it), or its tail.
+std::string error_excerpt(const std::string& log) {
+    std::istringstream in(log);
+    std::string line, out;
+    int after = -1;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line[0] == '!') after = 0;
+        if (after >= 0 && after < 4) {
+            out += "  " + line + "\n";
+            ++after;
+        }
+    }
+    if (out.empty()) out = log.size() > 600 ? log.substr(log.size() - 600) : log;
+    return out;
+}
+
+// Removes the temporary directory on every path out.
+struct TempDir {
+    std::filesystem::path path;
+    TempDir() {
+        std::string tmpl = (std::filesystem::temp_directory_path() / "eomgen-pdf-XXXXXX").string();
+        if (!::mkdtemp(tmpl.data())) throw PdfError("cannot create a temporary directory for pdflatex");
+        path = tmpl;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+};
+
+}  // namespace
+
+std::string render_pdf(const std::string& latex, std::string* log_out) {
+    TempDir dir;
+    {
+        std::ofstream f(dir.path / "eomgen.tex", std::ios::binary);
+        f << latex;
+        if (!f) throw PdfError("cannot write the LaTeX source for pdflatex");
+    }
+    const std::string command = "cd '" + dir.path.string() +
+                                "' && pdflatex -interaction=nonstopmode -halt-on-error -no-shell-escape eomgen.tex "
+                                "</dev/null >/dev/null 2>&1";
+    std::string log;
+    // A second run settles longtable's column widths when the first asks for it.
+    for (int run = 0; run < 2; ++run) {
+        const int status = std::system(command.c_str());
+        log = read_file(dir.path / "eomgen.log");
+        if (status != 0 || !std::filesystem::exists(dir.path / "eomgen.pdf")) {
+            if (log.empty() || (WIFEXITED(status) && WEXITSTATUS(status) == 127))
+                throw PdfError("pdflatex failed to run (is texlive installed? scripts/install-deps.sh installs it)");
+            throw PdfError("pdflatex reported an error:\n" + error_excerpt(log));
+        }
+        if (log.find("Rerun") == std::string::npos) break;
+    }
+    if (log_out) *log_out = log;
+    return read_file(dir.path / "eomgen.pdf");
+}
+
+}  // namespace eomgen

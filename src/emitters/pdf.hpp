@@ -1,0 +1,22 @@
+// `eomgen derive --pdf`: the LaTeX document compiled by pdflatex (Debian's texlive)
+// in a private temporary directory. The PDF's bytes are returned so that the caller
+// writes it through write_outputs (all or nothing); a TeX error throws and writes
+// nothing.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace eomgen {
+
+/// pdflatex failed (missing, a TeX error, no PDF): the message quotes the log.
+class PdfError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Compiles `latex` (a complete document) and returns the PDF file's content.
+/// `log`, when not null, receives pdflatex's log of the last run.
+std::string render_pdf(const std::string& latex, std::string* log = nullptr);
+
+}  // namespace eomgen

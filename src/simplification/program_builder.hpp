@@ -1,0 +1,38 @@
+// Building a straight-line program (Program, cse.hpp) one definition at a time,
+// with value numbering: a definition equal to an earlier one reuses its
+// temporary, and a number, a symbol or a negated symbol is not given one at all.
+// The symbolic recursions (composite rigid body, Newton–Euler) define every
+// intermediate through it, so that their results stay small.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+
+#include "simplification/cse.hpp"
+
+namespace eomgen {
+
+class ProgramBuilder {
+public:
+    explicit ProgramBuilder(std::string prefix) : prefix_(std::move(prefix)) {}
+
+    /// The value of `definition`: itself when trivial, else an existing or a new
+    /// temporary.
+    GiNaC::ex define(const GiNaC::ex& definition);
+    /// As define, but always a symbol or a number (never a negated symbol).
+    GiNaC::ex define_atom(const GiNaC::ex& definition);
+
+    const Program& program() const { return program_; }
+    Program& program() { return program_; }
+
+private:
+    GiNaC::ex make(const GiNaC::ex& definition);
+    std::string prefix_;
+    long counter_ = 0;
+    std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> known_;
+    Program program_;
+};
+
+}  // namespace eomgen

@@ -1,0 +1,175 @@
+#include "simplification/program_transforms.hpp"
+
+#include <functional>
+#include <map>
+#include <set>
+
+#include "simplification/canonical_order.hpp"
+#include "simplification/program_builder.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+bool is_atom(const ex& e) {
+    return GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e);
+}
+
+bool has_symbol(const ex& e) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_symbol(e.op(i))) return true;
+    return false;
+}
+
+ex rebuild(const ex& e, const GiNaC::exvector& children) {
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+        ex r = 0;
+        for (const auto& c : children) r += c;
+        return r;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+        ex r = 1;
+        for (const auto& c : children) r *= c;
+        return r;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e)) return GiNaC::pow(children[0], children[1]);
+    ex copy = e;
+    for (size_t i = 0; i < children.size(); ++i) copy.let_op(i) = children[i];
+    return copy;
+}
+
+// Folds symbol-free subexpressions to numbers and hoists the non-atomic bases of
+// integer powers into temporaries.
+class Lowerer {
+public:
+    explicit Lowerer(ProgramBuilder& b) : builder_(b) {}
+
+    ex lower(const ex& e) {
+        if (is_atom(e)) {
+            if (GiNaC::is_a<GiNaC::constant>(e)) return e.evalf();
+            return e;
+        }
+        if (!has_symbol(e)) {
+            const ex v = e.evalf();
+            if (GiNaC::is_a<GiNaC::numeric>(v)) return v;
+        }
+        GiNaC::exvector children;
+        children.reserve(e.nops());
+        for (size_t i = 0; i < e.nops(); ++i) children.push_back(lower(e.op(i)));
+        if (GiNaC::is_a<GiNaC::power>(e) && !is_atom(children[0]) && GiNaC::is_a<GiNaC::numeric>(children[1]) &&
+            GiNaC::ex_to<GiNaC::numeric>(children[1]).is_integer() && !children[1].is_equal(1) &&
+            !children[1].is_equal(-1))
+            children[0] = builder_.define_atom(children[0]);
+        // Each distinct call (sin, cos, sqrt, ...) is computed once.
+        if (GiNaC::is_a<GiNaC::function>(e)) return builder_.define_atom(rebuild(e, children));
+        return rebuild(e, children);
+    }
+
+private:
+    ProgramBuilder& builder_;
+};
+
+void used_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+        out.insert(e);
+        return;
+    }
+    for (size_t i = 0; i < e.nops(); ++i) used_symbols(e.op(i), out);
+}
+
+}  // namespace
+
+Program specialise(const Program& p, const GiNaC::exmap& values) {
+    GiNaC::exmap map = values;
+    ProgramBuilder b("_s");
+    for (size_t i = 0; i < p.temps.size(); ++i) {
+        const ex d = p.definitions[i].subs(map, GiNaC::subs_options::no_pattern);
+        map[p.temps[i]] = b.define(d);
+    }
+    Program out = std::move(b.program());
+    for (const auto& o : p.outputs) out.outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern));
+    return out;
+}
+
+Program prepare_for_code(const Program& p, const std::string& prefix) {
+    // 1. Fold and hoist, with value numbering, into temporaries named _l0, _l1, ...
+    ProgramBuilder b("_l");
+    Lowerer lowerer(b);
+    GiNaC::exmap map;
+    for (size_t i = 0; i < p.temps.size(); ++i) {
+        const ex d = lowerer.lower(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern));
+        map[p.temps[i]] = b.define(d);
+    }
+    std::vector<ex> outputs;
+    for (const auto& o : p.outputs) outputs.push_back(lowerer.lower(o.subs(map, GiNaC::subs_options::no_pattern)));
+    const Program& lowered = b.program();
+
+    // 2. Liveness, backwards from the outputs.
+    std::set<ex, GiNaC::ex_is_less> live;
+    for (const auto& o : outputs) used_symbols(o, live);
+    std::vector<bool> keep(lowered.temps.size(), false);
+    for (size_t k = lowered.temps.size(); k-- > 0;) {
+        if (!live.count(lowered.temps[k])) continue;
+        keep[k] = true;
+        used_symbols(lowered.definitions[k], live);
+    }
+
+    // 3. Rename the live ones in a canonical order: depth first from the outputs,
+    //    operands in CanonicalOrder (GiNaC's own order varies from run to run).
+    GiNaC::exmap definition_of;
+    std::map<ex, size_t, GiNaC::ex_is_less> index_of;
+    for (size_t k = 0; k < lowered.temps.size(); ++k) {
+        definition_of[lowered.temps[k]] = lowered.definitions[k];
+        index_of[lowered.temps[k]] = k;
+    }
+    CanonicalOrder order(&definition_of);
+    std::vector<size_t> sequence;
+    std::set<const GiNaC::basic*> visited;
+    std::vector<ex> keep_alive;
+    std::vector<bool> numbered(lowered.temps.size(), false);
+    std::function<void(const ex&)> visit = [&](const ex& e) {
+        if (GiNaC::is_a<GiNaC::symbol>(e)) {
+            auto it = index_of.find(e);
+            if (it == index_of.end() || numbered[it->second]) return;
+            numbered[it->second] = true;  // definitions never refer to themselves
+            visit(lowered.definitions[it->second]);
+            sequence.push_back(it->second);
+            return;
+        }
+        if (!visited.insert(&GiNaC::ex_to<GiNaC::basic>(e)).second) return;
+        keep_alive.push_back(e);
+        for (const auto& o : order.operands(e)) visit(o);
+    };
+    for (const auto& o : outputs) visit(o);
+    Program out;
+    GiNaC::exmap rename;
+    for (size_t i = 0; i < sequence.size(); ++i) rename[lowered.temps[sequence[i]]] = GiNaC::symbol(prefix + std::to_string(i));
+    for (size_t k : sequence) {
+        out.temps.push_back(GiNaC::ex_to<GiNaC::symbol>(rename[lowered.temps[k]]));
+        out.definitions.push_back(lowered.definitions[k].subs(rename, GiNaC::subs_options::no_pattern));
+    }
+    for (const auto& o : outputs) out.outputs.push_back(o.subs(rename, GiNaC::subs_options::no_pattern));
+    return out;
+}
+
+Program concatenate(const std::vector<Program>& programs, const std::string& prefix) {
+    ProgramBuilder b(prefix);
+    Program out;
+    std::vector<ex> outputs;
+    for (const auto& p : programs) {
+        GiNaC::exmap map;
+        for (size_t i = 0; i < p.temps.size(); ++i)
+            map[p.temps[i]] = b.define(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern));
+        for (const auto& o : p.outputs) outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern));
+    }
+    out = std::move(b.program());
+    out.outputs = std::move(outputs);
+    return out;
+}
+
+long total_operations(const OperationCount& c) { return c.multiplications + c.additions + c.divisions + c.calls; }
+
+}  // namespace eomgen

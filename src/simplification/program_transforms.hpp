@@ -1,0 +1,37 @@
+// Passes over straight-line programs (Program, see cse.hpp) that prepare them for
+// code emission: specialising inputs to values, folding constants, merging equal
+// temporaries, dropping unused ones and renaming them in order.
+//
+// Each pass keeps the invariant of Program: temps[i] = definitions[i], where a
+// definition uses only temps[< i] and free symbols.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "simplification/cse.hpp"
+
+namespace eomgen {
+
+/// Substitutes `values` (symbol -> expression, typically inputs -> 0) into every
+/// definition and output, in order. A temporary whose definition becomes a number
+/// or a single symbol is inlined; one equal to an earlier definition is merged.
+Program specialise(const Program& p, const GiNaC::exmap& values);
+
+/// Code-ready form: subexpressions without symbols are evaluated to floating-point
+/// numbers; every integer power whose base is not a symbol or temporary gets its
+/// base as a temporary of its own (so x^n can be written as x*x*...*x); temporaries
+/// no output needs are dropped, equal ones merged, and the rest renamed
+/// prefix0, prefix1, ... in order.
+Program prepare_for_code(const Program& p, const std::string& prefix);
+
+/// Several programs as one: temporaries of each (renamed apart), outputs in order.
+Program concatenate(const std::vector<Program>& programs, const std::string& prefix);
+
+/// Total of the counted operations (multiplications, additions, divisions, calls),
+/// the measure by which alternative programs for the same outputs are compared.
+long total_operations(const OperationCount& c);
+
+}  // namespace eomgen

@@ -1,0 +1,26 @@
+// Random but deterministic model files (contract §1) for property tests: serial
+// chains and trees with origin/dh/mdh placements, non-unit axes, revolute,
+// prismatic and fixed joints, springs and dampers, full inertia tensors, symbolic
+// masses and lengths with default values, and an oblique gravity vector.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+namespace eomgen::test {
+
+/// A uniform double in [lo, hi) from one output of `e` (a portable mapping: the
+/// standard library's distributions are implementation-defined).
+double uniform(std::mt19937& e, double lo, double hi);
+/// A uniform integer in [lo, hi] (portable, as above; hi - lo small).
+int uniform_int(std::mt19937& e, int lo, int hi);
+
+/// YAML of a random serial chain with `n_joints` moving joints (plus, sometimes,
+/// fixed links). The same seed gives the same text on every platform.
+std::string random_chain_yaml(unsigned seed, int n_joints);
+/// As random_chain_yaml, but each link's `parent:` is a random earlier link or the
+/// base, so the model is a tree (for n_joints >= 3 with at least one branch).
+std::string random_tree_yaml(unsigned seed, int n_joints);
+
+}  // namespace eomgen::test
