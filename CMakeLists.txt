@@ -13,6 +13,7 @@ option(EOMGEN_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)  # URDF import (src/model/urdf_import.cpp)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET CONFIG)
@@ -24,14 +25,17 @@ file(GLOB_RECURSE EOMGEN_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/kinematics/*.cpp
   ${PROJECT_SOURCE_DIR}/src/dynamics/*.cpp
   ${PROJECT_SOURCE_DIR}/src/simplification/*.cpp
-  ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp)
+  ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp)
 add_library(eomgen_core STATIC ${EOMGEN_CORE_SOURCES})
 target_include_directories(eomgen_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(eomgen_core PUBLIC
   EOMGEN_VERSION="${PROJECT_VERSION}"
   EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
-target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(eomgen_core PRIVATE -Wall -Wextra)
+# The simulator loads compiled model dynamics (src/simulation/compiled_dynamics.cpp).
+target_link_libraries(eomgen_core PUBLIC ${CMAKE_DL_LIBS})
 # The frames of the generated files, embedded into the binary (no files needed at run time).
 set(EOMGEN_TEMPLATES ${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in)
 add_custom_command(

@@ -72,6 +72,7 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
     // Lagrange closed form: 3 mul, 0 add, 1 calls.
+    // (Christoffel symbols of the composite-rigid-body M would take 3 mul, 0 add, 1 calls.)
     const double theta = q[1];
     const double theta_dot = qd[1];
     const double x0 = std::sin(theta);

@@ -120,22 +120,24 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // Lagrange closed form: 21 mul, 9 add, 1 calls.
+    // Christoffel symbols of the composite-rigid-body M: 13 mul, 3 add, 1 calls.
+    // (Lagrange closed form would take 21 mul, 9 add, 1 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = theta2_dot*p.a1*p.m4*p.a2;
-    const double x1 = theta2_dot*p.a1*p.m3*p.a2;
-    const double x2 = theta2_dot*p.a1*p.lc2*p.m2;
-    const double x3 = std::sin(theta2);
-    const double x4 = p.a1*p.m3*theta1_dot*p.a2;
-    const double x5 = p.a1*p.m4*theta1_dot*p.a2;
-    const double x6 = p.a1*p.lc2*theta1_dot*p.m2;
+    const double x0 = std::sin(theta2);
+    const double x1 = p.lc2*p.m2;
+    const double x2 = p.m4 + p.m3;
+    const double x3 = x2*p.a2;
+    const double x4 = x1 + x3;
+    const double x5 = -x4*x0;
+    const double x6 = 2.0*p.a1*x5;
+    const double x7 = p.a1*x5;
     Matrix C;
     C.setZero();
-    C(0, 0) = -(x2 + x1 + x0)*x3;
-    C(0, 1) = -(x6 + x2 + x4 + x1 + x0 + x5)*x3;
-    C(1, 0) = (x6 + x4 + x5)*x3;
+    C(0, 0) = 0.5*theta2_dot*x6;
+    C(0, 1) = 0.5*x6*theta1_dot + theta2_dot*x7;
+    C(1, 0) = -0.5*x6*theta1_dot;
     return C;
 }
 

@@ -133,6 +133,7 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
     // Lagrange closed form: 56 mul, 20 add, 3 calls.
+    // (Christoffel symbols of the composite-rigid-body M would take 55 mul, 27 add, 4 calls.)
     const double theta2 = q[1];
     const double theta3 = q[2];
     const double theta1_dot = qd[0];

@@ -74,16 +74,21 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // Lagrange closed form: 18 mul, 1 add, 1 calls.
+    // Christoffel symbols of the composite-rigid-body M: 13 mul, 1 add, 1 calls.
+    // (Lagrange closed form would take 18 mul, 1 add, 1 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = std::sin(theta2);
+    const double x0 = 0.5*p.L2*p.m2;
+    const double x1 = std::sin(theta2);
+    const double x2 = -x1*x0;
+    const double x3 = 2.0*p.L1*x2;
+    const double x4 = p.L1*x2;
     Matrix C;
     C.setZero();
-    C(0, 0) = -0.5*theta2_dot*p.L2*p.L1*x0*p.m2;
-    C(0, 1) = -0.5*(p.L2*p.L1*theta1_dot*p.m2 + theta2_dot*p.L2*p.L1*p.m2)*x0;
-    C(1, 0) = 0.5*p.L2*p.L1*theta1_dot*x0*p.m2;
+    C(0, 0) = 0.5*theta2_dot*x3;
+    C(0, 1) = theta2_dot*x4 + 0.5*theta1_dot*x3;
+    C(1, 0) = -0.5*theta1_dot*x3;
     return C;
 }
 

@@ -189,7 +189,7 @@ void check_against_references(const Model& m, const std::string& label, int stat
         const Eigen::MatrixXd M_ref = eomgen::test::mass_matrix(nm, q);
         const Eigen::VectorXd H_ref = eomgen::test::bias(nm, q, qd);
         const Eigen::VectorXd G_ref = eomgen::test::gravity(nm, q) + eomgen::test::spring_forces(nm, q);
-        const Eigen::VectorXd D_ref = eomgen::test::damping_forces(nm, qd);
+        const Eigen::VectorXd D_ref = eomgen::test::damping_forces(nm, qd) + eomgen::test::friction_forces(nm, qd);
         ASSERT_TRUE(close(v.M, M_ref, 1e-9)) << label << " M at state " << s;
         ASSERT_TRUE(close(v.H, H_ref, 1e-9)) << label << " H at state " << s;
         ASSERT_TRUE(close(v.G, G_ref, 1e-9)) << label << " G at state " << s;

@@ -15,5 +15,7 @@ struct Command {
 Command add_derive_command(CLI::App& app);
 /// eomgen check MODEL EXPECTED (check_command.cpp)
 Command add_check_command(CLI::App& app);
+/// eomgen simulate [MODEL] --to ... (simulate_command.cpp)
+Command add_simulate_command(CLI::App& app);
 
 }  // namespace eomgen

@@ -19,6 +19,7 @@
 #include "dynamics/linearize.hpp"
 #include "emitters/summary.hpp"
 #include "model/bake.hpp"
+#include "model/model_loader.hpp"
 #include "simplification/cse.hpp"
 
 namespace eomgen {
@@ -39,6 +40,7 @@ struct DeriveArgs {
     std::string pdf;         // --pdf FILE
     bool linearize = false;  // --linearize
     std::string at;          // --at NAME=VALUE,...
+    UrdfOptions urdf;        // --root LINK, --tip LINK (URDF models)
 };
 
 // Operation counts of the generated C++ functions (--stats with or without --cpp).
@@ -96,7 +98,7 @@ Command add_derive_command(CLI::App& app) {
     auto args = std::make_shared<DeriveArgs>();
     CLI::App* sub = app.add_subcommand("derive", "Derive the equations of motion tau = M(q) qdd + H(q, qd) + G(q) + D(qd)");
     sub->add_option("MODEL", args->model,
-                    "Model file (YAML, contract section 1). Without it: the built-in lecture arm, the planar "
+                    "Model file (YAML, contract section 1, or URDF by its .urdf extension). Without it: the built-in lecture arm, the planar "
                     "two-link arm with slender uniform links");
     sub->add_option("--json", args->json, "Write the JSON result (contract section 3) to FILE ('-' for stdout)");
     sub->add_option("--method", args->method,
@@ -127,11 +129,15 @@ Command add_derive_command(CLI::App& app) {
     sub->add_option("--at", args->at,
                     "The equilibrium for --linearize as NAME=VALUE,... (values may use the parameters and pi); "
                     "coordinates not named are 0");
+    sub->add_option("--root", args->urdf.root,
+                    "URDF models: the link taken as the fixed base (default: the URDF's root link)");
+    sub->add_option("--tip", args->urdf.tip,
+                    "URDF models: keep only the chain from the root link down to this link");
     Command c;
     c.app = sub;
     c.run = [args]() -> int {
         const auto t0 = std::chrono::steady_clock::now();
-        const Model model = args->model.empty() ? builtin_model() : load_model(args->model);
+        const Model model = args->model.empty() ? builtin_model() : load_any_model(args->model, args->urdf);
         const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         DeriveOptions options;
         options.simplify = args->simplify == "always"  ? SimplifyMode::Always

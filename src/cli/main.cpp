@@ -4,9 +4,11 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/deterministic_layout.hpp"
 #include "model/model.hpp"
 
 int main(int argc, char** argv) {
+    eomgen::ensure_deterministic_layout(argv);
     CLI::App app{"eomgen " EOMGEN_VERSION
                  ": symbolic equations of motion (M, H, G, tau) of robot arms and mechanisms"};
     app.require_subcommand(1);
@@ -14,6 +16,7 @@ int main(int argc, char** argv) {
     std::vector<eomgen::Command> commands;
     commands.push_back(eomgen::add_derive_command(app));
     commands.push_back(eomgen::add_check_command(app));
+    commands.push_back(eomgen::add_simulate_command(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

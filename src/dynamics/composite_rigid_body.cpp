@@ -1,5 +1,6 @@
 #include "dynamics/composite_rigid_body.hpp"
 
+#include "dynamics/equations.hpp"
 #include "model/geometry.hpp"
 #include "simplification/program_builder.hpp"
 
@@ -40,7 +41,8 @@ public:
             const int k = model_.coordinate_index(static_cast<int>(l));
             if (k >= 0) {
                 SpatialForce f = unit_acceleration_force(in_joint, link.joint);
-                M[k][k] = b_.define(project(f, link.joint));
+                // The diagonal also holds the reflected rotor inertia (equations.hpp).
+                M[k][k] = b_.define(project(f, link.joint) + reflected_inertia(link.joint));
                 // Towards the base, through every ancestor joint.
                 int child = static_cast<int>(l);
                 for (;;) {

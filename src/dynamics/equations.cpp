@@ -70,6 +70,49 @@ void christoffel_terms(const Model& model, Dynamics& d) {
         }
 }
 
+GiNaC::ex reflected_inertia(const Joint& joint) {
+    if (!joint.rotor) return 0;
+    return joint.rotor->gear_ratio * joint.rotor->gear_ratio * joint.rotor->inertia;
+}
+
+GiNaC::ex joint_dissipation(const Joint& joint, const GiNaC::ex& qd) {
+    GiNaC::ex f = 0;
+    if (joint.damping) f += *joint.damping * qd;
+    if (joint.friction) {
+        const Friction& fr = *joint.friction;
+        if (!fr.viscous.is_zero()) f += fr.viscous * qd;
+        if (!fr.coulomb.is_zero() && !qd.is_zero())
+            // csgn is GiNaC's sign of a real number (csgn(0) = 0).
+            f += fr.coulomb * (fr.model == CoulombModel::Smooth ? GiNaC::tanh(qd / fr.smoothing) : GiNaC::csgn(qd));
+    }
+    return f;
+}
+
+void add_actuator_terms(const Model& model, Dynamics& d) {
+    const int n = model.dof();
+    const auto qd = model.qd();
+    d.D.assign(n, 0);
+    for (int i = 0; i < n; ++i) {
+        const Joint& j = model.coordinate(i);
+        const GiNaC::ex r = reflected_inertia(j);
+        if (!r.is_zero()) d.M[i][i] = d.simplified ? trig_canonical(d.M[i][i] + r) : d.M[i][i] + r;
+        d.D[i] = joint_dissipation(j, qd[i]);
+    }
+}
+
+std::string coulomb_friction_statement(const Model& model) {
+    bool smooth = false, sign = false;
+    for (int i = 0; i < model.dof(); ++i) {
+        const auto& f = model.coordinate(i).friction;
+        if (!f || f->coulomb.is_zero()) continue;
+        (f->model == CoulombModel::Smooth ? smooth : sign) = true;
+    }
+    std::string s;
+    if (smooth) s += "Coulomb friction (smooth model): f_c*tanh(qdot/eps) in D\n";
+    if (sign) s += "Coulomb friction (sign model): f_c*csgn(qdot) in D, csgn = sign (csgn(0) = 0)\n";
+    return s;
+}
+
 GiNaC::ex potential_energy(const Model& model, const Kinematics& kin) {
     GiNaC::ex V = 0;
     for (size_t i = 0; i < model.links.size(); ++i) {

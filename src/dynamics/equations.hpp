@@ -62,6 +62,22 @@ void split_centripetal_coriolis(const Model& model, Dynamics& d);
 /// coriolis[i][(j,k)] = 2 Γ_ijk (j < k). In trig_canonical form when d.simplified.
 void christoffel_terms(const Model& model, Dynamics& d);
 
+/// Actuators and friction (contract §1 joint keys `rotor`, `friction`, `damping`),
+/// defined here once for both derivations and the programs built from them.
+///
+/// The reflected inertia r² J_m of the joint's rotor (0 without one); it adds
+/// r² J_m q̈_i to τ_i, i.e. to M_ii (rotor gyroscopic coupling neglected).
+GiNaC::ex reflected_inertia(const Joint& joint);
+/// The joint's dissipative generalized force at velocity `qd`:
+///   b q̇ (damping) + b_v q̇ + f_c tanh(q̇/ε) (smooth) or + f_c csgn(q̇) (sign).
+GiNaC::ex joint_dissipation(const Joint& joint, const GiNaC::ex& qd);
+/// Adds the reflected rotor inertias to the diagonal of d.M and sets d.D from
+/// joint_dissipation, for a derivation whose M does not contain them yet.
+void add_actuator_terms(const Model& model, Dynamics& d);
+/// How Coulomb friction is written, e.g. "Coulomb friction: smooth, f_c tanh(qdot/eps)",
+/// one line per model used; "" when no joint has Coulomb friction.
+std::string coulomb_friction_statement(const Model& model);
+
 /// V = −Σ_i m_i g·c_i + Σ ½ k (q − rest)² (gravity and springs), c_i the centres
 /// of mass of `kin` (kinematics/kinematics.hpp; forward_kinematics(model)).
 struct Kinematics;

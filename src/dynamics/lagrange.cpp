@@ -75,6 +75,8 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
             d.M[a][b] = m;
             d.M[b][a] = m;
         }
+    // Reflected rotor inertias on the diagonal, and D (damping and friction).
+    add_actuator_terms(model, d);
     d.timings.emplace_back("mass matrix", seconds_since(t0));
 
     // Potential energy: gravity and springs.
@@ -102,10 +104,7 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
     }
     d.timings.emplace_back("Christoffel symbols, C and H", seconds_since(t0));
 
-    // Damping and the torques.
-    d.D.assign(n, 0);
-    for (int i = 0; i < n; ++i)
-        if (model.coordinate(i).damping) d.D[i] = *model.coordinate(i).damping * qd[i];
+    // The torques (D was set with M).
     d.tau.assign(n, 0);
     for (int i = 0; i < n; ++i) {
         ex t = d.H[i] + d.G[i] + d.D[i];
@@ -136,6 +135,8 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
                 T += quadratic_form(w, link.inertia, w) / 2;
             }
         }
+        // The rotors' kinetic energy, ½ r² J_m q̇_i² each.
+        for (int i = 0; i < n; ++i) T += reflected_inertia(model.coordinate(i)) * qd[i] * qd[i] / 2;
         d.T = canonical(T);
 
         // The literal Euler–Lagrange steps, checked against the structured result.

@@ -149,6 +149,13 @@ Model substituted(const Model& model, const GiNaC::exmap& values) {
         if (l.joint.spring_stiffness) l.joint.spring_stiffness = l.joint.spring_stiffness->subs(values);
         l.joint.spring_rest = l.joint.spring_rest.subs(values);
         if (l.joint.damping) l.joint.damping = l.joint.damping->subs(values);
+        if (l.joint.rotor) *l.joint.rotor = Rotor{l.joint.rotor->inertia.subs(values), l.joint.rotor->gear_ratio.subs(values)};
+        if (l.joint.friction) {
+            Friction& f = *l.joint.friction;
+            f.viscous = f.viscous.subs(values);
+            f.coulomb = f.coulomb.subs(values);
+            f.smoothing = f.smoothing.subs(values);
+        }
         l.mass = l.mass.subs(values);
         l.com = subs(l.com, values);
         l.inertia = subs(l.inertia, values);
@@ -304,7 +311,8 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
             ex t = link.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, f[i]);
             if (st.springs && link.joint.spring_stiffness)
                 t += *link.joint.spring_stiffness * (link.joint.q - link.joint.spring_rest);
-            if (st.damping && link.joint.damping) t += *link.joint.damping * st.qd[qi];
+            t += reflected_inertia(link.joint) * st.qdd[qi];  // the rotor (equations.hpp)
+            if (st.damping) t += joint_dissipation(link.joint, st.qd[qi]);
             res.tau[qi] = keep(t);
         }
         if (link.parent >= 0) {
@@ -387,9 +395,9 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     }
     d.timings.emplace_back("mass matrix", seconds_since(t0));
 
+    // D from the shared definition; M already holds the rotors (the recursion adds r² J_m q̈).
     d.D.assign(n, 0);
-    for (int i = 0; i < n; ++i)
-        if (model.coordinate(i).damping) d.D[i] = *model.coordinate(i).damping * qd[i];
+    for (int i = 0; i < n; ++i) d.D[i] = joint_dissipation(model.coordinate(i), qd[i]);
 
     t0 = Clock::now();
     christoffel_terms(model, d);

@@ -8,6 +8,7 @@
 #include "emitters/cpp_expression.hpp"
 #include "emitters/json.hpp"
 #include "emitters/templates.hpp"
+#include "simplification/program_derivative.hpp"
 #include "simplification/program_transforms.hpp"
 
 namespace eomgen {
@@ -139,9 +140,29 @@ public:
                                     specialise(*in_.newton_euler_tau, zero_qd_qdd_), prefix_));
         v["gravity"] = vector_body("gravity", "G", G_c, ArgQ);
 
-        // coriolis
+        // coriolis: the Christoffel symbols of the closed-form M, or of the
+        // composite-rigid-body M differentiated as a program (forward mode).
         std::vector<Candidate> C_c{lagrange(C_all)};
-        v["coriolis"] = matrix_body("coriolis", "C", C_c, 0, false, ArgQ | ArgQd);
+        if (in_.composite_rigid_body_mass_matrix) {
+            const auto q = model_.q(), qd = model_.qd();
+            const Program dM = differentiate_program(*in_.composite_rigid_body_mass_matrix, q, "_dm");
+            const size_t lower = static_cast<size_t>(n_ * (n_ + 1) / 2);
+            auto dM_at = [&](int k, int i, int j) {  // ∂M_ij/∂q_k
+                if (i < j) std::swap(i, j);
+                return dM.outputs[static_cast<size_t>(k) * lower + static_cast<size_t>(i * (i + 1) / 2 + j)];
+            };
+            Program Cp;
+            Cp.temps = dM.temps;
+            Cp.definitions = dM.definitions;
+            for (int i = 0; i < n_; ++i)
+                for (int j = 0; j < n_; ++j) {
+                    ex c = 0;
+                    for (int k = 0; k < n_; ++k) c += (dM_at(k, i, j) + dM_at(j, i, k) - dM_at(i, j, k)) / 2 * qd[k];
+                    Cp.outputs.push_back(c);
+                }
+            C_c.push_back(candidate("Christoffel symbols of the composite-rigid-body M", Cp, prefix_));
+        }
+        v["coriolis"] = matrix_body("coriolis", "C", C_c, cheapest(C_c), false, ArgQ | ArgQd);
 
         // inverse_dynamics
         std::vector<Candidate> tau_c{lagrange(d.tau)};

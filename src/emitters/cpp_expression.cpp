@@ -155,6 +155,11 @@ private:
         level = 2;
         std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
         if (name == "abs") name = "fabs";
+        if (name == "csgn") {
+            // sign(x) without a branch (csgn(0) = 0, as in GiNaC): Coulomb friction's sign model.
+            const std::string x = at_least(e.op(0), 0);
+            return "(double((" + x + ") > 0) - double((" + x + ") < 0))";
+        }
         std::string s = "std::" + name + "(";
         for (size_t i = 0; i < e.nops(); ++i) {
             if (i) s += ", ";

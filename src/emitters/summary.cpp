@@ -1,5 +1,7 @@
 #include "emitters/summary.hpp"
 
+#include "dynamics/equations.hpp"
+
 #include <sstream>
 
 #include "emitters/notation.hpp"
@@ -52,6 +54,7 @@ std::string emit_summary(const Model& model, const Dynamics& d) {
     if (damped) {
         out << "\n";
         for (int i = 0; i < n; ++i) out << "D" << i + 1 << " = " << show(d.D[i]) << "\n";
+        out << coulomb_friction_statement(model);  // which Coulomb model D uses
     }
     if (!notation.legend().empty()) {
         out << "\nwhere";

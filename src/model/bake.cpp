@@ -82,6 +82,15 @@ Model bake_parameters(const Model& model, const std::vector<std::string>& names)
         if (link.joint.spring_stiffness) link.joint.spring_stiffness = baked(*link.joint.spring_stiffness, values);
         link.joint.spring_rest = baked(link.joint.spring_rest, values);
         if (link.joint.damping) link.joint.damping = baked(*link.joint.damping, values);
+        if (link.joint.rotor) {
+            link.joint.rotor->inertia = baked(link.joint.rotor->inertia, values);
+            link.joint.rotor->gear_ratio = baked(link.joint.rotor->gear_ratio, values);
+        }
+        if (link.joint.friction) {
+            link.joint.friction->viscous = baked(link.joint.friction->viscous, values);
+            link.joint.friction->coulomb = baked(link.joint.friction->coulomb, values);
+            link.joint.friction->smoothing = baked(link.joint.friction->smoothing, values);
+        }
     }
     return out;
 }

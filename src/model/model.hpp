@@ -61,6 +61,26 @@ struct Transform {
     static Transform identity();
 };
 
+/// The actuator's rotor behind a gear of ratio r (joint speed = rotor speed / r):
+/// its reflected inertia r² J_m is added to M_ii. The gyroscopic coupling of a
+/// spinning rotor with the links' motion is neglected: the simple model of the
+/// actuator dynamics in Spong, Hutchinson & Vidyasagar, "Robot Modeling and
+/// Control" (Wiley, 2006), where J_m r² is added to the link inertia seen by joint i.
+struct Rotor {
+    GiNaC::ex inertia;     // J_m, about the rotor's axis
+    GiNaC::ex gear_ratio;  // r (non-zero)
+};
+
+enum class CoulombModel { Smooth, Sign };
+
+/// Joint friction in D: b q̇ + f_c tanh(q̇/ε) (smooth) or b q̇ + f_c sign(q̇) (sign).
+struct Friction {
+    GiNaC::ex viscous = 0;   // b
+    GiNaC::ex coulomb = 0;   // f_c
+    CoulombModel model = CoulombModel::Smooth;
+    GiNaC::ex smoothing = GiNaC::numeric(1, 1000);  // ε of the smooth model
+};
+
 struct Joint {
     std::string name;  // the generalized coordinate's name (empty for a fixed joint)
     JointType type = JointType::Revolute;
@@ -70,6 +90,8 @@ struct Joint {
     std::optional<GiNaC::ex> spring_stiffness;  // adds 1/2 k (q - rest)^2 to V
     GiNaC::ex spring_rest = 0;
     std::optional<GiNaC::ex> damping;  // viscous: generalized force -b qdot
+    std::optional<Rotor> rotor;        // reflected rotor inertia (equations.hpp: reflected_inertia)
+    std::optional<Friction> friction;  // viscous and Coulomb friction (equations.hpp: joint_friction)
 };
 
 enum class PlacementKind { Origin, DH, MDH };

@@ -15,6 +15,7 @@
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
 #include "model/model.hpp"
+#include "model/physical_checks.hpp"
 
 namespace eomgen {
 
@@ -120,14 +121,63 @@ bool reserved_name(const std::string& s) {
     return s == "t" || s == "pi" || s == "Pi" || s == "I" || ends_with("_dot") || ends_with("_ddot");
 }
 
-// Values of an expression at the parameters' defaults, or nullopt when some
-// parameter it uses has none.
 std::optional<double> at_defaults(const ex& e, const GiNaC::exmap& defaults) {
-    const ex v = GiNaC::evalf(e.subs(defaults));
-    if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nullopt;
-    const auto& n = GiNaC::ex_to<GiNaC::numeric>(v);
-    if (!n.is_real()) return std::nullopt;
-    return n.to_double();
+    return value_at_defaults(e, defaults);
+}
+
+// A joint's `rotor: {inertia, gear_ratio}` and `friction: {viscous, coulomb, model,
+// smoothing}` (README "Model file"); values checked at the parameters' defaults.
+void read_actuator(const Reader& r, const YAML::Node& jn, const GiNaC::symtab& table,
+                   const GiNaC::exmap& defaults, Joint& joint) {
+    auto non_negative = [&](const YAML::Node& node, const ex& e, const std::string& what) {
+        if (auto v = at_defaults(e, defaults); v && *v < 0)
+            r.fail(node, "negative " + what + " (" + std::to_string(*v) + ")");
+    };
+    if (joint.type == JointType::Fixed && (jn["rotor"] || jn["friction"]))
+        r.fail(jn["rotor"] ? jn["rotor"] : jn["friction"], "a fixed joint cannot have a rotor or friction");
+    if (jn["rotor"]) {
+        const YAML::Node rn = jn["rotor"];
+        r.require_map(rn, "rotor");
+        r.allow_keys(rn, {"inertia", "gear_ratio"}, "a rotor");
+        if (!rn["inertia"]) r.fail(rn, "rotor has no 'inertia'");
+        Rotor rotor;
+        rotor.inertia = r.expression(rn["inertia"], table, "rotor inertia");
+        non_negative(rn["inertia"], rotor.inertia, "rotor inertia");
+        rotor.gear_ratio = rn["gear_ratio"] ? r.expression(rn["gear_ratio"], table, "gear ratio") : ex(1);
+        if (auto v = at_defaults(rotor.gear_ratio, defaults); v && *v == 0)
+            r.fail(rn["gear_ratio"], "the gear ratio is zero");
+        joint.rotor = rotor;
+    }
+    if (jn["friction"]) {
+        const YAML::Node fn = jn["friction"];
+        r.require_map(fn, "friction");
+        r.allow_keys(fn, {"viscous", "coulomb", "model", "smoothing"}, "friction");
+        Friction f;
+        if (fn["viscous"]) {
+            f.viscous = r.expression(fn["viscous"], table, "viscous friction");
+            non_negative(fn["viscous"], f.viscous, "viscous friction");
+        }
+        if (fn["coulomb"]) {
+            f.coulomb = r.expression(fn["coulomb"], table, "Coulomb friction");
+            non_negative(fn["coulomb"], f.coulomb, "Coulomb friction");
+        }
+        if (fn["model"]) {
+            const std::string model = r.scalar(fn["model"], "friction model");
+            if (model == "smooth")
+                f.model = CoulombModel::Smooth;
+            else if (model == "sign")
+                f.model = CoulombModel::Sign;
+            else
+                r.fail(fn["model"], "unknown friction model '" + model + "' (expected smooth or sign)");
+        }
+        if (fn["smoothing"]) {
+            if (f.model == CoulombModel::Sign) r.fail(fn["smoothing"], "'smoothing' applies to the smooth model only");
+            f.smoothing = r.expression(fn["smoothing"], table, "friction smoothing");
+            if (auto v = at_defaults(f.smoothing, defaults); v && !(*v > 0))
+                r.fail(fn["smoothing"], "the friction smoothing must be positive");
+        }
+        joint.friction = f;
+    }
 }
 
 struct LinkDraft {
@@ -225,7 +275,7 @@ Model parse_model(const std::string& text, const std::string& filename) {
         if (!ln["joint"]) r.fail(ln, "link '" + link.name + "' has no 'joint'");
         const YAML::Node jn = ln["joint"];
         r.require_map(jn, "joint");
-        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping"}, "a joint");
+        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping", "rotor", "friction"}, "a joint");
         std::string type = "revolute";
         if (jn["type"]) type = r.scalar(jn["type"], "joint type");
         if (type == "revolute" || type == "continuous")
@@ -256,6 +306,8 @@ Model parse_model(const std::string& text, const std::string& filename) {
             link.joint.name = r.identifier(jn["name"], "joint name");
         } else if (jn["spring"] || jn["damping"]) {
             r.fail(jn, "a fixed joint cannot have a spring or damping");
+        } else if (jn["rotor"] || jn["friction"]) {
+            r.fail(jn, "a fixed joint cannot have a rotor or friction");
         }
         m.links.push_back(std::move(link));
     }
@@ -334,6 +386,8 @@ Model parse_model(const std::string& text, const std::string& filename) {
             if (link.joint.type == JointType::Fixed) r.fail(jn["damping"], "a fixed joint cannot have damping");
             link.joint.damping = r.expression(jn["damping"], parameter_table, "damping");
         }
+
+        read_actuator(r, jn, parameter_table, m.default_values(), link.joint);
 
         // Placement.
         const bool prismatic = link.joint.type == JointType::Prismatic;
@@ -420,23 +474,8 @@ Model parse_model(const std::string& text, const std::string& filename) {
         if (auto mass = at_defaults(link.mass, defaults); mass && *mass < 0)
             r.fail(ln["mass"], "negative mass of link '" + link.name + "' (" + std::to_string(*mass) + ")");
         if (!link.has_inertia) continue;
-        Eigen::Matrix3d I;
-        bool known = true;
-        for (int a = 0; a < 3 && known; ++a)
-            for (int b = 0; b < 3 && known; ++b) {
-                auto v = at_defaults(link.inertia[a][b], defaults);
-                if (!v) known = false;
-                else I(a, b) = *v;
-            }
-        if (!known) continue;
-        const double tol = 1e-12 * std::max(1.0, I.cwiseAbs().maxCoeff());
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-        if (eig.eigenvalues().minCoeff() < -tol)
-            r.fail(ln["inertia"], "inertia of link '" + link.name + "' is not positive semi-definite");
-        const Eigen::Vector3d p = eig.eigenvalues();
-        if (p[0] + p[1] < p[2] - tol || p[0] + p[2] < p[1] - tol || p[1] + p[2] < p[0] - tol)
-            r.fail(ln["inertia"], "inertia of link '" + link.name +
-                                      "' breaks the triangle inequality (each principal moment must be at most the sum of the other two)");
+        const std::string problem = inertia_problem(link.inertia, defaults);
+        if (!problem.empty()) r.fail(ln["inertia"], "inertia of link '" + link.name + "' " + problem);
     }
     for (size_t i = 0; i < m.links.size(); ++i)
         if (m.links[i].joint.type != JointType::Fixed) m.coordinate_links.push_back(static_cast<int>(i));

@@ -93,6 +93,8 @@ int Evaluator::compile(const ex& e) {
         else if (name == "exp") op = Op::Exp;
         else if (name == "log") op = Op::Log;
         else if (name == "abs") op = Op::Abs;
+        else if (name == "tanh") op = Op::Tanh;
+        else if (name == "csgn") op = Op::Sign;
         else throw std::invalid_argument("function '" + name + "' cannot be evaluated");
         result = emit(op, a, -1);
     } else {
@@ -138,6 +140,8 @@ void Evaluator::evaluate(const double* values, double* outputs) const {
             case Op::Exp: r = std::exp(a); break;
             case Op::Log: r = std::log(a); break;
             case Op::Abs: r = std::fabs(a); break;
+            case Op::Tanh: r = std::tanh(a); break;
+            case Op::Sign: r = (a > 0) - (a < 0); break;
         }
         s[in.out] = r;
     }

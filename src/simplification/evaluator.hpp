@@ -30,7 +30,7 @@ public:
     size_t tape_length() const { return tape_.size(); }
 
 private:
-    enum class Op { Add, Sub, Mul, Div, Neg, PowInt, Pow, Sin, Cos, Tan, Sqrt, Exp, Log, Abs };
+    enum class Op { Add, Sub, Mul, Div, Neg, PowInt, Pow, Sin, Cos, Tan, Sqrt, Exp, Log, Abs, Tanh, Sign };  // Sign: csgn
     struct Instruction {
         Op op;
         int a, b;   // operand slots (b unused for unary)

@@ -7,40 +7,55 @@ namespace eomgen {
 
 using GiNaC::ex;
 
-std::vector<std::vector<ex>> differentiate_shared(const std::vector<ex>& outputs,
-                                                  const std::vector<GiNaC::symbol>& variables) {
-    const Program p = eliminate_common_subexpressions(outputs, "__diff");
+Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>& variables,
+                              const std::string& prefix) {
     // The derivatives are new temporaries over the program's ones (value numbering
-    // in symbol space); the whole is inlined once at the end. Forming them as
-    // expressions directly would multiply out GiNaC's numeric factors level by
-    // level and lose the sharing.
-    std::vector<GiNaC::symbol> temps = p.temps;
-    std::vector<ex> definitions = p.definitions;
-    std::vector<std::vector<ex>> in_symbols(variables.size());
+    // in symbol space). Forming them as expressions directly would multiply out
+    // GiNaC's numeric factors level by level and lose the sharing.
+    Program r;
+    r.temps = p.temps;
+    r.definitions = p.definitions;
     for (size_t k = 0; k < variables.size(); ++k) {
-        std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> d;  // temporary, its derivative
+        GiNaC::exmap derivative;  // temporary -> its derivative temporary
         auto chain = [&](const ex& e) {
-            ex r = e.diff(variables[k]);
-            for (const auto& [t, dt] : d)
-                if (e.has(t)) r += e.diff(t) * dt;
-            return r;
+            ex d = e.diff(variables[k]);
+            GiNaC::exset used;  // the temporaries e uses that have derivatives
+            std::vector<ex> stack{e};
+            while (!stack.empty()) {
+                const ex x = stack.back();
+                stack.pop_back();
+                if (GiNaC::is_a<GiNaC::symbol>(x)) {
+                    if (derivative.count(x)) used.insert(x);
+                    continue;
+                }
+                for (size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
+            }
+            for (const auto& t : used) d += e.diff(GiNaC::ex_to<GiNaC::symbol>(t)) * derivative[t];
+            return d;
         };
         for (size_t i = 0; i < p.temps.size(); ++i) {
             const ex di = chain(p.definitions[i]);
             if (di.is_zero()) continue;
-            GiNaC::symbol dt("__dd" + std::to_string(temps.size()));
-            temps.push_back(dt);
-            definitions.push_back(di);
-            d.emplace_back(p.temps[i], dt);
+            GiNaC::symbol dt(prefix + std::to_string(r.temps.size()));
+            r.temps.push_back(dt);
+            r.definitions.push_back(di);
+            derivative[p.temps[i]] = dt;
         }
-        for (const auto& o : p.outputs) in_symbols[k].push_back(chain(o));
+        for (const auto& o : p.outputs) r.outputs.push_back(chain(o));
     }
+    return r;
+}
+
+std::vector<std::vector<ex>> differentiate_shared(const std::vector<ex>& outputs,
+                                                  const std::vector<GiNaC::symbol>& variables) {
+    const Program p = differentiate_program(eliminate_common_subexpressions(outputs, "__diff"), variables);
     const auto no_pattern = GiNaC::subs_options::no_pattern;
     GiNaC::exmap value;
-    for (size_t i = 0; i < temps.size(); ++i) value[temps[i]] = definitions[i].subs(value, no_pattern);
+    for (size_t i = 0; i < p.temps.size(); ++i) value[p.temps[i]] = p.definitions[i].subs(value, no_pattern);
     std::vector<std::vector<ex>> result(variables.size());
+    size_t o = 0;
     for (size_t k = 0; k < variables.size(); ++k)
-        for (const auto& e : in_symbols[k]) result[k].push_back(e.subs(value, no_pattern));
+        for (size_t j = 0; j < outputs.size(); ++j) result[k].push_back(p.outputs[o++].subs(value, no_pattern));
     return result;
 }
 

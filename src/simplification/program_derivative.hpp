@@ -8,9 +8,20 @@
 
 #include <ginac/ginac.h>
 
+#include <string>
 #include <vector>
 
+#include "simplification/cse.hpp"
+
 namespace eomgen {
+
+/// Forward-mode differentiation of a straight-line program, kept as a program: the
+/// result has the temporaries of `p`, then one derivative temporary per temporary
+/// and variable (where non-zero), and outputs ordered [k][o] = ∂ p.outputs[o] / ∂
+/// variables[k] (variable-major). Nothing is inlined, so it stays the size of a
+/// few copies of `p`.
+Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>& variables,
+                              const std::string& prefix = "__dd");
 
 /// result[k][o] = ∂ outputs[o] / ∂ variables[k], as shared (DAG) expressions.
 std::vector<std::vector<GiNaC::ex>> differentiate_shared(const std::vector<GiNaC::ex>& outputs,

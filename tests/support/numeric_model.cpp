@@ -90,6 +90,16 @@ NumericModel::NumericModel(const Model& model, const std::map<std::string, doubl
             n.spring_rest = evaluate(l.joint.spring_rest, values, w + "spring rest");
         }
         if (l.joint.damping) n.damping = evaluate(*l.joint.damping, values, w + "damping");
+        if (l.joint.rotor) {
+            n.rotor_inertia = evaluate(l.joint.rotor->inertia, values, w + "rotor inertia");
+            n.gear_ratio = evaluate(l.joint.rotor->gear_ratio, values, w + "gear ratio");
+        }
+        if (l.joint.friction) {
+            n.friction_viscous = evaluate(l.joint.friction->viscous, values, w + "viscous friction");
+            n.friction_coulomb = evaluate(l.joint.friction->coulomb, values, w + "Coulomb friction");
+            n.coulomb_sign = l.joint.friction->model == CoulombModel::Sign;
+            n.friction_smoothing = evaluate(l.joint.friction->smoothing, values, w + "friction smoothing");
+        }
         links.push_back(n);
     }
     for (int l : coordinate_links) coordinate_names.push_back(links[l].coordinate_name);

@@ -32,6 +32,12 @@ struct NumericLink {
     double spring_stiffness = 0;
     double spring_rest = 0;
     double damping = 0;               // viscous coefficient b (0 when none)
+    double rotor_inertia = 0;         // J_m of the joint's rotor (0 when none)
+    double gear_ratio = 1;            // r: the rotor turns r times as fast as the joint
+    double friction_viscous = 0;      // b_v of `friction:`
+    double friction_coulomb = 0;      // f_c of `friction:`
+    bool coulomb_sign = false;        // sign(qd) instead of tanh(qd / smoothing)
+    double friction_smoothing = 1e-3; // epsilon of the smooth model
 };
 
 struct NumericModel {

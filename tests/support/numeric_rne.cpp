@@ -101,8 +101,13 @@ VectorXd rne(const NumericModel& m, const VectorXd& q, const VectorXd& qd, const
         const NumericLink& l = m.links[k];
         f[k] += F[k];
         nm[k] += N[k] + rc[k].cross(F[k]);
-        if (l.coordinate >= 0)
+        if (l.coordinate >= 0) {
             tau[l.coordinate] = l.type == JointType::Revolute ? x[k].axis.dot(nm[k]) : x[k].axis.dot(f[k]);
+            // The rotor spins at r qd about its own axis; accelerating it takes J_m r qdd at
+            // the motor, r times that at the joint (gyroscopic coupling neglected).
+            const double rotor_acceleration = l.gear_ratio * coordinate(l, qdd);
+            tau[l.coordinate] += l.gear_ratio * (l.rotor_inertia * rotor_acceleration);
+        }
         if (l.parent >= 0) {
             const Vector3d d = x[k].joint_origin - x[l.parent].joint_origin;
             f[l.parent] += f[k];
@@ -145,8 +150,21 @@ VectorXd damping_forces(const NumericModel& m, const VectorXd& qd) {
     return d;
 }
 
+VectorXd friction_forces(const NumericModel& m, const VectorXd& qd) {
+    check_size(m, qd, "qd");
+    VectorXd d = VectorXd::Zero(m.dof());
+    for (const auto& l : m.links) {
+        if (l.coordinate < 0) continue;
+        const double v = qd[l.coordinate];
+        const double sign = v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
+        const double coulomb = l.coulomb_sign ? sign : std::tanh(v / l.friction_smoothing);
+        d[l.coordinate] = l.friction_viscous * v + l.friction_coulomb * coulomb;
+    }
+    return d;
+}
+
 VectorXd inverse_dynamics_full(const NumericModel& m, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd) {
-    return rne(m, q, qd, qdd, true) + spring_forces(m, q) + damping_forces(m, qd);
+    return rne(m, q, qd, qdd, true) + spring_forces(m, q) + damping_forces(m, qd) + friction_forces(m, qd);
 }
 
 VectorXd forward_dynamics(const NumericModel& m, const VectorXd& q, const VectorXd& qd, const VectorXd& tau) {
@@ -183,6 +201,10 @@ double kinetic_energy(const NumericModel& m, const VectorXd& q, const VectorXd& 
         const Vector3d vc = vw.head<3>(), w = vw.tail<3>();
         const Matrix3d Iw = x[i].R * l.inertia * x[i].R.transpose();
         T += 0.5 * l.mass * vc.dot(vc) + 0.5 * w.dot(Iw * w);
+        if (l.coordinate >= 0) {  // the rotor, spinning at r qd
+            const double spin = l.gear_ratio * qd[l.coordinate];
+            T += 0.5 * l.rotor_inertia * spin * spin;
+        }
     }
     return T;
 }

@@ -32,7 +32,9 @@ struct LinkPose {
 std::vector<LinkPose> forward_kinematics(const NumericModel& m, const Eigen::VectorXd& q);
 
 /// Inverse dynamics tau = M qdd + H + G (gravity when with_gravity), excluding
-/// springs and damping.
+/// springs, damping and friction. M includes the reflected rotor inertias
+/// (r^2 J_m qdd_i at joint i: the rotor as a body spinning at r qd_i, its
+/// gyroscopic coupling neglected).
 Eigen::VectorXd rne(const NumericModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                     const Eigen::VectorXd& qdd, bool with_gravity = true);
 /// M(q), column i = rne(q, 0, e_i, no gravity).
@@ -45,7 +47,9 @@ Eigen::VectorXd bias(const NumericModel& m, const Eigen::VectorXd& q, const Eige
 Eigen::VectorXd spring_forces(const NumericModel& m, const Eigen::VectorXd& q);
 /// b qd per damped joint.
 Eigen::VectorXd damping_forces(const NumericModel& m, const Eigen::VectorXd& qd);
-/// Everything of contract §3: tau = M qdd + H + G + springs + damping.
+/// b_v qd + f_c tanh(qd / eps) (or f_c sign(qd)) per joint with `friction:`.
+Eigen::VectorXd friction_forces(const NumericModel& m, const Eigen::VectorXd& qd);
+/// Everything of contract §3: tau = M qdd + H + G + springs + damping + friction.
 Eigen::VectorXd inverse_dynamics_full(const NumericModel& m, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
 /// qdd solving inverse_dynamics_full(q, qd, qdd) = tau (needs M non-singular).
@@ -55,7 +59,7 @@ Eigen::VectorXd forward_dynamics(const NumericModel& m, const Eigen::VectorXd& q
 /// Geometric Jacobian (6 x dof: linear velocity of the com on top, angular below,
 /// world frame) of link `link`, from forward kinematics.
 Eigen::MatrixXd com_jacobian(const NumericModel& m, const Eigen::VectorXd& q, int link);
-/// T = sum 1/2 m v_c.v_c + 1/2 w^T I_world w, velocities from the link Jacobians.
+/// T = sum 1/2 m v_c.v_c + 1/2 w^T I_world w (velocities from the link Jacobians) + 1/2 J_m (r qd)^2 per rotor.
 double kinetic_energy(const NumericModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 /// V = sum -m g.c + sum 1/2 k (q - rest)^2.
 double potential_energy(const NumericModel& m, const Eigen::VectorXd& q);

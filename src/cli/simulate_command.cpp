@@ -1,0 +1,387 @@
+// eomgen simulate [MODEL] --to "pi/2, pi/2" [--from ...] [--via ...] --duration 10
+//   --profile cubic|quintic|trapezoid [--controller none|pd|computed-torque]
+//   [--gains kp,kd] [--noise SIGMA] [--mismatch NAME=FACTOR,...] --out run.csv --plot run.png
+//
+// Lecture 2's closing demo: plan a joint trajectory, compute the torques that
+// realise it by inverse dynamics, feed them to the arm and watch it follow. The
+// dynamics come from code generated for the model and compiled into a cache
+// (src/simulation/compiled_dynamics.hpp), the Evaluator tape when no compiler is
+// available.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/output_file.hpp"
+#include "emitters/cpp_emitter.hpp"
+#include "model/expression.hpp"
+#include "simulation/compiled_dynamics.hpp"
+#include "simulation/plot.hpp"
+#include "simulation/progress_bar.hpp"
+#include "simulation/run_table.hpp"
+#include "simulation/simulation.hpp"
+#include "simulation/tape_dynamics.hpp"
+
+namespace eomgen {
+
+namespace {
+
+struct SimulateArgs {
+    std::string model;
+    std::string from, to, via, via_times, qd0;
+    double duration = 10;
+    std::string profile = "cubic";
+    double cruise = 1.5;
+    std::string controller = "none";
+    std::string gains;
+    double noise = 0;
+    unsigned long seed = 1;
+    std::string mismatch, set;
+    bool damping_free = false, free = false;
+    double rtol = 1e-8, atol = 1e-10;
+    std::string stepper = "dopri5";
+    double rate = 100;
+    std::string out, plot;
+    std::string cache_dir;
+    std::string evaluator = "compiled";
+    bool quiet = false;
+};
+
+const char* kNamespace = "eom::simulated";
+
+std::string trim(std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+    std::vector<std::string> out;
+    std::string item;
+    std::istringstream in(text);
+    while (std::getline(in, item, sep)) out.push_back(trim(item));
+    if (!text.empty() && text.back() == sep) out.push_back("");
+    return out;
+}
+
+// Values of option expressions: numbers, pi, the functions of contract §1 and the
+// model's parameters (at their values for this run).
+class ValueParser {
+public:
+    ValueParser(const Model& model, const std::vector<double>& values) {
+        for (size_t i = 0; i < model.parameters.size(); ++i) {
+            const auto& p = model.parameters[i];
+            table_[p.name] = p.symbol;
+            values_[p.symbol] = values[i];
+        }
+    }
+    double value(const std::string& option, const std::string& text) const {
+        if (text.empty()) throw std::invalid_argument(option + ": empty value");
+        try {
+            const SourceLocation where{option, 0, 0};
+            return numeric_value(parse_expression(text, table_, where).subs(values_), where, "value");
+        } catch (const ModelError& e) {
+            throw std::invalid_argument(option + ": '" + text + "': " + e.message());
+        }
+    }
+    std::vector<double> list(const std::string& option, const std::string& text) const {
+        std::vector<double> out;
+        for (const auto& item : split(text, ',')) out.push_back(value(option, item));
+        return out;
+    }
+    // One value per coordinate.
+    std::vector<double> joints(const std::string& option, const std::string& text, const Model& m) const {
+        std::vector<double> v = list(option, text);
+        if (static_cast<int>(v.size()) != m.dof()) {
+            std::string names;
+            for (int i = 0; i < m.dof(); ++i) names += (i ? ", " : "") + m.coordinate(i).name;
+            throw std::invalid_argument(option + ": expected " + std::to_string(m.dof()) + " comma-separated values (" +
+                                        names + "), got " + std::to_string(v.size()));
+        }
+        return v;
+    }
+
+private:
+    GiNaC::symtab table_;
+    GiNaC::exmap values_;
+};
+
+// NAME=VALUE,... with NAME a parameter of the model: (index, value text) pairs.
+std::vector<std::pair<size_t, std::string>> name_values(const std::string& option, const std::string& text,
+                                                        const Model& model, const char* value_name = "VALUE") {
+    std::vector<std::pair<size_t, std::string>> out;
+    for (const auto& item : split(text, ',')) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos) throw std::invalid_argument(option + ": expected NAME=" + value_name + ", got '" + item + "'");
+        const std::string name = trim(item.substr(0, eq));
+        const Parameter* p = model.find_parameter(name);
+        if (!p) throw std::invalid_argument(option + ": '" + name + "' is not a parameter of " + model.name);
+        out.emplace_back(static_cast<size_t>(p - model.parameters.data()), trim(item.substr(eq + 1)));
+    }
+    return out;
+}
+
+std::string fixed(double v, int precision = 3) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(precision) << v;
+    return s.str();
+}
+
+std::string general(double v) {
+    std::ostringstream s;
+    s << std::setprecision(4) << v;
+    return s.str();
+}
+
+std::string sci(double v) {
+    std::ostringstream s;
+    s << std::scientific << std::setprecision(2) << v;
+    return s.str();
+}
+
+std::unique_ptr<NumericDynamics> make_dynamics(const SimulateArgs& args, const CppInputs& inputs) {
+    if (args.evaluator == "compiled") {
+        try {
+            const CppCode code = emit_cpp(inputs);
+            std::vector<std::string> names;
+            for (const auto& p : inputs.model.parameters) names.push_back(p.name);
+            const std::string dir = args.cache_dir.empty() ? default_cache_dir() : args.cache_dir;
+            auto c = load_compiled_dynamics(code.text, kNamespace, inputs.model.dof(), names, dir);
+            if (!c->info().cache_hit)
+                std::cerr << "eomgen simulate: compiled the dynamics of " << inputs.model.name << " in "
+                          << fixed(c->info().compile_seconds, 1) << " s (cached as " << c->info().library << ")\n";
+            return c;
+        } catch (const std::exception& e) {
+            std::cerr << "eomgen simulate: no compiled dynamics (" << e.what()
+                      << "); falling back to the Evaluator tape (slower)\n";
+        }
+    }
+    return std::make_unique<TapeDynamics>(inputs.model, inputs.lagrange);
+}
+
+int run_simulate(const SimulateArgs& args) {
+    Model model = args.model.empty() ? builtin_model() : load_model(args.model);
+    if (args.damping_free)
+        for (auto& l : model.links) l.joint.damping.reset();
+    const int n = model.dof();
+    if (n == 0) throw std::invalid_argument(model.name + " has no moving joints to simulate");
+
+    // Parameter values: defaults, --set, then the plant's --mismatch factors.
+    std::vector<double> values(model.parameters.size(), std::nan(""));
+    for (size_t i = 0; i < model.parameters.size(); ++i)
+        if (model.parameters[i].value) values[i] = *model.parameters[i].value;
+    {
+        const ValueParser defaults(model, values);
+        for (const auto& [i, text] : name_values("--set", args.set, model)) values[i] = defaults.value("--set", text);
+    }
+    for (size_t i = 0; i < values.size(); ++i)
+        if (std::isnan(values[i]))
+            throw std::invalid_argument("parameter '" + model.parameters[i].name +
+                                        "' has no default value: give it with --set " + model.parameters[i].name +
+                                        "=VALUE");
+    const ValueParser parse(model, values);
+    std::vector<double> plant = values;
+    for (const auto& [i, text] : name_values("--mismatch", args.mismatch, model, "FACTOR")) {
+        const double f = parse.value("--mismatch", text);
+        if (!std::isfinite(f)) throw std::invalid_argument("--mismatch: factors must be finite");
+        plant[i] *= f;
+    }
+
+    // The plan.
+    SimulationSetup setup;
+    setup.duration = args.duration;
+    if (!(args.duration > 0) || !std::isfinite(args.duration))
+        throw std::invalid_argument("--duration must be positive");
+    if (!(args.rate > 0) || !std::isfinite(args.rate) || args.duration * args.rate > 1e7)
+        throw std::invalid_argument("--rate must be positive (and duration x rate at most 1e7 samples)");
+    if (!(args.noise >= 0) || !std::isfinite(args.noise)) throw std::invalid_argument("--noise must be >= 0");
+    const std::vector<double> from = args.from.empty() ? std::vector<double>(static_cast<size_t>(n), 0.0)
+                                                       : parse.joints("--from", args.from, model);
+    const Profile profile = parse_profile(args.profile);
+    ControlLaw law = parse_control_law(args.controller);
+    if (args.free) {
+        if (!args.to.empty() || !args.via.empty()) throw std::invalid_argument("--free simulates no plan: drop --to and --via");
+        if (law != ControlLaw::None) throw std::invalid_argument("--free applies no control: drop --controller");
+        law = ControlLaw::Free;
+    } else {
+        if (args.to.empty()) throw std::invalid_argument("--to is required (the goal, one value per joint), or --free");
+        std::vector<std::vector<double>> points = {from};
+        if (!args.via.empty())
+            for (const auto& p : split(args.via, ';')) points.push_back(parse.joints("--via", p, model));
+        points.push_back(parse.joints("--to", args.to, model));
+        std::vector<double> times = {0.0};
+        const size_t vias = points.size() - 2;
+        if (!args.via_times.empty()) {
+            const std::vector<double> vt = parse.list("--via-times", args.via_times);
+            if (vt.size() != vias)
+                throw std::invalid_argument("--via-times: expected " + std::to_string(vias) + " times (one per via point), got " +
+                                            std::to_string(vt.size()));
+            for (double t : vt) {
+                if (!(t > times.back()) || !(t < args.duration))
+                    throw std::invalid_argument("--via-times must increase strictly within (0, duration)");
+                times.push_back(t);
+            }
+        } else {
+            for (size_t k = 1; k <= vias; ++k)
+                times.push_back(args.duration * static_cast<double>(k) / static_cast<double>(vias + 1));
+        }
+        times.push_back(args.duration);
+        if (profile == Profile::Trapezoid && !(args.cruise > 1 && args.cruise <= 2))
+            throw std::invalid_argument("--cruise must lie in (1, 2]");
+        setup.plan.emplace(profile, points, times, args.cruise);
+    }
+    if (args.via_times.size() && args.via.empty()) throw std::invalid_argument("--via-times needs --via");
+    if (!args.gains.empty()) {
+        if (law != ControlLaw::PD && law != ControlLaw::ComputedTorque)
+            throw std::invalid_argument("--gains needs --controller pd or computed-torque");
+        const std::vector<double> g = parse.list("--gains", args.gains);
+        if (g.size() != 1 && g.size() != 2) throw std::invalid_argument("--gains: expected kp,kd (or kp alone)");
+        setup.gains.kp = g[0];
+        setup.gains.kd = g.size() == 2 ? g[1] : 2 * std::sqrt(std::max(0.0, g[0]));
+        if (!(setup.gains.kp >= 0) || !(setup.gains.kd >= 0)) throw std::invalid_argument("--gains must be >= 0");
+    }
+    setup.q0 = from;
+    setup.qd0 = args.qd0.empty() ? std::vector<double>(static_cast<size_t>(n), 0.0) : parse.joints("--qd0", args.qd0, model);
+    setup.law = law;
+    setup.rate = args.rate;
+    setup.noise_sigma = args.noise;
+    setup.seed = args.seed;
+    setup.integrator.stepper = parse_stepper(args.stepper);
+    setup.integrator.rtol = args.rtol;
+    setup.integrator.atol = args.atol;
+    if (!(args.rtol > 0) || !(args.atol > 0)) throw std::invalid_argument("--rtol and --atol must be positive");
+    setup.model_parameters = values;
+    setup.plant_parameters = plant;
+
+    // Dynamics: derived once, compiled (or taped), then run.
+    const CppInputs inputs = derive_cpp_inputs(model, {}, nullptr, kNamespace);
+    const std::unique_ptr<NumericDynamics> dynamics = make_dynamics(args, inputs);
+    setup.dynamics = dynamics.get();
+    ProgressBar bar("simulating " + model.name);
+    setup.progress = [&](double f) { bar.update(f); };
+    const SimulationResult result = simulate(setup);
+    bar.finish();
+
+    std::vector<std::string> names;
+    std::vector<bool> prismatic;
+    for (int i = 0; i < n; ++i) {
+        names.push_back(model.coordinate(i).name);
+        prismatic.push_back(model.coordinate(i).type == JointType::Prismatic);
+    }
+    std::vector<PendingOutput> outputs;
+    const std::string csv = run_table_csv(names, result);
+    if (!args.out.empty()) outputs.push_back({args.out, csv});
+    const std::string what = args.free ? std::string("free motion")
+                                       : std::string(profile_name(profile)) + " profile, " + control_law_name(law);
+    if (!args.plot.empty()) {
+        PlotSpec spec;
+        spec.title = "eomgen simulate: " + (model.title.empty() ? model.name : model.title) + " — " + what +
+                     (args.noise > 0 ? ", torque noise " + sci(args.noise) : "") +
+                     (args.mismatch.empty() ? "" : ", mismatch " + args.mismatch);
+        spec.coordinates = names;
+        spec.prismatic = prismatic;
+        spec.reference = !args.free;
+        spec.csv = csv;
+        outputs.push_back({args.plot, render_plot(spec)});
+    }
+    write_outputs(outputs);
+    if (args.quiet) return 0;
+
+    std::ostream& out = args.out == "-" ? std::cerr : std::cout;
+    out << "simulated " << model.name << ": " << what << " over " << args.duration << " s, " << result.samples.size()
+        << " samples at " << args.rate << " Hz\n";
+    out << "dynamics: " << dynamics->description() << "\n";
+    out << "integration: " << args.stepper << ", rtol " << sci(args.rtol) << ", atol " << sci(args.atol) << ": "
+        << result.stats.accepted << " steps (" << result.stats.rejected << " rejected), " << result.stats.evaluations
+        << " evaluations, " << fixed(result.wall_seconds, 3) << " s\n";
+    out << std::left << std::setw(16) << "joint" << std::setw(20) << (args.free ? "" : "max error") << std::setw(20)
+        << "peak torque" << "peak power\n";
+    size_t worst = 0;
+    for (size_t i = 0; i < names.size(); ++i) {
+        if (result.max_error[i] > result.max_error[worst]) worst = i;
+        const char* unit = prismatic[i] ? "m" : "rad";
+        const char* force = prismatic[i] ? "N" : "N·m";
+        out << std::setw(16) << names[i] << std::setw(20)
+            << (args.free ? std::string() : sci(result.max_error[i]) + " " + unit) << std::setw(20)
+            << general(result.peak_torque[i]) + " " + force << general(result.peak_power[i]) << " W\n";
+    }
+    if (!args.free)
+        out << "max tracking error: " << sci(result.max_error[worst]) << " " << (prismatic[worst] ? "m" : "rad") << " ("
+            << names[worst] << ")\n";
+    const double scale = std::max(std::abs(result.initial_energy), result.max_kinetic_energy);
+    out << "energy: E(0) = " << fixed(result.initial_energy, 6) << " J, E(end) = "
+        << fixed(result.samples.back().T + result.samples.back().V, 6) << " J, max |E - E(0)| = "
+        << sci(result.max_energy_drift) << " J"
+        << (args.free && scale > 0 ? " (relative " + sci(result.max_energy_drift / scale) + ")" : "") << "\n";
+    return 0;
+}
+
+}  // namespace
+
+Command add_simulate_command(CLI::App& app) {
+    auto args = std::make_shared<SimulateArgs>();
+    CLI::App* sub = app.add_subcommand(
+        "simulate",
+        "Plan a joint trajectory, compute the torques that realise it (inverse dynamics, optionally with feedback) "
+        "and integrate the forward dynamics M qdd = tau - H - G - D under them");
+    sub->footer(
+        "Values are expressions: numbers, pi, sin cos tan sqrt exp and the model's parameters, e.g. --to \"pi/2, "
+        "5*pi/6\". Lists separate joints by commas, via points by semicolons.\n"
+        "Example (lecture 2): eomgen simulate models/two_link_general.yaml --to \"pi/2, pi/2\" --duration 10 "
+        "--profile cubic --out run.csv --plot run.png");
+    sub->add_option("MODEL", args->model, "Model file (YAML, contract section 1); default: the built-in lecture arm");
+    sub->add_option("--from", args->from, "Start position, one value per joint (default all 0)");
+    sub->add_option("--to", args->to, "Goal position, one value per joint (required unless --free)");
+    sub->add_option("--via", args->via, "Via points between start and goal: \"q1, q2; q1, q2; ...\"");
+    sub->add_option("--via-times", args->via_times,
+                    "Times of the via points in s, increasing within (0, duration) (default: evenly spaced)");
+    sub->add_option("--duration", args->duration, "Duration of the motion and of the simulation, s (default 10)");
+    sub->add_option("--profile", args->profile,
+                    "Trajectory profile: cubic (zero velocity at start and goal), quintic (also zero acceleration), "
+                    "trapezoid (linear segments with parabolic blends, at rest at each point) (default cubic)")
+        ->check(CLI::IsMember({"cubic", "quintic", "trapezoid"}));
+    sub->add_option("--cruise", args->cruise,
+                    "trapezoid: cruise speed over mean speed, in (1, 2] (default 1.5: blends of a third of a segment)");
+    sub->add_option("--controller", args->controller,
+                    "none: open loop, tau = inverse dynamics of the plan; pd: that feedforward plus Kp e + Kd e'; "
+                    "computed-torque: tau = ID(q, qd, qdd_ref + Kd e' + Kp e) (default none)")
+        ->check(CLI::IsMember({"none", "pd", "computed-torque"}));
+    sub->add_option("--gains", args->gains,
+                    "kp,kd for pd (N m/rad, N m s/rad) or computed-torque (1/s^2, 1/s); kp alone means kd = 2 sqrt(kp) "
+                    "(default 100,20)");
+    sub->add_option("--noise", args->noise,
+                    "Standard deviation of Gaussian torque noise added to every joint, N m or N, one value held per "
+                    "output interval (default 0)");
+    sub->add_option("--seed", args->seed, "Seed of the torque noise (default 1)");
+    sub->add_option("--mismatch", args->mismatch,
+                    "NAME=FACTOR,...: the simulated plant's parameters are the model's times FACTOR (the torques "
+                    "still use the model's)");
+    sub->add_option("--set", args->set, "NAME=VALUE,...: parameter values for this run (model and plant)");
+    sub->add_flag("--damping-free", args->damping_free, "Ignore the model's joint damping (D = 0)");
+    sub->add_flag("--free", args->free, "Free motion: tau = 0 from --from with velocity --qd0, no plan");
+    sub->add_option("--qd0", args->qd0, "Initial joint velocities, one value per joint (default all 0)");
+    sub->add_option("--rtol", args->rtol, "Relative error tolerance of the integrator (default 1e-8)");
+    sub->add_option("--atol", args->atol, "Absolute error tolerance of the integrator (default 1e-10)");
+    sub->add_option("--stepper", args->stepper,
+                    "Adaptive Runge-Kutta method: dopri5 (Dormand-Prince 5(4)) or cash-karp54 (default dopri5)")
+        ->check(CLI::IsMember({"dopri5", "cash-karp54"}));
+    sub->add_option("--rate", args->rate, "Output samples per second in the CSV (default 100)");
+    sub->add_option("--out", args->out,
+                    "Write the run as CSV to FILE ('-' for stdout): t, q, qd, qdd, tau, q_ref per joint, T, V");
+    sub->add_option("--plot", args->plot, "Draw positions against the reference, and torques, as PNG (gnuplot)");
+    sub->add_option("--cache-dir", args->cache_dir,
+                    "Where compiled model dynamics are kept (default $XDG_CACHE_HOME/eomgen or ~/.cache/eomgen)");
+    sub->add_option("--evaluator", args->evaluator,
+                    "compiled: generated C++ compiled into the cache (default; the tape when no compiler is found); "
+                    "tape: the Evaluator tape")
+        ->check(CLI::IsMember({"compiled", "tape"}));
+    sub->add_flag("-q,--quiet", args->quiet, "Do not print the summary");
+    Command c;
+    c.app = sub;
+    c.run = [args]() -> int { return run_simulate(*args); };
+    return c;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,19 @@
+// One entry point for every model file format: YAML (contract §1) or URDF
+// (model/urdf_import.hpp), chosen by the file's extension.
+#pragma once
+
+#include <string>
+
+#include "model/model.hpp"
+#include "model/urdf_import.hpp"
+
+namespace eomgen {
+
+/// True when `path` names a URDF file (extension .urdf, any case).
+bool is_urdf_path(const std::string& path);
+
+/// load_urdf(path, urdf) for a .urdf file, load_model(path) otherwise; a root or
+/// tip given for a YAML model is a ModelError (they select links of a URDF only).
+Model load_any_model(const std::string& path, const UrdfOptions& urdf = {});
+
+}  // namespace eomgen

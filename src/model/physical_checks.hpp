@@ -1,0 +1,22 @@
+// The physical checks of contract §1 on a link's inertial parameters, evaluated at
+// the parameters' defaults; shared by the YAML parser and the URDF importer.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+
+#include "model/model.hpp"
+
+namespace eomgen {
+
+/// The value of `e` at `defaults`, or nullopt when some symbol has no value.
+std::optional<double> value_at_defaults(const GiNaC::ex& e, const GiNaC::exmap& defaults);
+
+/// What is wrong with an inertia tensor about the centre of mass, as the end of a
+/// sentence starting "inertia of link 'NAME' " ("is not positive semi-definite",
+/// "breaks the triangle inequality (...)"); "" when it is fine or not known numerically.
+std::string inertia_problem(const Mat3& inertia, const GiNaC::exmap& defaults);
+
+}  // namespace eomgen

@@ -1,0 +1,294 @@
+#include "model/urdf_import.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "model/expression.hpp"
+#include "model/geometry.hpp"
+#include "model/physical_checks.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+// Collects urdfdom's error messages (console_bridge) while a file is parsed, so that
+// they become part of the ModelError instead of going to the terminal.
+class CapturedLog : public console_bridge::OutputHandler {
+public:
+    CapturedLog() { console_bridge::useOutputHandler(this); }
+    ~CapturedLog() override { console_bridge::restorePreviousOutputHandler(); }
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+    }
+    std::string errors;
+};
+
+// Where an element <KIND ... name="NAME" ...> starts in the text (npos if not found).
+size_t element_offset(const std::string& text, const std::string& kind, const std::string& name) {
+    std::string quoted;
+    for (char c : name) {
+        if (std::string("\\^$.|?*+()[]{}").find(c) != std::string::npos) quoted += '\\';
+        quoted += c;
+    }
+    const std::regex pattern("<" + kind + "\\b[^>]*\\bname\\s*=\\s*([\"'])" + quoted + "\\1");
+    std::smatch m;
+    if (!std::regex_search(text, m, pattern)) return std::string::npos;
+    return static_cast<size_t>(m.position(0));
+}
+
+SourceLocation location_of(const std::string& text, const std::string& file, size_t offset) {
+    if (offset == std::string::npos) return SourceLocation{file, 0, 0};
+    int line = 1, column = 1;
+    for (size_t i = 0; i < offset; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return SourceLocation{file, line, column};
+}
+
+// The double urdfdom read, as the exact rational of its shortest decimal form.
+ex exact_number(double v, const SourceLocation& where, const std::string& what) {
+    if (!std::isfinite(v)) throw ModelError(where, what + " is not a finite number");
+    std::array<char, 64> buf{};
+    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    return parse_expression(std::string(buf.data(), res.ptr), {}, where);
+}
+
+Vec3 exact_vector(const urdf::Vector3& v, const SourceLocation& where, const std::string& what) {
+    return {exact_number(v.x, where, what), exact_number(v.y, where, what), exact_number(v.z, where, what)};
+}
+
+// The exact value of a rotation-matrix entry when it is one of 0, ±1/2, ±√2/2,
+// ±√3/2, ±1 (to 1e-12), else nullopt.
+std::optional<ex> exact_entry(double v) {
+    const std::array<ex, 5> candidates{ex(0), GiNaC::numeric(1, 2), GiNaC::sqrt(ex(2)) / 2, GiNaC::sqrt(ex(3)) / 2,
+                                       ex(1)};
+    for (const ex& c : candidates) {
+        const double d = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(c)).to_double();
+        if (std::fabs(v - d) < 1e-12) return c;
+        if (std::fabs(v + d) < 1e-12) return -c;
+    }
+    return std::nullopt;
+}
+
+// The rotation of a URDF pose (stored by urdfdom as a quaternion): exact when every
+// entry is, else in floating point.
+Mat3 rotation_of(const urdf::Rotation& q) {
+    const double x = q.x, y = q.y, z = q.z, w = q.w;
+    const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+                            {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+                            {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
+    Mat3 exact, approx;
+    bool all_exact = true;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            approx[r][c] = GiNaC::numeric(R[r][c]);
+            if (auto e = exact_entry(R[r][c]))
+                exact[r][c] = *e;
+            else
+                all_exact = false;
+        }
+    return all_exact ? exact : approx;
+}
+
+Transform transform_of(const urdf::Pose& pose, const SourceLocation& where, const std::string& what) {
+    return Transform{rotation_of(pose.rotation), exact_vector(pose.position, where, what + " xyz")};
+}
+
+// [A-Za-z_][A-Za-z0-9_]* from a URDF name.
+std::string identifier_from(const std::string& name) {
+    std::string s;
+    for (char c : name) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) s = "_" + s;
+    return s;
+}
+
+bool reserved(const std::string& s) {
+    auto ends_with = [&](const std::string& suffix) {
+        return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    return s == "t" || s == "pi" || s == "Pi" || s == "I" || s == "g" || ends_with("_dot") || ends_with("_ddot");
+}
+
+// A unit axis: exact when |axis|² is 1, a perfect square or a small integer.
+Vec3 unit_axis(const Vec3& axis, const SourceLocation& where, const std::string& joint) {
+    ex n2 = 0;
+    for (const ex& a : axis) n2 += a * a;
+    if (!(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(n2)).to_double() > 1e-24))
+        throw ModelError(where, "the axis of joint '" + joint + "' is zero");
+    if (n2.is_equal(1)) return axis;
+    ex inv = 1 / GiNaC::sqrt(n2);
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(n2);
+    const bool small_integer = n.is_integer() && n <= 100;
+    if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::sqrt(n2)) && !small_integer) inv = GiNaC::evalf(inv);
+    return {axis[0] * inv, axis[1] * inv, axis[2] * inv};
+}
+
+const char* type_name(int type) {
+    switch (type) {
+        case urdf::Joint::FLOATING: return "floating";
+        case urdf::Joint::PLANAR: return "planar";
+        default: return "of unknown type";
+    }
+}
+
+}  // namespace
+
+Model parse_urdf(const std::string& text, const std::string& file, const UrdfOptions& options) {
+    urdf::ModelInterfaceSharedPtr urdf;
+    std::string errors;
+    {
+        CapturedLog log;
+        urdf = urdf::parseURDF(text);
+        errors = log.errors;
+    }
+    if (!urdf)
+        throw ModelError(SourceLocation{file, 0, 0},
+                         "not a valid URDF file (urdfdom: " + (errors.empty() ? std::string("no details") : errors) + ")");
+    auto link_where = [&](const std::string& name) { return location_of(text, file, element_offset(text, "link", name)); };
+    auto joint_where = [&](const std::string& name) {
+        return location_of(text, file, element_offset(text, "joint", name));
+    };
+
+    // The base link and the links kept (parents before children).
+    urdf::LinkConstSharedPtr root = urdf->getRoot();
+    if (!options.root.empty()) {
+        root = urdf->getLink(options.root);
+        if (!root) throw ModelError(SourceLocation{file, 0, 0}, "--root: the URDF has no link '" + options.root + "'");
+    }
+    if (!root) throw ModelError(SourceLocation{file, 0, 0}, "the URDF has no root link");
+    std::vector<urdf::LinkConstSharedPtr> kept;
+    if (!options.tip.empty()) {
+        urdf::LinkConstSharedPtr tip = urdf->getLink(options.tip);
+        if (!tip) throw ModelError(SourceLocation{file, 0, 0}, "--tip: the URDF has no link '" + options.tip + "'");
+        for (urdf::LinkConstSharedPtr l = tip; l != root; l = l->getParent()) {
+            if (!l->getParent())
+                throw ModelError(link_where(options.tip), "--tip: link '" + options.tip + "' is not below the root link '" +
+                                                              root->name + "'");
+            kept.insert(kept.begin(), l);
+        }
+        if (kept.empty()) throw ModelError(link_where(options.tip), "--tip: link '" + options.tip + "' is the root link");
+    } else {
+        std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& l) {
+            std::vector<urdf::LinkSharedPtr> children = l->child_links;
+            std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
+                return element_offset(text, "joint", a->parent_joint->name) <
+                       element_offset(text, "joint", b->parent_joint->name);
+            });
+            for (const auto& c : children) {
+                kept.push_back(c);
+                visit(c);
+            }
+        };
+        visit(root);
+    }
+
+    Model m;
+    m.name = identifier_from(urdf->getName());
+    m.title = "URDF robot '" + urdf->getName() + "'";
+    m.source = file;
+    Parameter g;
+    g.name = "g";
+    g.symbol = GiNaC::symbol("g");
+    g.value = 9.81;
+    g.exact_value = GiNaC::numeric(981, 100);
+    g.doc = "acceleration of gravity (a URDF names none)";
+    m.parameters.push_back(g);
+    m.gravity = Vec3{0, 0, -g.symbol};
+
+    std::map<std::string, int> index;  // URDF link name -> model link
+    std::set<std::string> link_names{"base"}, coordinate_names;
+    for (const auto& ul : kept) {
+        const urdf::JointConstSharedPtr uj = ul->parent_joint;
+        const SourceLocation jw = joint_where(uj->name);
+        if (uj->type == urdf::Joint::FLOATING || uj->type == urdf::Joint::PLANAR || uj->type == urdf::Joint::UNKNOWN)
+            throw ModelError(jw, "joint '" + uj->name + "' is " + type_name(uj->type) +
+                                     ": only revolute, continuous, prismatic and fixed joints are supported "
+                                     "(eomgen models fixed-base mechanisms; pick a sub-chain with --root/--tip)");
+        if (uj->mimic)
+            throw ModelError(jw, "joint '" + uj->name + "' mimics joint '" + uj->mimic->joint_name +
+                                     "': mimic joints (coupled coordinates) are not supported");
+        Link link;
+        link.where = link_where(ul->name);
+        link.name = identifier_from(ul->name);
+        if (!link_names.insert(link.name).second)
+            throw ModelError(link.where, "link '" + ul->name + "' becomes the name '" + link.name +
+                                             "', which is taken (the base, or another link)");
+        const auto parent = index.find(ul->getParent()->name);
+        link.parent = parent == index.end() ? -1 : parent->second;
+
+        Joint& j = link.joint;
+        j.type = uj->type == urdf::Joint::PRISMATIC ? JointType::Prismatic
+                 : uj->type == urdf::Joint::FIXED   ? JointType::Fixed
+                                                    : JointType::Revolute;
+        j.axis = Vec3{0, 0, 1};
+        if (j.type != JointType::Fixed) {
+            j.name = identifier_from(uj->name);
+            if (reserved(j.name) || !coordinate_names.insert(j.name).second)
+                throw ModelError(jw, "joint '" + uj->name + "' gives the coordinate name '" + j.name +
+                                         "', which is reserved or taken");
+            j.q = GiNaC::symbol(j.name);
+            j.qd = GiNaC::symbol(j.name + "_dot");
+            j.qdd = GiNaC::symbol(j.name + "_ddot");
+            j.axis = unit_axis(exact_vector(uj->axis, jw, "axis"), jw, uj->name);
+        } else {
+            j.name = identifier_from(uj->name);
+        }
+        link.placement = PlacementKind::Origin;
+        link.pre = transform_of(uj->parent_to_joint_origin_transform, jw, "joint origin");
+        link.post = Transform::identity();
+
+        link.inertia = mat3_zero();
+        if (const auto& in = ul->inertial) {
+            const SourceLocation& lw = link.where;
+            link.mass = exact_number(in->mass, lw, "mass");
+            link.com = exact_vector(in->origin.position, lw, "inertial origin xyz");
+            const Mat3 I{{{exact_number(in->ixx, lw, "ixx"), exact_number(in->ixy, lw, "ixy"), exact_number(in->ixz, lw, "ixz")},
+                          {exact_number(in->ixy, lw, "ixy"), exact_number(in->iyy, lw, "iyy"), exact_number(in->iyz, lw, "iyz")},
+                          {exact_number(in->ixz, lw, "ixz"), exact_number(in->iyz, lw, "iyz"), exact_number(in->izz, lw, "izz")}}};
+            const Mat3 R = rotation_of(in->origin.rotation);
+            link.inertia = is_identity(R) ? I : mul(mul(R, I), transpose(R));
+            for (auto& row : link.inertia)
+                for (auto& e : row) e = e.expand();
+            link.has_inertia = true;
+            if (GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(link.mass)).is_negative())
+                throw ModelError(lw, "negative mass of link '" + ul->name + "'");
+            const std::string problem = inertia_problem(link.inertia, {});
+            if (!problem.empty()) throw ModelError(lw, "inertia of link '" + ul->name + "' " + problem);
+        }
+        index[ul->name] = static_cast<int>(m.links.size());
+        m.links.push_back(std::move(link));
+    }
+    for (size_t i = 0; i < m.links.size(); ++i)
+        if (m.links[i].joint.type != JointType::Fixed) m.coordinate_links.push_back(static_cast<int>(i));
+    if (m.coordinate_links.empty())
+        throw ModelError(link_where(root->name), "the URDF (below link '" + root->name + "') has no moving joint");
+    return m;
+}
+
+Model load_urdf(const std::string& path, const UrdfOptions& options) {
+    std::ifstream in(path);
+    if (!in) throw ModelError(SourceLocation{path, 0, 0}, "cannot open the model file");
+    std::stringstream buf;
+    buf << in.rdbuf();
+    return parse_urdf(buf.str(), path, options);
+}
+
+}  // namespace eomgen

@@ -1,0 +1,232 @@
+#include "simulation/compiled_dynamics.hpp"
+
+#include "simulation/subprocess.hpp"
+
+#include <dlfcn.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace eomgen {
+
+namespace {
+
+// Bumped whenever the wrapper's functions change: part of the cache key.
+constexpr int kAbiVersion = 1;
+
+// FNV-1a, 128-bit (Fowler, Noll, Vo; IETF draft-eastlake-fnv): a content hash for
+// cache file names, not a cryptographic one.
+std::string fnv1a_128(const std::string& data) {
+    using u128 = unsigned __int128;
+    const u128 prime = (u128(1) << 88) + 0x13b;
+    u128 h = (u128(0x6c62272e07bb0142ULL) << 64) | u128(0x62b821756295c58dULL);
+    for (unsigned char c : data) {
+        h ^= c;
+        h *= prime;
+    }
+    char buf[33];
+    std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(h >> 64),
+                  static_cast<unsigned long long>(h));
+    return buf;
+}
+
+bool is_file(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool is_executable(const std::string& p) { return is_file(p) && ::access(p.c_str(), X_OK) == 0; }
+
+// mkdir -p
+void make_directories(const std::string& path) {
+    std::string partial;
+    std::istringstream parts(path);
+    std::string part;
+    if (!path.empty() && path[0] == '/') partial = "/";
+    while (std::getline(parts, part, '/')) {
+        if (part.empty()) continue;
+        partial += part + "/";
+        if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+            throw std::runtime_error(partial + ": cannot create directory: " + std::strerror(errno));
+    }
+}
+
+// The -I directory holding Eigen/Dense: pkg-config eigen3, else the usual places.
+std::string eigen_include_dir() {
+    if (FILE* f = ::popen("pkg-config --cflags-only-I eigen3 2>/dev/null", "r")) {
+        std::string out;
+        std::array<char, 512> buf{};
+        while (std::fgets(buf.data(), buf.size(), f)) out += buf.data();
+        ::pclose(f);
+        std::istringstream words(out);
+        std::string w;
+        while (words >> w)
+            if (w.rfind("-I", 0) == 0 && is_file(w.substr(2) + "/Eigen/Dense")) return w.substr(2);
+    }
+    for (const char* d : {"/usr/include/eigen3", "/usr/local/include/eigen3", "/opt/homebrew/include/eigen3"})
+        if (is_file(std::string(d) + "/Eigen/Dense")) return d;
+    throw std::runtime_error("Eigen 3 headers not found (pkg-config eigen3, /usr/include/eigen3)");
+}
+
+// The translation unit: the generated header, then extern "C" entry points over
+// double arrays.
+std::string wrapper_source(const std::string& header, const std::string& ns, const std::vector<std::string>& params) {
+    std::ostringstream s;
+    // The header becomes the main file: its include guard would only draw a warning.
+    std::string body = header;
+    if (const auto at = body.find("#pragma once\n"); at != std::string::npos) body.erase(at, 13);
+    s << body << "\n"
+      << "// ---- eomgen simulate: C entry points over double arrays (ABI " << kAbiVersion << ") ----\n"
+      << "namespace {\n"
+      << "namespace model = ::" << ns << ";\n"
+      << "model::Parameters parameters(const double* a) {\n"
+      << "    model::Parameters p;\n";
+    if (params.empty()) s << "    (void)a;\n";
+    for (size_t i = 0; i < params.size(); ++i) s << "    p." << params[i] << " = a[" << i << "];\n";
+    s << "    return p;\n"
+      << "}\n"
+      << "model::Vector vec(const double* a) { return Eigen::Map<const model::Vector>(a); }\n"
+      << "}  // namespace\n"
+      << "extern \"C\" {\n"
+      << "int eomgen_simulation_abi() { return " << kAbiVersion << "; }\n"
+      << "int eomgen_simulation_dof() { return model::dof; }\n"
+      << "int eomgen_simulation_parameter_count() { return " << params.size() << "; }\n"
+      << "void eomgen_simulation_inverse_dynamics(const double* q, const double* qd, const double* qdd,\n"
+      << "                                        const double* p, double* tau) {\n"
+      << "    Eigen::Map<model::Vector> out(tau);\n"
+      << "    out = model::inverse_dynamics(vec(q), vec(qd), vec(qdd), parameters(p));\n"
+      << "}\n"
+      << "void eomgen_simulation_forward_dynamics(const double* q, const double* qd, const double* tau,\n"
+      << "                                        const double* p, double* qdd) {\n"
+      << "    Eigen::Map<model::Vector> out(qdd);\n"
+      << "    out = model::forward_dynamics(vec(q), vec(qd), vec(tau), parameters(p));\n"
+      << "}\n"
+      << "double eomgen_simulation_kinetic_energy(const double* q, const double* qd, const double* p) {\n"
+      << "    return model::kinetic_energy(vec(q), vec(qd), parameters(p));\n"
+      << "}\n"
+      << "double eomgen_simulation_potential_energy(const double* q, const double* p) {\n"
+      << "    return model::potential_energy(vec(q), parameters(p));\n"
+      << "}\n"
+      << "}  // extern \"C\"\n";
+    return s.str();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.close();
+    if (!f) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
+std::string default_cache_dir() {
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/eomgen";
+    if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/eomgen";
+    return "/tmp/eomgen-cache-" + std::to_string(::getuid());
+}
+
+std::optional<std::string> find_compiler() {
+    std::string name = "c++";
+    if (const char* cxx = std::getenv("CXX"); cxx && *cxx) name = cxx;
+    if (name.find('/') != std::string::npos) return is_executable(name) ? std::optional<std::string>(name) : std::nullopt;
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "/usr/bin:/bin");
+    std::string d;
+    while (std::getline(dirs, d, ':'))
+        if (!d.empty() && is_executable(d + "/" + name)) return d + "/" + name;
+    return std::nullopt;
+}
+
+CompiledDynamics::~CompiledDynamics() {
+    if (handle_) ::dlclose(handle_);
+}
+
+std::string CompiledDynamics::description() const {
+    return "compiled " + info_.library + (info_.cache_hit ? " (cached)" : "");
+}
+
+std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& header, const std::string& header_namespace,
+                                                         int dof, const std::vector<std::string>& parameters,
+                                                         const std::string& cache_dir) {
+    const std::string source = wrapper_source(header, header_namespace, parameters);
+    const std::optional<std::string> compiler = find_compiler();
+    const std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-shared", "-fPIC"};
+    std::string key_text = source + "\n--eomgen " EOMGEN_VERSION "\n--abi " + std::to_string(kAbiVersion) + "\n";
+    for (const auto& f : flags) key_text += f + " ";
+    const std::string key = fnv1a_128(key_text);
+    make_directories(cache_dir);
+    const std::string library = cache_dir + "/" + key + ".so";
+
+    auto open = [&](bool hit) -> std::unique_ptr<CompiledDynamics> {
+        void* h = ::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!h) return nullptr;
+        std::unique_ptr<CompiledDynamics> c(new CompiledDynamics);
+        c->handle_ = h;
+        auto sym = [&](const char* name) { return ::dlsym(h, name); };
+        auto abi = reinterpret_cast<int (*)()>(sym("eomgen_simulation_abi"));
+        auto n = reinterpret_cast<int (*)()>(sym("eomgen_simulation_dof"));
+        auto np = reinterpret_cast<int (*)()>(sym("eomgen_simulation_parameter_count"));
+        c->id_ = reinterpret_cast<CompiledDynamics::Id>(sym("eomgen_simulation_inverse_dynamics"));
+        c->fd_ = reinterpret_cast<CompiledDynamics::Id>(sym("eomgen_simulation_forward_dynamics"));
+        c->T_ = reinterpret_cast<CompiledDynamics::Energy2>(sym("eomgen_simulation_kinetic_energy"));
+        c->V_ = reinterpret_cast<CompiledDynamics::Energy1>(sym("eomgen_simulation_potential_energy"));
+        if (!abi || !n || !np || !c->id_ || !c->fd_ || !c->T_ || !c->V_ || abi() != kAbiVersion || n() != dof ||
+            np() != static_cast<int>(parameters.size()))
+            return nullptr;  // the destructor closes the handle
+        c->dof_ = dof;
+        c->np_ = np();
+        c->info_.library = library;
+        c->info_.cache_hit = hit;
+        return c;
+    };
+
+    if (is_file(library))
+        if (auto c = open(true)) return c;
+    if (!compiler) throw std::runtime_error("no C++ compiler found ($CXX or c++ on PATH)");
+
+    // Build in a private directory, then rename into place.
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string dir_template = cache_dir + "/build-" + key + "-XXXXXX";
+    if (!::mkdtemp(dir_template.data()))
+        throw std::runtime_error(cache_dir + ": cannot create a build directory: " + std::strerror(errno));
+    const std::string dir = dir_template;
+    const std::string src = dir + "/dynamics.cpp", out = dir + "/dynamics.so", log = dir + "/compile.log";
+    write_file(src, source);
+    std::vector<std::string> argv = {*compiler};
+    argv.insert(argv.end(), flags.begin(), flags.end());
+    argv.insert(argv.end(), {"-I" + eigen_include_dir(), src, "-o", out});
+    const int status = run_program(argv, log);
+    if (status != 0) {
+        // Keep the failed build for inspection, next to the cache.
+        const std::string kept = cache_dir + "/failed-" + key + ".log";
+        std::rename(log.c_str(), kept.c_str());
+        std::rename(src.c_str(), (cache_dir + "/failed-" + key + ".cpp").c_str());
+        remove_dir_files(dir, {"dynamics.so"});
+        throw std::runtime_error(*compiler + " failed (exit status " + std::to_string(status) + "), see " + kept);
+    }
+    if (std::rename(out.c_str(), library.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        remove_dir_files(dir, {"dynamics.cpp", "dynamics.so", "compile.log"});
+        throw std::runtime_error(library + ": cannot install: " + why);
+    }
+    remove_dir_files(dir, {"dynamics.cpp", "compile.log"});
+    auto c = open(false);
+    if (!c) {
+        const char* why = ::dlerror();
+        throw std::runtime_error(library + ": cannot load: " + (why ? why : "not a library of this model"));
+    }
+    c->info_.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return c;
+}
+
+}  // namespace eomgen

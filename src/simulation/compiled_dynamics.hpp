@@ -1,0 +1,79 @@
+// NumericDynamics from compiled code generated for the model.
+//
+// The header of contract §5 (emit_cpp) is wrapped in a small translation unit of
+// extern "C" functions over double arrays (the parameters as an array in model
+// order, copied into the generated Parameters struct), compiled with the system
+// compiler (`$CXX` or `c++`, -O2 -shared -fPIC, Eigen from pkg-config eigen3) into
+// a shared library and loaded with dlopen. Libraries are cached: the file name is
+// the FNV-1a 128-bit hash of the generated header, the wrapper, the compile command
+// and the eomgen version, so a changed model, a changed generator or a new
+// eomgen release never reuses a stale library. A library is built in a private
+// directory and renamed into place (atomic: concurrent runs never see half a file).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "simulation/numeric_dynamics.hpp"
+
+namespace eomgen {
+
+/// $XDG_CACHE_HOME/eomgen, else $HOME/.cache/eomgen.
+std::string default_cache_dir();
+
+/// The C++ compiler to use ($CXX when set, else c++ from PATH), or none.
+std::optional<std::string> find_compiler();
+
+struct CompiledDynamicsInfo {
+    std::string library;      // the shared library loaded
+    bool cache_hit = false;   // found in the cache (no compilation)
+    double compile_seconds = 0;
+};
+
+class CompiledDynamics;
+
+/// Loads (or builds into `cache_dir` and loads) the library for `header`, which
+/// must declare namespace `header_namespace` with the §5 functions; `parameters`
+/// names the Parameters members in model order. Throws std::runtime_error with
+/// the reason (no compiler, compiler errors with the log's path, dlopen failure).
+std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& header, const std::string& header_namespace,
+                                                         int dof, const std::vector<std::string>& parameters,
+                                                         const std::string& cache_dir);
+
+class CompiledDynamics : public NumericDynamics {
+public:
+    ~CompiledDynamics() override;
+    int dof() const override { return dof_; }
+    int parameter_count() const override { return np_; }
+    void inverse_dynamics(const double* q, const double* qd, const double* qdd, const double* p,
+                          double* tau) const override {
+        id_(q, qd, qdd, p, tau);
+    }
+    void forward_dynamics(const double* q, const double* qd, const double* tau, const double* p,
+                          double* qdd) const override {
+        fd_(q, qd, tau, p, qdd);
+    }
+    double kinetic_energy(const double* q, const double* qd, const double* p) const override { return T_(q, qd, p); }
+    double potential_energy(const double* q, const double* p) const override { return V_(q, p); }
+    std::string description() const override;
+    const CompiledDynamicsInfo& info() const { return info_; }
+
+private:
+    friend std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string&, const std::string&, int,
+                                                                    const std::vector<std::string>&,
+                                                                    const std::string&);
+    CompiledDynamics() = default;
+    using Id = void (*)(const double*, const double*, const double*, const double*, double*);
+    using Energy2 = double (*)(const double*, const double*, const double*);
+    using Energy1 = double (*)(const double*, const double*);
+    void* handle_ = nullptr;
+    int dof_ = 0, np_ = 0;
+    Id id_ = nullptr, fd_ = nullptr;
+    Energy2 T_ = nullptr;
+    Energy1 V_ = nullptr;
+    CompiledDynamicsInfo info_;
+};
+
+}  // namespace eomgen

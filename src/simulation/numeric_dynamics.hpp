@@ -1,0 +1,31 @@
+// The numeric dynamics the simulator runs on, whatever evaluates them: compiled
+// code generated for the model (compiled_dynamics.hpp) or, without a compiler, the
+// Evaluator tape (tape_dynamics.hpp).
+//
+// Every call takes the parameter values explicitly (model parameter order), so one
+// instance serves both the model the controller believes in and the mismatched
+// plant that is simulated. Arrays hold dof() doubles (q, qd, qdd, tau).
+#pragma once
+
+#include <string>
+
+namespace eomgen {
+
+class NumericDynamics {
+public:
+    virtual ~NumericDynamics() = default;
+    virtual int dof() const = 0;
+    virtual int parameter_count() const = 0;
+    /// tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
+    virtual void inverse_dynamics(const double* q, const double* qd, const double* qdd, const double* p,
+                                  double* tau) const = 0;
+    /// qdd solving M(q) qdd = tau - H - G - D.
+    virtual void forward_dynamics(const double* q, const double* qd, const double* tau, const double* p,
+                                  double* qdd) const = 0;
+    virtual double kinetic_energy(const double* q, const double* qd, const double* p) const = 0;
+    virtual double potential_energy(const double* q, const double* p) const = 0;
+    /// How the functions are evaluated, for messages ("compiled ...", "tape ...").
+    virtual std::string description() const = 0;
+};
+
+}  // namespace eomgen

@@ -1,0 +1,23 @@
+// Running a helper program (the C++ compiler, gnuplot) without a shell: no quoting
+// pitfalls with paths, and the program's output captured in a log file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace eomgen {
+
+/// Runs argv[0] (looked up in PATH) with stdout and stderr sent to `log`; returns
+/// its exit status, or -1 when it could not be started or did not exit normally.
+int run_program(const std::vector<std::string>& argv, const std::string& log);
+
+/// The first `max_bytes` of a file's contents ("" when unreadable).
+std::string read_file_text(const std::string& path, size_t max_bytes = static_cast<size_t>(-1));
+
+/// A fresh private directory under $TMPDIR (or /tmp); throws std::runtime_error.
+std::string make_private_temp_dir(const std::string& prefix);
+
+/// Removes `dir` and the files named in it (not recursive).
+void remove_dir_files(const std::string& dir, const std::vector<std::string>& files);
+
+}  // namespace eomgen

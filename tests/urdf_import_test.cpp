@@ -1,0 +1,158 @@
+// URDF import (src/model/urdf_import.cpp): the shipped arms in URDF and YAML give
+// the same joint-space dynamics, and both agree with KDL built straight from
+// urdfdom's parse (support/kdl_from_urdf); chain selection, rejected joint types,
+// rotated inertial frames and exact numbers.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dynamics/lagrange.hpp"
+#include "dynamics/newton_euler.hpp"
+#include "model/model_loader.hpp"
+#include "model/urdf_import.hpp"
+#include "support/dynamics_evaluator.hpp"
+#include "support/kdl_from_urdf.hpp"
+#include "support/test_paths.hpp"
+
+namespace {
+
+using namespace eomgen;
+using eomgen::test::close;
+using eomgen::test::DynamicsEvaluator;
+using Eigen::VectorXd;
+
+constexpr int kStates = 200;
+constexpr double kTol = 1e-9;
+
+std::string urdf_path(const std::string& f) { return test::source_dir() + "/tests/urdf/" + f; }
+
+// YAML vs URDF (Lagrange) vs KDL (from the URDF) on M, H, G at random states.
+void compare_arm(const std::string& stem, const std::string& yaml, int dof) {
+    SCOPED_TRACE(stem);
+    const std::string urdf = test::model_path(stem + ".urdf");
+    const Model mu = load_any_model(urdf);
+    ASSERT_EQ(mu.dof(), dof);
+    const Dynamics du = derive_lagrange(mu);
+    const DynamicsEvaluator eu(mu, du);
+    std::unique_ptr<DynamicsEvaluator> ey;
+    Model my;
+    Dynamics dy;
+    if (!yaml.empty()) {
+        my = load_any_model(test::model_path(yaml));
+        ASSERT_EQ(my.dof(), dof);
+        dy = derive_lagrange(my);
+        ey = std::make_unique<DynamicsEvaluator>(my, dy);
+    }
+    const test::KdlUrdfChain kdl(urdf, "base_link", "flange");
+    ASSERT_EQ(kdl.dof(), dof);
+    std::mt19937 rng(7);
+    for (int k = 0; k < kStates; ++k) {
+        const VectorXd q = test::random_vector(rng, dof, M_PI), qd = test::random_vector(rng, dof, 2),
+                       qdd = test::random_vector(rng, dof, 3);
+        const auto u = eu(q, qd, qdd);
+        ASSERT_TRUE(close(u.M, kdl.mass_matrix(q), kTol)) << "M, state " << k;
+        ASSERT_TRUE(close(u.H, kdl.coriolis(q, qd), kTol)) << "H, state " << k;
+        ASSERT_TRUE(close(u.G, kdl.gravity(q), kTol)) << "G, state " << k;
+        if (ey) {
+            const auto y = (*ey)(q, qd, qdd);
+            ASSERT_TRUE(close(u.M, y.M, kTol)) << "M urdf/yaml, state " << k;
+            ASSERT_TRUE(close(u.H, y.H, kTol)) << "H urdf/yaml, state " << k;
+            ASSERT_TRUE(close(u.G, y.G, kTol)) << "G urdf/yaml, state " << k;
+        }
+    }
+}
+
+TEST(urdf_import, Ur5UrdfYamlAndKdlAgree) { compare_arm("ur5", "ur5.yaml", 6); }
+TEST(urdf_import, PandaUrdfYamlAndKdlAgree) { compare_arm("panda", "panda.yaml", 7); }
+TEST(urdf_import, IiwaUrdfYamlAndKdlAgree) { compare_arm("kuka_iiwa7", "kuka_iiwa7.yaml", 7); }
+
+TEST(urdf_import, NewtonEulerOfUrdfAgreesWithKdl) {
+    const std::string urdf = test::model_path("panda.urdf");
+    const Model m = load_urdf(urdf);
+    const Dynamics d = derive_newton_euler(m);
+    const DynamicsEvaluator e(m, d);
+    const test::KdlUrdfChain kdl(urdf, "base_link", "flange");
+    std::mt19937 rng(3);
+    for (int k = 0; k < 50; ++k) {
+        const VectorXd q = test::random_vector(rng, 7, M_PI), qd = test::random_vector(rng, 7, 2),
+                       qdd = test::random_vector(rng, 7, 3);
+        ASSERT_TRUE(close(e(q, qd, qdd).tau, kdl.inverse_dynamics(q, qd, qdd), kTol)) << "state " << k;
+    }
+}
+
+TEST(urdf_import, RootAndTipSelectAChain) {
+    const std::string urdf = test::model_path("panda.urdf");
+    const Model m = load_any_model(urdf, UrdfOptions{"link2", "link5"});
+    ASSERT_EQ(m.dof(), 3);
+    EXPECT_EQ(m.coordinate(0).name, "joint3");
+    EXPECT_EQ(m.coordinate(2).name, "joint5");
+    EXPECT_EQ(m.links.size(), 3u);
+    EXPECT_EQ(m.links[0].parent, -1);
+    const Dynamics d = derive_lagrange(m);
+    const DynamicsEvaluator e(m, d);
+    const test::KdlUrdfChain kdl(urdf, "link2", "link5");
+    std::mt19937 rng(5);
+    for (int k = 0; k < 50; ++k) {
+        const VectorXd q = test::random_vector(rng, 3, M_PI), qd = test::random_vector(rng, 3, 2),
+                       qdd = test::random_vector(rng, 3, 3);
+        const auto v = e(q, qd, qdd);
+        ASSERT_TRUE(close(v.M, kdl.mass_matrix(q), kTol));
+        ASSERT_TRUE(close(v.tau, kdl.inverse_dynamics(q, qd, qdd), kTol));
+    }
+    // --root alone keeps the subtree, --tip alone the chain from the URDF's root.
+    EXPECT_EQ(load_urdf(urdf, UrdfOptions{"link4", ""}).dof(), 3);
+    EXPECT_EQ(load_urdf(urdf, UrdfOptions{"", "link3"}).dof(), 3);
+}
+
+void expect_error(const std::string& path, const UrdfOptions& o, int line, const std::string& substring) {
+    try {
+        load_any_model(path, o);
+        FAIL() << path << " accepted";
+    } catch (const ModelError& e) {
+        EXPECT_EQ(e.where().file, path);
+        if (line >= 0) EXPECT_EQ(e.where().line, line) << e.what();  // -1: some line
+        EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << e.what();
+    }
+}
+
+TEST(urdf_import, RejectsFloatingPlanarAndMimicJointsNamingThem) {
+    expect_error(urdf_path("floating_joint.urdf"), {}, 8, "joint 'free_flyer' is floating");
+    expect_error(urdf_path("planar_joint.urdf"), {}, 8, "joint 'table_slide' is planar");
+    expect_error(urdf_path("mimic_joint.urdf"), {}, 18, "joint 'finger_right_joint' mimics joint 'finger_left_joint'");
+    // Off the selected chain, the mimic joint is dropped with its link.
+    EXPECT_EQ(load_urdf(urdf_path("mimic_joint.urdf"), UrdfOptions{"palm", "finger_left"}).dof(), 1);
+}
+
+TEST(urdf_import, RejectsBadSelections) {
+    const std::string urdf = test::model_path("panda.urdf");
+    expect_error(urdf, UrdfOptions{"nowhere", ""}, 0, "--root: the URDF has no link 'nowhere'");
+    expect_error(urdf, UrdfOptions{"link5", "link2"}, -1, "is not below the root link 'link5'");
+    expect_error(test::model_path("ur5.yaml"), UrdfOptions{"", "link3"}, 0, "URDF model only");
+}
+
+TEST(urdf_import, RotatedInertialFrameEqualsPreRotatedTensor) {
+    const Model a = load_urdf(urdf_path("rotated_inertia.urdf"));
+    const Model b = load_urdf(urdf_path("rotated_inertia_prerotated.urdf"));
+    const Dynamics da = derive_lagrange(a), db = derive_lagrange(b);
+    const DynamicsEvaluator ea(a, da), eb(b, db);
+    std::mt19937 rng(11);
+    for (int k = 0; k < 50; ++k) {
+        const VectorXd q = test::random_vector(rng, 2, M_PI), qd = test::random_vector(rng, 2, 2),
+                       qdd = test::random_vector(rng, 2, 3);
+        ASSERT_TRUE(close(ea(q, qd, qdd).M, eb(q, qd, qdd).M, 1e-12));
+        ASSERT_TRUE(close(ea(q, qd, qdd).tau, eb(q, qd, qdd).tau, 1e-12));
+    }
+}
+
+TEST(urdf_import, KeepsDecimalsAndRightAnglesExact) {
+    const Model m = load_urdf(test::model_path("panda.urdf"));
+    EXPECT_TRUE(m.links[0].mass.is_equal(GiNaC::numeric(4970684, 1000000)));
+    EXPECT_TRUE(m.links[0].pre.p[2].is_equal(GiNaC::numeric(333, 1000)));
+    // joint2: rpy (-pi/2, 0, 0) becomes the exact rotation.
+    EXPECT_TRUE(m.links[1].pre.R[1][2].is_equal(1));
+    EXPECT_TRUE(m.links[1].pre.R[1][1].is_zero());
+    // The fixed flange is kept as a fixed-joint link.
+    EXPECT_EQ(m.links.back().joint.type, JointType::Fixed);
+}
+
+}  // namespace
