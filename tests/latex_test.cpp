@@ -92,6 +92,36 @@ TEST(LatexDocument, EveryShippedModelCompilesWithoutOverfullBoxes) {
     fs::remove_all(dir);
 }
 
+// With --method newton-euler the document shows lecture 2's per-link force and
+// moment balance and the elimination of the interaction forces, then M, H, G.
+TEST(LatexDocument, NewtonEulerDocumentShowsTheBalanceOfEachLink) {
+    require_tool("pdflatex");
+    const std::string dir = test::make_temp_dir("eomgen-latex-ne-test");
+    for (const std::string stem : {"two_link_general", "cart_spring_pendulum", "three_link_planar", "puma560"}) {
+        SCOPED_TRACE(stem);
+        const std::string tex = dir + "/" + stem + ".tex";
+        const auto derive = run_command(test::eomgen_binary() + " derive '" + test::model_path(stem + ".yaml") +
+                                        "' -q --method newton-euler --latex '" + tex + "'");
+        ASSERT_EQ(derive.status, 0) << derive.output;
+        const auto tex_run =
+            run_command("cd '" + dir + "' && pdflatex -interaction=nonstopmode -halt-on-error '" + stem + ".tex'");
+        const std::string log = read(dir + "/" + stem + ".log");
+        EXPECT_EQ(tex_run.status, 0) << log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
+        EXPECT_EQ(log.find("\n!"), std::string::npos) << "TeX error in " << stem;
+        EXPECT_EQ(log.find("Overfull \\hbox"), std::string::npos) << "overfull box in " << stem;
+        const std::string text = read(tex);
+        EXPECT_NE(text.find("force and moment balance"), std::string::npos);
+        if (stem != "puma560") {
+            EXPECT_NE(text.find("f_{0,1}"), std::string::npos);  // the base's force on link 1
+            EXPECT_NE(text.find("Projected on the joint axis"), std::string::npos);
+        } else {
+            EXPECT_NE(text.find("left out"), std::string::npos);
+        }
+        EXPECT_NE(text.find("Equations of motion"), std::string::npos);
+    }
+    fs::remove_all(dir);
+}
+
 TEST(LatexDocument, PdfRendersToANonBlankPage) {
     require_tool("pdflatex");
     require_tool("pdftoppm");

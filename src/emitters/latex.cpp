@@ -5,7 +5,10 @@
 #include <iomanip>
 #include <sstream>
 
+#include "dynamics/lagrange.hpp"
 #include "emitters/latex_notation.hpp"
+#include "kinematics/kinematics.hpp"
+#include "model/geometry.hpp"
 #include "emitters/notation.hpp"
 #include "emitters/templates.hpp"
 #include "simplification/cse.hpp"
@@ -308,6 +311,67 @@ void lagrange_section(Writer& w, bool steps) {
     }
 }
 
+// Lecture 2's derivation: the force and moment balance of each link, then the
+// elimination of the interaction forces from the tip inward (Newton–Euler).
+void newton_euler_section(Writer& w, bool steps) {
+    const Model& m = w.model_;
+    const Dynamics& d = w.d_;
+    auto& out = w.out;
+    out << "\\section{Newton--Euler: force and moment balance of each link}\n";
+    out << "For link $i$ with parent $p$ and children $c$, with every vector in base-frame components and "
+           "moments taken about the link frame origin $o_i$:\n"
+           "\\begin{align*}\n"
+           "f_{p,i} - \\sum_c f_{i,c} + m_i\\,g - m_i\\,\\dot v_{c_i} &= 0\\\\\n"
+           "n_{p,i} - \\sum_c \\left(n_{i,c} + r_{i,c}\\times f_{i,c}\\right) + r_{i,c_i}\\times m_i\\left(g - \\dot "
+           "v_{c_i}\\right) - I_i\\,\\dot\\omega_i - \\omega_i\\times I_i\\,\\omega_i &= 0\n"
+           "\\end{align*}\n"
+           "where $f_{p,i}$ and $n_{p,i}$ are the force and moment the parent exerts on link $i$, $r_{i,c} = o_c - "
+           "o_i$, $r_{i,c_i} = c_i - o_i$ and $I_i$ is the inertia about the centre of mass in base axes. "
+           "Solving from the tip inward eliminates the interaction forces: each $f_{p,i}$ and $n_{p,i}$ follows "
+           "from the children's, and the joint torque is the projection on the joint axis $z_i$, "
+           "$\\tau_i = z_i^{\\mathsf T} n_{p,i}$ (revolute) or $\\tau_i = z_i^{\\mathsf T} f_{p,i}$ (prismatic).\n\n";
+    if (!steps || d.reactions.size() != m.links.size()) {
+        out << "\\emph{The per-link quantities are left out for a model of this size; the results follow.}\n\n";
+        return;
+    }
+    const Kinematics kin = forward_kinematics(m);
+    const auto qd = m.qd();
+    auto canonical3 = [](const Vec3& v) { return ExVector{trig_canonical(v[0]), trig_canonical(v[1]), trig_canonical(v[2])}; };
+    const char* axis[3] = {"x", "y", "z"};
+    for (size_t i = 0; i < m.links.size(); ++i) {
+        const LinkKinematics& lk = kin.links[i];
+        Vec3 omega{0, 0, 0}, v{0, 0, 0};
+        for (int j = 0; j < m.dof(); ++j) {
+            omega = add(omega, scale(qd[j], lk.Jw[j]));
+            v = add(v, scale(qd[j], lk.Jv[j]));
+        }
+        Vec3 omega_dot, a;
+        for (int c = 0; c < 3; ++c) {
+            omega_dot[c] = time_derivative(m, omega[c]);
+            a[c] = time_derivative(m, v[c]);
+        }
+        const std::string k = std::to_string(i + 1);
+        const std::string parent = m.links[i].parent < 0 ? "0" : std::to_string(m.links[i].parent + 1);
+        out << "\\subsection*{Link " << k << ": " << tt(m.links[i].name) << "}\n";
+        auto named = [&](const std::string& base) {
+            return [base, &axis](int c) { return "(" + base + ")_{" + axis[c] + "}"; };
+        };
+        w.vector("\\omega_{" + k + "}", canonical3(omega), named("\\omega_{" + k + "}"));
+        w.vector("\\dot\\omega_{" + k + "}", canonical3(omega_dot), named("\\dot\\omega_{" + k + "}"));
+        w.vector("\\dot v_{c_{" + k + "}}", canonical3(a), named("\\dot v_{c_{" + k + "}}"));
+        const std::string f = "f_{" + parent + "," + k + "}", nn = "n_{" + parent + "," + k + "}";
+        w.vector(f, canonical3(d.reactions[i].force), named(f));
+        w.vector(nn, canonical3(d.reactions[i].moment), named(nn));
+        const int qi = m.coordinate_index(static_cast<int>(i));
+        if (qi >= 0) {
+            const bool revolute = m.links[i].joint.type == JointType::Revolute;
+            out << "Projected on the joint axis, $\\tau_{" << qi + 1 << "} = z_{" << k << "}^{\\mathsf T} "
+                << (revolute ? nn : f) << "$:\n";
+            w.equations({{"\\tau_{" + std::to_string(qi + 1) + "}", d.tau[qi]}});
+        }
+    }
+}
+
 void results_section(Writer& w) {
     const Model& m = w.model_;
     const Dynamics& d = w.d_;
@@ -454,8 +518,12 @@ std::string emit_latex(const Model& model, const Dynamics& d, const std::vector<
     Writer w(model, d);
     const bool steps = latex_shows_steps(model, d) && links.size() == model.links.size();
     model_section(w);
-    if (steps) links_section(w, links);
-    lagrange_section(w, steps);
+    if (d.method == "newton-euler") {
+        newton_euler_section(w, d.simplified && model.dof() <= kMaxStepsDof);
+    } else {
+        if (steps) links_section(w, links);
+        lagrange_section(w, steps);
+    }
     results_section(w);
     if (lin) linearize_section(w, *lin);
     std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
