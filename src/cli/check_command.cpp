@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "model/model_loader.hpp"
 #include "dynamics/lagrange.hpp"
 #include "emitters/notation.hpp"
 #include "model/expression.hpp"
@@ -159,7 +160,7 @@ Command add_check_command(CLI::App& app) {
     Command c;
     c.app = sub;
     c.run = [args]() -> int {
-        const Model model = load_model(args->model);
+        const Model model = load_any_model(args->model);
         const std::string text = read_text(args->expected);
         const Dynamics d = derive_lagrange(model);
         const std::vector<Entry> entries = ExpectedReader(model, d, args->expected).read(text);

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "model/model_loader.hpp"
 #include "cli/output_file.hpp"
 #include "emitters/cpp_emitter.hpp"
 #include "model/expression.hpp"
@@ -162,7 +163,7 @@ std::unique_ptr<NumericDynamics> make_dynamics(const SimulateArgs& args, const C
 }
 
 int run_simulate(const SimulateArgs& args) {
-    Model model = args.model.empty() ? builtin_model() : load_model(args.model);
+    Model model = args.model.empty() ? builtin_model() : load_any_model(args.model);
     if (args.damping_free)
         for (auto& l : model.links) l.joint.damping.reset();
     const int n = model.dof();

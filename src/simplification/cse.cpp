@@ -51,7 +51,7 @@ public:
                 if (!children.back().is_equal(e.op(i))) changed = true;
             }
             if (changed) {
-                rebuilt = replace_children(e, children);
+                rebuilt = with_operands(e, children);
             } else {
                 rebuilt = e;
             }
@@ -73,23 +73,6 @@ public:
     Program& program() { return program_; }
 
 private:
-    static ex replace_children(const ex& e, const GiNaC::exvector& children) {
-        if (GiNaC::is_a<GiNaC::add>(e)) {
-            ex r = 0;
-            for (const auto& c : children) r += c;
-            return r;
-        }
-        if (GiNaC::is_a<GiNaC::mul>(e)) {
-            ex r = 1;
-            for (const auto& c : children) r *= c;
-            return r;
-        }
-        if (GiNaC::is_a<GiNaC::power>(e)) return GiNaC::pow(children[0], children[1]);
-        ex copy = e;
-        for (size_t i = 0; i < children.size(); ++i) copy.let_op(i) = children[i];
-        return copy;
-    }
-
     std::string prefix_;
     std::map<ex, int, GiNaC::ex_is_less> uses_;
     std::unordered_map<const GiNaC::basic*, ex> seen_ptr_;
@@ -110,6 +93,15 @@ Program eliminate_common_subexpressions(const std::vector<ex>& outputs, const st
     // keep the program as built (simple and deterministic).
     p.outputs = std::move(outs);
     return p;
+}
+
+ex with_operands(const ex& e, const GiNaC::exvector& children) {
+    if (GiNaC::is_a<GiNaC::add>(e)) return GiNaC::add(children);
+    if (GiNaC::is_a<GiNaC::mul>(e)) return GiNaC::mul(children);
+    if (GiNaC::is_a<GiNaC::power>(e)) return GiNaC::pow(children[0], children[1]);
+    ex copy = e;
+    for (size_t i = 0; i < children.size(); ++i) copy.let_op(i) = children[i];
+    return copy;
 }
 
 OperationCount& OperationCount::operator+=(const OperationCount& o) {

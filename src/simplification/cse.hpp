@@ -38,6 +38,9 @@ struct OperationCount {
 OperationCount count_operations(const GiNaC::ex& e);
 OperationCount count_operations(const Program& p);
 
+/// `e` with its operands replaced by `children` (same count), re-evaluated.
+GiNaC::ex with_operands(const GiNaC::ex& e, const GiNaC::exvector& children);
+
 /// Substitutes the temporaries back (for small programs and for tests).
 std::vector<GiNaC::ex> inline_program(const Program& p);
 

@@ -24,23 +24,6 @@ bool has_symbol(const ex& e) {
     return false;
 }
 
-ex rebuild(const ex& e, const GiNaC::exvector& children) {
-    if (GiNaC::is_a<GiNaC::add>(e)) {
-        ex r = 0;
-        for (const auto& c : children) r += c;
-        return r;
-    }
-    if (GiNaC::is_a<GiNaC::mul>(e)) {
-        ex r = 1;
-        for (const auto& c : children) r *= c;
-        return r;
-    }
-    if (GiNaC::is_a<GiNaC::power>(e)) return GiNaC::pow(children[0], children[1]);
-    ex copy = e;
-    for (size_t i = 0; i < children.size(); ++i) copy.let_op(i) = children[i];
-    return copy;
-}
-
 // Folds symbol-free subexpressions to numbers and hoists the non-atomic bases of
 // integer powers into temporaries.
 class Lowerer {
@@ -64,8 +47,8 @@ public:
             !children[1].is_equal(-1))
             children[0] = builder_.define_atom(children[0]);
         // Each distinct call (sin, cos, sqrt, ...) is computed once.
-        if (GiNaC::is_a<GiNaC::function>(e)) return builder_.define_atom(rebuild(e, children));
-        return rebuild(e, children);
+        if (GiNaC::is_a<GiNaC::function>(e)) return builder_.define_atom(with_operands(e, children));
+        return with_operands(e, children);
     }
 
 private:

@@ -63,6 +63,12 @@ SimulationResult simulate(const SimulationSetup& s) {
         controller.torque(q_ref.data(), qd_ref.data(), qdd_ref.data(), q, qd, tau.data());
         for (size_t i = 0; i < un; ++i) tau[i] += noise[static_cast<size_t>(interval) * un + i];
         dyn.forward_dynamics(q, qd, tau.data(), s.plant_parameters.data(), qdd.data());
+        for (size_t i = 0; i < un; ++i)
+            if (!std::isfinite(qdd[i]))
+                throw std::runtime_error("forward dynamics failed at t = " + std::to_string(t) +
+                                         " s: the mass matrix is singular there (a massless link or point masses on "
+                                         "the axis leave a coordinate without inertia), so M qdd = tau - H - G - D "
+                                         "has no unique solution");
     };
     const OdeSystem system = [&](const State& x, State& dxdt, double t) {
         evaluate(x, t);
