@@ -1,6 +1,7 @@
 // Derivation time and result sizes (issue 2, issue 5): the planar n-link arm,
 // n = 2 ... 10, and PUMA 560 with every length and inertial parameter symbolic,
-// by Lagrange–Euler and by Newton–Euler. Counters: operation counts of M (lower
+// by Lagrange–Euler and by Newton–Euler (planar n <= 7 there: its simplified form
+// grows about fourfold per link, 21 s at n = 8). Counters: operation counts of M (lower
 // triangle) and τ after common-subexpression elimination.
 #include <benchmark/benchmark.h>
 
@@ -55,7 +56,7 @@ void BM_derive_planar_newton_euler(benchmark::State& state) {
     for (auto _ : state) d = eomgen::derive_newton_euler(m);
     report(state, m, d);
 }
-BENCHMARK(BM_derive_planar_newton_euler)->DenseRange(2, 10)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_derive_planar_newton_euler)->DenseRange(2, 7)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_derive_puma560_symbolic(benchmark::State& state) {
     const eomgen::Model m = eomgen::load_model(EOMGEN_MODELS "/puma560.yaml");
