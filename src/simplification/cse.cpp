@@ -186,7 +186,9 @@ std::vector<ex> inline_program(const Program& p) {
     GiNaC::exmap values;
     // no_pattern: the keys are symbols; pattern matching against every key at
     // every node makes substitution quadratic and very slow on large programs.
-    const auto opt = GiNaC::subs_options::no_pattern;
+    // Every key is a symbol: no pattern matching, and no scan of the map for
+    // product keys at every sum and product (GiNaC does that unless told).
+    const unsigned opt = GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product;
     for (size_t i = 0; i < p.temps.size(); ++i) values[p.temps[i]] = p.definitions[i].subs(values, opt);
     std::vector<ex> out;
     for (const auto& o : p.outputs) out.push_back(o.subs(values, opt));

@@ -49,7 +49,7 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
 std::vector<std::vector<ex>> differentiate_shared(const std::vector<ex>& outputs,
                                                   const std::vector<GiNaC::symbol>& variables) {
     const Program p = differentiate_program(eliminate_common_subexpressions(outputs, "__diff"), variables);
-    const auto no_pattern = GiNaC::subs_options::no_pattern;
+    const unsigned no_pattern = GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product;
     GiNaC::exmap value;
     for (size_t i = 0; i < p.temps.size(); ++i) value[p.temps[i]] = p.definitions[i].subs(value, no_pattern);
     std::vector<std::vector<ex>> result(variables.size());

@@ -69,11 +69,11 @@ Program specialise(const Program& p, const GiNaC::exmap& values) {
     GiNaC::exmap map = values;
     ProgramBuilder b("_s");
     for (size_t i = 0; i < p.temps.size(); ++i) {
-        const ex d = p.definitions[i].subs(map, GiNaC::subs_options::no_pattern);
+        const ex d = p.definitions[i].subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product);
         map[p.temps[i]] = b.define(d);
     }
     Program out = std::move(b.program());
-    for (const auto& o : p.outputs) out.outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern));
+    for (const auto& o : p.outputs) out.outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
     return out;
 }
 
@@ -83,11 +83,11 @@ Program prepare_for_code(const Program& p, const std::string& prefix) {
     Lowerer lowerer(b);
     GiNaC::exmap map;
     for (size_t i = 0; i < p.temps.size(); ++i) {
-        const ex d = lowerer.lower(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern));
+        const ex d = lowerer.lower(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
         map[p.temps[i]] = b.define(d);
     }
     std::vector<ex> outputs;
-    for (const auto& o : p.outputs) outputs.push_back(lowerer.lower(o.subs(map, GiNaC::subs_options::no_pattern)));
+    for (const auto& o : p.outputs) outputs.push_back(lowerer.lower(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product)));
     const Program& lowered = b.program();
 
     // 2. Liveness, backwards from the outputs.
@@ -132,9 +132,9 @@ Program prepare_for_code(const Program& p, const std::string& prefix) {
     for (size_t i = 0; i < sequence.size(); ++i) rename[lowered.temps[sequence[i]]] = GiNaC::symbol(prefix + std::to_string(i));
     for (size_t k : sequence) {
         out.temps.push_back(GiNaC::ex_to<GiNaC::symbol>(rename[lowered.temps[k]]));
-        out.definitions.push_back(lowered.definitions[k].subs(rename, GiNaC::subs_options::no_pattern));
+        out.definitions.push_back(lowered.definitions[k].subs(rename, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
     }
-    for (const auto& o : outputs) out.outputs.push_back(o.subs(rename, GiNaC::subs_options::no_pattern));
+    for (const auto& o : outputs) out.outputs.push_back(o.subs(rename, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
     return out;
 }
 
@@ -145,8 +145,8 @@ Program concatenate(const std::vector<Program>& programs, const std::string& pre
     for (const auto& p : programs) {
         GiNaC::exmap map;
         for (size_t i = 0; i < p.temps.size(); ++i)
-            map[p.temps[i]] = b.define(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern));
-        for (const auto& o : p.outputs) outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern));
+            map[p.temps[i]] = b.define(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
+        for (const auto& o : p.outputs) outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
     }
     out = std::move(b.program());
     out.outputs = std::move(outputs);
