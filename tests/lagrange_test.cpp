@@ -258,6 +258,21 @@ TEST(check_lagrange, random_chains_against_rne_and_kdl) {
     }
 }
 
+// The automatic choice: small random chains are brought to the canonical form
+// (floating-point placements included) or fall back to shared expressions.
+TEST(check_lagrange, random_chains_auto_simplified) {
+    int simplified = 0;
+    for (unsigned seed = 41; seed <= 60; ++seed) {
+        const int joints = 1 + static_cast<int>(seed % 4);
+        const std::string label = "random chain seed " + std::to_string(seed);
+        SCOPED_TRACE(label);
+        const Model m = parse_model(eomgen::test::random_chain_yaml(seed, joints), label);
+        simplified += derive_lagrange(m).simplified ? 1 : 0;
+        check_against_references(m, label, 200, SimplifyMode::Auto);
+    }
+    EXPECT_GT(simplified, 0);  // the canonical path is exercised
+}
+
 TEST(check_lagrange, random_trees_against_rne) {
     for (unsigned seed = 1; seed <= 5; ++seed) {
         const std::string label = "random tree seed " + std::to_string(seed);

@@ -231,9 +231,26 @@ numeric term_number(const ex& t) {
     return 1;
 }
 
+// Floating-point numbers whose imaginary part is round-off (left by the
+// exponentials of sin and cos) become real.
+struct RealPart : GiNaC::map_function {
+    ex operator()(const ex& e) override {
+        if (GiNaC::is_a<numeric>(e)) {
+            const numeric& n = GiNaC::ex_to<numeric>(e);
+            if (!n.is_real() && !n.real().is_rational() &&
+                abs(n.imag()).to_double() <= 1e-12 * std::max(1.0, abs(n.real()).to_double()))
+                return n.real();
+            return e;
+        }
+        return e.map(*this);
+    }
+};
+
 // Drops round-off (|number| < 1e-12) from an expanded polynomial with floats.
-ex drop_round_off(const ex& e) {
-    if (!has_float(e)) return e;
+ex drop_round_off(const ex& e0) {
+    if (!has_float(e0)) return e0;
+    RealPart real_part;
+    const ex e = real_part(e0);
     const ex x = e.expand();
     auto tiny = [](const ex& t) {
         const numeric n = term_number(t);

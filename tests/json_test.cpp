@@ -1,0 +1,216 @@
+// The JSON result (contract §3) read back as another program would: every
+// expression parsed from its string (GiNaC syntax), the "subexpressions"
+// substituted in order, the "parameters" as values, then evaluated at random
+// states and compared with the independent numeric Newton–Euler.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "model/model.hpp"
+#include "simplification/evaluator.hpp"
+#include "support/dynamics_evaluator.hpp"
+#include "support/numeric_model.hpp"
+#include "support/numeric_rne.hpp"
+#include "support/random_chain.hpp"
+#include "support/run_command.hpp"
+#include "support/test_paths.hpp"
+
+using namespace eomgen;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct JsonResult {
+    nlohmann::json j;
+    std::vector<GiNaC::symbol> q, qd, qdd;
+    GiNaC::exmap parameters;
+    std::unique_ptr<Evaluator> eval;  // outputs: M (n*n), H, G, D, tau, C (n*n), T, V
+    int n = 0;
+};
+
+// Parses the JSON as a consumer would: only the JSON text, no eomgen model.
+JsonResult read_result(const std::string& text) {
+    JsonResult r;
+    r.j = nlohmann::json::parse(text);
+    GiNaC::symtab table;
+    for (const auto& c : r.j.at("coordinates")) {
+        const std::string name = c.get<std::string>();
+        r.q.emplace_back(name);
+        r.qd.emplace_back(name + "_dot");
+        r.qdd.emplace_back(name + "_ddot");
+        table[name] = r.q.back();
+        table[name + "_dot"] = r.qd.back();
+        table[name + "_ddot"] = r.qdd.back();
+    }
+    r.n = static_cast<int>(r.q.size());
+    for (const auto& [name, value] : r.j.at("parameters").items()) {
+        EXPECT_FALSE(table.count(name)) << "parameter " << name << " clashes with a coordinate name";
+        GiNaC::symbol s(name);
+        table[name] = s;
+        if (!value.is_null()) r.parameters[s] = GiNaC::numeric(value.get<double>());
+    }
+    table["pi"] = GiNaC::Pi;
+    table["Pi"] = GiNaC::Pi;
+    GiNaC::parser reader(table, true);
+    auto parse = [&](const std::string& s) { return reader(s); };
+    GiNaC::exmap values;  // subexpression -> its expression
+    const unsigned opt = GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product;
+    if (r.j.contains("subexpressions")) {
+        for (const auto& pair : r.j.at("subexpressions")) {
+            const std::string name = pair.at(0).get<std::string>();
+            EXPECT_FALSE(table.count(name)) << "subexpression " << name << " clashes with another name";
+            GiNaC::symbol s(name);
+            const GiNaC::ex e = parse(pair.at(1).get<std::string>()).subs(values, opt);
+            table[name] = s;
+            reader.get_syms()[name] = s;
+            values[s] = e;
+        }
+    }
+    auto full = [&](const nlohmann::json& s) { return parse(s.get<std::string>()).subs(values, opt); };
+    std::vector<GiNaC::ex> outs;
+    for (const auto& row : r.j.at("M"))
+        for (const auto& e : row) outs.push_back(full(e));
+    for (const char* key : {"H", "G", "D", "tau"})
+        for (const auto& e : r.j.at(key)) outs.push_back(full(e));
+    for (const auto& row : r.j.at("C"))
+        for (const auto& e : row) outs.push_back(full(e));
+    outs.push_back(full(r.j.at("T")));
+    outs.push_back(full(r.j.at("V")));
+    std::vector<GiNaC::symbol> inputs = r.q;
+    inputs.insert(inputs.end(), r.qd.begin(), r.qd.end());
+    inputs.insert(inputs.end(), r.qdd.begin(), r.qdd.end());
+    r.eval = std::make_unique<Evaluator>(outs, inputs, r.parameters);
+    return r;
+}
+
+void check_against_rne(const std::string& model_file, const std::string& extra_options, int states) {
+    const std::string out = test::make_temp_dir("eomgen-json-test") + "/result.json";
+    const auto run = test::run_command(test::eomgen_binary() + " derive '" + model_file + "' -q --json '" + out + "' " +
+                                       extra_options);
+    ASSERT_EQ(run.status, 0) << run.output;
+    const JsonResult r = read_result(read(out));
+    const Model m = load_model(model_file);
+    ASSERT_EQ(r.n, m.dof());
+    const test::NumericModel nm(m);
+    const int n = r.n;
+    std::mt19937 rng(4321);
+    for (int s = 0; s < states; ++s) {
+        const Eigen::VectorXd q = test::random_vector(rng, n, 3.0), qd = test::random_vector(rng, n, 2.0),
+                              qdd = test::random_vector(rng, n, 2.0);
+        std::vector<double> in(3 * n);
+        for (int i = 0; i < n; ++i) {
+            in[i] = q[i];
+            in[n + i] = qd[i];
+            in[2 * n + i] = qdd[i];
+        }
+        const std::vector<double> v = (*r.eval)(in);
+        Eigen::MatrixXd M(n, n), C(n, n);
+        Eigen::VectorXd H(n), G(n), D(n), tau(n);
+        size_t k = 0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) M(i, j) = v[k++];
+        for (auto* x : {&H, &G, &D, &tau})
+            for (int i = 0; i < n; ++i) (*x)[i] = v[k++];
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) C(i, j) = v[k++];
+        const double T = v[k++], V = v[k++];
+        const Eigen::MatrixXd M_ref = test::mass_matrix(nm, q);
+        const Eigen::VectorXd H_ref = test::bias(nm, q, qd);
+        const Eigen::VectorXd G_ref = test::gravity(nm, q) + test::spring_forces(nm, q);
+        ASSERT_TRUE(test::close(M, M_ref, 1e-9)) << model_file << " M at state " << s;
+        ASSERT_TRUE(test::close(H, H_ref, 1e-9)) << model_file << " H at state " << s;
+        ASSERT_TRUE(test::close(G, G_ref, 1e-9)) << model_file << " G at state " << s;
+        ASSERT_TRUE(test::close(C * qd, H_ref, 1e-9)) << model_file << " C qd at state " << s;
+        ASSERT_TRUE(test::close(tau, (M_ref * qdd + H_ref + G_ref + D).eval(), 1e-9)) << model_file << " tau";
+        Eigen::MatrixXd a(1, 1), b(1, 1);
+        a(0, 0) = T;
+        b(0, 0) = test::kinetic_energy(nm, q, qd);
+        ASSERT_TRUE(test::close(a, b, 1e-9)) << model_file << " T at state " << s;
+        a(0, 0) = V - test::potential_energy(nm, Eigen::VectorXd::Zero(n));
+        b(0, 0) = test::potential_energy(nm, q) - test::potential_energy(nm, Eigen::VectorXd::Zero(n));
+        ASSERT_TRUE(test::close(a, b, 1e-9)) << model_file << " V at state " << s;
+    }
+    fs::remove_all(fs::path(out).parent_path());
+}
+
+std::vector<std::string> shipped_yaml_models() {
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(test::source_dir() + "/models")) {
+        const std::string p = e.path().string();
+        if (e.path().extension() == ".yaml" && p.find(".expected.") == std::string::npos) files.push_back(p);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+}  // namespace
+
+TEST(check_json, shipped_models_read_back_agree_with_rne) {
+    for (const auto& f : shipped_yaml_models()) {
+        SCOPED_TRACE(f);
+        check_against_rne(f, "", 100);
+    }
+}
+
+TEST(check_json, newton_euler_json_agrees_and_lists_reactions) {
+    for (const std::string f : {"two_link_general.yaml", "puma560.yaml"}) {
+        SCOPED_TRACE(f);
+        check_against_rne(test::model_path(f), "--method newton-euler", 50);
+        const std::string out = test::make_temp_dir("eomgen-json-ne") + "/r.json";
+        ASSERT_EQ(test::run_command(test::eomgen_binary() + " derive '" + test::model_path(f) +
+                                    "' -q --method newton-euler --json '" + out + "'")
+                      .status,
+                  0);
+        const auto j = nlohmann::json::parse(read(out));
+        const Model m = load_model(test::model_path(f));
+        ASSERT_TRUE(j.contains("reactions"));
+        EXPECT_EQ(j.at("reactions").size(), m.links.size());
+        for (const auto& r : j.at("reactions")) {
+            EXPECT_EQ(r.at("force").size(), 3u);
+            EXPECT_EQ(r.at("moment").size(), 3u);
+        }
+        fs::remove_all(fs::path(out).parent_path());
+    }
+}
+
+TEST(check_json, random_chains_read_back_agree_with_rne) {
+    const std::string dir = test::make_temp_dir("eomgen-json-chains");
+    for (unsigned seed = 31; seed <= 36; ++seed) {
+        const std::string file = dir + "/chain" + std::to_string(seed) + ".yaml";
+        std::ofstream(file) << test::random_chain_yaml(seed, 2 + static_cast<int>(seed % 5));
+        SCOPED_TRACE(file);
+        check_against_rne(file, "", 100);
+    }
+    fs::remove_all(dir);
+}
+
+// Same input, same bytes.
+TEST(exam_json, deterministic_output) {
+    const std::string dir = test::make_temp_dir("eomgen-json-determinism");
+    for (const std::string f : {"puma560.yaml", "two_link_planar.yaml"}) {
+        std::string first;
+        for (int k = 0; k < 2; ++k) {
+            const std::string out = dir + "/" + std::to_string(k) + ".json";
+            ASSERT_EQ(test::run_command(test::eomgen_binary() + " derive '" + test::model_path(f) + "' -q --json '" +
+                                        out + "'")
+                          .status,
+                      0);
+            if (k == 0)
+                first = read(out);
+            else
+                EXPECT_EQ(read(out), first) << f;
+        }
+    }
+    fs::remove_all(dir);
+}
