@@ -16,13 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::string emit(const std::string& options) {
     const auto r = test::run_command(test::eomgen_binary() + " derive -q --cpp - " + options, false);
     EXPECT_EQ(r.status, 0) << r.output;
@@ -102,6 +95,6 @@ TEST(exam_cpp_emitter, bad_bake_name_is_rejected_and_nothing_written) {
     std::ofstream(out) << "keep";
     const auto r = test::run_command(test::eomgen_binary() + " derive -q --bake nonsense --cpp '" + out + "'");
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_EQ(read(out), "keep");
+    EXPECT_EQ(test::read_file(out), "keep");
     fs::remove_all(dir);
 }

@@ -24,13 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 struct JsonResult {
     nlohmann::json j;
     std::vector<GiNaC::symbol> q, qd, qdd;
@@ -99,7 +92,7 @@ void check_against_rne(const std::string& model_file, const std::string& extra_o
     const auto run = test::run_command(test::eomgen_binary() + " derive '" + model_file + "' -q --json '" + out + "' " +
                                        extra_options);
     ASSERT_EQ(run.status, 0) << run.output;
-    const JsonResult r = read_result(read(out));
+    const JsonResult r = read_result(test::read_file(out));
     const Model m = load_model(model_file);
     ASSERT_EQ(r.n, m.dof());
     const test::NumericModel nm(m);
@@ -172,7 +165,7 @@ TEST(check_json, newton_euler_json_agrees_and_lists_reactions) {
                                     "' -q --method newton-euler --json '" + out + "'")
                       .status,
                   0);
-        const auto j = nlohmann::json::parse(read(out));
+        const auto j = nlohmann::json::parse(test::read_file(out));
         const Model m = load_model(test::model_path(f));
         ASSERT_TRUE(j.contains("reactions"));
         EXPECT_EQ(j.at("reactions").size(), m.links.size());
@@ -207,9 +200,9 @@ TEST(exam_json, deterministic_output) {
                           .status,
                       0);
             if (k == 0)
-                first = read(out);
+                first = test::read_file(out);
             else
-                EXPECT_EQ(read(out), first) << f;
+                EXPECT_EQ(test::read_file(out), first) << f;
         }
     }
     fs::remove_all(dir);

@@ -19,13 +19,6 @@ using eomgen::test::run_command;
 
 namespace {
 
-std::string read(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
 std::vector<fs::path> shipped_models() {
     std::vector<fs::path> out;
     for (const auto& e : fs::directory_iterator(test::source_dir() + "/models")) {
@@ -70,7 +63,7 @@ TEST(LatexDocument, EveryShippedModelCompilesWithoutOverfullBoxes) {
         ASSERT_EQ(derive.status, 0) << derive.output;
         const auto tex_run =
             run_command("cd '" + dir + "' && pdflatex -interaction=nonstopmode -halt-on-error '" + stem + ".tex'");
-        const std::string log = read(dir + "/" + stem + ".log");
+        const std::string log = test::read_file(dir + "/" + stem + ".log");
         EXPECT_EQ(tex_run.status, 0) << log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
         EXPECT_EQ(log.find("\n!"), std::string::npos) << "TeX error in " << stem;
         EXPECT_EQ(log.find("Overfull \\hbox"), std::string::npos) << "overfull box in " << stem << ":\n"
@@ -78,7 +71,7 @@ TEST(LatexDocument, EveryShippedModelCompilesWithoutOverfullBoxes) {
                                                                                      ? 0
                                                                                      : log.find("Overfull"),
                                                                                  400);
-        const std::string text = read(tex);
+        const std::string text = test::read_file(tex);
         if (stem == "two_link_planar" || stem == "cart_spring_pendulum") {
             // The step-by-step sections of a small model.
             EXPECT_NE(text.find("Kinetic and potential energy of each link"), std::string::npos);
@@ -105,11 +98,11 @@ TEST(LatexDocument, NewtonEulerDocumentShowsTheBalanceOfEachLink) {
         ASSERT_EQ(derive.status, 0) << derive.output;
         const auto tex_run =
             run_command("cd '" + dir + "' && pdflatex -interaction=nonstopmode -halt-on-error '" + stem + ".tex'");
-        const std::string log = read(dir + "/" + stem + ".log");
+        const std::string log = test::read_file(dir + "/" + stem + ".log");
         EXPECT_EQ(tex_run.status, 0) << log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
         EXPECT_EQ(log.find("\n!"), std::string::npos) << "TeX error in " << stem;
         EXPECT_EQ(log.find("Overfull \\hbox"), std::string::npos) << "overfull box in " << stem;
-        const std::string text = read(tex);
+        const std::string text = test::read_file(tex);
         EXPECT_NE(text.find("force and moment balance"), std::string::npos);
         if (stem != "puma560") {
             EXPECT_NE(text.find("f_{0,1}"), std::string::npos);  // the base's force on link 1
@@ -130,11 +123,11 @@ TEST(LatexDocument, PdfRendersToANonBlankPage) {
     const auto derive = run_command(test::eomgen_binary() + " derive '" + test::model_path("two_link_planar.yaml") +
                                     "' -q --pdf '" + pdf + "'");
     ASSERT_EQ(derive.status, 0) << derive.output;
-    ASSERT_EQ(read(pdf).rfind("%PDF", 0), 0u);
+    ASSERT_EQ(test::read_file(pdf).rfind("%PDF", 0), 0u);
     ASSERT_EQ(run_command("pdftoppm -r 50 -gray -f 2 -l 2 '" + pdf + "' '" + dir + "/page'").status, 0);
     std::string pgm;
     for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().extension() == ".pgm") pgm = read(e.path());
+        if (e.path().extension() == ".pgm") pgm = test::read_file(e.path());
     ASSERT_FALSE(pgm.empty()) << "pdftoppm wrote no page";
     // Binary PGM: "P5 <width> <height> <maxval>" then one byte per pixel.
     std::istringstream header(pgm);

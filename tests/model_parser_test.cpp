@@ -28,13 +28,6 @@ using eomgen::ModelError;
 
 namespace {
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::vector<std::string> files_in(const std::string& dir, const std::string& extension) {
     std::vector<std::string> files;
     if (fs::is_directory(dir))
@@ -86,7 +79,7 @@ class MalformedModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MalformedModel, IsRejectedWithLocationAndMessage) {
     const std::string path = GetParam();
-    const std::string text = read_text(path);
+    const std::string text = eomgen::test::read_file(path);
     const std::string first_line = text.substr(0, text.find('\n'));
     std::smatch expect;
     static const std::regex pattern(R"(^# expect: (\d+):(\d+): (.+)$)");
@@ -150,7 +143,7 @@ TEST_P(ExampleModel, Parses) {
     // Every parameter has a default, so that numbers can be computed from every model.
     for (const auto& p : m.parameters) EXPECT_TRUE(p.value.has_value()) << path << ": " << p.name;
     // The file documents itself: its first line is a comment.
-    EXPECT_EQ(read_text(path).rfind("# ", 0), 0u) << path << " has no header comment";
+    EXPECT_EQ(eomgen::test::read_file(path).rfind("# ", 0), 0u) << path << " has no header comment";
 }
 
 INSTANTIATE_TEST_SUITE_P(model_parser, ExampleModel, ::testing::ValuesIn(files_in(models_dir(), ".yaml")),
@@ -163,7 +156,7 @@ TEST(model_parser_models, AllExpectedFilesExist) {
 }
 
 TEST(model_parser_models, BuiltinEqualsTwoLinkPlanarFile) {
-    EXPECT_EQ(eomgen::builtin_model_yaml(), read_text(eomgen::test::model_path("two_link_planar.yaml")));
+    EXPECT_EQ(eomgen::builtin_model_yaml(), eomgen::test::read_file(eomgen::test::model_path("two_link_planar.yaml")));
     const Model m = eomgen::builtin_model();
     EXPECT_EQ(m.name, "two_link_planar");
     EXPECT_EQ(m.source, "<built-in>");
