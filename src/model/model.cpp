@@ -44,6 +44,16 @@ std::vector<GiNaC::symbol> Model::qdd() const {
     return v;
 }
 
+Parameter standard_gravity_parameter(const std::string& doc) {
+    Parameter g;
+    g.name = "g";
+    g.symbol = GiNaC::symbol("g");
+    g.value = 9.81;
+    g.exact_value = GiNaC::numeric(981, 100);
+    g.doc = doc;
+    return g;
+}
+
 GiNaC::symtab Model::symbols() const {
     GiNaC::symtab t;
     for (const auto& p : parameters) t[p.name] = p.symbol;

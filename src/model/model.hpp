@@ -138,6 +138,10 @@ struct Model {
     GiNaC::symtab symbols() const;
 };
 
+/// The parameter g = 9.81 (exactly 981/100) that a model without a gravity key (or a
+/// URDF, which has none) gets; `doc` says why it was added.
+Parameter standard_gravity_parameter(const std::string& doc);
+
 /// Reads and validates a model file (YAML, contract §1). Throws ModelError.
 Model load_model(const std::string& path);
 /// The same from text; `filename` is used in messages only.

@@ -454,12 +454,7 @@ Model parse_model(const std::string& text, const std::string& filename) {
         m.gravity = r.vector3(root["gravity"], parameter_table, "gravity");
     } else {
         if (!parameter_table.count("g")) {
-            Parameter p;
-            p.name = "g";
-            p.symbol = GiNaC::symbol("g");
-            p.value = 9.81;
-            p.exact_value = GiNaC::numeric(981, 100);
-            p.doc = "acceleration of gravity (added: the model names no gravity)";
+            const Parameter p = standard_gravity_parameter("acceleration of gravity (added: the model names no gravity)");
             parameter_table["g"] = p.symbol;
             m.parameters.push_back(p);
         }

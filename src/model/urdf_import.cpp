@@ -204,12 +204,7 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     m.name = identifier_from(urdf->getName());
     m.title = "URDF robot '" + urdf->getName() + "'";
     m.source = file;
-    Parameter g;
-    g.name = "g";
-    g.symbol = GiNaC::symbol("g");
-    g.value = 9.81;
-    g.exact_value = GiNaC::numeric(981, 100);
-    g.doc = "acceleration of gravity (a URDF names none)";
+    const Parameter g = standard_gravity_parameter("acceleration of gravity (a URDF names none)");
     m.parameters.push_back(g);
     m.gravity = Vec3{0, 0, -g.symbol};
 
