@@ -12,22 +12,13 @@ else()
   set(out "${WORK_DIR}")
 endif()
 file(MAKE_DIRECTORY "${out}")
-# GiNaC orders terms by address-based hashes, so parts of the output that are
-# printed in GiNaC's order (the JSON, and closed forms of the large Lagrange
-# results) vary with address-space randomisation; run eomgen without it.
-find_program(SETARCH setarch)
-set(launcher)
-if(SETARCH)
-  execute_process(COMMAND ${SETARCH} -R true RESULT_VARIABLE setarch_rc OUTPUT_QUIET ERROR_QUIET)
-  if(setarch_rc EQUAL 0)
-    set(launcher ${SETARCH} -R)
-  endif()
-endif()
+# Output is repeatable without help: eomgen re-executes itself once without
+# address-space randomisation (src/cli/deterministic_layout.hpp).
 set(stale)
 foreach(model ${models})
   get_filename_component(stem "${model}" NAME_WE)
   execute_process(
-    COMMAND ${launcher} "${EOMGEN}" derive "${model}" --cpp "${out}/${stem}.hpp" --json "${out}/${stem}.json" --quiet
+    COMMAND "${EOMGEN}" derive "${model}" --cpp "${out}/${stem}.hpp" --json "${out}/${stem}.json" --quiet
     RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "eomgen failed on ${model} (exit ${rc})")
