@@ -1,4 +1,7 @@
-# For each models/*.yaml: `eomgen derive MODEL --cpp NAME.hpp --json NAME.json`.
+# For each models/*.yaml: the header as eomgen_generate() makes it,
+# `eomgen derive MODEL --cpp NAME.hpp --quiet`, and the JSON by a run of its own,
+# `eomgen derive MODEL --json NAME.json --quiet` (each output is the same bytes
+# whatever else a run writes; tests/determinism_test.sh checks that).
 #   MODE=write: into SOURCE_DIR/generated (the regenerate target);
 #   MODE=check: into WORK_DIR, then compared byte for byte with SOURCE_DIR/generated
 #               (fails, naming the files, when they differ or are missing).
@@ -12,17 +15,15 @@ else()
   set(out "${WORK_DIR}")
 endif()
 file(MAKE_DIRECTORY "${out}")
-# Output is repeatable without help: eomgen re-executes itself once without
-# address-space randomisation (src/cli/deterministic_layout.hpp).
 set(stale)
 foreach(model ${models})
   get_filename_component(stem "${model}" NAME_WE)
-  execute_process(
-    COMMAND "${EOMGEN}" derive "${model}" --cpp "${out}/${stem}.hpp" --json "${out}/${stem}.json" --quiet
-    RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "eomgen failed on ${model} (exit ${rc})")
-  endif()
+  foreach(output "--cpp;${out}/${stem}.hpp" "--json;${out}/${stem}.json")
+    execute_process(COMMAND "${EOMGEN}" derive "${model}" ${output} --quiet RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "eomgen failed on ${model} (exit ${rc})")
+    endif()
+  endforeach()
   if(NOT MODE STREQUAL "write")
     foreach(ext hpp json)
       execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files

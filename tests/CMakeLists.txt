@@ -87,3 +87,17 @@ endforeach()
 add_test(NAME generated_files_up_to_date
   COMMAND ${CMAKE_COMMAND} -DEOMGEN=$<TARGET_FILE:eomgen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DMODE=check
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_check -P ${PROJECT_SOURCE_DIR}/cmake/check_generated.cmake)
+
+# Same input, same bytes: each output alone and in every combination and order,
+# with address randomisation on and off and with a preloaded library.
+set(determinism_models
+  ${PROJECT_SOURCE_DIR}/models/two_link_planar.yaml
+  ${PROJECT_SOURCE_DIR}/models/torso_two_arms.yaml
+  ${PROJECT_SOURCE_DIR}/models/puma560.yaml
+  ${PROJECT_SOURCE_DIR}/models/ur5.urdf
+  ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_chain_2_7.yaml
+  ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_symbolic_chain_3_6.yaml)
+add_test(NAME determinism
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:eomgen>
+          ${CMAKE_CURRENT_BINARY_DIR}/determinism ${determinism_models})
+set_tests_properties(determinism PROPERTIES TIMEOUT 900)

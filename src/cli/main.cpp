@@ -4,11 +4,12 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "cli/deterministic_layout.hpp"
 #include "model/model.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 int main(int argc, char** argv) {
-    eomgen::ensure_deterministic_layout(argv);
+    // Floating-point model data are carried at this precision (inexact_numbers.hpp).
+    GiNaC::Digits = eomgen::working_digits;
     CLI::App app{"eomgen " EOMGEN_VERSION
                  ": symbolic equations of motion (M, H, G, tau) of robot arms and mechanisms"};
     app.require_subcommand(1);

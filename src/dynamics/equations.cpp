@@ -2,10 +2,43 @@
 
 #include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
+#include "simplification/inexact_numbers.hpp"
 #include "simplification/program_derivative.hpp"
 #include "simplification/trig_canonical.hpp"
 
 namespace eomgen {
+
+void remove_rounding_noise(Dynamics& d) {
+    std::vector<GiNaC::ex*> fields;
+    auto matrix = [&](ExMatrix& m) {
+        for (auto& row : m)
+            for (auto& e : row) fields.push_back(&e);
+    };
+    auto vector = [&](ExVector& v) {
+        for (auto& e : v) fields.push_back(&e);
+    };
+    matrix(d.M);
+    matrix(d.C);
+    matrix(d.centripetal);
+    matrix(d.coriolis);
+    vector(d.H);
+    vector(d.G);
+    vector(d.D);
+    vector(d.tau);
+    fields.push_back(&d.T);
+    fields.push_back(&d.V);
+    for (auto& s : d.steps)
+        for (GiNaC::ex* e : {&s.dL_dqd, &s.ddt_dL_dqd, &s.dL_dq, &s.tau}) fields.push_back(e);
+    for (auto& r : d.reactions) {
+        for (auto& e : r.force) fields.push_back(&e);
+        for (auto& e : r.moment) fields.push_back(&e);
+    }
+    std::vector<GiNaC::ex> values;
+    values.reserve(fields.size());
+    for (const auto* f : fields) values.push_back(*f);
+    values = without_rounding_noise(values);
+    for (size_t i = 0; i < fields.size(); ++i) *fields[i] = values[i];
+}
 
 int coriolis_pair_index(int n, int j, int k) {
     // Pairs (0,1), (0,2), ..., (0,n-1), (1,2), ...

@@ -50,6 +50,11 @@ struct Dynamics {
     std::vector<std::pair<std::string, double>> timings;  // phase, seconds
 };
 
+/// Removes the rounding noise of floating-point model data from every result of d
+/// (inexact_numbers.hpp), in one walk over their shared graph. Both derivations end
+/// with it, so that what the emitters count and write is the same in every run.
+void remove_rounding_noise(Dynamics& d);
+
 /// The index of pair (j,k), j<k, in Dynamics::coriolis columns.
 int coriolis_pair_index(int n, int j, int k);
 

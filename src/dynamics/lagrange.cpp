@@ -177,6 +177,7 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
         d.T = T / 2;
     }
     d.timings.emplace_back("kinetic energy", seconds_since(t0));
+    remove_rounding_noise(d);
     d.timings.emplace_back("total", seconds_since(t_start));
     return d;
 }

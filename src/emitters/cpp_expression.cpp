@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "simplification/canonical_order.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
 
@@ -13,15 +14,7 @@ using GiNaC::ex;
 
 std::string cpp_double(double x) {
     if (!std::isfinite(x)) throw std::invalid_argument("cannot write a non-finite constant as C++");
-    if (x == 0) return "0.0";
-    char buf[64];
-    for (int digits = 15; digits <= 17; ++digits) {
-        std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-        if (std::strtod(buf, nullptr) == x) break;
-    }
-    std::string s = buf;
-    if (s.find_first_of(".e") == std::string::npos) s += ".0";
-    return s;
+    return shortest_double_text(x);
 }
 
 namespace {
@@ -70,35 +63,28 @@ private:
         level = 0;
         std::string s;
         for (const ex& term : order_.operands(e)) {
-            // A negative numeric coefficient is written as a subtraction.
-            ex coefficient = 1;
-            if (is_negative_number(term)) {
-                coefficient = term;
-            } else if (GiNaC::is_a<GiNaC::mul>(term)) {
-                for (size_t k = 0; k < term.nops(); ++k)
-                    if (GiNaC::is_a<GiNaC::numeric>(term.op(k))) coefficient = term.op(k);
-            }
-            if (is_negative_number(coefficient)) {
-                const ex positive = -term;
-                s += (s.empty() ? "-" : " - ") + at_least(positive, 1);
-            } else {
-                if (!s.empty()) s += " + ";
-                s += at_least(term, 1);
-            }
+            // A term with a negative coefficient is written as a subtraction.
+            const bool negative = order_.sign(term) < 0;
+            const std::string t = GiNaC::is_a<GiNaC::mul>(term) ? print_product(order_.product(term), true, level)
+                                  : negative                      ? at_least(-term, 1)
+                                                                  : at_least(term, 1);
+            if (negative)
+                s += (s.empty() ? "-" : " - ") + t;
+            else
+                s += (s.empty() ? "" : " + ") + t;
         }
+        level = 0;
         return s;
     }
 
-    std::string print_mul(const ex& e, int& level) {
+    std::string print_mul(const ex& e, int& level) { return print_product(order_.product(e), false, level); }
+
+    // A product as CanonicalOrder writes it; `magnitude`: without its sign.
+    std::string print_product(const CanonicalOrder::Product& p, bool magnitude_only, int& level) {
         level = 1;
-        ex coefficient = 1;
         std::string numerator, denominator;
         int num_factors = 0;
-        for (const ex& f : order_.operands(e)) {
-            if (GiNaC::is_a<GiNaC::numeric>(f)) {
-                coefficient *= f;
-                continue;
-            }
+        for (const ex& f : p.factors) {
             if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
                 GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_integer() &&
                 GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
@@ -110,8 +96,8 @@ private:
             numerator += at_least(f, 2);
         }
         std::string s;
-        const bool negative = is_negative_number(coefficient);
-        const ex magnitude = negative ? ex(-coefficient) : coefficient;
+        const bool negative = is_negative_number(p.coefficient);
+        const ex magnitude = negative ? ex(-p.coefficient) : ex(p.coefficient);
         if (!magnitude.is_equal(1) || numerator.empty()) {
             s = cpp_double(to_double(magnitude));
             if (!numerator.empty()) s += "*" + numerator;
@@ -119,7 +105,7 @@ private:
             s = numerator;
         }
         s += denominator;
-        if (negative) {
+        if (negative && !magnitude_only) {
             s = "-" + s;
             level = 0;
         }

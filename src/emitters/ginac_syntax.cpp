@@ -3,6 +3,8 @@
 #include <sstream>
 #include <vector>
 
+#include "simplification/inexact_numbers.hpp"
+
 namespace eomgen {
 
 using GiNaC::ex;
@@ -14,29 +16,13 @@ bool is_number(const ex& e) { return GiNaC::is_a<numeric>(e); }
 const numeric& number(const ex& e) { return GiNaC::ex_to<numeric>(e); }
 bool is_negative_real(const ex& e) { return is_number(e) && number(e).is_real() && number(e).is_negative(); }
 
+// GiNaC's text, except for floating-point numbers: the double they stand for
+// (inexact_numbers.hpp).
 std::string gin(const ex& e) {
+    if (is_number(e) && number(e).is_real() && is_inexact(number(e))) return shortest_double_text(number(e).to_double());
     std::ostringstream s;
     s << e;
     return s.str();
-}
-
-// A product's numeric coefficient (1 if none) and its other factors.
-void split_coefficient(const ex& e, numeric& c, std::vector<ex>& factors) {
-    c = 1;
-    factors.clear();
-    if (!GiNaC::is_a<GiNaC::mul>(e)) {
-        if (is_number(e))
-            c = number(e);
-        else
-            factors.push_back(e);
-        return;
-    }
-    for (size_t i = 0; i < e.nops(); ++i) {
-        if (is_number(e.op(i)))
-            c *= number(e.op(i));
-        else
-            factors.push_back(e.op(i));
-    }
 }
 
 }  // namespace
@@ -104,38 +90,34 @@ std::string GinacSyntax::print(const ex& e, int& level) {
 }
 
 std::string GinacSyntax::print_add(const ex& e, int& level) {
-    level = 0;
     std::string s;
     bool first = true;
     for (const ex& term : order_.operands(e)) {
-        numeric c;
-        std::vector<ex> factors;
-        split_coefficient(term, c, factors);
-        const bool negative = c.is_real() && c.is_negative();
-        const ex magnitude = negative ? ex(-term) : term;
-        const std::string t = at_least(magnitude, 1);
+        // A term with a negative coefficient is written as a subtraction.
+        const bool negative = order_.sign(term) < 0;
+        int l = 0;
+        const std::string t = GiNaC::is_a<GiNaC::mul>(term) ? print_product(order_.product(term), true, l)
+                                                            : at_least(negative ? ex(-term) : term, 1);
         if (negative)
             s += "-" + t;
         else
             s += (first ? "" : "+") + t;
         first = false;
     }
+    level = 0;
     return s;
 }
 
-std::string GinacSyntax::print_mul(const ex& e, int& level) {
-    numeric c;
-    std::vector<ex> factors;
-    split_coefficient(e, c, factors);
-    if (c.is_real() && c.is_negative()) {
-        level = 0;  // a leading minus: parenthesized inside products and powers
-        return "-" + at_least(-e, 1);
-    }
+std::string GinacSyntax::print_mul(const ex& e, int& level) { return print_product(order_.product(e), false, level); }
+
+std::string GinacSyntax::print_product(const CanonicalOrder::Product& p, bool magnitude_only, int& level) {
+    const numeric& signed_c = p.coefficient;
+    const bool negative = signed_c.is_real() && signed_c.is_negative();
+    const numeric c = negative ? numeric(-signed_c) : signed_c;
     level = 1;
     // Numerator factors, then the denominator (negative exponents) after one '/'.
     std::vector<ex> num, den;
-    for (const ex& f : order_.operands(e)) {
-        if (is_number(f)) continue;
+    for (const ex& f : p.factors) {
         if (GiNaC::is_a<GiNaC::power>(f) && is_negative_real(f.op(1)))
             den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
         else
@@ -143,8 +125,8 @@ std::string GinacSyntax::print_mul(const ex& e, int& level) {
     }
     std::string s;
     if (c.is_rational() && !c.is_integer()) {
-        const numeric p = c.numer(), q = c.denom();
-        if (!p.is_equal(1) || num.empty()) s = gin(p);
+        const numeric pn = c.numer(), q = c.denom();
+        if (!pn.is_equal(1) || num.empty()) s = gin(pn);
         den.insert(den.begin(), q);
     } else if (!c.is_equal(1) || num.empty()) {
         s = at_least(c, 2);
@@ -154,6 +136,10 @@ std::string GinacSyntax::print_mul(const ex& e, int& level) {
         std::string d;
         for (const ex& f : den) d += (d.empty() ? "" : "*") + at_least(f, 2);
         s += "/" + (den.size() > 1 ? "(" + d + ")" : d);
+    }
+    if (negative && !magnitude_only) {
+        level = 0;  // a leading minus: parenthesized inside products and powers
+        return "-" + s;
     }
     return s;
 }

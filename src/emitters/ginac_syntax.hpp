@@ -31,6 +31,7 @@ private:
     std::string at_least(const GiNaC::ex& e, int level);
     std::string print_add(const GiNaC::ex& e, int& level);
     std::string print_mul(const GiNaC::ex& e, int& level);
+    std::string print_product(const CanonicalOrder::Product& p, bool magnitude_only, int& level);
     CanonicalOrder& order_;
 };
 

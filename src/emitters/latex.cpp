@@ -465,7 +465,7 @@ void linearize_section(Writer& w, const Linearization& lin) {
     auto idx = [](int i) { return std::to_string(i + 1); };
     out << "\\section{Small oscillations}\n";
     out << "About the equilibrium $";
-    for (int i = 0; i < n; ++i) out << (i ? ",\\ " : "") << w.q(i) << " = " << w.ln_.ginac_latex(lin.point[i].second);
+    for (int i = 0; i < n; ++i) out << (i ? ",\\ " : "") << w.q(i) << " = " << w.ln_.expression_latex(lin.point[i].second);
     out << "$ (where $G(q_0) = 0$), with $\\dot q = 0$ and $q = q_0 + \\delta q$, the equations of motion become to "
            "first order (the velocity terms are quadratic and drop out; damping is left out)\n"
            "\\[ M_0\\,\\delta\\ddot q + K\\,\\delta q = 0,\\qquad M_0 = M(q_0),\\quad K = \\left.\\frac{\\partial G}{"
@@ -489,7 +489,7 @@ void linearize_section(Writer& w, const Linearization& lin) {
     } else if (lin.symbolic && !lin.omega2.empty()) {
         out << "\\begin{align*}\n";
         for (size_t k = 0; k < lin.omega2.size(); ++k)
-            out << "\\omega_{" << k + 1 << "}^2 &= " << w.ln_.ginac_latex(lin.omega2[k])
+            out << "\\omega_{" << k + 1 << "}^2 &= " << w.ln_.expression_latex(lin.omega2[k])
                 << (k + 1 < lin.omega2.size() ? " \\\\\n" : "\n");
         out << "\\end{align*}\n";
     } else if (!lin.symbolic) {

@@ -1,5 +1,8 @@
 #include "emitters/latex_notation.hpp"
 
+#include "emitters/latex_syntax.hpp"
+#include "simplification/inexact_numbers.hpp"
+
 #include <cctype>
 #include <set>
 #include <sstream>
@@ -117,6 +120,7 @@ std::string coefficient_latex(const numeric& a, bool body_empty) {
     // a > 0
     if (a.is_equal(1)) return body_empty ? "1" : "";
     std::ostringstream s;
+    if (is_inexact(a)) return shortest_double_text(a.to_double()) + (body_empty ? "" : " ");
     if (a.is_integer()) {
         s << a;
         return s.str() + (body_empty ? "" : " ");
@@ -165,21 +169,15 @@ std::string latex_escape_text(const std::string& text) {
     return out;
 }
 
-LatexNotation::LatexNotation(const Notation& notation) : notation_(notation) {
-    const Model& model = notation.model();
-    for (const auto& p : model.parameters) tex_symbols_[p.symbol] = GiNaC::symbol(p.name, latex_name(model, p.name));
-    for (const auto& group : {model.q(), model.qd(), model.qdd()})
-        for (const auto& s : group) tex_symbols_[s] = GiNaC::symbol(s.get_name(), latex_name(model, s.get_name()));
-}
+LatexNotation::LatexNotation(const Notation& notation) : notation_(notation) {}
 
 std::string LatexNotation::abbreviation_latex(const std::string& a) {
     return a.substr(0, 1) + "_{" + a.substr(1) + "}";
 }
 
-std::string LatexNotation::ginac_latex(const ex& e) const {
-    std::ostringstream s;
-    s << GiNaC::latex << e.subs(tex_symbols_);
-    return s.str();
+std::string LatexNotation::expression_latex(const ex& e) const {
+    const Model& model = notation_.model();
+    return LatexSyntax(order_, [&](const GiNaC::symbol& s) { return latex_name(model, s.get_name()); })(e);
 }
 
 std::string LatexNotation::factor_latex(const Factor& f, double& width) const {
@@ -192,12 +190,12 @@ std::string LatexNotation::factor_latex(const Factor& f, double& width) const {
             const bool is_sin = GiNaC::is_the_function<GiNaC::sin_SERIAL>(f.base);
             const ex arg = f.base.op(0);
             out = std::string(is_sin ? "\\sin" : "\\cos") +
-                  (GiNaC::is_a<GiNaC::symbol>(arg) ? " " + ginac_latex(arg) : "\\left(" + ginac_latex(arg) + "\\right)");
+                  (GiNaC::is_a<GiNaC::symbol>(arg) ? " " + expression_latex(arg) : "\\left(" + expression_latex(arg) + "\\right)");
         }
     } else if (GiNaC::is_a<GiNaC::symbol>(f.base)) {
         out = latex_name(notation_.model(), GiNaC::ex_to<GiNaC::symbol>(f.base).get_name());
     } else {
-        out = "\\left(" + ginac_latex(f.base) + "\\right)";
+        out = "\\left(" + expression_latex(f.base) + "\\right)";
     }
     if (f.power != 1) out += "^{" + std::to_string(f.power) + "}";
     width += latex_width(out) + 0.2;

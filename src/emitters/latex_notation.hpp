@@ -15,6 +15,7 @@
 
 #include "emitters/notation.hpp"
 #include "model/model.hpp"
+#include "simplification/canonical_order.hpp"
 
 namespace eomgen {
 
@@ -50,9 +51,9 @@ public:
     /// wider than that gets a row of its own); each row after the first starts with
     /// its sign.
     std::vector<std::string> rows(const GiNaC::ex& e, double row_width) const;
-    /// Any expression through GiNaC's LaTeX printer with the model's TeX names
+    /// Any expression as LaTeX with the model's TeX names, in structural order
     /// (for results that are not in the canonical form, e.g. a root formula).
-    std::string ginac_latex(const GiNaC::ex& e) const;
+    std::string expression_latex(const GiNaC::ex& e) const;
 
     const Notation& notation() const { return notation_; }
     /// TeX rendering of an abbreviation such as C12 -> C_{12}.
@@ -61,7 +62,7 @@ public:
 private:
     std::string factor_latex(const Factor& f, double& width) const;
     const Notation& notation_;
-    GiNaC::exmap tex_symbols_;  // model symbol -> same-named symbol carrying its TeX name
+    mutable CanonicalOrder order_;  // memoized keys of what expression_latex printed
 };
 
 }  // namespace eomgen

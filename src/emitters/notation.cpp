@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "simplification/inexact_numbers.hpp"
 #include "simplification/trig_canonical.hpp"
 
 namespace eomgen {
@@ -37,6 +38,7 @@ void collect_symbols(const ex& e, std::vector<ex>& out) {
 }  // namespace
 
 std::string rational_text(const numeric& n) {
+    if (n.is_real() && is_inexact(n)) return shortest_double_text(n.to_double());
     std::ostringstream s;
     s << n;
     return s.str();

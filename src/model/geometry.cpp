@@ -1,5 +1,7 @@
 #include "model/geometry.hpp"
 
+#include "simplification/inexact_numbers.hpp"
+
 namespace eomgen {
 
 using GiNaC::ex;
@@ -64,8 +66,8 @@ namespace {
 std::pair<ex, ex> cos_sin(const ex& a) {
     ex c = GiNaC::cos(a), s = GiNaC::sin(a);
     if (GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(a)) && (GiNaC::is_a<GiNaC::function>(c) || GiNaC::is_a<GiNaC::function>(s))) {
-        c = GiNaC::evalf(c);
-        s = GiNaC::evalf(s);
+        c = to_working_precision(c);
+        s = to_working_precision(s);
     }
     return {c, s};
 }

@@ -20,6 +20,7 @@
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
 #include "model/right_angles.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
 
@@ -379,7 +380,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
                 const bool small_integer = GiNaC::is_a<GiNaC::numeric>(n2) &&
                                            GiNaC::ex_to<GiNaC::numeric>(n2).is_integer() &&
                                            GiNaC::ex_to<GiNaC::numeric>(n2) <= 100;
-                if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::sqrt(n2)) && !small_integer) inv = GiNaC::evalf(inv);
+                if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::sqrt(n2)) && !small_integer) inv = to_working_precision(inv);
                 for (int k = 0; k < 3; ++k) axis[k] = axis[k] * inv;
             }
         }

@@ -17,6 +17,7 @@
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
 #include "model/physical_checks.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
 
@@ -99,7 +100,7 @@ Mat3 rotation_of(const urdf::Rotation& q) {
     bool all_exact = true;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
-            approx[r][c] = GiNaC::numeric(R[r][c]);
+            approx[r][c] = to_working_precision(GiNaC::numeric(R[r][c]));
             if (auto e = exact_entry(R[r][c]))
                 exact[r][c] = *e;
             else
@@ -137,7 +138,7 @@ Vec3 unit_axis(const Vec3& axis, const SourceLocation& where, const std::string&
     ex inv = 1 / GiNaC::sqrt(n2);
     const auto& n = GiNaC::ex_to<GiNaC::numeric>(n2);
     const bool small_integer = n.is_integer() && n <= 100;
-    if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::sqrt(n2)) && !small_integer) inv = GiNaC::evalf(inv);
+    if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::sqrt(n2)) && !small_integer) inv = to_working_precision(inv);
     return {axis[0] * inv, axis[1] * inv, axis[2] * inv};
 }
 

@@ -4,14 +4,17 @@
 #include <sstream>
 #include <string>
 
+#include "simplification/inexact_numbers.hpp"
+
 namespace eomgen {
 
 using GiNaC::ex;
+using GiNaC::numeric;
 
 namespace {
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-    // 64-bit FNV-1a style combination, then a final avalanche (splitmix64).
+    // Combination, then a final avalanche (splitmix64).
     h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
     h ^= h >> 30;
     h *= 0xbf58476d1ce4e5b9ULL;
@@ -20,7 +23,7 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
 }
 
 std::uint64_t text_hash(const std::string& s) {
-    std::uint64_t h = 1469598103934665603ULL;
+    std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
     for (unsigned char c : s) {
         h ^= c;
         h *= 1099511628211ULL;
@@ -28,12 +31,34 @@ std::uint64_t text_hash(const std::string& s) {
     return h;
 }
 
+// Exact numbers by their text; floating-point ones by the double they are written
+// as (their digits beyond it are rounding, which varies with the order of GiNaC's
+// arithmetic).
+std::uint64_t number_hash(const ex& e) {
+    if (GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_real() && is_inexact(GiNaC::ex_to<numeric>(e)))
+        return mix(9, text_hash(shortest_double_text(GiNaC::ex_to<numeric>(e).to_double())));
+    std::ostringstream s;
+    s << e;
+    return text_hash(s.str());
+}
+
+bool is_negative_real(const ex& e) {
+    return GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_real() && GiNaC::ex_to<numeric>(e).is_negative();
+}
+
+bool is_integer_power(const ex& e) {
+    return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1)) && GiNaC::ex_to<numeric>(e.op(1)).is_integer();
+}
+
 }  // namespace
 
-std::uint64_t CanonicalOrder::key(const ex& e) {
+std::uint64_t CanonicalOrder::full_key(const Entry& x) const { return mix(x.magnitude, x.sign > 0 ? 1 : 2); }
+
+const CanonicalOrder::Entry& CanonicalOrder::entry(const ex& e) {
     const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(e);
     auto it = memo_.find(node);
-    if (it != memo_.end()) return it->second.second;
+    if (it != memo_.end()) return it->second;
+    int sign = 1;
     std::uint64_t h = 0;
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
         auto d = definitions_ ? definitions_->find(e) : GiNaC::exmap::const_iterator();
@@ -41,34 +66,103 @@ std::uint64_t CanonicalOrder::key(const ex& e) {
             h = mix(1, key(d->second));
         else
             h = mix(2, text_hash(GiNaC::ex_to<GiNaC::symbol>(e).get_name()));
-    } else if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
-        std::ostringstream s;
-        s << e;
-        h = mix(3, text_hash(s.str()));
+    } else if (GiNaC::is_a<numeric>(e)) {
+        if (is_negative_real(e)) {
+            sign = -1;
+            h = mix(3, number_hash(-e));
+        } else {
+            h = mix(3, number_hash(e));
+        }
+    } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+        h = mix(3, number_hash(e));
+    } else if (GiNaC::is_a<GiNaC::add>(e)) {
+        // The first term (least key without sign) decides the sign of the sum.
+        std::vector<std::pair<std::uint64_t, int>> terms;
+        for (size_t i = 0; i < e.nops(); ++i) {
+            const Entry& t = entry(e.op(i));
+            terms.emplace_back(t.magnitude, t.sign);
+        }
+        std::sort(terms.begin(), terms.end());
+        sign = terms.front().second;
+        h = 4;
+        for (const auto& [m, s] : terms) h = mix(h, mix(m, s * sign > 0 ? 1 : 2));
+    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+        std::vector<std::uint64_t> factors;
+        for (size_t i = 0; i < e.nops(); ++i) {
+            const Entry& f = entry(e.op(i));
+            sign *= f.sign;
+            if (!e.op(i).is_equal(1) && !e.op(i).is_equal(-1)) factors.push_back(f.magnitude);
+        }
+        std::sort(factors.begin(), factors.end());
+        if (factors.size() == 1) {
+            h = factors.front();  // -x: the magnitude of x
+        } else {
+            h = 5;
+            for (auto k : factors) h = mix(h, k);
+        }
+    } else if (is_integer_power(e)) {
+        const Entry& b = entry(e.op(0));
+        const long n = GiNaC::ex_to<numeric>(e.op(1)).to_long();
+        sign = (n % 2 != 0) ? b.sign : 1;
+        h = mix(mix(6, b.magnitude), number_hash(e.op(1)));
     } else {
-        const bool commutative = GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e);
-        std::vector<std::uint64_t> ks;
-        for (size_t i = 0; i < e.nops(); ++i) ks.push_back(key(e.op(i)));
-        if (commutative) std::sort(ks.begin(), ks.end());
-        std::uint64_t tag = GiNaC::is_a<GiNaC::add>(e) ? 4 : GiNaC::is_a<GiNaC::mul>(e) ? 5 : GiNaC::is_a<GiNaC::power>(e) ? 6 : 7;
-        if (GiNaC::is_a<GiNaC::function>(e)) tag = mix(7, text_hash(GiNaC::ex_to<GiNaC::function>(e).get_name()));
+        // Other powers and functions: their operands with sign, in their order.
+        std::uint64_t tag = GiNaC::is_a<GiNaC::power>(e) ? 7 : 8;
+        if (GiNaC::is_a<GiNaC::function>(e)) tag = mix(8, text_hash(GiNaC::ex_to<GiNaC::function>(e).get_name()));
         h = tag;
-        for (auto k : ks) h = mix(h, k);
+        for (size_t i = 0; i < e.nops(); ++i) h = mix(h, key(e.op(i)));
     }
-    memo_.emplace(node, std::make_pair(e, h));
-    return h;
+    return memo_.emplace(node, Entry{e, sign, h}).first->second;
 }
+
+std::uint64_t CanonicalOrder::key(const ex& e) { return full_key(entry(e)); }
+
+int CanonicalOrder::sign(const ex& e) { return entry(e).sign; }
+
+std::uint64_t CanonicalOrder::magnitude(const ex& e) { return entry(e).magnitude; }
 
 std::vector<ex> CanonicalOrder::operands(const ex& e) {
     std::vector<ex> ops;
     for (size_t i = 0; i < e.nops(); ++i) ops.push_back(e.op(i));
     if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-        std::vector<std::pair<std::uint64_t, ex>> keyed;
-        for (const auto& o : ops) keyed.emplace_back(key(o), o);
+        std::vector<std::pair<std::pair<std::uint64_t, int>, ex>> keyed;
+        for (const auto& o : ops) {
+            const Entry& x = entry(o);
+            keyed.push_back({{x.magnitude, x.sign}, o});
+        }
         std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
         for (size_t i = 0; i < ops.size(); ++i) ops[i] = keyed[i].second;
     }
     return ops;
+}
+
+ex CanonicalOrder::normalized(const ex& factor) {
+    // Only sums (and integer powers of sums) change: a symbol, function or other
+    // power has sign +1.
+    if (sign(factor) > 0) return factor;
+    const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(factor);
+    auto it = negated_.find(node);
+    if (it != negated_.end()) return it->second.second;
+    ex n;
+    if (GiNaC::is_a<GiNaC::add>(factor))
+        n = -factor;  // a sum times -1 is the sum of the negated terms
+    else  // (sum)^n, n odd
+        n = GiNaC::pow(-factor.op(0), factor.op(1));
+    negated_.emplace(node, std::make_pair(factor, n));
+    return n;
+}
+
+CanonicalOrder::Product CanonicalOrder::product(const ex& e) {
+    Product p{numeric(1), {}};
+    for (const ex& f : operands(e)) {
+        if (GiNaC::is_a<numeric>(f)) {
+            p.coefficient *= GiNaC::ex_to<numeric>(f);
+            continue;
+        }
+        if (sign(f) < 0) p.coefficient = -p.coefficient;
+        p.factors.push_back(normalized(f));
+    }
+    return p;
 }
 
 }  // namespace eomgen

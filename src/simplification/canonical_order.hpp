@@ -1,11 +1,21 @@
-// An order of expressions that depends on their structure only.
+// An order of expressions, and a written form of products, that depend on the
+// expressions' structure only: symbols by name, numbers by value, sums and products
+// as multisets of their operands.
 //
-// GiNaC orders the operands of sums and products by hash values that involve
-// addresses (type_info pointers), so the order changes from run to run with
-// address-space randomisation. Generated code must be the same bytes for the same
-// input: the emitters visit and print operands in this order instead, keyed by a
-// hash of the structure (symbols by name, numbers by value, sums and products as
-// multisets of their operands).
+// GiNaC orders the operands of sums and products by hash values seeded with
+// addresses (type_info pointers, so address-space randomisation and preloaded
+// libraries change them) and with the serial numbers of symbols (so the order in
+// which earlier outputs created symbols changes them). Its order is not only a
+// matter of printing: when a sum is a factor of a product, GiNaC makes the sum's
+// first term (in its hash order) positive and moves the sign into the product's
+// coefficient, so the same value is stored as c*(x - y)*z in one run and as
+// -c*(y - x)*z in another.
+//
+// CanonicalOrder undoes both. Its key of an expression is the same for every such
+// variant; sums are ordered by the keys of their terms without sign, and a product
+// is written (product()) with each sum among its factors in sign-normal form: its
+// first term, in this order, positive. Every emitter visits and prints through it,
+// so the same input gives the same bytes whatever GiNaC's hash order was.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -23,14 +33,43 @@ public:
     /// does not depend on the temporaries' names); others by name.
     explicit CanonicalOrder(const GiNaC::exmap* definitions = nullptr) : definitions_(definitions) {}
 
+    /// The same for every sign variant of e (see above); different values have
+    /// different keys (up to 64-bit collisions).
     std::uint64_t key(const GiNaC::ex& e);
-    /// The operands of e: sorted by key for sums and products, as they are otherwise.
+    /// The key of e's sign-normal form: the same for e and -e.
+    std::uint64_t magnitude(const GiNaC::ex& e);
+
+    /// The operands of e: the terms of a sum and the factors of a product in the
+    /// order of their keys without sign; the operands of others as they are.
     std::vector<GiNaC::ex> operands(const GiNaC::ex& e);
 
+    /// +1 or -1: the sign s for which s*e is in sign-normal form. For a sum, the sign
+    /// of its first term; for a product, of its coefficient times the signs of its
+    /// sum factors; for x^n (n an integer), that of x to the n; otherwise +1.
+    int sign(const GiNaC::ex& e);
+
+    /// A product as it is written: its numeric coefficient (1 if none), with the
+    /// signs of its factors moved in, and its other factors in order, each sum among
+    /// them (also as the base of an integer power) in sign-normal form.
+    struct Product {
+        GiNaC::numeric coefficient;
+        std::vector<GiNaC::ex> factors;
+    };
+    Product product(const GiNaC::ex& mul);
+
 private:
+    struct Entry {
+        GiNaC::ex keep_alive;  // the node's address stays valid while it is a key
+        int sign;              // e = sign * N(e), N(e) the sign-normal form
+        std::uint64_t magnitude;  // key of N(e)
+    };
+    const Entry& entry(const GiNaC::ex& e);
+    std::uint64_t full_key(const Entry& x) const;
+    GiNaC::ex normalized(const GiNaC::ex& factor);
+
     const GiNaC::exmap* definitions_;
-    // Keyed by node; the ex is kept so that the node (and its address) stays alive.
-    std::unordered_map<const GiNaC::basic*, std::pair<GiNaC::ex, std::uint64_t>> memo_;
+    std::unordered_map<const GiNaC::basic*, Entry> memo_;
+    std::unordered_map<const GiNaC::basic*, std::pair<GiNaC::ex, GiNaC::ex>> negated_;  // node -> (node, -node)
 };
 
 }  // namespace eomgen

@@ -1,7 +1,10 @@
 #include "simplification/cse.hpp"
 
-#include <map>
+#include <cstdint>
 #include <unordered_map>
+
+#include "simplification/canonical_order.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
 
@@ -9,88 +12,103 @@ using GiNaC::ex;
 
 namespace {
 
-const GiNaC::basic* node(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
-
 bool is_leaf(const ex& e) {
     return GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e);
 }
 
-bool is_call(const ex& e) { return GiNaC::is_a<GiNaC::function>(e); }
-
+// Works on expressions as CanonicalOrder writes them: every expression is its sign
+// times its sign-normal form (its magnitude), and subexpressions are shared by
+// magnitude. So x*y in a - x*y and in b + x*y is one temporary, whichever sign
+// GiNaC gave the sums around it (GiNaC makes a sum inside a product start with a
+// positive term in its hash order, which varies from run to run); and which
+// subexpressions are shared, and in what order the temporaries are made, depends on
+// the structure only.
 class Eliminator {
 public:
     explicit Eliminator(std::string prefix) : prefix_(std::move(prefix)) {}
 
     void count(const ex& e) {
         if (is_leaf(e)) return;
-        if (seen_ptr_.count(node(e))) {
-            ++uses_[e];
-            return;
-        }
-        seen_ptr_.emplace(node(e), e);
-        auto it = uses_.find(e);
-        if (it != uses_.end()) {
-            ++it->second;
-            return;
-        }
-        uses_.emplace(e, 1);
-        for (size_t i = 0; i < e.nops(); ++i) count(e.op(i));
+        const std::uint64_t k = order_.magnitude(e);
+        if (++uses_[k] > 1) return;
+        for (const ex& c : children(e)) count(c);
     }
 
+    // e over the temporaries.
     ex build(const ex& e) {
         if (is_leaf(e)) return e;
-        auto it = built_.find(e);
-        if (it != built_.end()) return it->second;
-        ex rebuilt;
-        if (e.nops() > 0) {
-            GiNaC::exvector children;
-            children.reserve(e.nops());
-            bool changed = false;
-            for (size_t i = 0; i < e.nops(); ++i) {
-                children.push_back(build(e.op(i)));
-                if (!children.back().is_equal(e.op(i))) changed = true;
-            }
-            if (changed) {
-                rebuilt = with_operands(e, children);
-            } else {
-                rebuilt = e;
-            }
-        } else {
-            rebuilt = e;
-        }
-        ex result = rebuilt;
-        const int uses = uses_.count(e) ? uses_[e] : 1;
-        if (uses > 1 || is_call(e)) {
-            GiNaC::symbol t(prefix_ + std::to_string(program_.temps.size()));
-            program_.temps.push_back(t);
-            program_.definitions.push_back(rebuilt);
-            result = t;
-        }
-        built_.emplace(e, result);
-        return result;
+        const ex m = build_magnitude(e);
+        return order_.sign(e) < 0 ? ex(-m) : m;
     }
 
     Program& program() { return program_; }
 
 private:
+    // The operands of e's sign-normal form, up to sign: the factors of a product,
+    // the terms of a sum, the base of an integer power, the operands of others.
+    std::vector<ex> children(const ex& e) {
+        if (GiNaC::is_a<GiNaC::mul>(e)) return order_.product(e).factors;
+        return order_.operands(e);
+    }
+
+    // The sign-normal form of e over the temporaries.
+    ex build_magnitude(const ex& e) {
+        if (is_leaf(e)) return GiNaC::is_a<GiNaC::numeric>(e) ? ex(abs(GiNaC::ex_to<GiNaC::numeric>(e))) : e;
+        const std::uint64_t k = order_.magnitude(e);
+        auto it = built_.find(k);
+        if (it != built_.end()) return it->second;
+        ex rebuilt;
+        if (GiNaC::is_a<GiNaC::mul>(e)) {
+            const CanonicalOrder::Product p = order_.product(e);
+            GiNaC::exvector factors;
+            factors.reserve(p.factors.size() + 1);
+            factors.push_back(abs(p.coefficient));
+            for (const ex& f : p.factors) factors.push_back(build_magnitude(f));
+            rebuilt = GiNaC::mul(factors);
+        } else if (GiNaC::is_a<GiNaC::add>(e)) {
+            const int s = order_.sign(e);
+            GiNaC::exvector terms;
+            for (const ex& t : order_.operands(e)) {
+                const ex b = build(t);
+                terms.push_back(s < 0 ? ex(-b) : b);
+            }
+            rebuilt = GiNaC::add(terms);
+        } else if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+                   GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) {
+            rebuilt = GiNaC::pow(build_magnitude(e.op(0)), e.op(1));
+        } else {
+            GiNaC::exvector ops;
+            for (size_t i = 0; i < e.nops(); ++i) ops.push_back(build(e.op(i)));
+            rebuilt = with_operands(e, ops);
+        }
+        ex result = rebuilt;
+        if (!is_leaf(rebuilt) && (uses_[k] > 1 || GiNaC::is_a<GiNaC::function>(e))) {
+            GiNaC::symbol t(prefix_ + std::to_string(program_.temps.size()));
+            program_.temps.push_back(t);
+            program_.definitions.push_back(rebuilt);
+            result = t;
+        }
+        built_.emplace(k, result);
+        return result;
+    }
+
     std::string prefix_;
-    std::map<ex, int, GiNaC::ex_is_less> uses_;
-    std::unordered_map<const GiNaC::basic*, ex> seen_ptr_;
-    std::map<ex, ex, GiNaC::ex_is_less> built_;
+    CanonicalOrder order_;
+    std::unordered_map<std::uint64_t, int> uses_;
+    std::unordered_map<std::uint64_t, ex> built_;
     Program program_;
 };
 
 }  // namespace
 
-Program eliminate_common_subexpressions(const std::vector<ex>& outputs, const std::string& prefix) {
+Program eliminate_common_subexpressions(const std::vector<ex>& raw_outputs, const std::string& prefix) {
+    const std::vector<ex> outputs = without_rounding_noise(raw_outputs);
     Eliminator el(prefix);
     for (const auto& e : outputs) el.count(e);
     std::vector<ex> outs;
     outs.reserve(outputs.size());
     for (const auto& e : outputs) outs.push_back(el.build(e));
     Program p = std::move(el.program());
-    // An output that is itself a temporary used nowhere else needs no temporary:
-    // keep the program as built (simple and deterministic).
     p.outputs = std::move(outs);
     return p;
 }
@@ -113,12 +131,15 @@ OperationCount& OperationCount::operator+=(const OperationCount& o) {
     return *this;
 }
 
-OperationCount count_operations(const ex& e) {
+namespace {
+
+// `in_sum`: e is a term of a sum, where a negation is written as a subtraction.
+OperationCount count_in(const ex& e, bool in_sum) {
     OperationCount c;
     if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return c;
     if (GiNaC::is_a<GiNaC::add>(e)) {
         c.additions += static_cast<long>(e.nops()) - 1;
-        for (size_t i = 0; i < e.nops(); ++i) c += count_operations(e.op(i));
+        for (size_t i = 0; i < e.nops(); ++i) c += count_in(e.op(i), true);
         return c;
     }
     if (GiNaC::is_a<GiNaC::mul>(e)) {
@@ -136,20 +157,20 @@ OperationCount count_operations(const ex& e) {
                 // a / b^n: one division instead of a multiplication.
                 ++c.divisions;
                 --factors;
-                c += count_operations(GiNaC::pow(f.op(0), -f.op(1)));
+                c += count_in(GiNaC::pow(f.op(0), -f.op(1)), false);
                 ++factors;
                 continue;
             }
             ++factors;
-            c += count_operations(f);
+            c += count_in(f, false);
         }
         if (factors > 1) c.multiplications += factors - 1;
-        if (negate && factors <= 1) ++c.additions;  // a lone negation
+        if (negate && factors <= 1 && !in_sum) ++c.additions;  // a lone negation
         return c;
     }
     if (GiNaC::is_a<GiNaC::power>(e)) {
         const ex b = e.op(0), n = e.op(1);
-        c += count_operations(b);
+        c += count_in(b, false);
         if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) {
             long k = GiNaC::ex_to<GiNaC::numeric>(n).to_long();
             if (k < 0) {
@@ -165,16 +186,20 @@ OperationCount count_operations(const ex& e) {
             return c;
         }
         ++c.calls;  // pow
-        c += count_operations(n);
+        c += count_in(n, false);
         return c;
     }
     if (GiNaC::is_a<GiNaC::function>(e)) {
         ++c.calls;
-        for (size_t i = 0; i < e.nops(); ++i) c += count_operations(e.op(i));
+        for (size_t i = 0; i < e.nops(); ++i) c += count_in(e.op(i), false);
         return c;
     }
     return c;
 }
+
+}  // namespace
+
+OperationCount count_operations(const ex& e) { return count_in(e, false); }
 
 OperationCount count_operations(const Program& p) {
     OperationCount c;

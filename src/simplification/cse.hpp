@@ -26,7 +26,8 @@ Program eliminate_common_subexpressions(const std::vector<GiNaC::ex>& outputs, c
 
 /// Operation counts of straight-line code: a sum of k terms is k-1 additions, a
 /// product of k factors k-1 multiplications (a factor -1 is a negation, counted as
-/// an addition), x^n with integer n as repeated multiplications (plus a division
+/// an addition, except in a term of a sum, where it is a subtraction: x - y and
+/// -x + y are one addition each, whichever sign GiNaC gave the sum), x^n with integer n as repeated multiplications (plus a division
 /// when n < 0), other powers and functions as calls.
 struct OperationCount {
     long multiplications = 0;

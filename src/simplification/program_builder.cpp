@@ -1,5 +1,7 @@
 #include "simplification/program_builder.hpp"
 
+#include "simplification/inexact_numbers.hpp"
+
 namespace eomgen {
 
 using GiNaC::ex;
@@ -22,7 +24,8 @@ ex ProgramBuilder::make(const ex& definition) {
     return t;
 }
 
-ex ProgramBuilder::define(const ex& definition) {
+ex ProgramBuilder::define(const ex& raw) {
+    const ex definition = without_rounding_noise(raw);
     if (is_atom(definition)) return definition;
     // -x: free wherever it is used (a subtraction instead of an addition).
     if (GiNaC::is_a<GiNaC::mul>(definition) && definition.nops() == 2 && is_atom(definition.op(0)) &&
@@ -34,7 +37,8 @@ ex ProgramBuilder::define(const ex& definition) {
     return make(definition);
 }
 
-ex ProgramBuilder::define_atom(const ex& definition) {
+ex ProgramBuilder::define_atom(const ex& raw) {
+    const ex definition = without_rounding_noise(raw);
     if (is_atom(definition)) return definition;
     return make(definition);
 }

@@ -2,6 +2,7 @@
 
 
 #include "simplification/cse.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
 
@@ -34,14 +35,16 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
             return d;
         };
         for (size_t i = 0; i < p.temps.size(); ++i) {
-            const ex di = chain(p.definitions[i]);
+            // Rounding noise goes at once: left in, it would decide (by the order of
+            // GiNaC's arithmetic) which later terms cancel and which are merged.
+            const ex di = without_rounding_noise(chain(p.definitions[i]));
             if (di.is_zero()) continue;
             GiNaC::symbol dt(prefix + std::to_string(r.temps.size()));
             r.temps.push_back(dt);
             r.definitions.push_back(di);
             derivative[p.temps[i]] = dt;
         }
-        for (const auto& o : p.outputs) r.outputs.push_back(chain(o));
+        for (const auto& o : p.outputs) r.outputs.push_back(without_rounding_noise(chain(o)));
     }
     return r;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "simplification/canonical_order.hpp"
+#include "simplification/inexact_numbers.hpp"
 #include "simplification/program_builder.hpp"
 
 namespace eomgen {
@@ -33,12 +34,12 @@ public:
 
     ex lower(const ex& e) {
         if (is_atom(e)) {
-            if (GiNaC::is_a<GiNaC::constant>(e)) return e.evalf();
-            return e;
+            if (GiNaC::is_a<GiNaC::constant>(e)) return as_double(e.evalf());
+            return as_double(e);
         }
         if (!has_symbol(e)) {
             const ex v = evalf_in_order(e);
-            if (GiNaC::is_a<GiNaC::numeric>(v)) return v;
+            if (GiNaC::is_a<GiNaC::numeric>(v)) return as_double(v);
         }
         GiNaC::exvector children;
         children.reserve(e.nops());
@@ -53,6 +54,16 @@ public:
     }
 
 private:
+    // A floating-point number as the double that the code will hold: numbers that
+    // differ only in digits beyond it (rounding of GiNaC's arithmetic, in its
+    // varying order) become equal, so that value numbering merges them.
+    static ex as_double(const ex& e) {
+        if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_real() ||
+            !is_inexact(GiNaC::ex_to<GiNaC::numeric>(e)))
+            return e;
+        return GiNaC::numeric(GiNaC::ex_to<GiNaC::numeric>(e).to_double());
+    }
+
     // A symbol-free expression as a floating-point number, the operands of sums and
     // products combined in structural order: GiNaC's evalf combines them in its
     // hash order, whose rounding in the last bit differs from run to run.
@@ -108,7 +119,8 @@ Program prepare_for_code(const Program& p, const std::string& prefix) {
         map[p.temps[i]] = b.define(d);
     }
     std::vector<ex> outputs;
-    for (const auto& o : p.outputs) outputs.push_back(lowerer.lower(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product)));
+    for (const auto& o : p.outputs)
+        outputs.push_back(lowerer.lower(without_rounding_noise(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product))));
     const Program& lowered = b.program();
 
     // 2. Liveness, backwards from the outputs.

@@ -5,6 +5,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "simplification/canonical_order.hpp"
+
 namespace eomgen {
 
 using GiNaC::ex;
@@ -13,35 +15,56 @@ namespace {
 
 const GiNaC::basic* node(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
 
-// Visits every distinct node of `es` once, operands before the expressions using
-// them: visit(node, operands). Nodes are told apart by address; every node met is
-// kept alive until the walk ends, because GiNaC's op(i) of a sum or product may
-// build a new object (coefficient times term) whose address could otherwise be
-// reused. (Recursive, as the CSE is: the depth is that of the model's recursion.)
+// Visits every structurally distinct node of `es` once, operands before the
+// expressions using them: visit(node, key, operands). Nodes are told apart by
+// CanonicalOrder's key, and products are walked as they are written
+// (CanonicalOrder::product: coefficient, then factors with sums in sign-normal
+// form), so that what is counted does not depend on GiNaC's hash order or on
+// which equal subexpressions GiNaC happened to share. Every node met is kept
+// alive until the walk ends, because GiNaC's op(i) of a sum or product may build a
+// new object (coefficient times term) whose address could otherwise be reused.
+// (Recursive, as the CSE is: the depth is that of the model's recursion.)
 template <class Visit>
 class NodeWalk {
 public:
     explicit NodeWalk(Visit& visit) : visit_(visit) {}
     void operator()(const ex& e) {
-        if (!seen_.emplace(node(e), e).second) return;
+        if (!seen_address_.emplace(node(e), e).second) return;
+        if (!seen_key_.insert(order_.key(e)).second) return;
         GiNaC::exvector operands;
-        operands.reserve(e.nops());
-        for (size_t i = 0; i < e.nops(); ++i) {
-            operands.push_back(e.op(i));
-            (*this)(operands.back());
+        if (GiNaC::is_a<GiNaC::mul>(e)) {
+            CanonicalOrder::Product p = order_.product(e);
+            operands.reserve(p.factors.size() + 1);
+            if (!p.coefficient.is_equal(1)) operands.push_back(p.coefficient);
+            for (auto& f : p.factors) operands.push_back(f);
+        } else {
+            operands = order_.operands(e);
         }
-        visit_(e, operands);
+        std::vector<std::uint64_t> keys;
+        keys.reserve(operands.size());
+        for (const auto& o : operands) {
+            (*this)(o);
+            keys.push_back(order_.key(o));
+        }
+        visit_(e, order_.key(e), keys, operands);
     }
+    CanonicalOrder& order() { return order_; }
 
 private:
     Visit& visit_;
-    std::unordered_map<const GiNaC::basic*, ex> seen_;
+    CanonicalOrder order_;
+    std::unordered_map<const GiNaC::basic*, ex> seen_address_;
+    std::unordered_set<std::uint64_t> seen_key_;
 };
 
+// `roots`, if given: the key of each of es.
 template <class Visit>
-void for_each_node(const std::vector<ex>& es, Visit visit) {
+void for_each_node(const std::vector<ex>& es, Visit visit, std::vector<std::uint64_t>* roots = nullptr) {
     NodeWalk<Visit> walk(visit);
-    for (const auto& root : es) walk(root);
+    for (const auto& root : es) {
+        walk(root);
+        if (roots) roots->push_back(walk.order().key(root));
+    }
 }
 
 }  // namespace
@@ -49,22 +72,23 @@ void for_each_node(const std::vector<ex>& es, Visit visit) {
 std::size_t tree_size(const ex& e, std::size_t limit) { return tree_sizes({e}, limit)[0]; }
 
 std::vector<std::size_t> tree_sizes(const std::vector<ex>& es, std::size_t limit) {
-    std::unordered_map<const GiNaC::basic*, std::size_t> size;
+    std::unordered_map<std::uint64_t, std::size_t> size;
     const std::size_t cap = limit + 1;
-    for_each_node(es, [&](const ex& x, const GiNaC::exvector& operands) {
+    std::vector<std::uint64_t> roots;
+    for_each_node(es, [&](const ex&, std::uint64_t key, const std::vector<std::uint64_t>& operands, const GiNaC::exvector&) {
         std::size_t s = 1;
-        for (const auto& o : operands) s = std::min(cap, s + size.at(node(o)));
-        size[node(x)] = s;
-    });
+        for (auto o : operands) s = std::min(cap, s + size.at(o));
+        size[key] = s;
+    }, &roots);
     std::vector<std::size_t> out;
     out.reserve(es.size());
-    for (const auto& e : es) out.push_back(size.at(node(e)));
+    for (auto r : roots) out.push_back(size.at(r));
     return out;
 }
 
 std::size_t graph_size(const std::vector<ex>& es) {
     std::size_t n = 0;
-    for_each_node(es, [&](const ex&, const GiNaC::exvector&) { ++n; });
+    for_each_node(es, [&](const ex&, std::uint64_t, const std::vector<std::uint64_t>&, const GiNaC::exvector&) { ++n; });
     return n;
 }
 
@@ -76,8 +100,13 @@ OperationCount graph_operation_count(const std::vector<ex>& es) {
         const auto& k = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
         return k.is_integer() && k.is_negative();
     };
+    // A lone negation (-x) is a subtraction where a sum uses it, and costs one
+    // addition where anything else (or an output) does.
+    std::unordered_map<std::uint64_t, bool> outside_sums;  // node -> used outside a sum
+    std::vector<std::uint64_t> lone_negations, roots;
     OperationCount total;
-    for_each_node(es, [&](const ex& x, const GiNaC::exvector& operands) {
+    for_each_node(es, [&](const ex& x, std::uint64_t key, const std::vector<std::uint64_t>& keys, const GiNaC::exvector& operands) {
+        for (auto o : keys) outside_sums[o] |= !GiNaC::is_a<GiNaC::add>(x);
         if (GiNaC::is_a<GiNaC::add>(x)) {
             total.additions += static_cast<long>(x.nops()) - 1;
         } else if (GiNaC::is_a<GiNaC::mul>(x)) {
@@ -92,7 +121,7 @@ OperationCount graph_operation_count(const std::vector<ex>& es) {
                 }
             }
             if (factors > 1) total.multiplications += factors - 1;
-            if (negate && factors <= 1) ++total.additions;
+            if (negate && factors <= 1) lone_negations.push_back(key);
         } else if (GiNaC::is_a<GiNaC::power>(x)) {
             const ex k = x.op(1);
             if (GiNaC::is_a<GiNaC::numeric>(k) && GiNaC::ex_to<GiNaC::numeric>(k).is_integer()) {
@@ -106,7 +135,10 @@ OperationCount graph_operation_count(const std::vector<ex>& es) {
         } else if (GiNaC::is_a<GiNaC::function>(x)) {
             ++total.calls;
         }
-    });
+    }, &roots);
+    for (auto r : roots) outside_sums[r] = true;
+    for (auto n : lone_negations)
+        if (outside_sums[n]) ++total.additions;
     return total;
 }
 

@@ -1,8 +1,11 @@
 #include "simplification/trig_canonical.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <unordered_map>
+
+#include "simplification/canonical_order.hpp"
 
 namespace eomgen {
 
@@ -287,10 +290,66 @@ int order_weight(const Freq& f) {
 
 }  // namespace
 
+// Angles in an order of their own, independent of the order in which the
+// conversion met them (GiNaC's hash order): symbols by name with numbers in names
+// compared as numbers (q2 before q10), then anything else by CanonicalOrder. The
+// sign convention of sums of angles (the first angle's coefficient positive:
+// sin(q1 - q2), never sin(-q1 + q2) in one run and sin(q2 - q1) in the next)
+// follows it.
+bool natural_less(const std::string& a, const std::string& b) {
+    size_t i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+        if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+            size_t ei = i, ej = j;
+            while (ei < a.size() && std::isdigit(static_cast<unsigned char>(a[ei]))) ++ei;
+            while (ej < b.size() && std::isdigit(static_cast<unsigned char>(b[ej]))) ++ej;
+            const std::string x = a.substr(i, ei - i), y = b.substr(j, ej - j);
+            const std::string xs = x.substr(std::min(x.find_first_not_of('0'), x.size()));
+            const std::string ys = y.substr(std::min(y.find_first_not_of('0'), y.size()));
+            if (xs.size() != ys.size()) return xs.size() < ys.size();
+            if (xs != ys) return xs < ys;
+            i = ei;
+            j = ej;
+            continue;
+        }
+        if (a[i] != b[j]) return a[i] < b[j];
+        ++i;
+        ++j;
+    }
+    return a.size() - i < b.size() - j;
+}
+
+std::vector<size_t> structural_atom_order(const std::vector<ex>& atoms) {
+    std::vector<size_t> order(atoms.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    CanonicalOrder keys;
+    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+        const bool sx = GiNaC::is_a<GiNaC::symbol>(atoms[x]), sy = GiNaC::is_a<GiNaC::symbol>(atoms[y]);
+        if (sx != sy) return sx;
+        if (sx) {
+            const std::string& a = GiNaC::ex_to<GiNaC::symbol>(atoms[x]).get_name();
+            const std::string& b = GiNaC::ex_to<GiNaC::symbol>(atoms[y]).get_name();
+            if (a != b) return natural_less(a, b);
+        }
+        return keys.key(atoms[x]) < keys.key(atoms[y]);
+    });
+    return order;
+}
+
 std::vector<TrigTerm> trig_terms(const ex& e, size_t max_terms) {
     Converter conv(max_terms);
-    const Poly p = conv.convert(e);
-    const auto& atoms = conv.atoms();
+    const Poly converted = conv.convert(e);
+    // Renumber the angles in structural order.
+    const std::vector<size_t> order = structural_atom_order(conv.atoms());
+    std::vector<ex> atoms;
+    for (size_t k : order) atoms.push_back(conv.atoms()[k]);
+    Poly p;
+    for (const auto& [f, c] : converted) {
+        Freq g(order.size(), numeric(0));
+        for (size_t j = 0; j < order.size(); ++j)
+            if (order[j] < f.size()) g[j] = f[order[j]];
+        p.emplace(trimmed(g), c);
+    }
     std::vector<std::pair<Freq, std::vector<TrigTerm>>> grouped;
     for (const auto& [f, c] : p) {
         if (!is_canonical_sign(f)) continue;

@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Same input, same bytes. For each model, every output of `eomgen derive`
+# (--cpp, --json, --latex) is first written alone; then every combination and
+# order of outputs, with and without --stats, with address-space randomisation on
+# and off (`setarch -R`), and with an unrelated library preloaded (LD_PRELOAD),
+# must write each file byte for byte the same. Fails naming the model, the run and
+# the file that differs.
+#
+# usage: determinism_test.sh EOMGEN WORK_DIR MODEL...
+set -uo pipefail
+eomgen=$1
+work=$2
+shift 2
+failures=0
+
+preload=""
+for lib in /lib/x86_64-linux-gnu/libz.so.1 /usr/lib/x86_64-linux-gnu/libz.so.1 /lib64/libz.so.1; do
+    if [[ -e $lib ]]; then preload=$lib; break; fi
+done
+if [[ -z $preload ]]; then echo "determinism_test: no libz.so.1 to preload" >&2; exit 1; fi
+if ! setarch "$(uname -m)" -R true 2>/dev/null; then
+    echo "determinism_test: setarch -R cannot run here (personality blocked); runs with randomisation only" >&2
+    norandom=""
+else
+    norandom="setarch $(uname -m) -R"
+fi
+
+# derive MODEL DIR LABEL [env/wrapper words...] -- OUTPUTS...: runs eomgen, writing
+# each output (cpp, json, latex) as DIR/LABEL.EXT.
+derive() {
+    local model=$1 dir=$2 label=$3
+    shift 3
+    local prefix=()
+    while [[ $1 != -- ]]; do prefix+=("$1"); shift; done
+    shift
+    local args=()
+    for o in "$@"; do
+        case $o in
+            stats) args+=(--stats) ;;
+            *) args+=("--$o" "$dir/$label.$o") ;;
+        esac
+    done
+    if ! "${prefix[@]}" "$eomgen" derive "$model" --quiet "${args[@]}" >/dev/null 2>"$dir/$label.stderr"; then
+        echo "FAIL $model: run '$label' exited with an error:" >&2
+        cat "$dir/$label.stderr" >&2
+        failures=$((failures + 1))
+    fi
+}
+
+compare() {  # model dir label outputs...
+    local model=$1 dir=$2 label=$3
+    shift 3
+    for o in "$@"; do
+        [[ $o == stats ]] && continue
+        if ! cmp -s "$dir/alone.$o" "$dir/$label.$o"; then
+            echo "FAIL $model: --$o written by run '$label' differs from --$o written alone" >&2
+            diff "$dir/alone.$o" "$dir/$label.$o" | head -5 >&2
+            failures=$((failures + 1))
+        fi
+    done
+}
+
+for model in "$@"; do
+    stem=$(basename "$model")
+    stem=${stem%.*}
+    dir="$work/$stem"
+    rm -rf "$dir"
+    mkdir -p "$dir"
+    for o in cpp json latex; do derive "$model" "$dir" alone env -- "$o"; done
+    # Each output alone again (a fresh address layout), then together.
+    for o in cpp json latex; do
+        derive "$model" "$dir" "again-$o" env -- "$o"
+        compare "$model" "$dir" "again-$o" "$o"
+    done
+    runs=(
+        "cpp-json:cpp json"
+        "json-cpp:json cpp"
+        "latex-cpp:latex cpp"
+        "json-latex:json latex"
+        "all-stats:cpp json latex stats"
+        "reversed:latex json cpp"
+    )
+    for r in "${runs[@]}"; do
+        label=${r%%:*}
+        read -r -a outs <<<"${r#*:}"
+        derive "$model" "$dir" "$label" env -- "${outs[@]}"
+        compare "$model" "$dir" "$label" "${outs[@]}"
+    done
+    if [[ -n $norandom ]]; then
+        # shellcheck disable=SC2086
+        derive "$model" "$dir" norandom $norandom -- cpp json latex
+        compare "$model" "$dir" norandom cpp json latex
+    fi
+    derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex
+    compare "$model" "$dir" preload cpp json latex
+    echo "determinism: $model checked"
+done
+
+if ((failures > 0)); then
+    echo "determinism_test: $failures failure(s)" >&2
+    exit 1
+fi
+echo "determinism_test: every output identical in every run"
