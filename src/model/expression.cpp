@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -14,16 +15,41 @@ const std::set<std::string>& allowed_functions() {
     return f;
 }
 
+// Limits on an expression, checked before GiNaC's recursive parser sees it (whose
+// stack a deep nesting overflows) and before it evaluates a power (10^(10^10)).
+constexpr size_t max_length = 10000;   // characters
+constexpr int max_nesting = 100;       // parentheses, function calls included
+constexpr int max_signs = 8;           // consecutive + and - signs
+constexpr long max_exponent = 1000;    // |n| of a numeric exponent
+constexpr long max_power_bits = 20000; // bits of an exact number raised to a power
+
+[[noreturn]] void refuse(const SourceLocation& where, const std::string& text, const std::string& why) {
+    std::string shown = text.size() > 60 ? text.substr(0, 60) + "..." : text;
+    throw ModelError(where, why + " in '" + shown + "'");
+}
+
 // Rewrites decimal literals as exact fractions ("0.15" -> "(15/100)",
-// "1e-3" -> "(1/1000)") and checks identifiers against the table and the
-// allowed functions. Returns the rewritten text.
+// "1e-3" -> "(1/1000)"), checks identifiers against the table and the allowed
+// functions, and renames every name of the table to a private one bound in
+// `renamed` (so that GiNaC's parser cannot read a parameter named Catalan or Euler
+// as its own constant). Refuses nesting and runs of signs beyond the limits.
 std::string rewrite_literals(const std::string& text, const GiNaC::symtab& table,
-                             const SourceLocation& where) {
+                             const SourceLocation& where, GiNaC::symtab& renamed) {
     std::string out;
     size_t i = 0;
     const size_t n = text.size();
+    int depth = 0, signs = 0;
+    std::map<std::string, std::string> private_name;
     while (i < n) {
         const char c = text[i];
+        if (c == '(' && ++depth > max_nesting)
+            refuse(where, text, "parentheses nested more than " + std::to_string(max_nesting) + " deep");
+        if (c == ')') --depth;
+        if (c == '+' || c == '-') {
+            if (++signs > max_signs) refuse(where, text, "more than " + std::to_string(max_signs) + " signs in a row");
+        } else if (!std::isspace(static_cast<unsigned char>(c))) {
+            signs = 0;
+        }
         if (std::isdigit(static_cast<unsigned char>(c)) ||
             (c == '.' && i + 1 < n && std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
             std::string mant_int, mant_frac;
@@ -71,11 +97,17 @@ std::string rewrite_literals(const std::string& text, const GiNaC::symtab& table
                 if (!allowed_functions().count(id))
                     throw ModelError(where, "unknown function '" + id +
                                                 "' (allowed: sin, cos, tan, sqrt, exp)");
-            } else if (id != "pi" && !table.count(id)) {
+                out += id;
+            } else if (id == "pi") {
+                out += id;
+            } else if (const auto it = table.find(id); it != table.end()) {
+                auto [name, fresh] = private_name.emplace(id, "eomgen_name_" + std::to_string(private_name.size()));
+                if (fresh) renamed[name->second] = it->second;
+                out += name->second;
+            } else {
                 throw ModelError(where, "unknown name '" + id + "' in '" + text +
                                             "' (declare it under parameters)");
             }
-            out += id;
             continue;
         }
         if (std::isspace(static_cast<unsigned char>(c)) || std::string("+-*/^(),").find(c) != std::string::npos) {
@@ -86,6 +118,103 @@ std::string rewrite_literals(const std::string& text, const GiNaC::symtab& table
         throw ModelError(where, std::string("unexpected character '") + c + "' in '" + text + "'");
     }
     return out;
+}
+
+// The extent [begin, end) of the operand that starts at or after `i` (signs, then a
+// number, a name, a call or a parenthesized group); npos when there is none.
+std::pair<size_t, size_t> operand_after(const std::string& s, size_t i) {
+    const size_t n = s.size();
+    while (i < n && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    const size_t begin = i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) {
+        // GiNaC reads a sign after an operator as applying to the rest of the group
+        // (2^-1+3 is 2^(-1+3)): the operand runs to the group's end.
+        for (int depth = 0; i < n; ++i) {
+            if (s[i] == '(') ++depth;
+            if ((s[i] == ')' || s[i] == ',') && depth-- == 0) break;
+        }
+        return {begin, i};
+    }
+    if (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_' || s[i] == '.') {
+        while (i < n && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_' || s[i] == '.' ||
+                         ((s[i] == '+' || s[i] == '-') && (s[i - 1] == 'e' || s[i - 1] == 'E') &&
+                          std::isdigit(static_cast<unsigned char>(s[begin])))))
+            ++i;
+        size_t j = i;
+        while (j < n && std::isspace(static_cast<unsigned char>(s[j]))) ++j;
+        if (j == n || s[j] != '(') return {begin, i};
+        i = j;
+    }
+    if (s[i] != '(') return {std::string::npos, std::string::npos};
+    for (int depth = 0; i < n; ++i) {
+        if (s[i] == '(') ++depth;
+        if (s[i] == ')' && --depth == 0) return {begin, i + 1};
+    }
+    return {std::string::npos, std::string::npos};
+}
+
+// The extent [begin, end) of the operand that ends just before `i`; npos when none.
+std::pair<size_t, size_t> operand_before(const std::string& s, size_t i) {
+    while (i > 0 && std::isspace(static_cast<unsigned char>(s[i - 1]))) --i;
+    const size_t end = i;
+    if (i > 0 && s[i - 1] == ')') {
+        for (int depth = 0; i > 0; --i) {
+            if (s[i - 1] == ')') ++depth;
+            if (s[i - 1] == '(' && --depth == 0) break;
+        }
+        if (i == 0) return {std::string::npos, std::string::npos};
+        --i;  // at '('; a function name before it belongs to the operand
+    }
+    while (i > 0 && (std::isalnum(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_' || s[i - 1] == '.')) --i;
+    if (i == end) return {std::string::npos, std::string::npos};
+    return {i, end};
+}
+
+// True when `e` has a power whose exponent is not a number (a^b, exp is not one).
+bool has_symbolic_power(const GiNaC::ex& e) {
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::power>(*it) && !GiNaC::is_a<GiNaC::numeric>(it->op(1))) return true;
+    return false;
+}
+
+// Before GiNaC evaluates `BASE ^ EXPONENT` (an exact 10^(10^10) would take hours),
+// each operand is parsed on its own: a numeric exponent must be at most
+// max_exponent in size, and an exact number raised to a power must stay below
+// max_power_bits.
+void check_power_operands(const std::string& text, const GiNaC::symtab& table, const SourceLocation& where) {
+    for (size_t i = text.find('^'); i != std::string::npos; i = text.find('^', i + 1)) {
+        const auto [eb, ee] = operand_after(text, i + 1);
+        const auto [bb, be] = operand_before(text, i);
+        if (eb == std::string::npos || bb == std::string::npos) continue;  // a syntax error, reported by GiNaC
+        const GiNaC::ex exponent = parse_expression(text.substr(eb, ee - eb), table, where);
+        if (!GiNaC::is_a<GiNaC::numeric>(exponent)) continue;  // not evaluated by GiNaC; see check_powers
+        const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
+        if (!n.is_real() || GiNaC::abs(n) > max_exponent)
+            refuse(where, text, "an exponent beyond " + std::to_string(max_exponent) + " in size");
+        const GiNaC::ex base = parse_expression(text.substr(bb, be - bb), table, where);
+        if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::ex_to<GiNaC::numeric>(base).is_rational()) continue;
+        const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(base);
+        const long bits = GiNaC::numer(b).int_length() + GiNaC::denom(b).int_length();
+        if (static_cast<double>(bits) * GiNaC::abs(n).to_double() > max_power_bits)
+            refuse(where, text, "an exact number raised to a power too large to compute");
+    }
+}
+
+// After parsing: GiNaC combines powers ((x^1000)^1000 is x^1000000), so the result's
+// exponents are checked too, and a symbolic exponent may not have a symbolic power
+// of its own (a tower such as a^(b^c)).
+void check_powers(const GiNaC::ex& e, const std::string& text, const SourceLocation& where) {
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::power>(*it)) continue;
+        const GiNaC::ex exponent = it->op(1);
+        if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
+            const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
+            if (!n.is_real() || GiNaC::abs(n) > max_exponent)
+                refuse(where, text, "an exponent beyond " + std::to_string(max_exponent) + " in size");
+        } else if (has_symbolic_power(exponent)) {
+            refuse(where, text, "a power in an exponent (a tower of powers)");
+        }
+    }
 }
 
 }  // namespace
@@ -103,17 +232,23 @@ GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
     for (char c : text)
         if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
     if (blank) throw ModelError(where, "empty expression");
-    const std::string rewritten = rewrite_literals(text, table, where);
-    GiNaC::symtab t = table;
+    if (text.size() > max_length)
+        refuse(where, text, "an expression longer than " + std::to_string(max_length) + " characters");
+    GiNaC::symtab t;
+    const std::string rewritten = rewrite_literals(text, table, where, t);
+    check_power_operands(text, table, where);
     t["pi"] = GiNaC::Pi;
     GiNaC::parser reader(t, true);
+    GiNaC::ex e;
     try {
-        return reader(rewritten);
+        e = reader(rewritten);
     } catch (const std::exception& e) {
         if (std::string(e.what()).find("division by zero") != std::string::npos)
             throw ModelError(where, "division by zero in '" + text + "'");
         throw ModelError(where, "cannot parse expression '" + text + "'");
     }
+    check_powers(e, text, where);
+    return e;
 }
 
 double numeric_value(const GiNaC::ex& e, const SourceLocation& where, const std::string& what) {

@@ -20,6 +20,7 @@
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
 #include "model/right_angles.hpp"
+#include "model/yaml_limits.hpp"
 
 namespace eomgen {
 
@@ -210,14 +211,16 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     Reader r(filename);
     YAML::Node root;
     try {
+        // Cycles and alias bombs are refused on the parser's events, before any walk.
+        check_yaml_limits(text, filename);
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
         throw ModelError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
     }
     if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
-    r.index_empty_values(root);
     r.require_map(root, "the model");
     r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "allow_inconsistent_inertia"}, "the model");
+    r.index_empty_values(root);
 
     Model m;
     m.source = filename;

@@ -1,0 +1,117 @@
+// Hostile input (issue 15): files written to crash, hang or mislead eomgen are
+// refused with `FILE:LINE:COL: error: ...` and exit status 2, quickly, and no
+// output is written. Malformed models with one located error each are in
+// tests/malformed/ (model_parser_test); this file has what needs more than a
+// location: timings, values, the program's exit status and its output files.
+//
+// Test names all contain `hostile_input` (for `ctest -R hostile_input`).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "dynamics/lagrange.hpp"
+#include "model/model.hpp"
+#include "model/physical_checks.hpp"
+#include "support/run_command.hpp"
+#include "support/test_paths.hpp"
+
+namespace fs = std::filesystem;
+using eomgen::ModelError;
+
+namespace {
+
+void write(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+// Seconds taken by `f`.
+template <class F>
+double seconds(F&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// YAML aliases.
+
+// Ten levels of ten aliases each stand for 10^10 nodes in 600 bytes: refused on the
+// parser's events before any walk, in well under a second.
+TEST(hostile_input_yaml, AliasBombIsRefusedQuickly) {
+    std::string text = "name: h\na0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i <= 10; ++i) {
+        text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+        for (int k = 0; k < 10; ++k) text += (k ? ", *a" : "*a") + std::to_string(i - 1);
+        text += "]\n";
+    }
+    text += "links: []\n";
+    double t = seconds([&] {
+        try {
+            eomgen::parse_model(text, "bomb.yaml");
+            ADD_FAILURE() << "the alias bomb was accepted";
+        } catch (const ModelError& e) {
+            EXPECT_NE(std::string(e.what()).find("YAML nodes"), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).rfind("bomb.yaml:", 0), 0u) << e.what();
+        }
+    });
+    EXPECT_LT(t, 2.0);
+}
+
+// Aliases within the limits still work (a shared inertia, say).
+TEST(hostile_input_yaml, OrdinaryAliasesStillWork) {
+    const eomgen::Model m = eomgen::parse_model(
+        "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
+        "    inertia: &i {ixx: 1, iyy: 1, izz: 1}\n  - name: l2\n    joint: {name: q2}\n    mass: 1\n"
+        "    inertia: *i\n",
+        "alias.yaml");
+    ASSERT_EQ(m.links.size(), 2u);
+    EXPECT_TRUE(m.links[1].has_inertia);
+    EXPECT_TRUE((m.links[1].inertia[2][2] - 1).is_zero());
+}
+
+// The program itself: a self-referencing alias (which crashed it) is exit status 2.
+TEST(hostile_input_yaml, SelfReferencingAliasIsExitStatus2) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/cycle.yaml", "name: h\nx: &x [*x]\nlinks: []\n");
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive " + dir +
+                                             "/cycle.yaml --json " + dir + "/out.json");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/cycle.yaml:2:8: error: a YAML alias refers to a node that contains it"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/out.json"));
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// Expressions.
+
+// Names that GiNaC's parser reads as its constants are ordinary parameters.
+TEST(hostile_input_expression, GinacConstantNamesAreTheUsersParameters) {
+    const eomgen::Model m = eomgen::parse_model(
+        "name: h\nparameters:\n  Catalan: 2\n  Euler: 3\nlinks:\n  - name: l1\n    joint: {name: q1}\n"
+        "    mass: Catalan\n    com: [Euler, 0, 0]\n",
+        "constants.yaml");
+    const eomgen::Dynamics d = eomgen::derive_lagrange(m);
+    const auto value = eomgen::value_at_defaults(d.M[0][0], m.default_values());
+    ASSERT_TRUE(value.has_value());
+    EXPECT_DOUBLE_EQ(*value, 2.0 * 3.0 * 3.0);  // m * r^2 with the user's values
+}
+
+// The limits leave ordinary expressions alone.
+TEST(hostile_input_expression, OrdinaryPowersAndNestingAreAccepted) {
+    const eomgen::Model m = eomgen::parse_model(
+        "name: h\nparameters:\n  a: 2\nlinks:\n  - name: l1\n    joint: {name: q1}\n"
+        "    mass: ((((a))))^(-2) + 2^a + sqrt(a)^3 - (-a) + 10^3 + (1+a)^1000 - (1+a)^1000 + 2^-1+3\n",
+        "powers.yaml");
+    const auto value = eomgen::value_at_defaults(m.links[0].mass, m.default_values());
+    ASSERT_TRUE(value.has_value());
+    EXPECT_NEAR(*value, 0.25 + 4 + std::pow(2.0, 1.5) + 2 + 1000 + 4, 1e-12);  // GiNaC: 2^-1+3 = 2^(-1+3)
+}
