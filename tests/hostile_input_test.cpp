@@ -11,11 +11,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 #include "dynamics/lagrange.hpp"
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
+#include "model/urdf_import.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
 
@@ -114,4 +116,82 @@ TEST(hostile_input_expression, OrdinaryPowersAndNestingAreAccepted) {
     const auto value = eomgen::value_at_defaults(m.links[0].mass, m.default_values());
     ASSERT_TRUE(value.has_value());
     EXPECT_NEAR(*value, 0.25 + 4 + std::pow(2.0, 1.5) + 2 + 1000 + 4, 1e-12);  // GiNaC: 2^-1+3 = 2^(-1+3)
+}
+
+// ---------------------------------------------------------------------------
+// URDF.
+
+namespace {
+
+// A serial chain of `n` revolute links, `extra` appended to the first link's inertial.
+std::string urdf_chain(int n, const std::string& first_mass = "1.5", const std::string& first_ixx = "0.01") {
+    std::string s = "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n  <link name=\"base_link\"/>\n";
+    for (int i = 1; i <= n; ++i) {
+        const std::string k = std::to_string(i);
+        s += "  <link name=\"link" + k + "\">\n    <inertial>\n      <origin xyz=\"0.1 0 0\" rpy=\"0 0 0\"/>\n" +
+             "      <mass value=\"" + (i == 1 ? first_mass : "1.5") + "\"/>\n      <inertia ixx=\"" +
+             (i == 1 ? first_ixx : "0.01") + "\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.03\"/>\n" +
+             "    </inertial>\n  </link>\n";
+        s += "  <joint name=\"j" + k + "\" type=\"revolute\">\n    <parent link=\"" +
+             (i == 1 ? std::string("base_link") : "link" + std::to_string(i - 1)) + "\"/>\n    <child link=\"link" + k +
+             "\"/>\n    <origin xyz=\"0.2 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>\n" +
+             "    <limit effort=\"1\" velocity=\"1\" lower=\"-1\" upper=\"1\"/>\n  </joint>\n";
+    }
+    return s + "</robot>\n";
+}
+
+}  // namespace
+
+// Finding the elements of 400 links and joints in the text was quadratic (a regular
+// expression searched from the start for each): 60 s, now well under a second.
+TEST(hostile_input_urdf, FourHundredLinkChainImportsQuickly) {
+    const std::string text = urdf_chain(400);
+    eomgen::Model m;
+    const double t = seconds([&] { m = eomgen::parse_urdf(text, "chain.urdf"); });
+    EXPECT_EQ(m.links.size(), 400u);
+    EXPECT_LT(t, 5.0) << "400-link URDF import took " << t << " s";
+    std::cout << "400-link URDF import: " << t << " s\n";
+}
+
+namespace {
+
+// The ModelError of parse_urdf(text), "" when it is accepted.
+std::string urdf_error(const std::string& text) {
+    try {
+        eomgen::parse_urdf(text, "robot.urdf");
+    } catch (const ModelError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+// urdfdom logs an error for these and goes on with a massless link or a zero inertia.
+TEST(hostile_input_urdf, NonFiniteNumbersAreRefusedAtTheirAttribute) {
+    EXPECT_EQ(urdf_error(urdf_chain(2, "nan")), "robot.urdf:7:13: error: <mass value=\"nan\">: 'nan' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2, "inf")), "robot.urdf:7:13: error: <mass value=\"inf\">: 'inf' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2, "1e999")),
+              "robot.urdf:7:13: error: <mass value=\"1e999\">: '1e999' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2, "1.5", "nan")),
+              "robot.urdf:8:16: error: <inertia ixx=\"nan\">: 'nan' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2)), "");
+}
+
+// A value urdfdom cannot read at all is an error too, not a silent zero.
+TEST(hostile_input_urdf, UnreadableNumberIsAnError) {
+    EXPECT_EQ(urdf_error(urdf_chain(2, "heavy")), "robot.urdf:7:13: error: <mass value=\"heavy\">: 'heavy' is not a number");
+}
+
+// A 40 KB attribute before a joint's name overflowed std::regex's recursion.
+TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
+    std::string text = urdf_chain(2);
+    const std::string joint = "<joint name=\"j2\"";
+    text.replace(text.find(joint), joint.size(), "<joint note=\"" + std::string(40000, 'x') + "\" name=\"j2\"");
+    const eomgen::Model m = eomgen::parse_urdf(text, "robot.urdf");
+    ASSERT_EQ(m.links.size(), 2u);
+    EXPECT_EQ(m.links[1].name, "link2");
+    // A located error still finds the joint (line 25 of the chain).
+    text.replace(text.find("type=\"revolute\"", text.find("name=\"j2\"")), 15, "type=\"planar\"");
+    EXPECT_EQ(urdf_error(text).rfind("robot.urdf:25:3: error: joint 'j2' is planar", 0), 0u) << urdf_error(text);
 }

@@ -4,13 +4,16 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -36,31 +39,127 @@ public:
     std::string errors;
 };
 
-// Where an element <KIND ... name="NAME" ...> starts in the text (npos if not found).
-size_t element_offset(const std::string& text, const std::string& kind, const std::string& name) {
-    std::string quoted;
-    for (char c : name) {
-        if (std::string("\\^$.|?*+()[]{}").find(c) != std::string::npos) quoted += '\\';
-        quoted += c;
-    }
-    const std::regex pattern("<" + kind + "\\b[^>]*\\bname\\s*=\\s*([\"'])" + quoted + "\\1");
-    std::smatch m;
-    if (!std::regex_search(text, m, pattern)) return std::string::npos;
-    return static_cast<size_t>(m.position(0));
-}
+// The elements of the URDF text and their attributes, found in one pass by a small
+// scanner (no regular expression: std::regex recursed once a character and a 40 KB
+// attribute overflowed the stack, and searching the whole text again for each link
+// made the import quadratic), and the line of any offset by binary search.
+class UrdfText {
+public:
+    struct Attribute {
+        std::string element, name, value;
+        size_t offset;  // of the attribute's name
+    };
 
-SourceLocation location_of(const std::string& text, const std::string& file, size_t offset) {
-    if (offset == std::string::npos) return SourceLocation{file, 0, 0};
-    int line = 1, column = 1;
-    for (size_t i = 0; i < offset; ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
+    explicit UrdfText(const std::string& text) {
+        line_starts_.push_back(0);
+        for (size_t i = 0; i < text.size(); ++i)
+            if (text[i] == '\n') line_starts_.push_back(i + 1);
+        scan(text);
+    }
+
+    /// Where the first element <KIND ... name="NAME"> starts (npos if nowhere).
+    size_t element(const std::string& kind, const std::string& name) const {
+        const auto it = named_.find({kind, name});
+        return it == named_.end() ? std::string::npos : it->second;
+    }
+
+    SourceLocation location(const std::string& file, size_t offset) const {
+        if (offset == std::string::npos) return SourceLocation{file, 0, 0};
+        const auto line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset) - line_starts_.begin();
+        return SourceLocation{file, static_cast<int>(line),
+                              static_cast<int>(offset - line_starts_[static_cast<size_t>(line - 1)] + 1)};
+    }
+
+    const std::vector<Attribute>& attributes() const { return attributes_; }
+
+private:
+    static bool name_char(char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '-' || c == '.';
+    }
+
+    // The five predefined XML entities and character references, as tinyxml reads them.
+    static std::string decoded(const std::string& v) {
+        if (v.find('&') == std::string::npos) return v;
+        static const std::pair<const char*, char> entities[] = {
+            {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
+        std::string out;
+        for (size_t i = 0; i < v.size();) {
+            bool replaced = false;
+            for (const auto& [entity, c] : entities)
+                if (v.compare(i, std::strlen(entity), entity) == 0) {
+                    out += c;
+                    i += std::strlen(entity);
+                    replaced = true;
+                    break;
+                }
+            if (!replaced) out += v[i++];
+        }
+        return out;
+    }
+
+    void scan(const std::string& t) {
+        const size_t n = t.size();
+        auto skip_past = [&](size_t from, const char* end) {
+            const size_t e = t.find(end, from);
+            return e == std::string::npos ? n : e + std::strlen(end);
+        };
+        for (size_t i = t.find('<'); i < n; i = t.find('<', i)) {
+            if (t.compare(i, 4, "<!--") == 0) { i = skip_past(i + 4, "-->"); continue; }
+            if (t.compare(i, 9, "<![CDATA[") == 0) { i = skip_past(i + 9, "]]>"); continue; }
+            if (t.compare(i, 2, "<?") == 0) { i = skip_past(i + 2, "?>"); continue; }
+            if (t.compare(i, 2, "<!") == 0 || t.compare(i, 2, "</") == 0) { i = skip_past(i + 2, ">"); continue; }
+            const size_t start = i++;
+            const size_t kind_begin = i;
+            while (i < n && name_char(t[i])) ++i;
+            const std::string kind = t.substr(kind_begin, i - kind_begin);
+            while (i < n && t[i] != '>') {
+                if (!name_char(t[i])) { ++i; continue; }
+                const size_t name_begin = i;
+                while (i < n && name_char(t[i])) ++i;
+                const std::string name = t.substr(name_begin, i - name_begin);
+                while (i < n && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+                if (i >= n || t[i] != '=') continue;
+                ++i;
+                while (i < n && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+                if (i >= n || (t[i] != '"' && t[i] != '\'')) continue;
+                const char quote = t[i++];
+                const size_t close = t.find(quote, i);
+                if (close == std::string::npos) return;  // unterminated: urdfdom reports it
+                const std::string value = decoded(t.substr(i, close - i));
+                i = close + 1;
+                if (name == "name") named_.emplace(std::make_pair(kind, value), start);
+                attributes_.push_back(Attribute{kind, name, value, name_begin});
+            }
         }
     }
-    return SourceLocation{file, line, column};
+
+    std::vector<size_t> line_starts_;
+    std::map<std::pair<std::string, std::string>, size_t> named_;
+    std::vector<Attribute> attributes_;
+};
+
+// urdfdom reads "nan", "inf" and "1e999" in a number attribute as such (or logs an
+// error and keeps 0): every number of the attributes the import uses must be finite.
+void check_finite_numbers(const UrdfText& index, const std::string& file) {
+    static const std::set<std::pair<std::string, std::string>> numeric{
+        {"mass", "value"}, {"inertia", "ixx"}, {"inertia", "ixy"}, {"inertia", "ixz"}, {"inertia", "iyy"},
+        {"inertia", "iyz"}, {"inertia", "izz"}, {"origin", "xyz"}, {"origin", "rpy"}, {"axis", "xyz"}};
+    for (const auto& a : index.attributes()) {
+        if (!numeric.count({a.element, a.name})) continue;
+        std::istringstream words(a.value);
+        for (std::string w; words >> w;) {
+            errno = 0;
+            char* end = nullptr;
+            const double v = std::strtod(w.c_str(), &end);
+            const bool number = end != w.c_str() && *end == '\0';
+            // 1e999 overflows (ERANGE, HUGE_VAL); 1e-999 underflows to a harmless 0.
+            if (number && std::isfinite(v) && !(errno == ERANGE && std::fabs(v) > 1)) continue;
+            const auto shorten = [](const std::string& x) { return x.size() > 40 ? x.substr(0, 40) + "..." : x; };
+            throw ModelError(index.location(file, a.offset), "<" + a.element + " " + a.name + "=\"" + shorten(a.value) +
+                                                                 "\">: '" + shorten(w) + "' is not " +
+                                                                 (number ? "a finite number" : "a number"));
+        }
+    }
 }
 
 // The double urdfdom read, as the exact rational of its shortest decimal form.
@@ -160,12 +259,16 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
         urdf = urdf::parseURDF(text);
         errors = log.errors;
     }
-    if (!urdf)
+    const UrdfText index_of_text(text);
+    check_finite_numbers(index_of_text, file);
+    if (!urdf || !errors.empty())
         throw ModelError(SourceLocation{file, 0, 0},
                          "not a valid URDF file (urdfdom: " + (errors.empty() ? std::string("no details") : errors) + ")");
-    auto link_where = [&](const std::string& name) { return location_of(text, file, element_offset(text, "link", name)); };
+    auto link_where = [&](const std::string& name) {
+        return index_of_text.location(file, index_of_text.element("link", name));
+    };
     auto joint_where = [&](const std::string& name) {
-        return location_of(text, file, element_offset(text, "joint", name));
+        return index_of_text.location(file, index_of_text.element("joint", name));
     };
 
     // The base link and the links kept (parents before children).
@@ -190,8 +293,8 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
         std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& l) {
             std::vector<urdf::LinkSharedPtr> children = l->child_links;
             std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
-                return element_offset(text, "joint", a->parent_joint->name) <
-                       element_offset(text, "joint", b->parent_joint->name);
+                return index_of_text.element("joint", a->parent_joint->name) <
+                       index_of_text.element("joint", b->parent_joint->name);
             });
             for (const auto& c : children) {
                 kept.push_back(c);
