@@ -195,3 +195,29 @@ TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
     text.replace(text.find("type=\"revolute\"", text.find("name=\"j2\"")), 15, "type=\"planar\"");
     EXPECT_EQ(urdf_error(text).rfind("robot.urdf:25:3: error: joint 'j2' is planar", 0), 0u) << urdf_error(text);
 }
+
+// ---------------------------------------------------------------------------
+// Physically impossible models.
+
+// A leaf link without mass or inertia on a revolute joint: M has a zero row.
+TEST(hostile_input_physics, MasslessMovingLeafIsRefusedAtTheLink) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/massless.yaml",
+          "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
+          "  - name: l2\n    joint: {name: q2}\n    origin: {xyz: [1, 0, 0]}\n");
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive " + dir +
+                                             "/massless.yaml --json " + dir + "/out.json");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/massless.yaml:7:5: error: link 'l2' moves on joint 'q2', but it and the links it "
+                                  "carries have no mass and no inertia"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/out.json"));
+    // A massless link that carries a massive one, or a rotor on the joint, is fine.
+    write(dir + "/carried.yaml",
+          "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n  - name: l2\n    joint: {name: q2, rotor: {inertia: 1}}\n"
+          "  - name: l3\n    joint: {type: fixed}\n    mass: 1\n    com: [1, 0, 0]\n");
+    const auto ok = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/carried.yaml");
+    EXPECT_EQ(ok.status, 0) << ok.output;
+    fs::remove_all(dir);
+}

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "model/physical_checks.hpp"
+
 namespace eomgen {
 
 bool is_urdf_path(const std::string& path) {
@@ -14,10 +16,13 @@ bool is_urdf_path(const std::string& path) {
 }
 
 Model load_any_model(const std::string& path, const UrdfOptions& urdf, const ModelOptions& options) {
-    if (is_urdf_path(path)) return load_urdf(path, urdf, options);
-    if (!urdf.root.empty() || !urdf.tip.empty())
+    if (!is_urdf_path(path) && (!urdf.root.empty() || !urdf.tip.empty()))
         throw ModelError(SourceLocation{path, 0, 0}, "--root and --tip select links of a URDF model only");
-    return load_model(path, options);
+    Model m = is_urdf_path(path) ? load_urdf(path, urdf, options) : load_model(path, options);
+    // The dynamics of a joint that moves nothing are undetermined.
+    if (const int l = massless_moving_link(m, m.default_values()); l >= 0)
+        throw ModelError(m.links[static_cast<size_t>(l)].where, massless_moving_link_message(m, l));
+    return m;
 }
 
 }  // namespace eomgen

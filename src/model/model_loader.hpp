@@ -14,7 +14,9 @@ bool is_urdf_path(const std::string& path);
 
 /// load_urdf(path, urdf, options) for a .urdf file, load_model(path, options)
 /// otherwise; a root or tip given for a YAML model is a ModelError (they select
-/// links of a URDF only). The model's warnings are in Model::warnings.
+/// links of a URDF only), and so is a moving joint that carries no mass and no
+/// inertia (massless_moving_link: a singular mass matrix). The model's warnings are
+/// in Model::warnings.
 Model load_any_model(const std::string& path, const UrdfOptions& urdf = {}, const ModelOptions& options = {});
 
 }  // namespace eomgen

@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -103,8 +104,13 @@ public:
             const double d = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double();
             if (!std::isfinite(d)) fail(node, what + " is not a finite number ('" + s + "')");
         }
+        if (defaults_) check_at_defaults(node, e, what);
         return e;
     }
+
+    /// From now on, every expression read is evaluated at these parameter values
+    /// (where it has no other symbols) and must give a finite real number.
+    void evaluate_at(const GiNaC::exmap& defaults) { defaults_ = defaults; }
 
     // A YAML boolean (true/false, also True, TRUE, False, FALSE).
     bool boolean(const YAML::Node& node, const std::string& what) const {
@@ -123,8 +129,30 @@ public:
     const std::string& file() const { return file_; }
 
 private:
+    // 1/(a-1) at a = 1, tan(a) at a = pi/2, sqrt(a) at a = -1, exp(a) at a = 10^6: the
+    // model is refused here, at the value's line, rather than by GiNaC later on.
+    void check_at_defaults(const YAML::Node& node, const ex& e, const std::string& what) const {
+        const std::string s = node.Scalar();
+        ex v;
+        try {
+            v = GiNaC::evalf(e.subs(*defaults_));
+        } catch (const std::exception& error) {
+            const std::string why = error.what();
+            fail(node, what + " '" + s + "' cannot be evaluated at the parameters' values (" +
+                           (why.find("division by zero") != std::string::npos ? "division by zero"
+                            : why.find("pole") != std::string::npos           ? "a pole of a function"
+                                                                              : why) +
+                           ")");
+        }
+        if (!GiNaC::is_a<GiNaC::numeric>(v)) return;  // depends on the coordinates (a spring's rest)
+        const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(v);
+        if (!n.is_real()) fail(node, what + " '" + s + "' is not a real number at the parameters' values");
+        if (!std::isfinite(n.to_double())) fail(node, what + " '" + s + "' is not finite at the parameters' values");
+    }
+
     std::string file_;
     std::vector<std::pair<YAML::Node, YAML::Mark>> empty_values_;
+    std::optional<GiNaC::exmap> defaults_;
 };
 
 bool reserved_name(const std::string& s) {
@@ -274,6 +302,8 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             m.parameters.push_back(std::move(p));
         }
     }
+
+    r.evaluate_at(m.default_values());
 
     // Links: first names and coordinates (so that any expression may use them), then the rest.
     if (!root["links"]) throw ModelError(r.at(root), "missing key 'links'");

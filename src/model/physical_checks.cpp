@@ -73,4 +73,35 @@ std::string inertia_problem(const Mat3& inertia, const GiNaC::exmap& defaults) {
     return "";
 }
 
+int massless_moving_link(const Model& model, const GiNaC::exmap& defaults) {
+    auto nonzero = [&](const GiNaC::ex& e) {
+        const auto v = value_at_defaults(e, defaults);
+        return !v || *v != 0;
+    };
+    const size_t n = model.links.size();
+    std::vector<bool> carries(n, false);  // the link or a link below it has mass or inertia
+    for (size_t i = n; i-- > 0;) {
+        const Link& l = model.links[i];
+        bool own = nonzero(l.mass);
+        for (const auto& row : l.inertia)
+            for (const auto& e : row) own = own || (l.has_inertia && nonzero(e));
+        carries[i] = carries[i] || own;
+        if (l.parent >= 0 && carries[i]) carries[static_cast<size_t>(l.parent)] = true;
+    }
+    for (size_t i = 0; i < n; ++i) {
+        const Joint& j = model.links[i].joint;
+        if (j.type == JointType::Fixed || carries[i]) continue;
+        if (j.rotor && nonzero(j.rotor->inertia)) continue;
+        return static_cast<int>(i);
+    }
+    return -1;
+}
+
+std::string massless_moving_link_message(const Model& model, int link) {
+    const Link& l = model.links[static_cast<size_t>(link)];
+    return "link '" + l.name + "' moves on joint '" + l.joint.name +
+           "', but it and the links it carries have no mass and no inertia: the mass matrix would be singular "
+           "(give the link a mass or an inertia, or make its joint fixed)";
+}
+
 }  // namespace eomgen

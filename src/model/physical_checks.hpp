@@ -23,4 +23,14 @@ std::optional<double> value_at_defaults(const GiNaC::ex& e, const GiNaC::exmap& 
 /// "" when it is fine or not known numerically.
 std::string inertia_problem(const Mat3& inertia, const GiNaC::exmap& defaults);
 
+/// The first link (index into model.links) whose joint moves although nothing moves
+/// with it: the link and every link it carries have zero mass and zero inertia at
+/// `defaults` and the joint has no rotor, so the mass matrix has a zero row and
+/// column (it is singular and q̈ is undetermined). -1 when there is none; a value not
+/// known numerically counts as mass.
+int massless_moving_link(const Model& model, const GiNaC::exmap& defaults);
+
+/// The message for massless_moving_link's link, without its location.
+std::string massless_moving_link_message(const Model& model, int link);
+
 }  // namespace eomgen
