@@ -9,12 +9,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
 
 #include "dynamics/lagrange.hpp"
+#include "emitters/pdf.hpp"
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
 #include "model/urdf_import.hpp"
@@ -219,5 +221,115 @@ TEST(hostile_input_physics, MasslessMovingLeafIsRefusedAtTheLink) {
           "  - name: l3\n    joint: {type: fixed}\n    mass: 1\n    com: [1, 0, 0]\n");
     const auto ok = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/carried.yaml");
     EXPECT_EQ(ok.status, 0) << ok.output;
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// Output streams and files.
+
+namespace {
+
+std::string eomgen_cmd() { return eomgen::test::eomgen_binary(); }
+std::string model_cmd() { return eomgen::test::model_path("two_link_planar.yaml"); }
+
+}  // namespace
+
+// Output lost on stdout (a full device, a closed stdout) is an error, not exit 0
+// (stderr goes to the captured pipe, stdout to the lost place).
+TEST(hostile_input_output, LostStdoutIsAnError) {
+    for (const std::string& options : {std::string("--json - -q"), std::string("")}) {
+        const auto full = eomgen::test::run_command(eomgen_cmd() + " derive " + model_cmd() + " " + options + " 2>&1 > /dev/full", false);
+        EXPECT_NE(full.status, 0) << options << ": " << full.output;
+        EXPECT_NE(full.output.find("stdout: write failed"), std::string::npos) << full.output;
+        const auto closed = eomgen::test::run_command(eomgen_cmd() + " derive " + model_cmd() + " " + options + " 2>&1 >&-", false);
+        EXPECT_NE(closed.status, 0) << options << ": " << closed.output;
+        EXPECT_NE(closed.output.find("stdout: write failed"), std::string::npos) << closed.output;
+    }
+}
+
+// The temporary was OUT.tmp-eomgen-PID, opened without O_EXCL: a link planted at
+// that name (exec keeps the shell's PID) made eomgen write through it.
+TEST(hostile_input_output, PlantedTemporaryLinkIsNotFollowed) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/victim", "precious\n");
+    const auto r = eomgen::test::run_command("cd " + dir + " && sh -c 'ln -s victim out.json.tmp-eomgen-$$; exec " +
+                                             eomgen_cmd() + " derive -q " + model_cmd() + " --json out.json'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(eomgen::test::read_file(dir + "/victim"), "precious\n");
+    EXPECT_NE(eomgen::test::read_file(dir + "/out.json").find("\"M\""), std::string::npos);
+    // Nothing is left beside the output but the planted link.
+    int entries = 0;
+    for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename() != "victim";
+    EXPECT_EQ(entries, 2);  // out.json and the planted link
+    fs::remove_all(dir);
+}
+
+// A FIFO (or /dev/null) is written to, not replaced by a regular file.
+TEST(hostile_input_output, NonRegularTargetIsWrittenInPlace) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const auto r = eomgen::test::run_command("cd " + dir + " && mkfifo out.fifo && (cat out.fifo > got &) && " +
+                                             eomgen_cmd() + " derive -q " + model_cmd() + " --json out.fifo; s=$?; sleep 0.5; exit $s");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::is_fifo(dir + "/out.fifo"));
+    EXPECT_NE(eomgen::test::read_file(dir + "/got").find("\"M\""), std::string::npos);
+    fs::remove_all(dir);
+}
+
+// One file for two outputs, or the input model as an output: nothing is written.
+TEST(hostile_input_output, SameFileTwiceOrTheInputIsRefused) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/same", "old\n");
+    auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/same --cpp " +
+                                       dir + "/./same");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/same: given for two outputs"), std::string::npos) << r.output;
+    EXPECT_EQ(eomgen::test::read_file(dir + "/same"), "old\n");
+    fs::copy_file(model_cmd(), dir + "/model.yaml");
+    const std::string model = eomgen::test::read_file(dir + "/model.yaml");
+    for (const std::string& out : {std::string("model.yaml"), std::string("./model.yaml")}) {
+        r = eomgen::test::run_command("cd " + dir + " && " + eomgen_cmd() + " derive -q model.yaml --cpp x.hpp --json " + out);
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find("is the input model"), std::string::npos) << r.output;
+        EXPECT_EQ(eomgen::test::read_file(dir + "/model.yaml"), model);
+        EXPECT_FALSE(fs::exists(dir + "/x.hpp"));
+    }
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// pdflatex.
+
+// A TeX loop (which a latex: name can no longer smuggle in) is stopped after the
+// timeout, and the temporary directory is removed.
+TEST(hostile_input_pdf, TexLoopIsStoppedAndTheTemporaryDirectoryRemoved) {
+    const std::string tmp = eomgen::test::make_temp_dir("eomgen_hostile_tmp");
+    const char* old = std::getenv("TMPDIR");
+    const std::string saved = old ? old : "";
+    ::setenv("TMPDIR", tmp.c_str(), 1);
+    const double t = seconds([&] {
+        try {
+            eomgen::render_pdf("\\documentclass{article}\\begin{document}\\def\\x{\\x}\\x\\end{document}\n", nullptr, 3);
+            ADD_FAILURE() << "the TeX loop returned";
+        } catch (const eomgen::PdfError& e) {
+            EXPECT_NE(std::string(e.what()).find("did not finish within 3 s"), std::string::npos) << e.what();
+        }
+    });
+    if (old) ::setenv("TMPDIR", saved.c_str(), 1); else ::unsetenv("TMPDIR");
+    EXPECT_LT(t, 30.0);
+    EXPECT_TRUE(fs::is_empty(tmp));
+    fs::remove_all(tmp);
+}
+
+// TMPDIR was pasted into a shell command between single quotes.
+TEST(hostile_input_pdf, TmpdirWithAQuoteWorks) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string quoted = dir + "/it's; touch pwned";
+    fs::create_directories(quoted);
+    const auto r = eomgen::test::run_command("cd " + dir + " && TMPDIR=\"" + quoted + "\" " + eomgen_cmd() +
+                                             " derive -q --pdf out.pdf");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(eomgen::test::read_file(dir + "/out.pdf").rfind("%PDF", 0), 0u);
+    EXPECT_FALSE(fs::exists(dir + "/pwned"));
+    EXPECT_TRUE(fs::is_empty(quoted));
     fs::remove_all(dir);
 }

@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "cli/model_input.hpp"
 #include "model/model_loader.hpp"
 #include "dynamics/lagrange.hpp"
@@ -223,6 +224,7 @@ Command add_check_command(CLI::App& app) {
         std::cout << entries.size() << " entr" << (entries.size() == 1 ? "y" : "ies") << " checked: "
                   << entries.size() - differ << " ok, " << differ << " differ"
                   << (differ ? " (difference = expected - derived)" : "") << "\n";
+        check_stdout();
         return differ ? 1 : 0;
     };
     return c;

@@ -176,15 +176,13 @@ Command add_derive_command(CLI::App& app) {
             if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
         }
         const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
-        write_outputs(outputs);
+        write_outputs(outputs, {args->model});
         if (!args->quiet && !stdout_taken) std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "");
         if (args->stats) std::cerr << stats_text(model, d, load_seconds);
         if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
-        if (agreement) {
-            (stdout_taken ? std::cerr : std::cout) << agreement_text;
-            if (!agreement->ok()) return 1;
-        }
-        return 0;
+        if (agreement) (stdout_taken ? std::cerr : std::cout) << agreement_text;
+        check_stdout();
+        return agreement && !agreement->ok() ? 1 : 0;
     };
     return c;
 }

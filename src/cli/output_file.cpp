@@ -1,46 +1,149 @@
 #include "cli/output_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
-#include <unistd.h>
+#include <system_error>
 
 namespace eomgen {
 
-void write_outputs(const std::vector<PendingOutput>& outputs) {
-    // Stage every file first; rename only when all were written.
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what, int error) {
+    throw std::runtime_error(path + ": " + what + ": " + std::strerror(error));
+}
+
+// Writes all of `content` to `fd`; false (errno set) when it could not.
+bool write_all(int fd, const std::string& content) {
+    const char* p = content.data();
+    size_t left = content.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n;
+        left -= static_cast<size_t>(n);
+    }
+    return true;
+}
+
+// The same file: the same device and inode when both exist, else the same absolute,
+// normalised path (two spellings of a file yet to be written).
+bool same_file(const std::string& a, const std::string& b) {
+    struct stat sa{}, sb{};
+    if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    std::error_code ea, eb;
+    const fs::path pa = fs::weakly_canonical(fs::absolute(a), ea), pb = fs::weakly_canonical(fs::absolute(b), eb);
+    return !ea && !eb && pa == pb;
+}
+
+// A target that exists and is not a regular file (a device, a FIFO): written directly.
+bool written_in_place(const std::string& path) {
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0) return false;
+    if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory");
+    return !S_ISREG(st.st_mode);
+}
+
+// A new file beside `path`, created exclusively (O_EXCL, mode 0600: no planted
+// link or file is followed or reused); its name is returned, the file is open on `fd`.
+std::string create_temporary(const std::string& path, int& fd) {
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string name = (dir / ("." + target.filename().string() + ".tmp-eomgen-XXXXXX")).string();
+    fd = ::mkstemp(name.data());
+    if (fd < 0) fail(path, "cannot write", errno);
+    return name;
+}
+
+}  // namespace
+
+void write_outputs(const std::vector<PendingOutput>& outputs, const std::vector<std::string>& inputs) {
+    // Nothing is written when two outputs, or an output and an input, are one file.
+    for (size_t i = 0; i < outputs.size(); ++i) {
+        if (outputs[i].path == "-") continue;
+        for (size_t j = i + 1; j < outputs.size(); ++j)
+            if (outputs[j].path != "-" && same_file(outputs[i].path, outputs[j].path))
+                throw std::runtime_error(outputs[i].path + ": given for two outputs" +
+                                         (outputs[i].path == outputs[j].path ? "" : " (as '" + outputs[j].path + "')") +
+                                         "; nothing written");
+        for (const auto& in : inputs)
+            if (!in.empty() && same_file(outputs[i].path, in))
+                throw std::runtime_error(outputs[i].path + ": is the input model" +
+                                         (outputs[i].path == in ? "" : " '" + in + "'") +
+                                         "; it is not overwritten (nothing written)");
+    }
+    // Stage every regular file first; rename only when all were written.
     std::vector<std::pair<std::string, std::string>> staged;  // temp, final
+    std::vector<const PendingOutput*> in_place;
     auto cleanup = [&] {
         for (const auto& s : staged) std::remove(s.first.c_str());
     };
     for (const auto& o : outputs) {
         if (o.path == "-") continue;
-        const std::string temp = o.path + ".tmp-eomgen-" + std::to_string(::getpid());
-        std::ofstream f(temp, std::ios::binary | std::ios::trunc);
-        if (!f) {
+        try {
+            if (written_in_place(o.path)) {
+                in_place.push_back(&o);
+                continue;
+            }
+        } catch (...) {
             cleanup();
-            throw std::runtime_error(o.path + ": cannot write: " + std::strerror(errno));
+            throw;
         }
-        f << o.content;
-        f.close();
-        if (!f) {
-            std::remove(temp.c_str());
+        int fd = -1;
+        std::string temp;
+        try {
+            temp = create_temporary(o.path, fd);
+        } catch (...) {
             cleanup();
-            throw std::runtime_error(o.path + ": write failed");
+            throw;
         }
         staged.emplace_back(temp, o.path);
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        const bool ok = write_all(fd, o.content) && ::fchmod(fd, 0666 & ~mask) == 0;
+        const int error = errno;
+        if (::close(fd) != 0 || !ok) {
+            cleanup();
+            fail(o.path, "write failed", ok ? errno : error);
+        }
     }
     for (const auto& [temp, path] : staged)
         if (std::rename(temp.c_str(), path.c_str()) != 0) {
-            const std::string why = std::strerror(errno);
+            const int error = errno;
             cleanup();
-            throw std::runtime_error(path + ": cannot replace: " + why);
+            fail(path, "cannot replace", error);
         }
+    for (const PendingOutput* o : in_place) {
+        const int fd = ::open(o->path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        if (fd < 0) fail(o->path, "cannot write", errno);
+        const bool ok = write_all(fd, o->content);
+        const int error = errno;
+        if (::close(fd) != 0 || !ok) fail(o->path, "write failed", ok ? errno : error);
+    }
     for (const auto& o : outputs)
-        if (o.path == "-") std::cout << o.content << std::flush;
+        if (o.path == "-") std::cout << o.content;
+    check_stdout();
+}
+
+void check_stdout() {
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout) {
+        const int error = errno;
+        throw std::runtime_error(std::string("stdout: write failed") +
+                                 (error ? std::string(": ") + std::strerror(error) : std::string()));
+    }
 }
 
 }  // namespace eomgen

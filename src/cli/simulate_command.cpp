@@ -154,7 +154,10 @@ std::unique_ptr<NumericDynamics> make_dynamics(const SimulateArgs& args, const C
             auto c = load_compiled_dynamics(code.text, kNamespace, inputs.model.dof(), names, dir);
             if (!c->info().cache_hit)
                 std::cerr << "eomgen simulate: compiled the dynamics of " << inputs.model.name << " in "
-                          << fixed(c->info().compile_seconds, 1) << " s (cached as " << c->info().library << ")\n";
+                          << fixed(c->info().compile_seconds, 1) << " s ("
+                          << (c->info().cached ? "cached as " + c->info().library
+                                               : std::string("not cached: neither XDG_CACHE_HOME nor HOME is set"))
+                          << ")\n";
             return c;
         } catch (const std::exception& e) {
             std::cerr << "eomgen simulate: no compiled dynamics (" << e.what()
@@ -290,7 +293,7 @@ int run_simulate(const SimulateArgs& args) {
         spec.csv = csv;
         outputs.push_back({args.plot, render_plot(spec)});
     }
-    write_outputs(outputs);
+    write_outputs(outputs, {args.model});
     if (args.quiet) return 0;
 
     std::ostream& out = args.out == "-" ? std::cerr : std::cout;
@@ -319,6 +322,7 @@ int run_simulate(const SimulateArgs& args) {
         << fixed(result.samples.back().T + result.samples.back().V, 6) << " J, max |E - E(0)| = "
         << sci(result.max_energy_drift) << " J"
         << (args.free && scale > 0 ? " (relative " + sci(result.max_energy_drift / scale) + ")" : "") << "\n";
+    check_stdout();
     return 0;
 }
 
@@ -376,7 +380,8 @@ Command add_simulate_command(CLI::App& app) {
                     "Write the run as CSV to FILE ('-' for stdout): t, q, qd, qdd, tau, q_ref per joint, T, V");
     sub->add_option("--plot", args->plot, "Draw positions against the reference, and torques, as PNG (gnuplot)");
     sub->add_option("--cache-dir", args->cache_dir,
-                    "Where compiled model dynamics are kept (default $XDG_CACHE_HOME/eomgen or ~/.cache/eomgen)");
+                    "Where compiled model dynamics are kept, a directory of yours with mode 0700 (default $XDG_CACHE_HOME/eomgen "
+                    "or ~/.cache/eomgen; with neither variable set, nothing is kept)");
     sub->add_option("--evaluator", args->evaluator,
                     "compiled: generated C++ compiled into the cache (default; the tape when no compiler is found); "
                     "tape: the Evaluator tape")

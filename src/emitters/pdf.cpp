@@ -1,12 +1,13 @@
 #include "emitters/pdf.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "simulation/subprocess.hpp"
 
 namespace eomgen {
 
@@ -51,23 +52,29 @@ struct TempDir {
 
 }  // namespace
 
-std::string render_pdf(const std::string& latex, std::string* log_out) {
+std::string render_pdf(const std::string& latex, std::string* log_out, int timeout_seconds) {
     TempDir dir;
     {
         std::ofstream f(dir.path / "eomgen.tex", std::ios::binary);
         f << latex;
         if (!f) throw PdfError("cannot write the LaTeX source for pdflatex");
     }
-    const std::string command = "cd '" + dir.path.string() +
-                                "' && pdflatex -interaction=nonstopmode -halt-on-error -no-shell-escape eomgen.tex "
-                                "</dev/null >/dev/null 2>&1";
     std::string log;
     // A second run settles longtable's column widths when the first asks for it.
     for (int run = 0; run < 2; ++run) {
-        const int status = std::system(command.c_str());
+        // No shell: the directory's name ($TMPDIR) is never parsed as a command.
+        RunOptions options;
+        options.working_dir = dir.path.string();
+        options.timeout_seconds = timeout_seconds;
+        const int status = run_program({"pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
+                                        "eomgen.tex"},
+                                       "/dev/null", options);
+        if (status == kTimedOut)
+            throw PdfError("pdflatex did not finish within " + std::to_string(timeout_seconds) +
+                           " s and was stopped (a TeX loop?)");
         log = read_file(dir.path / "eomgen.log");
         if (status != 0 || !std::filesystem::exists(dir.path / "eomgen.pdf")) {
-            if (log.empty() || (WIFEXITED(status) && WEXITSTATUS(status) == 127))
+            if (log.empty() || status == -1)
                 throw PdfError("pdflatex failed to run (is texlive installed? scripts/install-deps.sh installs it)");
             throw PdfError("pdflatex reported an error:\n" + error_excerpt(log));
         }

@@ -16,7 +16,9 @@ public:
 };
 
 /// Compiles `latex` (a complete document) and returns the PDF file's content.
-/// `log`, when not null, receives pdflatex's log of the last run.
-std::string render_pdf(const std::string& latex, std::string* log = nullptr);
+/// `log`, when not null, receives pdflatex's log of the last run. pdflatex runs
+/// without a shell in a private temporary directory (removed on every path out) and
+/// is stopped after `timeout_seconds` (a PdfError).
+std::string render_pdf(const std::string& latex, std::string* log = nullptr, int timeout_seconds = 120);
 
 }  // namespace eomgen

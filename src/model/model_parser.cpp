@@ -18,6 +18,7 @@
 
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
+#include "model/latex_whitelist.hpp"
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
 #include "model/right_angles.hpp"
@@ -288,7 +289,11 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             const YAML::Node entry = it->second;
             if (entry.IsMap()) {
                 r.allow_keys(entry, {"value", "latex", "doc"}, "parameter '" + name + "'");
-                if (entry["latex"]) p.latex = r.scalar(entry["latex"], "latex");
+                if (entry["latex"]) {
+                    p.latex = r.scalar(entry["latex"], "latex");
+                    if (const std::string problem = latex_name_problem(p.latex); !problem.empty())
+                        r.fail(entry["latex"], "the latex name '" + p.latex + "' of parameter '" + name + "' " + problem);
+                }
                 if (entry["doc"]) p.doc = r.scalar(entry["doc"], "doc");
             }
             const YAML::Node value = entry.IsMap() ? entry["value"] : entry;

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -46,7 +47,7 @@ bool is_file(const std::string& p) {
 
 bool is_executable(const std::string& p) { return is_file(p) && ::access(p.c_str(), X_OK) == 0; }
 
-// mkdir -p
+// mkdir -p, each directory it creates private (0700).
 void make_directories(const std::string& path) {
     std::string partial;
     std::istringstream parts(path);
@@ -55,9 +56,55 @@ void make_directories(const std::string& path) {
     while (std::getline(parts, part, '/')) {
         if (part.empty()) continue;
         partial += part + "/";
-        if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+        if (::mkdir(partial.c_str(), 0700) != 0 && errno != EEXIST)
             throw std::runtime_error(partial + ": cannot create directory: " + std::strerror(errno));
     }
+}
+
+// The cache holds code that eomgen loads and runs: it must be a directory of the
+// user's own that no one else can write to (or read: 0700).
+void check_private_directory(const std::string& dir) {
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0) throw std::runtime_error(dir + ": " + std::strerror(errno));
+    if (!S_ISDIR(st.st_mode)) throw std::runtime_error(dir + ": the cache is not a directory");
+    if (st.st_uid != ::geteuid() || (st.st_mode & 077) != 0) {
+        char mode[8];
+        std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+        throw std::runtime_error(dir + ": the cache directory is not private (owner uid " + std::to_string(st.st_uid) +
+                                 ", mode " + mode + "; it must be yours with mode 0700: chmod 700 it, or pass " +
+                                 "--cache-dir)");
+    }
+}
+
+// The first line of `compiler --version` (part of the cache key: a new compiler
+// builds anew), "" when it cannot be run.
+std::string compiler_identification(const std::string& compiler) {
+    std::string dir;
+    try {
+        dir = make_private_temp_dir("eomgen-cxx-version");
+    } catch (const std::exception&) {
+        return "";
+    }
+    const std::string log = dir + "/version";
+    run_program({compiler, "--version"}, log);
+    const std::string text = read_file_text(log, 4096);
+    remove_dir_files(dir, {"version"});
+    return text.substr(0, text.find('\n'));
+}
+
+// EIGEN_WORLD/MAJOR/MINOR_VERSION of the Eigen headers the library is compiled with.
+std::string eigen_version(const std::string& include_dir) {
+    const std::string macros = read_file_text(include_dir + "/Eigen/src/Core/util/Macros.h", 1 << 16);
+    std::string version;
+    for (const char* name : {"EIGEN_WORLD_VERSION", "EIGEN_MAJOR_VERSION", "EIGEN_MINOR_VERSION"}) {
+        const std::string define = std::string("#define ") + name + " ";
+        const auto at = macros.find(define);
+        version += (version.empty() ? "" : ".") +
+                   (at == std::string::npos ? std::string("?")
+                                            : macros.substr(at + define.size(),
+                                                            macros.find('\n', at) - at - define.size()));
+    }
+    return version;
 }
 
 // The -I directory holding Eigen/Dense: pkg-config eigen3, else the usual places.
@@ -132,7 +179,7 @@ void write_file(const std::string& path, const std::string& text) {
 std::string default_cache_dir() {
     if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/eomgen";
     if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/eomgen";
-    return "/tmp/eomgen-cache-" + std::to_string(::getuid());
+    return "";  // no cache: no shared place in /tmp
 }
 
 std::optional<std::string> find_compiler() {
@@ -161,11 +208,30 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
     const std::string source = wrapper_source(header, header_namespace, parameters);
     const std::optional<std::string> compiler = find_compiler();
     const std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-shared", "-fPIC"};
+    const std::string eigen = eigen_include_dir();
     std::string key_text = source + "\n--eomgen " EOMGEN_VERSION "\n--abi " + std::to_string(kAbiVersion) + "\n";
     for (const auto& f : flags) key_text += f + " ";
+    key_text += "\n--compiler " + compiler.value_or("") + "\n" + (compiler ? compiler_identification(*compiler) : "") +
+                "\n--eigen " + eigen + " " + eigen_version(eigen) + "\n";
     const std::string key = fnv1a_128(key_text);
-    make_directories(cache_dir);
-    const std::string library = cache_dir + "/" + key + ".so";
+    // Without a cache directory: a private temporary one, removed once loaded.
+    const bool temporary = cache_dir.empty();
+    const std::string dir_used = temporary ? make_private_temp_dir("eomgen-simulate") : cache_dir;
+    struct RemoveTemporary {
+        const std::string* dir = nullptr;
+        ~RemoveTemporary() {
+            if (!dir) return;
+            std::error_code ec;
+            std::filesystem::remove_all(*dir, ec);
+        }
+    } remove_temporary{temporary ? &dir_used : nullptr};
+    if (!temporary) make_directories(cache_dir);
+    check_private_directory(dir_used);
+    const std::string library = dir_used + "/" + key + ".so";
+    const std::string hash_file = library + ".fnv1a128";
+    // The library's bytes as built: a file changed since (a flipped bit, a truncated
+    // copy) is rebuilt rather than loaded.
+    auto intact = [&] { return is_file(hash_file) && fnv1a_128(read_file_text(library)) == read_file_text(hash_file); };
 
     auto open = [&](bool hit) -> std::unique_ptr<CompiledDynamics> {
         void* h = ::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -187,36 +253,40 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
         c->np_ = np();
         c->info_.library = library;
         c->info_.cache_hit = hit;
+        c->info_.cached = !temporary;
         return c;
     };
 
-    if (is_file(library))
+    if (is_file(library) && intact())
         if (auto c = open(true)) return c;
     if (!compiler) throw std::runtime_error("no C++ compiler found ($CXX or c++ on PATH)");
 
     // Build in a private directory, then rename into place.
     const auto t0 = std::chrono::steady_clock::now();
-    std::string dir_template = cache_dir + "/build-" + key + "-XXXXXX";
+    std::string dir_template = dir_used + "/build-" + key + "-XXXXXX";
     if (!::mkdtemp(dir_template.data()))
-        throw std::runtime_error(cache_dir + ": cannot create a build directory: " + std::strerror(errno));
+        throw std::runtime_error(dir_used + ": cannot create a build directory: " + std::strerror(errno));
     const std::string dir = dir_template;
     const std::string src = dir + "/dynamics.cpp", out = dir + "/dynamics.so", log = dir + "/compile.log";
     write_file(src, source);
     std::vector<std::string> argv = {*compiler};
     argv.insert(argv.end(), flags.begin(), flags.end());
-    argv.insert(argv.end(), {"-I" + eigen_include_dir(), src, "-o", out});
+    argv.insert(argv.end(), {"-I" + eigen, src, "-o", out});
     const int status = run_program(argv, log);
     if (status != 0) {
         // Keep the failed build for inspection, next to the cache.
-        const std::string kept = cache_dir + "/failed-" + key + ".log";
+        const std::string kept = dir_used + "/failed-" + key + ".log";
         std::rename(log.c_str(), kept.c_str());
-        std::rename(src.c_str(), (cache_dir + "/failed-" + key + ".cpp").c_str());
+        std::rename(src.c_str(), (dir_used + "/failed-" + key + ".cpp").c_str());
         remove_dir_files(dir, {"dynamics.so"});
         throw std::runtime_error(*compiler + " failed (exit status " + std::to_string(status) + "), see " + kept);
     }
-    if (std::rename(out.c_str(), library.c_str()) != 0) {
+    // The hash first, then the library: a library is never in place without its hash.
+    const std::string hash_out = dir + "/dynamics.hash";
+    write_file(hash_out, fnv1a_128(read_file_text(out)));
+    if (std::rename(hash_out.c_str(), hash_file.c_str()) != 0 || std::rename(out.c_str(), library.c_str()) != 0) {
         const std::string why = std::strerror(errno);
-        remove_dir_files(dir, {"dynamics.cpp", "dynamics.so", "compile.log"});
+        remove_dir_files(dir, {"dynamics.cpp", "dynamics.so", "dynamics.hash", "compile.log"});
         throw std::runtime_error(library + ": cannot install: " + why);
     }
     remove_dir_files(dir, {"dynamics.cpp", "compile.log"});

@@ -6,9 +6,15 @@
 // compiler (`$CXX` or `c++`, -O2 -shared -fPIC, Eigen from pkg-config eigen3) into
 // a shared library and loaded with dlopen. Libraries are cached: the file name is
 // the FNV-1a 128-bit hash of the generated header, the wrapper, the compile command
-// and the eomgen version, so a changed model, a changed generator or a new
-// eomgen release never reuses a stale library. A library is built in a private
-// directory and renamed into place (atomic: concurrent runs never see half a file).
+// the eomgen version, the compiler (its path and `--version`) and the Eigen headers
+// (path and version), so a changed model, generator, compiler or eomgen release
+// never reuses a stale library. A library is built in a private directory and
+// renamed into place (atomic: concurrent runs never see half a file), with the
+// FNV-1a 128-bit hash of its bytes beside it (KEY.so.fnv1a128): a library that no
+// longer matches its hash is rebuilt, not loaded. The cache directory must belong
+// to the user with mode 0700 (created so; anything else is refused); without one
+// (no XDG_CACHE_HOME or HOME), the library is built in a private temporary
+// directory that is removed once it is loaded.
 #pragma once
 
 #include <memory>
@@ -20,7 +26,7 @@
 
 namespace eomgen {
 
-/// $XDG_CACHE_HOME/eomgen, else $HOME/.cache/eomgen.
+/// $XDG_CACHE_HOME/eomgen, else $HOME/.cache/eomgen, else "" (no cache).
 std::string default_cache_dir();
 
 /// The C++ compiler to use ($CXX when set, else c++ from PATH), or none.
@@ -29,12 +35,13 @@ std::optional<std::string> find_compiler();
 struct CompiledDynamicsInfo {
     std::string library;      // the shared library loaded
     bool cache_hit = false;   // found in the cache (no compilation)
+    bool cached = true;       // kept in a cache (false: built in a temporary directory, removed)
     double compile_seconds = 0;
 };
 
 class CompiledDynamics;
 
-/// Loads (or builds into `cache_dir` and loads) the library for `header`, which
+/// Loads (or builds into `cache_dir`, "" for none, and loads) the library for `header`, which
 /// must declare namespace `header_namespace` with the §5 functions; `parameters`
 /// names the Parameters members in model order. Throws std::runtime_error with
 /// the reason (no compiler, compiler errors with the log's path, dlopen failure).

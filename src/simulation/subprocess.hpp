@@ -7,9 +7,18 @@
 
 namespace eomgen {
 
-/// Runs argv[0] (looked up in PATH) with stdout and stderr sent to `log`; returns
-/// its exit status, or -1 when it could not be started or did not exit normally.
-int run_program(const std::vector<std::string>& argv, const std::string& log);
+struct RunOptions {
+    std::string working_dir;  ///< "" = the current directory
+    int timeout_seconds = 0;  ///< 0 = none; else the program (its process group) is killed then
+};
+
+/// run_program's result when the program was killed at RunOptions::timeout_seconds.
+constexpr int kTimedOut = -2;
+
+/// Runs argv[0] (looked up in PATH) with stdin from /dev/null and stdout and stderr
+/// sent to `log`; returns its exit status, -1 when it could not be started or did
+/// not exit normally, kTimedOut when it ran out of time.
+int run_program(const std::vector<std::string>& argv, const std::string& log, const RunOptions& options = {});
 
 /// The first `max_bytes` of a file's contents ("" when unreadable).
 std::string read_file_text(const std::string& path, size_t max_bytes = static_cast<size_t>(-1));
