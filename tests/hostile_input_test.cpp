@@ -14,6 +14,9 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include "dynamics/lagrange.hpp"
 #include "emitters/pdf.hpp"
@@ -331,5 +334,76 @@ TEST(hostile_input_pdf, TmpdirWithAQuoteWorks) {
     EXPECT_EQ(eomgen::test::read_file(dir + "/out.pdf").rfind("%PDF", 0), 0u);
     EXPECT_FALSE(fs::exists(dir + "/pwned"));
     EXPECT_TRUE(fs::is_empty(quoted));
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// The simulate cache of compiled dynamics.
+
+namespace {
+
+std::string simulate_cmd(const std::string& env, const std::string& cache_option) {
+    return env + " " + eomgen_cmd() + " simulate " + eomgen::test::model_path("two_link_general.yaml") +
+           " --to 'pi/2, pi/2' --duration 1 -q " + cache_option;
+}
+
+unsigned mode_of(const std::string& path) { return static_cast<unsigned>(fs::status(path).permissions()) & 0777u; }
+
+// The .so files in `dir`.
+std::vector<std::string> libraries_in(const std::string& dir) {
+    std::vector<std::string> found;
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".so") found.push_back(e.path().string());
+    return found;
+}
+
+}  // namespace
+
+// Created 0700; a library with flipped bytes is rebuilt (not loaded), a cache that
+// others may write to is refused.
+TEST(hostile_input_cache, PrivateVerifiedCache) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string cache = dir + "/xdg/eomgen";
+    auto r = eomgen::test::run_command(simulate_cmd("XDG_CACHE_HOME=" + dir + "/xdg", ""));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("compiled the dynamics"), std::string::npos) << r.output;
+    EXPECT_EQ(mode_of(cache), 0700u);
+    const auto libs = libraries_in(cache);
+    ASSERT_EQ(libs.size(), 1u);
+    EXPECT_TRUE(fs::exists(libs[0] + ".fnv1a128"));
+    // A second run loads it.
+    r = eomgen::test::run_command(simulate_cmd("XDG_CACHE_HOME=" + dir + "/xdg", ""));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("compiled the dynamics"), std::string::npos) << r.output;
+    // Flipped bytes in the code: rebuilt.
+    {
+        std::string bytes = eomgen::test::read_file(libs[0]);
+        for (size_t i = bytes.size() / 3; i < bytes.size() / 3 + 64; ++i) bytes[i] = static_cast<char>(~bytes[i]);
+        write(libs[0], bytes);
+    }
+    r = eomgen::test::run_command(simulate_cmd("XDG_CACHE_HOME=" + dir + "/xdg", ""));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("compiled the dynamics"), std::string::npos) << r.output;
+    // A cache others can write to: refused, with the reason (and the slower tape used).
+    fs::permissions(cache, fs::perms::owner_all | fs::perms::group_all | fs::perms::others_all);
+    r = eomgen::test::run_command(simulate_cmd("", "--cache-dir " + cache));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(cache + ": the cache directory is not private"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("falling back to the Evaluator tape"), std::string::npos) << r.output;
+    fs::remove_all(dir);
+}
+
+// Without XDG_CACHE_HOME and HOME: no shared /tmp/eomgen-cache-UID; the library is
+// built in a private temporary directory that is removed.
+TEST(hostile_input_cache, NoHomeMeansNoCache) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string shared = "/tmp/eomgen-cache-" + std::to_string(::getuid());
+    const bool existed = fs::exists(shared);
+    const auto r = eomgen::test::run_command(simulate_cmd("env -u HOME -u XDG_CACHE_HOME TMPDIR=" + dir, ""));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("not cached"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_empty(dir));
+    if (!existed) EXPECT_FALSE(fs::exists(shared));
     fs::remove_all(dir);
 }
