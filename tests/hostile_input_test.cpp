@@ -407,3 +407,54 @@ TEST(hostile_input_cache, NoHomeMeansNoCache) {
     if (!existed) EXPECT_FALSE(fs::exists(shared));
     fs::remove_all(dir);
 }
+
+// ---------------------------------------------------------------------------
+// Errors with a location; names for the generated C++.
+
+// pdflatex typesets Latin text (à, —) but not every character: the title that has
+// one is the error's location.
+TEST(hostile_input_text, TitlePdflatexCannotTypesetIsLocated) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string body = "links:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n";
+    write(dir + "/cjk.yaml", "name: h\ntitle: \"Bras \xe4\xba\x8c\"\n" + body);
+    auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/cjk.yaml --pdf " + dir + "/out.pdf");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/cjk.yaml:2:8: error: the title has the character \xe4\xba\x8c (U+4E8C), which "
+                                  "pdflatex cannot typeset"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/out.pdf"));
+    write(dir + "/latin.yaml", "name: h\ntitle: \"Bras \xc3\xa0 deux liens \xe2\x80\x94 1\"\n" + body);
+    r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/latin.yaml --pdf " + dir + "/out.pdf");
+    EXPECT_EQ(r.status, 0) << r.output;
+    fs::remove_all(dir);
+}
+
+// --namespace must be a C++ namespace name.
+TEST(hostile_input_names, NamespaceMustBeACppName) {
+    for (const std::string& ns : {std::string("a-b"), std::string("eom::int"), std::string("::x"), std::string("x::"),
+                                  std::string("std"), std::string("a::EOF")}) {
+        const auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --cpp - --namespace '" +
+                                                 ns + "'");
+        EXPECT_EQ(r.status, 2) << ns << ": " << r.output;
+        EXPECT_NE(r.output.find("--namespace"), std::string::npos) << r.output;
+    }
+    const auto ok = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --cpp - --namespace eom::my_arm");
+    EXPECT_EQ(ok.status, 0) << ok.output;
+    EXPECT_NE(ok.output.find("namespace eom::my_arm {"), std::string::npos);
+}
+
+// A doc string that ends in a backslash continued the /// comment onto the next
+// member, which then did not exist: the header compiles.
+TEST(hostile_input_names, DocEndingInABackslashKeepsTheHeaderValid) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/doc.yaml",
+          "name: h\nparameters:\n  m: {value: 1, doc: 'mass \\'}\n  r: {value: 2, doc: \"two\\nlines \\\\ \"}\n"
+          "links:\n  - name: l1\n    joint: {name: q1}\n    mass: m\n    com: [r, 0, 0]\n");
+    auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/doc.yaml --cpp " + dir + "/h.hpp");
+    ASSERT_EQ(r.status, 0) << r.output;
+    write(dir + "/main.cpp", "#include \"h.hpp\"\nint main() { return eom::h::Parameters{}.r == 2 ? 0 : 1; }\n");
+    r = eomgen::test::run_command("c++ -std=c++17 -fsyntax-only -I/usr/include/eigen3 " + dir + "/main.cpp");
+    EXPECT_EQ(r.status, 0) << r.output << eomgen::test::read_file(dir + "/h.hpp");
+    fs::remove_all(dir);
+}

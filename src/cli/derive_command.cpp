@@ -20,6 +20,8 @@
 #include "dynamics/linearize.hpp"
 #include "emitters/summary.hpp"
 #include "model/bake.hpp"
+#include "model/cpp_names.hpp"
+#include "model/expression.hpp"
 #include "model/model_loader.hpp"
 #include "simplification/cse.hpp"
 
@@ -94,6 +96,43 @@ std::string stats_text(const Model& model, const Dynamics& d, double load_second
     return s.str();
 }
 
+// Why `ns` cannot name the generated header's namespace (NAME::NAME..., each NAME
+// usable as a C++ name), or "".
+std::string namespace_problem(const std::string& ns) {
+    for (size_t begin = 0;;) {
+        const size_t end = ns.find("::", begin);
+        const std::string part = ns.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        if (!is_identifier(part))
+            return "'" + ns + "' is not a C++ namespace name (NAME or NAME::NAME..., each NAME [A-Za-z_][A-Za-z0-9_]*)";
+        if (const std::string problem = cpp_name_problem(part); !problem.empty() && part != "eom")
+            return "'" + ns + "': '" + part + "' " + problem;
+        if (end == std::string::npos) return "";
+        begin = end + 2;
+    }
+}
+
+// The PDF of `tex`. pdflatex typesets Latin text but not every Unicode character: a
+// title or doc string with one it cannot typeset is an error at that text.
+std::string pdf_of(const Model& model, const std::string& tex) {
+    try {
+        return render_pdf(tex);
+    } catch (const PdfError& e) {
+        const std::string what = e.what(), key = "Unicode character ";
+        const size_t at = what.find(key), end = what.find(" (U+", at);
+        if (at == std::string::npos || end == std::string::npos) throw;
+        const std::string character = what.substr(at + key.size(), end - at - key.size());
+        const std::string code = what.substr(end + 2, what.find(')', end) - end - 2);
+        const std::string why = " has the character " + character + " (" + code +
+                                "), which pdflatex cannot typeset (--pdf); --latex writes the document for "
+                                "another TeX engine";
+        if (model.title.find(character) != std::string::npos) throw ModelError(model.title_where, "the title" + why);
+        for (const auto& p : model.parameters)
+            if (p.doc.find(character) != std::string::npos)
+                throw ModelError(p.doc_where, "the doc of parameter '" + p.name + "'" + why);
+        throw;
+    }
+}
+
 }  // namespace
 
 Command add_derive_command(CLI::App& app) {
@@ -119,7 +158,8 @@ Command add_derive_command(CLI::App& app) {
                     "Comma-separated parameters whose default values are folded into the generated C++ as "
                     "constants (dropped from its Parameters); 'all' for every parameter, 'non-inertial' for every "
                     "parameter not in a link's mass, centre of mass or inertia");
-    sub->add_option("--namespace", args->cpp_namespace, "Namespace of the generated C++ (default eom::NAME)");
+    sub->add_option("--namespace", args->cpp_namespace, "Namespace of the generated C++ (default eom::NAME)")
+        ->check(CLI::Validator(namespace_problem, "NAMESPACE"));
     sub->add_flag("--stats", args->stats, "Print sizes, operation counts and times (on stderr)");
     sub->add_flag("-q,--quiet", args->quiet, "Do not print the summary");
     sub->add_option("--latex", args->latex,
@@ -167,7 +207,7 @@ Command add_derive_command(CLI::App& app) {
                                                                               : std::vector<LinkEnergy>{};
             const std::string tex = emit_latex(model, d, links, lin ? &*lin : nullptr);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});
-            if (!args->pdf.empty()) outputs.push_back({args->pdf, render_pdf(tex)});
+            if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }
         std::optional<CppCode> cpp;
         if (!args->cpp.empty() || args->stats) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <functional>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -29,9 +30,12 @@ const std::set<std::string> kReserved = {
     "namespace", "using", "operator", "private", "public", "protected", "virtual", "friend", "true", "false",
     "try", "catch", "throw", "bool", "and", "or", "not", "xor"};
 
+// Text for a // comment: one line, and no backslash at its end (with the newline
+// after it, a backslash would continue the comment onto the next line of code).
 std::string one_line(const std::string& s) {
     std::string out;
     for (char c : s) out += (c == '\n' || c == '\r') ? ' ' : c;
+    while (!out.empty() && (out.back() == '\\' || std::isspace(static_cast<unsigned char>(out.back())))) out.pop_back();
     return out;
 }
 

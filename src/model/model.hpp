@@ -71,6 +71,7 @@ struct Parameter {
     GiNaC::ex exact_value;        // the default as an exact GiNaC number (rational where typed so)
     std::string latex;            // TeX name ("" = derive one from the name)
     std::string doc;
+    SourceLocation doc_where;     // where the model file gives `doc` (for errors about its text)
 };
 
 enum class JointType { Revolute, Prismatic, Fixed };
@@ -134,6 +135,7 @@ struct Link {
 struct Model {
     std::string name;
     std::string title;
+    SourceLocation title_where;  // where the model file gives the title (for errors about its text)
     std::string source;  // the file it was read from ("<built-in>" for the default)
     std::vector<Parameter> parameters;
     std::vector<Link> links;

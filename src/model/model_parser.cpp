@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/cpp_names.hpp"
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
 #include "model/latex_whitelist.hpp"
@@ -29,6 +30,34 @@ namespace eomgen {
 using GiNaC::ex;
 
 namespace {
+
+// Why `s` is not valid UTF-8 text without control characters (tabs and newlines
+// allowed), or "".
+std::string text_problem(const std::string& s) {
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c < 0x80) {
+            if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+                return "has a control character (byte " + std::to_string(c) + " at position " + std::to_string(i + 1) + ")";
+            ++i;
+            continue;
+        }
+        const int length = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c <= 0xdf ? 2 : 0;
+        bool ok = length > 0 && i + static_cast<size_t>(length) <= s.size();
+        for (int k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
+        if (ok && length == 3) {  // no overlong forms, no surrogates
+            const unsigned char d = static_cast<unsigned char>(s[i + 1]);
+            ok = !(c == 0xe0 && d < 0xa0) && !(c == 0xed && d >= 0xa0);
+        }
+        if (ok && length == 4) {
+            const unsigned char d = static_cast<unsigned char>(s[i + 1]);
+            ok = !(c == 0xf0 && d < 0x90) && !(c == 0xf4 && d >= 0x90);
+        }
+        if (!ok) return "is not valid UTF-8 (byte " + std::to_string(c) + " at position " + std::to_string(i + 1) + ")";
+        i += static_cast<size_t>(length);
+    }
+    return "";
+}
 
 class Reader {
 public:
@@ -85,9 +114,25 @@ public:
         return node.Scalar();
     }
 
+    // Free text (a title, a doc string): valid UTF-8 without control characters, as
+    // the JSON, C++ and LaTeX outputs need.
+    std::string text(const YAML::Node& node, const std::string& what) const {
+        const std::string s = scalar(node, what);
+        if (const std::string problem = text_problem(s); !problem.empty()) fail(node, what + " " + problem);
+        return s;
+    }
+
     std::string identifier(const YAML::Node& node, const std::string& what) const {
         const std::string s = scalar(node, what);
         if (!is_identifier(s)) fail(node, what + " '" + s + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+        return s;
+    }
+
+    // An identifier that the generated C++ can use as a name (model/cpp_names.hpp).
+    std::string cpp_name(const YAML::Node& node, const std::string& what) const {
+        const std::string s = identifier(node, what);
+        if (const std::string problem = cpp_name_problem(s); !problem.empty())
+            fail(node, what + " '" + s + "' " + problem + ": the generated C++ cannot use it; choose another name");
         return s;
     }
 
@@ -254,8 +299,11 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     Model m;
     m.source = filename;
     if (!root["name"]) throw ModelError(r.at(root), "missing key 'name'");
-    m.name = r.identifier(root["name"], "name");
-    if (root["title"]) m.title = r.scalar(root["title"], "title");
+    m.name = r.cpp_name(root["name"], "the model name");
+    if (root["title"]) {
+        m.title = r.text(root["title"], "title");
+        m.title_where = r.at(root["title"]);
+    }
     // The model's own permission, or the caller's (--allow-inconsistent-inertia).
     bool allow_inconsistent_inertia = options.allow_inconsistent_inertia;
     if (root["allow_inconsistent_inertia"] &&
@@ -279,7 +327,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             if (it->first.IsScalar() && is_identifier(it->first.Scalar()))
                 names_only[it->first.Scalar()] = GiNaC::symbol(it->first.Scalar());
         for (auto it = params.begin(); it != params.end(); ++it) {
-            const std::string name = r.identifier(it->first, "parameter name");
+            const std::string name = r.cpp_name(it->first, "parameter name");
             if (reserved_name(name)) r.fail(it->first, "parameter name '" + name + "' is reserved");
             if (table.count(name)) r.fail(it->first, "duplicate parameter '" + name + "'");
             Parameter p;
@@ -294,7 +342,10 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
                     if (const std::string problem = latex_name_problem(p.latex); !problem.empty())
                         r.fail(entry["latex"], "the latex name '" + p.latex + "' of parameter '" + name + "' " + problem);
                 }
-                if (entry["doc"]) p.doc = r.scalar(entry["doc"], "doc");
+                if (entry["doc"]) {
+                    p.doc = r.text(entry["doc"], "doc");
+                    p.doc_where = r.at(entry["doc"]);
+                }
             }
             const YAML::Node value = entry.IsMap() ? entry["value"] : entry;
             if (value && !value.IsNull()) {
@@ -341,7 +392,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             r.fail(jn["type"], "unknown joint type '" + type + "' (expected revolute, prismatic or fixed)");
         if (link.joint.type != JointType::Fixed) {
             if (!jn["name"]) r.fail(jn, "joint of link '" + link.name + "' has no 'name' (the coordinate's name)");
-            const std::string q = r.identifier(jn["name"], "joint name");
+            const std::string q = r.cpp_name(jn["name"], "coordinate name");
             if (reserved_name(q)) r.fail(jn["name"], "coordinate name '" + q + "' is reserved");
             if (table.count(q)) {
                 if (coordinate_names.count(q)) r.fail(jn["name"], "duplicate coordinate name '" + q + "'");

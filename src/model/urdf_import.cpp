@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/cpp_names.hpp"
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
 #include "model/physical_checks.hpp"
@@ -306,6 +307,10 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
 
     Model m;
     m.name = identifier_from(urdf->getName());
+    if (const std::string problem = cpp_name_problem(m.name); !problem.empty())
+        throw ModelError(index_of_text.location(file, index_of_text.element("robot", urdf->getName())),
+                         "the robot name '" + urdf->getName() + "' gives the model name '" + m.name + "', which " +
+                             problem + ": the generated C++ cannot use it");
     m.title = "URDF robot '" + urdf->getName() + "'";
     m.source = file;
     const Parameter g = standard_gravity_parameter("acceleration of gravity (a URDF names none)");
@@ -343,6 +348,9 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
             if (reserved(j.name) || !coordinate_names.insert(j.name).second)
                 throw ModelError(jw, "joint '" + uj->name + "' gives the coordinate name '" + j.name +
                                          "', which is reserved or taken");
+            if (const std::string problem = cpp_name_problem(j.name); !problem.empty())
+                throw ModelError(jw, "joint '" + uj->name + "' gives the coordinate name '" + j.name + "', which " +
+                                         problem + ": the generated C++ cannot use it");
             j.q = GiNaC::symbol(j.name);
             j.qd = GiNaC::symbol(j.name + "_dot");
             j.qdd = GiNaC::symbol(j.name + "_ddot");

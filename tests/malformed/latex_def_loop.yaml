@@ -1,4 +1,4 @@
-# expect: 4:19: uses \def, which is not allowed
+# expect: 4:24: uses \def, which is not allowed
 name: h
 parameters:
   m: {value: 1, latex: '\def\x{\x}\x'}

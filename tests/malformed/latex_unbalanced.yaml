@@ -1,4 +1,4 @@
-# expect: 4:19: has a '}' without its '{'
+# expect: 4:24: has a '}' without its '{'
 name: h
 parameters:
   m: {value: 1, latex: 'm}\end{document}'}

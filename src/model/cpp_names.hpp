@@ -1,0 +1,18 @@
+// Names that the generated C++ header cannot use (issue 15): a model's name becomes
+// a namespace, its parameters members of Parameters, its coordinates local
+// variables. A C++ keyword, a macro of the C or C++ library or of the compiler
+// (errno, EOF, M_PI, linux), a name reserved to the implementation or to eomgen
+// (_Upper, a__b, _c0) or
+// one the header itself uses (Eigen, std) would not compile, or would compile to
+// something else; such names are refused where the model gives them.
+#pragma once
+
+#include <string>
+
+namespace eomgen {
+
+/// "" when `name` (an identifier) can name a parameter, a coordinate or the model in
+/// the generated C++; else why not, as the end of a sentence ("is a C++ keyword").
+std::string cpp_name_problem(const std::string& name);
+
+}  // namespace eomgen
