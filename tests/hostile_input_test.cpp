@@ -44,6 +44,18 @@ double seconds(F&& f) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Writes `text` to DIR/FILE, runs `eomgen derive -q DIR/FILE OPTION DIR/out` and
+// expects exit status 2, `DIR/FILE:` + `located` on stderr and no DIR/out.
+void expect_refused(const std::string& dir, const std::string& file, const std::string& text,
+                    const std::string& option, const std::string& located) {
+    write(dir + "/" + file, text);
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/" + file + " " +
+                                             option + " " + dir + "/out");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/" + file + ":" + located), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -86,14 +98,8 @@ TEST(hostile_input_yaml, OrdinaryAliasesStillWork) {
 // The program itself: a self-referencing alias (which crashed it) is exit status 2.
 TEST(hostile_input_yaml, SelfReferencingAliasIsExitStatus2) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
-    write(dir + "/cycle.yaml", "name: h\nx: &x [*x]\nlinks: []\n");
-    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive " + dir +
-                                             "/cycle.yaml --json " + dir + "/out.json");
-    EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find(dir + "/cycle.yaml:2:8: error: a YAML alias refers to a node that contains it"),
-              std::string::npos)
-        << r.output;
-    EXPECT_FALSE(fs::exists(dir + "/out.json"));
+    expect_refused(dir, "cycle.yaml", "name: h\nx: &x [*x]\nlinks: []\n", "--json",
+                   "2:8: error: a YAML alias refers to a node that contains it");
     fs::remove_all(dir);
 }
 
@@ -207,17 +213,11 @@ TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
 // A leaf link without mass or inertia on a revolute joint: M has a zero row.
 TEST(hostile_input_physics, MasslessMovingLeafIsRefusedAtTheLink) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
-    write(dir + "/massless.yaml",
-          "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
-          "  - name: l2\n    joint: {name: q2}\n    origin: {xyz: [1, 0, 0]}\n");
-    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive " + dir +
-                                             "/massless.yaml --json " + dir + "/out.json");
-    EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find(dir + "/massless.yaml:7:5: error: link 'l2' moves on joint 'q2', but it and the links it "
-                                  "carries have no mass and no inertia"),
-              std::string::npos)
-        << r.output;
-    EXPECT_FALSE(fs::exists(dir + "/out.json"));
+    expect_refused(dir, "massless.yaml",
+                   "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
+                   "  - name: l2\n    joint: {name: q2}\n    origin: {xyz: [1, 0, 0]}\n",
+                   "--json",
+                   "7:5: error: link 'l2' moves on joint 'q2', but it and the links it carries have no mass and no inertia");
     // A massless link that carries a massive one, or a rotor on the joint, is fine.
     write(dir + "/carried.yaml",
           "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n  - name: l2\n    joint: {name: q2, rotor: {inertia: 1}}\n"
@@ -416,16 +416,10 @@ TEST(hostile_input_cache, NoHomeMeansNoCache) {
 TEST(hostile_input_text, TitlePdflatexCannotTypesetIsLocated) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     const std::string body = "links:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n";
-    write(dir + "/cjk.yaml", "name: h\ntitle: \"Bras \xe4\xba\x8c\"\n" + body);
-    auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/cjk.yaml --pdf " + dir + "/out.pdf");
-    EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find(dir + "/cjk.yaml:2:8: error: the title has the character \xe4\xba\x8c (U+4E8C), which "
-                                  "pdflatex cannot typeset"),
-              std::string::npos)
-        << r.output;
-    EXPECT_FALSE(fs::exists(dir + "/out.pdf"));
+    expect_refused(dir, "cjk.yaml", "name: h\ntitle: \"Bras \xe4\xba\x8c\"\n" + body, "--pdf",
+                   "2:8: error: the title has the character \xe4\xba\x8c (U+4E8C), which pdflatex cannot typeset");
     write(dir + "/latin.yaml", "name: h\ntitle: \"Bras \xc3\xa0 deux liens \xe2\x80\x94 1\"\n" + body);
-    r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/latin.yaml --pdf " + dir + "/out.pdf");
+    const auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/latin.yaml --pdf " + dir + "/out.pdf");
     EXPECT_EQ(r.status, 0) << r.output;
     fs::remove_all(dir);
 }
@@ -457,4 +451,18 @@ TEST(hostile_input_names, DocEndingInABackslashKeepsTheHeaderValid) {
     r = eomgen::test::run_command("c++ -std=c++17 -fsyntax-only -I/usr/include/eigen3 " + dir + "/main.cpp");
     EXPECT_EQ(r.status, 0) << r.output << eomgen::test::read_file(dir + "/h.hpp");
     fs::remove_all(dir);
+}
+
+// Each power's operands are parsed before GiNaC sees the power: nested powers must
+// not be parsed again for every enclosing one (2^depth parses).
+TEST(hostile_input_expression, NestedPowersParseQuickly) {
+    std::string e = "a";
+    for (int i = 0; i < 90; ++i) e = "(" + e + ")^1";
+    const double t = seconds([&] {
+        const eomgen::Model m = eomgen::parse_model(
+            "name: h\nparameters:\n  a: 2\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: " + e + "\n",
+            "nested.yaml");
+        EXPECT_TRUE((m.links[0].mass - m.parameters[0].symbol).is_zero());
+    });
+    EXPECT_LT(t, 5.0);
 }

@@ -181,17 +181,33 @@ bool has_symbolic_power(const GiNaC::ex& e) {
 // each operand is parsed on its own: a numeric exponent must be at most
 // max_exponent in size, and an exact number raised to a power must stay below
 // max_power_bits.
-void check_power_operands(const std::string& text, const GiNaC::symtab& table, const SourceLocation& where) {
+// Operands already parsed in one parse_expression, by their text: nested powers
+// ((((a^2)^2)^2)...) would otherwise be parsed again for every enclosing power.
+using ParsedOperands = std::map<std::string, GiNaC::ex>;
+
+GiNaC::ex parse_checked(const std::string& text, const GiNaC::symtab& table, const SourceLocation& where,
+                        ParsedOperands& parsed);
+
+GiNaC::ex parse_operand(const std::string& text, const GiNaC::symtab& table, const SourceLocation& where,
+                        ParsedOperands& parsed) {
+    if (const auto it = parsed.find(text); it != parsed.end()) return it->second;
+    const GiNaC::ex e = parse_checked(text, table, where, parsed);
+    parsed.emplace(text, e);
+    return e;
+}
+
+void check_power_operands(const std::string& text, const GiNaC::symtab& table, const SourceLocation& where,
+                          ParsedOperands& parsed) {
     for (size_t i = text.find('^'); i != std::string::npos; i = text.find('^', i + 1)) {
         const auto [eb, ee] = operand_after(text, i + 1);
         const auto [bb, be] = operand_before(text, i);
         if (eb == std::string::npos || bb == std::string::npos) continue;  // a syntax error, reported by GiNaC
-        const GiNaC::ex exponent = parse_expression(text.substr(eb, ee - eb), table, where);
+        const GiNaC::ex exponent = parse_operand(text.substr(eb, ee - eb), table, where, parsed);
         if (!GiNaC::is_a<GiNaC::numeric>(exponent)) continue;  // not evaluated by GiNaC; see check_powers
         const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
         if (!n.is_real() || GiNaC::abs(n) > max_exponent)
             refuse(where, text, "an exponent beyond " + std::to_string(max_exponent) + " in size");
-        const GiNaC::ex base = parse_expression(text.substr(bb, be - bb), table, where);
+        const GiNaC::ex base = parse_operand(text.substr(bb, be - bb), table, where, parsed);
         if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::ex_to<GiNaC::numeric>(base).is_rational()) continue;
         const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(base);
         const long bits = GiNaC::numer(b).int_length() + GiNaC::denom(b).int_length();
@@ -226,8 +242,10 @@ bool is_identifier(const std::string& s) {
     return true;
 }
 
-GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
-                           const SourceLocation& where) {
+namespace {
+
+GiNaC::ex parse_checked(const std::string& text, const GiNaC::symtab& table, const SourceLocation& where,
+                        ParsedOperands& parsed) {
     bool blank = true;
     for (char c : text)
         if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
@@ -236,7 +254,7 @@ GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
         refuse(where, text, "an expression longer than " + std::to_string(max_length) + " characters");
     GiNaC::symtab t;
     const std::string rewritten = rewrite_literals(text, table, where, t);
-    check_power_operands(text, table, where);
+    check_power_operands(text, table, where, parsed);
     t["pi"] = GiNaC::Pi;
     GiNaC::parser reader(t, true);
     GiNaC::ex e;
@@ -249,6 +267,14 @@ GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
     }
     check_powers(e, text, where);
     return e;
+}
+
+}  // namespace
+
+GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
+                           const SourceLocation& where) {
+    ParsedOperands parsed;
+    return parse_checked(text, table, where, parsed);
 }
 
 double numeric_value(const GiNaC::ex& e, const SourceLocation& where, const std::string& what) {
