@@ -149,13 +149,26 @@ TEST(LatexDocument, TexErrorExitsTwoAndWritesNothing) {
     require_tool("pdflatex");
     const std::string dir = test::make_temp_dir("eomgen-pdf-error-test");
     const std::string model = dir + "/bad_tex.yaml";
-    std::ofstream(model) << "name: bad_tex\nparameters:\n  m: {value: 1, latex: '\\undefinedmacro'}\n"
+    // A latex: name can no longer carry TeX (\undefinedmacro is refused where the
+    // model gives it); a doc string with a character pdflatex cannot typeset still
+    // makes it fail.
+    std::ofstream(model) << "name: bad_tex\nparameters:\n  m: {value: 1, doc: 'mass \xe8\xb3\xaa\xe9\x87\x8f'}\n"
                             "links:\n  - name: a\n    joint: {name: q1, type: prismatic, axis: [1, 0, 0]}\n"
                             "    mass: m\n";
     const std::string pdf = dir + "/out.pdf";
-    const auto r = run_command(test::eomgen_binary() + " derive '" + model + "' -q --pdf '" + pdf + "'");
+    auto r = run_command(test::eomgen_binary() + " derive '" + model + "' -q --pdf '" + pdf + "'");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("pdflatex"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(pdf));
+    std::ofstream(model) << "name: bad_tex\nparameters:\n  m: {value: 1, latex: '\\undefinedmacro'}\n"
+                            "links:\n  - name: a\n    joint: {name: q1, type: prismatic, axis: [1, 0, 0]}\n"
+                            "    mass: m\n";
+    r = run_command(test::eomgen_binary() + " derive '" + model + "' -q --pdf '" + pdf + "'");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(model + ":3:24: error: the latex name '\\undefinedmacro' of parameter 'm' uses "
+                                    "\\undefinedmacro, which is not allowed"),
+              std::string::npos)
+        << r.output;
     EXPECT_FALSE(fs::exists(pdf));
     fs::remove_all(dir);
 }
