@@ -275,6 +275,12 @@ TEST(hostile_input_output, NonRegularTargetIsWrittenInPlace) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::is_fifo(dir + "/out.fifo"));
     EXPECT_NE(eomgen::test::read_file(dir + "/got").find("\"M\""), std::string::npos);
+    // As root, a device node (a copy of /dev/null's) was replaced by a regular file.
+    if (::geteuid() == 0 && eomgen::test::run_command("mknod " + dir + "/null c 1 3").status == 0) {
+        const auto n = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/null");
+        EXPECT_EQ(n.status, 0) << n.output;
+        EXPECT_TRUE(fs::is_character_file(dir + "/null"));
+    }
     fs::remove_all(dir);
 }
 
