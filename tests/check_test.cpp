@@ -1,4 +1,4 @@
-// eomgen check (contract §4): the lecture results shipped as models/*.expected.yaml
+// eomgen check (docs/expected-file.md): the lecture results shipped as models/*.expected.yaml
 // pass; deliberately wrong versions (a 1/2 for a 1/3, a flipped sign, a missing
 // term) are caught with the entry named; bad input exits 2 with FILE:LINE:COL.
 //

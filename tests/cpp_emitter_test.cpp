@@ -1,4 +1,4 @@
-// The generated header's frame (contract §5), checked as text: banner, namespace,
+// The generated header's frame (docs/generated-api.md), checked as text: banner, namespace,
 // the Parameters struct with defaults, the API of every function, baked parameters
 // dropped, per-function operation counts in --stats, and same input, same bytes.
 // (tests/cpp_emitter_check.cpp compiles and runs the headers against KDL.)

@@ -1,4 +1,4 @@
-// The JSON result (contract §3) read back as another program would: every
+// The JSON result (docs/json-format.md) read back as another program would: every
 // expression parsed from its string (GiNaC syntax), the "subexpressions"
 // substituted in order, the "parameters" as values, then evaluated at random
 // states and compared with the independent numeric Newton–Euler.

@@ -1,4 +1,4 @@
-// The model file parser (contract §1): every malformed file in tests/malformed/ is
+// The model file parser (docs/model-file.md): every malformed file in tests/malformed/ is
 // rejected with the location and message its first line announces, and every model
 // in models/ is accepted and read as intended.
 //

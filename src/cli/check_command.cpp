@@ -1,5 +1,5 @@
-// eomgen check MODEL EXPECTED (contract §4): compares hand-derived results with the
-// derived ones, entry by entry.
+// eomgen check MODEL EXPECTED (docs/expected-file.md): compares hand-derived results
+// with the derived ones, entry by entry.
 //
 // EXPECTED is YAML with any of the keys M, C (n×n lists), H, G, D, tau (lists of n)
 // and T, V (scalars); any subset of entries, `null` skipping one. Each entry is an
@@ -179,8 +179,10 @@ double numeric_difference(const Model& model, const GiNaC::ex& a, const GiNaC::e
 Command add_check_command(CLI::App& app) {
     auto args = std::make_shared<CheckArgs>();
     CLI::App* sub = app.add_subcommand(
-        "check", "Compare hand-derived results (M, H, G, tau, C, D, T, V) with the derived ones (contract section 4)");
-    sub->add_option("MODEL", args->model, "Model file (YAML, contract section 1)")->required();
+        "check",
+        "Compare hand-derived results (M, H, G, tau, C, D, T, V) with the derived ones (docs/expected-file.md)");
+    sub->add_option("MODEL", args->model, "Model file (YAML, docs/model-file.md, or URDF by its .urdf extension)")
+        ->required();
     sub->add_option("EXPECTED", args->expected,
                     "Expected results (YAML: keys M, H, G, tau, C, D, T, V; null skips an entry). Expressions may use "
                     "sin/cos and the lecture's abbreviations S1 = sin(theta1), C12 = cos(theta1 + theta2). A "

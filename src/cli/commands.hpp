@@ -1,4 +1,4 @@
-// The subcommands of the eomgen program (contract §2).
+// The subcommands of the eomgen program (README.md, "Commands"; `eomgen --help`).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -100,9 +100,9 @@ Command add_derive_command(CLI::App& app) {
     auto args = std::make_shared<DeriveArgs>();
     CLI::App* sub = app.add_subcommand("derive", "Derive the equations of motion tau = M(q) qdd + H(q, qd) + G(q) + D(qd)");
     sub->add_option("MODEL", args->model,
-                    "Model file (YAML, contract section 1, or URDF by its .urdf extension). Without it: the built-in lecture arm, the planar "
+                    "Model file (YAML, docs/model-file.md, or URDF by its .urdf extension). Without it: the built-in lecture arm, the planar "
                     "two-link arm with slender uniform links");
-    sub->add_option("--json", args->json, "Write the JSON result (contract section 3) to FILE ('-' for stdout)");
+    sub->add_option("--json", args->json, "Write the JSON result (docs/json-format.md) to FILE ('-' for stdout)");
     sub->add_option("--method", args->method,
                     "Derivation: lagrange (Lagrange-Euler), newton-euler (recursive Newton-Euler; the JSON also gets "
                     "the joint reactions), or both: derive both ways, write the Lagrange results and report whether "
@@ -114,7 +114,7 @@ Command add_derive_command(CLI::App& app) {
                     "larger ones as shared subexpressions; always; never")
         ->check(CLI::IsMember({"auto", "always", "never"}));
     sub->add_option("--cpp", args->cpp,
-                    "Write the optimized C++ header (contract section 5) to FILE ('-' for stdout)");
+                    "Write the optimized C++ header (docs/generated-api.md) to FILE ('-' for stdout)");
     sub->add_option("--bake", args->bake,
                     "Comma-separated parameters whose default values are folded into the generated C++ as "
                     "constants (dropped from its Parameters); 'all' for every parameter, 'non-inertial' for every "

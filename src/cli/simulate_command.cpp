@@ -69,8 +69,8 @@ std::vector<std::string> split(const std::string& text, char sep) {
     return out;
 }
 
-// Values of option expressions: numbers, pi, the functions of contract §1 and the
-// model's parameters (at their values for this run).
+// Values of option expressions: numbers, pi, the functions of the model file's values
+// (docs/model-file.md) and the model's parameters (at their values for this run).
 class ValueParser {
 public:
     ValueParser(const Model& model, const std::vector<double>& values) {
@@ -335,7 +335,9 @@ Command add_simulate_command(CLI::App& app) {
         "5*pi/6\". Lists separate joints by commas, via points by semicolons.\n"
         "Example (lecture 2): eomgen simulate models/two_link_general.yaml --to \"pi/2, pi/2\" --duration 10 "
         "--profile cubic --out run.csv --plot run.png");
-    sub->add_option("MODEL", args->model, "Model file (YAML, contract section 1); default: the built-in lecture arm");
+    sub->add_option("MODEL", args->model,
+                    "Model file (YAML, docs/model-file.md, or URDF by its .urdf extension); default: the built-in "
+                    "lecture arm");
     sub->add_option("--from", args->from, "Start position, one value per joint (default all 0)");
     sub->add_option("--to", args->to, "Goal position, one value per joint (required unless --free)");
     sub->add_option("--via", args->via, "Via points between start and goal: \"q1, q2; q1, q2; ...\"");

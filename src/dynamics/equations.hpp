@@ -62,7 +62,7 @@ void split_centripetal_coriolis(const Model& model, Dynamics& d);
 /// coriolis[i][(j,k)] = 2 Γ_ijk (j < k). In trig_canonical form when d.simplified.
 void christoffel_terms(const Model& model, Dynamics& d);
 
-/// Actuators and friction (contract §1 joint keys `rotor`, `friction`, `damping`),
+/// Actuators and friction (joint keys `rotor`, `friction`, `damping`: docs/model-file.md),
 /// defined here once for both derivations and the programs built from them.
 ///
 /// The reflected inertia r² J_m of the joint's rotor (0 without one); it adds

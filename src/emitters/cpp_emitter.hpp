@@ -1,4 +1,4 @@
-// The generated C++ header of contract §5 (`eomgen derive --cpp FILE`).
+// The generated C++ header (`eomgen derive --cpp FILE`, docs/generated-api.md).
 //
 // The frame (banner, includes, namespace, Parameters, signatures and their doc
 // comments) is templates/cpp_header.hpp.in; this emitter fills in the bodies.

@@ -1,4 +1,4 @@
-// The JSON result of contract §3.
+// The JSON result of `--json` (docs/json-format.md).
 // With --method newton-euler, "reactions" lists per link (model order)
 // {"joint": coordinate name (the link's name for a fixed joint), "link": name,
 //  "force": [x, y, z], "moment": [x, y, z]}: the force and the moment the parent

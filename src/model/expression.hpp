@@ -1,5 +1,5 @@
 // Scalar expressions of the model file: numbers or formulas over the parameters
-// (contract §1: + - * / ^, parentheses, pi, sin cos tan sqrt exp).
+// (docs/model-file.md: + - * / ^, parentheses, pi, sin cos tan sqrt exp).
 #pragma once
 
 #include <ginac/ginac.h>

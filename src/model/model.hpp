@@ -1,6 +1,6 @@
 // The mechanism description: parsed, validated and immutable once built.
 //
-// A model is a tree of rigid links (contract §1). Each link hangs from its parent
+// A model is a tree of rigid links (docs/model-file.md). Each link hangs from its parent
 // through a constant placement and one joint:
 //   X_link = X_parent · pre · Joint(q) · post
 // where Joint(q) rotates by q about `axis` (revolute) or translates by q along it
@@ -165,7 +165,7 @@ struct Model {
 /// URDF, which has none) gets; `doc` says why it was added.
 Parameter standard_gravity_parameter(const std::string& doc);
 
-/// Reads and validates a model file (YAML, contract §1). Throws ModelError.
+/// Reads and validates a model file (YAML, docs/model-file.md). Throws ModelError.
 Model load_model(const std::string& path, const ModelOptions& options = {});
 /// The same from text; `filename` is used in messages only.
 Model parse_model(const std::string& text, const std::string& filename, const ModelOptions& options = {});

@@ -1,4 +1,4 @@
-// One entry point for every model file format: YAML (contract §1) or URDF
+// One entry point for every model file format: YAML (docs/model-file.md) or URDF
 // (model/urdf_import.hpp), chosen by the file's extension.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Reading and validating the model file of contract §1.
+// Reading and validating the model file (docs/model-file.md).
 //
 // Every check reports the YAML node it concerns (`FILE:LINE:COL: error: ...`);
 // nothing is written by the callers until the whole model has been accepted.
@@ -138,7 +138,7 @@ std::optional<double> at_defaults(const ex& e, const GiNaC::exmap& defaults) {
 }
 
 // A joint's `rotor: {inertia, gear_ratio}` and `friction: {viscous, coulomb, model,
-// smoothing}` (README "Model file"); values checked at the parameters' defaults.
+// smoothing}` (docs/model-file.md); values checked at the parameters' defaults.
 void read_actuator(const Reader& r, const YAML::Node& jn, const GiNaC::symtab& table,
                    const GiNaC::exmap& defaults, Joint& joint) {
     auto non_negative = [&](const YAML::Node& node, const ex& e, const std::string& what) {

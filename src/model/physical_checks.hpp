@@ -1,4 +1,4 @@
-// The physical checks of contract §1 on a link's inertial parameters, evaluated at
+// The physical checks on a link's inertial parameters (docs/model-file.md), evaluated at
 // the parameters' defaults; shared by the YAML parser and the URDF importer.
 #pragma once
 

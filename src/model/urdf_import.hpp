@@ -1,6 +1,7 @@
-// Reading a URDF robot description (through urdfdom) into the Model of contract §1.
+// Reading a URDF robot description (through urdfdom) into a Model (docs/model-file.md,
+// "URDF files").
 //
-// The mapping, link by link (URDF frames are placed like contract §1's `origin`):
+// The mapping, link by link (URDF frames are placed like a YAML link's `origin`):
 //   joint <origin xyz rpy>      -> pre (R(rpy) = Rz(yaw) Ry(pitch) Rx(roll)), post = I
 //   joint <axis>                -> axis, normalised
 //   revolute, continuous        -> revolute (limits are ignored)

@@ -1,6 +1,6 @@
 // NumericDynamics from compiled code generated for the model.
 //
-// The header of contract §5 (emit_cpp) is wrapped in a small translation unit of
+// The generated header (emit_cpp) is wrapped in a small translation unit of
 // extern "C" functions over double arrays (the parameters as an array in model
 // order, copied into the generated Parameters struct), compiled with the system
 // compiler (`$CXX` or `c++`, -O2 -shared -fPIC, Eigen from pkg-config eigen3) into
@@ -35,7 +35,7 @@ struct CompiledDynamicsInfo {
 class CompiledDynamics;
 
 /// Loads (or builds into `cache_dir` and loads) the library for `header`, which
-/// must declare namespace `header_namespace` with the §5 functions; `parameters`
+/// must declare namespace `header_namespace` with the generated functions; `parameters`
 /// names the Parameters members in model order. Throws std::runtime_error with
 /// the reason (no compiler, compiler errors with the log's path, dlopen failure).
 std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& header, const std::string& header_namespace,

@@ -49,7 +49,7 @@ Eigen::VectorXd spring_forces(const NumericModel& m, const Eigen::VectorXd& q);
 Eigen::VectorXd damping_forces(const NumericModel& m, const Eigen::VectorXd& qd);
 /// b_v qd + f_c tanh(qd / eps) (or f_c sign(qd)) per joint with `friction:`.
 Eigen::VectorXd friction_forces(const NumericModel& m, const Eigen::VectorXd& qd);
-/// Everything of contract §3: tau = M qdd + H + G + springs + damping + friction.
+/// Everything of the JSON result (docs/json-format.md): tau = M qdd + H + G + springs + damping + friction.
 Eigen::VectorXd inverse_dynamics_full(const NumericModel& m, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
 /// qdd solving inverse_dynamics_full(q, qd, qdd) = tau (needs M non-singular).

@@ -1,4 +1,4 @@
-// Random but deterministic model files (contract §1) for property tests: serial
+// Random but deterministic model files (docs/model-file.md) for property tests: serial
 // chains and trees with origin/dh/mdh placements, non-unit axes, revolute,
 // prismatic and fixed joints, springs and dampers, full inertia tensors, symbolic
 // masses and lengths with default values, and an oblique gravity vector.
