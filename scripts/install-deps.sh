@@ -7,6 +7,7 @@ packages=(
   libginac-dev libcln-dev ginac-tools libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   liburdfdom-dev libboost-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev valgrind time
+  util-linux zlib1g  # setarch and a library to preload (tests/determinism_test.sh)
   texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
   poppler-utils gnuplot-nox
 )
