@@ -51,7 +51,13 @@ TEST(check_ginac_syntax, reads_back_as_the_same_expression) {
     for (const ex& e : cases) {
         const std::string text = ginac_syntax(e);
         SCOPED_TRACE(text);
-        EXPECT_TRUE((read_back(text, table) - e).expand().is_zero());
+        // Exact numbers come back exactly; floating-point ones are written as the
+        // nearest double, so they come back to double precision.
+        const ex difference = (read_back(text, table) - e).expand();
+        const ex at = GiNaC::evalf(difference.subs(GiNaC::lst{a, b, theta1, theta1_dot}, GiNaC::lst{0.7, 1.3, 0.4, -0.9}));
+        ASSERT_TRUE(GiNaC::is_a<GiNaC::numeric>(at));
+        EXPECT_LT(std::abs(GiNaC::ex_to<GiNaC::numeric>(at).to_double()), 1e-15);
+        if (text.find('.') == std::string::npos) EXPECT_TRUE(difference.is_zero());
     }
 }
 

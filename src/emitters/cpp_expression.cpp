@@ -47,7 +47,10 @@ public:
         }
         if (GiNaC::is_a<GiNaC::add>(e)) return print_add(e, level);
         if (GiNaC::is_a<GiNaC::mul>(e)) return print_mul(e, level);
-        if (GiNaC::is_a<GiNaC::power>(e)) return print_power(e, level);
+        if (GiNaC::is_a<GiNaC::power>(e)) {
+            if (order_.needs_normalizing(e)) return print_product(order_.product(e), false, level);
+            return print_power(e, level);
+        }
         if (GiNaC::is_a<GiNaC::function>(e)) return print_function(e, level);
         throw std::invalid_argument("generated code: cannot write this expression as C++");
     }

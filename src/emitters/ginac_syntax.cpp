@@ -61,6 +61,7 @@ std::string GinacSyntax::print(const ex& e, int& level) {
     }
     if (GiNaC::is_a<GiNaC::add>(e)) return print_add(e, level);
     if (GiNaC::is_a<GiNaC::mul>(e)) return print_mul(e, level);
+    if (GiNaC::is_a<GiNaC::power>(e) && order_.needs_normalizing(e)) return print_product(order_.product(e), false, level);
     if (GiNaC::is_a<GiNaC::power>(e)) {
         const ex b = e.op(0), k = e.op(1);
         if (k.is_equal(GiNaC::numeric(1, 2))) {

@@ -78,6 +78,7 @@ std::string LatexSyntax::print(const ex& e, int& level) {
         return print_add(e);
     }
     if (GiNaC::is_a<GiNaC::mul>(e)) return print_product(order_.product(e), false, level);
+    if (GiNaC::is_a<GiNaC::power>(e) && order_.needs_normalizing(e)) return print_product(order_.product(e), false, level);
     if (GiNaC::is_a<GiNaC::power>(e)) {
         const ex b = e.op(0), k = e.op(1);
         if (k.is_equal(numeric(1, 2))) {

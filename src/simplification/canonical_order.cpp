@@ -136,25 +136,32 @@ std::vector<ex> CanonicalOrder::operands(const ex& e) {
     return ops;
 }
 
+bool CanonicalOrder::needs_normalizing(const ex& factor) {
+    if (GiNaC::is_a<GiNaC::add>(factor)) return sign(factor) < 0;
+    return is_integer_power(factor) && GiNaC::is_a<GiNaC::add>(factor.op(0)) && sign(factor.op(0)) < 0;
+}
+
 ex CanonicalOrder::normalized(const ex& factor) {
-    // Only sums (and integer powers of sums) change: a symbol, function or other
+    // Only sums and integer powers of sums change: a symbol, function or other
     // power has sign +1.
-    if (sign(factor) > 0) return factor;
+    if (!needs_normalizing(factor)) return factor;
     const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(factor);
     auto it = negated_.find(node);
     if (it != negated_.end()) return it->second.second;
     ex n;
     if (GiNaC::is_a<GiNaC::add>(factor))
         n = -factor;  // a sum times -1 is the sum of the negated terms
-    else  // (sum)^n, n odd
-        n = GiNaC::pow(-factor.op(0), factor.op(1));
+    else  // (sum)^n: held, since GiNaC would give the power back the sign of its
+          // own order (and can loop doing so)
+        n = GiNaC::power(-factor.op(0), factor.op(1)).hold();
     negated_.emplace(node, std::make_pair(factor, n));
     return n;
 }
 
 CanonicalOrder::Product CanonicalOrder::product(const ex& e) {
     Product p{numeric(1), {}};
-    for (const ex& f : operands(e)) {
+    const std::vector<ex> factors = GiNaC::is_a<GiNaC::mul>(e) ? operands(e) : std::vector<ex>{e};
+    for (const ex& f : factors) {
         if (GiNaC::is_a<numeric>(f)) {
             p.coefficient *= GiNaC::ex_to<numeric>(f);
             continue;

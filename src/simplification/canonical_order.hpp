@@ -50,12 +50,16 @@ public:
 
     /// A product as it is written: its numeric coefficient (1 if none), with the
     /// signs of its factors moved in, and its other factors in order, each sum among
-    /// them (also as the base of an integer power) in sign-normal form.
+    /// them (also as the base of an integer power) in sign-normal form. Anything
+    /// else is taken as a product of one factor.
     struct Product {
         GiNaC::numeric coefficient;
         std::vector<GiNaC::ex> factors;
     };
     Product product(const GiNaC::ex& mul);
+    /// True for a sum, or an integer power of a sum, that product() writes negated
+    /// (its sum in sign-normal form): printers write such a power through product().
+    bool needs_normalizing(const GiNaC::ex& factor);
 
 private:
     struct Entry {

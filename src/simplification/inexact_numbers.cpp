@@ -106,31 +106,63 @@ public:
                 inexact[i] = x;
                 largest = std::max(largest, size[i]);
             }
-            // Terms equal as doubles are one term: a - a' (a' differing from a only
-            // in digits beyond the double, where the rounding of GiNaC's arithmetic
-            // lies) is what is left of a cancellation, and a + a' is 2 a. GiNaC
-            // keeps them apart, and whether it does depends on the order of its
-            // arithmetic; the emitters' keys (CanonicalOrder) see one number.
-            std::map<std::uint64_t, std::pair<size_t, int>> group;  // magnitude -> (first term, signed count)
-            std::vector<std::uint64_t> magnitude(ops.size());
+            // Terms whose non-numeric parts are equal as doubles are one term:
+            // c1 R + c2 R' with R' differing from R only in digits beyond the
+            // double (where the rounding of GiNaC's arithmetic lies) is (c1 + c2) R,
+            // and nothing when c1 + c2 is what is left of a cancellation. GiNaC
+            // keeps such terms apart, and whether it does depends on the order of
+            // its arithmetic; the emitters' keys (CanonicalOrder) see one term.
+            struct Group {
+                ex rest;        // sign-normal form of the first term's non-numeric part
+                numeric sum;    // of the coefficients, signs moved in
+                double scale;   // sum of |coefficient|
+                bool inexact;
+            };
+            std::map<std::uint64_t, Group> groups;
+            std::vector<std::uint64_t> order_met;
             for (size_t i = 0; i < ops.size(); ++i) {
                 if (inexact[i] && size[i] < relative_noise * largest) {
                     changed = true;
-                    magnitude[i] = 0;
                     continue;
                 }
-                magnitude[i] = keys_.magnitude(ops[i]);
-                auto [it, fresh] = group.emplace(magnitude[i], std::make_pair(i, 0));
-                it->second.second += keys_.sign(ops[i]);
-                if (!fresh) changed = true;
+                numeric c = 1;
+                GiNaC::exvector rest_factors;
+                if (GiNaC::is_a<numeric>(ops[i])) {
+                    c = GiNaC::ex_to<numeric>(ops[i]);
+                } else if (GiNaC::is_a<GiNaC::mul>(ops[i])) {
+                    for (size_t k = 0; k < ops[i].nops(); ++k) {
+                        if (GiNaC::is_a<numeric>(ops[i].op(k)))
+                            c *= GiNaC::ex_to<numeric>(ops[i].op(k));
+                        else
+                            rest_factors.push_back(ops[i].op(k));
+                    }
+                } else {
+                    rest_factors.push_back(ops[i]);
+                }
+                const ex rest = GiNaC::mul(rest_factors);
+                const int s = keys_.sign(rest);
+                const std::uint64_t k = keys_.magnitude(rest);
+                auto it = groups.find(k);
+                if (it == groups.end()) {
+                    groups.emplace(k, Group{s < 0 ? ex(-rest) : rest, s < 0 ? numeric(-c) : c, size[i], inexact[i]});
+                    order_met.push_back(k);
+                } else {
+                    changed = true;
+                    it->second.sum += s < 0 ? numeric(-c) : c;
+                    it->second.scale += size[i];
+                    it->second.inexact = it->second.inexact || inexact[i];
+                }
             }
             GiNaC::exvector kept;
-            for (size_t i = 0; i < ops.size(); ++i) {
-                if (inexact[i] && size[i] < relative_noise * largest) continue;
-                const auto& [first, count] = group.at(magnitude[i]);
-                if (first != i || count == 0) continue;
-                const int s = keys_.sign(ops[i]);
-                kept.push_back(count == s ? ops[i] : ex(ops[i] * (count * s)));
+            for (auto k : order_met) {
+                const Group& g = groups.at(k);
+                numeric c = g.sum;
+                if (g.inexact && c.is_real()) {
+                    if (std::fabs(c.to_double()) < relative_noise * g.scale) continue;
+                    c = on_grid(c);
+                }
+                if (c.is_zero()) continue;
+                kept.push_back(g.rest * c);
             }
             ops = std::move(kept);
         }
