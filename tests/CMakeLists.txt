@@ -52,8 +52,14 @@ function(eomgen_cpp_check model)
   set_tests_properties(cpp_emitter_check.${stem} PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(model two_link_planar two_link_general cart_spring_pendulum three_link_planar scara puma560)
+# gripper: a tree with rotors and friction (smooth and sign); torso_two_arms: a tree;
+# puma560 and the datasheets: DH and MDH, also against KDL's chain from the raw rows.
+foreach(model two_link_planar two_link_general cart_spring_pendulum three_link_planar scara puma560
+              gripper torso_two_arms)
   eomgen_cpp_check(${PROJECT_SOURCE_DIR}/models/${model}.yaml)
+endforeach()
+foreach(model dh4_datasheet mdh4_datasheet)
+  eomgen_cpp_check(${CMAKE_CURRENT_SOURCE_DIR}/datasheet/${model}.yaml)
 endforeach()
 foreach(seed RANGE 1 20)
   math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints

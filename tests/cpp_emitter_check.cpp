@@ -1,6 +1,8 @@
 // The generated C++ of one model, compiled with -Wall -Wextra -Wpedantic -Werror
 // and checked at 1000 random states against the independent references: the
-// numeric Newton–Euler of support/numeric_rne and Orocos KDL (support/kdl_oracle).
+// numeric Newton–Euler of support/numeric_rne and Orocos KDL (support/kdl_oracle,
+// chains and trees; for DH/MDH models also KDL's chain from the raw dh/mdh rows,
+// support/kdl_denavit).
 // Built once per model by tests/CMakeLists.txt (eomgen_cpp_check), with two
 // headers of the same model: runtime parameters (eom::check_runtime) and every
 // parameter baked (eom::check_baked). EOM_MODEL_PATH names the model file.
@@ -8,12 +10,15 @@
 
 #include <cstring>
 #include <map>
+#include <memory>
 #include <type_traits>
 #include <random>
 
 #include "baked.hpp"
 #include "model/model.hpp"
 #include "runtime.hpp"
+#include "support/compare.hpp"
+#include "support/kdl_denavit.hpp"
 #include "support/kdl_oracle.hpp"
 #include "support/numeric_model.hpp"
 #include "support/numeric_rne.hpp"
@@ -30,8 +35,7 @@ using Eigen::VectorXd;
 constexpr int kStates = 1000;
 constexpr double kTol = 1e-9;
 
-double rel_err(const MatrixXd& a, const MatrixXd& ref) { return (a - ref).norm() / std::max(1.0, ref.norm()); }
-double rel_err(double a, double ref) { return std::abs(a - ref) / std::max(1.0, std::abs(ref)); }
+using t::rel_err;  // NaN-safe: +inf when anything is not finite
 
 struct State {
     rt::Vector q, qd, qdd;
@@ -49,25 +53,52 @@ State random_state(const t::NumericModel& m, std::mt19937& e) {
 }
 
 // Every generated function against the references at parameters `p` (the numeric
-// model `m` evaluated at the same values).
-void check_state(const t::NumericModel& m, const t::KdlOracle& kdl, const State& s, const rt::Parameters& p) {
+// model `m` evaluated at the same values). KDL knows neither rotors, springs,
+// damping nor friction: those enter its side from the model's values directly
+// (reflected r^2 J_m on M's diagonal and r^2 J_m qdd in tau; k (q - rest); b qd;
+// b_v qd + f_c tanh(qd / eps) or f_c sign(qd)), so that tau - D(qd) is compared with
+// KDL and D = tau(q, qd, 0) - H - G with the friction formula. `raw_dh`, when given,
+// is KDL's chain built from the model file's raw dh/mdh rows (support/kdl_denavit).
+void check_state(const t::NumericModel& m, const t::KdlOracle& kdl, const State& s, const rt::Parameters& p,
+                 const t::KdlOracle* raw_dh = nullptr) {
     const VectorXd q = s.q, qd = s.qd, qdd = s.qdd;
-    const VectorXd springs = t::spring_forces(m, q), damping = t::damping_forces(m, qd);
+    const VectorXd springs = t::spring_forces(m, q);
+    const VectorXd D_ref = t::damping_forces(m, qd) + t::friction_forces(m, qd);
+    const VectorXd rotors = t::reflected_inertias(m);
     const VectorXd tau = rt::inverse_dynamics(s.q, s.qd, s.qdd, p);
     ASSERT_LT(rel_err(tau, t::inverse_dynamics_full(m, q, qd, qdd)), kTol) << "tau vs numeric Newton-Euler";
-    ASSERT_LT(rel_err(tau, kdl.inverse_dynamics(q, qd, qdd) + springs + damping), kTol) << "tau vs KDL";
+    const VectorXd kdl_tau = kdl.inverse_dynamics(q, qd, qdd) + rotors.cwiseProduct(qdd) + springs;
+    ASSERT_LT(rel_err(tau - D_ref, kdl_tau), kTol) << "tau - D vs KDL";
     const MatrixXd M = rt::mass_matrix(s.q, p);
     ASSERT_LT(rel_err(M, t::mass_matrix(m, q)), kTol) << "M vs numeric";
-    ASSERT_LT(rel_err(M, kdl.mass_matrix(q)), kTol) << "M vs KDL";
+    const MatrixXd kdl_M = kdl.mass_matrix(q) + MatrixXd(rotors.asDiagonal());
+    ASSERT_LT(rel_err(M, kdl_M), kTol) << "M vs KDL";
     const VectorXd G = rt::gravity(s.q, p);
     ASSERT_LT(rel_err(G, t::gravity(m, q) + springs), kTol) << "G vs numeric";
     ASSERT_LT(rel_err(G, kdl.gravity(q) + springs), kTol) << "G vs KDL";
     const VectorXd Cqd = rt::coriolis(s.q, s.qd, p) * s.qd;
     ASSERT_LT(rel_err(Cqd, t::bias(m, q, qd)), kTol) << "C qd vs numeric H";
     ASSERT_LT(rel_err(Cqd, kdl.coriolis(q, qd)), kTol) << "C qd vs KDL";
-    ASSERT_LT(rel_err(VectorXd(rt::bias(s.q, s.qd, p)), t::bias(m, q, qd)), kTol) << "H vs numeric";
+    const VectorXd H = rt::bias(s.q, s.qd, p);
+    ASSERT_LT(rel_err(H, t::bias(m, q, qd)), kTol) << "H vs numeric";
+    const rt::Vector zero = rt::Vector::Zero();
+    const VectorXd D = VectorXd(rt::inverse_dynamics(s.q, s.qd, zero, p)) - H - G;
+    ASSERT_LT(rel_err(D, D_ref), kTol) << "D = tau(q, qd, 0) - H - G vs damping + friction";
     ASSERT_LT(rel_err(rt::kinetic_energy(s.q, s.qd, p), t::kinetic_energy(m, q, qd)), kTol) << "T";
     ASSERT_LT(rel_err(rt::potential_energy(s.q, p), t::potential_energy(m, q)), kTol) << "V";
+    if (raw_dh) {
+        ASSERT_LT(rel_err(M, raw_dh->mass_matrix(q) + MatrixXd(rotors.asDiagonal())), kTol) << "M vs raw-DH KDL";
+        ASSERT_LT(rel_err(tau - D_ref, raw_dh->inverse_dynamics(q, qd, qdd) + rotors.cwiseProduct(qdd) + springs), kTol)
+            << "tau - D vs raw-DH KDL";
+        ASSERT_LT(rel_err(G, raw_dh->gravity(q) + springs), kTol) << "G vs raw-DH KDL";
+        ASSERT_LT(rel_err(H, raw_dh->coriolis(q, qd)), kTol) << "H vs raw-DH KDL";
+    }
+}
+
+// KDL's chain from the raw dh/mdh rows of the model file, when it is a DH model.
+std::unique_ptr<t::KdlOracle> raw_dh_oracle(const eomgen::Model& model, const t::NumericModel& m) {
+    if (!t::is_denavit_model(EOM_MODEL_PATH)) return nullptr;
+    return std::make_unique<t::KdlOracle>(t::kdl_chain_from_denavit(EOM_MODEL_PATH, model, m), m.gravity);
 }
 
 TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
@@ -75,16 +106,22 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
     const t::NumericModel m(model);
     ASSERT_EQ(m.dof(), rt::dof);
     const t::KdlOracle kdl(m);
+    const auto raw_dh = raw_dh_oracle(model, m);
     std::mt19937 e(20240611u);
     const rt::Parameters p;
     const bk::Parameters none;
     for (int k = 0; k < kStates; ++k) {
         SCOPED_TRACE("state " + std::to_string(k));
         const State s = random_state(m, e);
-        check_state(m, kdl, s, p);
+        check_state(m, kdl, s, p, raw_dh.get());
+        // Forward dynamics where M(q) is well conditioned (a link with mass but no
+        // inertia on a joint's axis, as in the datasheet arms, makes it singular).
+        const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(t::mass_matrix(m, VectorXd(s.q)));
+        const bool invertible = !m.has_massless_link() &&
+                                eig.eigenvalues().minCoeff() > 1e-6 * std::max(1.0, eig.eigenvalues().maxCoeff());
         if (HasFatalFailure()) return;
         // forward_dynamics(inverse_dynamics(qdd)) = qdd.
-        if (!m.has_massless_link()) {
+        if (invertible) {
             const rt::Vector tau = rt::inverse_dynamics(s.q, s.qd, s.qdd, p);
             ASSERT_LT(rel_err(VectorXd(rt::forward_dynamics(s.q, s.qd, tau, p)), VectorXd(s.qdd)), 1e-8)
                 << "forward(inverse(qdd))";
@@ -98,7 +135,7 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
         ASSERT_LT(rel_err(MatrixXd(bk::coriolis(q, qd, none)), MatrixXd(rt::coriolis(s.q, s.qd, p))), 1e-11);
         ASSERT_LT(rel_err(bk::kinetic_energy(q, qd, none), rt::kinetic_energy(s.q, s.qd, p)), 1e-11);
         ASSERT_LT(rel_err(bk::potential_energy(q, none), rt::potential_energy(s.q, p)), 1e-11);
-        if (!m.has_massless_link()) {
+        if (invertible) {
             const bk::Vector tau = bk::inverse_dynamics(q, qd, qdd, none);
             ASSERT_LT(rel_err(VectorXd(bk::forward_dynamics(q, qd, tau, none)), VectorXd(s.qdd)), 1e-8);
         }
@@ -125,9 +162,10 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtOtherParameters) {
     }
     const t::NumericModel m(model, values);
     const t::KdlOracle kdl(m);
+    const auto raw_dh = raw_dh_oracle(model, m);
     for (int k = 0; k < kStates / 10; ++k) {
         SCOPED_TRACE("state " + std::to_string(k));
-        check_state(m, kdl, random_state(m, e), p);
+        check_state(m, kdl, random_state(m, e), p, raw_dh.get());
         if (HasFatalFailure()) return;
     }
 }

@@ -50,7 +50,11 @@ void check_against_rne(const std::string& model_file, const std::string& extra_o
         ASSERT_TRUE(test::close(H, H_ref, 1e-9)) << model_file << " H at state " << s;
         ASSERT_TRUE(test::close(G, G_ref, 1e-9)) << model_file << " G at state " << s;
         ASSERT_TRUE(test::close(C * qd, H_ref, 1e-9)) << model_file << " C qd at state " << s;
-        ASSERT_TRUE(test::close(tau, (M_ref * qdd + H_ref + G_ref + D).eval(), 1e-9)) << model_file << " tau";
+        // D from the model's own damping and friction values (support/numeric_rne), not
+        // from the JSON under test: the oracle of tau shares nothing with the result.
+        const Eigen::VectorXd D_ref = test::damping_forces(nm, qd) + test::friction_forces(nm, qd);
+        ASSERT_TRUE(test::close(D, D_ref, 1e-9)) << model_file << " D at state " << s;
+        ASSERT_TRUE(test::close(tau, (M_ref * qdd + H_ref + G_ref + D_ref).eval(), 1e-9)) << model_file << " tau";
         Eigen::MatrixXd a(1, 1), b(1, 1);
         a(0, 0) = T;
         b(0, 0) = test::kinetic_energy(nm, q, qd);

@@ -27,6 +27,7 @@
 #include "simplification/cse.hpp"
 #include "simplification/evaluator.hpp"
 #include "simplification/trig_canonical.hpp"
+#include "support/compare.hpp"
 #include "support/numeric_model.hpp"
 #include "support/numeric_rne.hpp"
 #include "support/random_chain.hpp"
@@ -103,7 +104,9 @@ void random_state(const Model& m, std::mt19937& e, std::vector<double>& x, bool 
     }
 }
 
-double rel_err(double a, double ref) { return std::abs(a - ref) / std::max(1.0, std::abs(ref)); }
+// NaN-safe (+inf when not finite); worst_of keeps a NaN where std::max drops it.
+using eomgen::test::rel_err;
+using eomgen::test::worst_of;
 
 eomgen::DeriveOptions never_simplify() {
     eomgen::DeriveOptions o;
@@ -158,7 +161,7 @@ TEST(NewtonEuler, check_tau_program_matches_lagrange_on_all_models_and_random_ch
         for (int k = 0; k < 200; ++k) {
             random_state(m, rng, in.values);
             const auto a = ne(in.values), b = lagrange(in.values);
-            for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, rel_err(a[i], b[i]));
+            for (size_t i = 0; i < a.size(); ++i) worst = worst_of(worst, rel_err(a[i], b[i]));
         }
         EXPECT_LE(worst, kTol);
     }
@@ -200,8 +203,6 @@ std::vector<ex> reaction_components(const Dynamics& d) {
     }
     return out;
 }
-
-Vector3d vec(const double* p) { return Vector3d(p[0], p[1], p[2]); }
 
 // An independent numeric Newton–Euler in world coordinates (Siciliano et al.,
 // "Robotics: Modelling, Planning and Control", §7.5; Craig §6.5 with R = I):
@@ -275,8 +276,8 @@ TEST(NewtonEuler, check_reactions_match_a_numeric_world_frame_newton_euler) {
             const auto got = ev(in.values);
             for (size_t l = 0; l < m.links.size(); ++l)
                 for (int e = 0; e < 3; ++e) {
-                    worst = std::max(worst, rel_err(got[6 * l + e], ref.f[l][e]));
-                    worst = std::max(worst, rel_err(got[6 * l + 3 + e], ref.n[l][e]));
+                    worst = worst_of(worst, rel_err(got[6 * l + e], ref.f[l][e]));
+                    worst = worst_of(worst, rel_err(got[6 * l + 3 + e], ref.n[l][e]));
                 }
         }
         EXPECT_LE(worst, kTol);
@@ -353,7 +354,9 @@ TEST(NewtonEuler, exam_puma560_tau_with_baked_geometry_fits_in_300_multiplicatio
     // Each sine and cosine once.
     std::set<ex, GiNaC::ex_is_less> calls;
     for (const auto& def : p.definitions)
-        if (GiNaC::is_a<GiNaC::function>(def)) EXPECT_TRUE(calls.insert(def).second);
+        if (GiNaC::is_a<GiNaC::function>(def)) {
+            EXPECT_TRUE(calls.insert(def).second);
+        }
 }
 
 }  // namespace

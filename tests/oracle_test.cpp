@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/model.hpp"
+#include "support/compare.hpp"
 #include "support/kdl_oracle.hpp"
 #include "support/numeric_model.hpp"
 #include "support/numeric_rne.hpp"
@@ -27,9 +28,7 @@ using Eigen::VectorXd;
 constexpr double kTol = 1e-9;
 constexpr int kStates = 200;
 
-double rel_err(const MatrixXd& a, const MatrixXd& ref) {
-    return (a - ref).norm() / std::max(1.0, ref.norm());
-}
+using eomgen::test::rel_err;  // NaN-safe: +inf when anything is not finite
 
 struct State {
     VectorXd q, qd, qdd;
@@ -119,19 +118,20 @@ void cross_validate(const NumericModel& m, unsigned seed, bool require_pd) {
 const std::vector<std::string> kModels = {"two_link_planar", "two_link_general", "cart_spring_pendulum",
                                           "three_link_planar", "scara", "puma560"};
 
+// A missing model file is a failure naming it, not a skipped model.
 TEST(oracle, ShippedModels) {
-    int found = 0;
     for (const auto& name : kModels) {
         const std::string path = eomgen::test::model_path(name + ".yaml");
-        if (!std::filesystem::exists(path)) continue;
-        ++found;
+        if (!std::filesystem::exists(path)) {
+            ADD_FAILURE() << "missing model file " << path;
+            continue;
+        }
         SCOPED_TRACE(path);
         eomgen::Model model;
         ASSERT_NO_THROW(model = eomgen::load_model(path));
         const NumericModel m(model);
         cross_validate(m, 1234, !m.has_massless_link());
     }
-    if (found == 0) GTEST_SKIP() << "no models/*.yaml yet";
 }
 
 TEST(oracle, BuiltinModel) {
@@ -197,8 +197,8 @@ links:
 // Lecture 1's closed form for the planar 2R arm with slender uniform links.
 TEST(oracle, TwoLinkPlanarClosedForm) {
     const std::string path = eomgen::test::model_path("two_link_planar.yaml");
-    const eomgen::Model model =
-        std::filesystem::exists(path) ? eomgen::load_model(path) : eomgen::builtin_model();
+    if (!std::filesystem::exists(path)) FAIL() << "missing model file " << path;
+    const eomgen::Model model = eomgen::load_model(path);
     for (const auto& overrides : std::vector<std::map<std::string, double>>{
              {}, {{"m1", 2.0}, {"m2", 0.7}, {"L1", 1.3}, {"L2", 0.8}, {"g", 9.0}}}) {
         const NumericModel m(model, overrides);

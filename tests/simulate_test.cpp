@@ -9,11 +9,19 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "emitters/cpp_emitter.hpp"
+#include "model/model.hpp"
+#include "simulation/compiled_dynamics.hpp"
+#include "simulation/tape_dynamics.hpp"
 #include "simulation/trajectory.hpp"
+#include "support/compare.hpp"
+#include "support/dynamics_evaluator.hpp"
+#include "support/random_chain.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
 
@@ -173,8 +181,8 @@ TEST(Simulate, CheckFreeMotionConservesEnergy) {
     const double E0 = t.rows.front()[T] + t.rows.front()[V];
     double drift = 0, max_T = 0;
     for (const auto& row : t.rows) {
-        drift = std::max(drift, std::abs(row[T] + row[V] - E0));
-        max_T = std::max(max_T, row[T]);
+        drift = test::worst_of(drift, std::abs(row[T] + row[V] - E0));  // a NaN row makes it +inf
+        max_T = test::worst_of(max_T, row[T]);
     }
     EXPECT_GT(max_T, 1.0);  // it did move
     EXPECT_LT(drift / std::abs(E0), 1e-8) << "E0 = " << E0 << ", drift = " << drift;
@@ -232,7 +240,56 @@ TEST(Simulate, ExamCsvHeaderRowsAndPng) {
     EXPECT_GT(bytes.size(), 10000u);
 }
 
+// The Evaluator tape (the fallback without a compiler) and the compiled generated
+// code are the same dynamics: inverse and forward dynamics and both energies agree at
+// random states, at the defaults and at perturbed parameters, to round-off. Then the
+// CLI's tape run tracks the plan like the compiled one.
 TEST(Simulate, CheckTapeFallbackAgreesWithCompiled) {
+    for (const std::string& path : {lecture_model(), test::model_path("gripper.yaml")}) {
+        SCOPED_TRACE(path);
+        const Model model = load_model(path);
+        const CppInputs inputs = derive_cpp_inputs(model, {}, nullptr, "eom::simulated");
+        std::vector<std::string> names;
+        std::vector<double> defaults;
+        for (const auto& p : inputs.model.parameters) {
+            names.push_back(p.name);
+            ASSERT_TRUE(p.value.has_value()) << p.name;
+            defaults.push_back(*p.value);
+        }
+        const auto compiled = load_compiled_dynamics(emit_cpp(inputs).text, "eom::simulated", model.dof(), names,
+                                                     cache_dir());
+        const TapeDynamics tape(inputs.model, inputs.lagrange);
+        ASSERT_EQ(tape.dof(), compiled->dof());
+        ASSERT_EQ(tape.parameter_count(), compiled->parameter_count());
+        const int n = model.dof();
+        std::mt19937 rng(2718);
+        for (int k = 0; k < 200; ++k) {
+            SCOPED_TRACE("state " + std::to_string(k));
+            std::vector<double> p = defaults;
+            if (k % 2)  // every other state at perturbed parameters: the values are really used
+                for (double& v : p) v *= test::uniform(rng, 0.8, 1.2);
+            const Eigen::VectorXd q = test::random_vector(rng, n, 1.5), qd = test::random_vector(rng, n, 2.0),
+                                  qdd = test::random_vector(rng, n, 3.0);
+            Eigen::VectorXd tau_t(n), tau_c(n), qdd_t(n), qdd_c(n);
+            tape.inverse_dynamics(q.data(), qd.data(), qdd.data(), p.data(), tau_t.data());
+            compiled->inverse_dynamics(q.data(), qd.data(), qdd.data(), p.data(), tau_c.data());
+            ASSERT_LT(test::rel_err(tau_t, tau_c), 1e-11) << "tau: tape " << tau_t.transpose() << ", compiled "
+                                                          << tau_c.transpose();
+            ASSERT_GT(tau_c.norm(), 0.0);
+            tape.forward_dynamics(q.data(), qd.data(), tau_c.data(), p.data(), qdd_t.data());
+            compiled->forward_dynamics(q.data(), qd.data(), tau_c.data(), p.data(), qdd_c.data());
+            ASSERT_LT(test::rel_err(qdd_t, qdd_c), 1e-9) << "forward dynamics";
+            ASSERT_LT(test::rel_err(qdd_c, qdd), 1e-8) << "forward(inverse(qdd)) = qdd";
+            ASSERT_LT(test::rel_err(tape.kinetic_energy(q.data(), qd.data(), p.data()),
+                                    compiled->kinetic_energy(q.data(), qd.data(), p.data())),
+                      1e-11)
+                << "T";
+            ASSERT_LT(test::rel_err(tape.potential_energy(q.data(), p.data()),
+                                    compiled->potential_energy(q.data(), p.data())),
+                      1e-11)
+                << "V";
+        }
+    }
     const auto r = simulate(lecture_model(), "--to '5*pi/3, 5*pi/6' --set g=0 --evaluator tape" + kTight);
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("Evaluator tape"), std::string::npos) << r.output;

@@ -1,7 +1,5 @@
 #include "support/dynamics_evaluator.hpp"
 
-#include <sstream>
-
 namespace eomgen::test {
 
 DynamicsEvaluator::DynamicsEvaluator(const Model& model, const Dynamics& d) : n_(model.dof()) {
@@ -52,22 +50,6 @@ Eigen::VectorXd random_vector(std::mt19937& rng, int n, double range) {
     Eigen::VectorXd v(n);
     for (int i = 0; i < n; ++i) v[i] = range * (2.0 * (static_cast<double>(rng()) / 4294967295.0) - 1.0);
     return v;
-}
-
-::testing::AssertionResult close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {
-    if (a.rows() != b.rows() || a.cols() != b.cols()) return ::testing::AssertionFailure() << "shape differs";
-    // maxCoeff skips NaN: a NaN anywhere must fail, so finiteness is checked first.
-    if (!a.allFinite() || !b.allFinite()) {
-        std::ostringstream s;
-        s << "not finite\nactual:\n" << a << "\nexpected:\n" << b;
-        return ::testing::AssertionFailure() << s.str();
-    }
-    const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
-    const double err = (a - b).cwiseAbs().maxCoeff();
-    if (err <= tol * scale) return ::testing::AssertionSuccess();
-    std::ostringstream s;
-    s << "max difference " << err << " > " << tol << " * " << scale << "\nactual:\n" << a << "\nexpected:\n" << b;
-    return ::testing::AssertionFailure() << s.str();
 }
 
 }  // namespace eomgen::test

@@ -10,6 +10,7 @@
 
 #include "dynamics/equations.hpp"
 #include "model/model.hpp"
+#include "support/compare.hpp"  // close()
 #include "simplification/evaluator.hpp"
 
 namespace eomgen::test {
@@ -32,8 +33,5 @@ private:
 
 /// Uniform random state in [-lo, hi] per component, deterministic for the engine.
 Eigen::VectorXd random_vector(std::mt19937& rng, int n, double range);
-
-/// |a - b| <= tol * max(1, |b|) (infinity norms).
-::testing::AssertionResult close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol);
 
 }  // namespace eomgen::test

@@ -98,6 +98,15 @@ KdlOracle::KdlOracle(const NumericModel& m) : impl_(std::make_unique<Impl>()), d
     }
 }
 
+KdlOracle::KdlOracle(const KDL::Chain& chain, const Eigen::Vector3d& gravity)
+    : impl_(std::make_unique<Impl>()), dof_(static_cast<int>(chain.getNrOfJoints())) {
+    const KDL::Vector g = kvec(gravity);
+    impl_->chain = chain;
+    impl_->chain_id = std::make_unique<KDL::ChainIdSolver_RNE>(impl_->chain, g);
+    impl_->chain_id_nograv = std::make_unique<KDL::ChainIdSolver_RNE>(impl_->chain, KDL::Vector::Zero());
+    impl_->dyn = std::make_unique<KDL::ChainDynParam>(impl_->chain, g);
+}
+
 KdlOracle::~KdlOracle() = default;
 
 namespace {

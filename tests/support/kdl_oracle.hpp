@@ -38,6 +38,9 @@ std::unique_ptr<KDL::Tree> kdl_tree(const NumericModel& m);
 class KdlOracle {
 public:
     explicit KdlOracle(const NumericModel& m);
+    /// KDL's chain solvers on a chain built elsewhere (e.g. kdl_chain_from_denavit),
+    /// gravity in the base frame; link_frames() is then empty.
+    KdlOracle(const KDL::Chain& chain, const Eigen::Vector3d& gravity);
     ~KdlOracle();
     KdlOracle(const KdlOracle&) = delete;
     KdlOracle& operator=(const KdlOracle&) = delete;

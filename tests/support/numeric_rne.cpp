@@ -150,6 +150,13 @@ VectorXd damping_forces(const NumericModel& m, const VectorXd& qd) {
     return d;
 }
 
+VectorXd reflected_inertias(const NumericModel& m) {
+    VectorXd r = VectorXd::Zero(m.dof());
+    for (const auto& l : m.links)
+        if (l.coordinate >= 0) r[l.coordinate] = l.gear_ratio * l.gear_ratio * l.rotor_inertia;
+    return r;
+}
+
 VectorXd friction_forces(const NumericModel& m, const VectorXd& qd) {
     check_size(m, qd, "qd");
     VectorXd d = VectorXd::Zero(m.dof());

@@ -49,6 +49,9 @@ Eigen::VectorXd spring_forces(const NumericModel& m, const Eigen::VectorXd& q);
 Eigen::VectorXd damping_forces(const NumericModel& m, const Eigen::VectorXd& qd);
 /// b_v qd + f_c tanh(qd / eps) (or f_c sign(qd)) per joint with `friction:`.
 Eigen::VectorXd friction_forces(const NumericModel& m, const Eigen::VectorXd& qd);
+/// r^2 J_m per coordinate (0 without a rotor): the reflected rotor inertias that M
+/// adds on its diagonal (docs/model_keys.md), for references without rotors (KDL).
+Eigen::VectorXd reflected_inertias(const NumericModel& m);
 /// Everything of contract §3: tau = M qdd + H + G + springs + damping + friction.
 Eigen::VectorXd inverse_dynamics_full(const NumericModel& m, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
