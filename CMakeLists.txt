@@ -10,6 +10,14 @@ endif()
 
 option(EOMGEN_BUILD_TESTS "Build the test suite" ON)
 option(EOMGEN_BUILD_BENCH "Build the benchmarks" ON)
+option(EOMGEN_WERROR "Treat warnings in the project's own code (src/, tests/, bench/, generated headers) as errors" ON)
+
+# Warnings of the project's own targets (third-party headers come in as SYSTEM
+# includes: the imported GiNaC, Eigen and yaml-cpp targets, KDL in tests/).
+set(EOMGEN_WARNING_FLAGS -Wall -Wextra -Wpedantic)
+if(EOMGEN_WERROR)
+  list(APPEND EOMGEN_WARNING_FLAGS -Werror)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
@@ -33,7 +41,7 @@ target_compile_definitions(eomgen_core PUBLIC
   EOMGEN_VERSION="${PROJECT_VERSION}"
   EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
 target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(eomgen_core PRIVATE -Wall -Wextra)
+target_compile_options(eomgen_core PRIVATE ${EOMGEN_WARNING_FLAGS})
 # The simulator loads compiled model dynamics (src/simulation/compiled_dynamics.cpp).
 target_link_libraries(eomgen_core PUBLIC ${CMAKE_DL_LIBS})
 # The frames of the generated files, embedded into the binary (no files needed at run time).
@@ -67,7 +75,7 @@ target_link_libraries(eomgen PRIVATE eomgen_core)
 if(TARGET CLI11::CLI11)
   target_link_libraries(eomgen PRIVATE CLI11::CLI11)
 endif()
-target_compile_options(eomgen PRIVATE -Wall -Wextra)
+target_compile_options(eomgen PRIVATE ${EOMGEN_WARNING_FLAGS})
 
 include(${PROJECT_SOURCE_DIR}/cmake/eomgen_generate.cmake)
 include(${PROJECT_SOURCE_DIR}/cmake/generated_files.cmake)

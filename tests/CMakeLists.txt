@@ -6,7 +6,9 @@ include(GoogleTest)
 # the random-chain generator.
 file(GLOB EOMGEN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(eomgen_test_support STATIC ${EOMGEN_TEST_SUPPORT})
-target_include_directories(eomgen_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(eomgen_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(eomgen_test_support SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+target_compile_options(eomgen_test_support PRIVATE ${EOMGEN_WARNING_FLAGS})
 target_link_libraries(eomgen_test_support PUBLIC eomgen_core ${orocos_kdl_LIBRARIES} GTest::gtest)
 target_compile_definitions(eomgen_test_support PUBLIC
   EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -18,6 +20,7 @@ foreach(test_source ${EOMGEN_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE eomgen_test_support GTest::gtest_main)
+  target_compile_options(${test_name} PRIVATE ${EOMGEN_WARNING_FLAGS})
   add_dependencies(${test_name} eomgen)
   # The runs of users' own robots must fail, not stall, when a derivation hangs.
   set(test_timeout 900)
@@ -36,6 +39,7 @@ add_executable(random_chain_writer ${CMAKE_CURRENT_SOURCE_DIR}/tools/random_chai
                                    ${CMAKE_CURRENT_SOURCE_DIR}/support/random_chain.cpp)
 target_include_directories(random_chain_writer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(random_chain_writer PRIVATE Eigen3::Eigen)
+target_compile_options(random_chain_writer PRIVATE ${EOMGEN_WARNING_FLAGS})
 
 # Extra arguments are eomgen options (the random chains skip the lecture-form
 # simplification, which is slow for them and irrelevant to the generated code).
@@ -44,6 +48,7 @@ function(eomgen_cpp_check model)
   eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp OPTIONS ${ARGN})
   eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp OPTIONS ${ARGN})
   add_executable(cpp_emitter_check_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check.cpp)
+  # Always -Werror here: the generated header must compile without warnings.
   target_compile_options(cpp_emitter_check_${stem} PRIVATE -O1 -Wall -Wextra -Wpedantic -Werror)
   target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOM_MODEL_PATH="${model}")
   target_link_libraries(cpp_emitter_check_${stem} PRIVATE cpp_check_${stem}_runtime cpp_check_${stem}_baked

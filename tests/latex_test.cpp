@@ -78,9 +78,15 @@ TEST(LatexDocument, EveryShippedModelCompilesWithoutOverfullBoxes) {
             EXPECT_NE(text.find("\\frac{d}{dt}\\frac{\\partial\\mathcal{L}}"), std::string::npos);
             EXPECT_NE(text.find("centripetal"), std::string::npos);
         }
-        if (stem == "two_link_planar") EXPECT_NE(text.find("C_{12}"), std::string::npos);
-        if (oscillates) EXPECT_NE(text.find("Small oscillations"), std::string::npos);
-        if (stem == "puma560") EXPECT_NE(text.find("intermediate steps"), std::string::npos);
+        if (stem == "two_link_planar") {
+            EXPECT_NE(text.find("C_{12}"), std::string::npos);
+        }
+        if (oscillates) {
+            EXPECT_NE(text.find("Small oscillations"), std::string::npos);
+        }
+        if (stem == "puma560") {
+            EXPECT_NE(text.find("intermediate steps"), std::string::npos);
+        }
     }
     fs::remove_all(dir);
 }

@@ -113,7 +113,9 @@ void expect_error(const std::string& path, const UrdfOptions& o, int line, const
         FAIL() << path << " accepted";
     } catch (const ModelError& e) {
         EXPECT_EQ(e.where().file, path);
-        if (line >= 0) EXPECT_EQ(e.where().line, line) << e.what();  // -1: some line
+        if (line >= 0) {  // -1: some line
+            EXPECT_EQ(e.where().line, line) << e.what();
+        }
         EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << e.what();
     }
 }

@@ -26,7 +26,7 @@ constexpr int kAbiVersion = 1;
 // FNV-1a, 128-bit (Fowler, Noll, Vo; IETF draft-eastlake-fnv): a content hash for
 // cache file names, not a cryptographic one.
 std::string fnv1a_128(const std::string& data) {
-    using u128 = unsigned __int128;
+    __extension__ typedef unsigned __int128 u128;  // a GCC/Clang extension (-Wpedantic)
     const u128 prime = (u128(1) << 88) + 0x13b;
     u128 h = (u128(0x6c62272e07bb0142ULL) << 64) | u128(0x62b821756295c58dULL);
     for (unsigned char c : data) {
