@@ -1,5 +1,6 @@
 // eomgen's derived dynamics of every DH and MDH model (models/*.yaml and
-// tests/datasheet/*.yaml whose links are all placed by dh/mdh) against Orocos KDL on
+// tests/datasheet/*.yaml whose links are all placed by dh/mdh: PUMA 560, KUKA iiwa 7,
+// UR5, Panda (MDH) and the three datasheet arms) against Orocos KDL on
 // a chain built from the model file's RAW rows with KDL's own conventions
 // (KDL::Frame::DH, KDL::Frame::DH_Craig1989; support/kdl_denavit), not from eomgen's
 // DH reduction: M, tau, G and H, Lagrange and Newton–Euler, at random states, 1e-9
@@ -52,11 +53,12 @@ eomgen::DeriveOptions never_simplify() {
     return o;
 }
 
-// Which files are compared: all four DH/MDH models, so that none silently drops out.
+// Which files are compared: every DH/MDH model, so that none silently drops out.
 TEST(kdl_denavit, FindsTheDhAndMdhModels) {
     std::vector<std::string> names;
     for (const auto& p : denavit_models()) names.push_back(fs::path(p).stem().string());
-    for (const char* expected : {"puma560", "dh4_datasheet", "mdh4_datasheet", "puma_datasheet"})
+    for (const char* expected : {"puma560", "kuka_iiwa7", "ur5", "panda", "dh4_datasheet", "mdh4_datasheet",
+                                 "puma_datasheet"})
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
 }
 
