@@ -242,10 +242,13 @@ TEST(Simulate, ExamCsvHeaderRowsAndPng) {
 
 // The Evaluator tape (the fallback without a compiler) and the compiled generated
 // code are the same dynamics: inverse and forward dynamics and both energies agree at
-// random states, at the defaults and at perturbed parameters, to round-off. Then the
-// CLI's tape run tracks the plan like the compiled one.
+// random states, at the defaults and at perturbed parameters, to round-off (the damped
+// model has D; rotors and friction in generated code: cpp_emitter_check.gripper). Then
+// the CLI's tape run tracks the plan like the compiled one.
 TEST(Simulate, CheckTapeFallbackAgreesWithCompiled) {
-    for (const std::string& path : {lecture_model(), test::model_path("gripper.yaml")}) {
+    // The models the other tests simulate, so that the compiled libraries come from the
+    // shared cache (the same namespace and header as `eomgen simulate`).
+    for (const std::string& path : {lecture_model(), damped_model()}) {
         SCOPED_TRACE(path);
         const Model model = load_model(path);
         const CppInputs inputs = derive_cpp_inputs(model, {}, nullptr, "eom::simulated");
