@@ -10,6 +10,9 @@ endif()
 
 option(EOMGEN_BUILD_TESTS "Build the test suite" ON)
 option(EOMGEN_BUILD_BENCH "Build the benchmarks" ON)
+option(EOMGEN_BUILD_EXAMPLES "Build the examples (examples/)" ON)
+
+include(GNUInstallDirs)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
@@ -26,12 +29,20 @@ file(GLOB_RECURSE EOMGEN_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/dynamics/*.cpp
   ${PROJECT_SOURCE_DIR}/src/simplification/*.cpp
   ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp
-  ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp)
+  ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
+# The engine and the public API (include/eomgen/, docs/library-api.md); installed and
+# exported as eomgen::eomgen, whose users see include/ only.
 add_library(eomgen_core STATIC ${EOMGEN_CORE_SOURCES})
-target_include_directories(eomgen_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+add_library(eomgen::eomgen ALIAS eomgen_core)
+set_target_properties(eomgen_core PROPERTIES EXPORT_NAME eomgen)
+target_include_directories(eomgen_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(eomgen_core PUBLIC
   EOMGEN_VERSION="${PROJECT_VERSION}"
-  EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
+  $<BUILD_INTERFACE:EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates">)
 target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(eomgen_core PRIVATE -Wall -Wextra)
 # The simulator loads compiled model dynamics (src/simulation/compiled_dynamics.cpp).
@@ -71,6 +82,13 @@ target_compile_options(eomgen PRIVATE -Wall -Wextra)
 
 include(${PROJECT_SOURCE_DIR}/cmake/eomgen_generate.cmake)
 include(${PROJECT_SOURCE_DIR}/cmake/generated_files.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
+
+if(EOMGEN_BUILD_EXAMPLES)
+  add_executable(derive_two_link ${PROJECT_SOURCE_DIR}/examples/derive_two_link.cpp)
+  target_link_libraries(derive_two_link PRIVATE eomgen::eomgen)
+  target_compile_options(derive_two_link PRIVATE -Wall -Wextra)
+endif()
 
 if(EOMGEN_BUILD_TESTS)
   enable_testing()

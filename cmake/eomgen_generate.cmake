@@ -11,7 +11,9 @@
 #   eomgen_generate(puma_eom models/puma560.yaml BAKE non-inertial)
 #   target_link_libraries(controller PRIVATE puma_eom)   # #include "puma560.hpp"
 #
-# Outside this project, set EOMGEN_EXECUTABLE to the installed program.
+# Outside this project: after find_package(eomgen) it runs the installed program
+# (the imported target eomgen::cli); otherwise, or to run another program, set
+# EOMGEN_EXECUTABLE to it (else it is looked for on the PATH).
 function(eomgen_generate target model)
   cmake_parse_arguments(ARG "" "BAKE;NAMESPACE;HEADER" "OPTIONS" ${ARGN})
   get_filename_component(model_path "${model}" ABSOLUTE)
@@ -22,6 +24,9 @@ function(eomgen_generate target model)
   if(TARGET eomgen)
     set(program $<TARGET_FILE:eomgen>)
     set(program_dependency eomgen)
+  elseif(NOT EOMGEN_EXECUTABLE AND TARGET eomgen::cli)
+    set(program $<TARGET_FILE:eomgen::cli>)
+    set(program_dependency $<TARGET_FILE:eomgen::cli>)
   else()
     if(NOT EOMGEN_EXECUTABLE)
       find_program(EOMGEN_EXECUTABLE eomgen REQUIRED)

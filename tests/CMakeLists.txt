@@ -101,3 +101,12 @@ add_test(NAME determinism
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:eomgen>
           ${CMAKE_CURRENT_BINARY_DIR}/determinism ${determinism_models})
 set_tests_properties(determinism PROPERTIES TIMEOUT 900)
+
+# The installed package (cmake --install, find_package(eomgen), the library API and
+# eomgen_generate() with the installed program) from a project of its own,
+# tests/install_consumer. Needs only the eomgen target built;
+# ctest -L install runs it alone.
+add_test(NAME install_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_package)
+set_tests_properties(install_package PROPERTIES TIMEOUT 600 LABELS install)

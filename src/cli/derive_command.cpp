@@ -96,21 +96,6 @@ std::string stats_text(const Model& model, const Dynamics& d, double load_second
     return s.str();
 }
 
-// Why `ns` cannot name the generated header's namespace (NAME::NAME..., each NAME
-// usable as a C++ name), or "".
-std::string namespace_problem(const std::string& ns) {
-    for (size_t begin = 0;;) {
-        const size_t end = ns.find("::", begin);
-        const std::string part = ns.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-        if (!is_identifier(part))
-            return "'" + ns + "' is not a C++ namespace name (NAME or NAME::NAME..., each NAME [A-Za-z_][A-Za-z0-9_]*)";
-        if (const std::string problem = cpp_name_problem(part); !problem.empty() && part != "eom")
-            return "'" + ns + "': '" + part + "' " + problem;
-        if (end == std::string::npos) return "";
-        begin = end + 2;
-    }
-}
-
 // The PDF of `tex`. pdflatex typesets Latin text but not every Unicode character: a
 // title or doc string with one it cannot typeset is an error at that text.
 std::string pdf_of(const Model& model, const std::string& tex) {

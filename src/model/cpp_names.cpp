@@ -3,6 +3,8 @@
 #include <cctype>
 #include <set>
 
+#include "model/expression.hpp"
+
 namespace eomgen {
 
 std::string cpp_name_problem(const std::string& name) {
@@ -41,6 +43,19 @@ std::string cpp_name_problem(const std::string& name) {
         return "starts with '_' and a letter or '_' (reserved for eomgen's and the compiler's own names)";
     if (name.find("__") != std::string::npos) return "contains '__' (reserved for the C++ implementation)";
     return "";
+}
+
+std::string namespace_problem(const std::string& ns) {
+    for (size_t begin = 0;;) {
+        const size_t end = ns.find("::", begin);
+        const std::string part = ns.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        if (!is_identifier(part))
+            return "'" + ns + "' is not a C++ namespace name (NAME or NAME::NAME..., each NAME [A-Za-z_][A-Za-z0-9_]*)";
+        if (const std::string problem = cpp_name_problem(part); !problem.empty() && part != "eom")
+            return "'" + ns + "': '" + part + "' " + problem;
+        if (end == std::string::npos) return "";
+        begin = end + 2;
+    }
 }
 
 }  // namespace eomgen

@@ -15,4 +15,9 @@ namespace eomgen {
 /// the generated C++; else why not, as the end of a sentence ("is a C++ keyword").
 std::string cpp_name_problem(const std::string& name);
 
+/// "" when `ns` can name the generated header's namespace (NAME or NAME::NAME...,
+/// each NAME an identifier that cpp_name_problem accepts, or `eom`); else why not,
+/// as a whole message (`eomgen derive --namespace`).
+std::string namespace_problem(const std::string& ns);
+
 }  // namespace eomgen
