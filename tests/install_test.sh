@@ -9,7 +9,7 @@
 set -euo pipefail
 cmake=$1
 build=$2
-source=$3
+source=$(cd "$3" && pwd)
 work=$4
 
 step() { echo "install_test: $*"; }
@@ -28,7 +28,7 @@ done
 step "configuring tests/install_consumer"
 "$cmake" -S "$source/tests/install_consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_PREFIX_PATH="$prefix" -DEXPECTED_PREFIX="$prefix" \
-    -DMODEL="$source/models/two_link_planar.yaml" -DGENERATED_DIR="$source/generated"
+    -DMODEL="$source/models/two_link_planar.yaml"
 
 step "building tests/install_consumer"
 "$cmake" --build "$work/consumer" -j2

@@ -1,7 +1,7 @@
 // Derives MODEL (models/two_link_planar.yaml) through the installed library and
-// checks what it returns; the header and the JSON must be the bytes committed in
-// GENERATED_DIR (what `eomgen derive MODEL --cpp/--json` writes). Exit status 1
-// naming each failed check.
+// checks what it returns; the header and the JSON must be the bytes the installed
+// program wrote (REFERENCE_HEADER by eomgen_generate(), REFERENCE_JSON by
+// `eomgen derive MODEL --json FILE`). Exit status 1 naming each failed check.
 #include <eomgen/eomgen.hpp>
 
 #include <fstream>
@@ -43,8 +43,8 @@ int main() {
         const std::string header = api::cpp_header(r), json = api::json(r);
         check(contains(header, "inline Matrix mass_matrix("), "the C++ header has mass_matrix");
         check(contains(json, "\"M\""), "the JSON has M");
-        check(header == read(GENERATED_DIR "/two_link_planar.hpp"), "cpp_header() is generated/two_link_planar.hpp");
-        check(json == read(GENERATED_DIR "/two_link_planar.json"), "json() is generated/two_link_planar.json");
+        check(header == read(REFERENCE_HEADER), "cpp_header() is what eomgen derive --cpp writes");
+        check(json == read(REFERENCE_JSON), "json() is what eomgen derive --json writes");
         check(contains(api::latex(r), "\\begin{document}"), "latex() is a LaTeX document");
         check(contains(api::summary(r), "M"), "summary() shows M");
 
