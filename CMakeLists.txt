@@ -40,8 +40,10 @@ target_include_directories(eomgen_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The engine's macros are for the code in this tree; the installed library's users
+# get none (eomgen::api::version() tells the version).
 target_compile_definitions(eomgen_core PUBLIC
-  EOMGEN_VERSION="${PROJECT_VERSION}"
+  $<BUILD_INTERFACE:EOMGEN_VERSION="${PROJECT_VERSION}">
   $<BUILD_INTERFACE:EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates">)
 target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(eomgen_core PRIVATE -Wall -Wextra)
@@ -59,7 +61,7 @@ add_custom_command(
 target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/cpp_header_template.cpp)
 # The symbolic Newton-Euler program, when its implementation is present.
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/dynamics/newton_euler.cpp)
-  target_compile_definitions(eomgen_core PUBLIC EOMGEN_HAVE_NEWTON_EULER)
+  target_compile_definitions(eomgen_core PUBLIC $<BUILD_INTERFACE:EOMGEN_HAVE_NEWTON_EULER>)
 endif()
 
 # The LaTeX document frame (src/emitters/latex.cpp), embedded the same way.
