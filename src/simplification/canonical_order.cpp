@@ -1,6 +1,7 @@
 #include "simplification/canonical_order.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -35,8 +36,12 @@ std::uint64_t text_hash(const std::string& s) {
 // as (their digits beyond it are rounding, which varies with the order of GiNaC's
 // arithmetic).
 std::uint64_t number_hash(const ex& e) {
-    if (GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_real() && is_inexact(GiNaC::ex_to<numeric>(e)))
-        return mix(9, text_hash(shortest_double_text(GiNaC::ex_to<numeric>(e).to_double())));
+    if (GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_real() && is_inexact(GiNaC::ex_to<numeric>(e))) {
+        const double d = GiNaC::ex_to<numeric>(e).to_double();
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &d, sizeof bits);
+        return mix(9, d == 0 ? 0 : bits);
+    }
     std::ostringstream s;
     s << e;
     return text_hash(s.str());

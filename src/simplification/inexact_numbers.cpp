@@ -79,11 +79,18 @@ numeric on_grid(const numeric& x) {
 
 class NoiseRemoval {
 public:
+    // `thorough`: also round to the grid and merge terms equal as doubles (for
+    // results; a recursion's intermediates, whose terms are over distinct
+    // temporaries, only lose their tiny terms: prepare_for_code merges what is
+    // equal as doubles).
+    explicit NoiseRemoval(bool thorough) : thorough_(thorough) {}
+
     ex operator()(const ex& e) {
         if (GiNaC::is_a<numeric>(e)) {
             const numeric& n = GiNaC::ex_to<numeric>(e);
             if (!is_inexact(n) || !n.is_real()) return e;
-            return std::abs(n.to_double()) < absolute_noise ? ex(0) : ex(on_grid(n));
+            if (std::abs(n.to_double()) < absolute_noise) return 0;
+            return thorough_ ? ex(on_grid(n)) : e;
         }
         if (e.nops() == 0 || !has_inexact(e, inexact_)) return e;
         const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(e);
@@ -140,8 +147,8 @@ public:
                     rest_factors.push_back(ops[i]);
                 }
                 const ex rest = GiNaC::mul(rest_factors);
-                const int s = keys_.sign(rest);
-                const std::uint64_t k = keys_.magnitude(rest);
+                const int s = thorough_ ? keys_.sign(rest) : 1;
+                const std::uint64_t k = thorough_ ? keys_.magnitude(rest) : i;
                 auto it = groups.find(k);
                 if (it == groups.end()) {
                     groups.emplace(k, Group{s < 0 ? ex(-rest) : rest, s < 0 ? numeric(-c) : c, size[i], inexact[i]});
@@ -159,7 +166,7 @@ public:
                 numeric c = g.sum;
                 if (g.inexact && c.is_real()) {
                     if (std::fabs(c.to_double()) < relative_noise * g.scale) continue;
-                    c = on_grid(c);
+                    if (thorough_) c = on_grid(c);
                 }
                 if (c.is_zero()) continue;
                 kept.push_back(g.rest * c);
@@ -176,6 +183,7 @@ public:
 private:
     std::unordered_map<const GiNaC::basic*, std::pair<ex, ex>> memo_;  // node -> (node, result)
     std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>> inexact_;
+    bool thorough_;
     CanonicalOrder keys_;
 };
 
@@ -204,7 +212,7 @@ bool is_inexact(const numeric& n) {
 }
 
 std::vector<ex> without_rounding_noise(const std::vector<ex>& es) {
-    NoiseRemoval remove;
+    NoiseRemoval remove(true);
     std::vector<ex> out;
     out.reserve(es.size());
     for (const auto& e : es) out.push_back(remove(e));
@@ -212,5 +220,7 @@ std::vector<ex> without_rounding_noise(const std::vector<ex>& es) {
 }
 
 ex without_rounding_noise(const ex& e) { return without_rounding_noise(std::vector<ex>{e})[0]; }
+
+ex without_tiny_terms(const ex& e) { return NoiseRemoval(false)(e); }
 
 }  // namespace eomgen

@@ -40,5 +40,8 @@ std::string shortest_double_text(double x);
 /// shared expressions stay shared. Exact expressions come back unchanged.
 std::vector<GiNaC::ex> without_rounding_noise(const std::vector<GiNaC::ex>& es);
 GiNaC::ex without_rounding_noise(const GiNaC::ex& e);
+/// The cheap part of it, for the intermediates of a recursion: terms below the
+/// noise thresholds dropped, nothing rounded or merged.
+GiNaC::ex without_tiny_terms(const GiNaC::ex& e);
 
 }  // namespace eomgen

@@ -25,7 +25,7 @@ ex ProgramBuilder::make(const ex& definition) {
 }
 
 ex ProgramBuilder::define(const ex& raw) {
-    const ex definition = without_rounding_noise(raw);
+    const ex definition = without_tiny_terms(raw);
     if (is_atom(definition)) return definition;
     // -x: free wherever it is used (a subtraction instead of an addition).
     if (GiNaC::is_a<GiNaC::mul>(definition) && definition.nops() == 2 && is_atom(definition.op(0)) &&
@@ -38,7 +38,7 @@ ex ProgramBuilder::define(const ex& raw) {
 }
 
 ex ProgramBuilder::define_atom(const ex& raw) {
-    const ex definition = without_rounding_noise(raw);
+    const ex definition = without_tiny_terms(raw);
     if (is_atom(definition)) return definition;
     return make(definition);
 }
