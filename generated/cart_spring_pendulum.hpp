@@ -52,7 +52,7 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
     const double x0 = std::sin(theta);
     Vector H;
     H.setZero();
-    H[0] = -p.m*(theta_dot*theta_dot)*x0*p.l;
+    H[0] = -(theta_dot*theta_dot)*p.m*x0*p.l;
     return H;
 }
 
@@ -92,18 +92,18 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta_dot = qd[1];
     const double x_ddot = qdd[0];
     const double theta_ddot = qdd[1];
-    const double x0 = theta_ddot*p.l;
-    const double x1 = std::sin(theta);
-    const double x2 = std::cos(theta);
-    const double x3 = x2*x_ddot + p.g*x1;
-    const double x4 = x0 + x3;
+    const double x0 = std::sin(theta);
+    const double x1 = std::cos(theta);
+    const double x2 = p.g*x0 + x1*x_ddot;
+    const double x3 = theta_ddot*p.l;
+    const double x4 = x2 + x3;
     const double x5 = p.m*x4;
-    const double x6 = x2*p.g - x1*x_ddot;
-    const double x7 = theta_dot*theta_dot;
-    const double x8 = x7*p.l;
-    const double x9 = x6 + x8;
+    const double x6 = theta_dot*theta_dot;
+    const double x7 = x6*p.l;
+    const double x8 = -x0*x_ddot + p.g*x1;
+    const double x9 = x8 + x7;
     const double x10 = p.m*x9;
-    const double x11 = -x10*x1 + x2*x5;
+    const double x11 = x1*x5 - x10*x0;
     const double x12 = x11 + p.k*x;
     const double x13 = x5*p.l;
     Vector tau;
@@ -132,7 +132,7 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
     M(1, 1) = x3;
     M(0, 1) = M(1, 0);
     Vector h;
-    h[0] = p.k*x - p.m*(theta_dot*theta_dot)*x4*p.l;
+    h[0] = p.k*x - (theta_dot*theta_dot)*p.m*x4*p.l;
     h[1] = p.m*p.g*x4*p.l;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
@@ -159,7 +159,7 @@ inline double potential_energy(const Vector& q, const Parameters& p = {}) {
     const double x = q[0];
     const double theta = q[1];
     const double x0 = std::cos(theta);
-    return -p.m*p.g*x0*p.l + 0.5*(x*x)*p.k;
+    return 0.5*(x*x)*p.k - p.m*p.g*x0*p.l;
 }
 
 }  // namespace eom::cart_spring_pendulum

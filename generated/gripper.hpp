@@ -35,7 +35,7 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     const double right = q[2];
     Matrix M;
     M.setZero();
-    M(0, 0) = 0.000948 + (p.r*p.r)*p.Jm + 0.08*(right*right) + 0.0024*left + 0.0024*right + 0.08*(left*left);
+    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
     M(1, 1) = 0.08;
     M(2, 2) = 0.08;
     return M;
@@ -44,7 +44,7 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
     // Lagrange closed form: 16 mul, 5 add, 0 calls.
-    // (Newton-Euler recursion at qdd = 0 would take 17 mul, 17 add, 0 calls.)
+    // (Newton-Euler recursion at qdd = 0 would take 17 mul, 10 add, 0 calls.)
     (void)p;
     const double left = q[1];
     const double right = q[2];
@@ -52,11 +52,11 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
     const double left_dot = qd[1];
     const double right_dot = qd[2];
     const double x0 = wrist_dot*wrist_dot;
-    const double x1 = -0.0012*x0;
+    const double x1 = 0.0012*x0;
     Vector H;
     H[0] = 0.0024*wrist_dot*right_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
-    H[1] = x1 - 0.08*x0*left;
-    H[2] = x1 - 0.08*x0*right;
+    H[1] = -0.08*x0*left - x1;
+    H[2] = -0.08*x0*right - x1;
     return H;
 }
 
@@ -73,25 +73,24 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // Christoffel symbols of the composite-rigid-body M: 14 mul, 5 add, 0 calls.
-    // (Lagrange closed form would take 15 mul, 9 add, 0 calls.)
+    // Lagrange closed form: 11 mul, 7 add, 0 calls.
+    // (Christoffel symbols of the composite-rigid-body M would take 14 mul, 5 add, 0 calls.)
     (void)p;
     const double left = q[1];
     const double right = q[2];
     const double wrist_dot = qd[0];
     const double left_dot = qd[1];
     const double right_dot = qd[2];
-    const double x0 = 0.0008 + 0.16*right;
-    const double x1 = x0 + 0.0016;
-    const double x2 = 0.0008 + 0.16*left;
-    const double x3 = x2 + 0.0016;
+    const double x0 = 0.0012*wrist_dot;
+    const double x1 = 0.08*wrist_dot*left + x0;
+    const double x2 = 0.08*wrist_dot*right + x0;
     Matrix C;
     C.setZero();
-    C(0, 0) = 0.5*left_dot*x3 + 0.5*right_dot*x1;
-    C(0, 1) = 0.5*wrist_dot*x3;
-    C(0, 2) = 0.5*wrist_dot*x1;
-    C(1, 0) = -0.5*wrist_dot*x3;
-    C(2, 0) = -0.5*wrist_dot*x1;
+    C(0, 0) = 0.08*left_dot*left + 0.0012*right_dot + 0.08*right_dot*right + 0.0012*left_dot;
+    C(0, 1) = x1;
+    C(0, 2) = x2;
+    C(1, 0) = -x1;
+    C(2, 0) = -x2;
     return C;
 }
 
@@ -99,7 +98,7 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
                                const Parameters& p = {}) {
     // Lagrange closed form: 38 mul, 18 add, 2 calls.
-    // (recursive Newton-Euler would take 32 mul, 38 add, 2 calls.)
+    // (recursive Newton-Euler would take 32 mul, 26 add, 2 calls.)
     const double left = q[1];
     const double right = q[2];
     const double wrist_dot = qd[0];
@@ -109,13 +108,13 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double left_ddot = qdd[1];
     const double right_ddot = qdd[2];
     const double x0 = wrist_dot*wrist_dot;
-    const double x1 = -0.0012*x0;
+    const double x1 = 0.0012*x0;
     const double x2 = std::tanh(100.0*left_dot);
     const double x3 = (double((right_dot) > 0) - double((right_dot) < 0));
     Vector tau;
-    tau[0] = 0.0024*wrist_dot*right_dot + 0.08*(right*right)*wrist_ddot + 0.08*(left*left)*wrist_ddot + 0.0024*wrist_ddot*right + (p.r*p.r)*wrist_ddot*p.Jm + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.000948*wrist_ddot + 0.0024*wrist_ddot*left + 0.16*wrist_dot*right_dot*right;
-    tau[1] = left_dot*p.bf + 0.08*left_ddot + x2*p.fc + x1 - 0.08*x0*left;
-    tau[2] = x1 + 0.08*right_ddot + p.fc*x3 - 0.08*x0*right + right_dot*p.bf;
+    tau[0] = 0.0024*wrist_dot*right_dot + 0.08*(left*left)*wrist_ddot + (p.r*p.r)*wrist_ddot*p.Jm + 0.0024*wrist_ddot*right + 0.08*(right*right)*wrist_ddot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.000948*wrist_ddot + 0.0024*wrist_ddot*left + 0.16*wrist_dot*right_dot*right;
+    tau[1] = left_dot*p.bf - 0.08*x0*left + 0.08*left_ddot + x2*p.fc - x1;
+    tau[2] = -0.08*x0*right - x1 + 0.08*right_ddot + p.fc*x3 + right_dot*p.bf;
     return tau;
 }
 
@@ -130,18 +129,18 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double left_dot = qd[1];
     const double right_dot = qd[2];
     const double x0 = wrist_dot*wrist_dot;
-    const double x1 = -0.0012*x0;
+    const double x1 = 0.0012*x0;
     const double x2 = std::tanh(100.0*left_dot);
     const double x3 = (double((right_dot) > 0) - double((right_dot) < 0));
     Matrix M;
     M.setZero();
-    M(0, 0) = 0.000948 + (p.r*p.r)*p.Jm + 0.08*(right*right) + 0.0024*left + 0.0024*right + 0.08*(left*left);
+    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
     M(1, 1) = 0.08;
     M(2, 2) = 0.08;
     Vector h;
     h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
-    h[1] = left_dot*p.bf + x2*p.fc + x1 - 0.08*x0*left;
-    h[2] = x1 + p.fc*x3 - 0.08*x0*right + right_dot*p.bf;
+    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
+    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -156,7 +155,7 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
     const double wrist_dot = qd[0];
     const double left_dot = qd[1];
     const double right_dot = qd[2];
-    return 0.04*(left_dot*left_dot) + 0.04*(right_dot*right_dot) + 2e-06*(250000.0*(p.r*p.r)*p.Jm + 237.0 + 600.0*right + 600.0*left + 20000.0*(right*right) + 20000.0*(left*left))*(wrist_dot*wrist_dot);
+    return 0.04*(left_dot*left_dot) + 0.04*(right_dot*right_dot) + 2e-06*(wrist_dot*wrist_dot)*(237.0 + 600.0*right + 600.0*left + 20000.0*(right*right) + 250000.0*(p.r*p.r)*p.Jm + 20000.0*(left*left));
 }
 
 /// Potential energy V(q): gravity and springs.

@@ -36,10 +36,10 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     // composite-rigid-body recursion: 10 mul, 6 add, 1 calls.
     // (Lagrange closed form would take 13 mul, 8 add, 1 calls.)
     const double theta2 = q[1];
-    const double x0 = p.lc2*p.m2;
-    const double x1 = std::cos(theta2);
+    const double x0 = std::cos(theta2);
+    const double x1 = p.lc2*p.m2;
     const double x2 = x1*x0;
-    const double x3 = p.lc2*x0;
+    const double x3 = p.lc2*x1;
     const double x4 = p.I2 + x3;
     const double x5 = 2.0*x2*p.l1 + x4 + (p.l1*p.l1)*p.m2;
     const double x6 = p.m1*p.lc1;
@@ -58,14 +58,14 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
     // Lagrange closed form: 15 mul, 1 add, 1 calls.
-    // (Newton-Euler recursion at qdd = 0 would take 12 mul, 5 add, 2 calls.)
+    // (Newton-Euler recursion at qdd = 0 would take 12 mul, 4 add, 2 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
     const double x0 = std::sin(theta2);
     Vector H;
-    H[0] = -(p.lc2*(theta2_dot*theta2_dot)*p.l1*p.m2 + 2.0*theta2_dot*p.lc2*theta1_dot*p.l1*p.m2)*x0;
-    H[1] = p.lc2*(theta1_dot*theta1_dot)*x0*p.l1*p.m2;
+    H[0] = -(2.0*theta2_dot*p.lc2*theta1_dot*p.l1*p.m2 + p.lc2*(theta2_dot*theta2_dot)*p.l1*p.m2)*x0;
+    H[1] = p.lc2*x0*(theta1_dot*theta1_dot)*p.l1*p.m2;
     return H;
 }
 
@@ -79,7 +79,7 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
     const double x1 = std::cos(theta1 + theta2);
     const double x2 = p.lc2*p.g*x1*p.m2;
     Vector G;
-    G[0] = (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*x0 + x2;
+    G[0] = x2 + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*x0;
     G[1] = x2;
     return G;
 }
@@ -107,7 +107,7 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
                                const Parameters& p = {}) {
-    // recursive Newton-Euler: 23 mul, 16 add, 4 calls.
+    // recursive Newton-Euler: 23 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 49 mul, 20 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
@@ -115,42 +115,42 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta2_dot = qd[1];
     const double theta1_ddot = qdd[0];
     const double theta2_ddot = qdd[1];
-    const double x0 = theta1_ddot*p.I1;
-    const double x1 = theta2_ddot + theta1_ddot;
-    const double x2 = p.I2*x1;
-    const double x3 = p.lc2*x1;
-    const double x4 = std::sin(theta1);
-    const double x5 = p.g*x4;
-    const double x6 = theta1_dot*theta1_dot;
-    const double x7 = x6*p.l1;
-    const double x8 = -x7 + x5;
-    const double x9 = std::sin(theta2);
-    const double x10 = theta1_ddot*p.l1;
-    const double x11 = std::cos(theta1);
-    const double x12 = p.g*x11;
-    const double x13 = x12 + x10;
-    const double x14 = std::cos(theta2);
-    const double x15 = x14*x13 - x9*x8;
-    const double x16 = x15 + x3;
-    const double x17 = x16*p.m2;
+    const double x0 = std::cos(theta2);
+    const double x1 = std::sin(theta1);
+    const double x2 = p.g*x1;
+    const double x3 = theta1_dot*theta1_dot;
+    const double x4 = p.l1*x3;
+    const double x5 = x2 - x4;
+    const double x6 = std::sin(theta2);
+    const double x7 = std::cos(theta1);
+    const double x8 = p.g*x7;
+    const double x9 = theta1_ddot*p.l1;
+    const double x10 = x9 + x8;
+    const double x11 = -x6*x5 + x10*x0;
+    const double x12 = theta2_ddot + theta1_ddot;
+    const double x13 = x12*p.lc2;
+    const double x14 = x13 + x11;
+    const double x15 = x14*p.m2;
+    const double x16 = theta2_dot + theta1_dot;
+    const double x17 = x16*x16;
     const double x18 = x17*p.lc2;
-    const double x19 = x2 + x18;
-    const double x20 = theta2_dot + theta1_dot;
-    const double x21 = x20*x20;
-    const double x22 = x21*p.lc2;
-    const double x23 = x13*x9 + x14*x8;
-    const double x24 = x23 - x22;
-    const double x25 = x24*p.m2;
-    const double x26 = x25*x9 + x14*x17;
-    const double x27 = x26*p.l1;
-    const double x28 = p.lc1*theta1_ddot;
-    const double x29 = x12 + x28;
-    const double x30 = p.m1*x29;
-    const double x31 = p.lc1*x30;
-    const double x32 = x31 + x19 + x27 + x0;
+    const double x19 = x0*x5 + x10*x6;
+    const double x20 = x19 - x18;
+    const double x21 = x20*p.m2;
+    const double x22 = x15*x0 + x21*x6;
+    const double x23 = p.l1*x22;
+    const double x24 = theta1_ddot*p.I1;
+    const double x25 = p.lc1*theta1_ddot;
+    const double x26 = x25 + x8;
+    const double x27 = p.m1*x26;
+    const double x28 = p.lc1*x27;
+    const double x29 = x15*p.lc2;
+    const double x30 = x12*p.I2;
+    const double x31 = x30 + x29;
+    const double x32 = x23 + x31 + x28 + x24;
     Vector tau;
     tau[0] = x32;
-    tau[1] = x19;
+    tau[1] = x31;
     return tau;
 }
 
@@ -158,16 +158,16 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// (fixed-size Cholesky factorisation, no heap).
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
                                const Parameters& p = {}) {
-    // M by composite-rigid-body recursion, H + G + D by Lagrange closed form: 33 mul, 12 add, 4 calls.
+    // M by composite-rigid-body recursion, H + G + D by Newton-Euler recursion at qdd = 0: 28 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 36 mul, 14 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = p.lc2*p.m2;
-    const double x1 = std::cos(theta2);
+    const double x0 = std::cos(theta2);
+    const double x1 = p.lc2*p.m2;
     const double x2 = x1*x0;
-    const double x3 = p.lc2*x0;
+    const double x3 = p.lc2*x1;
     const double x4 = p.I2 + x3;
     const double x5 = 2.0*x2*p.l1 + x4 + (p.l1*p.l1)*p.m2;
     const double x6 = p.m1*p.lc1;
@@ -176,17 +176,35 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double x9 = x8 + x5;
     const double x10 = x4 + x2*p.l1;
     const double x11 = std::cos(theta1);
-    const double x12 = std::cos(theta1 + theta2);
-    const double x13 = x12*p.lc2*p.g*p.m2;
-    const double x14 = std::sin(theta2);
+    const double x12 = p.g*x11;
+    const double x13 = x12*p.m1;
+    const double x14 = p.lc1*x13;
+    const double x15 = std::sin(theta1);
+    const double x16 = x15*p.g;
+    const double x17 = theta1_dot*theta1_dot;
+    const double x18 = x17*p.l1;
+    const double x19 = x16 - x18;
+    const double x20 = std::sin(theta2);
+    const double x21 = -x19*x20 + x12*x0;
+    const double x22 = x21*p.m2;
+    const double x23 = x12*x20 + x19*x0;
+    const double x24 = theta2_dot + theta1_dot;
+    const double x25 = x24*x24;
+    const double x26 = x25*p.lc2;
+    const double x27 = x23 - x26;
+    const double x28 = x27*p.m2;
+    const double x29 = x28*x20 + x0*x22;
+    const double x30 = x29*p.l1;
+    const double x31 = p.lc2*x22;
+    const double x32 = x14 + x30 + x31;
     Matrix M;
     M(0, 0) = x9;
     M(1, 0) = x10;
     M(1, 1) = x4;
     M(0, 1) = M(1, 0);
     Vector h;
-    h[0] = -x14*(p.lc2*(theta2_dot*theta2_dot)*p.l1*p.m2 + 2.0*theta2_dot*p.lc2*theta1_dot*p.l1*p.m2) + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*x11 + x13;
-    h[1] = x13 + x14*p.lc2*(theta1_dot*theta1_dot)*p.l1*p.m2;
+    h[0] = x32;
+    h[1] = x31;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -199,18 +217,18 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = p.lc2*p.m2;
-    const double x1 = p.lc2*x0;
-    const double x2 = p.I2 + x1;
-    const double x3 = std::cos(theta2);
-    const double x4 = x0*x3;
-    const double x5 = x2 + x4*p.l1;
-    const double x6 = x2 + (p.l1*p.l1)*p.m2 + 2.0*x4*p.l1;
+    const double x0 = std::cos(theta2);
+    const double x1 = p.lc2*p.m2;
+    const double x2 = x1*x0;
+    const double x3 = p.lc2*x1;
+    const double x4 = p.I2 + x3;
+    const double x5 = x4 + x2*p.l1;
+    const double x6 = 2.0*x2*p.l1 + x4 + (p.l1*p.l1)*p.m2;
     const double x7 = p.m1*p.lc1;
     const double x8 = p.lc1*x7;
     const double x9 = p.I1 + x8;
     const double x10 = x6 + x9;
-    return 0.5*x10*(theta1_dot*theta1_dot) + 0.5*theta2_dot*(2.0*theta1_dot*x5 + theta2_dot*x2);
+    return 0.5*x10*(theta1_dot*theta1_dot) + 0.5*theta2_dot*(theta2_dot*x4 + 2.0*theta1_dot*x5);
 }
 
 /// Potential energy V(q): gravity and springs.
@@ -218,9 +236,9 @@ inline double potential_energy(const Vector& q, const Parameters& p = {}) {
     // Lagrange closed form: 8 mul, 3 add, 2 calls.
     const double theta1 = q[0];
     const double theta2 = q[1];
-    const double x0 = std::sin(theta1);
-    const double x1 = std::sin(theta1 + theta2);
-    return p.lc2*p.g*x1*p.m2 + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*x0;
+    const double x0 = std::sin(theta1 + theta2);
+    const double x1 = std::sin(theta1);
+    return p.lc2*p.g*x0*p.m2 + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*x1;
 }
 
 }  // namespace eom::two_link_general

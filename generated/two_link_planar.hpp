@@ -32,13 +32,13 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     // Lagrange closed form: 14 mul, 4 add, 1 calls.
     // (composite-rigid-body recursion would take 20 mul, 6 add, 1 calls.)
     const double theta2 = q[1];
-    const double x0 = p.L1*p.L1;
-    const double x1 = std::cos(theta2);
-    const double x2 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
+    const double x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
+    const double x1 = p.L1*p.L1;
+    const double x2 = std::cos(theta2);
     Matrix M;
-    M(0, 0) = 0.3333333333333333*p.m1*x0 + x2 + p.L2*p.L1*x1*p.m2 + x0*p.m2;
-    M(1, 0) = 0.5*p.L2*p.L1*x1*p.m2 + x2;
-    M(1, 1) = x2;
+    M(0, 0) = x1*p.m2 + p.L2*p.L1*x2*p.m2 + x0 + 0.3333333333333333*p.m1*x1;
+    M(1, 0) = 0.5*p.L2*p.L1*x2*p.m2 + x0;
+    M(1, 1) = x0;
     M(0, 1) = M(1, 0);
     return M;
 }
@@ -46,14 +46,14 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
     // Lagrange closed form: 17 mul, 1 add, 1 calls.
-    // (Newton-Euler recursion at qdd = 0 would take 14 mul, 5 add, 2 calls.)
+    // (Newton-Euler recursion at qdd = 0 would take 14 mul, 4 add, 2 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
     const double x0 = std::sin(theta2);
     Vector H;
-    H[0] = -0.5*x0*(2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2 + p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2);
-    H[1] = 0.5*p.L2*p.L1*(theta1_dot*theta1_dot)*x0*p.m2;
+    H[0] = -0.5*(p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2 + 2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2)*x0;
+    H[1] = 0.5*p.L2*p.L1*x0*(theta1_dot*theta1_dot)*p.m2;
     return H;
 }
 
@@ -63,12 +63,12 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
     // (Newton-Euler recursion at qd = qdd = 0 would take 16 mul, 5 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
-    const double x0 = std::cos(theta1 + theta2);
-    const double x1 = 0.5*p.L2*p.g*x0*p.m2;
-    const double x2 = std::cos(theta1);
+    const double x0 = std::cos(theta1);
+    const double x1 = std::cos(theta1 + theta2);
+    const double x2 = 0.5*p.L2*p.g*x1*p.m2;
     Vector G;
-    G[0] = 0.5*x2*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g) + x1;
-    G[1] = x1;
+    G[0] = x2 + 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*x0;
+    G[1] = x2;
     return G;
 }
 
@@ -79,8 +79,8 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = 0.5*p.L2*p.m2;
-    const double x1 = std::sin(theta2);
+    const double x0 = std::sin(theta2);
+    const double x1 = 0.5*p.L2*p.m2;
     const double x2 = -x1*x0;
     const double x3 = 2.0*p.L1*x2;
     const double x4 = p.L1*x2;
@@ -95,7 +95,7 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
                                const Parameters& p = {}) {
-    // recursive Newton-Euler: 34 mul, 16 add, 4 calls.
+    // recursive Newton-Euler: 34 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 55 mul, 15 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
@@ -103,42 +103,42 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta2_dot = qd[1];
     const double theta1_ddot = qdd[0];
     const double theta2_ddot = qdd[1];
-    const double x0 = std::sin(theta1);
+    const double x0 = std::cos(theta1);
     const double x1 = p.g*x0;
-    const double x2 = theta1_dot*theta1_dot;
-    const double x3 = p.L1*x2;
-    const double x4 = x1 - x3;
-    const double x5 = std::cos(theta2);
-    const double x6 = std::cos(theta1);
-    const double x7 = x6*p.g;
-    const double x8 = p.L1*theta1_ddot;
-    const double x9 = x8 + x7;
-    const double x10 = std::sin(theta2);
-    const double x11 = x10*x9 + x4*x5;
-    const double x12 = theta2_dot + theta1_dot;
-    const double x13 = x12*x12;
-    const double x14 = 0.5*p.L2*x13;
-    const double x15 = -x14 + x11;
-    const double x16 = x15*p.m2;
-    const double x17 = theta2_ddot + theta1_ddot;
-    const double x18 = 0.5*x17*p.L2;
-    const double x19 = x9*x5 - x10*x4;
+    const double x2 = 0.5*p.L1*theta1_ddot;
+    const double x3 = x2 + x1;
+    const double x4 = p.m1*x3;
+    const double x5 = 0.5*p.L1*x4;
+    const double x6 = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
+    const double x7 = theta2_ddot + theta1_ddot;
+    const double x8 = 0.08333333333333333*(p.L2*p.L2)*p.m2*x7;
+    const double x9 = std::sin(theta1);
+    const double x10 = p.g*x9;
+    const double x11 = theta1_dot*theta1_dot;
+    const double x12 = p.L1*x11;
+    const double x13 = -x12 + x10;
+    const double x14 = std::sin(theta2);
+    const double x15 = std::cos(theta2);
+    const double x16 = p.L1*theta1_ddot;
+    const double x17 = x16 + x1;
+    const double x18 = -x14*x13 + x17*x15;
+    const double x19 = 0.5*p.L2*x7;
     const double x20 = x19 + x18;
     const double x21 = x20*p.m2;
-    const double x22 = x16*x10 + x21*x5;
-    const double x23 = p.L1*x22;
-    const double x24 = 0.08333333333333333*p.m1*(p.L1*p.L1)*theta1_ddot;
-    const double x25 = 0.08333333333333333*x17*(p.L2*p.L2)*p.m2;
-    const double x26 = 0.5*p.L2*x21;
-    const double x27 = x25 + x26;
-    const double x28 = 0.5*p.L1*theta1_ddot;
-    const double x29 = x28 + x7;
-    const double x30 = p.m1*x29;
-    const double x31 = 0.5*x30*p.L1;
-    const double x32 = x23 + x31 + x27 + x24;
+    const double x22 = 0.5*p.L2*x21;
+    const double x23 = x8 + x22;
+    const double x24 = x14*x17 + x15*x13;
+    const double x25 = theta2_dot + theta1_dot;
+    const double x26 = x25*x25;
+    const double x27 = 0.5*p.L2*x26;
+    const double x28 = -x27 + x24;
+    const double x29 = x28*p.m2;
+    const double x30 = x21*x15 + x14*x29;
+    const double x31 = x30*p.L1;
+    const double x32 = x23 + x31 + x6 + x5;
     Vector tau;
     tau[0] = x32;
-    tau[1] = x27;
+    tau[1] = x23;
     return tau;
 }
 
@@ -146,45 +146,45 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// (fixed-size Cholesky factorisation, no heap).
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
                                const Parameters& p = {}) {
-    // M by Lagrange closed form, H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 14 add, 4 calls.
+    // M by Lagrange closed form, H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 12 add, 4 calls.
     // (Lagrange closed form would take 42 mul, 10 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = p.L1*p.L1;
-    const double x1 = std::cos(theta2);
-    const double x2 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
+    const double x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
+    const double x1 = p.L1*p.L1;
+    const double x2 = std::cos(theta2);
     const double x3 = std::cos(theta1);
     const double x4 = p.g*x3;
     const double x5 = p.m1*x4;
     const double x6 = 0.5*p.L1*x5;
-    const double x7 = std::sin(theta1);
-    const double x8 = p.g*x7;
-    const double x9 = theta1_dot*theta1_dot;
-    const double x10 = p.L1*x9;
-    const double x11 = x8 - x10;
-    const double x12 = std::sin(theta2);
-    const double x13 = x4*x1 - x12*x11;
-    const double x14 = x13*p.m2;
-    const double x15 = 0.5*x14*p.L2;
-    const double x16 = theta2_dot + theta1_dot;
-    const double x17 = x16*x16;
-    const double x18 = 0.5*x17*p.L2;
-    const double x19 = x1*x11 + x12*x4;
-    const double x20 = x19 - x18;
-    const double x21 = x20*p.m2;
-    const double x22 = x12*x21 + x14*x1;
-    const double x23 = p.L1*x22;
-    const double x24 = x23 + x15 + x6;
+    const double x7 = std::sin(theta2);
+    const double x8 = std::sin(theta1);
+    const double x9 = p.g*x8;
+    const double x10 = theta1_dot*theta1_dot;
+    const double x11 = p.L1*x10;
+    const double x12 = x9 - x11;
+    const double x13 = x12*x2 + x4*x7;
+    const double x14 = theta2_dot + theta1_dot;
+    const double x15 = x14*x14;
+    const double x16 = 0.5*p.L2*x15;
+    const double x17 = -x16 + x13;
+    const double x18 = x17*p.m2;
+    const double x19 = -x12*x7 + x2*x4;
+    const double x20 = x19*p.m2;
+    const double x21 = x18*x7 + x2*x20;
+    const double x22 = x21*p.L1;
+    const double x23 = 0.5*p.L2*x20;
+    const double x24 = x23 + x6 + x22;
     Matrix M;
-    M(0, 0) = 0.3333333333333333*p.m1*x0 + x2 + p.L2*p.L1*x1*p.m2 + x0*p.m2;
-    M(1, 0) = 0.5*p.L2*p.L1*x1*p.m2 + x2;
-    M(1, 1) = x2;
+    M(0, 0) = x1*p.m2 + p.L2*p.L1*x2*p.m2 + x0 + 0.3333333333333333*p.m1*x1;
+    M(1, 0) = 0.5*p.L2*p.L1*x2*p.m2 + x0;
+    M(1, 1) = x0;
     M(0, 1) = M(1, 0);
     Vector h;
     h[0] = x24;
-    h[1] = x15;
+    h[1] = x23;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -208,9 +208,9 @@ inline double potential_energy(const Vector& q, const Parameters& p = {}) {
     // Lagrange closed form: 11 mul, 3 add, 2 calls.
     const double theta1 = q[0];
     const double theta2 = q[1];
-    const double x0 = std::sin(theta1 + theta2);
-    const double x1 = std::sin(theta1);
-    return 0.5*p.L2*p.g*x0*p.m2 + 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*x1;
+    const double x0 = std::sin(theta1);
+    const double x1 = std::sin(theta1 + theta2);
+    return 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*x0 + 0.5*p.L2*p.g*x1*p.m2;
 }
 
 }  // namespace eom::two_link_planar

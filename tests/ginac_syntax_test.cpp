@@ -57,7 +57,9 @@ TEST(check_ginac_syntax, reads_back_as_the_same_expression) {
         const ex at = GiNaC::evalf(difference.subs(GiNaC::lst{a, b, theta1, theta1_dot}, GiNaC::lst{0.7, 1.3, 0.4, -0.9}));
         ASSERT_TRUE(GiNaC::is_a<GiNaC::numeric>(at));
         EXPECT_LT(std::abs(GiNaC::ex_to<GiNaC::numeric>(at).to_double()), 1e-15);
-        if (text.find('.') == std::string::npos) EXPECT_TRUE(difference.is_zero());
+        if (text.find('.') == std::string::npos) {
+            EXPECT_TRUE(difference.is_zero());
+        }
     }
 }
 

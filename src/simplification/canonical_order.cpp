@@ -88,7 +88,21 @@ const CanonicalOrder::Entry& CanonicalOrder::entry(const ex& e) {
             terms.emplace_back(t.magnitude, t.sign);
         }
         std::sort(terms.begin(), terms.end());
-        sign = terms.front().second;
+        // The sign of the first magnitude whose terms do not cancel: two terms
+        // equal as doubles with opposite signs (c R - c R', R and R' apart only in
+        // digits beyond the double) must not decide it, or a sum and its negation
+        // would get the same sign and one sign-normal form for two values.
+        sign = 1;
+        for (size_t i = 0; i < terms.size();) {
+            size_t j = i;
+            int net = 0;
+            for (; j < terms.size() && terms[j].first == terms[i].first; ++j) net += terms[j].second;
+            if (net != 0) {
+                sign = net > 0 ? 1 : -1;
+                break;
+            }
+            i = j;
+        }
         h = 4;
         for (const auto& [m, s] : terms) h = mix(h, mix(m, s * sign > 0 ? 1 : 2));
     } else if (GiNaC::is_a<GiNaC::mul>(e)) {
