@@ -23,7 +23,7 @@ using GiNaC::numeric;
 namespace {
 
 constexpr double relative_noise = 1e-25;  // of the largest coefficient of the same sum
-constexpr double absolute_noise = 1e-25;
+constexpr double lone_noise = 1e-25;      // a result that is a floating-point number
 constexpr long grid_digits = 30;
 
 class PrecisionAtLeast {
@@ -39,18 +39,29 @@ private:
     long saved_;
 };
 
-// |coefficient| of a term of a sum, and whether it is inexact.
-double coefficient_magnitude(const ex& term, bool& inexact) {
-    numeric c = 1;
+// The numeric coefficient of a term of a sum and the rest (1 for a number).
+numeric split_term(const ex& term, ex& rest) {
     if (GiNaC::is_a<numeric>(term)) {
-        c = GiNaC::ex_to<numeric>(term);
-    } else if (GiNaC::is_a<GiNaC::mul>(term)) {
-        for (size_t i = 0; i < term.nops(); ++i)
-            if (GiNaC::is_a<numeric>(term.op(i))) c *= GiNaC::ex_to<numeric>(term.op(i));
+        rest = 1;
+        return GiNaC::ex_to<numeric>(term);
     }
-    inexact = is_inexact(c);
-    return c.is_real() ? std::fabs(c.to_double()) : std::abs(c.to_double());
+    if (!GiNaC::is_a<GiNaC::mul>(term)) {
+        rest = term;
+        return 1;
+    }
+    numeric c = 1;
+    GiNaC::exvector factors;
+    for (size_t i = 0; i < term.nops(); ++i) {
+        if (GiNaC::is_a<numeric>(term.op(i)))
+            c *= GiNaC::ex_to<numeric>(term.op(i));
+        else
+            factors.push_back(term.op(i));
+    }
+    rest = GiNaC::mul(factors);
+    return c;
 }
+
+double size_of(const numeric& c) { return c.is_real() ? std::fabs(c.to_double()) : std::abs(c.to_double()); }
 
 bool has_inexact(const ex& e, std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>>& memo) {
     if (GiNaC::is_a<numeric>(e)) return is_inexact(GiNaC::ex_to<numeric>(e));
@@ -77,19 +88,84 @@ numeric on_grid(const numeric& x) {
     return GiNaC::ex_to<numeric>((rounded / scale).evalf());
 }
 
+}  // namespace
+
+void Magnitudes::set(const GiNaC::symbol& s, double value) { symbols_[s] = value; }
+
+double Magnitudes::of(const ex& e) {
+    const double v = std::fabs(value(e));
+    return std::isnan(v) ? HUGE_VAL : v;
+}
+
+double Magnitudes::value(const ex& e) {
+    if (GiNaC::is_a<numeric>(e)) {
+        const numeric& n = GiNaC::ex_to<numeric>(e);
+        return n.is_real() ? n.to_double() : std::abs(n.to_double());
+    }
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+        auto s = symbols_.find(e);
+        if (s != symbols_.end()) return s->second;
+        // FNV-1a of the name: the same sample value in every run.
+        std::uint64_t h = 14695981039346656037ull;
+        for (unsigned char c : GiNaC::ex_to<GiNaC::symbol>(e).get_name()) h = (h ^ c) * 1099511628211ull;
+        const double v = 0.6 + 0.8 * static_cast<double>(h >> 11) / 9007199254740992.0;
+        symbols_.emplace(e, v);
+        return v;
+    }
+    const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(e);
+    auto it = memo_.find(node);
+    if (it != memo_.end()) return it->second.second;
+    double v = 1;
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+        v = 0;
+        for (size_t i = 0; i < e.nops(); ++i) v += value(e.op(i));
+    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i) v *= value(e.op(i));
+    } else if (GiNaC::is_a<GiNaC::power>(e)) {
+        v = std::pow(std::fabs(value(e.op(0))), value(e.op(1)));
+    } else if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+        const double x = value(e.op(0));
+        if (name == "sin") v = std::sin(x);
+        else if (name == "cos") v = std::cos(x);
+        else if (name == "tan") v = std::tan(x);
+        else if (name == "sqrt") v = std::sqrt(std::fabs(x));
+        else if (name == "exp") v = std::exp(std::min(x, 700.0));
+        else if (name == "log") v = std::log(std::fabs(x));
+        else if (name == "abs") v = std::fabs(x);
+        else if (name == "tanh") v = std::tanh(x);
+        else if (name == "csgn") v = x < 0 ? -1 : 1;
+    } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+        v = GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double();
+    }
+    memo_.emplace(node, std::make_pair(e, v));
+    return v;
+}
+
+namespace {
+
 class NoiseRemoval {
 public:
     // `thorough`: also round to the grid and merge terms equal as doubles (for
     // results; a recursion's intermediates, whose terms are over distinct
     // temporaries, only lose their tiny terms: prepare_for_code merges what is
     // equal as doubles).
-    explicit NoiseRemoval(bool thorough) : thorough_(thorough) {}
+    NoiseRemoval(bool thorough, Magnitudes* magnitudes)
+        : thorough_(thorough), magnitudes_(magnitudes ? magnitudes : &own_magnitudes_) {}
+
+    // A whole result: a lone floating-point number below the threshold is 0.
+    ex result(const ex& e) {
+        const ex r = (*this)(e);
+        if (GiNaC::is_a<numeric>(r) && is_inexact(GiNaC::ex_to<numeric>(r)) &&
+            size_of(GiNaC::ex_to<numeric>(r)) < lone_noise)
+            return 0;
+        return r;
+    }
 
     ex operator()(const ex& e) {
         if (GiNaC::is_a<numeric>(e)) {
             const numeric& n = GiNaC::ex_to<numeric>(e);
             if (!is_inexact(n) || !n.is_real()) return e;
-            if (std::abs(n.to_double()) < absolute_noise) return 0;
             return thorough_ ? ex(on_grid(n)) : e;
         }
         if (e.nops() == 0 || !has_inexact(e, inexact_)) return e;
@@ -104,13 +180,14 @@ public:
             changed = changed || !ops.back().is_equal(e.op(i));
         }
         if (GiNaC::is_a<GiNaC::add>(e)) {
+            // Each term's size: its value at the sample point.
             double largest = 0;
             std::vector<double> size(ops.size());
-            std::vector<bool> inexact(ops.size());
+            std::vector<numeric> coefficient(ops.size());
+            std::vector<ex> rests(ops.size());
             for (size_t i = 0; i < ops.size(); ++i) {
-                bool x = false;
-                size[i] = coefficient_magnitude(ops[i], x);
-                inexact[i] = x;
+                coefficient[i] = split_term(ops[i], rests[i]);
+                size[i] = magnitudes_->of(ops[i]);
                 largest = std::max(largest, size[i]);
             }
             // Terms whose non-numeric parts are equal as doubles are one term:
@@ -128,36 +205,25 @@ public:
             std::map<std::uint64_t, Group> groups;
             std::vector<std::uint64_t> order_met;
             for (size_t i = 0; i < ops.size(); ++i) {
-                if (inexact[i] && size[i] < relative_noise * largest) {
+                const bool inexact = is_inexact(coefficient[i]);
+                if (inexact && std::isfinite(largest) && size[i] < relative_noise * largest) {
                     changed = true;
                     continue;
                 }
-                numeric c = 1;
-                GiNaC::exvector rest_factors;
-                if (GiNaC::is_a<numeric>(ops[i])) {
-                    c = GiNaC::ex_to<numeric>(ops[i]);
-                } else if (GiNaC::is_a<GiNaC::mul>(ops[i])) {
-                    for (size_t k = 0; k < ops[i].nops(); ++k) {
-                        if (GiNaC::is_a<numeric>(ops[i].op(k)))
-                            c *= GiNaC::ex_to<numeric>(ops[i].op(k));
-                        else
-                            rest_factors.push_back(ops[i].op(k));
-                    }
-                } else {
-                    rest_factors.push_back(ops[i]);
-                }
-                const ex rest = GiNaC::mul(rest_factors);
+                const numeric& c = coefficient[i];
+                const ex& rest = rests[i];
                 const int s = thorough_ ? keys_.sign(rest) : 1;
                 const std::uint64_t k = thorough_ ? keys_.magnitude(rest) : i;
+                const double scale = size_of(c);
                 auto it = groups.find(k);
                 if (it == groups.end()) {
-                    groups.emplace(k, Group{s < 0 ? ex(-rest) : rest, s < 0 ? numeric(-c) : c, size[i], inexact[i]});
+                    groups.emplace(k, Group{s < 0 ? ex(-rest) : rest, s < 0 ? numeric(-c) : c, scale, inexact});
                     order_met.push_back(k);
                 } else {
                     changed = true;
                     it->second.sum += s < 0 ? numeric(-c) : c;
-                    it->second.scale += size[i];
-                    it->second.inexact = it->second.inexact || inexact[i];
+                    it->second.scale += scale;
+                    it->second.inexact = it->second.inexact || inexact;
                 }
             }
             GiNaC::exvector kept;
@@ -184,6 +250,8 @@ private:
     std::unordered_map<const GiNaC::basic*, std::pair<ex, ex>> memo_;  // node -> (node, result)
     std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>> inexact_;
     bool thorough_;
+    Magnitudes own_magnitudes_;
+    Magnitudes* magnitudes_;
     CanonicalOrder keys_;
 };
 
@@ -211,16 +279,18 @@ bool is_inexact(const numeric& n) {
     return !n.real().is_rational() || !n.imag().is_rational();
 }
 
-std::vector<ex> without_rounding_noise(const std::vector<ex>& es) {
-    NoiseRemoval remove(true);
+std::vector<ex> without_rounding_noise(const std::vector<ex>& es, Magnitudes* magnitudes) {
+    NoiseRemoval remove(true, magnitudes);
     std::vector<ex> out;
     out.reserve(es.size());
-    for (const auto& e : es) out.push_back(remove(e));
+    for (const auto& e : es) out.push_back(remove.result(e));
     return out;
 }
 
-ex without_rounding_noise(const ex& e) { return without_rounding_noise(std::vector<ex>{e})[0]; }
+ex without_rounding_noise(const ex& e, Magnitudes* magnitudes) {
+    return without_rounding_noise(std::vector<ex>{e}, magnitudes)[0];
+}
 
-ex without_tiny_terms(const ex& e) { return NoiseRemoval(false)(e); }
+ex without_tiny_terms(const ex& e, Magnitudes* magnitudes) { return NoiseRemoval(false, magnitudes).result(e); }
 
 }  // namespace eomgen

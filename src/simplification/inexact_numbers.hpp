@@ -8,17 +8,27 @@
 // - inexact numbers are carried at `working_digits` (40) significant digits, far
 //   beyond the 16 of the double in which generated code computes, so that the last
 //   printed digit never depends on the order of the arithmetic; and
-// - what is left of an exact cancellation (rounding noise: a term whose
-//   floating-point coefficient is below 1e-25 of the largest coefficient of its sum,
-//   or a floating-point number below 1e-25 anywhere: some 15 orders of magnitude
-//   above the rounding of 40 digits, and as many below any physical coefficient) is removed before anything is
-//   counted, shared or written.
+// - what is left of an exact cancellation (rounding noise) is removed before
+//   anything is counted, shared or written: a term with a floating-point
+//   coefficient whose value is below 1e-25 of the largest term of its sum (some 15
+//   orders of magnitude above the rounding of 40 digits, and as many below any
+//   physical coefficient), terms that differ only in such digits merged, and a
+//   merged coefficient below 1e-25 of the ones it came from dropped.
+// A term's size is its value at a sample point (Magnitudes), not its coefficient:
+// with exact and inexact data mixed, GiNaC writes sums such as
+// 1e-5 (1e14 + ...)(1e13 + ...) - 8e21, whose first term is no noise, and sums whose
+// every term is 1e-26 inside a product that scales them up again. So no threshold is
+// absolute, and the sizes are values, not bounds (a bound of a sum over-estimates
+// it by every cancellation below it).
 // Every inexact number is written as the nearest double (see the emitters).
 #pragma once
 
 #include <ginac/ginac.h>
 
+#include <map>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace eomgen {
@@ -36,12 +46,33 @@ bool is_inexact(const GiNaC::numeric& n);
 /// how every emitter writes an inexact number.
 std::string shortest_double_text(double x);
 
+/// Sizes for the noise thresholds: |e| at one fixed sample point, every symbol at a
+/// value between 0.6 and 1.4 taken from its name unless given (a program's
+/// temporaries are given the value of their definition), each distinct node
+/// evaluated once. An estimate of scale: it only decides what is small beside what.
+class Magnitudes {
+public:
+    void set(const GiNaC::symbol& s, double value);
+    /// |value of e| (infinite when it cannot be evaluated).
+    double of(const GiNaC::ex& e);
+    /// The value of e at the sample point.
+    double value(const GiNaC::ex& e);
+
+private:
+    // Symbols by identity (GiNaC copies a symbol into each expression it enters, so
+    // node addresses do not identify it); other nodes by address, kept alive.
+    std::map<GiNaC::ex, double, GiNaC::ex_is_less> symbols_;
+    std::unordered_map<const GiNaC::basic*, std::pair<GiNaC::ex, double>> memo_;  // node -> (node, value)
+};
+
 /// es without rounding noise (see above), each distinct node rebuilt once so that
 /// shared expressions stay shared. Exact expressions come back unchanged.
-std::vector<GiNaC::ex> without_rounding_noise(const std::vector<GiNaC::ex>& es);
-GiNaC::ex without_rounding_noise(const GiNaC::ex& e);
+/// `magnitudes`: the values of the symbols that stand for others (a program's
+/// temporaries); without it every symbol has its sample value.
+std::vector<GiNaC::ex> without_rounding_noise(const std::vector<GiNaC::ex>& es, Magnitudes* magnitudes = nullptr);
+GiNaC::ex without_rounding_noise(const GiNaC::ex& e, Magnitudes* magnitudes = nullptr);
 /// The cheap part of it, for the intermediates of a recursion: terms below the
 /// noise thresholds dropped, nothing rounded or merged.
-GiNaC::ex without_tiny_terms(const GiNaC::ex& e);
+GiNaC::ex without_tiny_terms(const GiNaC::ex& e, Magnitudes* magnitudes = nullptr);
 
 }  // namespace eomgen

@@ -20,12 +20,13 @@ ex ProgramBuilder::make(const ex& definition) {
     GiNaC::symbol t(prefix_ + std::to_string(counter_++));
     program_.temps.push_back(t);
     program_.definitions.push_back(definition);
+    magnitudes_.set(t, magnitudes_.of(definition));
     known_.emplace(definition, t);
     return t;
 }
 
 ex ProgramBuilder::define(const ex& raw) {
-    const ex definition = without_tiny_terms(raw);
+    const ex definition = without_tiny_terms(raw, &magnitudes_);
     if (is_atom(definition)) return definition;
     // -x: free wherever it is used (a subtraction instead of an addition).
     if (GiNaC::is_a<GiNaC::mul>(definition) && definition.nops() == 2 && is_atom(definition.op(0)) &&
@@ -38,7 +39,7 @@ ex ProgramBuilder::define(const ex& raw) {
 }
 
 ex ProgramBuilder::define_atom(const ex& raw) {
-    const ex definition = without_tiny_terms(raw);
+    const ex definition = without_tiny_terms(raw, &magnitudes_);
     if (is_atom(definition)) return definition;
     return make(definition);
 }

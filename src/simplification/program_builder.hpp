@@ -11,6 +11,7 @@
 #include <string>
 
 #include "simplification/cse.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
 
@@ -25,6 +26,8 @@ public:
     GiNaC::ex define_atom(const GiNaC::ex& definition);
 
     const Program& program() const { return program_; }
+    /// Bounds of the temporaries defined so far (for noise removal over them).
+    Magnitudes& magnitudes() { return magnitudes_; }
     Program& program() { return program_; }
 
 private:
@@ -32,6 +35,7 @@ private:
     std::string prefix_;
     long counter_ = 0;
     std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> known_;
+    Magnitudes magnitudes_;  // each temporary's bound is its definition's
     Program program_;
 };
 

@@ -16,6 +16,9 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
     Program r;
     r.temps = p.temps;
     r.definitions = p.definitions;
+    // Bounds of the temporaries (their definitions'), for the noise thresholds.
+    Magnitudes magnitudes;
+    for (size_t i = 0; i < p.temps.size(); ++i) magnitudes.set(p.temps[i], magnitudes.of(p.definitions[i]));
     for (size_t k = 0; k < variables.size(); ++k) {
         GiNaC::exmap derivative;  // temporary -> its derivative temporary
         auto chain = [&](const ex& e) {
@@ -37,14 +40,15 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
         for (size_t i = 0; i < p.temps.size(); ++i) {
             // Rounding noise goes at once: left in, it would decide (by the order of
             // GiNaC's arithmetic) which later terms cancel and which are merged.
-            const ex di = without_rounding_noise(chain(p.definitions[i]));
+            const ex di = without_rounding_noise(chain(p.definitions[i]), &magnitudes);
             if (di.is_zero()) continue;
             GiNaC::symbol dt(prefix + std::to_string(r.temps.size()));
+            magnitudes.set(dt, magnitudes.of(di));
             r.temps.push_back(dt);
             r.definitions.push_back(di);
             derivative[p.temps[i]] = dt;
         }
-        for (const auto& o : p.outputs) r.outputs.push_back(without_rounding_noise(chain(o)));
+        for (const auto& o : p.outputs) r.outputs.push_back(without_rounding_noise(chain(o), &magnitudes));
     }
     return r;
 }

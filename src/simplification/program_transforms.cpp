@@ -120,7 +120,8 @@ Program prepare_for_code(const Program& p, const std::string& prefix) {
     }
     std::vector<ex> outputs;
     for (const auto& o : p.outputs)
-        outputs.push_back(lowerer.lower(without_rounding_noise(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product))));
+        outputs.push_back(lowerer.lower(without_rounding_noise(
+            o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product), &b.magnitudes())));
     const Program& lowered = b.program();
 
     // 2. Liveness, backwards from the outputs.
