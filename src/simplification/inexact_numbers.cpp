@@ -280,10 +280,23 @@ bool is_inexact(const numeric& n) {
 }
 
 std::vector<ex> without_rounding_noise(const std::vector<ex>& es, Magnitudes* magnitudes) {
+    Magnitudes own;
+    if (!magnitudes) magnitudes = &own;
     NoiseRemoval remove(true, magnitudes);
     std::vector<ex> out;
     out.reserve(es.size());
     for (const auto& e : es) out.push_back(remove.result(e));
+    // A result that is all noise (what is left of an entry that is 0 in exact
+    // arithmetic, such as 1e-41 cos(q1)) is 0: below 1e-25 of the largest result.
+    double largest = 0;
+    std::vector<double> size(out.size());
+    for (size_t i = 0; i < out.size(); ++i) {
+        size[i] = magnitudes->of(out[i]);
+        if (std::isfinite(size[i])) largest = std::max(largest, size[i]);
+    }
+    std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>> inexact;
+    for (size_t i = 0; i < out.size(); ++i)
+        if (size[i] < relative_noise * largest && has_inexact(out[i], inexact)) out[i] = 0;
     return out;
 }
 

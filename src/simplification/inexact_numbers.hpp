@@ -66,7 +66,8 @@ private:
 };
 
 /// es without rounding noise (see above), each distinct node rebuilt once so that
-/// shared expressions stay shared. Exact expressions come back unchanged.
+/// shared expressions stay shared; a result with floating-point numbers whose value
+/// is below 1e-25 of the largest of es is 0. Exact expressions come back unchanged.
 /// `magnitudes`: the values of the symbols that stand for others (a program's
 /// temporaries); without it every symbol has its sample value.
 std::vector<GiNaC::ex> without_rounding_noise(const std::vector<GiNaC::ex>& es, Magnitudes* magnitudes = nullptr);

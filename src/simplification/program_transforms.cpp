@@ -120,8 +120,10 @@ Program prepare_for_code(const Program& p, const std::string& prefix) {
     }
     std::vector<ex> outputs;
     for (const auto& o : p.outputs)
-        outputs.push_back(lowerer.lower(without_rounding_noise(
-            o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product), &b.magnitudes())));
+        outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
+    // All outputs at once: one that is all noise beside the others is 0.
+    outputs = without_rounding_noise(outputs, &b.magnitudes());
+    for (auto& o : outputs) o = lowerer.lower(o);
     const Program& lowered = b.program();
 
     // 2. Liveness, backwards from the outputs.

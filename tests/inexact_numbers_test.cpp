@@ -1,0 +1,113 @@
+// Rounding noise removal (simplification/inexact_numbers): what is left of an
+// exact cancellation goes, and nothing else does, whatever the scale of the terms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+#include "simplification/inexact_numbers.hpp"
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+const GiNaC::symbol x("x"), y("y"), w("w"), z("z");
+
+double at(const ex& e) {
+    const ex v = GiNaC::evalf(e.subs(GiNaC::lst{x, y, w, z}, GiNaC::lst{0.3, 0.7, -1.1, 0.45}));
+    EXPECT_TRUE(GiNaC::is_a<numeric>(v)) << v;
+    return GiNaC::ex_to<numeric>(v).to_double();
+}
+
+ex fl(const char* text) { return numeric(text); }
+
+// a and b agree in value (the coefficients are rounded to 30 digits).
+bool same_value(const ex& a, const ex& b) {
+    const double u = at(a), v = at(b);
+    return std::abs(u - v) <= 1e-15 * std::max(std::abs(u), std::abs(v));
+}
+
+// The value before and after, relative to the value.
+double relative_change(const ex& e) {
+    const double before = at(e), after = at(eomgen::without_rounding_noise(e));
+    return std::abs(after - before) / std::max(1e-300, std::abs(before));
+}
+
+// A small coefficient on a large term is no noise: GiNaC writes such sums when
+// exact and floating-point data mix (the Lagrange mass matrix of a CAD chain lost
+// terms like this one while a coefficient decided, and disagreed with Newton-Euler).
+TEST(InexactNumbers, SmallCoefficientOnALargeTermIsKept) {
+    const ex e = fl("1.0e-5") * (fl("1.0e14") + x) * (fl("1.0e13") + y) - fl("8.0e21") * z;
+    EXPECT_LT(relative_change(e), 1e-14);
+}
+
+// Terms of 1e-26 in a sum that a product scales up again are no noise either.
+TEST(InexactNumbers, TinyTermsScaledUpLaterAreKept) {
+    const ex e = (fl("1.0e-26") * x + fl("3.0e-26") * y) * (fl("1.0e26") * w + fl("2.0e26") * z);
+    EXPECT_LT(relative_change(e), 1e-14);
+    EXPECT_FALSE(eomgen::without_rounding_noise(e).is_zero());
+}
+
+// A term 1e-41 of its neighbour is what 40-digit arithmetic leaves of a cancellation.
+TEST(InexactNumbers, ResidueOfACancellationGoes) {
+    const ex e = fl("1.0e-41") * x * y + fl("0.5") * GiNaC::cos(y) + fl("2.0e-42");
+    const ex r = eomgen::without_rounding_noise(e);
+    EXPECT_FALSE(r.has(x)) << r;
+    EXPECT_EQ(r.nops(), 2u) << r;  // 0.5 * cos(y)
+    EXPECT_TRUE(same_value(r, fl("0.5") * GiNaC::cos(y))) << r;
+}
+
+// Inside a function argument and a product too, each node once.
+TEST(InexactNumbers, ResidueGoesAtEveryLevel) {
+    const ex inner = fl("1.5") * x + fl("3.0e-44") * y;
+    const ex e = GiNaC::sin(inner) * (w + fl("1.0e-40") * z) + GiNaC::pow(inner, 2);
+    const ex r = eomgen::without_rounding_noise(e);
+    EXPECT_FALSE(r.has(y)) << r;
+    EXPECT_FALSE(r.has(z)) << r;
+    const ex clean = fl("1.5") * x;
+    EXPECT_TRUE(same_value(r, GiNaC::sin(clean) * w + GiNaC::pow(clean, 2))) << r;
+}
+
+// A result that is all noise beside the other results is 0; the others stay.
+TEST(InexactNumbers, ResultThatIsAllNoiseAmongResultsIsZero) {
+    const std::vector<ex> r = eomgen::without_rounding_noise(
+        std::vector<ex>{fl("1.0e-41") * GiNaC::cos(x) + fl("3.0e-42") * y, fl("0.25") * GiNaC::sin(x), fl("2.0e-40")});
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_TRUE(r[0].is_zero()) << r[0];
+    EXPECT_TRUE(same_value(r[1], fl("0.25") * GiNaC::sin(x))) << r[1];
+    EXPECT_TRUE(r[2].is_zero()) << r[2];
+}
+
+// Exact numbers are never touched, however small.
+TEST(InexactNumbers, ExactExpressionsAreUnchanged) {
+    const ex e = GiNaC::pow(numeric(10), -40) * x + y;
+    EXPECT_TRUE(eomgen::without_rounding_noise(e).is_equal(e));
+    const std::vector<ex> r = eomgen::without_rounding_noise(std::vector<ex>{GiNaC::pow(numeric(10), -40) * x, y});
+    EXPECT_TRUE(r[0].is_equal(GiNaC::pow(numeric(10), -40) * x));
+}
+
+// The temporaries of a program have the values of their definitions: a term over
+// a large temporary is measured by it, not as 1.
+TEST(InexactNumbers, TemporariesAreMeasuredByTheirDefinitions) {
+    const GiNaC::symbol t("t");
+    eomgen::Magnitudes magnitudes;
+    magnitudes.set(t, 1e30);
+    const ex r = eomgen::without_rounding_noise(fl("1.0e-24") * t + fl("1.0e5") * x, &magnitudes);
+    EXPECT_TRUE(r.has(t)) << r;
+    eomgen::Magnitudes unit;
+    unit.set(t, 1.0);
+    const ex s = eomgen::without_rounding_noise(fl("1.0e-24") * t + fl("1.0e5") * x, &unit);
+    EXPECT_FALSE(s.has(t)) << s;
+}
+
+// Shortest text that reads back as the same double.
+TEST(InexactNumbers, ShortestDoubleText) {
+    EXPECT_EQ(eomgen::shortest_double_text(0.1), "0.1");
+    EXPECT_EQ(eomgen::shortest_double_text(1.0), "1.0");
+    EXPECT_EQ(eomgen::shortest_double_text(0.0436271234), "0.0436271234");
+    EXPECT_EQ(std::strtod(eomgen::shortest_double_text(M_PI).c_str(), nullptr), M_PI);
+}
+
+}  // namespace
