@@ -12,20 +12,52 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "model/cpp_names.hpp"
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
+#include "model/latex_whitelist.hpp"
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
 #include "model/right_angles.hpp"
+#include "model/yaml_limits.hpp"
 
 namespace eomgen {
 
 using GiNaC::ex;
 
 namespace {
+
+// Why `s` is not valid UTF-8 text without control characters (tabs and newlines
+// allowed), or "".
+std::string text_problem(const std::string& s) {
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c < 0x80) {
+            if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+                return "has a control character (byte " + std::to_string(c) + " at position " + std::to_string(i + 1) + ")";
+            ++i;
+            continue;
+        }
+        const int length = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c <= 0xdf ? 2 : 0;
+        bool ok = length > 0 && i + static_cast<size_t>(length) <= s.size();
+        for (int k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
+        if (ok && length == 3) {  // no overlong forms, no surrogates
+            const unsigned char d = static_cast<unsigned char>(s[i + 1]);
+            ok = !(c == 0xe0 && d < 0xa0) && !(c == 0xed && d >= 0xa0);
+        }
+        if (ok && length == 4) {
+            const unsigned char d = static_cast<unsigned char>(s[i + 1]);
+            ok = !(c == 0xf0 && d < 0x90) && !(c == 0xf4 && d >= 0x90);
+        }
+        if (!ok) return "is not valid UTF-8 (byte " + std::to_string(c) + " at position " + std::to_string(i + 1) + ")";
+        i += static_cast<size_t>(length);
+    }
+    return "";
+}
 
 class Reader {
 public:
@@ -82,9 +114,25 @@ public:
         return node.Scalar();
     }
 
+    // Free text (a title, a doc string): valid UTF-8 without control characters, as
+    // the JSON, C++ and LaTeX outputs need.
+    std::string text(const YAML::Node& node, const std::string& what) const {
+        const std::string s = scalar(node, what);
+        if (const std::string problem = text_problem(s); !problem.empty()) fail(node, what + " " + problem);
+        return s;
+    }
+
     std::string identifier(const YAML::Node& node, const std::string& what) const {
         const std::string s = scalar(node, what);
         if (!is_identifier(s)) fail(node, what + " '" + s + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+        return s;
+    }
+
+    // An identifier that the generated C++ can use as a name (model/cpp_names.hpp).
+    std::string cpp_name(const YAML::Node& node, const std::string& what) const {
+        const std::string s = identifier(node, what);
+        if (const std::string problem = cpp_name_problem(s); !problem.empty())
+            fail(node, what + " '" + s + "' " + problem + ": the generated C++ cannot use it; choose another name");
         return s;
     }
 
@@ -102,8 +150,13 @@ public:
             const double d = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double();
             if (!std::isfinite(d)) fail(node, what + " is not a finite number ('" + s + "')");
         }
+        if (defaults_) check_at_defaults(node, e, what);
         return e;
     }
+
+    /// From now on, every expression read is evaluated at these parameter values
+    /// (where it has no other symbols) and must give a finite real number.
+    void evaluate_at(const GiNaC::exmap& defaults) { defaults_ = defaults; }
 
     // A YAML boolean (true/false, also True, TRUE, False, FALSE).
     bool boolean(const YAML::Node& node, const std::string& what) const {
@@ -122,8 +175,30 @@ public:
     const std::string& file() const { return file_; }
 
 private:
+    // 1/(a-1) at a = 1, tan(a) at a = pi/2, sqrt(a) at a = -1, exp(a) at a = 10^6: the
+    // model is refused here, at the value's line, rather than by GiNaC later on.
+    void check_at_defaults(const YAML::Node& node, const ex& e, const std::string& what) const {
+        const std::string s = node.Scalar();
+        ex v;
+        try {
+            v = GiNaC::evalf(e.subs(*defaults_));
+        } catch (const std::exception& error) {
+            const std::string why = error.what();
+            fail(node, what + " '" + s + "' cannot be evaluated at the parameters' values (" +
+                           (why.find("division by zero") != std::string::npos ? "division by zero"
+                            : why.find("pole") != std::string::npos           ? "a pole of a function"
+                                                                              : why) +
+                           ")");
+        }
+        if (!GiNaC::is_a<GiNaC::numeric>(v)) return;  // depends on the coordinates (a spring's rest)
+        const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(v);
+        if (!n.is_real()) fail(node, what + " '" + s + "' is not a real number at the parameters' values");
+        if (!std::isfinite(n.to_double())) fail(node, what + " '" + s + "' is not finite at the parameters' values");
+    }
+
     std::string file_;
     std::vector<std::pair<YAML::Node, YAML::Mark>> empty_values_;
+    std::optional<GiNaC::exmap> defaults_;
 };
 
 bool reserved_name(const std::string& s) {
@@ -210,20 +285,25 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     Reader r(filename);
     YAML::Node root;
     try {
+        // Cycles and alias bombs are refused on the parser's events, before any walk.
+        check_yaml_limits(text, filename);
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
         throw ModelError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
     }
     if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
-    r.index_empty_values(root);
     r.require_map(root, "the model");
     r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "allow_inconsistent_inertia"}, "the model");
+    r.index_empty_values(root);
 
     Model m;
     m.source = filename;
     if (!root["name"]) throw ModelError(r.at(root), "missing key 'name'");
-    m.name = r.identifier(root["name"], "name");
-    if (root["title"]) m.title = r.scalar(root["title"], "title");
+    m.name = r.cpp_name(root["name"], "the model name");
+    if (root["title"]) {
+        m.title = r.text(root["title"], "title");
+        m.title_where = r.at(root["title"]);
+    }
     // The model's own permission, or the caller's (--allow-inconsistent-inertia).
     bool allow_inconsistent_inertia = options.allow_inconsistent_inertia;
     if (root["allow_inconsistent_inertia"] &&
@@ -247,7 +327,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             if (it->first.IsScalar() && is_identifier(it->first.Scalar()))
                 names_only[it->first.Scalar()] = GiNaC::symbol(it->first.Scalar());
         for (auto it = params.begin(); it != params.end(); ++it) {
-            const std::string name = r.identifier(it->first, "parameter name");
+            const std::string name = r.cpp_name(it->first, "parameter name");
             if (reserved_name(name)) r.fail(it->first, "parameter name '" + name + "' is reserved");
             if (table.count(name)) r.fail(it->first, "duplicate parameter '" + name + "'");
             Parameter p;
@@ -257,8 +337,15 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             const YAML::Node entry = it->second;
             if (entry.IsMap()) {
                 r.allow_keys(entry, {"value", "latex", "doc"}, "parameter '" + name + "'");
-                if (entry["latex"]) p.latex = r.scalar(entry["latex"], "latex");
-                if (entry["doc"]) p.doc = r.scalar(entry["doc"], "doc");
+                if (entry["latex"]) {
+                    p.latex = r.scalar(entry["latex"], "latex");
+                    if (const std::string problem = latex_name_problem(p.latex); !problem.empty())
+                        r.fail(entry["latex"], "the latex name '" + p.latex + "' of parameter '" + name + "' " + problem);
+                }
+                if (entry["doc"]) {
+                    p.doc = r.text(entry["doc"], "doc");
+                    p.doc_where = r.at(entry["doc"]);
+                }
             }
             const YAML::Node value = entry.IsMap() ? entry["value"] : entry;
             if (value && !value.IsNull()) {
@@ -271,6 +358,8 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             m.parameters.push_back(std::move(p));
         }
     }
+
+    r.evaluate_at(m.default_values());
 
     // Links: first names and coordinates (so that any expression may use them), then the rest.
     if (!root["links"]) throw ModelError(r.at(root), "missing key 'links'");
@@ -303,7 +392,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             r.fail(jn["type"], "unknown joint type '" + type + "' (expected revolute, prismatic or fixed)");
         if (link.joint.type != JointType::Fixed) {
             if (!jn["name"]) r.fail(jn, "joint of link '" + link.name + "' has no 'name' (the coordinate's name)");
-            const std::string q = r.identifier(jn["name"], "joint name");
+            const std::string q = r.cpp_name(jn["name"], "coordinate name");
             if (reserved_name(q)) r.fail(jn["name"], "coordinate name '" + q + "' is reserved");
             if (table.count(q)) {
                 if (coordinate_names.count(q)) r.fail(jn["name"], "duplicate coordinate name '" + q + "'");

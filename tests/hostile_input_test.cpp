@@ -1,0 +1,474 @@
+// Hostile input (issue 15): files written to crash, hang or mislead eomgen are
+// refused with `FILE:LINE:COL: error: ...` and exit status 2, quickly, and no
+// output is written. Malformed models with one located error each are in
+// tests/malformed/ (model_parser_test); this file has what needs more than a
+// location: timings, values, the program's exit status and its output files.
+//
+// Test names all contain `hostile_input` (for `ctest -R hostile_input`).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "dynamics/lagrange.hpp"
+#include "emitters/pdf.hpp"
+#include "model/model.hpp"
+#include "model/physical_checks.hpp"
+#include "model/urdf_import.hpp"
+#include "support/run_command.hpp"
+#include "support/test_paths.hpp"
+
+namespace fs = std::filesystem;
+using eomgen::ModelError;
+
+namespace {
+
+void write(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+// Seconds taken by `f`.
+template <class F>
+double seconds(F&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Writes `text` to DIR/FILE, runs `eomgen derive -q DIR/FILE OPTION DIR/out` and
+// expects exit status 2, `DIR/FILE:` + `located` on stderr and no DIR/out.
+void expect_refused(const std::string& dir, const std::string& file, const std::string& text,
+                    const std::string& option, const std::string& located) {
+    write(dir + "/" + file, text);
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/" + file + " " +
+                                             option + " " + dir + "/out");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/" + file + ":" + located), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// YAML aliases.
+
+// Ten levels of ten aliases each stand for 10^10 nodes in 600 bytes: refused on the
+// parser's events before any walk, in well under a second.
+TEST(hostile_input_yaml, AliasBombIsRefusedQuickly) {
+    std::string text = "name: h\na0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i <= 10; ++i) {
+        text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+        for (int k = 0; k < 10; ++k) text += (k ? ", *a" : "*a") + std::to_string(i - 1);
+        text += "]\n";
+    }
+    text += "links: []\n";
+    double t = seconds([&] {
+        try {
+            eomgen::parse_model(text, "bomb.yaml");
+            ADD_FAILURE() << "the alias bomb was accepted";
+        } catch (const ModelError& e) {
+            EXPECT_NE(std::string(e.what()).find("YAML nodes"), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).rfind("bomb.yaml:", 0), 0u) << e.what();
+        }
+    });
+    EXPECT_LT(t, 2.0);
+}
+
+// Aliases within the limits still work (a shared inertia, say).
+TEST(hostile_input_yaml, OrdinaryAliasesStillWork) {
+    const eomgen::Model m = eomgen::parse_model(
+        "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
+        "    inertia: &i {ixx: 1, iyy: 1, izz: 1}\n  - name: l2\n    joint: {name: q2}\n    mass: 1\n"
+        "    inertia: *i\n",
+        "alias.yaml");
+    ASSERT_EQ(m.links.size(), 2u);
+    EXPECT_TRUE(m.links[1].has_inertia);
+    EXPECT_TRUE((m.links[1].inertia[2][2] - 1).is_zero());
+}
+
+// The program itself: a self-referencing alias (which crashed it) is exit status 2.
+TEST(hostile_input_yaml, SelfReferencingAliasIsExitStatus2) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    expect_refused(dir, "cycle.yaml", "name: h\nx: &x [*x]\nlinks: []\n", "--json",
+                   "2:8: error: a YAML alias refers to a node that contains it");
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// Expressions.
+
+// Names that GiNaC's parser reads as its constants are ordinary parameters.
+TEST(hostile_input_expression, GinacConstantNamesAreTheUsersParameters) {
+    const eomgen::Model m = eomgen::parse_model(
+        "name: h\nparameters:\n  Catalan: 2\n  Euler: 3\nlinks:\n  - name: l1\n    joint: {name: q1}\n"
+        "    mass: Catalan\n    com: [Euler, 0, 0]\n",
+        "constants.yaml");
+    const eomgen::Dynamics d = eomgen::derive_lagrange(m);
+    const auto value = eomgen::value_at_defaults(d.M[0][0], m.default_values());
+    ASSERT_TRUE(value.has_value());
+    EXPECT_DOUBLE_EQ(*value, 2.0 * 3.0 * 3.0);  // m * r^2 with the user's values
+}
+
+// The limits leave ordinary expressions alone.
+TEST(hostile_input_expression, OrdinaryPowersAndNestingAreAccepted) {
+    const eomgen::Model m = eomgen::parse_model(
+        "name: h\nparameters:\n  a: 2\nlinks:\n  - name: l1\n    joint: {name: q1}\n"
+        "    mass: ((((a))))^(-2) + 2^a + sqrt(a)^3 - (-a) + 10^3 + (1+a)^1000 - (1+a)^1000 + 2^-1+3\n",
+        "powers.yaml");
+    const auto value = eomgen::value_at_defaults(m.links[0].mass, m.default_values());
+    ASSERT_TRUE(value.has_value());
+    EXPECT_NEAR(*value, 0.25 + 4 + std::pow(2.0, 1.5) + 2 + 1000 + 4, 1e-12);  // GiNaC: 2^-1+3 = 2^(-1+3)
+}
+
+// ---------------------------------------------------------------------------
+// URDF.
+
+namespace {
+
+// A serial chain of `n` revolute links, `extra` appended to the first link's inertial.
+std::string urdf_chain(int n, const std::string& first_mass = "1.5", const std::string& first_ixx = "0.01") {
+    std::string s = "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n  <link name=\"base_link\"/>\n";
+    for (int i = 1; i <= n; ++i) {
+        const std::string k = std::to_string(i);
+        s += "  <link name=\"link" + k + "\">\n    <inertial>\n      <origin xyz=\"0.1 0 0\" rpy=\"0 0 0\"/>\n" +
+             "      <mass value=\"" + (i == 1 ? first_mass : "1.5") + "\"/>\n      <inertia ixx=\"" +
+             (i == 1 ? first_ixx : "0.01") + "\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.03\"/>\n" +
+             "    </inertial>\n  </link>\n";
+        s += "  <joint name=\"j" + k + "\" type=\"revolute\">\n    <parent link=\"" +
+             (i == 1 ? std::string("base_link") : "link" + std::to_string(i - 1)) + "\"/>\n    <child link=\"link" + k +
+             "\"/>\n    <origin xyz=\"0.2 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>\n" +
+             "    <limit effort=\"1\" velocity=\"1\" lower=\"-1\" upper=\"1\"/>\n  </joint>\n";
+    }
+    return s + "</robot>\n";
+}
+
+}  // namespace
+
+// Finding the elements of 400 links and joints in the text was quadratic (a regular
+// expression searched from the start for each): 60 s, now well under a second.
+TEST(hostile_input_urdf, FourHundredLinkChainImportsQuickly) {
+    const std::string text = urdf_chain(400);
+    eomgen::Model m;
+    const double t = seconds([&] { m = eomgen::parse_urdf(text, "chain.urdf"); });
+    EXPECT_EQ(m.links.size(), 400u);
+    EXPECT_LT(t, 5.0) << "400-link URDF import took " << t << " s";
+    std::cout << "400-link URDF import: " << t << " s\n";
+}
+
+namespace {
+
+// The ModelError of parse_urdf(text), "" when it is accepted.
+std::string urdf_error(const std::string& text) {
+    try {
+        eomgen::parse_urdf(text, "robot.urdf");
+    } catch (const ModelError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+// urdfdom logs an error for these and goes on with a massless link or a zero inertia.
+TEST(hostile_input_urdf, NonFiniteNumbersAreRefusedAtTheirAttribute) {
+    EXPECT_EQ(urdf_error(urdf_chain(2, "nan")), "robot.urdf:7:13: error: <mass value=\"nan\">: 'nan' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2, "inf")), "robot.urdf:7:13: error: <mass value=\"inf\">: 'inf' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2, "1e999")),
+              "robot.urdf:7:13: error: <mass value=\"1e999\">: '1e999' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2, "1.5", "nan")),
+              "robot.urdf:8:16: error: <inertia ixx=\"nan\">: 'nan' is not a finite number");
+    EXPECT_EQ(urdf_error(urdf_chain(2)), "");
+}
+
+// A value urdfdom cannot read at all is an error too, not a silent zero.
+TEST(hostile_input_urdf, UnreadableNumberIsAnError) {
+    EXPECT_EQ(urdf_error(urdf_chain(2, "heavy")), "robot.urdf:7:13: error: <mass value=\"heavy\">: 'heavy' is not a number");
+}
+
+// A 40 KB attribute before a joint's name overflowed std::regex's recursion.
+TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
+    std::string text = urdf_chain(2);
+    const std::string joint = "<joint name=\"j2\"";
+    text.replace(text.find(joint), joint.size(), "<joint note=\"" + std::string(40000, 'x') + "\" name=\"j2\"");
+    const eomgen::Model m = eomgen::parse_urdf(text, "robot.urdf");
+    ASSERT_EQ(m.links.size(), 2u);
+    EXPECT_EQ(m.links[1].name, "link2");
+    // A located error still finds the joint (line 25 of the chain).
+    text.replace(text.find("type=\"revolute\"", text.find("name=\"j2\"")), 15, "type=\"planar\"");
+    EXPECT_EQ(urdf_error(text).rfind("robot.urdf:25:3: error: joint 'j2' is planar", 0), 0u) << urdf_error(text);
+}
+
+// ---------------------------------------------------------------------------
+// Physically impossible models.
+
+// A leaf link without mass or inertia on a revolute joint: M has a zero row.
+TEST(hostile_input_physics, MasslessMovingLeafIsRefusedAtTheLink) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    expect_refused(dir, "massless.yaml",
+                   "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
+                   "  - name: l2\n    joint: {name: q2}\n    origin: {xyz: [1, 0, 0]}\n",
+                   "--json",
+                   "7:5: error: link 'l2' moves on joint 'q2', but it and the links it carries have no mass and no inertia");
+    // A massless link that carries a massive one, or a rotor on the joint, is fine.
+    write(dir + "/carried.yaml",
+          "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n  - name: l2\n    joint: {name: q2, rotor: {inertia: 1}}\n"
+          "  - name: l3\n    joint: {type: fixed}\n    mass: 1\n    com: [1, 0, 0]\n");
+    const auto ok = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/carried.yaml");
+    EXPECT_EQ(ok.status, 0) << ok.output;
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// Output streams and files.
+
+namespace {
+
+std::string eomgen_cmd() { return eomgen::test::eomgen_binary(); }
+std::string model_cmd() { return eomgen::test::model_path("two_link_planar.yaml"); }
+
+}  // namespace
+
+// Output lost on stdout (a full device, a closed stdout) is an error, not exit 0
+// (stderr goes to the captured pipe, stdout to the lost place).
+TEST(hostile_input_output, LostStdoutIsAnError) {
+    for (const std::string& options : {std::string("--json - -q"), std::string("")}) {
+        const auto full = eomgen::test::run_command(eomgen_cmd() + " derive " + model_cmd() + " " + options + " 2>&1 > /dev/full", false);
+        EXPECT_NE(full.status, 0) << options << ": " << full.output;
+        EXPECT_NE(full.output.find("stdout: write failed"), std::string::npos) << full.output;
+        const auto closed = eomgen::test::run_command(eomgen_cmd() + " derive " + model_cmd() + " " + options + " 2>&1 >&-", false);
+        EXPECT_NE(closed.status, 0) << options << ": " << closed.output;
+        EXPECT_NE(closed.output.find("stdout: write failed"), std::string::npos) << closed.output;
+    }
+}
+
+// The temporary was OUT.tmp-eomgen-PID, opened without O_EXCL: a link planted at
+// that name (exec keeps the shell's PID) made eomgen write through it.
+TEST(hostile_input_output, PlantedTemporaryLinkIsNotFollowed) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/victim", "precious\n");
+    const auto r = eomgen::test::run_command("cd " + dir + " && sh -c 'ln -s victim out.json.tmp-eomgen-$$; exec " +
+                                             eomgen_cmd() + " derive -q " + model_cmd() + " --json out.json'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(eomgen::test::read_file(dir + "/victim"), "precious\n");
+    EXPECT_NE(eomgen::test::read_file(dir + "/out.json").find("\"M\""), std::string::npos);
+    // Nothing is left beside the output but the planted link.
+    int entries = 0;
+    for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename() != "victim";
+    EXPECT_EQ(entries, 2);  // out.json and the planted link
+    fs::remove_all(dir);
+}
+
+// A FIFO (or /dev/null) is written to, not replaced by a regular file.
+TEST(hostile_input_output, NonRegularTargetIsWrittenInPlace) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const auto r = eomgen::test::run_command("cd " + dir + " && mkfifo out.fifo && (cat out.fifo > got &) && " +
+                                             eomgen_cmd() + " derive -q " + model_cmd() + " --json out.fifo; s=$?; sleep 0.5; exit $s");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::is_fifo(dir + "/out.fifo"));
+    EXPECT_NE(eomgen::test::read_file(dir + "/got").find("\"M\""), std::string::npos);
+    // As root, a device node (a copy of /dev/null's) was replaced by a regular file.
+    if (::geteuid() == 0 && eomgen::test::run_command("mknod " + dir + "/null c 1 3").status == 0) {
+        const auto n = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/null");
+        EXPECT_EQ(n.status, 0) << n.output;
+        EXPECT_TRUE(fs::is_character_file(dir + "/null"));
+    }
+    fs::remove_all(dir);
+}
+
+// One file for two outputs, or the input model as an output: nothing is written.
+TEST(hostile_input_output, SameFileTwiceOrTheInputIsRefused) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/same", "old\n");
+    auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/same --cpp " +
+                                       dir + "/./same");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/same: given for two outputs"), std::string::npos) << r.output;
+    EXPECT_EQ(eomgen::test::read_file(dir + "/same"), "old\n");
+    fs::copy_file(model_cmd(), dir + "/model.yaml");
+    const std::string model = eomgen::test::read_file(dir + "/model.yaml");
+    for (const std::string& out : {std::string("model.yaml"), std::string("./model.yaml")}) {
+        r = eomgen::test::run_command("cd " + dir + " && " + eomgen_cmd() + " derive -q model.yaml --cpp x.hpp --json " + out);
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find("is the input model"), std::string::npos) << r.output;
+        EXPECT_EQ(eomgen::test::read_file(dir + "/model.yaml"), model);
+        EXPECT_FALSE(fs::exists(dir + "/x.hpp"));
+    }
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// pdflatex.
+
+// A TeX loop (which a latex: name can no longer smuggle in) is stopped after the
+// timeout, and the temporary directory is removed.
+TEST(hostile_input_pdf, TexLoopIsStoppedAndTheTemporaryDirectoryRemoved) {
+    const std::string tmp = eomgen::test::make_temp_dir("eomgen_hostile_tmp");
+    const char* old = std::getenv("TMPDIR");
+    const std::string saved = old ? old : "";
+    ::setenv("TMPDIR", tmp.c_str(), 1);
+    const double t = seconds([&] {
+        try {
+            eomgen::render_pdf("\\documentclass{article}\\begin{document}\\def\\x{\\x}\\x\\end{document}\n", nullptr, 3);
+            ADD_FAILURE() << "the TeX loop returned";
+        } catch (const eomgen::PdfError& e) {
+            EXPECT_NE(std::string(e.what()).find("did not finish within 3 s"), std::string::npos) << e.what();
+        }
+    });
+    if (old) ::setenv("TMPDIR", saved.c_str(), 1); else ::unsetenv("TMPDIR");
+    EXPECT_LT(t, 30.0);
+    EXPECT_TRUE(fs::is_empty(tmp));
+    fs::remove_all(tmp);
+}
+
+// TMPDIR was pasted into a shell command between single quotes.
+TEST(hostile_input_pdf, TmpdirWithAQuoteWorks) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string quoted = dir + "/it's; touch pwned";
+    fs::create_directories(quoted);
+    const auto r = eomgen::test::run_command("cd " + dir + " && TMPDIR=\"" + quoted + "\" " + eomgen_cmd() +
+                                             " derive -q --pdf out.pdf");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(eomgen::test::read_file(dir + "/out.pdf").rfind("%PDF", 0), 0u);
+    EXPECT_FALSE(fs::exists(dir + "/pwned"));
+    EXPECT_TRUE(fs::is_empty(quoted));
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// The simulate cache of compiled dynamics.
+
+namespace {
+
+std::string simulate_cmd(const std::string& env, const std::string& cache_option) {
+    return env + " " + eomgen_cmd() + " simulate " + eomgen::test::model_path("two_link_general.yaml") +
+           " --to 'pi/2, pi/2' --duration 1 -q " + cache_option;
+}
+
+unsigned mode_of(const std::string& path) { return static_cast<unsigned>(fs::status(path).permissions()) & 0777u; }
+
+// The .so files in `dir`.
+std::vector<std::string> libraries_in(const std::string& dir) {
+    std::vector<std::string> found;
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".so") found.push_back(e.path().string());
+    return found;
+}
+
+}  // namespace
+
+// Created 0700; a library with flipped bytes is rebuilt (not loaded), a cache that
+// others may write to is refused.
+TEST(hostile_input_cache, PrivateVerifiedCache) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string cache = dir + "/xdg/eomgen";
+    auto r = eomgen::test::run_command(simulate_cmd("XDG_CACHE_HOME=" + dir + "/xdg", ""));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("compiled the dynamics"), std::string::npos) << r.output;
+    EXPECT_EQ(mode_of(cache), 0700u);
+    const auto libs = libraries_in(cache);
+    ASSERT_EQ(libs.size(), 1u);
+    EXPECT_TRUE(fs::exists(libs[0] + ".fnv1a128"));
+    // A second run loads it.
+    r = eomgen::test::run_command(simulate_cmd("XDG_CACHE_HOME=" + dir + "/xdg", ""));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("compiled the dynamics"), std::string::npos) << r.output;
+    // Flipped bytes in the code: rebuilt.
+    {
+        std::string bytes = eomgen::test::read_file(libs[0]);
+        for (size_t i = bytes.size() / 3; i < bytes.size() / 3 + 64; ++i) bytes[i] = static_cast<char>(~bytes[i]);
+        write(libs[0], bytes);
+    }
+    r = eomgen::test::run_command(simulate_cmd("XDG_CACHE_HOME=" + dir + "/xdg", ""));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("compiled the dynamics"), std::string::npos) << r.output;
+    // A cache others can write to: refused, with the reason (and the slower tape used).
+    fs::permissions(cache, fs::perms::owner_all | fs::perms::group_all | fs::perms::others_all);
+    r = eomgen::test::run_command(simulate_cmd("", "--cache-dir " + cache));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(cache + ": the cache directory is not private"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("falling back to the Evaluator tape"), std::string::npos) << r.output;
+    fs::remove_all(dir);
+}
+
+// Without XDG_CACHE_HOME and HOME: no shared /tmp/eomgen-cache-UID; the library is
+// built in a private temporary directory that is removed.
+TEST(hostile_input_cache, NoHomeMeansNoCache) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string shared = "/tmp/eomgen-cache-" + std::to_string(::getuid());
+    const bool existed = fs::exists(shared);
+    const auto r = eomgen::test::run_command(simulate_cmd("env -u HOME -u XDG_CACHE_HOME TMPDIR=" + dir, ""));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("not cached"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_empty(dir));
+    if (!existed) EXPECT_FALSE(fs::exists(shared));
+    fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// Errors with a location; names for the generated C++.
+
+// pdflatex typesets Latin text (à, —) but not every character: the title that has
+// one is the error's location.
+TEST(hostile_input_text, TitlePdflatexCannotTypesetIsLocated) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    const std::string body = "links:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n";
+    expect_refused(dir, "cjk.yaml", "name: h\ntitle: \"Bras \xe4\xba\x8c\"\n" + body, "--pdf",
+                   "2:8: error: the title has the character \xe4\xba\x8c (U+4E8C), which pdflatex cannot typeset");
+    write(dir + "/latin.yaml", "name: h\ntitle: \"Bras \xc3\xa0 deux liens \xe2\x80\x94 1\"\n" + body);
+    const auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/latin.yaml --pdf " + dir + "/out.pdf");
+    EXPECT_EQ(r.status, 0) << r.output;
+    fs::remove_all(dir);
+}
+
+// --namespace must be a C++ namespace name.
+TEST(hostile_input_names, NamespaceMustBeACppName) {
+    for (const std::string& ns : {std::string("a-b"), std::string("eom::int"), std::string("::x"), std::string("x::"),
+                                  std::string("std"), std::string("a::EOF")}) {
+        const auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --cpp - --namespace '" +
+                                                 ns + "'");
+        EXPECT_EQ(r.status, 2) << ns << ": " << r.output;
+        EXPECT_NE(r.output.find("--namespace"), std::string::npos) << r.output;
+    }
+    const auto ok = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --cpp - --namespace eom::my_arm");
+    EXPECT_EQ(ok.status, 0) << ok.output;
+    EXPECT_NE(ok.output.find("namespace eom::my_arm {"), std::string::npos);
+}
+
+// A doc string that ends in a backslash continued the /// comment onto the next
+// member, which then did not exist: the header compiles.
+TEST(hostile_input_names, DocEndingInABackslashKeepsTheHeaderValid) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/doc.yaml",
+          "name: h\nparameters:\n  m: {value: 1, doc: 'mass \\'}\n  r: {value: 2, doc: \"two\\nlines \\\\ \"}\n"
+          "links:\n  - name: l1\n    joint: {name: q1}\n    mass: m\n    com: [r, 0, 0]\n");
+    auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + dir + "/doc.yaml --cpp " + dir + "/h.hpp");
+    ASSERT_EQ(r.status, 0) << r.output;
+    write(dir + "/main.cpp", "#include \"h.hpp\"\nint main() { return eom::h::Parameters{}.r == 2 ? 0 : 1; }\n");
+    r = eomgen::test::run_command("c++ -std=c++17 -fsyntax-only -I/usr/include/eigen3 " + dir + "/main.cpp");
+    EXPECT_EQ(r.status, 0) << r.output << eomgen::test::read_file(dir + "/h.hpp");
+    fs::remove_all(dir);
+}
+
+// Each power's operands are parsed before GiNaC sees the power: nested powers must
+// not be parsed again for every enclosing one (2^depth parses).
+TEST(hostile_input_expression, NestedPowersParseQuickly) {
+    std::string e = "a";
+    for (int i = 0; i < 90; ++i) e = "(" + e + ")^1";
+    const double t = seconds([&] {
+        const eomgen::Model m = eomgen::parse_model(
+            "name: h\nparameters:\n  a: 2\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: " + e + "\n",
+            "nested.yaml");
+        EXPECT_TRUE((m.links[0].mass - m.parameters[0].symbol).is_zero());
+    });
+    EXPECT_LT(t, 5.0);
+}
