@@ -410,7 +410,9 @@ TEST(hostile_input_cache, NoHomeMeansNoCache) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("not cached"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::is_empty(dir));
-    if (!existed) EXPECT_FALSE(fs::exists(shared));
+    if (!existed) {
+        EXPECT_FALSE(fs::exists(shared));
+    }
     fs::remove_all(dir);
 }
 
