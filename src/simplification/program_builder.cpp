@@ -20,7 +20,7 @@ ex ProgramBuilder::make(const ex& definition) {
     GiNaC::symbol t(prefix_ + std::to_string(counter_++));
     program_.temps.push_back(t);
     program_.definitions.push_back(definition);
-    magnitudes_.set(t, magnitudes_.of(definition));
+    magnitudes_.set(t, magnitudes_.value(definition));
     known_.emplace(definition, t);
     return t;
 }

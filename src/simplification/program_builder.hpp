@@ -26,7 +26,7 @@ public:
     GiNaC::ex define_atom(const GiNaC::ex& definition);
 
     const Program& program() const { return program_; }
-    /// Bounds of the temporaries defined so far (for noise removal over them).
+    /// Sample values of the temporaries defined so far (for noise removal over them).
     Magnitudes& magnitudes() { return magnitudes_; }
     Program& program() { return program_; }
 
@@ -35,7 +35,7 @@ private:
     std::string prefix_;
     long counter_ = 0;
     std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> known_;
-    Magnitudes magnitudes_;  // each temporary's bound is its definition's
+    Magnitudes magnitudes_;  // each temporary has the value of its definition
     Program program_;
 };
 

@@ -16,9 +16,9 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
     Program r;
     r.temps = p.temps;
     r.definitions = p.definitions;
-    // Bounds of the temporaries (their definitions'), for the noise thresholds.
+    // The temporaries' values (their definitions'), for the noise thresholds.
     Magnitudes magnitudes;
-    for (size_t i = 0; i < p.temps.size(); ++i) magnitudes.set(p.temps[i], magnitudes.of(p.definitions[i]));
+    for (size_t i = 0; i < p.temps.size(); ++i) magnitudes.set(p.temps[i], magnitudes.value(p.definitions[i]));
     for (size_t k = 0; k < variables.size(); ++k) {
         GiNaC::exmap derivative;  // temporary -> its derivative temporary
         auto chain = [&](const ex& e) {
@@ -43,7 +43,7 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
             const ex di = without_rounding_noise(chain(p.definitions[i]), &magnitudes);
             if (di.is_zero()) continue;
             GiNaC::symbol dt(prefix + std::to_string(r.temps.size()));
-            magnitudes.set(dt, magnitudes.of(di));
+            magnitudes.set(dt, magnitudes.value(di));
             r.temps.push_back(dt);
             r.definitions.push_back(di);
             derivative[p.temps[i]] = dt;
