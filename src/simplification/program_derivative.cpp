@@ -2,6 +2,7 @@
 
 
 #include "simplification/cse.hpp"
+#include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
 
@@ -15,6 +16,9 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
     Program r;
     r.temps = p.temps;
     r.definitions = p.definitions;
+    // The temporaries' values (their definitions'), for the noise thresholds.
+    Magnitudes magnitudes;
+    for (size_t i = 0; i < p.temps.size(); ++i) magnitudes.set(p.temps[i], magnitudes.value(p.definitions[i]));
     for (size_t k = 0; k < variables.size(); ++k) {
         GiNaC::exmap derivative;  // temporary -> its derivative temporary
         auto chain = [&](const ex& e) {
@@ -34,14 +38,17 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
             return d;
         };
         for (size_t i = 0; i < p.temps.size(); ++i) {
-            const ex di = chain(p.definitions[i]);
+            // Rounding noise goes at once: left in, it would decide (by the order of
+            // GiNaC's arithmetic) which later terms cancel and which are merged.
+            const ex di = without_rounding_noise(chain(p.definitions[i]), &magnitudes);
             if (di.is_zero()) continue;
             GiNaC::symbol dt(prefix + std::to_string(r.temps.size()));
+            magnitudes.set(dt, magnitudes.value(di));
             r.temps.push_back(dt);
             r.definitions.push_back(di);
             derivative[p.temps[i]] = dt;
         }
-        for (const auto& o : p.outputs) r.outputs.push_back(chain(o));
+        for (const auto& o : p.outputs) r.outputs.push_back(without_rounding_noise(chain(o), &magnitudes));
     }
     return r;
 }

@@ -1,0 +1,309 @@
+#include "simplification/inexact_numbers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <cstdio>
+#include <cstdlib>
+#include <unordered_map>
+
+#include <cln/real.h>
+#include <cln/real_ring.h>
+
+#include "simplification/canonical_order.hpp"
+
+#include "simplification/cse.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+constexpr double relative_noise = 1e-25;  // of the largest coefficient of the same sum
+constexpr double lone_noise = 1e-25;      // a result that is a floating-point number
+constexpr long grid_digits = 30;
+
+class PrecisionAtLeast {
+public:
+    explicit PrecisionAtLeast(long digits) : saved_(GiNaC::Digits) {
+        if (GiNaC::Digits < digits) GiNaC::Digits = digits;
+    }
+    ~PrecisionAtLeast() { GiNaC::Digits = saved_; }
+    PrecisionAtLeast(const PrecisionAtLeast&) = delete;
+    PrecisionAtLeast& operator=(const PrecisionAtLeast&) = delete;
+
+private:
+    long saved_;
+};
+
+// The numeric coefficient of a term of a sum and the rest (1 for a number).
+numeric split_term(const ex& term, ex& rest) {
+    if (GiNaC::is_a<numeric>(term)) {
+        rest = 1;
+        return GiNaC::ex_to<numeric>(term);
+    }
+    if (!GiNaC::is_a<GiNaC::mul>(term)) {
+        rest = term;
+        return 1;
+    }
+    numeric c = 1;
+    GiNaC::exvector factors;
+    for (size_t i = 0; i < term.nops(); ++i) {
+        if (GiNaC::is_a<numeric>(term.op(i)))
+            c *= GiNaC::ex_to<numeric>(term.op(i));
+        else
+            factors.push_back(term.op(i));
+    }
+    rest = GiNaC::mul(factors);
+    return c;
+}
+
+double size_of(const numeric& c) { return c.is_real() ? std::fabs(c.to_double()) : std::abs(c.to_double()); }
+
+bool has_inexact(const ex& e, std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>>& memo) {
+    if (GiNaC::is_a<numeric>(e)) return is_inexact(GiNaC::ex_to<numeric>(e));
+    const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(e);
+    auto it = memo.find(node);
+    if (it != memo.end()) return it->second.second;
+    bool found = false;
+    for (size_t i = 0; i < e.nops() && !found; ++i) found = has_inexact(e.op(i), memo);
+    memo.emplace(node, std::make_pair(e, found));
+    return found;
+}
+
+// x rounded to grid_digits significant digits: equal values computed by different
+// paths (whose digits beyond ~38 differ) become the same number, so that GiNaC and
+// value numbering see them as equal.
+numeric on_grid(const numeric& x) {
+    const double d = x.to_double();
+    if (d == 0 || !std::isfinite(d)) return x;
+    const long e10 = static_cast<long>(std::floor(std::log10(std::fabs(d))));
+    const numeric scale = GiNaC::pow(numeric(10), numeric(grid_digits - 1 - e10));
+    const cln::cl_R scaled = cln::the<cln::cl_R>((x * scale).to_cl_N());
+    const numeric rounded(cln::cl_N(cln::round1(scaled)));
+    PrecisionAtLeast p(working_digits);
+    return GiNaC::ex_to<numeric>((rounded / scale).evalf());
+}
+
+}  // namespace
+
+void Magnitudes::set(const GiNaC::symbol& s, double value) { symbols_[s] = value; }
+
+double Magnitudes::of(const ex& e) {
+    const double v = std::fabs(value(e));
+    return std::isnan(v) ? HUGE_VAL : v;
+}
+
+double Magnitudes::value(const ex& e) {
+    if (GiNaC::is_a<numeric>(e)) {
+        const numeric& n = GiNaC::ex_to<numeric>(e);
+        return n.is_real() ? n.to_double() : std::abs(n.to_double());
+    }
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+        auto s = symbols_.find(e);
+        if (s != symbols_.end()) return s->second;
+        // FNV-1a of the name: the same sample value in every run.
+        std::uint64_t h = 14695981039346656037ull;
+        for (unsigned char c : GiNaC::ex_to<GiNaC::symbol>(e).get_name()) h = (h ^ c) * 1099511628211ull;
+        const double v = 0.6 + 0.8 * static_cast<double>(h >> 11) / 9007199254740992.0;
+        symbols_.emplace(e, v);
+        return v;
+    }
+    const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(e);
+    auto it = memo_.find(node);
+    if (it != memo_.end()) return it->second.second;
+    double v = 1;
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+        v = 0;
+        for (size_t i = 0; i < e.nops(); ++i) v += value(e.op(i));
+    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i) v *= value(e.op(i));
+    } else if (GiNaC::is_a<GiNaC::power>(e)) {
+        v = std::pow(std::fabs(value(e.op(0))), value(e.op(1)));
+    } else if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+        const double x = value(e.op(0));
+        if (name == "sin") v = std::sin(x);
+        else if (name == "cos") v = std::cos(x);
+        else if (name == "tan") v = std::tan(x);
+        else if (name == "sqrt") v = std::sqrt(std::fabs(x));
+        else if (name == "exp") v = std::exp(std::min(x, 700.0));
+        else if (name == "log") v = std::log(std::fabs(x));
+        else if (name == "abs") v = std::fabs(x);
+        else if (name == "tanh") v = std::tanh(x);
+        else if (name == "csgn") v = x < 0 ? -1 : 1;
+    } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+        v = GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double();
+    }
+    memo_.emplace(node, std::make_pair(e, v));
+    return v;
+}
+
+namespace {
+
+class NoiseRemoval {
+public:
+    // `thorough`: also round to the grid and merge terms equal as doubles (for
+    // results; a recursion's intermediates, whose terms are over distinct
+    // temporaries, only lose their tiny terms: prepare_for_code merges what is
+    // equal as doubles).
+    NoiseRemoval(bool thorough, Magnitudes* magnitudes)
+        : thorough_(thorough), magnitudes_(magnitudes ? magnitudes : &own_magnitudes_) {}
+
+    // A whole result: a lone floating-point number below the threshold is 0.
+    ex result(const ex& e) {
+        const ex r = (*this)(e);
+        if (GiNaC::is_a<numeric>(r) && is_inexact(GiNaC::ex_to<numeric>(r)) &&
+            size_of(GiNaC::ex_to<numeric>(r)) < lone_noise)
+            return 0;
+        return r;
+    }
+
+    ex operator()(const ex& e) {
+        if (GiNaC::is_a<numeric>(e)) {
+            const numeric& n = GiNaC::ex_to<numeric>(e);
+            if (!is_inexact(n) || !n.is_real()) return e;
+            return thorough_ ? ex(on_grid(n)) : e;
+        }
+        if (e.nops() == 0 || !has_inexact(e, inexact_)) return e;
+        const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(e);
+        auto it = memo_.find(node);
+        if (it != memo_.end()) return it->second.second;
+        GiNaC::exvector ops;
+        ops.reserve(e.nops());
+        bool changed = false;
+        for (size_t i = 0; i < e.nops(); ++i) {
+            ops.push_back((*this)(e.op(i)));
+            changed = changed || !ops.back().is_equal(e.op(i));
+        }
+        if (GiNaC::is_a<GiNaC::add>(e)) {
+            // Each term's size: its value at the sample point.
+            double largest = 0;
+            std::vector<double> size(ops.size());
+            std::vector<numeric> coefficient(ops.size());
+            std::vector<ex> rests(ops.size());
+            for (size_t i = 0; i < ops.size(); ++i) {
+                coefficient[i] = split_term(ops[i], rests[i]);
+                size[i] = magnitudes_->of(ops[i]);
+                largest = std::max(largest, size[i]);
+            }
+            // Terms whose non-numeric parts are equal as doubles are one term:
+            // c1 R + c2 R' with R' differing from R only in digits beyond the
+            // double (where the rounding of GiNaC's arithmetic lies) is (c1 + c2) R,
+            // and nothing when c1 + c2 is what is left of a cancellation. GiNaC
+            // keeps such terms apart, and whether it does depends on the order of
+            // its arithmetic; the emitters' keys (CanonicalOrder) see one term.
+            struct Group {
+                ex rest;        // sign-normal form of the first term's non-numeric part
+                numeric sum;    // of the coefficients, signs moved in
+                double scale;   // sum of |coefficient|
+                bool inexact;
+            };
+            std::map<std::uint64_t, Group> groups;
+            std::vector<std::uint64_t> order_met;
+            for (size_t i = 0; i < ops.size(); ++i) {
+                const bool inexact = is_inexact(coefficient[i]);
+                if (inexact && std::isfinite(largest) && size[i] < relative_noise * largest) {
+                    changed = true;
+                    continue;
+                }
+                const numeric& c = coefficient[i];
+                const ex& rest = rests[i];
+                const int s = thorough_ ? keys_.sign(rest) : 1;
+                const std::uint64_t k = thorough_ ? keys_.magnitude(rest) : i;
+                const double scale = size_of(c);
+                auto it = groups.find(k);
+                if (it == groups.end()) {
+                    groups.emplace(k, Group{s < 0 ? ex(-rest) : rest, s < 0 ? numeric(-c) : c, scale, inexact});
+                    order_met.push_back(k);
+                } else {
+                    changed = true;
+                    it->second.sum += s < 0 ? numeric(-c) : c;
+                    it->second.scale += scale;
+                    it->second.inexact = it->second.inexact || inexact;
+                }
+            }
+            GiNaC::exvector kept;
+            for (auto k : order_met) {
+                const Group& g = groups.at(k);
+                numeric c = g.sum;
+                if (g.inexact && c.is_real()) {
+                    if (std::fabs(c.to_double()) < relative_noise * g.scale) continue;
+                    if (thorough_) c = on_grid(c);
+                }
+                if (c.is_zero()) continue;
+                kept.push_back(g.rest * c);
+            }
+            ops = std::move(kept);
+        }
+        const ex result = !changed                      ? e
+                          : GiNaC::is_a<GiNaC::add>(e) ? ex(GiNaC::add(ops))
+                                                        : with_operands(e, ops);
+        memo_.emplace(node, std::make_pair(e, result));
+        return result;
+    }
+
+private:
+    std::unordered_map<const GiNaC::basic*, std::pair<ex, ex>> memo_;  // node -> (node, result)
+    std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>> inexact_;
+    bool thorough_;
+    Magnitudes own_magnitudes_;
+    Magnitudes* magnitudes_;
+    CanonicalOrder keys_;
+};
+
+}  // namespace
+
+ex to_working_precision(const ex& e) {
+    PrecisionAtLeast p(working_digits);
+    return GiNaC::evalf(e);
+}
+
+std::string shortest_double_text(double x) {
+    if (x == 0) return "0.0";
+    char buf[64];
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+        if (std::strtod(buf, nullptr) == x) break;
+    }
+    std::string s = buf;
+    if (s.find_first_of(".en") == std::string::npos) s += ".0";
+    return s;
+}
+
+bool is_inexact(const numeric& n) {
+    if (n.is_real()) return !n.is_rational();
+    return !n.real().is_rational() || !n.imag().is_rational();
+}
+
+std::vector<ex> without_rounding_noise(const std::vector<ex>& es, Magnitudes* magnitudes) {
+    Magnitudes own;
+    if (!magnitudes) magnitudes = &own;
+    NoiseRemoval remove(true, magnitudes);
+    std::vector<ex> out;
+    out.reserve(es.size());
+    for (const auto& e : es) out.push_back(remove.result(e));
+    // A result that is all noise (what is left of an entry that is 0 in exact
+    // arithmetic, such as 1e-41 cos(q1)) is 0: below 1e-25 of the largest result.
+    double largest = 0;
+    std::vector<double> size(out.size());
+    for (size_t i = 0; i < out.size(); ++i) {
+        size[i] = magnitudes->of(out[i]);
+        if (std::isfinite(size[i])) largest = std::max(largest, size[i]);
+    }
+    std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>> inexact;
+    for (size_t i = 0; i < out.size(); ++i)
+        if (size[i] < relative_noise * largest && has_inexact(out[i], inexact)) out[i] = 0;
+    return out;
+}
+
+ex without_rounding_noise(const ex& e, Magnitudes* magnitudes) {
+    return without_rounding_noise(std::vector<ex>{e}, magnitudes)[0];
+}
+
+ex without_tiny_terms(const ex& e, Magnitudes* magnitudes) { return NoiseRemoval(false, magnitudes).result(e); }
+
+}  // namespace eomgen
