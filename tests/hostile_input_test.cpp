@@ -129,6 +129,21 @@ TEST(hostile_input_expression, OrdinaryPowersAndNestingAreAccepted) {
     EXPECT_NEAR(*value, 0.25 + 4 + std::pow(2.0, 1.5) + 2 + 1000 + 4, 1e-12);  // GiNaC: 2^-1+3 = 2^(-1+3)
 }
 
+// A function called with no argument crashed GiNaC's evaluation (found by
+// tests/fuzz/expression_fuzz): refused, at the value, before GiNaC sees it.
+TEST(hostile_input_expression, CallWithoutArgumentIsRefused) {
+    for (const std::string call : {"sin()", "cos( )", "tan()", "sqrt()", "exp()", "sin(cos(tan()))"}) {
+        try {
+            eomgen::parse_model("name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: " + call + "\n",
+                                "call.yaml");
+            ADD_FAILURE() << call << " was accepted";
+        } catch (const ModelError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("call.yaml:5:11: error: ", 0), 0u) << e.what();
+            EXPECT_NE(std::string(e.what()).find("called without an argument"), std::string::npos) << e.what();
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------
 // URDF.
 
@@ -177,6 +192,24 @@ std::string urdf_error(const std::string& text) {
 }
 
 }  // namespace
+
+// urdfdom accepts joints that close a loop; the walk of the tree never ended (a
+// stack overflow, found by tests/fuzz/urdf_import_fuzz). Refused at the joint.
+TEST(hostile_input_urdf, JointClosingALoopIsRefused) {
+    const std::string link = "<inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" "
+                             "ixz=\"0\" iyz=\"0\"/></inertial>";
+    auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+        return "  <joint name=\"" + name + "\" type=\"continuous\"><parent link=\"" + parent + "\"/><child link=\"" +
+               child + "\"/><axis xyz=\"0 0 1\"/></joint>\n";
+    };
+    const std::string head = "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"a\">" + link +
+                             "</link>\n  <link name=\"b\">" + link + "</link>\n" + joint("j1", "base", "a");
+    EXPECT_EQ(urdf_error(head + joint("j2", "a", "a") + "</robot>\n"),
+              "robot.urdf:6:3: error: joint 'j2' closes a loop through link 'a' (a URDF describes a tree)");
+    EXPECT_EQ(urdf_error(head + joint("j2", "a", "b") + joint("j3", "b", "a") + "</robot>\n"),
+              "robot.urdf:7:3: error: joint 'j3' closes a loop through link 'a' (a URDF describes a tree)");
+    EXPECT_EQ(urdf_error(head + joint("j2", "a", "b") + "</robot>\n"), "");  // the same tree without the loop
+}
 
 // urdfdom logs an error for these and goes on with a massless link or a zero inertia.
 TEST(hostile_input_urdf, NonFiniteNumbersAreRefusedAtTheirAttribute) {

@@ -97,6 +97,12 @@ std::string rewrite_literals(const std::string& text, const GiNaC::symtab& table
                 if (!allowed_functions().count(id))
                     throw ModelError(where, "unknown function '" + id +
                                                 "' (allowed: sin, cos, tan, sqrt, exp)");
+                // GiNaC's parser calls a function given no argument with none, and
+                // its evaluation then reads past the empty list (a crash: "sin()").
+                size_t k = j + 1;
+                while (k < n && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+                if (k < n && text[k] == ')')
+                    throw ModelError(where, "function '" + id + "' called without an argument in '" + text + "'");
                 out += id;
             } else if (id == "pi") {
                 out += id;
@@ -201,7 +207,10 @@ void check_power_operands(const std::string& text, const GiNaC::symtab& table, c
     for (size_t i = text.find('^'); i != std::string::npos; i = text.find('^', i + 1)) {
         const auto [eb, ee] = operand_after(text, i + 1);
         const auto [bb, be] = operand_before(text, i);
-        if (eb == std::string::npos || bb == std::string::npos) continue;  // a syntax error, reported by GiNaC
+        // A syntax error: refused here, since GiNaC's parser evaluates what comes
+        // before the error (7^7777777777(^1 computed 7^7777777777 exactly).
+        if (eb == std::string::npos || bb == std::string::npos)
+            throw ModelError(where, "cannot parse expression '" + text + "'");
         const GiNaC::ex exponent = parse_operand(text.substr(eb, ee - eb), table, where, parsed);
         if (!GiNaC::is_a<GiNaC::numeric>(exponent)) continue;  // not evaluated by GiNaC; see check_powers
         const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
@@ -269,7 +278,36 @@ GiNaC::ex parse_checked(const std::string& text, const GiNaC::symtab& table, con
     return e;
 }
 
+// Refuses a power whose exponent, or whose exact base raised to its exponent, is
+// beyond the limits of check_power_operands once `values` are put in.
+void check_power_at(const GiNaC::ex& p, const GiNaC::exmap& values, const SourceLocation& where,
+                    const std::string& text) {
+    GiNaC::ex exponent, base;
+    try {
+        exponent = GiNaC::evalf(p.op(1).subs(values));
+        base = p.op(0).subs(values);
+    } catch (const std::exception&) {
+        return;  // division by zero and the like: reported by the whole expression's evaluation
+    }
+    if (!GiNaC::is_a<GiNaC::numeric>(exponent)) return;  // depends on the coordinates
+    const GiNaC::numeric n = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent));
+    if (n > max_exponent)
+        refuse(where, text, "an exponent beyond " + std::to_string(max_exponent) + " in size at the parameters' values");
+    if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::ex_to<GiNaC::numeric>(base).is_rational()) return;
+    const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(base);
+    const long bits = GiNaC::numer(b).int_length() + GiNaC::denom(b).int_length();
+    if (static_cast<double>(bits) * n.to_double() > max_power_bits)
+        refuse(where, text, "an exact number raised to a power too large to compute at the parameters' values");
+}
+
 }  // namespace
+
+void check_powers_at(const GiNaC::ex& e, const GiNaC::exmap& values, const SourceLocation& where,
+                     const std::string& text) {
+    // Inner powers first: an outer one's base and exponent are then cheap to evaluate.
+    for (GiNaC::const_postorder_iterator it = e.postorder_begin(); it != e.postorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::power>(*it)) check_power_at(*it, values, where, text);
+}
 
 GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
                            const SourceLocation& where) {

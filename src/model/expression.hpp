@@ -16,6 +16,14 @@ namespace eomgen {
 GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
                            const SourceLocation& where);
 
+/// Before `e` is evaluated exactly at `values` (GiNaC computes a power of exact
+/// numbers in full: 7^(l^-115) at l = 1/2 is 7^(2^115)): throws ModelError at
+/// `where` (naming `text`) when a power's exponent there is beyond the size
+/// parse_expression allows for a numeric one, or an exact base raised to it would
+/// be too large to compute.
+void check_powers_at(const GiNaC::ex& e, const GiNaC::exmap& values, const SourceLocation& where,
+                     const std::string& text);
+
 /// The value of a closed (symbol-free) expression as a double; throws ModelError
 /// when it still has symbols or is not a finite real number.
 double numeric_value(const GiNaC::ex& e, const SourceLocation& where, const std::string& what);

@@ -180,6 +180,7 @@ private:
     // model is refused here, at the value's line, rather than by GiNaC later on.
     void check_at_defaults(const YAML::Node& node, const ex& e, const std::string& what) const {
         const std::string s = node.Scalar();
+        check_powers_at(e, *defaults_, at(node), s);
         ex v;
         try {
             v = GiNaC::evalf(e.subs(*defaults_));

@@ -255,6 +255,18 @@ const char* type_name(int type) {
 Model parse_urdf(const std::string& text, const std::string& file, const UrdfOptions& options,
                  const ModelOptions& model_options) {
     urdf::ModelInterfaceSharedPtr urdf;
+    // A link that is its own ancestor holds itself through child_links (shared
+    // pointers); cleared when this function returns or throws, so that it is freed.
+    struct ReleaseLinks {
+        const urdf::ModelInterfaceSharedPtr& urdf;
+        ~ReleaseLinks() {
+            if (!urdf) return;
+            for (auto& [name, link] : urdf->links_) {
+                link->child_links.clear();
+                link->child_joints.clear();
+            }
+        }
+    } release_links{urdf};
     std::string errors;
     {
         CapturedLog log;
@@ -272,6 +284,17 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     auto joint_where = [&](const std::string& name) {
         return index_of_text.location(file, index_of_text.element("joint", name));
     };
+
+    // urdfdom accepts joints that close a loop (a link its own parent, or a chain
+    // back to an ancestor), on which the walks below would never end.
+    for (const auto& [name, link] : urdf->links_) {
+        size_t steps = 0;
+        for (urdf::LinkConstSharedPtr l = link->getParent(); l; l = l->getParent())
+            if (++steps > urdf->links_.size())
+                throw ModelError(joint_where(link->parent_joint->name),
+                                 "joint '" + link->parent_joint->name + "' closes a loop through link '" + name +
+                                     "' (a URDF describes a tree)");
+    }
 
     // The base link and the links kept (parents before children).
     urdf::LinkConstSharedPtr root = urdf->getRoot();

@@ -1,0 +1,6 @@
+# expect: 6:11: an exponent beyond 1000
+name: h
+links:
+  - name: l1
+    joint: {name: q1}
+    mass: (1+1)^100000

@@ -1,0 +1,5 @@
+# expect: 4:11: duplicate link name 'base'
+name: bad
+links:
+  - name: base
+    joint: {name: q1}

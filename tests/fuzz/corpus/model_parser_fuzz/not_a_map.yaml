@@ -1,0 +1,3 @@
+# expect: 2:1: the model must be a mapping
+- name: bad
+- links: []

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Builds a subset of the unit tests with AddressSanitizer and UndefinedBehaviorSanitizer
+# (gcc, Debug) in BUILD_DIR and runs them through CTest. Any ASan, LSan or UBSan
+# report fails its test, and so this script (non-zero exit).
+#
+#   tests/sanitize/run_sanitized_suite.sh [BUILD_DIR] [TEST...]
+#
+# BUILD_DIR defaults to build-sanitize. The default subset covers the model parser
+# and its hostile inputs, URDF import, expression evaluation, both derivations, the
+# canonical order and the emitters' syntax (GiNaC, JSON); the ~30 cpp_emitter_check
+# executables are left out (each compiles generated code: too long for CI when
+# sanitized). The eomgen program is built sanitized too (hostile_input_test runs it).
+# LeakSanitizer uses tests/fuzz/lsan.supp (allocations inside GiNaC and CLN).
+#
+# Environment: CC/CXX (default gcc/g++), JOBS (build and ctest, default 2).
+set -euo pipefail
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
+build=${1:-$source_dir/build-sanitize}
+[ $# -gt 0 ] && shift
+tests=("$@")
+[ ${#tests[@]} -gt 0 ] || tests=(model_parser_test hostile_input_test urdf_import_test lagrange_test newton_euler_test
+                                 canonical_order_test ginac_syntax_test json_test)
+jobs=${JOBS:-2}
+
+# Set before the build: CTest lists each test executable's tests by running it.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$source_dir/tests/fuzz/lsan.supp:print_suppressions=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+
+start=$(date +%s)
+CC=${CC:-gcc} CXX=${CXX:-g++} cmake -S "$source_dir" -B "$build" -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DEOMGEN_BUILD_BENCH=OFF >"$build.configure.log" 2>&1 ||
+  { cat "$build.configure.log" >&2; exit 1; }
+cmake --build "$build" -j"$jobs" --target eomgen "${tests[@]}"
+built=$(date +%s)
+
+regex="^($(IFS='|'; echo "${tests[*]}"))\\."
+status=0
+(cd "$build" && ctest -j"$jobs" --output-on-failure -R "$regex") || status=$?
+echo "sanitized suite (${tests[*]}): build $((built - start)) s, run $(($(date +%s) - built)) s, ctest status $status"
+exit "$status"
