@@ -53,7 +53,9 @@ for target in "${targets[@]}"; do
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   echo "   runs: ${runs:-?}, exit status $status"
   if [ "$status" -ne 0 ] || ls "$findings" | grep -qE '^(crash|leak|timeout|oom|slow-unit)-'; then
-    tail -60 "$log" >&2
+    # The report's start (what and where) and the input it was written to.
+    { grep -m1 -A25 -E '^==[0-9]+== ?ERROR|^SUMMARY|deadly signal' "$log" || tail -25 "$log"
+      grep -E "Test unit written to|^SUMMARY" "$log"; } >&2
     failed+=("$target")
   fi
 done
