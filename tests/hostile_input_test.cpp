@@ -202,10 +202,10 @@ TEST(hostile_input_urdf, JointClosingALoopIsRefused) {
         return "  <joint name=\"" + name + "\" type=\"continuous\"><parent link=\"" + parent + "\"/><child link=\"" +
                child + "\"/><axis xyz=\"0 0 1\"/></joint>\n";
     };
-    const std::string head = "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"a\">" + link +
-                             "</link>\n  <link name=\"b\">" + link + "</link>\n" + joint("j1", "base", "a");
-    EXPECT_EQ(urdf_error(head + joint("j2", "a", "a") + "</robot>\n"),
-              "robot.urdf:6:3: error: joint 'j2' closes a loop through link 'a' (a URDF describes a tree)");
+    const std::string base = "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"a\">" + link + "</link>\n";
+    EXPECT_EQ(urdf_error(base + joint("j1", "base", "a") + joint("j2", "a", "a") + "</robot>\n"),
+              "robot.urdf:5:3: error: joint 'j2' closes a loop through link 'a' (a URDF describes a tree)");
+    const std::string head = base + "  <link name=\"b\">" + link + "</link>\n" + joint("j1", "base", "a");
     EXPECT_EQ(urdf_error(head + joint("j2", "a", "b") + joint("j3", "b", "a") + "</robot>\n"),
               "robot.urdf:7:3: error: joint 'j3' closes a loop through link 'a' (a URDF describes a tree)");
     EXPECT_EQ(urdf_error(head + joint("j2", "a", "b") + "</robot>\n"), "");  // the same tree without the loop
