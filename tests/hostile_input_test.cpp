@@ -205,9 +205,17 @@ TEST(hostile_input_urdf, JointClosingALoopIsRefused) {
     const std::string base = "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"a\">" + link + "</link>\n";
     EXPECT_EQ(urdf_error(base + joint("j1", "base", "a") + joint("j2", "a", "a") + "</robot>\n"),
               "robot.urdf:5:3: error: joint 'j2' closes a loop through link 'a' (a URDF describes a tree)");
-    const std::string head = base + "  <link name=\"b\">" + link + "</link>\n" + joint("j1", "base", "a");
+    const std::string two = base + "  <link name=\"b\">" + link + "</link>\n";
+    const std::string head = two + joint("j1", "base", "a");
     EXPECT_EQ(urdf_error(head + joint("j2", "a", "b") + joint("j3", "b", "a") + "</robot>\n"),
-              "robot.urdf:7:3: error: joint 'j3' closes a loop through link 'a' (a URDF describes a tree)");
+              "robot.urdf:7:3: error: link 'a' is the child of joint 'j1' and of joint 'j3' (a URDF describes a tree)");
+    // urdfdom keeps the parent of the joint it reads last (by name): the self-loop
+    // named before the real joint left no loop in the parent links.
+    EXPECT_EQ(urdf_error(base + joint("z1", "base", "a") + joint("j2", "a", "a") + "</robot>\n"),
+              "robot.urdf:5:3: error: joint 'j2' closes a loop through link 'a' (a URDF describes a tree)");
+    // A loop apart from the root: every link has one parent.
+    EXPECT_EQ(urdf_error(two + joint("j1", "a", "b") + joint("j2", "b", "a") + "</robot>\n"),
+              "robot.urdf:6:3: error: joint 'j2' closes a loop through link 'a' (a URDF describes a tree)");
     EXPECT_EQ(urdf_error(head + joint("j2", "a", "b") + "</robot>\n"), "");  // the same tree without the loop
 }
 

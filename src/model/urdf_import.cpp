@@ -285,8 +285,25 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
         return index_of_text.location(file, index_of_text.element("joint", name));
     };
 
-    // urdfdom accepts joints that close a loop (a link its own parent, or a chain
-    // back to an ancestor), on which the walks below would never end.
+    // urdfdom accepts joints that close a loop (a link its own parent, a link that
+    // is the child of two joints, or a chain back to an ancestor), on which the
+    // walks below would never end.
+    std::map<std::string, std::string> parent_joint_of;  // link -> the first joint (in the file) naming it child
+    std::vector<urdf::JointSharedPtr> joints;
+    for (const auto& [name, joint] : urdf->joints_) joints.push_back(joint);
+    std::stable_sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) {
+        return index_of_text.element("joint", a->name) < index_of_text.element("joint", b->name);
+    });
+    for (const auto& joint : joints) {
+        if (joint->parent_link_name == joint->child_link_name)
+            throw ModelError(joint_where(joint->name), "joint '" + joint->name + "' closes a loop through link '" +
+                                                           joint->child_link_name + "' (a URDF describes a tree)");
+        const auto [first, fresh] = parent_joint_of.emplace(joint->child_link_name, joint->name);
+        if (!fresh)
+            throw ModelError(joint_where(joint->name), "link '" + joint->child_link_name + "' is the child of joint '" +
+                                                           first->second + "' and of joint '" + joint->name +
+                                                           "' (a URDF describes a tree)");
+    }
     for (const auto& [name, link] : urdf->links_) {
         size_t steps = 0;
         for (urdf::LinkConstSharedPtr l = link->getParent(); l; l = l->getParent())
