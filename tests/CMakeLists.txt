@@ -57,6 +57,17 @@ function(eomgen_cpp_check model)
   set_tests_properties(cpp_emitter_check.${stem} PROPERTIES TIMEOUT 300)
 endfunction()
 
+# A model written at build time is written by one target that both generated
+# headers wait for: with the Makefile generators, two targets depending on one
+# custom command's output each run the command, and with -j2 one of them could read
+# the file while the other was writing it ("the model file is empty").
+function(eomgen_cpp_check_model_target yaml)
+  get_filename_component(stem "${yaml}" NAME_WE)
+  add_custom_target(cpp_check_${stem}_model DEPENDS ${yaml})
+  add_dependencies(cpp_check_${stem}_runtime_generate cpp_check_${stem}_model)
+  add_dependencies(cpp_check_${stem}_baked_generate cpp_check_${stem}_model)
+endfunction()
+
 # gripper: a tree with rotors and friction (smooth and sign); torso_two_arms: a tree;
 # puma560 and the datasheets: DH and MDH, also against KDL's chain from the raw rows.
 foreach(model two_link_planar two_link_general cart_spring_pendulum three_link_planar scara puma560
@@ -75,6 +86,7 @@ foreach(seed RANGE 1 20)
     DEPENDS random_chain_writer
     COMMENT "random chain ${seed} (${joints} joints)")
   eomgen_cpp_check(${yaml} --simplify never)
+  eomgen_cpp_check_model_target(${yaml})
 endforeach()
 
 # Robots as CAD exports write them (6-8 significant digits, oblique axes, rpy,
@@ -92,6 +104,7 @@ foreach(spec "1;6;cad" "2;7;cad" "3;6;cad-symbolic")
     DEPENDS random_chain_writer
     COMMENT "${style} chain ${seed} (${joints} joints)")
   eomgen_cpp_check(${yaml})
+  eomgen_cpp_check_model_target(${yaml})
 endforeach()
 
 # generated/ is what the current engine emits (cmake --build build --target regenerate).

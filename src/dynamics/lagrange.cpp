@@ -177,7 +177,9 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
         d.T = T / 2;
     }
     d.timings.emplace_back("kinetic energy", seconds_since(t0));
+    t0 = Clock::now();
     remove_rounding_noise(d);
+    d.timings.emplace_back("rounding noise", seconds_since(t0));
     d.timings.emplace_back("total", seconds_since(t_start));
     return d;
 }

@@ -410,7 +410,9 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     d.T = canon(T / 2);
     d.V = canon(potential_energy(model, kin));
     d.timings.emplace_back("energies", seconds_since(t0));
+    t0 = Clock::now();
     remove_rounding_noise(d);
+    d.timings.emplace_back("rounding noise", seconds_since(t0));
     d.timings.emplace_back("total", seconds_since(t_start));
     return d;
 }

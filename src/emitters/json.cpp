@@ -65,7 +65,8 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     const bool share = options.force_subexpressions || !d.simplified;
     std::vector<ex> out = all;
     if (share) {
-        const Program p = eliminate_common_subexpressions(all, temporary_prefix(model, "x"));
+        // The fields of d had their rounding noise removed when they were derived.
+        const Program p = eliminate_common_subexpressions(all, temporary_prefix(model, "x"), Noise::AlreadyRemoved);
         nlohmann::ordered_json subs = nlohmann::ordered_json::array();
         for (size_t i = 0; i < p.temps.size(); ++i) subs.push_back({p.temps[i].get_name(), str(p.definitions[i])});
         out = p.outputs;

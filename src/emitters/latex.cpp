@@ -11,6 +11,7 @@
 #include "model/geometry.hpp"
 #include "emitters/notation.hpp"
 #include "emitters/templates.hpp"
+#include "simplification/canonical_order.hpp"
 #include "simplification/cse.hpp"
 #include "simplification/shared_expression.hpp"
 #include "simplification/trig_canonical.hpp"
@@ -129,11 +130,11 @@ public:
 
     /// Size of an unsimplified expression, for results too large to print.
     /// (counted on its shared graph: cheap for any size, unlike writing it out).
-    static std::string size_text(const ExVector& es) {
-        const OperationCount c = graph_operation_count(es);
+    std::string size_text(const ExVector& es) {
+        const OperationCount c = graph_operation_count(es, &counts_order_);
         std::ostringstream s;
         s << c.multiplications << " multiplications, " << c.additions << " additions, " << c.calls
-          << " function calls (" << graph_size(es) << " distinct subexpressions)";
+          << " function calls (" << graph_size(es, &counts_order_) << " distinct subexpressions)";
         return s.str();
     }
 
@@ -166,6 +167,7 @@ public:
     const Dynamics& d_;
     Notation notation_;
     LatexNotation ln_;
+    CanonicalOrder counts_order_;  // structural keys shared by the size tables' counts
     std::ostringstream out;
 };
 
@@ -305,10 +307,10 @@ void lagrange_section(Writer& w, bool steps) {
             ExVector M_upper;
             for (int i = 0; i < n; ++i)
                 for (int j = i; j < n; ++j) M_upper.push_back(d.M[i][j]);
-            out << "$M$ (" << M_upper.size() << " entries) & " << Writer::size_text(M_upper) << "\\\\\n";
-            out << "$H$ (" << n << " entries) & " << Writer::size_text(d.H) << "\\\\\n";
-            out << "$G$ (" << n << " entries) & " << Writer::size_text(d.G) << "\\\\\n";
-            out << "$T$ & " << Writer::size_text({d.T}) << "\\\\\n$V$ & " << Writer::size_text({d.V}) << "\\\\\n";
+            out << "$M$ (" << M_upper.size() << " entries) & " << w.size_text(M_upper) << "\\\\\n";
+            out << "$H$ (" << n << " entries) & " << w.size_text(d.H) << "\\\\\n";
+            out << "$G$ (" << n << " entries) & " << w.size_text(d.G) << "\\\\\n";
+            out << "$T$ & " << w.size_text({d.T}) << "\\\\\n$V$ & " << w.size_text({d.V}) << "\\\\\n";
             out << "\\bottomrule\n\\end{longtable}}\n";
         }
     }

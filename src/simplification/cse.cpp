@@ -101,8 +101,8 @@ private:
 
 }  // namespace
 
-Program eliminate_common_subexpressions(const std::vector<ex>& raw_outputs, const std::string& prefix) {
-    const std::vector<ex> outputs = without_rounding_noise(raw_outputs);
+Program eliminate_common_subexpressions(const std::vector<ex>& raw_outputs, const std::string& prefix, Noise noise) {
+    const std::vector<ex> outputs = noise == Noise::Remove ? without_rounding_noise(raw_outputs) : raw_outputs;
     Eliminator el(prefix);
     for (const auto& e : outputs) el.count(e);
     std::vector<ex> outs;

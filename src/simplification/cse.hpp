@@ -21,8 +21,14 @@ struct Program {
     std::vector<GiNaC::ex> outputs;        // over the temporaries and the free symbols
 };
 
+/// Whether the outputs given to eliminate_common_subexpressions still need the
+/// rounding noise removed (inexact_numbers.hpp), or are results that had it removed
+/// already (the fields of a Dynamics) and would only be walked again for nothing.
+enum class Noise { Remove, AlreadyRemoved };
+
 /// Options: `prefix` names the temporaries (prefix0, prefix1, ...).
-Program eliminate_common_subexpressions(const std::vector<GiNaC::ex>& outputs, const std::string& prefix = "x");
+Program eliminate_common_subexpressions(const std::vector<GiNaC::ex>& outputs, const std::string& prefix = "x",
+                                        Noise noise = Noise::Remove);
 
 /// Operation counts of straight-line code: a sum of k terms is k-1 additions, a
 /// product of k factors k-1 multiplications (a factor -1 is a negation, counted as

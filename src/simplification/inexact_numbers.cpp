@@ -166,7 +166,7 @@ public:
         if (GiNaC::is_a<numeric>(e)) {
             const numeric& n = GiNaC::ex_to<numeric>(e);
             if (!is_inexact(n) || !n.is_real()) return e;
-            return thorough_ ? ex(on_grid(n)) : e;
+            return thorough_ ? ex(grid(n)) : e;
         }
         if (e.nops() == 0 || !has_inexact(e, inexact_)) return e;
         const GiNaC::basic* node = &GiNaC::ex_to<GiNaC::basic>(e);
@@ -232,7 +232,7 @@ public:
                 numeric c = g.sum;
                 if (g.inexact && c.is_real()) {
                     if (std::fabs(c.to_double()) < relative_noise * g.scale) continue;
-                    if (thorough_) c = on_grid(c);
+                    if (thorough_) c = grid(c);
                 }
                 if (c.is_zero()) continue;
                 kept.push_back(g.rest * c);
@@ -247,6 +247,17 @@ public:
     }
 
 private:
+    // on_grid, once per distinct number (a large graph holds the same coefficient
+    // many times, each occurrence a new object).
+    numeric grid(const numeric& x) {
+        auto& bucket = grid_[x.gethash()];
+        for (const auto& [from, to] : bucket)
+            if (from.is_equal(x)) return to;
+        bucket.emplace_back(x, on_grid(x));
+        return bucket.back().second;
+    }
+
+    std::unordered_map<unsigned, std::vector<std::pair<numeric, numeric>>> grid_;
     std::unordered_map<const GiNaC::basic*, std::pair<ex, ex>> memo_;  // node -> (node, result)
     std::unordered_map<const GiNaC::basic*, std::pair<ex, bool>> inexact_;
     bool thorough_;

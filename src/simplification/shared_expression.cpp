@@ -27,7 +27,7 @@ const GiNaC::basic* node(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
 template <class Visit>
 class NodeWalk {
 public:
-    explicit NodeWalk(Visit& visit) : visit_(visit) {}
+    NodeWalk(Visit& visit, CanonicalOrder* order) : visit_(visit), order_(order ? *order : own_order_) {}
     void operator()(const ex& e) {
         if (!seen_address_.emplace(node(e), e).second) return;
         if (!seen_key_.insert(order_.key(e)).second) return;
@@ -52,15 +52,17 @@ public:
 
 private:
     Visit& visit_;
-    CanonicalOrder order_;
+    CanonicalOrder own_order_;
+    CanonicalOrder& order_;
     std::unordered_map<const GiNaC::basic*, ex> seen_address_;
     std::unordered_set<std::uint64_t> seen_key_;
 };
 
 // `roots`, if given: the key of each of es.
 template <class Visit>
-void for_each_node(const std::vector<ex>& es, Visit visit, std::vector<std::uint64_t>* roots = nullptr) {
-    NodeWalk<Visit> walk(visit);
+void for_each_node(const std::vector<ex>& es, Visit visit, std::vector<std::uint64_t>* roots = nullptr,
+                   CanonicalOrder* order = nullptr) {
+    NodeWalk<Visit> walk(visit, order);
     for (const auto& root : es) {
         walk(root);
         if (roots) roots->push_back(walk.order().key(root));
@@ -86,13 +88,14 @@ std::vector<std::size_t> tree_sizes(const std::vector<ex>& es, std::size_t limit
     return out;
 }
 
-std::size_t graph_size(const std::vector<ex>& es) {
+std::size_t graph_size(const std::vector<ex>& es, CanonicalOrder* order) {
     std::size_t n = 0;
-    for_each_node(es, [&](const ex&, std::uint64_t, const std::vector<std::uint64_t>&, const GiNaC::exvector&) { ++n; });
+    for_each_node(es, [&](const ex&, std::uint64_t, const std::vector<std::uint64_t>&, const GiNaC::exvector&) { ++n; },
+                  nullptr, order);
     return n;
 }
 
-OperationCount graph_operation_count(const std::vector<ex>& es) {
+OperationCount graph_operation_count(const std::vector<ex>& es, CanonicalOrder* order) {
     // Each node's own operations, its operands taken as computed (the rules of
     // count_operations, cse.hpp, applied node by node).
     auto negative_integer_power = [](const ex& f) {
@@ -135,7 +138,7 @@ OperationCount graph_operation_count(const std::vector<ex>& es) {
         } else if (GiNaC::is_a<GiNaC::function>(x)) {
             ++total.calls;
         }
-    }, &roots);
+    }, &roots, order);
     for (auto r : roots) outside_sums[r] = true;
     for (auto n : lone_negations)
         if (outside_sums[n]) ++total.additions;

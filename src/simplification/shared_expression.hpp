@@ -25,13 +25,17 @@ std::size_t tree_size(const GiNaC::ex& e, std::size_t limit);
 /// tree_size of each of `es`, in one walk over their common graph.
 std::vector<std::size_t> tree_sizes(const std::vector<GiNaC::ex>& es, std::size_t limit);
 
+class CanonicalOrder;
+
 /// The number of distinct nodes (operators, functions, symbols, numbers) of `es`.
-std::size_t graph_size(const std::vector<GiNaC::ex>& es);
+/// `order`, if given, is used (and filled) for the structural keys, so that calls
+/// over overlapping graphs compute each node's key once.
+std::size_t graph_size(const std::vector<GiNaC::ex>& es, CanonicalOrder* order = nullptr);
 
 /// The operations needed to evaluate `es` with every distinct node computed once
 /// (the count of count_operations, each shared node counted once). A close upper
 /// bound of what common-subexpression elimination achieves, without its cost.
-OperationCount graph_operation_count(const std::vector<GiNaC::ex>& es);
+OperationCount graph_operation_count(const std::vector<GiNaC::ex>& es, CanonicalOrder* order = nullptr);
 
 /// `e` with the symbols of `values` replaced, each distinct node rebuilt once, so
 /// the result stays shared. GiNaC's subs on a shared expression is exponential.
