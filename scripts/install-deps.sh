@@ -8,6 +8,7 @@ packages=(
   liburdfdom-dev libboost-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev valgrind time
   util-linux zlib1g  # setarch and a library to preload (tests/determinism_test.sh)
+  procps  # pgrep and pkill (tests/cleanup_on_signal_test.sh)
   texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
   poppler-utils gnuplot-nox
 )

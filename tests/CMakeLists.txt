@@ -121,6 +121,12 @@ set(determinism_models
   ${PROJECT_SOURCE_DIR}/models/ur5.urdf
   ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_chain_2_7.yaml
   ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_symbolic_chain_3_6.yaml)
+# A signal that stops eomgen removes its temporaries and stops its helpers.
+add_test(NAME cleanup_on_signal
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cleanup_on_signal_test.sh $<TARGET_FILE:eomgen>
+          ${PROJECT_SOURCE_DIR}/models/two_link_general.yaml ${CMAKE_CURRENT_BINARY_DIR}/cleanup_on_signal)
+set_tests_properties(cleanup_on_signal PROPERTIES TIMEOUT 300)
+
 add_test(NAME determinism
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:eomgen>
           ${CMAKE_CURRENT_BINARY_DIR}/determinism ${determinism_models})

@@ -5,11 +5,15 @@
 
 #include "cli/commands.hpp"
 #include "model/model.hpp"
+#include "simulation/cleanup_on_signal.hpp"
 #include "simplification/inexact_numbers.hpp"
 
 int main(int argc, char** argv) {
     // Floating-point model data are carried at this precision (inexact_numbers.hpp).
     GiNaC::Digits = eomgen::working_digits;
+    // Temporary files and directories, and helper programs, go with eomgen when a
+    // signal stops it.
+    eomgen::install_cleanup_on_signal();
     CLI::App app{"eomgen " EOMGEN_VERSION
                  ": symbolic equations of motion (M, H, G, tau) of robot arms and mechanisms"};
     app.require_subcommand(1);

@@ -1,5 +1,7 @@
 #include "cli/output_file.hpp"
 
+#include "simulation/cleanup_on_signal.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -85,6 +87,7 @@ void write_outputs(const std::vector<PendingOutput>& outputs, const std::vector<
     }
     // Stage every regular file first; rename only when all were written.
     std::vector<std::pair<std::string, std::string>> staged;  // temp, final
+    std::vector<std::unique_ptr<RemoveOnSignal>> remove_on_signal;  // the temporaries, if stopped by a signal
     std::vector<const PendingOutput*> in_place;
     auto cleanup = [&] {
         for (const auto& s : staged) std::remove(s.first.c_str());
@@ -109,6 +112,7 @@ void write_outputs(const std::vector<PendingOutput>& outputs, const std::vector<
             throw;
         }
         staged.emplace_back(temp, o.path);
+        remove_on_signal.push_back(std::make_unique<RemoveOnSignal>(temp));
         const mode_t mask = ::umask(0);
         ::umask(mask);
         const bool ok = write_all(fd, o.content) && ::fchmod(fd, 0666 & ~mask) == 0;

@@ -1,5 +1,7 @@
 #include "emitters/pdf.hpp"
 
+#include "simulation/cleanup_on_signal.hpp"
+#include <memory>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -39,10 +41,12 @@ std::string error_excerpt(const std::string& log) {
 // Removes the temporary directory on every path out.
 struct TempDir {
     std::filesystem::path path;
+    std::unique_ptr<RemoveOnSignal> remove_on_signal;  // and when a signal stops eomgen
     TempDir() {
         std::string tmpl = (std::filesystem::temp_directory_path() / "eomgen-pdf-XXXXXX").string();
         if (!::mkdtemp(tmpl.data())) throw PdfError("cannot create a temporary directory for pdflatex");
         path = tmpl;
+        remove_on_signal = std::make_unique<RemoveOnSignal>(tmpl);
     }
     ~TempDir() {
         std::error_code ec;

@@ -1,5 +1,6 @@
 #include "simulation/compiled_dynamics.hpp"
 
+#include "simulation/cleanup_on_signal.hpp"
 #include "simulation/subprocess.hpp"
 
 #include <dlfcn.h>
@@ -23,6 +24,9 @@ namespace {
 
 // Bumped whenever the wrapper's functions change: part of the cache key.
 constexpr int kAbiVersion = 1;
+// The compiler is stopped after this long (a generated header of a large model
+// takes a minute or two at -O2 on a slow machine).
+constexpr int kCompileTimeoutSeconds = 900;
 
 // FNV-1a, 128-bit (Fowler, Noll, Vo; IETF draft-eastlake-fnv): a content hash for
 // cache file names, not a cryptographic one.
@@ -85,8 +89,11 @@ std::string compiler_identification(const std::string& compiler) {
     } catch (const std::exception&) {
         return "";
     }
+    const RemoveOnSignal remove_on_signal(dir);
     const std::string log = dir + "/version";
-    run_program({compiler, "--version"}, log);
+    RunOptions options;
+    options.timeout_seconds = 30;
+    run_program({compiler, "--version"}, log, options);
     const std::string text = read_file_text(log, 4096);
     remove_dir_files(dir, {"version"});
     return text.substr(0, text.find('\n'));
@@ -225,6 +232,7 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
             std::filesystem::remove_all(*dir, ec);
         }
     } remove_temporary{temporary ? &dir_used : nullptr};
+    const RemoveOnSignal remove_temporary_on_signal(temporary ? dir_used : std::string());
     if (!temporary) make_directories(cache_dir);
     check_private_directory(dir_used);
     const std::string library = dir_used + "/" + key + ".so";
@@ -267,12 +275,20 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
     if (!::mkdtemp(dir_template.data()))
         throw std::runtime_error(dir_used + ": cannot create a build directory: " + std::strerror(errno));
     const std::string dir = dir_template;
+    const RemoveOnSignal remove_build_on_signal(dir);
     const std::string src = dir + "/dynamics.cpp", out = dir + "/dynamics.so", log = dir + "/compile.log";
     write_file(src, source);
     std::vector<std::string> argv = {*compiler};
     argv.insert(argv.end(), flags.begin(), flags.end());
     argv.insert(argv.end(), {"-I" + eigen, src, "-o", out});
-    const int status = run_program(argv, log);
+    RunOptions options;
+    options.timeout_seconds = kCompileTimeoutSeconds;
+    const int status = run_program(argv, log, options);
+    if (status == kTimedOut) {
+        remove_dir_files(dir, {"dynamics.cpp", "dynamics.so", "compile.log"});
+        throw std::runtime_error(*compiler + " did not finish within " + std::to_string(kCompileTimeoutSeconds) +
+                                 " s and was stopped");
+    }
     if (status != 0) {
         // Keep the failed build for inspection, next to the cache.
         const std::string kept = dir_used + "/failed-" + key + ".log";

@@ -1,5 +1,6 @@
 #include "simulation/plot.hpp"
 
+#include "simulation/cleanup_on_signal.hpp"
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -64,6 +65,7 @@ std::string script(const PlotSpec& s, const std::string& terminal, const std::st
 
 std::string render_plot(const PlotSpec& spec) {
     const std::string dir = make_private_temp_dir("eomgen-plot");
+    const RemoveOnSignal remove_on_signal(dir);
     const std::string data = dir + "/run.csv", gp = dir + "/plot.gp", png = dir + "/plot.png", log = dir + "/gnuplot.log";
     const std::vector<std::string> files = {"run.csv", "plot.gp", "plot.png", "gnuplot.log"};
     {

@@ -1,5 +1,7 @@
 #include "simulation/subprocess.hpp"
 
+#include "simulation/cleanup_on_signal.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -32,15 +34,16 @@ int run_program(const std::vector<std::string>& argv, const std::string& log, co
     if (!options.working_dir.empty()) posix_spawn_file_actions_addchdir_np(&actions, options.working_dir.c_str());
     posix_spawnattr_t attributes;
     posix_spawnattr_init(&attributes);
-    if (options.timeout_seconds > 0) {  // its own process group, killed as one at the timeout
-        posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-        posix_spawnattr_setpgroup(&attributes, 0);
-    }
+    // Its own process group: killed as one at the timeout, or when a signal stops
+    // eomgen (cleanup_on_signal.hpp).
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
     pid_t pid = 0;
     const int rc = ::posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     posix_spawnattr_destroy(&attributes);
     if (rc != 0) return -1;
+    const KillOnSignal kill_on_signal(pid);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(options.timeout_seconds);
     int status = 0;
     for (;;) {

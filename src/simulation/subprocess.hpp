@@ -15,8 +15,9 @@ struct RunOptions {
 /// run_program's result when the program was killed at RunOptions::timeout_seconds.
 constexpr int kTimedOut = -2;
 
-/// Runs argv[0] (looked up in PATH) with stdin from /dev/null and stdout and stderr
-/// sent to `log`; returns its exit status, -1 when it could not be started or did
+/// Runs argv[0] (looked up in PATH) in a process group of its own (killed if a
+/// signal stops eomgen, cleanup_on_signal.hpp) with stdin from /dev/null and stdout
+/// and stderr sent to `log`; returns its exit status, -1 when it could not be started or did
 /// not exit normally, kTimedOut when it ran out of time.
 int run_program(const std::vector<std::string>& argv, const std::string& log, const RunOptions& options = {});
 
