@@ -20,6 +20,7 @@
 
 #include "dynamics/lagrange.hpp"
 #include "emitters/pdf.hpp"
+#include "model/model_loader.hpp"
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
 #include "model/urdf_import.hpp"
@@ -250,6 +251,31 @@ TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
 
 // ---------------------------------------------------------------------------
 // Physically impossible models.
+
+// More moving joints than any arm or humanoid has: refused at the first link beyond
+// the limit, at once (the derivation would take hours), in YAML and in URDF.
+TEST(hostile_input_limits, TooManyMovingJointsAreRefusedAtTheLink) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    std::string text = "name: h\nlinks:\n";
+    const int n = eomgen::kMaxCoordinates + 1;
+    for (int k = 1; k <= n; ++k)
+        text += "  - name: l" + std::to_string(k) + "\n    joint: {name: q" + std::to_string(k) +
+                "}\n    mass: 1\n    com: [1, 0, 0]\n";
+    const int line = 3 + 4 * (n - 1);  // the last link's entry
+    const double t = seconds([&] {
+        expect_refused(dir, "many.yaml", text, "--json",
+                       std::to_string(line) + ":5: error: link 'l" + std::to_string(n) +
+                           "' moves on the model's moving joint number " + std::to_string(n));
+    });
+    EXPECT_LT(t, 30.0);
+    write(dir + "/many.urdf", urdf_chain(n));
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/many.urdf");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("eomgen derives models of at most " + std::to_string(eomgen::kMaxCoordinates)),
+              std::string::npos)
+        << r.output;
+    fs::remove_all(dir);
+}
 
 // A leaf link without mass or inertia on a revolute joint: M has a zero row.
 TEST(hostile_input_physics, MasslessMovingLeafIsRefusedAtTheLink) {

@@ -7,12 +7,11 @@
 #
 # BUILD_DIR defaults to build-sanitize. The default subset (what scripts/test.sh
 # runs in CI) is the input side: the model parser and its malformed corpus, hostile
-# input (which runs the sanitized eomgen program too) and URDF import. More unit
-# tests can be named, e.g. lagrange_test newton_euler_test canonical_order_test
-# ginac_syntax_test json_test; the ~30 cpp_emitter_check executables are left out
-# (each compiles generated code). canonical_order_test and ginac_syntax_test fail in
-# this Debug+sanitizer build (a different GiNaC order, and an unbounded recursion
-# in GinacSyntax::print_product): reported, not yet explained, so not in the default.
+# input (which runs the sanitized eomgen program too) and URDF import; and the
+# structural order and the GiNaC-syntax printer, whose output must not depend on
+# GiNaC's order (which differs in this build: other addresses). More unit tests can
+# be named, e.g. lagrange_test newton_euler_test json_test; the ~30
+# cpp_emitter_check executables are left out (each compiles generated code).
 # LeakSanitizer uses tests/fuzz/lsan.supp (allocations inside GiNaC, CLN, urdfdom).
 # The stack is raised to 64 MiB: ASan's red zones make the Debug frames of the
 # recursive expression walks several times larger than in a Release build.
@@ -23,7 +22,7 @@ source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$source_dir/build-sanitize}
 [ $# -gt 0 ] && shift
 tests=("$@")
-[ ${#tests[@]} -gt 0 ] || tests=(model_parser_test hostile_input_test urdf_import_test)
+[ ${#tests[@]} -gt 0 ] || tests=(model_parser_test hostile_input_test urdf_import_test canonical_order_test ginac_syntax_test)
 jobs=${JOBS:-2}
 
 # Set before the build: CTest lists each test executable's tests by running it.
