@@ -22,7 +22,7 @@ using GiNaC::numeric;
 
 namespace {
 
-constexpr double relative_noise = 1e-25;  // of the largest coefficient of the same sum
+constexpr double relative_noise = 1e-25;  // of the value of the largest term of the same sum
 constexpr double lone_noise = 1e-25;      // a result that is a floating-point number
 constexpr long grid_digits = 30;
 
