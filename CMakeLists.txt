@@ -37,6 +37,7 @@ file(GLOB_RECURSE EOMGEN_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/kinematics/*.cpp
   ${PROJECT_SOURCE_DIR}/src/dynamics/*.cpp
   ${PROJECT_SOURCE_DIR}/src/simplification/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/planning/*.cpp
   ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp
   ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp
   ${PROJECT_SOURCE_DIR}/src/api/*.cpp)

@@ -26,14 +26,15 @@ struct Parameters {
     double g = 9.81;  ///< acceleration of gravity
 };
 
-/// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
-    // composite-rigid-body recursion: 3 mul, 0 add, 1 calls.
-    // (Lagrange closed form would take 4 mul, 0 add, 1 calls.)
-    const double theta = q[1];
-    const double x0 = std::cos(theta);
+namespace detail {
+
+/// M(q) by the composite-rigid-body recursion, run by mass_matrix, forward_dynamics and
+/// kinetic_energy; the sines and cosines it reads are computed by its callers.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta) {
+    // composite-rigid-body recursion: 3 mul, 0 add, 0 calls.
+    (void)q;
     const double x1 = -p.m*p.l;
-    const double x2 = -x1*x0;
+    const double x2 = -cos_theta*x1;
     const double x3 = -x1*p.l;
     Matrix M;
     M(0, 0) = p.m;
@@ -41,6 +42,17 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     M(1, 1) = x3;
     M(0, 1) = M(1, 0);
     return M;
+}
+
+}  // namespace detail
+
+/// M(q): the symmetric, positive-definite mass (inertia) matrix.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+    // composite-rigid-body recursion (detail::mass_matrix): 3 mul, 0 add, 1 calls.
+    // (Lagrange closed form would take 4 mul, 0 add, 1 calls.)
+    const double theta = q[1];
+    const double cos_theta = std::cos(theta);
+    return detail::mass_matrix(q, p, cos_theta);
 }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
@@ -116,24 +128,17 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// (fixed-size Cholesky factorisation, no heap).
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
                                const Parameters& p = {}) {
-    // M by composite-rigid-body recursion, H + G + D by Lagrange closed form: 11 mul, 1 add, 2 calls.
+    // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 11 mul, 1 add, 2 calls.
     // (Lagrange closed form would take 12 mul, 1 add, 2 calls.)
     const double x = q[0];
     const double theta = q[1];
     const double theta_dot = qd[1];
-    const double x0 = std::cos(theta);
-    const double x1 = -p.m*p.l;
-    const double x2 = -x1*x0;
-    const double x3 = -x1*p.l;
-    const double x4 = std::sin(theta);
-    Matrix M;
-    M(0, 0) = p.m;
-    M(1, 0) = x2;
-    M(1, 1) = x3;
-    M(0, 1) = M(1, 0);
+    const double cos_theta = std::cos(theta);
+    const double sin_theta = std::sin(theta);
+    const Matrix M = detail::mass_matrix(q, p, cos_theta);
     Vector h;
-    h[0] = p.k*x - (theta_dot*theta_dot)*p.m*x4*p.l;
-    h[1] = p.m*p.g*x4*p.l;
+    h[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l + p.k*x;
+    h[1] = p.m*sin_theta*p.g*p.l;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -141,16 +146,16 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // 1/2 qd' M qd, M by composite-rigid-body recursion: 11 mul, 2 add, 1 calls.
+    // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 10 mul, 2 add, 1 calls.
     // (Lagrange closed form would take 12 mul, 2 add, 1 calls.)
     const double theta = q[1];
     const double x_dot = qd[0];
     const double theta_dot = qd[1];
-    const double x0 = std::cos(theta);
-    const double x1 = -p.m*p.l;
-    const double x2 = -x1*x0;
-    const double x3 = -x1*p.l;
-    return 0.5*p.m*(x_dot*x_dot) + 0.5*theta_dot*(theta_dot*x3 + 2.0*x_dot*x2);
+    const double cos_theta = std::cos(theta);
+    const double half_x_dot = 0.5*x_dot;
+    const double half_theta_dot = 0.5*theta_dot;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta);
+    return x_dot*M(0, 0)*half_x_dot + theta_dot*(M(1, 0)*x_dot + half_theta_dot*M(1, 1));
 }
 
 /// Potential energy V(q): gravity and springs.

@@ -27,10 +27,12 @@ struct Parameters {
     double fc = 0.5;  ///< finger Coulomb friction
 };
 
-/// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+namespace detail {
+
+/// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
+/// kinetic_energy; the sines and cosines it reads are computed by its callers.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p) {
     // Lagrange closed form: 8 mul, 5 add, 0 calls.
-    // (composite-rigid-body recursion would take 12 mul, 13 add, 0 calls.)
     const double left = q[1];
     const double right = q[2];
     Matrix M;
@@ -39,6 +41,15 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     M(1, 1) = 0.08;
     M(2, 2) = 0.08;
     return M;
+}
+
+}  // namespace detail
+
+/// M(q): the symmetric, positive-definite mass (inertia) matrix.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+    // Lagrange closed form (detail::mass_matrix): 8 mul, 5 add, 0 calls.
+    // (composite-rigid-body recursion would take 12 mul, 13 add, 0 calls.)
+    return detail::mass_matrix(q, p);
 }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
@@ -148,14 +159,16 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // 1/2 qd' M qd, M by Lagrange closed form: 16 mul, 7 add, 0 calls.
+    // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 17 mul, 7 add, 0 calls.
     // (Lagrange closed form would take 20 mul, 7 add, 0 calls.)
-    const double left = q[1];
-    const double right = q[2];
     const double wrist_dot = qd[0];
     const double left_dot = qd[1];
     const double right_dot = qd[2];
-    return 0.04*(left_dot*left_dot) + 0.04*(right_dot*right_dot) + 2e-06*(wrist_dot*wrist_dot)*(237.0 + 600.0*right + 600.0*left + 20000.0*(right*right) + 250000.0*(p.r*p.r)*p.Jm + 20000.0*(left*left));
+    const double half_wrist_dot = 0.5*wrist_dot;
+    const double half_left_dot = 0.5*left_dot;
+    const double half_right_dot = 0.5*right_dot;
+    const Matrix M = detail::mass_matrix(q, p);
+    return M(1, 1)*left_dot*half_left_dot + wrist_dot*M(0, 0)*half_wrist_dot + M(2, 2)*right_dot*half_right_dot;
 }
 
 /// Potential energy V(q): gravity and springs.

@@ -46,11 +46,13 @@ struct Parameters {
     double g = 9.81;  ///< acceleration of gravity
 };
 
-/// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
-    // composite-rigid-body recursion: 22 mul, 16 add, 1 calls.
-    // (Lagrange closed form would take 20 mul, 25 add, 1 calls.)
-    const double theta2 = q[1];
+namespace detail {
+
+/// M(q) by the composite-rigid-body recursion, run by mass_matrix, forward_dynamics and
+/// kinetic_energy; the sines and cosines it reads are computed by its callers.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
+    // composite-rigid-body recursion: 22 mul, 16 add, 0 calls.
+    (void)q;
     const double x0 = -p.m4*p.lc4;
     const double x1 = -p.lc4*x0;
     const double x2 = p.lc4*x0 + x1 + p.Izz4;
@@ -64,10 +66,9 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     const double x10 = p.lc2*x9;
     const double x11 = x10 + p.Izz2;
     const double x12 = x11 + x8;
-    const double x13 = std::cos(theta2);
     const double x14 = p.a2*x7;
     const double x15 = x14 + x9;
-    const double x16 = x15*x13;
+    const double x16 = cos_theta2*x15;
     const double x17 = p.m2 + x7;
     const double x18 = x12 + 2.0*p.a1*x16 + x17*(p.a1*p.a1);
     const double x19 = p.m1*p.lc1;
@@ -88,6 +89,17 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     M(0, 3) = M(3, 0);
     M(1, 3) = M(3, 1);
     return M;
+}
+
+}  // namespace detail
+
+/// M(q): the symmetric, positive-definite mass (inertia) matrix.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+    // composite-rigid-body recursion (detail::mass_matrix): 22 mul, 16 add, 1 calls.
+    // (Lagrange closed form would take 20 mul, 25 add, 1 calls.)
+    const double theta2 = q[1];
+    const double cos_theta2 = std::cos(theta2);
+    return detail::mass_matrix(q, p, cos_theta2);
 }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
@@ -251,54 +263,20 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// (fixed-size Cholesky factorisation, no heap).
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
                                const Parameters& p = {}) {
-    // M by composite-rigid-body recursion, H + G + D by Lagrange closed form: 61 mul, 24 add, 2 calls.
+    // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 61 mul, 24 add, 2 calls.
     // (Lagrange closed form would take 59 mul, 33 add, 2 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = -p.m4*p.lc4;
-    const double x1 = -p.lc4*x0;
-    const double x2 = p.lc4*x0 + x1 + p.Izz4;
-    const double x3 = -0.5*p.L3*p.m3;
-    const double x4 = -0.5*p.L3*x3;
-    const double x5 = p.Izz3 + x4 + 0.5*p.L3*x3;
-    const double x6 = x2 + x5;
-    const double x7 = p.m4 + p.m3;
-    const double x8 = (p.a2*p.a2)*x7 + x6;
-    const double x9 = p.lc2*p.m2;
-    const double x10 = p.lc2*x9;
-    const double x11 = x10 + p.Izz2;
-    const double x12 = x11 + x8;
-    const double x13 = std::cos(theta2);
-    const double x14 = p.a2*x7;
-    const double x15 = x14 + x9;
-    const double x16 = x15*x13;
-    const double x17 = p.m2 + x7;
-    const double x18 = x12 + 2.0*p.a1*x16 + x17*(p.a1*p.a1);
-    const double x19 = p.m1*p.lc1;
-    const double x20 = p.lc1*x19;
-    const double x21 = x20 + p.Izz1;
-    const double x22 = x21 + x18;
-    const double x23 = x12 + p.a1*x16;
-    const double x24 = theta2_dot*theta2_dot;
-    const double x25 = std::sin(theta2);
-    const double x26 = theta1_dot*theta1_dot;
-    Matrix M;
-    M.setZero();
-    M(0, 0) = x22;
-    M(1, 0) = x23;
-    M(1, 1) = x12;
-    M(2, 2) = x7;
-    M(3, 0) = x2;
-    M(3, 1) = x2;
-    M(3, 3) = x2;
-    M(0, 1) = M(1, 0);
-    M(0, 3) = M(3, 0);
-    M(1, 3) = M(3, 1);
+    const double cos_theta2 = std::cos(theta2);
+    const double sin_theta2 = std::sin(theta2);
+    const double x0 = theta2_dot*theta2_dot;
+    const double x2 = theta1_dot*theta1_dot;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
     Vector h;
     h.setZero();
-    h[0] = -(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + p.a1*p.m3*x24*p.a2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x24*p.a2 + p.a1*p.lc2*x24*p.m2)*x25;
-    h[1] = x25*(p.a1*x26*p.lc2*p.m2 + p.a1*x26*p.m3*p.a2 + p.a1*x26*p.m4*p.a2);
+    h[0] = -sin_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2);
+    h[1] = sin_theta2*(p.a1*p.m4*x2*p.a2 + p.a1*p.m3*x2*p.a2 + p.a1*p.lc2*x2*p.m2);
     h[2] = -p.m4*p.g - p.m3*p.g;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
@@ -307,38 +285,20 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // 1/2 qd' M qd, M by composite-rigid-body recursion: 40 mul, 22 add, 1 calls.
+    // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 37 mul, 22 add, 1 calls.
     // (Lagrange closed form would take 99 mul, 33 add, 1 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
     const double d3_dot = qd[2];
     const double theta4_dot = qd[3];
-    const double x0 = -p.m4*p.lc4;
-    const double x1 = -p.lc4*x0;
-    const double x2 = p.lc4*x0 + x1 + p.Izz4;
-    const double x3 = -0.5*p.L3*p.m3;
-    const double x4 = -0.5*p.L3*x3;
-    const double x5 = p.Izz3 + x4 + 0.5*p.L3*x3;
-    const double x6 = x2 + x5;
-    const double x7 = p.m4 + p.m3;
-    const double x8 = (p.a2*p.a2)*x7 + x6;
-    const double x9 = p.lc2*p.m2;
-    const double x10 = p.lc2*x9;
-    const double x11 = x10 + p.Izz2;
-    const double x12 = x11 + x8;
-    const double x13 = std::cos(theta2);
-    const double x14 = p.a2*x7;
-    const double x15 = x14 + x9;
-    const double x16 = x15*x13;
-    const double x17 = x12 + p.a1*x16;
-    const double x18 = p.m2 + x7;
-    const double x19 = x12 + 2.0*p.a1*x16 + (p.a1*p.a1)*x18;
-    const double x20 = p.m1*p.lc1;
-    const double x21 = p.lc1*x20;
-    const double x22 = x21 + p.Izz1;
-    const double x23 = x19 + x22;
-    return 0.5*(2.0*x2*theta1_dot + 2.0*theta2_dot*x2 + x2*theta4_dot)*theta4_dot + 0.5*(d3_dot*d3_dot)*x7 + 0.5*x23*(theta1_dot*theta1_dot) + 0.5*(2.0*x17*theta1_dot + x12*theta2_dot)*theta2_dot;
+    const double cos_theta2 = std::cos(theta2);
+    const double half_theta1_dot = 0.5*theta1_dot;
+    const double half_theta2_dot = 0.5*theta2_dot;
+    const double half_d3_dot = 0.5*d3_dot;
+    const double half_theta4_dot = 0.5*theta4_dot;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
+    return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + half_d3_dot*d3_dot*M(2, 2) + half_theta1_dot*M(0, 0)*theta1_dot + (theta1_dot*M(3, 0) + half_theta4_dot*M(3, 3) + theta2_dot*M(3, 1))*theta4_dot;
 }
 
 /// Potential energy V(q): gravity and springs.

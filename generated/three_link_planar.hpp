@@ -29,27 +29,25 @@ struct Parameters {
     double g = 9.81;  ///< acceleration of gravity
 };
 
-/// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
-    // Lagrange closed form: 34 mul, 21 add, 3 calls.
-    // (composite-rigid-body recursion would take 39 mul, 17 add, 4 calls.)
-    const double theta2 = q[1];
-    const double theta3 = q[2];
+namespace detail {
+
+/// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
+/// kinetic_energy; the sines and cosines it reads are computed by its callers.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2, double cos_theta3, double cos_0) {
+    // Lagrange closed form: 34 mul, 20 add, 0 calls.
+    (void)q;
     const double x0 = p.L2*p.L2;
     const double x1 = p.m3*x0;
-    const double x2 = std::cos(theta2);
     const double x3 = 2.0*p.L2*p.L1*p.m3 + p.L2*p.L1*p.m2;
-    const double x4 = std::cos(theta3);
-    const double x5 = p.L2*p.L3*p.m3*x4;
+    const double x5 = p.L2*p.L3*p.m3*cos_theta3;
     const double x6 = p.L1*p.L1;
     const double x7 = 0.3333333333333333*x0*p.m2;
-    const double x8 = std::cos(theta3 + theta2);
     const double x9 = 0.3333333333333333*p.m3*(p.L3*p.L3);
-    const double x10 = 0.5*p.L3*p.L1*p.m3*x8;
-    const double x11 = 0.5*p.L2*p.L3*p.m3*x4;
+    const double x10 = 0.5*p.L3*p.L1*p.m3*cos_0;
+    const double x11 = 0.5*p.L2*p.L3*p.m3*cos_theta3;
     Matrix M;
-    M(0, 0) = p.m3*x6 + 0.3333333333333333*p.m1*x6 + p.L3*p.L1*p.m3*x8 + x2*x3 + x6*p.m2 + x1 + x9 + x5 + x7;
-    M(1, 0) = 0.5*x2*x3 + x10 + x1 + x9 + x5 + x7;
+    M(0, 0) = p.m3*x6 + 0.3333333333333333*p.m1*x6 + x6*p.m2 + p.L3*p.L1*p.m3*cos_0 + x1 + x9 + cos_theta2*x3 + x5 + x7;
+    M(1, 0) = x10 + x1 + x9 + x5 + 0.5*cos_theta2*x3 + x7;
     M(1, 1) = x1 + x9 + x5 + x7;
     M(2, 0) = x10 + x9 + x11;
     M(2, 1) = x9 + x11;
@@ -58,6 +56,20 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     M(0, 2) = M(2, 0);
     M(1, 2) = M(2, 1);
     return M;
+}
+
+}  // namespace detail
+
+/// M(q): the symmetric, positive-definite mass (inertia) matrix.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+    // Lagrange closed form (detail::mass_matrix): 34 mul, 21 add, 3 calls.
+    // (composite-rigid-body recursion would take 39 mul, 17 add, 4 calls.)
+    const double theta2 = q[1];
+    const double theta3 = q[2];
+    const double cos_theta2 = std::cos(theta2);
+    const double cos_theta3 = std::cos(theta3);
+    const double cos_0 = std::cos(theta3 + theta2);
+    return detail::mass_matrix(q, p, cos_theta2, cos_theta3, cos_0);
 }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
@@ -251,7 +263,7 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// (fixed-size Cholesky factorisation, no heap).
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
                                const Parameters& p = {}) {
-    // M by Lagrange closed form, H + G + D by Newton-Euler recursion at qdd = 0: 72 mul, 40 add, 7 calls.
+    // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 72 mul, 40 add, 7 calls.
     // (Lagrange closed form would take 142 mul, 50 add, 9 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
@@ -259,72 +271,54 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
     const double theta3_dot = qd[2];
-    const double x0 = p.L2*p.L2;
-    const double x1 = p.m3*x0;
-    const double x2 = std::cos(theta2);
-    const double x3 = 2.0*p.L2*p.L1*p.m3 + p.L2*p.L1*p.m2;
-    const double x4 = std::cos(theta3);
-    const double x5 = p.L2*p.L3*p.m3*x4;
-    const double x6 = p.L1*p.L1;
-    const double x7 = 0.3333333333333333*x0*p.m2;
-    const double x8 = std::cos(theta3 + theta2);
-    const double x9 = 0.3333333333333333*p.m3*(p.L3*p.L3);
-    const double x10 = 0.5*p.L3*p.L1*p.m3*x8;
-    const double x11 = 0.5*p.L2*p.L3*p.m3*x4;
-    const double x12 = std::cos(theta1);
-    const double x13 = x12*p.g;
-    const double x14 = p.m1*x13;
-    const double x15 = 0.5*x14*p.L1;
-    const double x16 = std::sin(theta1);
-    const double x17 = x16*p.g;
-    const double x18 = theta1_dot*theta1_dot;
-    const double x19 = p.L1*x18;
-    const double x20 = x17 - x19;
-    const double x21 = std::sin(theta2);
-    const double x22 = x13*x2 - x21*x20;
-    const double x23 = x22*p.m2;
-    const double x24 = theta2_dot + theta1_dot;
-    const double x25 = x24*x24;
-    const double x26 = x25*p.L2;
-    const double x27 = x2*x20 + x21*x13;
-    const double x28 = -x26 + x27;
-    const double x29 = std::sin(theta3);
-    const double x30 = x4*x22 - x28*x29;
-    const double x31 = x30*p.m3;
-    const double x32 = x4*x28 + x29*x22;
-    const double x33 = theta3_dot + x24;
-    const double x34 = x33*x33;
-    const double x35 = 0.5*p.L3*x34;
-    const double x36 = -x35 + x32;
-    const double x37 = p.m3*x36;
-    const double x38 = x31*x4 + x37*x29;
-    const double x39 = x23 + x38;
-    const double x40 = 0.5*x25*p.L2;
-    const double x41 = -x40 + x27;
-    const double x42 = x41*p.m2;
-    const double x43 = x37*x4 - x31*x29;
-    const double x44 = x43 + x42;
-    const double x45 = x21*x44 + x2*x39;
-    const double x46 = x45*p.L1;
-    const double x47 = 0.5*x23*p.L2;
-    const double x48 = 0.5*x31*p.L3;
-    const double x49 = p.L2*x38;
-    const double x50 = x47 + x48 + x49;
-    const double x51 = x46 + x15 + x50;
-    Matrix M;
-    M(0, 0) = p.m3*x6 + 0.3333333333333333*p.m1*x6 + p.L3*p.L1*p.m3*x8 + x2*x3 + x6*p.m2 + x1 + x9 + x5 + x7;
-    M(1, 0) = 0.5*x2*x3 + x10 + x1 + x9 + x5 + x7;
-    M(1, 1) = x1 + x9 + x5 + x7;
-    M(2, 0) = x10 + x9 + x11;
-    M(2, 1) = x9 + x11;
-    M(2, 2) = x9;
-    M(0, 1) = M(1, 0);
-    M(0, 2) = M(2, 0);
-    M(1, 2) = M(2, 1);
+    const double cos_theta2 = std::cos(theta2);
+    const double cos_theta3 = std::cos(theta3);
+    const double cos_0 = std::cos(theta3 + theta2);
+    const double cos_theta1 = std::cos(theta1);
+    const double sin_theta1 = std::sin(theta1);
+    const double sin_theta2 = std::sin(theta2);
+    const double sin_theta3 = std::sin(theta3);
+    const double x1 = p.g*cos_theta1;
+    const double x2 = p.m1*x1;
+    const double x3 = 0.5*p.L1*x2;
+    const double x6 = sin_theta1*p.g;
+    const double x7 = theta1_dot*theta1_dot;
+    const double x8 = p.L1*x7;
+    const double x9 = x6 - x8;
+    const double x11 = cos_theta2*x1 - sin_theta2*x9;
+    const double x12 = x11*p.m2;
+    const double x14 = theta2_dot + theta1_dot;
+    const double x15 = x14*x14;
+    const double x16 = p.L2*x15;
+    const double x17 = cos_theta2*x9 + sin_theta2*x1;
+    const double x18 = x17 - x16;
+    const double x20 = cos_theta3*x11 - x18*sin_theta3;
+    const double x21 = p.m3*x20;
+    const double x22 = x11*sin_theta3 + cos_theta3*x18;
+    const double x23 = x14 + theta3_dot;
+    const double x24 = x23*x23;
+    const double x25 = 0.5*p.L3*x24;
+    const double x26 = -x25 + x22;
+    const double x27 = x26*p.m3;
+    const double x28 = x27*sin_theta3 + x21*cos_theta3;
+    const double x29 = x12 + x28;
+    const double x30 = 0.5*p.L2*x15;
+    const double x31 = x17 - x30;
+    const double x32 = x31*p.m2;
+    const double x33 = -x21*sin_theta3 + cos_theta3*x27;
+    const double x34 = x33 + x32;
+    const double x35 = sin_theta2*x34 + cos_theta2*x29;
+    const double x36 = x35*p.L1;
+    const double x37 = 0.5*x12*p.L2;
+    const double x38 = 0.5*p.L3*x21;
+    const double x39 = p.L2*x28;
+    const double x40 = x37 + x38 + x39;
+    const double x41 = x40 + x36 + x3;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2, cos_theta3, cos_0);
     Vector h;
-    h[0] = x51;
-    h[1] = x50;
-    h[2] = x48;
+    h[0] = x41;
+    h[1] = x40;
+    h[2] = x38;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -332,26 +326,21 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // 1/2 qd' M qd, M by Lagrange closed form: 59 mul, 26 add, 3 calls.
+    // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 46 mul, 26 add, 3 calls.
     // (Lagrange closed form would take 107 mul, 27 add, 3 calls.)
     const double theta2 = q[1];
     const double theta3 = q[2];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
     const double theta3_dot = qd[2];
-    const double x0 = p.L2*p.L2;
-    const double x1 = p.m3*x0;
-    const double x2 = std::cos(theta3);
-    const double x3 = p.L2*p.L3*p.m3*x2;
-    const double x4 = 0.3333333333333333*x0*p.m2;
-    const double x5 = 0.3333333333333333*p.m3*(p.L3*p.L3);
-    const double x6 = std::cos(theta2);
-    const double x7 = 2.0*p.L2*p.L1*p.m3 + p.L2*p.L1*p.m2;
-    const double x8 = std::cos(theta3 + theta2);
-    const double x9 = 0.5*p.L3*p.L1*p.m3*x8;
-    const double x10 = p.L1*p.L1;
-    const double x11 = 0.5*p.L2*p.L3*p.m3*x2;
-    return 0.5*theta3_dot*(theta3_dot*x5 + 2.0*theta2_dot*(x11 + x5) + 2.0*(x9 + x11 + x5)*theta1_dot) + 0.5*theta2_dot*(theta2_dot*(x4 + x1 + x5 + x3) + (2.0*x3 + 2.0*x1 + 2.0*x9 + 2.0*x5 + 2.0*x4 + x6*x7)*theta1_dot) + 0.16666666666666666*(theta1_dot*theta1_dot)*(3.0*x10*p.m3 + 3.0*p.L3*p.L1*p.m3*x8 + 3.0*x1 + 3.0*x5 + 3.0*x6*x7 + 3.0*x10*p.m2 + 3.0*x3 + 3.0*x4 + p.m1*x10);
+    const double cos_theta2 = std::cos(theta2);
+    const double cos_theta3 = std::cos(theta3);
+    const double cos_0 = std::cos(theta3 + theta2);
+    const double half_theta1_dot = 0.5*theta1_dot;
+    const double half_theta2_dot = 0.5*theta2_dot;
+    const double half_theta3_dot = 0.5*theta3_dot;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2, cos_theta3, cos_0);
+    return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + theta3_dot*(half_theta3_dot*M(2, 2) + theta2_dot*M(2, 1) + theta1_dot*M(2, 0)) + half_theta1_dot*M(0, 0)*theta1_dot;
 }
 
 /// Potential energy V(q): gravity and springs.

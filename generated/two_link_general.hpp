@@ -31,14 +31,15 @@ struct Parameters {
     double g = 9.81;  ///< acceleration of gravity
 };
 
-/// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
-    // composite-rigid-body recursion: 10 mul, 6 add, 1 calls.
-    // (Lagrange closed form would take 13 mul, 8 add, 1 calls.)
-    const double theta2 = q[1];
-    const double x0 = std::cos(theta2);
+namespace detail {
+
+/// M(q) by the composite-rigid-body recursion, run by mass_matrix, forward_dynamics and
+/// kinetic_energy; the sines and cosines it reads are computed by its callers.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
+    // composite-rigid-body recursion: 10 mul, 6 add, 0 calls.
+    (void)q;
     const double x1 = p.lc2*p.m2;
-    const double x2 = x1*x0;
+    const double x2 = cos_theta2*x1;
     const double x3 = p.lc2*x1;
     const double x4 = p.I2 + x3;
     const double x5 = 2.0*x2*p.l1 + x4 + (p.l1*p.l1)*p.m2;
@@ -53,6 +54,17 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
     M(1, 1) = x4;
     M(0, 1) = M(1, 0);
     return M;
+}
+
+}  // namespace detail
+
+/// M(q): the symmetric, positive-definite mass (inertia) matrix.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+    // composite-rigid-body recursion (detail::mass_matrix): 10 mul, 6 add, 1 calls.
+    // (Lagrange closed form would take 13 mul, 8 add, 1 calls.)
+    const double theta2 = q[1];
+    const double cos_theta2 = std::cos(theta2);
+    return detail::mass_matrix(q, p, cos_theta2);
 }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
@@ -158,53 +170,39 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// (fixed-size Cholesky factorisation, no heap).
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
                                const Parameters& p = {}) {
-    // M by composite-rigid-body recursion, H + G + D by Newton-Euler recursion at qdd = 0: 28 mul, 14 add, 4 calls.
+    // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 28 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 36 mul, 14 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = std::cos(theta2);
-    const double x1 = p.lc2*p.m2;
-    const double x2 = x1*x0;
-    const double x3 = p.lc2*x1;
-    const double x4 = p.I2 + x3;
-    const double x5 = 2.0*x2*p.l1 + x4 + (p.l1*p.l1)*p.m2;
-    const double x6 = p.m1*p.lc1;
-    const double x7 = p.lc1*x6;
-    const double x8 = p.I1 + x7;
-    const double x9 = x8 + x5;
-    const double x10 = x4 + x2*p.l1;
-    const double x11 = std::cos(theta1);
-    const double x12 = p.g*x11;
-    const double x13 = x12*p.m1;
-    const double x14 = p.lc1*x13;
-    const double x15 = std::sin(theta1);
-    const double x16 = x15*p.g;
-    const double x17 = theta1_dot*theta1_dot;
-    const double x18 = x17*p.l1;
-    const double x19 = x16 - x18;
-    const double x20 = std::sin(theta2);
-    const double x21 = -x19*x20 + x12*x0;
-    const double x22 = x21*p.m2;
-    const double x23 = x12*x20 + x19*x0;
-    const double x24 = theta2_dot + theta1_dot;
-    const double x25 = x24*x24;
-    const double x26 = x25*p.lc2;
-    const double x27 = x23 - x26;
-    const double x28 = x27*p.m2;
-    const double x29 = x28*x20 + x0*x22;
-    const double x30 = x29*p.l1;
-    const double x31 = p.lc2*x22;
-    const double x32 = x14 + x30 + x31;
-    Matrix M;
-    M(0, 0) = x9;
-    M(1, 0) = x10;
-    M(1, 1) = x4;
-    M(0, 1) = M(1, 0);
+    const double cos_theta2 = std::cos(theta2);
+    const double cos_theta1 = std::cos(theta1);
+    const double sin_theta1 = std::sin(theta1);
+    const double sin_theta2 = std::sin(theta2);
+    const double x1 = p.g*cos_theta1;
+    const double x2 = p.m1*x1;
+    const double x3 = p.lc1*x2;
+    const double x6 = sin_theta1*p.g;
+    const double x7 = theta1_dot*theta1_dot;
+    const double x8 = p.l1*x7;
+    const double x9 = x6 - x8;
+    const double x11 = cos_theta2*x1 - sin_theta2*x9;
+    const double x12 = x11*p.m2;
+    const double x13 = cos_theta2*x9 + sin_theta2*x1;
+    const double x14 = theta2_dot + theta1_dot;
+    const double x15 = x14*x14;
+    const double x16 = x15*p.lc2;
+    const double x17 = -x16 + x13;
+    const double x18 = x17*p.m2;
+    const double x19 = x12*cos_theta2 + sin_theta2*x18;
+    const double x20 = x19*p.l1;
+    const double x21 = x12*p.lc2;
+    const double x22 = x21 + x20 + x3;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
     Vector h;
-    h[0] = x32;
-    h[1] = x31;
+    h[0] = x22;
+    h[1] = x21;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -212,23 +210,16 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // 1/2 qd' M qd, M by composite-rigid-body recursion: 18 mul, 8 add, 1 calls.
+    // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 17 mul, 8 add, 1 calls.
     // (Lagrange closed form would take 36 mul, 10 add, 1 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = std::cos(theta2);
-    const double x1 = p.lc2*p.m2;
-    const double x2 = x1*x0;
-    const double x3 = p.lc2*x1;
-    const double x4 = p.I2 + x3;
-    const double x5 = x4 + x2*p.l1;
-    const double x6 = 2.0*x2*p.l1 + x4 + (p.l1*p.l1)*p.m2;
-    const double x7 = p.m1*p.lc1;
-    const double x8 = p.lc1*x7;
-    const double x9 = p.I1 + x8;
-    const double x10 = x6 + x9;
-    return 0.5*x10*(theta1_dot*theta1_dot) + 0.5*theta2_dot*(theta2_dot*x4 + 2.0*theta1_dot*x5);
+    const double cos_theta2 = std::cos(theta2);
+    const double half_theta1_dot = 0.5*theta1_dot;
+    const double half_theta2_dot = 0.5*theta2_dot;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
+    return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + half_theta1_dot*M(0, 0)*theta1_dot;
 }
 
 /// Potential energy V(q): gravity and springs.

@@ -27,20 +27,32 @@ struct Parameters {
     double g = 9.81;  ///< acceleration of gravity
 };
 
-/// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
-    // Lagrange closed form: 14 mul, 4 add, 1 calls.
-    // (composite-rigid-body recursion would take 20 mul, 6 add, 1 calls.)
-    const double theta2 = q[1];
+namespace detail {
+
+/// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
+/// kinetic_energy; the sines and cosines it reads are computed by its callers.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
+    // Lagrange closed form: 14 mul, 4 add, 0 calls.
+    (void)q;
     const double x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
     const double x1 = p.L1*p.L1;
-    const double x2 = std::cos(theta2);
     Matrix M;
-    M(0, 0) = x1*p.m2 + p.L2*p.L1*x2*p.m2 + x0 + 0.3333333333333333*p.m1*x1;
-    M(1, 0) = 0.5*p.L2*p.L1*x2*p.m2 + x0;
+    M(0, 0) = p.L2*cos_theta2*p.L1*p.m2 + x1*p.m2 + x0 + 0.3333333333333333*p.m1*x1;
+    M(1, 0) = x0 + 0.5*p.L2*cos_theta2*p.L1*p.m2;
     M(1, 1) = x0;
     M(0, 1) = M(1, 0);
     return M;
+}
+
+}  // namespace detail
+
+/// M(q): the symmetric, positive-definite mass (inertia) matrix.
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+    // Lagrange closed form (detail::mass_matrix): 14 mul, 4 add, 1 calls.
+    // (composite-rigid-body recursion would take 20 mul, 6 add, 1 calls.)
+    const double theta2 = q[1];
+    const double cos_theta2 = std::cos(theta2);
+    return detail::mass_matrix(q, p, cos_theta2);
 }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
@@ -146,45 +158,39 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// (fixed-size Cholesky factorisation, no heap).
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
                                const Parameters& p = {}) {
-    // M by Lagrange closed form, H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 12 add, 4 calls.
+    // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 12 add, 4 calls.
     // (Lagrange closed form would take 42 mul, 10 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
-    const double x1 = p.L1*p.L1;
-    const double x2 = std::cos(theta2);
-    const double x3 = std::cos(theta1);
-    const double x4 = p.g*x3;
-    const double x5 = p.m1*x4;
-    const double x6 = 0.5*p.L1*x5;
-    const double x7 = std::sin(theta2);
-    const double x8 = std::sin(theta1);
-    const double x9 = p.g*x8;
-    const double x10 = theta1_dot*theta1_dot;
-    const double x11 = p.L1*x10;
-    const double x12 = x9 - x11;
-    const double x13 = x12*x2 + x4*x7;
-    const double x14 = theta2_dot + theta1_dot;
-    const double x15 = x14*x14;
-    const double x16 = 0.5*p.L2*x15;
-    const double x17 = -x16 + x13;
+    const double cos_theta2 = std::cos(theta2);
+    const double cos_theta1 = std::cos(theta1);
+    const double sin_theta2 = std::sin(theta2);
+    const double sin_theta1 = std::sin(theta1);
+    const double x1 = p.g*cos_theta1;
+    const double x2 = p.m1*x1;
+    const double x3 = 0.5*p.L1*x2;
+    const double x7 = sin_theta1*p.g;
+    const double x8 = theta1_dot*theta1_dot;
+    const double x9 = p.L1*x8;
+    const double x10 = -x9 + x7;
+    const double x11 = cos_theta2*x10 + sin_theta2*x1;
+    const double x12 = theta2_dot + theta1_dot;
+    const double x13 = x12*x12;
+    const double x14 = 0.5*p.L2*x13;
+    const double x15 = -x14 + x11;
+    const double x16 = x15*p.m2;
+    const double x17 = cos_theta2*x1 - sin_theta2*x10;
     const double x18 = x17*p.m2;
-    const double x19 = -x12*x7 + x2*x4;
-    const double x20 = x19*p.m2;
-    const double x21 = x18*x7 + x2*x20;
-    const double x22 = x21*p.L1;
-    const double x23 = 0.5*p.L2*x20;
-    const double x24 = x23 + x6 + x22;
-    Matrix M;
-    M(0, 0) = x1*p.m2 + p.L2*p.L1*x2*p.m2 + x0 + 0.3333333333333333*p.m1*x1;
-    M(1, 0) = 0.5*p.L2*p.L1*x2*p.m2 + x0;
-    M(1, 1) = x0;
-    M(0, 1) = M(1, 0);
+    const double x19 = sin_theta2*x16 + cos_theta2*x18;
+    const double x20 = x19*p.L1;
+    const double x21 = 0.5*p.L2*x18;
+    const double x22 = x21 + x20 + x3;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
     Vector h;
-    h[0] = x24;
-    h[1] = x23;
+    h[0] = x22;
+    h[1] = x21;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -192,15 +198,16 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
-    // 1/2 qd' M qd, M by Lagrange closed form: 23 mul, 6 add, 1 calls.
+    // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 21 mul, 6 add, 1 calls.
     // (Lagrange closed form would take 29 mul, 6 add, 1 calls.)
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = p.L1*p.L1;
-    const double x1 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
-    const double x2 = std::cos(theta2);
-    return 0.5*theta2_dot*((2.0*x1 + p.L2*p.L1*x2*p.m2)*theta1_dot + theta2_dot*x1) + 0.16666666666666666*(3.0*p.L2*p.L1*x2*p.m2 + 3.0*x1 + p.m1*x0 + 3.0*x0*p.m2)*(theta1_dot*theta1_dot);
+    const double cos_theta2 = std::cos(theta2);
+    const double half_theta1_dot = 0.5*theta1_dot;
+    const double half_theta2_dot = 0.5*theta2_dot;
+    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
+    return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + half_theta1_dot*M(0, 0)*theta1_dot;
 }
 
 /// Potential energy V(q): gravity and springs.

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/lagrange.hpp"
 #include "emitters/cpp_emitter.hpp"
 #include "model/model.hpp"
 #include "simulation/compiled_dynamics.hpp"
@@ -251,7 +252,9 @@ TEST(Simulate, CheckTapeFallbackAgreesWithCompiled) {
     for (const std::string& path : {lecture_model(), damped_model()}) {
         SCOPED_TRACE(path);
         const Model model = load_model(path);
-        const CppInputs inputs = derive_cpp_inputs(model, {}, nullptr, "eom::simulated");
+        CodeOptions code;
+        code.namespace_name = "eom::simulated";
+        const CodePlan inputs = plan_code(model, derive_lagrange(model), code);
         std::vector<std::string> names;
         std::vector<double> defaults;
         for (const auto& p : inputs.model.parameters) {

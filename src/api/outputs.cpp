@@ -20,8 +20,10 @@ std::string cpp_header(const Result& result, const CppOptions& options) {
             if (const std::string problem = namespace_problem(options.namespace_name); !problem.empty())
                 throw Error(problem);
         const auto bake = resolve_bake_names(s.model, options.bake);
-        const Dynamics* lagrange = s.dynamics.method == "lagrange" ? &s.dynamics : nullptr;
-        return emit_cpp(derive_cpp_inputs(s.model, bake, lagrange, options.namespace_name)).text;
+        CodeOptions code;
+        code.bake = bake;
+        code.namespace_name = options.namespace_name;
+        return emit_cpp(plan_code(s.model, s.dynamics, code)).text;
     });
 }
 
@@ -32,9 +34,7 @@ std::string json(const Result& result) {
 std::string latex(const Result& result) {
     return rethrow_as_api_error([&] {
         const Result::State& s = result.state();
-        const std::vector<LinkEnergy> links =
-            latex_shows_steps(s.model, s.dynamics) ? link_energies(s.model) : std::vector<LinkEnergy>{};
-        return emit_latex(s.model, s.dynamics, links);
+        return emit_latex(s.model, s.dynamics, plan_document(s.model, s.dynamics));
     });
 }
 

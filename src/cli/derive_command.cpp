@@ -188,16 +188,17 @@ Command add_derive_command(CLI::App& app) {
         std::optional<Linearization> lin;
         if (args->linearize || !args->at.empty()) lin = linearize(model, d, parse_operating_point(model, args->at));
         if (!args->latex.empty() || !args->pdf.empty()) {
-            const std::vector<LinkEnergy> links = latex_shows_steps(model, d) ? link_energies(model)
-                                                                              : std::vector<LinkEnergy>{};
-            const std::string tex = emit_latex(model, d, links, lin ? &*lin : nullptr);
+            const std::string tex = emit_latex(model, d, plan_document(model, d), lin ? &*lin : nullptr);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});
             if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }
         std::optional<CppCode> cpp;
         if (!args->cpp.empty() || args->stats) {
             const auto bake = resolve_bake_names(model, split_names(args->bake));
-            cpp = emit_cpp(derive_cpp_inputs(model, bake, d.method == "lagrange" ? &d : nullptr, args->cpp_namespace));
+            CodeOptions code;
+            code.bake = bake;
+            code.namespace_name = args->cpp_namespace;
+            cpp = emit_cpp(plan_code(model, d, code));
             if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
         }
         const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });

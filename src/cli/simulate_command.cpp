@@ -17,6 +17,7 @@
 #include "cli/model_input.hpp"
 #include "model/model_loader.hpp"
 #include "cli/output_file.hpp"
+#include "dynamics/lagrange.hpp"
 #include "emitters/cpp_emitter.hpp"
 #include "model/expression.hpp"
 #include "simulation/compiled_dynamics.hpp"
@@ -144,7 +145,7 @@ std::string sci(double v) {
     return s.str();
 }
 
-std::unique_ptr<NumericDynamics> make_dynamics(const SimulateArgs& args, const CppInputs& inputs) {
+std::unique_ptr<NumericDynamics> make_dynamics(const SimulateArgs& args, const CodePlan& inputs) {
     if (args.evaluator == "compiled") {
         try {
             const CppCode code = emit_cpp(inputs);
@@ -263,7 +264,9 @@ int run_simulate(const SimulateArgs& args) {
     setup.plant_parameters = plant;
 
     // Dynamics: derived once, compiled (or taped), then run.
-    const CppInputs inputs = derive_cpp_inputs(model, {}, nullptr, kNamespace);
+    CodeOptions code;
+    code.namespace_name = kNamespace;
+    const CodePlan inputs = plan_code(model, derive_lagrange(model), code);
     const std::unique_ptr<NumericDynamics> dynamics = make_dynamics(args, inputs);
     setup.dynamics = dynamics.get();
     ProgressBar bar("simulating " + model.name);

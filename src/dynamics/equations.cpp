@@ -1,5 +1,6 @@
 #include "dynamics/equations.hpp"
 
+#include "dynamics/christoffel.hpp"
 #include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
 #include "simplification/inexact_numbers.hpp"
@@ -85,6 +86,7 @@ void christoffel_terms(const Model& model, Dynamics& d) {
                 for (int j = 0; j <= i; ++j, ++e) dM[k][i][j] = dM[k][j][i] = dlower[k][e];
         }
     }
+    const MassMatrixDerivative dM_at = [&](int k, int i, int j) { return dM[k][i][j]; };
     d.C.assign(n, ExVector(n, 0));
     d.centripetal.assign(n, ExVector(n, 0));
     d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
@@ -92,7 +94,7 @@ void christoffel_terms(const Model& model, Dynamics& d) {
         for (int j = 0; j < n; ++j) {
             GiNaC::ex c = 0;
             for (int k = 0; k < n; ++k) {
-                const GiNaC::ex gamma = (dM[k][i][j] + dM[j][i][k] - dM[i][j][k]) / 2;
+                const GiNaC::ex gamma = christoffel_symbol(dM_at, i, j, k);
                 c += gamma * qd[k];
                 if (k == j)
                     d.centripetal[i][j] = canon(gamma);

@@ -9,8 +9,6 @@
 #include "emitters/cpp_expression.hpp"
 #include "emitters/json.hpp"
 #include "emitters/templates.hpp"
-#include "simplification/program_derivative.hpp"
-#include "simplification/program_transforms.hpp"
 
 namespace eomgen {
 
@@ -22,7 +20,7 @@ namespace {
 // is read as q[i] instead of getting a local variable of its own name.
 const std::set<std::string> kReserved = {
     "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "llt", "dof", "Vector", "Matrix",
-    "Parameters", "Eigen", "std", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
+    "Parameters", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
     "forward_dynamics", "kinetic_energy", "potential_energy", "auto", "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
@@ -39,21 +37,8 @@ std::string one_line(const std::string& s) {
     return out;
 }
 
-// The function arguments a body may read.
-enum Arg { ArgQ = 1, ArgQd = 2, ArgQdd = 4 };
-
-// One candidate program for a function's outputs.
-struct Candidate {
-    std::string formulation;
-    Program program;  // prepared for code
-    OperationCount ops;
-};
-
-Candidate candidate(const std::string& formulation, const Program& raw, const std::string& prefix) {
-    Candidate c{formulation, prepare_for_code(raw, prefix), {}};
-    c.ops = count_operations(c.program);
-    return c;
-}
+// The function arguments a body may read (p is always an argument).
+enum Arg { ArgQ = 1, ArgQd = 2, ArgQdd = 4, ArgP = 8 };
 
 std::string ops_text(const OperationCount& c) {
     std::ostringstream s;
@@ -63,18 +48,9 @@ std::string ops_text(const OperationCount& c) {
     return s.str();
 }
 
-// Index of the cheapest candidate (first on ties).
-size_t cheapest(const std::vector<Candidate>& cs) {
-    size_t best = 0;
-    for (size_t i = 1; i < cs.size(); ++i)
-        if (total_operations(cs[i].ops) < total_operations(cs[best].ops)) best = i;
-    return best;
-}
-
 class Emitter {
 public:
-    explicit Emitter(const CppInputs& in) : in_(in), model_(in.model), n_(in.model.dof()) {
-        prefix_ = temporary_prefix(model_, "x");
+    explicit Emitter(const CodePlan& plan) : plan_(plan), model_(plan.model), n_(plan.model.dof()) {
         for (int i = 0; i < n_; ++i) {
             const Joint& j = model_.coordinate(i);
             const bool local = !kReserved.count(j.name);
@@ -86,141 +62,31 @@ public:
             names_[j.qdd] = coordinate_names_.back()[2];
         }
         for (const auto& par : model_.parameters) names_[par.symbol] = "p." + par.name;
-        const auto q = model_.q(), qd = model_.qd(), qdd = model_.qdd();
-        for (int i = 0; i < n_; ++i) {
-            zero_qd_[qd[i]] = 0;
-            zero_qdd_[qdd[i]] = 0;
-            zero_qd_qdd_[qd[i]] = 0;
-            zero_qd_qdd_[qdd[i]] = 0;
-        }
     }
 
     CppCode run() {
-        const Dynamics& d = in_.lagrange;
         std::map<std::string, std::string> v;
         v["version"] = EOMGEN_VERSION;
-        v["model_file"] = in_.model_file;
+        v["model_file"] = plan_.model_file;
         v["title"] = one_line(model_.title.empty() ? model_.name : model_.title + " (" + model_.name + ")");
         std::string coords;
         for (int i = 0; i < n_; ++i) coords += (i ? ", " : "") + model_.coordinate(i).name;
         v["coordinates"] = coords.empty() ? "none" : coords;
         std::string baked;
-        for (const auto& b : in_.baked) baked += (baked.empty() ? "" : ", ") + b;
+        for (const auto& b : plan_.baked) baked += (baked.empty() ? "" : ", ") + b;
         v["baked"] = baked.empty() ? "none" : baked;
-        v["namespace"] = in_.namespace_name;
+        v["namespace"] = plan_.namespace_name;
         v["dof"] = std::to_string(n_);
         v["parameters"] = parameters_text();
-
-        // Lagrange outputs.
-        std::vector<ex> M_lower, h;
-        for (int i = 0; i < n_; ++i)
-            for (int j = 0; j <= i; ++j) M_lower.push_back(d.M[i][j]);
-        for (int i = 0; i < n_; ++i) h.push_back(d.H[i] + d.G[i] + d.D[i]);
-        std::vector<ex> C_all;
-        for (int i = 0; i < n_; ++i)
-            for (int j = 0; j < n_; ++j) C_all.push_back(d.C[i][j]);
-        const std::string closed_form_name = "Lagrange closed form";
-        auto lagrange = [&](const std::vector<ex>& outs) {
-            return candidate(closed_form_name, eliminate_common_subexpressions(outs, "_c"), prefix_);
-        };
-        // The Lagrange results compete where they are in closed form (small models).
-        // Kept as shared graphs (large models), they are always far larger than the
-        // recursions' programs, and preparing them as candidates would cost more than
-        // everything else: they are used only where no recursion provides a function.
-        const bool closed_form = d.simplified;
-        auto candidates = [&](const std::vector<ex>& outs, bool alternative) {
-            std::vector<Candidate> cs;
-            if (closed_form || !alternative) cs.push_back(lagrange(outs));
-            return cs;
-        };
-
-        // mass_matrix
-        std::vector<Candidate> M_c = candidates(M_lower, in_.composite_rigid_body_mass_matrix.has_value());
-        if (in_.composite_rigid_body_mass_matrix)
-            M_c.push_back(candidate("composite-rigid-body recursion", *in_.composite_rigid_body_mass_matrix, prefix_));
-        const size_t M_best = cheapest(M_c);
-        v["mass_matrix"] = matrix_body("mass_matrix", "M", M_c, M_best, true, ArgQ);
-
-        // bias
-        std::vector<Candidate> H_c = candidates(d.H, in_.newton_euler_tau_without_gravity.has_value());
-        if (in_.newton_euler_tau_without_gravity)
-            H_c.push_back(candidate("Newton-Euler recursion at qdd = 0",
-                                    specialise(*in_.newton_euler_tau_without_gravity, zero_qdd_), prefix_));
-        v["bias"] = vector_body("bias", "H", H_c, ArgQ | ArgQd);
-
-        // gravity
-        std::vector<Candidate> G_c = candidates(d.G, in_.newton_euler_tau.has_value());
-        if (in_.newton_euler_tau)
-            G_c.push_back(candidate("Newton-Euler recursion at qd = qdd = 0",
-                                    specialise(*in_.newton_euler_tau, zero_qd_qdd_), prefix_));
-        v["gravity"] = vector_body("gravity", "G", G_c, ArgQ);
-
-        // coriolis: the Christoffel symbols of the closed-form M, or of the
-        // composite-rigid-body M differentiated as a program (forward mode).
-        std::vector<Candidate> C_c = candidates(C_all, in_.composite_rigid_body_mass_matrix.has_value());
-        if (in_.composite_rigid_body_mass_matrix) {
-            const auto q = model_.q(), qd = model_.qd();
-            const Program dM = differentiate_program(*in_.composite_rigid_body_mass_matrix, q, "_dm");
-            const size_t lower = static_cast<size_t>(n_ * (n_ + 1) / 2);
-            auto dM_at = [&](int k, int i, int j) {  // ∂M_ij/∂q_k
-                if (i < j) std::swap(i, j);
-                return dM.outputs[static_cast<size_t>(k) * lower + static_cast<size_t>(i * (i + 1) / 2 + j)];
-            };
-            Program Cp;
-            Cp.temps = dM.temps;
-            Cp.definitions = dM.definitions;
-            for (int i = 0; i < n_; ++i)
-                for (int j = 0; j < n_; ++j) {
-                    ex c = 0;
-                    for (int k = 0; k < n_; ++k) c += (dM_at(k, i, j) + dM_at(j, i, k) - dM_at(i, j, k)) / 2 * qd[k];
-                    Cp.outputs.push_back(c);
-                }
-            C_c.push_back(candidate("Christoffel symbols of the composite-rigid-body M", Cp, prefix_));
-        }
-        v["coriolis"] = matrix_body("coriolis", "C", C_c, cheapest(C_c), false, ArgQ | ArgQd);
-
-        // inverse_dynamics
-        std::vector<Candidate> tau_c = candidates(d.tau, in_.newton_euler_tau.has_value());
-        if (in_.newton_euler_tau) tau_c.push_back(candidate("recursive Newton-Euler", *in_.newton_euler_tau, prefix_));
-        v["inverse_dynamics"] = vector_body("inverse_dynamics", "tau", tau_c, ArgQ | ArgQd | ArgQdd);
-
-        // forward_dynamics: M and h = H + G + D, then a Cholesky solve.
-        std::vector<ex> Mh = M_lower;
-        Mh.insert(Mh.end(), h.begin(), h.end());
-        const bool h_alternative = in_.newton_euler_tau.has_value();
-        std::vector<Candidate> F_c = candidates(Mh, h_alternative && in_.composite_rigid_body_mass_matrix.has_value());
-        {
-            // The cheapest M with the cheapest h, when either is not Lagrange's.
-            std::vector<Candidate> h_c = candidates(h, h_alternative);
-            if (in_.newton_euler_tau)
-                h_c.push_back(candidate("Newton-Euler recursion at qdd = 0", specialise(*in_.newton_euler_tau, zero_qdd_),
-                                        prefix_));
-            const size_t h_best = cheapest(h_c);
-            auto is_lagrange = [&](const Candidate& c) { return c.formulation == closed_form_name; };
-            if (!is_lagrange(M_c[M_best]) || !is_lagrange(h_c[h_best]))
-                F_c.push_back(candidate("M by " + M_c[M_best].formulation + ", H + G + D by " + h_c[h_best].formulation,
-                                        concatenate({M_c[M_best].program, h_c[h_best].program}, "_f"), prefix_));
-        }
-        v["forward_dynamics"] = forward_body(F_c);
-
-        // kinetic_energy: Lagrange's T, or 1/2 qd' M qd over the cheapest M.
-        std::vector<Candidate> T_c = candidates({d.T}, true);
-        {
-            Program Tp = M_c[M_best].program;
-            const auto qd = model_.qd();
-            ex T = 0;
-            size_t k = 0;
-            for (int i = 0; i < n_; ++i) {
-                ex row = 0;
-                for (int j = 0; j < i; ++j) row += Tp.outputs[k++] * qd[j];
-                row += Tp.outputs[k++] * qd[i] / 2;
-                T += qd[i] * row;
-            }
-            Tp.outputs = {T};
-            T_c.push_back(candidate("1/2 qd' M qd, M by " + M_c[M_best].formulation, Tp, prefix_));
-        }
-        v["kinetic_energy"] = scalar_body("kinetic_energy", T_c, ArgQ | ArgQd);
-        v["potential_energy"] = scalar_body("potential_energy", {lagrange({d.V})}, ArgQ);
+        v["detail"] = detail_text();
+        v["mass_matrix"] = matrix_body(plan_.mass_matrix, "M", true, ArgQ);
+        v["bias"] = vector_body(plan_.bias, "H", ArgQ | ArgQd);
+        v["gravity"] = vector_body(plan_.gravity, "G", ArgQ);
+        v["coriolis"] = matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd);
+        v["inverse_dynamics"] = vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd);
+        v["forward_dynamics"] = forward_body(plan_.forward_dynamics);
+        v["kinetic_energy"] = scalar_body(plan_.kinetic_energy, ArgQ | ArgQd);
+        v["potential_energy"] = scalar_body(plan_.potential_energy, ArgQ);
 
         CppCode code;
         code.text = fill_template(cpp_header_template(), v);
@@ -241,16 +107,25 @@ private:
         return s;
     }
 
-    // The comment on the derivation used, the local copies of the coordinates it
-    // reads, (void) for unread arguments, and the temporaries.
-    std::string prologue(const std::string& function, const std::vector<Candidate>& cs, size_t best, int args,
-                         const Program& p) {
+    // The comment on the derivation used and the statements of its program.
+    std::string prologue(const FunctionPlan& f, int args, int passed = ArgQ | ArgP) {
         std::ostringstream s;
-        const Candidate& c = cs[best];
-        s << "    // " << c.formulation << ": " << ops_text(c.ops) << ".\n";
-        for (size_t i = 0; i < cs.size(); ++i)
-            if (i != best) s << "    // (" << cs[i].formulation << " would take " << ops_text(cs[i].ops) << ".)\n";
-        stats_.push_back({function, c.formulation, c.ops, static_cast<long>(p.temps.size())});
+        const Candidate& c = f.best();
+        s << "    // " << c.formulation << ": " << ops_text(c.operations) << ".\n";
+        for (size_t i = 0; i < f.candidates.size(); ++i)
+            if (i != f.chosen)
+                s << "    // (" << f.candidates[i].formulation << " would take " << ops_text(f.candidates[i].operations)
+                  << ".)\n";
+        long temporaries = static_cast<long>(c.program.temps.size());
+        if (c.calls_mass_matrix) temporaries += static_cast<long>(plan_.shared_mass_matrix->body.temps.size());
+        stats_.push_back({f.function, c.formulation, c.operations, temporaries});
+        return s.str() + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
+    }
+
+    // The local copies of the coordinates `p` reads, (void) for the arguments in
+    // `args` that neither it nor a call (`passed`) reads, and the temporaries.
+    std::string statements(const Program& p, int args, int passed) {
+        std::ostringstream s;
 
         std::set<ex, GiNaC::ex_is_less> used;
         std::function<void(const ex&)> collect = [&](const ex& e) {
@@ -262,7 +137,7 @@ private:
         };
         for (const auto& e : p.definitions) collect(e);
         for (const auto& e : p.outputs) collect(e);
-        bool q_used = false, qd_used = false, qdd_used = false, p_used = false;
+        bool q_used = passed & ArgQ, qd_used = passed & ArgQd, qdd_used = passed & ArgQdd, p_used = passed & ArgP;
         const auto q = model_.q(), qd = model_.qd(), qdd = model_.qdd();
         std::string locals;
         for (int i = 0; i < n_; ++i) {
@@ -306,6 +181,38 @@ private:
 
     std::string expr(const ex& e) const { return cpp_expression(e, names_with_temps_); }
 
+    // detail::mass_matrix(q, p, arguments...), the shared M (code_plan.hpp).
+    std::string mass_matrix_call() const {
+        std::string s = "detail::mass_matrix(q, p";
+        for (const auto& a : plan_.shared_mass_matrix->arguments) s += ", " + expr(a);
+        return s + ")";
+    }
+
+    // The namespace detail with the shared M, or nothing.
+    std::string detail_text() {
+        if (!plan_.emits_shared_mass_matrix()) return "";
+        const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
+        std::string s = "namespace detail {\n\n";
+        s += "/// M(q) by the " + shared.formulation +
+             ", run by mass_matrix, forward_dynamics and\n"
+             "/// kinetic_energy; the sines and cosines it reads are computed by its callers.\n";
+        std::string signature = "inline Matrix mass_matrix(const Vector& q, const Parameters& p";
+        for (const auto& a : shared.arguments) {
+            const std::string arg = ", double " + a.get_name();
+            // Lines of at most 120 columns, continued under the opening parenthesis.
+            const size_t line_start = signature.rfind('\n') == std::string::npos ? 0 : signature.rfind('\n') + 1;
+            if (signature.size() - line_start + arg.size() > 116) signature += ",\n" + std::string(26, ' ') + arg.substr(2);
+            else signature += arg;
+        }
+        s += signature + ") {\n";
+        s += "    // " + shared.formulation + ": " + ops_text(count_operations(shared.body)) + ".\n";
+        for (const auto& a : shared.arguments) names_[a] = a.get_name();
+        s += statements(shared.body, ArgQ, 0);
+        s += fill_matrix("M", shared.body.outputs, 0, true);
+        s += "    return M;\n}\n\n}  // namespace detail\n\n";
+        return s;
+    }
+
     static bool any_zero(const std::vector<ex>& es) {
         for (const auto& e : es)
             if (e.is_zero()) return true;
@@ -313,11 +220,10 @@ private:
     }
 
     // A matrix: `symmetric` means the outputs are the lower triangle, mirrored.
-    std::string matrix_body(const std::string& function, const std::string& var, const std::vector<Candidate>& cs,
-                            size_t best, bool symmetric, int args) {
-        const Program& p = cs[best].program;
-        std::string s = prologue(function, cs, best, args, p);
-        s += fill_matrix(var, p.outputs, 0, symmetric);
+    std::string matrix_body(const FunctionPlan& f, const std::string& var, bool symmetric, int args) {
+        std::string s = prologue(f, args);
+        if (f.best().calls_mass_matrix) return s + "    return " + mass_matrix_call() + ";\n";
+        s += fill_matrix(var, f.best().program.outputs, 0, symmetric);
         s += "    return " + var + ";\n";
         return s;
     }
@@ -350,48 +256,54 @@ private:
         return s;
     }
 
-    std::string vector_body(const std::string& function, const std::string& var, const std::vector<Candidate>& cs,
-                            int args) {
-        const size_t best = cheapest(cs);
-        const Program& p = cs[best].program;
-        std::string s = prologue(function, cs, best, args, p);
-        s += fill_vector(var, p.outputs, 0);
+    std::string vector_body(const FunctionPlan& f, const std::string& var, int args) {
+        std::string s = prologue(f, args);
+        s += fill_vector(var, f.best().program.outputs, 0);
         s += "    return " + var + ";\n";
         return s;
     }
 
-    std::string forward_body(const std::vector<Candidate>& cs) {
-        const size_t best = cheapest(cs);
-        const Program& p = cs[best].program;
-        std::string s = prologue("forward_dynamics", cs, best, ArgQ | ArgQd, p);
-        s += fill_matrix("M", p.outputs, 0, true);
-        s += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2);
+    std::string forward_body(const FunctionPlan& f) {
+        const Program& p = f.best().program;
+        std::string s = prologue(f, ArgQ | ArgQd);
+        if (f.best().calls_mass_matrix) {
+            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
+            s += fill_vector("h", p.outputs, 0);
+        } else {
+            s += fill_matrix("M", p.outputs, 0, true);
+            s += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2);
+        }
         s += "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n";
         s += "    const Eigen::LLT<Matrix> llt(M);\n";
         s += "    return llt.solve(tau - h);\n";
         return s;
     }
 
-    std::string scalar_body(const std::string& function, const std::vector<Candidate>& cs, int args) {
-        const size_t best = cheapest(cs);
-        const Program& p = cs[best].program;
-        std::string s = prologue(function, cs, best, args, p);
-        s += "    return " + expr(p.outputs[0]) + ";\n";
+    std::string scalar_body(const FunctionPlan& f, int args) {
+        std::string s = prologue(f, args, ArgQ | ArgQd | ArgP);
+        if (f.best().calls_mass_matrix) {  // kinetic_energy: 1/2 qd' M qd over M's entries
+            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
+            const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
+            for (int i = 0, k = 0; i < n_; ++i)
+                for (int j = 0; j <= i; ++j, ++k)
+                    if (!shared.entries[static_cast<size_t>(k)].is_zero())
+                        names_with_temps_[shared.entries[static_cast<size_t>(k)]] =
+                            "M(" + std::to_string(i) + ", " + std::to_string(j) + ")";
+        }
+        s += "    return " + expr(f.best().program.outputs[0]) + ";\n";
         return s;
     }
 
-    const CppInputs& in_;
+    const CodePlan& plan_;
     const Model& model_;
     const int n_;
-    std::string prefix_;
     std::vector<std::array<std::string, 3>> coordinate_names_;
     SymbolNames names_, names_with_temps_;
-    GiNaC::exmap zero_qd_, zero_qdd_, zero_qd_qdd_;
     std::vector<CppFunctionStats> stats_;
 };
 
 }  // namespace
 
-CppCode emit_cpp(const CppInputs& inputs) { return Emitter(inputs).run(); }
+CppCode emit_cpp(const CodePlan& plan) { return Emitter(plan).run(); }
 
 }  // namespace eomgen

@@ -7,7 +7,6 @@
 
 #include "dynamics/lagrange.hpp"
 #include "emitters/latex_notation.hpp"
-#include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
 #include "emitters/notation.hpp"
 #include "emitters/templates.hpp"
@@ -25,7 +24,6 @@ namespace {
 // The text width (17.4 cm at 10 pt) in italic-letter units, with a safety margin:
 // LatexNotation's widths are estimates.
 constexpr double kLineWidth = 70;
-constexpr int kMaxStepsDof = 3;
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
     for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
@@ -318,7 +316,7 @@ void lagrange_section(Writer& w, bool steps) {
 
 // Lecture 2's derivation: the force and moment balance of each link, then the
 // elimination of the interaction forces from the tip inward (Newton–Euler).
-void newton_euler_section(Writer& w, bool steps) {
+void newton_euler_section(Writer& w, const std::vector<LinkMotion>& motion) {
     const Model& m = w.model_;
     const Dynamics& d = w.d_;
     auto& out = w.out;
@@ -335,35 +333,24 @@ void newton_euler_section(Writer& w, bool steps) {
            "Solving from the tip inward eliminates the interaction forces: each $f_{p,i}$ and $n_{p,i}$ follows "
            "from the children's, and the joint torque is the projection on the joint axis $z_i$, "
            "$\\tau_i = z_i^{\\mathsf T} n_{p,i}$ (revolute) or $\\tau_i = z_i^{\\mathsf T} f_{p,i}$ (prismatic).\n\n";
-    if (!steps || d.reactions.size() != m.links.size()) {
+    if (motion.size() != m.links.size() || d.reactions.size() != m.links.size()) {
         out << "\\emph{The per-link quantities are left out for a model of this size; the results follow.}\n\n";
         return;
     }
-    const Kinematics kin = forward_kinematics(m);
-    const auto qd = m.qd();
     auto canonical3 = [](const Vec3& v) { return ExVector{trig_canonical(v[0]), trig_canonical(v[1]), trig_canonical(v[2])}; };
+    auto vector3 = [](const Vec3& v) { return ExVector{v[0], v[1], v[2]}; };
     const char* axis[3] = {"x", "y", "z"};
     for (size_t i = 0; i < m.links.size(); ++i) {
-        const LinkKinematics& lk = kin.links[i];
-        Vec3 omega{0, 0, 0}, v{0, 0, 0};
-        for (int j = 0; j < m.dof(); ++j) {
-            omega = add(omega, scale(qd[j], lk.Jw[j]));
-            v = add(v, scale(qd[j], lk.Jv[j]));
-        }
-        Vec3 omega_dot, a;
-        for (int c = 0; c < 3; ++c) {
-            omega_dot[c] = time_derivative(m, omega[c]);
-            a[c] = time_derivative(m, v[c]);
-        }
+        const LinkMotion& lm = motion[i];
         const std::string k = std::to_string(i + 1);
         const std::string parent = m.links[i].parent < 0 ? "0" : std::to_string(m.links[i].parent + 1);
         out << "\\subsection*{Link " << k << ": " << tt(m.links[i].name) << "}\n";
         auto named = [&](const std::string& base) {
             return [base, &axis](int c) { return "(" + base + ")_{" + axis[c] + "}"; };
         };
-        w.vector("\\omega_{" + k + "}", canonical3(omega), named("\\omega_{" + k + "}"));
-        w.vector("\\dot\\omega_{" + k + "}", canonical3(omega_dot), named("\\dot\\omega_{" + k + "}"));
-        w.vector("\\dot v_{c_{" + k + "}}", canonical3(a), named("\\dot v_{c_{" + k + "}}"));
+        w.vector("\\omega_{" + k + "}", vector3(lm.omega), named("\\omega_{" + k + "}"));
+        w.vector("\\dot\\omega_{" + k + "}", vector3(lm.omega_dot), named("\\dot\\omega_{" + k + "}"));
+        w.vector("\\dot v_{c_{" + k + "}}", vector3(lm.acceleration), named("\\dot v_{c_{" + k + "}}"));
         const std::string f = "f_{" + parent + "," + k + "}", nn = "n_{" + parent + "," + k + "}";
         w.vector(f, canonical3(d.reactions[i].force), named(f));
         w.vector(nn, canonical3(d.reactions[i].moment), named(nn));
@@ -518,19 +505,14 @@ void linearize_section(Writer& w, const Linearization& lin) {
 
 }  // namespace
 
-bool latex_shows_steps(const Model& model, const Dynamics& d) {
-    return d.simplified && model.dof() <= kMaxStepsDof && static_cast<int>(d.steps.size()) == model.dof();
-}
-
-std::string emit_latex(const Model& model, const Dynamics& d, const std::vector<LinkEnergy>& links,
-                       const Linearization* lin) {
+std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
     Writer w(model, d);
-    const bool steps = latex_shows_steps(model, d) && links.size() == model.links.size();
+    const bool steps = plan.energies.size() == model.links.size();
     model_section(w);
     if (d.method == "newton-euler") {
-        newton_euler_section(w, d.simplified && model.dof() <= kMaxStepsDof);
+        newton_euler_section(w, plan.motion);
     } else {
-        if (steps) links_section(w, links);
+        if (steps) links_section(w, plan.energies);
         lagrange_section(w, steps);
     }
     results_section(w);

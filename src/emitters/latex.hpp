@@ -7,9 +7,10 @@
 //   5. lecture 2's form: generalized inertia matrix, centripetal and Coriolis
 //      matrices, gravity vector;
 //   6. with --linearize, the small oscillations.
-// Sections 2–3 need the per-link energies and Dynamics::steps; they are shown for
-// simplified models of at most 3 coordinates (latex_shows_steps), otherwise the
-// document says that the intermediate steps are left out. Long sums are broken
+// Sections 2–3 print the per-link quantities of the document plan
+// (planning/document_plan.hpp) and Dynamics::steps; they are shown for simplified
+// models of at most 3 coordinates, otherwise the document says that the
+// intermediate steps are left out. Long sums are broken
 // into aligned rows (LatexNotation::rows) so that nothing overflows the line.
 // The frame (preamble) is templates/latex_document.tex, embedded at build time
 // (emitters/templates.hpp).
@@ -19,18 +20,15 @@
 #include <vector>
 
 #include "dynamics/equations.hpp"
-#include "dynamics/link_energy.hpp"
 #include "dynamics/linearize.hpp"
 #include "model/model.hpp"
+#include "planning/document_plan.hpp"
 
 namespace eomgen {
 
-/// Whether the document shows the intermediate steps for this result.
-bool latex_shows_steps(const Model& model, const Dynamics& d);
-
-/// The complete LaTeX document. `links` (from link_energies) is used when the steps
-/// are shown; `lin` adds the small-oscillation section when not null.
-std::string emit_latex(const Model& model, const Dynamics& d, const std::vector<LinkEnergy>& links,
+/// The complete LaTeX document of `d`, derived from `model`; `plan` is
+/// plan_document(model, d). `lin` adds the small-oscillation section when not null.
+std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan,
                        const Linearization* lin = nullptr);
 
 }  // namespace eomgen
