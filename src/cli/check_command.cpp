@@ -19,7 +19,6 @@
 #include <iostream>
 #include <random>
 #include <memory>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -30,6 +29,7 @@
 #include "dynamics/lagrange.hpp"
 #include "emitters/notation.hpp"
 #include "model/expression.hpp"
+#include "model/trig_abbreviations.hpp"
 #include "simplification/evaluator.hpp"
 #include "simplification/trig_canonical.hpp"
 
@@ -46,31 +46,6 @@ struct CheckArgs {
 SourceLocation where(const std::string& file, const YAML::Node& node) {
     const YAML::Mark m = node.Mark();
     return SourceLocation{file, m.line + 1, m.column + 1};
-}
-
-// The lecture abbreviations S<digits>/C<digits> that `text` uses, added to `table`.
-void add_abbreviations(const Model& model, const std::string& text, GiNaC::symtab& table) {
-    std::map<char, GiNaC::ex> by_digit;
-    for (int i = 0; i < model.dof(); ++i) {
-        const std::string& name = model.coordinate(i).name;
-        size_t k = name.size();
-        while (k > 0 && std::isdigit(static_cast<unsigned char>(name[k - 1]))) --k;
-        if (k > 0 && name.size() - k == 1) by_digit[name.back()] = model.coordinate(i).q;
-    }
-    static const std::regex abbreviation(R"(\b([SC])([0-9]+)\b)");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), abbreviation); it != std::sregex_iterator(); ++it) {
-        const std::string name = it->str(0);
-        if (table.count(name)) continue;  // a parameter or coordinate of that name
-        GiNaC::ex arg = 0;
-        bool ok = true;
-        std::set<char> seen;
-        for (char d : it->str(2)) {
-            ok = ok && by_digit.count(d) && seen.insert(d).second;
-            if (ok) arg += by_digit[d];
-        }
-        if (!ok) continue;  // left to parse_expression's "unknown name"
-        table[name] = it->str(1) == "S" ? GiNaC::sin(arg) : GiNaC::cos(arg);
-    }
 }
 
 struct Entry {
@@ -92,7 +67,7 @@ public:
             throw ModelError(SourceLocation{file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
         }
         if (!root.IsMap()) throw ModelError(where(file_, root), "expected a mapping with keys M, C, H, G, D, tau, T, V");
-        add_abbreviations(model_, text, table_);
+        add_trig_abbreviations(model_, text, table_);
         const int n = model_.dof();
         std::vector<Entry> out;
         for (const auto& kv : root) {
