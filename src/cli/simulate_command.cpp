@@ -18,13 +18,13 @@
 #include "model/model_loader.hpp"
 #include "cli/output_file.hpp"
 #include "emitters/cpp_emitter.hpp"
-#include "model/expression.hpp"
 #include "simulation/compiled_dynamics.hpp"
 #include "simulation/plot.hpp"
 #include "simulation/progress_bar.hpp"
 #include "simulation/run_table.hpp"
 #include "simulation/simulation.hpp"
 #include "simulation/tape_dynamics.hpp"
+#include "simulation/value_parser.hpp"
 
 namespace eomgen {
 
@@ -53,78 +53,6 @@ struct SimulateArgs {
 };
 
 const char* kNamespace = "eom::simulated";
-
-std::string trim(std::string s) {
-    s.erase(0, s.find_first_not_of(" \t"));
-    s.erase(s.find_last_not_of(" \t") + 1);
-    return s;
-}
-
-std::vector<std::string> split(const std::string& text, char sep) {
-    std::vector<std::string> out;
-    std::string item;
-    std::istringstream in(text);
-    while (std::getline(in, item, sep)) out.push_back(trim(item));
-    if (!text.empty() && text.back() == sep) out.push_back("");
-    return out;
-}
-
-// Values of option expressions: numbers, pi, the functions of the model file's values
-// (docs/model-file.md) and the model's parameters (at their values for this run).
-class ValueParser {
-public:
-    ValueParser(const Model& model, const std::vector<double>& values) {
-        for (size_t i = 0; i < model.parameters.size(); ++i) {
-            const auto& p = model.parameters[i];
-            table_[p.name] = p.symbol;
-            values_[p.symbol] = values[i];
-        }
-    }
-    double value(const std::string& option, const std::string& text) const {
-        if (text.empty()) throw std::invalid_argument(option + ": empty value");
-        try {
-            const SourceLocation where{option, 0, 0};
-            return numeric_value(parse_expression(text, table_, where).subs(values_), where, "value");
-        } catch (const ModelError& e) {
-            throw std::invalid_argument(option + ": '" + text + "': " + e.message());
-        }
-    }
-    std::vector<double> list(const std::string& option, const std::string& text) const {
-        std::vector<double> out;
-        for (const auto& item : split(text, ',')) out.push_back(value(option, item));
-        return out;
-    }
-    // One value per coordinate.
-    std::vector<double> joints(const std::string& option, const std::string& text, const Model& m) const {
-        std::vector<double> v = list(option, text);
-        if (static_cast<int>(v.size()) != m.dof()) {
-            std::string names;
-            for (int i = 0; i < m.dof(); ++i) names += (i ? ", " : "") + m.coordinate(i).name;
-            throw std::invalid_argument(option + ": expected " + std::to_string(m.dof()) + " comma-separated values (" +
-                                        names + "), got " + std::to_string(v.size()));
-        }
-        return v;
-    }
-
-private:
-    GiNaC::symtab table_;
-    GiNaC::exmap values_;
-};
-
-// NAME=VALUE,... with NAME a parameter of the model: (index, value text) pairs.
-std::vector<std::pair<size_t, std::string>> name_values(const std::string& option, const std::string& text,
-                                                        const Model& model, const char* value_name = "VALUE") {
-    std::vector<std::pair<size_t, std::string>> out;
-    for (const auto& item : split(text, ',')) {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos) throw std::invalid_argument(option + ": expected NAME=" + value_name + ", got '" + item + "'");
-        const std::string name = trim(item.substr(0, eq));
-        const Parameter* p = model.find_parameter(name);
-        if (!p) throw std::invalid_argument(option + ": '" + name + "' is not a parameter of " + model.name);
-        out.emplace_back(static_cast<size_t>(p - model.parameters.data()), trim(item.substr(eq + 1)));
-    }
-    return out;
-}
 
 std::string fixed(double v, int precision = 3) {
     std::ostringstream s;
@@ -176,25 +104,9 @@ int run_simulate(const SimulateArgs& args) {
     if (n == 0) throw std::invalid_argument(model.name + " has no moving joints to simulate");
 
     // Parameter values: defaults, --set, then the plant's --mismatch factors.
-    std::vector<double> values(model.parameters.size(), std::nan(""));
-    for (size_t i = 0; i < model.parameters.size(); ++i)
-        if (model.parameters[i].value) values[i] = *model.parameters[i].value;
-    {
-        const ValueParser defaults(model, values);
-        for (const auto& [i, text] : name_values("--set", args.set, model)) values[i] = defaults.value("--set", text);
-    }
-    for (size_t i = 0; i < values.size(); ++i)
-        if (std::isnan(values[i]))
-            throw std::invalid_argument("parameter '" + model.parameters[i].name +
-                                        "' has no default value: give it with --set " + model.parameters[i].name +
-                                        "=VALUE");
+    const std::vector<double> values = run_parameter_values(model, args.set);
+    const std::vector<double> plant = plant_parameter_values(model, values, args.mismatch);
     const ValueParser parse(model, values);
-    std::vector<double> plant = values;
-    for (const auto& [i, text] : name_values("--mismatch", args.mismatch, model, "FACTOR")) {
-        const double f = parse.value("--mismatch", text);
-        if (!std::isfinite(f)) throw std::invalid_argument("--mismatch: factors must be finite");
-        plant[i] *= f;
-    }
 
     // The plan.
     SimulationSetup setup;
@@ -216,7 +128,7 @@ int run_simulate(const SimulateArgs& args) {
         if (args.to.empty()) throw std::invalid_argument("--to is required (the goal, one value per joint), or --free");
         std::vector<std::vector<double>> points = {from};
         if (!args.via.empty())
-            for (const auto& p : split(args.via, ';')) points.push_back(parse.joints("--via", p, model));
+            for (auto& p : parse.points("--via", args.via, model)) points.push_back(std::move(p));
         points.push_back(parse.joints("--to", args.to, model));
         std::vector<double> times = {0.0};
         const size_t vias = points.size() - 2;
