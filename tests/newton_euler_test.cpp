@@ -125,7 +125,10 @@ TEST(NewtonEuler, exam_agrees_symbolically_with_lagrange_up_to_3_dof) {
         SCOPED_TRACE(path);
         const Dynamics L = eomgen::derive_lagrange(m);
         const Dynamics N = eomgen::derive_newton_euler(m);
-        EXPECT_EQ(N.method, "newton-euler");
+        EXPECT_EQ(L.method, eomgen::Method::Lagrange);
+        EXPECT_EQ(N.method, eomgen::Method::NewtonEuler);
+        EXPECT_EQ(eomgen::method_name(L.method), "lagrange");  // the JSON's "method"
+        EXPECT_EQ(eomgen::method_name(N.method), "newton-euler");
         EXPECT_TRUE(N.simplified);
         const int n = m.dof();
         for (int i = 0; i < n; ++i) {

@@ -20,7 +20,7 @@ std::string cpp_header(const Result& result, const CppOptions& options) {
             if (const std::string problem = namespace_problem(options.namespace_name); !problem.empty())
                 throw Error(problem);
         const auto bake = resolve_bake_names(s.model, options.bake);
-        const Dynamics* lagrange = s.dynamics.method == "lagrange" ? &s.dynamics : nullptr;
+        const Dynamics* lagrange = s.dynamics.method == eomgen::Method::Lagrange ? &s.dynamics : nullptr;
         return emit_cpp(derive_cpp_inputs(s.model, bake, lagrange, options.namespace_name)).text;
     });
 }

@@ -28,7 +28,7 @@ Result::Result(std::shared_ptr<const State> state) : state_(std::move(state)) {}
 const std::string& Result::model_name() const { return state_->model.name; }
 const std::string& Result::title() const { return state_->model.title; }
 int Result::dof() const { return state_->model.dof(); }
-const std::string& Result::method() const { return state_->dynamics.method; }
+const std::string& Result::method() const { return method_name(state_->dynamics.method); }
 
 std::vector<std::string> Result::coordinates() const {
     std::vector<std::string> names;

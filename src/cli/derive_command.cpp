@@ -72,7 +72,7 @@ std::vector<std::string> split_names(const std::string& list) {
 
 std::string stats_text(const Model& model, const Dynamics& d, double load_seconds) {
     std::ostringstream s;
-    s << "stats for " << model.name << " (" << model.dof() << " dof, " << d.method
+    s << "stats for " << model.name << " (" << model.dof() << " dof, " << method_name(d.method)
       << (d.simplified ? ", simplified" : ", shared subexpressions") << ")\n";
     s << "  time: model " << load_seconds * 1e3 << " ms";
     for (const auto& [phase, t] : d.timings) s << "; " << phase << " " << t * 1e3 << " ms";
@@ -197,7 +197,7 @@ Command add_derive_command(CLI::App& app) {
         std::optional<CppCode> cpp;
         if (!args->cpp.empty() || args->stats) {
             const auto bake = resolve_bake_names(model, split_names(args->bake));
-            cpp = emit_cpp(derive_cpp_inputs(model, bake, d.method == "lagrange" ? &d : nullptr, args->cpp_namespace));
+            cpp = emit_cpp(derive_cpp_inputs(model, bake, d.method == Method::Lagrange ? &d : nullptr, args->cpp_namespace));
             if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
         }
         const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });

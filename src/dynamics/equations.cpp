@@ -8,6 +8,15 @@
 
 namespace eomgen {
 
+const std::string& method_name(Method method) {
+    static const std::string lagrange = "lagrange", newton_euler = "newton-euler";
+    switch (method) {
+        case Method::Lagrange: break;
+        case Method::NewtonEuler: return newton_euler;
+    }
+    return lagrange;
+}
+
 void remove_rounding_noise(Dynamics& d) {
     std::vector<GiNaC::ex*> fields;
     auto matrix = [&](ExMatrix& m) {

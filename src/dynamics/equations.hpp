@@ -23,8 +23,15 @@ struct LagrangeSteps {
     GiNaC::ex tau;         // their difference
 };
 
+/// The derivation a Dynamics comes from.
+enum class Method { Lagrange, NewtonEuler };
+
+/// The method's name in the outputs (the JSON's "method", --stats, --method both):
+/// "lagrange" or "newton-euler".
+const std::string& method_name(Method method);
+
 struct Dynamics {
-    std::string method;  // "lagrange" or "newton-euler"
+    Method method = Method::Lagrange;
     ExMatrix M;          // n x n, symmetric
     ExVector H;          // centrifugal and Coriolis terms
     ExVector G;          // ∂V/∂q: gravity and springs

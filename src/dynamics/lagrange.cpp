@@ -55,7 +55,7 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
     Dynamics d;
-    d.method = "lagrange";
+    d.method = Method::Lagrange;
     d.simplified = simplify;
 
     auto t0 = Clock::now();

@@ -99,7 +99,7 @@ Agreement compare_methods(const Model& model, const Dynamics& a, const Dynamics&
 
 std::string describe(const Agreement& g, const Dynamics& a, const Dynamics& b) {
     std::ostringstream s;
-    s << "agreement of " << a.method << " and " << b.method << " (M, H, G, tau):\n";
+    s << "agreement of " << method_name(a.method) << " and " << method_name(b.method) << " (M, H, G, tau):\n";
     if (g.symbolic_checked) {
         if (g.symbolic_mismatches.empty()) {
             s << "  symbolic: every difference simplifies to 0\n";

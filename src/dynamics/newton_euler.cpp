@@ -346,7 +346,7 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
     Dynamics d;
-    d.method = "newton-euler";
+    d.method = Method::NewtonEuler;
     d.simplified = options.simplify == SimplifyMode::Always ||
                    (options.simplify == SimplifyMode::Auto && small_enough_to_simplify(model));
     auto canon = [&](const ex& e) { return d.simplified ? trig_canonical(e) : e; };

@@ -34,7 +34,7 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     nlohmann::ordered_json j;
     j["name"] = model.name;
     if (!model.title.empty()) j["title"] = model.title;
-    j["method"] = d.method;
+    j["method"] = method_name(d.method);
     std::vector<std::string> coords;
     for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
     j["coordinates"] = coords;

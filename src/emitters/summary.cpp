@@ -68,7 +68,7 @@ std::string emit_summary(const Model& model, const Dynamics& d) {
     if (!model.title.empty()) out << ": " << model.title;
     out << "\n" << n << " coordinate" << (n == 1 ? "" : "s") << ":";
     for (int i = 0; i < n; ++i) out << " " << model.coordinate(i).name;
-    out << "\nmethod: " << (d.method == "lagrange" ? "Lagrange-Euler" : "Newton-Euler")
+    out << "\nmethod: " << (d.method == Method::Lagrange ? "Lagrange-Euler" : "Newton-Euler")
         << "\ntau = M(q)*qddot + H(q, qdot) + G(q)";
     bool damped = false;
     for (const auto& e : d.D) damped = damped || !e.is_zero();
