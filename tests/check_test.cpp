@@ -100,12 +100,12 @@ TEST(Check, TheSlidesCentripetalClaimWouldFail) {
 TEST(Check, exam_Lecture2CentripetalDiagonalVanishes) {
     const Model model = load_model(test::model_path("two_link_general.yaml"));
     const Dynamics d = derive_lagrange(model);
-    EXPECT_TRUE(trig_is_zero(d.centripetal[0][0]));
-    EXPECT_TRUE(trig_is_zero(d.centripetal[1][1]));
-    EXPECT_TRUE(trig_is_zero(d.centripetal[0][1] + d.centripetal[1][0]));
-    EXPECT_FALSE(trig_is_zero(d.centripetal[0][1]));
-    EXPECT_TRUE(trig_is_zero(d.coriolis[1][0]));
-    EXPECT_TRUE(trig_is_zero(d.coriolis[0][0] - 2 * d.centripetal[0][1]));
+    EXPECT_TRUE(trig_is_zero(d.centripetal_coefficients[0][0]));
+    EXPECT_TRUE(trig_is_zero(d.centripetal_coefficients[1][1]));
+    EXPECT_TRUE(trig_is_zero(d.centripetal_coefficients[0][1] + d.centripetal_coefficients[1][0]));
+    EXPECT_FALSE(trig_is_zero(d.centripetal_coefficients[0][1]));
+    EXPECT_TRUE(trig_is_zero(d.coriolis_coefficients[1][0]));
+    EXPECT_TRUE(trig_is_zero(d.coriolis_coefficients[0][0] - 2 * d.centripetal_coefficients[0][1]));
 }
 
 TEST(Check, BadInputExitsTwoWithLocation) {

@@ -88,14 +88,14 @@ TEST(exam_lagrange, lecture2_two_link_general) {
     EXPECT_TRUE(same(d.M[1][1], lecture(m, "m2*lc2^2 + I2")));
     // Centripetal matrix h (coefficients of θ̇_j²). The slide calls all four entries
     // different; in fact h11 = h22 = 0 and h21 = -h12.
-    EXPECT_TRUE(same(d.centripetal[0][0], 0));
-    EXPECT_TRUE(same(d.centripetal[0][1], lecture(m, "-m2*l1*lc2*sin(theta2)")));
-    EXPECT_TRUE(same(d.centripetal[1][0], lecture(m, "m2*l1*lc2*sin(theta2)")));
-    EXPECT_TRUE(same(d.centripetal[1][1], 0));
+    EXPECT_TRUE(same(d.centripetal_coefficients[0][0], 0));
+    EXPECT_TRUE(same(d.centripetal_coefficients[0][1], lecture(m, "-m2*l1*lc2*sin(theta2)")));
+    EXPECT_TRUE(same(d.centripetal_coefficients[1][0], lecture(m, "m2*l1*lc2*sin(theta2)")));
+    EXPECT_TRUE(same(d.centripetal_coefficients[1][1], 0));
     // Coriolis terms (coefficients of θ̇1 θ̇2).
-    ASSERT_EQ(d.coriolis[0].size(), 1u);
-    EXPECT_TRUE(same(d.coriolis[0][0], lecture(m, "-2*m2*l1*lc2*sin(theta2)")));
-    EXPECT_TRUE(same(d.coriolis[1][0], 0));
+    ASSERT_EQ(d.coriolis_coefficients[0].size(), 1u);
+    EXPECT_TRUE(same(d.coriolis_coefficients[0][0], lecture(m, "-2*m2*l1*lc2*sin(theta2)")));
+    EXPECT_TRUE(same(d.coriolis_coefficients[1][0], 0));
     // Gravity vector.
     EXPECT_TRUE(same(d.G[0], lecture(m, "(m1*lc1 + m2*l1)*g*cos(theta1) + m2*lc2*g*cos(theta1+theta2)")));
     EXPECT_TRUE(same(d.G[1], lecture(m, "m2*lc2*g*cos(theta1+theta2)")));

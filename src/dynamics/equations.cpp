@@ -28,8 +28,8 @@ void remove_rounding_noise(Dynamics& d) {
     };
     matrix(d.M);
     matrix(d.C);
-    matrix(d.centripetal);
-    matrix(d.coriolis);
+    matrix(d.centripetal_coefficients);
+    matrix(d.coriolis_coefficients);
     vector(d.H);
     vector(d.G);
     vector(d.D);
@@ -57,15 +57,15 @@ int coriolis_pair_index(int n, int j, int k) {
 void split_centripetal_coriolis(const Model& model, Dynamics& d) {
     const int n = model.dof();
     const auto qd = model.qd();
-    d.centripetal.assign(n, ExVector(n, 0));
-    d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
+    d.centripetal_coefficients.assign(n, ExVector(n, 0));
+    d.coriolis_coefficients.assign(n, ExVector(n * (n - 1) / 2, 0));
     for (int i = 0; i < n; ++i) {
         // H is a quadratic form in q̇: its second derivatives are its coefficients.
         std::vector<GiNaC::ex> first(n);
         for (int j = 0; j < n; ++j) first[j] = d.H[i].diff(qd[j]);
         for (int j = 0; j < n; ++j) {
-            d.centripetal[i][j] = first[j].diff(qd[j]) / 2;
-            for (int k = j + 1; k < n; ++k) d.coriolis[i][coriolis_pair_index(n, j, k)] = first[j].diff(qd[k]);
+            d.centripetal_coefficients[i][j] = first[j].diff(qd[j]) / 2;
+            for (int k = j + 1; k < n; ++k) d.coriolis_coefficients[i][coriolis_pair_index(n, j, k)] = first[j].diff(qd[k]);
         }
     }
 }
@@ -95,8 +95,8 @@ void christoffel_terms(const Model& model, Dynamics& d) {
         }
     }
     d.C.assign(n, ExVector(n, 0));
-    d.centripetal.assign(n, ExVector(n, 0));
-    d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
+    d.centripetal_coefficients.assign(n, ExVector(n, 0));
+    d.coriolis_coefficients.assign(n, ExVector(n * (n - 1) / 2, 0));
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             GiNaC::ex c = 0;
@@ -104,9 +104,9 @@ void christoffel_terms(const Model& model, Dynamics& d) {
                 const GiNaC::ex gamma = (dM[k][i][j] + dM[j][i][k] - dM[i][j][k]) / 2;
                 c += gamma * qd[k];
                 if (k == j)
-                    d.centripetal[i][j] = canon(gamma);
+                    d.centripetal_coefficients[i][j] = canon(gamma);
                 else if (k > j)
-                    d.coriolis[i][coriolis_pair_index(n, j, k)] = canon(2 * gamma);
+                    d.coriolis_coefficients[i][coriolis_pair_index(n, j, k)] = canon(2 * gamma);
             }
             d.C[i][j] = canon(c);
         }

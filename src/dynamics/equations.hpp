@@ -33,15 +33,18 @@ const std::string& method_name(Method method);
 struct Dynamics {
     Method method = Method::Lagrange;
     ExMatrix M;          // n x n, symmetric
-    ExVector H;          // centrifugal and Coriolis terms
+    ExVector H;          // centrifugal and Coriolis terms, H = C q̇
     ExVector G;          // ∂V/∂q: gravity and springs
     ExVector D;          // dissipative terms (viscous damping b q̇)
-    ExMatrix C;          // Christoffel form, H = C q̇, Ṁ − 2C skew-symmetric
+    ExMatrix C;          // the Coriolis matrix in Christoffel form: H = C q̇, Ṁ − 2C skew-symmetric
+                         // (what the generated coriolis() returns)
     ExVector tau;        // M q̈ + H + G + D
     GiNaC::ex T, V;      // kinetic and potential energy
-    /// Lecture 2's form: H_i = Σ_j centripetal[i][j] q̇_j² + Σ_{j<k} coriolis[i][(j,k)] q̇_j q̇_k.
-    ExMatrix centripetal;  // n x n
-    ExMatrix coriolis;     // n x n(n-1)/2, pairs (j,k) j<k in lexicographic order
+    /// Lecture 2's coefficients of H (not the matrix C):
+    ///   H_i = Σ_j centripetal_coefficients[i][j] q̇_j² + Σ_{j<k} coriolis_coefficients[i][(j,k)] q̇_j q̇_k.
+    /// The JSON's "centripetal" and "coriolis" (docs/json-format.md).
+    ExMatrix centripetal_coefficients;  // n x n
+    ExMatrix coriolis_coefficients;     // n x n(n-1)/2, pairs (j,k) j<k in lexicographic order (coriolis_pair_index)
     /// True when the results were brought to the canonical compact form (small
     /// models); otherwise they are kept as shared, unexpanded expressions.
     bool simplified = false;
@@ -62,16 +65,19 @@ struct Dynamics {
 /// with it, so that what the emitters count and write is the same in every run.
 void remove_rounding_noise(Dynamics& d);
 
-/// The index of pair (j,k), j<k, in Dynamics::coriolis columns.
+/// The index of the velocity pair (j,k), j<k, among the columns of
+/// Dynamics::coriolis_coefficients.
 int coriolis_pair_index(int n, int j, int k);
 
-/// Splits H into lecture 2's centripetal and Coriolis coefficient matrices.
+/// Splits H into lecture 2's centripetal and Coriolis coefficients (the second
+/// derivatives of H in q̇).
 void split_centripetal_coriolis(const Model& model, Dynamics& d);
 
 /// From d.M (shared by both derivations): C_ij = Σ_k Γ_ijk q̇_k with the Christoffel
 /// symbols Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i), so that Ṁ − 2C is
-/// skew-symmetric, and lecture 2's coefficients centripetal[i][j] = Γ_ijj and
-/// coriolis[i][(j,k)] = 2 Γ_ijk (j < k). In trig_canonical form when d.simplified.
+/// skew-symmetric, and lecture 2's coefficients centripetal_coefficients[i][j] = Γ_ijj
+/// and coriolis_coefficients[i][(j,k)] = 2 Γ_ijk (j < k). In trig_canonical form
+/// when d.simplified.
 void christoffel_terms(const Model& model, Dynamics& d);
 
 /// Actuators and friction (joint keys `rotor`, `friction`, `damping`: docs/model-file.md),

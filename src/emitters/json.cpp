@@ -111,16 +111,16 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
         }
         j["reactions"] = reactions;
     }
-    if (!d.centripetal.empty()) {
+    if (!d.centripetal_coefficients.empty()) {
         nlohmann::ordered_json cent = nlohmann::ordered_json::array();
         nlohmann::ordered_json cor = nlohmann::ordered_json::array();
         if (d.simplified) {
             for (int a = 0; a < n; ++a) {
                 nlohmann::ordered_json row = nlohmann::ordered_json::array();
-                for (int b = 0; b < n; ++b) row.push_back(str(d.centripetal[a][b]));
+                for (int b = 0; b < n; ++b) row.push_back(str(d.centripetal_coefficients[a][b]));
                 cent.push_back(row);
                 nlohmann::ordered_json crow = nlohmann::ordered_json::array();
-                for (const auto& c : d.coriolis[a]) crow.push_back(str(c));
+                for (const auto& c : d.coriolis_coefficients[a]) crow.push_back(str(c));
                 cor.push_back(crow);
             }
             j["centripetal"] = cent;

@@ -433,18 +433,18 @@ void results_section(Writer& w) {
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             const std::string l = "h_{" + idx(i) + idx(j) + "}";
-            if (n > kMaxStepsDof && d.centripetal[i][j].is_zero())
+            if (n > kMaxStepsDof && d.centripetal_coefficients[i][j].is_zero())
                 zeros.push_back(l);
             else
-                eqs.push_back({l, d.centripetal[i][j]});
+                eqs.push_back({l, d.centripetal_coefficients[i][j]});
         }
     for (int i = 0; i < n; ++i)
         for (int p = 0; p < pairs; ++p) {
             const std::string l = "c_{" + idx(i) + idx(p) + "}";
-            if (n > kMaxStepsDof && d.coriolis[i][p].is_zero())
+            if (n > kMaxStepsDof && d.coriolis_coefficients[i][p].is_zero())
                 zeros.push_back(l);
             else
-                eqs.push_back({l, d.coriolis[i][p]});
+                eqs.push_back({l, d.coriolis_coefficients[i][p]});
         }
     for (int i = 0; i < n; ++i) eqs.push_back({"\\gamma_{" + idx(i) + "}", d.G[i]});
     out << "The generalized inertia matrix is $M$ above; the centripetal coefficients $h_{ij}$ (of "
@@ -453,7 +453,7 @@ void results_section(Writer& w) {
     w.equations(eqs);
     if (!zeros.empty()) out << "and the other " << zeros.size() << " coefficients are zero.\n";
     bool diagonal_zero = true;
-    for (int i = 0; i < n; ++i) diagonal_zero = diagonal_zero && d.centripetal[i][i].is_zero();
+    for (int i = 0; i < n; ++i) diagonal_zero = diagonal_zero && d.centripetal_coefficients[i][i].is_zero();
     if (diagonal_zero && n > 1)
         out << "Note that $h_{ii} = 0$ for every $i$: a joint's own velocity squared never enters its own equation "
                "($\\Gamma_{iii} = \\frac{1}{2}\\partial M_{ii}/\\partial q_i$, and $M_{ii}$ does not depend on $q_i$ "
