@@ -32,6 +32,7 @@
 #include <set>
 
 #include "kinematics/kinematics.hpp"
+#include "model/bake.hpp"
 #include "model/geometry.hpp"
 #include "simplification/program_builder.hpp"
 #include "simplification/trig_canonical.hpp"
@@ -134,35 +135,6 @@ struct Result {
     ExVector tau;
     std::vector<Vec3> f, n;  // per link, link frame: the parent's force on it and moment about o_i
 };
-
-Vec3 subs(const Vec3& v, const GiNaC::exmap& m) { return {v[0].subs(m), v[1].subs(m), v[2].subs(m)}; }
-Mat3 subs(const Mat3& a, const GiNaC::exmap& m) { return {subs(a[0], m), subs(a[1], m), subs(a[2], m)}; }
-
-// The model with baked parameters substituted in every expression.
-Model substituted(const Model& model, const GiNaC::exmap& values) {
-    if (values.empty()) return model;
-    Model m = model;
-    for (Link& l : m.links) {
-        l.pre = Transform{subs(l.pre.R, values), subs(l.pre.p, values)};
-        l.post = Transform{subs(l.post.R, values), subs(l.post.p, values)};
-        l.joint.axis = subs(l.joint.axis, values);
-        if (l.joint.spring_stiffness) l.joint.spring_stiffness = l.joint.spring_stiffness->subs(values);
-        l.joint.spring_rest = l.joint.spring_rest.subs(values);
-        if (l.joint.damping) l.joint.damping = l.joint.damping->subs(values);
-        if (l.joint.rotor) *l.joint.rotor = Rotor{l.joint.rotor->inertia.subs(values), l.joint.rotor->gear_ratio.subs(values)};
-        if (l.joint.friction) {
-            Friction& f = *l.joint.friction;
-            f.viscous = f.viscous.subs(values);
-            f.coulomb = f.coulomb.subs(values);
-            f.smoothing = f.smoothing.subs(values);
-        }
-        l.mass = l.mass.subs(values);
-        l.com = subs(l.com, values);
-        l.inertia = subs(l.inertia, values);
-    }
-    m.gravity = subs(m.gravity, values);
-    return m;
-}
 
 Vec3 apply(const Mat3& R, const Vec3& v, const Keep& keep) { return is_identity(R) ? v : keep(mul(R, v)); }
 
@@ -329,7 +301,7 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
 }  // namespace
 
 Program newton_euler_tau_program(const Model& model_in, const NewtonEulerOptions& options) {
-    const Model model = substituted(model_in, options.substitutions);
+    const Model model = substitute_into_model(model_in, options.substitutions);
     ProgramBuilder builder("_ne");
     const Keep keep(&builder);
     State st;

@@ -23,8 +23,9 @@ struct NewtonEulerOptions {
     bool with_gravity = true;
     /// Parameters replaced by values before the derivation (baked constants):
     /// applied to every expression of the model (placements, axes, inertial
-    /// parameters, springs, damping, gravity) before the recursion, so numeric
-    /// geometry folds into constants and its zeros prune the recursion.
+    /// parameters, springs, damping, gravity) before the recursion
+    /// (model/bake.hpp: substitute_into_model), so numeric geometry folds into
+    /// constants and its zeros prune the recursion.
     GiNaC::exmap substitutions;
     /// The program's temporaries are prefix0, prefix1, ... (pick one that no model
     /// symbol starts with, e.g. with emitters/json.hpp's temporary_prefix).

@@ -4,6 +4,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "model/geometry.hpp"
+
 namespace eomgen {
 
 using GiNaC::ex;
@@ -17,11 +19,6 @@ void collect_symbols(const ex& e, std::set<std::string>& out) {
     }
     for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
 }
-
-ex baked(const ex& e, const GiNaC::exmap& m) { return e.subs(m); }
-Vec3 baked(const Vec3& v, const GiNaC::exmap& m) { return {baked(v[0], m), baked(v[1], m), baked(v[2], m)}; }
-Mat3 baked(const Mat3& a, const GiNaC::exmap& m) { return {baked(a[0], m), baked(a[1], m), baked(a[2], m)}; }
-Transform baked(const Transform& t, const GiNaC::exmap& m) { return {baked(t.R, m), baked(t.p, m)}; }
 
 }  // namespace
 
@@ -64,34 +61,40 @@ std::vector<std::string> resolve_bake_names(const Model& model, const std::vecto
     return out;
 }
 
+Model substitute_into_model(const Model& model, const GiNaC::exmap& values) {
+    if (values.empty()) return model;
+    Model out = model;
+    out.gravity = subs(model.gravity, values);
+    for (auto& link : out.links) {
+        link.pre = subs(link.pre, values);
+        link.post = subs(link.post, values);
+        link.mass = link.mass.subs(values);
+        link.com = subs(link.com, values);
+        link.inertia = subs(link.inertia, values);
+        Joint& joint = link.joint;
+        joint.axis = subs(joint.axis, values);
+        if (joint.spring_stiffness) joint.spring_stiffness = joint.spring_stiffness->subs(values);
+        joint.spring_rest = joint.spring_rest.subs(values);
+        if (joint.damping) joint.damping = joint.damping->subs(values);
+        if (joint.rotor) {
+            joint.rotor->inertia = joint.rotor->inertia.subs(values);
+            joint.rotor->gear_ratio = joint.rotor->gear_ratio.subs(values);
+        }
+        if (joint.friction) {
+            joint.friction->viscous = joint.friction->viscous.subs(values);
+            joint.friction->coulomb = joint.friction->coulomb.subs(values);
+            joint.friction->smoothing = joint.friction->smoothing.subs(values);
+        }
+    }
+    return out;
+}
+
 Model bake_parameters(const Model& model, const std::vector<std::string>& names) {
     if (names.empty()) return model;
-    const GiNaC::exmap values = model.default_values(&names);
-    Model out = model;
+    Model out = substitute_into_model(model, model.default_values(&names));
     out.parameters.clear();
     for (const auto& p : model.parameters)
         if (std::find(names.begin(), names.end(), p.name) == names.end()) out.parameters.push_back(p);
-    out.gravity = baked(model.gravity, values);
-    for (auto& link : out.links) {
-        link.pre = baked(link.pre, values);
-        link.post = baked(link.post, values);
-        link.mass = baked(link.mass, values);
-        link.com = baked(link.com, values);
-        link.inertia = baked(link.inertia, values);
-        link.joint.axis = baked(link.joint.axis, values);
-        if (link.joint.spring_stiffness) link.joint.spring_stiffness = baked(*link.joint.spring_stiffness, values);
-        link.joint.spring_rest = baked(link.joint.spring_rest, values);
-        if (link.joint.damping) link.joint.damping = baked(*link.joint.damping, values);
-        if (link.joint.rotor) {
-            link.joint.rotor->inertia = baked(link.joint.rotor->inertia, values);
-            link.joint.rotor->gear_ratio = baked(link.joint.rotor->gear_ratio, values);
-        }
-        if (link.joint.friction) {
-            link.joint.friction->viscous = baked(link.joint.friction->viscous, values);
-            link.joint.friction->coulomb = baked(link.joint.friction->coulomb, values);
-            link.joint.friction->smoothing = baked(link.joint.friction->smoothing, values);
-        }
-    }
     return out;
 }
 

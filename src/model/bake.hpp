@@ -3,7 +3,9 @@
 // constants folded in. The baked parameters disappear from Model::parameters.
 //
 // Used by `eomgen derive --bake NAMES` for fixed robots: zeros and ones in the
-// geometry vanish from the generated code.
+// geometry vanish from the generated code. The substitution itself
+// (substitute_into_model) is also what the Newton–Euler program applies to its
+// model (NewtonEulerOptions::substitutions).
 #pragma once
 
 #include <string>
@@ -22,6 +24,12 @@ std::vector<std::string> resolve_bake_names(const Model& model, const std::vecto
 
 /// The parameters that appear in some link's mass, centre of mass or inertia.
 std::vector<std::string> inertial_parameters(const Model& model);
+
+/// `model` with `values` substituted into every expression it holds: the links'
+/// placements (pre, post), joint axes, springs (stiffness, rest), damping, rotors,
+/// friction, masses, centres of mass and inertias, and gravity. Model::parameters
+/// and everything else are kept as they are.
+Model substitute_into_model(const Model& model, const GiNaC::exmap& values);
 
 /// `model` with the `names` parameters replaced by their exact default values.
 Model bake_parameters(const Model& model, const std::vector<std::string>& names);

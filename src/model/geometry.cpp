@@ -121,6 +121,12 @@ Transform compose(const Transform& a, const Transform& b) {
 Transform translation(const Vec3& p) { return Transform{mat3_identity(), p}; }
 Transform rotation(const Mat3& R) { return Transform{R, Vec3{0, 0, 0}}; }
 
+Vec3 subs(const Vec3& v, const GiNaC::exmap& values) {
+    return {v[0].subs(values), v[1].subs(values), v[2].subs(values)};
+}
+Mat3 subs(const Mat3& A, const GiNaC::exmap& values) { return {subs(A[0], values), subs(A[1], values), subs(A[2], values)}; }
+Transform subs(const Transform& t, const GiNaC::exmap& values) { return {subs(t.R, values), subs(t.p, values)}; }
+
 bool equal(const Vec3& a, const Vec3& b) {
     for (int i = 0; i < 3; ++i)
         if (!a[i].is_equal(b[i])) return false;

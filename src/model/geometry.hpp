@@ -32,6 +32,11 @@ Transform compose(const Transform& a, const Transform& b);
 Transform translation(const Vec3& p);
 Transform rotation(const Mat3& R);
 
+/// `values` substituted into every component.
+Vec3 subs(const Vec3& v, const GiNaC::exmap& values);
+Mat3 subs(const Mat3& A, const GiNaC::exmap& values);
+Transform subs(const Transform& t, const GiNaC::exmap& values);
+
 /// True when every component is (structurally) the same expression.
 bool equal(const Vec3& a, const Vec3& b);
 bool is_identity(const Mat3& R);
