@@ -72,7 +72,7 @@ std::vector<std::string> split_names(const std::string& list) {
 
 std::string stats_text(const Model& model, const Dynamics& d, double load_seconds) {
     std::ostringstream s;
-    s << "stats for " << model.name << " (" << model.dof() << " dof, " << d.method
+    s << "stats for " << model.name << " (" << model.dof() << " dof, " << method_name(d.method)
       << (d.simplified ? ", simplified" : ", shared subexpressions") << ")\n";
     s << "  time: model " << load_seconds * 1e3 << " ms";
     for (const auto& [phase, t] : d.timings) s << "; " << phase << " " << t * 1e3 << " ms";

@@ -9,6 +9,15 @@
 
 namespace eomgen {
 
+const std::string& method_name(Method method) {
+    static const std::string lagrange = "lagrange", newton_euler = "newton-euler";
+    switch (method) {
+        case Method::Lagrange: break;
+        case Method::NewtonEuler: return newton_euler;
+    }
+    return lagrange;
+}
+
 void remove_rounding_noise(Dynamics& d) {
     std::vector<GiNaC::ex*> fields;
     auto matrix = [&](ExMatrix& m) {
@@ -20,8 +29,8 @@ void remove_rounding_noise(Dynamics& d) {
     };
     matrix(d.M);
     matrix(d.C);
-    matrix(d.centripetal);
-    matrix(d.coriolis);
+    matrix(d.centripetal_coefficients);
+    matrix(d.coriolis_coefficients);
     vector(d.H);
     vector(d.G);
     vector(d.D);
@@ -49,15 +58,15 @@ int coriolis_pair_index(int n, int j, int k) {
 void split_centripetal_coriolis(const Model& model, Dynamics& d) {
     const int n = model.dof();
     const auto qd = model.qd();
-    d.centripetal.assign(n, ExVector(n, 0));
-    d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
+    d.centripetal_coefficients.assign(n, ExVector(n, 0));
+    d.coriolis_coefficients.assign(n, ExVector(n * (n - 1) / 2, 0));
     for (int i = 0; i < n; ++i) {
         // H is a quadratic form in q̇: its second derivatives are its coefficients.
         std::vector<GiNaC::ex> first(n);
         for (int j = 0; j < n; ++j) first[j] = d.H[i].diff(qd[j]);
         for (int j = 0; j < n; ++j) {
-            d.centripetal[i][j] = first[j].diff(qd[j]) / 2;
-            for (int k = j + 1; k < n; ++k) d.coriolis[i][coriolis_pair_index(n, j, k)] = first[j].diff(qd[k]);
+            d.centripetal_coefficients[i][j] = first[j].diff(qd[j]) / 2;
+            for (int k = j + 1; k < n; ++k) d.coriolis_coefficients[i][coriolis_pair_index(n, j, k)] = first[j].diff(qd[k]);
         }
     }
 }
@@ -88,8 +97,8 @@ void christoffel_terms(const Model& model, Dynamics& d) {
     }
     const MassMatrixDerivative dM_at = [&](int k, int i, int j) { return dM[k][i][j]; };
     d.C.assign(n, ExVector(n, 0));
-    d.centripetal.assign(n, ExVector(n, 0));
-    d.coriolis.assign(n, ExVector(n * (n - 1) / 2, 0));
+    d.centripetal_coefficients.assign(n, ExVector(n, 0));
+    d.coriolis_coefficients.assign(n, ExVector(n * (n - 1) / 2, 0));
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             GiNaC::ex c = 0;
@@ -97,9 +106,9 @@ void christoffel_terms(const Model& model, Dynamics& d) {
                 const GiNaC::ex gamma = christoffel_symbol(dM_at, i, j, k);
                 c += gamma * qd[k];
                 if (k == j)
-                    d.centripetal[i][j] = canon(gamma);
+                    d.centripetal_coefficients[i][j] = canon(gamma);
                 else if (k > j)
-                    d.coriolis[i][coriolis_pair_index(n, j, k)] = canon(2 * gamma);
+                    d.coriolis_coefficients[i][coriolis_pair_index(n, j, k)] = canon(2 * gamma);
             }
             d.C[i][j] = canon(c);
         }

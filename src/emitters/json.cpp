@@ -34,7 +34,7 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     nlohmann::ordered_json j;
     j["name"] = model.name;
     if (!model.title.empty()) j["title"] = model.title;
-    j["method"] = d.method;
+    j["method"] = method_name(d.method);
     std::vector<std::string> coords;
     for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
     j["coordinates"] = coords;
@@ -111,16 +111,16 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
         }
         j["reactions"] = reactions;
     }
-    if (!d.centripetal.empty()) {
+    if (!d.centripetal_coefficients.empty()) {
         nlohmann::ordered_json cent = nlohmann::ordered_json::array();
         nlohmann::ordered_json cor = nlohmann::ordered_json::array();
         if (d.simplified) {
             for (int a = 0; a < n; ++a) {
                 nlohmann::ordered_json row = nlohmann::ordered_json::array();
-                for (int b = 0; b < n; ++b) row.push_back(str(d.centripetal[a][b]));
+                for (int b = 0; b < n; ++b) row.push_back(str(d.centripetal_coefficients[a][b]));
                 cent.push_back(row);
                 nlohmann::ordered_json crow = nlohmann::ordered_json::array();
-                for (const auto& c : d.coriolis[a]) crow.push_back(str(c));
+                for (const auto& c : d.coriolis_coefficients[a]) crow.push_back(str(c));
                 cor.push_back(crow);
             }
             j["centripetal"] = cent;

@@ -335,7 +335,7 @@ CodePlan plan_code(const Model& model, const Dynamics& derived, const CodeOption
     CodePlan plan;
     plan.baked = options.bake;
     plan.model = bake_parameters(model, options.bake);
-    const bool lagrange = derived.method == "lagrange";
+    const bool lagrange = derived.method == Method::Lagrange;
     if (lagrange && options.bake.empty()) {
         plan.lagrange = derived;
     } else {

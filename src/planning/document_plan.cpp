@@ -39,7 +39,7 @@ std::vector<LinkMotion> link_motion(const Model& m) {
 
 DocumentPlan plan_document(const Model& model, const Dynamics& d) {
     DocumentPlan plan;
-    if (d.method == "newton-euler") {
+    if (d.method == Method::NewtonEuler) {
         if (d.simplified && model.dof() <= kMaxStepsDof && d.reactions.size() == model.links.size())
             plan.motion = link_motion(model);
     } else if (latex_shows_steps(model, d)) {
