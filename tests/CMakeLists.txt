@@ -120,7 +120,10 @@ set(determinism_models
   ${PROJECT_SOURCE_DIR}/models/puma560.yaml
   ${PROJECT_SOURCE_DIR}/models/ur5.urdf
   ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_chain_2_7.yaml
-  ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_symbolic_chain_3_6.yaml)
+  ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_symbolic_chain_3_6.yaml
+  # Datasheet DH and MDH: twists typed as 1.5707963268, exact and floating-point terms mixed.
+  ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/dh4_datasheet.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/mdh4_datasheet.yaml)
 # A signal that stops eomgen removes its temporaries and stops its helpers.
 add_test(NAME cleanup_on_signal
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cleanup_on_signal_test.sh $<TARGET_FILE:eomgen>

@@ -103,6 +103,32 @@ TEST(InexactNumbers, TemporariesAreMeasuredByTheirDefinitions) {
 }
 
 // Shortest text that reads back as the same double.
+// Exact arithmetic carried out in floating point gives 2.0 in one run and 2 in the
+// next (in GiNaC's varying order of combining terms): the short fractions become
+// exact, genuinely inexact values stay.
+TEST(InexactNumbers, ShortFractionsBecomeExact) {
+    const ex half = eomgen::to_working_precision(ex(numeric(1, 2)));
+    const ex two = eomgen::to_working_precision(ex(numeric(2)));
+    const ex fiftieth = eomgen::to_working_precision(ex(numeric(1, 50)));
+    ASSERT_TRUE(eomgen::is_inexact(GiNaC::ex_to<numeric>(two)));
+    const ex sin_typed_right_angle = eomgen::to_working_precision(GiNaC::sin(ex(numeric(15707963268LL, 10000000000LL))));
+    const std::vector<ex> in = {two * x * y + half * w, fiftieth * x - z * sin_typed_right_angle,
+                                GiNaC::sin(two * x) * (x + half), ex(0)};
+    const std::vector<ex> out = eomgen::with_short_fractions(in);
+    EXPECT_TRUE(out[0].is_equal(2 * x * y + w / 2)) << out[0];
+    EXPECT_TRUE((out[1] - x / 50).has(z)) << out[1];
+    EXPECT_TRUE(out[1].coeff(x, 1).is_equal(numeric(1, 50))) << out[1];
+    // sin(1.5707963268) = 1 - 1.3e-23: kept as it is.
+    const ex kept = out[1].coeff(z, 1);
+    ASSERT_TRUE(GiNaC::is_a<numeric>(kept)) << out[1];
+    EXPECT_TRUE(eomgen::is_inexact(GiNaC::ex_to<numeric>(kept)));
+    EXPECT_LT(std::abs(GiNaC::ex_to<numeric>(kept).to_double() + 1), 1e-15);
+    EXPECT_TRUE(out[2].is_equal(GiNaC::sin(2 * x) * (x + numeric(1, 2)))) << out[2];
+    EXPECT_TRUE(out[3].is_zero());
+    // Printed the same whichever way a run had it.
+    EXPECT_TRUE(eomgen::with_short_fractions({2 * x * y + w / 2})[0].is_equal(out[0]));
+}
+
 TEST(InexactNumbers, ShortestDoubleText) {
     EXPECT_EQ(eomgen::shortest_double_text(0.1), "0.1");
     EXPECT_EQ(eomgen::shortest_double_text(1.0), "1.0");

@@ -46,7 +46,7 @@ void remove_rounding_noise(Dynamics& d) {
     std::vector<GiNaC::ex> values;
     values.reserve(fields.size());
     for (const auto* f : fields) values.push_back(*f);
-    values = without_rounding_noise(values);
+    values = with_short_fractions(without_rounding_noise(values));
     for (size_t i = 0; i < fields.size(); ++i) *fields[i] = values[i];
 }
 

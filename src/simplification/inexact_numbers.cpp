@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
@@ -316,5 +317,77 @@ ex without_rounding_noise(const ex& e, Magnitudes* magnitudes) {
 }
 
 ex without_tiny_terms(const ex& e, Magnitudes* magnitudes) { return NoiseRemoval(false, magnitudes).result(e); }
+
+namespace {
+
+// p/q with q ≤ 10⁶ within 1e-30 |x| of x, by the convergents of x's continued
+// fraction; none for 0 or when there is no such fraction.
+std::optional<numeric> short_fraction(const numeric& x) {
+    if (x.is_zero()) return numeric(0);
+    const numeric tolerance = GiNaC::abs(x) * numeric(1, 1000000) * numeric(1, 1000000) * numeric(1, 1000000) *
+                              numeric(1, 1000000) * numeric(1, 1000000);
+    numeric h0 = 0, h1 = 1, k0 = 1, k1 = 0;  // convergents h/k
+    numeric rest = x;
+    for (int i = 0; i < 40; ++i) {
+        const numeric a(cln::cl_N(cln::floor1(cln::the<cln::cl_R>(rest.to_cl_N()))));
+        const numeric h = a * h1 + h0, k = a * k1 + k0;
+        if (k > 1000000) return std::nullopt;
+        h0 = h1;
+        h1 = h;
+        k0 = k1;
+        k1 = k;
+        const numeric r = h / k;
+        if (GiNaC::abs(GiNaC::ex_to<numeric>((x - r).evalf())) <= tolerance) return r;
+        const numeric frac = rest - a;
+        if (frac.is_zero()) return std::nullopt;
+        rest = GiNaC::ex_to<numeric>(ex(1 / frac).evalf());
+    }
+    return std::nullopt;
+}
+
+class ShortFractions {
+public:
+    ex operator()(const ex& e) { return visit(e).first; }
+
+private:
+    // (the result, whether it differs from e)
+    std::pair<ex, bool> visit(const ex& e) {
+        if (GiNaC::is_a<numeric>(e)) {
+            const numeric& n = GiNaC::ex_to<numeric>(e);
+            if (!n.is_real() || !is_inexact(n)) return {e, false};
+            const std::optional<numeric> f = short_fraction(n);
+            return f ? std::make_pair(ex(*f), true) : std::make_pair(e, false);
+        }
+        if (e.nops() == 0) return {e, false};
+        const auto it = memo_.find(&GiNaC::ex_to<GiNaC::basic>(e));
+        if (it != memo_.end()) return it->second.result;
+        GiNaC::exvector children;
+        children.reserve(e.nops());
+        bool changed = false;
+        for (size_t i = 0; i < e.nops(); ++i) {
+            auto [child, child_changed] = visit(e.op(i));
+            children.push_back(child);
+            changed = changed || child_changed;
+        }
+        const std::pair<ex, bool> result{changed ? with_operands(e, children) : e, changed};
+        memo_.emplace(&GiNaC::ex_to<GiNaC::basic>(e), Entry{e, result});
+        return result;
+    }
+    struct Entry {
+        ex keep_alive;  // the node's address stays valid while it is a key
+        std::pair<ex, bool> result;
+    };
+    std::unordered_map<const GiNaC::basic*, Entry> memo_;
+};
+
+}  // namespace
+
+std::vector<ex> with_short_fractions(const std::vector<ex>& es) {
+    ShortFractions f;
+    std::vector<ex> out;
+    out.reserve(es.size());
+    for (const auto& e : es) out.push_back(f(e));
+    return out;
+}
 
 }  // namespace eomgen

@@ -72,6 +72,15 @@ private:
 /// temporaries); without it every symbol has its sample value.
 std::vector<GiNaC::ex> without_rounding_noise(const std::vector<GiNaC::ex>& es, Magnitudes* magnitudes = nullptr);
 GiNaC::ex without_rounding_noise(const GiNaC::ex& e, Magnitudes* magnitudes = nullptr);
+/// es with every floating-point number that is a short fraction to within its
+/// rounding (p/q, q ≤ 10⁶, within 1e-30 relative: 2.0, 0.5, 0.02, the results of
+/// exact arithmetic carried out in floating point) written as that fraction. Whether
+/// such a coefficient comes out exact or floating depends on the order in which
+/// GiNaC combined exact and floating-point terms, which varies from run to run;
+/// this makes it the same. A genuinely inexact value (sin 1.5707963268 =
+/// 1 − 1.3e-23) is kept. Each distinct node is rebuilt once.
+std::vector<GiNaC::ex> with_short_fractions(const std::vector<GiNaC::ex>& es);
+
 /// The cheap part of it, for the intermediates of a recursion: terms below the
 /// noise thresholds dropped, nothing rounded or merged.
 GiNaC::ex without_tiny_terms(const GiNaC::ex& e, Magnitudes* magnitudes = nullptr);
