@@ -3,8 +3,9 @@
 # (--cpp, --json, --latex) is first written alone; then every combination and
 # order of outputs, with and without --stats, with address-space randomisation on
 # and off (`setarch -R`), and with an unrelated library preloaded (LD_PRELOAD),
-# must write each file byte for byte the same. Fails naming the model, the run and
-# the file that differs.
+# must write each file byte for byte the same; and the summary by each method must
+# be the same in three runs. Fails naming the model, the run and the file that
+# differs.
 #
 # usage: determinism_test.sh EOMGEN WORK_DIR MODEL...
 set -uo pipefail
@@ -93,6 +94,19 @@ for model in "$@"; do
     fi
     derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex
     compare "$model" "$dir" preload cpp json latex
+    # The summary (stdout) by each method, in three fresh address layouts.
+    for method in lagrange newton-euler; do
+        for run in 1 2 3; do
+            if ! "$eomgen" derive "$model" --method "$method" >"$dir/summary-$method.$run" 2>/dev/null; then
+                echo "FAIL $model: the $method summary exited with an error" >&2
+                failures=$((failures + 1))
+            elif [[ $run != 1 ]] && ! cmp -s "$dir/summary-$method.1" "$dir/summary-$method.$run"; then
+                echo "FAIL $model: the $method summary differs between runs 1 and $run" >&2
+                diff "$dir/summary-$method.1" "$dir/summary-$method.$run" | head -5 >&2
+                failures=$((failures + 1))
+            fi
+        done
+    done
     echo "determinism: $model checked"
 done
 

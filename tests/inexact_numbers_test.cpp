@@ -125,6 +125,11 @@ TEST(InexactNumbers, ShortFractionsBecomeExact) {
     EXPECT_LT(std::abs(GiNaC::ex_to<numeric>(kept).to_double() + 1), 1e-15);
     EXPECT_TRUE(out[2].is_equal(GiNaC::sin(2 * x) * (x + numeric(1, 2)))) << out[2];
     EXPECT_TRUE(out[3].is_zero());
+    // A large float is an integer to within its digits: it stays a float (a product
+    // of such integers made exact would not fit a double when written).
+    const ex large = eomgen::to_working_precision(ex(numeric("4.66395107782310234737825274303762213760e53")));
+    const ex large_out = eomgen::with_short_fractions({large * x})[0];
+    EXPECT_TRUE(eomgen::is_inexact(GiNaC::ex_to<numeric>(large_out.coeff(x, 1)))) << large_out;
     // Printed the same whichever way a run had it.
     EXPECT_TRUE(eomgen::with_short_fractions({2 * x * y + w / 2})[0].is_equal(out[0]));
 }

@@ -21,8 +21,9 @@ struct Entry {
 std::vector<Entry> entries(const Model& model, const Dynamics& a, const Dynamics& b) {
     const int n = model.dof();
     std::vector<Entry> out;
+    // 1-based, as `eomgen check` names entries.
     auto idx = [](const std::string& key, int i, int j = -1) {
-        return key + "[" + std::to_string(i) + "]" + (j >= 0 ? "[" + std::to_string(j) + "]" : "");
+        return key + "[" + std::to_string(i + 1) + "]" + (j >= 0 ? "[" + std::to_string(j + 1) + "]" : "");
     };
     for (int i = 0; i < n; ++i)
         for (int j = 0; j <= i; ++j) out.push_back({idx("M", i, j), a.M[i][j], b.M[i][j]});
@@ -111,10 +112,21 @@ std::string describe(const Agreement& g, const Dynamics& a, const Dynamics& b) {
     } else {
         s << "  symbolic: not attempted (model too large)\n";
     }
-    if (g.states > 0)
-        s << "  numeric: " << g.states << " random states, largest relative difference " << g.worst_relative_error
-          << " (" << g.worst_entry << "), tolerance " << g.tolerance << ": "
-          << (g.worst_relative_error <= g.tolerance ? "agree" : "DISAGREE") << "\n";
+    // An agreement is reported as the decade above the largest difference: the
+    // digits of a round-off difference, and the entry where it is largest, depend on
+    // the order of the floating-point arithmetic, which varies from run to run.
+    if (g.states > 0) {
+        s << "  numeric: " << g.states << " random states, largest relative difference ";
+        if (g.worst_relative_error <= g.tolerance) {
+            if (g.worst_relative_error > 0)
+                s << "below 1e" << static_cast<int>(std::ceil(std::log10(g.worst_relative_error)));
+            else
+                s << "0";
+            s << ", tolerance " << g.tolerance << ": agree\n";
+        } else {
+            s << g.worst_relative_error << " (" << g.worst_entry << "), tolerance " << g.tolerance << ": DISAGREE\n";
+        }
+    }
     s << (g.ok() ? "  the methods agree\n" : "  the methods DISAGREE\n");
     return s.str();
 }

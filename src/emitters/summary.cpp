@@ -2,10 +2,15 @@
 
 #include "dynamics/equations.hpp"
 
+#include <algorithm>
+#include <functional>
+#include <map>
 #include <sstream>
 
 #include "emitters/ginac_syntax.hpp"
 #include "emitters/notation.hpp"
+#include "simplification/cse.hpp"
+#include "simplification/program_transforms.hpp"
 #include "simplification/shared_expression.hpp"
 
 namespace eomgen {
@@ -15,23 +20,24 @@ using GiNaC::ex;
 namespace {
 
 // Entries of one quantity kept as shared graphs (unsimplified results): each is
-// printed when it is short; otherwise its size is given, the size of the tree it
-// would write out per entry and the operations of the whole quantity counted on
-// its shared graph. One walk over the quantity's graph: never the tree.
+// printed when it is short; otherwise the operations it takes are given, per entry
+// and for the whole quantity. Both are measured on the quantity's
+// common-subexpression program (as the JSON writes it), not on GiNaC's graph: the
+// recursions' unexpanded results are combined in GiNaC's varying order, and their
+// graphs, and the trees they would write out, differ from run to run by terms left
+// uncombined (c (x − y) beside −c (y − x)), which the program's sharing up to sign
+// undoes.
 class SharedEntries {
 public:
-    explicit SharedEntries(const std::vector<ex>& entries) : entries_(entries) {
-        const std::vector<std::size_t> sizes = tree_sizes(entries, kHuge);
+    explicit SharedEntries(const std::vector<ex>& entries)
+        : program_(eliminate_common_subexpressions(entries, "_s", Noise::AlreadyRemoved)) {
+        const std::vector<std::size_t> sizes = tree_sizes(entries, kPrintable);  // one walk
         for (size_t k = 0; k < entries.size(); ++k) {
             std::string t = sizes[k] <= kPrintable ? ginac_syntax(entries[k]) : "";
             if (t.empty() || t.size() > 160) {
                 std::ostringstream s;
-                s << "<too large to print: ";
-                if (sizes[k] > kHuge)
-                    s << "more than " << static_cast<double>(kHuge);
-                else
-                    s << sizes[k];
-                s << " nodes written out>";
+                s << "<too large to print: " << total_operations(operations_of(k))
+                  << " operations with its subexpressions shared>";
                 t = s.str();
                 too_large_ = true;
             }
@@ -41,19 +47,43 @@ public:
 
     const std::string& text(size_t k) const { return texts_[k]; }
 
-    /// "" when every entry was printed, else the quantity's graph-counted size.
+    /// "" when every entry was printed, else the quantity's size.
     std::string footnote(const std::string& quantity) const {
         if (!too_large_) return "";
-        const OperationCount c = graph_operation_count(entries_);
+        const OperationCount c = count_operations(program_);
         std::ostringstream s;
         s << "(" << quantity << ", all entries together: " << c.multiplications << " multiplications, " << c.additions
-          << " additions, " << c.calls << " calls on their shared graph; see --json or --cpp)\n";
+          << " additions, " << c.calls << " calls with common subexpressions shared; see --json or --cpp)\n";
         return s.str();
     }
 
 private:
-    static constexpr std::size_t kPrintable = 80, kHuge = 1000000000000000ULL;
-    std::vector<ex> entries_;
+    static constexpr std::size_t kPrintable = 80;
+
+    // The operations output k needs: its own and those of the temporaries it reads.
+    OperationCount operations_of(size_t k) const {
+        std::map<ex, size_t, GiNaC::ex_is_less> index;
+        for (size_t i = 0; i < program_.temps.size(); ++i) index[program_.temps[i]] = i;
+        std::vector<bool> live(program_.temps.size(), false);
+        std::function<void(const ex&)> mark = [&](const ex& e) {
+            if (GiNaC::is_a<GiNaC::symbol>(e)) {
+                const auto it = index.find(e);
+                if (it != index.end() && !live[it->second]) {
+                    live[it->second] = true;
+                    mark(program_.definitions[it->second]);
+                }
+                return;
+            }
+            for (size_t i = 0; i < e.nops(); ++i) mark(e.op(i));
+        };
+        mark(program_.outputs[k]);
+        OperationCount c = count_operations(program_.outputs[k]);
+        for (size_t i = 0; i < live.size(); ++i)
+            if (live[i]) c += count_operations(program_.definitions[i]);
+        return c;
+    }
+
+    Program program_;
     std::vector<std::string> texts_;  // each entry printed, or its size, once
     bool too_large_ = false;
 };

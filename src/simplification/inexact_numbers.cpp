@@ -320,10 +320,14 @@ ex without_tiny_terms(const ex& e, Magnitudes* magnitudes) { return NoiseRemoval
 
 namespace {
 
-// p/q with q ≤ 10⁶ within 1e-30 |x| of x, by the convergents of x's continued
-// fraction; none for 0 or when there is no such fraction.
+// p/q with q ≤ 10⁶ and |p| ≤ 10¹² within 1e-30 |x| of x, by the convergents of
+// x's continued fraction; none when there is no such fraction. (A large float is
+// always an integer to within its 40 digits, and a product of such integers may
+// not fit a double: only short fractions are made exact.)
 std::optional<numeric> short_fraction(const numeric& x) {
     if (x.is_zero()) return numeric(0);
+    const numeric largest(1000000000000LL);
+    if (GiNaC::abs(x) > largest) return std::nullopt;
     const numeric tolerance = GiNaC::abs(x) * numeric(1, 1000000) * numeric(1, 1000000) * numeric(1, 1000000) *
                               numeric(1, 1000000) * numeric(1, 1000000);
     numeric h0 = 0, h1 = 1, k0 = 1, k1 = 0;  // convergents h/k
@@ -331,7 +335,7 @@ std::optional<numeric> short_fraction(const numeric& x) {
     for (int i = 0; i < 40; ++i) {
         const numeric a(cln::cl_N(cln::floor1(cln::the<cln::cl_R>(rest.to_cl_N()))));
         const numeric h = a * h1 + h0, k = a * k1 + k0;
-        if (k > 1000000) return std::nullopt;
+        if (k > 1000000 || GiNaC::abs(h) > largest) return std::nullopt;
         h0 = h1;
         h1 = h;
         k0 = k1;

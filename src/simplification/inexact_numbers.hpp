@@ -73,7 +73,7 @@ private:
 std::vector<GiNaC::ex> without_rounding_noise(const std::vector<GiNaC::ex>& es, Magnitudes* magnitudes = nullptr);
 GiNaC::ex without_rounding_noise(const GiNaC::ex& e, Magnitudes* magnitudes = nullptr);
 /// es with every floating-point number that is a short fraction to within its
-/// rounding (p/q, q ≤ 10⁶, within 1e-30 relative: 2.0, 0.5, 0.02, the results of
+/// rounding (p/q, q ≤ 10⁶, |p| ≤ 10¹², within 1e-30 relative: 2.0, 0.5, 0.02, the results of
 /// exact arithmetic carried out in floating point) written as that fraction. Whether
 /// such a coefficient comes out exact or floating depends on the order in which
 /// GiNaC combined exact and floating-point terms, which varies from run to run;
