@@ -109,11 +109,9 @@ TEST(ValueParser, RunAndPlantParameterValues) {
     EXPECT_EQ(error_of([&] { plant_parameter_values(m, run, "m1=1/0"); }).rfind("--mismatch: '1/0': ", 0), 0u);
 }
 
-// Disabled: the message is never reached today. ValueParser puts the missing value
-// (NaN) into a GiNaC numeric, which throws "floating point NaN occurred." first, and
-// `eomgen simulate` prints that (exit 2). Left as it is (the messages of this move
-// stay what they were); enable when that is fixed.
-TEST(ValueParser, DISABLED_AParameterWithoutADefaultMustBeSet) {
+// A parameter without a default must be given with --set; a value may use the
+// parameters that have one.
+TEST(ValueParser, AParameterWithoutADefaultMustBeSet) {
     const Model m = parse_model(
         "name: spring\nparameters:\n  k: {doc: 'stiffness'}\n  m: {value: 2}\nlinks:\n"
         "  - name: slider\n    joint: {name: x, type: prismatic, axis: [1, 0, 0], spring: {stiffness: k}}\n"

@@ -31,7 +31,9 @@ ValueParser::ValueParser(const Model& model, const std::vector<double>& values) 
     for (size_t i = 0; i < model.parameters.size(); ++i) {
         const auto& p = model.parameters[i];
         table_[p.name] = p.symbol;
-        values_[p.symbol] = values[i];
+        // A parameter without a value (NaN) stays a symbol: a value that uses it is
+        // not a number, and the caller names what is missing.
+        if (!std::isnan(values[i])) values_[p.symbol] = values[i];
     }
 }
 
