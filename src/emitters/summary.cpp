@@ -31,6 +31,7 @@ class SharedEntries {
 public:
     explicit SharedEntries(const std::vector<ex>& entries)
         : program_(eliminate_common_subexpressions(entries, "_s", Noise::AlreadyRemoved)) {
+        for (size_t i = 0; i < program_.temps.size(); ++i) index_[program_.temps[i]] = i;
         const std::vector<std::size_t> sizes = tree_sizes(entries, kPrintable);  // one walk
         for (size_t k = 0; k < entries.size(); ++k) {
             std::string t = sizes[k] <= kPrintable ? ginac_syntax(entries[k]) : "";
@@ -62,13 +63,11 @@ private:
 
     // The operations output k needs: its own and those of the temporaries it reads.
     OperationCount operations_of(size_t k) const {
-        std::map<ex, size_t, GiNaC::ex_is_less> index;
-        for (size_t i = 0; i < program_.temps.size(); ++i) index[program_.temps[i]] = i;
         std::vector<bool> live(program_.temps.size(), false);
         std::function<void(const ex&)> mark = [&](const ex& e) {
             if (GiNaC::is_a<GiNaC::symbol>(e)) {
-                const auto it = index.find(e);
-                if (it != index.end() && !live[it->second]) {
+                const auto it = index_.find(e);
+                if (it != index_.end() && !live[it->second]) {
                     live[it->second] = true;
                     mark(program_.definitions[it->second]);
                 }
@@ -84,6 +83,7 @@ private:
     }
 
     Program program_;
+    std::map<ex, size_t, GiNaC::ex_is_less> index_;  // temporary -> its index in program_
     std::vector<std::string> texts_;  // each entry printed, or its size, once
     bool too_large_ = false;
 };
