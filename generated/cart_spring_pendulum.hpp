@@ -33,13 +33,15 @@ namespace detail {
 inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta) {
     // composite-rigid-body recursion: 3 mul, 0 add, 0 calls.
     (void)q;
-    const double x1 = -p.m*p.l;
-    const double x2 = -cos_theta*x1;
-    const double x3 = -x1*p.l;
+    // link 'pendulum': inertia about its frame
+    const double h2_y = -p.m*p.l;
+    const double I2_xx = -h2_y*p.l;
+    // link 'pendulum': composite body
+    const double neg_hc1_y = -cos_theta*h2_y;
     Matrix M;
     M(0, 0) = p.m;
-    M(1, 0) = x2;
-    M(1, 1) = x3;
+    M(1, 0) = neg_hc1_y;
+    M(1, 1) = I2_xx;
     M(0, 1) = M(1, 0);
     return M;
 }
@@ -61,10 +63,10 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
     // (Newton-Euler recursion at qdd = 0 would take 4 mul, 0 add, 1 calls.)
     const double theta = q[1];
     const double theta_dot = qd[1];
-    const double x0 = std::sin(theta);
+    const double sin_theta = std::sin(theta);
     Vector H;
     H.setZero();
-    H[0] = -(theta_dot*theta_dot)*p.m*x0*p.l;
+    H[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l;
     return H;
 }
 
@@ -74,10 +76,10 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
     // (Newton-Euler recursion at qd = qdd = 0 would take 8 mul, 2 add, 2 calls.)
     const double x = q[0];
     const double theta = q[1];
-    const double x0 = std::sin(theta);
+    const double sin_theta = std::sin(theta);
     Vector G;
     G[0] = p.k*x;
-    G[1] = p.m*p.g*x0*p.l;
+    G[1] = p.m*sin_theta*p.g*p.l;
     return G;
 }
 
@@ -87,10 +89,10 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     // (Christoffel symbols of the composite-rigid-body M would take 3 mul, 0 add, 1 calls.)
     const double theta = q[1];
     const double theta_dot = qd[1];
-    const double x0 = std::sin(theta);
+    const double sin_theta = std::sin(theta);
     Matrix C;
     C.setZero();
-    C(0, 1) = -theta_dot*p.m*x0*p.l;
+    C(0, 1) = -theta_dot*p.m*sin_theta*p.l;
     return C;
 }
 
@@ -104,23 +106,26 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta_dot = qd[1];
     const double x_ddot = qdd[0];
     const double theta_ddot = qdd[1];
-    const double x0 = std::sin(theta);
-    const double x1 = std::cos(theta);
-    const double x2 = p.g*x0 + x1*x_ddot;
-    const double x3 = theta_ddot*p.l;
-    const double x4 = x2 + x3;
-    const double x5 = p.m*x4;
-    const double x6 = theta_dot*theta_dot;
-    const double x7 = x6*p.l;
-    const double x8 = -x0*x_ddot + p.g*x1;
-    const double x9 = x8 + x7;
-    const double x10 = p.m*x9;
-    const double x11 = x1*x5 - x10*x0;
-    const double x12 = x11 + p.k*x;
-    const double x13 = x5*p.l;
+    // link 'pendulum': velocities and accelerations
+    const double sin_theta = std::sin(theta);
+    const double cos_theta = std::cos(theta);
+    const double a2_x = sin_theta*p.g + cos_theta*x_ddot;
+    const double x0 = theta_ddot*p.l;
+    const double ac2_x = a2_x + x0;
+    const double F2_x = p.m*ac2_x;
+    const double x1 = theta_dot*theta_dot;
+    const double x2 = x1*p.l;
+    const double a2_y = -sin_theta*x_ddot + cos_theta*p.g;
+    const double ac2_y = a2_y + x2;
+    const double F2_y = p.m*ac2_y;
+    const double n2_z = F2_x*p.l;
+    // link 'pendulum': force and moment from its parent
+    const double f1_x = -sin_theta*F2_y + cos_theta*F2_x;
+    // link 'block': force and moment from its parent
+    const double x3 = f1_x + p.k*x;
     Vector tau;
-    tau[0] = x12;
-    tau[1] = x13;
+    tau[0] = x3;
+    tau[1] = n2_z;
     return tau;
 }
 
@@ -163,8 +168,8 @@ inline double potential_energy(const Vector& q, const Parameters& p = {}) {
     // Lagrange closed form: 6 mul, 1 add, 1 calls.
     const double x = q[0];
     const double theta = q[1];
-    const double x0 = std::cos(theta);
-    return 0.5*(x*x)*p.k - p.m*p.g*x0*p.l;
+    const double cos_theta = std::cos(theta);
+    return -cos_theta*p.m*p.g*p.l + 0.5*(x*x)*p.k;
 }
 
 }  // namespace eom::cart_spring_pendulum

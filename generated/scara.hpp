@@ -53,38 +53,45 @@ namespace detail {
 inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
     // composite-rigid-body recursion: 22 mul, 16 add, 0 calls.
     (void)q;
-    const double x0 = -p.m4*p.lc4;
-    const double x1 = -p.lc4*x0;
-    const double x2 = p.lc4*x0 + x1 + p.Izz4;
-    const double x3 = -0.5*p.L3*p.m3;
-    const double x4 = -0.5*p.L3*x3;
-    const double x5 = p.Izz3 + x4 + 0.5*p.L3*x3;
-    const double x6 = x2 + x5;
-    const double x7 = p.m4 + p.m3;
-    const double x8 = (p.a2*p.a2)*x7 + x6;
-    const double x9 = p.lc2*p.m2;
-    const double x10 = p.lc2*x9;
-    const double x11 = x10 + p.Izz2;
-    const double x12 = x11 + x8;
-    const double x14 = p.a2*x7;
-    const double x15 = x14 + x9;
-    const double x16 = cos_theta2*x15;
-    const double x17 = p.m2 + x7;
-    const double x18 = x12 + 2.0*p.a1*x16 + x17*(p.a1*p.a1);
-    const double x19 = p.m1*p.lc1;
-    const double x20 = p.lc1*x19;
-    const double x21 = x20 + p.Izz1;
-    const double x22 = x21 + x18;
-    const double x23 = x12 + p.a1*x16;
+    // link 'link1': inertia about its frame
+    const double h1_x = p.m1*p.lc1;
+    const double x0 = p.lc1*h1_x;
+    const double I1_zz = x0 + p.Izz1;
+    // link 'link2': inertia about its frame
+    const double h2_x = p.lc2*p.m2;
+    const double x1 = h2_x*p.lc2;
+    const double I2_zz = p.Izz2 + x1;
+    // link 'quill': inertia about its frame
+    const double h3_z = -0.5*p.L3*p.m3;
+    const double x2 = -0.5*p.L3*h3_z;
+    const double I3_zz = p.Izz3 + x2 + 0.5*p.L3*h3_z;
+    // link 'wrist': inertia about its frame
+    const double h4_z = -p.m4*p.lc4;
+    const double x3 = -p.lc4*h4_z;
+    const double I4_zz = p.lc4*h4_z + p.Izz4 + x3;
+    // link 'wrist': composite body
+    const double Ic3_zz = I3_zz + I4_zz;
+    const double mc3 = p.m4 + p.m3;
+    // link 'quill': composite body
+    const double x4 = mc3*(p.a2*p.a2) + Ic3_zz;
+    const double Ic2_zz = I2_zz + x4;
+    const double x5 = mc3*p.a2;
+    const double hc2_x = h2_x + x5;
+    const double mc2 = mc3 + p.m2;
+    // link 'link2': composite body
+    const double x6 = cos_theta2*hc2_x;
+    const double x7 = Ic2_zz + 2.0*p.a1*x6 + mc2*(p.a1*p.a1);
+    const double Ic1_zz = I1_zz + x7;
+    const double x8 = Ic2_zz + p.a1*x6;
     Matrix M;
     M.setZero();
-    M(0, 0) = x22;
-    M(1, 0) = x23;
-    M(1, 1) = x12;
-    M(2, 2) = x7;
-    M(3, 0) = x2;
-    M(3, 1) = x2;
-    M(3, 3) = x2;
+    M(0, 0) = Ic1_zz;
+    M(1, 0) = x8;
+    M(1, 1) = Ic2_zz;
+    M(2, 2) = mc3;
+    M(3, 0) = I4_zz;
+    M(3, 1) = I4_zz;
+    M(3, 3) = I4_zz;
     M(0, 1) = M(1, 0);
     M(0, 3) = M(3, 0);
     M(1, 3) = M(3, 1);
@@ -110,44 +117,52 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
     const double theta4 = q[3];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = theta2_dot + theta1_dot;
-    const double x1 = x0*x0;
-    const double x2 = x1*p.a2;
-    const double x3 = std::cos(theta2);
-    const double x4 = theta1_dot*theta1_dot;
-    const double x5 = p.a1*x4;
-    const double x6 = -x5*x3;
-    const double x7 = x6 - x2;
-    const double x8 = p.m3*x7;
-    const double x9 = std::sin(theta4);
-    const double x10 = std::sin(theta2);
-    const double x11 = x10*x5;
-    const double x12 = std::cos(theta4);
-    const double x13 = x9*x11 + x12*x7;
-    const double x14 = p.m4*x13;
-    const double x15 = x12*x11 - x9*x7;
-    const double x16 = p.m4*x15;
-    const double x17 = x12*x14 - x16*x9;
-    const double x18 = x17 + x8;
-    const double x19 = p.lc2*x1;
-    const double x20 = -x19 + x6;
-    const double x21 = x20*p.m2;
-    const double x22 = x21 + x18;
-    const double x23 = x11*p.m2;
-    const double x24 = x12*x16 + x14*x9;
-    const double x25 = p.m3*x11;
-    const double x26 = x25 + x24;
-    const double x27 = x23 + x26;
-    const double x28 = x10*x22 + x27*x3;
-    const double x29 = p.a1*x28;
-    const double x30 = x26*p.a2;
-    const double x31 = x23*p.lc2;
-    const double x32 = x30 + x31;
-    const double x33 = x29 + x32;
+    // link 'link1': velocities and accelerations
+    const double x0 = theta1_dot*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const double w2_z = theta2_dot + theta1_dot;
+    const double x1 = w2_z*w2_z;
+    const double cos_theta2 = std::cos(theta2);
+    const double x2 = p.a1*x0;
+    const double a2_x = -cos_theta2*x2;
+    const double sin_theta2 = std::sin(theta2);
+    const double a2_y = sin_theta2*x2;
+    const double x3 = p.lc2*x1;
+    const double ac2_x = a2_x - x3;
+    const double F2_x = ac2_x*p.m2;
+    const double F2_y = a2_y*p.m2;
+    const double x4 = p.lc2*F2_y;
+    // link 'quill': velocities and accelerations
+    const double x5 = x1*p.a2;
+    const double a3_x = a2_x - x5;
+    const double F3_x = a3_x*p.m3;
+    const double F3_y = a2_y*p.m3;
+    // link 'wrist': velocities and accelerations
+    const double sin_theta4 = std::sin(theta4);
+    const double cos_theta4 = std::cos(theta4);
+    const double a4_x = a3_x*cos_theta4 + a2_y*sin_theta4;
+    const double F4_x = a4_x*p.m4;
+    const double a4_y = a2_y*cos_theta4 - a3_x*sin_theta4;
+    const double F4_y = a4_y*p.m4;
+    // link 'wrist': force and moment from its parent
+    const double x6 = -sin_theta4*F4_y + cos_theta4*F4_x;
+    const double x7 = sin_theta4*F4_x + F4_y*cos_theta4;
+    // link 'quill': force and moment from its parent
+    const double f3_x = x6 + F3_x;
+    const double f3_y = F3_y + x7;
+    const double x8 = f3_y*p.a2;
+    // link 'link2': force and moment from its parent
+    const double f2_x = F2_x + f3_x;
+    const double f2_y = f3_y + F2_y;
+    const double x9 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const double x10 = p.a1*x9;
+    const double n2_z = x4 + x8;
+    // link 'link1': force and moment from its parent
+    const double n1_z = x10 + n2_z;
     Vector H;
     H.setZero();
-    H[0] = x33;
-    H[1] = x32;
+    H[0] = n1_z;
+    H[1] = n2_z;
     return H;
 }
 
@@ -169,19 +184,23 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = p.m4 + p.m3;
-    const double x1 = x0*p.a2;
-    const double x2 = p.lc2*p.m2;
-    const double x3 = x2 + x1;
-    const double x4 = std::sin(theta2);
-    const double x5 = -x4*x3;
-    const double x6 = 2.0*p.a1*x5;
-    const double x7 = p.a1*x5;
+    // link 'link2': inertia about its frame
+    const double h2_x = p.lc2*p.m2;
+    // link 'wrist': composite body
+    const double mc3 = p.m4 + p.m3;
+    const double sin_theta2 = std::sin(theta2);
+    // link 'quill': composite body
+    const double dIc2_xz_dd3 = mc3*p.a2;
+    const double hc2_x = dIc2_xz_dd3 + h2_x;
+    // link 'link2': composite body
+    const double neg_hc1_y = -sin_theta2*hc2_x;
+    const double dIc1_zz_dtheta2 = 2.0*p.a1*neg_hc1_y;
+    const double x0 = p.a1*neg_hc1_y;
     Matrix C;
     C.setZero();
-    C(0, 0) = 0.5*theta2_dot*x6;
-    C(0, 1) = 0.5*x6*theta1_dot + theta2_dot*x7;
-    C(1, 0) = -0.5*x6*theta1_dot;
+    C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
+    C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
+    C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
     return C;
 }
 
@@ -198,64 +217,72 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta2_ddot = qdd[1];
     const double d3_ddot = qdd[2];
     const double theta4_ddot = qdd[3];
-    const double x0 = p.lc1*theta1_ddot;
-    const double x1 = p.m1*x0;
-    const double x2 = p.lc1*x1;
-    const double x3 = std::cos(theta2);
-    const double x4 = theta2_ddot + theta1_ddot;
-    const double x5 = x4*p.a2;
-    const double x6 = theta1_dot*theta1_dot;
-    const double x7 = p.a1*x6;
-    const double x8 = std::sin(theta2);
-    const double x9 = p.a1*theta1_ddot;
-    const double x10 = x9*x3 + x8*x7;
-    const double x11 = x10 + x5;
-    const double x12 = p.m3*x11;
-    const double x13 = std::sin(theta4);
-    const double x14 = theta2_dot + theta1_dot;
-    const double x15 = x14*x14;
-    const double x16 = x15*p.a2;
-    const double x17 = x9*x8 - x7*x3;
-    const double x18 = x17 - x16;
-    const double x19 = std::cos(theta4);
-    const double x20 = x13*x11 + x19*x18;
-    const double x21 = p.m4*x20;
-    const double x22 = x19*x11 - x13*x18;
-    const double x23 = p.m4*x22;
-    const double x24 = x23*x19 + x21*x13;
-    const double x25 = x12 + x24;
-    const double x26 = p.lc2*x4;
-    const double x27 = x26 + x10;
-    const double x28 = x27*p.m2;
-    const double x29 = x25 + x28;
-    const double x30 = x15*p.lc2;
-    const double x31 = x17 - x30;
-    const double x32 = x31*p.m2;
-    const double x33 = p.m3*x18;
-    const double x34 = -x23*x13 + x21*x19;
-    const double x35 = x34 + x33;
-    const double x36 = x35 + x32;
-    const double x37 = x29*x3 + x36*x8;
-    const double x38 = p.a1*x37;
-    const double x39 = theta1_ddot*p.Izz1;
-    const double x40 = theta4_ddot + x4;
-    const double x41 = x40*p.Izz4;
-    const double x42 = p.Izz3*x4;
-    const double x43 = x41 + x42;
-    const double x44 = x25*p.a2;
-    const double x45 = p.lc2*x28;
-    const double x46 = p.Izz2*x4;
-    const double x47 = x45 + x46 + x43 + x44;
-    const double x48 = x47 + x38 + x2 + x39;
-    const double x49 = -d3_ddot + p.g;
-    const double x50 = p.m4*x49;
-    const double x51 = p.m3*x49;
-    const double x52 = x51 + x50;
+    // link 'link1': velocities and accelerations
+    const double ac1_y = p.lc1*theta1_ddot;
+    const double F1_y = p.m1*ac1_y;
+    const double x0 = p.lc1*F1_y;
+    const double x1 = theta1_dot*theta1_dot;
+    const double N1_z = theta1_ddot*p.Izz1;
+    // link 'link2': velocities and accelerations
+    const double cos_theta2 = std::cos(theta2);
+    const double wd2_z = theta2_ddot + theta1_ddot;
+    const double x2 = p.a1*x1;
+    const double sin_theta2 = std::sin(theta2);
+    const double x3 = p.a1*theta1_ddot;
+    const double a2_y = sin_theta2*x2 + cos_theta2*x3;
+    const double w2_z = theta2_dot + theta1_dot;
+    const double x4 = w2_z*w2_z;
+    const double a2_x = sin_theta2*x3 - cos_theta2*x2;
+    const double x5 = p.lc2*wd2_z;
+    const double ac2_y = a2_y + x5;
+    const double F2_y = ac2_y*p.m2;
+    const double x6 = p.lc2*x4;
+    const double ac2_x = -x6 + a2_x;
+    const double F2_x = ac2_x*p.m2;
+    const double x7 = p.lc2*F2_y;
+    const double N2_z = p.Izz2*wd2_z;
+    // link 'quill': velocities and accelerations
+    const double x8 = wd2_z*p.a2;
+    const double a3_y = a2_y + x8;
+    const double F3_y = p.m3*a3_y;
+    const double x9 = x4*p.a2;
+    const double a3_x = -x9 + a2_x;
+    const double F3_x = a3_x*p.m3;
+    const double N3_z = p.Izz3*wd2_z;
+    const double a3_z = -d3_ddot + p.g;
+    const double F3_z = a3_z*p.m3;
+    // link 'wrist': velocities and accelerations
+    const double sin_theta4 = std::sin(theta4);
+    const double cos_theta4 = std::cos(theta4);
+    const double a4_x = sin_theta4*a3_y + a3_x*cos_theta4;
+    const double F4_x = a4_x*p.m4;
+    const double a4_y = cos_theta4*a3_y - a3_x*sin_theta4;
+    const double F4_y = a4_y*p.m4;
+    const double wd4_z = theta4_ddot + wd2_z;
+    const double N4_z = p.Izz4*wd4_z;
+    const double F4_z = a3_z*p.m4;
+    // link 'wrist': force and moment from its parent
+    const double x10 = sin_theta4*F4_x + F4_y*cos_theta4;
+    const double x11 = -sin_theta4*F4_y + cos_theta4*F4_x;
+    // link 'quill': force and moment from its parent
+    const double f3_y = F3_y + x10;
+    const double f3_x = F3_x + x11;
+    const double n3_z = N4_z + N3_z;
+    const double x12 = f3_y*p.a2;
+    const double f3_z = F4_z + F3_z;
+    // link 'link2': force and moment from its parent
+    const double f2_y = f3_y + F2_y;
+    const double f2_x = F2_x + f3_x;
+    const double x13 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const double x14 = p.a1*x13;
+    const double n2_z = x12 + n3_z + N2_z + x7;
+    // link 'link1': force and moment from its parent
+    const double n1_z = x14 + N1_z + x0 + n2_z;
     Vector tau;
-    tau[0] = x48;
-    tau[1] = x47;
-    tau[2] = -x52;
-    tau[3] = x41;
+    tau[0] = n1_z;
+    tau[1] = n2_z;
+    tau[2] = -f3_z;
+    tau[3] = N4_z;
     return tau;
 }
 
@@ -271,12 +298,12 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double cos_theta2 = std::cos(theta2);
     const double sin_theta2 = std::sin(theta2);
     const double x0 = theta2_dot*theta2_dot;
-    const double x2 = theta1_dot*theta1_dot;
+    const double x1 = theta1_dot*theta1_dot;
     const Matrix M = detail::mass_matrix(q, p, cos_theta2);
     Vector h;
     h.setZero();
     h[0] = -sin_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2);
-    h[1] = sin_theta2*(p.a1*p.m4*x2*p.a2 + p.a1*p.m3*x2*p.a2 + p.a1*p.lc2*x2*p.m2);
+    h[1] = sin_theta2*(p.a1*p.lc2*x1*p.m2 + p.a1*p.m4*x1*p.a2 + p.a1*p.m3*x1*p.a2);
     h[2] = -p.m4*p.g - p.m3*p.g;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);

@@ -38,20 +38,23 @@ namespace detail {
 inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
     // composite-rigid-body recursion: 10 mul, 6 add, 0 calls.
     (void)q;
-    const double x1 = p.lc2*p.m2;
-    const double x2 = cos_theta2*x1;
-    const double x3 = p.lc2*x1;
-    const double x4 = p.I2 + x3;
-    const double x5 = 2.0*x2*p.l1 + x4 + (p.l1*p.l1)*p.m2;
-    const double x6 = p.m1*p.lc1;
-    const double x7 = p.lc1*x6;
-    const double x8 = p.I1 + x7;
-    const double x9 = x8 + x5;
-    const double x10 = x4 + x2*p.l1;
+    // link 'link1': inertia about its frame
+    const double h1_x = p.m1*p.lc1;
+    const double x0 = p.lc1*h1_x;
+    const double I1_yy = p.I1 + x0;
+    // link 'link2': inertia about its frame
+    const double h2_x = p.lc2*p.m2;
+    const double x1 = h2_x*p.lc2;
+    const double I2_yy = p.I2 + x1;
+    // link 'link2': composite body
+    const double x2 = cos_theta2*h2_x;
+    const double x3 = 2.0*x2*p.l1 + (p.l1*p.l1)*p.m2 + I2_yy;
+    const double Ic1_zz = I1_yy + x3;
+    const double x4 = x2*p.l1 + I2_yy;
     Matrix M;
-    M(0, 0) = x9;
-    M(1, 0) = x10;
-    M(1, 1) = x4;
+    M(0, 0) = Ic1_zz;
+    M(1, 0) = x4;
+    M(1, 1) = I2_yy;
     M(0, 1) = M(1, 0);
     return M;
 }
@@ -74,10 +77,10 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = std::sin(theta2);
+    const double sin_theta2 = std::sin(theta2);
     Vector H;
-    H[0] = -(2.0*theta2_dot*p.lc2*theta1_dot*p.l1*p.m2 + p.lc2*(theta2_dot*theta2_dot)*p.l1*p.m2)*x0;
-    H[1] = p.lc2*x0*(theta1_dot*theta1_dot)*p.l1*p.m2;
+    H[0] = -sin_theta2*(2.0*theta2_dot*p.lc2*theta1_dot*p.l1*p.m2 + p.lc2*(theta2_dot*theta2_dot)*p.l1*p.m2);
+    H[1] = sin_theta2*p.lc2*(theta1_dot*theta1_dot)*p.l1*p.m2;
     return H;
 }
 
@@ -87,12 +90,12 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
     // (Newton-Euler recursion at qd = qdd = 0 would take 14 mul, 5 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
-    const double x0 = std::cos(theta1);
-    const double x1 = std::cos(theta1 + theta2);
-    const double x2 = p.lc2*p.g*x1*p.m2;
+    const double cos_theta1 = std::cos(theta1);
+    const double x0 = std::cos(theta1 + theta2);
+    const double x1 = p.lc2*p.g*x0*p.m2;
     Vector G;
-    G[0] = x2 + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*x0;
-    G[1] = x2;
+    G[0] = x1 + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*cos_theta1;
+    G[1] = x1;
     return G;
 }
 
@@ -103,16 +106,18 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = p.lc2*p.m2;
-    const double x1 = std::sin(theta2);
-    const double x2 = -x1*x0;
-    const double x3 = 2.0*x2*p.l1;
-    const double x4 = x2*p.l1;
+    // link 'link2': inertia about its frame
+    const double h2_x = p.lc2*p.m2;
+    // link 'link2': composite body
+    const double sin_theta2 = std::sin(theta2);
+    const double neg_hc1_y = -sin_theta2*h2_x;
+    const double dIc1_zz_dtheta2 = 2.0*neg_hc1_y*p.l1;
+    const double x0 = neg_hc1_y*p.l1;
     Matrix C;
     C.setZero();
-    C(0, 0) = 0.5*theta2_dot*x3;
-    C(0, 1) = theta2_dot*x4 + 0.5*theta1_dot*x3;
-    C(1, 0) = -0.5*theta1_dot*x3;
+    C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
+    C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
+    C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
     return C;
 }
 
@@ -127,42 +132,46 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta2_dot = qd[1];
     const double theta1_ddot = qdd[0];
     const double theta2_ddot = qdd[1];
-    const double x0 = std::cos(theta2);
-    const double x1 = std::sin(theta1);
-    const double x2 = p.g*x1;
-    const double x3 = theta1_dot*theta1_dot;
-    const double x4 = p.l1*x3;
-    const double x5 = x2 - x4;
-    const double x6 = std::sin(theta2);
-    const double x7 = std::cos(theta1);
-    const double x8 = p.g*x7;
-    const double x9 = theta1_ddot*p.l1;
-    const double x10 = x9 + x8;
-    const double x11 = -x6*x5 + x10*x0;
-    const double x12 = theta2_ddot + theta1_ddot;
-    const double x13 = x12*p.lc2;
-    const double x14 = x13 + x11;
-    const double x15 = x14*p.m2;
-    const double x16 = theta2_dot + theta1_dot;
-    const double x17 = x16*x16;
-    const double x18 = x17*p.lc2;
-    const double x19 = x0*x5 + x10*x6;
-    const double x20 = x19 - x18;
-    const double x21 = x20*p.m2;
-    const double x22 = x15*x0 + x21*x6;
-    const double x23 = p.l1*x22;
-    const double x24 = theta1_ddot*p.I1;
-    const double x25 = p.lc1*theta1_ddot;
-    const double x26 = x25 + x8;
-    const double x27 = p.m1*x26;
-    const double x28 = p.lc1*x27;
-    const double x29 = x15*p.lc2;
-    const double x30 = x12*p.I2;
-    const double x31 = x30 + x29;
-    const double x32 = x23 + x31 + x28 + x24;
+    // link 'link1': velocities and accelerations
+    const double sin_theta1 = std::sin(theta1);
+    const double a1_x = sin_theta1*p.g;
+    const double x0 = theta1_dot*theta1_dot;
+    const double cos_theta1 = std::cos(theta1);
+    const double a1_y = p.g*cos_theta1;
+    const double N1_z = theta1_ddot*p.I1;
+    const double x1 = p.lc1*theta1_ddot;
+    const double ac1_y = x1 + a1_y;
+    const double F1_y = p.m1*ac1_y;
+    const double x2 = p.lc1*F1_y;
+    // link 'link2': velocities and accelerations
+    const double cos_theta2 = std::cos(theta2);
+    const double x3 = x0*p.l1;
+    const double x4 = a1_x - x3;
+    const double sin_theta2 = std::sin(theta2);
+    const double x5 = theta1_ddot*p.l1;
+    const double x6 = x5 + a1_y;
+    const double a2_y = -sin_theta2*x4 + cos_theta2*x6;
+    const double wd2_z = theta2_ddot + theta1_ddot;
+    const double x7 = p.lc2*wd2_z;
+    const double ac2_y = a2_y + x7;
+    const double F2_y = ac2_y*p.m2;
+    const double w2_z = theta2_dot + theta1_dot;
+    const double x8 = w2_z*w2_z;
+    const double x9 = p.lc2*x8;
+    const double a2_x = cos_theta2*x4 + sin_theta2*x6;
+    const double ac2_x = -x9 + a2_x;
+    const double F2_x = ac2_x*p.m2;
+    const double x10 = p.lc2*F2_y;
+    const double N2_z = p.I2*wd2_z;
+    // link 'link2': force and moment from its parent
+    const double x11 = F2_x*sin_theta2 + cos_theta2*F2_y;
+    const double x12 = x11*p.l1;
+    const double n2_z = N2_z + x10;
+    // link 'link1': force and moment from its parent
+    const double n1_z = x12 + N1_z + x2 + n2_z;
     Vector tau;
-    tau[0] = x32;
-    tau[1] = x31;
+    tau[0] = n1_z;
+    tau[1] = n2_z;
     return tau;
 }
 
@@ -180,29 +189,33 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double cos_theta1 = std::cos(theta1);
     const double sin_theta1 = std::sin(theta1);
     const double sin_theta2 = std::sin(theta2);
-    const double x1 = p.g*cos_theta1;
-    const double x2 = p.m1*x1;
-    const double x3 = p.lc1*x2;
-    const double x6 = sin_theta1*p.g;
-    const double x7 = theta1_dot*theta1_dot;
-    const double x8 = p.l1*x7;
-    const double x9 = x6 - x8;
-    const double x11 = cos_theta2*x1 - sin_theta2*x9;
-    const double x12 = x11*p.m2;
-    const double x13 = cos_theta2*x9 + sin_theta2*x1;
-    const double x14 = theta2_dot + theta1_dot;
-    const double x15 = x14*x14;
-    const double x16 = x15*p.lc2;
-    const double x17 = -x16 + x13;
-    const double x18 = x17*p.m2;
-    const double x19 = x12*cos_theta2 + sin_theta2*x18;
-    const double x20 = x19*p.l1;
-    const double x21 = x12*p.lc2;
-    const double x22 = x21 + x20 + x3;
+    // link 'link1': velocities and accelerations
+    const double a1_y = p.g*cos_theta1;
+    const double F1_y = p.m1*a1_y;
+    const double x0 = p.lc1*F1_y;
+    const double a1_x = sin_theta1*p.g;
+    const double x1 = theta1_dot*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const double x2 = x1*p.l1;
+    const double x3 = -x2 + a1_x;
+    const double a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
+    const double F2_y = a2_y*p.m2;
+    const double a2_x = sin_theta2*a1_y + cos_theta2*x3;
+    const double w2_z = theta2_dot + theta1_dot;
+    const double x4 = w2_z*w2_z;
+    const double x5 = p.lc2*x4;
+    const double ac2_x = a2_x - x5;
+    const double F2_x = ac2_x*p.m2;
+    const double n2_z = p.lc2*F2_y;
+    // link 'link2': force and moment from its parent
+    const double x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
+    const double x7 = x6*p.l1;
+    // link 'link1': force and moment from its parent
+    const double n1_z = x0 + n2_z + x7;
     const Matrix M = detail::mass_matrix(q, p, cos_theta2);
     Vector h;
-    h[0] = x22;
-    h[1] = x21;
+    h[0] = n1_z;
+    h[1] = n2_z;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -228,8 +241,8 @@ inline double potential_energy(const Vector& q, const Parameters& p = {}) {
     const double theta1 = q[0];
     const double theta2 = q[1];
     const double x0 = std::sin(theta1 + theta2);
-    const double x1 = std::sin(theta1);
-    return p.lc2*p.g*x0*p.m2 + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*x1;
+    const double sin_theta1 = std::sin(theta1);
+    return p.lc2*p.g*x0*p.m2 + sin_theta1*(p.g*p.l1*p.m2 + p.m1*p.lc1*p.g);
 }
 
 }  // namespace eom::two_link_general

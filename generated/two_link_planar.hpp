@@ -62,10 +62,10 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = std::sin(theta2);
+    const double sin_theta2 = std::sin(theta2);
     Vector H;
-    H[0] = -0.5*(p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2 + 2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2)*x0;
-    H[1] = 0.5*p.L2*p.L1*x0*(theta1_dot*theta1_dot)*p.m2;
+    H[0] = -0.5*sin_theta2*(p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2 + 2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2);
+    H[1] = 0.5*p.L2*sin_theta2*p.L1*(theta1_dot*theta1_dot)*p.m2;
     return H;
 }
 
@@ -75,12 +75,12 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) {
     // (Newton-Euler recursion at qd = qdd = 0 would take 16 mul, 5 add, 4 calls.)
     const double theta1 = q[0];
     const double theta2 = q[1];
-    const double x0 = std::cos(theta1);
-    const double x1 = std::cos(theta1 + theta2);
-    const double x2 = 0.5*p.L2*p.g*x1*p.m2;
+    const double cos_theta1 = std::cos(theta1);
+    const double x0 = std::cos(theta1 + theta2);
+    const double x1 = 0.5*p.L2*p.g*x0*p.m2;
     Vector G;
-    G[0] = x2 + 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*x0;
-    G[1] = x2;
+    G[0] = 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*cos_theta1 + x1;
+    G[1] = x1;
     return G;
 }
 
@@ -91,16 +91,18 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     const double theta2 = q[1];
     const double theta1_dot = qd[0];
     const double theta2_dot = qd[1];
-    const double x0 = std::sin(theta2);
-    const double x1 = 0.5*p.L2*p.m2;
-    const double x2 = -x1*x0;
-    const double x3 = 2.0*p.L1*x2;
-    const double x4 = p.L1*x2;
+    // link 'link2': inertia about its frame
+    const double h2_x = 0.5*p.L2*p.m2;
+    // link 'link2': composite body
+    const double sin_theta2 = std::sin(theta2);
+    const double neg_hc1_y = -sin_theta2*h2_x;
+    const double dIc1_zz_dtheta2 = 2.0*p.L1*neg_hc1_y;
+    const double x0 = p.L1*neg_hc1_y;
     Matrix C;
     C.setZero();
-    C(0, 0) = 0.5*theta2_dot*x3;
-    C(0, 1) = theta2_dot*x4 + 0.5*theta1_dot*x3;
-    C(1, 0) = -0.5*theta1_dot*x3;
+    C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
+    C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
+    C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
     return C;
 }
 
@@ -115,42 +117,46 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta2_dot = qd[1];
     const double theta1_ddot = qdd[0];
     const double theta2_ddot = qdd[1];
-    const double x0 = std::cos(theta1);
-    const double x1 = p.g*x0;
-    const double x2 = 0.5*p.L1*theta1_ddot;
-    const double x3 = x2 + x1;
-    const double x4 = p.m1*x3;
-    const double x5 = 0.5*p.L1*x4;
-    const double x6 = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
-    const double x7 = theta2_ddot + theta1_ddot;
-    const double x8 = 0.08333333333333333*(p.L2*p.L2)*p.m2*x7;
-    const double x9 = std::sin(theta1);
-    const double x10 = p.g*x9;
-    const double x11 = theta1_dot*theta1_dot;
+    // link 'link1': velocities and accelerations
+    const double cos_theta1 = std::cos(theta1);
+    const double a1_y = p.g*cos_theta1;
+    const double x0 = 0.5*p.L1*theta1_ddot;
+    const double ac1_y = x0 + a1_y;
+    const double F1_y = p.m1*ac1_y;
+    const double x1 = 0.5*F1_y*p.L1;
+    const double N1_z = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
+    const double sin_theta1 = std::sin(theta1);
+    const double a1_x = sin_theta1*p.g;
+    const double x2 = theta1_dot*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const double wd2_z = theta2_ddot + theta1_ddot;
+    const double N2_z = 0.08333333333333333*(p.L2*p.L2)*wd2_z*p.m2;
+    const double x3 = p.L1*x2;
+    const double x4 = a1_x - x3;
+    const double sin_theta2 = std::sin(theta2);
+    const double cos_theta2 = std::cos(theta2);
+    const double x5 = p.L1*theta1_ddot;
+    const double x6 = x5 + a1_y;
+    const double a2_y = -sin_theta2*x4 + cos_theta2*x6;
+    const double x7 = 0.5*p.L2*wd2_z;
+    const double ac2_y = a2_y + x7;
+    const double F2_y = ac2_y*p.m2;
+    const double x8 = 0.5*p.L2*F2_y;
+    const double a2_x = cos_theta2*x4 + sin_theta2*x6;
+    const double w2_z = theta2_dot + theta1_dot;
+    const double x9 = w2_z*w2_z;
+    const double x10 = 0.5*p.L2*x9;
+    const double ac2_x = -x10 + a2_x;
+    const double F2_x = ac2_x*p.m2;
+    // link 'link2': force and moment from its parent
+    const double n2_z = N2_z + x8;
+    const double x11 = F2_x*sin_theta2 + cos_theta2*F2_y;
     const double x12 = p.L1*x11;
-    const double x13 = -x12 + x10;
-    const double x14 = std::sin(theta2);
-    const double x15 = std::cos(theta2);
-    const double x16 = p.L1*theta1_ddot;
-    const double x17 = x16 + x1;
-    const double x18 = -x14*x13 + x17*x15;
-    const double x19 = 0.5*p.L2*x7;
-    const double x20 = x19 + x18;
-    const double x21 = x20*p.m2;
-    const double x22 = 0.5*p.L2*x21;
-    const double x23 = x8 + x22;
-    const double x24 = x14*x17 + x15*x13;
-    const double x25 = theta2_dot + theta1_dot;
-    const double x26 = x25*x25;
-    const double x27 = 0.5*p.L2*x26;
-    const double x28 = -x27 + x24;
-    const double x29 = x28*p.m2;
-    const double x30 = x21*x15 + x14*x29;
-    const double x31 = x30*p.L1;
-    const double x32 = x23 + x31 + x6 + x5;
+    // link 'link1': force and moment from its parent
+    const double n1_z = x12 + N1_z + x1 + n2_z;
     Vector tau;
-    tau[0] = x32;
-    tau[1] = x23;
+    tau[0] = n1_z;
+    tau[1] = n2_z;
     return tau;
 }
 
@@ -166,31 +172,35 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
     const double theta2_dot = qd[1];
     const double cos_theta2 = std::cos(theta2);
     const double cos_theta1 = std::cos(theta1);
-    const double sin_theta2 = std::sin(theta2);
     const double sin_theta1 = std::sin(theta1);
-    const double x1 = p.g*cos_theta1;
-    const double x2 = p.m1*x1;
-    const double x3 = 0.5*p.L1*x2;
-    const double x7 = sin_theta1*p.g;
-    const double x8 = theta1_dot*theta1_dot;
-    const double x9 = p.L1*x8;
-    const double x10 = -x9 + x7;
-    const double x11 = cos_theta2*x10 + sin_theta2*x1;
-    const double x12 = theta2_dot + theta1_dot;
-    const double x13 = x12*x12;
-    const double x14 = 0.5*p.L2*x13;
-    const double x15 = -x14 + x11;
-    const double x16 = x15*p.m2;
-    const double x17 = cos_theta2*x1 - sin_theta2*x10;
-    const double x18 = x17*p.m2;
-    const double x19 = sin_theta2*x16 + cos_theta2*x18;
-    const double x20 = x19*p.L1;
-    const double x21 = 0.5*p.L2*x18;
-    const double x22 = x21 + x20 + x3;
+    const double sin_theta2 = std::sin(theta2);
+    // link 'link1': velocities and accelerations
+    const double a1_y = p.g*cos_theta1;
+    const double F1_y = p.m1*a1_y;
+    const double x0 = 0.5*F1_y*p.L1;
+    const double a1_x = sin_theta1*p.g;
+    const double x1 = theta1_dot*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const double x2 = p.L1*x1;
+    const double x3 = -x2 + a1_x;
+    const double a2_x = sin_theta2*a1_y + cos_theta2*x3;
+    const double w2_z = theta2_dot + theta1_dot;
+    const double x4 = w2_z*w2_z;
+    const double x5 = 0.5*p.L2*x4;
+    const double ac2_x = a2_x - x5;
+    const double F2_x = ac2_x*p.m2;
+    const double a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
+    const double F2_y = a2_y*p.m2;
+    const double n2_z = 0.5*p.L2*F2_y;
+    // link 'link2': force and moment from its parent
+    const double x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
+    const double x7 = p.L1*x6;
+    // link 'link1': force and moment from its parent
+    const double n1_z = x0 + n2_z + x7;
     const Matrix M = detail::mass_matrix(q, p, cos_theta2);
     Vector h;
-    h[0] = x22;
-    h[1] = x21;
+    h[0] = n1_z;
+    h[1] = n2_z;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<Matrix> llt(M);
     return llt.solve(tau - h);
@@ -215,9 +225,9 @@ inline double potential_energy(const Vector& q, const Parameters& p = {}) {
     // Lagrange closed form: 11 mul, 3 add, 2 calls.
     const double theta1 = q[0];
     const double theta2 = q[1];
-    const double x0 = std::sin(theta1);
-    const double x1 = std::sin(theta1 + theta2);
-    return 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*x0 + 0.5*p.L2*p.g*x1*p.m2;
+    const double sin_theta1 = std::sin(theta1);
+    const double x0 = std::sin(theta1 + theta2);
+    return 0.5*p.L2*p.g*x0*p.m2 + 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g);
 }
 
 }  // namespace eom::two_link_planar

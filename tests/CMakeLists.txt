@@ -30,11 +30,16 @@ foreach(test_source ${EOMGEN_TESTS})
   gtest_discover_tests(${test_name} TEST_PREFIX "${test_name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${test_timeout})
 endforeach()
 
-# Generated C++ (issue 3). For every shipped model and 20 seeded random chains:
-# generate the header twice at build time with eomgen_generate (runtime parameters,
-# and every parameter baked), compile both into one checker with
-# -Wall -Wextra -Wpedantic -Werror (-O1 keeps the build short), and run it as a
-# CTest test against the numeric Newton–Euler and KDL (cpp_emitter_check.cpp).
+# Generated C++. For every shipped model and 20 seeded random chains: generate the
+# header twice at build time with eomgen_generate (runtime parameters, and every
+# parameter baked), compile both with -Wall -Wextra -Wpedantic -Werror (-O1 keeps
+# the build short) into the model's part of a checker (cpp_emitter_check_model.cpp),
+# and run it as a CTest test against the numeric Newton–Euler and KDL. The checks
+# themselves (cpp_emitter_check.cpp) are compiled once, for every model.
+add_library(cpp_emitter_check_common OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check.cpp)
+target_include_directories(cpp_emitter_check_common PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(cpp_emitter_check_common PRIVATE -O1 ${EOMGEN_WARNING_FLAGS})
+target_link_libraries(cpp_emitter_check_common PRIVATE eomgen_test_support GTest::gtest)
 add_executable(random_chain_writer ${CMAKE_CURRENT_SOURCE_DIR}/tools/random_chain_writer.cpp
                                    ${CMAKE_CURRENT_SOURCE_DIR}/support/random_chain.cpp)
 target_include_directories(random_chain_writer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -47,7 +52,9 @@ function(eomgen_cpp_check model)
   get_filename_component(stem "${model}" NAME_WE)
   eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp OPTIONS ${ARGN})
   eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp OPTIONS ${ARGN})
-  add_executable(cpp_emitter_check_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check.cpp)
+  add_executable(cpp_emitter_check_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_model.cpp
+                 $<TARGET_OBJECTS:cpp_emitter_check_common>)
+  target_include_directories(cpp_emitter_check_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Always -Werror here: the generated header must compile without warnings.
   target_compile_options(cpp_emitter_check_${stem} PRIVATE -O1 -Wall -Wextra -Wpedantic -Werror)
   target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOM_MODEL_PATH="${model}")

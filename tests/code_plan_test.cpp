@@ -5,9 +5,13 @@
 // parameters are gone from the planned model.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
+#include <regex>
+#include <tuple>
 
 #include "dynamics/christoffel.hpp"
+#include "dynamics/composite_rigid_body.hpp"
 #include "dynamics/lagrange.hpp"
 #include "dynamics/newton_euler.hpp"
 #include "emitters/cpp_emitter.hpp"
@@ -62,6 +66,188 @@ VectorXd vector_of(const std::vector<double>& v, int n, size_t first = 0) {
     VectorXd x(n);
     for (int i = 0; i < n; ++i) x[i] = v[first + static_cast<size_t>(i)];
     return x;
+}
+
+// The quantities that the generated code names (w2_x, Ic3_xy, ...: newton_euler.cpp,
+// composite_rigid_body.cpp), recomputed from forward kinematics and the link
+// Jacobians of the independent reference (support/numeric_rne.hpp), time
+// derivatives by central differences along q(t) = q + qd t + qdd t²/2.
+class NamedQuantities {
+public:
+    NamedQuantities(const Model& m, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd, bool gravity = true)
+        : nm_(m), q_(q), qd_(qd), qdd_(qdd) {
+        if (!gravity) nm_.gravity.setZero();
+        const size_t L = nm_.links.size();
+        const auto x = test::forward_kinematics(nm_, q);
+        std::vector<Eigen::Vector3d> w(L), wd(L), cdd(L), odd(L);
+        const double h = 1e-5;
+        for (size_t l = 0; l < L; ++l) {
+            const auto at = [&](double t) { return velocities(static_cast<int>(l), t); };
+            const auto [w0, vc0, vo0] = at(0);
+            const auto [wp, vcp, vop] = at(h);
+            const auto [wm, vcm, vom] = at(-h);
+            (void)vc0;
+            (void)vo0;
+            w[l] = w0;
+            wd[l] = (wp - wm) / (2 * h);
+            cdd[l] = (vcp - vcm) / (2 * h) - nm_.gravity;  // gravity as the base's acceleration
+            odd[l] = (vop - vom) / (2 * h) - nm_.gravity;
+        }
+        links_.resize(L);
+        for (size_t l = 0; l < L; ++l) {
+            const test::NumericLink& k = nm_.links[l];
+            const Eigen::Matrix3d Rt = x[l].R.transpose();
+            Link& out = links_[l];
+            out.v["w"] = Rt * w[l];
+            out.v["wd"] = Rt * wd[l];
+            out.v["a"] = Rt * odd[l];
+            out.v["ac"] = Rt * cdd[l];
+            out.v["F"] = k.mass * out.v["ac"];
+            out.v["N"] = k.inertia * out.v["wd"] + out.v["w"].cross(k.inertia * out.v["w"]);
+            // The parent's force and moment (about the link frame's origin) on the link:
+            // the rates of momentum of the links from it outwards, less their weights.
+            Eigen::Vector3d f = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+            for (size_t j = 0; j < L; ++j) {
+                if (!outward_of(j, l)) continue;
+                const test::NumericLink& b = nm_.links[j];
+                const Eigen::Vector3d force = b.mass * cdd[j];
+                const Eigen::Matrix3d Rj = x[j].R;
+                const Eigen::Vector3d wj = Rj.transpose() * w[j], wdj = Rj.transpose() * wd[j];
+                f += force;
+                n += Rj * (b.inertia * wdj + wj.cross(b.inertia * wj)) + (x[j].com - x[l].origin).cross(force);
+            }
+            out.v["f"] = Rt * f;
+            out.v["n"] = Rt * n;
+            // Inertia about the link frame's origin, link axes: the link's own, and the
+            // composite body's.
+            out.m = k.mass;
+            out.h = k.mass * k.com;
+            out.I = k.inertia + k.mass * (k.com.squaredNorm() * Eigen::Matrix3d::Identity() - k.com * k.com.transpose());
+            out.mc = 0;
+            out.hc.setZero();
+            out.Ic.setZero();
+            for (size_t j = 0; j < L; ++j) {
+                if (!outward_of(j, l)) continue;
+                const test::NumericLink& b = nm_.links[j];
+                const Eigen::Vector3d d = Rt * (x[j].com - x[l].origin);
+                const Eigen::Matrix3d R = Rt * x[j].R;
+                out.mc += b.mass;
+                out.hc += b.mass * d;
+                out.Ic += R * b.inertia * R.transpose() +
+                          b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+            }
+        }
+    }
+
+    // The value that `name` promises, if it is one of the names above.
+    std::optional<double> operator()(const std::string& name) const {
+        static const std::regex vector_name("(neg_)?(w|wd|a|ac|F|N|f|n)([0-9]+)_([xyz])");
+        static const std::regex inertia_name("(neg_)?(m|h|I)(c?)([0-9]+)(_([xyz]+))?");
+        std::smatch s;
+        if (std::regex_match(name, s, vector_name)) {
+            const Link& l = links_.at(std::stoul(s[3]) - 1);
+            const double v = l.v.at(s[2])[s[4].str()[0] - 'x'];
+            return s[1].matched ? -v : v;
+        }
+        if (std::regex_match(name, s, inertia_name)) {
+            const Link& l = links_.at(std::stoul(s[4]) - 1);
+            const bool composite = s[3].length() > 0;
+            const std::string kind = s[2], axes = s[6];
+            double v;
+            if (kind == "m" && axes.empty()) v = composite ? l.mc : l.m;
+            else if (kind == "h" && axes.size() == 1) v = (composite ? l.hc : l.h)[axes[0] - 'x'];
+            else if (kind == "I" && axes.size() == 2) v = (composite ? l.Ic : l.I)(axes[0] - 'x', axes[1] - 'x');
+            else return std::nullopt;
+            return s[1].matched ? -v : v;
+        }
+        return std::nullopt;
+    }
+
+private:
+    struct Link {
+        std::map<std::string, Eigen::Vector3d> v;
+        double m = 0, mc = 0;
+        Eigen::Vector3d h, hc;
+        Eigen::Matrix3d I, Ic;
+    };
+
+    // Whether link j is link l or outward of it.
+    bool outward_of(size_t j, size_t l) const {
+        for (int k = static_cast<int>(j); k >= 0; k = nm_.links[static_cast<size_t>(k)].parent)
+            if (static_cast<size_t>(k) == l) return true;
+        return false;
+    }
+
+    // ω, the centre of mass's and the frame origin's velocities (world) at time t.
+    std::tuple<Eigen::Vector3d, Eigen::Vector3d, Eigen::Vector3d> velocities(int link, double t) const {
+        const VectorXd q = q_ + qd_ * t + qdd_ * (t * t / 2), qd = qd_ + qdd_ * t;
+        const VectorXd vw = test::com_jacobian(nm_, q, link) * qd;
+        const auto x = test::forward_kinematics(nm_, q);
+        const Eigen::Vector3d w = vw.tail<3>(), vc = vw.head<3>();
+        return {w, vc, vc - w.cross(x[static_cast<size_t>(link)].com - x[static_cast<size_t>(link)].origin)};
+    }
+
+    test::NumericModel nm_;
+    VectorXd q_, qd_, qdd_;
+    std::vector<Link> links_;
+};
+
+// Every temporary of `p` (a program of the plan) whose name promises a quantity of
+// the recursion holds that quantity, at random states; ∂X/∂q_k (dX_dq_k, the
+// Christoffel symbols' program) too, by central differences in q_k. Returns how
+// many names were checked.
+// The state a program computes at: the full one (inverse dynamics), q̈ = 0 without
+// gravity (H), or q̇ = q̈ = 0 (G).
+enum class At { Full, RestNoGravity, Standstill };
+
+size_t check_named_temporaries(const Model& m, const Program& p, unsigned seed, At state = At::Full) {
+    const int n = m.dof();
+    std::mt19937 rng(seed);
+    size_t checked = 0;
+    for (int trial = 0; trial < 3; ++trial) {
+        const VectorXd q = test::random_vector(rng, n, 1.5);
+        VectorXd qd = test::random_vector(rng, n, 1.0), qdd = test::random_vector(rng, n, 2.0);
+        if (state != At::Full) qdd.setZero();
+        if (state == At::Standstill) qd.setZero();
+        const bool gravity = state != At::RestNoGravity;
+        GiNaC::exmap at = test::parameter_values(m);
+        for (int i = 0; i < n; ++i) {
+            at[m.q()[i]] = q[i];
+            at[m.qd()[i]] = qd[i];
+            at[m.qdd()[i]] = qdd[i];
+        }
+        const NamedQuantities here(m, q, qd, qdd, gravity);
+        checked = 0;
+        for (size_t i = 0; i < p.temps.size(); ++i) {
+            const GiNaC::ex value = GiNaC::evalf(p.definitions[i].subs(at));
+            if (!GiNaC::is_a<GiNaC::numeric>(value)) {
+                ADD_FAILURE() << p.temps[i] << " is not a number: " << value;
+                return 0;
+            }
+            at[p.temps[i]] = value;
+            const std::string name = p.temps[i].get_name();
+            const double v = GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+            std::optional<double> expected = here(name);
+            for (int k = 0; k < n && !expected; ++k) {
+                const std::string suffix = "_d" + m.coordinate(k).name;
+                if (name.size() <= suffix.size() + 1 || name[0] != 'd' ||
+                    name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+                    continue;
+                const std::string base = name.substr(1, name.size() - 1 - suffix.size());
+                const double h = 1e-6;
+                VectorXd up = q, down = q;
+                up[k] += h;
+                down[k] -= h;
+                const auto above = NamedQuantities(m, up, qd, qdd, gravity)(base),
+                           below = NamedQuantities(m, down, qd, qdd, gravity)(base);
+                if (above && below) expected = (*above - *below) / (2 * h);
+            }
+            if (!expected) continue;
+            EXPECT_LE(std::abs(v - *expected), 1e-6 * (1 + std::abs(*expected))) << name << " at trial " << trial;
+            ++checked;
+        }
+    }
+    return checked;
 }
 
 // Every candidate of every function against the numeric reference, and the choice.
@@ -182,6 +368,51 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
     EXPECT_EQ(count("M(0, 0) = "), 1u);
     EXPECT_EQ(count("detail::mass_matrix(q, p, sin_q2, cos_q2,"), 3u);
     EXPECT_EQ(count("std::sin(q2)"), 8u);  // once in each of the eight functions, never in detail
+
+    // The recursions' temporaries are named by link and quantity, under a comment per
+    // link, and hold what their names say.
+    EXPECT_EQ(count("    // link 'link3': velocities and accelerations\n"), 4u);  // H, G, tau, forward
+    EXPECT_EQ(count("    // link 'link3': force and moment from its parent\n"), 4u);
+    EXPECT_EQ(count("    // link 'link3': composite body\n"), 2u);  // detail::mass_matrix, coriolis
+    EXPECT_EQ(count("    const double sin_q2 = std::sin(q2);\n"), 8u);
+    const size_t nl = m.links.size();
+    EXPECT_GE(check_named_temporaries(m, plan.inverse_dynamics.best().program, 4), 15 * nl);
+    EXPECT_GE(check_named_temporaries(m, plan.bias.best().program, 5, At::RestNoGravity), 10 * nl);
+    EXPECT_GE(check_named_temporaries(m, plan.gravity.best().program, 5, At::Standstill), 3 * nl);
+    EXPECT_GE(check_named_temporaries(m, complete_program(plan, plan.mass_matrix, plan.mass_matrix.best()), 6), 6 * nl);
+    EXPECT_GE(check_named_temporaries(m, plan.coriolis.best().program, 7), 20 * nl);
+}
+
+TEST(code_plan, NamedTemporariesOfTreesAndCadChains) {
+    struct Case {
+        std::string name;
+        Model model;
+    };
+    std::vector<Case> cases;
+    cases.push_back({"tree", parse_model(test::random_tree_yaml(11, 5), "random_tree_11_5.yaml")});
+    cases.push_back({"cad chain", parse_model(test::random_cad_chain_yaml(4, 6), "cad_chain_4_6.yaml")});
+    cases.push_back({"torso", load_model(test::model_path("torso_two_arms.yaml"))});
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const Model& m = c.model;
+        NewtonEulerOptions with_gravity;
+        const Program tau = prepare_for_code(newton_euler_tau_program(m, with_gravity), "x");
+        const Program M = prepare_for_code(composite_rigid_body_mass_matrix(m), "x");
+        EXPECT_GE(check_named_temporaries(m, tau, 8), 3 * m.links.size());
+        EXPECT_GE(check_named_temporaries(m, M, 9), m.links.size());
+        for (const Program* p : {&tau, &M}) {
+            // Every temporary of the recursions is in a section, the sections in
+            // recursion order (each link's once), the others numbered.
+            std::vector<std::string> sections;
+            for (const auto& t : p->temps) {
+                const TempNote* note = p->note(t);
+                ASSERT_NE(note, nullptr) << t;
+                if (sections.empty() || sections.back() != note->section) sections.push_back(note->section);
+            }
+            std::set<std::string> distinct(sections.begin(), sections.end());
+            EXPECT_EQ(distinct.size(), sections.size()) << "a section comes back";
+        }
+    }
 }
 
 TEST(code_plan, CadPrecisionChainWithBakedParameters) {

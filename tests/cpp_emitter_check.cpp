@@ -3,20 +3,19 @@
 // numeric Newton–Euler of support/numeric_rne and Orocos KDL (support/kdl_oracle,
 // chains and trees; for DH/MDH models also KDL's chain from the raw dh/mdh rows,
 // support/kdl_denavit).
-// Built once per model by tests/CMakeLists.txt (eomgen_cpp_check), with two
-// headers of the same model: runtime parameters (eom::check_runtime) and every
-// parameter baked (eom::check_baked). EOM_MODEL_PATH names the model file.
+// Linked by tests/CMakeLists.txt (eomgen_cpp_check) into one checker per model,
+// with the model's part (cpp_emitter_check_model.cpp) that compiles its two
+// headers: runtime parameters (eom::check_runtime) and every parameter baked
+// (eom::check_baked). Compiled once for all models.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <map>
 #include <memory>
-#include <type_traits>
 #include <random>
 
-#include "baked.hpp"
+#include "cpp_emitter_check.hpp"
 #include "model/model.hpp"
-#include "runtime.hpp"
+#include "model/model_loader.hpp"
 #include "support/compare.hpp"
 #include "support/kdl_denavit.hpp"
 #include "support/kdl_oracle.hpp"
@@ -26,8 +25,6 @@
 
 namespace {
 
-namespace rt = eom::check_runtime;
-namespace bk = eom::check_baked;
 namespace t = eomgen::test;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -38,11 +35,11 @@ constexpr double kTol = 1e-9;
 using t::rel_err;  // NaN-safe: +inf when anything is not finite
 
 struct State {
-    rt::Vector q, qd, qdd;
+    VectorXd q, qd, qdd;
 };
 
 State random_state(const t::NumericModel& m, std::mt19937& e) {
-    State s;
+    State s{VectorXd(m.dof()), VectorXd(m.dof()), VectorXd(m.dof())};
     for (int i = 0; i < m.dof(); ++i) {
         const bool prismatic = m.links[m.coordinate_links[i]].type == eomgen::JointType::Prismatic;
         s.q[i] = prismatic ? t::uniform(e, -1.0, 1.0) : t::uniform(e, -M_PI, M_PI);
@@ -59,33 +56,34 @@ State random_state(const t::NumericModel& m, std::mt19937& e) {
 // b_v qd + f_c tanh(qd / eps) or f_c sign(qd)), so that tau - D(qd) is compared with
 // KDL and D = tau(q, qd, 0) - H - G with the friction formula. `raw_dh`, when given,
 // is KDL's chain built from the model file's raw dh/mdh rows (support/kdl_denavit).
-void check_state(const t::NumericModel& m, const t::KdlOracle& kdl, const State& s, const rt::Parameters& p,
+void check_state(const t::NumericModel& m, const t::KdlOracle& kdl, const State& s, const double* p,
                  const t::KdlOracle* raw_dh = nullptr) {
+    const t::GeneratedFunctions& rt = t::runtime_header();
     const VectorXd q = s.q, qd = s.qd, qdd = s.qdd;
     const VectorXd springs = t::spring_forces(m, q);
     const VectorXd D_ref = t::damping_forces(m, qd) + t::friction_forces(m, qd);
     const VectorXd rotors = t::reflected_inertias(m);
-    const VectorXd tau = rt::inverse_dynamics(s.q, s.qd, s.qdd, p);
+    const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, p);
     ASSERT_LT(rel_err(tau, t::inverse_dynamics_full(m, q, qd, qdd)), kTol) << "tau vs numeric Newton-Euler";
     const VectorXd kdl_tau = kdl.inverse_dynamics(q, qd, qdd) + rotors.cwiseProduct(qdd) + springs;
     ASSERT_LT(rel_err(tau - D_ref, kdl_tau), kTol) << "tau - D vs KDL";
-    const MatrixXd M = rt::mass_matrix(s.q, p);
+    const MatrixXd M = rt.mass_matrix(s.q, p);
     ASSERT_LT(rel_err(M, t::mass_matrix(m, q)), kTol) << "M vs numeric";
     const MatrixXd kdl_M = kdl.mass_matrix(q) + MatrixXd(rotors.asDiagonal());
     ASSERT_LT(rel_err(M, kdl_M), kTol) << "M vs KDL";
-    const VectorXd G = rt::gravity(s.q, p);
+    const VectorXd G = rt.gravity(s.q, p);
     ASSERT_LT(rel_err(G, t::gravity(m, q) + springs), kTol) << "G vs numeric";
     ASSERT_LT(rel_err(G, kdl.gravity(q) + springs), kTol) << "G vs KDL";
-    const VectorXd Cqd = rt::coriolis(s.q, s.qd, p) * s.qd;
+    const VectorXd Cqd = rt.coriolis(s.q, s.qd, p) * s.qd;
     ASSERT_LT(rel_err(Cqd, t::bias(m, q, qd)), kTol) << "C qd vs numeric H";
     ASSERT_LT(rel_err(Cqd, kdl.coriolis(q, qd)), kTol) << "C qd vs KDL";
-    const VectorXd H = rt::bias(s.q, s.qd, p);
+    const VectorXd H = rt.bias(s.q, s.qd, p);
     ASSERT_LT(rel_err(H, t::bias(m, q, qd)), kTol) << "H vs numeric";
-    const rt::Vector zero = rt::Vector::Zero();
-    const VectorXd D = VectorXd(rt::inverse_dynamics(s.q, s.qd, zero, p)) - H - G;
+    const VectorXd zero = VectorXd::Zero(m.dof());
+    const VectorXd D = rt.inverse_dynamics(s.q, s.qd, zero, p) - H - G;
     ASSERT_LT(rel_err(D, D_ref), kTol) << "D = tau(q, qd, 0) - H - G vs damping + friction";
-    ASSERT_LT(rel_err(rt::kinetic_energy(s.q, s.qd, p), t::kinetic_energy(m, q, qd)), kTol) << "T";
-    ASSERT_LT(rel_err(rt::potential_energy(s.q, p), t::potential_energy(m, q)), kTol) << "V";
+    ASSERT_LT(rel_err(rt.kinetic_energy(s.q, s.qd, p), t::kinetic_energy(m, q, qd)), kTol) << "T";
+    ASSERT_LT(rel_err(rt.potential_energy(s.q, p), t::potential_energy(m, q)), kTol) << "V";
     if (raw_dh) {
         ASSERT_LT(rel_err(M, raw_dh->mass_matrix(q) + MatrixXd(rotors.asDiagonal())), kTol) << "M vs raw-DH KDL";
         ASSERT_LT(rel_err(tau - D_ref, raw_dh->inverse_dynamics(q, qd, qdd) + rotors.cwiseProduct(qdd) + springs), kTol)
@@ -97,47 +95,57 @@ void check_state(const t::NumericModel& m, const t::KdlOracle& kdl, const State&
 
 // KDL's chain from the raw dh/mdh rows of the model file, when it is a DH model.
 std::unique_ptr<t::KdlOracle> raw_dh_oracle(const eomgen::Model& model, const t::NumericModel& m) {
-    if (!t::is_denavit_model(EOM_MODEL_PATH)) return nullptr;
-    return std::make_unique<t::KdlOracle>(t::kdl_chain_from_denavit(EOM_MODEL_PATH, model, m), m.gravity);
+    if (!t::is_denavit_model(t::kModelPath)) return nullptr;
+    return std::make_unique<t::KdlOracle>(t::kdl_chain_from_denavit(t::kModelPath, model, m), m.gravity);
 }
 
 TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
-    const eomgen::Model model = eomgen::load_model(EOM_MODEL_PATH);
+    const eomgen::Model model = eomgen::load_model(t::kModelPath);
     const t::NumericModel m(model);
-    ASSERT_EQ(m.dof(), rt::dof);
+    const t::GeneratedFunctions& rt = t::runtime_header();
+    const t::GeneratedFunctions& bk = t::baked_header();
+    ASSERT_EQ(m.dof(), rt.dof);
+    ASSERT_EQ(m.dof(), bk.dof);
+    // One double per parameter, model order, holding the model's defaults.
+    ASSERT_EQ(rt.defaults.size(), model.parameters.size());
+    if (!model.parameters.empty()) {
+        ASSERT_EQ(rt.parameter_bytes, model.parameters.size() * sizeof(double));
+        for (size_t i = 0; i < model.parameters.size(); ++i)
+            EXPECT_EQ(rt.defaults[i], model.parameters[i].value.value_or(0.0)) << model.parameters[i].name;
+    }
+    EXPECT_TRUE(bk.defaults.empty()) << "every parameter baked";
     const t::KdlOracle kdl(m);
     const auto raw_dh = raw_dh_oracle(model, m);
     std::mt19937 e(20240611u);
-    const rt::Parameters p;
-    const bk::Parameters none;
+    const double* p = rt.defaults.empty() ? nullptr : rt.defaults.data();
+    const double* none = nullptr;
     for (int k = 0; k < kStates; ++k) {
         SCOPED_TRACE("state " + std::to_string(k));
         const State s = random_state(m, e);
         check_state(m, kdl, s, p, raw_dh.get());
         // Forward dynamics where M(q) is well conditioned (a link with mass but no
         // inertia on a joint's axis, as in the datasheet arms, makes it singular).
-        const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(t::mass_matrix(m, VectorXd(s.q)));
+        const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(t::mass_matrix(m, s.q));
         const bool invertible = !m.has_massless_link() &&
                                 eig.eigenvalues().minCoeff() > 1e-6 * std::max(1.0, eig.eigenvalues().maxCoeff());
         if (HasFatalFailure()) return;
         // forward_dynamics(inverse_dynamics(qdd)) = qdd.
         if (invertible) {
-            const rt::Vector tau = rt::inverse_dynamics(s.q, s.qd, s.qdd, p);
-            ASSERT_LT(rel_err(VectorXd(rt::forward_dynamics(s.q, s.qd, tau, p)), VectorXd(s.qdd)), 1e-8)
-                << "forward(inverse(qdd))";
+            const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, p);
+            ASSERT_LT(rel_err(rt.forward_dynamics(s.q, s.qd, tau, p), s.qdd), 1e-8) << "forward(inverse(qdd))";
         }
         // The baked build agrees with the runtime-parameter build.
-        const bk::Vector q = s.q, qd = s.qd, qdd = s.qdd;
-        ASSERT_LT(rel_err(VectorXd(bk::inverse_dynamics(q, qd, qdd, none)), VectorXd(rt::inverse_dynamics(s.q, s.qd, s.qdd, p))), 1e-11);
-        ASSERT_LT(rel_err(MatrixXd(bk::mass_matrix(q, none)), MatrixXd(rt::mass_matrix(s.q, p))), 1e-11);
-        ASSERT_LT(rel_err(VectorXd(bk::gravity(q, none)), VectorXd(rt::gravity(s.q, p))), 1e-11);
-        ASSERT_LT(rel_err(VectorXd(bk::bias(q, qd, none)), VectorXd(rt::bias(s.q, s.qd, p))), 1e-11);
-        ASSERT_LT(rel_err(MatrixXd(bk::coriolis(q, qd, none)), MatrixXd(rt::coriolis(s.q, s.qd, p))), 1e-11);
-        ASSERT_LT(rel_err(bk::kinetic_energy(q, qd, none), rt::kinetic_energy(s.q, s.qd, p)), 1e-11);
-        ASSERT_LT(rel_err(bk::potential_energy(q, none), rt::potential_energy(s.q, p)), 1e-11);
+        const VectorXd &q = s.q, &qd = s.qd, &qdd = s.qdd;
+        ASSERT_LT(rel_err(bk.inverse_dynamics(q, qd, qdd, none), rt.inverse_dynamics(q, qd, qdd, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.mass_matrix(q, none), rt.mass_matrix(q, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.gravity(q, none), rt.gravity(q, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.bias(q, qd, none), rt.bias(q, qd, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.coriolis(q, qd, none), rt.coriolis(q, qd, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.kinetic_energy(q, qd, none), rt.kinetic_energy(q, qd, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.potential_energy(q, none), rt.potential_energy(q, p)), 1e-11);
         if (invertible) {
-            const bk::Vector tau = bk::inverse_dynamics(q, qd, qdd, none);
-            ASSERT_LT(rel_err(VectorXd(bk::forward_dynamics(q, qd, tau, none)), VectorXd(s.qdd)), 1e-8);
+            const VectorXd tau = bk.inverse_dynamics(q, qd, qdd, none);
+            ASSERT_LT(rel_err(bk.forward_dynamics(q, qd, tau, none), s.qdd), 1e-8);
         }
     }
 }
@@ -145,7 +153,7 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
 // The runtime Parameters really are used: perturbed values, the same perturbation
 // in the references.
 TEST(CppEmitterCheck, AgreesWithReferencesAtOtherParameters) {
-    const eomgen::Model model = eomgen::load_model(EOM_MODEL_PATH);
+    const eomgen::Model model = eomgen::load_model(t::kModelPath);
     std::mt19937 e(77u);
     std::map<std::string, double> values;
     std::vector<double> raw;
@@ -154,18 +162,15 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtOtherParameters) {
         values[par.name] = v;
         raw.push_back(v);
     }
-    rt::Parameters p;
-    static_assert(std::is_trivially_copyable<rt::Parameters>::value, "Parameters is a plain struct of doubles");
     if (!raw.empty()) {
-        ASSERT_EQ(sizeof(rt::Parameters), raw.size() * sizeof(double)) << "one double per parameter, model order";
-        std::memcpy(static_cast<void*>(&p), raw.data(), sizeof p);
+        ASSERT_EQ(t::runtime_header().parameter_bytes, raw.size() * sizeof(double)) << "one double per parameter, model order";
     }
     const t::NumericModel m(model, values);
     const t::KdlOracle kdl(m);
     const auto raw_dh = raw_dh_oracle(model, m);
     for (int k = 0; k < kStates / 10; ++k) {
         SCOPED_TRACE("state " + std::to_string(k));
-        check_state(m, kdl, random_state(m, e), p, raw_dh.get());
+        check_state(m, kdl, random_state(m, e), raw.empty() ? nullptr : raw.data(), raw_dh.get());
         if (HasFatalFailure()) return;
     }
 }

@@ -29,6 +29,7 @@ Program christoffel_program(const Program& mass_matrix_lower, const std::vector<
     Program C;
     C.temps = dM.temps;
     C.definitions = dM.definitions;
+    C.notes = dM.notes;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             GiNaC::ex c = 0;

@@ -32,10 +32,20 @@ public:
         const int n = model_.dof();
         const size_t L = model_.links.size();
         std::vector<BodyInertia> composite(L);
-        for (size_t l = 0; l < L; ++l) composite[l] = own_inertia(model_.links[l]);
+        // The generated code shows the recursion link by link: h, I the first moment
+        // and the inertia about the link frame's origin of the link (h2_x, I2_xy) and
+        // of the composite body from it outwards (hc2_x, Ic2_xy, mc2); 1-based link
+        // numbers in model order.
+        for (size_t l = 0; l < L; ++l) {
+            b_.set_section("link '" + model_.links[l].name + "': inertia about its frame");
+            composite[l] = own_inertia(model_.links[l]);
+            name(composite[l], "", l);
+        }
         std::vector<std::vector<ex>> M(n, std::vector<ex>(n, 0));
         for (size_t l = L; l-- > 0;) {
             const Link& link = model_.links[l];
+            b_.set_section("link '" + link.name + "': composite body");
+            name(composite[l], "c", l);
             // The composite body in the moved joint frame.
             const BodyInertia in_joint = move(composite[l], link.post);
             const int k = model_.coordinate_index(static_cast<int>(l));
@@ -62,6 +72,7 @@ public:
                 composite[link.parent] = sum(composite[link.parent], in_parent);
             }
         }
+        b_.set_section("");
         Program p = std::move(b_.program());
         for (int i = 0; i < n; ++i)
             for (int j = 0; j <= i; ++j) p.outputs.push_back(M[i][j]);
@@ -69,6 +80,17 @@ public:
     }
 
 private:
+    // m, h and I of a body as mKIND3, hKIND3_x, IKIND3_xy for link index l = 2.
+    void name(const BodyInertia& b, const std::string& kind, size_t l) {
+        static const char* const axis[] = {"x", "y", "z"};
+        const std::string link = std::to_string(l + 1);
+        b_.name(b.m, "m" + kind + link);
+        for (int r = 0; r < 3; ++r) {
+            b_.name(b.h[r], "h" + kind + link + "_" + axis[r]);
+            for (int c = r; c < 3; ++c) b_.name(b.I[r][c], "I" + kind + link + "_" + axis[r] + axis[c]);
+        }
+    }
+
     ex def(const ex& e) { return b_.define(e); }
     Vec3 def(const Vec3& v) { return {def(v[0]), def(v[1]), def(v[2])}; }
 

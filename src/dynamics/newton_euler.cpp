@@ -80,6 +80,17 @@ public:
     Vec3 operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
     Mat3 operator()(const Mat3& m) const { return {(*this)(m[0]), (*this)(m[1]), (*this)(m[2])}; }
 
+    // For the reader of the generated code (ProgramBuilder::set_section, name).
+    void section(const std::string& s) const {
+        if (builder_) builder_->set_section(s);
+    }
+    // The components of a kept vector: NAME_x, NAME_y, NAME_z.
+    void name(const Vec3& v, const std::string& name) const {
+        if (!builder_) return;
+        static const char* const axis[] = {"_x", "_y", "_z"};
+        for (int a = 0; a < 3; ++a) builder_->name(v[a], name + axis[a]);
+    }
+
 private:
     static bool is_trivial(const ex& e) {
         if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::constant>(e))
@@ -116,6 +127,7 @@ Program live_part(const Program& p, const std::vector<ex>& outputs, const std::s
         GiNaC::symbol t(prefix + std::to_string(out.temps.size()));
         out.definitions.push_back(p.definitions[k].subs(rename, GiNaC::subs_options::no_pattern));
         out.temps.push_back(t);
+        if (const TempNote* note = p.note(p.temps[k])) out.notes[t] = *note;
         rename[p.temps[k]] = t;
     }
     for (const auto& o : outputs) out.outputs.push_back(o.subs(rename, GiNaC::subs_options::no_pattern));
@@ -217,19 +229,27 @@ Vec3 gyroscopic(const Mat3& I, const Vec3& w, const Spin& spin, const Keep& keep
 
 Result recursion(const Model& model, const State& st, const Keep& keep) {
     const size_t nl = model.links.size();
-    std::vector<JointFrames> frames;
+    // The generated code shows the recursion link by link (names as in Craig §6.5:
+    // w ω, wd ω̇, a the frame's and ac the centre of mass's acceleration, F and N
+    // the inertial force and moment, f and n those of the parent on the link; 1-based
+    // link numbers in model order).
+    auto outward = [&](size_t i) { return "link '" + model.links[i].name + "': velocities and accelerations"; };
+    auto inward = [&](size_t i) { return "link '" + model.links[i].name + "': force and moment from its parent"; };
+    auto label = [](const std::string& quantity, size_t i) { return quantity + std::to_string(i + 1); };
+    const Vec3 zero{0, 0, 0};
+    keep.section("the base: gravity as its acceleration");
+    const Vec3 a_base = st.gravity ? keep(scale(-1, model.gravity)) : zero;
+    std::vector<JointFrames> frames;  // each made in its link's step, so that its temporaries are in its section
     frames.reserve(nl);
-    for (const Link& l : model.links) frames.emplace_back(l, keep);
 
     // Outward.
     std::vector<Vec3> w(nl), wd(nl), a(nl), F(nl), n(nl);
     std::vector<Spin> spin(nl);
-    const Vec3 zero{0, 0, 0};
-    const Vec3 a_base = st.gravity ? keep(scale(-1, model.gravity)) : zero;
     const Spin base_spin;
     for (size_t i = 0; i < nl; ++i) {
         const Link& link = model.links[i];
-        const JointFrames& fr = frames[i];
+        keep.section(outward(i));
+        const JointFrames& fr = frames.emplace_back(link, keep);
         const int p = link.parent;
         const Vec3& wp = p >= 0 ? w[p] : zero;
         const Vec3& wdp = p >= 0 ? wd[p] : zero;
@@ -261,6 +281,12 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
         F[i] = keep(scale(link.mass, ac));
         const Vec3 N = link.has_inertia ? keep(add(keep(mul(link.inertia, wd[i])), gyroscopic(link.inertia, w[i], spin[i], keep)))
                                         : zero;
+        keep.name(w[i], label("w", i));
+        keep.name(wd[i], label("wd", i));
+        keep.name(a[i], label("a", i));
+        keep.name(ac, label("ac", i));
+        keep.name(F[i], label("F", i));
+        keep.name(N, label("N", i));
         n[i] = add(N, keep(cross(link.com, F[i])));  // completed by the children below
     }
 
@@ -273,8 +299,11 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
     for (size_t i = nl; i-- > 0;) {
         const Link& link = model.links[i];
         const JointFrames& fr = frames[i];
+        keep.section(inward(i));
         f[i] = keep(f[i]);
         n[i] = keep(n[i]);
+        keep.name(f[i], label("f", i));
+        keep.name(n[i], label("n", i));
         res.f[i] = f[i];
         res.n[i] = n[i];
         const Vec3 nM = keep(add(n[i], cross(fr.r, f[i])));
@@ -295,6 +324,7 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
             n[link.parent] = add(n[link.parent], add(nMp, keep(cross(arm, fp))));
         }
     }
+    keep.section("");
     return res;
 }
 

@@ -173,8 +173,17 @@ private:
         s << locals;
         SymbolNames names = names_;
         for (size_t i = 0; i < p.temps.size(); ++i) names[p.temps[i]] = p.temps[i].get_name();
-        for (size_t i = 0; i < p.temps.size(); ++i)
+        // The recursion's stages (TempNote), each under a comment of its own.
+        std::string section;
+        for (size_t i = 0; i < p.temps.size(); ++i) {
+            const TempNote* note = p.note(p.temps[i]);
+            const std::string this_section = note ? note->section : "";
+            if (this_section != section) {
+                s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
+                section = this_section;
+            }
             s << "    const double " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names) << ";\n";
+        }
         names_with_temps_ = std::move(names);
         return s.str();
     }

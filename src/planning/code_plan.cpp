@@ -94,6 +94,7 @@ SplitProgram split_calls(const Program& p, ArgumentNames& names, const SharedMas
         s.rest.temps.push_back(p.temps[i]);
         s.rest.definitions.push_back(d.subs(map, kNoPattern));
     }
+    s.rest.notes = p.notes;
     for (const auto& o : p.outputs) s.rest.outputs.push_back(o.subs(map, kNoPattern));
     return s;
 }
@@ -150,6 +151,7 @@ Program with_calls(const std::vector<GiNaC::symbol>& arguments, const std::vecto
     p.temps.insert(p.temps.end(), rest.temps.begin(), rest.temps.end());
     p.definitions.insert(p.definitions.end(), rest.definitions.begin(), rest.definitions.end());
     p.outputs = rest.outputs;
+    p.notes = rest.notes;
     return p;
 }
 
@@ -157,6 +159,15 @@ class Planner {
 public:
     Planner(CodePlan& plan) : plan_(plan), model_(plan.model), n_(plan.model.dof()) {
         prefix_ = temporary_prefix(model_, "x");
+        // The names a temporary cannot take: the model's, and the locals of the code.
+        for (const auto& [name, symbol] : model_.symbols()) {
+            (void)symbol;
+            taken_.insert(name);
+        }
+        for (int i = 0; i < n_; ++i) {
+            taken_.insert(model_.coordinate(i).name + "_dot");
+            taken_.insert(model_.coordinate(i).name + "_ddot");
+        }
         const auto qd = model_.qd(), qdd = model_.qdd();
         for (int i = 0; i < n_; ++i) {
             zero_qd_qdd_[qd[i]] = 0;
@@ -272,7 +283,7 @@ public:
 
 private:
     Candidate candidate(const std::string& formulation, const Program& raw) const {
-        Candidate c{formulation, prepare_for_code(raw, prefix_), {}};
+        Candidate c{formulation, prepare_for_code(raw, prefix_, taken_), {}};
         c.operations = count_operations(c.program);
         return c;
     }
@@ -306,6 +317,7 @@ private:
     const int n_;
     bool closed_form_ = false;
     std::string prefix_;
+    std::set<std::string> taken_;
     GiNaC::exmap zero_qdd_, zero_qd_qdd_;
 };
 
@@ -317,6 +329,7 @@ Program complete_program(const CodePlan& plan, const FunctionPlan& function, con
     Program p = candidate.program;  // defines the arguments
     p.temps.insert(p.temps.end(), shared.body.temps.begin(), shared.body.temps.end());
     p.definitions.insert(p.definitions.end(), shared.body.definitions.begin(), shared.body.definitions.end());
+    p.notes.insert(shared.body.notes.begin(), shared.body.notes.end());
     const std::vector<ex>& M = shared.body.outputs;  // the lower triangle
     if (&function == &plan.kinetic_energy) {
         GiNaC::exmap entry_values;

@@ -10,15 +10,33 @@
 
 #include <ginac/ginac.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
 namespace eomgen {
 
+/// What a temporary of a recursion stands for, for the reader of generated code:
+/// `name` the quantity (w2_x: the x component of link 2's angular velocity), empty
+/// for an intermediate; `section` the stage of the recursion that defines it
+/// ("link 'forearm': velocities and accelerations"), empty outside a recursion.
+struct TempNote {
+    std::string name;
+    std::string section;
+};
+
 struct Program {
     std::vector<GiNaC::symbol> temps;      // x0, x1, ...
     std::vector<GiNaC::ex> definitions;    // temps[i] = definitions[i]; may use temps[< i]
     std::vector<GiNaC::ex> outputs;        // over the temporaries and the free symbols
+    /// Notes on some temporaries (by temporary); the passes of
+    /// program_transforms.hpp carry them over to the temporaries that take their place.
+    std::map<GiNaC::ex, TempNote, GiNaC::ex_is_less> notes;
+    /// The note of temporary `t`, or nullptr.
+    const TempNote* note(const GiNaC::ex& t) const {
+        auto it = notes.find(t);
+        return it == notes.end() ? nullptr : &it->second;
+    }
 };
 
 /// Whether the outputs given to eliminate_common_subexpressions still need the

@@ -22,7 +22,23 @@ ex ProgramBuilder::make(const ex& definition) {
     program_.definitions.push_back(definition);
     magnitudes_.set(t, magnitudes_.value(definition));
     known_.emplace(definition, t);
+    temps_.insert(t);
+    if (!section_.empty()) program_.notes[t].section = section_;
     return t;
+}
+
+void ProgramBuilder::name(const ex& value, const std::string& name) {
+    if (name.empty()) return;
+    ex t = value;
+    std::string wanted = name;
+    if (GiNaC::is_a<GiNaC::mul>(value) && value.nops() == 2 && value.op(1).is_equal(-1)) {
+        t = value.op(0);
+        const std::string neg = "neg_";
+        wanted = name.compare(0, neg.size(), neg) == 0 ? name.substr(neg.size()) : neg + name;
+    }
+    if (!GiNaC::is_a<GiNaC::symbol>(t) || !temps_.count(t)) return;  // not one of this builder's temporaries
+    TempNote& note = program_.notes[t];
+    if (note.name.empty()) note.name = wanted;
 }
 
 ex ProgramBuilder::define(const ex& raw) {

@@ -8,6 +8,7 @@
 #include <ginac/ginac.h>
 
 #include <map>
+#include <set>
 #include <string>
 
 #include "simplification/cse.hpp"
@@ -25,6 +26,14 @@ public:
     /// As define, but always a symbol or a number (never a negated symbol).
     GiNaC::ex define_atom(const GiNaC::ex& definition);
 
+    /// The section (TempNote) of the temporaries defined from now on.
+    void set_section(std::string section) { section_ = std::move(section); }
+    /// Names the quantity `value` (a result of define) for the reader of the code:
+    /// when it is a temporary without a name, that temporary is called `name`; when
+    /// it is a negated one, `neg_name` (and `neg_` is dropped again on a name that
+    /// has it). Otherwise (a number, a symbol, a named temporary) nothing changes.
+    void name(const GiNaC::ex& value, const std::string& name);
+
     const Program& program() const { return program_; }
     /// Sample values of the temporaries defined so far (for noise removal over them).
     Magnitudes& magnitudes() { return magnitudes_; }
@@ -33,8 +42,10 @@ public:
 private:
     GiNaC::ex make(const GiNaC::ex& definition);
     std::string prefix_;
+    std::string section_;
     long counter_ = 0;
     std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> known_;
+    std::set<GiNaC::ex, GiNaC::ex_is_less> temps_;  // the temporaries made here
     Magnitudes magnitudes_;  // each temporary has the value of its definition
     Program program_;
 };

@@ -16,6 +16,7 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
     Program r;
     r.temps = p.temps;
     r.definitions = p.definitions;
+    r.notes = p.notes;
     // The temporaries' values (their definitions'), for the noise thresholds.
     Magnitudes magnitudes;
     for (size_t i = 0; i < p.temps.size(); ++i) magnitudes.set(p.temps[i], magnitudes.value(p.definitions[i]));
@@ -47,6 +48,9 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
             r.temps.push_back(dt);
             r.definitions.push_back(di);
             derivative[p.temps[i]] = dt;
+            // ∂w2_x/∂q1 is dw2_x_dq1, in the section of w2_x.
+            if (const TempNote* note = p.note(p.temps[i]))
+                r.notes[dt] = {note->name.empty() ? "" : "d" + note->name + "_d" + variables[k].get_name(), note->section};
         }
         for (const auto& o : p.outputs) r.outputs.push_back(without_rounding_noise(chain(o), &magnitudes));
     }

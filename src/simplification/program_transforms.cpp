@@ -87,12 +87,72 @@ private:
     CanonicalOrder order_;
 };
 
+// b.define(d) for a temporary with `note`: the definitions it gives rise to are in
+// the note's section, and the result takes its name.
+ex define_noted(ProgramBuilder& b, const ex& d, const TempNote* note) {
+    b.set_section(note ? note->section : "");
+    const ex v = b.define(d);
+    if (note) b.name(v, note->name);
+    return v;
+}
+
+// prefix followed by digits only: the form of an unnamed temporary's name.
+bool is_numbered(const std::string& name, const std::string& prefix) {
+    return name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+           name.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+}
+
 void used_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out) {
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
         out.insert(e);
         return;
     }
     for (size_t i = 0; i < e.nops(); ++i) used_symbols(e.op(i), out);
+}
+
+// `sequence` (an order of temporaries in which each comes after those it uses)
+// reordered so that the temporaries of one section come together, sections in the
+// order in which `p` first defines them, the unsectioned ones after them: at each
+// step, of the temporaries whose operands are all placed, the one of the earliest
+// section, earliest in `sequence` among those. A program without sections keeps
+// `sequence` as it is.
+std::vector<size_t> grouped_by_section(const Program& p, const std::vector<size_t>& sequence,
+                                       const std::map<ex, size_t, GiNaC::ex_is_less>& index_of) {
+    std::map<std::string, size_t> section_rank;
+    for (size_t k = 0; k < p.temps.size(); ++k)
+        if (const TempNote* note = p.note(p.temps[k]); note && !note->section.empty())
+            section_rank.emplace(note->section, section_rank.size());
+    if (section_rank.empty()) return sequence;
+    std::map<size_t, size_t> position;  // temporary -> its place in sequence
+    for (size_t i = 0; i < sequence.size(); ++i) position[sequence[i]] = i;
+    std::vector<size_t> rank(sequence.size()), waiting(sequence.size(), 0);
+    std::vector<std::vector<size_t>> users(sequence.size());
+    for (size_t i = 0; i < sequence.size(); ++i) {
+        const TempNote* note = p.note(p.temps[sequence[i]]);
+        rank[i] = note && !note->section.empty() ? section_rank.at(note->section) : section_rank.size();
+        std::set<ex, GiNaC::ex_is_less> operands;
+        used_symbols(p.definitions[sequence[i]], operands);
+        for (const auto& o : operands) {
+            auto it = index_of.find(o);
+            if (it == index_of.end()) continue;
+            const size_t j = position.at(it->second);
+            users[j].push_back(i);
+            ++waiting[i];
+        }
+    }
+    std::set<std::pair<size_t, size_t>> ready;  // (rank, place in sequence)
+    for (size_t i = 0; i < sequence.size(); ++i)
+        if (waiting[i] == 0) ready.insert({rank[i], i});
+    std::vector<size_t> out;
+    out.reserve(sequence.size());
+    while (!ready.empty()) {
+        const size_t i = ready.begin()->second;
+        ready.erase(ready.begin());
+        out.push_back(sequence[i]);
+        for (size_t u : users[i])
+            if (--waiting[u] == 0) ready.insert({rank[u], u});
+    }
+    return out;
 }
 
 }  // namespace
@@ -102,22 +162,25 @@ Program specialise(const Program& p, const GiNaC::exmap& values) {
     ProgramBuilder b("_s");
     for (size_t i = 0; i < p.temps.size(); ++i) {
         const ex d = p.definitions[i].subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product);
-        map[p.temps[i]] = b.define(d);
+        map[p.temps[i]] = define_noted(b, d, p.note(p.temps[i]));
     }
     Program out = std::move(b.program());
     for (const auto& o : p.outputs) out.outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
     return out;
 }
 
-Program prepare_for_code(const Program& p, const std::string& prefix) {
+Program prepare_for_code(const Program& p, const std::string& prefix, const std::set<std::string>& taken) {
     // 1. Fold and hoist, with value numbering, into temporaries named _l0, _l1, ...
     ProgramBuilder b("_l");
     Lowerer lowerer(b);
     GiNaC::exmap map;
     for (size_t i = 0; i < p.temps.size(); ++i) {
+        const TempNote* note = p.note(p.temps[i]);
+        b.set_section(note ? note->section : "");  // for the temporaries that lowering adds
         const ex d = lowerer.lower(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
-        map[p.temps[i]] = b.define(d);
+        map[p.temps[i]] = define_noted(b, d, note);
     }
+    b.set_section("");
     std::vector<ex> outputs;
     for (const auto& o : p.outputs)
         outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
@@ -136,8 +199,8 @@ Program prepare_for_code(const Program& p, const std::string& prefix) {
         used_symbols(lowered.definitions[k], live);
     }
 
-    // 3. Rename the live ones in a canonical order: depth first from the outputs,
-    //    operands in CanonicalOrder (GiNaC's own order varies from run to run).
+    // 3. Order the live ones canonically: depth first from the outputs, operands in
+    //    CanonicalOrder (GiNaC's own order varies from run to run), ...
     GiNaC::exmap definition_of;
     std::map<ex, size_t, GiNaC::ex_is_less> index_of;
     for (size_t k = 0; k < lowered.temps.size(); ++k) {
@@ -163,9 +226,33 @@ Program prepare_for_code(const Program& p, const std::string& prefix) {
         for (const auto& o : order.operands(e)) visit(o);
     };
     for (const auto& o : outputs) visit(o);
+    sequence = grouped_by_section(lowered, sequence, index_of);
+
+    // 4. ... and name them: a noted quantity by its name (w2_x), a sine or cosine of
+    //    a symbol after it (sin_q2), the others prefix0, prefix1, ... in order.
+    std::set<std::string> used = taken;
+    long counter = 0;
     Program out;
     GiNaC::exmap rename;
-    for (size_t i = 0; i < sequence.size(); ++i) rename[lowered.temps[sequence[i]]] = GiNaC::symbol(prefix + std::to_string(i));
+    for (size_t k : sequence) {
+        const TempNote* note = lowered.note(lowered.temps[k]);
+        std::string wanted = note ? note->name : "";
+        const ex& d = lowered.definitions[k];
+        if (wanted.empty() && (GiNaC::is_a<GiNaC::function>(d)) && d.nops() == 1 && GiNaC::is_a<GiNaC::symbol>(d.op(0)) &&
+            !index_of.count(d.op(0))) {
+            const std::string fn = GiNaC::ex_to<GiNaC::function>(d).get_name();
+            if (fn == "sin" || fn == "cos") wanted = fn + "_" + GiNaC::ex_to<GiNaC::symbol>(d.op(0)).get_name();
+        }
+        std::string name = wanted;
+        if (name.empty() || used.count(name) || is_numbered(name, prefix)) {
+            do name = prefix + std::to_string(counter++);
+            while (used.count(name));
+        }
+        used.insert(name);
+        const GiNaC::symbol t(name);
+        rename[lowered.temps[k]] = t;
+        if (note && !note->section.empty()) out.notes[t] = {name == wanted ? name : "", note->section};
+    }
     for (size_t k : sequence) {
         out.temps.push_back(GiNaC::ex_to<GiNaC::symbol>(rename[lowered.temps[k]]));
         out.definitions.push_back(lowered.definitions[k].subs(rename, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
@@ -181,7 +268,8 @@ Program concatenate(const std::vector<Program>& programs, const std::string& pre
     for (const auto& p : programs) {
         GiNaC::exmap map;
         for (size_t i = 0; i < p.temps.size(); ++i)
-            map[p.temps[i]] = b.define(p.definitions[i].subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
+            map[p.temps[i]] = define_noted(b, p.definitions[i].subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product),
+                                           p.note(p.temps[i]));
         for (const auto& o : p.outputs) outputs.push_back(o.subs(map, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
     }
     out = std::move(b.program());

@@ -8,6 +8,7 @@
 
 #include <ginac/ginac.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,13 @@ Program specialise(const Program& p, const GiNaC::exmap& values);
 /// Code-ready form: subexpressions without symbols are evaluated to floating-point
 /// numbers; every integer power whose base is not a symbol or temporary gets its
 /// base as a temporary of its own (so x^n can be written as x*x*...*x); temporaries
-/// no output needs are dropped, equal ones merged, and the rest renamed
-/// prefix0, prefix1, ... in order.
-Program prepare_for_code(const Program& p, const std::string& prefix);
+/// no output needs are dropped, equal ones merged, and the rest put in a canonical
+/// order, the temporaries of one section (TempNote) together, sections in the order
+/// the program defines them. A temporary with a noted name keeps it (w2_x), a sine
+/// or cosine of a symbol is named after it (sin_q2), unless the name is in `taken`
+/// or already given; the others are renamed prefix0, prefix1, ... in order.
+/// The result notes the sections (and the names kept).
+Program prepare_for_code(const Program& p, const std::string& prefix, const std::set<std::string>& taken = {});
 
 /// Several programs as one: temporaries of each (renamed apart), outputs in order.
 Program concatenate(const std::vector<Program>& programs, const std::string& prefix);

@@ -1,0 +1,75 @@
+// One model's part of its checker (cpp_emitter_check.cpp): its two generated
+// headers, compiled here with -Wall -Wextra -Wpedantic -Werror, behind the function
+// pointers of cpp_emitter_check.hpp. EOM_MODEL_PATH names the model file.
+#include <cstring>
+#include <type_traits>
+
+#include "baked.hpp"
+#include "cpp_emitter_check.hpp"
+#include "runtime.hpp"
+
+namespace {
+
+template <class Parameters>
+Parameters parameters(const double* p) {
+    static_assert(std::is_trivially_copyable<Parameters>::value, "Parameters is a plain struct of doubles");
+    Parameters out;
+    if (p) std::memcpy(static_cast<void*>(&out), p, sizeof out);
+    return out;
+}
+
+template <class Parameters>
+std::vector<double> defaults() {
+    const Parameters p{};
+    std::vector<double> out(sizeof p / sizeof(double));
+    if (!out.empty()) std::memcpy(out.data(), static_cast<const void*>(&p), out.size() * sizeof(double));
+    return out;
+}
+
+}  // namespace
+
+// The functions of namespace NS as GeneratedFunctions.
+#define EOMGEN_CHECK_FUNCTIONS(NS)                                                                          \
+    [] {                                                                                                    \
+        using V = Eigen::VectorXd;                                                                          \
+        using P = NS::Parameters;                                                                           \
+        eomgen::test::GeneratedFunctions f;                                                                 \
+        f.dof = NS::dof;                                                                                    \
+        f.parameter_bytes = sizeof(P);                                                                      \
+        f.defaults = defaults<P>();                                                                         \
+        f.mass_matrix = [](const V& q, const double* p) -> Eigen::MatrixXd {                                \
+            return NS::mass_matrix(q, parameters<P>(p));                                                    \
+        };                                                                                                  \
+        f.bias = [](const V& q, const V& qd, const double* p) -> V { return NS::bias(q, qd, parameters<P>(p)); }; \
+        f.gravity = [](const V& q, const double* p) -> V { return NS::gravity(q, parameters<P>(p)); };       \
+        f.coriolis = [](const V& q, const V& qd, const double* p) -> Eigen::MatrixXd {                      \
+            return NS::coriolis(q, qd, parameters<P>(p));                                                   \
+        };                                                                                                  \
+        f.inverse_dynamics = [](const V& q, const V& qd, const V& qdd, const double* p) -> V {              \
+            return NS::inverse_dynamics(q, qd, qdd, parameters<P>(p));                                      \
+        };                                                                                                  \
+        f.forward_dynamics = [](const V& q, const V& qd, const V& tau, const double* p) -> V {              \
+            return NS::forward_dynamics(q, qd, tau, parameters<P>(p));                                      \
+        };                                                                                                  \
+        f.kinetic_energy = [](const V& q, const V& qd, const double* p) {                                   \
+            return NS::kinetic_energy(q, qd, parameters<P>(p));                                             \
+        };                                                                                                  \
+        f.potential_energy = [](const V& q, const double* p) { return NS::potential_energy(q, parameters<P>(p)); }; \
+        return f;                                                                                           \
+    }()
+
+namespace eomgen::test {
+
+const char* const kModelPath = EOM_MODEL_PATH;
+
+const GeneratedFunctions& runtime_header() {
+    static const GeneratedFunctions f = EOMGEN_CHECK_FUNCTIONS(eom::check_runtime);
+    return f;
+}
+
+const GeneratedFunctions& baked_header() {
+    static const GeneratedFunctions f = EOMGEN_CHECK_FUNCTIONS(eom::check_baked);
+    return f;
+}
+
+}  // namespace eomgen::test
