@@ -14,13 +14,23 @@ target_compile_definitions(eomgen_test_support PUBLIC
   EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMGEN_BINARY="$<TARGET_FILE:eomgen>")
 
-# One executable per tests/*_test.cpp, each test discovered by CTest.
+# One executable per tests/*_test.cpp, each test discovered by CTest. The tests'
+# own units are compiled at -O1 (what they test, eomgen_core and the references in
+# eomgen_test_support, at the build type's level) with one precompiled header of
+# the libraries they all include: most of the suite's build time is compiling them.
 file(GLOB EOMGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(EOMGEN_TEST_PCH_FROM "")
 foreach(test_source ${EOMGEN_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE eomgen_test_support GTest::gtest_main)
-  target_compile_options(${test_name} PRIVATE ${EOMGEN_WARNING_FLAGS})
+  target_compile_options(${test_name} PRIVATE -O1 ${EOMGEN_WARNING_FLAGS})
+  if(EOMGEN_TEST_PCH_FROM STREQUAL "")
+    target_precompile_headers(${test_name} PRIVATE <gtest/gtest.h> <ginac/ginac.h> <Eigen/Dense>)
+    set(EOMGEN_TEST_PCH_FROM ${test_name})
+  else()
+    target_precompile_headers(${test_name} REUSE_FROM ${EOMGEN_TEST_PCH_FROM})
+  endif()
   add_dependencies(${test_name} eomgen)
   # The runs of users' own robots must fail, not stall, when a derivation hangs.
   set(test_timeout 900)

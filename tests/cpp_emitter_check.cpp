@@ -9,6 +9,7 @@
 // (eom::check_baked). Compiled once for all models.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <random>
@@ -110,8 +111,13 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
     ASSERT_EQ(rt.defaults.size(), model.parameters.size());
     if (!model.parameters.empty()) {
         ASSERT_EQ(rt.parameter_bytes, model.parameters.size() * sizeof(double));
-        for (size_t i = 0; i < model.parameters.size(); ++i)
-            EXPECT_EQ(rt.defaults[i], model.parameters[i].value.value_or(0.0)) << model.parameters[i].name;
+        // To the last bits: the header writes the model file's decimals, which C++
+        // rounds correctly, and the model holds GiNaC's conversion of them, which can
+        // be one unit in the last place off (0.09676038 -> 0.096760380000000007).
+        for (size_t i = 0; i < model.parameters.size(); ++i) {
+            const double v = model.parameters[i].value.value_or(0.0);
+            EXPECT_LE(std::abs(rt.defaults[i] - v), 4e-16 * std::abs(v)) << model.parameters[i].name;
+        }
     }
     EXPECT_TRUE(bk.defaults.empty()) << "every parameter baked";
     const t::KdlOracle kdl(m);
