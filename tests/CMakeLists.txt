@@ -147,10 +147,14 @@ add_test(NAME cleanup_on_signal
           ${PROJECT_SOURCE_DIR}/models/two_link_general.yaml ${CMAKE_CURRENT_BINARY_DIR}/cleanup_on_signal)
 set_tests_properties(cleanup_on_signal PROPERTIES TIMEOUT 300)
 
-add_test(NAME determinism
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:eomgen>
-          ${CMAKE_CURRENT_BINARY_DIR}/determinism ${determinism_models})
-set_tests_properties(determinism PROPERTIES TIMEOUT 900)
+# One test per model, so that CTest spreads them over the cores.
+foreach(model ${determinism_models})
+  get_filename_component(stem "${model}" NAME_WE)
+  add_test(NAME determinism.${stem}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:eomgen>
+            ${CMAKE_CURRENT_BINARY_DIR}/determinism ${model})
+  set_tests_properties(determinism.${stem} PROPERTIES TIMEOUT 600)
+endforeach()
 
 # The installed package (cmake --install, find_package(eomgen), the library API and
 # eomgen_generate() with the installed program) from a project of its own,

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "emitters/cpp_expression.hpp"
-#include "emitters/ginac_syntax.hpp"
+#include "simplification/ginac_syntax.hpp"
 #include "emitters/latex_syntax.hpp"
 #include "simplification/canonical_order.hpp"
 #include "simplification/cse.hpp"

@@ -1,9 +1,9 @@
-// The structural GiNaC-syntax printer (emitters/ginac_syntax.hpp): exact strings
+// The structural GiNaC-syntax printer (simplification/ginac_syntax.hpp): exact strings
 // for small cases, and what it writes reads back through GiNaC's parser as the
 // same expression.
 #include <gtest/gtest.h>
 
-#include "emitters/ginac_syntax.hpp"
+#include "simplification/ginac_syntax.hpp"
 
 using namespace eomgen;
 using GiNaC::ex;

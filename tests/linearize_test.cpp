@@ -90,6 +90,16 @@ TEST(Linearize, NonEquilibriumIsRejectedWithExitTwo) {
                                      "' --linearize");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("not an equilibrium"), std::string::npos) << r.output;
+    // The message names G(q0) in structural order: the same text on every run (GiNaC's
+    // printer orders the terms by hash, which varies with the addresses).
+    for (int run = 0; run < 3; ++run) {
+        const auto again = test::run_command(test::eomgen_binary() + " derive '" +
+                                             test::model_path("three_link_planar.yaml") + "' --linearize");
+        EXPECT_EQ(again.status, 2) << again.output;
+        static std::string first;
+        if (run == 0) first = again.output;
+        EXPECT_EQ(again.output, first);
+    }
     const auto ok = test::run_command(test::eomgen_binary() + " derive '" + test::model_path("two_link_planar.yaml") +
                                       "' --linearize --at theta1=-pi/2");
     EXPECT_EQ(ok.status, 0) << ok.output;

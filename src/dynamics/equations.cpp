@@ -55,22 +55,6 @@ int coriolis_pair_index(int n, int j, int k) {
     return j * n - j * (j + 1) / 2 + (k - j - 1);
 }
 
-void split_centripetal_coriolis(const Model& model, Dynamics& d) {
-    const int n = model.dof();
-    const auto qd = model.qd();
-    d.centripetal_coefficients.assign(n, ExVector(n, 0));
-    d.coriolis_coefficients.assign(n, ExVector(n * (n - 1) / 2, 0));
-    for (int i = 0; i < n; ++i) {
-        // H is a quadratic form in q̇: its second derivatives are its coefficients.
-        std::vector<GiNaC::ex> first(n);
-        for (int j = 0; j < n; ++j) first[j] = d.H[i].diff(qd[j]);
-        for (int j = 0; j < n; ++j) {
-            d.centripetal_coefficients[i][j] = first[j].diff(qd[j]) / 2;
-            for (int k = j + 1; k < n; ++k) d.coriolis_coefficients[i][coriolis_pair_index(n, j, k)] = first[j].diff(qd[k]);
-        }
-    }
-}
-
 void christoffel_terms(const Model& model, Dynamics& d) {
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd();

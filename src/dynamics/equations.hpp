@@ -69,10 +69,6 @@ void remove_rounding_noise(Dynamics& d);
 /// Dynamics::coriolis_coefficients.
 int coriolis_pair_index(int n, int j, int k);
 
-/// Splits H into lecture 2's centripetal and Coriolis coefficients (the second
-/// derivatives of H in q̇).
-void split_centripetal_coriolis(const Model& model, Dynamics& d);
-
 /// From d.M (shared by both derivations): C_ij = Σ_k Γ_ijk q̇_k with the Christoffel
 /// symbols Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i), so that Ṁ − 2C is
 /// skew-symmetric, and lecture 2's coefficients centripetal_coefficients[i][j] = Γ_ijj

@@ -10,6 +10,7 @@
 
 #include "model/expression.hpp"
 #include "simplification/evaluator.hpp"
+#include "simplification/ginac_syntax.hpp"
 #include "simplification/program_derivative.hpp"
 #include "simplification/shared_expression.hpp"
 #include "simplification/trig_canonical.hpp"
@@ -172,14 +173,15 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
                               : trig_is_zero(G0[i]);
         if (!zero) {
             std::ostringstream s;
-            s << (offending.empty() ? "" : ", ") << "G" << i + 1 << " = " << G0[i];
+            // In structural order: GiNaC's own printer orders terms differently from run to run.
+            s << (offending.empty() ? "" : ", ") << "G" << i + 1 << " = " << ginac_syntax(G0[i]);
             offending += s.str();
         }
     }
     if (!offending.empty()) {
         std::ostringstream s;
         s << "the point (";
-        for (int i = 0; i < n; ++i) s << (i ? ", " : "") << point[i].first << " = " << point[i].second;
+        for (int i = 0; i < n; ++i) s << (i ? ", " : "") << point[i].first << " = " << ginac_syntax(point[i].second);
         s << ") is not an equilibrium: " << offending << " (G(q0) must vanish; choose the point with --at)";
         throw ModelError(SourceLocation{model.source, 0, 0}, s.str());
     }

@@ -28,7 +28,7 @@ struct NewtonEulerOptions {
     /// constants and its zeros prune the recursion.
     GiNaC::exmap substitutions;
     /// The program's temporaries are prefix0, prefix1, ... (pick one that no model
-    /// symbol starts with, e.g. with emitters/json.hpp's temporary_prefix).
+    /// symbol starts with, e.g. with model/cpp_names.hpp's temporary_prefix).
     std::string prefix = "t";
 };
 

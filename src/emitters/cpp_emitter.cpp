@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "emitters/cpp_expression.hpp"
-#include "emitters/json.hpp"
 #include "emitters/templates.hpp"
 
 namespace eomgen {

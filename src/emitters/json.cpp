@@ -3,28 +3,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "emitters/ginac_syntax.hpp"
+#include "model/cpp_names.hpp"
 #include "simplification/cse.hpp"
+#include "simplification/ginac_syntax.hpp"
 
 namespace eomgen {
 
 using GiNaC::ex;
-
-std::string temporary_prefix(const Model& model, const std::string& wanted) {
-    std::string prefix = wanted;
-    auto clashes = [&](const std::string& p) {
-        for (const auto& [name, sym] : model.symbols()) {
-            (void)sym;
-            if (name.compare(0, p.size(), p) == 0) {
-                const std::string rest = name.substr(p.size());
-                if (!rest.empty() && rest.find_first_not_of("0123456789") == std::string::npos) return true;
-            }
-        }
-        return false;
-    };
-    while (clashes(prefix)) prefix += "_";
-    return prefix;
-}
 
 std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options) {
     const int n = model.dof();

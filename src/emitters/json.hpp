@@ -20,7 +20,4 @@ struct JsonOptions {
 
 std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options = {});
 
-/// A prefix for temporaries that no parameter or coordinate name starts with.
-std::string temporary_prefix(const Model& model, const std::string& wanted);
-
 }  // namespace eomgen

@@ -1,6 +1,6 @@
 #include "emitters/notation.hpp"
 
-#include "emitters/ginac_syntax.hpp"
+#include "simplification/ginac_syntax.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "emitters/ginac_syntax.hpp"
+#include "simplification/ginac_syntax.hpp"
 #include "emitters/notation.hpp"
 #include "simplification/cse.hpp"
 #include "simplification/program_transforms.hpp"

@@ -58,4 +58,20 @@ std::string namespace_problem(const std::string& ns) {
     }
 }
 
+std::string temporary_prefix(const Model& model, const std::string& wanted) {
+    std::string prefix = wanted;
+    auto clashes = [&](const std::string& p) {
+        for (const auto& [name, sym] : model.symbols()) {
+            (void)sym;
+            if (name.compare(0, p.size(), p) == 0) {
+                const std::string rest = name.substr(p.size());
+                if (!rest.empty() && rest.find_first_not_of("0123456789") == std::string::npos) return true;
+            }
+        }
+        return false;
+    };
+    while (clashes(prefix)) prefix += "_";
+    return prefix;
+}
+
 }  // namespace eomgen

@@ -9,6 +9,8 @@
 
 #include <string>
 
+#include "model/model.hpp"
+
 namespace eomgen {
 
 /// "" when `name` (an identifier) can name a parameter, a coordinate or the model in
@@ -19,5 +21,9 @@ std::string cpp_name_problem(const std::string& name);
 /// each NAME an identifier that cpp_name_problem accepts, or `eom`); else why not,
 /// as a whole message (`eomgen derive --namespace`).
 std::string namespace_problem(const std::string& ns);
+
+/// `wanted`, with underscores appended until no parameter or coordinate name is it
+/// followed by digits only: a prefix for numbered temporaries (x0, x1, ...).
+std::string temporary_prefix(const Model& model, const std::string& wanted);
 
 }  // namespace eomgen

@@ -9,7 +9,7 @@
 #include "dynamics/composite_rigid_body.hpp"
 #include "dynamics/lagrange.hpp"
 #include "model/bake.hpp"
-#include "emitters/json.hpp"
+#include "model/cpp_names.hpp"
 #include "simplification/program_transforms.hpp"
 #ifdef EOMGEN_HAVE_NEWTON_EULER
 #include "dynamics/newton_euler.hpp"

@@ -1,4 +1,4 @@
-#include "emitters/ginac_syntax.hpp"
+#include "simplification/ginac_syntax.hpp"
 
 #include <sstream>
 #include <vector>
