@@ -9,7 +9,8 @@
 # m l (x_ddot + l theta_ddot) + m g l theta = 0 are the linearization of these at
 # theta = 0 (eomgen derive --linearize reproduces them, and their
 # omega^2 = g / (l + m g / k)). Their V = k x^2/2 + m g l (1 - cos(theta)) differs from
-# eomgen's only by the constant m g l (eomgen measures height from the pivot).
+# eomgen's only by the constant m g l (eomgen measures height from the pivot); given
+# here, it passes as "ok (equal up to the constant m*g*l ...)".
 M:
   - ["m", "m*l*cos(theta)"]
   - ["m*l*cos(theta)", "m*l^2"]

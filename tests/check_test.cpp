@@ -122,3 +122,76 @@ TEST(Check, BadInputExitsTwoWithLocation) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("syntax.yaml:"), std::string::npos) << r.output;
 }
+
+TEST(Check, PotentialEnergyUpToAConstantPasses) {
+    // The slides' V of the cart-spring-pendulum, measured from the bob's lowest point:
+    // eomgen's (from the pivot) plus m g l.
+    const auto slides = write_temp("slides_v.yaml", "V: \"k*x^2/2 + m*g*l*(1 - cos(theta))\"\n");
+    auto r = check("cart_spring_pendulum.yaml", slides);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("V: ok (equal up to the constant "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("1 entry checked: 1 ok, 0 differ"), std::string::npos) << r.output;
+    // A difference that depends on the coordinates still fails.
+    const auto wrong = write_temp("wrong_v.yaml", "V: \"k*x^2/2 + m*g*l*(1 - cos(theta)) + x\"\n");
+    r = check("cart_spring_pendulum.yaml", wrong);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("V: differs by "), std::string::npos) << r.output;
+    // T is not defined up to a constant.
+    const auto t = write_temp("wrong_t.yaml",
+                              "T: \"m*(x_dot^2 + 2*l*cos(theta)*x_dot*theta_dot + l^2*theta_dot^2)/2 + 1\"\n");
+    r = check("cart_spring_pendulum.yaml", t);
+    EXPECT_EQ(r.status, 1) << r.output;
+}
+
+TEST(Check, AnotherFactorizationOfHPassesUnlessTheChristoffelCIsDemanded) {
+    // For the 2R arm with h = m2 L1 L2 S2 / 2, C' = [[-2h qd2, -h qd2], [h qd1, 0]]
+    // gives C' qd = H as the Christoffel C = [[-h qd2, -h (qd1 + qd2)], [h qd1, 0]] does.
+    const std::string other =
+        "C:\n"
+        "  - [\"-m2*L1*L2*S2*theta2_dot\", \"-m2*L1*L2*S2*theta2_dot/2\"]\n"
+        "  - [\"m2*L1*L2*S2*theta1_dot/2\", \"0\"]\n";
+    const auto path = write_temp("other_c.yaml", other);
+    auto r = check("two_link_planar.yaml", path);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("C[1][1]: ok (another factorization: it differs from the Christoffel C by "),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("C[1][2]: ok (another factorization"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("C[2][1]: ok\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("4 entries checked: 4 ok, 0 differ"), std::string::npos) << r.output;
+    // --christoffel: the first row fails, and says that it is still a factorization.
+    r = run_command(test::eomgen_binary() + " check --christoffel '" + test::model_path("two_link_planar.yaml") +
+                    "' '" + path + "'");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("C[1][1]: differs by "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(but row 1 gives C q_dot = H: a valid factorization, not the Christoffel one)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("4 entries checked: 2 ok, 2 differ"), std::string::npos) << r.output;
+    // A row whose C q_dot is not H fails.
+    const auto wrong = write_temp("wrong_c.yaml",
+                                  "C:\n"
+                                  "  - [\"-m2*L1*L2*S2*theta2_dot\", \"-m2*L1*L2*S2*theta2_dot\"]\n"
+                                  "  - [\"m2*L1*L2*S2*theta1_dot/2\", \"0\"]\n");
+    r = check("two_link_planar.yaml", wrong);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("C[1][2]: differs by "), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("another factorization"), std::string::npos) << r.output;
+    // Part of a row cannot be judged by C q_dot: it must be the Christoffel entry.
+    const auto part = write_temp("part_c.yaml", "C:\n  - [\"-m2*L1*L2*S2*theta2_dot\", null]\n  - null\n");
+    r = check("two_link_planar.yaml", part);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("(C is not unique: give the whole row 1 to check C q_dot = H instead)"), std::string::npos)
+        << r.output;
+}
+
+TEST(Check, AbbreviationsForCoordinatesWithoutDigits) {
+    // x and theta: S2 is sin(theta) (the coordinates in order), S_theta and C_theta too.
+    const auto path = write_temp("cart_abbreviations.yaml",
+                                 "M:\n  - [\"m\", \"m*l*C2\"]\n  - [\"m*l*C_theta\", \"m*l^2\"]\n"
+                                 "G: [\"k*x\", \"m*g*l*S_theta\"]\n"
+                                 "H: [\"-m*l*S2*theta_dot^2\", \"0\"]\n");
+    const auto r = check("cart_spring_pendulum.yaml", path);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("8 entries checked: 8 ok, 0 differ"), std::string::npos) << r.output;
+}

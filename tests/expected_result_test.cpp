@@ -88,11 +88,11 @@ TEST(ExpectedResult, PastTheSymbolicBudgetTheComparisonIsNumeric) {
         Q += GiNaC::cos(k * l.symbol("theta2"));
     }
     const GiNaC::ex one = GiNaC::pow(GiNaC::sin(l.symbol("theta1")), 2) + GiNaC::pow(GiNaC::cos(l.symbol("theta1")), 2);
-    const EntryCheck same = check_expected_entry(l.model, {"H[1]", P * Q, P * Q * one});
+    const EntryCheck same = check_expected_entry(l.model, {"H[1]", P * Q, P * Q * one, "H", 0, -1});
     EXPECT_EQ(same.outcome, EntryCheck::Outcome::NumericallyEqual);
     EXPECT_TRUE(same.ok());
     EXPECT_LE(same.largest_relative_difference, 1e-9);
-    const EntryCheck off = check_expected_entry(l.model, {"H[1]", P * Q + 1, P * Q * one});
+    const EntryCheck off = check_expected_entry(l.model, {"H[1]", P * Q + 1, P * Q * one, "H", 0, -1});
     EXPECT_EQ(off.outcome, EntryCheck::Outcome::NumericallyDiffers);
     EXPECT_FALSE(off.ok());
     EXPECT_GT(off.largest_relative_difference, 1e-5);

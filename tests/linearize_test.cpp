@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <fstream>
 
 #include "dynamics/lagrange.hpp"
 #include "dynamics/linearize.hpp"
@@ -107,4 +108,103 @@ TEST(Linearize, NonEquilibriumIsRejectedWithExitTwo) {
     const auto bad = test::run_command(test::eomgen_binary() + " derive '" + test::model_path("two_link_planar.yaml") +
                                        "' --linearize --at phi=1");
     EXPECT_EQ(bad.status, 2) << bad.output;
+}
+
+namespace {
+
+// A point mass on a radial spring (stiffness k, rest length r0) swinging in the
+// vertical plane: the elastic pendulum. Hanging at rest, r = r0 + m g / k, and the
+// two modes are the pendulum's g / r and the spring's k / m.
+const char* const kElasticPendulum = R"(name: elastic_pendulum
+gravity: [0, -g, 0]
+parameters:
+  m: {value: 1.5}
+  k: {value: 40}
+  r0: {value: 0.8}
+  g: {value: 9.81}
+links:
+  - name: arm
+    joint: {name: theta, type: revolute, axis: [0, 0, 1]}
+    mass: 0
+  - name: bob
+    joint: {name: r, type: prismatic, axis: [0, -1, 0], spring: {stiffness: k, rest: r0}}
+    mass: m
+)";
+
+bool has_square_root(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+        !GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer())
+        return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_square_root(e.op(i))) return true;
+    return false;
+}
+
+std::string write_model(const std::string& name, const std::string& text) {
+    static const std::string dir = test::make_temp_dir("eomgen-linearize-test");
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+}  // namespace
+
+TEST(Linearize, exam_ElasticPendulumRootsReadAsTheTextbookGivesThem) {
+    const Model model = parse_model(kElasticPendulum, "elastic_pendulum.yaml");
+    const Dynamics d = derive_lagrange(model);
+    const Linearization lin = linearize(model, d, parse_operating_point(model, "r=r0+m*g/k"));
+    ASSERT_TRUE(lin.symbolic);
+    ASSERT_EQ(lin.omega2.size(), 2u);
+    const GiNaC::ex g = param(model, "g"), r0 = param(model, "r0"), m = param(model, "m"), k = param(model, "k");
+    const GiNaC::ex pendulum = g / (r0 + m * g / k), spring = k / m;
+    // Both roots, without the square root of the discriminant (a perfect square).
+    const bool in_order = GiNaC::normal(lin.omega2[0] - pendulum).is_zero();
+    EXPECT_TRUE(GiNaC::normal(lin.omega2[in_order ? 0 : 1] - pendulum).is_zero()) << lin.omega2[0];
+    EXPECT_TRUE(GiNaC::normal(lin.omega2[in_order ? 1 : 0] - spring).is_zero()) << lin.omega2[1];
+    for (const auto& w2 : lin.omega2) EXPECT_FALSE(has_square_root(w2)) << w2;
+    // The determinant itself, (m g r_e - m r_e^2 w2)(k - m w2), not a multiple of it.
+    const GiNaC::ex re = r0 + m * g / k;
+    const GiNaC::ex det = (m * g * re - lin.lambda * m * re * re) * (k - lin.lambda * m);
+    EXPECT_TRUE(GiNaC::normal(lin.characteristic - det).is_zero()) << lin.characteristic;
+
+    // The summary prints them so, and the same text on every run.
+    const std::string path = write_model("elastic_pendulum.yaml", kElasticPendulum);
+    const std::string command = test::eomgen_binary() + " derive '" + path + "' --linearize --at 'r=r0+m*g/k'";
+    const auto r = test::run_command(command);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("sqrt"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("omega^2 = k/m\n"), std::string::npos) << r.output;
+    for (int run = 0; run < 2; ++run) EXPECT_EQ(test::run_command(command).output, r.output);
+}
+
+TEST(Linearize, AFreeCoordinateHasAZeroFrequencyNotAMinusZero) {
+    // A pendulum on a cart without a spring: x is free, K has a zero row.
+    const std::string path = write_model("free_cart.yaml", R"(name: free_cart
+gravity: [0, -g, 0]
+parameters:
+  m: {value: 1.0}
+  mc: {value: 2.0}
+  l: {value: 0.7}
+  g: {value: 9.81}
+links:
+  - name: cart
+    joint: {name: x, type: prismatic, axis: [1, 0, 0]}
+    mass: mc
+  - name: pendulum
+    joint: {name: theta, type: revolute, axis: [0, 0, 1]}
+    mass: m
+    com: [0, -l, 0]
+)");
+    const auto r = test::run_command(test::eomgen_binary() + " derive '" + path + "' --linearize");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("omega^2 = -0"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("unstable"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("omega^2 = 0"), std::string::npos) << r.output;
+}
+
+TEST(Linearize, AtWithoutLinearizeIsAnError) {
+    const auto r = test::run_command(test::eomgen_binary() + " derive '" + test::model_path("two_link_planar.yaml") +
+                                     "' --at theta1=-pi/2");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--linearize"), std::string::npos) << r.output;
 }

@@ -93,5 +93,36 @@ TEST(TrigAbbreviations, TheLaterOfTwoCoordinatesEndingInTheSameDigitCounts) {
     EXPECT_FALSE(u.at("S3").is_equal(GiNaC::sin(coordinate(n, 0))));
 }
 
+TEST(TrigAbbreviations, WithoutDigitsInTheNamesDigitsNumberTheCoordinates) {
+    // x, theta (cart-pole): S2 = sin(theta), C12 = cos(x + theta).
+    const Model m = chain({"x", "theta"});
+    const GiNaC::symtab t = abbreviations_of(m, "S2 + C12 + S3");
+    ASSERT_TRUE(t.count("S2"));
+    EXPECT_TRUE(t.at("S2").is_equal(GiNaC::sin(coordinate(m, 1))));
+    EXPECT_TRUE(t.at("C12").is_equal(GiNaC::cos(coordinate(m, 0) + coordinate(m, 1))));
+    EXPECT_FALSE(t.count("S3"));  // no third coordinate
+}
+
+TEST(TrigAbbreviations, NamedFormForAnyCoordinateNames) {
+    const Model m = chain({"phi", "theta", "left_elbow", "left"});
+    const GiNaC::symtab t = abbreviations_of(m, "S_phi*C_phi_theta + S_left_elbow + C_left + S_theta_left_elbow_phi"
+                                                " + S_psi + C_phi_phi + S_phi_ + C_");
+    ASSERT_TRUE(t.count("S_phi"));
+    EXPECT_TRUE(t.at("S_phi").is_equal(GiNaC::sin(coordinate(m, 0))));
+    EXPECT_TRUE(t.at("C_phi_theta").is_equal(GiNaC::cos(coordinate(m, 0) + coordinate(m, 1))));
+    EXPECT_TRUE(t.at("S_left_elbow").is_equal(GiNaC::sin(coordinate(m, 2))));
+    EXPECT_TRUE(t.at("C_left").is_equal(GiNaC::cos(coordinate(m, 3))));
+    EXPECT_TRUE(t.at("S_theta_left_elbow_phi")
+                    .is_equal(GiNaC::sin(coordinate(m, 0) + coordinate(m, 1) + coordinate(m, 2))));
+    // No such coordinate, a repeated one, a trailing or missing name: unknown names.
+    for (const char* name : {"S_psi", "C_phi_phi", "S_phi_", "C_"}) EXPECT_FALSE(t.count(name)) << name;
+    EXPECT_EQ(parse_error("S_psi", t),
+              "expected.yaml:3:5: error: unknown name 'S_psi' in 'S_psi' (declare it under parameters)");
+    // With digits in the names, the named form works as well.
+    const Model d = chain({"theta1", "theta2"});
+    const GiNaC::symtab u = abbreviations_of(d, "C_theta1_theta2");
+    EXPECT_TRUE(u.at("C_theta1_theta2").is_equal(GiNaC::cos(coordinate(d, 0) + coordinate(d, 1))));
+}
+
 }  // namespace
 }  // namespace eomgen

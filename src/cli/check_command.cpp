@@ -6,7 +6,8 @@
 //
 // For each entry: `M[1][1]: ok` or `M[1][1]: differs by D`, where D = expected −
 // derived in the lecture's notation (so a student's m1/2 for m1/3 shows as
-// "differs by m1*L1^2/6"). Equality is decided exactly by the trig-canonical form.
+// "differs by m1*L1^2/6"). Equality is decided exactly by the trig-canonical form;
+// a V off by a constant and a C whose rows give C q̇ = H pass, saying so.
 // Exit status: 0 all equal, 1 some entry differs, 2 bad input (FILE:LINE:COL).
 #include <iostream>
 #include <memory>
@@ -26,8 +27,18 @@ namespace {
 struct CheckArgs {
     std::string model;
     std::string expected;
+    bool christoffel = false;    // --christoffel
     ModelOptions model_options;  // --allow-inconsistent-inertia
 };
+
+// What an entry of C that differs from the Christoffel C adds about its row.
+std::string factorization_note(const ExpectedEntry& e, const EntryCheck& v) {
+    if (e.key != "C") return "";
+    const std::string row = std::to_string(e.row + 1);
+    if (v.row_gives_H)
+        return " (but row " + row + " gives C q_dot = H: a valid factorization, not the Christoffel one)";
+    return " (C is not unique: give the whole row " + row + " to check C q_dot = H instead)";
+}
 
 }  // namespace
 
@@ -43,6 +54,9 @@ Command add_check_command(CLI::App& app) {
                     "sin/cos and the lecture's abbreviations S1 = sin(theta1), C12 = cos(theta1 + theta2). A "
                     "mismatch prints 'differs by EXPECTED - DERIVED'")
         ->required();
+    sub->add_flag("--christoffel", args->christoffel,
+                  "C passes only as the matrix of the Christoffel symbols of M; without it, any C whose rows, "
+                  "given whole, satisfy C q_dot = H passes (C is not unique)");
     add_model_options(sub, args->model_options);
     Command c;
     c.app = sub;
@@ -53,21 +67,38 @@ Command add_check_command(CLI::App& app) {
         const Dynamics d = derive_lagrange(model);
         const std::vector<ExpectedEntry> entries = read_expected_results(model, d, text, args->expected);
         Notation notation(model);
+        CheckOptions options;
+        options.christoffel = args->christoffel;
+        const std::vector<EntryCheck> verdicts = check_expected_entries(model, d, entries, options);
         int differ = 0;
-        for (const auto& e : entries) {
-            const EntryCheck verdict = check_expected_entry(model, e);
+        for (size_t k = 0; k < entries.size(); ++k) {
+            const ExpectedEntry& e = entries[k];
+            const EntryCheck& verdict = verdicts[k];
             if (!verdict.ok()) ++differ;
             switch (verdict.outcome) {
                 case EntryCheck::Outcome::Equal: std::cout << e.label << ": ok\n"; break;
                 case EntryCheck::Outcome::Differs:
-                    std::cout << e.label << ": differs by " << notation.text(verdict.difference) << "\n";
+                    std::cout << e.label << ": differs by " << notation.text(verdict.difference)
+                              << factorization_note(e, verdict) << "\n";
                     break;
                 case EntryCheck::Outcome::NumericallyEqual:
                     std::cout << e.label << ": ok (numerically, at 100 random states: too large to compare symbolically)\n";
                     break;
                 case EntryCheck::Outcome::NumericallyDiffers:
                     std::cout << e.label << ": differs (numerically, largest relative difference "
-                              << verdict.largest_relative_difference << " at 100 random states; too large to print)\n";
+                              << verdict.largest_relative_difference << " at 100 random states; too large to print)"
+                              << factorization_note(e, verdict) << "\n";
+                    break;
+                case EntryCheck::Outcome::EqualUpToConstant:
+                    std::cout << e.label << ": ok (equal up to the constant " << notation.text(verdict.difference)
+                              << ": V is defined up to a constant, here another reference height)\n";
+                    break;
+                case EntryCheck::Outcome::OtherFactorization:
+                    std::cout << e.label << ": ok (another factorization: it differs from the Christoffel C"
+                              << (verdict.difference.is_zero() ? std::string()
+                                                                : " by " + notation.text(verdict.difference))
+                              << ", but row " << e.row + 1
+                              << " gives the same C q_dot = H; --christoffel demands the Christoffel C)\n";
                     break;
             }
         }

@@ -150,12 +150,14 @@ Command add_derive_command(CLI::App& app) {
     sub->add_option("--latex", args->latex,
                     "Write the step-by-step derivation as a LaTeX document to FILE ('-' for stdout)");
     sub->add_option("--pdf", args->pdf, "Write the derivation document as PDF (compiled with pdflatex) to FILE");
-    sub->add_flag("--linearize", args->linearize,
-                  "Small oscillations about an equilibrium: M0 dq'' + K dq = 0 and the natural frequencies "
-                  "(in the summary and the LaTeX document)");
+    CLI::Option* linearize_flag =
+        sub->add_flag("--linearize", args->linearize,
+                      "Small oscillations about an equilibrium: M0 dq'' + K dq = 0 and the natural frequencies "
+                      "(in the summary and the LaTeX document)");
     sub->add_option("--at", args->at,
                     "The equilibrium for --linearize as NAME=VALUE,... (values may use the parameters and pi); "
-                    "coordinates not named are 0");
+                    "coordinates not named are 0")
+        ->needs(linearize_flag);
     sub->add_option("--root", args->urdf.root,
                     "URDF models: the link taken as the fixed base (default: the URDF's root link)");
     sub->add_option("--tip", args->urdf.tip,
@@ -186,7 +188,7 @@ Command add_derive_command(CLI::App& app) {
         std::vector<PendingOutput> outputs;
         if (!args->json.empty()) outputs.push_back({args->json, emit_json(model, d)});
         std::optional<Linearization> lin;
-        if (args->linearize || !args->at.empty()) lin = linearize(model, d, parse_operating_point(model, args->at));
+        if (args->linearize) lin = linearize(model, d, parse_operating_point(model, args->at));
         if (!args->latex.empty() || !args->pdf.empty()) {
             const std::string tex = emit_latex(model, d, plan_document(model, d), lin ? &*lin : nullptr);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});

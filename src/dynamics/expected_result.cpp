@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -54,14 +55,14 @@ public:
                     list(value[i], key + "[" + std::to_string(i + 1) + "]", n);
                     for (int j = 0; j < n; ++j)
                         entry(value[i][j], key + "[" + std::to_string(i + 1) + "][" + std::to_string(j + 1) + "]",
-                              A[i][j], out);
+                              A[i][j], out, key, i, j);
                 }
             } else if (key == "H" || key == "G" || key == "D" || key == "tau") {
                 const ExVector& v = key == "H" ? d_.H : key == "G" ? d_.G : key == "D" ? d_.D : d_.tau;
                 list(value, key, n);
-                for (int i = 0; i < n; ++i) entry(value[i], key + "[" + std::to_string(i + 1) + "]", v[i], out);
+                for (int i = 0; i < n; ++i) entry(value[i], key + "[" + std::to_string(i + 1) + "]", v[i], out, key, i);
             } else {  // T or V
-                entry(value, key, key == "T" ? d_.T : d_.V, out);
+                entry(value, key, key == "T" ? d_.T : d_.V, out, key);
             }
         }
         return out;
@@ -75,10 +76,11 @@ private:
     }
 
     void entry(const YAML::Node& node, const std::string& label, const GiNaC::ex& derived,
-               std::vector<ExpectedEntry>& out) {
+               std::vector<ExpectedEntry>& out, const std::string& key, int row = -1, int column = -1) {
         if (node.IsNull()) return;
         if (!node.IsScalar()) throw ModelError(where(file_, node), label + " must be an expression (a string)");
-        out.push_back({label, parse_expression(node.as<std::string>(), table_, where(file_, node)), derived});
+        out.push_back({label, parse_expression(node.as<std::string>(), table_, where(file_, node)), derived, key, row,
+                       column});
     }
 
     const Model& model_;
@@ -111,6 +113,39 @@ double numeric_difference(const Model& model, const GiNaC::ex& a, const GiNaC::e
     return worst;
 }
 
+// Whether e (too large to compare symbolically) is the same number at 100 seeded
+// random states, to 1e-9 of its size; that number in `value`.
+bool numerically_constant(const Model& model, const GiNaC::ex& e, double& value) {
+    std::vector<GiNaC::symbol> inputs;
+    for (const auto& v : {model.q(), model.qd(), model.qdd()}) inputs.insert(inputs.end(), v.begin(), v.end());
+    GiNaC::exmap constants = model.default_values();
+    for (const auto& p : model.parameters)
+        if (!p.value) constants[p.symbol] = 1;
+    const Evaluator eval({e}, inputs, constants);
+    std::mt19937 rng(20261216);
+    std::vector<double> x(inputs.size());
+    double first = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (int k = 0; k < 100; ++k) {
+        for (auto& v : x) v = -3.0 + 6.0 * (static_cast<double>(rng()) / 4294967296.0);
+        double y = 0;
+        eval.evaluate(x.data(), &y);
+        if (!std::isfinite(y)) return false;
+        if (k == 0) first = y;
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+    }
+    value = first;
+    return hi - lo <= 1e-9 * std::max(1.0, std::max(std::abs(lo), std::abs(hi)));
+}
+
+// Whether e depends on none of the coordinates, velocities and accelerations.
+bool free_of_state(const Model& model, const GiNaC::ex& e) {
+    for (const auto& v : {model.q(), model.qd(), model.qdd()})
+        for (const auto& s : v)
+            if (e.has(s)) return false;
+    return true;
+}
+
 }  // namespace
 
 std::string read_expected_file(const std::string& path) {
@@ -141,6 +176,50 @@ EntryCheck check_expected_entry(const Model& model, const ExpectedEntry& entry) 
                                                           : EntryCheck::Outcome::NumericallyDiffers;
     }
     return c;
+}
+
+std::vector<EntryCheck> check_expected_entries(const Model& model, const Dynamics& d,
+                                               const std::vector<ExpectedEntry>& entries, const CheckOptions& options) {
+    std::vector<EntryCheck> out;
+    out.reserve(entries.size());
+    for (const auto& e : entries) out.push_back(check_expected_entry(model, e));
+
+    // V up to a constant.
+    for (size_t k = 0; k < entries.size(); ++k) {
+        if (entries[k].key != "V" || out[k].ok()) continue;
+        if (out[k].outcome == EntryCheck::Outcome::Differs && free_of_state(model, out[k].difference)) {
+            out[k].outcome = EntryCheck::Outcome::EqualUpToConstant;
+        } else if (out[k].outcome == EntryCheck::Outcome::NumericallyDiffers) {
+            double c = 0;
+            if (numerically_constant(model, entries[k].expected - entries[k].derived, c)) {
+                out[k].outcome = EntryCheck::Outcome::EqualUpToConstant;
+                out[k].difference = c;
+            }
+        }
+    }
+
+    // C row by row: a row given whole with the derived C q̇ is a factorization of H.
+    const int n = model.dof();
+    const auto qd = model.qd();
+    for (int i = 0; i < n; ++i) {
+        std::vector<size_t> row(static_cast<size_t>(n), entries.size());
+        bool differs = false;
+        for (size_t k = 0; k < entries.size(); ++k)
+            if (entries[k].key == "C" && entries[k].row == i) {
+                row[static_cast<size_t>(entries[k].column)] = k;
+                differs = differs || !out[k].ok();
+            }
+        if (!differs || std::count(row.begin(), row.end(), entries.size()) > 0) continue;
+        GiNaC::ex Cqd = 0;
+        for (int j = 0; j < n; ++j) Cqd += entries[row[static_cast<size_t>(j)]].expected * qd[j];
+        if (!check_expected_entry(model, ExpectedEntry{"", Cqd, d.H[i], "H", i, -1}).ok()) continue;
+        for (size_t k : row) {
+            if (out[k].ok()) continue;
+            out[k].row_gives_H = true;
+            if (!options.christoffel) out[k].outcome = EntryCheck::Outcome::OtherFactorization;
+        }
+    }
+    return out;
 }
 
 }  // namespace eomgen

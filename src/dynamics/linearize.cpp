@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -124,9 +125,49 @@ std::vector<double> generalized_frequencies_squared(const std::vector<std::vecto
             out.push_back(std::abs(beta) <= 1e-12 * scale ? inf : ges.alphas()(i).real() / beta);
         }
     }
+    // Zeros as +0, also those that round-off left slightly off (-1e-17 is no instability).
+    double largest = 0;
+    for (double w2 : out)
+        if (std::isfinite(w2)) largest = std::max(largest, std::abs(w2));
+    for (double& w2 : out)
+        if (std::isfinite(w2) && std::abs(w2) <= 1e-12 * largest) w2 = 0.0;
     std::sort(out.begin(), out.end());
     return out;
 }
+
+namespace {
+
+// √e, without the root when e is a perfect square of a rational expression (its
+// factors all to even powers, a square number in front): (k − m ω)² gives k − m ω,
+// whose sign does not matter where ± both roots are taken.
+ex square_root(const ex& e) {
+    const ex f = GiNaC::factor(e);
+    ex root = 1;
+    auto take = [&](const ex& factor) {
+        if (GiNaC::is_a<GiNaC::numeric>(factor)) {
+            const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(factor);
+            if (!x.is_rational() || x.is_negative()) return false;
+            const ex r = GiNaC::sqrt(factor);
+            if (!GiNaC::is_a<GiNaC::numeric>(r)) return false;
+            root *= r;
+            return true;
+        }
+        if (GiNaC::is_a<GiNaC::power>(factor) && GiNaC::is_a<GiNaC::numeric>(factor.op(1)) &&
+            GiNaC::ex_to<GiNaC::numeric>(factor.op(1)).is_even()) {
+            root *= GiNaC::pow(factor.op(0), factor.op(1) / 2);
+            return true;
+        }
+        return false;
+    };
+    bool square = true;
+    if (GiNaC::is_a<GiNaC::mul>(f))
+        for (size_t i = 0; i < f.nops() && square; ++i) square = take(f.op(i));
+    else
+        square = take(f);
+    return square ? root : GiNaC::sqrt(e);
+}
+
+}  // namespace
 
 Linearization linearize(const Model& model, const Dynamics& d, const std::vector<std::pair<std::string, ex>>& point) {
     const int n = model.dof();
@@ -209,14 +250,16 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
         return lin;
     }
 
-    // det(K − λ M0) as a polynomial in λ; the degree drop is the number of
-    // infinite frequencies.
+    // det(K − λ M0) as a polynomial in λ (itself, not the numerator of its normal
+    // form, which is a multiple of it); the degree drop is the number of infinite
+    // frequencies.
     const ex det = GiNaC::normal(pencil.determinant());
-    const ex P = GiNaC::expand(GiNaC::numer(det));
+    const ex nd = GiNaC::numer_denom(det);
+    const ex P = GiNaC::expand(nd.op(0));
     std::vector<ex> c(n + 1, 0);
     int degree = -1;
     for (int k = 0; k <= n; ++k) {
-        c[k] = trig_canonical(P.coeff(lin.lambda, k));
+        c[k] = trig_canonical(GiNaC::normal(P.coeff(lin.lambda, k) / nd.op(1)));
         if (!trig_is_zero(c[k])) degree = k;
     }
     lin.characteristic = 0;
@@ -226,9 +269,9 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
         if (degree == 1) {
             lin.omega2.push_back(GiNaC::normal(-c[0] / c[1]));
         } else if (degree == 2) {
-            const ex disc = GiNaC::normal(c[1] * c[1] - 4 * c[2] * c[0]);
+            const ex root = square_root(GiNaC::normal(c[1] * c[1] - 4 * c[2] * c[0]));
             for (int sign : {-1, 1})
-                lin.omega2.push_back(GiNaC::normal((-c[1] + sign * GiNaC::sqrt(disc)) / (2 * c[2])));
+                lin.omega2.push_back(GiNaC::normal((-c[1] + sign * root) / (2 * c[2])));
         }
         lin.symbolic = degree <= 2;
     }
@@ -244,6 +287,22 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
                                                        std::numeric_limits<double>::infinity()));
     }
     return lin;
+}
+
+GiNaC::ex factored_characteristic(const Linearization& lin) {
+    if (!lin.symbolic) return lin.characteristic;
+    // Only while it is a polynomial of the parameters and ω² (no sines at an angle
+    // that is not a multiple of π/2), where GiNaC's factor applies.
+    const std::function<bool(const ex&)> has_function = [&](const ex& e) {
+        if (GiNaC::is_a<GiNaC::function>(e)) return true;
+        for (size_t i = 0; i < e.nops(); ++i)
+            if (has_function(e.op(i))) return true;
+        return false;
+    };
+    const ex normal = GiNaC::normal(lin.characteristic);
+    if (has_function(normal)) return lin.characteristic;
+    const ex f = GiNaC::factor(normal);
+    return GiNaC::is_a<GiNaC::mul>(f) || GiNaC::is_a<GiNaC::power>(f) ? f : lin.characteristic;
 }
 
 }  // namespace eomgen

@@ -44,6 +44,10 @@ struct Linearization {
     int infinite = 0;  // how many frequencies are infinite (singular M0)
 };
 
+/// `lin.characteristic` factored over the rationals where it factors (the elastic
+/// pendulum's (m g r − m r² ω²)(k − m ω²)), for printing; as it is otherwise.
+GiNaC::ex factored_characteristic(const Linearization& lin);
+
 /// Parses "NAME=VALUE,NAME=VALUE" (values are expressions over the parameters,
 /// e.g. theta1=-pi/2) into coordinate values; coordinates not named stay 0. Throws
 /// ModelError (no file location) for an unknown name or a bad value.

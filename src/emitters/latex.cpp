@@ -465,8 +465,11 @@ void linearize_section(Writer& w, const Linearization& lin) {
     out << "Trying $\\delta q = v\\cos\\omega t$ gives $(K - \\omega^2 M_0)\\,v = 0$, so the natural frequencies are the "
            "roots of $\\det(K - \\omega^2 M_0) = 0$" << (lin.exact ? ",\n" : ".\n\n");
     if (lin.exact) {
+        // The polynomial itself only while it is short (degree 2 at most): expanded, a
+        // 3-coordinate one runs over pages.
         const GiNaC::symbol omega("omega");
-        w.equations({{"\\det(K - \\omega^2 M_0)", lin.characteristic.subs(lin.lambda == GiNaC::pow(omega, 2))}});
+        if (lin.symbolic)
+            w.equations({{"\\det(K - \\omega^2 M_0)", lin.characteristic.subs(lin.lambda == GiNaC::pow(omega, 2))}});
         out << "(of degree " << n - lin.infinite << " in $\\omega^2$";
         if (lin.infinite > 0)
             out << ": $M_0$ is singular, so " << lin.infinite << " of the " << n

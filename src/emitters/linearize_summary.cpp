@@ -1,8 +1,10 @@
 #include "emitters/linearize_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "emitters/notation.hpp"
 
@@ -10,16 +12,60 @@ namespace eomgen {
 
 namespace {
 
-// A rational expression as (numerator)/(denominator), not GiNaC's x*y^(-1).
-std::string fraction_text(const GiNaC::ex& e) {
+// A rational expression as (numerator)/(denominator), not x*y^(-1), in the
+// summary's notation (terms in structural order).
+std::string fraction_text(const Notation& notation, const GiNaC::ex& e) {
     const GiNaC::ex nd = GiNaC::numer_denom(GiNaC::normal(e));
-    std::ostringstream s;
-    if (nd.op(1).is_equal(1))
-        s << nd.op(0);
-    else
-        s << "(" << nd.op(0) << ")/(" << nd.op(1) << ")";
-    return s.str();
+    if (nd.op(1).is_equal(1)) return notation.text(nd.op(0));
+    const bool sum_above = GiNaC::is_a<GiNaC::add>(nd.op(0));
+    const bool compound_below = GiNaC::is_a<GiNaC::add>(nd.op(1)) || GiNaC::is_a<GiNaC::mul>(nd.op(1));
+    const std::string above = notation.text(nd.op(0)), below = notation.text(nd.op(1));
+    return (sum_above ? "(" + above + ")" : above) + "/" + (compound_below ? "(" + below + ")" : below);
 }
+
+// A product (factored_characteristic) factor by factor: the notation's text of the
+// whole would multiply it out again.
+std::string product_text(const Notation& notation, const GiNaC::ex& f) {
+    if (!GiNaC::is_a<GiNaC::mul>(f) && !GiNaC::is_a<GiNaC::power>(f)) return notation.text(f);
+    auto factor_text = [&](const GiNaC::ex& x) {
+        if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::numeric>(x.op(1))) {
+            const std::string base = notation.text(x.op(0));
+            const bool atom = GiNaC::is_a<GiNaC::symbol>(x.op(0));
+            return (atom ? base : "(" + base + ")") + "^" + notation.text(x.op(1));
+        }
+        const std::string t = notation.text(x);
+        return GiNaC::is_a<GiNaC::add>(x) ? "(" + t + ")" : t;
+    };
+    GiNaC::numeric coefficient = 1;
+    std::vector<std::string> above, below;
+    const std::vector<GiNaC::ex> factors = GiNaC::is_a<GiNaC::mul>(f) ? std::vector<GiNaC::ex>(f.begin(), f.end())
+                                                                        : std::vector<GiNaC::ex>{f};
+    for (const auto& x : factors) {
+        if (GiNaC::is_a<GiNaC::numeric>(x)) {
+            coefficient *= GiNaC::ex_to<GiNaC::numeric>(x);
+        } else if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::numeric>(x.op(1)) &&
+                   GiNaC::ex_to<GiNaC::numeric>(x.op(1)).is_negative()) {
+            below.push_back(factor_text(GiNaC::pow(x.op(0), -x.op(1))));
+        } else {
+            above.push_back(factor_text(x));
+        }
+    }
+    // In a fixed order (GiNaC's order of the factors varies from run to run).
+    std::sort(above.begin(), above.end());
+    std::sort(below.begin(), below.end());
+    std::string s = coefficient.is_equal(-1) ? "-" : coefficient.is_equal(1) ? "" : notation.text(coefficient) + "*";
+    for (size_t i = 0; i < above.size(); ++i) s += (i ? "*" : "") + above[i];
+    if (above.empty()) s += "1";
+    if (!below.empty()) {
+        std::string d;
+        for (size_t i = 0; i < below.size(); ++i) d += (i ? "*" : "") + below[i];
+        s += "/" + (below.size() > 1 ? "(" + d + ")" : d);
+    }
+    return s;
+}
+
+// A double for the summary: 0 for -0.
+double no_negative_zero(double x) { return x == 0 ? 0.0 : x; }
 
 }  // namespace
 
@@ -28,25 +74,30 @@ std::string emit_linearize_summary(const Model& model, const Linearization& lin)
     Notation notation(model);
     std::ostringstream out;
     out << "\nsmall oscillations about (";
-    for (int i = 0; i < n; ++i) out << (i ? ", " : "") << lin.point[i].first << " = " << lin.point[i].second;
+    for (int i = 0; i < n; ++i) out << (i ? ", " : "") << lin.point[i].first << " = " << notation.text(lin.point[i].second);
     out << "): M0 * dq_ddot + K * dq = 0" << (lin.exact ? "" : " (M0 and K at the parameters' defaults)") << "\n";
     for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) out << "M0_" << i + 1 << j + 1 << " = " << notation.text(lin.M0[i][j]) << "\n";
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) out << "K_" << i + 1 << j + 1 << " = " << notation.text(lin.K[i][j]) << "\n";
-    if (lin.exact) out << "det(K - omega^2*M0) = " << lin.characteristic << "   (omega2 = omega^2)\n";
+    // The characteristic polynomial while it is short (degree 2 at most); its roots.
+    if (lin.exact && lin.symbolic)
+        out << "det(K - omega^2*M0) = " << product_text(notation, factored_characteristic(lin)) << "   (omega2 = omega^2)\n";
     if (!lin.exact)
         ;
     else if (lin.symbolic)
-        for (size_t k = 0; k < lin.omega2.size(); ++k) out << "omega^2 = " << fraction_text(lin.omega2[k]) << "\n";
+        for (size_t k = 0; k < lin.omega2.size(); ++k)
+            out << "omega^2 = " << fraction_text(notation, lin.omega2[k]) << "\n";
     else
-        out << "omega^2: characteristic polynomial of degree > 2, exact roots not given\n";
+        out << "omega^2: det(K - omega^2*M0) has degree " << n - lin.infinite
+            << " in omega^2; its roots are given numerically only\n";
     if (lin.infinite > 0)
         out << lin.infinite << " infinite frequenc" << (lin.infinite == 1 ? "y" : "ies")
             << " (M0 is singular: a massless coordinate follows the others instantly)\n";
     if (!lin.omega2_numeric.empty()) {
         out << "at the defaults:";
         for (double w2 : lin.omega2_numeric) {
+            w2 = no_negative_zero(w2);
             out << "\n  omega^2 = ";
             if (std::isinf(w2))
                 out << "inf (omega = inf)";
