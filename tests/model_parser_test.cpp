@@ -59,6 +59,29 @@ std::string test_name(const std::string& path) {
 
 Model parse(const std::string& text) { return eomgen::parse_model(text, "test.yaml"); }
 
+// The gravity note that a small model without `gravity` gets (the parameter g added),
+// tested by GravityDefaultsToMinusZWithGAdded.
+bool is_gravity_note(const std::string& message) {
+    return message.find("the model gives no 'gravity' and no parameter g") != std::string::npos;
+}
+
+// A model's warnings other than the gravity note.
+std::vector<eomgen::ModelWarning> warnings_of(const Model& m) {
+    std::vector<eomgen::ModelWarning> out;
+    for (const auto& w : m.warnings)
+        if (!is_gravity_note(w.message)) out.push_back(w);
+    return out;
+}
+
+// Program stderr without the gravity note's line.
+std::string without_gravity_note(const std::string& err) {
+    std::istringstream in(err);
+    std::string line, out;
+    while (std::getline(in, line))
+        if (!is_gravity_note(line)) out += line + "\n";
+    return out;
+}
+
 bool same(const GiNaC::ex& a, const GiNaC::ex& b) { return (a - b).expand().is_zero(); }
 
 double value_of(const Model& m, const std::string& name) {
@@ -151,7 +174,7 @@ TEST_P(ExampleModel, Parses) {
     EXPECT_EQ(eomgen::test::read_file(path).rfind("# ", 0), 0u) << path << " has no header comment";
     // Only PUMA 560 (published inertias kept as published) has warnings.
     if (stem(path) != "puma560")
-        for (const auto& w : m.warnings) ADD_FAILURE() << w.text();
+        for (const auto& w : warnings_of(m)) ADD_FAILURE() << w.text();
 }
 
 INSTANTIATE_TEST_SUITE_P(model_parser, ExampleModel, ::testing::ValuesIn(files_in(models_dir(), ".yaml")),
@@ -169,7 +192,7 @@ TEST(model_parser_models, BuiltinEqualsTwoLinkPlanarFile) {
     EXPECT_EQ(m.name, "two_link_planar");
     EXPECT_EQ(m.source, "<built-in>");
     EXPECT_EQ(coordinate_names(m), (std::vector<std::string>{"theta1", "theta2"}));
-    EXPECT_TRUE(m.warnings.empty());
+    EXPECT_TRUE(warnings_of(m).empty());
 }
 
 TEST(model_parser_models, TwoLinkPlanar) {
@@ -201,7 +224,7 @@ TEST(model_parser_models, TwoLinkGeneral) {
     const Model m = eomgen::load_model(eomgen::test::model_path("two_link_general.yaml"));
     ASSERT_EQ(m.dof(), 2);
     EXPECT_EQ(coordinate_names(m), (std::vector<std::string>{"theta1", "theta2"}));
-    for (const char* p : {"m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "g"})
+    for (const char* p : {"m1", "m2", "l1", "lc1", "lc2", "I1", "I2", "g"})
         EXPECT_NE(m.find_parameter(p), nullptr) << p;
     EXPECT_DOUBLE_EQ(value_of(m, "lc1"), 0.5);
     EXPECT_TRUE(same(m.find_parameter("I1")->exact_value, GiNaC::numeric(1, 12)));
@@ -295,21 +318,21 @@ TEST(model_parser_models, Puma560IsDenavitHartenbergWithSymbolicParameters) {
 TEST(model_parser_models, Puma560WarnsAboutThePublishedInertiasOfLinks1And3) {
     const std::string path = eomgen::test::model_path("puma560.yaml");
     const Model m = eomgen::load_model(path);
-    ASSERT_EQ(m.warnings.size(), 2u);
+    ASSERT_EQ(warnings_of(m).size(), 2u);
     // At the value of link1's and link3's `inertia:` (`{ixx: ...}`, the link's sixth line).
-    EXPECT_EQ(m.warnings[0].where.line, m.links[0].where.line + 5);
-    EXPECT_EQ(m.warnings[0].where.column, 14);
-    EXPECT_EQ(m.warnings[1].where.line, m.links[2].where.line + 5);
-    EXPECT_EQ(m.warnings[0].message,
+    EXPECT_EQ(warnings_of(m)[0].where.line, m.links[0].where.line + 5);
+    EXPECT_EQ(warnings_of(m)[0].where.column, 14);
+    EXPECT_EQ(warnings_of(m)[1].where.line, m.links[2].where.line + 5);
+    EXPECT_EQ(warnings_of(m)[0].message,
               "inertia of link 'link1' breaks the triangle inequality: principal moments 0, 0, 0.35, and 0 + 0 < 0.35 "
               "(each principal moment must be at most the sum of the other two); used as given (inconsistent "
               "inertia allowed)");
-    EXPECT_EQ(m.warnings[1].message,
+    EXPECT_EQ(warnings_of(m)[1].message,
               "inertia of link 'link3' breaks the triangle inequality: principal moments 0.0125, 0.066, 0.086, and "
               "0.0125 + 0.066 < 0.086 (each principal moment must be at most the sum of the other two); used as "
               "given (inconsistent inertia allowed)");
-    EXPECT_EQ(m.warnings[1].text().rfind(path + ":" + std::to_string(m.warnings[1].where.line) + ":14: warning: ", 0), 0u)
-        << m.warnings[1].text();
+    EXPECT_EQ(warnings_of(m)[1].text().rfind(path + ":" + std::to_string(warnings_of(m)[1].where.line) + ":14: warning: ", 0), 0u)
+        << warnings_of(m)[1].text();
 }
 
 // ---------------------------------------------------------------------------
@@ -373,6 +396,11 @@ TEST(model_parser_values, DefaultAxisIsZ) {
 
 TEST(model_parser_values, GravityDefaultsToMinusZWithGAdded) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1}\n");
+    // Said so: a planar model in the xy-plane would otherwise move without gravity unawares.
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0].text(),
+              "test.yaml:1:1: warning: the model gives no 'gravity' and no parameter g: gravity is [0, 0, -g] with a "
+              "parameter g = 9.81 added (write 'gravity: [0, 0, 0]' for none)");
     const eomgen::Parameter* g = m.find_parameter("g");
     ASSERT_NE(g, nullptr);
     ASSERT_TRUE(g->value.has_value());
@@ -493,11 +521,11 @@ TEST(model_parser_inertia, ModelKeyMakesItAWarningAtTheSameLocation) {
                                                                  "allow_inconsistent_inertia: true\n");
     Model m;
     ASSERT_NO_THROW(m = parse(text));
-    ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_EQ(m.warnings[0].where.file, "test.yaml");
-    EXPECT_EQ(m.warnings[0].where.line, 8);  // one line further down than in triangle_model
-    EXPECT_EQ(m.warnings[0].where.column, 14);
-    EXPECT_EQ(m.warnings[0].text(),
+    ASSERT_EQ(warnings_of(m).size(), 1u);
+    EXPECT_EQ(warnings_of(m)[0].where.file, "test.yaml");
+    EXPECT_EQ(warnings_of(m)[0].where.line, 8);  // one line further down than in triangle_model
+    EXPECT_EQ(warnings_of(m)[0].where.column, 14);
+    EXPECT_EQ(warnings_of(m)[0].text(),
               "test.yaml:8:14: warning: " + triangle_message + "; used as given (inconsistent inertia allowed)");
     // The tensor is used as written.
     EXPECT_TRUE(m.links[0].inertia[0][0].is_equal(GiNaC::numeric(66, 1000)));
@@ -515,8 +543,8 @@ TEST(model_parser_inertia, ModelKeyFalseKeepsTheErrorAndOptionsAllowIt) {
     for (const std::string& text : {std::string(triangle_model), with_false}) {
         Model m;
         ASSERT_NO_THROW(m = eomgen::parse_model(text, "test.yaml", allow));
-        ASSERT_EQ(m.warnings.size(), 1u);
-        EXPECT_EQ(m.warnings[0].message, triangle_message + "; used as given (inconsistent inertia allowed)");
+        ASSERT_EQ(warnings_of(m).size(), 1u);
+        EXPECT_EQ(warnings_of(m)[0].message, triangle_message + "; used as given (inconsistent inertia allowed)");
     }
 }
 
@@ -534,13 +562,14 @@ TEST(model_parser_inertia, ModelKeyMustBeABoolean) {
     for (const char* value : {"True", "TRUE"}) {
         const std::string text = std::string(triangle_model).insert(std::string("name: arm\n").size(),
                                                                      std::string("allow_inconsistent_inertia: ") + value + "\n");
-        EXPECT_EQ(parse(text).warnings.size(), 1u) << value;
+        EXPECT_EQ(warnings_of(parse(text)).size(), 1u) << value;
     }
 }
 
 TEST(model_parser_inertia, ConsistentModelsHaveNoWarnings) {
-    EXPECT_TRUE(parse(std::string(one_link_head) + "    joint: {name: q1}\n    inertia: {ixx: 1, iyy: 1, izz: 2}\n")
-                    .warnings.empty());
+    EXPECT_TRUE(
+        warnings_of(parse(std::string(one_link_head) + "    joint: {name: q1}\n    inertia: {ixx: 1, iyy: 1, izz: 2}\n"))
+            .empty());
 }
 
 // ---------------------------------------------------------------------------
@@ -561,10 +590,10 @@ TEST(model_parser_angles, RightAngleTextIsWhatTheParserReads) {
 TEST(model_parser_angles, OriginRpyNearPiOver2WarnsAtTheValueAndKeepsIt) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1}\n" +
                           "    origin: {rpy: [1.5707963268, 0, -3.1415926536], xyz: [0, 0, 1]}\n");
-    ASSERT_EQ(m.warnings.size(), 2u);
-    EXPECT_EQ(m.warnings[0].text(),
+    ASSERT_EQ(warnings_of(m).size(), 2u);
+    EXPECT_EQ(warnings_of(m)[0].text(),
               "test.yaml:5:20: warning: 1.5707963268 is within 5.1e-12 of pi/2; write 'pi/2' to make the zeros exact");
-    EXPECT_EQ(m.warnings[1].text(),
+    EXPECT_EQ(warnings_of(m)[1].text(),
               "test.yaml:5:37: warning: -3.1415926536 is within 1e-11 of -pi; write '-pi' to make the zeros exact");
     // Not replaced: R = Rz(yaw) Rx(roll) of the exact decimals, so cos(roll) and
     // sin(yaw) are the tiny non-zero numbers, not the exact zeros of pi/2 and -pi.
@@ -580,14 +609,14 @@ TEST(model_parser_angles, DhAndMdhAlphaAndThetaAreChecked) {
         "  - name: a\n    joint: {name: q1}\n    dh: {a: 1, alpha: -1.5707963268, d: 0, theta: 3.1415926536/2}\n"
         "  - name: b\n    joint: {name: q2}\n"
         "    mdh:\n      alpha: 4.71238898\n      theta: 6.2831853072\n      a: 1e-12\n");
-    ASSERT_EQ(m.warnings.size(), 4u);
-    EXPECT_EQ(m.warnings[0].text(),
+    ASSERT_EQ(warnings_of(m).size(), 4u);
+    EXPECT_EQ(warnings_of(m)[0].text(),
               "test.yaml:5:23: warning: -1.5707963268 is within 5.1e-12 of -pi/2; write '-pi/2' to make the zeros exact");
-    EXPECT_EQ(m.warnings[1].text(),
+    EXPECT_EQ(warnings_of(m)[1].text(),
               "test.yaml:5:51: warning: 3.1415926536/2 is within 5.1e-12 of pi/2; write 'pi/2' to make the zeros exact");
-    EXPECT_EQ(m.warnings[2].text(),
+    EXPECT_EQ(warnings_of(m)[2].text(),
               "test.yaml:9:14: warning: 4.71238898 is within 3.8e-10 of 3*pi/2; write '3*pi/2' to make the zeros exact");
-    EXPECT_EQ(m.warnings[3].text(),
+    EXPECT_EQ(warnings_of(m)[3].text(),
               "test.yaml:10:14: warning: 6.2831853072 is within 2e-11 of 2*pi; write '2*pi' to make the zeros exact");
     // `a` is a length, not an angle: 1e-12 is not checked.
     EXPECT_EQ(m.links[0].placement, eomgen::PlacementKind::DH);
@@ -601,13 +630,13 @@ TEST(model_parser_angles, ExactFarAndParameterAnglesGiveNoWarning) {
         "  - name: b\n    joint: {name: q2}\n    dh: {alpha: al, theta: 1.5708}\n"      // a parameter; 3.7e-6 off
         "  - name: c\n    joint: {name: q3}\n    origin: {rpy: [0, -pi, 3*pi/2]}\n"
         "  - name: d\n    joint: {name: q4}\n    mdh: {alpha: al/2 + pi/4, theta: 0.0}\n");
-    for (const auto& w : m.warnings) ADD_FAILURE() << w.text();
+    for (const auto& w : warnings_of(m)) ADD_FAILURE() << w.text();
 }
 
 TEST(model_parser_angles, TinyNonZeroAngleSuggestsZero) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1}\n    dh: {theta: 2e-10}\n");
-    ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_EQ(m.warnings[0].message, "2e-10 is within 2e-10 of 0; write '0' to make the zeros exact");
+    ASSERT_EQ(warnings_of(m).size(), 1u);
+    EXPECT_EQ(warnings_of(m)[0].message, "2e-10 is within 2e-10 of 0; write '0' to make the zeros exact");
 }
 
 // ---------------------------------------------------------------------------
@@ -638,14 +667,14 @@ TEST(model_parser_cli, InconsistentInertiaIsExit2WithoutTheFlagAndAWarningWithIt
 
     const ProgramRun rejected = eomgen_run(dir, "derive '" + model + "' -q --json '" + json + "'");
     EXPECT_EQ(rejected.status, 2) << rejected.err;
-    EXPECT_EQ(rejected.err, model + ":7:14: error: " + triangle_message +
+    EXPECT_EQ(without_gravity_note(rejected.err), model + ":7:14: error: " + triangle_message +
                                 "; to use it as given, set 'allow_inconsistent_inertia: true' in the model or pass "
                                 "--allow-inconsistent-inertia\n");
     EXPECT_FALSE(fs::exists(json)) << "an output file was written for a rejected model";
 
     const ProgramRun allowed = eomgen_run(dir, "derive '" + model + "' -q --json '" + json + "' --allow-inconsistent-inertia");
     EXPECT_EQ(allowed.status, 0) << allowed.err;
-    EXPECT_EQ(allowed.err, model + ":7:14: warning: " + triangle_message + "; used as given (inconsistent inertia allowed)\n");
+    EXPECT_EQ(without_gravity_note(allowed.err), model + ":7:14: warning: " + triangle_message + "; used as given (inconsistent inertia allowed)\n");
     EXPECT_TRUE(fs::exists(json));
 
     // check and simulate take the flag too.
@@ -672,7 +701,7 @@ TEST(model_parser_cli, ModelKeyWarnsThroughTheProgram) {
     write_file(model, std::string("name: arm\nallow_inconsistent_inertia: true\n") + (triangle_model + 10));
     const ProgramRun r = eomgen_run(dir, "derive '" + model + "' -q");
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.err, model + ":8:14: warning: " + triangle_message + "; used as given (inconsistent inertia allowed)\n");
+    EXPECT_EQ(without_gravity_note(r.err), model + ":8:14: warning: " + triangle_message + "; used as given (inconsistent inertia allowed)\n");
     fs::remove_all(dir);
 }
 
@@ -684,7 +713,7 @@ TEST(model_parser_cli, NearRightAngleWarnsAndTheDerivationGoesOn) {
                           "    com: [1, 0, 0]\n");
     const ProgramRun r = eomgen_run(dir, "derive '" + model + "'");
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.err, model + ":9:23: warning: 1.5707963268 is within 5.1e-12 of pi/2; write 'pi/2' to make the zeros exact\n");
+    EXPECT_EQ(without_gravity_note(r.err), model + ":9:23: warning: 1.5707963268 is within 5.1e-12 of pi/2; write 'pi/2' to make the zeros exact\n");
     EXPECT_NE(r.out.find("M11"), std::string::npos) << r.out;  // the summary is printed as usual
     fs::remove_all(dir);
 }
@@ -704,4 +733,50 @@ TEST(model_parser_cli, HelpDocumentsTheFlag) {
         EXPECT_NE(r.out.find("--allow-inconsistent-inertia"), std::string::npos) << command;
     }
     fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// What a textbook model leaves out.
+
+TEST(model_parser_textbook, PlanarLinksMayGiveIzzAlone) {
+    // Every joint about z: ω of each link is along its z axis, and izz is all that enters.
+    const Model m = parse(
+        "name: planar\ngravity: [0, -9.81, 0]\nparameters:\n  I1: 0.5\n  I2: 0.25\nlinks:\n"
+        "  - name: a\n    joint: {name: q1, axis: [0, 0, 1]}\n    mass: 1\n    com: [0.5, 0, 0]\n"
+        "    inertia: {izz: I1}\n"
+        "  - name: b\n    joint: {name: q2, axis: [0, 0, -1]}\n    origin: {xyz: [1, 0, 0], rpy: [0, 0, 0.3]}\n"
+        "    mass: 1\n    com: [0.5, 0, 0]\n    inertia: {izz: I2}\n");
+    EXPECT_TRUE(m.warnings.empty());
+    EXPECT_TRUE(same(m.links[1].inertia[2][2], m.find_parameter("I2")->symbol));
+    EXPECT_TRUE(m.links[1].inertia[0][0].is_zero());
+}
+
+TEST(model_parser_textbook, IzzAloneBehindATiltedJointIsAnErrorThatSaysWhy) {
+    const std::string e = error_of(
+        "name: spatial\ngravity: [0, 0, -9.81]\nlinks:\n"
+        "  - name: a\n    joint: {name: q1, axis: [0, 0, 1]}\n    mass: 1\n"
+        "  - name: b\n    joint: {name: q2, axis: [1, 0, 0]}\n    mass: 1\n    inertia: {izz: 0.5}\n");
+    EXPECT_EQ(e.rfind("test.yaml:10:14: error: inertia of link 'b' breaks the triangle inequality", 0), 0u) << e;
+    EXPECT_NE(e.find("only izz is given, which is enough only for a link that turns about its own z axis alone"),
+              std::string::npos)
+        << e;
+    // Given with the other moments (zero), it is checked as before, without the hint.
+    const std::string full = error_of(
+        "name: spatial\ngravity: [0, 0, -9.81]\nlinks:\n"
+        "  - name: a\n    joint: {name: q1, axis: [0, 0, 1]}\n    mass: 1\n"
+        "  - name: b\n    joint: {name: q2, axis: [1, 0, 0]}\n    mass: 1\n    inertia: {ixx: 0, izz: 0.5}\n");
+    EXPECT_NE(full.find("breaks the triangle inequality"), std::string::npos) << full;
+    EXPECT_EQ(full.find("only izz"), std::string::npos) << full;
+}
+
+TEST(model_parser_textbook, AnUnusedParameterIsAWarningAtIt) {
+    const Model m = parse("name: one\ngravity: [0, 0, -g]\nparameters:\n  g: 9.81\n  m1: 2\n  l2: 1\n"
+                          "  k: {value: 3, doc: 'spring'}\n"
+                          "links:\n  - name: link1\n    joint: {name: q1}\n    mass: m1\n");
+    // Nothing reads l2 or k.
+    ASSERT_EQ(m.warnings.size(), 2u);
+    EXPECT_EQ(m.warnings[0].text(),
+              "test.yaml:6:3: warning: parameter 'l2' is not used by the model: it does not enter the dynamics");
+    EXPECT_EQ(m.warnings[1].text(),
+              "test.yaml:7:3: warning: parameter 'k' is not used by the model: it does not enter the dynamics");
 }

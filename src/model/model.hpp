@@ -161,6 +161,10 @@ struct Model {
     /// Every symbol name a model expression may use: parameters, coordinates and
     /// their _dot/_ddot names.
     GiNaC::symtab symbols() const;
+    /// Every expression of the model that the dynamics read: gravity, and per link
+    /// its placements, joint axis, spring, damping, rotor and friction, mass, centre
+    /// of mass and inertia.
+    std::vector<GiNaC::ex> expressions() const;
 };
 
 /// The parameter g = 9.81 (exactly 981/100) that a model without a gravity key (or a

@@ -369,6 +369,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     if (!links.IsSequence() || links.size() == 0) r.fail(links, "links must be a non-empty list");
     std::set<std::string> link_names{"base"};
     std::set<std::string> coordinate_names;
+    std::set<std::string> izz_only;  // links whose inertia gives izz alone
     for (size_t i = 0; i < links.size(); ++i) {
         const YAML::Node ln = links[i];
         r.require_map(ln, "a link");
@@ -557,6 +558,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             const ex ixy = get("ixy"), ixz = get("ixz"), iyz = get("iyz");
             link.inertia = Mat3{{{ixx, ixy, ixz}, {ixy, iyy, iyz}, {ixz, iyz, izz}}};
             link.has_inertia = true;
+            if (in.size() == 1 && in["izz"]) izz_only.insert(link.name);
         }
     }
 
@@ -564,12 +566,29 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     if (root["gravity"]) {
         m.gravity = r.vector3(root["gravity"], parameter_table, "gravity");
     } else {
-        if (!parameter_table.count("g")) {
+        const bool added = !parameter_table.count("g");
+        if (added) {
             const Parameter p = standard_gravity_parameter("acceleration of gravity (added: the model names no gravity)");
             parameter_table["g"] = p.symbol;
             m.parameters.push_back(p);
         }
         m.gravity = Vec3{0, 0, -GiNaC::ex_to<GiNaC::symbol>(parameter_table["g"])};
+        if (added)
+            m.warnings.push_back(ModelWarning{r.at(root),
+                                              "the model gives no 'gravity' and no parameter g: gravity is [0, 0, -g] "
+                                              "with a parameter g = 9.81 added (write 'gravity: [0, 0, 0]' for none)"});
+    }
+
+    // Parameters that nothing uses (a typo in a name, a leftover): a warning at each.
+    {
+        const std::vector<ex> used = m.expressions();
+        for (const Parameter& p : m.parameters) {
+            auto uses = [&](const ex& e) { return e.has(p.symbol); };
+            const bool is_used = std::any_of(used.begin(), used.end(), uses);
+            if (!is_used && parameter_nodes.count(p.name))
+                m.warnings.push_back(ModelWarning{r.at(parameter_nodes.at(p.name)),
+                                                  "parameter '" + p.name + "' is not used by the model: it does not enter the dynamics"});
+        }
     }
 
     // Physical checks on the defaults.
@@ -580,9 +599,17 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
         if (auto mass = at_defaults(link.mass, defaults); mass && *mass < 0)
             r.fail(ln["mass"], "negative mass of link '" + link.name + "' (" + std::to_string(*mass) + ")");
         if (!link.has_inertia) continue;
+        // izz alone is the whole tensor for a link that only turns about its z axis
+        // (a planar model's links): nothing else of it enters the dynamics.
+        const bool only_izz = izz_only.count(link.name) > 0;
+        if (only_izz && turns_about_own_z(m, i, defaults)) continue;
         const std::string problem = inertia_problem(link.inertia, defaults);
         if (problem.empty()) continue;
-        const std::string message = "inertia of link '" + link.name + "' " + problem;
+        std::string message = "inertia of link '" + link.name + "' " + problem;
+        if (only_izz)
+            message += "; only izz is given, which is enough only for a link that turns about its own z axis alone "
+                       "(every revolute joint between it and the base parallel to that axis, as in a planar model): "
+                       "give ixx and iyy too";
         if (!allow_inconsistent_inertia)
             r.fail(ln["inertia"], message + "; to use it as given, set 'allow_inconsistent_inertia: true' in the model "
                                             "or pass --allow-inconsistent-inertia");

@@ -1,5 +1,7 @@
 #include "model/physical_checks.hpp"
 
+#include <array>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -71,6 +73,38 @@ std::string inertia_problem(const Mat3& inertia, const GiNaC::exmap& defaults) {
                " (each principal moment must be at most the sum of the other two)";
     }
     return "";
+}
+
+bool turns_about_own_z(const Model& model, size_t link, const GiNaC::exmap& defaults) {
+    // The link's z axis, carried towards the base frame by frame: x_parent = R x_child.
+    std::array<double, 3> u{0, 0, 1};
+    auto rotate = [&](const Mat3& R) {
+        std::array<double, 3> out{};
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) {
+                const auto v = value_at_defaults(R[r][c], defaults);
+                if (!v) return false;
+                out[r] += *v * u[c];
+            }
+        u = out;
+        return true;
+    };
+    for (int k = static_cast<int>(link); k >= 0; k = model.links[static_cast<size_t>(k)].parent) {
+        const Link& l = model.links[static_cast<size_t>(k)];
+        if (!rotate(l.post.R)) return false;  // now in the joint frame, which the joint turns about its axis
+        if (l.joint.type == JointType::Revolute) {
+            std::array<double, 3> a{};
+            for (int c = 0; c < 3; ++c) {
+                const auto v = value_at_defaults(l.joint.axis[c], defaults);
+                if (!v) return false;
+                a[c] = *v;
+            }
+            const double cross = std::hypot(u[1] * a[2] - u[2] * a[1], u[2] * a[0] - u[0] * a[2], u[0] * a[1] - u[1] * a[0]);
+            if (cross > 1e-12 * std::hypot(a[0], a[1], a[2])) return false;
+        }
+        if (!rotate(l.pre.R)) return false;
+    }
+    return true;
 }
 
 int massless_moving_link(const Model& model, const GiNaC::exmap& defaults) {

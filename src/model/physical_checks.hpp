@@ -23,6 +23,13 @@ std::optional<double> value_at_defaults(const GiNaC::ex& e, const GiNaC::exmap& 
 /// "" when it is fine or not known numerically.
 std::string inertia_problem(const Mat3& inertia, const GiNaC::exmap& defaults);
 
+/// Whether link `link` of `model` only ever turns about its own z axis: every
+/// revolute joint between it and the base turns about an axis parallel to that z
+/// axis (evaluated at `defaults`; false where a value is not known). Then only its
+/// izz enters the dynamics, and a tensor that gives izz alone (a planar model's,
+/// PUMA's first link) is complete for it.
+bool turns_about_own_z(const Model& model, size_t link, const GiNaC::exmap& defaults);
+
 /// The first link (index into model.links) whose joint moves although nothing moves
 /// with it: the link and every link it carries have zero mass and zero inertia at
 /// `defaults` and the joint has no rotor, so the mass matrix has a zero row and
