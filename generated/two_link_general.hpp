@@ -23,7 +23,6 @@ struct Parameters {
     double m1 = 1.0;  ///< mass of link 1
     double m2 = 1.0;  ///< mass of link 2
     double l1 = 1.0;  ///< length of link 1
-    double l2 = 1.0;  ///< length of link 2
     double lc1 = 0.5;  ///< distance from joint 1 to the centre of mass of link 1
     double lc2 = 0.5;  ///< distance from joint 2 to the centre of mass of link 2
     double I1 = 0.08333333333333333;  ///< moment of inertia of link 1 about its centre of mass (z)

@@ -40,7 +40,31 @@ std::string product_text(const Notation& notation, const GiNaC::ex& f) {
     std::vector<std::string> above, below;
     const std::vector<GiNaC::ex> factors = GiNaC::is_a<GiNaC::mul>(f) ? std::vector<GiNaC::ex>(f.begin(), f.end())
                                                                         : std::vector<GiNaC::ex>{f};
+    // Each sum in the sign whose text does not start with '-' (the smaller text when
+    // both do or neither does): GiNaC's factor spreads the signs differently from
+    // run to run.
+    auto signed_sum = [&](const GiNaC::ex& sum, bool& flipped) {
+        const std::string plus = notation.text(sum), minus = notation.text(-sum);
+        const bool p = plus.rfind('-', 0) == 0, q = minus.rfind('-', 0) == 0;
+        flipped = p != q ? p : minus < plus;
+        return flipped ? GiNaC::ex(-sum) : sum;
+    };
+    std::vector<GiNaC::ex> normalized;
     for (const auto& x : factors) {
+        bool flipped = false;
+        if (GiNaC::is_a<GiNaC::add>(x)) {
+            normalized.push_back(signed_sum(x, flipped));
+            if (flipped) coefficient = -coefficient;
+        } else if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::add>(x.op(0)) &&
+                   GiNaC::is_a<GiNaC::numeric>(x.op(1)) && GiNaC::ex_to<GiNaC::numeric>(x.op(1)).is_integer()) {
+            const GiNaC::ex base = signed_sum(x.op(0), flipped);
+            normalized.push_back(GiNaC::pow(base, x.op(1)));
+            if (flipped && GiNaC::ex_to<GiNaC::numeric>(x.op(1)).is_odd()) coefficient = -coefficient;
+        } else {
+            normalized.push_back(x);
+        }
+    }
+    for (const auto& x : normalized) {
         if (GiNaC::is_a<GiNaC::numeric>(x)) {
             coefficient *= GiNaC::ex_to<GiNaC::numeric>(x);
         } else if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::numeric>(x.op(1)) &&
