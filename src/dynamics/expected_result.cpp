@@ -92,21 +92,32 @@ private:
 // Bound on the canonical forms of a symbolic comparison (trig_terms' max_terms).
 constexpr size_t kSymbolicBudget = 2000;
 
-// The largest |a − b| / max(1, |b|) at 100 seeded random states, parameters at their
-// defaults (1 without one); +infinity where either is not finite.
-double numeric_difference(const Model& model, const GiNaC::ex& a, const GiNaC::ex& b) {
+// The values of `es` at 100 states drawn from `seed` (coordinates, velocities and
+// accelerations uniform in [-3, 3]), parameters at their defaults (1 without one):
+// one row per state.
+std::vector<std::vector<double>> at_random_states(const Model& model, const std::vector<GiNaC::ex>& es,
+                                                  unsigned seed) {
     std::vector<GiNaC::symbol> inputs;
     for (const auto& v : {model.q(), model.qd(), model.qdd()}) inputs.insert(inputs.end(), v.begin(), v.end());
     GiNaC::exmap constants = model.default_values();
     for (const auto& p : model.parameters)
         if (!p.value) constants[p.symbol] = 1;
-    const Evaluator eval({a, b}, inputs, constants);
-    std::mt19937 rng(20261215);
-    std::vector<double> x(inputs.size()), y(2);
-    double worst = 0;
-    for (int k = 0; k < 100; ++k) {
+    const Evaluator eval(es, inputs, constants);
+    std::mt19937 rng(seed);
+    std::vector<double> x(inputs.size());
+    std::vector<std::vector<double>> rows(100, std::vector<double>(es.size()));
+    for (auto& y : rows) {
         for (auto& v : x) v = -3.0 + 6.0 * (static_cast<double>(rng()) / 4294967296.0);
         eval.evaluate(x.data(), y.data());
+    }
+    return rows;
+}
+
+// The largest |a − b| / max(1, |b|) at 100 seeded random states, parameters at their
+// defaults (1 without one); +infinity where either is not finite.
+double numeric_difference(const Model& model, const GiNaC::ex& a, const GiNaC::ex& b) {
+    double worst = 0;
+    for (const auto& y : at_random_states(model, {a, b}, 20261215)) {
         const double err = std::abs(y[0] - y[1]) / std::max(1.0, std::abs(y[1]));
         worst = std::isfinite(err) ? std::max(worst, err) : HUGE_VAL;
     }
@@ -116,25 +127,14 @@ double numeric_difference(const Model& model, const GiNaC::ex& a, const GiNaC::e
 // Whether e (too large to compare symbolically) is the same number at 100 seeded
 // random states, to 1e-9 of its size; that number in `value`.
 bool numerically_constant(const Model& model, const GiNaC::ex& e, double& value) {
-    std::vector<GiNaC::symbol> inputs;
-    for (const auto& v : {model.q(), model.qd(), model.qdd()}) inputs.insert(inputs.end(), v.begin(), v.end());
-    GiNaC::exmap constants = model.default_values();
-    for (const auto& p : model.parameters)
-        if (!p.value) constants[p.symbol] = 1;
-    const Evaluator eval({e}, inputs, constants);
-    std::mt19937 rng(20261216);
-    std::vector<double> x(inputs.size());
-    double first = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
-    for (int k = 0; k < 100; ++k) {
-        for (auto& v : x) v = -3.0 + 6.0 * (static_cast<double>(rng()) / 4294967296.0);
-        double y = 0;
-        eval.evaluate(x.data(), &y);
-        if (!std::isfinite(y)) return false;
-        if (k == 0) first = y;
-        lo = std::min(lo, y);
-        hi = std::max(hi, y);
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    const auto rows = at_random_states(model, {e}, 20261216);
+    for (const auto& y : rows) {
+        if (!std::isfinite(y[0])) return false;
+        lo = std::min(lo, y[0]);
+        hi = std::max(hi, y[0]);
     }
-    value = first;
+    value = rows.front()[0];
     return hi - lo <= 1e-9 * std::max(1.0, std::max(std::abs(lo), std::abs(hi)));
 }
 

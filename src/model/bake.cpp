@@ -4,8 +4,6 @@
 #include <set>
 #include <stdexcept>
 
-#include "model/geometry.hpp"
-
 namespace eomgen {
 
 using GiNaC::ex;
@@ -64,28 +62,7 @@ std::vector<std::string> resolve_bake_names(const Model& model, const std::vecto
 Model substitute_into_model(const Model& model, const GiNaC::exmap& values) {
     if (values.empty()) return model;
     Model out = model;
-    out.gravity = subs(model.gravity, values);
-    for (auto& link : out.links) {
-        link.pre = subs(link.pre, values);
-        link.post = subs(link.post, values);
-        link.mass = link.mass.subs(values);
-        link.com = subs(link.com, values);
-        link.inertia = subs(link.inertia, values);
-        Joint& joint = link.joint;
-        joint.axis = subs(joint.axis, values);
-        if (joint.spring_stiffness) joint.spring_stiffness = joint.spring_stiffness->subs(values);
-        joint.spring_rest = joint.spring_rest.subs(values);
-        if (joint.damping) joint.damping = joint.damping->subs(values);
-        if (joint.rotor) {
-            joint.rotor->inertia = joint.rotor->inertia.subs(values);
-            joint.rotor->gear_ratio = joint.rotor->gear_ratio.subs(values);
-        }
-        if (joint.friction) {
-            joint.friction->viscous = joint.friction->viscous.subs(values);
-            joint.friction->coulomb = joint.friction->coulomb.subs(values);
-            joint.friction->smoothing = joint.friction->smoothing.subs(values);
-        }
-    }
+    for_each_expression(out, [&](ex& e) { e = e.subs(values); });
     return out;
 }
 

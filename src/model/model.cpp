@@ -78,32 +78,8 @@ GiNaC::symtab Model::symbols() const {
 }
 
 std::vector<GiNaC::ex> Model::expressions() const {
-    std::vector<GiNaC::ex> out(gravity.begin(), gravity.end());
-    auto add_transform = [&](const Transform& t) {
-        for (const auto& row : t.R) out.insert(out.end(), row.begin(), row.end());
-        out.insert(out.end(), t.p.begin(), t.p.end());
-    };
-    for (const Link& l : links) {
-        add_transform(l.pre);
-        add_transform(l.post);
-        out.push_back(l.mass);
-        out.insert(out.end(), l.com.begin(), l.com.end());
-        for (const auto& row : l.inertia) out.insert(out.end(), row.begin(), row.end());
-        const Joint& j = l.joint;
-        out.insert(out.end(), j.axis.begin(), j.axis.end());
-        if (j.spring_stiffness) out.push_back(*j.spring_stiffness);
-        out.push_back(j.spring_rest);
-        if (j.damping) out.push_back(*j.damping);
-        if (j.rotor) {
-            out.push_back(j.rotor->inertia);
-            out.push_back(j.rotor->gear_ratio);
-        }
-        if (j.friction) {
-            out.push_back(j.friction->viscous);
-            out.push_back(j.friction->coulomb);
-            out.push_back(j.friction->smoothing);
-        }
-    }
+    std::vector<GiNaC::ex> out;
+    for_each_expression(*this, [&](const GiNaC::ex& e) { out.push_back(e); });
     return out;
 }
 

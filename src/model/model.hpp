@@ -161,9 +161,7 @@ struct Model {
     /// Every symbol name a model expression may use: parameters, coordinates and
     /// their _dot/_ddot names.
     GiNaC::symtab symbols() const;
-    /// Every expression of the model that the dynamics read: gravity, and per link
-    /// its placements, joint axis, spring, damping, rotor and friction, mass, centre
-    /// of mass and inertia.
+    /// Every expression of the model that the dynamics read (for_each_expression).
     std::vector<GiNaC::ex> expressions() const;
 };
 
@@ -179,5 +177,42 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
 Model builtin_model();
 /// The YAML text of the built-in model (shipped as models/two_link_planar.yaml too).
 const std::string& builtin_model_yaml();
+
+/// Calls `f` on every expression of `model` that the dynamics read: gravity, and
+/// per link its placements, mass, centre of mass, inertia, joint axis, spring,
+/// damping, rotor and friction. `M` is Model (f takes GiNaC::ex&, and may replace
+/// it) or const Model (f takes const GiNaC::ex&). The one list of them, for what
+/// walks them all (Model::expressions, model/bake.hpp substitute_into_model).
+template <class M, class F>
+void for_each_expression(M& model, F&& f) {
+    for (auto& e : model.gravity) f(e);
+    auto transform = [&](auto& t) {
+        for (auto& row : t.R)
+            for (auto& e : row) f(e);
+        for (auto& e : t.p) f(e);
+    };
+    for (auto& l : model.links) {
+        transform(l.pre);
+        transform(l.post);
+        f(l.mass);
+        for (auto& e : l.com) f(e);
+        for (auto& row : l.inertia)
+            for (auto& e : row) f(e);
+        auto& j = l.joint;
+        for (auto& e : j.axis) f(e);
+        if (j.spring_stiffness) f(*j.spring_stiffness);
+        f(j.spring_rest);
+        if (j.damping) f(*j.damping);
+        if (j.rotor) {
+            f(j.rotor->inertia);
+            f(j.rotor->gear_ratio);
+        }
+        if (j.friction) {
+            f(j.friction->viscous);
+            f(j.friction->coulomb);
+            f(j.friction->smoothing);
+        }
+    }
+}
 
 }  // namespace eomgen
