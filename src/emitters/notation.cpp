@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <sstream>
 
+#include "kinematics/parallel_axes.hpp"
 #include "simplification/inexact_numbers.hpp"
 #include "simplification/trig_canonical.hpp"
+#include "simplification/trig_products.hpp"
 
 namespace eomgen {
 
@@ -53,6 +55,11 @@ Notation::Notation(const Model& model) : model_(model) {
     for (const auto& link : model.links) collect_symbols(link.mass, mass_symbols_);
     for (const auto& s : model.qd()) split_symbols_.push_back(s);
     for (const auto& s : model.qdd()) split_symbols_.push_back(s);
+    const ParallelAxes axes = parallel_axes(model);
+    for (int i = 0; i < model.dof(); ++i) angles_.coordinates.push_back(model.coordinate(i).q);
+    angles_.parallel_parent = axes.parallel_parent;
+    angles_.angle = axes.revolute;
+    spatial_ = axes.groups() >= 2;
 }
 
 int Notation::rank(const ex& symbol) const {
@@ -134,7 +141,22 @@ std::vector<NotationTerm> Notation::terms(const ex& e) const {
     };
     std::stable_sort(monomials.begin(), monomials.end(),
                      [&](const MonomialTerms& a, const MonomialTerms& b) { return mono_key(a) < mono_key(b); });
+    // Products of sines and cosines where that is the textbook's form
+    // (trig_products.hpp), else the canonical Fourier terms.
+    std::vector<std::vector<ProductTerm>> presented;
     for (const auto& mono : monomials) {
+        if (auto products = trig_products(mono.terms, angles_, spatial_)) {
+            presented.push_back(std::move(*products));
+            continue;
+        }
+        presented.emplace_back();
+        for (const auto& t : mono.terms)
+            presented.back().push_back(ProductTerm{t.coefficient, t.basis.is_equal(1)
+                                                                      ? std::vector<std::pair<ex, int>>{}
+                                                                      : std::vector<std::pair<ex, int>>{{t.basis, 1}}});
+    }
+    for (size_t mi = 0; mi < monomials.size(); ++mi) {
+        const MonomialTerms& mono = monomials[mi];
         std::vector<Factor> mono_factors;
         const ex m = mono.monomial;
         const ex mf = GiNaC::is_a<GiNaC::mul>(m) ? m : ex(GiNaC::lst{m});
@@ -152,15 +174,18 @@ std::vector<NotationTerm> Notation::terms(const ex& e) const {
             mono_factors.push_back(x);
         }
         std::sort(mono_factors.begin(), mono_factors.end(), factor_order);
-        for (const auto& t : mono.terms) {
-            Factor trig;
-            bool has_trig = !t.basis.is_equal(1);
-            if (has_trig) {
+        for (const auto& t : presented[mi]) {
+            std::vector<Factor> trig_factors;
+            for (const auto& [basis, power] : t.factors) {
+                Factor trig;
                 trig.is_trig = true;
-                trig.base = t.basis;
-                trig.name = abbreviation(t.basis);
-                if (trig.name.empty()) trig.name = str(t.basis);
+                trig.base = basis;
+                trig.power = power;
+                trig.name = abbreviation(basis);
+                if (trig.name.empty()) trig.name = str(basis);
+                trig_factors.push_back(trig);
             }
+            const bool has_trig = !trig_factors.empty();
             // Split the coefficient into monomials; group by the non-mass part.
             const ex nd = GiNaC::numer_denom(t.coefficient);
             const ex num = nd.op(0).expand();
@@ -216,7 +241,7 @@ std::vector<NotationTerm> Notation::terms(const ex& e) const {
                 raw.base = t.coefficient;
                 raw.name = "(" + str(t.coefficient) + ")";
                 nt.factors.push_back(raw);
-                if (has_trig) nt.factors.push_back(trig);
+                if (has_trig) nt.factors.insert(nt.factors.end(), trig_factors.begin(), trig_factors.end());
                 for (const auto& f : mono_factors) nt.factors.push_back(f);
                 out.push_back(nt);
                 continue;
@@ -258,7 +283,7 @@ std::vector<NotationTerm> Notation::terms(const ex& e) const {
                     for (auto& mt : g.mass_terms) nt.grouped.emplace_back(mt.first / nt.number, mt.second);
                 }
                 for (const auto& f : g.other) nt.factors.push_back(f);
-                if (has_trig) nt.factors.push_back(trig);
+                if (has_trig) nt.factors.insert(nt.factors.end(), trig_factors.begin(), trig_factors.end());
                 for (const auto& f : mono_factors) nt.factors.push_back(f);
                 out.push_back(nt);
             }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/model.hpp"
+#include "simplification/trig_products.hpp"
 
 namespace eomgen {
 
@@ -55,6 +56,8 @@ private:
     std::map<std::string, int> rank_;
     std::vector<GiNaC::ex> mass_symbols_;
     std::vector<GiNaC::symbol> split_symbols_;  // q̇ and q̈
+    AngleAtoms angles_;   // for products of sines and cosines (trig_products.hpp)
+    bool spatial_ = false;  // more than one group of parallel revolute axes
     mutable std::map<std::string, std::string> legend_;
 };
 
