@@ -35,6 +35,7 @@ void remove_rounding_noise(Dynamics& d) {
     vector(d.G);
     vector(d.D);
     vector(d.tau);
+    vector(d.Q);
     fields.push_back(&d.T);
     fields.push_back(&d.V);
     for (auto& s : d.steps)

@@ -38,7 +38,8 @@ struct Dynamics {
     ExVector D;          // dissipative terms (viscous damping b q̇)
     ExMatrix C;          // the Coriolis matrix in Christoffel form: H = C q̇, Ṁ − 2C skew-symmetric
                          // (what the generated coriolis() returns)
-    ExVector tau;        // M q̈ + H + G + D
+    ExVector Q;          // generalized forces of the model's loads (generalized_forces.hpp); empty without loads
+    ExVector tau;        // M q̈ + H + G + D − Q
     GiNaC::ex T, V;      // kinetic and potential energy
     /// Lecture 2's coefficients of H (not the matrix C):
     ///   H_i = Σ_j centripetal_coefficients[i][j] q̇_j² + Σ_{j<k} coriolis_coefficients[i][(j,k)] q̇_j q̇_k.

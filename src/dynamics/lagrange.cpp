@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dynamics/composite_rigid_body.hpp"
+#include "dynamics/generalized_forces.hpp"
 #include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
 #include "simplification/cse.hpp"
@@ -121,10 +122,17 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
     }
     d.timings.emplace_back("Christoffel symbols, C and H", seconds_since(t0));
 
+    // The loads' generalized forces, by virtual work.
+    if (!model.loads.empty()) {
+        d.Q = generalized_forces(model, kin);
+        if (d.simplified)
+            for (auto& e : d.Q) e = canonical(e);
+    }
+
     // The torques (D was set with M).
     d.tau.assign(n, 0);
     for (int i = 0; i < n; ++i) {
-        ex t = d.H[i] + d.G[i] + d.D[i];
+        ex t = d.H[i] + d.G[i] + d.D[i] - (d.Q.empty() ? ex(0) : d.Q[i]);
         for (int j = 0; j < n; ++j) t += d.M[i][j] * qdd[j];
         d.tau[i] = d.simplified ? canonical(t) : t;
     }
@@ -163,7 +171,7 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
             s.dL_dqd = canonical(L.diff(qd[i]));
             s.ddt_dL_dqd = canonical(time_derivative(model, s.dL_dqd));
             s.dL_dq = canonical(L.diff(q[i]));
-            s.tau = canonical(s.ddt_dL_dqd - s.dL_dq + d.D[i]);
+            s.tau = canonical(s.ddt_dL_dqd - s.dL_dq + d.D[i] - (d.Q.empty() ? ex(0) : d.Q[i]));
             // Exactly equal for exact data; equal up to round-off for floating-point data.
             if (!trig_equal(s.tau, d.tau[i]))
                 throw std::logic_error("internal error: the literal Lagrange equation " + std::to_string(i + 1) +

@@ -31,6 +31,7 @@
 #include <chrono>
 #include <set>
 
+#include "dynamics/generalized_forces.hpp"
 #include "kinematics/kinematics.hpp"
 #include "model/bake.hpp"
 #include "model/geometry.hpp"
@@ -141,6 +142,7 @@ struct State {
     bool gravity = true;
     bool springs = true;
     bool damping = true;
+    bool loads = true;  // the model's external loads (`loads:`)
 };
 
 struct Result {
@@ -244,6 +246,7 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
 
     // Outward.
     std::vector<Vec3> w(nl), wd(nl), a(nl), F(nl), n(nl);
+    std::vector<Vec3> external_force(nl, zero);  // the loads' forces, link axes
     std::vector<Spin> spin(nl);
     const Spin base_spin;
     for (size_t i = 0; i < nl; ++i) {
@@ -288,6 +291,24 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
         keep.name(F[i], label("F", i));
         keep.name(N, label("N", i));
         n[i] = add(N, keep(cross(link.com, F[i])));  // completed by the children below
+        if (st.loads) {
+            // External loads on the link take their part of F and N off what the
+            // parent must supply: in link axes, base-axis ones carried down the chain.
+            std::vector<size_t> path;
+            for (int k = static_cast<int>(i); k >= 0; k = model.links[static_cast<size_t>(k)].parent)
+                path.push_back(static_cast<size_t>(k));
+            auto in_link_axes = [&](Vec3 v) {
+                for (size_t k = path.size(); k-- > 0;) v = frames[path[k]].to_child(v, keep);
+                return v;
+            };
+            for (const Load& load : model.loads) {
+                if (load.link != static_cast<int>(i)) continue;
+                const Vec3 force = load.link_axes || is_zero(load.force) ? load.force : in_link_axes(load.force);
+                const Vec3 torque = load.link_axes || is_zero(load.torque) ? load.torque : in_link_axes(load.torque);
+                external_force[i] = add(external_force[i], force);
+                n[i] = sub(n[i], add(torque, keep(cross(load.point, force))));
+            }
+        }
     }
 
     // Inward.
@@ -296,6 +317,8 @@ Result recursion(const Model& model, const State& st, const Keep& keep) {
     res.n.assign(nl, zero);
     res.tau.assign(model.dof(), 0);
     std::vector<Vec3> f = F;
+    for (size_t i = 0; i < nl; ++i)
+        if (!is_zero(external_force[i])) f[i] = sub(f[i], external_force[i]);
     for (size_t i = nl; i-- > 0;) {
         const Link& link = model.links[i];
         const JointFrames& fr = frames[i];
@@ -339,6 +362,7 @@ Program newton_euler_tau_program(const Model& model_in, const NewtonEulerOptions
     st.qd.assign(qd.begin(), qd.end());
     st.qdd.assign(qdd.begin(), qdd.end());
     st.gravity = st.springs = st.damping = options.with_gravity;
+    st.loads = options.with_gravity && options.with_loads;
     const Result r = recursion(model, st, keep);
     return live_part(builder.program(), r.tau, options.prefix);
 }
@@ -362,6 +386,10 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     d.tau.resize(n);
     for (int i = 0; i < n; ++i) d.tau[i] = canon(full.tau[i]);
     const Kinematics kin = forward_kinematics(model);
+    if (!model.loads.empty()) {
+        d.Q = generalized_forces(model, kin);
+        for (auto& e : d.Q) e = canon(e);
+    }
     d.reactions.resize(model.links.size());
     for (size_t i = 0; i < model.links.size(); ++i) {
         const Mat3& R = kin.links[i].R;  // link frame -> base frame
@@ -375,8 +403,8 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
 
     // G = τ(q, 0, 0): gravity and springs; H = τ(q, q̇, 0) without gravity.
     t0 = Clock::now();
-    const Result g = recursion(model, State{zeros, zeros, true, true, false}, plain);
-    const Result h = recursion(model, State{qd_v, zeros, false, false, false}, plain);
+    const Result g = recursion(model, State{zeros, zeros, true, true, false, false}, plain);
+    const Result h = recursion(model, State{qd_v, zeros, false, false, false, false}, plain);
     d.G.resize(n);
     d.H.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -392,7 +420,7 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     for (int j = 0; j < n; ++j) {
         ExVector e(n, ex(0));
         e[j] = 1;
-        const Result col = recursion(model, State{zeros, e, false, false, false}, plain);
+        const Result col = recursion(model, State{zeros, e, false, false, false, false}, plain);
         for (int i = j; i < n; ++i) d.M[i][j] = d.M[j][i] = canon(col.tau[i]);
     }
     d.timings.emplace_back("mass matrix", seconds_since(t0));

@@ -21,6 +21,8 @@ namespace eomgen {
 struct NewtonEulerOptions {
     /// Gravity, springs and damping in τ. Without them τ = M q̈ + H only.
     bool with_gravity = true;
+    /// The model's external loads in τ (with_gravity only): τ = M q̈ + H + G + D − Q.
+    bool with_loads = true;
     /// Parameters replaced by values before the derivation (baked constants):
     /// applied to every expression of the model (placements, axes, inertial
     /// parameters, springs, damping, gravity) before the recursion

@@ -42,6 +42,7 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     for (int a = 0; a < n; ++a) all.push_back(d.H[a]);
     for (int a = 0; a < n; ++a) all.push_back(d.G[a]);
     for (int a = 0; a < n; ++a) all.push_back(d.D[a]);
+    for (const auto& e : d.Q) all.push_back(e);  // the loads' generalized forces, if any
     for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b) all.push_back(d.C[a][b]);
     for (int a = 0; a < n; ++a) all.push_back(d.tau[a]);
@@ -78,6 +79,7 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     j["H"] = vector();
     j["G"] = vector();
     j["D"] = vector();
+    if (!d.Q.empty()) j["Q"] = vector();
     j["C"] = matrix();
     j["tau"] = vector();
     if (!d.reactions.empty()) {

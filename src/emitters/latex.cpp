@@ -280,7 +280,8 @@ void lagrange_section(Writer& w, bool steps) {
         w.equations({{"T", d.T}, {"V", d.V}, {"\\mathcal{L} = T - V", trig_canonical(d.T - d.V)}});
         out << "For each coordinate, $\\tau_i = \\frac{d}{dt}\\frac{\\partial\\mathcal{L}}{\\partial\\dot q_i} - "
                "\\frac{\\partial\\mathcal{L}}{\\partial q_i}"
-            << "$ (plus the damping force where a joint has one).\n";
+            << "$ (plus the damping force where a joint has one"
+            << (d.Q.empty() ? "" : ", less the generalized force $Q_i$ of the loads") << ").\n";
         for (int i = 0; i < n; ++i) {
             const LagrangeSteps& s = d.steps[i];
             out << "\\subsection*{Coordinate $" << w.q(i) << "$}\n";
@@ -364,6 +365,47 @@ void newton_euler_section(Writer& w, const std::vector<LinkMotion>& motion) {
     }
 }
 
+// The loads' generalized forces by virtual work: δW = Σ F·δp + N·δφ = Σ_j Q_j δq_j.
+void loads_section(Writer& w, const std::vector<AppliedLoad>& loads) {
+    const Model& m = w.model_;
+    const Dynamics& d = w.d_;
+    auto& out = w.out;
+    const int n = m.dof();
+    bool damped = false;
+    for (const auto& e : d.D) damped = damped || !e.is_zero();
+    out << "\\section{External loads: generalized forces by virtual work}\n";
+    out << "The loads, in base axes: each force $F_k$ acts at the point $p_k$ of its link and each torque $N_k$ on "
+           "the link as a whole.\n";
+    for (size_t k = 0; k < loads.size(); ++k) {
+        const AppliedLoad& l = loads[k];
+        const std::string K = std::to_string(k + 1);
+        out << "\\subsection*{Load " << K << ": on link " << tt(m.links[static_cast<size_t>(l.link)].name) << "}\n";
+        std::vector<Writer::Eq> eqs;
+        const char* axis[3] = {"x", "y", "z"};
+        if (!is_zero(l.force))
+            for (int c = 0; c < 3; ++c) eqs.push_back({"F_{" + K + axis[c] + "}", l.force[c]});
+        if (!is_zero(l.force))
+            for (int c = 0; c < 3; ++c) eqs.push_back({"p_{" + K + axis[c] + "}", l.point[c]});
+        if (!is_zero(l.torque))
+            for (int c = 0; c < 3; ++c) eqs.push_back({"N_{" + K + axis[c] + "}", l.torque[c]});
+        w.equations(eqs);
+    }
+    out << "In a virtual displacement $\\delta q$ the loads do the work\n"
+           "\\[ \\delta W = \\sum_k \\left( F_k \\cdot \\delta p_k + N_k \\cdot \\delta\\varphi_k \\right)"
+           " = \\sum_j Q_j\\, \\delta q_j, \\qquad "
+           "Q_j = \\sum_k \\left( F_k \\cdot \\frac{\\partial p_k}{\\partial q_j} + N_k \\cdot J_{\\omega k, j} \\right), \\]\n"
+           "with $J_{\\omega k, j}$ the $j$-th column of the angular Jacobian of load $k$'s link; the generalized forces "
+           "enter the equations as $\\tau = M\\ddot q + H + G" << (damped ? " + D" : "") << " - Q$:\n";
+    if (!d.simplified) {
+        out << "\\emph{(not printed: " << w.size_text(d.Q) << ")}\n\n";
+        return;
+    }
+    auto idx = [](int i) { return std::to_string(i + 1); };
+    std::vector<Writer::Eq> eqs;
+    for (int j = 0; j < n; ++j) eqs.push_back({"Q_{" + idx(j) + "}", d.Q[static_cast<size_t>(j)]});
+    w.equations(eqs);
+}
+
 void results_section(Writer& w) {
     const Model& m = w.model_;
     const Dynamics& d = w.d_;
@@ -381,13 +423,16 @@ void results_section(Writer& w) {
             << w.column(n, [&](int i) { return "H_{" + idx(i) + "}"; }) << " + "
             << w.column(n, [&](int i) { return "G_{" + idx(i) + "}"; });
         if (damped) out << " + " << w.column(n, [&](int i) { return "D_{" + idx(i) + "}"; });
+        if (!d.Q.empty()) out << " - " << w.column(n, [&](int i) { return "Q_{" + idx(i) + "}"; });
         out << "\n\\]\n";
     } else {
-        out << "\\[ \\tau = M(q)\\,\\ddot q + H(q,\\dot q) + G(q)" << (damped ? " + D(\\dot q)" : "") << " \\]\n";
+        out << "\\[ \\tau = M(q)\\,\\ddot q + H(q,\\dot q) + G(q)" << (damped ? " + D(\\dot q)" : "")
+            << (d.Q.empty() ? "" : " - Q(q)") << " \\]\n";
     }
     out << "with the mass matrix $M$ (effective and coupling inertias), the centrifugal and Coriolis terms $H$ and the "
            "gravity (and spring) terms $G$"
-        << (damped ? ", and the damping $D$" : "") << ":\n";
+        << (damped ? ", and the damping $D$" : "") << (d.Q.empty() ? "" : " ($Q$, the loads' generalized forces, above)")
+        << ":\n";
     if (!d.simplified) {
         out << "\\emph{(not printed: see the sizes above)}\n\n";
         return;
@@ -513,9 +558,11 @@ std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan
     const bool steps = plan.energies.size() == model.links.size();
     model_section(w);
     if (d.method == Method::NewtonEuler) {
+        if (!plan.loads.empty()) loads_section(w, plan.loads);
         newton_euler_section(w, plan.motion);
     } else {
         if (steps) links_section(w, plan.energies);
+        if (!plan.loads.empty()) loads_section(w, plan.loads);
         lagrange_section(w, steps);
     }
     results_section(w);

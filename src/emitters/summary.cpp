@@ -102,7 +102,7 @@ std::string emit_summary(const Model& model, const Dynamics& d) {
         << "\ntau = M(q)*qddot + H(q, qdot) + G(q)";
     bool damped = false;
     for (const auto& e : d.D) damped = damped || !e.is_zero();
-    out << (damped ? " + D(qdot)" : "") << "\n\n";
+    out << (damped ? " + D(qdot)" : "") << (d.Q.empty() ? "" : " - Q(q)") << "\n\n";
     // One quantity: its entries with their names, simplified or shared.
     auto quantity = [&](const std::string& name, const std::vector<std::string>& labels, const std::vector<ex>& es) {
         if (d.simplified) {
@@ -136,6 +136,10 @@ std::string emit_summary(const Model& model, const Dynamics& d) {
         out << "\n";
         quantity("D", vector_labels("D"), d.D);
         out << coulomb_friction_statement(model);  // which Coulomb model D uses
+    }
+    if (!d.Q.empty()) {
+        out << "\n";
+        quantity("Q", vector_labels("Q"), d.Q);  // the loads' generalized forces
     }
     if (!notation.legend().empty()) {
         out << "\nwhere";

@@ -132,6 +132,18 @@ struct Link {
     SourceLocation where;
 };
 
+/// An external load (the model's `loads:`): a force through a point of a link and a
+/// torque on it, constant in base axes or turning with the link (link axes). It
+/// enters the equations as the generalized force Q = Jᵀ (force; torque).
+struct Load {
+    int link = -1;                // index into Model::links
+    Vec3 force{0, 0, 0};
+    Vec3 point{0, 0, 0};          // where the force acts, link frame
+    Vec3 torque{0, 0, 0};
+    bool link_axes = false;       // force and torque components in link axes (else base axes)
+    SourceLocation where;
+};
+
 struct Model {
     std::string name;
     std::string title;
@@ -140,6 +152,7 @@ struct Model {
     std::vector<Parameter> parameters;
     std::vector<Link> links;
     Vec3 gravity;
+    std::vector<Load> loads;  // external forces and torques, file order
     /// Indices into `links` of the links whose joint is not fixed, in link order:
     /// the generalized coordinates q_0 ... q_{n-1}.
     std::vector<int> coordinate_links;
@@ -179,13 +192,16 @@ Model builtin_model();
 const std::string& builtin_model_yaml();
 
 /// Calls `f` on every expression of `model` that the dynamics read: gravity, and
-/// per link its placements, mass, centre of mass, inertia, joint axis, spring,
-/// damping, rotor and friction. `M` is Model (f takes GiNaC::ex&, and may replace
+/// the loads, and per link its placements, mass, centre of mass, inertia, joint
+/// axis, spring, damping, rotor and friction. `M` is Model (f takes GiNaC::ex&, and may replace
 /// it) or const Model (f takes const GiNaC::ex&). The one list of them, for what
 /// walks them all (Model::expressions, model/bake.hpp substitute_into_model).
 template <class M, class F>
 void for_each_expression(M& model, F&& f) {
     for (auto& e : model.gravity) f(e);
+    for (auto& load : model.loads)
+        for (auto* v : {&load.force, &load.point, &load.torque})
+            for (auto& e : *v) f(e);
     auto transform = [&](auto& t) {
         for (auto& row : t.R)
             for (auto& e : row) f(e);

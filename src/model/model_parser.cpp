@@ -295,7 +295,8 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     }
     if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
     r.require_map(root, "the model");
-    r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "allow_inconsistent_inertia"}, "the model");
+    r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "loads", "allow_inconsistent_inertia"},
+                 "the model");
     r.index_empty_values(root);
 
     Model m;
@@ -577,6 +578,39 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             m.warnings.push_back(ModelWarning{r.at(root),
                                               "the model gives no 'gravity' and no parameter g: gravity is [0, 0, -g] "
                                               "with a parameter g = 9.81 added (write 'gravity: [0, 0, 0]' for none)"});
+    }
+
+    // Loads: forces through points of links and torques on them.
+    if (root["loads"]) {
+        const YAML::Node loads = root["loads"];
+        if (!loads.IsSequence()) r.fail(loads, "loads must be a list");
+        std::map<std::string, int> index;
+        for (size_t i = 0; i < m.links.size(); ++i) index[m.links[i].name] = static_cast<int>(i);
+        for (size_t k = 0; k < loads.size(); ++k) {
+            const YAML::Node ld = loads[k];
+            r.require_map(ld, "a load");
+            r.allow_keys(ld, {"link", "force", "at", "torque", "axes"}, "a load");
+            Load load;
+            load.where = r.at(ld);
+            if (!ld["link"]) r.fail(ld, "load " + std::to_string(k + 1) + " has no 'link'");
+            const std::string name = r.identifier(ld["link"], "link name");
+            const auto it = index.find(name);
+            if (it == index.end())
+                r.fail(ld["link"], "load on link '" + name + "', which does not exist" +
+                                       (name == "base" ? std::string(" (a load on the base does no work)") : ""));
+            load.link = it->second;
+            if (!ld["force"] && !ld["torque"]) r.fail(ld, "a load needs a 'force', a 'torque' or both");
+            if (ld["at"] && !ld["force"]) r.fail(ld["at"], "'at' is the point of a force: this load has no 'force'");
+            if (ld["force"]) load.force = r.vector3(ld["force"], parameter_table, "force");
+            if (ld["at"]) load.point = r.vector3(ld["at"], parameter_table, "load point");
+            if (ld["torque"]) load.torque = r.vector3(ld["torque"], parameter_table, "torque");
+            if (ld["axes"]) {
+                const std::string axes = ld["axes"].IsScalar() ? ld["axes"].Scalar() : "";
+                if (axes != "base" && axes != "link") r.fail(ld["axes"], "axes must be 'base' or 'link'");
+                load.link_axes = axes == "link";
+            }
+            m.loads.push_back(std::move(load));
+        }
     }
 
     // Parameters that nothing uses (a typo in a name, a leftover): a warning at each.

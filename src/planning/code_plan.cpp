@@ -177,13 +177,13 @@ public:
     }
 
     void run(const std::optional<Program>& crb_M, const std::optional<Program>& ne_tau,
-             const std::optional<Program>& ne_tau_without_gravity) {
+             const std::optional<Program>& ne_tau_without_gravity, const std::optional<Program>& ne_gravity) {
         const Dynamics& d = plan_.lagrange;
         closed_form_ = d.simplified;
         std::vector<ex> M_lower, h, C_all;
         for (int i = 0; i < n_; ++i)
             for (int j = 0; j <= i; ++j) M_lower.push_back(d.M[i][j]);
-        for (int i = 0; i < n_; ++i) h.push_back(d.H[i] + d.G[i] + d.D[i]);
+        for (int i = 0; i < n_; ++i) h.push_back(d.H[i] + d.G[i] + d.D[i] - (d.Q.empty() ? ex(0) : d.Q[i]));
         for (int i = 0; i < n_; ++i)
             for (int j = 0; j < n_; ++j) C_all.push_back(d.C[i][j]);
 
@@ -197,10 +197,10 @@ public:
                 candidate("Newton-Euler recursion at qdd = 0", specialise(*ne_tau_without_gravity, zero_qdd_)));
         choose(H);
 
-        FunctionPlan& G = start(plan_.gravity, "gravity", d.G, ne_tau.has_value());
-        if (ne_tau)
+        FunctionPlan& G = start(plan_.gravity, "gravity", d.G, ne_gravity.has_value());
+        if (ne_gravity)
             G.candidates.push_back(
-                candidate("Newton-Euler recursion at qd = qdd = 0", specialise(*ne_tau, zero_qd_qdd_)));
+                candidate("Newton-Euler recursion at qd = qdd = 0", specialise(*ne_gravity, zero_qd_qdd_)));
         choose(G);
 
         FunctionPlan& C = start(plan_.coriolis, "coriolis", C_all, crb_M.has_value());
@@ -357,7 +357,7 @@ CodePlan plan_code(const Model& model, const Dynamics& derived, const CodeOption
         if (lagrange && !derived.simplified) derive.simplify = SimplifyMode::Never;
         plan.lagrange = derive_lagrange(plan.model, derive);
     }
-    std::optional<Program> ne_tau, ne_tau_without_gravity;
+    std::optional<Program> ne_tau, ne_tau_without_gravity, ne_gravity;
 #ifdef EOMGEN_HAVE_NEWTON_EULER
     NewtonEulerOptions with;
     with.with_gravity = true;
@@ -365,11 +365,18 @@ CodePlan plan_code(const Model& model, const Dynamics& derived, const CodeOption
     NewtonEulerOptions without;
     without.with_gravity = false;
     ne_tau_without_gravity = newton_euler_tau_program(plan.model, without);
+    // G = τ(q, 0, 0) without the loads' Q (with them, τ at q̇ = q̈ = 0 is G − Q).
+    ne_gravity = ne_tau;
+    if (!plan.model.loads.empty()) {
+        NewtonEulerOptions unloaded = with;
+        unloaded.with_loads = false;
+        ne_gravity = newton_euler_tau_program(plan.model, unloaded);
+    }
 #endif
     const std::optional<Program> crb_M = composite_rigid_body_mass_matrix(plan.model);
     plan.model_file = model.source.empty() ? "<built-in>" : std::filesystem::path(model.source).filename().string();
     plan.namespace_name = options.namespace_name.empty() ? "eom::" + model.name : options.namespace_name;
-    Planner(plan).run(crb_M, ne_tau, ne_tau_without_gravity);
+    Planner(plan).run(crb_M, ne_tau, ne_tau_without_gravity, ne_gravity);
     return plan;
 }
 

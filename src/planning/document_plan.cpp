@@ -45,6 +45,15 @@ DocumentPlan plan_document(const Model& model, const Dynamics& d) {
     } else if (latex_shows_steps(model, d)) {
         plan.energies = link_energies(model);
     }
+    if (!model.loads.empty()) {
+        plan.loads = applied_loads(model, forward_kinematics(model));
+        if (d.simplified)
+            for (auto& l : plan.loads) {
+                l.force = canonical(l.force);
+                l.point = canonical(l.point);
+                l.torque = canonical(l.torque);
+            }
+    }
     return plan;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dynamics/equations.hpp"
+#include "dynamics/generalized_forces.hpp"
 #include "dynamics/link_energy.hpp"
 #include "model/model.hpp"
 
@@ -31,6 +32,9 @@ struct DocumentPlan {
     std::vector<LinkEnergy> energies;
     /// Newton–Euler steps: one entry per link, model order; empty when not shown.
     std::vector<LinkMotion> motion;
+    /// The model's loads in base axes (trig-canonical when d is simplified), for the
+    /// virtual-work step; empty without loads.
+    std::vector<AppliedLoad> loads;
     bool shows_lagrange_steps() const { return !energies.empty(); }
     bool shows_newton_euler_steps() const { return !motion.empty(); }
 };
