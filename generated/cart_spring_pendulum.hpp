@@ -5,7 +5,9 @@
 // Coordinates, in the order of q: x, theta.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,30 +17,37 @@ namespace eom::cart_spring_pendulum {
 
 /// Number of generalized coordinates.
 constexpr int dof = 2;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double m = 1.0;  ///< pendulum bob mass (a point mass)
-    double l = 1.0;  ///< pendulum length
-    double k = 10.0;  ///< spring stiffness
-    double g = 9.81;  ///< acceleration of gravity
+template <class Scalar>
+struct ParametersT {
+    Scalar m = Scalar(1.0);  ///< pendulum bob mass (a point mass)
+    Scalar l = Scalar(1.0);  ///< pendulum length
+    Scalar k = Scalar(10.0);  ///< spring stiffness
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the composite-rigid-body recursion, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta) {
     // composite-rigid-body recursion: 3 mul, 0 add, 0 calls.
     (void)q;
     // link 'pendulum': inertia about its frame
-    const double h2_y = -p.m*p.l;
-    const double I2_xx = -h2_y*p.l;
+    const Scalar h2_y = -p.m*p.l;
+    const Scalar I2_xx = -h2_y*p.l;
     // link 'pendulum': composite body
-    const double neg_hc1_y = -cos_theta*h2_y;
-    Matrix M;
+    const Scalar neg_hc1_y = -cos_theta*h2_y;
+    MatrixT<Scalar> M;
     M(0, 0) = p.m;
     M(1, 0) = neg_hc1_y;
     M(1, 1) = I2_xx;
@@ -49,127 +58,159 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // composite-rigid-body recursion (detail::mass_matrix): 3 mul, 0 add, 1 calls.
     // (Lagrange closed form would take 4 mul, 0 add, 1 calls.)
-    const double theta = q[1];
-    const double cos_theta = std::cos(theta);
-    return detail::mass_matrix(q, p, cos_theta);
+    const Scalar theta = q[1];
+    const Scalar cos_theta = cos(theta);
+    return detail::mass_matrix<Scalar>(q, p, cos_theta);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 4 mul, 0 add, 1 calls.
     // (Newton-Euler recursion at qdd = 0 would take 4 mul, 0 add, 1 calls.)
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double sin_theta = std::sin(theta);
-    Vector H;
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar sin_theta = sin(theta);
+    VectorT<Scalar> H;
     H.setZero();
     H[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 4 mul, 0 add, 1 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 8 mul, 2 add, 2 calls.)
-    const double x = q[0];
-    const double theta = q[1];
-    const double sin_theta = std::sin(theta);
-    Vector G;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar sin_theta = sin(theta);
+    VectorT<Scalar> G;
     G[0] = p.k*x;
     G[1] = p.m*sin_theta*p.g*p.l;
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 3 mul, 0 add, 1 calls.
     // (Christoffel symbols of the composite-rigid-body M would take 3 mul, 0 add, 1 calls.)
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double sin_theta = std::sin(theta);
-    Matrix C;
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar sin_theta = sin(theta);
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 1) = -theta_dot*p.m*sin_theta*p.l;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // recursive Newton-Euler: 13 mul, 6 add, 2 calls.
     // (Lagrange closed form would take 18 mul, 5 add, 2 calls.)
-    const double x = q[0];
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double x_ddot = qdd[0];
-    const double theta_ddot = qdd[1];
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar x_ddot = qdd[0];
+    const Scalar theta_ddot = qdd[1];
     // link 'pendulum': velocities and accelerations
-    const double sin_theta = std::sin(theta);
-    const double cos_theta = std::cos(theta);
-    const double a2_x = sin_theta*p.g + cos_theta*x_ddot;
-    const double x0 = theta_ddot*p.l;
-    const double ac2_x = a2_x + x0;
-    const double F2_x = p.m*ac2_x;
-    const double x1 = theta_dot*theta_dot;
-    const double x2 = x1*p.l;
-    const double a2_y = -sin_theta*x_ddot + cos_theta*p.g;
-    const double ac2_y = a2_y + x2;
-    const double F2_y = p.m*ac2_y;
-    const double n2_z = F2_x*p.l;
+    const Scalar sin_theta = sin(theta);
+    const Scalar cos_theta = cos(theta);
+    const Scalar a2_x = sin_theta*p.g + cos_theta*x_ddot;
+    const Scalar x0 = theta_ddot*p.l;
+    const Scalar ac2_x = a2_x + x0;
+    const Scalar F2_x = p.m*ac2_x;
+    const Scalar x1 = theta_dot*theta_dot;
+    const Scalar x2 = x1*p.l;
+    const Scalar a2_y = -sin_theta*x_ddot + cos_theta*p.g;
+    const Scalar ac2_y = a2_y + x2;
+    const Scalar F2_y = p.m*ac2_y;
+    const Scalar n2_z = F2_x*p.l;
     // link 'pendulum': force and moment from its parent
-    const double f1_x = -sin_theta*F2_y + cos_theta*F2_x;
+    const Scalar f1_x = -sin_theta*F2_y + cos_theta*F2_x;
     // link 'block': force and moment from its parent
-    const double x3 = f1_x + p.k*x;
-    Vector tau;
+    const Scalar x3 = f1_x + p.k*x;
+    VectorT<Scalar> tau;
     tau[0] = x3;
     tau[1] = n2_z;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 11 mul, 1 add, 2 calls.
     // (Lagrange closed form would take 12 mul, 1 add, 2 calls.)
-    const double x = q[0];
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double cos_theta = std::cos(theta);
-    const double sin_theta = std::sin(theta);
-    const Matrix M = detail::mass_matrix(q, p, cos_theta);
-    Vector h;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar sin_theta = sin(theta);
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta);
+    VectorT<Scalar> h;
     h[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l + p.k*x;
     h[1] = p.m*sin_theta*p.g*p.l;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 10 mul, 2 add, 1 calls.
     // (Lagrange closed form would take 12 mul, 2 add, 1 calls.)
-    const double theta = q[1];
-    const double x_dot = qd[0];
-    const double theta_dot = qd[1];
-    const double cos_theta = std::cos(theta);
-    const double half_x_dot = 0.5*x_dot;
-    const double half_theta_dot = 0.5*theta_dot;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta);
+    const Scalar theta = q[1];
+    const Scalar x_dot = qd[0];
+    const Scalar theta_dot = qd[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar half_x_dot = 0.5*x_dot;
+    const Scalar half_theta_dot = 0.5*theta_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta);
     return x_dot*M(0, 0)*half_x_dot + theta_dot*(M(1, 0)*x_dot + half_theta_dot*M(1, 1));
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form: 6 mul, 1 add, 1 calls.
-    const double x = q[0];
-    const double theta = q[1];
-    const double cos_theta = std::cos(theta);
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar cos_theta = cos(theta);
     return -cos_theta*p.m*p.g*p.l + 0.5*(x*x)*p.k;
 }
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
 }  // namespace eom::cart_spring_pendulum

@@ -5,7 +5,9 @@
 // Coordinates, in the order of q: wrist, left, right.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,27 +17,34 @@ namespace eom::gripper {
 
 /// Number of generalized coordinates.
 constexpr int dof = 3;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double g = 9.81;  ///< acceleration of gravity
-    double Jm = 1.2e-05;  ///< wrist motor rotor inertia
-    double r = 50.0;  ///< wrist gear ratio
-    double bf = 2.0;  ///< finger viscous friction
-    double fc = 0.5;  ///< finger Coulomb friction
+template <class Scalar>
+struct ParametersT {
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
+    Scalar Jm = Scalar(1.2e-05);  ///< wrist motor rotor inertia
+    Scalar r = Scalar(50.0);  ///< wrist gear ratio
+    Scalar bf = Scalar(2.0);  ///< finger viscous friction
+    Scalar fc = Scalar(0.5);  ///< finger Coulomb friction
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 8 mul, 5 add, 0 calls.
-    const double left = q[1];
-    const double right = q[2];
-    Matrix M;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    MatrixT<Scalar> M;
     M.setZero();
     M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
     M(1, 1) = 0.08;
@@ -46,56 +55,63 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p) {
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form (detail::mass_matrix): 8 mul, 5 add, 0 calls.
     // (composite-rigid-body recursion would take 12 mul, 13 add, 0 calls.)
-    return detail::mass_matrix(q, p);
+    return detail::mass_matrix<Scalar>(q, p);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 16 mul, 5 add, 0 calls.
     // (Newton-Euler recursion at qdd = 0 would take 17 mul, 10 add, 0 calls.)
     (void)p;
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double x0 = wrist_dot*wrist_dot;
-    const double x1 = 0.0012*x0;
-    Vector H;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    VectorT<Scalar> H;
     H[0] = 0.0024*wrist_dot*right_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
     H[1] = -0.08*x0*left - x1;
     H[2] = -0.08*x0*right - x1;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 0 mul, 0 add, 0 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 0 mul, 0 add, 0 calls.)
     (void)q;
     (void)p;
-    Vector G;
+    VectorT<Scalar> G;
     G.setZero();
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 11 mul, 7 add, 0 calls.
     // (Christoffel symbols of the composite-rigid-body M would take 14 mul, 5 add, 0 calls.)
     (void)p;
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double x0 = 0.0012*wrist_dot;
-    const double x1 = 0.08*wrist_dot*left + x0;
-    const double x2 = 0.08*wrist_dot*right + x0;
-    Matrix C;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = 0.0012*wrist_dot;
+    const Scalar x1 = 0.08*wrist_dot*left + x0;
+    const Scalar x2 = 0.08*wrist_dot*right + x0;
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 0) = 0.08*left_dot*left + 0.0012*right_dot + 0.08*right_dot*right + 0.0012*left_dot;
     C(0, 1) = x1;
@@ -104,78 +120,97 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     C(2, 0) = -x2;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::tanh;
     // Lagrange closed form: 38 mul, 18 add, 2 calls.
     // (recursive Newton-Euler would take 32 mul, 26 add, 2 calls.)
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double wrist_ddot = qdd[0];
-    const double left_ddot = qdd[1];
-    const double right_ddot = qdd[2];
-    const double x0 = wrist_dot*wrist_dot;
-    const double x1 = 0.0012*x0;
-    const double x2 = std::tanh(100.0*left_dot);
-    const double x3 = (double((right_dot) > 0) - double((right_dot) < 0));
-    Vector tau;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar wrist_ddot = qdd[0];
+    const Scalar left_ddot = qdd[1];
+    const Scalar right_ddot = qdd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    const Scalar x2 = tanh(100.0*left_dot);
+    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
+    VectorT<Scalar> tau;
     tau[0] = 0.0024*wrist_dot*right_dot + 0.08*(left*left)*wrist_ddot + (p.r*p.r)*wrist_ddot*p.Jm + 0.0024*wrist_ddot*right + 0.08*(right*right)*wrist_ddot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.000948*wrist_ddot + 0.0024*wrist_ddot*left + 0.16*wrist_dot*right_dot*right;
     tau[1] = left_dot*p.bf - 0.08*x0*left + 0.08*left_ddot + x2*p.fc - x1;
     tau[2] = -0.08*x0*right - x1 + 0.08*right_ddot + p.fc*x3 + right_dot*p.bf;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::tanh;
     // Lagrange closed form: 30 mul, 15 add, 2 calls.
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double x0 = wrist_dot*wrist_dot;
-    const double x1 = 0.0012*x0;
-    const double x2 = std::tanh(100.0*left_dot);
-    const double x3 = (double((right_dot) > 0) - double((right_dot) < 0));
-    Matrix M;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    const Scalar x2 = tanh(100.0*left_dot);
+    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
+    MatrixT<Scalar> M;
     M.setZero();
     M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
     M(1, 1) = 0.08;
     M(2, 2) = 0.08;
-    Vector h;
+    VectorT<Scalar> h;
     h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
     h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
     h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 17 mul, 7 add, 0 calls.
     // (Lagrange closed form would take 20 mul, 7 add, 0 calls.)
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double half_wrist_dot = 0.5*wrist_dot;
-    const double half_left_dot = 0.5*left_dot;
-    const double half_right_dot = 0.5*right_dot;
-    const Matrix M = detail::mass_matrix(q, p);
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar half_wrist_dot = 0.5*wrist_dot;
+    const Scalar half_left_dot = 0.5*left_dot;
+    const Scalar half_right_dot = 0.5*right_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p);
     return M(1, 1)*left_dot*half_left_dot + wrist_dot*M(0, 0)*half_wrist_dot + M(2, 2)*right_dot*half_right_dot;
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 1 mul, 0 add, 0 calls.
     (void)q;
     return 0.0308*p.g;
 }
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
 }  // namespace eom::gripper

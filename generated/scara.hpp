@@ -5,7 +5,9 @@
 // Coordinates, in the order of q: theta1, theta2, d3, theta4.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,75 +17,82 @@ namespace eom::scara {
 
 /// Number of generalized coordinates.
 constexpr int dof = 4;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double h1 = 0.4;  ///< height of the shoulder joint above the base
-    double a1 = 0.325;  ///< length of link 1 (shoulder to elbow)
-    double a2 = 0.275;  ///< length of link 2 (elbow to quill axis)
-    double L3 = 0.2;  ///< length of the quill (joint 3 frame to wrist)
-    double m1 = 6.0;  ///< mass of link 1
-    double m2 = 4.0;  ///< mass of link 2
-    double m3 = 1.0;  ///< mass of the quill
-    double m4 = 0.5;  ///< mass of the wrist and tool flange
-    double lc1 = 0.16;  ///< centre of mass of link 1 along x1
-    double lc2 = 0.13;  ///< centre of mass of link 2 along x2
-    double lc4 = 0.025;  ///< centre of mass of the wrist below its joint
-    double Ixx1 = 0.01;  ///< inertia of link 1 about its centre, x
-    double Iyy1 = 0.058;  ///< inertia of link 1 about its centre, y
-    double Izz1 = 0.058;  ///< inertia of link 1 about its centre, z
-    double Ixx2 = 0.0043;  ///< inertia of link 2 about its centre, x
-    double Iyy2 = 0.027;  ///< inertia of link 2 about its centre, y
-    double Izz2 = 0.027;  ///< inertia of link 2 about its centre, z
-    double Ixx3 = 0.0034;  ///< inertia of the quill about its centre, x
-    double Iyy3 = 0.0034;  ///< inertia of the quill about its centre, y
-    double Izz3 = 5e-05;  ///< inertia of the quill about its centre, z
-    double Ixx4 = 0.00022;  ///< inertia of the wrist about its centre, x
-    double Iyy4 = 0.00022;  ///< inertia of the wrist about its centre, y
-    double Izz4 = 0.00023;  ///< inertia of the wrist about its centre, z
-    double g = 9.81;  ///< acceleration of gravity
+template <class Scalar>
+struct ParametersT {
+    Scalar h1 = Scalar(0.4);  ///< height of the shoulder joint above the base
+    Scalar a1 = Scalar(0.325);  ///< length of link 1 (shoulder to elbow)
+    Scalar a2 = Scalar(0.275);  ///< length of link 2 (elbow to quill axis)
+    Scalar L3 = Scalar(0.2);  ///< length of the quill (joint 3 frame to wrist)
+    Scalar m1 = Scalar(6.0);  ///< mass of link 1
+    Scalar m2 = Scalar(4.0);  ///< mass of link 2
+    Scalar m3 = Scalar(1.0);  ///< mass of the quill
+    Scalar m4 = Scalar(0.5);  ///< mass of the wrist and tool flange
+    Scalar lc1 = Scalar(0.16);  ///< centre of mass of link 1 along x1
+    Scalar lc2 = Scalar(0.13);  ///< centre of mass of link 2 along x2
+    Scalar lc4 = Scalar(0.025);  ///< centre of mass of the wrist below its joint
+    Scalar Ixx1 = Scalar(0.01);  ///< inertia of link 1 about its centre, x
+    Scalar Iyy1 = Scalar(0.058);  ///< inertia of link 1 about its centre, y
+    Scalar Izz1 = Scalar(0.058);  ///< inertia of link 1 about its centre, z
+    Scalar Ixx2 = Scalar(0.0043);  ///< inertia of link 2 about its centre, x
+    Scalar Iyy2 = Scalar(0.027);  ///< inertia of link 2 about its centre, y
+    Scalar Izz2 = Scalar(0.027);  ///< inertia of link 2 about its centre, z
+    Scalar Ixx3 = Scalar(0.0034);  ///< inertia of the quill about its centre, x
+    Scalar Iyy3 = Scalar(0.0034);  ///< inertia of the quill about its centre, y
+    Scalar Izz3 = Scalar(5e-05);  ///< inertia of the quill about its centre, z
+    Scalar Ixx4 = Scalar(0.00022);  ///< inertia of the wrist about its centre, x
+    Scalar Iyy4 = Scalar(0.00022);  ///< inertia of the wrist about its centre, y
+    Scalar Izz4 = Scalar(0.00023);  ///< inertia of the wrist about its centre, z
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the composite-rigid-body recursion, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2) {
     // composite-rigid-body recursion: 22 mul, 16 add, 0 calls.
     (void)q;
     // link 'link1': inertia about its frame
-    const double h1_x = p.m1*p.lc1;
-    const double x0 = p.lc1*h1_x;
-    const double I1_zz = x0 + p.Izz1;
+    const Scalar h1_x = p.m1*p.lc1;
+    const Scalar x0 = p.lc1*h1_x;
+    const Scalar I1_zz = x0 + p.Izz1;
     // link 'link2': inertia about its frame
-    const double h2_x = p.lc2*p.m2;
-    const double x1 = h2_x*p.lc2;
-    const double I2_zz = p.Izz2 + x1;
+    const Scalar h2_x = p.lc2*p.m2;
+    const Scalar x1 = h2_x*p.lc2;
+    const Scalar I2_zz = p.Izz2 + x1;
     // link 'quill': inertia about its frame
-    const double h3_z = -0.5*p.L3*p.m3;
-    const double x2 = -0.5*p.L3*h3_z;
-    const double I3_zz = p.Izz3 + x2 + 0.5*p.L3*h3_z;
+    const Scalar h3_z = -0.5*p.L3*p.m3;
+    const Scalar x2 = -0.5*p.L3*h3_z;
+    const Scalar I3_zz = p.Izz3 + x2 + 0.5*p.L3*h3_z;
     // link 'wrist': inertia about its frame
-    const double h4_z = -p.m4*p.lc4;
-    const double x3 = -p.lc4*h4_z;
-    const double I4_zz = p.lc4*h4_z + p.Izz4 + x3;
+    const Scalar h4_z = -p.m4*p.lc4;
+    const Scalar x3 = -p.lc4*h4_z;
+    const Scalar I4_zz = p.lc4*h4_z + p.Izz4 + x3;
     // link 'wrist': composite body
-    const double Ic3_zz = I3_zz + I4_zz;
-    const double mc3 = p.m4 + p.m3;
+    const Scalar Ic3_zz = I3_zz + I4_zz;
+    const Scalar mc3 = p.m4 + p.m3;
     // link 'quill': composite body
-    const double x4 = mc3*(p.a2*p.a2) + Ic3_zz;
-    const double Ic2_zz = I2_zz + x4;
-    const double x5 = mc3*p.a2;
-    const double hc2_x = h2_x + x5;
-    const double mc2 = mc3 + p.m2;
+    const Scalar x4 = mc3*(p.a2*p.a2) + Ic3_zz;
+    const Scalar Ic2_zz = I2_zz + x4;
+    const Scalar x5 = mc3*p.a2;
+    const Scalar hc2_x = h2_x + x5;
+    const Scalar mc2 = mc3 + p.m2;
     // link 'link2': composite body
-    const double x6 = cos_theta2*hc2_x;
-    const double x7 = Ic2_zz + 2.0*p.a1*x6 + mc2*(p.a1*p.a1);
-    const double Ic1_zz = I1_zz + x7;
-    const double x8 = Ic2_zz + p.a1*x6;
-    Matrix M;
+    const Scalar x6 = cos_theta2*hc2_x;
+    const Scalar x7 = Ic2_zz + 2.0*p.a1*x6 + mc2*(p.a1*p.a1);
+    const Scalar Ic1_zz = I1_zz + x7;
+    const Scalar x8 = Ic2_zz + p.a1*x6;
+    MatrixT<Scalar> M;
     M.setZero();
     M(0, 0) = Ic1_zz;
     M(1, 0) = x8;
@@ -101,238 +110,268 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // composite-rigid-body recursion (detail::mass_matrix): 22 mul, 16 add, 1 calls.
     // (Lagrange closed form would take 20 mul, 25 add, 1 calls.)
-    const double theta2 = q[1];
-    const double cos_theta2 = std::cos(theta2);
-    return detail::mass_matrix(q, p, cos_theta2);
+    const Scalar theta2 = q[1];
+    const Scalar cos_theta2 = cos(theta2);
+    return detail::mass_matrix<Scalar>(q, p, cos_theta2);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 26 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 37 mul, 7 add, 1 calls.)
-    const double theta2 = q[1];
-    const double theta4 = q[3];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
+    const Scalar theta2 = q[1];
+    const Scalar theta4 = q[3];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
     // link 'link1': velocities and accelerations
-    const double x0 = theta1_dot*theta1_dot;
+    const Scalar x0 = theta1_dot*theta1_dot;
     // link 'link2': velocities and accelerations
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x1 = w2_z*w2_z;
-    const double cos_theta2 = std::cos(theta2);
-    const double x2 = p.a1*x0;
-    const double a2_x = -cos_theta2*x2;
-    const double sin_theta2 = std::sin(theta2);
-    const double a2_y = sin_theta2*x2;
-    const double x3 = p.lc2*x1;
-    const double ac2_x = a2_x - x3;
-    const double F2_x = ac2_x*p.m2;
-    const double F2_y = a2_y*p.m2;
-    const double x4 = p.lc2*F2_y;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x1 = w2_z*w2_z;
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x2 = p.a1*x0;
+    const Scalar a2_x = -cos_theta2*x2;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar a2_y = sin_theta2*x2;
+    const Scalar x3 = p.lc2*x1;
+    const Scalar ac2_x = a2_x - x3;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar F2_y = a2_y*p.m2;
+    const Scalar x4 = p.lc2*F2_y;
     // link 'quill': velocities and accelerations
-    const double x5 = x1*p.a2;
-    const double a3_x = a2_x - x5;
-    const double F3_x = a3_x*p.m3;
-    const double F3_y = a2_y*p.m3;
+    const Scalar x5 = x1*p.a2;
+    const Scalar a3_x = a2_x - x5;
+    const Scalar F3_x = a3_x*p.m3;
+    const Scalar F3_y = a2_y*p.m3;
     // link 'wrist': velocities and accelerations
-    const double sin_theta4 = std::sin(theta4);
-    const double cos_theta4 = std::cos(theta4);
-    const double a4_x = a3_x*cos_theta4 + a2_y*sin_theta4;
-    const double F4_x = a4_x*p.m4;
-    const double a4_y = a2_y*cos_theta4 - a3_x*sin_theta4;
-    const double F4_y = a4_y*p.m4;
+    const Scalar sin_theta4 = sin(theta4);
+    const Scalar cos_theta4 = cos(theta4);
+    const Scalar a4_x = a3_x*cos_theta4 + a2_y*sin_theta4;
+    const Scalar F4_x = a4_x*p.m4;
+    const Scalar a4_y = a2_y*cos_theta4 - a3_x*sin_theta4;
+    const Scalar F4_y = a4_y*p.m4;
     // link 'wrist': force and moment from its parent
-    const double x6 = -sin_theta4*F4_y + cos_theta4*F4_x;
-    const double x7 = sin_theta4*F4_x + F4_y*cos_theta4;
+    const Scalar x6 = -sin_theta4*F4_y + cos_theta4*F4_x;
+    const Scalar x7 = sin_theta4*F4_x + F4_y*cos_theta4;
     // link 'quill': force and moment from its parent
-    const double f3_x = x6 + F3_x;
-    const double f3_y = F3_y + x7;
-    const double x8 = f3_y*p.a2;
+    const Scalar f3_x = x6 + F3_x;
+    const Scalar f3_y = F3_y + x7;
+    const Scalar x8 = f3_y*p.a2;
     // link 'link2': force and moment from its parent
-    const double f2_x = F2_x + f3_x;
-    const double f2_y = f3_y + F2_y;
-    const double x9 = sin_theta2*f2_x + cos_theta2*f2_y;
-    const double x10 = p.a1*x9;
-    const double n2_z = x4 + x8;
+    const Scalar f2_x = F2_x + f3_x;
+    const Scalar f2_y = f3_y + F2_y;
+    const Scalar x9 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const Scalar x10 = p.a1*x9;
+    const Scalar n2_z = x4 + x8;
     // link 'link1': force and moment from its parent
-    const double n1_z = x10 + n2_z;
-    Vector H;
+    const Scalar n1_z = x10 + n2_z;
+    VectorT<Scalar> H;
     H.setZero();
     H[0] = n1_z;
     H[1] = n2_z;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 2 mul, 1 add, 0 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 2 mul, 2 add, 0 calls.)
     (void)q;
-    Vector G;
+    VectorT<Scalar> G;
     G.setZero();
     G[2] = -p.m4*p.g - p.m3*p.g;
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 13 mul, 3 add, 1 calls.
     // (Lagrange closed form would take 21 mul, 9 add, 1 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
     // link 'link2': inertia about its frame
-    const double h2_x = p.lc2*p.m2;
+    const Scalar h2_x = p.lc2*p.m2;
     // link 'wrist': composite body
-    const double mc3 = p.m4 + p.m3;
-    const double sin_theta2 = std::sin(theta2);
+    const Scalar mc3 = p.m4 + p.m3;
+    const Scalar sin_theta2 = sin(theta2);
     // link 'quill': composite body
-    const double dIc2_xz_dd3 = mc3*p.a2;
-    const double hc2_x = dIc2_xz_dd3 + h2_x;
+    const Scalar dIc2_xz_dd3 = mc3*p.a2;
+    const Scalar hc2_x = dIc2_xz_dd3 + h2_x;
     // link 'link2': composite body
-    const double neg_hc1_y = -sin_theta2*hc2_x;
-    const double dIc1_zz_dtheta2 = 2.0*p.a1*neg_hc1_y;
-    const double x0 = p.a1*neg_hc1_y;
-    Matrix C;
+    const Scalar neg_hc1_y = -sin_theta2*hc2_x;
+    const Scalar dIc1_zz_dtheta2 = 2.0*p.a1*neg_hc1_y;
+    const Scalar x0 = p.a1*neg_hc1_y;
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
     C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
     C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // recursive Newton-Euler: 40 mul, 28 add, 4 calls.
     // (Lagrange closed form would take 105 mul, 52 add, 2 calls.)
-    const double theta2 = q[1];
-    const double theta4 = q[3];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta1_ddot = qdd[0];
-    const double theta2_ddot = qdd[1];
-    const double d3_ddot = qdd[2];
-    const double theta4_ddot = qdd[3];
+    const Scalar theta2 = q[1];
+    const Scalar theta4 = q[3];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
+    const Scalar d3_ddot = qdd[2];
+    const Scalar theta4_ddot = qdd[3];
     // link 'link1': velocities and accelerations
-    const double ac1_y = p.lc1*theta1_ddot;
-    const double F1_y = p.m1*ac1_y;
-    const double x0 = p.lc1*F1_y;
-    const double x1 = theta1_dot*theta1_dot;
-    const double N1_z = theta1_ddot*p.Izz1;
+    const Scalar ac1_y = p.lc1*theta1_ddot;
+    const Scalar F1_y = p.m1*ac1_y;
+    const Scalar x0 = p.lc1*F1_y;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    const Scalar N1_z = theta1_ddot*p.Izz1;
     // link 'link2': velocities and accelerations
-    const double cos_theta2 = std::cos(theta2);
-    const double wd2_z = theta2_ddot + theta1_ddot;
-    const double x2 = p.a1*x1;
-    const double sin_theta2 = std::sin(theta2);
-    const double x3 = p.a1*theta1_ddot;
-    const double a2_y = sin_theta2*x2 + cos_theta2*x3;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x4 = w2_z*w2_z;
-    const double a2_x = sin_theta2*x3 - cos_theta2*x2;
-    const double x5 = p.lc2*wd2_z;
-    const double ac2_y = a2_y + x5;
-    const double F2_y = ac2_y*p.m2;
-    const double x6 = p.lc2*x4;
-    const double ac2_x = -x6 + a2_x;
-    const double F2_x = ac2_x*p.m2;
-    const double x7 = p.lc2*F2_y;
-    const double N2_z = p.Izz2*wd2_z;
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar wd2_z = theta2_ddot + theta1_ddot;
+    const Scalar x2 = p.a1*x1;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar x3 = p.a1*theta1_ddot;
+    const Scalar a2_y = sin_theta2*x2 + cos_theta2*x3;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x4 = w2_z*w2_z;
+    const Scalar a2_x = sin_theta2*x3 - cos_theta2*x2;
+    const Scalar x5 = p.lc2*wd2_z;
+    const Scalar ac2_y = a2_y + x5;
+    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar x6 = p.lc2*x4;
+    const Scalar ac2_x = -x6 + a2_x;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar x7 = p.lc2*F2_y;
+    const Scalar N2_z = p.Izz2*wd2_z;
     // link 'quill': velocities and accelerations
-    const double x8 = wd2_z*p.a2;
-    const double a3_y = a2_y + x8;
-    const double F3_y = p.m3*a3_y;
-    const double x9 = x4*p.a2;
-    const double a3_x = -x9 + a2_x;
-    const double F3_x = a3_x*p.m3;
-    const double N3_z = p.Izz3*wd2_z;
-    const double a3_z = -d3_ddot + p.g;
-    const double F3_z = a3_z*p.m3;
+    const Scalar x8 = wd2_z*p.a2;
+    const Scalar a3_y = a2_y + x8;
+    const Scalar F3_y = p.m3*a3_y;
+    const Scalar x9 = x4*p.a2;
+    const Scalar a3_x = -x9 + a2_x;
+    const Scalar F3_x = a3_x*p.m3;
+    const Scalar N3_z = p.Izz3*wd2_z;
+    const Scalar a3_z = -d3_ddot + p.g;
+    const Scalar F3_z = a3_z*p.m3;
     // link 'wrist': velocities and accelerations
-    const double sin_theta4 = std::sin(theta4);
-    const double cos_theta4 = std::cos(theta4);
-    const double a4_x = sin_theta4*a3_y + a3_x*cos_theta4;
-    const double F4_x = a4_x*p.m4;
-    const double a4_y = cos_theta4*a3_y - a3_x*sin_theta4;
-    const double F4_y = a4_y*p.m4;
-    const double wd4_z = theta4_ddot + wd2_z;
-    const double N4_z = p.Izz4*wd4_z;
-    const double F4_z = a3_z*p.m4;
+    const Scalar sin_theta4 = sin(theta4);
+    const Scalar cos_theta4 = cos(theta4);
+    const Scalar a4_x = sin_theta4*a3_y + a3_x*cos_theta4;
+    const Scalar F4_x = a4_x*p.m4;
+    const Scalar a4_y = cos_theta4*a3_y - a3_x*sin_theta4;
+    const Scalar F4_y = a4_y*p.m4;
+    const Scalar wd4_z = theta4_ddot + wd2_z;
+    const Scalar N4_z = p.Izz4*wd4_z;
+    const Scalar F4_z = a3_z*p.m4;
     // link 'wrist': force and moment from its parent
-    const double x10 = sin_theta4*F4_x + F4_y*cos_theta4;
-    const double x11 = -sin_theta4*F4_y + cos_theta4*F4_x;
+    const Scalar x10 = sin_theta4*F4_x + F4_y*cos_theta4;
+    const Scalar x11 = -sin_theta4*F4_y + cos_theta4*F4_x;
     // link 'quill': force and moment from its parent
-    const double f3_y = F3_y + x10;
-    const double f3_x = F3_x + x11;
-    const double n3_z = N4_z + N3_z;
-    const double x12 = f3_y*p.a2;
-    const double f3_z = F4_z + F3_z;
+    const Scalar f3_y = F3_y + x10;
+    const Scalar f3_x = F3_x + x11;
+    const Scalar n3_z = N4_z + N3_z;
+    const Scalar x12 = f3_y*p.a2;
+    const Scalar f3_z = F4_z + F3_z;
     // link 'link2': force and moment from its parent
-    const double f2_y = f3_y + F2_y;
-    const double f2_x = F2_x + f3_x;
-    const double x13 = sin_theta2*f2_x + cos_theta2*f2_y;
-    const double x14 = p.a1*x13;
-    const double n2_z = x12 + n3_z + N2_z + x7;
+    const Scalar f2_y = f3_y + F2_y;
+    const Scalar f2_x = F2_x + f3_x;
+    const Scalar x13 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const Scalar x14 = p.a1*x13;
+    const Scalar n2_z = x12 + n3_z + N2_z + x7;
     // link 'link1': force and moment from its parent
-    const double n1_z = x14 + N1_z + x0 + n2_z;
-    Vector tau;
+    const Scalar n1_z = x14 + N1_z + x0 + n2_z;
+    VectorT<Scalar> tau;
     tau[0] = n1_z;
     tau[1] = n2_z;
     tau[2] = -f3_z;
     tau[3] = N4_z;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 61 mul, 24 add, 2 calls.
     // (Lagrange closed form would take 59 mul, 33 add, 2 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double cos_theta2 = std::cos(theta2);
-    const double sin_theta2 = std::sin(theta2);
-    const double x0 = theta2_dot*theta2_dot;
-    const double x1 = theta1_dot*theta1_dot;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
-    Vector h;
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar x0 = theta2_dot*theta2_dot;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    VectorT<Scalar> h;
     h.setZero();
     h[0] = -sin_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2);
     h[1] = sin_theta2*(p.a1*p.lc2*x1*p.m2 + p.a1*p.m4*x1*p.a2 + p.a1*p.m3*x1*p.a2);
     h[2] = -p.m4*p.g - p.m3*p.g;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 37 mul, 22 add, 1 calls.
     // (Lagrange closed form would take 99 mul, 33 add, 1 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double d3_dot = qd[2];
-    const double theta4_dot = qd[3];
-    const double cos_theta2 = std::cos(theta2);
-    const double half_theta1_dot = 0.5*theta1_dot;
-    const double half_theta2_dot = 0.5*theta2_dot;
-    const double half_d3_dot = 0.5*d3_dot;
-    const double half_theta4_dot = 0.5*theta4_dot;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar d3_dot = qd[2];
+    const Scalar theta4_dot = qd[3];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar half_theta1_dot = 0.5*theta1_dot;
+    const Scalar half_theta2_dot = 0.5*theta2_dot;
+    const Scalar half_d3_dot = 0.5*d3_dot;
+    const Scalar half_theta4_dot = 0.5*theta4_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
     return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + half_d3_dot*d3_dot*M(2, 2) + half_theta1_dot*M(0, 0)*theta1_dot + (theta1_dot*M(3, 0) + half_theta4_dot*M(3, 3) + theta2_dot*M(3, 1))*theta4_dot;
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 19 mul, 8 add, 0 calls.
-    const double d3 = q[2];
+    const Scalar d3 = q[2];
     return p.h1*p.m3*p.g + p.m4*p.h1*p.g - p.m4*p.lc4*p.g - p.m3*p.g*d3 - p.L3*p.m4*p.g - 0.5*p.L3*p.m3*p.g - p.m4*p.g*d3 + p.m1*p.h1*p.g + p.h1*p.g*p.m2;
 }
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
 }  // namespace eom::scara

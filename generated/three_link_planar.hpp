@@ -5,7 +5,9 @@
 // Coordinates, in the order of q: theta1, theta2, theta3.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,37 +17,45 @@ namespace eom::three_link_planar {
 
 /// Number of generalized coordinates.
 constexpr int dof = 3;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double m1 = 1.0;  ///< mass of link 1
-    double m2 = 1.0;  ///< mass of link 2
-    double m3 = 1.0;  ///< mass of link 3
-    double L1 = 1.0;  ///< length of link 1
-    double L2 = 1.0;  ///< length of link 2
-    double L3 = 1.0;  ///< length of link 3
-    double g = 9.81;  ///< acceleration of gravity
+template <class Scalar>
+struct ParametersT {
+    Scalar m1 = Scalar(1.0);  ///< mass of link 1
+    Scalar m2 = Scalar(1.0);  ///< mass of link 2
+    Scalar m3 = Scalar(1.0);  ///< mass of link 3
+    Scalar L1 = Scalar(1.0);  ///< length of link 1
+    Scalar L2 = Scalar(1.0);  ///< length of link 2
+    Scalar L3 = Scalar(1.0);  ///< length of link 3
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2, double cos_theta3, double cos_0) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2,
+                                   Scalar cos_theta3, Scalar cos_0) {
     // Lagrange closed form: 34 mul, 20 add, 0 calls.
     (void)q;
-    const double x0 = p.L2*p.L2;
-    const double x1 = p.m3*x0;
-    const double x2 = 2.0*p.L2*p.L1*p.m3 + p.L2*p.L1*p.m2;
-    const double x3 = p.L2*p.L3*p.m3*cos_theta3;
-    const double x4 = p.L1*p.L1;
-    const double x5 = 0.3333333333333333*x0*p.m2;
-    const double x7 = 0.3333333333333333*p.m3*(p.L3*p.L3);
-    const double x8 = 0.5*p.L3*p.L1*p.m3*cos_0;
-    const double x9 = 0.5*p.L2*p.L3*p.m3*cos_theta3;
-    Matrix M;
+    const Scalar x0 = p.L2*p.L2;
+    const Scalar x1 = p.m3*x0;
+    const Scalar x2 = 2.0*p.L2*p.L1*p.m3 + p.L2*p.L1*p.m2;
+    const Scalar x3 = p.L2*p.L3*p.m3*cos_theta3;
+    const Scalar x4 = p.L1*p.L1;
+    const Scalar x5 = 0.3333333333333333*x0*p.m2;
+    const Scalar x7 = 0.3333333333333333*p.m3*(p.L3*p.L3);
+    const Scalar x8 = 0.5*p.L3*p.L1*p.m3*cos_0;
+    const Scalar x9 = 0.5*p.L2*p.L3*p.m3*cos_theta3;
+    MatrixT<Scalar> M;
     M(0, 0) = x4*p.m2 + p.L3*p.L1*p.m3*cos_0 + p.m3*x4 + 0.3333333333333333*p.m1*x4 + cos_theta2*x2 + x1 + x5 + x7 + x3;
     M(1, 0) = 0.5*cos_theta2*x2 + x1 + x8 + x5 + x7 + x3;
     M(1, 1) = x1 + x5 + x7 + x3;
@@ -61,119 +71,130 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form (detail::mass_matrix): 34 mul, 21 add, 3 calls.
     // (composite-rigid-body recursion would take 39 mul, 17 add, 4 calls.)
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double cos_theta2 = std::cos(theta2);
-    const double cos_theta3 = std::cos(theta3);
-    const double cos_0 = std::cos(theta3 + theta2);
-    return detail::mass_matrix(q, p, cos_theta2, cos_theta3, cos_0);
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar cos_theta3 = cos(theta3);
+    const Scalar cos_0 = cos(theta3 + theta2);
+    return detail::mass_matrix<Scalar>(q, p, cos_theta2, cos_theta3, cos_0);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 31 mul, 15 add, 4 calls.
     // (Lagrange closed form would take 87 mul, 18 add, 3 calls.)
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta3_dot = qd[2];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta3_dot = qd[2];
     // link 'link1': velocities and accelerations
-    const double x0 = theta1_dot*theta1_dot;
+    const Scalar x0 = theta1_dot*theta1_dot;
     // link 'link2': velocities and accelerations
-    const double cos_theta2 = std::cos(theta2);
-    const double x1 = p.L1*x0;
-    const double a2_x = -cos_theta2*x1;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x2 = w2_z*w2_z;
-    const double sin_theta2 = std::sin(theta2);
-    const double a2_y = sin_theta2*x1;
-    const double F2_y = a2_y*p.m2;
-    const double x3 = 0.5*p.L2*F2_y;
-    const double x4 = 0.5*p.L2*x2;
-    const double ac2_x = -x4 + a2_x;
-    const double F2_x = ac2_x*p.m2;
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x1 = p.L1*x0;
+    const Scalar a2_x = -cos_theta2*x1;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x2 = w2_z*w2_z;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar a2_y = sin_theta2*x1;
+    const Scalar F2_y = a2_y*p.m2;
+    const Scalar x3 = 0.5*p.L2*F2_y;
+    const Scalar x4 = 0.5*p.L2*x2;
+    const Scalar ac2_x = -x4 + a2_x;
+    const Scalar F2_x = ac2_x*p.m2;
     // link 'link3': velocities and accelerations
-    const double x5 = p.L2*x2;
-    const double x6 = a2_x - x5;
-    const double sin_theta3 = std::sin(theta3);
-    const double cos_theta3 = std::cos(theta3);
-    const double a3_y = a2_y*cos_theta3 - x6*sin_theta3;
-    const double F3_y = p.m3*a3_y;
-    const double n3_z = 0.5*F3_y*p.L3;
-    const double w3_z = theta3_dot + w2_z;
-    const double x7 = w3_z*w3_z;
-    const double x8 = 0.5*p.L3*x7;
-    const double a3_x = a2_y*sin_theta3 + x6*cos_theta3;
-    const double ac3_x = a3_x - x8;
-    const double F3_x = p.m3*ac3_x;
+    const Scalar x5 = p.L2*x2;
+    const Scalar x6 = a2_x - x5;
+    const Scalar sin_theta3 = sin(theta3);
+    const Scalar cos_theta3 = cos(theta3);
+    const Scalar a3_y = a2_y*cos_theta3 - x6*sin_theta3;
+    const Scalar F3_y = p.m3*a3_y;
+    const Scalar n3_z = 0.5*F3_y*p.L3;
+    const Scalar w3_z = theta3_dot + w2_z;
+    const Scalar x7 = w3_z*w3_z;
+    const Scalar x8 = 0.5*p.L3*x7;
+    const Scalar a3_x = a2_y*sin_theta3 + x6*cos_theta3;
+    const Scalar ac3_x = a3_x - x8;
+    const Scalar F3_x = p.m3*ac3_x;
     // link 'link3': force and moment from its parent
-    const double x9 = F3_x*sin_theta3 + F3_y*cos_theta3;
-    const double x10 = p.L2*x9;
-    const double x11 = -F3_y*sin_theta3 + cos_theta3*F3_x;
+    const Scalar x9 = F3_x*sin_theta3 + F3_y*cos_theta3;
+    const Scalar x10 = p.L2*x9;
+    const Scalar x11 = -F3_y*sin_theta3 + cos_theta3*F3_x;
     // link 'link2': force and moment from its parent
-    const double n2_z = n3_z + x10 + x3;
-    const double f2_x = F2_x + x11;
-    const double f2_y = x9 + F2_y;
-    const double x12 = sin_theta2*f2_x + cos_theta2*f2_y;
-    const double x13 = x12*p.L1;
+    const Scalar n2_z = n3_z + x10 + x3;
+    const Scalar f2_x = F2_x + x11;
+    const Scalar f2_y = x9 + F2_y;
+    const Scalar x12 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const Scalar x13 = x12*p.L1;
     // link 'link1': force and moment from its parent
-    const double n1_z = x13 + n2_z;
-    Vector H;
+    const Scalar n1_z = x13 + n2_z;
+    VectorT<Scalar> H;
     H[0] = n1_z;
     H[1] = n2_z;
     H[2] = n3_z;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form: 21 mul, 9 add, 3 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 29 mul, 13 add, 6 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double x0 = std::cos(theta3 + theta1 + theta2);
-    const double x1 = 0.5*p.L3*p.m3*p.g*x0;
-    const double x2 = std::cos(theta1 + theta2);
-    const double x3 = 0.5*(2.0*p.L2*p.m3*p.g + p.L2*p.g*p.m2)*x2;
-    const double cos_theta1 = std::cos(theta1);
-    Vector G;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar x0 = cos(theta3 + theta1 + theta2);
+    const Scalar x1 = 0.5*p.L3*p.m3*p.g*x0;
+    const Scalar x2 = cos(theta1 + theta2);
+    const Scalar x3 = 0.5*(2.0*p.L2*p.m3*p.g + p.L2*p.g*p.m2)*x2;
+    const Scalar cos_theta1 = cos(theta1);
+    VectorT<Scalar> G;
     G[0] = 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g + 2.0*p.L1*p.m3*p.g)*cos_theta1 + x1 + x3;
     G[1] = x1 + x3;
     G[2] = x1;
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 56 mul, 22 add, 3 calls.
     // (Christoffel symbols of the composite-rigid-body M would take 55 mul, 23 add, 4 calls.)
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta3_dot = qd[2];
-    const double sin_theta3 = std::sin(theta3);
-    const double x0 = 0.5*theta3_dot*p.L2*p.L3*p.m3*sin_theta3;
-    const double x1 = theta2_dot*p.L3*p.L1*p.m3;
-    const double x2 = theta3_dot*p.L3*p.L1*p.m3;
-    const double x3 = std::sin(theta3 + theta2);
-    const double x4 = theta2_dot*p.L2*p.L1*p.m2;
-    const double x5 = 2.0*theta2_dot*p.L2*p.L1*p.m3;
-    const double sin_theta2 = std::sin(theta2);
-    const double x6 = 0.5*(x2 + p.L3*p.L1*p.m3*theta1_dot + x1)*x3;
-    const double x7 = p.L2*p.L1*theta1_dot*p.m2;
-    const double x8 = 2.0*p.L2*p.L1*p.m3*theta1_dot;
-    const double x9 = theta2_dot*p.L2*p.L3*p.m3;
-    const double x10 = p.L2*p.L3*p.m3*theta1_dot;
-    const double x11 = 0.5*(x10 + theta3_dot*p.L2*p.L3*p.m3 + x9)*sin_theta3;
-    const double x12 = 0.5*p.L3*p.L1*p.m3*theta1_dot*x3;
-    const double x13 = 0.5*(x10 + x9)*sin_theta3;
-    Matrix C;
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta3_dot = qd[2];
+    const Scalar sin_theta3 = sin(theta3);
+    const Scalar x0 = 0.5*theta3_dot*p.L2*p.L3*p.m3*sin_theta3;
+    const Scalar x1 = theta2_dot*p.L3*p.L1*p.m3;
+    const Scalar x2 = theta3_dot*p.L3*p.L1*p.m3;
+    const Scalar x3 = sin(theta3 + theta2);
+    const Scalar x4 = theta2_dot*p.L2*p.L1*p.m2;
+    const Scalar x5 = 2.0*theta2_dot*p.L2*p.L1*p.m3;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar x6 = 0.5*(x2 + p.L3*p.L1*p.m3*theta1_dot + x1)*x3;
+    const Scalar x7 = p.L2*p.L1*theta1_dot*p.m2;
+    const Scalar x8 = 2.0*p.L2*p.L1*p.m3*theta1_dot;
+    const Scalar x9 = theta2_dot*p.L2*p.L3*p.m3;
+    const Scalar x10 = p.L2*p.L3*p.m3*theta1_dot;
+    const Scalar x11 = 0.5*(x10 + theta3_dot*p.L2*p.L3*p.m3 + x9)*sin_theta3;
+    const Scalar x12 = 0.5*p.L3*p.L1*p.m3*theta1_dot*x3;
+    const Scalar x13 = 0.5*(x10 + x9)*sin_theta3;
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 0) = -0.5*(x2 + x1)*x3 - 0.5*sin_theta2*(x4 + x5) - x0;
     C(0, 1) = -x6 - 0.5*(x4 + x8 + x5 + x7)*sin_theta2 - x0;
@@ -185,192 +206,213 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     C(2, 1) = x13;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // recursive Newton-Euler: 58 mul, 29 add, 6 calls.
     // (Lagrange closed form would take 201 mul, 67 add, 9 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta3_dot = qd[2];
-    const double theta1_ddot = qdd[0];
-    const double theta2_ddot = qdd[1];
-    const double theta3_ddot = qdd[2];
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta3_dot = qd[2];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
+    const Scalar theta3_ddot = qdd[2];
     // link 'link1': velocities and accelerations
-    const double sin_theta1 = std::sin(theta1);
-    const double a1_x = sin_theta1*p.g;
-    const double x0 = theta1_dot*theta1_dot;
-    const double cos_theta1 = std::cos(theta1);
-    const double a1_y = p.g*cos_theta1;
-    const double x1 = 0.5*p.L1*theta1_ddot;
-    const double ac1_y = x1 + a1_y;
-    const double F1_y = p.m1*ac1_y;
-    const double x2 = 0.5*F1_y*p.L1;
-    const double N1_z = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar x0 = theta1_dot*theta1_dot;
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar x1 = 0.5*p.L1*theta1_ddot;
+    const Scalar ac1_y = x1 + a1_y;
+    const Scalar F1_y = p.m1*ac1_y;
+    const Scalar x2 = 0.5*F1_y*p.L1;
+    const Scalar N1_z = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
     // link 'link2': velocities and accelerations
-    const double x3 = p.L1*x0;
-    const double x4 = a1_x - x3;
-    const double sin_theta2 = std::sin(theta2);
-    const double cos_theta2 = std::cos(theta2);
-    const double x5 = p.L1*theta1_ddot;
-    const double x6 = x5 + a1_y;
-    const double a2_y = -sin_theta2*x4 + cos_theta2*x6;
-    const double wd2_z = theta2_ddot + theta1_ddot;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x7 = w2_z*w2_z;
-    const double a2_x = cos_theta2*x4 + sin_theta2*x6;
-    const double x8 = 0.5*p.L2*x7;
-    const double ac2_x = a2_x - x8;
-    const double F2_x = ac2_x*p.m2;
-    const double x9 = 0.5*p.L2*wd2_z;
-    const double ac2_y = a2_y + x9;
-    const double F2_y = ac2_y*p.m2;
-    const double N2_z = 0.08333333333333333*(p.L2*p.L2)*wd2_z*p.m2;
-    const double x10 = 0.5*p.L2*F2_y;
+    const Scalar x3 = p.L1*x0;
+    const Scalar x4 = a1_x - x3;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x5 = p.L1*theta1_ddot;
+    const Scalar x6 = x5 + a1_y;
+    const Scalar a2_y = -sin_theta2*x4 + cos_theta2*x6;
+    const Scalar wd2_z = theta2_ddot + theta1_ddot;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x7 = w2_z*w2_z;
+    const Scalar a2_x = cos_theta2*x4 + sin_theta2*x6;
+    const Scalar x8 = 0.5*p.L2*x7;
+    const Scalar ac2_x = a2_x - x8;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar x9 = 0.5*p.L2*wd2_z;
+    const Scalar ac2_y = a2_y + x9;
+    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar N2_z = 0.08333333333333333*(p.L2*p.L2)*wd2_z*p.m2;
+    const Scalar x10 = 0.5*p.L2*F2_y;
     // link 'link3': velocities and accelerations
-    const double x11 = p.L2*wd2_z;
-    const double x12 = a2_y + x11;
-    const double sin_theta3 = std::sin(theta3);
-    const double cos_theta3 = std::cos(theta3);
-    const double x13 = p.L2*x7;
-    const double x14 = -x13 + a2_x;
-    const double a3_x = x12*sin_theta3 + x14*cos_theta3;
-    const double w3_z = theta3_dot + w2_z;
-    const double x15 = w3_z*w3_z;
-    const double x16 = 0.5*p.L3*x15;
-    const double ac3_x = a3_x - x16;
-    const double F3_x = p.m3*ac3_x;
-    const double wd3_z = theta3_ddot + wd2_z;
-    const double x17 = 0.5*p.L3*wd3_z;
-    const double a3_y = x12*cos_theta3 - x14*sin_theta3;
-    const double ac3_y = x17 + a3_y;
-    const double F3_y = ac3_y*p.m3;
-    const double N3_z = 0.08333333333333333*p.m3*(p.L3*p.L3)*wd3_z;
-    const double x18 = 0.5*F3_y*p.L3;
+    const Scalar x11 = p.L2*wd2_z;
+    const Scalar x12 = a2_y + x11;
+    const Scalar sin_theta3 = sin(theta3);
+    const Scalar cos_theta3 = cos(theta3);
+    const Scalar x13 = p.L2*x7;
+    const Scalar x14 = -x13 + a2_x;
+    const Scalar a3_x = x12*sin_theta3 + x14*cos_theta3;
+    const Scalar w3_z = theta3_dot + w2_z;
+    const Scalar x15 = w3_z*w3_z;
+    const Scalar x16 = 0.5*p.L3*x15;
+    const Scalar ac3_x = a3_x - x16;
+    const Scalar F3_x = p.m3*ac3_x;
+    const Scalar wd3_z = theta3_ddot + wd2_z;
+    const Scalar x17 = 0.5*p.L3*wd3_z;
+    const Scalar a3_y = x12*cos_theta3 - x14*sin_theta3;
+    const Scalar ac3_y = x17 + a3_y;
+    const Scalar F3_y = ac3_y*p.m3;
+    const Scalar N3_z = 0.08333333333333333*p.m3*(p.L3*p.L3)*wd3_z;
+    const Scalar x18 = 0.5*F3_y*p.L3;
     // link 'link3': force and moment from its parent
-    const double x19 = -F3_y*sin_theta3 + cos_theta3*F3_x;
-    const double x20 = F3_x*sin_theta3 + F3_y*cos_theta3;
-    const double x21 = p.L2*x20;
-    const double n3_z = N3_z + x18;
+    const Scalar x19 = -F3_y*sin_theta3 + cos_theta3*F3_x;
+    const Scalar x20 = F3_x*sin_theta3 + F3_y*cos_theta3;
+    const Scalar x21 = p.L2*x20;
+    const Scalar n3_z = N3_z + x18;
     // link 'link2': force and moment from its parent
-    const double f2_x = F2_x + x19;
-    const double f2_y = x20 + F2_y;
-    const double x22 = sin_theta2*f2_x + cos_theta2*f2_y;
-    const double x23 = p.L1*x22;
-    const double n2_z = n3_z + N2_z + x21 + x10;
+    const Scalar f2_x = F2_x + x19;
+    const Scalar f2_y = x20 + F2_y;
+    const Scalar x22 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const Scalar x23 = p.L1*x22;
+    const Scalar n2_z = n3_z + N2_z + x21 + x10;
     // link 'link1': force and moment from its parent
-    const double n1_z = x23 + N1_z + x2 + n2_z;
-    Vector tau;
+    const Scalar n1_z = x23 + N1_z + x2 + n2_z;
+    VectorT<Scalar> tau;
     tau[0] = n1_z;
     tau[1] = n2_z;
     tau[2] = n3_z;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 72 mul, 40 add, 7 calls.
     // (Lagrange closed form would take 142 mul, 50 add, 9 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta3_dot = qd[2];
-    const double cos_theta2 = std::cos(theta2);
-    const double cos_theta3 = std::cos(theta3);
-    const double cos_0 = std::cos(theta3 + theta2);
-    const double cos_theta1 = std::cos(theta1);
-    const double sin_theta1 = std::sin(theta1);
-    const double sin_theta2 = std::sin(theta2);
-    const double sin_theta3 = std::sin(theta3);
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta3_dot = qd[2];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar cos_theta3 = cos(theta3);
+    const Scalar cos_0 = cos(theta3 + theta2);
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar sin_theta3 = sin(theta3);
     // link 'link1': velocities and accelerations
-    const double a1_y = p.g*cos_theta1;
-    const double F1_y = p.m1*a1_y;
-    const double x0 = 0.5*F1_y*p.L1;
-    const double a1_x = sin_theta1*p.g;
-    const double x1 = theta1_dot*theta1_dot;
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar F1_y = p.m1*a1_y;
+    const Scalar x0 = 0.5*F1_y*p.L1;
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar x1 = theta1_dot*theta1_dot;
     // link 'link2': velocities and accelerations
-    const double x2 = p.L1*x1;
-    const double x3 = -x2 + a1_x;
-    const double a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
-    const double F2_y = a2_y*p.m2;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x4 = w2_z*w2_z;
-    const double a2_x = sin_theta2*a1_y + cos_theta2*x3;
-    const double x5 = 0.5*p.L2*x4;
-    const double ac2_x = a2_x - x5;
-    const double F2_x = ac2_x*p.m2;
-    const double x6 = 0.5*p.L2*F2_y;
+    const Scalar x2 = p.L1*x1;
+    const Scalar x3 = -x2 + a1_x;
+    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
+    const Scalar F2_y = a2_y*p.m2;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x4 = w2_z*w2_z;
+    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
+    const Scalar x5 = 0.5*p.L2*x4;
+    const Scalar ac2_x = a2_x - x5;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar x6 = 0.5*p.L2*F2_y;
     // link 'link3': velocities and accelerations
-    const double x7 = p.L2*x4;
-    const double x8 = a2_x - x7;
-    const double a3_y = -x8*sin_theta3 + a2_y*cos_theta3;
-    const double F3_y = p.m3*a3_y;
-    const double a3_x = a2_y*sin_theta3 + cos_theta3*x8;
-    const double w3_z = theta3_dot + w2_z;
-    const double x9 = w3_z*w3_z;
-    const double x10 = 0.5*p.L3*x9;
-    const double ac3_x = a3_x - x10;
-    const double F3_x = p.m3*ac3_x;
-    const double n3_z = 0.5*F3_y*p.L3;
+    const Scalar x7 = p.L2*x4;
+    const Scalar x8 = a2_x - x7;
+    const Scalar a3_y = -x8*sin_theta3 + a2_y*cos_theta3;
+    const Scalar F3_y = p.m3*a3_y;
+    const Scalar a3_x = a2_y*sin_theta3 + cos_theta3*x8;
+    const Scalar w3_z = theta3_dot + w2_z;
+    const Scalar x9 = w3_z*w3_z;
+    const Scalar x10 = 0.5*p.L3*x9;
+    const Scalar ac3_x = a3_x - x10;
+    const Scalar F3_x = p.m3*ac3_x;
+    const Scalar n3_z = 0.5*F3_y*p.L3;
     // link 'link3': force and moment from its parent
-    const double x11 = F3_x*sin_theta3 + F3_y*cos_theta3;
-    const double x12 = -F3_y*sin_theta3 + cos_theta3*F3_x;
-    const double x13 = p.L2*x11;
+    const Scalar x11 = F3_x*sin_theta3 + F3_y*cos_theta3;
+    const Scalar x12 = -F3_y*sin_theta3 + cos_theta3*F3_x;
+    const Scalar x13 = p.L2*x11;
     // link 'link2': force and moment from its parent
-    const double f2_y = x11 + F2_y;
-    const double f2_x = x12 + F2_x;
-    const double x14 = sin_theta2*f2_x + cos_theta2*f2_y;
-    const double x15 = x14*p.L1;
-    const double n2_z = n3_z + x6 + x13;
+    const Scalar f2_y = x11 + F2_y;
+    const Scalar f2_x = x12 + F2_x;
+    const Scalar x14 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const Scalar x15 = x14*p.L1;
+    const Scalar n2_z = n3_z + x6 + x13;
     // link 'link1': force and moment from its parent
-    const double n1_z = x15 + x0 + n2_z;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2, cos_theta3, cos_0);
-    Vector h;
+    const Scalar n1_z = x15 + x0 + n2_z;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2, cos_theta3, cos_0);
+    VectorT<Scalar> h;
     h[0] = n1_z;
     h[1] = n2_z;
     h[2] = n3_z;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos;
     // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 46 mul, 26 add, 3 calls.
     // (Lagrange closed form would take 107 mul, 27 add, 3 calls.)
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta3_dot = qd[2];
-    const double cos_theta2 = std::cos(theta2);
-    const double cos_theta3 = std::cos(theta3);
-    const double cos_0 = std::cos(theta3 + theta2);
-    const double half_theta1_dot = 0.5*theta1_dot;
-    const double half_theta2_dot = 0.5*theta2_dot;
-    const double half_theta3_dot = 0.5*theta3_dot;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2, cos_theta3, cos_0);
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta3_dot = qd[2];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar cos_theta3 = cos(theta3);
+    const Scalar cos_0 = cos(theta3 + theta2);
+    const Scalar half_theta1_dot = 0.5*theta1_dot;
+    const Scalar half_theta2_dot = 0.5*theta2_dot;
+    const Scalar half_theta3_dot = 0.5*theta3_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2, cos_theta3, cos_0);
     return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + theta3_dot*(half_theta3_dot*M(2, 2) + theta2_dot*M(2, 1) + theta1_dot*M(2, 0)) + half_theta1_dot*M(0, 0)*theta1_dot;
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 21 mul, 8 add, 3 calls.
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta3 = q[2];
-    const double x0 = std::sin(theta3 + theta1 + theta2);
-    const double sin_theta1 = std::sin(theta1);
-    const double x1 = std::sin(theta1 + theta2);
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar x0 = sin(theta3 + theta1 + theta2);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x1 = sin(theta1 + theta2);
     return 0.5*(2.0*p.L2*p.m3*p.g + p.L2*p.g*p.m2)*x1 + 0.5*p.L3*p.m3*p.g*x0 + 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g + 2.0*p.L1*p.m3*p.g);
 }
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
 }  // namespace eom::three_link_planar

@@ -5,7 +5,9 @@
 // Coordinates, in the order of q: theta1, theta2.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,28 +17,35 @@ namespace eom::two_link_planar {
 
 /// Number of generalized coordinates.
 constexpr int dof = 2;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double m1 = 1.0;  ///< mass of link 1
-    double m2 = 1.0;  ///< mass of link 2
-    double L1 = 1.0;  ///< length of link 1
-    double L2 = 1.0;  ///< length of link 2
-    double g = 9.81;  ///< acceleration of gravity
+template <class Scalar>
+struct ParametersT {
+    Scalar m1 = Scalar(1.0);  ///< mass of link 1
+    Scalar m2 = Scalar(1.0);  ///< mass of link 2
+    Scalar L1 = Scalar(1.0);  ///< length of link 1
+    Scalar L2 = Scalar(1.0);  ///< length of link 2
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2) {
     // Lagrange closed form: 14 mul, 4 add, 0 calls.
     (void)q;
-    const double x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
-    const double x1 = p.L1*p.L1;
-    Matrix M;
+    const Scalar x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
+    const Scalar x1 = p.L1*p.L1;
+    MatrixT<Scalar> M;
     M(0, 0) = p.L2*cos_theta2*p.L1*p.m2 + x1*p.m2 + x0 + 0.3333333333333333*p.m1*x1;
     M(1, 0) = x0 + 0.5*p.L2*cos_theta2*p.L1*p.m2;
     M(1, 1) = x0;
@@ -47,187 +56,219 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form (detail::mass_matrix): 14 mul, 4 add, 1 calls.
     // (composite-rigid-body recursion would take 20 mul, 6 add, 1 calls.)
-    const double theta2 = q[1];
-    const double cos_theta2 = std::cos(theta2);
-    return detail::mass_matrix(q, p, cos_theta2);
+    const Scalar theta2 = q[1];
+    const Scalar cos_theta2 = cos(theta2);
+    return detail::mass_matrix<Scalar>(q, p, cos_theta2);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 17 mul, 1 add, 1 calls.
     // (Newton-Euler recursion at qdd = 0 would take 14 mul, 4 add, 2 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double sin_theta2 = std::sin(theta2);
-    Vector H;
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar sin_theta2 = sin(theta2);
+    VectorT<Scalar> H;
     H[0] = -0.5*sin_theta2*(p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2 + 2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2);
     H[1] = 0.5*p.L2*sin_theta2*p.L1*(theta1_dot*theta1_dot)*p.m2;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form: 11 mul, 3 add, 2 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 16 mul, 5 add, 4 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double cos_theta1 = std::cos(theta1);
-    const double x0 = std::cos(theta1 + theta2);
-    const double x1 = 0.5*p.L2*p.g*x0*p.m2;
-    Vector G;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar x0 = cos(theta1 + theta2);
+    const Scalar x1 = 0.5*p.L2*p.g*x0*p.m2;
+    VectorT<Scalar> G;
     G[0] = 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*cos_theta1 + x1;
     G[1] = x1;
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 13 mul, 1 add, 1 calls.
     // (Lagrange closed form would take 18 mul, 1 add, 1 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
     // link 'link2': inertia about its frame
-    const double h2_x = 0.5*p.L2*p.m2;
+    const Scalar h2_x = 0.5*p.L2*p.m2;
     // link 'link2': composite body
-    const double sin_theta2 = std::sin(theta2);
-    const double neg_hc1_y = -sin_theta2*h2_x;
-    const double dIc1_zz_dtheta2 = 2.0*p.L1*neg_hc1_y;
-    const double x0 = p.L1*neg_hc1_y;
-    Matrix C;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar neg_hc1_y = -sin_theta2*h2_x;
+    const Scalar dIc1_zz_dtheta2 = 2.0*p.L1*neg_hc1_y;
+    const Scalar x0 = p.L1*neg_hc1_y;
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
     C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
     C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // recursive Newton-Euler: 34 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 55 mul, 15 add, 4 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta1_ddot = qdd[0];
-    const double theta2_ddot = qdd[1];
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
     // link 'link1': velocities and accelerations
-    const double cos_theta1 = std::cos(theta1);
-    const double a1_y = p.g*cos_theta1;
-    const double x0 = 0.5*p.L1*theta1_ddot;
-    const double ac1_y = x0 + a1_y;
-    const double F1_y = p.m1*ac1_y;
-    const double x1 = 0.5*F1_y*p.L1;
-    const double N1_z = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
-    const double sin_theta1 = std::sin(theta1);
-    const double a1_x = sin_theta1*p.g;
-    const double x2 = theta1_dot*theta1_dot;
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar x0 = 0.5*p.L1*theta1_ddot;
+    const Scalar ac1_y = x0 + a1_y;
+    const Scalar F1_y = p.m1*ac1_y;
+    const Scalar x1 = 0.5*F1_y*p.L1;
+    const Scalar N1_z = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar x2 = theta1_dot*theta1_dot;
     // link 'link2': velocities and accelerations
-    const double wd2_z = theta2_ddot + theta1_ddot;
-    const double N2_z = 0.08333333333333333*(p.L2*p.L2)*wd2_z*p.m2;
-    const double x3 = p.L1*x2;
-    const double x4 = a1_x - x3;
-    const double sin_theta2 = std::sin(theta2);
-    const double cos_theta2 = std::cos(theta2);
-    const double x5 = p.L1*theta1_ddot;
-    const double x6 = x5 + a1_y;
-    const double a2_y = -sin_theta2*x4 + cos_theta2*x6;
-    const double x7 = 0.5*p.L2*wd2_z;
-    const double ac2_y = a2_y + x7;
-    const double F2_y = ac2_y*p.m2;
-    const double x8 = 0.5*p.L2*F2_y;
-    const double a2_x = cos_theta2*x4 + sin_theta2*x6;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x9 = w2_z*w2_z;
-    const double x10 = 0.5*p.L2*x9;
-    const double ac2_x = -x10 + a2_x;
-    const double F2_x = ac2_x*p.m2;
+    const Scalar wd2_z = theta2_ddot + theta1_ddot;
+    const Scalar N2_z = 0.08333333333333333*(p.L2*p.L2)*wd2_z*p.m2;
+    const Scalar x3 = p.L1*x2;
+    const Scalar x4 = a1_x - x3;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x5 = p.L1*theta1_ddot;
+    const Scalar x6 = x5 + a1_y;
+    const Scalar a2_y = -sin_theta2*x4 + cos_theta2*x6;
+    const Scalar x7 = 0.5*p.L2*wd2_z;
+    const Scalar ac2_y = a2_y + x7;
+    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar x8 = 0.5*p.L2*F2_y;
+    const Scalar a2_x = cos_theta2*x4 + sin_theta2*x6;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x9 = w2_z*w2_z;
+    const Scalar x10 = 0.5*p.L2*x9;
+    const Scalar ac2_x = -x10 + a2_x;
+    const Scalar F2_x = ac2_x*p.m2;
     // link 'link2': force and moment from its parent
-    const double n2_z = N2_z + x8;
-    const double x11 = F2_x*sin_theta2 + cos_theta2*F2_y;
-    const double x12 = p.L1*x11;
+    const Scalar n2_z = N2_z + x8;
+    const Scalar x11 = F2_x*sin_theta2 + cos_theta2*F2_y;
+    const Scalar x12 = p.L1*x11;
     // link 'link1': force and moment from its parent
-    const double n1_z = x12 + N1_z + x1 + n2_z;
-    Vector tau;
+    const Scalar n1_z = x12 + N1_z + x1 + n2_z;
+    VectorT<Scalar> tau;
     tau[0] = n1_z;
     tau[1] = n2_z;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 12 add, 4 calls.
     // (Lagrange closed form would take 42 mul, 10 add, 4 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double cos_theta2 = std::cos(theta2);
-    const double cos_theta1 = std::cos(theta1);
-    const double sin_theta1 = std::sin(theta1);
-    const double sin_theta2 = std::sin(theta2);
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar sin_theta2 = sin(theta2);
     // link 'link1': velocities and accelerations
-    const double a1_y = p.g*cos_theta1;
-    const double F1_y = p.m1*a1_y;
-    const double x0 = 0.5*F1_y*p.L1;
-    const double a1_x = sin_theta1*p.g;
-    const double x1 = theta1_dot*theta1_dot;
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar F1_y = p.m1*a1_y;
+    const Scalar x0 = 0.5*F1_y*p.L1;
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar x1 = theta1_dot*theta1_dot;
     // link 'link2': velocities and accelerations
-    const double x2 = p.L1*x1;
-    const double x3 = -x2 + a1_x;
-    const double a2_x = sin_theta2*a1_y + cos_theta2*x3;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x4 = w2_z*w2_z;
-    const double x5 = 0.5*p.L2*x4;
-    const double ac2_x = a2_x - x5;
-    const double F2_x = ac2_x*p.m2;
-    const double a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
-    const double F2_y = a2_y*p.m2;
-    const double n2_z = 0.5*p.L2*F2_y;
+    const Scalar x2 = p.L1*x1;
+    const Scalar x3 = -x2 + a1_x;
+    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x4 = w2_z*w2_z;
+    const Scalar x5 = 0.5*p.L2*x4;
+    const Scalar ac2_x = a2_x - x5;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
+    const Scalar F2_y = a2_y*p.m2;
+    const Scalar n2_z = 0.5*p.L2*F2_y;
     // link 'link2': force and moment from its parent
-    const double x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
-    const double x7 = p.L1*x6;
+    const Scalar x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
+    const Scalar x7 = p.L1*x6;
     // link 'link1': force and moment from its parent
-    const double n1_z = x0 + n2_z + x7;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
-    Vector h;
+    const Scalar n1_z = x0 + n2_z + x7;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    VectorT<Scalar> h;
     h[0] = n1_z;
     h[1] = n2_z;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos;
     // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 21 mul, 6 add, 1 calls.
     // (Lagrange closed form would take 29 mul, 6 add, 1 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double cos_theta2 = std::cos(theta2);
-    const double half_theta1_dot = 0.5*theta1_dot;
-    const double half_theta2_dot = 0.5*theta2_dot;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar half_theta1_dot = 0.5*theta1_dot;
+    const Scalar half_theta2_dot = 0.5*theta2_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
     return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + half_theta1_dot*M(0, 0)*theta1_dot;
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 11 mul, 3 add, 2 calls.
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double sin_theta1 = std::sin(theta1);
-    const double x0 = std::sin(theta1 + theta2);
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x0 = sin(theta1 + theta2);
     return 0.5*p.L2*p.g*x0*p.m2 + 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g);
 }
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
 }  // namespace eom::two_link_planar

@@ -67,8 +67,9 @@ function(eomgen_cpp_check model)
   add_executable(cpp_emitter_check_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_model.cpp
                  $<TARGET_OBJECTS:cpp_emitter_check_common>)
   target_include_directories(cpp_emitter_check_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Always -Werror here: the generated header must compile without warnings.
-  target_compile_options(cpp_emitter_check_${stem} PRIVATE -O1 -Wall -Wextra -Wpedantic -Werror)
+  # Always -Werror here: the generated header must compile without warnings; with
+  # assertions (Eigen checks the sizes of AutoDiffScalar derivative vectors).
+  target_compile_options(cpp_emitter_check_${stem} PRIVATE -O1 -Wall -Wextra -Wpedantic -Werror -UNDEBUG)
   target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOM_MODEL_PATH="${model}")
   target_link_libraries(cpp_emitter_check_${stem} PRIVATE cpp_check_${stem}_runtime cpp_check_${stem}_baked
                         eomgen_test_support GTest::gtest_main)

@@ -94,6 +94,14 @@ void check_state(const t::NumericModel& m, const t::KdlOracle& kdl, const State&
     }
 }
 
+// Forward dynamics is checked where M(q) is well conditioned (a link with mass but
+// no inertia on a joint's axis, as in the datasheet arms, makes it singular).
+bool well_conditioned(const t::NumericModel& m, const VectorXd& q) {
+    const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(t::mass_matrix(m, q));
+    return !m.has_massless_link() &&
+           eig.eigenvalues().minCoeff() > 1e-6 * std::max(1.0, eig.eigenvalues().maxCoeff());
+}
+
 // KDL's chain from the raw dh/mdh rows of the model file, when it is a DH model.
 std::unique_ptr<t::KdlOracle> raw_dh_oracle(const eomgen::Model& model, const t::NumericModel& m) {
     if (!t::is_denavit_model(t::kModelPath)) return nullptr;
@@ -129,11 +137,7 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
         SCOPED_TRACE("state " + std::to_string(k));
         const State s = random_state(m, e);
         check_state(m, kdl, s, p, raw_dh.get());
-        // Forward dynamics where M(q) is well conditioned (a link with mass but no
-        // inertia on a joint's axis, as in the datasheet arms, makes it singular).
-        const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(t::mass_matrix(m, s.q));
-        const bool invertible = !m.has_massless_link() &&
-                                eig.eigenvalues().minCoeff() > 1e-6 * std::max(1.0, eig.eigenvalues().maxCoeff());
+        const bool invertible = well_conditioned(m, s.q);
         if (HasFatalFailure()) return;
         // forward_dynamics(inverse_dynamics(qdd)) = qdd.
         if (invertible) {
@@ -178,6 +182,67 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtOtherParameters) {
         SCOPED_TRACE("state " + std::to_string(k));
         check_state(m, kdl, random_state(m, e), raw.empty() ? nullptr : raw.data(), raw_dh.get());
         if (HasFatalFailure()) return;
+    }
+}
+
+// The function templates in other scalar types agree with the double functions:
+// float to float precision; Boost.Interval encloses the double values in narrow
+// intervals; Eigen's AutoDiffScalar, seeded on q and qd, has the double values and
+// derivatives equal to central differences of the double functions.
+TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
+    const eomgen::Model model = eomgen::load_model(t::kModelPath);
+    const t::NumericModel m(model);
+    const t::GeneratedFunctions& rt = t::runtime_header();
+    const int n = rt.dof;
+    const t::OutputsLayout at{n};
+    struct Block {
+        const char* name;
+        int first, size;
+    };
+    const std::vector<Block> blocks = {{"M", at.M(), n * n},     {"C", at.C(), n * n}, {"H", at.H(), n},
+                                       {"G", at.G(), n},         {"tau", at.tau(), n}, {"qdd", at.qdd(), n},
+                                       {"T", at.T(), 1},         {"V", at.V(), 1}};
+    std::mt19937 e(4242u);
+    for (int k = 0; k < kStates / 20; ++k) {
+        SCOPED_TRACE("state " + std::to_string(k));
+        const State s = random_state(m, e);
+        const bool invertible = well_conditioned(m, s.q);
+        const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, rt.defaults.empty() ? nullptr : rt.defaults.data());
+        const VectorXd d = rt.in_double(s.q, s.qd, s.qdd, tau);
+        ASSERT_EQ(d.size(), at.size());
+        // The template at double is the double API.
+        ASSERT_EQ(d.segment(at.tau(), n), tau);
+        const VectorXd f = rt.in_float(s.q, s.qd, s.qdd, tau);
+        const MatrixXd iv = rt.in_interval(s.q, s.qd, s.qdd, tau);
+        const MatrixXd ad = rt.in_autodiff(s.q, s.qd, s.qdd, tau);
+        // Central differences of the double functions by q and qd.
+        MatrixXd fd(at.size(), 2 * n);
+        for (int j = 0; j < 2 * n; ++j) {
+            const double x = j < n ? s.q[j] : s.qd[j - n];
+            const double h = 1e-6 * std::max(1.0, std::abs(x));
+            State plus = s, minus = s;
+            (j < n ? plus.q[j] : plus.qd[j - n]) += h;
+            (j < n ? minus.q[j] : minus.qd[j - n]) -= h;
+            fd.col(j) = (rt.in_double(plus.q, plus.qd, plus.qdd, tau) - rt.in_double(minus.q, minus.qd, minus.qdd, tau)) /
+                        (2 * h);
+        }
+        for (const Block& b : blocks) {
+            SCOPED_TRACE(b.name);
+            if (b.first == at.qdd() && !invertible) continue;
+            const VectorXd ref = d.segment(b.first, b.size);
+            // float: its rounding (2^-24) amplified by the cancellations of the
+            // sums; forward dynamics also by M's condition.
+            ASSERT_LT(rel_err(f.segment(b.first, b.size), ref), 2e-4) << "float";
+            for (int i = b.first; i < b.first + b.size; ++i) {
+                ASSERT_LE(iv(i, 0), d[i]) << "interval lower bound, entry " << i - b.first;
+                ASSERT_GE(iv(i, 1), d[i]) << "interval upper bound, entry " << i - b.first;
+                ASSERT_LE(iv(i, 1) - iv(i, 0), 1e-8 * std::max(1.0, ref.norm())) << "interval width";
+            }
+            const double value_tol = b.first == at.qdd() ? 1e-12 : 0.0;  // Eigen's LLT may order its sums otherwise
+            ASSERT_LE(rel_err(ad.col(0).segment(b.first, b.size), ref), value_tol) << "AutoDiffScalar value";
+            const MatrixXd dad = ad.block(b.first, 1, b.size, 2 * n);
+            ASSERT_LT(rel_err(dad, fd.middleRows(b.first, b.size)), 1e-6) << "AutoDiffScalar derivatives vs central differences";
+        }
     }
 }
 

@@ -29,6 +29,32 @@ struct GeneratedFunctions {
                                         const Eigen::VectorXd& tau, const double* p) = nullptr;
     double (*kinetic_energy)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const double* p) = nullptr;
     double (*potential_energy)(const Eigen::VectorXd& q, const double* p) = nullptr;
+
+    // The function templates in other scalar types, at the default parameters
+    // (ParametersT<Scalar>{}), runtime header only. Every function's outputs at one
+    // state in one vector, laid out as outputs_layout says.
+    using Outputs = Eigen::MatrixXd (*)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                        const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau);
+    Outputs in_double = nullptr;    // one column
+    Outputs in_float = nullptr;     // one column, converted to double
+    Outputs in_interval = nullptr;  // columns: lower and upper bounds (support/interval_scalar.hpp)
+    /// Eigen::AutoDiffScalar<VectorXd> seeded on q and qd: column 0 the values,
+    /// 1 + k the derivatives by q[k], 1 + dof + k those by qd[k].
+    Outputs in_autodiff = nullptr;
+};
+
+/// Where each function's outputs are in the vectors of GeneratedFunctions::Outputs.
+struct OutputsLayout {
+    int n;
+    int M() const { return 0; }            // n*n, by columns
+    int C() const { return n * n; }        // n*n, by columns
+    int H() const { return 2 * n * n; }    // n
+    int G() const { return H() + n; }      // n
+    int tau() const { return G() + n; }    // inverse_dynamics(q, qd, qdd)
+    int qdd() const { return tau() + n; }  // forward_dynamics(q, qd, tau)
+    int T() const { return qdd() + n; }
+    int V() const { return T() + 1; }
+    int size() const { return V() + 1; }
 };
 
 /// Defined by the model's own unit: the header with runtime parameters, the one with

@@ -19,13 +19,15 @@ namespace {
 // is read as q[i] instead of getting a local variable of its own name.
 const std::set<std::string> kReserved = {
     "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "llt", "dof", "Vector", "Matrix",
-    "Parameters", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
+    "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
     "forward_dynamics", "kinetic_energy", "potential_energy", "auto", "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
     "union", "unsigned", "void", "volatile", "while", "class", "delete", "new", "this", "template", "typename",
     "namespace", "using", "operator", "private", "public", "protected", "virtual", "friend", "true", "false",
-    "try", "catch", "throw", "bool", "and", "or", "not", "xor"};
+    "try", "catch", "throw", "bool", "and", "or", "not", "xor",
+    // the elementary functions, declared in the bodies with `using std::NAME;`
+    "sin", "cos", "tan", "sqrt", "exp", "log", "pow", "abs", "tanh", "sinh", "cosh", "asin", "acos", "atan", "atan2"};
 
 // Text for a // comment: one line, and no backslash at its end (with the newline
 // after it, a backslash would continue the comment onto the next line of code).
@@ -78,14 +80,14 @@ public:
         v["dof"] = std::to_string(n_);
         v["parameters"] = parameters_text();
         v["detail"] = detail_text();
-        v["mass_matrix"] = matrix_body(plan_.mass_matrix, "M", true, ArgQ);
-        v["bias"] = vector_body(plan_.bias, "H", ArgQ | ArgQd);
-        v["gravity"] = vector_body(plan_.gravity, "G", ArgQ);
-        v["coriolis"] = matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd);
-        v["inverse_dynamics"] = vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd);
-        v["forward_dynamics"] = forward_body(plan_.forward_dynamics);
-        v["kinetic_energy"] = scalar_body(plan_.kinetic_energy, ArgQ | ArgQd);
-        v["potential_energy"] = scalar_body(plan_.potential_energy, ArgQ);
+        v["mass_matrix"] = with_usings(matrix_body(plan_.mass_matrix, "M", true, ArgQ));
+        v["bias"] = with_usings(vector_body(plan_.bias, "H", ArgQ | ArgQd));
+        v["gravity"] = with_usings(vector_body(plan_.gravity, "G", ArgQ));
+        v["coriolis"] = with_usings(matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd));
+        v["inverse_dynamics"] = with_usings(vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd));
+        v["forward_dynamics"] = with_usings(forward_body(plan_.forward_dynamics));
+        v["kinetic_energy"] = with_usings(scalar_body(plan_.kinetic_energy, ArgQ | ArgQd));
+        v["potential_energy"] = with_usings(scalar_body(plan_.potential_energy, ArgQ));
 
         CppCode code;
         code.text = fill_template(cpp_header_template(), v);
@@ -97,7 +99,7 @@ private:
     std::string parameters_text() const {
         std::string s;
         for (const auto& par : model_.parameters) {
-            s += "    double " + par.name + " = " + (par.value ? cpp_double(*par.value) : std::string("0.0")) + ";";
+            s += "    Scalar " + par.name + " = Scalar(" + (par.value ? cpp_double(*par.value) : std::string("0.0")) + ");";
             std::string doc = one_line(par.doc);
             if (!par.value) doc += std::string(doc.empty() ? "" : "; ") + "no default in the model";
             if (!doc.empty()) s += "  ///< " + doc;
@@ -144,7 +146,7 @@ private:
             if (used.count(q[i])) {
                 q_used = true;
                 if (coordinate_names_[i][0] != "q" + idx)
-                    locals += "    const double " + coordinate_names_[i][0] + " = q" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][0] + " = q" + idx + ";\n";
             }
         }
         for (int i = 0; i < n_; ++i) {
@@ -152,7 +154,7 @@ private:
             if (used.count(qd[i])) {
                 qd_used = true;
                 if (coordinate_names_[i][1] != "qd" + idx)
-                    locals += "    const double " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
             }
         }
         for (int i = 0; i < n_; ++i) {
@@ -160,7 +162,7 @@ private:
             if (used.count(qdd[i])) {
                 qdd_used = true;
                 if (coordinate_names_[i][2] != "qdd" + idx)
-                    locals += "    const double " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
             }
         }
         for (const auto& par : model_.parameters)
@@ -181,17 +183,28 @@ private:
                 s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
                 section = this_section;
             }
-            s << "    const double " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names) << ";\n";
+            s << "    const Scalar " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names, &functions_)
+              << ";\n";
         }
         names_with_temps_ = std::move(names);
         return s.str();
     }
 
-    std::string expr(const ex& e) const { return cpp_expression(e, names_with_temps_); }
+    std::string expr(const ex& e) { return cpp_expression(e, names_with_temps_, &functions_); }
+
+    // `body` after the using-declarations of the elementary functions it calls
+    // (unqualified: a scalar type's own overloads are found by argument-dependent
+    // lookup), which it collected in functions_.
+    std::string with_usings(const std::string& body) {
+        std::string s;
+        for (const auto& f : functions_) s += (s.empty() ? "    " : " ") + std::string("using std::") + f + ";";
+        functions_.clear();
+        return s.empty() ? body : s + "\n" + body;
+    }
 
     // detail::mass_matrix(q, p, arguments...), the shared M (code_plan.hpp).
-    std::string mass_matrix_call() const {
-        std::string s = "detail::mass_matrix(q, p";
+    std::string mass_matrix_call() {
+        std::string s = "detail::mass_matrix<Scalar>(q, p";
         for (const auto& a : plan_.shared_mass_matrix->arguments) s += ", " + expr(a);
         return s + ")";
     }
@@ -204,20 +217,23 @@ private:
         s += "/// M(q) by the " + shared.formulation +
              ", run by mass_matrix, forward_dynamics and\n"
              "/// kinetic_energy; the sines and cosines it reads are computed by its callers.\n";
-        std::string signature = "inline Matrix mass_matrix(const Vector& q, const Parameters& p";
+        const std::string opening = "inline MatrixT<Scalar> mass_matrix(";
+        std::string signature = opening + "const VectorT<Scalar>& q, const ParametersT<Scalar>& p";
         for (const auto& a : shared.arguments) {
-            const std::string arg = ", double " + a.get_name();
+            const std::string arg = ", Scalar " + a.get_name();
             // Lines of at most 120 columns, continued under the opening parenthesis.
             const size_t line_start = signature.rfind('\n') == std::string::npos ? 0 : signature.rfind('\n') + 1;
-            if (signature.size() - line_start + arg.size() > 116) signature += ",\n" + std::string(26, ' ') + arg.substr(2);
-            else signature += arg;
+            if (signature.size() - line_start + arg.size() > 116)
+                signature += ",\n" + std::string(opening.size(), ' ') + arg.substr(2);
+            else
+                signature += arg;
         }
-        s += signature + ") {\n";
+        s += "template <class Scalar>\n" + signature + ") {\n";
         s += "    // " + shared.formulation + ": " + ops_text(count_operations(shared.body)) + ".\n";
         for (const auto& a : shared.arguments) names_[a] = a.get_name();
-        s += statements(shared.body, ArgQ, 0);
-        s += fill_matrix("M", shared.body.outputs, 0, true);
-        s += "    return M;\n}\n\n}  // namespace detail\n\n";
+        std::string body = statements(shared.body, ArgQ, 0);
+        body += fill_matrix("M", shared.body.outputs, 0, true);
+        s += with_usings(body) + "    return M;\n}\n\n}  // namespace detail\n\n";
         return s;
     }
 
@@ -236,10 +252,10 @@ private:
         return s;
     }
 
-    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric) const {
+    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric) {
         std::vector<ex> entries(outs.begin() + first,
                                 outs.begin() + first + (symmetric ? n_ * (n_ + 1) / 2 : n_ * n_));
-        std::string s = "    Matrix " + var + ";\n";
+        std::string s = "    MatrixT<Scalar> " + var + ";\n";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         size_t k = 0;
         std::string mirror;
@@ -255,9 +271,9 @@ private:
         return s + mirror;
     }
 
-    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first) const {
+    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first) {
         std::vector<ex> entries(outs.begin() + first, outs.begin() + first + n_);
-        std::string s = "    Vector " + var + ";\n";
+        std::string s = "    VectorT<Scalar> " + var + ";\n";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         for (int i = 0; i < n_; ++i)
             if (!entries[i].is_zero()) s += "    " + var + "[" + std::to_string(i) + "] = " + expr(entries[i]) + ";\n";
@@ -275,14 +291,14 @@ private:
         const Program& p = f.best().program;
         std::string s = prologue(f, ArgQ | ArgQd);
         if (f.best().calls_mass_matrix) {
-            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
+            s += "    const MatrixT<Scalar> M = " + mass_matrix_call() + ";\n";
             s += fill_vector("h", p.outputs, 0);
         } else {
             s += fill_matrix("M", p.outputs, 0, true);
             s += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2);
         }
         s += "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n";
-        s += "    const Eigen::LLT<Matrix> llt(M);\n";
+        s += "    const Eigen::LLT<MatrixT<Scalar>> llt(M);\n";
         s += "    return llt.solve(tau - h);\n";
         return s;
     }
@@ -290,7 +306,7 @@ private:
     std::string scalar_body(const FunctionPlan& f, int args) {
         std::string s = prologue(f, args, ArgQ | ArgQd | ArgP);
         if (f.best().calls_mass_matrix) {  // kinetic_energy: 1/2 qd' M qd over M's entries
-            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
+            s += "    const MatrixT<Scalar> M = " + mass_matrix_call() + ";\n";
             const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
             for (int i = 0, k = 0; i < n_; ++i)
                 for (int j = 0; j <= i; ++j, ++k)
@@ -308,6 +324,7 @@ private:
     std::vector<std::array<std::string, 3>> coordinate_names_;
     SymbolNames names_, names_with_temps_;
     std::vector<CppFunctionStats> stats_;
+    std::set<std::string> functions_;  // the elementary functions called since the last with_usings
 };
 
 }  // namespace

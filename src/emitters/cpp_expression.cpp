@@ -28,7 +28,7 @@ bool is_negative_number(const ex& e) {
 
 class Printer {
 public:
-    explicit Printer(const SymbolNames& names) : names_(names) {}
+    Printer(const SymbolNames& names, std::set<std::string>* functions) : names_(names), functions_(functions) {}
 
     // Precedence levels of the result: 0 sum, 1 product, 2 primary.
     std::string print(const ex& e, int& level) {
@@ -132,24 +132,23 @@ private:
             return s;
         }
         level = 2;
-        if (n.is_equal(GiNaC::numeric(1, 2))) return "std::sqrt(" + at_least(base, 0) + ")";
+        if (n.is_equal(GiNaC::numeric(1, 2))) return call("sqrt") + at_least(base, 0) + ")";
         if (n.is_equal(GiNaC::numeric(-1, 2))) {
             level = 1;
-            return "1.0/std::sqrt(" + at_least(base, 0) + ")";
+            return "1.0/" + call("sqrt") + at_least(base, 0) + ")";
         }
-        return "std::pow(" + at_least(base, 0) + ", " + at_least(n, 0) + ")";
+        return call("pow") + at_least(base, 0) + ", " + at_least(n, 0) + ")";
     }
 
     std::string print_function(const ex& e, int& level) {
         level = 2;
         std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-        if (name == "abs") name = "fabs";
         if (name == "csgn") {
             // sign(x) without a branch (csgn(0) = 0, as in GiNaC): Coulomb friction's sign model.
             const std::string x = at_least(e.op(0), 0);
-            return "(double((" + x + ") > 0) - double((" + x + ") < 0))";
+            return "(double((" + x + ") > 0.0) - double((" + x + ") < 0.0))";
         }
-        std::string s = "std::" + name + "(";
+        std::string s = call(name);
         for (size_t i = 0; i < e.nops(); ++i) {
             if (i) s += ", ";
             s += at_least(e.op(i), 0);
@@ -157,14 +156,22 @@ private:
         return s + ")";
     }
 
+    // "name(": unqualified, so that argument-dependent lookup finds a scalar type's
+    // own overload; the caller declares `using std::name;`.
+    std::string call(const std::string& name) {
+        if (functions_) functions_->insert(name);
+        return name + "(";
+    }
+
     const SymbolNames& names_;
+    std::set<std::string>* functions_;
     CanonicalOrder order_;
 };
 
 }  // namespace
 
-std::string cpp_expression(const ex& e, const SymbolNames& names) {
-    Printer p(names);
+std::string cpp_expression(const ex& e, const SymbolNames& names, std::set<std::string>* functions) {
+    Printer p(names, functions);
     int level = 0;
     return p.print(e, level);
 }

@@ -31,7 +31,7 @@ std::string cpp_name_problem(const std::string& name) {
         "ULLONG_MAX", "MB_LEN_MAX", "math_errhandling", "MATH_ERRNO", "MATH_ERREXCEPT", "isnan", "isinf",
         "isfinite", "signbit", "fpclassify", "isnormal", "linux", "unix", "i386", "i686", "x86_64"};
     // Namespaces and names the generated header uses itself.
-    static const std::set<std::string> header_names{"Eigen", "std", "eom"};
+    static const std::set<std::string> header_names{"Eigen", "std", "eom", "Scalar"};
     if (keywords.count(name)) return "is a C++ keyword";
     if (macros.count(name)) return "is a macro of the C and C++ libraries or of the compiler";
     for (const char* prefix : {"M_", "FP_", "FLT_", "DBL_", "LDBL_", "EIGEN_", "INT8_", "INT16_", "INT32_", "INT64_"})
