@@ -1,7 +1,8 @@
 // callgrind_driver MODEL FUNCTION N: calls one function N times, so that
 // `valgrind --tool=callgrind` counts its instructions (per call: the difference
 // between N = 1001 and N = 1 runs, divided by 1000).
-// MODEL: puma560 | kuka_iiwa7; FUNCTION: tau | M | G | fd | kdl_tau | kdl_M | kdl_G.
+// MODEL: puma560 | kuka_iiwa7; FUNCTION: tau | M | G | fd | dtau (inverse_dynamics_derivatives) |
+// dfd (forward_dynamics_derivatives) | kdl_tau | kdl_M | kdl_G.
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <cstdlib>
@@ -55,8 +56,10 @@ double run_kdl(const std::string& model, const std::string& what, long n) {
     return sum;
 }
 
-template <class NS_Vector, class Tau, class Mass, class Grav, class Fd>
-double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd) {
+template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Dtau, class Dfd>
+double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd, Dtau dtau, Dfd dfd) {
+    if (what == "dtau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return dtau(q, qd, qdd); });
+    if (what == "dfd") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& t) { return dfd(q, qd, t); });
     if (what == "tau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return tau(q, qd, qdd)[0]; });
     if (what == "M") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return mass(q)(0, 0); });
     if (what == "G") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return grav(q)[0]; });
@@ -64,9 +67,27 @@ double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd
     return 0;
 }
 
+// run() over the functions of the generated namespace NS.
+#define EOMGEN_RUN_MODEL(NS)                                                                                      \
+    run<NS::Vector>(                                                                                              \
+        what, n, [](auto& q, auto& qd, auto& qdd) { return NS::inverse_dynamics(q, qd, qdd); },                  \
+        [](auto& q) { return NS::mass_matrix(q); }, [](auto& q) { return NS::gravity(q); },                      \
+        [](auto& q, auto& qd, auto& t) { return NS::forward_dynamics(q, qd, t); },                               \
+        /* every entry read (a single one would let the compiler drop the rest's code) */                        \
+        [](auto& q, auto& qd, auto& qdd) {                                                                        \
+            NS::Matrix a, b;                                                                                      \
+            NS::inverse_dynamics_derivatives(q, qd, qdd, a, b);                                                   \
+            return a.sum() + b.sum();                                                                             \
+        },                                                                                                        \
+        [](auto& q, auto& qd, auto& t) {                                                                          \
+            NS::Matrix a, b, c;                                                                                   \
+            NS::forward_dynamics_derivatives(q, qd, t, a, b, c);                                                  \
+            return a.sum() + b.sum() + c.sum();                                                                   \
+        })
+
 int main(int argc, char** argv) {
     if (argc != 4) {
-        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|kdl_tau|kdl_M|kdl_G N\n";
+        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|dtau|dfd|kdl_tau|kdl_M|kdl_G N\n";
         return 2;
     }
     const std::string model = argv[1], what = argv[2];
@@ -75,15 +96,9 @@ int main(int argc, char** argv) {
     if (what.rfind("kdl_", 0) == 0) {
         r = run_kdl(model, what, n);
     } else if (model == "puma560") {
-        namespace e = eom::puma560;
-        r = run<e::Vector>(what, n, [](auto& q, auto& qd, auto& qdd) { return e::inverse_dynamics(q, qd, qdd); },
-                           [](auto& q) { return e::mass_matrix(q); }, [](auto& q) { return e::gravity(q); },
-                           [](auto& q, auto& qd, auto& t) { return e::forward_dynamics(q, qd, t); });
+        r = EOMGEN_RUN_MODEL(eom::puma560);
     } else {
-        namespace e = eom::kuka_iiwa7;
-        r = run<e::Vector>(what, n, [](auto& q, auto& qd, auto& qdd) { return e::inverse_dynamics(q, qd, qdd); },
-                           [](auto& q) { return e::mass_matrix(q); }, [](auto& q) { return e::gravity(q); },
-                           [](auto& q, auto& qd, auto& t) { return e::forward_dynamics(q, qd, t); });
+        r = EOMGEN_RUN_MODEL(eom::kuka_iiwa7);
     }
     std::cout << r << "\n";
     return 0;

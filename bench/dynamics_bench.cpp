@@ -1,6 +1,7 @@
 // Generated dynamics (eomgen --bake non-inertial) against Orocos KDL on the same
 // models, in one process: inverse dynamics (KDL ChainIdSolver_RNE), mass matrix,
-// gravity (KDL ChainDynParam) and forward dynamics. Run: build/bench/bench
+// gravity (KDL ChainDynParam), forward dynamics and the derivatives of inverse and
+// forward dynamics. Run: build/bench/bench
 #include <benchmark/benchmark.h>
 
 #include <kdl/chaindynparam.hpp>
@@ -106,7 +107,30 @@ struct Kuka {
             benchmark::DoNotOptimize(r);                                                         \
         }                                                                                        \
     }                                                                                            \
+    void NAME##_inverse_dynamics_derivatives(benchmark::State& st) {                             \
+        State<TAG> s;                                                                            \
+        NS::Matrix dq, dqd;                                                                      \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            NS::inverse_dynamics_derivatives(s.q, s.qd, s.qdd, dq, dqd, s.p);                    \
+            benchmark::DoNotOptimize(dq);                                                        \
+            benchmark::DoNotOptimize(dqd);                                                       \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_forward_dynamics_derivatives(benchmark::State& st) {                             \
+        State<TAG> s;                                                                            \
+        NS::Matrix dq, dqd, dtau;                                                                \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            NS::forward_dynamics_derivatives(s.q, s.qd, s.tau, dq, dqd, dtau, s.p);              \
+            benchmark::DoNotOptimize(dq);                                                        \
+            benchmark::DoNotOptimize(dqd);                                                       \
+            benchmark::DoNotOptimize(dtau);                                                      \
+        }                                                                                        \
+    }                                                                                            \
     BENCHMARK(NAME##_inverse_dynamics);                                                          \
+    BENCHMARK(NAME##_inverse_dynamics_derivatives);                                              \
+    BENCHMARK(NAME##_forward_dynamics_derivatives);                                              \
     BENCHMARK(NAME##_mass_matrix);                                                               \
     BENCHMARK(NAME##_gravity);                                                                   \
     BENCHMARK(NAME##_forward_dynamics);

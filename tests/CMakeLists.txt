@@ -58,6 +58,10 @@ target_include_directories(random_chain_writer PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(random_chain_writer PRIVATE Eigen3::Eigen)
 target_compile_options(random_chain_writer PRIVATE ${EOMGEN_WARNING_FLAGS})
 
+# The model's function templates in other scalar types (cpp_emitter_check_scalars.cpp),
+# at -O0: the AutoDiffScalar instantiations of every function take minutes to optimise.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalars.cpp PROPERTIES COMPILE_OPTIONS -O0)
+
 # Extra arguments are eomgen options (the random chains skip the lecture-form
 # simplification, which is slow for them and irrelevant to the generated code).
 function(eomgen_cpp_check model)
@@ -65,7 +69,7 @@ function(eomgen_cpp_check model)
   eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp OPTIONS ${ARGN})
   eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp OPTIONS ${ARGN})
   add_executable(cpp_emitter_check_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_model.cpp
-                 $<TARGET_OBJECTS:cpp_emitter_check_common>)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalars.cpp $<TARGET_OBJECTS:cpp_emitter_check_common>)
   target_include_directories(cpp_emitter_check_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Always -Werror here: the generated header must compile without warnings; with
   # assertions (Eigen checks the sizes of AutoDiffScalar derivative vectors).

@@ -314,6 +314,19 @@ void check_plan(const CodePlan& plan, unsigned seed) {
                     ASSERT_TRUE(test::close(vector_of(v, n, static_cast<size_t>(n * (n + 1) / 2)), h, 1e-9));
                 } else if (f == &plan.kinetic_energy) {
                     ASSERT_LE(test::rel_err(v[0], T), 1e-9);
+                } else if (f == &plan.inverse_dynamics_derivatives) {
+                    // Central differences of the numeric Newton-Euler, by q then qd, by columns.
+                    ASSERT_EQ(v.size(), static_cast<size_t>(2 * n * n));
+                    for (int k = 0; k < 2 * n; ++k) {
+                        VectorXd q_up = q, q_down = q, qd_up = qd, qd_down = qd;
+                        (k < n ? q_up[k] : qd_up[k - n]) += eps;
+                        (k < n ? q_down[k] : qd_down[k - n]) -= eps;
+                        const VectorXd expected = (test::inverse_dynamics_full(nm, q_up, qd_up, qdd) -
+                                                   test::inverse_dynamics_full(nm, q_down, qd_down, qdd)) /
+                                                  (2 * eps);
+                        ASSERT_TRUE(test::close(vector_of(v, n, static_cast<size_t>(k * n)), expected, 1e-6))
+                            << "column " << k;
+                    }
                 } else {
                     ASSERT_EQ(f, &plan.potential_energy);
                     GiNaC::exmap at = test::parameter_values(m);
@@ -366,15 +379,19 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
         return n;
     };
     EXPECT_EQ(count("M(0, 0) = "), 1u);
-    EXPECT_EQ(count("detail::mass_matrix(q, p, sin_q2, cos_q2,"), 3u);
-    EXPECT_EQ(count("std::sin(q2)"), 8u);  // once in each of the eight functions, never in detail
+    EXPECT_EQ(count("detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2,"), 3u);  // mass_matrix, forward, T
+    // Once in each function with a program of its own (mass_matrix, bias, gravity,
+    // coriolis, inverse_dynamics, detail::forward_dynamics_terms, kinetic_energy,
+    // potential_energy, inverse_dynamics_derivatives), never in detail::mass_matrix.
+    EXPECT_EQ(count(" = sin(q2)"), 9u);
 
     // The recursions' temporaries are named by link and quantity, under a comment per
     // link, and hold what their names say.
-    EXPECT_EQ(count("    // link 'link3': velocities and accelerations\n"), 4u);  // H, G, tau, forward
-    EXPECT_EQ(count("    // link 'link3': force and moment from its parent\n"), 4u);
+    // H, G, tau, forward, dtau
+    EXPECT_EQ(count("    // link 'link3': velocities and accelerations\n"), 5u);
+    EXPECT_EQ(count("    // link 'link3': force and moment from its parent\n"), 5u);
     EXPECT_EQ(count("    // link 'link3': composite body\n"), 2u);  // detail::mass_matrix, coriolis
-    EXPECT_EQ(count("    const double sin_q2 = std::sin(q2);\n"), 8u);
+    EXPECT_EQ(count("    const Scalar sin_q2 = sin(q2);\n"), 9u);
     const size_t nl = m.links.size();
     EXPECT_GE(check_named_temporaries(m, plan.inverse_dynamics.best().program, 4), 15 * nl);
     EXPECT_GE(check_named_temporaries(m, plan.bias.best().program, 5, At::RestNoGravity), 10 * nl);

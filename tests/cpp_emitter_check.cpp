@@ -199,9 +199,19 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
         const char* name;
         int first, size;
     };
-    const std::vector<Block> blocks = {{"M", at.M(), n * n},     {"C", at.C(), n * n}, {"H", at.H(), n},
-                                       {"G", at.G(), n},         {"tau", at.tau(), n}, {"qdd", at.qdd(), n},
-                                       {"T", at.T(), 1},         {"V", at.V(), 1}};
+    const std::vector<Block> blocks = {{"M", at.M(), n * n},
+                                       {"C", at.C(), n * n},
+                                       {"H", at.H(), n},
+                                       {"G", at.G(), n},
+                                       {"tau", at.tau(), n},
+                                       {"qdd", at.qdd(), n},
+                                       {"T", at.T(), 1},
+                                       {"V", at.V(), 1},
+                                       {"dtau_dq", at.dtau_dq(), n * n},
+                                       {"dtau_dqd", at.dtau_dqd(), n * n},
+                                       {"dqdd_dq", at.dqdd_dq(), n * n},
+                                       {"dqdd_dqd", at.dqdd_dqd(), n * n},
+                                       {"dqdd_dtau", at.dqdd_dtau(), n * n}};
     std::mt19937 e(4242u);
     for (int k = 0; k < kStates / 20; ++k) {
         SCOPED_TRACE("state " + std::to_string(k));
@@ -228,7 +238,8 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
         }
         for (const Block& b : blocks) {
             SCOPED_TRACE(b.name);
-            if (b.first == at.qdd() && !invertible) continue;
+            const bool forward = b.first == at.qdd() || b.first >= at.dqdd_dq();
+            if (forward && !invertible) continue;
             const VectorXd ref = d.segment(b.first, b.size);
             // float: its rounding (2^-24) amplified by the cancellations of the
             // sums; forward dynamics also by M's condition.
@@ -238,11 +249,74 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
                 ASSERT_GE(iv(i, 1), d[i]) << "interval upper bound, entry " << i - b.first;
                 ASSERT_LE(iv(i, 1) - iv(i, 0), 1e-8 * std::max(1.0, ref.norm())) << "interval width";
             }
-            const double value_tol = b.first == at.qdd() ? 1e-12 : 0.0;  // Eigen's LLT may order its sums otherwise
+            const double value_tol = forward ? 1e-12 : 0.0;  // Eigen's LLT may order its sums otherwise
             ASSERT_LE(rel_err(ad.col(0).segment(b.first, b.size), ref), value_tol) << "AutoDiffScalar value";
             const MatrixXd dad = ad.block(b.first, 1, b.size, 2 * n);
             ASSERT_LT(rel_err(dad, fd.middleRows(b.first, b.size)), 1e-6) << "AutoDiffScalar derivatives vs central differences";
         }
+    }
+}
+
+// The generated derivatives: ∂tau/∂q, ∂tau/∂qd equal the derivatives that
+// AutoDiffScalar takes through inverse_dynamics, and central differences of the
+// generated tau; ∂qdd/∂q, ∂qdd/∂qd those of forward_dynamics, ∂qdd/∂tau = M^-1.
+TEST(CppEmitterCheck, DerivativesAgreeWithAutoDiffAndCentralDifferences) {
+    const eomgen::Model model = eomgen::load_model(t::kModelPath);
+    const t::NumericModel m(model);
+    const t::GeneratedFunctions& rt = t::runtime_header();
+    const int n = rt.dof;
+    const t::OutputsLayout at{n};
+    const double* p = rt.defaults.empty() ? nullptr : rt.defaults.data();
+    std::mt19937 e(515u);
+    // The ad columns of one output block, as an n x n matrix (by q) and (by qd).
+    const auto by = [n](const MatrixXd& ad, int first, int from) { return MatrixXd(ad.block(first, 1 + from, n, n)); };
+    for (int k = 0; k < kStates / 10; ++k) {
+        SCOPED_TRACE("state " + std::to_string(k));
+        const State s = random_state(m, e);
+        MatrixXd dtau_dq, dtau_dqd;
+        rt.inverse_dynamics_derivatives(s.q, s.qd, s.qdd, p, dtau_dq, dtau_dqd);
+        const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, p);
+        const MatrixXd ad = rt.in_autodiff(s.q, s.qd, s.qdd, tau);
+        ASSERT_LT(rel_err(dtau_dq, by(ad, at.tau(), 0)), 1e-9) << "dtau/dq vs AutoDiffScalar";
+        ASSERT_LT(rel_err(dtau_dqd, by(ad, at.tau(), n)), 1e-9) << "dtau/dqd vs AutoDiffScalar";
+        MatrixXd cd_q(n, n), cd_qd(n, n);
+        for (int j = 0; j < n; ++j) {
+            const double hq = 1e-6 * std::max(1.0, std::abs(s.q[j])), hqd = 1e-6 * std::max(1.0, std::abs(s.qd[j]));
+            VectorXd up = s.q, down = s.q;
+            up[j] += hq;
+            down[j] -= hq;
+            cd_q.col(j) = (rt.inverse_dynamics(up, s.qd, s.qdd, p) - rt.inverse_dynamics(down, s.qd, s.qdd, p)) / (2 * hq);
+            up = s.qd;
+            down = s.qd;
+            up[j] += hqd;
+            down[j] -= hqd;
+            cd_qd.col(j) = (rt.inverse_dynamics(s.q, up, s.qdd, p) - rt.inverse_dynamics(s.q, down, s.qdd, p)) / (2 * hqd);
+        }
+        ASSERT_LT(rel_err(dtau_dq, cd_q), 1e-6) << "dtau/dq vs central differences";
+        ASSERT_LT(rel_err(dtau_dqd, cd_qd), 1e-6) << "dtau/dqd vs central differences";
+        if (!well_conditioned(m, s.q)) continue;
+        MatrixXd dqdd_dq, dqdd_dqd, dqdd_dtau;
+        rt.forward_dynamics_derivatives(s.q, s.qd, tau, p, dqdd_dq, dqdd_dqd, dqdd_dtau);
+        ASSERT_LT(rel_err(dqdd_dq, by(ad, at.qdd(), 0)), 1e-9) << "dqdd/dq vs AutoDiffScalar";
+        ASSERT_LT(rel_err(dqdd_dqd, by(ad, at.qdd(), n)), 1e-9) << "dqdd/dqd vs AutoDiffScalar";
+        ASSERT_LT(rel_err(rt.mass_matrix(s.q, p) * dqdd_dtau, MatrixXd::Identity(n, n)), 1e-9) << "M dqdd/dtau = 1";
+        MatrixXd cd_tau(n, n);
+        for (int j = 0; j < n; ++j) {
+            const VectorXd u = VectorXd::Unit(n, j);
+            const double hq = 1e-6 * std::max(1.0, std::abs(s.q[j])), hqd = 1e-6 * std::max(1.0, std::abs(s.qd[j])),
+                         htau = 1e-6 * std::max(1.0, std::abs(tau[j]));
+            cd_q.col(j) = (rt.forward_dynamics(s.q + hq * u, s.qd, tau, p) - rt.forward_dynamics(s.q - hq * u, s.qd, tau, p)) /
+                          (2 * hq);
+            cd_qd.col(j) =
+                (rt.forward_dynamics(s.q, s.qd + hqd * u, tau, p) - rt.forward_dynamics(s.q, s.qd - hqd * u, tau, p)) /
+                (2 * hqd);
+            cd_tau.col(j) =
+                (rt.forward_dynamics(s.q, s.qd, tau + htau * u, p) - rt.forward_dynamics(s.q, s.qd, tau - htau * u, p)) /
+                (2 * htau);
+        }
+        ASSERT_LT(rel_err(dqdd_dq, cd_q), 1e-6) << "dqdd/dq vs central differences";
+        ASSERT_LT(rel_err(dqdd_dqd, cd_qd), 1e-6) << "dqdd/dqd vs central differences";
+        ASSERT_LT(rel_err(dqdd_dtau, cd_tau), 1e-6) << "dqdd/dtau vs central differences";
     }
 }
 

@@ -29,6 +29,11 @@ struct GeneratedFunctions {
                                         const Eigen::VectorXd& tau, const double* p) = nullptr;
     double (*kinetic_energy)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const double* p) = nullptr;
     double (*potential_energy)(const Eigen::VectorXd& q, const double* p) = nullptr;
+    void (*inverse_dynamics_derivatives)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                         const double* p, Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) = nullptr;
+    void (*forward_dynamics_derivatives)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
+                                         const double* p, Eigen::MatrixXd& dqdd_dq, Eigen::MatrixXd& dqdd_dqd,
+                                         Eigen::MatrixXd& dqdd_dtau) = nullptr;
 
     // The function templates in other scalar types, at the default parameters
     // (ParametersT<Scalar>{}), runtime header only. Every function's outputs at one
@@ -54,8 +59,24 @@ struct OutputsLayout {
     int qdd() const { return tau() + n; }  // forward_dynamics(q, qd, tau)
     int T() const { return qdd() + n; }
     int V() const { return T() + 1; }
-    int size() const { return V() + 1; }
+    // The derivative functions' matrices, n*n each, by columns.
+    int dtau_dq() const { return V() + 1; }
+    int dtau_dqd() const { return dtau_dq() + n * n; }
+    int dqdd_dq() const { return dtau_dqd() + n * n; }
+    int dqdd_dqd() const { return dqdd_dq() + n * n; }
+    int dqdd_dtau() const { return dqdd_dqd() + n * n; }
+    int size() const { return dqdd_dtau() + n * n; }
 };
+
+/// The runtime header's templates in other scalar types (cpp_emitter_check_scalars.cpp).
+Eigen::MatrixXd scalar_outputs_double(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                      const Eigen::VectorXd& tau);
+Eigen::MatrixXd scalar_outputs_float(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                     const Eigen::VectorXd& tau);
+Eigen::MatrixXd scalar_outputs_interval(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                        const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau);
+Eigen::MatrixXd scalar_outputs_autodiff(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                        const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau);
 
 /// Defined by the model's own unit: the header with runtime parameters, the one with
 /// every parameter baked, and the model file they were generated from.

@@ -32,8 +32,10 @@ TEST(exam_cpp_emitter, frame_of_the_builtin_arm) {
     EXPECT_NE(h.find("constexpr int dof = 2;"), std::string::npos);
     EXPECT_NE(h.find("using Vector = Eigen::Matrix<double, dof, 1>;"), std::string::npos);
     EXPECT_NE(h.find("using Matrix = Eigen::Matrix<double, dof, dof>;"), std::string::npos);
-    for (const char* field : {"double m1 = 1.0;", "double m2 = 1.0;", "double L1 = 1.0;", "double L2 = 1.0;",
-                              "double g = 9.81;"})
+    // The parameters of ParametersT<Scalar>, Parameters its double instance.
+    EXPECT_NE(h.find("using Parameters = ParametersT<double>;"), std::string::npos);
+    for (const char* field : {"Scalar m1 = Scalar(1.0);", "Scalar m2 = Scalar(1.0);", "Scalar L1 = Scalar(1.0);",
+                              "Scalar L2 = Scalar(1.0);", "Scalar g = Scalar(9.81);"})
         EXPECT_NE(h.find(field), std::string::npos) << field;
     for (const char* signature :
          {"Matrix mass_matrix(const Vector& q, const Parameters& p = {})",
@@ -43,32 +45,39 @@ TEST(exam_cpp_emitter, frame_of_the_builtin_arm) {
           "Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd",
           "Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau",
           "double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {})",
-          "double potential_energy(const Vector& q, const Parameters& p = {})"})
+          "double potential_energy(const Vector& q, const Parameters& p = {})",
+          "void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,",
+          "void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,",
+          // and each a template on the scalar type
+          "inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,",
+          "inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {"})
         EXPECT_NE(h.find(signature), std::string::npos) << signature;
     // No heap, no exceptions: nothing dynamic in the header.
     for (const char* banned : {"new ", "malloc", "throw", "std::vector", "Eigen::MatrixXd", "Eigen::VectorXd"})
         EXPECT_EQ(h.find(banned), std::string::npos) << banned;
     // Each sine and cosine computed once per function that needs it (8 functions),
-    // the angle sum as its own: cos(theta1 + theta2), the lecture's C12.
+    // the angle sum as its own: cos(theta1 + theta2), the lecture's C12. Called
+    // unqualified (after using std::cos;), for the scalar types' own overloads.
     auto occurrences = [&](const std::string& what) {
         size_t count = 0;
         for (size_t at = h.find(what); at != std::string::npos; at = h.find(what, at + 1)) ++count;
         return count;
     };
-    EXPECT_GE(occurrences("std::cos(theta2)"), 1u);
-    EXPECT_LE(occurrences("std::cos(theta2)"), 8u);
-    EXPECT_GE(occurrences("std::cos(theta1 + theta2)"), 1u);
-    EXPECT_LE(occurrences("std::cos(theta1 + theta2)"), 8u);
+    EXPECT_GE(occurrences(" = cos(theta2)"), 1u);
+    EXPECT_LE(occurrences(" = cos(theta2)"), 8u);
+    EXPECT_GE(occurrences(" = cos(theta1 + theta2)"), 1u);
+    EXPECT_LE(occurrences(" = cos(theta1 + theta2)"), 8u);
+    EXPECT_EQ(occurrences("std::cos("), 0u);
 }
 
 TEST(exam_cpp_emitter, baked_parameters_leave_the_struct) {
     const std::string h = emit("--bake L1,L2");
-    EXPECT_EQ(h.find("double L1"), std::string::npos);
-    EXPECT_EQ(h.find("double L2"), std::string::npos);
-    EXPECT_NE(h.find("double m1 = 1.0;"), std::string::npos);
+    EXPECT_EQ(h.find("Scalar L1"), std::string::npos);
+    EXPECT_EQ(h.find("Scalar L2"), std::string::npos);
+    EXPECT_NE(h.find("Scalar m1 = Scalar(1.0);"), std::string::npos);
     EXPECT_NE(h.find("Baked parameters (folded in as constants): L1, L2."), std::string::npos);
     const std::string all = emit("--bake all");
-    EXPECT_EQ(all.find("double m1"), std::string::npos);
+    EXPECT_EQ(all.find("Scalar m1"), std::string::npos);
 }
 
 TEST(exam_cpp_emitter, same_input_same_bytes) {

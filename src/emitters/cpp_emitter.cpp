@@ -20,7 +20,9 @@ namespace {
 const std::set<std::string> kReserved = {
     "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "llt", "dof", "Vector", "Matrix",
     "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
-    "forward_dynamics", "kinetic_energy", "potential_energy", "auto", "break", "case", "char", "const",
+    "forward_dynamics", "kinetic_energy", "potential_energy", "inverse_dynamics_derivatives",
+    "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd",
+    "dqdd_dtau", "auto", "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
     "union", "unsigned", "void", "volatile", "while", "class", "delete", "new", "this", "template", "typename",
@@ -88,6 +90,8 @@ public:
         v["forward_dynamics"] = with_usings(forward_body(plan_.forward_dynamics));
         v["kinetic_energy"] = with_usings(scalar_body(plan_.kinetic_energy, ArgQ | ArgQd));
         v["potential_energy"] = with_usings(scalar_body(plan_.potential_energy, ArgQ));
+        v["inverse_dynamics_derivatives"] = with_usings(derivatives_body(plan_.inverse_dynamics_derivatives));
+        v["forward_dynamics_derivatives"] = forward_derivatives_body();
 
         CppCode code;
         code.text = fill_template(cpp_header_template(), v);
@@ -110,6 +114,12 @@ private:
 
     // The comment on the derivation used and the statements of its program.
     std::string prologue(const FunctionPlan& f, int args, int passed = ArgQ | ArgP) {
+        const Candidate& c = f.best();
+        return comment(f) + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
+    }
+
+    // The comment on the derivation used (and the function's --stats line).
+    std::string comment(const FunctionPlan& f) {
         std::ostringstream s;
         const Candidate& c = f.best();
         s << "    // " << c.formulation << ": " << ops_text(c.operations) << ".\n";
@@ -117,10 +127,14 @@ private:
             if (i != f.chosen)
                 s << "    // (" << f.candidates[i].formulation << " would take " << ops_text(f.candidates[i].operations)
                   << ".)\n";
-        long temporaries = static_cast<long>(c.program.temps.size());
-        if (c.calls_mass_matrix) temporaries += static_cast<long>(plan_.shared_mass_matrix->body.temps.size());
-        stats_.push_back({f.function, c.formulation, c.operations, temporaries});
-        return s.str() + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
+        stats_.push_back({f.function, c.formulation, c.operations, temporaries(c)});
+        return s.str();
+    }
+
+    long temporaries(const Candidate& c) const {
+        long t = static_cast<long>(c.program.temps.size());
+        if (c.calls_mass_matrix) t += static_cast<long>(plan_.shared_mass_matrix->body.temps.size());
+        return t;
     }
 
     // The local copies of the coordinates `p` reads, (void) for the arguments in
@@ -209,11 +223,37 @@ private:
         return s + ")";
     }
 
-    // The namespace detail with the shared M, or nothing.
+    // The namespace detail: the shared M (where emitted) and forward_dynamics_terms.
     std::string detail_text() {
+        return "namespace detail {\n\n" + shared_mass_matrix_text() + forward_terms_text() + "}  // namespace detail\n\n";
+    }
+
+    // M(q) and h = H + G + D for forward_dynamics and forward_dynamics_derivatives.
+    std::string forward_terms_text() {
+        const FunctionPlan& f = plan_.forward_dynamics;
+        const Program& p = f.best().program;
+        std::string s = "/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and\n"
+                        "/// forward_dynamics_derivatives (" + one_line(f.best().formulation) + ").\n"
+                        "template <class Scalar>\n"
+                        "inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, "
+                        "const ParametersT<Scalar>& p,\n"
+                        "                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {\n";
+        std::string body = statements(p, ArgQ | ArgQd, f.best().calls_mass_matrix ? ArgQ | ArgP : 0);
+        if (f.best().calls_mass_matrix) {
+            body += "    M = " + mass_matrix_call() + ";\n";
+            body += fill_vector("h", p.outputs, 0, false);
+        } else {
+            body += fill_matrix("M", p.outputs, 0, true, false);
+            body += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2, false);
+        }
+        return s + with_usings(body) + "}\n\n";
+    }
+
+    // The shared M as detail::mass_matrix, or nothing.
+    std::string shared_mass_matrix_text() {
         if (!plan_.emits_shared_mass_matrix()) return "";
         const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
-        std::string s = "namespace detail {\n\n";
+        std::string s;
         s += "/// M(q) by the " + shared.formulation +
              ", run by mass_matrix, forward_dynamics and\n"
              "/// kinetic_energy; the sines and cosines it reads are computed by its callers.\n";
@@ -233,7 +273,7 @@ private:
         for (const auto& a : shared.arguments) names_[a] = a.get_name();
         std::string body = statements(shared.body, ArgQ, 0);
         body += fill_matrix("M", shared.body.outputs, 0, true);
-        s += with_usings(body) + "    return M;\n}\n\n}  // namespace detail\n\n";
+        s += with_usings(body) + "    return M;\n}\n\n";
         return s;
     }
 
@@ -252,10 +292,12 @@ private:
         return s;
     }
 
-    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric) {
+    // `declare`: as a local variable (else `var` is the caller's).
+    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric,
+                            bool declare = true) {
         std::vector<ex> entries(outs.begin() + first,
                                 outs.begin() + first + (symmetric ? n_ * (n_ + 1) / 2 : n_ * n_));
-        std::string s = "    MatrixT<Scalar> " + var + ";\n";
+        std::string s = declare ? "    MatrixT<Scalar> " + var + ";\n" : "";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         size_t k = 0;
         std::string mirror;
@@ -271,9 +313,9 @@ private:
         return s + mirror;
     }
 
-    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first) {
+    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first, bool declare = true) {
         std::vector<ex> entries(outs.begin() + first, outs.begin() + first + n_);
-        std::string s = "    VectorT<Scalar> " + var + ";\n";
+        std::string s = declare ? "    VectorT<Scalar> " + var + ";\n" : "";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         for (int i = 0; i < n_; ++i)
             if (!entries[i].is_zero()) s += "    " + var + "[" + std::to_string(i) + "] = " + expr(entries[i]) + ";\n";
@@ -287,19 +329,57 @@ private:
         return s;
     }
 
+    // M and h by detail::forward_dynamics_terms, and M's Cholesky factorisation `llt`.
+    static std::string factorised_terms() {
+        return "    MatrixT<Scalar> M;\n"
+               "    VectorT<Scalar> h;\n"
+               "    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);\n"
+               "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n"
+               "    const Eigen::LLT<MatrixT<Scalar>> llt(M);\n";
+    }
+
     std::string forward_body(const FunctionPlan& f) {
-        const Program& p = f.best().program;
-        std::string s = prologue(f, ArgQ | ArgQd);
-        if (f.best().calls_mass_matrix) {
-            s += "    const MatrixT<Scalar> M = " + mass_matrix_call() + ";\n";
-            s += fill_vector("h", p.outputs, 0);
-        } else {
-            s += fill_matrix("M", p.outputs, 0, true);
-            s += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2);
+        return comment(f) + factorised_terms() + "    return llt.solve(tau - h);\n";
+    }
+
+    // dtau_dq and dtau_dqd, the outputs by columns (code_plan.hpp).
+    std::string derivatives_body(const FunctionPlan& f) {
+        const std::vector<ex>& outs = f.best().program.outputs;
+        std::string s = prologue(f, ArgQ | ArgQd | ArgQdd);
+        const char* names[2] = {"dtau_dq", "dtau_dqd"};
+        for (int m = 0; m < 2; ++m) {
+            const size_t first = static_cast<size_t>(m * n_ * n_);
+            if (any_zero(std::vector<ex>(outs.begin() + first, outs.begin() + first + n_ * n_)))
+                s += std::string("    ") + names[m] + ".setZero();\n";
+            for (int k = 0; k < n_; ++k)
+                for (int i = 0; i < n_; ++i) {
+                    const ex& e = outs[first + static_cast<size_t>(k * n_ + i)];
+                    if (!e.is_zero())
+                        s += std::string("    ") + names[m] + "(" + std::to_string(i) + ", " + std::to_string(k) +
+                             ") = " + expr(e) + ";\n";
+                }
         }
-        s += "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n";
-        s += "    const Eigen::LLT<MatrixT<Scalar>> llt(M);\n";
-        s += "    return llt.solve(tau - h);\n";
+        return s;
+    }
+
+    std::string forward_derivatives_body() {
+        const Candidate& fd = plan_.forward_dynamics.best();
+        const Candidate& dtau = plan_.inverse_dynamics_derivatives.best();
+        const OperationCount& ops = plan_.forward_dynamics_derivatives_operations;
+        const std::string formulation = "M and H + G + D as forward_dynamics, one Cholesky factorisation, "
+                                        "inverse_dynamics_derivatives at the solved qdd";
+        stats_.push_back({"forward_dynamics_derivatives", formulation, ops, temporaries(fd) + temporaries(dtau)});
+        std::string s = "    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky\n"
+                        "    // factorisation, inverse_dynamics_derivatives at the solved qdd: " + ops_text(ops) + "\n"
+                        "    // (the factorisation and its solves not counted).\n";
+        s += factorised_terms();
+        s += "    const VectorT<Scalar> qdd = llt.solve(tau - h);\n";
+        s += "    MatrixT<Scalar> dtau_dq, dtau_dqd;\n";
+        s += "    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);\n";
+        s += "    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.\n";
+        s += "    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());\n";
+        s += "    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;\n";
+        s += "    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;\n";
         return s;
     }
 

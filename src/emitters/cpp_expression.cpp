@@ -142,6 +142,8 @@ private:
 
     std::string print_function(const ex& e, int& level) {
         level = 2;
+        if (GiNaC::is_a<GiNaC::fderivative>(e))  // would print as the function itself
+            throw std::invalid_argument("generated code: cannot write an unevaluated derivative as C++");
         std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
         if (name == "csgn") {
             // sign(x) without a branch (csgn(0) = 0, as in GiNaC): Coulomb friction's sign model.

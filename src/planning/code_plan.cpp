@@ -10,6 +10,7 @@
 #include "dynamics/lagrange.hpp"
 #include "model/bake.hpp"
 #include "model/cpp_names.hpp"
+#include "simplification/program_derivative.hpp"
 #include "simplification/program_transforms.hpp"
 #ifdef EOMGEN_HAVE_NEWTON_EULER
 #include "dynamics/newton_euler.hpp"
@@ -20,8 +21,9 @@ namespace eomgen {
 using GiNaC::ex;
 
 std::vector<const FunctionPlan*> CodePlan::functions() const {
-    return {&mass_matrix, &bias, &gravity, &coriolis, &inverse_dynamics, &forward_dynamics, &kinetic_energy,
-            &potential_energy};
+    return {&mass_matrix,      &bias,           &gravity,          &coriolis,
+            &inverse_dynamics, &forward_dynamics, &kinetic_energy, &potential_energy,
+            &inverse_dynamics_derivatives};
 }
 
 namespace {
@@ -279,6 +281,19 @@ public:
 
         FunctionPlan& V = start(plan_.potential_energy, "potential_energy", {d.V}, false);
         choose(V);
+
+        // ∂tau/∂q and ∂tau/∂qd: each inverse_dynamics program differentiated as a
+        // program, its sharing kept (forward mode, temporary by temporary).
+        std::vector<GiNaC::symbol> q_qd = model_.q();
+        for (const auto& v : model_.qd()) q_qd.push_back(v);
+        FunctionPlan& dtau = plan_.inverse_dynamics_derivatives;
+        dtau = FunctionPlan{};
+        dtau.function = "inverse_dynamics_derivatives";
+        for (const Candidate& c : tau.candidates)
+            dtau.candidates.push_back(candidate(c.formulation + ", differentiated", differentiate_program(c.program, q_qd, "_dt")));
+        choose(dtau);
+        plan_.forward_dynamics_derivatives_operations = F.best().operations;
+        plan_.forward_dynamics_derivatives_operations += dtau.best().operations;
     }
 
 private:

@@ -15,6 +15,11 @@
 //                     shared function) with the cheapest h
 //   kinetic_energy    Lagrange's T; ½ q̇ᵀ M q̇ over the chosen M (the shared function)
 //   potential_energy  Lagrange's V
+//   inverse_dynamics_derivatives   every inverse_dynamics candidate, differentiated
+//                     as a program by q and qd (forward mode, program_derivative.hpp)
+//   forward_dynamics_derivatives   no program of its own: forward_dynamics' M and h,
+//                     one Cholesky factorisation, the chosen
+//                     inverse_dynamics_derivatives at the solved qdd
 // Lagrange's results compete only where they are in closed form (small models);
 // kept as shared graphs (large models), they are far larger than the recursions'
 // programs and are used only where no recursion provides the function.
@@ -67,6 +72,8 @@ struct SharedMassMatrix {
 ///   bias, gravity, inverse_dynamics   the n entries
 ///   forward_dynamics  the lower triangle of M, then the n entries of h = H + G + D
 ///   kinetic_energy, potential_energy  one
+///   inverse_dynamics_derivatives  ∂tau/∂q by columns (∂tau_i/∂q_k at k n + i), then
+///                     ∂tau/∂qd by columns (at n² + k n + i)
 struct FunctionPlan {
     std::string function;  // the generated function's name
     std::vector<Candidate> candidates;
@@ -81,7 +88,11 @@ struct CodePlan {
     std::string model_file;          // the model's file name (no directory), "<built-in>" without one
     std::string namespace_name;      // e.g. eom::puma560
     FunctionPlan mass_matrix, bias, gravity, coriolis, inverse_dynamics, forward_dynamics, kinetic_energy,
-        potential_energy;
+        potential_energy, inverse_dynamics_derivatives;
+    /// What forward_dynamics_derivatives runs (forward_dynamics' program for M and h,
+    /// then inverse_dynamics_derivatives' at the solved qdd), the Cholesky
+    /// factorisation and its solves not counted (as in forward_dynamics).
+    OperationCount forward_dynamics_derivatives_operations;
     /// The chosen M as a function of its sines and cosines (absent without
     /// coordinates). Emitted when more than one function runs it: then
     /// mass_matrix.best() calls it too.

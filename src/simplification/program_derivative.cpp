@@ -8,6 +8,19 @@ namespace eomgen {
 
 using GiNaC::ex;
 
+namespace {
+
+// d/dx csgn(x) = 0 (for x != 0: the sign model of Coulomb friction), which GiNaC
+// leaves as the unevaluated derivative D[0](csgn)(x).
+struct WithoutSignDerivatives : GiNaC::map_function {
+    ex operator()(const ex& e) override {
+        if (GiNaC::is_a<GiNaC::fderivative>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "csgn") return 0;
+        return e.map(*this);
+    }
+};
+
+}  // namespace
+
 Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>& variables,
                               const std::string& prefix) {
     // The derivatives are new temporaries over the program's ones (value numbering
@@ -36,7 +49,8 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
                 for (size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
             }
             for (const auto& t : used) d += e.diff(GiNaC::ex_to<GiNaC::symbol>(t)) * derivative[t];
-            return d;
+            WithoutSignDerivatives no_sign_derivatives;
+            return no_sign_derivatives(d);
         };
         for (size_t i = 0; i < p.temps.size(); ++i) {
             // Rounding noise goes at once: left in, it would decide (by the order of

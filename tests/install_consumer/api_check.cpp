@@ -53,7 +53,8 @@ int main() {
         baked.namespace_name = "robot::arm";
         const std::string baked_header = api::cpp_header(r, baked);
         check(contains(baked_header, "namespace robot::arm {"), "CppOptions::namespace_name");
-        check(!contains(baked_header, "double m1 = "), "CppOptions::bake folds m1 in");
+        check(contains(header, "Scalar m1 = "), "m1 is a runtime parameter");
+        check(!contains(baked_header, "Scalar m1 = "), "CppOptions::bake folds m1 in");
 
         api::Options options;
         options.method = api::Method::NewtonEuler;
