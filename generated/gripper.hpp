@@ -5,7 +5,9 @@
 // Coordinates, in the order of q: wrist, left, right.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,27 +17,34 @@ namespace eom::gripper {
 
 /// Number of generalized coordinates.
 constexpr int dof = 3;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double g = 9.81;  ///< acceleration of gravity
-    double Jm = 1.2e-05;  ///< wrist motor rotor inertia
-    double r = 50.0;  ///< wrist gear ratio
-    double bf = 2.0;  ///< finger viscous friction
-    double fc = 0.5;  ///< finger Coulomb friction
+template <class Scalar>
+struct ParametersT {
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
+    Scalar Jm = Scalar(1.2e-05);  ///< wrist motor rotor inertia
+    Scalar r = Scalar(50.0);  ///< wrist gear ratio
+    Scalar bf = Scalar(2.0);  ///< finger viscous friction
+    Scalar fc = Scalar(0.5);  ///< finger Coulomb friction
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 8 mul, 5 add, 0 calls.
-    const double left = q[1];
-    const double right = q[2];
-    Matrix M;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    MatrixT<Scalar> M;
     M.setZero();
     M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
     M(1, 1) = 0.08;
@@ -43,59 +52,90 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p) {
     return M;
 }
 
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (Lagrange closed form).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::tanh;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    const Scalar x2 = tanh(100.0*left_dot);
+    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
+    M.setZero();
+    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
+    M(1, 1) = 0.08;
+    M(2, 2) = 0.08;
+    h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
+    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
+    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
+}
+
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form (detail::mass_matrix): 8 mul, 5 add, 0 calls.
     // (composite-rigid-body recursion would take 12 mul, 13 add, 0 calls.)
-    return detail::mass_matrix(q, p);
+    return detail::mass_matrix<Scalar>(q, p);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 16 mul, 5 add, 0 calls.
     // (Newton-Euler recursion at qdd = 0 would take 17 mul, 10 add, 0 calls.)
     (void)p;
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double x0 = wrist_dot*wrist_dot;
-    const double x1 = 0.0012*x0;
-    Vector H;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    VectorT<Scalar> H;
     H[0] = 0.0024*wrist_dot*right_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
     H[1] = -0.08*x0*left - x1;
     H[2] = -0.08*x0*right - x1;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 0 mul, 0 add, 0 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 0 mul, 0 add, 0 calls.)
     (void)q;
     (void)p;
-    Vector G;
+    VectorT<Scalar> G;
     G.setZero();
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 11 mul, 7 add, 0 calls.
     // (Christoffel symbols of the composite-rigid-body M would take 14 mul, 5 add, 0 calls.)
     (void)p;
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double x0 = 0.0012*wrist_dot;
-    const double x1 = 0.08*wrist_dot*left + x0;
-    const double x2 = 0.08*wrist_dot*right + x0;
-    Matrix C;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = 0.0012*wrist_dot;
+    const Scalar x1 = 0.08*wrist_dot*left + x0;
+    const Scalar x2 = 0.08*wrist_dot*right + x0;
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 0) = 0.08*left_dot*left + 0.0012*right_dot + 0.08*right_dot*right + 0.0012*left_dot;
     C(0, 1) = x1;
@@ -104,78 +144,148 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
     C(2, 0) = -x2;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::tanh;
     // Lagrange closed form: 38 mul, 18 add, 2 calls.
     // (recursive Newton-Euler would take 32 mul, 26 add, 2 calls.)
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double wrist_ddot = qdd[0];
-    const double left_ddot = qdd[1];
-    const double right_ddot = qdd[2];
-    const double x0 = wrist_dot*wrist_dot;
-    const double x1 = 0.0012*x0;
-    const double x2 = std::tanh(100.0*left_dot);
-    const double x3 = (double((right_dot) > 0) - double((right_dot) < 0));
-    Vector tau;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar wrist_ddot = qdd[0];
+    const Scalar left_ddot = qdd[1];
+    const Scalar right_ddot = qdd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    const Scalar x2 = tanh(100.0*left_dot);
+    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
+    VectorT<Scalar> tau;
     tau[0] = 0.0024*wrist_dot*right_dot + 0.08*(left*left)*wrist_ddot + (p.r*p.r)*wrist_ddot*p.Jm + 0.0024*wrist_ddot*right + 0.08*(right*right)*wrist_ddot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.000948*wrist_ddot + 0.0024*wrist_ddot*left + 0.16*wrist_dot*right_dot*right;
     tau[1] = left_dot*p.bf - 0.08*x0*left + 0.08*left_ddot + x2*p.fc - x1;
     tau[2] = -0.08*x0*right - x1 + 0.08*right_ddot + p.fc*x3 + right_dot*p.bf;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 30 mul, 15 add, 2 calls.
-    const double left = q[1];
-    const double right = q[2];
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double x0 = wrist_dot*wrist_dot;
-    const double x1 = 0.0012*x0;
-    const double x2 = std::tanh(100.0*left_dot);
-    const double x3 = (double((right_dot) > 0) - double((right_dot) < 0));
-    Matrix M;
-    M.setZero();
-    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
-    M(1, 1) = 0.08;
-    M(2, 2) = 0.08;
-    Vector h;
-    h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
-    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
-    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 17 mul, 7 add, 0 calls.
     // (Lagrange closed form would take 20 mul, 7 add, 0 calls.)
-    const double wrist_dot = qd[0];
-    const double left_dot = qd[1];
-    const double right_dot = qd[2];
-    const double half_wrist_dot = 0.5*wrist_dot;
-    const double half_left_dot = 0.5*left_dot;
-    const double half_right_dot = 0.5*right_dot;
-    const Matrix M = detail::mass_matrix(q, p);
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar half_wrist_dot = 0.5*wrist_dot;
+    const Scalar half_left_dot = 0.5*left_dot;
+    const Scalar half_right_dot = 0.5*right_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p);
     return M(1, 1)*left_dot*half_left_dot + wrist_dot*M(0, 0)*half_wrist_dot + M(2, 2)*right_dot*half_right_dot;
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     // Lagrange closed form: 1 mul, 0 add, 0 calls.
     (void)q;
     return 0.0308*p.g;
+}
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::tanh;
+    // Lagrange closed form, differentiated: 35 mul, 14 add, 1 calls.
+    // (recursive Newton-Euler, differentiated would take 39 mul, 25 add, 1 calls.)
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar wrist_ddot = qdd[0];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 2.0*wrist_dot;
+    const Scalar x2 = 0.0012*x1;
+    const Scalar x3 = tanh(100.0*left_dot);
+    const Scalar x4 = -100.0*(x3*x3) + 100.0;
+    dtau_dq.setZero();
+    dtau_dq(0, 1) = 0.16*wrist_dot*left_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*left;
+    dtau_dq(1, 1) = -0.08*x0;
+    dtau_dq(0, 2) = 0.16*wrist_dot*right_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*right;
+    dtau_dq(2, 2) = -0.08*x0;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 0) = 0.16*left_dot*left + 0.16*right_dot*right + 0.0024*left_dot + 0.0024*right_dot + 0.01;
+    dtau_dqd(1, 0) = -x2 - 0.08*x1*left;
+    dtau_dqd(2, 0) = -x2 - 0.08*x1*right;
+    dtau_dqd(0, 1) = 0.16*wrist_dot*left + 0.0024*wrist_dot;
+    dtau_dqd(1, 1) = p.bf + x4*p.fc;
+    dtau_dqd(0, 2) = 0.0024*wrist_dot + 0.16*wrist_dot*right;
+    dtau_dqd(2, 2) = p.bf;
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 65 mul, 29 add, 3 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
 }
 
 }  // namespace eom::gripper

@@ -1,6 +1,7 @@
 // One model's part of its checker (cpp_emitter_check.cpp): its two generated
 // headers, compiled here with -Wall -Wextra -Wpedantic -Werror, behind the function
-// pointers of cpp_emitter_check.hpp. EOM_MODEL_PATH names the model file.
+// pointers of cpp_emitter_check.hpp (the runtime header's templates in other scalar
+// types: cpp_emitter_check_scalars.cpp). EOM_MODEL_PATH names the model file.
 #include <cstring>
 #include <type_traits>
 
@@ -55,6 +56,21 @@ std::vector<double> defaults() {
             return NS::kinetic_energy(q, qd, parameters<P>(p));                                             \
         };                                                                                                  \
         f.potential_energy = [](const V& q, const double* p) { return NS::potential_energy(q, parameters<P>(p)); }; \
+        f.inverse_dynamics_derivatives = [](const V& q, const V& qd, const V& qdd, const double* p, Eigen::MatrixXd& a, \
+                                            Eigen::MatrixXd& b) {                                           \
+            NS::Matrix A, B;                                                                                \
+            NS::inverse_dynamics_derivatives(q, qd, qdd, A, B, parameters<P>(p));                           \
+            a = A;                                                                                          \
+            b = B;                                                                                          \
+        };                                                                                                  \
+        f.forward_dynamics_derivatives = [](const V& q, const V& qd, const V& tau, const double* p, Eigen::MatrixXd& a, \
+                                            Eigen::MatrixXd& b, Eigen::MatrixXd& c) {                       \
+            NS::Matrix A, B, C;                                                                             \
+            NS::forward_dynamics_derivatives(q, qd, tau, A, B, C, parameters<P>(p));                        \
+            a = A;                                                                                          \
+            b = B;                                                                                          \
+            c = C;                                                                                          \
+        };                                                                                                  \
         return f;                                                                                           \
     }()
 
@@ -63,7 +79,14 @@ namespace eomgen::test {
 const char* const kModelPath = EOM_MODEL_PATH;
 
 const GeneratedFunctions& runtime_header() {
-    static const GeneratedFunctions f = EOMGEN_CHECK_FUNCTIONS(eom::check_runtime);
+    static const GeneratedFunctions f = [] {
+        GeneratedFunctions g = EOMGEN_CHECK_FUNCTIONS(eom::check_runtime);
+        g.in_double = scalar_outputs_double;
+        g.in_float = scalar_outputs_float;
+        g.in_interval = scalar_outputs_interval;
+        g.in_autodiff = scalar_outputs_autodiff;
+        return g;
+    }();
     return f;
 }
 

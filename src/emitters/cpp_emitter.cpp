@@ -19,13 +19,17 @@ namespace {
 // is read as q[i] instead of getting a local variable of its own name.
 const std::set<std::string> kReserved = {
     "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "llt", "dof", "Vector", "Matrix",
-    "Parameters", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
-    "forward_dynamics", "kinetic_energy", "potential_energy", "auto", "break", "case", "char", "const",
+    "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
+    "forward_dynamics", "kinetic_energy", "potential_energy", "inverse_dynamics_derivatives",
+    "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd",
+    "dqdd_dtau", "auto", "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
     "union", "unsigned", "void", "volatile", "while", "class", "delete", "new", "this", "template", "typename",
     "namespace", "using", "operator", "private", "public", "protected", "virtual", "friend", "true", "false",
-    "try", "catch", "throw", "bool", "and", "or", "not", "xor"};
+    "try", "catch", "throw", "bool", "and", "or", "not", "xor",
+    // the elementary functions, declared in the bodies with `using std::NAME;`
+    "sin", "cos", "tan", "sqrt", "exp", "log", "pow", "abs", "tanh", "sinh", "cosh", "asin", "acos", "atan", "atan2"};
 
 // Text for a // comment: one line, and no backslash at its end (with the newline
 // after it, a backslash would continue the comment onto the next line of code).
@@ -78,14 +82,16 @@ public:
         v["dof"] = std::to_string(n_);
         v["parameters"] = parameters_text();
         v["detail"] = detail_text();
-        v["mass_matrix"] = matrix_body(plan_.mass_matrix, "M", true, ArgQ);
-        v["bias"] = vector_body(plan_.bias, "H", ArgQ | ArgQd);
-        v["gravity"] = vector_body(plan_.gravity, "G", ArgQ);
-        v["coriolis"] = matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd);
-        v["inverse_dynamics"] = vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd);
-        v["forward_dynamics"] = forward_body(plan_.forward_dynamics);
-        v["kinetic_energy"] = scalar_body(plan_.kinetic_energy, ArgQ | ArgQd);
-        v["potential_energy"] = scalar_body(plan_.potential_energy, ArgQ);
+        v["mass_matrix"] = with_usings(matrix_body(plan_.mass_matrix, "M", true, ArgQ));
+        v["bias"] = with_usings(vector_body(plan_.bias, "H", ArgQ | ArgQd));
+        v["gravity"] = with_usings(vector_body(plan_.gravity, "G", ArgQ));
+        v["coriolis"] = with_usings(matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd));
+        v["inverse_dynamics"] = with_usings(vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd));
+        v["forward_dynamics"] = with_usings(forward_body(plan_.forward_dynamics));
+        v["kinetic_energy"] = with_usings(scalar_body(plan_.kinetic_energy, ArgQ | ArgQd));
+        v["potential_energy"] = with_usings(scalar_body(plan_.potential_energy, ArgQ));
+        v["inverse_dynamics_derivatives"] = with_usings(derivatives_body(plan_.inverse_dynamics_derivatives));
+        v["forward_dynamics_derivatives"] = forward_derivatives_body();
 
         CppCode code;
         code.text = fill_template(cpp_header_template(), v);
@@ -97,7 +103,7 @@ private:
     std::string parameters_text() const {
         std::string s;
         for (const auto& par : model_.parameters) {
-            s += "    double " + par.name + " = " + (par.value ? cpp_double(*par.value) : std::string("0.0")) + ";";
+            s += "    Scalar " + par.name + " = Scalar(" + (par.value ? cpp_double(*par.value) : std::string("0.0")) + ");";
             std::string doc = one_line(par.doc);
             if (!par.value) doc += std::string(doc.empty() ? "" : "; ") + "no default in the model";
             if (!doc.empty()) s += "  ///< " + doc;
@@ -108,6 +114,12 @@ private:
 
     // The comment on the derivation used and the statements of its program.
     std::string prologue(const FunctionPlan& f, int args, int passed = ArgQ | ArgP) {
+        const Candidate& c = f.best();
+        return comment(f) + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
+    }
+
+    // The comment on the derivation used (and the function's --stats line).
+    std::string comment(const FunctionPlan& f) {
         std::ostringstream s;
         const Candidate& c = f.best();
         s << "    // " << c.formulation << ": " << ops_text(c.operations) << ".\n";
@@ -115,10 +127,14 @@ private:
             if (i != f.chosen)
                 s << "    // (" << f.candidates[i].formulation << " would take " << ops_text(f.candidates[i].operations)
                   << ".)\n";
-        long temporaries = static_cast<long>(c.program.temps.size());
-        if (c.calls_mass_matrix) temporaries += static_cast<long>(plan_.shared_mass_matrix->body.temps.size());
-        stats_.push_back({f.function, c.formulation, c.operations, temporaries});
-        return s.str() + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
+        stats_.push_back({f.function, c.formulation, c.operations, temporaries(c)});
+        return s.str();
+    }
+
+    long temporaries(const Candidate& c) const {
+        long t = static_cast<long>(c.program.temps.size());
+        if (c.calls_mass_matrix) t += static_cast<long>(plan_.shared_mass_matrix->body.temps.size());
+        return t;
     }
 
     // The local copies of the coordinates `p` reads, (void) for the arguments in
@@ -144,7 +160,7 @@ private:
             if (used.count(q[i])) {
                 q_used = true;
                 if (coordinate_names_[i][0] != "q" + idx)
-                    locals += "    const double " + coordinate_names_[i][0] + " = q" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][0] + " = q" + idx + ";\n";
             }
         }
         for (int i = 0; i < n_; ++i) {
@@ -152,7 +168,7 @@ private:
             if (used.count(qd[i])) {
                 qd_used = true;
                 if (coordinate_names_[i][1] != "qd" + idx)
-                    locals += "    const double " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
             }
         }
         for (int i = 0; i < n_; ++i) {
@@ -160,7 +176,7 @@ private:
             if (used.count(qdd[i])) {
                 qdd_used = true;
                 if (coordinate_names_[i][2] != "qdd" + idx)
-                    locals += "    const double " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
             }
         }
         for (const auto& par : model_.parameters)
@@ -181,43 +197,83 @@ private:
                 s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
                 section = this_section;
             }
-            s << "    const double " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names) << ";\n";
+            s << "    const Scalar " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names, &functions_)
+              << ";\n";
         }
         names_with_temps_ = std::move(names);
         return s.str();
     }
 
-    std::string expr(const ex& e) const { return cpp_expression(e, names_with_temps_); }
+    std::string expr(const ex& e) { return cpp_expression(e, names_with_temps_, &functions_); }
+
+    // `body` after the using-declarations of the elementary functions it calls
+    // (unqualified: a scalar type's own overloads are found by argument-dependent
+    // lookup), which it collected in functions_.
+    std::string with_usings(const std::string& body) {
+        std::string s;
+        for (const auto& f : functions_) s += (s.empty() ? "    " : " ") + std::string("using std::") + f + ";";
+        functions_.clear();
+        return s.empty() ? body : s + "\n" + body;
+    }
 
     // detail::mass_matrix(q, p, arguments...), the shared M (code_plan.hpp).
-    std::string mass_matrix_call() const {
-        std::string s = "detail::mass_matrix(q, p";
+    std::string mass_matrix_call() {
+        std::string s = "detail::mass_matrix<Scalar>(q, p";
         for (const auto& a : plan_.shared_mass_matrix->arguments) s += ", " + expr(a);
         return s + ")";
     }
 
-    // The namespace detail with the shared M, or nothing.
+    // The namespace detail: the shared M (where emitted) and forward_dynamics_terms.
     std::string detail_text() {
+        return "namespace detail {\n\n" + shared_mass_matrix_text() + forward_terms_text() + "}  // namespace detail\n\n";
+    }
+
+    // M(q) and h = H + G + D for forward_dynamics and forward_dynamics_derivatives.
+    std::string forward_terms_text() {
+        const FunctionPlan& f = plan_.forward_dynamics;
+        const Program& p = f.best().program;
+        std::string s = "/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and\n"
+                        "/// forward_dynamics_derivatives (" + one_line(f.best().formulation) + ").\n"
+                        "template <class Scalar>\n"
+                        "inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, "
+                        "const ParametersT<Scalar>& p,\n"
+                        "                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {\n";
+        std::string body = statements(p, ArgQ | ArgQd, f.best().calls_mass_matrix ? ArgQ | ArgP : 0);
+        if (f.best().calls_mass_matrix) {
+            body += "    M = " + mass_matrix_call() + ";\n";
+            body += fill_vector("h", p.outputs, 0, false);
+        } else {
+            body += fill_matrix("M", p.outputs, 0, true, false);
+            body += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2, false);
+        }
+        return s + with_usings(body) + "}\n\n";
+    }
+
+    // The shared M as detail::mass_matrix, or nothing.
+    std::string shared_mass_matrix_text() {
         if (!plan_.emits_shared_mass_matrix()) return "";
         const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
-        std::string s = "namespace detail {\n\n";
+        std::string s;
         s += "/// M(q) by the " + shared.formulation +
              ", run by mass_matrix, forward_dynamics and\n"
              "/// kinetic_energy; the sines and cosines it reads are computed by its callers.\n";
-        std::string signature = "inline Matrix mass_matrix(const Vector& q, const Parameters& p";
+        const std::string opening = "inline MatrixT<Scalar> mass_matrix(";
+        std::string signature = opening + "const VectorT<Scalar>& q, const ParametersT<Scalar>& p";
         for (const auto& a : shared.arguments) {
-            const std::string arg = ", double " + a.get_name();
+            const std::string arg = ", Scalar " + a.get_name();
             // Lines of at most 120 columns, continued under the opening parenthesis.
             const size_t line_start = signature.rfind('\n') == std::string::npos ? 0 : signature.rfind('\n') + 1;
-            if (signature.size() - line_start + arg.size() > 116) signature += ",\n" + std::string(26, ' ') + arg.substr(2);
-            else signature += arg;
+            if (signature.size() - line_start + arg.size() > 116)
+                signature += ",\n" + std::string(opening.size(), ' ') + arg.substr(2);
+            else
+                signature += arg;
         }
-        s += signature + ") {\n";
+        s += "template <class Scalar>\n" + signature + ") {\n";
         s += "    // " + shared.formulation + ": " + ops_text(count_operations(shared.body)) + ".\n";
         for (const auto& a : shared.arguments) names_[a] = a.get_name();
-        s += statements(shared.body, ArgQ, 0);
-        s += fill_matrix("M", shared.body.outputs, 0, true);
-        s += "    return M;\n}\n\n}  // namespace detail\n\n";
+        std::string body = statements(shared.body, ArgQ, 0);
+        body += fill_matrix("M", shared.body.outputs, 0, true);
+        s += with_usings(body) + "    return M;\n}\n\n";
         return s;
     }
 
@@ -236,10 +292,12 @@ private:
         return s;
     }
 
-    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric) const {
+    // `declare`: as a local variable (else `var` is the caller's).
+    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric,
+                            bool declare = true) {
         std::vector<ex> entries(outs.begin() + first,
                                 outs.begin() + first + (symmetric ? n_ * (n_ + 1) / 2 : n_ * n_));
-        std::string s = "    Matrix " + var + ";\n";
+        std::string s = declare ? "    MatrixT<Scalar> " + var + ";\n" : "";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         size_t k = 0;
         std::string mirror;
@@ -255,9 +313,9 @@ private:
         return s + mirror;
     }
 
-    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first) const {
+    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first, bool declare = true) {
         std::vector<ex> entries(outs.begin() + first, outs.begin() + first + n_);
-        std::string s = "    Vector " + var + ";\n";
+        std::string s = declare ? "    VectorT<Scalar> " + var + ";\n" : "";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         for (int i = 0; i < n_; ++i)
             if (!entries[i].is_zero()) s += "    " + var + "[" + std::to_string(i) + "] = " + expr(entries[i]) + ";\n";
@@ -271,26 +329,64 @@ private:
         return s;
     }
 
+    // M and h by detail::forward_dynamics_terms, and M's Cholesky factorisation `llt`.
+    static std::string factorised_terms() {
+        return "    MatrixT<Scalar> M;\n"
+               "    VectorT<Scalar> h;\n"
+               "    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);\n"
+               "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n"
+               "    const Eigen::LLT<MatrixT<Scalar>> llt(M);\n";
+    }
+
     std::string forward_body(const FunctionPlan& f) {
-        const Program& p = f.best().program;
-        std::string s = prologue(f, ArgQ | ArgQd);
-        if (f.best().calls_mass_matrix) {
-            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
-            s += fill_vector("h", p.outputs, 0);
-        } else {
-            s += fill_matrix("M", p.outputs, 0, true);
-            s += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2);
+        return comment(f) + factorised_terms() + "    return llt.solve(tau - h);\n";
+    }
+
+    // dtau_dq and dtau_dqd, the outputs by columns (code_plan.hpp).
+    std::string derivatives_body(const FunctionPlan& f) {
+        const std::vector<ex>& outs = f.best().program.outputs;
+        std::string s = prologue(f, ArgQ | ArgQd | ArgQdd);
+        const char* names[2] = {"dtau_dq", "dtau_dqd"};
+        for (int m = 0; m < 2; ++m) {
+            const size_t first = static_cast<size_t>(m * n_ * n_);
+            if (any_zero(std::vector<ex>(outs.begin() + first, outs.begin() + first + n_ * n_)))
+                s += std::string("    ") + names[m] + ".setZero();\n";
+            for (int k = 0; k < n_; ++k)
+                for (int i = 0; i < n_; ++i) {
+                    const ex& e = outs[first + static_cast<size_t>(k * n_ + i)];
+                    if (!e.is_zero())
+                        s += std::string("    ") + names[m] + "(" + std::to_string(i) + ", " + std::to_string(k) +
+                             ") = " + expr(e) + ";\n";
+                }
         }
-        s += "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n";
-        s += "    const Eigen::LLT<Matrix> llt(M);\n";
-        s += "    return llt.solve(tau - h);\n";
+        return s;
+    }
+
+    std::string forward_derivatives_body() {
+        const Candidate& fd = plan_.forward_dynamics.best();
+        const Candidate& dtau = plan_.inverse_dynamics_derivatives.best();
+        const OperationCount& ops = plan_.forward_dynamics_derivatives_operations;
+        const std::string formulation = "M and H + G + D as forward_dynamics, one Cholesky factorisation, "
+                                        "inverse_dynamics_derivatives at the solved qdd";
+        stats_.push_back({"forward_dynamics_derivatives", formulation, ops, temporaries(fd) + temporaries(dtau)});
+        std::string s = "    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky\n"
+                        "    // factorisation, inverse_dynamics_derivatives at the solved qdd: " + ops_text(ops) + "\n"
+                        "    // (the factorisation and its solves not counted).\n";
+        s += factorised_terms();
+        s += "    const VectorT<Scalar> qdd = llt.solve(tau - h);\n";
+        s += "    MatrixT<Scalar> dtau_dq, dtau_dqd;\n";
+        s += "    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);\n";
+        s += "    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.\n";
+        s += "    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());\n";
+        s += "    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;\n";
+        s += "    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;\n";
         return s;
     }
 
     std::string scalar_body(const FunctionPlan& f, int args) {
         std::string s = prologue(f, args, ArgQ | ArgQd | ArgP);
         if (f.best().calls_mass_matrix) {  // kinetic_energy: 1/2 qd' M qd over M's entries
-            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
+            s += "    const MatrixT<Scalar> M = " + mass_matrix_call() + ";\n";
             const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
             for (int i = 0, k = 0; i < n_; ++i)
                 for (int j = 0; j <= i; ++j, ++k)
@@ -308,6 +404,7 @@ private:
     std::vector<std::array<std::string, 3>> coordinate_names_;
     SymbolNames names_, names_with_temps_;
     std::vector<CppFunctionStats> stats_;
+    std::set<std::string> functions_;  // the elementary functions called since the last with_usings
 };
 
 }  // namespace
