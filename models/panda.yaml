@@ -25,3 +25,5 @@ links:
   - {name: link5, joint: {name: q5}, mdh: {a: -0.0825, alpha: -pi/2, d: 0.384, theta: 0}, mass: 1.225946, com: [-0.011953, 0.041065, -0.038437], inertia: {ixx: 0.035549, iyy: 0.029474, izz: 0.008627, ixy: -0.002117, ixz: -0.004037, iyz: 0.000229}}
   - {name: link6, joint: {name: q6}, mdh: {a: 0, alpha: pi/2, d: 0, theta: 0}, mass: 1.666555, com: [0.060149, -0.014117, -0.010517], inertia: {ixx: 0.001964, iyy: 0.004354, izz: 0.005433, ixy: 0.000109, ixz: -0.001158, iyz: 0.000341}}
   - {name: link7, joint: {name: q7}, mdh: {a: 0.088, alpha: pi/2, d: 0, theta: 0}, mass: 0.735522, com: [0.010517, -0.004252, 0.061597], inertia: {ixx: 0.012516, iyy: 0.010027, izz: 0.004815, ixy: -0.000428, ixz: -0.001196, iyz: -0.000741}}
+frames:
+  - {name: flange, parent: link7, origin: {xyz: [0, 0, 0.107]}}

@@ -32,3 +32,5 @@ links:
     mass: m3
     com: [L3/2, 0, 0]
     inertia: {ixx: 0, iyy: m3*L3^2/12, izz: m3*L3^2/12}
+frames:
+  - {name: tip, parent: link3, origin: {xyz: [L3, 0, 0]}}  # the end of link 3

@@ -105,6 +105,9 @@ def yaml(arm, modified):
         out.append("  - {name: link%d, joint: {name: q%d}, %s: {a: %s, alpha: %s, d: %s, theta: 0}, mass: %s, com: [%s], inertia: %s}"
                    % (i, i, key, num(D(L["a"])), yaml_angle(L["alpha"]), num(D(L["d"])), num(D(L["mass"])),
                       ", ".join(num(D(x)) for x in L["com"]), inertia_yaml(L["inertia"])))
+    if "flange_d" in arm:  # the mounting flange, along the last joint's axis
+        out += ["frames:", "  - {name: flange, parent: link%d, origin: {xyz: [0, 0, %s]}}"
+                % (len(arm["links"]), arm["flange_d"])]
     return "\n".join(out) + "\n"
 
 # --------------------------------------------------------------------------------------

@@ -20,7 +20,9 @@ namespace {
 const std::set<std::string> kReserved = {
     "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "llt", "dof", "Vector", "Matrix",
     "Parameters", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
-    "forward_dynamics", "kinetic_energy", "potential_energy", "auto", "break", "case", "char", "const",
+    "forward_dynamics", "kinetic_energy", "potential_energy", "X", "c", "Q", "f_ext", "frame", "n_links",
+    "n_frames", "frame_names", "Wrenches", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd",
+    "center_of_mass", "auto", "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
     "union", "unsigned", "void", "volatile", "while", "class", "delete", "new", "this", "template", "typename",
@@ -86,6 +88,7 @@ public:
         v["forward_dynamics"] = forward_body(plan_.forward_dynamics);
         v["kinetic_energy"] = scalar_body(plan_.kinetic_energy, ArgQ | ArgQd);
         v["potential_energy"] = scalar_body(plan_.potential_energy, ArgQ);
+        kinematics(v);
 
         CppCode code;
         code.text = fill_template(cpp_header_template(), v);
@@ -300,6 +303,122 @@ private:
         }
         s += "    return " + expr(f.best().program.outputs[0]) + ";\n";
         return s;
+    }
+
+    // `var` (a rows × cols Eigen `type`) filled from `entries` by rows; zeros skipped.
+    std::string fill_entries(const std::string& type, const std::string& var, int rows, int cols,
+                             const std::vector<ex>& entries) const {
+        std::string s = "    " + type + " " + var + ";\n";
+        if (any_zero(entries)) s += "    " + var + ".setZero();\n";
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < cols; ++c) {
+                const ex& e = entries[static_cast<size_t>(r * cols + c)];
+                if (e.is_zero()) continue;
+                const std::string at = cols == 1 ? "[" + std::to_string(r) + "]"
+                                                 : "(" + std::to_string(r) + ", " + std::to_string(c) + ")";
+                s += "    " + var + at + " = " + expr(e) + ";\n";
+            }
+        return s;
+    }
+
+    // One frame function: detail::NAME_K per frame (its own straight-line program),
+    // and the cases of the public NAME's switch over the frames.
+    struct FrameFunction {
+        std::string name, type, signature, call;
+        int args;
+        Program FramePrograms::*program;
+        std::function<std::vector<ex>(const Program&)> entries;  // by rows
+        int rows, cols;
+    };
+
+    void frame_function(const FrameFunction& f, std::string& detail, std::string& cases) {
+        const auto& frames = plan_.kinematics.frames;
+        long temporaries = 0;
+        for (size_t k = 0; k < frames.size(); ++k) {
+            const Program& program = frames[k].*f.program;
+            const std::string name = f.name + "_" + std::to_string(k);
+            detail += "/// " + f.name + " of frame " + std::to_string(k) + ", '" + frames[k].name + "'.\n";
+            detail += "inline " + f.type + " " + name + "(" + f.signature + ") {\n";
+            detail += "    // " + ops_text(count_operations(program)) + ".\n";
+            detail += statements(program, f.args, 0);
+            detail += fill_entries(f.type, "X", f.rows, f.cols, f.entries(program));
+            detail += "    return X;\n}\n\n";
+            cases += "        case " + std::to_string(k) + ": return detail::" + name + "(" + f.call + ");  // " +
+                     frames[k].name + "\n";
+            temporaries += static_cast<long>(program.temps.size());
+        }
+        stats_.push_back({f.name, "per frame, " + std::to_string(frames.size()) + " frames together",
+                          operations_of(frames, f.program), temporaries});
+    }
+
+    void kinematics(std::map<std::string, std::string>& v) {
+        const KinematicsPlan& kin = plan_.kinematics;
+        v["n_links"] = std::to_string(kin.n_links);
+        v["n_frames"] = std::to_string(kin.frames.size());
+        std::string names;
+        for (const auto& f : kin.frames) names += (names.empty() ? "\"" : ", \"") + f.name + "\"";
+        v["frame_names"] = "{" + names + "}";
+        std::string detail = "namespace detail {\n\n";
+        const FrameFunction pose{"frame_pose", "Eigen::Matrix4d", "const Vector& q, const Parameters& p", "q, p", ArgQ,
+                                 &FramePrograms::pose,
+                                 [](const Program& p) {
+                                     std::vector<ex> e;
+                                     for (int r = 0; r < 3; ++r) {
+                                         for (int c = 0; c < 3; ++c) e.push_back(p.outputs[static_cast<size_t>(3 * r + c)]);
+                                         e.push_back(p.outputs[static_cast<size_t>(9 + r)]);
+                                     }
+                                     e.insert(e.end(), {ex(0), ex(0), ex(0), ex(1)});
+                                     return e;
+                                 },
+                                 4, 4};
+        const int n = n_;
+        const FrameFunction jacobian{"frame_jacobian", "Eigen::Matrix<double, 6, dof>",
+                                     "const Vector& q, const Parameters& p", "q, p", ArgQ, &FramePrograms::jacobian,
+                                     [n](const Program& p) {
+                                         std::vector<ex> e;  // the program gives columns
+                                         for (int r = 0; r < 6; ++r)
+                                             for (int c = 0; c < n; ++c) e.push_back(p.outputs[static_cast<size_t>(6 * c + r)]);
+                                         return e;
+                                     },
+                                     6, n_};
+        const FrameFunction jdot{"frame_jacobian_dot_qd", "Eigen::Matrix<double, 6, 1>",
+                                 "const Vector& q, const Vector& qd, const Parameters& p", "q, qd, p", ArgQ | ArgQd,
+                                 &FramePrograms::jacobian_dot_qd, [](const Program& p) { return p.outputs; }, 6, 1};
+        std::string pose_cases, jacobian_cases, jdot_cases;
+        frame_function(pose, detail, pose_cases);
+        frame_function(jacobian, detail, jacobian_cases);
+        frame_function(jdot, detail, jdot_cases);
+        v["kinematics_detail"] = detail + "}  // namespace detail\n\n";
+        v["frame_pose_cases"] = pose_cases;
+        v["frame_jacobian_cases"] = jacobian_cases;
+        v["frame_jacobian_dot_qd_cases"] = jdot_cases;
+
+        if (kin.center_of_mass) {
+            std::string s = statements(*kin.center_of_mass, ArgQ, 0);
+            s += fill_entries("Eigen::Vector3d", "c", 3, 1, kin.center_of_mass->outputs);
+            v["center_of_mass"] = s + "    return c;\n";
+            stats_.push_back({"center_of_mass", "sum of m_i c_i / sum of m_i", count_operations(*kin.center_of_mass),
+                              static_cast<long>(kin.center_of_mass->temps.size())});
+        } else {
+            v["center_of_mass"] = "    (void)q;\n    (void)p;\n    // No link has mass.\n"
+                                  "    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());\n";
+        }
+
+        for (size_t i = 0; i < kin.wrench_inputs.size(); ++i)
+            names_[kin.wrench_inputs[i]] = "f_ext(" + std::to_string(i % 6) + ", " + std::to_string(i / 6) + ")";
+        const Program& w = kin.wrench_forces;
+        std::string s = statements(w, ArgQ | ArgQd | ArgQdd, ArgQ | ArgQd | ArgQdd | ArgP);
+        bool reads_wrenches = false;
+        for (const auto& in : kin.wrench_inputs) {
+            for (const auto& e : w.definitions) reads_wrenches = reads_wrenches || e.has(in);
+            for (const auto& e : w.outputs) reads_wrenches = reads_wrenches || e.has(in);
+        }
+        if (!reads_wrenches) s += "    (void)f_ext;\n";
+        s += "    // sum_k J_k' f_k: " + ops_text(count_operations(w)) + ".\n";
+        s += fill_entries("Vector", "Q", n_, 1, w.outputs);
+        v["inverse_dynamics_wrenches"] = s + "    return inverse_dynamics(q, qd, qdd, p) - Q;\n";
+        stats_.push_back({"inverse_dynamics (wrenches)", "sum_k J_k' f_k after inverse_dynamics", count_operations(w),
+                          static_cast<long>(w.temps.size())});
     }
 
     const CodePlan& plan_;

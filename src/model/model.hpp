@@ -132,6 +132,14 @@ struct Link {
     SourceLocation where;
 };
 
+/// A named frame fixed to a link (the model file's `frames:`): X_frame = X_link · origin.
+struct Frame {
+    std::string name;
+    int parent = -1;   // index into Model::links
+    Transform origin;  // link frame -> this frame
+    SourceLocation where;
+};
+
 struct Model {
     std::string name;
     std::string title;
@@ -139,6 +147,8 @@ struct Model {
     std::string source;  // the file it was read from ("<built-in>" for the default)
     std::vector<Parameter> parameters;
     std::vector<Link> links;
+    /// Extra frames fixed to links (`frames:`), in file order.
+    std::vector<Frame> frames;
     Vec3 gravity;
     /// Indices into `links` of the links whose joint is not fixed, in link order:
     /// the generalized coordinates q_0 ... q_{n-1}.
@@ -178,10 +188,10 @@ Model builtin_model();
 /// The YAML text of the built-in model (shipped as models/two_link_planar.yaml too).
 const std::string& builtin_model_yaml();
 
-/// Calls `f` on every expression of `model` that the dynamics read: gravity, and
-/// per link its placements, mass, centre of mass, inertia, joint axis, spring,
-/// damping, rotor and friction. `M` is Model (f takes GiNaC::ex&, and may replace
-/// it) or const Model (f takes const GiNaC::ex&). The one list of them, for what
+/// Calls `f` on every expression of `model` that the dynamics or the kinematics
+/// read: gravity, per link its placements, mass, centre of mass, inertia, joint
+/// axis, spring, damping, rotor and friction, then the extra frames' placements.
+/// `M` is Model (f takes GiNaC::ex&, and may replace it) or const Model (f takes const GiNaC::ex&). The one list of them, for what
 /// walks them all (Model::expressions, model/bake.hpp substitute_into_model).
 template <class M, class F>
 void for_each_expression(M& model, F&& f) {
@@ -213,6 +223,7 @@ void for_each_expression(M& model, F&& f) {
             f(j.friction->smoothing);
         }
     }
+    for (auto& fr : model.frames) transform(fr.origin);
 }
 
 }  // namespace eomgen

@@ -295,7 +295,8 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     }
     if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
     r.require_map(root, "the model");
-    r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "allow_inconsistent_inertia"}, "the model");
+    r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "frames", "allow_inconsistent_inertia"},
+                 "the model");
     r.index_empty_values(root);
 
     Model m;
@@ -314,6 +315,19 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     // A placement angle written as a decimal just off a multiple of pi/2 is kept, with a warning.
     auto check_angle = [&](const YAML::Node& node, const ex& angle) {
         if (auto w = near_right_angle(angle, node.Scalar())) m.warnings.push_back(ModelWarning{r.at(node), *w});
+    };
+
+    // `origin: {xyz, rpy}` (a link's or a frame's placement).
+    auto read_origin = [&](const YAML::Node& on, const GiNaC::symtab& symbols) {
+        r.require_map(on, "origin");
+        r.allow_keys(on, {"xyz", "rpy"}, "origin");
+        Vec3 xyz{0, 0, 0}, rpy{0, 0, 0};
+        if (on["xyz"]) xyz = r.vector3(on["xyz"], symbols, "origin xyz");
+        if (on["rpy"]) {
+            rpy = r.vector3(on["rpy"], symbols, "origin rpy");
+            for (size_t k = 0; k < 3; ++k) check_angle(on["rpy"][k], rpy[k]);
+        }
+        return Transform{rot_rpy(rpy), xyz};
     };
 
     // Parameters.
@@ -499,17 +513,8 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
         // Placement.
         const bool prismatic = link.joint.type == JointType::Prismatic;
         if (ln["origin"]) {
-            const YAML::Node on = ln["origin"];
-            r.require_map(on, "origin");
-            r.allow_keys(on, {"xyz", "rpy"}, "origin");
-            Vec3 xyz{0, 0, 0}, rpy{0, 0, 0};
-            if (on["xyz"]) xyz = r.vector3(on["xyz"], parameter_table, "origin xyz");
-            if (on["rpy"]) {
-                rpy = r.vector3(on["rpy"], parameter_table, "origin rpy");
-                for (size_t k = 0; k < 3; ++k) check_angle(on["rpy"][k], rpy[k]);
-            }
             link.placement = PlacementKind::Origin;
-            link.pre = Transform{rot_rpy(rpy), xyz};
+            link.pre = read_origin(ln["origin"], parameter_table);
             link.post = Transform::identity();
         } else if (denavit) {
             const bool modified = static_cast<bool>(ln["mdh"]);
@@ -559,6 +564,34 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             link.inertia = Mat3{{{ixx, ixy, ixz}, {ixy, iyy, iyz}, {ixz, iyz, izz}}};
             link.has_inertia = true;
             if (in.size() == 1 && in["izz"]) izz_only.insert(link.name);
+        }
+    }
+
+    // Extra frames, each fixed to a link: names distinct from the links' and each other's.
+    if (root["frames"] && !root["frames"].IsNull()) {
+        const YAML::Node frames = root["frames"];
+        if (!frames.IsSequence()) r.fail(frames, "frames must be a list");
+        std::set<std::string> frame_names = link_names;
+        for (size_t i = 0; i < frames.size(); ++i) {
+            const YAML::Node fn = frames[i];
+            r.require_map(fn, "a frame");
+            r.allow_keys(fn, {"name", "parent", "origin"}, "a frame");
+            Frame frame;
+            frame.where = r.at(fn);
+            if (!fn["name"]) r.fail(fn, "frame " + std::to_string(m.frames.size() + 1) + " has no 'name'");
+            frame.name = r.identifier(fn["name"], "frame name");
+            if (frame.name == "base" || link_index.count(frame.name))
+                r.fail(fn["name"], "frame name '" + frame.name + "' is already the name of a link");
+            if (!frame_names.insert(frame.name).second) r.fail(fn["name"], "duplicate frame name '" + frame.name + "'");
+            if (!fn["parent"]) r.fail(fn, "frame '" + frame.name + "' has no 'parent' (the link it is fixed to)");
+            const std::string parent = r.scalar(fn["parent"], "parent");
+            auto it = link_index.find(parent);
+            if (it == link_index.end())
+                r.fail(fn["parent"], "parent '" + parent + "' of frame '" + frame.name + "' is not a link" +
+                                         (parent == "base" ? " (a frame is fixed to a link; the base frame is the identity)" : ""));
+            frame.parent = it->second;
+            frame.origin = fn["origin"] ? read_origin(fn["origin"], parameter_table) : Transform::identity();
+            m.frames.push_back(std::move(frame));
         }
     }
 

@@ -279,6 +279,8 @@ public:
 
         FunctionPlan& V = start(plan_.potential_energy, "potential_energy", {d.V}, false);
         choose(V);
+
+        plan_.kinematics = plan_kinematics(model_, prefix_, taken_);
     }
 
 private:

@@ -26,6 +26,7 @@
 
 #include "dynamics/equations.hpp"
 #include "model/model.hpp"
+#include "planning/kinematics_plan.hpp"
 #include "simplification/cse.hpp"
 
 namespace eomgen {
@@ -86,6 +87,9 @@ struct CodePlan {
     /// coordinates). Emitted when more than one function runs it: then
     /// mass_matrix.best() calls it too.
     std::optional<SharedMassMatrix> shared_mass_matrix;
+    /// Frame poses, Jacobians, J̇ q̇, the centre of mass and the generalized forces of
+    /// external wrenches (planning/kinematics_plan.hpp).
+    KinematicsPlan kinematics;
     bool emits_shared_mass_matrix() const { return !mass_matrix.candidates.empty() && mass_matrix.best().calls_mass_matrix; }
     /// The plans in the order of the generated header.
     std::vector<const FunctionPlan*> functions() const;
