@@ -88,9 +88,10 @@ function(eomgen_cpp_check_model_target yaml)
 endfunction()
 
 # gripper: a tree with rotors and friction (smooth and sign); torso_two_arms: a tree;
-# puma560 and the datasheets: DH and MDH, also against KDL's chain from the raw rows.
+# puma560 and the datasheets: DH and MDH, also against KDL's chain from the raw rows;
+# three_link_planar and panda have extra frames (a tip, a flange).
 foreach(model two_link_planar two_link_general cart_spring_pendulum three_link_planar scara puma560
-              gripper torso_two_arms)
+              gripper torso_two_arms ur5 panda kuka_iiwa7)
   eomgen_cpp_check(${PROJECT_SOURCE_DIR}/models/${model}.yaml)
 endforeach()
 foreach(model dh4_datasheet mdh4_datasheet)

@@ -94,6 +94,58 @@ void check_state(const t::NumericModel& m, const t::KdlOracle& kdl, const State&
     }
 }
 
+// Random wrenches on the links (6 × links), force and moment each in [-5, 5].
+MatrixXd random_wrenches(const t::NumericModel& m, std::mt19937& e) {
+    MatrixXd w(6, static_cast<long>(m.links.size()));
+    for (long c = 0; c < w.cols(); ++c)
+        for (long r = 0; r < 6; ++r) w(r, c) = t::uniform(e, -5.0, 5.0);
+    return w;
+}
+
+// The kinematics of every frame against KDL (poses by ChainFkSolverPos_recursive,
+// Jacobians by ChainJntToJacSolver / TreeJntToJacSolver, J̇ q̇ by
+// ChainJntToJacDotSolver), the centre of mass against the model's centres of mass
+// placed by KDL's link frames, and inverse dynamics with external wrenches against
+// KDL's Newton–Euler with the same wrenches (and against -Σ J_kᵀ f_k of KDL's Jacobians).
+void check_kinematics(const t::NumericModel& m, const t::KdlOracle& kdl, const State& s, const MatrixXd& wrenches,
+                      const double* p) {
+    const t::GeneratedFunctions& rt = t::runtime_header();
+    const VectorXd &q = s.q, &qd = s.qd, &qdd = s.qdd;
+    ASSERT_EQ(rt.n_links, static_cast<int>(m.links.size()));
+    ASSERT_EQ(rt.frame_names.size(), m.links.size() + m.frames.size());
+    VectorXd wrench_forces = VectorXd::Zero(m.dof());
+    for (size_t k = 0; k < rt.frame_names.size(); ++k) {
+        const int frame = static_cast<int>(k);
+        SCOPED_TRACE("frame " + rt.frame_names[k]);
+        ASSERT_EQ(rt.frame_names[k], k < m.links.size() ? m.links[k].name : m.frames[k - m.links.size()].name);
+        ASSERT_LT(rel_err(MatrixXd(rt.frame_pose(frame, q, p)), MatrixXd(kdl.frame_pose(q, frame))), kTol) << "pose vs KDL";
+        const MatrixXd J = rt.frame_jacobian(frame, q, p);
+        ASSERT_LT(rel_err(J, kdl.frame_jacobian(q, frame)), kTol) << "Jacobian vs KDL";
+        ASSERT_LT(rel_err(rt.frame_jacobian_dot_qd(frame, q, qd, p), kdl.frame_jacobian_dot_qd(q, qd, frame)), kTol)
+            << "Jdot qd vs KDL";
+        if (k < m.links.size()) wrench_forces += J.transpose() * wrenches.col(static_cast<long>(k));
+    }
+    // Out of range: NaN.
+    EXPECT_TRUE(std::isnan(rt.frame_pose(-1, q, p)(0, 0)));
+    EXPECT_TRUE(std::isnan(rt.frame_jacobian(static_cast<int>(rt.frame_names.size()), q, p)(0, 0)));
+    // Centre of mass: the model's centres of mass placed by KDL's link frames.
+    const std::vector<Eigen::Isometry3d> X = kdl.link_frames(q);
+    double mass = 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < m.links.size(); ++i) {
+        mass += m.links[i].mass;
+        moment += m.links[i].mass * (X[i] * m.links[i].com);
+    }
+    if (mass > 0) {
+        ASSERT_LT(rel_err(VectorXd(rt.center_of_mass(q, p)), VectorXd(moment / mass)), kTol) << "centre of mass";
+    }
+    // tau with wrenches - tau without them = -Σ J_kᵀ f_k, by KDL's Newton–Euler with the wrenches.
+    const VectorXd by_wrenches = rt.inverse_dynamics_wrenches(q, qd, qdd, wrenches, p) - rt.inverse_dynamics(q, qd, qdd, p);
+    const VectorXd kdl_by_wrenches = kdl.inverse_dynamics(q, qd, qdd, wrenches) - kdl.inverse_dynamics(q, qd, qdd);
+    ASSERT_LT(rel_err(by_wrenches, kdl_by_wrenches), kTol) << "external wrenches vs KDL's RNE";
+    ASSERT_LT(rel_err(by_wrenches, -wrench_forces), kTol) << "external wrenches vs -sum J_k' f_k";
+}
+
 // KDL's chain from the raw dh/mdh rows of the model file, when it is a DH model.
 std::unique_ptr<t::KdlOracle> raw_dh_oracle(const eomgen::Model& model, const t::NumericModel& m) {
     if (!t::is_denavit_model(t::kModelPath)) return nullptr;
@@ -129,6 +181,9 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
         SCOPED_TRACE("state " + std::to_string(k));
         const State s = random_state(m, e);
         check_state(m, kdl, s, p, raw_dh.get());
+        if (HasFatalFailure()) return;
+        const MatrixXd wrenches = random_wrenches(m, e);
+        if (k % 4 == 0) check_kinematics(m, kdl, s, wrenches, p);
         // Forward dynamics where M(q) is well conditioned (a link with mass but no
         // inertia on a joint's axis, as in the datasheet arms, makes it singular).
         const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(t::mass_matrix(m, s.q));
@@ -149,6 +204,14 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
         ASSERT_LT(rel_err(bk.coriolis(q, qd, none), rt.coriolis(q, qd, p)), 1e-11);
         ASSERT_LT(rel_err(bk.kinetic_energy(q, qd, none), rt.kinetic_energy(q, qd, p)), 1e-11);
         ASSERT_LT(rel_err(bk.potential_energy(q, none), rt.potential_energy(q, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.inverse_dynamics_wrenches(q, qd, qdd, wrenches, none),
+                          rt.inverse_dynamics_wrenches(q, qd, qdd, wrenches, p)), 1e-11);
+        ASSERT_LT(rel_err(bk.center_of_mass(q, none), rt.center_of_mass(q, p)), 1e-11);
+        for (int f = 0; f < static_cast<int>(rt.frame_names.size()); ++f) {
+            ASSERT_LT(rel_err(MatrixXd(bk.frame_pose(f, q, none)), MatrixXd(rt.frame_pose(f, q, p))), 1e-11);
+            ASSERT_LT(rel_err(bk.frame_jacobian(f, q, none), rt.frame_jacobian(f, q, p)), 1e-11);
+            ASSERT_LT(rel_err(bk.frame_jacobian_dot_qd(f, q, qd, none), rt.frame_jacobian_dot_qd(f, q, qd, p)), 1e-11);
+        }
         if (invertible) {
             const VectorXd tau = bk.inverse_dynamics(q, qd, qdd, none);
             ASSERT_LT(rel_err(bk.forward_dynamics(q, qd, tau, none), s.qdd), 1e-8);
@@ -176,9 +239,54 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtOtherParameters) {
     const auto raw_dh = raw_dh_oracle(model, m);
     for (int k = 0; k < kStates / 10; ++k) {
         SCOPED_TRACE("state " + std::to_string(k));
-        check_state(m, kdl, random_state(m, e), raw.empty() ? nullptr : raw.data(), raw_dh.get());
+        const State s = random_state(m, e);
+        check_state(m, kdl, s, raw.empty() ? nullptr : raw.data(), raw_dh.get());
+        if (HasFatalFailure()) return;
+        check_kinematics(m, kdl, s, random_wrenches(m, e), raw.empty() ? nullptr : raw.data());
         if (HasFatalFailure()) return;
     }
+}
+
+}  // namespace
+
+namespace {
+
+// Hand-checked on the planar 3R arm (L_i = m_i = 1, g = 9.81 along -y): link 3's frame
+// sits at the end of link 2, so its Jacobian's first two columns are the planar 2R
+// arm's tip Jacobian [-L1 S1 - L2 S12, -L2 S12; L1 C1 + L2 C12, L2 C12; 0 0; 0 0;
+// 0 0; 1 1]; and a force of 1 N along +y at that point, with the arm stretched
+// along x at rest, takes J' f = (L1 + L2, L2, 0) = (2, 1, 0) off the gravity torques
+// G = 9.81 (0.5 + 1.5 + 2.5, 0.5 + 1.5, 0.5): the sign of the wrench convention, in
+// the generated code and in KDL's.
+TEST(CppEmitterCheck, HandCheckedPlanarArm) {
+    const eomgen::Model model = eomgen::load_model(t::kModelPath);
+    if (model.name != "three_link_planar") GTEST_SKIP() << "the planar 3R arm only";
+    const t::GeneratedFunctions& rt = t::runtime_header();
+    const double* p = rt.defaults.data();
+    const double L1 = 1, L2 = 1;
+    VectorXd q(3);
+    q << 0.3, -1.1, 0.7;
+    const double S1 = std::sin(q[0]), C1 = std::cos(q[0]), S12 = std::sin(q[0] + q[1]), C12 = std::cos(q[0] + q[1]);
+    MatrixXd J2(6, 2);
+    J2 << -L1 * S1 - L2 * S12, -L2 * S12, L1 * C1 + L2 * C12, L2 * C12, 0, 0, 0, 0, 0, 0, 1, 1;
+    const MatrixXd J = rt.frame_jacobian(2, q, p);
+    EXPECT_LT((J.leftCols(2) - J2).norm(), 1e-14) << J;
+    EXPECT_LT((J.col(2) - (VectorXd(6) << 0, 0, 0, 0, 0, 1).finished()).norm(), 1e-14) << J;
+    // The tip frame at the end of link 3.
+    ASSERT_EQ(rt.frame_names.back(), "tip");
+    const Eigen::Matrix4d X = rt.frame_pose(3, q, p);
+    EXPECT_NEAR(X(0, 3), C1 + C12 + std::cos(q.sum()), 1e-14);
+    EXPECT_NEAR(X(1, 3), S1 + S12 + std::sin(q.sum()), 1e-14);
+
+    const VectorXd zero = VectorXd::Zero(3);
+    MatrixXd f = MatrixXd::Zero(6, 3);
+    f(1, 2) = 1;  // +y on link 3, at its frame's origin
+    VectorXd expected(3);
+    expected << 9.81 * 4.5 - 2, 9.81 * 2 - 1, 9.81 * 0.5;
+    EXPECT_LT((rt.inverse_dynamics_wrenches(zero, zero, zero, f, p) - expected).norm(), 1e-12);
+    const t::NumericModel m(model);
+    const t::KdlOracle kdl(m);
+    EXPECT_LT((kdl.inverse_dynamics(zero, zero, zero, f) - expected).norm(), 1e-12) << "KDL, the same wrench";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace eomgen::test {
@@ -29,6 +30,18 @@ struct GeneratedFunctions {
                                         const Eigen::VectorXd& tau, const double* p) = nullptr;
     double (*kinetic_energy)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const double* p) = nullptr;
     double (*potential_energy)(const Eigen::VectorXd& q, const double* p) = nullptr;
+    // Kinematics: frames are the links (file order), then the model's extra frames.
+    int n_links = 0;
+    std::vector<std::string> frame_names;
+    Eigen::Matrix4d (*frame_pose)(int frame, const Eigen::VectorXd& q, const double* p) = nullptr;
+    Eigen::MatrixXd (*frame_jacobian)(int frame, const Eigen::VectorXd& q, const double* p) = nullptr;
+    Eigen::VectorXd (*frame_jacobian_dot_qd)(int frame, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                             const double* p) = nullptr;
+    Eigen::Vector3d (*center_of_mass)(const Eigen::VectorXd& q, const double* p) = nullptr;
+    /// inverse_dynamics with external wrenches (6 × n_links).
+    Eigen::VectorXd (*inverse_dynamics_wrenches)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                 const Eigen::VectorXd& qdd, const Eigen::MatrixXd& f_ext,
+                                                 const double* p) = nullptr;
 };
 
 /// Defined by the model's own unit: the header with runtime parameters, the one with

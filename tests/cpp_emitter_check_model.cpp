@@ -55,6 +55,25 @@ std::vector<double> defaults() {
             return NS::kinetic_energy(q, qd, parameters<P>(p));                                             \
         };                                                                                                  \
         f.potential_energy = [](const V& q, const double* p) { return NS::potential_energy(q, parameters<P>(p)); }; \
+        f.n_links = NS::n_links;                                                                            \
+        f.frame_names.assign(NS::frame_names, NS::frame_names + NS::n_frames);                             \
+        f.frame_pose = [](int k, const V& q, const double* p) -> Eigen::Matrix4d {                          \
+            return NS::frame_pose(k, q, parameters<P>(p));                                                  \
+        };                                                                                                  \
+        f.frame_jacobian = [](int k, const V& q, const double* p) -> Eigen::MatrixXd {                      \
+            return NS::frame_jacobian(k, q, parameters<P>(p));                                              \
+        };                                                                                                  \
+        f.frame_jacobian_dot_qd = [](int k, const V& q, const V& qd, const double* p) -> V {                \
+            return NS::frame_jacobian_dot_qd(k, q, qd, parameters<P>(p));                                   \
+        };                                                                                                  \
+        f.center_of_mass = [](const V& q, const double* p) -> Eigen::Vector3d {                             \
+            return NS::center_of_mass(q, parameters<P>(p));                                                 \
+        };                                                                                                  \
+        f.inverse_dynamics_wrenches = [](const V& q, const V& qd, const V& qdd, const Eigen::MatrixXd& w,   \
+                                         const double* p) -> V {                                            \
+            const NS::Wrenches f_ext = w;                                                                   \
+            return NS::inverse_dynamics(q, qd, qdd, f_ext, parameters<P>(p));                               \
+        };                                                                                                  \
         return f;                                                                                           \
     }()
 

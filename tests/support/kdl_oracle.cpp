@@ -3,6 +3,9 @@
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/treejnttojacsolver.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
@@ -78,6 +81,11 @@ struct KdlOracle::Impl {
     std::unique_ptr<KDL::ChainIdSolver_RNE> chain_id, chain_id_nograv;
     std::unique_ptr<KDL::ChainDynParam> dyn;
     std::unique_ptr<KDL::TreeIdSolver_RNE> tree_id, tree_id_nograv;
+    // TreeJntToJacSolver keeps a copy of the tree, numbered depth-first: `renumbered`
+    // is such a copy, and q_index maps its joint numbers to the model's coordinates.
+    std::unique_ptr<KDL::Tree> renumbered;
+    std::unique_ptr<KDL::TreeJntToJacSolver> tree_jac;
+    std::map<unsigned, int> q_index;
 };
 
 KdlOracle::KdlOracle(const NumericModel& m) : impl_(std::make_unique<Impl>()), dof_(m.dof()) {
@@ -95,7 +103,16 @@ KdlOracle::KdlOracle(const NumericModel& m) : impl_(std::make_unique<Impl>()), d
         if (static_cast<int>(impl_->tree->getNrOfJoints()) != dof_) throw std::logic_error("KDL tree: joint count");
         impl_->tree_id = std::make_unique<KDL::TreeIdSolver_RNE>(*impl_->tree, g);
         impl_->tree_id_nograv = std::make_unique<KDL::TreeIdSolver_RNE>(*impl_->tree, KDL::Vector::Zero());
+        impl_->renumbered = std::make_unique<KDL::Tree>(*impl_->tree);
+        impl_->tree_jac = std::make_unique<KDL::TreeJntToJacSolver>(*impl_->renumbered);
+        for (const auto& [name, element] : impl_->renumbered->getSegments()) {
+            const KDL::Joint& j = GetTreeElementSegment(element).getJoint();
+            if (j.getType() == KDL::Joint::Fixed) continue;
+            for (int i = 0; i < dof_; ++i)
+                if (m.coordinate_names[i] == j.getName()) impl_->q_index[GetTreeElementQNr(element)] = i;
+        }
     }
+    frames_ = m.frames;
 }
 
 KdlOracle::KdlOracle(const KDL::Chain& chain, const Eigen::Vector3d& gravity)
@@ -200,6 +217,119 @@ std::vector<Eigen::Isometry3d> KdlOracle::link_frames(const Eigen::VectorXd& q) 
         out.push_back(x);
     }
     return out;
+}
+
+namespace {
+
+Eigen::Matrix3d rotation(const KDL::Rotation& R) {
+    Eigen::Matrix3d out;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out(r, c) = R(r, c);
+    return out;
+}
+
+Eigen::Vector3d vector(const KDL::Vector& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+// The link a frame index is on, and the extra frame's placement (identity for a link).
+std::pair<int, Eigen::Isometry3d> frame_on(const std::vector<std::string>& links, const std::vector<NumericFrame>& frames,
+                                           int frame) {
+    if (frame < static_cast<int>(links.size())) return {frame, Eigen::Isometry3d::Identity()};
+    const NumericFrame& f = frames.at(static_cast<size_t>(frame) - links.size());
+    return {f.parent, f.origin};
+}
+
+}  // namespace
+
+Eigen::Matrix4d KdlOracle::frame_pose(const Eigen::VectorXd& q, int frame) const {
+    const auto [link, origin] = frame_on(link_names_, frames_, frame);
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    if (chain_mode_) {
+        KDL::ChainFkSolverPos_recursive fk(impl_->chain);
+        KDL::Frame f;
+        check(fk.JntToCart(jnt(q), f, 2 * link + 2), "ChainFkSolverPos_recursive");
+        x.linear() = rotation(f.M);
+        x.translation() = vector(f.p);
+    } else {
+        x = link_frames(q)[static_cast<size_t>(link)];
+    }
+    return (x * origin).matrix();
+}
+
+Eigen::MatrixXd KdlOracle::frame_jacobian(const Eigen::VectorXd& q, int frame) const {
+    const auto [link, origin] = frame_on(link_names_, frames_, frame);
+    KDL::Jacobian J(static_cast<unsigned>(dof_));
+    Eigen::MatrixXd out(6, dof_);
+    if (chain_mode_) {
+        KDL::ChainJntToJacSolver solver(impl_->chain);
+        check(solver.JntToJac(jnt(q), J, 2 * link + 2), "ChainJntToJacSolver");
+    } else {
+        Eigen::VectorXd q_renumbered(dof_);
+        for (const auto& [k, i] : impl_->q_index) q_renumbered[k] = q[i];
+        KDL::Jacobian Jr(static_cast<unsigned>(dof_));
+        check(impl_->tree_jac->JntToJac(jnt(q_renumbered), Jr, link_names_[static_cast<size_t>(link)]), "TreeJntToJacSolver");
+        for (const auto& [k, i] : impl_->q_index) J.setColumn(static_cast<unsigned>(i), Jr.getColumn(k));
+    }
+    // The reference point from the link frame's origin to the frame's, base axes.
+    const Eigen::Matrix3d R = frame_pose(q, link).topLeftCorner<3, 3>();
+    J.changeRefPoint(kvec(R * origin.translation()));
+    out = J.data;
+    return out;
+}
+
+Eigen::VectorXd KdlOracle::frame_jacobian_dot_qd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, int frame) const {
+    const auto [link, origin] = frame_on(link_names_, frames_, frame);
+    KDL::Twist t;
+    if (chain_mode_) {
+        KDL::ChainJntToJacDotSolver solver(impl_->chain);
+        solver.setHybridRepresentation();
+        check(solver.JntToJacDot(KDL::JntArrayVel(jnt(q), jnt(qd)), t, 2 * link + 2), "ChainJntToJacDotSolver");
+    } else {
+        KDL::Chain chain;
+        if (!impl_->tree->getChain("base", link_names_[static_cast<size_t>(link)], chain))
+            throw std::runtime_error("KDL Tree::getChain failed");
+        std::vector<double> qc, qdc;
+        for (const KDL::Segment& seg : chain.segments) {
+            if (seg.getJoint().getType() == KDL::Joint::Fixed) continue;
+            const unsigned i = GetTreeElementQNr(impl_->tree->getSegment(seg.getName())->second);  // model order
+            qc.push_back(q[i]);
+            qdc.push_back(qd[i]);
+        }
+        KDL::ChainJntToJacDotSolver solver(chain);
+        solver.setHybridRepresentation();
+        check(solver.JntToJacDot(KDL::JntArrayVel(jnt(Eigen::Map<Eigen::VectorXd>(qc.data(), static_cast<long>(qc.size()))),
+                                                  jnt(Eigen::Map<Eigen::VectorXd>(qdc.data(), static_cast<long>(qdc.size())))),
+                                 t, -1),
+              "ChainJntToJacDotSolver");
+    }
+    Eigen::VectorXd out(6);
+    out << vector(t.vel), vector(t.rot);
+    // An extra frame at d from the link origin: a_f = a + α × d + ω × (ω × d).
+    const Eigen::Vector3d d = frame_pose(q, link).topLeftCorner<3, 3>() * origin.translation();
+    const Eigen::Vector3d w = frame_jacobian(q, link).bottomRows<3>() * qd;
+    out.head<3>() += out.tail<3>().cross(d) + w.cross(w.cross(d));
+    return out;
+}
+
+Eigen::VectorXd KdlOracle::inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                            const Eigen::VectorXd& qdd, const Eigen::MatrixXd& wrenches) const {
+    KDL::JntArray tau(static_cast<unsigned>(dof_));
+    // The wrench in the segment's (the link's) frame, about its origin.
+    auto local = [&](size_t link) {
+        const Eigen::Matrix3d Rt = frame_pose(q, static_cast<int>(link)).topLeftCorner<3, 3>().transpose();
+        const Eigen::Vector3d F = Rt * wrenches.col(static_cast<long>(link)).head<3>();
+        const Eigen::Vector3d N = Rt * wrenches.col(static_cast<long>(link)).tail<3>();
+        return KDL::Wrench(kvec(F), kvec(N));
+    };
+    if (chain_mode_) {
+        KDL::Wrenches f(impl_->chain.getNrOfSegments(), KDL::Wrench::Zero());
+        for (size_t l = 0; l < link_names_.size(); ++l) f[2 * l + 1] = local(l);
+        check(impl_->chain_id->CartToJnt(jnt(q), jnt(qd), jnt(qdd), f, tau), "ChainIdSolver_RNE");
+    } else {
+        KDL::WrenchMap f;
+        for (size_t l = 0; l < link_names_.size(); ++l) f[link_names_[l]] = local(l);
+        check(impl_->tree_id->CartToJnt(jnt(q), jnt(qd), jnt(qdd), f, tau), "TreeIdSolver_RNE");
+    }
+    return tau.data;
 }
 
 Eigen::VectorXd kdl_inverse_dynamics(const NumericModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,

@@ -55,10 +55,27 @@ public:
     /// World pose of every model link's frame (model order), by KDL's forward kinematics.
     std::vector<Eigen::Isometry3d> link_frames(const Eigen::VectorXd& q) const;
 
+    /// Frame `frame`: the model's links in order, then its extra frames (NumericModel::frames).
+    /// Pose base <- frame, by ChainFkSolverPos_recursive (trees: the segments composed).
+    Eigen::Matrix4d frame_pose(const Eigen::VectorXd& q, int frame) const;
+    /// 6 × dof: the linear velocity of the frame's origin, then the angular velocity,
+    /// base axes: ChainJntToJacSolver (trees: TreeJntToJacSolver), whose reference point
+    /// is the link frame's origin, moved to the extra frame's origin by changeRefPoint.
+    Eigen::MatrixXd frame_jacobian(const Eigen::VectorXd& q, int frame) const;
+    /// J̇ q̇ of the same (hybrid representation), by ChainJntToJacDotSolver (trees: on
+    /// the tree's chain base -> link); an extra frame adds α × d + ω × (ω × d).
+    Eigen::VectorXd frame_jacobian_dot_qd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, int frame) const;
+    /// Inverse dynamics with external wrenches: column k of `wrenches` (6 × links) is
+    /// (force; moment about the link frame's origin) acting on link k, base axes; KDL
+    /// receives it in the link's segment frame.
+    Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                     const Eigen::MatrixXd& wrenches) const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::vector<std::string> link_names_;
+    std::vector<NumericFrame> frames_;
     bool chain_mode_ = true;
     int dof_ = 0;
 };

@@ -103,6 +103,7 @@ NumericModel::NumericModel(const Model& model, const std::map<std::string, doubl
         links.push_back(n);
     }
     for (int l : coordinate_links) coordinate_names.push_back(links[l].coordinate_name);
+    for (const Frame& f : model.frames) frames.push_back({f.name, f.parent, iso(f.origin, values, "frame '" + f.name + "'")});
 }
 
 bool NumericModel::is_chain() const {

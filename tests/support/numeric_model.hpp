@@ -40,9 +40,17 @@ struct NumericLink {
     double friction_smoothing = 1e-3; // epsilon of the smooth model
 };
 
+/// An extra frame (`frames:`), fixed to link `parent`: X_frame = X_parent · origin.
+struct NumericFrame {
+    std::string name;
+    int parent = -1;
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+};
+
 struct NumericModel {
     std::string name;
     std::vector<NumericLink> links;     // parents precede children (as in the model)
+    std::vector<NumericFrame> frames;   // the model's extra frames, in order
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // base frame
     std::vector<int> coordinate_links;  // q_i moves links[coordinate_links[i]]
     std::vector<std::string> coordinate_names;
