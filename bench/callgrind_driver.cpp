@@ -1,7 +1,8 @@
 // callgrind_driver MODEL FUNCTION N: calls one function N times, so that
 // `valgrind --tool=callgrind` counts its instructions (per call: the difference
 // between N = 1001 and N = 1 runs, divided by 1000).
-// MODEL: puma560 | kuka_iiwa7; FUNCTION: tau | M | G | fd | kdl_tau | kdl_M | kdl_G.
+// MODEL: puma560 | kuka_iiwa7; FUNCTION: tau | M | G | fd | J | kdl_tau | kdl_M | kdl_G
+// (J: frame_jacobian of every link, one call per link).
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <cstdlib>
@@ -55,8 +56,14 @@ double run_kdl(const std::string& model, const std::string& what, long n) {
     return sum;
 }
 
-template <class NS_Vector, class Tau, class Mass, class Grav, class Fd>
-double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd) {
+template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Jac>
+double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd, int links, Jac jac) {
+    if (what == "J")
+        return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) {
+            double s = 0;
+            for (int k = 0; k < links; ++k) s += jac(k, q)(0, 0);
+            return s;
+        });
     if (what == "tau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return tau(q, qd, qdd)[0]; });
     if (what == "M") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return mass(q)(0, 0); });
     if (what == "G") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return grav(q)[0]; });
@@ -66,7 +73,7 @@ double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd
 
 int main(int argc, char** argv) {
     if (argc != 4) {
-        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|kdl_tau|kdl_M|kdl_G N\n";
+        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|J|kdl_tau|kdl_M|kdl_G N\n";
         return 2;
     }
     const std::string model = argv[1], what = argv[2];
@@ -78,12 +85,14 @@ int main(int argc, char** argv) {
         namespace e = eom::puma560;
         r = run<e::Vector>(what, n, [](auto& q, auto& qd, auto& qdd) { return e::inverse_dynamics(q, qd, qdd); },
                            [](auto& q) { return e::mass_matrix(q); }, [](auto& q) { return e::gravity(q); },
-                           [](auto& q, auto& qd, auto& t) { return e::forward_dynamics(q, qd, t); });
+                           [](auto& q, auto& qd, auto& t) { return e::forward_dynamics(q, qd, t); }, e::n_links,
+                           [](int k, auto& q) { return e::frame_jacobian(k, q); });
     } else {
         namespace e = eom::kuka_iiwa7;
         r = run<e::Vector>(what, n, [](auto& q, auto& qd, auto& qdd) { return e::inverse_dynamics(q, qd, qdd); },
                            [](auto& q) { return e::mass_matrix(q); }, [](auto& q) { return e::gravity(q); },
-                           [](auto& q, auto& qd, auto& t) { return e::forward_dynamics(q, qd, t); });
+                           [](auto& q, auto& qd, auto& t) { return e::forward_dynamics(q, qd, t); }, e::n_links,
+                           [](int k, auto& q) { return e::frame_jacobian(k, q); });
     }
     std::cout << r << "\n";
     return 0;
