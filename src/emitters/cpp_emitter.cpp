@@ -19,15 +19,17 @@ namespace {
 // is read as q[i] instead of getting a local variable of its own name.
 const std::set<std::string> kReserved = {
     "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "llt", "dof", "Vector", "Matrix",
-    "Parameters", "Eigen", "std", "detail", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics",
-    "forward_dynamics", "kinetic_energy", "potential_energy", "X", "c", "Q", "f_ext", "frame", "n_links",
-    "n_frames", "frame_names", "Wrenches", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd",
-    "center_of_mass", "auto", "break", "case", "char", "const",
+    "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias",
+    "gravity", "coriolis", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy", "X", "c",
+    "Q", "f_ext", "frame", "n_links", "n_frames", "frame_names", "Wrenches", "WrenchesT", "frame_pose",
+    "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "auto", "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
     "union", "unsigned", "void", "volatile", "while", "class", "delete", "new", "this", "template", "typename",
     "namespace", "using", "operator", "private", "public", "protected", "virtual", "friend", "true", "false",
-    "try", "catch", "throw", "bool", "and", "or", "not", "xor"};
+    "try", "catch", "throw", "bool", "and", "or", "not", "xor",
+    // the elementary functions, declared in the bodies with `using std::NAME;`
+    "sin", "cos", "tan", "sqrt", "exp", "log", "pow", "abs", "tanh", "sinh", "cosh", "asin", "acos", "atan", "atan2"};
 
 // Text for a // comment: one line, and no backslash at its end (with the newline
 // after it, a backslash would continue the comment onto the next line of code).
@@ -80,14 +82,14 @@ public:
         v["dof"] = std::to_string(n_);
         v["parameters"] = parameters_text();
         v["detail"] = detail_text();
-        v["mass_matrix"] = matrix_body(plan_.mass_matrix, "M", true, ArgQ);
-        v["bias"] = vector_body(plan_.bias, "H", ArgQ | ArgQd);
-        v["gravity"] = vector_body(plan_.gravity, "G", ArgQ);
-        v["coriolis"] = matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd);
-        v["inverse_dynamics"] = vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd);
-        v["forward_dynamics"] = forward_body(plan_.forward_dynamics);
-        v["kinetic_energy"] = scalar_body(plan_.kinetic_energy, ArgQ | ArgQd);
-        v["potential_energy"] = scalar_body(plan_.potential_energy, ArgQ);
+        v["mass_matrix"] = with_usings(matrix_body(plan_.mass_matrix, "M", true, ArgQ));
+        v["bias"] = with_usings(vector_body(plan_.bias, "H", ArgQ | ArgQd));
+        v["gravity"] = with_usings(vector_body(plan_.gravity, "G", ArgQ));
+        v["coriolis"] = with_usings(matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd));
+        v["inverse_dynamics"] = with_usings(vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd));
+        v["forward_dynamics"] = with_usings(forward_body(plan_.forward_dynamics));
+        v["kinetic_energy"] = with_usings(scalar_body(plan_.kinetic_energy, ArgQ | ArgQd));
+        v["potential_energy"] = with_usings(scalar_body(plan_.potential_energy, ArgQ));
         kinematics(v);
 
         CppCode code;
@@ -100,7 +102,7 @@ private:
     std::string parameters_text() const {
         std::string s;
         for (const auto& par : model_.parameters) {
-            s += "    double " + par.name + " = " + (par.value ? cpp_double(*par.value) : std::string("0.0")) + ";";
+            s += "    Scalar " + par.name + " = Scalar(" + (par.value ? cpp_double(*par.value) : std::string("0.0")) + ");";
             std::string doc = one_line(par.doc);
             if (!par.value) doc += std::string(doc.empty() ? "" : "; ") + "no default in the model";
             if (!doc.empty()) s += "  ///< " + doc;
@@ -147,7 +149,7 @@ private:
             if (used.count(q[i])) {
                 q_used = true;
                 if (coordinate_names_[i][0] != "q" + idx)
-                    locals += "    const double " + coordinate_names_[i][0] + " = q" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][0] + " = q" + idx + ";\n";
             }
         }
         for (int i = 0; i < n_; ++i) {
@@ -155,7 +157,7 @@ private:
             if (used.count(qd[i])) {
                 qd_used = true;
                 if (coordinate_names_[i][1] != "qd" + idx)
-                    locals += "    const double " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
             }
         }
         for (int i = 0; i < n_; ++i) {
@@ -163,7 +165,7 @@ private:
             if (used.count(qdd[i])) {
                 qdd_used = true;
                 if (coordinate_names_[i][2] != "qdd" + idx)
-                    locals += "    const double " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
+                    locals += "    const Scalar " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
             }
         }
         for (const auto& par : model_.parameters)
@@ -184,17 +186,28 @@ private:
                 s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
                 section = this_section;
             }
-            s << "    const double " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names) << ";\n";
+            s << "    const Scalar " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names, &functions_)
+              << ";\n";
         }
         names_with_temps_ = std::move(names);
         return s.str();
     }
 
-    std::string expr(const ex& e) const { return cpp_expression(e, names_with_temps_); }
+    std::string expr(const ex& e) { return cpp_expression(e, names_with_temps_, &functions_); }
+
+    // `body` after the using-declarations of the elementary functions it calls
+    // (unqualified: a scalar type's own overloads are found by argument-dependent
+    // lookup), which it collected in functions_.
+    std::string with_usings(const std::string& body) {
+        std::string s;
+        for (const auto& f : functions_) s += (s.empty() ? "    " : " ") + std::string("using std::") + f + ";";
+        functions_.clear();
+        return s.empty() ? body : s + "\n" + body;
+    }
 
     // detail::mass_matrix(q, p, arguments...), the shared M (code_plan.hpp).
-    std::string mass_matrix_call() const {
-        std::string s = "detail::mass_matrix(q, p";
+    std::string mass_matrix_call() {
+        std::string s = "detail::mass_matrix<Scalar>(q, p";
         for (const auto& a : plan_.shared_mass_matrix->arguments) s += ", " + expr(a);
         return s + ")";
     }
@@ -207,20 +220,23 @@ private:
         s += "/// M(q) by the " + shared.formulation +
              ", run by mass_matrix, forward_dynamics and\n"
              "/// kinetic_energy; the sines and cosines it reads are computed by its callers.\n";
-        std::string signature = "inline Matrix mass_matrix(const Vector& q, const Parameters& p";
+        const std::string opening = "inline MatrixT<Scalar> mass_matrix(";
+        std::string signature = opening + "const VectorT<Scalar>& q, const ParametersT<Scalar>& p";
         for (const auto& a : shared.arguments) {
-            const std::string arg = ", double " + a.get_name();
+            const std::string arg = ", Scalar " + a.get_name();
             // Lines of at most 120 columns, continued under the opening parenthesis.
             const size_t line_start = signature.rfind('\n') == std::string::npos ? 0 : signature.rfind('\n') + 1;
-            if (signature.size() - line_start + arg.size() > 116) signature += ",\n" + std::string(26, ' ') + arg.substr(2);
-            else signature += arg;
+            if (signature.size() - line_start + arg.size() > 116)
+                signature += ",\n" + std::string(opening.size(), ' ') + arg.substr(2);
+            else
+                signature += arg;
         }
-        s += signature + ") {\n";
+        s += "template <class Scalar>\n" + signature + ") {\n";
         s += "    // " + shared.formulation + ": " + ops_text(count_operations(shared.body)) + ".\n";
         for (const auto& a : shared.arguments) names_[a] = a.get_name();
-        s += statements(shared.body, ArgQ, 0);
-        s += fill_matrix("M", shared.body.outputs, 0, true);
-        s += "    return M;\n}\n\n}  // namespace detail\n\n";
+        std::string body = statements(shared.body, ArgQ, 0);
+        body += fill_matrix("M", shared.body.outputs, 0, true);
+        s += with_usings(body) + "    return M;\n}\n\n}  // namespace detail\n\n";
         return s;
     }
 
@@ -239,10 +255,10 @@ private:
         return s;
     }
 
-    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric) const {
+    std::string fill_matrix(const std::string& var, const std::vector<ex>& outs, size_t first, bool symmetric) {
         std::vector<ex> entries(outs.begin() + first,
                                 outs.begin() + first + (symmetric ? n_ * (n_ + 1) / 2 : n_ * n_));
-        std::string s = "    Matrix " + var + ";\n";
+        std::string s = "    MatrixT<Scalar> " + var + ";\n";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         size_t k = 0;
         std::string mirror;
@@ -258,9 +274,9 @@ private:
         return s + mirror;
     }
 
-    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first) const {
+    std::string fill_vector(const std::string& var, const std::vector<ex>& outs, size_t first) {
         std::vector<ex> entries(outs.begin() + first, outs.begin() + first + n_);
-        std::string s = "    Vector " + var + ";\n";
+        std::string s = "    VectorT<Scalar> " + var + ";\n";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         for (int i = 0; i < n_; ++i)
             if (!entries[i].is_zero()) s += "    " + var + "[" + std::to_string(i) + "] = " + expr(entries[i]) + ";\n";
@@ -278,14 +294,14 @@ private:
         const Program& p = f.best().program;
         std::string s = prologue(f, ArgQ | ArgQd);
         if (f.best().calls_mass_matrix) {
-            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
+            s += "    const MatrixT<Scalar> M = " + mass_matrix_call() + ";\n";
             s += fill_vector("h", p.outputs, 0);
         } else {
             s += fill_matrix("M", p.outputs, 0, true);
             s += fill_vector("h", p.outputs, n_ * (n_ + 1) / 2);
         }
         s += "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n";
-        s += "    const Eigen::LLT<Matrix> llt(M);\n";
+        s += "    const Eigen::LLT<MatrixT<Scalar>> llt(M);\n";
         s += "    return llt.solve(tau - h);\n";
         return s;
     }
@@ -293,7 +309,7 @@ private:
     std::string scalar_body(const FunctionPlan& f, int args) {
         std::string s = prologue(f, args, ArgQ | ArgQd | ArgP);
         if (f.best().calls_mass_matrix) {  // kinetic_energy: 1/2 qd' M qd over M's entries
-            s += "    const Matrix M = " + mass_matrix_call() + ";\n";
+            s += "    const MatrixT<Scalar> M = " + mass_matrix_call() + ";\n";
             const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
             for (int i = 0, k = 0; i < n_; ++i)
                 for (int j = 0; j <= i; ++j, ++k)
@@ -307,7 +323,7 @@ private:
 
     // `var` (a rows × cols Eigen `type`) filled from `entries` by rows; zeros skipped.
     std::string fill_entries(const std::string& type, const std::string& var, int rows, int cols,
-                             const std::vector<ex>& entries) const {
+                             const std::vector<ex>& entries) {
         std::string s = "    " + type + " " + var + ";\n";
         if (any_zero(entries)) s += "    " + var + ".setZero();\n";
         for (int r = 0; r < rows; ++r)
@@ -338,12 +354,12 @@ private:
             const Program& program = frames[k].*f.program;
             const std::string name = f.name + "_" + std::to_string(k);
             detail += "/// " + f.name + " of frame " + std::to_string(k) + ", '" + frames[k].name + "'.\n";
-            detail += "inline " + f.type + " " + name + "(" + f.signature + ") {\n";
-            detail += "    // " + ops_text(count_operations(program)) + ".\n";
-            detail += statements(program, f.args, 0);
-            detail += fill_entries(f.type, "X", f.rows, f.cols, f.entries(program));
-            detail += "    return X;\n}\n\n";
-            cases += "        case " + std::to_string(k) + ": return detail::" + name + "(" + f.call + ");  // " +
+            detail += "template <class Scalar>\ninline " + f.type + " " + name + "(" + f.signature + ") {\n";
+            std::string body = "    // " + ops_text(count_operations(program)) + ".\n";
+            body += statements(program, f.args, 0);
+            body += fill_entries(f.type, "X", f.rows, f.cols, f.entries(program));
+            detail += with_usings(body) + "    return X;\n}\n\n";
+            cases += "        case " + std::to_string(k) + ": return detail::" + name + "<Scalar>(" + f.call + ");  // " +
                      frames[k].name + "\n";
             temporaries += static_cast<long>(program.temps.size());
         }
@@ -359,7 +375,8 @@ private:
         for (const auto& f : kin.frames) names += (names.empty() ? "\"" : ", \"") + f.name + "\"";
         v["frame_names"] = "{" + names + "}";
         std::string detail = "namespace detail {\n\n";
-        const FrameFunction pose{"frame_pose", "Eigen::Matrix4d", "const Vector& q, const Parameters& p", "q, p", ArgQ,
+        const std::string q_p = "const VectorT<Scalar>& q, const ParametersT<Scalar>& p";
+        const FrameFunction pose{"frame_pose", "Eigen::Matrix<Scalar, 4, 4>", q_p, "q, p", ArgQ,
                                  &FramePrograms::pose,
                                  [](const Program& p) {
                                      std::vector<ex> e;
@@ -372,8 +389,8 @@ private:
                                  },
                                  4, 4};
         const int n = n_;
-        const FrameFunction jacobian{"frame_jacobian", "Eigen::Matrix<double, 6, dof>",
-                                     "const Vector& q, const Parameters& p", "q, p", ArgQ, &FramePrograms::jacobian,
+        const FrameFunction jacobian{"frame_jacobian", "Eigen::Matrix<Scalar, 6, dof>", q_p, "q, p", ArgQ,
+                                     &FramePrograms::jacobian,
                                      [n](const Program& p) {
                                          std::vector<ex> e;  // the program gives columns
                                          for (int r = 0; r < 6; ++r)
@@ -381,8 +398,9 @@ private:
                                          return e;
                                      },
                                      6, n_};
-        const FrameFunction jdot{"frame_jacobian_dot_qd", "Eigen::Matrix<double, 6, 1>",
-                                 "const Vector& q, const Vector& qd, const Parameters& p", "q, qd, p", ArgQ | ArgQd,
+        const FrameFunction jdot{"frame_jacobian_dot_qd", "Eigen::Matrix<Scalar, 6, 1>",
+                                 "const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p",
+                                 "q, qd, p", ArgQ | ArgQd,
                                  &FramePrograms::jacobian_dot_qd, [](const Program& p) { return p.outputs; }, 6, 1};
         std::string pose_cases, jacobian_cases, jdot_cases;
         frame_function(pose, detail, pose_cases);
@@ -395,13 +413,13 @@ private:
 
         if (kin.center_of_mass) {
             std::string s = statements(*kin.center_of_mass, ArgQ, 0);
-            s += fill_entries("Eigen::Vector3d", "c", 3, 1, kin.center_of_mass->outputs);
-            v["center_of_mass"] = s + "    return c;\n";
+            s += fill_entries("Eigen::Matrix<Scalar, 3, 1>", "c", 3, 1, kin.center_of_mass->outputs);
+            v["center_of_mass"] = with_usings(s) + "    return c;\n";
             stats_.push_back({"center_of_mass", "sum of m_i c_i / sum of m_i", count_operations(*kin.center_of_mass),
                               static_cast<long>(kin.center_of_mass->temps.size())});
         } else {
             v["center_of_mass"] = "    (void)q;\n    (void)p;\n    // No link has mass.\n"
-                                  "    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());\n";
+                                  "    return Eigen::Matrix<Scalar, 3, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));\n";
         }
 
         for (size_t i = 0; i < kin.wrench_inputs.size(); ++i)
@@ -415,8 +433,8 @@ private:
         }
         if (!reads_wrenches) s += "    (void)f_ext;\n";
         s += "    // sum_k J_k' f_k: " + ops_text(count_operations(w)) + ".\n";
-        s += fill_entries("Vector", "Q", n_, 1, w.outputs);
-        v["inverse_dynamics_wrenches"] = s + "    return inverse_dynamics(q, qd, qdd, p) - Q;\n";
+        s += fill_entries("VectorT<Scalar>", "Q", n_, 1, w.outputs);
+        v["inverse_dynamics_wrenches"] = with_usings(s) + "    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;\n";
         stats_.push_back({"inverse_dynamics (wrenches)", "sum_k J_k' f_k after inverse_dynamics", count_operations(w),
                           static_cast<long>(w.temps.size())});
     }
@@ -427,6 +445,7 @@ private:
     std::vector<std::array<std::string, 3>> coordinate_names_;
     SymbolNames names_, names_with_temps_;
     std::vector<CppFunctionStats> stats_;
+    std::set<std::string> functions_;  // the elementary functions called since the last with_usings
 };
 
 }  // namespace
