@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::gripper {
 
@@ -212,5 +213,280 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     return 0.0308*p.g;
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 3;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 3;
+constexpr const char* frame_names[n_frames] = {"palm", "finger_left", "finger_right"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'palm'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_wrist;
+    X(0, 1) = -sin_wrist;
+    X(1, 0) = sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'finger_left'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_wrist;
+    X(0, 1) = -sin_wrist;
+    X(0, 3) = -sin_wrist*left - 0.01*sin_wrist;
+    X(1, 0) = sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(1, 3) = 0.01*cos_wrist + cos_wrist*left;
+    X(2, 2) = 1.0;
+    X(2, 3) = 0.06;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 2, 'finger_right'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar right = q[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_wrist;
+    X(0, 1) = -sin_wrist;
+    X(0, 3) = 0.01*sin_wrist + sin_wrist*right;
+    X(1, 0) = sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(1, 3) = -cos_wrist*right - 0.01*cos_wrist;
+    X(2, 2) = 1.0;
+    X(2, 3) = 0.06;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'palm'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'finger_left'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.01*cos_wrist - cos_wrist*left;
+    X(0, 1) = -sin_wrist;
+    X(1, 0) = -sin_wrist*left - 0.01*sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'finger_right'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar right = q[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = cos_wrist*right + 0.01*cos_wrist;
+    X(0, 2) = sin_wrist;
+    X(1, 0) = 0.01*sin_wrist + sin_wrist*right;
+    X(1, 2) = -cos_wrist;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'palm'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'finger_left'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 15 mul, 4 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar cos_wrist = cos(wrist);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -2.0*wrist_dot*left_dot*cos_wrist + 0.01*(sin_wrist + 100.0*sin_wrist*left)*x0;
+    X[1] = -2.0*wrist_dot*sin_wrist*left_dot - 0.01*x0*(cos_wrist + 100.0*cos_wrist*left);
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'finger_right'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 15 mul, 4 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar right_dot = qd[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -0.01*(sin_wrist + 100.0*sin_wrist*right)*x0 + 2.0*wrist_dot*cos_wrist*right_dot;
+    X[1] = 2.0*wrist_dot*sin_wrist*right_dot + 0.01*(cos_wrist + 100.0*cos_wrist*right)*x0;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // palm
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // finger_left
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // finger_right
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // palm
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // finger_left
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // finger_right
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // palm
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // finger_left
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // finger_right
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar cos_wrist = cos(wrist);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = -0.10526315789473684*sin_wrist*left + 0.10526315789473684*sin_wrist*right;
+    c[1] = 0.10526315789473684*cos_wrist*left - 0.10526315789473684*cos_wrist*right;
+    c[2] = 0.04052631578947368;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar cos_wrist = cos(wrist);
+    // sum_k J_k' f_k: 20 mul, 12 add, 2 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(5, 0) + f_ext(5, 2) + 0.01*f_ext(1, 2)*(sin_wrist + 100.0*sin_wrist*right) - 0.01*(sin_wrist + 100.0*sin_wrist*left)*f_ext(1, 1) + f_ext(5, 1) + 0.01*(cos_wrist + 100.0*cos_wrist*right)*f_ext(0, 2) - 0.01*f_ext(0, 1)*(cos_wrist + 100.0*cos_wrist*left);
+    Q[1] = cos_wrist*f_ext(1, 1) - sin_wrist*f_ext(0, 1);
+    Q[2] = sin_wrist*f_ext(0, 2) - f_ext(1, 2)*cos_wrist;
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+}
 
 }  // namespace eom::gripper

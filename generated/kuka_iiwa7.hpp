@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::kuka_iiwa7 {
 
@@ -2487,5 +2488,1202 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     return -(p.cz3*sin_q2*sin_q3 + sin_q2*p.cx3*cos_q3 - p.d1 - x2 - p.cy3*cos_q2)*p.m3*p.g + (x6*p.cz5 - x1*p.cy5 + p.cx5*x4 + p.d1 + x2 + x3)*p.m5*p.g + p.m1*p.g*(p.d1 - p.cy1) + p.m7*(p.cz7*x5 + (sin_q7*x7 + cos_q7*x6)*p.cy7 + p.d1 + x2 + p.d7*x5 - p.cx7*(cos_q7*x7 - sin_q7*x6) + x3)*p.g - (x7*p.cx6 - x6*p.cy6 - p.d1 - x2 - x5*p.cz6 - x3)*p.m6*p.g + p.m4*p.g*(sin_q2*sin_q3*p.cy4 + p.cz4*x1 + p.d1 + x2 - p.cx4*x0) - p.g*(p.cx2*sin_q2 - p.d1 - p.cz2*cos_q2)*p.m2;
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 7;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 7;
+constexpr const char* frame_names[n_frames] = {"link1", "link2", "link3", "link4", "link5", "link6", "link7"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    const Scalar q1 = q[0];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1;
+    X(0, 2) = -sin_q1;
+    X(1, 0) = sin_q1;
+    X(1, 2) = cos_q1;
+    X(2, 1) = -1.0;
+    X(2, 3) = p.d1;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 2 add, 4 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*cos_q2;
+    X(0, 1) = -sin_q1;
+    X(0, 2) = cos_q1*sin_q2;
+    X(1, 0) = sin_q1*cos_q2;
+    X(1, 1) = cos_q1;
+    X(1, 2) = sin_q1*sin_q2;
+    X(2, 0) = -sin_q2;
+    X(2, 2) = cos_q2;
+    X(2, 3) = p.d1;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 21 mul, 5 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    X(0, 1) = cos_q1*sin_q2;
+    X(0, 2) = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    X(0, 3) = cos_q1*sin_q2*p.d3;
+    X(1, 0) = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    X(1, 1) = sin_q1*sin_q2;
+    X(1, 2) = sin_q1*sin_q3*cos_q2 - cos_q1*cos_q3;
+    X(1, 3) = sin_q1*sin_q2*p.d3;
+    X(2, 0) = -sin_q2*cos_q3;
+    X(2, 1) = cos_q2;
+    X(2, 2) = -sin_q2*sin_q3;
+    X(2, 3) = cos_q2*p.d3 + p.d1;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 36 mul, 11 add, 8 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    X(0, 1) = -sin_q1*cos_q3 - cos_q1*sin_q3*cos_q2;
+    X(0, 2) = cos_q1*sin_q2*cos_q4 - sin_q4*x0;
+    X(0, 3) = cos_q1*sin_q2*p.d3;
+    X(1, 0) = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
+    X(1, 1) = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    X(1, 2) = -sin_q4*x1 + sin_q1*sin_q2*cos_q4;
+    X(1, 3) = sin_q1*sin_q2*p.d3;
+    X(2, 0) = -sin_q2*cos_q4*cos_q3 + sin_q4*cos_q2;
+    X(2, 1) = sin_q2*sin_q3;
+    X(2, 2) = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    X(2, 3) = cos_q2*p.d3 + p.d1;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 52 mul, 22 add, 10 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x2 = cos_q4*x1 + cos_q1*sin_q4*sin_q2;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x3 = sin_q4*x1 - cos_q1*sin_q2*cos_q4;
+    const Scalar x4 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x5 = sin_q4*sin_q1*sin_q2 + cos_q4*x4;
+    const Scalar x6 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x7 = -sin_q4*x4 + sin_q1*sin_q2*cos_q4;
+    const Scalar x8 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x9 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = -sin_q5*x0 + x2*cos_q5;
+    X(0, 1) = x3;
+    X(0, 2) = -cos_q5*x0 - sin_q5*x2;
+    X(0, 3) = cos_q1*sin_q2*p.d3 - p.d5*x3;
+    X(1, 0) = cos_q5*x5 + sin_q5*x6;
+    X(1, 1) = -x7;
+    X(1, 2) = -sin_q5*x5 + x6*cos_q5;
+    X(1, 3) = sin_q1*sin_q2*p.d3 + p.d5*x7;
+    X(2, 0) = sin_q5*sin_q2*sin_q3 - cos_q5*x8;
+    X(2, 1) = -x9;
+    X(2, 2) = sin_q2*sin_q3*cos_q5 + sin_q5*x8;
+    X(2, 3) = cos_q2*p.d3 + p.d5*x9 + p.d1;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 64 mul, 26 add, 12 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x4 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x6 = -sin_q4*x5 + sin_q1*sin_q2*cos_q4;
+    const Scalar x7 = sin_q4*sin_q1*sin_q2 + cos_q4*x5;
+    const Scalar x8 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x9 = cos_q5*x7 + sin_q5*x8;
+    const Scalar x10 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x11 = sin_q5*sin_q2*sin_q3 - x10*cos_q5;
+    const Scalar x12 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = sin_q6*x1 + x4*cos_q6;
+    X(0, 1) = -sin_q5*x3 - x2*cos_q5;
+    X(0, 2) = x4*sin_q6 - x1*cos_q6;
+    X(0, 3) = cos_q1*sin_q2*p.d3 - p.d5*x1;
+    X(1, 0) = x9*cos_q6 - x6*sin_q6;
+    X(1, 1) = -sin_q5*x7 + cos_q5*x8;
+    X(1, 2) = x6*cos_q6 + sin_q6*x9;
+    X(1, 3) = sin_q1*sin_q2*p.d3 + p.d5*x6;
+    X(2, 0) = x11*cos_q6 - x12*sin_q6;
+    X(2, 1) = sin_q2*sin_q3*cos_q5 + sin_q5*x10;
+    X(2, 2) = x12*cos_q6 + sin_q6*x11;
+    X(2, 3) = x12*p.d5 + cos_q2*p.d3 + p.d1;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 6, 'link7'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 79 mul, 36 add, 14 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q7 = q[6];
+    const Scalar cos_q7 = cos(q7);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x4 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x5 = sin_q6*x1 + x4*cos_q6;
+    const Scalar sin_q7 = sin(q7);
+    const Scalar x6 = sin_q5*x3 + x2*cos_q5;
+    const Scalar x7 = -x4*sin_q6 + x1*cos_q6;
+    const Scalar x8 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x9 = sin_q4*sin_q1*sin_q2 + cos_q4*x8;
+    const Scalar x10 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x11 = -sin_q5*x9 + x10*cos_q5;
+    const Scalar x12 = -sin_q4*x8 + sin_q1*sin_q2*cos_q4;
+    const Scalar x13 = x9*cos_q5 + sin_q5*x10;
+    const Scalar x14 = -x13*cos_q6 + x12*sin_q6;
+    const Scalar x15 = x12*cos_q6 + x13*sin_q6;
+    const Scalar x16 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x17 = sin_q2*sin_q3*cos_q5 + x16*sin_q5;
+    const Scalar x18 = -x16*cos_q5 + sin_q5*sin_q2*sin_q3;
+    const Scalar x19 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x20 = -x18*cos_q6 + x19*sin_q6;
+    const Scalar x21 = sin_q6*x18 + x19*cos_q6;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = -sin_q7*x6 + cos_q7*x5;
+    X(0, 1) = -sin_q7*x5 - cos_q7*x6;
+    X(0, 2) = -x7;
+    X(0, 3) = -p.d7*x7 + cos_q1*sin_q2*p.d3 - p.d5*x1;
+    X(1, 0) = sin_q7*x11 - x14*cos_q7;
+    X(1, 1) = x14*sin_q7 + cos_q7*x11;
+    X(1, 2) = x15;
+    X(1, 3) = sin_q1*sin_q2*p.d3 + x12*p.d5 + p.d7*x15;
+    X(2, 0) = x17*sin_q7 - cos_q7*x20;
+    X(2, 1) = sin_q7*x20 + x17*cos_q7;
+    X(2, 2) = x21;
+    X(2, 3) = cos_q2*p.d3 + p.d7*x21 + p.d1 + p.d5*x19;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(3, 1) = -sin_q1;
+    X(4, 1) = cos_q1;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 2 add, 4 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -sin_q1*sin_q2*p.d3;
+    X(0, 1) = cos_q1*cos_q2*p.d3;
+    X(1, 0) = cos_q1*sin_q2*p.d3;
+    X(1, 1) = sin_q1*cos_q2*p.d3;
+    X(2, 1) = -sin_q2*p.d3*(sin_q1*sin_q1) - (cos_q1*cos_q1)*sin_q2*p.d3;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    return X;
+}
+
+/// frame_jacobian of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 23 mul, 4 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -sin_q1*sin_q2*p.d3;
+    X(0, 1) = cos_q1*cos_q2*p.d3;
+    X(1, 0) = cos_q1*sin_q2*p.d3;
+    X(1, 1) = sin_q1*cos_q2*p.d3;
+    X(2, 1) = -sin_q2*p.d3*(sin_q1*sin_q1) - (cos_q1*cos_q1)*sin_q2*p.d3;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = sin_q1*sin_q3*cos_q2 - cos_q1*cos_q3;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    return X;
+}
+
+/// frame_jacobian of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 60 mul, 22 add, 8 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x0 = -sin_q4*(sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3) + sin_q1*sin_q2*cos_q4;
+    const Scalar x1 = sin_q1*sin_q2*p.d3 + p.d5*x0;
+    const Scalar x2 = sin_q4*(cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3) - cos_q1*sin_q2*cos_q4;
+    const Scalar x3 = p.d5*x2 - cos_q1*sin_q2*p.d3;
+    const Scalar x4 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x5 = cos_q2*p.d3 + p.d5*x4;
+    const Scalar x6 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x7 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -x1;
+    X(0, 1) = cos_q1*x5;
+    X(0, 2) = sin_q1*sin_q2*x5 - x1*cos_q2;
+    X(0, 3) = -p.d5*x6*x4 + p.d5*sin_q2*sin_q3*x0;
+    X(1, 0) = -x3;
+    X(1, 1) = sin_q1*x5;
+    X(1, 2) = -cos_q2*x3 - cos_q1*sin_q2*x5;
+    X(1, 3) = p.d5*sin_q2*x2*sin_q3 - p.d5*x4*x7;
+    X(2, 1) = cos_q1*x3 - sin_q1*x1;
+    X(2, 2) = cos_q1*sin_q2*x1 + sin_q1*sin_q2*x3;
+    X(2, 3) = p.d5*x0*x7 - p.d5*x6*x2;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = x7;
+    X(3, 4) = -x2;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = -x6;
+    X(4, 4) = x0;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    X(5, 4) = x4;
+    return X;
+}
+
+/// frame_jacobian of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 76 mul, 28 add, 10 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    const Scalar x2 = sin_q1*sin_q2*p.d3 + p.d5*x1;
+    const Scalar x3 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x4 = sin_q4*x3 - cos_q1*sin_q2*cos_q4;
+    const Scalar x5 = p.d5*x4 - cos_q1*sin_q2*p.d3;
+    const Scalar x6 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x7 = cos_q2*p.d3 + p.d5*x6;
+    const Scalar x8 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x9 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -x2;
+    X(0, 1) = cos_q1*x7;
+    X(0, 2) = sin_q1*sin_q2*x7 - x2*cos_q2;
+    X(0, 3) = -p.d5*x6*x8 + p.d5*sin_q2*sin_q3*x1;
+    X(1, 0) = -x5;
+    X(1, 1) = sin_q1*x7;
+    X(1, 2) = -x5*cos_q2 - cos_q1*sin_q2*x7;
+    X(1, 3) = -p.d5*x6*x9 + p.d5*sin_q2*sin_q3*x4;
+    X(2, 1) = -sin_q1*x2 + cos_q1*x5;
+    X(2, 2) = cos_q1*sin_q2*x2 + sin_q1*sin_q2*x5;
+    X(2, 3) = p.d5*x1*x9 - p.d5*x4*x8;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = x9;
+    X(3, 4) = -x4;
+    X(3, 5) = -x9*cos_q5 - (cos_q4*x3 + cos_q1*sin_q4*sin_q2)*sin_q5;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = -x8;
+    X(4, 4) = x1;
+    X(4, 5) = -sin_q5*(sin_q4*sin_q1*sin_q2 + cos_q4*x0) + cos_q5*x8;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    X(5, 4) = x6;
+    X(5, 5) = sin_q2*sin_q3*cos_q5 + (sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2)*sin_q5;
+    return X;
+}
+
+/// frame_jacobian of frame 6, 'link7'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 104 mul, 48 add, 12 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x4 = sin_q6*(sin_q5*x3 + x2*cos_q5) + x1*cos_q6;
+    const Scalar x5 = p.d7*x4;
+    const Scalar x6 = p.d5*x1;
+    const Scalar x7 = sin_q1*sin_q2*p.d3 + x6 + x5;
+    const Scalar x8 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x9 = sin_q4*x8 - cos_q1*sin_q2*cos_q4;
+    const Scalar x10 = p.d5*x9;
+    const Scalar x11 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x12 = cos_q4*x8 + cos_q1*sin_q4*sin_q2;
+    const Scalar x13 = x9*cos_q6 + (sin_q5*x11 - x12*cos_q5)*sin_q6;
+    const Scalar x14 = p.d7*x13;
+    const Scalar x15 = x14 + x10 - cos_q1*sin_q2*p.d3;
+    const Scalar x16 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x17 = p.d5*x16;
+    const Scalar x18 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x19 = sin_q6*(sin_q5*sin_q2*sin_q3 - cos_q5*x18) + x16*cos_q6;
+    const Scalar x20 = p.d7*x19;
+    const Scalar x21 = x17 + cos_q2*p.d3 + x20;
+    const Scalar x22 = x6 + x5;
+    const Scalar x23 = x17 + x20;
+    const Scalar x24 = x14 + x10;
+    const Scalar x25 = sin_q2*sin_q3*cos_q5 + sin_q5*x18;
+    const Scalar x26 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x27 = cos_q5*x11 + x12*sin_q5;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -x7;
+    X(0, 1) = cos_q1*x21;
+    X(0, 2) = sin_q1*x21*sin_q2 - cos_q2*x7;
+    X(0, 3) = sin_q2*sin_q3*x22 - x23*x3;
+    X(0, 4) = -x16*x22 + x23*x1;
+    X(0, 5) = -x25*p.d7*x4 + p.d7*x26*x19;
+    X(1, 0) = -x15;
+    X(1, 1) = sin_q1*x21;
+    X(1, 2) = -x15*cos_q2 - cos_q1*x21*sin_q2;
+    X(1, 3) = sin_q2*sin_q3*x24 - x23*x11;
+    X(1, 4) = x23*x9 - x16*x24;
+    X(1, 5) = -x25*p.d7*x13 + p.d7*x19*x27;
+    X(2, 1) = cos_q1*x15 - sin_q1*x7;
+    X(2, 2) = cos_q1*sin_q2*x7 + sin_q1*x15*sin_q2;
+    X(2, 3) = x11*x22 - x24*x3;
+    X(2, 4) = x1*x24 - x9*x22;
+    X(2, 5) = p.d7*x26*x13 - p.d7*x4*x27;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = x11;
+    X(3, 4) = -x9;
+    X(3, 5) = -x27;
+    X(3, 6) = -x13;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = -x3;
+    X(4, 4) = x1;
+    X(4, 5) = x26;
+    X(4, 6) = x4;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    X(5, 4) = x16;
+    X(5, 5) = x25;
+    X(5, 6) = x19;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 0 add, 2 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[3] = -q2_dot*cos_q1*q1_dot;
+    X[4] = -q2_dot*sin_q1*q1_dot;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 69 mul, 23 add, 4 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x1 = q3_dot*cos_q2 + q1_dot;
+    const Scalar x2 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
+    const Scalar x3 = x2*cos_q2*p.d3 + cos_q1*sin_q2*x1*p.d3;
+    const Scalar x4 = -q3_dot*cos_q1*sin_q2*q1_dot - q2_dot*q3_dot*sin_q1*cos_q2 + q2_dot*sin_q1*q1_dot;
+    const Scalar x5 = q2_dot*cos_q1 + q3_dot*sin_q1*sin_q2;
+    const Scalar x6 = sin_q1*sin_q2*x2*p.d3 + cos_q1*sin_q2*x5*p.d3;
+    const Scalar x7 = -q2_dot*q3_dot*cos_q1*cos_q2 + q2_dot*cos_q1*q1_dot + q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x8 = sin_q1*sin_q2*x1*p.d3 - x5*cos_q2*p.d3;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = sin_q1*sin_q2*x0*p.d3 - x1*x3 - x6*x5 - x4*cos_q2*p.d3;
+    X[1] = -x1*x8 - cos_q1*sin_q2*x0*p.d3 + cos_q2*p.d3*x7 - x6*x2;
+    X[2] = -sin_q1*sin_q2*p.d3*x7 - x2*x3 + cos_q1*sin_q2*x4*p.d3 + x8*x5;
+    X[3] = -x7;
+    X[4] = -x4;
+    X[5] = -x0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 89 mul, 33 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x2 = x1 + x0;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x3 = q3_dot*cos_q2 + q1_dot;
+    const Scalar x4 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
+    const Scalar x5 = x4*cos_q2*p.d3 + cos_q1*sin_q2*p.d3*x3;
+    const Scalar x6 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x7 = q2_dot*sin_q1*q1_dot;
+    const Scalar x8 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x9 = -x6 - x8 + x7;
+    const Scalar x10 = q2_dot*cos_q1 + q3_dot*sin_q1*sin_q2;
+    const Scalar x11 = cos_q1*x10*sin_q2*p.d3 + sin_q1*sin_q2*x4*p.d3;
+    const Scalar x12 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x13 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x14 = q2_dot*cos_q1*q1_dot;
+    const Scalar x15 = x12 + x14 - x13;
+    const Scalar x16 = -x10*cos_q2*p.d3 + sin_q1*sin_q2*p.d3*x3;
+    const Scalar sin_q3 = sin(q3);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar x17 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x18 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -x10*x11 - x9*cos_q2*p.d3 + sin_q1*sin_q2*x2*p.d3 - x5*x3;
+    X[1] = -x16*x3 - x4*x11 - cos_q1*sin_q2*x2*p.d3 + x15*cos_q2*p.d3;
+    X[2] = -sin_q1*x15*sin_q2*p.d3 + cos_q1*sin_q2*x9*p.d3 - x4*x5 + x16*x10;
+    X[3] = -x12 - x14 + x13 - x10*sin_q2*sin_q3*q4_dot + x17*q4_dot*x3;
+    X[4] = x6 + q4_dot*x18*x3 - sin_q2*sin_q3*q4_dot*x4 + x8 - x7;
+    X[5] = -x10*q4_dot*x18 + x17*q4_dot*x4 - x1 - x0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 153 mul, 76 add, 8 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x2 = x1 + x0;
+    const Scalar x3 = q3_dot*sin_q1*sin_q2;
+    const Scalar x4 = q2_dot*cos_q1;
+    const Scalar x5 = x4 + x3;
+    const Scalar x6 = q3_dot*cos_q1*sin_q2;
+    const Scalar x7 = q2_dot*sin_q1;
+    const Scalar x8 = -x6 + x7;
+    const Scalar x9 = sin_q1*sin_q2*x8*p.d3 + cos_q1*sin_q2*x5*p.d3;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x10 = q3_dot*cos_q2;
+    const Scalar x11 = x10 + q1_dot;
+    const Scalar x12 = cos_q1*sin_q2*x11*p.d3 + x8*cos_q2*p.d3;
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x13 = sin_q2*sin_q3*q4_dot;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x14 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x15 = -x10 + x13 - q1_dot - x14*q5_dot;
+    const Scalar x16 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x17 = x16*q4_dot;
+    const Scalar x18 = sin_q4*(cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3) - cos_q1*sin_q2*cos_q4;
+    const Scalar x19 = x17 - q5_dot*x18 + x6 - x7;
+    const Scalar x20 = p.d5*x15*x18 - x14*p.d5*x19;
+    const Scalar x21 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x22 = q2_dot*sin_q1*q1_dot;
+    const Scalar x23 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x24 = -x23 - x21 + x22;
+    const Scalar x25 = -sin_q4*(sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3) + sin_q1*sin_q2*cos_q4;
+    const Scalar x26 = x17 + x6 - x7;
+    const Scalar x27 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x28 = q4_dot*x27;
+    const Scalar x29 = x4 - x28 + x3;
+    const Scalar x30 = x16*q4_dot*x5 - q4_dot*x27*x8 + x1 - q5_dot*x18*x29 + x0 - x25*x26*q5_dot;
+    const Scalar x31 = -x10 + x13 - q1_dot;
+    const Scalar x32 = -x23 - x21 - x31*q5_dot*x18 + sin_q2*sin_q3*q4_dot*x8 + x22 + x14*x26*q5_dot - x16*q4_dot*x11;
+    const Scalar x33 = x25*q5_dot + x4 - x28 + x3;
+    const Scalar x34 = x25*p.d5*x19 + p.d5*x18*x33;
+    const Scalar x35 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x36 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x37 = q2_dot*cos_q1*q1_dot;
+    const Scalar x38 = x37 + x35 - x36;
+    const Scalar x39 = -x37 - x35 + q4_dot*x27*x11 + x36 - sin_q2*sin_q3*q4_dot*x5 + x14*q5_dot*x29 + x25*x31*q5_dot;
+    const Scalar x40 = sin_q1*sin_q2*x11*p.d3 - x5*cos_q2*p.d3;
+    const Scalar x41 = x25*p.d5*x15 + x14*p.d5*x33;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -x9*x5 + x25*p.d5*x30 + x34*x33 + sin_q1*sin_q2*x2*p.d3 - x24*cos_q2*p.d3 - x12*x11 + x15*x20 - x14*p.d5*x32;
+    X[1] = -x9*x8 - x14*p.d5*x39 - x19*x34 - x15*x41 + x38*cos_q2*p.d3 - cos_q1*sin_q2*x2*p.d3 + p.d5*x30*x18 - x40*x11;
+    X[2] = x19*x20 - sin_q1*x38*sin_q2*p.d3 + cos_q1*sin_q2*x24*p.d3 - x12*x8 + x25*p.d5*x39 - p.d5*x18*x32 - x41*x33 + x40*x5;
+    X[3] = x39;
+    X[4] = -x32;
+    X[5] = -x30;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 181 mul, 103 add, 10 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar q6_dot = qd[5];
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    const Scalar x2 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x3 = q3_dot*cos_q1*sin_q2;
+    const Scalar x4 = q2_dot*sin_q1;
+    const Scalar x5 = x4 - x3;
+    const Scalar x6 = x2*q4_dot*x5;
+    const Scalar x7 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x8 = q3_dot*sin_q1*sin_q2;
+    const Scalar x9 = q2_dot*cos_q1;
+    const Scalar x10 = x9 + x8;
+    const Scalar x11 = x10*q4_dot*x7;
+    const Scalar x12 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x13 = x12*sin_q4 - cos_q1*sin_q2*cos_q4;
+    const Scalar x14 = x2*q4_dot;
+    const Scalar x15 = -x14 + x9 + x8;
+    const Scalar x16 = x15*x13*q5_dot;
+    const Scalar x17 = q4_dot*x7;
+    const Scalar x18 = x17 - x4 + x3;
+    const Scalar x19 = q5_dot*x1*x18;
+    const Scalar x20 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar x21 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x22 = -x16 + x21 - x19 - x6 + x20 + x11;
+    const Scalar x23 = x21 + x20;
+    const Scalar x24 = cos_q1*x10*sin_q2*p.d3 + sin_q1*sin_q2*x5*p.d3;
+    const Scalar x25 = q3_dot*cos_q2;
+    const Scalar x26 = x25 + q1_dot;
+    const Scalar x27 = cos_q1*x26*sin_q2*p.d3 + x5*cos_q2*p.d3;
+    const Scalar x28 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x29 = q2_dot*sin_q1*q1_dot;
+    const Scalar x30 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x31 = -x30 - x28 + x29;
+    const Scalar x32 = sin_q2*sin_q3*q4_dot*x5;
+    const Scalar x33 = x26*q4_dot*x7;
+    const Scalar x34 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x35 = q5_dot*x18*x34;
+    const Scalar x36 = sin_q2*sin_q3*q4_dot;
+    const Scalar x37 = -x25 + x36 - q1_dot;
+    const Scalar x38 = x37*x13*q5_dot;
+    const Scalar x39 = -x30 + x35 - x38 - x28 + x29 - x33 + x32;
+    const Scalar x40 = -x25 + x36 - q1_dot - q5_dot*x34;
+    const Scalar x41 = -x13*q5_dot + x17 - x4 + x3;
+    const Scalar x42 = x40*p.d5*x13 - p.d5*x41*x34;
+    const Scalar x43 = -x14 + q5_dot*x1 + x9 + x8;
+    const Scalar x44 = p.d5*x41*x1 + p.d5*x43*x13;
+    const Scalar x45 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x46 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x47 = q2_dot*cos_q1*q1_dot;
+    const Scalar x48 = x47 + x45 - x46;
+    const Scalar x49 = x15*q5_dot*x34;
+    const Scalar x50 = x37*q5_dot*x1;
+    const Scalar x51 = x10*sin_q2*sin_q3*q4_dot;
+    const Scalar x52 = x26*x2*q4_dot;
+    const Scalar x53 = -x47 - x45 + x46 + x52 - x51 + x50 + x49;
+    const Scalar x54 = sin_q1*x26*sin_q2*p.d3 - x10*cos_q2*p.d3;
+    const Scalar x55 = x40*p.d5*x1 + p.d5*x43*x34;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x56 = -sin_q5*(sin_q4*sin_q1*sin_q2 + cos_q4*x0) + x2*cos_q5;
+    const Scalar x57 = sin_q2*sin_q3*cos_q5 + (sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2)*sin_q5;
+    const Scalar x58 = cos_q5*x7 + sin_q5*(x12*cos_q4 + cos_q1*sin_q4*sin_q2);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -x10*x24 + x23*sin_q1*sin_q2*p.d3 + x43*x44 - x26*x27 - x31*cos_q2*p.d3 + x40*x42 + p.d5*x1*x22 - p.d5*x39*x34;
+    X[1] = -x23*cos_q1*sin_q2*p.d3 - x40*x55 - x24*x5 - x41*x44 - p.d5*x53*x34 - x26*x54 + x48*cos_q2*p.d3 + p.d5*x13*x22;
+    X[2] = x31*cos_q1*sin_q2*p.d3 - sin_q1*sin_q2*x48*p.d3 - x27*x5 - x43*x55 + p.d5*x53*x1 - p.d5*x13*x39 + x41*x42 + x10*x54;
+    X[3] = -x47 - x45 + x46 + q6_dot*x43*x57 + x52 + x40*q6_dot*x56 - x51 + x50 + x49;
+    X[4] = x30 - x35 + x40*q6_dot*x58 + x38 - q6_dot*x41*x57 + x28 - x29 + x33 - x32;
+    X[5] = x16 - x21 + x19 + x6 + q6_dot*x43*x58 - x20 - x11 + q6_dot*x41*x56;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 6, 'link7'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 242 mul, 159 add, 12 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar q6_dot = qd[5];
+    const Scalar q7_dot = qd[6];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x1 = q4_dot*x0;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x2 = q3_dot*cos_q1*sin_q2;
+    const Scalar x3 = q2_dot*sin_q1;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x4 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x5 = sin_q4*x4 - cos_q1*sin_q2*cos_q4;
+    const Scalar x6 = q5_dot*x5;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x7 = cos_q4*x4 + cos_q1*sin_q4*sin_q2;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x8 = cos_q6*x5 + (sin_q5*x0 - cos_q5*x7)*sin_q6;
+    const Scalar x9 = cos_q5*x0 + sin_q5*x7;
+    const Scalar x10 = q6_dot*x9;
+    const Scalar x11 = -x10 - x6 + x2 + x1 - q7_dot*x8 - x3;
+    const Scalar x12 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x13 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x14 = x12*cos_q6 + (sin_q5*sin_q2*sin_q3 - x13*cos_q5)*sin_q6;
+    const Scalar x15 = sin_q2*sin_q3*q4_dot;
+    const Scalar x16 = x12*q5_dot;
+    const Scalar x17 = q3_dot*cos_q2;
+    const Scalar x18 = sin_q2*sin_q3*cos_q5 + sin_q5*x13;
+    const Scalar x19 = q6_dot*x18;
+    const Scalar x20 = x17 + x16 + x19 - x15 + x14*q7_dot + q1_dot;
+    const Scalar x21 = x14*p.d7*x11 + p.d7*x20*x8;
+    const Scalar x22 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x23 = -sin_q4*x22 + sin_q1*sin_q2*cos_q4;
+    const Scalar x24 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x25 = -x2 + x3;
+    const Scalar x26 = x25*q4_dot*x24;
+    const Scalar x27 = q3_dot*sin_q1*sin_q2;
+    const Scalar x28 = q2_dot*cos_q1;
+    const Scalar x29 = x28 + x27;
+    const Scalar x30 = q4_dot*x0*x29;
+    const Scalar x31 = q4_dot*x24;
+    const Scalar x32 = -x31 + x28 + x27;
+    const Scalar x33 = q5_dot*x32*x5;
+    const Scalar x34 = x2 + x1 - x3;
+    const Scalar x35 = x23*q5_dot*x34;
+    const Scalar x36 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar x37 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x38 = x37 + x30 - x35 - x26 + x36 - x33;
+    const Scalar x39 = x37 + x36;
+    const Scalar x40 = x25*sin_q2*sin_q3*q4_dot;
+    const Scalar x41 = x17 + q1_dot;
+    const Scalar x42 = x41*q4_dot*x0;
+    const Scalar x43 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x44 = q2_dot*sin_q1*q1_dot;
+    const Scalar x45 = x12*q5_dot*x34;
+    const Scalar x46 = x17 + x16 + x19 - x15 + q1_dot;
+    const Scalar x47 = -x17 - x16 + x15 - q1_dot;
+    const Scalar x48 = -x17 + x15 - q1_dot;
+    const Scalar x49 = q5_dot*x48*x5;
+    const Scalar x50 = -x10 - x6 + x2 + x1 - x3;
+    const Scalar x51 = -x6 + x2 + x1 - x3;
+    const Scalar x52 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x53 = x40 + q6_dot*x18*x51 + x45 + q7_dot*x46*x8 - x43 - x47*q6_dot*x9 - x52 + x14*q7_dot*x50 + x44 - x49 - x42;
+    const Scalar x54 = x25*sin_q1*sin_q2*p.d3 + cos_q1*sin_q2*x29*p.d3;
+    const Scalar x55 = x25*cos_q2*p.d3 + cos_q1*sin_q2*x41*p.d3;
+    const Scalar x56 = -x43 - x52 + x44;
+    const Scalar x57 = x40 + x45 - x43 - x52 + x44 - x49 - x42;
+    const Scalar x58 = x23*q5_dot;
+    const Scalar x59 = -x31 + x28 + x27 + x58;
+    const Scalar x60 = x23*p.d5*x51 + p.d5*x59*x5;
+    const Scalar x61 = -x12*p.d5*x51 + x47*p.d5*x5;
+    const Scalar x62 = sin_q4*sin_q1*sin_q2 + cos_q4*x22;
+    const Scalar x63 = sin_q6*(x62*cos_q5 + sin_q5*x24) + x23*cos_q6;
+    const Scalar x64 = cos_q5*x24 - sin_q5*x62;
+    const Scalar x65 = q6_dot*x64;
+    const Scalar x66 = -x31 + x28 + x27 + x58 + x65;
+    const Scalar x67 = -q6_dot*x64*x51 + x37 + x30 - x35 - x26 - q7_dot*x63*x50 + x36 - x33 - x66*q7_dot*x8 - q6_dot*x59*x9;
+    const Scalar x68 = q7_dot*x63 - x31 + x28 + x27 + x58 + x65;
+    const Scalar x69 = x68*p.d7*x8 + p.d7*x11*x63;
+    const Scalar x70 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x71 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x72 = q2_dot*cos_q1*q1_dot;
+    const Scalar x73 = x70 - x71 + x72;
+    const Scalar x74 = p.d7*x20*x63 - x14*x68*p.d7;
+    const Scalar x75 = x12*q5_dot*x32;
+    const Scalar x76 = x23*q5_dot*x48;
+    const Scalar x77 = sin_q2*sin_q3*q4_dot*x29;
+    const Scalar x78 = x41*q4_dot*x24;
+    const Scalar x79 = x78 - x70 + x75 + x71 - x77 + x76 - x72;
+    const Scalar x80 = -x29*cos_q2*p.d3 + sin_q1*sin_q2*x41*p.d3;
+    const Scalar x81 = x47*x23*p.d5 + x12*p.d5*x59;
+    const Scalar x82 = x78 + x14*x66*q7_dot + x47*q6_dot*x64 - x70 + x75 + x71 - x77 + q6_dot*x59*x18 - q7_dot*x46*x63 + x76 - x72;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -x41*x55 + x47*x61 + x59*x60 - x56*cos_q2*p.d3 + x68*x69 + x23*p.d5*x38 + x21*x20 + p.d7*x67*x63 - x14*p.d7*x53 - x12*p.d5*x57 - x54*x29 + sin_q1*sin_q2*x39*p.d3;
+    X[1] = -x25*x54 + p.d7*x67*x8 + p.d5*x38*x5 - x12*x79*p.d5 - cos_q1*sin_q2*x39*p.d3 - x14*x82*p.d7 - x51*x60 - x41*x80 - x69*x11 - x74*x20 + cos_q2*p.d3*x73 - x47*x81;
+    X[2] = -sin_q1*sin_q2*p.d3*x73 + x61*x51 + x80*x29 - p.d7*x53*x8 - x81*x59 + x82*p.d7*x63 - p.d5*x57*x5 - x21*x11 + x68*x74 + x79*x23*p.d5 - x25*x55 + cos_q1*sin_q2*x56*p.d3;
+    X[3] = x82;
+    X[4] = -x53;
+    X[5] = -x67;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_pose_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_pose_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_pose_5<Scalar>(q, p);  // link6
+        case 6: return detail::frame_pose_6<Scalar>(q, p);  // link7
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_jacobian_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_jacobian_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_jacobian_5<Scalar>(q, p);  // link6
+        case 6: return detail::frame_jacobian_6<Scalar>(q, p);  // link7
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // link1
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // link2
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // link3
+        case 3: return detail::frame_jacobian_dot_qd_3<Scalar>(q, qd, p);  // link4
+        case 4: return detail::frame_jacobian_dot_qd_4<Scalar>(q, qd, p);  // link5
+        case 5: return detail::frame_jacobian_dot_qd_5<Scalar>(q, qd, p);  // link6
+        case 6: return detail::frame_jacobian_dot_qd_6<Scalar>(q, qd, p);  // link7
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q7 = q[6];
+    const Scalar x0 = 1.0/(p.m7 + p.m1 + p.m6 + p.m4 + p.m3 + p.m5 + p.m2);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x2 = sin_q4*x1 - cos_q1*sin_q2*cos_q4;
+    const Scalar x3 = p.d5*x2;
+    const Scalar x4 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x5 = cos_q4*x1 + cos_q1*sin_q4*sin_q2;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x6 = cos_q5*x5 - sin_q5*x4;
+    const Scalar x7 = sin_q5*x5 + x4*cos_q5;
+    const Scalar x8 = cos_q1*sin_q2*p.d3;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x9 = -x6*sin_q6 + x2*cos_q6;
+    const Scalar x10 = x6*cos_q6 + x2*sin_q6;
+    const Scalar cos_q7 = cos(q7);
+    const Scalar sin_q7 = sin(q7);
+    const Scalar x11 = sin_q1*sin_q2*p.d3;
+    const Scalar x12 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x13 = -x12*sin_q4 + sin_q1*sin_q2*cos_q4;
+    const Scalar x14 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x15 = sin_q4*sin_q1*sin_q2 + x12*cos_q4;
+    const Scalar x16 = p.d5*x13;
+    const Scalar x17 = x15*cos_q5 + x14*sin_q5;
+    const Scalar x18 = -sin_q5*x15 + x14*cos_q5;
+    const Scalar x19 = x17*sin_q6 + x13*cos_q6;
+    const Scalar x20 = -x17*cos_q6 + x13*sin_q6;
+    const Scalar x21 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x22 = p.d5*x21;
+    const Scalar x23 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x24 = sin_q5*sin_q2*sin_q3 - x23*cos_q5;
+    const Scalar x25 = x21*cos_q6 + sin_q6*x24;
+    const Scalar x26 = sin_q2*sin_q3*cos_q5 + x23*sin_q5;
+    const Scalar x27 = x21*sin_q6 - x24*cos_q6;
+    const Scalar x28 = cos_q2*p.d3;
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = -(p.m7*((cos_q7*x7 + sin_q7*x10)*p.cy7 + p.d7*x9 - (cos_q7*x10 - sin_q7*x7)*p.cx7 + p.cz7*x9 - x8 + x3) - p.m4*(p.cx4*x5 - x4*p.cy4 - p.cz4*x2 + x8) - p.m5*(p.cx5*x6 - p.cz5*x7 + x8 + x2*p.cy5 - x3) - (cos_q1*sin_q2*p.cz2 + cos_q1*p.cx2*cos_q2 - sin_q1*p.cy2)*p.m2 + p.m6*(p.cy6*x7 + x9*p.cz6 - x10*p.cx6 - x8 + x3) + p.m1*(sin_q1*p.cz1 - cos_q1*p.cx1) - (p.cy3*cos_q1*sin_q2 + p.cx3*x1 + p.cz3*x4 + x8)*p.m3)*x0;
+    c[1] = (p.m7*(x19*p.cz7 + x16 + (cos_q7*x18 + sin_q7*x20)*p.cy7 + (sin_q7*x18 - cos_q7*x20)*p.cx7 + p.d7*x19 + x11) + (sin_q1*sin_q2*p.cz2 + cos_q1*p.cy2 + sin_q1*p.cx2*cos_q2)*p.m2 + p.m4*(p.cz4*x13 + x15*p.cx4 + x11 + x14*p.cy4) + p.m6*(x16 - x20*p.cx6 + x19*p.cz6 + x11 + p.cy6*x18) - (x13*p.cy5 - x16 - x11 - x17*p.cx5 - x18*p.cz5)*p.m5 - (x14*p.cz3 - x12*p.cx3 - p.cy3*sin_q1*sin_q2 - x11)*p.m3 + p.m1*(cos_q1*p.cz1 + p.cx1*sin_q1))*x0;
+    c[2] = -((p.cx2*sin_q2 - p.d1 - p.cz2*cos_q2)*p.m2 - p.m6*(x25*p.cz6 + p.d1 - x27*p.cx6 + x26*p.cy6 + x28 + x22) - p.m7*(p.d1 + p.cx7*(sin_q7*x26 - cos_q7*x27) + (x26*cos_q7 + sin_q7*x27)*p.cy7 + x28 + x25*p.d7 + x22 + x25*p.cz7) - p.m1*(p.d1 - p.cy1) - p.m4*(sin_q2*sin_q3*p.cy4 + p.d1 + x28 + p.cz4*x21 - x23*p.cx4) + (p.cz3*sin_q2*sin_q3 + sin_q2*p.cx3*cos_q3 - p.d1 - x28 - p.cy3*cos_q2)*p.m3 - p.m5*(x26*p.cz5 + p.cx5*x24 + p.d1 - x21*p.cy5 + x28 + x22))*x0;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
+    const Scalar x2 = p.d5*x1;
+    const Scalar x3 = cos_q1*sin_q2*p.d3;
+    const Scalar x4 = x2 - x3;
+    const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x6 = -sin_q4*x5 + sin_q1*sin_q2*cos_q4;
+    const Scalar x7 = p.d5*x6;
+    const Scalar x8 = sin_q1*sin_q2*p.d3;
+    const Scalar x9 = x8 + x7;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x10 = sin_q4*sin_q1*sin_q2 + cos_q4*x5;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x11 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x12 = x6*cos_q6 + sin_q6*(sin_q5*x11 + x10*cos_q5);
+    const Scalar x13 = x12*p.d7;
+    const Scalar x14 = x13 + x8 + x7;
+    const Scalar x15 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x16 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    const Scalar x17 = x1*cos_q6 - (x16*cos_q5 - sin_q5*x15)*sin_q6;
+    const Scalar x18 = x17*p.d7;
+    const Scalar x19 = x2 + x18 - x3;
+    const Scalar x20 = -sin_q1*x9 + cos_q1*x4;
+    const Scalar x21 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x22 = p.d5*x21;
+    const Scalar x23 = cos_q2*p.d3;
+    const Scalar x24 = x23 + x22;
+    const Scalar x25 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x26 = x21*cos_q6 + (sin_q5*sin_q2*sin_q3 - x25*cos_q5)*sin_q6;
+    const Scalar x27 = p.d7*x26;
+    const Scalar x28 = x23 + x27 + x22;
+    const Scalar x29 = sin_q2*p.d3*(sin_q1*sin_q1) + (cos_q1*cos_q1)*sin_q2*p.d3;
+    const Scalar x30 = -sin_q1*sin_q2*x24 + x9*cos_q2;
+    const Scalar x31 = x4*cos_q2 + cos_q1*sin_q2*x24;
+    const Scalar x32 = cos_q1*sin_q2*x9 + sin_q1*sin_q2*x4;
+    const Scalar x33 = -p.d5*x1*x11 + p.d5*x15*x6;
+    const Scalar x34 = x2 + x18;
+    const Scalar x35 = x27 + x22;
+    const Scalar x36 = x13 + x7;
+    const Scalar x37 = -p.d5*x21*x11 + p.d5*sin_q2*x6*sin_q3;
+    const Scalar x38 = p.d5*x21*x15 - p.d5*sin_q2*sin_q3*x1;
+    const Scalar x39 = cos_q5*x11 - sin_q5*x10;
+    const Scalar x40 = x16*sin_q5 + x15*cos_q5;
+    const Scalar x41 = sin_q2*sin_q3*cos_q5 + x25*sin_q5;
+    // sum_k J_k' f_k: 273 mul, 158 add, 12 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(5, 4) - x14*f_ext(0, 6) + f_ext(5, 6) + f_ext(5, 0) + f_ext(5, 2) - x4*f_ext(1, 5) - f_ext(1, 4)*x4 - f_ext(0, 3)*sin_q1*sin_q2*p.d3 - f_ext(0, 5)*x9 - x9*f_ext(0, 4) - sin_q1*sin_q2*f_ext(0, 2)*p.d3 + f_ext(5, 1) + f_ext(5, 5) + f_ext(1, 3)*cos_q1*sin_q2*p.d3 + f_ext(5, 3) - f_ext(1, 6)*x19 + f_ext(1, 2)*cos_q1*sin_q2*p.d3;
+    Q[1] = f_ext(1, 6)*sin_q1*x28 - f_ext(3, 5)*sin_q1 + sin_q1*x24*f_ext(1, 5) + x20*f_ext(2, 4) + cos_q1*f_ext(4, 1) + f_ext(1, 2)*sin_q1*cos_q2*p.d3 + cos_q1*f_ext(4, 3) + cos_q1*f_ext(4, 2) - sin_q1*f_ext(3, 2) + f_ext(1, 4)*sin_q1*x24 + f_ext(0, 5)*cos_q1*x24 + cos_q1*f_ext(4, 5) + cos_q1*f_ext(4, 6) - sin_q1*f_ext(3, 3) + f_ext(1, 3)*sin_q1*cos_q2*p.d3 - sin_q1*f_ext(3, 6) - (x14*sin_q1 - cos_q1*x19)*f_ext(2, 6) + cos_q1*f_ext(0, 2)*cos_q2*p.d3 + f_ext(0, 3)*cos_q1*cos_q2*p.d3 - sin_q1*f_ext(3, 1) + x20*f_ext(2, 5) - f_ext(3, 4)*sin_q1 + cos_q1*f_ext(4, 4) - f_ext(2, 2)*x29 + cos_q1*f_ext(0, 6)*x28 - f_ext(2, 3)*x29 + cos_q1*f_ext(0, 4)*x24;
+    Q[2] = -f_ext(1, 4)*x31 + sin_q1*f_ext(4, 3)*sin_q2 + f_ext(5, 5)*cos_q2 + sin_q1*f_ext(4, 5)*sin_q2 + cos_q1*sin_q2*f_ext(3, 3) + f_ext(3, 4)*cos_q1*sin_q2 + f_ext(3, 5)*cos_q1*sin_q2 - f_ext(0, 5)*x30 + cos_q1*sin_q2*f_ext(3, 2) + f_ext(5, 6)*cos_q2 + sin_q1*f_ext(4, 2)*sin_q2 - x31*f_ext(1, 5) + sin_q1*f_ext(4, 4)*sin_q2 + cos_q1*sin_q2*f_ext(3, 6) + f_ext(5, 4)*cos_q2 - x30*f_ext(0, 4) + (x14*cos_q1*sin_q2 + sin_q1*x19*sin_q2)*f_ext(2, 6) + sin_q1*sin_q2*f_ext(4, 6) - f_ext(1, 6)*(x19*cos_q2 + cos_q1*sin_q2*x28) + f_ext(5, 2)*cos_q2 + f_ext(2, 5)*x32 + x32*f_ext(2, 4) + f_ext(5, 3)*cos_q2 - f_ext(0, 6)*(x14*cos_q2 - sin_q1*sin_q2*x28);
+    Q[3] = -f_ext(4, 5)*x11 + f_ext(0, 6)*(sin_q2*x36*sin_q3 - x35*x11) + x33*f_ext(2, 4) + f_ext(3, 4)*x15 - sin_q2*sin_q3*f_ext(5, 3) - f_ext(5, 4)*sin_q2*sin_q3 - f_ext(4, 6)*x11 - x38*f_ext(1, 5) + f_ext(2, 5)*x33 + x15*f_ext(3, 6) + x15*f_ext(3, 3) + f_ext(3, 5)*x15 + f_ext(1, 6)*(sin_q2*sin_q3*x34 - x35*x15) - f_ext(1, 4)*x38 - f_ext(5, 6)*sin_q2*sin_q3 - f_ext(4, 4)*x11 + f_ext(0, 5)*x37 - f_ext(4, 3)*x11 + x37*f_ext(0, 4) + f_ext(2, 6)*(x15*x36 - x11*x34) - sin_q2*sin_q3*f_ext(5, 5);
+    Q[4] = -f_ext(3, 5)*x1 + x6*f_ext(4, 6) - f_ext(3, 4)*x1 - f_ext(3, 6)*x1 + f_ext(5, 4)*x21 - f_ext(0, 6)*(x21*x36 - x35*x6) + f_ext(5, 6)*x21 - (x36*x1 - x6*x34)*f_ext(2, 6) + f_ext(4, 5)*x6 + x21*f_ext(5, 5) - f_ext(1, 6)*(x21*x34 - x35*x1) + f_ext(4, 4)*x6;
+    Q[5] = -x40*f_ext(3, 6) + f_ext(4, 5)*x39 - (x40*x12*p.d7 - x17*p.d7*x39)*f_ext(2, 6) + f_ext(1, 6)*(x40*p.d7*x26 - x17*p.d7*x41) - x40*f_ext(3, 5) + x39*f_ext(4, 6) + f_ext(0, 6)*(p.d7*x26*x39 - x12*p.d7*x41) + x41*f_ext(5, 5) + f_ext(5, 6)*x41;
+    Q[6] = f_ext(5, 6)*x26 - x17*f_ext(3, 6) + x12*f_ext(4, 6);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+}
 
 }  // namespace eom::kuka_iiwa7

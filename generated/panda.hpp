@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::panda {
 
@@ -2476,5 +2477,1656 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     return 7.35522e-07*(4252.0*cos_q7*x9 + 4252.0*sin_q7*x10 + 333000.0 - 61597.0*cos_q6*x7 + x2 + 88000.0*sin_q6*x7 + x4 - x1 + 10517.0*cos_q7*x10 - x8 + x5 + 88000.0*x6*cos_q6 + 61597.0*x6*sin_q6 - 10517.0*sin_q7*x9 + x3)*p.g + 1.41853379992*p.g + 1.666555e-06*(10517.0*sin_q2*sin_q3*cos_q5 + 333000.0 + 10517.0*sin_q5*x0 + 60149.0*sin_q6*x7 + 14117.0*x6*sin_q6 + 60149.0*x6*cos_q6 + x2 + x4 - x1 - 14117.0*cos_q6*x7 - x8 + x5 + x3)*p.g - 6.457208e-06*(13759.0*sin_q2*cos_q3 - 124749.0*cos_q2 - 166500.0 - 19626.0*sin_q2*sin_q3)*p.g + 6.46926e-07*(28720.0*cos_q2 + 3141.0*sin_q2 + 333000.0)*p.g + 1.225946e-06*(345563.0*cos_q4*cos_q2 + 333000.0 + x2 + 41065.0*sin_q5*x0 - x1 + 345563.0*sin_q4*sin_q2*cos_q3 + 11953.0*cos_q5*x0 + 41065.0*sin_q2*sin_q3*cos_q5 - x8 + x5 - 11953.0*sin_q5*sin_q2*sin_q3)*p.g + 3.587895e-06*(104419.0*cos_q4*cos_q2 - 53170.0*sin_q4*cos_q2 + 333000.0 - 27454.0*sin_q2*sin_q3 + 53170.0*sin_q2*cos_q4*cos_q3 + 104419.0*sin_q4*sin_q2*cos_q3 - x8 + x5)*p.g;
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 7;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 8;
+constexpr const char* frame_names[n_frames] = {"link1", "link2", "link3", "link4", "link5", "link6", "link7", "flange"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1;
+    X(0, 1) = -sin_q1;
+    X(1, 0) = sin_q1;
+    X(1, 1) = cos_q1;
+    X(2, 2) = 1.0;
+    X(2, 3) = 0.333;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 4 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*cos_q2;
+    X(0, 1) = -cos_q1*sin_q2;
+    X(0, 2) = -sin_q1;
+    X(1, 0) = sin_q1*cos_q2;
+    X(1, 1) = -sin_q1*sin_q2;
+    X(1, 2) = cos_q1;
+    X(2, 0) = -sin_q2;
+    X(2, 1) = -cos_q2;
+    X(2, 3) = 0.333;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 21 mul, 5 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    X(0, 1) = -sin_q1*cos_q3 - cos_q1*sin_q3*cos_q2;
+    X(0, 2) = cos_q1*sin_q2;
+    X(0, 3) = 0.316*cos_q1*sin_q2;
+    X(1, 0) = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    X(1, 1) = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    X(1, 2) = sin_q1*sin_q2;
+    X(1, 3) = 0.316*sin_q1*sin_q2;
+    X(2, 0) = -sin_q2*cos_q3;
+    X(2, 1) = sin_q2*sin_q3;
+    X(2, 2) = cos_q2;
+    X(2, 3) = 0.316*cos_q2 + 0.333;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 48 mul, 16 add, 8 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    X(0, 1) = cos_q1*sin_q2*cos_q4 - sin_q4*x0;
+    X(0, 2) = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    X(0, 3) = 0.0825*cos_q1*cos_q3*cos_q2 - 0.0825*sin_q1*sin_q3 + 0.316*cos_q1*sin_q2;
+    X(1, 0) = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
+    X(1, 1) = -sin_q4*x1 + sin_q1*sin_q2*cos_q4;
+    X(1, 2) = sin_q1*sin_q3*cos_q2 - cos_q1*cos_q3;
+    X(1, 3) = 0.0825*cos_q1*sin_q3 + 0.316*sin_q1*sin_q2 + 0.0825*sin_q1*cos_q3*cos_q2;
+    X(2, 0) = -sin_q2*cos_q4*cos_q3 + sin_q4*cos_q2;
+    X(2, 1) = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    X(2, 2) = -sin_q2*sin_q3;
+    X(2, 3) = 0.316*cos_q2 + 0.333 - 0.0825*sin_q2*cos_q3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 91 mul, 34 add, 10 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x2 = cos_q4*x1 + cos_q1*sin_q4*sin_q2;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x3 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x4 = sin_q4*sin_q1*sin_q2 + cos_q4*x3;
+    const Scalar x5 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x6 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = -sin_q5*x0 + x2*cos_q5;
+    X(0, 1) = -cos_q5*x0 - sin_q5*x2;
+    X(0, 2) = -sin_q4*x1 + cos_q1*sin_q2*cos_q4;
+    X(0, 3) = 0.0825*cos_q1*cos_q3*cos_q2 + 0.384*cos_q1*sin_q2*cos_q4 - 0.384*sin_q4*x1 - 0.0825*cos_q4*x1 - 0.0825*sin_q1*sin_q3 - 0.0825*cos_q1*sin_q4*sin_q2 + 0.316*cos_q1*sin_q2;
+    X(1, 0) = sin_q5*x5 + x4*cos_q5;
+    X(1, 1) = cos_q5*x5 - sin_q5*x4;
+    X(1, 2) = -sin_q4*x3 + sin_q1*sin_q2*cos_q4;
+    X(1, 3) = -0.384*sin_q4*x3 + 0.0825*cos_q1*sin_q3 - 0.0825*cos_q4*x3 + 0.384*sin_q1*sin_q2*cos_q4 - 0.0825*sin_q4*sin_q1*sin_q2 + 0.316*sin_q1*sin_q2 + 0.0825*sin_q1*cos_q3*cos_q2;
+    X(2, 0) = sin_q5*sin_q2*sin_q3 - x6*cos_q5;
+    X(2, 1) = sin_q2*sin_q3*cos_q5 + sin_q5*x6;
+    X(2, 2) = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    X(2, 3) = 0.384*cos_q4*cos_q2 - 0.0825*sin_q4*cos_q2 + 0.316*cos_q2 + 0.333 + 0.0825*sin_q2*cos_q4*cos_q3 - 0.0825*sin_q2*cos_q3 + 0.384*sin_q4*sin_q2*cos_q3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 103 mul, 40 add, 12 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x4 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x6 = -sin_q4*x5 + sin_q1*sin_q2*cos_q4;
+    const Scalar x7 = sin_q4*sin_q1*sin_q2 + cos_q4*x5;
+    const Scalar x8 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x9 = cos_q5*x7 + sin_q5*x8;
+    const Scalar x10 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x11 = sin_q5*sin_q2*sin_q3 - x10*cos_q5;
+    const Scalar x12 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = -sin_q6*x1 + x4*cos_q6;
+    X(0, 1) = -x4*sin_q6 - x1*cos_q6;
+    X(0, 2) = sin_q5*x3 + x2*cos_q5;
+    X(0, 3) = 0.0825*cos_q1*cos_q3*cos_q2 + 0.384*cos_q1*sin_q2*cos_q4 - 0.384*sin_q4*x0 - 0.0825*sin_q1*sin_q3 - 0.0825*cos_q1*sin_q4*sin_q2 + 0.316*cos_q1*sin_q2 - 0.0825*cos_q4*x0;
+    X(1, 0) = x9*cos_q6 + x6*sin_q6;
+    X(1, 1) = x6*cos_q6 - sin_q6*x9;
+    X(1, 2) = sin_q5*x7 - cos_q5*x8;
+    X(1, 3) = 0.0825*cos_q1*sin_q3 - 0.384*sin_q4*x5 + 0.384*sin_q1*sin_q2*cos_q4 - 0.0825*sin_q4*sin_q1*sin_q2 + 0.316*sin_q1*sin_q2 - 0.0825*cos_q4*x5 + 0.0825*sin_q1*cos_q3*cos_q2;
+    X(2, 0) = x11*cos_q6 + x12*sin_q6;
+    X(2, 1) = x12*cos_q6 - sin_q6*x11;
+    X(2, 2) = -sin_q2*sin_q3*cos_q5 - sin_q5*x10;
+    X(2, 3) = 0.384*cos_q4*cos_q2 - 0.0825*sin_q4*cos_q2 + 0.316*cos_q2 + 0.333 + 0.0825*sin_q2*cos_q4*cos_q3 - 0.0825*sin_q2*cos_q3 + 0.384*sin_q4*sin_q2*cos_q3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 6, 'link7'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 127 mul, 52 add, 14 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q7 = q[6];
+    const Scalar cos_q7 = cos(q7);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x4 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x5 = sin_q6*x1 - x4*cos_q6;
+    const Scalar sin_q7 = sin(q7);
+    const Scalar x6 = sin_q5*x3 + x2*cos_q5;
+    const Scalar x7 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x8 = sin_q4*sin_q1*sin_q2 + cos_q4*x7;
+    const Scalar x9 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x10 = x9*cos_q5 - sin_q5*x8;
+    const Scalar x11 = sin_q1*sin_q2*cos_q4 - sin_q4*x7;
+    const Scalar x12 = sin_q5*x9 + cos_q5*x8;
+    const Scalar x13 = x12*cos_q6 + sin_q6*x11;
+    const Scalar x14 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x15 = sin_q2*sin_q3*cos_q5 + x14*sin_q5;
+    const Scalar x16 = sin_q5*sin_q2*sin_q3 - x14*cos_q5;
+    const Scalar x17 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x18 = x17*sin_q6 + x16*cos_q6;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = sin_q7*x6 - cos_q7*x5;
+    X(0, 1) = sin_q7*x5 + cos_q7*x6;
+    X(0, 2) = x4*sin_q6 + x1*cos_q6;
+    X(0, 3) = 0.0825*cos_q1*cos_q3*cos_q2 + 0.384*cos_q1*sin_q2*cos_q4 - 0.384*sin_q4*x0 - 0.088*sin_q6*x1 - 0.0825*sin_q1*sin_q3 - 0.0825*cos_q1*sin_q4*sin_q2 + 0.316*cos_q1*sin_q2 + 0.088*x4*cos_q6 - 0.0825*cos_q4*x0;
+    X(1, 0) = cos_q7*x13 - sin_q7*x10;
+    X(1, 1) = -cos_q7*x10 - sin_q7*x13;
+    X(1, 2) = -x11*cos_q6 + x12*sin_q6;
+    X(1, 3) = 0.0825*cos_q1*sin_q3 + 0.088*sin_q6*x11 - 0.0825*cos_q4*x7 + 0.088*x12*cos_q6 - 0.384*sin_q4*x7 + 0.384*sin_q1*sin_q2*cos_q4 - 0.0825*sin_q4*sin_q1*sin_q2 + 0.316*sin_q1*sin_q2 + 0.0825*sin_q1*cos_q3*cos_q2;
+    X(2, 0) = cos_q7*x18 - sin_q7*x15;
+    X(2, 1) = -sin_q7*x18 - cos_q7*x15;
+    X(2, 2) = x16*sin_q6 - x17*cos_q6;
+    X(2, 3) = 0.384*cos_q4*cos_q2 - 0.0825*sin_q4*cos_q2 + 0.088*x17*sin_q6 + 0.088*x16*cos_q6 + 0.316*cos_q2 + 0.333 + 0.0825*sin_q2*cos_q4*cos_q3 - 0.0825*sin_q2*cos_q3 + 0.384*sin_q4*sin_q2*cos_q3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 7, 'flange'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_7(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 139 mul, 58 add, 14 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q7 = q[6];
+    const Scalar cos_q7 = cos(q7);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x4 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x5 = sin_q6*x1 - x4*cos_q6;
+    const Scalar sin_q7 = sin(q7);
+    const Scalar x6 = sin_q5*x3 + x2*cos_q5;
+    const Scalar x7 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x8 = sin_q4*sin_q1*sin_q2 + cos_q4*x7;
+    const Scalar x9 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x10 = x9*cos_q5 - sin_q5*x8;
+    const Scalar x11 = sin_q1*sin_q2*cos_q4 - sin_q4*x7;
+    const Scalar x12 = sin_q5*x9 + cos_q5*x8;
+    const Scalar x13 = x12*cos_q6 + sin_q6*x11;
+    const Scalar x14 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x15 = sin_q2*sin_q3*cos_q5 + x14*sin_q5;
+    const Scalar x16 = sin_q5*sin_q2*sin_q3 - x14*cos_q5;
+    const Scalar x17 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x18 = x17*sin_q6 + x16*cos_q6;
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = sin_q7*x6 - cos_q7*x5;
+    X(0, 1) = sin_q7*x5 + cos_q7*x6;
+    X(0, 2) = x4*sin_q6 + x1*cos_q6;
+    X(0, 3) = 0.0825*cos_q1*cos_q3*cos_q2 + 0.384*cos_q1*sin_q2*cos_q4 - 0.384*sin_q4*x0 - 0.088*sin_q6*x1 - 0.0825*sin_q1*sin_q3 + 0.107*x1*cos_q6 - 0.0825*cos_q1*sin_q4*sin_q2 + 0.316*cos_q1*sin_q2 + 0.088*x4*cos_q6 + 0.107*x4*sin_q6 - 0.0825*cos_q4*x0;
+    X(1, 0) = cos_q7*x13 - sin_q7*x10;
+    X(1, 1) = -cos_q7*x10 - sin_q7*x13;
+    X(1, 2) = -x11*cos_q6 + x12*sin_q6;
+    X(1, 3) = 0.0825*cos_q1*sin_q3 + 0.107*x12*sin_q6 + 0.088*sin_q6*x11 - 0.0825*cos_q4*x7 + 0.088*x12*cos_q6 - 0.384*sin_q4*x7 - 0.107*x11*cos_q6 + 0.384*sin_q1*sin_q2*cos_q4 - 0.0825*sin_q4*sin_q1*sin_q2 + 0.316*sin_q1*sin_q2 + 0.0825*sin_q1*cos_q3*cos_q2;
+    X(2, 0) = cos_q7*x18 - sin_q7*x15;
+    X(2, 1) = -sin_q7*x18 - cos_q7*x15;
+    X(2, 2) = x16*sin_q6 - x17*cos_q6;
+    X(2, 3) = 0.384*cos_q4*cos_q2 - 0.0825*sin_q4*cos_q2 + 0.088*x17*sin_q6 + 0.088*x16*cos_q6 + 0.316*cos_q2 + 0.333 + 0.107*x16*sin_q6 + 0.0825*sin_q2*cos_q4*cos_q3 - 0.0825*sin_q2*cos_q3 - 0.107*x17*cos_q6 + 0.384*sin_q4*sin_q2*cos_q3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(3, 1) = -sin_q1;
+    X(4, 1) = cos_q1;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 2 add, 4 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.316*sin_q1*sin_q2;
+    X(0, 1) = 0.316*cos_q1*cos_q2;
+    X(1, 0) = 0.316*cos_q1*sin_q2;
+    X(1, 1) = 0.316*sin_q1*cos_q2;
+    X(2, 1) = -0.316*sin_q2*(sin_q1*sin_q1) - 0.316*(cos_q1*cos_q1)*sin_q2;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    return X;
+}
+
+/// frame_jacobian of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 64 mul, 16 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = 165.0*sin_q2*cos_q3 - 632.0*cos_q2;
+    const Scalar x1 = 165.0*cos_q1*cos_q3*cos_q2 - 165.0*sin_q1*sin_q3 + 632.0*cos_q1*sin_q2;
+    const Scalar x2 = 632.0*sin_q1*sin_q2 + 165.0*cos_q1*sin_q3 + 165.0*sin_q1*cos_q3*cos_q2;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.0825*cos_q1*sin_q3 - 0.316*sin_q1*sin_q2 - 0.0825*sin_q1*cos_q3*cos_q2;
+    X(0, 1) = -0.0005*cos_q1*x0;
+    X(0, 2) = -0.0005*sin_q1*sin_q2*x0 - 0.0005*x2*cos_q2;
+    X(1, 0) = 0.0825*cos_q1*cos_q3*cos_q2 - 0.0825*sin_q1*sin_q3 + 0.316*cos_q1*sin_q2;
+    X(1, 1) = -0.0005*sin_q1*x0;
+    X(1, 2) = 0.0005*x1*cos_q2 + 0.0005*cos_q1*sin_q2*x0;
+    X(2, 1) = -0.0005*sin_q1*x2 - 0.0005*cos_q1*x1;
+    X(2, 2) = -0.0005*sin_q1*sin_q2*x1 + 0.0005*cos_q1*sin_q2*x2;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = sin_q1*sin_q3*cos_q2 - cos_q1*cos_q3;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    return X;
+}
+
+/// frame_jacobian of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 173 mul, 54 add, 8 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x2 = -165.0*sin_q2*cos_q4*cos_q3 - 768.0*cos_q4*cos_q2 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2 + 165.0*sin_q4*cos_q2 - 768.0*sin_q4*sin_q2*cos_q3;
+    const Scalar x3 = 632.0*sin_q1*sin_q2 - 165.0*sin_q4*sin_q1*sin_q2 - 768.0*sin_q4*x0 + 165.0*cos_q1*sin_q3 + 165.0*sin_q1*cos_q3*cos_q2 - 165.0*cos_q4*x0 + 768.0*sin_q1*sin_q2*cos_q4;
+    const Scalar x4 = -768.0*cos_q1*sin_q2*cos_q4 + 165.0*cos_q1*sin_q4*sin_q2 - 165.0*cos_q1*cos_q3*cos_q2 + 165.0*sin_q1*sin_q3 + 165.0*cos_q4*x1 + 768.0*sin_q4*x1 - 632.0*cos_q1*sin_q2;
+    const Scalar x5 = -256.0*sin_q1*sin_q2*cos_q4 + 55.0*cos_q4*x0 + 256.0*sin_q4*x0 + 55.0*sin_q4*sin_q1*sin_q2;
+    const Scalar x6 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x7 = 55.0*sin_q2*cos_q4*cos_q3 + 256.0*sin_q4*sin_q2*cos_q3 - 55.0*sin_q4*cos_q2 + 256.0*cos_q4*cos_q2;
+    const Scalar x8 = -55.0*cos_q1*sin_q4*sin_q2 - 256.0*sin_q4*x1 + 256.0*cos_q1*sin_q2*cos_q4 - 55.0*cos_q4*x1;
+    const Scalar x9 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.0825*cos_q1*sin_q3 + 0.384*sin_q4*x0 - 0.384*sin_q1*sin_q2*cos_q4 + 0.0825*sin_q4*sin_q1*sin_q2 - 0.316*sin_q1*sin_q2 - 0.0825*sin_q1*cos_q3*cos_q2 + 0.0825*cos_q4*x0;
+    X(0, 1) = -0.0005*cos_q1*x2;
+    X(0, 2) = -0.0005*sin_q1*sin_q2*x2 - 0.0005*cos_q2*x3;
+    X(0, 3) = -0.0015*x6*x7 - 0.0015*sin_q2*sin_q3*x5;
+    X(1, 0) = 0.0825*cos_q1*cos_q3*cos_q2 + 0.384*cos_q1*sin_q2*cos_q4 - 0.384*sin_q4*x1 - 0.0825*cos_q4*x1 - 0.0825*sin_q1*sin_q3 - 0.0825*cos_q1*sin_q4*sin_q2 + 0.316*cos_q1*sin_q2;
+    X(1, 1) = -0.0005*sin_q1*x2;
+    X(1, 2) = 0.0005*cos_q1*sin_q2*x2 - 0.0005*x4*cos_q2;
+    X(1, 3) = -0.0015*sin_q2*sin_q3*x8 - 0.0015*x9*x7;
+    X(2, 1) = -0.0005*sin_q1*x3 + 0.0005*cos_q1*x4;
+    X(2, 2) = 0.0005*cos_q1*sin_q2*x3 + 0.0005*sin_q1*sin_q2*x4;
+    X(2, 3) = 0.0015*x6*x8 - 0.0015*x9*x5;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = x9;
+    X(3, 4) = -sin_q4*x1 + cos_q1*sin_q2*cos_q4;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = -x6;
+    X(4, 4) = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    X(5, 4) = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    return X;
+}
+
+/// frame_jacobian of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 189 mul, 60 add, 10 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x2 = -165.0*sin_q2*cos_q4*cos_q3 - 768.0*cos_q4*cos_q2 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2 + 165.0*sin_q4*cos_q2 - 768.0*sin_q4*sin_q2*cos_q3;
+    const Scalar x3 = 632.0*sin_q1*sin_q2 - 165.0*sin_q4*sin_q1*sin_q2 - 768.0*sin_q4*x0 + 165.0*cos_q1*sin_q3 + 165.0*sin_q1*cos_q3*cos_q2 - 165.0*cos_q4*x0 + 768.0*sin_q1*sin_q2*cos_q4;
+    const Scalar x4 = -768.0*cos_q1*sin_q2*cos_q4 + 165.0*cos_q1*sin_q4*sin_q2 - 165.0*cos_q1*cos_q3*cos_q2 + 165.0*sin_q1*sin_q3 + 165.0*cos_q4*x1 + 768.0*sin_q4*x1 - 632.0*cos_q1*sin_q2;
+    const Scalar x5 = -256.0*sin_q1*sin_q2*cos_q4 + 55.0*cos_q4*x0 + 256.0*sin_q4*x0 + 55.0*sin_q4*sin_q1*sin_q2;
+    const Scalar x6 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x7 = 55.0*sin_q2*cos_q4*cos_q3 + 256.0*sin_q4*sin_q2*cos_q3 - 55.0*sin_q4*cos_q2 + 256.0*cos_q4*cos_q2;
+    const Scalar x8 = -55.0*cos_q1*sin_q4*sin_q2 - 256.0*sin_q4*x1 + 256.0*cos_q1*sin_q2*cos_q4 - 55.0*cos_q4*x1;
+    const Scalar x9 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.0825*cos_q1*sin_q3 + 0.384*sin_q4*x0 - 0.384*sin_q1*sin_q2*cos_q4 + 0.0825*sin_q4*sin_q1*sin_q2 - 0.316*sin_q1*sin_q2 - 0.0825*sin_q1*cos_q3*cos_q2 + 0.0825*cos_q4*x0;
+    X(0, 1) = -0.0005*cos_q1*x2;
+    X(0, 2) = -0.0005*sin_q1*sin_q2*x2 - 0.0005*cos_q2*x3;
+    X(0, 3) = -0.0015*x6*x7 - 0.0015*sin_q2*sin_q3*x5;
+    X(1, 0) = 0.0825*cos_q1*cos_q3*cos_q2 + 0.384*cos_q1*sin_q2*cos_q4 - 0.384*sin_q4*x1 - 0.0825*cos_q4*x1 - 0.0825*sin_q1*sin_q3 - 0.0825*cos_q1*sin_q4*sin_q2 + 0.316*cos_q1*sin_q2;
+    X(1, 1) = -0.0005*sin_q1*x2;
+    X(1, 2) = 0.0005*cos_q1*sin_q2*x2 - 0.0005*x4*cos_q2;
+    X(1, 3) = -0.0015*sin_q2*sin_q3*x8 - 0.0015*x9*x7;
+    X(2, 1) = -0.0005*sin_q1*x3 + 0.0005*cos_q1*x4;
+    X(2, 2) = 0.0005*cos_q1*sin_q2*x3 + 0.0005*sin_q1*sin_q2*x4;
+    X(2, 3) = 0.0015*x6*x8 - 0.0015*x9*x5;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = x9;
+    X(3, 4) = -sin_q4*x1 + cos_q1*sin_q2*cos_q4;
+    X(3, 5) = x9*cos_q5 + sin_q5*(cos_q4*x1 + cos_q1*sin_q4*sin_q2);
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = -x6;
+    X(4, 4) = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    X(4, 5) = sin_q5*(sin_q4*sin_q1*sin_q2 + cos_q4*x0) - x6*cos_q5;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    X(5, 4) = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    X(5, 5) = -sin_q2*sin_q3*cos_q5 - (sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2)*sin_q5;
+    return X;
+}
+
+/// frame_jacobian of frame 6, 'link7'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 249 mul, 103 add, 12 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x4 = sin_q5*x3 + x2*cos_q5;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x5 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x6 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x7 = x6*cos_q4 + cos_q1*sin_q4*sin_q2;
+    const Scalar x8 = -sin_q5*x5 + cos_q5*x7;
+    const Scalar x9 = sin_q4*x6 - cos_q1*sin_q2*cos_q4;
+    const Scalar x10 = 768.0*cos_q4*cos_q2;
+    const Scalar x11 = 165.0*sin_q4*cos_q2;
+    const Scalar x12 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x13 = 176.0*x12*sin_q6;
+    const Scalar x14 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x15 = sin_q5*sin_q2*sin_q3 - x14*cos_q5;
+    const Scalar x16 = 176.0*x15*cos_q6;
+    const Scalar x17 = 768.0*sin_q4*sin_q2*cos_q3;
+    const Scalar x18 = 165.0*sin_q2*cos_q4*cos_q3;
+    const Scalar x19 = -x17 - x16 - x10 - x13 - x18 + x11 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2;
+    const Scalar x20 = 768.0*cos_q1*sin_q2*cos_q4;
+    const Scalar x21 = 768.0*sin_q4*x6;
+    const Scalar x22 = 176.0*x8*cos_q6;
+    const Scalar x23 = 176.0*sin_q6*x9;
+    const Scalar x24 = 165.0*cos_q1*sin_q4*sin_q2;
+    const Scalar x25 = 165.0*x6*cos_q4;
+    const Scalar x26 = x23 + x25 + x21 - 165.0*cos_q1*cos_q3*cos_q2 + 165.0*sin_q1*sin_q3 - x20 + x24 - x22 - 632.0*cos_q1*sin_q2;
+    const Scalar x27 = 165.0*sin_q4*sin_q1*sin_q2;
+    const Scalar x28 = 176.0*x4*cos_q6;
+    const Scalar x29 = 768.0*sin_q4*x0;
+    const Scalar x30 = 165.0*cos_q4*x0;
+    const Scalar x31 = 176.0*sin_q6*x1;
+    const Scalar x32 = 768.0*sin_q1*sin_q2*cos_q4;
+    const Scalar x33 = 632.0*sin_q1*sin_q2 - x30 + x31 + 165.0*cos_q1*sin_q3 + 165.0*sin_q1*cos_q3*cos_q2 + x28 - x27 - x29 + x32;
+    const Scalar x34 = x17 + x16 + x10 + x13 + x18 - x11;
+    const Scalar x35 = x30 - x31 - x28 + x27 + x29 - x32;
+    const Scalar x36 = x23 + x25 + x21 - x20 + x24 - x22;
+    const Scalar x37 = 11.0*sin_q6*x1 + 48.0*sin_q1*sin_q2*cos_q4 + 11.0*x4*cos_q6 - 48.0*sin_q4*x0;
+    const Scalar x38 = 48.0*sin_q4*sin_q2*cos_q3 + 48.0*cos_q4*cos_q2 + 11.0*x15*cos_q6 + 11.0*x12*sin_q6;
+    const Scalar x39 = -48.0*cos_q1*sin_q2*cos_q4 + 11.0*sin_q6*x9 - 11.0*x8*cos_q6 + 48.0*sin_q4*x6;
+    const Scalar x40 = x15*cos_q6 + x12*sin_q6;
+    const Scalar x41 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x42 = sin_q2*sin_q3*cos_q5 + x14*sin_q5;
+    const Scalar x43 = sin_q6*x1 + x4*cos_q6;
+    const Scalar x44 = sin_q6*x9 - x8*cos_q6;
+    const Scalar x45 = cos_q5*x5 + sin_q5*x7;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.0825*cos_q1*sin_q3 + 0.384*sin_q4*x0 - 0.088*sin_q6*x1 - 0.088*x4*cos_q6 - 0.384*sin_q1*sin_q2*cos_q4 + 0.0825*sin_q4*sin_q1*sin_q2 - 0.316*sin_q1*sin_q2 - 0.0825*sin_q1*cos_q3*cos_q2 + 0.0825*cos_q4*x0;
+    X(0, 1) = -0.0005*cos_q1*x19;
+    X(0, 2) = -0.0005*x33*cos_q2 - 0.0005*sin_q1*x19*sin_q2;
+    X(0, 3) = -0.0005*x35*sin_q2*sin_q3 - 0.0005*x34*x3;
+    X(0, 4) = 0.008*x38*x1 - 0.008*x12*x37;
+    X(0, 5) = 0.088*x43*x42 - 0.088*x40*x41;
+    X(1, 0) = 0.0825*cos_q1*cos_q3*cos_q2 + 0.088*x8*cos_q6 + 0.384*cos_q1*sin_q2*cos_q4 - 0.384*sin_q4*x6 - 0.0825*sin_q1*sin_q3 - 0.0825*cos_q1*sin_q4*sin_q2 + 0.316*cos_q1*sin_q2 - 0.088*sin_q6*x9 - 0.0825*x6*cos_q4;
+    X(1, 1) = -0.0005*sin_q1*x19;
+    X(1, 2) = -0.0005*x26*cos_q2 + 0.0005*cos_q1*x19*sin_q2;
+    X(1, 3) = 0.0005*sin_q2*x36*sin_q3 - 0.0005*x34*x5;
+    X(1, 4) = 0.008*x38*x9 - 0.008*x12*x39;
+    X(1, 5) = 0.088*x44*x42 - 0.088*x40*x45;
+    X(2, 1) = 0.0005*cos_q1*x26 - 0.0005*sin_q1*x33;
+    X(2, 2) = 0.0005*sin_q1*x26*sin_q2 + 0.0005*cos_q1*sin_q2*x33;
+    X(2, 3) = -0.0005*x36*x3 - 0.0005*x35*x5;
+    X(2, 4) = 0.008*x39*x1 - 0.008*x37*x9;
+    X(2, 5) = 0.088*x45*x43 - 0.088*x41*x44;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = x5;
+    X(3, 4) = -x9;
+    X(3, 5) = x45;
+    X(3, 6) = sin_q6*x8 + x9*cos_q6;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = -x3;
+    X(4, 4) = x1;
+    X(4, 5) = -x41;
+    X(4, 6) = x4*sin_q6 - x1*cos_q6;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    X(5, 4) = x12;
+    X(5, 5) = -x42;
+    X(5, 6) = -x12*cos_q6 + x15*sin_q6;
+    return X;
+}
+
+/// frame_jacobian of frame 7, 'flange'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_7(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 275 mul, 131 add, 12 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x4 = sin_q5*x3 + x2*cos_q5;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x5 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x6 = sin_q4*x5 - cos_q1*sin_q2*cos_q4;
+    const Scalar x7 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x8 = cos_q4*x5 + cos_q1*sin_q4*sin_q2;
+    const Scalar x9 = -sin_q5*x7 + cos_q5*x8;
+    const Scalar x10 = 768.0*cos_q4*cos_q2;
+    const Scalar x11 = 165.0*sin_q4*cos_q2;
+    const Scalar x12 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x13 = 214.0*x12*cos_q6;
+    const Scalar x14 = 176.0*x12*sin_q6;
+    const Scalar x15 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x16 = sin_q5*sin_q2*sin_q3 - x15*cos_q5;
+    const Scalar x17 = 176.0*x16*cos_q6;
+    const Scalar x18 = 768.0*sin_q4*sin_q2*cos_q3;
+    const Scalar x19 = 165.0*sin_q2*cos_q4*cos_q3;
+    const Scalar x20 = 214.0*x16*sin_q6;
+    const Scalar x21 = -x14 - x17 - x19 - x10 + x13 - x20 - x18 + x11 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2;
+    const Scalar x22 = 165.0*sin_q4*sin_q1*sin_q2;
+    const Scalar x23 = 176.0*x4*cos_q6;
+    const Scalar x24 = 768.0*sin_q4*x0;
+    const Scalar x25 = 165.0*cos_q4*x0;
+    const Scalar x26 = 176.0*sin_q6*x1;
+    const Scalar x27 = 768.0*sin_q1*sin_q2*cos_q4;
+    const Scalar x28 = 214.0*x1*cos_q6;
+    const Scalar x29 = 214.0*x4*sin_q6;
+    const Scalar x30 = x23 + 632.0*sin_q1*sin_q2 - x25 + 165.0*cos_q1*sin_q3 + x26 + 165.0*sin_q1*cos_q3*cos_q2 - x28 + x27 + x29 - x24 - x22;
+    const Scalar x31 = 768.0*cos_q1*sin_q2*cos_q4;
+    const Scalar x32 = 214.0*x6*cos_q6;
+    const Scalar x33 = 768.0*sin_q4*x5;
+    const Scalar x34 = 176.0*x9*cos_q6;
+    const Scalar x35 = 214.0*sin_q6*x9;
+    const Scalar x36 = 176.0*x6*sin_q6;
+    const Scalar x37 = 165.0*cos_q1*sin_q4*sin_q2;
+    const Scalar x38 = 165.0*cos_q4*x5;
+    const Scalar x39 = x37 - x35 - x31 + x38 - 165.0*cos_q1*cos_q3*cos_q2 + x36 + 165.0*sin_q1*sin_q3 - x34 + x33 - x32 - 632.0*cos_q1*sin_q2;
+    const Scalar x40 = x14 + x17 + x19 + x10 - x13 + x20 + x18 - x11;
+    const Scalar x41 = x23 - x25 + x26 - x28 + x27 + x29 - x24 - x22;
+    const Scalar x42 = x37 - x35 - x31 + x38 + x36 - x34 + x33 - x32;
+    const Scalar x43 = 88.0*sin_q6*x1;
+    const Scalar x44 = 107.0*x4*sin_q6;
+    const Scalar x45 = 88.0*x4*cos_q6;
+    const Scalar x46 = 107.0*x1*cos_q6;
+    const Scalar x47 = x45 - x46 + x43 + 384.0*sin_q1*sin_q2*cos_q4 + x44 - 384.0*sin_q4*x0;
+    const Scalar x48 = 107.0*x12*cos_q6;
+    const Scalar x49 = 88.0*x12*sin_q6;
+    const Scalar x50 = 107.0*x16*sin_q6;
+    const Scalar x51 = 88.0*x16*cos_q6;
+    const Scalar x52 = 384.0*cos_q4*cos_q2 + 384.0*sin_q4*sin_q2*cos_q3 - x48 + x51 + x50 + x49;
+    const Scalar x53 = 107.0*sin_q6*x9;
+    const Scalar x54 = 107.0*x6*cos_q6;
+    const Scalar x55 = 88.0*x9*cos_q6;
+    const Scalar x56 = 88.0*x6*sin_q6;
+    const Scalar x57 = -384.0*sin_q4*x5 + x53 + x54 + 384.0*cos_q1*sin_q2*cos_q4 + x55 - x56;
+    const Scalar x58 = -x48 + x51 + x50 + x49;
+    const Scalar x59 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x60 = sin_q2*sin_q3*cos_q5 + sin_q5*x15;
+    const Scalar x61 = x45 - x46 + x43 + x44;
+    const Scalar x62 = cos_q5*x7 + sin_q5*x8;
+    const Scalar x63 = x53 + x54 + x55 - x56;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.0825*cos_q1*sin_q3 + 0.384*sin_q4*x0 - 0.088*sin_q6*x1 + 0.107*x1*cos_q6 - 0.088*x4*cos_q6 - 0.384*sin_q1*sin_q2*cos_q4 + 0.0825*sin_q4*sin_q1*sin_q2 - 0.316*sin_q1*sin_q2 - 0.0825*sin_q1*cos_q3*cos_q2 - 0.107*x4*sin_q6 + 0.0825*cos_q4*x0;
+    X(0, 1) = -0.0005*cos_q1*x21;
+    X(0, 2) = -0.0005*sin_q1*x21*sin_q2 - 0.0005*x30*cos_q2;
+    X(0, 3) = -0.0005*x40*x3 + 0.0005*sin_q2*x41*sin_q3;
+    X(0, 4) = -0.001*x12*x47 + 0.001*x52*x1;
+    X(0, 5) = -0.001*x59*x58 + 0.001*x61*x60;
+    X(1, 0) = -0.088*x6*sin_q6 + 0.0825*cos_q1*cos_q3*cos_q2 + 0.384*cos_q1*sin_q2*cos_q4 + 0.107*sin_q6*x9 - 0.0825*sin_q1*sin_q3 + 0.107*x6*cos_q6 - 0.0825*cos_q1*sin_q4*sin_q2 - 0.384*sin_q4*x5 + 0.316*cos_q1*sin_q2 - 0.0825*cos_q4*x5 + 0.088*x9*cos_q6;
+    X(1, 1) = -0.0005*sin_q1*x21;
+    X(1, 2) = 0.0005*cos_q1*x21*sin_q2 - 0.0005*x39*cos_q2;
+    X(1, 3) = -0.0005*x40*x7 + 0.0005*sin_q2*sin_q3*x42;
+    X(1, 4) = 0.001*x6*x52 + 0.001*x12*x57;
+    X(1, 5) = -0.001*x63*x60 - 0.001*x62*x58;
+    X(2, 1) = -0.0005*x30*sin_q1 + 0.0005*cos_q1*x39;
+    X(2, 2) = 0.0005*x30*cos_q1*sin_q2 + 0.0005*sin_q1*sin_q2*x39;
+    X(2, 3) = -0.0005*x3*x42 + 0.0005*x41*x7;
+    X(2, 4) = -0.001*x57*x1 - 0.001*x47*x6;
+    X(2, 5) = 0.001*x61*x62 + 0.001*x59*x63;
+    X(3, 1) = -sin_q1;
+    X(3, 2) = cos_q1*sin_q2;
+    X(3, 3) = x7;
+    X(3, 4) = -x6;
+    X(3, 5) = x62;
+    X(3, 6) = x6*cos_q6 + sin_q6*x9;
+    X(4, 1) = cos_q1;
+    X(4, 2) = sin_q1*sin_q2;
+    X(4, 3) = -x3;
+    X(4, 4) = x1;
+    X(4, 5) = -x59;
+    X(4, 6) = x4*sin_q6 - x1*cos_q6;
+    X(5, 0) = 1.0;
+    X(5, 2) = cos_q2;
+    X(5, 3) = -sin_q2*sin_q3;
+    X(5, 4) = x12;
+    X(5, 5) = -x60;
+    X(5, 6) = x16*sin_q6 - x12*cos_q6;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 0 add, 2 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[3] = -q2_dot*cos_q1*q1_dot;
+    X[4] = -q2_dot*sin_q1*q1_dot;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 69 mul, 23 add, 4 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x1 = q3_dot*cos_q2 + q1_dot;
+    const Scalar x2 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
+    const Scalar x3 = cos_q1*sin_q2*x1 + x2*cos_q2;
+    const Scalar x4 = q2_dot*cos_q1 + q3_dot*sin_q1*sin_q2;
+    const Scalar x5 = sin_q1*sin_q2*x2 + cos_q1*sin_q2*x4;
+    const Scalar x6 = -q3_dot*cos_q1*sin_q2*q1_dot - q2_dot*q3_dot*sin_q1*cos_q2 + q2_dot*sin_q1*q1_dot;
+    const Scalar x7 = sin_q1*sin_q2*x1 - x4*cos_q2;
+    const Scalar x8 = -q2_dot*q3_dot*cos_q1*cos_q2 + q2_dot*cos_q1*q1_dot + q3_dot*sin_q1*sin_q2*q1_dot;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = 0.316*sin_q1*sin_q2*x0 - 0.316*x4*x5 - 0.316*x6*cos_q2 - 0.316*x1*x3;
+    X[1] = 0.316*x8*cos_q2 - 0.316*x2*x5 - 0.316*x1*x7 - 0.316*cos_q1*sin_q2*x0;
+    X[2] = -0.316*x2*x3 - 0.316*sin_q1*sin_q2*x8 + 0.316*cos_q1*sin_q2*x6 + 0.316*x4*x7;
+    X[3] = -x8;
+    X[4] = -x6;
+    X[5] = -x0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 129 mul, 50 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x2 = x1 + x0;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x3 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x4 = q2_dot*cos_q1 + q3_dot*sin_q1*sin_q2;
+    const Scalar x5 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
+    const Scalar x6 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x7 = x6*x4 + x5*x3;
+    const Scalar x8 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x9 = q2_dot*sin_q1*q1_dot;
+    const Scalar x10 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x11 = -x10 + x9 - x8;
+    const Scalar x12 = q3_dot*cos_q2 + q1_dot;
+    const Scalar x13 = sin_q2*cos_q3*x5 - x12*x6;
+    const Scalar x14 = x5*cos_q2 + x12*cos_q1*sin_q2;
+    const Scalar x15 = sin_q1*sin_q2*x5 + cos_q1*sin_q2*x4;
+    const Scalar x16 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x17 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x18 = q2_dot*cos_q1*q1_dot;
+    const Scalar x19 = -x17 + x16 + x18;
+    const Scalar x20 = -x4*cos_q2 + x12*sin_q1*sin_q2;
+    const Scalar x21 = x12*x3 + sin_q2*x4*cos_q3;
+    const Scalar x22 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x23 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.316*x12*x14 + 0.0825*x12*x13 + 0.316*sin_q1*sin_q2*x2 - 0.316*x11*cos_q2 - 0.316*x15*x4 + 0.0825*x2*x3 - 0.0825*x4*x7 + 0.0825*sin_q2*x11*cos_q3;
+    X[1] = -0.0825*x12*x21 + 0.316*x19*cos_q2 - 0.0825*x19*sin_q2*cos_q3 - 0.0825*x5*x7 - 0.316*x15*x5 - 0.316*x12*x20 - 0.0825*x6*x2 - 0.316*cos_q1*sin_q2*x2;
+    X[2] = -0.316*sin_q1*x19*sin_q2 + 0.0825*x21*x4 + 0.316*cos_q1*sin_q2*x11 - 0.316*x14*x5 + 0.316*x4*x20 + 0.0825*x6*x11 + 0.0825*x13*x5 - 0.0825*x19*x3;
+    X[3] = x17 - x16 + x12*q4_dot*x22 - sin_q2*sin_q3*q4_dot*x4 - x18;
+    X[4] = x12*x23*q4_dot + x10 - sin_q2*sin_q3*q4_dot*x5 - x9 + x8;
+    X[5] = q4_dot*x5*x22 - x23*q4_dot*x4 - x1 - x0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 226 mul, 120 add, 8 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x3 = x2*q4_dot;
+    const Scalar x4 = q3_dot*cos_q1*sin_q2;
+    const Scalar x5 = q2_dot*sin_q1;
+    const Scalar x6 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x7 = sin_q4*x6 - cos_q1*sin_q2*cos_q4;
+    const Scalar x8 = -q5_dot*x7 + x4 - x5 + x3;
+    const Scalar x9 = q3_dot*sin_q1*sin_q2;
+    const Scalar x10 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x11 = x10*q4_dot;
+    const Scalar x12 = q2_dot*cos_q1;
+    const Scalar x13 = x12 + q5_dot*x1 + x9 - x11;
+    const Scalar x14 = x1*x8 + x13*x7;
+    const Scalar x15 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
+    const Scalar x16 = -x4 + x5;
+    const Scalar x17 = x16*x10*q4_dot;
+    const Scalar x18 = x12 + x9;
+    const Scalar x19 = x2*q4_dot*x18;
+    const Scalar x20 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar x21 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x22 = -x17 + x21 + x19 + x20;
+    const Scalar x23 = x21 + x20;
+    const Scalar x24 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x25 = q2_dot*sin_q1*q1_dot;
+    const Scalar x26 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x27 = x25 - x26 - x24;
+    const Scalar x28 = x4 - x5 + x3;
+    const Scalar x29 = x12 + x9 - x11;
+    const Scalar x30 = -x17 - q5_dot*x29*x7 + x21 + x19 - q5_dot*x28*x1 + x20;
+    const Scalar x31 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x32 = x16*sin_q2*sin_q3*q4_dot;
+    const Scalar x33 = q3_dot*cos_q2;
+    const Scalar x34 = q1_dot + x33;
+    const Scalar x35 = x2*q4_dot*x34;
+    const Scalar x36 = x25 - x35 - x26 + x32 - x24;
+    const Scalar x37 = x16*cos_q2 + cos_q1*sin_q2*x34;
+    const Scalar x38 = x16*sin_q2*cos_q3 - x6*x34;
+    const Scalar x39 = x6*cos_q4 + cos_q1*sin_q4*sin_q2;
+    const Scalar x40 = sin_q2*sin_q3*q4_dot;
+    const Scalar x41 = x40 - q1_dot - x33;
+    const Scalar x42 = -x41*x39 + x31*x28;
+    const Scalar x43 = x16*x0 + x6*x18;
+    const Scalar x44 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x45 = q5_dot*x28*x44 + x25 - x35 - x26 - x41*q5_dot*x7 + x32 - x24;
+    const Scalar x46 = cos_q1*sin_q2*x18 + x16*sin_q1*sin_q2;
+    const Scalar x47 = -x39*x29 + x15*x28;
+    const Scalar x48 = x40 - q5_dot*x44 - q1_dot - x33;
+    const Scalar x49 = -x44*x8 + x48*x7;
+    const Scalar x50 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x51 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x52 = q2_dot*cos_q1*q1_dot;
+    const Scalar x53 = x52 - x51 + x50;
+    const Scalar x54 = sin_q2*sin_q3*q4_dot*x18;
+    const Scalar x55 = x10*q4_dot*x34;
+    const Scalar x56 = -x54 + x55 - x52 + x51 - x50;
+    const Scalar x57 = x31*x29 - x15*x41;
+    const Scalar x58 = -x54 + x55 - x52 + x51 + q5_dot*x44*x29 - x50 + x41*q5_dot*x1;
+    const Scalar x59 = x48*x1 + x13*x44;
+    const Scalar x60 = x0*x34 + sin_q2*x18*cos_q3;
+    const Scalar x61 = sin_q1*sin_q2*x34 - x18*cos_q2;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.316*x46*x18 - 0.384*x45*x44 - 0.0825*x47*x29 - 0.0825*x43*x18 - 0.0825*x15*x22 + 0.384*x14*x13 + 0.0825*sin_q2*x27*cos_q3 - 0.0825*x31*x36 + 0.0825*x38*x34 + 0.384*x30*x1 - 0.0825*x41*x42 + 0.384*x48*x49 - 0.316*x27*cos_q2 + 0.316*x23*sin_q1*sin_q2 - 0.316*x37*x34 + 0.0825*x23*x0;
+    X[1] = -0.316*x16*x46 - 0.0825*x53*sin_q2*cos_q3 + 0.316*x53*cos_q2 + 0.0825*x47*x28 - 0.384*x44*x58 - 0.0825*x34*x60 - 0.0825*x31*x56 - 0.0825*x23*x6 + 0.384*x30*x7 - 0.384*x48*x59 - 0.316*x23*cos_q1*sin_q2 - 0.384*x14*x8 - 0.0825*x41*x57 + 0.0825*x39*x22 - 0.0825*x16*x43 - 0.316*x61*x34;
+    X[2] = -0.384*x13*x59 - 0.316*x53*sin_q1*sin_q2 + 0.0825*x18*x60 - 0.384*x45*x7 - 0.0825*x36*x39 + 0.0825*x6*x27 + 0.316*x61*x18 + 0.316*cos_q1*sin_q2*x27 - 0.316*x37*x16 + 0.384*x8*x49 - 0.0825*x57*x29 + 0.0825*x16*x38 + 0.384*x1*x58 - 0.0825*x53*x0 - 0.0825*x15*x56 - 0.0825*x28*x42;
+    X[3] = x58;
+    X[4] = -x45;
+    X[5] = -x30;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 245 mul, 144 add, 10 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar q6_dot = qd[5];
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
+    const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x3 = x2*q4_dot;
+    const Scalar x4 = q3_dot*cos_q1*sin_q2;
+    const Scalar x5 = q2_dot*sin_q1;
+    const Scalar x6 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x7 = sin_q4*x6 - cos_q1*sin_q2*cos_q4;
+    const Scalar x8 = -q5_dot*x7 + x4 - x5 + x3;
+    const Scalar x9 = q3_dot*sin_q1*sin_q2;
+    const Scalar x10 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x11 = x10*q4_dot;
+    const Scalar x12 = q2_dot*cos_q1;
+    const Scalar x13 = x12 + q5_dot*x1 + x9 - x11;
+    const Scalar x14 = x1*x8 + x13*x7;
+    const Scalar x15 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
+    const Scalar x16 = -x4 + x5;
+    const Scalar x17 = x16*x10*q4_dot;
+    const Scalar x18 = x12 + x9;
+    const Scalar x19 = x2*q4_dot*x18;
+    const Scalar x20 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar x21 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x22 = -x17 + x21 + x19 + x20;
+    const Scalar x23 = x21 + x20;
+    const Scalar x24 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x25 = q2_dot*sin_q1*q1_dot;
+    const Scalar x26 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x27 = x25 - x26 - x24;
+    const Scalar x28 = x16*sin_q2*sin_q3*q4_dot;
+    const Scalar x29 = q3_dot*cos_q2;
+    const Scalar x30 = q1_dot + x29;
+    const Scalar x31 = x30*x2*q4_dot;
+    const Scalar x32 = x4 - x5 + x3;
+    const Scalar x33 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x34 = q5_dot*x33*x32;
+    const Scalar x35 = sin_q2*sin_q3*q4_dot;
+    const Scalar x36 = x35 - q1_dot - x29;
+    const Scalar x37 = x36*q5_dot*x7;
+    const Scalar x38 = x25 - x37 - x31 - x26 + x28 + x34 - x24;
+    const Scalar x39 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x40 = x25 - x31 - x26 + x28 - x24;
+    const Scalar x41 = x16*cos_q2 + x30*cos_q1*sin_q2;
+    const Scalar x42 = x16*sin_q2*cos_q3 - x30*x6;
+    const Scalar x43 = x6*cos_q4 + cos_q1*sin_q4*sin_q2;
+    const Scalar x44 = -x43*x36 + x39*x32;
+    const Scalar x45 = x12 + x9 - x11;
+    const Scalar x46 = x45*q5_dot*x7;
+    const Scalar x47 = q5_dot*x1*x32;
+    const Scalar x48 = -x47 - x17 + x21 + x19 - x46 + x20;
+    const Scalar x49 = x16*x0 + x6*x18;
+    const Scalar x50 = cos_q1*sin_q2*x18 + x16*sin_q1*sin_q2;
+    const Scalar x51 = x15*x32 - x45*x43;
+    const Scalar x52 = x35 - q5_dot*x33 - q1_dot - x29;
+    const Scalar x53 = -x33*x8 + x52*x7;
+    const Scalar x54 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x55 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x56 = q2_dot*cos_q1*q1_dot;
+    const Scalar x57 = x54 - x55 + x56;
+    const Scalar x58 = sin_q2*sin_q3*q4_dot*x18;
+    const Scalar x59 = x30*x10*q4_dot;
+    const Scalar x60 = -x54 + x55 + x59 - x56 - x58;
+    const Scalar x61 = x45*x39 - x15*x36;
+    const Scalar x62 = x52*x1 + x13*x33;
+    const Scalar x63 = sin_q2*x18*cos_q3 + x30*x0;
+    const Scalar x64 = x45*q5_dot*x33;
+    const Scalar x65 = x36*q5_dot*x1;
+    const Scalar x66 = -x54 + x55 + x59 - x56 + x64 - x58 + x65;
+    const Scalar x67 = x30*sin_q1*sin_q2 - x18*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x68 = -sin_q5*x15 + x10*cos_q5;
+    const Scalar x69 = sin_q2*sin_q3*cos_q5 + sin_q5*x39;
+    const Scalar x70 = sin_q5*x43 + x2*cos_q5;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.0825*x40*x39 - 0.384*x38*x33 - 0.0825*x18*x49 - 0.0825*x15*x22 - 0.316*x18*x50 + 0.384*x14*x13 + 0.0825*sin_q2*x27*cos_q3 + 0.384*x53*x52 - 0.0825*x36*x44 - 0.316*x27*cos_q2 + 0.316*x23*sin_q1*sin_q2 + 0.384*x48*x1 - 0.0825*x45*x51 - 0.316*x30*x41 + 0.0825*x23*x0 + 0.0825*x30*x42;
+    X[1] = -0.384*x62*x52 - 0.316*x30*x67 + 0.0825*x32*x51 - 0.0825*x39*x60 - 0.316*x16*x50 - 0.0825*x23*x6 - 0.0825*x30*x63 - 0.0825*sin_q2*x57*cos_q3 - 0.316*x23*cos_q1*sin_q2 + 0.384*x48*x7 + 0.316*x57*cos_q2 - 0.0825*x61*x36 - 0.384*x14*x8 + 0.0825*x43*x22 - 0.0825*x16*x49 - 0.384*x66*x33;
+    X[2] = 0.0825*x18*x63 - 0.0825*x61*x45 - 0.0825*x44*x32 + 0.0825*x6*x27 + 0.316*x67*x18 - 0.316*sin_q1*sin_q2*x57 - 0.316*x16*x41 - 0.384*x13*x62 + 0.316*cos_q1*sin_q2*x27 + 0.0825*x16*x42 + 0.384*x53*x8 - 0.0825*x15*x60 - 0.384*x38*x7 - 0.0825*x57*x0 + 0.384*x66*x1 - 0.0825*x40*x43;
+    X[3] = -q6_dot*x69*x13 - x68*q6_dot*x52 - x54 + x55 + x59 - x56 + x64 - x58 + x65;
+    X[4] = -x25 + x37 + x31 + x26 + q6_dot*x69*x8 - q6_dot*x70*x52 - x28 - x34 + x24;
+    X[5] = x47 + x17 - x68*q6_dot*x8 - x21 - x19 + x46 - x20 - q6_dot*x70*x13;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 6, 'link7'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 309 mul, 209 add, 12 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar q6_dot = qd[5];
+    const Scalar q7_dot = qd[6];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3_dot*sin_q1*sin_q2;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x4 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x5 = -sin_q4*x1 + sin_q1*sin_q2*cos_q4;
+    const Scalar x6 = q5_dot*x5;
+    const Scalar x7 = q4_dot*x3;
+    const Scalar x8 = q2_dot*cos_q1;
+    const Scalar x9 = -x6 - x0 - x8 + q6_dot*x4 + x7;
+    const Scalar x10 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x11 = sin_q4*x10 - cos_q1*sin_q2*cos_q4;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x12 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x13 = x10*cos_q4 + cos_q1*sin_q4*sin_q2;
+    const Scalar x14 = x13*cos_q5 - x12*sin_q5;
+    const Scalar x15 = -x14*cos_q6 + sin_q6*x11;
+    const Scalar x16 = x12*q4_dot;
+    const Scalar x17 = q3_dot*cos_q1*sin_q2;
+    const Scalar x18 = q2_dot*sin_q1;
+    const Scalar x19 = q5_dot*x11;
+    const Scalar x20 = x12*cos_q5 + sin_q5*x13;
+    const Scalar x21 = x17 + x16 - x19 + q6_dot*x20 - x18;
+    const Scalar x22 = sin_q5*x3 + x2*cos_q5;
+    const Scalar x23 = sin_q6*x5 + cos_q6*x22;
+    const Scalar x24 = -x15*x9 + x23*x21;
+    const Scalar x25 = x6 + x0 + x8 - x7;
+    const Scalar x26 = x17 + x16 - x19 - x18;
+    const Scalar x27 = x25*x11 + x26*x5;
+    const Scalar x28 = -x17 + x18;
+    const Scalar x29 = q4_dot*x28*x3;
+    const Scalar x30 = x0 + x8;
+    const Scalar x31 = x12*x30*q4_dot;
+    const Scalar x32 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar x33 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x34 = x31 - x29 + x33 + x32;
+    const Scalar x35 = x33 + x32;
+    const Scalar x36 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x37 = q2_dot*sin_q1*q1_dot;
+    const Scalar x38 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x39 = x37 - x38 - x36;
+    const Scalar x40 = sin_q2*sin_q3*q4_dot;
+    const Scalar x41 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x42 = x41*q5_dot;
+    const Scalar x43 = q3_dot*cos_q2;
+    const Scalar x44 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x45 = sin_q2*sin_q3*cos_q5 + sin_q5*x44;
+    const Scalar x46 = x40 - x43 + q6_dot*x45 - q1_dot - x42;
+    const Scalar x47 = sin_q5*sin_q2*sin_q3 - cos_q5*x44;
+    const Scalar x48 = x41*sin_q6 + x47*cos_q6;
+    const Scalar x49 = -x46*x15 + x21*x48;
+    const Scalar x50 = sin_q2*sin_q3*q4_dot*x28;
+    const Scalar x51 = x43 + q1_dot;
+    const Scalar x52 = x12*q4_dot*x51;
+    const Scalar x53 = x17 + x16 - x18;
+    const Scalar x54 = x53*x41*q5_dot;
+    const Scalar x55 = x40 - x43 - q1_dot;
+    const Scalar x56 = q5_dot*x55*x11;
+    const Scalar x57 = x37 - x38 - x36 + x54 - x52 - x56 + x50;
+    const Scalar x58 = x37 - x38 - x36 - x52 + x50;
+    const Scalar x59 = x40 - x43 - q1_dot - x42;
+    const Scalar x60 = x59*x11 - x26*x41;
+    const Scalar x61 = x28*cos_q2 + cos_q1*sin_q2*x51;
+    const Scalar x62 = -x10*x51 + sin_q2*x28*cos_q3;
+    const Scalar x63 = -x13*x55 + x53*x44;
+    const Scalar x64 = x0 + x8 - x7;
+    const Scalar x65 = q5_dot*x11*x64;
+    const Scalar x66 = x53*q5_dot*x5;
+    const Scalar x67 = -x66 + x31 - x29 + x33 + x32 - x65;
+    const Scalar x68 = x28*x1 + x30*x10;
+    const Scalar x69 = x30*cos_q1*sin_q2 + sin_q1*sin_q2*x28;
+    const Scalar x70 = q6_dot*x45*x26;
+    const Scalar x71 = q6_dot*x20*x59;
+    const Scalar x72 = x37 - x38 - x70 + x71 - x36 + x54 - x52 - x56 + x50;
+    const Scalar x73 = x25*q6_dot*x20;
+    const Scalar x74 = q6_dot*x26*x4;
+    const Scalar x75 = -x66 + x74 + x31 - x29 + x33 + x32 + x73 - x65;
+    const Scalar x76 = x53*x2 - x13*x64;
+    const Scalar x77 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x78 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x79 = q2_dot*cos_q1*q1_dot;
+    const Scalar x80 = -x78 + x79 + x77;
+    const Scalar x81 = x23*x46 - x48*x9;
+    const Scalar x82 = x30*sin_q2*sin_q3*q4_dot;
+    const Scalar x83 = q4_dot*x51*x3;
+    const Scalar x84 = x78 - x82 - x79 + x83 - x77;
+    const Scalar x85 = x44*x64 - x2*x55;
+    const Scalar x86 = x59*x5 + x25*x41;
+    const Scalar x87 = x41*q5_dot*x64;
+    const Scalar x88 = q5_dot*x55*x5;
+    const Scalar x89 = q6_dot*x4*x59;
+    const Scalar x90 = x25*q6_dot*x45;
+    const Scalar x91 = x78 - x82 - x79 + x87 + x88 - x90 + x83 - x77 - x89;
+    const Scalar x92 = x30*sin_q2*cos_q3 + x1*x51;
+    const Scalar x93 = x78 - x82 - x79 + x87 + x88 + x83 - x77;
+    const Scalar x94 = -x30*cos_q2 + sin_q1*sin_q2*x51;
+    const Scalar x95 = -sin_q6*x22 + cos_q6*x5;
+    const Scalar x96 = -x41*cos_q6 + x47*sin_q6;
+    const Scalar x97 = x14*sin_q6 + x11*cos_q6;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.0825*x68*x30 + 0.088*x23*x75 + 0.384*x67*x5 - 0.088*x48*x72 + 0.384*x59*x60 - 0.316*x61*x51 - 0.0825*x44*x58 + 0.0825*x35*x1 - 0.0825*x76*x64 + 0.0825*x62*x51 + 0.384*x25*x27 - 0.0825*x2*x34 - 0.088*x46*x49 - 0.088*x9*x24 - 0.0825*x55*x63 - 0.316*x39*cos_q2 - 0.316*x30*x69 + 0.0825*sin_q2*x39*cos_q3 + 0.316*x35*sin_q1*sin_q2 - 0.384*x41*x57;
+    X[1] = 0.0825*x53*x76 - 0.0825*x92*x51 + 0.316*x80*cos_q2 - 0.384*x93*x41 - 0.088*x48*x91 - 0.316*x35*cos_q1*sin_q2 - 0.088*x21*x24 - 0.316*x69*x28 - 0.384*x26*x27 + 0.088*x15*x75 - 0.0825*x84*x44 + 0.0825*x13*x34 - 0.384*x59*x86 + 0.384*x67*x11 - 0.088*x81*x46 - 0.0825*x68*x28 - 0.0825*x35*x10 - 0.316*x94*x51 - 0.0825*sin_q2*x80*cos_q3 - 0.0825*x55*x85;
+    X[2] = -0.0825*x84*x2 - 0.088*x15*x72 - 0.0825*x80*x1 - 0.316*x61*x28 + 0.088*x23*x91 + 0.088*x81*x9 + 0.316*x30*x94 + 0.0825*x62*x28 - 0.316*sin_q1*sin_q2*x80 + 0.384*x26*x60 - 0.0825*x13*x58 - 0.384*x57*x11 - 0.384*x25*x86 + 0.384*x93*x5 - 0.0825*x85*x64 + 0.0825*x10*x39 + 0.0825*x30*x92 - 0.088*x21*x49 + 0.316*cos_q1*sin_q2*x39 - 0.0825*x53*x63;
+    X[3] = x78 - x82 - x79 + x87 - q7_dot*x9*x96 + x88 - x90 + x83 - q7_dot*x95*x46 - x77 - x89;
+    X[4] = -q7_dot*x21*x96 - x37 + x38 + x70 - x71 + x36 - x54 + x52 + x56 - q7_dot*x46*x97 - x50;
+    X[5] = x66 - x74 - x31 - q7_dot*x95*x21 + q7_dot*x97*x9 + x29 - x33 - x32 - x73 + x65;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 7, 'flange'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_7(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 342 mul, 240 add, 12 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar q6_dot = qd[5];
+    const Scalar q7_dot = qd[6];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3_dot*sin_q1*sin_q2;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x4 = cos_q5*x3 - sin_q5*x2;
+    const Scalar x5 = q6_dot*x4;
+    const Scalar x6 = -sin_q4*x1 + sin_q1*sin_q2*cos_q4;
+    const Scalar x7 = x6*q5_dot;
+    const Scalar x8 = q4_dot*x3;
+    const Scalar x9 = q2_dot*cos_q1;
+    const Scalar x10 = -x9 - x0 + x8 + x5 - x7;
+    const Scalar x11 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar x12 = q4_dot*x11;
+    const Scalar x13 = q3_dot*cos_q1*sin_q2;
+    const Scalar x14 = q2_dot*sin_q1;
+    const Scalar x15 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x16 = sin_q4*x15 - cos_q1*sin_q2*cos_q4;
+    const Scalar x17 = x16*q5_dot;
+    const Scalar x18 = x15*cos_q4 + cos_q1*sin_q4*sin_q2;
+    const Scalar x19 = cos_q5*x11 + sin_q5*x18;
+    const Scalar x20 = q6_dot*x19;
+    const Scalar x21 = x12 - x14 - x17 + x13 + x20;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x22 = sin_q5*x3 + x2*cos_q5;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x23 = cos_q6*x22 + x6*sin_q6;
+    const Scalar x24 = -sin_q5*x11 + cos_q5*x18;
+    const Scalar x25 = x16*sin_q6 - x24*cos_q6;
+    const Scalar x26 = x23*x21 - x25*x10;
+    const Scalar x27 = x9 + x0 - x8 + x7;
+    const Scalar x28 = x12 - x14 - x17 + x13;
+    const Scalar x29 = x16*x27 + x6*x28;
+    const Scalar x30 = -sin_q6*x22 + x6*cos_q6;
+    const Scalar x31 = q7_dot*x30 - x9 - x0 + x8 + x5 - x7;
+    const Scalar x32 = sin_q6*x24 + x16*cos_q6;
+    const Scalar x33 = x12 - x14 - x17 + x13 + x20 + q7_dot*x32;
+    const Scalar x34 = x30*x33 - x31*x32;
+    const Scalar x35 = x14 - x13;
+    const Scalar x36 = x35*q4_dot*x3;
+    const Scalar x37 = x9 + x0;
+    const Scalar x38 = x37*q4_dot*x11;
+    const Scalar x39 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
+    const Scalar x40 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
+    const Scalar x41 = x40 + x38 - x36 + x39;
+    const Scalar x42 = x35*sin_q2*sin_q3*q4_dot;
+    const Scalar x43 = q3_dot*cos_q2;
+    const Scalar x44 = x43 + q1_dot;
+    const Scalar x45 = q4_dot*x11*x44;
+    const Scalar x46 = q3_dot*cos_q1*sin_q2*q1_dot;
+    const Scalar x47 = q2_dot*sin_q1*q1_dot;
+    const Scalar x48 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x49 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x50 = sin_q5*sin_q2*sin_q3 - cos_q5*x49;
+    const Scalar x51 = sin_q6*x50 - x48*cos_q6;
+    const Scalar x52 = sin_q2*sin_q3*cos_q5 + sin_q5*x49;
+    const Scalar x53 = q6_dot*x28*x52;
+    const Scalar x54 = x12 - x14 + x13;
+    const Scalar x55 = x54*q5_dot*x48;
+    const Scalar x56 = sin_q2*sin_q3*q4_dot;
+    const Scalar x57 = -x43 - q1_dot + x56;
+    const Scalar x58 = x16*q5_dot*x57;
+    const Scalar x59 = q5_dot*x48;
+    const Scalar x60 = q6_dot*x52;
+    const Scalar x61 = -x43 - q1_dot - x59 + x56 + x60;
+    const Scalar x62 = -x43 - q1_dot - x59 + x56;
+    const Scalar x63 = q6_dot*x19*x62;
+    const Scalar x64 = q2_dot*q3_dot*sin_q1*cos_q2;
+    const Scalar x65 = x47 - x45 - x53 - x46 + q7_dot*x61*x32 + q7_dot*x21*x51 + x55 - x64 - x58 + x63 + x42;
+    const Scalar x66 = x40 + x39;
+    const Scalar x67 = x47 - x46 - x64;
+    const Scalar x68 = x47 - x45 - x46 + x55 - x64 - x58 + x42;
+    const Scalar x69 = x47 - x45 - x46 - x64 + x42;
+    const Scalar x70 = x16*x62 - x28*x48;
+    const Scalar x71 = -x43 - q1_dot - x59 + x56 - q7_dot*x51 + x60;
+    const Scalar x72 = x33*x51 + x71*x32;
+    const Scalar x73 = x35*cos_q2 + cos_q1*sin_q2*x44;
+    const Scalar x74 = -x15*x44 + x35*sin_q2*cos_q3;
+    const Scalar x75 = -x57*x18 + x54*x49;
+    const Scalar x76 = x9 + x0 - x8;
+    const Scalar x77 = x16*q5_dot*x76;
+    const Scalar x78 = x6*x54*q5_dot;
+    const Scalar x79 = x40 - x78 + x38 - x36 + x39 - x77;
+    const Scalar x80 = x35*x1 + x37*x15;
+    const Scalar x81 = x35*sin_q1*sin_q2 + x37*cos_q1*sin_q2;
+    const Scalar x82 = x47 - x45 - x53 - x46 + x55 - x64 - x58 + x63 + x42;
+    const Scalar x83 = cos_q6*x50 + sin_q6*x48;
+    const Scalar x84 = q6_dot*x19*x27;
+    const Scalar x85 = q6_dot*x4*x28;
+    const Scalar x86 = x40 - x78 + x84 + x38 - x36 + x39 - x77 + x85;
+    const Scalar x87 = -x25*x61 + x21*x83;
+    const Scalar x88 = -x18*x76 + x2*x54;
+    const Scalar x89 = -x40 + x78 - x84 - q7_dot*x30*x21 - x38 + x36 - x39 + x77 - x85 + q7_dot*x10*x32;
+    const Scalar x90 = q3_dot*sin_q1*sin_q2*q1_dot;
+    const Scalar x91 = q2_dot*q3_dot*cos_q1*cos_q2;
+    const Scalar x92 = q2_dot*cos_q1*q1_dot;
+    const Scalar x93 = x90 + x92 - x91;
+    const Scalar x94 = x37*sin_q2*sin_q3*q4_dot;
+    const Scalar x95 = q4_dot*x44*x3;
+    const Scalar x96 = x95 - x94 - x90 - x92 + x91;
+    const Scalar x97 = q5_dot*x48*x76;
+    const Scalar x98 = x6*q5_dot*x57;
+    const Scalar x99 = q6_dot*x62*x4;
+    const Scalar x100 = q6_dot*x52*x27;
+    const Scalar x101 = x98 + x95 + x97 - x94 - x99 - q7_dot*x10*x51 - q7_dot*x61*x30 - x90 - x92 - x100 + x91;
+    const Scalar x102 = x76*x49 - x2*x57;
+    const Scalar x103 = x31*x51 + x30*x71;
+    const Scalar x104 = x48*x27 + x6*x62;
+    const Scalar x105 = x98 + x95 + x97 - x94 - x99 - x90 - x92 - x100 + x91;
+    const Scalar x106 = x37*sin_q2*cos_q3 + x1*x44;
+    const Scalar x107 = x98 + x95 + x97 - x94 - x90 - x92 + x91;
+    const Scalar x108 = -x37*cos_q2 + sin_q1*sin_q2*x44;
+    const Scalar x109 = -x10*x83 + x23*x61;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.0825*x69*x49 - 0.384*x68*x48 - 0.107*x71*x72 + 0.0825*sin_q2*x67*cos_q3 + 0.316*x66*sin_q1*sin_q2 + 0.107*x31*x34 - 0.0825*x75*x57 + 0.384*x70*x62 - 0.088*x82*x83 - 0.107*x51*x65 + 0.0825*x66*x1 + 0.107*x30*x89 + 0.384*x79*x6 - 0.088*x26*x10 - 0.0825*x41*x2 - 0.316*x81*x37 + 0.0825*x74*x44 + 0.088*x23*x86 + 0.384*x27*x29 - 0.088*x61*x87 - 0.316*x67*cos_q2 - 0.0825*x37*x80 - 0.316*x44*x73 - 0.0825*x88*x76;
+    X[1] = -0.0825*x106*x44 + 0.107*x71*x103 - 0.0825*x57*x102 + 0.0825*x88*x54 + 0.107*x34*x33 - 0.0825*x96*x49 - 0.316*x66*cos_q1*sin_q2 - 0.088*x105*x83 - 0.0825*x35*x80 - 0.384*x107*x48 + 0.088*x25*x86 + 0.0825*x41*x18 - 0.316*x108*x44 + 0.107*x89*x32 + 0.316*x93*cos_q2 - 0.0825*x93*sin_q2*cos_q3 + 0.384*x79*x16 - 0.088*x61*x109 - 0.316*x81*x35 - 0.088*x26*x21 - 0.384*x62*x104 - 0.107*x101*x51 - 0.0825*x66*x15 - 0.384*x28*x29;
+    X[2] = -0.0825*x69*x18 - 0.0825*x75*x54 - 0.0825*x102*x76 + 0.384*x107*x6 + 0.088*x10*x109 - 0.088*x87*x21 + 0.0825*x37*x106 + 0.384*x70*x28 - 0.088*x82*x25 - 0.0825*x93*x1 - 0.0825*x2*x96 - 0.107*x33*x72 + 0.088*x23*x105 - 0.107*x30*x101 - 0.384*x27*x104 - 0.316*x35*x73 + 0.316*x108*x37 + 0.0825*x15*x67 - 0.384*x68*x16 + 0.316*cos_q1*sin_q2*x67 - 0.107*x31*x103 + 0.107*x32*x65 - 0.316*x93*sin_q1*sin_q2 + 0.0825*x35*x74;
+    X[3] = x101;
+    X[4] = -x65;
+    X[5] = x89;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_pose_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_pose_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_pose_5<Scalar>(q, p);  // link6
+        case 6: return detail::frame_pose_6<Scalar>(q, p);  // link7
+        case 7: return detail::frame_pose_7<Scalar>(q, p);  // flange
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_jacobian_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_jacobian_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_jacobian_5<Scalar>(q, p);  // link6
+        case 6: return detail::frame_jacobian_6<Scalar>(q, p);  // link7
+        case 7: return detail::frame_jacobian_7<Scalar>(q, p);  // flange
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // link1
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // link2
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // link3
+        case 3: return detail::frame_jacobian_dot_qd_3<Scalar>(q, qd, p);  // link4
+        case 4: return detail::frame_jacobian_dot_qd_4<Scalar>(q, qd, p);  // link5
+        case 5: return detail::frame_jacobian_dot_qd_5<Scalar>(q, qd, p);  // link6
+        case 6: return detail::frame_jacobian_dot_qd_6<Scalar>(q, qd, p);  // link7
+        case 7: return detail::frame_jacobian_dot_qd_7<Scalar>(q, qd, p);  // flange
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q7 = q[6];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x1 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x2 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x3 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar sin_q7 = sin(q7);
+    const Scalar x4 = x1*cos_q5 + sin_q5*x2;
+    const Scalar x5 = -sin_q5*x1 + x2*cos_q5;
+    const Scalar cos_q7 = cos(q7);
+    const Scalar x6 = -cos_q6*x5 + sin_q6*x3;
+    const Scalar x7 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x8 = sin_q4*sin_q1*sin_q2 + cos_q4*x7;
+    const Scalar x9 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x10 = x9*cos_q5 - sin_q5*x8;
+    const Scalar x11 = sin_q1*sin_q2*cos_q4 - sin_q4*x7;
+    const Scalar x12 = sin_q5*x9 + cos_q5*x8;
+    const Scalar x13 = x12*cos_q6 + sin_q6*x11;
+    const Scalar x14 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x15 = sin_q5*sin_q2*sin_q3 - x14*cos_q5;
+    const Scalar x16 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x17 = x16*sin_q6 + x15*cos_q6;
+    const Scalar x18 = sin_q2*sin_q3*cos_q5 + x14*sin_q5;
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = -0.00019470886828722365*sin_q7*x6 - 0.030511533254115954*cos_q1*sin_q4*sin_q2 + 0.0004815976405871898*sin_q7*x4 - 0.0004815976405871898*cos_q7*x6 - 0.004225505768785862*sin_q5*x2 - 0.10712672225598693*sin_q4*x0 + 0.0042854028076098494*cos_q6*x3 + 0.1932707341411464*cos_q1*sin_q2 - 0.004225505768785862*x1*cos_q5 - 0.00012650839664373321*cos_q1*cos_q2 + 0.0011991808123604014*cos_q1 + 0.0042854028076098494*sin_q6*x5 + 0.042594467525979736*cos_q1*cos_q3*cos_q2 - 0.00019470886828722365*cos_q7*x4 + 0.010270588779559277*cos_q6*x5 - 0.0009123155343263272*x2*cos_q5 - 0.042594467525979736*sin_q1*sin_q3 - 0.0017573691262156232*sin_q1*cos_q3 + 0.10712672225598693*cos_q1*sin_q2*cos_q4 + 0.0009123155343263272*sin_q5*x1 - 0.0017573691262156232*cos_q1*sin_q3*cos_q2 - 0.030511533254115954*cos_q4*x0 - 0.0007847650470062131*sin_q1 - 0.010270588779559277*sin_q6*x3;
+    c[1] = 0.042594467525979736*sin_q1*cos_q3*cos_q2 - 0.0009123155343263272*cos_q5*x8 - 0.0004815976405871898*sin_q7*x10 - 0.10712672225598693*sin_q4*x7 - 0.030511533254115954*sin_q4*sin_q1*sin_q2 + 0.0017573691262156232*cos_q1*cos_q3 + 0.0004815976405871898*cos_q7*x13 + 0.0042854028076098494*x12*sin_q6 + 0.00019470886828722365*sin_q7*x13 - 0.0042854028076098494*x11*cos_q6 + 0.010270588779559277*sin_q6*x11 + 0.00019470886828722365*cos_q7*x10 + 0.010270588779559277*x12*cos_q6 - 0.0009123155343263272*sin_q5*x9 + 0.0011991808123604014*sin_q1 + 0.042594467525979736*cos_q1*sin_q3 - 0.00012650839664373321*sin_q1*cos_q2 + 0.1932707341411464*sin_q1*sin_q2 + 0.004225505768785862*x9*cos_q5 - 0.0017573691262156232*sin_q1*sin_q3*cos_q2 + 0.0007847650470062131*cos_q1 - 0.030511533254115954*cos_q4*x7 - 0.004225505768785862*sin_q5*x8 + 0.10712672225598693*sin_q1*sin_q2*cos_q4;
+    c[2] = 0.10712672225598693*sin_q4*sin_q2*cos_q3 + 0.00019470886828722365*x17*sin_q7 + 0.1932707341411464*cos_q2 + 0.10712672225598693*cos_q4*cos_q2 + 0.004225505768785862*x14*sin_q5 + 0.0009123155343263272*x14*cos_q5 - 0.042594467525979736*sin_q2*cos_q3 + 0.010270588779559277*x16*sin_q6 - 0.0042854028076098494*x16*cos_q6 + 0.030511533254115954*sin_q2*cos_q4*cos_q3 - 0.0004815976405871898*sin_q7*x18 + 0.010270588779559277*x15*cos_q6 + 0.00019470886828722365*cos_q7*x18 - 0.0009123155343263272*sin_q5*sin_q2*sin_q3 + 0.0017573691262156232*sin_q2*sin_q3 - 0.030511533254115954*sin_q4*cos_q2 + 0.00012650839664373321*sin_q2 + 0.318263228313651 + 0.004225505768785862*sin_q2*sin_q3*cos_q5 + 0.0042854028076098494*x15*sin_q6 + 0.0004815976405871898*x17*cos_q7;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = 632.0*sin_q1*sin_q2;
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x1 = 165.0*cos_q1*sin_q3;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar x2 = 165.0*sin_q1*cos_q3*cos_q2;
+    const Scalar x3 = x2 + x1 + x0;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x4 = 165.0*sin_q4*sin_q1*sin_q2;
+    const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
+    const Scalar x6 = 768.0*sin_q4*x5;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x7 = 165.0*cos_q4*x5;
+    const Scalar x8 = 768.0*sin_q1*sin_q2*cos_q4;
+    const Scalar x9 = -x6 + x2 - x4 + x1 + x0 + x8 - x7;
+    const Scalar x10 = 632.0*cos_q1*sin_q2;
+    const Scalar x11 = 165.0*sin_q1*sin_q3;
+    const Scalar x12 = 165.0*cos_q1*cos_q3*cos_q2;
+    const Scalar x13 = x12 + x10 - x11;
+    const Scalar x14 = 768.0*cos_q1*sin_q2*cos_q4;
+    const Scalar x15 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
+    const Scalar x16 = 768.0*sin_q4*x15;
+    const Scalar x17 = 165.0*cos_q1*sin_q4*sin_q2;
+    const Scalar x18 = 165.0*x15*cos_q4;
+    const Scalar x19 = -x12 - x14 + x17 + x16 - x10 + x18 + x11;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x20 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x21 = x15*cos_q4 + cos_q1*sin_q4*sin_q2;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x22 = x21*cos_q5 - sin_q5*x20;
+    const Scalar x23 = 176.0*cos_q6*x22;
+    const Scalar x24 = sin_q4*x15 - cos_q1*sin_q2*cos_q4;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x25 = 176.0*sin_q6*x24;
+    const Scalar x26 = -x12 - x14 - x23 + x25 + x17 + x16 - x10 + x18 + x11;
+    const Scalar x27 = sin_q4*sin_q1*sin_q2 + cos_q4*x5;
+    const Scalar x28 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
+    const Scalar x29 = cos_q5*x27 + sin_q5*x28;
+    const Scalar x30 = 176.0*x29*cos_q6;
+    const Scalar x31 = -sin_q4*x5 + sin_q1*sin_q2*cos_q4;
+    const Scalar x32 = 176.0*x31*sin_q6;
+    const Scalar x33 = x30 - x6 + x2 - x4 + x1 + x0 + x32 + x8 - x7;
+    const Scalar x34 = 165.0*sin_q2*cos_q3;
+    const Scalar x35 = 632.0*cos_q2;
+    const Scalar x36 = -x35 + x34;
+    const Scalar x37 = 768.0*cos_q4*cos_q2;
+    const Scalar x38 = 165.0*sin_q4*cos_q2;
+    const Scalar x39 = 768.0*sin_q4*sin_q2*cos_q3;
+    const Scalar x40 = 165.0*sin_q2*cos_q4*cos_q3;
+    const Scalar x41 = -x40 - x37 - x35 + x38 - x39 + x34;
+    const Scalar x42 = sin_q1*x9 - cos_q1*x19;
+    const Scalar x43 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
+    const Scalar x44 = 176.0*x43*sin_q6;
+    const Scalar x45 = sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2;
+    const Scalar x46 = sin_q5*sin_q2*sin_q3 - x45*cos_q5;
+    const Scalar x47 = 176.0*x46*cos_q6;
+    const Scalar x48 = -x40 - x47 - x37 - x35 + x38 - x39 - x44 + x34;
+    const Scalar x49 = cos_q1*sin_q2*x9 + sin_q1*x19*sin_q2;
+    const Scalar x50 = x9*cos_q2 + sin_q1*sin_q2*x41;
+    const Scalar x51 = -cos_q1*sin_q2*x41 + x19*cos_q2;
+    const Scalar x52 = 256.0*sin_q4*x5 - 256.0*sin_q1*sin_q2*cos_q4 + 55.0*cos_q4*x5 + 55.0*sin_q4*sin_q1*sin_q2;
+    const Scalar x53 = 55.0*sin_q2*cos_q4*cos_q3 + 256.0*sin_q4*sin_q2*cos_q3 - 55.0*sin_q4*cos_q2 + 256.0*cos_q4*cos_q2;
+    const Scalar x54 = sin_q2*sin_q3*x52 + x53*x28;
+    const Scalar x55 = -x14 - x23 + x25 + x17 + x16 + x18;
+    const Scalar x56 = -x30 + x6 + x4 - x32 - x8 + x7;
+    const Scalar x57 = x40 + x47 + x37 - x38 + x39 + x44;
+    const Scalar x58 = -55.0*cos_q1*sin_q4*sin_q2 + 256.0*cos_q1*sin_q2*cos_q4 - 256.0*sin_q4*x15 - 55.0*x15*cos_q4;
+    const Scalar x59 = sin_q2*sin_q3*x58 + x53*x20;
+    const Scalar x60 = -x28*x58 + x20*x52;
+    const Scalar x61 = 48.0*sin_q1*sin_q2*cos_q4 + 11.0*x31*sin_q6 + 11.0*x29*cos_q6 - 48.0*sin_q4*x5;
+    const Scalar x62 = 11.0*x43*sin_q6 + 48.0*sin_q4*sin_q2*cos_q3 + 48.0*cos_q4*cos_q2 + 11.0*x46*cos_q6;
+    const Scalar x63 = -11.0*cos_q6*x22 - 48.0*cos_q1*sin_q2*cos_q4 + 48.0*sin_q4*x15 + 11.0*sin_q6*x24;
+    const Scalar x64 = x28*cos_q5 - sin_q5*x27;
+    const Scalar x65 = x20*cos_q5 + sin_q5*x21;
+    const Scalar x66 = sin_q6*x24 - cos_q6*x22;
+    const Scalar x67 = x31*sin_q6 + x29*cos_q6;
+    const Scalar x68 = sin_q2*sin_q3*cos_q5 + x45*sin_q5;
+    const Scalar x69 = x43*sin_q6 + x46*cos_q6;
+    // sum_k J_k' f_k: 427 mul, 234 add, 12 calls.
+    VectorT<Scalar> Q;
+    Q[0] = -0.0005*f_ext(1, 4)*x19 + f_ext(5, 4) + 0.316*f_ext(1, 2)*cos_q1*sin_q2 + 0.0005*f_ext(1, 3)*x13 - 0.0005*x9*f_ext(0, 4) + f_ext(5, 6) + f_ext(5, 0) + f_ext(5, 2) - 0.0005*f_ext(0, 5)*x9 - 0.0005*f_ext(0, 3)*x3 - 0.0005*f_ext(0, 6)*x33 - 0.0005*f_ext(1, 6)*x26 + f_ext(5, 1) + f_ext(5, 5) - 0.0005*x19*f_ext(1, 5) + f_ext(5, 3) - 0.316*sin_q1*sin_q2*f_ext(0, 2);
+    Q[1] = -f_ext(3, 5)*sin_q1 + cos_q1*f_ext(4, 1) - 0.0005*f_ext(2, 4)*x42 - 0.0005*f_ext(0, 3)*cos_q1*x36 + cos_q1*f_ext(4, 3) + cos_q1*f_ext(4, 2) - sin_q1*f_ext(3, 2) + 0.316*f_ext(1, 2)*sin_q1*cos_q2 - 0.0005*sin_q1*x41*f_ext(1, 5) - 0.0005*f_ext(1, 3)*sin_q1*x36 - 0.0005*f_ext(2, 5)*x42 + cos_q1*f_ext(4, 5) - 0.0005*f_ext(1, 6)*sin_q1*x48 + cos_q1*f_ext(4, 6) - sin_q1*f_ext(3, 3) - 0.316*f_ext(2, 2)*(sin_q2*(sin_q1*sin_q1) + (cos_q1*cos_q1)*sin_q2) - 0.0005*f_ext(0, 5)*cos_q1*x41 - sin_q1*f_ext(3, 6) - 0.0005*f_ext(1, 4)*sin_q1*x41 + 0.0005*(cos_q1*x26 - sin_q1*x33)*f_ext(2, 6) - 0.0005*cos_q1*f_ext(0, 6)*x48 - sin_q1*f_ext(3, 1) + 0.316*cos_q1*f_ext(0, 2)*cos_q2 - f_ext(3, 4)*sin_q1 + cos_q1*f_ext(4, 4) - 0.0005*cos_q1*x41*f_ext(0, 4) - 0.0005*(cos_q1*x13 + sin_q1*x3)*f_ext(2, 3);
+    Q[2] = 0.0005*f_ext(2, 5)*x49 + 0.0005*f_ext(2, 3)*(cos_q1*sin_q2*x3 - sin_q1*sin_q2*x13) + sin_q1*f_ext(4, 3)*sin_q2 + f_ext(5, 5)*cos_q2 + sin_q1*f_ext(4, 5)*sin_q2 - 0.0005*(x33*cos_q2 + sin_q1*sin_q2*x48)*f_ext(0, 6) - 0.0005*f_ext(1, 6)*(x26*cos_q2 - cos_q1*sin_q2*x48) + cos_q1*sin_q2*f_ext(3, 3) + f_ext(3, 4)*cos_q1*sin_q2 + f_ext(3, 5)*cos_q1*sin_q2 + cos_q1*sin_q2*f_ext(3, 2) + f_ext(5, 6)*cos_q2 + sin_q1*f_ext(4, 2)*sin_q2 + 0.0005*f_ext(2, 6)*(cos_q1*sin_q2*x33 + sin_q1*x26*sin_q2) - 0.0005*f_ext(0, 3)*(sin_q1*sin_q2*x36 + cos_q2*x3) + sin_q1*f_ext(4, 4)*sin_q2 + cos_q1*sin_q2*f_ext(3, 6) - 0.0005*f_ext(0, 5)*x50 + 0.0005*f_ext(2, 4)*x49 + f_ext(5, 4)*cos_q2 - 0.0005*x51*f_ext(1, 5) - 0.0005*f_ext(1, 4)*x51 + 0.0005*(cos_q1*sin_q2*x36 + x13*cos_q2)*f_ext(1, 3) + sin_q1*sin_q2*f_ext(4, 6) + f_ext(5, 2)*cos_q2 - 0.0005*f_ext(0, 4)*x50 + f_ext(5, 3)*cos_q2;
+    Q[3] = f_ext(3, 6)*x20 + f_ext(3, 4)*x20 + f_ext(3, 5)*x20 - sin_q2*sin_q3*f_ext(5, 3) - f_ext(5, 4)*sin_q2*sin_q3 - 0.0005*(x28*x57 + sin_q2*sin_q3*x56)*f_ext(0, 6) + x20*f_ext(3, 3) - 0.0015*x54*f_ext(0, 4) - 0.0015*f_ext(0, 5)*x54 - f_ext(4, 4)*x28 - x28*f_ext(4, 6) - 0.0015*x59*f_ext(1, 5) - 0.0015*f_ext(1, 4)*x59 - f_ext(4, 3)*x28 - 0.0005*(x28*x55 + x20*x56)*f_ext(2, 6) - f_ext(5, 6)*sin_q2*sin_q3 - f_ext(4, 5)*x28 - 0.0015*f_ext(2, 4)*x60 + 0.0005*f_ext(1, 6)*(sin_q2*sin_q3*x55 - x20*x57) - sin_q2*sin_q3*f_ext(5, 5) - 0.0015*f_ext(2, 5)*x60;
+    Q[4] = x43*f_ext(5, 5) - f_ext(3, 6)*x24 - 0.008*f_ext(1, 6)*(x43*x63 - x62*x24) - f_ext(3, 5)*x24 + x31*f_ext(4, 4) + x31*f_ext(4, 6) - f_ext(3, 4)*x24 + 0.008*f_ext(0, 6)*(x31*x62 - x61*x43) + f_ext(5, 4)*x43 + x31*f_ext(4, 5) - 0.008*(x61*x24 - x31*x63)*f_ext(2, 6) + f_ext(5, 6)*x43;
+    Q[5] = f_ext(3, 5)*x65 - f_ext(4, 5)*x64 + f_ext(3, 6)*x65 + 0.088*f_ext(1, 6)*(x68*x66 - x69*x65) - f_ext(4, 6)*x64 + 0.088*f_ext(0, 6)*(x68*x67 - x69*x64) + 0.088*(x67*x65 - x66*x64)*f_ext(2, 6) - x68*f_ext(5, 5) - x68*f_ext(5, 6);
+    Q[6] = (sin_q6*x22 + x24*cos_q6)*f_ext(3, 6) - (x31*cos_q6 - sin_q6*x29)*f_ext(4, 6) - (x43*cos_q6 - x46*sin_q6)*f_ext(5, 6);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+}
 
 }  // namespace eom::panda

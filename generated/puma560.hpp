@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::puma560 {
 
@@ -2125,5 +2126,929 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     return (x5*p.rx5 - p.ry5*sin_q4*x2 + x0 + x6*p.rz5 + x7 + x3)*p.m5*p.g + p.ry1*p.m1*p.g + p.m4*p.g*(p.ry4*x4 + x2*cos_q4*p.rx4 + sin_q4*x2*p.rz4 + x0 + x7 + x3) + (sin_q2*p.rx2 + p.ry2*cos_q2 + x0)*p.g*p.m2 + p.m6*p.g*((cos_q6*x5 - sin_q4*x2*sin_q6)*p.rx6 - p.ry6*(sin_q6*x5 + sin_q4*x2*cos_q6) + x6*p.rz6 + x0 + x7 + x3) + p.m3*p.g*(p.rz3*x4 + p.rx3*x2 + x0 + x3);
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 6;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 6;
+constexpr const char* frame_names[n_frames] = {"link1", "link2", "link3", "link4", "link5", "link6"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1;
+    X(0, 2) = sin_q1;
+    X(1, 0) = sin_q1;
+    X(1, 2) = -cos_q1;
+    X(2, 1) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 9 mul, 1 add, 4 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*cos_q2;
+    X(0, 1) = -cos_q1*sin_q2;
+    X(0, 2) = sin_q1;
+    X(0, 3) = cos_q1*p.a2*cos_q2;
+    X(1, 0) = sin_q1*cos_q2;
+    X(1, 1) = -sin_q1*sin_q2;
+    X(1, 2) = -cos_q1;
+    X(1, 3) = sin_q1*p.a2*cos_q2;
+    X(2, 0) = sin_q2;
+    X(2, 1) = cos_q2;
+    X(2, 3) = sin_q2*p.a2;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 7 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x2 = sin(x0);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*x1;
+    X(0, 1) = -sin_q1;
+    X(0, 2) = -cos_q1*x2;
+    X(0, 3) = sin_q1*p.d3 + cos_q1*p.a2*cos_q2 + cos_q1*x1*p.a3;
+    X(1, 0) = sin_q1*x1;
+    X(1, 1) = cos_q1;
+    X(1, 2) = -sin_q1*x2;
+    X(1, 3) = -cos_q1*p.d3 + sin_q1*x1*p.a3 + sin_q1*p.a2*cos_q2;
+    X(2, 0) = x2;
+    X(2, 2) = x1;
+    X(2, 3) = sin_q2*p.a2 + x2*p.a3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 33 mul, 13 add, 8 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x2 = sin(x0);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*cos_q4*x1 - sin_q4*sin_q1;
+    X(0, 1) = -cos_q1*x2;
+    X(0, 2) = sin_q1*cos_q4 + cos_q1*sin_q4*x1;
+    X(0, 3) = sin_q1*p.d3 - cos_q1*x2*p.d4 + cos_q1*p.a2*cos_q2 + cos_q1*x1*p.a3;
+    X(1, 0) = cos_q1*sin_q4 + sin_q1*cos_q4*x1;
+    X(1, 1) = -sin_q1*x2;
+    X(1, 2) = sin_q4*sin_q1*x1 - cos_q1*cos_q4;
+    X(1, 3) = -sin_q1*x2*p.d4 - cos_q1*p.d3 + sin_q1*x1*p.a3 + sin_q1*p.a2*cos_q2;
+    X(2, 0) = x2*cos_q4;
+    X(2, 1) = x1;
+    X(2, 2) = sin_q4*x2;
+    X(2, 3) = p.d4*x1 + sin_q2*p.a2 + x2*p.a3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 48 mul, 19 add, 10 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x2 = -cos_q1*cos_q4*x1 + sin_q4*sin_q1;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x3 = sin(x0);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x4 = cos_q1*sin_q4 + sin_q1*cos_q4*x1;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = -cos_q1*sin_q5*x3 - x2*cos_q5;
+    X(0, 1) = -sin_q1*cos_q4 - cos_q1*sin_q4*x1;
+    X(0, 2) = -cos_q1*cos_q5*x3 + sin_q5*x2;
+    X(0, 3) = sin_q1*p.d3 - cos_q1*p.d4*x3 + cos_q1*p.a2*cos_q2 + cos_q1*x1*p.a3;
+    X(1, 0) = x4*cos_q5 - sin_q1*sin_q5*x3;
+    X(1, 1) = -sin_q4*sin_q1*x1 + cos_q1*cos_q4;
+    X(1, 2) = -sin_q1*cos_q5*x3 - sin_q5*x4;
+    X(1, 3) = -sin_q1*p.d4*x3 - cos_q1*p.d3 + sin_q1*x1*p.a3 + sin_q1*p.a2*cos_q2;
+    X(2, 0) = cos_q4*cos_q5*x3 + sin_q5*x1;
+    X(2, 1) = -sin_q4*x3;
+    X(2, 2) = -sin_q5*cos_q4*x3 + x1*cos_q5;
+    X(2, 3) = p.d4*x1 + p.a3*x3 + sin_q2*p.a2;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 61 mul, 25 add, 12 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x2 = -cos_q1*cos_q4*x1 + sin_q4*sin_q1;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x3 = sin(x0);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x4 = cos_q1*sin_q5*x3 + x2*cos_q5;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x5 = sin_q1*cos_q4 + cos_q1*sin_q4*x1;
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x6 = sin_q4*sin_q1*x1 - cos_q1*cos_q4;
+    const Scalar x7 = cos_q1*sin_q4 + sin_q1*cos_q4*x1;
+    const Scalar x8 = sin_q1*sin_q5*x3 - cos_q5*x7;
+    const Scalar x9 = cos_q4*cos_q5*x3 + sin_q5*x1;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = -sin_q6*x5 - x4*cos_q6;
+    X(0, 1) = x4*sin_q6 - cos_q6*x5;
+    X(0, 2) = -cos_q1*cos_q5*x3 + sin_q5*x2;
+    X(0, 3) = sin_q1*p.d3 - cos_q1*p.d4*x3 + cos_q1*p.a2*cos_q2 + cos_q1*x1*p.a3;
+    X(1, 0) = -x6*sin_q6 - x8*cos_q6;
+    X(1, 1) = sin_q6*x8 - x6*cos_q6;
+    X(1, 2) = -sin_q1*cos_q5*x3 - sin_q5*x7;
+    X(1, 3) = -sin_q1*p.d4*x3 - cos_q1*p.d3 + sin_q1*x1*p.a3 + sin_q1*p.a2*cos_q2;
+    X(2, 0) = x9*cos_q6 - sin_q4*sin_q6*x3;
+    X(2, 1) = -sin_q6*x9 - sin_q4*cos_q6*x3;
+    X(2, 2) = -sin_q5*cos_q4*x3 + x1*cos_q5;
+    X(2, 3) = p.d4*x1 + p.a3*x3 + sin_q2*p.a2;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 14 mul, 2 add, 4 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -sin_q1*p.a2*cos_q2;
+    X(0, 1) = -cos_q1*sin_q2*p.a2;
+    X(1, 0) = cos_q1*p.a2*cos_q2;
+    X(1, 1) = -sin_q1*sin_q2*p.a2;
+    X(2, 1) = p.a2*cos_q2*(sin_q1*sin_q1) + (cos_q1*cos_q1)*p.a2*cos_q2;
+    X(3, 1) = sin_q1;
+    X(4, 1) = -cos_q1;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 22 mul, 13 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = cos_q1*p.d3;
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = cos(x1);
+    const Scalar x3 = sin_q1*x2*p.a3;
+    const Scalar x4 = -x0 + sin_q1*p.a2*cos_q2 + x3;
+    const Scalar x5 = sin_q1*p.d3;
+    const Scalar x6 = cos_q1*x2*p.a3;
+    const Scalar x7 = x6 + cos_q1*p.a2*cos_q2 + x5;
+    const Scalar x8 = sin(x1);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x9 = sin_q2*p.a2 + p.a3*x8;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -x4;
+    X(0, 1) = -cos_q1*x9;
+    X(0, 2) = -cos_q1*p.a3*x8;
+    X(1, 0) = x7;
+    X(1, 1) = -sin_q1*x9;
+    X(1, 2) = -sin_q1*p.a3*x8;
+    X(2, 1) = cos_q1*x7 + sin_q1*x4;
+    X(2, 2) = -sin_q1*(x0 - x3) + (x6 + x5)*cos_q1;
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 27 mul, 18 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = cos_q1*p.d3;
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = sin(x1);
+    const Scalar x3 = sin_q1*x2*p.d4;
+    const Scalar x4 = cos(x1);
+    const Scalar x5 = sin_q1*x4*p.a3;
+    const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
+    const Scalar x7 = cos_q1*x2*p.d4;
+    const Scalar x8 = sin_q1*p.d3;
+    const Scalar x9 = cos_q1*x4*p.a3;
+    const Scalar x10 = cos_q1*p.a2*cos_q2 + x9 + x8 - x7;
+    const Scalar x11 = x2*p.a3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x12 = x4*p.d4;
+    const Scalar x13 = x12 + sin_q2*p.a2 + x11;
+    const Scalar x14 = x12 + x11;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = x6;
+    X(0, 1) = -cos_q1*x13;
+    X(0, 2) = -x14*cos_q1;
+    X(1, 0) = x10;
+    X(1, 1) = -sin_q1*x13;
+    X(1, 2) = -x14*sin_q1;
+    X(2, 1) = cos_q1*x10 - sin_q1*x6;
+    X(2, 2) = -(x0 - x5 + x3)*sin_q1 + cos_q1*(x9 + x8 - x7);
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(3, 3) = -cos_q1*x2;
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(4, 3) = -sin_q1*x2;
+    X(5, 0) = 1.0;
+    X(5, 3) = x4;
+    return X;
+}
+
+/// frame_jacobian of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 34 mul, 20 add, 8 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = cos_q1*p.d3;
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = sin(x1);
+    const Scalar x3 = sin_q1*x2*p.d4;
+    const Scalar x4 = cos(x1);
+    const Scalar x5 = sin_q1*x4*p.a3;
+    const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
+    const Scalar x7 = cos_q1*x2*p.d4;
+    const Scalar x8 = sin_q1*p.d3;
+    const Scalar x9 = cos_q1*x4*p.a3;
+    const Scalar x10 = cos_q1*p.a2*cos_q2 + x9 + x8 - x7;
+    const Scalar x11 = x2*p.a3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x12 = x4*p.d4;
+    const Scalar x13 = x12 + sin_q2*p.a2 + x11;
+    const Scalar x14 = x12 + x11;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = x6;
+    X(0, 1) = -cos_q1*x13;
+    X(0, 2) = -x14*cos_q1;
+    X(1, 0) = x10;
+    X(1, 1) = -sin_q1*x13;
+    X(1, 2) = -x14*sin_q1;
+    X(2, 1) = cos_q1*x10 - sin_q1*x6;
+    X(2, 2) = -(x0 - x5 + x3)*sin_q1 + cos_q1*(x9 + x8 - x7);
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(3, 3) = -cos_q1*x2;
+    X(3, 4) = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(4, 3) = -sin_q1*x2;
+    X(4, 4) = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
+    X(5, 0) = 1.0;
+    X(5, 3) = x4;
+    X(5, 4) = sin_q4*x2;
+    return X;
+}
+
+/// frame_jacobian of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 49 mul, 25 add, 10 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = cos_q1*p.d3;
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = sin(x1);
+    const Scalar x3 = sin_q1*x2*p.d4;
+    const Scalar x4 = cos(x1);
+    const Scalar x5 = sin_q1*x4*p.a3;
+    const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
+    const Scalar x7 = cos_q1*x2*p.d4;
+    const Scalar x8 = sin_q1*p.d3;
+    const Scalar x9 = cos_q1*x4*p.a3;
+    const Scalar x10 = cos_q1*p.a2*cos_q2 + x9 + x8 - x7;
+    const Scalar x11 = x2*p.a3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x12 = x4*p.d4;
+    const Scalar x13 = x12 + sin_q2*p.a2 + x11;
+    const Scalar x14 = x12 + x11;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q5 = sin(q5);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = x6;
+    X(0, 1) = -cos_q1*x13;
+    X(0, 2) = -x14*cos_q1;
+    X(1, 0) = x10;
+    X(1, 1) = -sin_q1*x13;
+    X(1, 2) = -x14*sin_q1;
+    X(2, 1) = cos_q1*x10 - sin_q1*x6;
+    X(2, 2) = -(x0 - x5 + x3)*sin_q1 + cos_q1*(x9 + x8 - x7);
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(3, 3) = -cos_q1*x2;
+    X(3, 4) = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
+    X(3, 5) = -cos_q1*x2*cos_q5 - sin_q5*(cos_q1*cos_q4*x4 - sin_q4*sin_q1);
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(4, 3) = -sin_q1*x2;
+    X(4, 4) = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
+    X(4, 5) = -sin_q5*(sin_q1*cos_q4*x4 + cos_q1*sin_q4) - sin_q1*x2*cos_q5;
+    X(5, 0) = 1.0;
+    X(5, 3) = x4;
+    X(5, 4) = sin_q4*x2;
+    X(5, 5) = x4*cos_q5 - sin_q5*x2*cos_q4;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 42 mul, 8 add, 4 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x1 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
+    const Scalar x2 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = q2_dot*sin_q1*sin_q2*q1_dot*p.a2 - q2_dot*cos_q1*x0 - q1_dot*x1;
+    X[1] = -q2_dot*cos_q1*sin_q2*q1_dot*p.a2 - x2*q1_dot - q2_dot*sin_q1*x0;
+    X[2] = -q2_dot*cos_q1*x2 + q2_dot*sin_q1*x1;
+    X[3] = q2_dot*cos_q1*q1_dot;
+    X[4] = q2_dot*sin_q1*q1_dot;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 76 mul, 28 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = cos(x1);
+    const Scalar x3 = sin_q1*p.d3 + cos_q1*x2*p.a3;
+    const Scalar x4 = sin(x1);
+    const Scalar x5 = q3_dot*sin_q1 + q2_dot*sin_q1;
+    const Scalar x6 = q1_dot*x3 - x4*p.a3*x5;
+    const Scalar x7 = q3_dot*sin_q1*q1_dot + q2_dot*sin_q1*q1_dot;
+    const Scalar x8 = q2_dot*cos_q1 + q3_dot*cos_q1;
+    const Scalar x9 = -cos_q1*p.d3 + sin_q1*x2*p.a3;
+    const Scalar x10 = x9*x5 + x8*x3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x11 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
+    const Scalar x12 = q1_dot*x9 + x4*p.a3*x8;
+    const Scalar x13 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
+    const Scalar x14 = q2_dot*cos_q1*q1_dot + q3_dot*cos_q1*q1_dot;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = q2_dot*sin_q1*sin_q2*q1_dot*p.a2 - q2_dot*cos_q1*x0 - q1_dot*x11 - x6*q1_dot - x10*x8 + x4*p.a3*x7;
+    X[1] = -x12*q1_dot - q2_dot*cos_q1*sin_q2*q1_dot*p.a2 - q2_dot*sin_q1*x0 - x13*q1_dot - x10*x5 - x14*x4*p.a3;
+    X[2] = x14*x9 - x7*x3 + q2_dot*sin_q1*x11 + x6*x5 - q2_dot*cos_q1*x13 - x12*x8;
+    X[3] = x14;
+    X[4] = x7;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 135 mul, 56 add, 6 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3_dot*sin_q1;
+    const Scalar x1 = q2_dot*sin_q1;
+    const Scalar x2 = x1 + x0;
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x3 = q3 + q2;
+    const Scalar x4 = cos(x3);
+    const Scalar x5 = -cos_q1*p.d3 + sin_q1*x4*p.a3;
+    const Scalar x6 = q3_dot*cos_q1;
+    const Scalar x7 = q2_dot*cos_q1;
+    const Scalar x8 = x6 + x7;
+    const Scalar x9 = sin_q1*p.d3 + cos_q1*x4*p.a3;
+    const Scalar x10 = x9*x8 + x2*x5;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x11 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
+    const Scalar x12 = q2_dot*sin_q1*q1_dot;
+    const Scalar x13 = q3_dot*sin_q1*q1_dot;
+    const Scalar x14 = x12 + x13;
+    const Scalar x15 = sin(x3);
+    const Scalar x16 = x12 + x13 - x2*q4_dot*x4 - cos_q1*x15*q4_dot*q1_dot;
+    const Scalar x17 = sin_q1*x15*x2*q4_dot + cos_q1*x15*q4_dot*x8;
+    const Scalar x18 = -cos_q1*x15*q4_dot + x1 + x0;
+    const Scalar x19 = x6 + sin_q1*x15*q4_dot + x7;
+    const Scalar x20 = sin_q1*x15*p.d4*x18 + cos_q1*x19*x15*p.d4;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x21 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
+    const Scalar x22 = q1_dot*x9 - x15*x2*p.a3;
+    const Scalar x23 = q1_dot + q4_dot*x4;
+    const Scalar x24 = x23*cos_q1*x15*p.d4 + x4*p.d4*x18;
+    const Scalar x25 = x19*x4*p.d4 - x23*sin_q1*x15*p.d4;
+    const Scalar x26 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
+    const Scalar x27 = q3_dot*cos_q1*q1_dot;
+    const Scalar x28 = q2_dot*cos_q1*q1_dot;
+    const Scalar x29 = x28 + x27;
+    const Scalar x30 = sin_q1*x15*q4_dot*q1_dot + x28 - q4_dot*x4*x8 + x27;
+    const Scalar x31 = x15*p.a3*x8 + q1_dot*x5;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = x19*x20 + q2_dot*sin_q1*sin_q2*q1_dot*p.a2 + x16*x4*p.d4 - x21*q1_dot - x10*x8 - q1_dot*x22 - q2_dot*cos_q1*x11 + x23*x24 - x17*sin_q1*x15*p.d4 + x14*x15*p.a3;
+    X[1] = x20*x18 + x17*cos_q1*x15*p.d4 - q2_dot*sin_q1*x11 - q2_dot*cos_q1*sin_q2*q1_dot*p.a2 - x23*x25 - x30*x4*p.d4 - x26*q1_dot - x31*q1_dot - x15*p.a3*x29 - x10*x2;
+    X[2] = -q2_dot*cos_q1*x26 - x18*x24 - x14*x9 - x25*x19 - x31*x8 - x30*sin_q1*x15*p.d4 + x2*x22 + x29*x5 + x16*cos_q1*x15*p.d4 + q2_dot*sin_q1*x21;
+    X[3] = x30;
+    X[4] = x16;
+    X[5] = -x17;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 155 mul, 70 add, 8 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3_dot*sin_q1;
+    const Scalar x1 = q2_dot*sin_q1;
+    const Scalar x2 = x1 + x0;
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x3 = q3 + q2;
+    const Scalar x4 = cos(x3);
+    const Scalar x5 = -cos_q1*p.d3 + sin_q1*x4*p.a3;
+    const Scalar x6 = q3_dot*cos_q1;
+    const Scalar x7 = q2_dot*cos_q1;
+    const Scalar x8 = x6 + x7;
+    const Scalar x9 = sin_q1*p.d3 + cos_q1*x4*p.a3;
+    const Scalar x10 = x9*x8 + x2*x5;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x11 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
+    const Scalar x12 = sin(x3);
+    const Scalar x13 = x12*cos_q1*q4_dot*q1_dot;
+    const Scalar x14 = q2_dot*sin_q1*q1_dot;
+    const Scalar x15 = q3_dot*sin_q1*q1_dot;
+    const Scalar x16 = x2*q4_dot*x4;
+    const Scalar x17 = x14 - x16 + x15 - x13;
+    const Scalar x18 = x14 + x15;
+    const Scalar x19 = -x12*cos_q1*q4_dot + x1 + x0;
+    const Scalar x20 = x12*sin_q1*q4_dot + x6 + x7;
+    const Scalar x21 = x12*sin_q1*x19*p.d4 + x12*cos_q1*p.d4*x20;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x22 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
+    const Scalar x23 = q1_dot*x9 - x12*x2*p.a3;
+    const Scalar x24 = x12*sin_q1*x2*q4_dot;
+    const Scalar x25 = x12*cos_q1*q4_dot*x8;
+    const Scalar x26 = x25 + x24;
+    const Scalar x27 = q1_dot + q4_dot*x4;
+    const Scalar x28 = x12*cos_q1*p.d4*x27 + x19*x4*p.d4;
+    const Scalar x29 = -x12*sin_q1*p.d4*x27 + x4*p.d4*x20;
+    const Scalar x30 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
+    const Scalar x31 = q3_dot*cos_q1*q1_dot;
+    const Scalar x32 = q2_dot*cos_q1*q1_dot;
+    const Scalar x33 = x31 + x32;
+    const Scalar x34 = x12*sin_q1*q4_dot*q1_dot;
+    const Scalar x35 = q4_dot*x4*x8;
+    const Scalar x36 = -x35 + x31 + x34 + x32;
+    const Scalar x37 = x12*p.a3*x8 + q1_dot*x5;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x38 = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
+    const Scalar x39 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = q2_dot*sin_q1*sin_q2*q1_dot*p.a2 + x12*x18*p.a3 + x17*x4*p.d4 + x28*x27 - x23*q1_dot - x10*x8 - q1_dot*x22 + x21*x20 - q2_dot*cos_q1*x11 - x12*sin_q1*x26*p.d4;
+    X[1] = x12*cos_q1*x26*p.d4 - q2_dot*sin_q1*x11 - q2_dot*cos_q1*sin_q2*q1_dot*p.a2 - x27*x29 - x30*q1_dot - x12*p.a3*x33 - x36*x4*p.d4 - x10*x2 + x21*x19 - x37*q1_dot;
+    X[2] = x33*x5 - x9*x18 - x19*x28 - x20*x29 - x37*x8 - q2_dot*x30*cos_q1 + x23*x2 + q2_dot*sin_q1*x22 - x12*sin_q1*x36*p.d4 + x12*x17*cos_q1*p.d4;
+    X[3] = -x38*q5_dot*x27 - x12*sin_q4*q5_dot*x20 - x35 + x31 + x34 + x32;
+    X[4] = x14 + x39*q5_dot*x27 - x16 + x15 - x13 - x12*sin_q4*x19*q5_dot;
+    X[5] = -x25 + x39*q5_dot*x20 + x19*x38*q5_dot - x24;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 186 mul, 89 add, 10 calls.
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar q6_dot = qd[5];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = q3_dot*cos_q1;
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = sin(x1);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x3 = sin_q1*x2*q4_dot;
+    const Scalar x4 = q2_dot*cos_q1;
+    const Scalar x5 = x4 + x0 + x3;
+    const Scalar x6 = q3_dot*sin_q1;
+    const Scalar x7 = cos_q1*x2*q4_dot;
+    const Scalar x8 = q2_dot*sin_q1;
+    const Scalar x9 = x6 + x8 - x7;
+    const Scalar x10 = cos_q1*x2*p.d4*x5 + sin_q1*x2*p.d4*x9;
+    const Scalar x11 = x6 + x8;
+    const Scalar x12 = cos(x1);
+    const Scalar x13 = -cos_q1*p.d3 + x12*sin_q1*p.a3;
+    const Scalar x14 = x4 + x0;
+    const Scalar x15 = sin_q1*p.d3 + x12*cos_q1*p.a3;
+    const Scalar x16 = x13*x11 + x14*x15;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x17 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
+    const Scalar x18 = cos_q1*x2*q4_dot*q1_dot;
+    const Scalar x19 = q2_dot*sin_q1*q1_dot;
+    const Scalar x20 = q3_dot*sin_q1*q1_dot;
+    const Scalar x21 = x12*q4_dot*x11;
+    const Scalar x22 = -x21 + x19 + x20 - x18;
+    const Scalar x23 = x19 + x20;
+    const Scalar x24 = x12*q4_dot;
+    const Scalar x25 = q1_dot + x24;
+    const Scalar x26 = x12*p.d4*x9 + x25*cos_q1*x2*p.d4;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x27 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
+    const Scalar x28 = -x2*p.a3*x11 + x15*q1_dot;
+    const Scalar x29 = sin_q1*x2*q4_dot*x11;
+    const Scalar x30 = x14*cos_q1*x2*q4_dot;
+    const Scalar x31 = x30 + x29;
+    const Scalar x32 = -x25*sin_q1*x2*p.d4 + x12*p.d4*x5;
+    const Scalar x33 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
+    const Scalar x34 = q3_dot*cos_q1*q1_dot;
+    const Scalar x35 = q2_dot*cos_q1*q1_dot;
+    const Scalar x36 = x35 + x34;
+    const Scalar x37 = sin_q1*x2*q4_dot*q1_dot;
+    const Scalar x38 = x12*x14*q4_dot;
+    const Scalar x39 = x37 + x35 - x38 + x34;
+    const Scalar x40 = x14*x2*p.a3 + x13*q1_dot;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x41 = -cos_q1*cos_q4 + x12*sin_q4*sin_q1;
+    const Scalar x42 = q1_dot + x24 + sin_q4*x2*q5_dot;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x43 = sin_q1*x2*cos_q5 + (x12*sin_q1*cos_q4 + cos_q1*sin_q4)*sin_q5;
+    const Scalar x44 = -x41*q5_dot + x4 + x0 + x3;
+    const Scalar x45 = -sin_q5*x2*cos_q4 + x12*cos_q5;
+    const Scalar x46 = x12*cos_q1*sin_q4 + sin_q1*cos_q4;
+    const Scalar x47 = x46*q5_dot + x6 + x8 - x7;
+    const Scalar x48 = -cos_q1*x2*cos_q5 + sin_q5*(sin_q4*sin_q1 - x12*cos_q1*cos_q4);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = q2_dot*sin_q1*sin_q2*q1_dot*p.a2 + x23*x2*p.a3 + x25*x26 + x12*p.d4*x22 - x28*q1_dot - x31*sin_q1*x2*p.d4 - q2_dot*x17*cos_q1 - x14*x16 + x10*x5 - q1_dot*x27;
+    X[1] = -q1_dot*x33 - x2*x36*p.a3 - x40*q1_dot - x25*x32 + x10*x9 - q2_dot*x17*sin_q1 - x16*x11 - q2_dot*cos_q1*sin_q2*q1_dot*p.a2 + x31*cos_q1*x2*p.d4 - x12*x39*p.d4;
+    X[2] = x28*x11 - sin_q1*x2*x39*p.d4 - x26*x9 - x40*x14 - q2_dot*cos_q1*x33 + x13*x36 - x32*x5 + cos_q1*x2*p.d4*x22 - x23*x15 + q2_dot*sin_q1*x27;
+    X[3] = -q6_dot*x45*x44 + x37 + x35 - x38 - x25*x41*q5_dot + x34 - sin_q4*x2*q5_dot*x5 + q6_dot*x43*x42;
+    X[4] = x25*x46*q5_dot - x21 + x19 - sin_q4*x2*q5_dot*x9 - x47*q6_dot*x45 + x20 - x18 + q6_dot*x48*x42;
+    X[5] = -x47*q6_dot*x43 + x41*q5_dot*x9 - x30 + x46*q5_dot*x5 + q6_dot*x48*x44 - x29;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_pose_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_pose_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_pose_5<Scalar>(q, p);  // link6
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_jacobian_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_jacobian_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_jacobian_5<Scalar>(q, p);  // link6
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // link1
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // link2
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // link3
+        case 3: return detail::frame_jacobian_dot_qd_3<Scalar>(q, qd, p);  // link4
+        case 4: return detail::frame_jacobian_dot_qd_4<Scalar>(q, qd, p);  // link5
+        case 5: return detail::frame_jacobian_dot_qd_5<Scalar>(q, qd, p);  // link6
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar x0 = 1.0/(p.m1 + p.m6 + p.m4 + p.m3 + p.m5 + p.m2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = sin(x1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x3 = sin_q1*p.d3;
+    const Scalar x4 = cos(x1);
+    const Scalar x5 = cos_q1*x4*p.a3;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x6 = cos_q1*p.a2*cos_q2;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x7 = -cos_q1*cos_q4*x4 + sin_q4*sin_q1;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x8 = cos_q1*sin_q5*x2 + cos_q5*x7;
+    const Scalar x9 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
+    const Scalar x10 = cos_q1*x2*p.d4;
+    const Scalar x11 = -cos_q1*x2*cos_q5 + sin_q5*x7;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x12 = sin_q1*p.a2*cos_q2;
+    const Scalar x13 = cos_q1*p.d3;
+    const Scalar x14 = sin_q1*x4*p.a3;
+    const Scalar x15 = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
+    const Scalar x16 = sin_q1*cos_q4*x4 + cos_q1*sin_q4;
+    const Scalar x17 = -x16*cos_q5 + sin_q1*sin_q5*x2;
+    const Scalar x18 = sin_q1*x2*p.d4;
+    const Scalar x19 = x16*sin_q5 + sin_q1*x2*cos_q5;
+    const Scalar x20 = x2*p.a3;
+    const Scalar x21 = x2*cos_q4*cos_q5 + sin_q5*x4;
+    const Scalar x22 = x4*cos_q5 - sin_q5*x2*cos_q4;
+    const Scalar x23 = sin_q2*p.a2;
+    const Scalar x24 = x4*p.d4;
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = -(p.m3*(p.ry3*sin_q1 - cos_q1*p.rx3*x4 - x6 + cos_q1*p.rz3*x2 - x5 - x3) - (x6 + sin_q1*p.rz2 + cos_q1*p.rx2*cos_q2 - p.ry2*cos_q1*sin_q2)*p.m2 - p.m1*(p.rx1*cos_q1 + p.rz1*sin_q1) + p.m5*(p.ry5*x9 + x10 - x6 - x11*p.rz5 - x5 + x8*p.rx5 - x3) + p.m4*(p.ry4*cos_q1*x2 - x9*p.rz4 + x10 - x6 + p.rx4*x7 - x5 - x3) + p.m6*(p.rx6*(sin_q6*x9 + x8*cos_q6) - x11*p.rz6 + x10 - x6 - (sin_q6*x8 - x9*cos_q6)*p.ry6 - x5 - x3))*x0;
+    c[1] = -(p.m1*(p.rz1*cos_q1 - p.rx1*sin_q1) - (x12 + x14 - x13 + x15*p.rz4 - p.ry4*sin_q1*x2 - x18 + x16*p.rx4)*p.m4 - (x12 - p.ry2*sin_q1*sin_q2 - cos_q1*p.rz2 + sin_q1*p.rx2*cos_q2)*p.m2 - (x12 + x14 + sin_q1*p.rx3*x4 - x13 - sin_q1*p.rz3*x2 + p.ry3*cos_q1)*p.m3 - p.m5*(x12 + x14 - p.ry5*x15 - x17*p.rx5 - x13 - x18 - x19*p.rz5) - (x12 + x14 - p.rx6*(x17*cos_q6 + x15*sin_q6) - (x15*cos_q6 - x17*sin_q6)*p.ry6 - x13 - x18 - x19*p.rz6)*p.m6)*x0;
+    c[2] = (p.ry1*p.m1 + p.m6*(x23 - (x21*sin_q6 + sin_q4*x2*cos_q6)*p.ry6 + p.rz6*x22 + (x21*cos_q6 - sin_q4*x2*sin_q6)*p.rx6 + x20 + x24) + p.m5*(x23 + x21*p.rx5 + x22*p.rz5 - p.ry5*sin_q4*x2 + x20 + x24) + p.m4*(p.ry4*x4 + x23 + x2*cos_q4*p.rx4 + x20 + sin_q4*x2*p.rz4 + x24) + p.m3*(x23 + p.rz3*x4 + p.rx3*x2 + x20) + (x23 + sin_q2*p.rx2 + p.ry2*cos_q2)*p.m2)*x0;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = sin_q1*p.a2*cos_q2;
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x1 = cos_q1*p.d3;
+    const Scalar x2 = q3 + q2;
+    const Scalar x3 = cos(x2);
+    const Scalar x4 = sin_q1*p.a3*x3;
+    const Scalar x5 = x4 - x1 + x0;
+    const Scalar x6 = sin(x2);
+    const Scalar x7 = sin_q1*x6*p.d4;
+    const Scalar x8 = -x4 + x1 - x0 + x7;
+    const Scalar x9 = sin_q1*p.d3;
+    const Scalar x10 = cos_q1*p.a3*x3;
+    const Scalar x11 = cos_q1*p.a2*cos_q2;
+    const Scalar x12 = x10 + x9 + x11;
+    const Scalar x13 = cos_q1*x6*p.d4;
+    const Scalar x14 = x10 - x13 + x9 + x11;
+    const Scalar x15 = sin_q1*f_ext(3, 2);
+    const Scalar x16 = x6*p.a3;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x17 = sin_q2*p.a2;
+    const Scalar x18 = p.d4*x3;
+    const Scalar x19 = x17 + x16 + x18;
+    const Scalar x20 = cos_q1*f_ext(4, 3);
+    const Scalar x21 = -x14*cos_q1 + sin_q1*x8;
+    const Scalar x22 = x17 + x16;
+    const Scalar x23 = f_ext(3, 4)*sin_q1;
+    const Scalar x24 = f_ext(3, 5)*sin_q1;
+    const Scalar x25 = cos_q1*f_ext(4, 5);
+    const Scalar x26 = cos_q1*f_ext(4, 4);
+    const Scalar x27 = sin_q1*f_ext(3, 3);
+    const Scalar x28 = cos_q1*f_ext(4, 2);
+    const Scalar x29 = (x4 - x1 - x7)*sin_q1 + cos_q1*(x10 - x13 + x9);
+    const Scalar x30 = x16 + x18;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x31 = sin_q4*sin_q1*x3 - cos_q1*cos_q4;
+    const Scalar x32 = sin_q1*cos_q4 + cos_q1*sin_q4*x3;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    // sum_k J_k' f_k: 151 mul, 106 add, 10 calls.
+    VectorT<Scalar> Q;
+    Q[0] = -f_ext(0, 2)*x5 + f_ext(5, 4) + x14*f_ext(1, 4) + x14*f_ext(1, 3) + x14*f_ext(1, 5) + f_ext(5, 0) + f_ext(0, 4)*x8 + f_ext(0, 3)*x8 + f_ext(5, 2) - sin_q1*f_ext(0, 1)*p.a2*cos_q2 + x12*f_ext(1, 2) + f_ext(5, 1) + f_ext(5, 5) + f_ext(0, 5)*x8 + f_ext(5, 3) + cos_q1*f_ext(1, 1)*p.a2*cos_q2;
+    Q[1] = x23 - x25 - x21*f_ext(2, 4) - cos_q1*f_ext(4, 1) - cos_q1*x19*f_ext(0, 4) - f_ext(1, 2)*sin_q1*x22 - x26 - sin_q1*sin_q2*f_ext(1, 1)*p.a2 + x15 - f_ext(0, 5)*cos_q1*x19 - f_ext(1, 4)*sin_q1*x19 - f_ext(0, 3)*cos_q1*x19 - x28 - x20 - x21*f_ext(2, 5) + x27 - sin_q1*x19*f_ext(1, 5) + f_ext(2, 1)*(p.a2*cos_q2*(sin_q1*sin_q1) + (cos_q1*cos_q1)*p.a2*cos_q2) + f_ext(2, 2)*(x12*cos_q1 + sin_q1*x5) - f_ext(1, 3)*sin_q1*x19 - cos_q1*sin_q2*f_ext(0, 1)*p.a2 - cos_q1*f_ext(0, 2)*x22 + x24 + sin_q1*f_ext(3, 1) - x21*f_ext(2, 3);
+    Q[2] = -f_ext(0, 3)*x30*cos_q1 + x23 - x25 - x30*cos_q1*f_ext(0, 4) - x26 - f_ext(1, 2)*sin_q1*x6*p.a3 - cos_q1*x6*f_ext(0, 2)*p.a3 + f_ext(2, 2)*(sin_q1*(x4 - x1) + cos_q1*(x10 + x9)) + x15 - x30*f_ext(1, 3)*sin_q1 - x30*sin_q1*f_ext(1, 5) - f_ext(0, 5)*x30*cos_q1 + x29*f_ext(2, 4) - x28 - f_ext(1, 4)*x30*sin_q1 - x20 + x27 + x24 + f_ext(2, 5)*x29 + f_ext(2, 3)*x29;
+    Q[3] = -sin_q1*f_ext(4, 4)*x6 - f_ext(3, 4)*cos_q1*x6 - sin_q1*f_ext(4, 5)*x6 + f_ext(5, 4)*x3 - f_ext(3, 5)*cos_q1*x6 - cos_q1*x6*f_ext(3, 3) - sin_q1*f_ext(4, 3)*x6 + f_ext(5, 3)*x3 + f_ext(5, 5)*x3;
+    Q[4] = f_ext(3, 5)*x32 + f_ext(5, 4)*sin_q4*x6 + x31*f_ext(4, 4) + f_ext(3, 4)*x32 + sin_q4*x6*f_ext(5, 5) + x31*f_ext(4, 5);
+    Q[5] = -(sin_q5*x6*cos_q4 - cos_q5*x3)*f_ext(5, 5) - f_ext(4, 5)*(sin_q5*(sin_q1*cos_q4*x3 + cos_q1*sin_q4) + sin_q1*x6*cos_q5) + f_ext(3, 5)*(sin_q5*(sin_q4*sin_q1 - cos_q1*cos_q4*x3) - cos_q1*x6*cos_q5);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+}
 
 }  // namespace eom::puma560

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::torso_two_arms {
 
@@ -1035,5 +1036,549 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     return 0.03*p.g*(52.0 - 5.0*x1 - 12.0*sin_right_shoulder) + 17.1*p.g - 0.03*(12.0*sin_left_shoulder + 5.0*x0 - 52.0)*p.g + 0.1*(26.0 - 3.0*sin_right_shoulder)*p.g + 0.1*p.g*(26.0 - 3.0*sin_left_shoulder);
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 6;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 6;
+constexpr const char* frame_names[n_frames] = {"torso", "head", "left_upper", "left_lower", "right_upper", "right_lower"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'torso'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(1, 0) = sin_yaw;
+    X(1, 1) = cos_yaw;
+    X(2, 2) = 1.0;
+    X(2, 3) = 0.8;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'head'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(1, 0) = sin_yaw;
+    X(1, 1) = cos_yaw;
+    X(2, 2) = 1.0;
+    X(2, 3) = 1.4;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 2, 'left_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 6 mul, 2 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_left_shoulder*cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = cos_yaw*sin_left_shoulder;
+    X(0, 3) = -0.22*sin_yaw;
+    X(1, 0) = cos_left_shoulder*sin_yaw;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = sin_yaw*sin_left_shoulder;
+    X(1, 3) = 0.22*cos_yaw;
+    X(2, 0) = -sin_left_shoulder;
+    X(2, 2) = cos_left_shoulder;
+    X(2, 3) = 1.3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 3, 'left_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 11 mul, 6 add, 6 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar left_elbow = q[2];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar x0 = left_elbow + left_shoulder;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x2 = sin(x0);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = x1*cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = x2*cos_yaw;
+    X(0, 3) = 0.3*cos_left_shoulder*cos_yaw - 0.22*sin_yaw;
+    X(1, 0) = sin_yaw*x1;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = x2*sin_yaw;
+    X(1, 3) = 0.3*cos_left_shoulder*sin_yaw + 0.22*cos_yaw;
+    X(2, 0) = -x2;
+    X(2, 2) = x1;
+    X(2, 3) = 1.3 - 0.3*sin_left_shoulder;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 4, 'right_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 6 mul, 2 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_yaw*cos_right_shoulder;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = sin_right_shoulder*cos_yaw;
+    X(0, 3) = 0.22*sin_yaw;
+    X(1, 0) = sin_yaw*cos_right_shoulder;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = sin_right_shoulder*sin_yaw;
+    X(1, 3) = -0.22*cos_yaw;
+    X(2, 0) = -sin_right_shoulder;
+    X(2, 2) = cos_right_shoulder;
+    X(2, 3) = 1.3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 5, 'right_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 11 mul, 6 add, 6 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar right_elbow = q[4];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar x0 = right_shoulder + right_elbow;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x2 = sin(x0);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = x1*cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = x2*cos_yaw;
+    X(0, 3) = 0.3*cos_yaw*cos_right_shoulder + 0.22*sin_yaw;
+    X(1, 0) = sin_yaw*x1;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = x2*sin_yaw;
+    X(1, 3) = 0.3*sin_yaw*cos_right_shoulder - 0.22*cos_yaw;
+    X(2, 0) = -x2;
+    X(2, 2) = x1;
+    X(2, 3) = 1.3 - 0.3*sin_right_shoulder;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'torso'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'head'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'left_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.22*cos_yaw;
+    X(1, 0) = -0.22*sin_yaw;
+    X(3, 1) = -sin_yaw;
+    X(4, 1) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 3, 'left_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 5 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.3*cos_left_shoulder*sin_yaw - 0.22*cos_yaw;
+    X(0, 1) = -0.3*cos_yaw*sin_left_shoulder;
+    X(1, 0) = 0.3*cos_left_shoulder*cos_yaw - 0.22*sin_yaw;
+    X(1, 1) = -0.3*sin_yaw*sin_left_shoulder;
+    X(2, 1) = -0.3*cos_left_shoulder*(sin_yaw*sin_yaw) - 0.3*cos_left_shoulder*(cos_yaw*cos_yaw);
+    X(3, 1) = -sin_yaw;
+    X(3, 2) = -sin_yaw;
+    X(4, 1) = cos_yaw;
+    X(4, 2) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 4, 'right_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 0.22*cos_yaw;
+    X(1, 0) = 0.22*sin_yaw;
+    X(3, 3) = -sin_yaw;
+    X(4, 3) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 5, 'right_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 5 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.3*sin_yaw*cos_right_shoulder + 0.22*cos_yaw;
+    X(0, 3) = -0.3*sin_right_shoulder*cos_yaw;
+    X(1, 0) = 0.3*cos_yaw*cos_right_shoulder + 0.22*sin_yaw;
+    X(1, 3) = -0.3*sin_right_shoulder*sin_yaw;
+    X(2, 3) = -0.3*cos_right_shoulder*(cos_yaw*cos_yaw) - 0.3*(sin_yaw*sin_yaw)*cos_right_shoulder;
+    X(3, 3) = -sin_yaw;
+    X(3, 4) = -sin_yaw;
+    X(4, 3) = cos_yaw;
+    X(4, 4) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'torso'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'head'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'left_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 9 mul, 0 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar yaw_dot = qd[0];
+    const Scalar left_shoulder_dot = qd[1];
+    const Scalar x0 = yaw_dot*yaw_dot;
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_yaw = cos(yaw);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = 0.22*sin_yaw*x0;
+    X[1] = -0.22*cos_yaw*x0;
+    X[3] = -left_shoulder_dot*yaw_dot*cos_yaw;
+    X[4] = -left_shoulder_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 3, 'left_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 51 mul, 12 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar yaw_dot = qd[0];
+    const Scalar left_shoulder_dot = qd[1];
+    const Scalar left_elbow_dot = qd[2];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x0 = cos_left_shoulder*left_shoulder_dot*(cos_yaw*cos_yaw) + cos_left_shoulder*left_shoulder_dot*(sin_yaw*sin_yaw);
+    const Scalar x1 = yaw_dot*yaw_dot;
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    const Scalar x2 = cos_left_shoulder*yaw_dot*cos_yaw - left_shoulder_dot*sin_yaw*sin_left_shoulder;
+    const Scalar x3 = cos_left_shoulder*yaw_dot*sin_yaw + left_shoulder_dot*cos_yaw*sin_left_shoulder;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = 0.22*sin_yaw*x1 - 0.3*x2*yaw_dot - 0.3*left_shoulder_dot*cos_yaw*x0 + 0.3*left_shoulder_dot*yaw_dot*sin_yaw*sin_left_shoulder;
+    X[1] = -0.3*left_shoulder_dot*sin_yaw*x0 - 0.3*yaw_dot*x3 - 0.3*left_shoulder_dot*yaw_dot*cos_yaw*sin_left_shoulder - 0.22*x1*cos_yaw;
+    X[2] = 0.3*left_shoulder_dot*cos_yaw*x3 - 0.3*x2*left_shoulder_dot*sin_yaw;
+    X[3] = -left_shoulder_dot*yaw_dot*cos_yaw - left_elbow_dot*yaw_dot*cos_yaw;
+    X[4] = -left_shoulder_dot*yaw_dot*sin_yaw - left_elbow_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 4, 'right_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 9 mul, 0 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar yaw_dot = qd[0];
+    const Scalar right_shoulder_dot = qd[3];
+    const Scalar x0 = yaw_dot*yaw_dot;
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_yaw = cos(yaw);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -0.22*sin_yaw*x0;
+    X[1] = 0.22*cos_yaw*x0;
+    X[3] = -right_shoulder_dot*yaw_dot*cos_yaw;
+    X[4] = -right_shoulder_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 5, 'right_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 51 mul, 12 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar yaw_dot = qd[0];
+    const Scalar right_shoulder_dot = qd[3];
+    const Scalar right_elbow_dot = qd[4];
+    const Scalar x0 = yaw_dot*yaw_dot;
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar x1 = -sin_right_shoulder*right_shoulder_dot*sin_yaw + yaw_dot*cos_yaw*cos_right_shoulder;
+    const Scalar x2 = right_shoulder_dot*cos_right_shoulder*(cos_yaw*cos_yaw) + right_shoulder_dot*(sin_yaw*sin_yaw)*cos_right_shoulder;
+    const Scalar x3 = sin_right_shoulder*right_shoulder_dot*cos_yaw + yaw_dot*sin_yaw*cos_right_shoulder;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = 0.3*sin_right_shoulder*right_shoulder_dot*yaw_dot*sin_yaw - 0.22*sin_yaw*x0 - 0.3*right_shoulder_dot*x2*cos_yaw - 0.3*yaw_dot*x1;
+    X[1] = -0.3*yaw_dot*x3 - 0.3*sin_right_shoulder*right_shoulder_dot*yaw_dot*cos_yaw + 0.22*cos_yaw*x0 - 0.3*right_shoulder_dot*x2*sin_yaw;
+    X[2] = 0.3*right_shoulder_dot*cos_yaw*x3 - 0.3*right_shoulder_dot*sin_yaw*x1;
+    X[3] = -right_elbow_dot*yaw_dot*cos_yaw - right_shoulder_dot*yaw_dot*cos_yaw;
+    X[4] = -right_shoulder_dot*yaw_dot*sin_yaw - right_elbow_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // torso
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // head
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // left_upper
+        case 3: return detail::frame_pose_3<Scalar>(q, p);  // left_lower
+        case 4: return detail::frame_pose_4<Scalar>(q, p);  // right_upper
+        case 5: return detail::frame_pose_5<Scalar>(q, p);  // right_lower
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // torso
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // head
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // left_upper
+        case 3: return detail::frame_jacobian_3<Scalar>(q, p);  // left_lower
+        case 4: return detail::frame_jacobian_4<Scalar>(q, p);  // right_upper
+        case 5: return detail::frame_jacobian_5<Scalar>(q, p);  // right_lower
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // torso
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // head
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // left_upper
+        case 3: return detail::frame_jacobian_dot_qd_3<Scalar>(q, qd, p);  // left_lower
+        case 4: return detail::frame_jacobian_dot_qd_4<Scalar>(q, qd, p);  // right_upper
+        case 5: return detail::frame_jacobian_dot_qd_5<Scalar>(q, qd, p);  // right_lower
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar left_elbow = q[2];
+    const Scalar right_shoulder = q[3];
+    const Scalar right_elbow = q[4];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar x0 = right_shoulder + right_elbow;
+    const Scalar x1 = cos(x0);
+    const Scalar x2 = left_elbow + left_shoulder;
+    const Scalar x3 = cos(x2);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    const Scalar x4 = sin(x0);
+    const Scalar x5 = sin(x2);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = 0.007009345794392523*cos_yaw*x3 + 0.0308411214953271*cos_yaw*cos_right_shoulder + 0.002803738317757009*cos_yaw + 0.0308411214953271*cos_left_shoulder*cos_yaw + 0.007009345794392523*x1*cos_yaw;
+    c[1] = 0.007009345794392523*sin_yaw*x1 + 0.002803738317757009*sin_yaw + 0.007009345794392523*sin_yaw*x3 + 0.0308411214953271*sin_yaw*cos_right_shoulder + 0.0308411214953271*cos_left_shoulder*sin_yaw;
+    c[2] = -0.0308411214953271*sin_left_shoulder - 0.007009345794392523*x5 + 1.1878504672897197 - 0.007009345794392523*x4 - 0.0308411214953271*sin_right_shoulder;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar right_shoulder = q[3];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x0 = 11.0*sin_yaw;
+    const Scalar x1 = 11.0*cos_yaw;
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    const Scalar x2 = f_ext(4, 3)*cos_yaw;
+    const Scalar x3 = sin_yaw*f_ext(3, 3);
+    const Scalar x4 = cos_yaw*cos_yaw;
+    const Scalar x5 = sin_yaw*sin_yaw;
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    const Scalar x6 = f_ext(3, 5)*sin_yaw;
+    const Scalar x7 = f_ext(4, 5)*cos_yaw;
+    // sum_k J_k' f_k: 56 mul, 33 add, 6 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(5, 4) - 0.02*f_ext(0, 5)*(15.0*sin_yaw*cos_right_shoulder - x1) + f_ext(5, 0) + f_ext(5, 2) - 0.22*f_ext(1, 2)*sin_yaw + f_ext(5, 1) + 0.02*f_ext(1, 3)*(15.0*cos_left_shoulder*cos_yaw - x0) + f_ext(5, 5) - 0.02*f_ext(0, 3)*(15.0*cos_left_shoulder*sin_yaw + x1) + 0.22*f_ext(1, 4)*sin_yaw + 0.02*(x0 + 15.0*cos_yaw*cos_right_shoulder)*f_ext(1, 5) - 0.22*f_ext(0, 2)*cos_yaw + f_ext(5, 3) + 0.22*f_ext(0, 4)*cos_yaw;
+    Q[1] = -sin_yaw*f_ext(3, 2) - 0.3*f_ext(0, 3)*cos_yaw*sin_left_shoulder + f_ext(4, 2)*cos_yaw - 0.3*f_ext(2, 3)*(cos_left_shoulder*x5 + cos_left_shoulder*x4) + x2 - 0.3*f_ext(1, 3)*sin_yaw*sin_left_shoulder - x3;
+    Q[2] = x2 - x3;
+    Q[3] = -0.3*sin_right_shoulder*f_ext(0, 5)*cos_yaw + f_ext(4, 4)*cos_yaw - x6 - 0.3*(x4*cos_right_shoulder + cos_right_shoulder*x5)*f_ext(2, 5) - 0.3*sin_right_shoulder*sin_yaw*f_ext(1, 5) - f_ext(3, 4)*sin_yaw + x7;
+    Q[4] = -x6 + x7;
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+}
 
 }  // namespace eom::torso_two_arms

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::two_link_planar {
 
@@ -270,5 +271,206 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     return 0.5*p.L2*p.g*x0*p.m2 + 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g);
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 2;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 2;
+constexpr const char* frame_names[n_frames] = {"link1", "link2"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar theta1 = q[0];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_theta1;
+    X(0, 1) = -sin_theta1;
+    X(1, 0) = sin_theta1;
+    X(1, 1) = cos_theta1;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 3 add, 4 calls.
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar x0 = cos(theta1 + theta2);
+    const Scalar x1 = sin(theta1 + theta2);
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = x0;
+    X(0, 1) = -x1;
+    X(0, 3) = p.L1*cos_theta1;
+    X(1, 0) = x1;
+    X(1, 1) = x0;
+    X(1, 3) = sin_theta1*p.L1;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 0 add, 2 calls.
+    const Scalar theta1 = q[0];
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar cos_theta1 = cos(theta1);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -sin_theta1*p.L1;
+    X(1, 0) = p.L1*cos_theta1;
+    X(5, 0) = 1.0;
+    X(5, 1) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 5 mul, 0 add, 2 calls.
+    const Scalar theta1 = q[0];
+    const Scalar theta1_dot = qd[0];
+    const Scalar x0 = theta1_dot*theta1_dot;
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -p.L1*x0*cos_theta1;
+    X[1] = -sin_theta1*p.L1*x0;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // link2
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // link2
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // link1
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // link2
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar x0 = theta1 + theta2;
+    const Scalar x1 = cos(x0);
+    const Scalar x2 = 1.0/(p.m1 + p.m2);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x3 = sin(x0);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c.setZero();
+    c[0] = 0.5*(p.m1*p.L1*cos_theta1 + (p.L2*x1 + 2.0*p.L1*cos_theta1)*p.m2)*x2;
+    c[1] = 0.5*x2*(p.m1*sin_theta1*p.L1 + (p.L2*x3 + 2.0*sin_theta1*p.L1)*p.m2);
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar theta1 = q[0];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    // sum_k J_k' f_k: 4 mul, 3 add, 2 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(5, 0) - sin_theta1*p.L1*f_ext(0, 1) + f_ext(5, 1) + p.L1*f_ext(1, 1)*cos_theta1;
+    Q[1] = f_ext(5, 1);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+}
 
 }  // namespace eom::two_link_planar

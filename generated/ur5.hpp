@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::ur5 {
 
@@ -1599,5 +1600,936 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     return 1.219e-06*p.g*(89159.0 - 92850.0*x4 - 16340.0*sin_q5*x3 - x1 - x5) + 0.2351313*p.g + 1.219e-06*(89159.0 - 16340.0*x4 - x1 - x5)*p.g + 1.879e-07*p.g*(89159.0 - 81141.0*sin_q5*x3 - 94650.0*x4 - x1 - x5) + 2.33e-06*p.g*(89159.0 - 242250.0*x0 - x1) + 8.393e-06*p.g*(89159.0 - 212500.0*sin_q2);
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 6;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 6;
+constexpr const char* frame_names[n_frames] = {"link1", "link2", "link3", "link4", "link5", "link6"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1;
+    X(0, 2) = sin_q1;
+    X(1, 0) = sin_q1;
+    X(1, 2) = -cos_q1;
+    X(2, 1) = 1.0;
+    X(2, 3) = 0.089159;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 9 mul, 2 add, 4 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*cos_q2;
+    X(0, 1) = -cos_q1*sin_q2;
+    X(0, 2) = sin_q1;
+    X(0, 3) = -0.425*cos_q1*cos_q2;
+    X(1, 0) = sin_q1*cos_q2;
+    X(1, 1) = -sin_q1*sin_q2;
+    X(1, 2) = -cos_q1;
+    X(1, 3) = -0.425*sin_q1*cos_q2;
+    X(2, 0) = sin_q2;
+    X(2, 1) = cos_q2;
+    X(2, 3) = -0.425*sin_q2 + 0.089159;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 14 mul, 6 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x2 = sin(x0);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*x1;
+    X(0, 1) = -cos_q1*x2;
+    X(0, 2) = sin_q1;
+    X(0, 3) = -0.425*cos_q1*cos_q2 - 0.39225*cos_q1*x1;
+    X(1, 0) = sin_q1*x1;
+    X(1, 1) = -sin_q1*x2;
+    X(1, 2) = -cos_q1;
+    X(1, 3) = -0.39225*sin_q1*x1 - 0.425*sin_q1*cos_q2;
+    X(2, 0) = x2;
+    X(2, 1) = x1;
+    X(2, 3) = -0.425*sin_q2 + 0.089159 - 0.39225*x2;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 11 add, 8 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x0 = q3 + q2 + q4;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x2 = sin(x0);
+    const Scalar x3 = q3 + q2;
+    const Scalar x4 = cos(x3);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x5 = sin(x3);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_q1*x1;
+    X(0, 1) = sin_q1;
+    X(0, 2) = cos_q1*x2;
+    X(0, 3) = -0.39225*cos_q1*x4 + 0.10915*sin_q1 - 0.425*cos_q1*cos_q2;
+    X(1, 0) = sin_q1*x1;
+    X(1, 1) = -cos_q1;
+    X(1, 2) = sin_q1*x2;
+    X(1, 3) = -0.39225*sin_q1*x4 - 0.10915*cos_q1 - 0.425*sin_q1*cos_q2;
+    X(2, 0) = x2;
+    X(2, 2) = -x1;
+    X(2, 3) = -0.425*sin_q2 + 0.089159 - 0.39225*x5;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 33 mul, 16 add, 10 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x0 = q3 + q2 + q4;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x2 = sin(x0);
+    const Scalar x3 = q3 + q2;
+    const Scalar x4 = cos(x3);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x5 = sin(x3);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = sin_q1*sin_q5 + cos_q1*x1*cos_q5;
+    X(0, 1) = -cos_q1*x2;
+    X(0, 2) = -cos_q1*sin_q5*x1 + sin_q1*cos_q5;
+    X(0, 3) = -0.39225*cos_q1*x4 + 0.10915*sin_q1 + 0.09465*cos_q1*x2 - 0.425*cos_q1*cos_q2;
+    X(1, 0) = sin_q1*x1*cos_q5 - cos_q1*sin_q5;
+    X(1, 1) = -sin_q1*x2;
+    X(1, 2) = -cos_q1*cos_q5 - sin_q1*sin_q5*x1;
+    X(1, 3) = 0.09465*sin_q1*x2 - 0.39225*sin_q1*x4 - 0.10915*cos_q1 - 0.425*sin_q1*cos_q2;
+    X(2, 0) = x2*cos_q5;
+    X(2, 1) = x1;
+    X(2, 2) = -sin_q5*x2;
+    X(2, 3) = -0.425*sin_q2 - 0.09465*x1 + 0.089159 - 0.39225*x5;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 60 mul, 27 add, 12 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x0 = q3 + q2 + q4;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x2 = sin_q1*sin_q5 + cos_q1*x1*cos_q5;
+    const Scalar cos_q6 = cos(q6);
+    const Scalar sin_q6 = sin(q6);
+    const Scalar x3 = sin(x0);
+    const Scalar x4 = sin_q1*x1*cos_q5 - cos_q1*sin_q5;
+    const Scalar x5 = q3 + q2;
+    const Scalar x6 = cos(x5);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x7 = sin(x5);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = x2*cos_q6 - cos_q1*sin_q6*x3;
+    X(0, 1) = -cos_q1*cos_q6*x3 - x2*sin_q6;
+    X(0, 2) = -cos_q1*sin_q5*x1 + sin_q1*cos_q5;
+    X(0, 3) = -0.0823*cos_q1*sin_q5*x1 + 0.10915*sin_q1 + 0.0823*sin_q1*cos_q5 - 0.425*cos_q1*cos_q2 - 0.39225*cos_q1*x6 + 0.09465*cos_q1*x3;
+    X(1, 0) = -sin_q1*sin_q6*x3 + x4*cos_q6;
+    X(1, 1) = -x4*sin_q6 - sin_q1*cos_q6*x3;
+    X(1, 2) = -cos_q1*cos_q5 - sin_q1*sin_q5*x1;
+    X(1, 3) = -0.0823*sin_q1*sin_q5*x1 - 0.39225*sin_q1*x6 - 0.0823*cos_q1*cos_q5 + 0.09465*sin_q1*x3 - 0.10915*cos_q1 - 0.425*sin_q1*cos_q2;
+    X(2, 0) = sin_q6*x1 + cos_q5*cos_q6*x3;
+    X(2, 1) = -sin_q6*cos_q5*x3 + x1*cos_q6;
+    X(2, 2) = -sin_q5*x3;
+    X(2, 3) = -0.425*sin_q2 - 0.09465*x1 + 0.089159 - 0.0823*sin_q5*x3 - 0.39225*x7;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 14 mul, 2 add, 4 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 0.425*sin_q1*cos_q2;
+    X(0, 1) = 0.425*cos_q1*sin_q2;
+    X(1, 0) = -0.425*cos_q1*cos_q2;
+    X(1, 1) = 0.425*sin_q1*sin_q2;
+    X(2, 1) = -0.425*(cos_q1*cos_q1)*cos_q2 - 0.425*cos_q2*(sin_q1*sin_q1);
+    X(3, 1) = sin_q1;
+    X(4, 1) = -cos_q1;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 36 mul, 10 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x2 = sin(x0);
+    const Scalar x3 = 1700.0*sin_q2 + 1569.0*x2;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 0.39225*sin_q1*x1 + 0.425*sin_q1*cos_q2;
+    X(0, 1) = 0.00025*cos_q1*x3;
+    X(0, 2) = 0.39225*cos_q1*x2;
+    X(1, 0) = -0.425*cos_q1*cos_q2 - 0.39225*cos_q1*x1;
+    X(1, 1) = 0.00025*sin_q1*x3;
+    X(1, 2) = 0.39225*sin_q1*x2;
+    X(2, 1) = -0.00025*cos_q1*(1569.0*cos_q1*x1 + 1700.0*cos_q1*cos_q2) - 0.00025*sin_q1*(1700.0*sin_q1*cos_q2 + 1569.0*sin_q1*x1);
+    X(2, 2) = -0.39225*x1*(sin_q1*sin_q1) - 0.39225*(cos_q1*cos_q1)*x1;
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 38 mul, 17 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x2 = sin(x0);
+    const Scalar x3 = 1700.0*sin_q2 + 1569.0*x2;
+    const Scalar x4 = 7845.0*cos_q1*x1;
+    const Scalar x5 = 2183.0*sin_q1;
+    const Scalar x6 = 2183.0*cos_q1;
+    const Scalar x7 = 7845.0*sin_q1*x1;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 0.39225*sin_q1*x1 + 0.10915*cos_q1 + 0.425*sin_q1*cos_q2;
+    X(0, 1) = 0.00025*cos_q1*x3;
+    X(0, 2) = 0.39225*cos_q1*x2;
+    X(1, 0) = 0.10915*sin_q1 - 0.425*cos_q1*cos_q2 - 0.39225*cos_q1*x1;
+    X(1, 1) = 0.00025*sin_q1*x3;
+    X(1, 2) = 0.39225*sin_q1*x2;
+    X(2, 1) = -5e-05*(8500.0*cos_q1*cos_q2 + x4 - x5)*cos_q1 - 5e-05*(x6 + x7 + 8500.0*sin_q1*cos_q2)*sin_q1;
+    X(2, 2) = -5e-05*sin_q1*(x6 + x7) - 5e-05*cos_q1*(x4 - x5);
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(3, 3) = sin_q1;
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(4, 3) = -cos_q1;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 59 mul, 31 add, 8 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x2 = q3 + q2 + q4;
+    const Scalar x3 = sin(x2);
+    const Scalar x4 = sin(x0);
+    const Scalar x5 = cos(x2);
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x6 = 8500.0*sin_q2 + 1893.0*x5 + 7845.0*x4;
+    const Scalar x7 = 2183.0*cos_q1;
+    const Scalar x8 = 1893.0*sin_q1*x3;
+    const Scalar x9 = 7845.0*sin_q1*x1;
+    const Scalar x10 = 7845.0*cos_q1*x1;
+    const Scalar x11 = 1893.0*cos_q1*x3;
+    const Scalar x12 = 2183.0*sin_q1;
+    const Scalar x13 = 2615.0*x4 + 631.0*x5;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.09465*sin_q1*x3 + 0.39225*sin_q1*x1 + 0.10915*cos_q1 + 0.425*sin_q1*cos_q2;
+    X(0, 1) = 5e-05*cos_q1*x6;
+    X(0, 2) = 0.00015*cos_q1*x13;
+    X(0, 3) = 0.09465*cos_q1*x5;
+    X(1, 0) = 0.10915*sin_q1 - 0.425*cos_q1*cos_q2 + 0.09465*cos_q1*x3 - 0.39225*cos_q1*x1;
+    X(1, 1) = 5e-05*sin_q1*x6;
+    X(1, 2) = 0.00015*sin_q1*x13;
+    X(1, 3) = 0.09465*sin_q1*x5;
+    X(2, 1) = -5e-05*sin_q1*(x9 - x8 + x7 + 8500.0*sin_q1*cos_q2) + 5e-05*(x12 - 8500.0*cos_q1*cos_q2 - x10 + x11)*cos_q1;
+    X(2, 2) = 5e-05*cos_q1*(x12 - x10 + x11) - 5e-05*sin_q1*(x9 - x8 + x7);
+    X(2, 3) = 5e-05*(x8 - x7)*sin_q1 + 5e-05*cos_q1*(x12 + x11);
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(3, 3) = sin_q1;
+    X(3, 4) = cos_q1*x3;
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(4, 3) = -cos_q1;
+    X(4, 4) = sin_q1*x3;
+    X(5, 0) = 1.0;
+    X(5, 4) = -x5;
+    return X;
+}
+
+/// frame_jacobian of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 102 mul, 59 add, 10 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x2 = q3 + q2 + q4;
+    const Scalar x3 = cos(x2);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x4 = sin(x2);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x5 = 1646.0*sin_q5*x4;
+    const Scalar x6 = 1893.0*x3;
+    const Scalar x7 = sin(x0);
+    const Scalar x8 = 7845.0*x7;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x9 = 8500.0*sin_q2 + x6 + x8 + x5;
+    const Scalar x10 = 2183.0*cos_q1;
+    const Scalar x11 = 1893.0*sin_q1*x4;
+    const Scalar x12 = 7845.0*sin_q1*x1;
+    const Scalar x13 = 1646.0*cos_q1*cos_q5;
+    const Scalar x14 = 1646.0*sin_q1*sin_q5*x3;
+    const Scalar x15 = 7845.0*cos_q1*x1;
+    const Scalar x16 = 1893.0*cos_q1*x4;
+    const Scalar x17 = 2183.0*sin_q1;
+    const Scalar x18 = 1646.0*cos_q1*sin_q5*x3;
+    const Scalar x19 = 1646.0*sin_q1*cos_q5;
+    const Scalar x20 = x6 + x8 + x5;
+    const Scalar x21 = x6 + x5;
+    const Scalar x22 = -x14 - x13 + x11;
+    const Scalar x23 = -x16 - x19 + x18;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 0.0823*cos_q1*cos_q5 + 0.0823*sin_q1*sin_q5*x3 + 0.39225*sin_q1*x1 + 0.10915*cos_q1 - 0.09465*sin_q1*x4 + 0.425*sin_q1*cos_q2;
+    X(0, 1) = 5e-05*cos_q1*x9;
+    X(0, 2) = 5e-05*cos_q1*x20;
+    X(0, 3) = 5e-05*cos_q1*x21;
+    X(0, 4) = 5e-05*x22*x3 - 5e-05*sin_q1*x21*x4;
+    X(1, 0) = 0.10915*sin_q1 + 0.0823*sin_q1*cos_q5 - 0.425*cos_q1*cos_q2 - 0.0823*cos_q1*sin_q5*x3 + 0.09465*cos_q1*x4 - 0.39225*cos_q1*x1;
+    X(1, 1) = 5e-05*sin_q1*x9;
+    X(1, 2) = 5e-05*sin_q1*x20;
+    X(1, 3) = 5e-05*sin_q1*x21;
+    X(1, 4) = 5e-05*x23*x3 + 5e-05*cos_q1*x21*x4;
+    X(2, 1) = -5e-05*sin_q1*(x12 + x14 + x10 + x13 - x11 + 8500.0*sin_q1*cos_q2) + 5e-05*cos_q1*(x17 - 8500.0*cos_q1*cos_q2 + x16 + x19 - x15 - x18);
+    X(2, 2) = 5e-05*cos_q1*(x17 + x16 + x19 - x15 - x18) - 5e-05*(x12 + x14 + x10 + x13 - x11)*sin_q1;
+    X(2, 3) = -5e-05*(x14 + x10 + x13 - x11)*sin_q1 + 5e-05*cos_q1*(x17 + x16 + x19 - x18);
+    X(2, 4) = 5e-05*x23*sin_q1*x4 + 5e-05*cos_q1*x4*x22;
+    X(3, 1) = sin_q1;
+    X(3, 2) = sin_q1;
+    X(3, 3) = sin_q1;
+    X(3, 4) = cos_q1*x4;
+    X(3, 5) = -cos_q1*sin_q5*x3 + sin_q1*cos_q5;
+    X(4, 1) = -cos_q1;
+    X(4, 2) = -cos_q1;
+    X(4, 3) = -cos_q1;
+    X(4, 4) = sin_q1*x4;
+    X(4, 5) = -cos_q1*cos_q5 - sin_q1*sin_q5*x3;
+    X(5, 0) = 1.0;
+    X(5, 4) = -x3;
+    X(5, 5) = -sin_q5*x4;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 42 mul, 8 add, 4 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x0 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
+    const Scalar x1 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
+    const Scalar x2 = sin_q1*q1_dot*cos_q2 + q2_dot*cos_q1*sin_q2;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -0.425*q2_dot*sin_q1*sin_q2*q1_dot + 0.425*q1_dot*x1 + 0.425*q2_dot*cos_q1*x0;
+    X[1] = 0.425*q2_dot*cos_q1*sin_q2*q1_dot + 0.425*q2_dot*sin_q1*x0 + 0.425*x2*q1_dot;
+    X[2] = -0.425*q2_dot*sin_q1*x1 + 0.425*q2_dot*cos_q1*x2;
+    X[3] = q2_dot*cos_q1*q1_dot;
+    X[4] = q2_dot*sin_q1*q1_dot;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'link3'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 82 mul, 26 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x0 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
+    const Scalar x1 = q3 + q2;
+    const Scalar x2 = sin(x1);
+    const Scalar x3 = q3_dot*sin_q1 + q2_dot*sin_q1;
+    const Scalar x4 = cos(x1);
+    const Scalar x5 = -x2*x3 + cos_q1*x4*q1_dot;
+    const Scalar x6 = q2_dot*cos_q1 + q3_dot*cos_q1;
+    const Scalar x7 = sin_q1*x4*x3 + cos_q1*x6*x4;
+    const Scalar x8 = q3_dot*sin_q1*q1_dot + q2_dot*sin_q1*q1_dot;
+    const Scalar x9 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
+    const Scalar x10 = q2_dot*cos_q1*q1_dot + q3_dot*cos_q1*q1_dot;
+    const Scalar x11 = sin_q1*q1_dot*cos_q2 + q2_dot*cos_q1*sin_q2;
+    const Scalar x12 = sin_q1*x4*q1_dot + x6*x2;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -0.425*q2_dot*sin_q1*sin_q2*q1_dot - 0.39225*x2*x8 + 0.39225*x6*x7 + 0.39225*q1_dot*x5 + 0.425*q1_dot*x9 + 0.425*q2_dot*cos_q1*x0;
+    X[1] = 0.425*q1_dot*x11 + 0.39225*x7*x3 + 0.39225*x10*x2 + 0.39225*x12*q1_dot + 0.425*q2_dot*cos_q1*sin_q2*q1_dot + 0.425*q2_dot*sin_q1*x0;
+    X[2] = -0.425*q2_dot*sin_q1*x9 + 0.425*q2_dot*cos_q1*x11 + 0.39225*cos_q1*x4*x8 + 0.39225*x12*x6 - 0.39225*sin_q1*x10*x4 - 0.39225*x5*x3;
+    X[3] = x10;
+    X[4] = x8;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 3, 'link4'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 117 mul, 47 add, 6 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q2_dot*sin_q1*q1_dot;
+    const Scalar x1 = q3_dot*sin_q1*q1_dot;
+    const Scalar x2 = x1 + x0;
+    const Scalar x3 = q3 + q2;
+    const Scalar x4 = sin(x3);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x5 = q3_dot*cos_q1;
+    const Scalar x6 = q2_dot*cos_q1;
+    const Scalar x7 = x6 + cos_q1*q4_dot + x5;
+    const Scalar x8 = q3_dot*sin_q1;
+    const Scalar x9 = q2_dot*sin_q1;
+    const Scalar x10 = x9 + sin_q1*q4_dot + x8;
+    const Scalar x11 = -cos_q1*x10 + sin_q1*x7;
+    const Scalar x12 = q1_dot*q1_dot;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x13 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
+    const Scalar x14 = x9 + x8;
+    const Scalar x15 = x6 + x5;
+    const Scalar x16 = x14*cos_q1*q4_dot - sin_q1*x15*q4_dot;
+    const Scalar x17 = cos(x3);
+    const Scalar x18 = x17*cos_q1*x15 + x14*x17*sin_q1;
+    const Scalar x19 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
+    const Scalar x20 = -x14*x4 + x17*cos_q1*q1_dot;
+    const Scalar x21 = q3_dot*cos_q1*q1_dot;
+    const Scalar x22 = q2_dot*cos_q1*q1_dot;
+    const Scalar x23 = x21 + x22;
+    const Scalar x24 = sin_q1*q1_dot*cos_q2 + q2_dot*cos_q1*sin_q2;
+    const Scalar x25 = x17*sin_q1*q1_dot + x15*x4;
+    const Scalar x26 = sin_q1*q4_dot*q1_dot + x1 + x0;
+    const Scalar x27 = x21 + cos_q1*q4_dot*q1_dot + x22;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.425*q2_dot*sin_q1*sin_q2*q1_dot - 0.39225*x2*x4 + 0.39225*x20*q1_dot - 0.10915*x16*cos_q1 - 0.10915*x12*sin_q1 + 0.425*q2_dot*cos_q1*x13 - 0.10915*x11*x7 + 0.425*x19*q1_dot + 0.39225*x15*x18;
+    X[1] = 0.39225*x14*x18 - 0.10915*x16*sin_q1 + 0.39225*x25*q1_dot + 0.10915*x12*cos_q1 - 0.10915*x10*x11 + 0.425*q2_dot*sin_q1*x13 + 0.425*q1_dot*x24 + 0.425*q2_dot*cos_q1*sin_q2*q1_dot + 0.39225*x23*x4;
+    X[2] = 0.39225*x25*x15 - 0.10915*sin_q1*x26 + 0.425*q2_dot*cos_q1*x24 + 0.10915*sin_q1*x10*q1_dot - 0.39225*x23*x17*sin_q1 - 0.10915*cos_q1*x27 + 0.39225*x17*cos_q1*x2 - 0.39225*x14*x20 + 0.10915*cos_q1*q1_dot*x7 - 0.425*q2_dot*sin_q1*x19;
+    X[3] = x27;
+    X[4] = x26;
+    X[5] = -x16;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 4, 'link5'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 176 mul, 81 add, 8 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = q3_dot*sin_q1;
+    const Scalar x1 = q2_dot*sin_q1;
+    const Scalar x2 = sin_q1*q4_dot;
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x3 = q3 + q2 + q4;
+    const Scalar x4 = sin(x3);
+    const Scalar x5 = cos_q1*x4*q5_dot + x2 + x1 + x0;
+    const Scalar x6 = cos(x3);
+    const Scalar x7 = x6*q5_dot - q1_dot;
+    const Scalar x8 = -cos_q1*x4*x7 + x6*x5;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x9 = q2_dot*sin_q1*q1_dot;
+    const Scalar x10 = q3_dot*sin_q1*q1_dot;
+    const Scalar x11 = x10 + x9;
+    const Scalar x12 = q3 + q2;
+    const Scalar x13 = sin(x12);
+    const Scalar x14 = q3_dot*cos_q1;
+    const Scalar x15 = q2_dot*cos_q1;
+    const Scalar x16 = cos_q1*q4_dot;
+    const Scalar x17 = x14 + x16 - sin_q1*x4*q5_dot + x15;
+    const Scalar x18 = x17*cos_q1*x4 + sin_q1*x4*x5;
+    const Scalar x19 = q1_dot*q1_dot;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x20 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
+    const Scalar x21 = x14 + x15;
+    const Scalar x22 = x1 + x0;
+    const Scalar x23 = cos(x12);
+    const Scalar x24 = x23*cos_q1*x21 + x23*sin_q1*x22;
+    const Scalar x25 = cos_q1*q4_dot*x22;
+    const Scalar x26 = sin_q1*x21*q4_dot;
+    const Scalar x27 = x2 + x1 + x0;
+    const Scalar x28 = x14 + x16 + x15;
+    const Scalar x29 = -x25 + sin_q1*x4*q5_dot*x27 + x26 + cos_q1*x4*q5_dot*x28;
+    const Scalar x30 = sin_q1*x28 - cos_q1*x27;
+    const Scalar x31 = x25 - x26;
+    const Scalar x32 = sin_q1*q4_dot*q1_dot;
+    const Scalar x33 = x10 + x6*q5_dot*x27 + cos_q1*x4*q5_dot*q1_dot + x9 + x32;
+    const Scalar x34 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
+    const Scalar x35 = -x13*x22 + x23*cos_q1*q1_dot;
+    const Scalar x36 = sin_q1*x4*x7 + x17*x6;
+    const Scalar x37 = cos_q1*q4_dot*q1_dot;
+    const Scalar x38 = q3_dot*cos_q1*q1_dot;
+    const Scalar x39 = q2_dot*cos_q1*q1_dot;
+    const Scalar x40 = x6*q5_dot*x28 + x37 - sin_q1*x4*q5_dot*q1_dot + x38 + x39;
+    const Scalar x41 = x38 + x39;
+    const Scalar x42 = sin_q1*q1_dot*cos_q2 + q2_dot*cos_q1*sin_q2;
+    const Scalar x43 = x21*x13 + x23*sin_q1*q1_dot;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.10915*x31*cos_q1 + 0.425*q2_dot*cos_q1*x20 - 0.425*q2_dot*sin_q1*sin_q2*q1_dot - 0.09465*sin_q1*x4*x29 - 0.09465*x6*x33 + 0.39225*x21*x24 + 0.09465*x8*x7 - 0.10915*sin_q1*x19 + 0.425*q1_dot*x34 - 0.09465*x17*x18 + 0.39225*x35*q1_dot - 0.39225*x13*x11 - 0.10915*x30*x28;
+    X[1] = 0.39225*x41*x13 + 0.09465*x40*x6 - 0.10915*x30*x27 + 0.10915*cos_q1*x19 + 0.39225*x43*q1_dot - 0.09465*x36*x7 + 0.425*q1_dot*x42 + 0.09465*cos_q1*x4*x29 + 0.39225*x24*x22 - 0.10915*x31*sin_q1 - 0.09465*x18*x5 + 0.425*q2_dot*sin_q1*x20 + 0.425*q2_dot*cos_q1*sin_q2*q1_dot;
+    X[2] = 0.39225*x23*cos_q1*x11 + 0.425*q2_dot*cos_q1*x42 - 0.39225*x23*sin_q1*x41 + 0.10915*cos_q1*x28*q1_dot + 0.09465*x40*sin_q1*x4 + 0.09465*x17*x36 + 0.39225*x21*x43 - 0.09465*cos_q1*x4*x33 - 0.39225*x35*x22 + 0.10915*sin_q1*q1_dot*x27 - 0.10915*sin_q1*(x10 + x9 + x32) - 0.10915*cos_q1*(x37 + x38 + x39) + 0.09465*x8*x5 - 0.425*q2_dot*sin_q1*x34;
+    X[3] = x40;
+    X[4] = x33;
+    X[5] = x29;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 5, 'link6'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 234 mul, 125 add, 10 calls.
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q1_dot = qd[0];
+    const Scalar q2_dot = qd[1];
+    const Scalar q3_dot = qd[2];
+    const Scalar q4_dot = qd[3];
+    const Scalar q5_dot = qd[4];
+    const Scalar q6_dot = qd[5];
+    const Scalar sin_q2 = sin(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x0 = q2_dot*sin_q1*q1_dot;
+    const Scalar x1 = q3 + q2 + q4;
+    const Scalar x2 = cos(x1);
+    const Scalar x3 = x2*q5_dot;
+    const Scalar x4 = -q1_dot + x3;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x5 = -cos_q1*sin_q5*x2 + sin_q1*cos_q5;
+    const Scalar x6 = sin_q1*q4_dot*q1_dot;
+    const Scalar x7 = q3_dot*sin_q1;
+    const Scalar x8 = q2_dot*sin_q1;
+    const Scalar x9 = sin_q1*q4_dot;
+    const Scalar x10 = x9 + x8 + x7;
+    const Scalar x11 = x10*x2*q5_dot;
+    const Scalar x12 = q3_dot*sin_q1*q1_dot;
+    const Scalar x13 = sin(x1);
+    const Scalar x14 = cos_q1*x13*q5_dot;
+    const Scalar x15 = x14 + x9 + x8 + x7;
+    const Scalar x16 = cos_q1*x13*q5_dot*q1_dot;
+    const Scalar x17 = x12 + x16 + x6 + q6_dot*sin_q5*x15*x13 + x11 + x0 - q6_dot*x4*x5;
+    const Scalar x18 = x12 + x0;
+    const Scalar x19 = q3 + q2;
+    const Scalar x20 = sin(x19);
+    const Scalar x21 = x12 + x16 + x6 + x11 + x0;
+    const Scalar x22 = sin_q1*sin_q5*x2 + cos_q1*cos_q5;
+    const Scalar x23 = x8 + x7;
+    const Scalar x24 = x23*cos_q1*q4_dot;
+    const Scalar x25 = q3_dot*cos_q1;
+    const Scalar x26 = q2_dot*cos_q1;
+    const Scalar x27 = x25 + x26;
+    const Scalar x28 = sin_q1*q4_dot*x27;
+    const Scalar x29 = sin_q1*x13*q5_dot;
+    const Scalar x30 = cos_q1*q4_dot;
+    const Scalar x31 = x25 + x30 + x26 - x29;
+    const Scalar x32 = x25 + x30 + x26;
+    const Scalar x33 = cos_q1*x13*q5_dot*x32;
+    const Scalar x34 = sin_q1*x10*x13*q5_dot;
+    const Scalar x35 = -q6_dot*x15*x22 + x28 + x34 + x33 - x24 + q6_dot*x31*x5;
+    const Scalar x36 = q1_dot*q1_dot;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x37 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
+    const Scalar x38 = x28 + x34 + x33 - x24;
+    const Scalar x39 = cos(x19);
+    const Scalar x40 = cos_q1*x39*x27 + x23*sin_q1*x39;
+    const Scalar x41 = -q1_dot + q6_dot*sin_q5*x13 + x3;
+    const Scalar x42 = x14 + x9 + x8 + q6_dot*x5 + x7;
+    const Scalar x43 = sin_q5*x13*x42 - x41*x5;
+    const Scalar x44 = x15*x2 - cos_q1*x13*x4;
+    const Scalar x45 = -cos_q1*x10 + sin_q1*x32;
+    const Scalar x46 = x25 + x30 + x26 + q6_dot*x22 - x29;
+    const Scalar x47 = x22*x42 - x46*x5;
+    const Scalar x48 = -x28 + x24;
+    const Scalar x49 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
+    const Scalar x50 = cos_q1*x39*q1_dot - x23*x20;
+    const Scalar x51 = x31*cos_q1*x13 + sin_q1*x15*x13;
+    const Scalar x52 = x41*x22 - sin_q5*x46*x13;
+    const Scalar x53 = q3_dot*cos_q1*q1_dot;
+    const Scalar x54 = q2_dot*cos_q1*q1_dot;
+    const Scalar x55 = x53 + x54;
+    const Scalar x56 = cos_q1*q4_dot*q1_dot;
+    const Scalar x57 = sin_q1*x13*q5_dot*q1_dot;
+    const Scalar x58 = x2*q5_dot*x32;
+    const Scalar x59 = x53 + x54 - x57 + x56 + x58;
+    const Scalar x60 = sin_q1*q1_dot*cos_q2 + q2_dot*cos_q1*sin_q2;
+    const Scalar x61 = sin_q1*x39*q1_dot + x20*x27;
+    const Scalar x62 = q6_dot*x31*sin_q5*x13 - q6_dot*x4*x22 + x53 + x54 - x57 + x56 + x58;
+    const Scalar x63 = sin_q1*x13*x4 + x31*x2;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X[0] = -0.09465*x21*x2 + 0.39225*x40*x27 + 0.0823*x47*x46 - 0.425*q2_dot*sin_q1*sin_q2*q1_dot + 0.425*q2_dot*x37*cos_q1 - 0.10915*x45*x32 - 0.10915*cos_q1*x48 - 0.0823*x17*sin_q5*x13 - 0.10915*sin_q1*x36 - 0.39225*x20*x18 - 0.09465*sin_q1*x38*x13 + 0.09465*x4*x44 + 0.0823*x43*x41 - 0.09465*x31*x51 + 0.425*q1_dot*x49 + 0.0823*x35*x22 + 0.39225*q1_dot*x50;
+    X[1] = 0.39225*x61*q1_dot - 0.10915*sin_q1*x48 + 0.09465*x2*x59 + 0.09465*cos_q1*x38*x13 + 0.39225*x40*x23 - 0.10915*x45*x10 + 0.425*q1_dot*x60 + 0.0823*x47*x42 - 0.09465*x15*x51 + 0.39225*x20*x55 - 0.09465*x4*x63 + 0.425*q2_dot*cos_q1*sin_q2*q1_dot + 0.0823*x41*x52 + 0.425*q2_dot*x37*sin_q1 + 0.10915*cos_q1*x36 + 0.0823*sin_q5*x13*x62 + 0.0823*x35*x5;
+    X[2] = -0.0823*x46*x52 + 0.10915*cos_q1*q1_dot*x32 - 0.0823*x62*x22 + 0.39225*x61*x27 + 0.39225*cos_q1*x39*x18 + 0.09465*x15*x44 + 0.09465*sin_q1*x13*x59 + 0.09465*x31*x63 - 0.09465*cos_q1*x21*x13 - 0.39225*x23*x50 - 0.10915*(x12 + x6 + x0)*sin_q1 + 0.10915*sin_q1*x10*q1_dot + 0.0823*x43*x42 - 0.0823*x17*x5 - 0.425*q2_dot*sin_q1*x49 - 0.10915*cos_q1*(x53 + x54 + x56) + 0.425*q2_dot*cos_q1*x60 - 0.39225*sin_q1*x39*x55;
+    X[3] = x62;
+    X[4] = x17;
+    X[5] = x35;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_pose_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_pose_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_pose_5<Scalar>(q, p);  // link6
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // link2
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // link3
+        case 3: return detail::frame_jacobian_3<Scalar>(q, p);  // link4
+        case 4: return detail::frame_jacobian_4<Scalar>(q, p);  // link5
+        case 5: return detail::frame_jacobian_5<Scalar>(q, p);  // link6
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // link1
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // link2
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // link3
+        case 3: return detail::frame_jacobian_dot_qd_3<Scalar>(q, qd, p);  // link4
+        case 4: return detail::frame_jacobian_dot_qd_4<Scalar>(q, qd, p);  // link5
+        case 5: return detail::frame_jacobian_dot_qd_5<Scalar>(q, qd, p);  // link6
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar cos_q2 = cos(q2);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x2 = q3 + q2 + q4;
+    const Scalar x3 = cos(x2);
+    const Scalar x4 = sin(x2);
+    const Scalar x5 = sin(x0);
+    const Scalar sin_q2 = sin(q2);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = 0.0020625878443770564*sin_q1*cos_q5 + 0.07652923443741239*sin_q1 + 0.00885026863903243*cos_q1*x4 - 0.0020625878443770564*cos_q1*sin_q5*x3 - 0.09352226683246427*cos_q1*x1 - 0.2281537225275531*cos_q1*cos_q2;
+    c[1] = -0.2281537225275531*sin_q1*cos_q2 - 0.0020625878443770564*cos_q1*cos_q5 - 0.09352226683246427*sin_q1*x1 + 0.00885026863903243*sin_q1*x4 - 0.07652923443741239*cos_q1 - 0.0020625878443770564*sin_q1*sin_q5*x3;
+    c[2] = 0.08360104611441208 - 0.00885026863903243*x3 - 0.2281537225275531*sin_q2 - 0.0020625878443770564*sin_q5*x4 - 0.09352226683246427*x5;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar x0 = q3 + q2;
+    const Scalar x1 = cos(x0);
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x2 = 7845.0*cos_q1*x1;
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x3 = 2183.0*sin_q1;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x4 = 8500.0*cos_q1*cos_q2;
+    const Scalar x5 = x2 + x4 - x3;
+    const Scalar x6 = 8500.0*sin_q1*cos_q2;
+    const Scalar x7 = 2183.0*cos_q1;
+    const Scalar x8 = q3 + q2 + q4;
+    const Scalar x9 = sin(x8);
+    const Scalar x10 = 1893.0*sin_q1*x9;
+    const Scalar x11 = 7845.0*sin_q1*x1;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x12 = 1646.0*cos_q1*cos_q5;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x13 = cos(x8);
+    const Scalar x14 = 1646.0*sin_q1*sin_q5*x13;
+    const Scalar x15 = x12 + x14 - x10 + x6 + x11 + x7;
+    const Scalar x16 = x6 + x11 + x7;
+    const Scalar x17 = 1893.0*cos_q1*x9;
+    const Scalar x18 = -x17 + x2 + x4 - x3;
+    const Scalar x19 = -x10 + x6 + x11 + x7;
+    const Scalar x20 = 1646.0*cos_q1*sin_q5*x13;
+    const Scalar x21 = 1646.0*sin_q1*cos_q5;
+    const Scalar x22 = -x17 - x21 + x2 + x4 + x20 - x3;
+    const Scalar x23 = 1700.0*sin_q1*cos_q2 + 1569.0*sin_q1*x1;
+    const Scalar x24 = 1569.0*cos_q1*x1 + 1700.0*cos_q1*cos_q2;
+    const Scalar x25 = 1646.0*sin_q5*x9;
+    const Scalar x26 = 1893.0*x13;
+    const Scalar x27 = sin(x0);
+    const Scalar x28 = 7845.0*x27;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x29 = 8500.0*sin_q2;
+    const Scalar x30 = x25 + x26 + x28 + x29;
+    const Scalar x31 = sin_q1*f_ext(3, 2);
+    const Scalar x32 = 1569.0*x27 + 1700.0*sin_q2;
+    const Scalar x33 = x26 + x28 + x29;
+    const Scalar x34 = cos_q1*f_ext(4, 3);
+    const Scalar x35 = f_ext(3, 4)*sin_q1;
+    const Scalar x36 = sin_q1*sin_q1;
+    const Scalar x37 = cos_q1*cos_q1;
+    const Scalar x38 = f_ext(3, 5)*sin_q1;
+    const Scalar x39 = cos_q1*f_ext(4, 5);
+    const Scalar x40 = cos_q1*f_ext(4, 4);
+    const Scalar x41 = sin_q1*f_ext(3, 3);
+    const Scalar x42 = cos_q1*f_ext(4, 2);
+    const Scalar x43 = 631.0*x13 + 2615.0*x27;
+    const Scalar x44 = x25 + x26 + x28;
+    const Scalar x45 = x25 + x26;
+    const Scalar x46 = -x12 - x14 + x10;
+    const Scalar x47 = -x17 - x21 + x20;
+    // sum_k J_k' f_k: 221 mul, 156 add, 10 calls.
+    VectorT<Scalar> Q;
+    Q[0] = -0.425*cos_q1*f_ext(1, 1)*cos_q2 + f_ext(5, 4) - 0.00025*f_ext(1, 2)*x24 + 0.425*sin_q1*f_ext(0, 1)*cos_q2 + f_ext(5, 0) + 5e-05*f_ext(0, 5)*x15 + f_ext(5, 2) + 0.00025*x23*f_ext(0, 2) + 5e-05*f_ext(0, 3)*x16 - 5e-05*f_ext(1, 3)*x5 - 5e-05*x22*f_ext(1, 5) - 5e-05*f_ext(1, 4)*x18 + f_ext(5, 1) + f_ext(5, 5) + f_ext(5, 3) + 5e-05*x19*f_ext(0, 4);
+    Q[1] = -x40 + 5e-05*x30*sin_q1*f_ext(1, 5) - cos_q1*f_ext(4, 1) + 5e-05*f_ext(0, 5)*x30*cos_q1 + 0.425*sin_q1*sin_q2*f_ext(1, 1) + x35 + x31 + 0.425*cos_q1*sin_q2*f_ext(0, 1) + 0.00025*f_ext(1, 3)*sin_q1*x32 + x38 - 0.00025*f_ext(2, 2)*(cos_q1*x24 + x23*sin_q1) + x41 + 5e-05*cos_q1*f_ext(0, 4)*x33 - 5e-05*f_ext(2, 3)*(x16*sin_q1 + cos_q1*x5) - x39 + 5e-05*f_ext(1, 4)*sin_q1*x33 + 0.00025*f_ext(1, 2)*sin_q1*x32 + 0.00025*cos_q1*f_ext(0, 2)*x32 - x34 + 0.00025*f_ext(0, 3)*cos_q1*x32 + sin_q1*f_ext(3, 1) - 0.425*f_ext(2, 1)*(x37*cos_q2 + x36*cos_q2) - 5e-05*(cos_q1*x18 + sin_q1*x19)*f_ext(2, 4) - 5e-05*(sin_q1*x15 + cos_q1*x22)*f_ext(2, 5) - x42;
+    Q[2] = -x40 + x35 + x31 + 5e-05*((x17 - x2 + x3)*cos_q1 + sin_q1*(x10 - x11 - x7))*f_ext(2, 4) + x38 + 0.00015*cos_q1*x43*f_ext(0, 4) + x41 - 0.39225*f_ext(2, 2)*(x36*x1 + x37*x1) + 5e-05*sin_q1*x44*f_ext(1, 5) - x39 + 0.00015*f_ext(1, 4)*sin_q1*x43 + 0.39225*f_ext(1, 3)*sin_q1*x27 + 0.39225*f_ext(1, 2)*sin_q1*x27 + 5e-05*f_ext(0, 5)*cos_q1*x44 + 0.39225*f_ext(0, 3)*cos_q1*x27 - 5e-05*((x11 + x7)*sin_q1 + cos_q1*(x2 - x3))*f_ext(2, 3) - x34 + 5e-05*((x17 + x21 - x2 - x20 + x3)*cos_q1 - sin_q1*(x12 + x14 - x10 + x11 + x7))*f_ext(2, 5) + 0.39225*cos_q1*f_ext(0, 2)*x27 - x42;
+    Q[3] = -x40 + 5e-05*x45*sin_q1*f_ext(1, 5) + 5e-05*f_ext(0, 5)*x45*cos_q1 + 0.09465*f_ext(1, 4)*sin_q1*x13 + x35 + x38 + x41 - 5e-05*(sin_q1*(x12 + x14 - x10 + x7) - cos_q1*(x17 + x21 - x20 + x3))*f_ext(2, 5) - x39 + 5e-05*((x10 - x7)*sin_q1 + cos_q1*(x17 + x3))*f_ext(2, 4) + 0.09465*cos_q1*x13*f_ext(0, 4) - x34;
+    Q[4] = sin_q1*f_ext(4, 5)*x9 + 5e-05*(x45*cos_q1*x9 + x47*x13)*f_ext(1, 5) - 5e-05*f_ext(0, 5)*(x45*sin_q1*x9 - x46*x13) + 5e-05*(x47*sin_q1*x9 + cos_q1*x46*x9)*f_ext(2, 5) - f_ext(5, 4)*x13 - x13*f_ext(5, 5) + f_ext(3, 4)*cos_q1*x9 + f_ext(3, 5)*cos_q1*x9 + sin_q1*f_ext(4, 4)*x9;
+    Q[5] = -sin_q5*x9*f_ext(5, 5) - f_ext(3, 5)*(cos_q1*sin_q5*x13 - sin_q1*cos_q5) - f_ext(4, 5)*(sin_q1*sin_q5*x13 + cos_q1*cos_q5);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+}
 
 }  // namespace eom::ur5
