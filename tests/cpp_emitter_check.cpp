@@ -260,14 +260,23 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
     const t::NumericModel m(model);
     const t::GeneratedFunctions& rt = t::runtime_header();
     const int n = rt.dof;
-    const t::OutputsLayout at{n};
+    const int frames = static_cast<int>(rt.frame_names.size());
+    const t::OutputsLayout at{n, frames, rt.n_links};
     struct Block {
         const char* name;
         int first, size;
     };
-    const std::vector<Block> blocks = {{"M", at.M(), n * n},     {"C", at.C(), n * n}, {"H", at.H(), n},
-                                       {"G", at.G(), n},         {"tau", at.tau(), n}, {"qdd", at.qdd(), n},
-                                       {"T", at.T(), 1},         {"V", at.V(), 1}};
+    std::vector<Block> blocks = {{"M", at.M(), n * n}, {"C", at.C(), n * n},  {"H", at.H(), n},
+                                 {"G", at.G(), n},     {"tau", at.tau(), n},  {"qdd", at.qdd(), n},
+                                 {"T", at.T(), 1},     {"V", at.V(), 1},      {"tau with wrenches", at.tau_wrenches(), n}};
+    for (int k = 0; k < frames; ++k) {
+        blocks.push_back({"frame_pose", at.poses() + 16 * k, 16});
+        blocks.push_back({"frame_jacobian", at.jacobians() + 6 * n * k, 6 * n});
+        blocks.push_back({"frame_jacobian_dot_qd", at.jdot_qd() + 6 * k, 6});
+    }
+    double mass = 0;
+    for (const auto& l : m.links) mass += l.mass;
+    if (mass > 0) blocks.push_back({"center_of_mass", at.com(), 3});  // NaN without mass
     std::mt19937 e(4242u);
     for (int k = 0; k < kStates / 20; ++k) {
         SCOPED_TRACE("state " + std::to_string(k));
@@ -278,6 +287,11 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
         ASSERT_EQ(d.size(), at.size());
         // The template at double is the double API.
         ASSERT_EQ(d.segment(at.tau(), n), tau);
+        MatrixXd wrenches(6, rt.n_links);
+        for (int c = 0; c < rt.n_links; ++c)
+            for (int r = 0; r < 6; ++r) wrenches(r, c) = t::test_wrench(r, c);
+        ASSERT_EQ(d.segment(at.tau_wrenches(), n),
+                  rt.inverse_dynamics_wrenches(s.q, s.qd, s.qdd, wrenches, rt.defaults.empty() ? nullptr : rt.defaults.data()));
         const VectorXd f = rt.in_float(s.q, s.qd, s.qdd, tau);
         const MatrixXd iv = rt.in_interval(s.q, s.qd, s.qdd, tau);
         const MatrixXd ad = rt.in_autodiff(s.q, s.qd, s.qdd, tau);

@@ -59,6 +59,8 @@ struct GeneratedFunctions {
 /// Where each function's outputs are in the vectors of GeneratedFunctions::Outputs.
 struct OutputsLayout {
     int n;
+    int frames = 0;  // n_frames
+    int links = 0;   // n_links
     int M() const { return 0; }            // n*n, by columns
     int C() const { return n * n; }        // n*n, by columns
     int H() const { return 2 * n * n; }    // n
@@ -67,8 +69,16 @@ struct OutputsLayout {
     int qdd() const { return tau() + n; }  // forward_dynamics(q, qd, tau)
     int T() const { return qdd() + n; }
     int V() const { return T() + 1; }
-    int size() const { return V() + 1; }
+    int poses() const { return V() + 1; }                      // 16 per frame, by columns
+    int jacobians() const { return poses() + 16 * frames; }    // 6 n per frame, by columns
+    int jdot_qd() const { return jacobians() + 6 * n * frames; }  // 6 per frame
+    int com() const { return jdot_qd() + 6 * frames; }         // 3
+    int tau_wrenches() const { return com() + 3; }             // n: inverse_dynamics with test_wrench
+    int size() const { return tau_wrenches() + n; }
 };
+
+/// The external wrench on link k used by the Outputs vectors: entry r is 0.3 (r + 1) - 0.7 k.
+inline double test_wrench(int r, int k) { return 0.3 * (r + 1) - 0.7 * k; }
 
 /// Defined by the model's own unit: the header with runtime parameters, the one with
 /// every parameter baked, and the model file they were generated from.

@@ -47,7 +47,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> all_outputs(const Eigen::VectorXd& q, c
         qdds[i] = lift(qdd[i], 2 * n + i);
         taus[i] = lift(tau[i], 3 * n + i);
     }
-    const eomgen::test::OutputsLayout at{n};
+    const eomgen::test::OutputsLayout at{n, ns::n_frames, ns::n_links};
     Eigen::Matrix<Scalar, Eigen::Dynamic, 1> out(at.size());
     // Written into `out` directly by the function templates, deduced from the
     // arguments (no explicit <Scalar>).
@@ -64,6 +64,20 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> all_outputs(const Eigen::VectorXd& q, c
     out.segment(at.qdd(), n) = ns::forward_dynamics(qs, qds, taus, p);
     out[at.T()] = ns::kinetic_energy(qs, qds, p);
     out[at.V()] = ns::potential_energy(qs, p);
+    for (int k = 0; k < ns::n_frames; ++k) {
+        const Eigen::Matrix<Scalar, 4, 4> X = ns::frame_pose(k, qs, p);
+        const Eigen::Matrix<Scalar, 6, n> J = ns::frame_jacobian(k, qs, p);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) out[at.poses() + 16 * k + 4 * c + r] = X(r, c);
+        for (int c = 0; c < n; ++c)
+            for (int r = 0; r < 6; ++r) out[at.jacobians() + 6 * n * k + 6 * c + r] = J(r, c);
+        out.segment(at.jdot_qd() + 6 * k, 6) = ns::frame_jacobian_dot_qd(k, qs, qds, p);
+    }
+    out.segment(at.com(), 3) = ns::center_of_mass(qs, p);
+    ns::WrenchesT<Scalar> f_ext;
+    for (int k = 0; k < ns::n_links; ++k)
+        for (int r = 0; r < 6; ++r) f_ext(r, k) = Scalar(eomgen::test::test_wrench(r, k));
+    out.segment(at.tau_wrenches(), n) = ns::inverse_dynamics(qs, qds, qdds, f_ext, p);
     return out;
 }
 
