@@ -32,7 +32,8 @@ std::vector<double> defaults() {
 
 // Every function template of the runtime header instantiated with Scalar, at the
 // parameters `p`: the outputs in the layout of OutputsLayout. `lift` turns a double
-// input entry (index k of q, qd, qdd, tau: 0, n, 2n, 3n) into a Scalar.
+// input entry (index k of q, qd, qdd, tau: 0, n, 2n, 3n; the external wrenches from 4n)
+// into a Scalar.
 template <class Scalar, class Lift>
 Eigen::Matrix<Scalar, Eigen::Dynamic, 1> all_outputs(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                                      const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau,
@@ -76,7 +77,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> all_outputs(const Eigen::VectorXd& q, c
     out.segment(at.com(), 3) = ns::center_of_mass(qs, p);
     ns::WrenchesT<Scalar> f_ext;
     for (int k = 0; k < ns::n_links; ++k)
-        for (int r = 0; r < 6; ++r) f_ext(r, k) = Scalar(eomgen::test::test_wrench(r, k));
+        for (int r = 0; r < 6; ++r) f_ext(r, k) = lift(eomgen::test::test_wrench(r, k), 4 * n + 6 * k + r);  // a constant
     out.segment(at.tau_wrenches(), n) = ns::inverse_dynamics(qs, qds, qdds, f_ext, p);
     return out;
 }
