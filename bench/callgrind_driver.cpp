@@ -2,7 +2,8 @@
 // `valgrind --tool=callgrind` counts its instructions (per call: the difference
 // between N = 1001 and N = 1 runs, divided by 1000).
 // MODEL: puma560 | kuka_iiwa7; FUNCTION: tau | M | G | fd | dtau (inverse_dynamics_derivatives) |
-// dfd (forward_dynamics_derivatives) | kdl_tau | kdl_M | kdl_G.
+// dfd (forward_dynamics_derivatives) | J (frame_jacobian of every link, one call per link) |
+// kdl_tau | kdl_M | kdl_G.
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <cstdlib>
@@ -56,10 +57,17 @@ double run_kdl(const std::string& model, const std::string& what, long n) {
     return sum;
 }
 
-template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Dtau, class Dfd>
-double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd, Dtau dtau, Dfd dfd) {
+template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Dtau, class Dfd, class Jac>
+double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd, Dtau dtau, Dfd dfd, int links,
+           Jac jac) {
     if (what == "dtau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return dtau(q, qd, qdd); });
     if (what == "dfd") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& t) { return dfd(q, qd, t); });
+    if (what == "J")
+        return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) {
+            double s = 0;
+            for (int k = 0; k < links; ++k) s += jac(k, q)(0, 0);
+            return s;
+        });
     if (what == "tau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return tau(q, qd, qdd)[0]; });
     if (what == "M") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return mass(q)(0, 0); });
     if (what == "G") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return grav(q)[0]; });
@@ -83,11 +91,12 @@ double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd
             NS::Matrix a, b, c;                                                                                   \
             NS::forward_dynamics_derivatives(q, qd, t, a, b, c);                                                  \
             return a.sum() + b.sum() + c.sum();                                                                   \
-        })
+        },                                                                                                        \
+        NS::n_links, [](int k, auto& q) { return NS::frame_jacobian(k, q); })
 
 int main(int argc, char** argv) {
     if (argc != 4) {
-        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|dtau|dfd|kdl_tau|kdl_M|kdl_G N\n";
+        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|dtau|dfd|J|kdl_tau|kdl_M|kdl_G N\n";
         return 2;
     }
     const std::string model = argv[1], what = argv[2];

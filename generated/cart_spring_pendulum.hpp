@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::cart_spring_pendulum {
 
@@ -21,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
-using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -53,22 +54,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(1, 1) = I2_xx;
     M(0, 1) = M(1, 0);
     return M;
-}
-
-/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
-/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form).
-template <class Scalar>
-inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
-                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
-    const Scalar x = q[0];
-    const Scalar theta = q[1];
-    const Scalar theta_dot = qd[1];
-    const Scalar cos_theta = cos(theta);
-    const Scalar sin_theta = sin(theta);
-    M = detail::mass_matrix<Scalar>(q, p, cos_theta);
-    h[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l + p.k*x;
-    h[1] = p.m*sin_theta*p.g*p.l;
 }
 
 }  // namespace detail
@@ -178,11 +163,18 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 11 mul, 1 add, 2 calls.
     // (Lagrange closed form would take 12 mul, 1 add, 2 calls.)
-    MatrixT<Scalar> M;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar sin_theta = sin(theta);
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta);
     VectorT<Scalar> h;
-    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    h[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l + p.k*x;
+    h[1] = p.m*sin_theta*p.g*p.l;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -222,59 +214,182 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
-/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
-/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 2;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 2;
+constexpr const char* frame_names[n_frames] = {"block", "pendulum"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
 template <class Scalar>
-inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
-                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
-                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
-    // Lagrange closed form, differentiated: 17 mul, 2 add, 2 calls.
-    // (recursive Newton-Euler, differentiated would take 20 mul, 7 add, 2 calls.)
-    const Scalar theta = q[1];
-    const Scalar theta_dot = qd[1];
-    const Scalar x_ddot = qdd[0];
-    const Scalar theta_ddot = qdd[1];
-    const Scalar sin_theta = sin(theta);
-    const Scalar cos_theta = cos(theta);
-    dtau_dq.setZero();
-    dtau_dq(0, 0) = p.k;
-    dtau_dq(0, 1) = -cos_theta*(theta_dot*theta_dot)*p.m*p.l - p.m*sin_theta*theta_ddot*p.l;
-    dtau_dq(1, 1) = cos_theta*p.m*p.g*p.l - p.m*sin_theta*x_ddot*p.l;
-    dtau_dqd.setZero();
-    dtau_dqd(0, 1) = -2.0*theta_dot*p.m*sin_theta*p.l;
-}
-inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
-                                         Matrix& dtau_dqd, const Parameters& p = {}) {
-    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'block'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)p;
+    const Scalar x = q[0];
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = 1.0;
+    X(0, 3) = x;
+    X(1, 1) = 1.0;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
 }
 
-/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
-/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+/// frame_pose of frame 1, 'pendulum'.
 template <class Scalar>
-inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
-                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
-                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
-                                         const ParametersT<Scalar>& p) {
-    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 28 mul, 3 add, 4 calls
-    // (the factorisation and its solves not counted).
-    MatrixT<Scalar> M;
-    VectorT<Scalar> h;
-    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
-    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<MatrixT<Scalar>> llt(M);
-    const VectorT<Scalar> qdd = llt.solve(tau - h);
-    MatrixT<Scalar> dtau_dq, dtau_dqd;
-    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
-    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
-    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
-    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
-    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar sin_theta = sin(theta);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_theta;
+    X(0, 1) = -sin_theta;
+    X(0, 3) = x;
+    X(1, 0) = sin_theta;
+    X(1, 1) = cos_theta;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
 }
-inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
-                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
-    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+
+/// frame_jacobian of frame 0, 'block'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'pendulum'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 1.0;
+    X(5, 1) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'block'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'pendulum'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // block
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // pendulum
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // block
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // pendulum
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // block
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // pendulum
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar sin_theta = sin(theta);
+    const Scalar cos_theta = cos(theta);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c.setZero();
+    c[0] = sin_theta*p.l + x;
+    c[1] = -cos_theta*p.l;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    // sum_k J_k' f_k: 0 mul, 1 add, 0 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(0, 1) + f_ext(0, 0);
+    Q[1] = f_ext(5, 1);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
 }
 
 }  // namespace eom::cart_spring_pendulum

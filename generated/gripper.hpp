@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::gripper {
 
@@ -21,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
-using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -50,30 +51,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(1, 1) = 0.08;
     M(2, 2) = 0.08;
     return M;
-}
-
-/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
-/// forward_dynamics_derivatives (Lagrange closed form).
-template <class Scalar>
-inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
-                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::tanh;
-    const Scalar left = q[1];
-    const Scalar right = q[2];
-    const Scalar wrist_dot = qd[0];
-    const Scalar left_dot = qd[1];
-    const Scalar right_dot = qd[2];
-    const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar x1 = 0.0012*x0;
-    const Scalar x2 = tanh(100.0*left_dot);
-    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
-    M.setZero();
-    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
-    M(1, 1) = 0.08;
-    M(2, 2) = 0.08;
-    h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
-    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
-    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
 }
 
 }  // namespace detail
@@ -182,10 +159,26 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::tanh;
     // Lagrange closed form: 30 mul, 15 add, 2 calls.
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    const Scalar x2 = tanh(100.0*left_dot);
+    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
     MatrixT<Scalar> M;
+    M.setZero();
+    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
+    M(1, 1) = 0.08;
+    M(2, 2) = 0.08;
     VectorT<Scalar> h;
-    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
+    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
+    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -221,71 +214,279 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
-/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
-/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 3;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 3;
+constexpr const char* frame_names[n_frames] = {"palm", "finger_left", "finger_right"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
 template <class Scalar>
-inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
-                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
-                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::tanh;
-    // Lagrange closed form, differentiated: 35 mul, 14 add, 1 calls.
-    // (recursive Newton-Euler, differentiated would take 39 mul, 25 add, 1 calls.)
-    const Scalar left = q[1];
-    const Scalar right = q[2];
-    const Scalar wrist_dot = qd[0];
-    const Scalar left_dot = qd[1];
-    const Scalar right_dot = qd[2];
-    const Scalar wrist_ddot = qdd[0];
-    const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar x1 = 2.0*wrist_dot;
-    const Scalar x2 = 0.0012*x1;
-    const Scalar x3 = tanh(100.0*left_dot);
-    const Scalar x4 = -100.0*(x3*x3) + 100.0;
-    dtau_dq.setZero();
-    dtau_dq(0, 1) = 0.16*wrist_dot*left_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*left;
-    dtau_dq(1, 1) = -0.08*x0;
-    dtau_dq(0, 2) = 0.16*wrist_dot*right_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*right;
-    dtau_dq(2, 2) = -0.08*x0;
-    dtau_dqd.setZero();
-    dtau_dqd(0, 0) = 0.16*left_dot*left + 0.16*right_dot*right + 0.0024*left_dot + 0.0024*right_dot + 0.01;
-    dtau_dqd(1, 0) = -x2 - 0.08*x1*left;
-    dtau_dqd(2, 0) = -x2 - 0.08*x1*right;
-    dtau_dqd(0, 1) = 0.16*wrist_dot*left + 0.0024*wrist_dot;
-    dtau_dqd(1, 1) = p.bf + x4*p.fc;
-    dtau_dqd(0, 2) = 0.0024*wrist_dot + 0.16*wrist_dot*right;
-    dtau_dqd(2, 2) = p.bf;
-}
-inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
-                                         Matrix& dtau_dqd, const Parameters& p = {}) {
-    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'palm'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_wrist;
+    X(0, 1) = -sin_wrist;
+    X(1, 0) = sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
 }
 
-/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
-/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+/// frame_pose of frame 1, 'finger_left'.
 template <class Scalar>
-inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
-                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
-                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
-                                         const ParametersT<Scalar>& p) {
-    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 65 mul, 29 add, 3 calls
-    // (the factorisation and its solves not counted).
-    MatrixT<Scalar> M;
-    VectorT<Scalar> h;
-    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
-    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<MatrixT<Scalar>> llt(M);
-    const VectorT<Scalar> qdd = llt.solve(tau - h);
-    MatrixT<Scalar> dtau_dq, dtau_dqd;
-    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
-    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
-    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
-    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
-    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_wrist;
+    X(0, 1) = -sin_wrist;
+    X(0, 3) = -sin_wrist*left - 0.01*sin_wrist;
+    X(1, 0) = sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(1, 3) = 0.01*cos_wrist + cos_wrist*left;
+    X(2, 2) = 1.0;
+    X(2, 3) = 0.06;
+    X(3, 3) = 1.0;
+    return X;
 }
-inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
-                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
-    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+
+/// frame_pose of frame 2, 'finger_right'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar right = q[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_wrist;
+    X(0, 1) = -sin_wrist;
+    X(0, 3) = 0.01*sin_wrist + sin_wrist*right;
+    X(1, 0) = sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(1, 3) = -cos_wrist*right - 0.01*cos_wrist;
+    X(2, 2) = 1.0;
+    X(2, 3) = 0.06;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'palm'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'finger_left'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.01*cos_wrist - cos_wrist*left;
+    X(0, 1) = -sin_wrist;
+    X(1, 0) = -sin_wrist*left - 0.01*sin_wrist;
+    X(1, 1) = cos_wrist;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'finger_right'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 4 mul, 3 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar right = q[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = cos_wrist*right + 0.01*cos_wrist;
+    X(0, 2) = sin_wrist;
+    X(1, 0) = 0.01*sin_wrist + sin_wrist*right;
+    X(1, 2) = -cos_wrist;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'palm'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'finger_left'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 15 mul, 4 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar cos_wrist = cos(wrist);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -2.0*wrist_dot*left_dot*cos_wrist + 0.01*(sin_wrist + 100.0*sin_wrist*left)*x0;
+    X[1] = -2.0*wrist_dot*sin_wrist*left_dot - 0.01*x0*(cos_wrist + 100.0*cos_wrist*left);
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'finger_right'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 15 mul, 4 add, 2 calls.
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar right_dot = qd[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar sin_wrist = sin(wrist);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -0.01*(sin_wrist + 100.0*sin_wrist*right)*x0 + 2.0*wrist_dot*cos_wrist*right_dot;
+    X[1] = 2.0*wrist_dot*sin_wrist*right_dot + 0.01*(cos_wrist + 100.0*cos_wrist*right)*x0;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // palm
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // finger_left
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // finger_right
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // palm
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // finger_left
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // finger_right
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // palm
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // finger_left
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // finger_right
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar cos_wrist = cos(wrist);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = -0.10526315789473684*sin_wrist*left + 0.10526315789473684*sin_wrist*right;
+    c[1] = 0.10526315789473684*cos_wrist*left - 0.10526315789473684*cos_wrist*right;
+    c[2] = 0.04052631578947368;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar cos_wrist = cos(wrist);
+    // sum_k J_k' f_k: 20 mul, 12 add, 2 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(5, 0) + f_ext(5, 2) + 0.01*f_ext(1, 2)*(sin_wrist + 100.0*sin_wrist*right) - 0.01*(sin_wrist + 100.0*sin_wrist*left)*f_ext(1, 1) + f_ext(5, 1) + 0.01*(cos_wrist + 100.0*cos_wrist*right)*f_ext(0, 2) - 0.01*f_ext(0, 1)*(cos_wrist + 100.0*cos_wrist*left);
+    Q[1] = cos_wrist*f_ext(1, 1) - sin_wrist*f_ext(0, 1);
+    Q[2] = sin_wrist*f_ext(0, 2) - f_ext(1, 2)*cos_wrist;
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
 }
 
 }  // namespace eom::gripper

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::torso_two_arms {
 
@@ -21,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
-using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
+using Vector = VectorT<double>;
+using Matrix = MatrixT<double>;
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -123,210 +124,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(0, 4) = M(4, 0);
     M(3, 4) = M(4, 3);
     return M;
-}
-
-/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
-/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0).
-template <class Scalar>
-inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
-                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
-    const Scalar left_shoulder = q[1];
-    const Scalar left_elbow = q[2];
-    const Scalar right_shoulder = q[3];
-    const Scalar right_elbow = q[4];
-    const Scalar yaw_dot = qd[0];
-    const Scalar left_shoulder_dot = qd[1];
-    const Scalar left_elbow_dot = qd[2];
-    const Scalar right_shoulder_dot = qd[3];
-    const Scalar right_elbow_dot = qd[4];
-    const Scalar sin_left_shoulder = sin(left_shoulder);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_right_elbow = sin(right_elbow);
-    const Scalar cos_right_elbow = cos(right_elbow);
-    // link 'torso': velocities and accelerations
-    const Scalar x0 = yaw_dot*yaw_dot;
-    // link 'left_upper': velocities and accelerations
-    const Scalar w3_z = cos_left_shoulder*yaw_dot;
-    const Scalar wd3_x = -left_shoulder_dot*w3_z;
-    const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
-    const Scalar wd3_z = -left_shoulder_dot*neg_w3_x;
-    const Scalar neg_a3_y = 0.22*x0;
-    const Scalar x1 = 2.0*wd3_z;
-    const Scalar x2 = 0.15*x1;
-    const Scalar ac3_y = -neg_a3_y + x2;
-    const Scalar F3_y = 2.0*ac3_y;
-    const Scalar x3 = 0.15*F3_y;
-    const Scalar x4 = -0.013*wd3_z;
-    const Scalar x5 = 0.015*wd3_z;
-    const Scalar N3_z = -x4 + x5;
-    const Scalar N3_x = 0.002*wd3_x;
-    const Scalar x6 = left_shoulder_dot*left_shoulder_dot;
-    const Scalar x7 = w3_z*w3_z;
-    const Scalar x8 = -x6 - x7;
-    const Scalar x9 = 0.15*x8;
-    const Scalar a3_x = -p.g*sin_left_shoulder;
-    const Scalar ac3_x = a3_x + x9;
-    const Scalar F3_x = 2.0*ac3_x;
-    const Scalar a3_z = cos_left_shoulder*p.g;
-    const Scalar x10 = neg_w3_x*w3_z;
-    const Scalar x11 = -0.15*x10;
-    const Scalar ac3_z = a3_z + x11;
-    const Scalar F3_z = 2.0*ac3_z;
-    const Scalar N3_y = 0.013*x10;
-    const Scalar x12 = 0.15*F3_z;
-    // link 'left_lower': velocities and accelerations
-    const Scalar x13 = cos_left_elbow*wd3_z + sin_left_elbow*wd3_x;
-    const Scalar w4_x = -sin_left_elbow*w3_z - cos_left_elbow*neg_w3_x;
-    const Scalar wd4_z = w4_x*left_elbow_dot + x13;
-    const Scalar w4_y = left_elbow_dot + left_shoulder_dot;
-    const Scalar x14 = w4_x*w4_y;
-    const Scalar x15 = x14 + wd4_z;
-    const Scalar x16 = 0.125*x15;
-    const Scalar x17 = 0.3*x1;
-    const Scalar a4_y = x17 - neg_a3_y;
-    const Scalar ac4_y = a4_y + x16;
-    const Scalar F4_y = 1.2*ac4_y;
-    const Scalar x18 = 0.125*F4_y;
-    const Scalar x19 = 0.0063*wd4_z;
-    const Scalar x20 = 0.0053*x14;
-    const Scalar N4_z = x19 + x20;
-    const Scalar x21 = cos_left_elbow*wd3_x - sin_left_elbow*wd3_z;
-    const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
-    const Scalar wd4_x = -left_elbow_dot*w4_z + x21;
-    const Scalar N4_x = 0.001*wd4_x;
-    const Scalar x22 = w4_z*w4_z;
-    const Scalar x23 = w4_y*w4_y;
-    const Scalar x24 = -x23 - x22;
-    const Scalar x25 = 0.125*x24;
-    const Scalar x26 = -0.3*x10;
-    const Scalar x27 = a3_z + x26;
-    const Scalar x28 = 0.3*x8;
-    const Scalar x29 = a3_x + x28;
-    const Scalar a4_x = cos_left_elbow*x29 - sin_left_elbow*x27;
-    const Scalar ac4_x = a4_x + x25;
-    const Scalar F4_x = 1.2*ac4_x;
-    const Scalar x30 = w4_x*w4_z;
-    const Scalar x31 = 0.125*x30;
-    const Scalar a4_z = cos_left_elbow*x27 + sin_left_elbow*x29;
-    const Scalar ac4_z = x31 + a4_z;
-    const Scalar F4_z = 1.2*ac4_z;
-    const Scalar neg_N4_y = 0.0053*x30;
-    const Scalar x32 = 0.125*F4_z;
-    // link 'right_upper': velocities and accelerations
-    const Scalar a5_z = p.g*cos_right_shoulder;
-    const Scalar w5_z = yaw_dot*cos_right_shoulder;
-    const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
-    const Scalar x33 = w5_z*neg_w5_x;
-    const Scalar x34 = -0.15*x33;
-    const Scalar ac5_z = x34 + a5_z;
-    const Scalar F5_z = 2.0*ac5_z;
-    const Scalar x35 = w5_z*w5_z;
-    const Scalar x36 = right_shoulder_dot*right_shoulder_dot;
-    const Scalar x37 = -x35 - x36;
-    const Scalar a5_x = -sin_right_shoulder*p.g;
-    const Scalar x38 = 0.15*x37;
-    const Scalar ac5_x = x38 + a5_x;
-    const Scalar F5_x = 2.0*ac5_x;
-    const Scalar wd5_x = -right_shoulder_dot*w5_z;
-    const Scalar wd5_z = -right_shoulder_dot*neg_w5_x;
-    const Scalar x39 = 2.0*wd5_z;
-    const Scalar N5_x = 0.002*wd5_x;
-    const Scalar x40 = 0.15*x39;
-    const Scalar ac5_y = x40 + neg_a3_y;
-    const Scalar F5_y = 2.0*ac5_y;
-    const Scalar x41 = 0.15*F5_y;
-    const Scalar x42 = 0.015*wd5_z;
-    const Scalar x43 = -0.013*wd5_z;
-    const Scalar N5_z = -x43 + x42;
-    const Scalar N5_y = 0.013*x33;
-    const Scalar x44 = 0.15*F5_z;
-    // link 'right_lower': velocities and accelerations
-    const Scalar w6_y = right_shoulder_dot + right_elbow_dot;
-    const Scalar x45 = w6_y*w6_y;
-    const Scalar w6_z = -sin_right_elbow*neg_w5_x + cos_right_elbow*w5_z;
-    const Scalar x46 = w6_z*w6_z;
-    const Scalar x47 = -x45 - x46;
-    const Scalar x48 = 0.125*x47;
-    const Scalar x49 = 0.3*x37;
-    const Scalar x50 = a5_x + x49;
-    const Scalar x51 = -0.3*x33;
-    const Scalar x52 = a5_z + x51;
-    const Scalar a6_x = cos_right_elbow*x50 - sin_right_elbow*x52;
-    const Scalar ac6_x = x48 + a6_x;
-    const Scalar F6_x = 1.2*ac6_x;
-    const Scalar w6_x = -sin_right_elbow*w5_z - cos_right_elbow*neg_w5_x;
-    const Scalar x53 = w6_z*w6_x;
-    const Scalar x54 = 0.125*x53;
-    const Scalar a6_z = sin_right_elbow*x50 + cos_right_elbow*x52;
-    const Scalar ac6_z = a6_z + x54;
-    const Scalar F6_z = 1.2*ac6_z;
-    const Scalar x55 = cos_right_elbow*wd5_x - sin_right_elbow*wd5_z;
-    const Scalar wd6_x = -w6_z*right_elbow_dot + x55;
-    const Scalar N6_x = 0.001*wd6_x;
-    const Scalar x56 = w6_y*w6_x;
-    const Scalar x57 = 0.0053*x56;
-    const Scalar x58 = sin_right_elbow*wd5_x + cos_right_elbow*wd5_z;
-    const Scalar wd6_z = right_elbow_dot*w6_x + x58;
-    const Scalar x59 = 0.0063*wd6_z;
-    const Scalar N6_z = x57 + x59;
-    const Scalar x60 = wd6_z + x56;
-    const Scalar x61 = 0.125*x60;
-    const Scalar x62 = 0.3*x39;
-    const Scalar a6_y = neg_a3_y + x62;
-    const Scalar ac6_y = a6_y + x61;
-    const Scalar F6_y = 1.2*ac6_y;
-    const Scalar x63 = 0.125*F6_y;
-    const Scalar neg_N6_y = 0.0053*x53;
-    const Scalar x64 = 0.125*F6_z;
-    // link 'right_lower': force and moment from its parent
-    const Scalar x65 = cos_right_elbow*F6_z - sin_right_elbow*F6_x;
-    const Scalar x66 = cos_right_elbow*F6_x + sin_right_elbow*F6_z;
-    const Scalar n6_z = x63 + N6_z;
-    const Scalar x67 = N6_x*cos_right_elbow + sin_right_elbow*n6_z;
-    const Scalar x68 = 0.3*F6_y;
-    const Scalar x69 = cos_right_elbow*n6_z - N6_x*sin_right_elbow;
-    const Scalar n6_y = -neg_N6_y - x64;
-    const Scalar x70 = 0.3*x65;
-    // link 'right_upper': force and moment from its parent
-    const Scalar f5_z = F5_z + x65;
-    const Scalar f5_x = x66 + F5_x;
-    const Scalar x71 = sin_right_shoulder*f5_z + f5_x*cos_right_shoulder;
-    const Scalar x72 = 0.22*x71;
-    const Scalar n5_x = N5_x + x67;
-    const Scalar n5_z = x68 + x69 + N5_z + x41;
-    const Scalar x73 = -sin_right_shoulder*n5_x + n5_z*cos_right_shoulder;
-    const Scalar n5_y = N5_y - x70 - x44 + n6_y;
-    // link 'left_lower': force and moment from its parent
-    const Scalar n4_z = N4_z + x18;
-    const Scalar x74 = -sin_left_elbow*N4_x + cos_left_elbow*n4_z;
-    const Scalar x75 = 0.3*F4_y;
-    const Scalar x76 = cos_left_elbow*N4_x + sin_left_elbow*n4_z;
-    const Scalar x77 = cos_left_elbow*F4_x + sin_left_elbow*F4_z;
-    const Scalar x78 = cos_left_elbow*F4_z - sin_left_elbow*F4_x;
-    const Scalar n4_y = -neg_N4_y - x32;
-    const Scalar x79 = 0.3*x78;
-    // link 'left_upper': force and moment from its parent
-    const Scalar n3_z = x74 + x75 + N3_z + x3;
-    const Scalar n3_x = x76 + N3_x;
-    const Scalar x80 = -n3_x*sin_left_shoulder + n3_z*cos_left_shoulder;
-    const Scalar f3_x = F3_x + x77;
-    const Scalar f3_z = x78 + F3_z;
-    const Scalar x81 = cos_left_shoulder*f3_x + f3_z*sin_left_shoulder;
-    const Scalar x82 = 0.22*x81;
-    const Scalar n3_y = -x12 - x79 + n4_y + N3_y;
-    // link 'torso': force and moment from its parent
-    const Scalar n1_z = -x82 + x80 + x72 + x73;
-    M = detail::mass_matrix<Scalar>(q, p, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
-    h[0] = n1_z;
-    h[1] = n3_y;
-    h[2] = n4_y;
-    h[3] = n5_y;
-    h[4] = n6_y;
 }
 
 }  // namespace detail
@@ -982,10 +779,205 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 198 mul, 124 add, 8 calls.
-    MatrixT<Scalar> M;
+    const Scalar left_shoulder = q[1];
+    const Scalar left_elbow = q[2];
+    const Scalar right_shoulder = q[3];
+    const Scalar right_elbow = q[4];
+    const Scalar yaw_dot = qd[0];
+    const Scalar left_shoulder_dot = qd[1];
+    const Scalar left_elbow_dot = qd[2];
+    const Scalar right_shoulder_dot = qd[3];
+    const Scalar right_elbow_dot = qd[4];
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_left_elbow = sin(left_elbow);
+    const Scalar cos_left_elbow = cos(left_elbow);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_right_elbow = sin(right_elbow);
+    const Scalar cos_right_elbow = cos(right_elbow);
+    // link 'torso': velocities and accelerations
+    const Scalar x0 = yaw_dot*yaw_dot;
+    // link 'left_upper': velocities and accelerations
+    const Scalar w3_z = cos_left_shoulder*yaw_dot;
+    const Scalar wd3_x = -left_shoulder_dot*w3_z;
+    const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
+    const Scalar wd3_z = -left_shoulder_dot*neg_w3_x;
+    const Scalar neg_a3_y = 0.22*x0;
+    const Scalar x1 = 2.0*wd3_z;
+    const Scalar x2 = 0.15*x1;
+    const Scalar ac3_y = -neg_a3_y + x2;
+    const Scalar F3_y = 2.0*ac3_y;
+    const Scalar x3 = 0.15*F3_y;
+    const Scalar x4 = -0.013*wd3_z;
+    const Scalar x5 = 0.015*wd3_z;
+    const Scalar N3_z = -x4 + x5;
+    const Scalar N3_x = 0.002*wd3_x;
+    const Scalar x6 = left_shoulder_dot*left_shoulder_dot;
+    const Scalar x7 = w3_z*w3_z;
+    const Scalar x8 = -x6 - x7;
+    const Scalar x9 = 0.15*x8;
+    const Scalar a3_x = -p.g*sin_left_shoulder;
+    const Scalar ac3_x = a3_x + x9;
+    const Scalar F3_x = 2.0*ac3_x;
+    const Scalar a3_z = cos_left_shoulder*p.g;
+    const Scalar x10 = neg_w3_x*w3_z;
+    const Scalar x11 = -0.15*x10;
+    const Scalar ac3_z = a3_z + x11;
+    const Scalar F3_z = 2.0*ac3_z;
+    const Scalar N3_y = 0.013*x10;
+    const Scalar x12 = 0.15*F3_z;
+    // link 'left_lower': velocities and accelerations
+    const Scalar x13 = cos_left_elbow*wd3_z + sin_left_elbow*wd3_x;
+    const Scalar w4_x = -sin_left_elbow*w3_z - cos_left_elbow*neg_w3_x;
+    const Scalar wd4_z = w4_x*left_elbow_dot + x13;
+    const Scalar w4_y = left_elbow_dot + left_shoulder_dot;
+    const Scalar x14 = w4_x*w4_y;
+    const Scalar x15 = x14 + wd4_z;
+    const Scalar x16 = 0.125*x15;
+    const Scalar x17 = 0.3*x1;
+    const Scalar a4_y = x17 - neg_a3_y;
+    const Scalar ac4_y = a4_y + x16;
+    const Scalar F4_y = 1.2*ac4_y;
+    const Scalar x18 = 0.125*F4_y;
+    const Scalar x19 = 0.0063*wd4_z;
+    const Scalar x20 = 0.0053*x14;
+    const Scalar N4_z = x19 + x20;
+    const Scalar x21 = cos_left_elbow*wd3_x - sin_left_elbow*wd3_z;
+    const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
+    const Scalar wd4_x = -left_elbow_dot*w4_z + x21;
+    const Scalar N4_x = 0.001*wd4_x;
+    const Scalar x22 = w4_z*w4_z;
+    const Scalar x23 = w4_y*w4_y;
+    const Scalar x24 = -x23 - x22;
+    const Scalar x25 = 0.125*x24;
+    const Scalar x26 = -0.3*x10;
+    const Scalar x27 = a3_z + x26;
+    const Scalar x28 = 0.3*x8;
+    const Scalar x29 = a3_x + x28;
+    const Scalar a4_x = cos_left_elbow*x29 - sin_left_elbow*x27;
+    const Scalar ac4_x = a4_x + x25;
+    const Scalar F4_x = 1.2*ac4_x;
+    const Scalar x30 = w4_x*w4_z;
+    const Scalar x31 = 0.125*x30;
+    const Scalar a4_z = cos_left_elbow*x27 + sin_left_elbow*x29;
+    const Scalar ac4_z = x31 + a4_z;
+    const Scalar F4_z = 1.2*ac4_z;
+    const Scalar neg_N4_y = 0.0053*x30;
+    const Scalar x32 = 0.125*F4_z;
+    // link 'right_upper': velocities and accelerations
+    const Scalar a5_z = p.g*cos_right_shoulder;
+    const Scalar w5_z = yaw_dot*cos_right_shoulder;
+    const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
+    const Scalar x33 = w5_z*neg_w5_x;
+    const Scalar x34 = -0.15*x33;
+    const Scalar ac5_z = x34 + a5_z;
+    const Scalar F5_z = 2.0*ac5_z;
+    const Scalar x35 = w5_z*w5_z;
+    const Scalar x36 = right_shoulder_dot*right_shoulder_dot;
+    const Scalar x37 = -x35 - x36;
+    const Scalar a5_x = -sin_right_shoulder*p.g;
+    const Scalar x38 = 0.15*x37;
+    const Scalar ac5_x = x38 + a5_x;
+    const Scalar F5_x = 2.0*ac5_x;
+    const Scalar wd5_x = -right_shoulder_dot*w5_z;
+    const Scalar wd5_z = -right_shoulder_dot*neg_w5_x;
+    const Scalar x39 = 2.0*wd5_z;
+    const Scalar N5_x = 0.002*wd5_x;
+    const Scalar x40 = 0.15*x39;
+    const Scalar ac5_y = x40 + neg_a3_y;
+    const Scalar F5_y = 2.0*ac5_y;
+    const Scalar x41 = 0.15*F5_y;
+    const Scalar x42 = 0.015*wd5_z;
+    const Scalar x43 = -0.013*wd5_z;
+    const Scalar N5_z = -x43 + x42;
+    const Scalar N5_y = 0.013*x33;
+    const Scalar x44 = 0.15*F5_z;
+    // link 'right_lower': velocities and accelerations
+    const Scalar w6_y = right_shoulder_dot + right_elbow_dot;
+    const Scalar x45 = w6_y*w6_y;
+    const Scalar w6_z = -sin_right_elbow*neg_w5_x + cos_right_elbow*w5_z;
+    const Scalar x46 = w6_z*w6_z;
+    const Scalar x47 = -x45 - x46;
+    const Scalar x48 = 0.125*x47;
+    const Scalar x49 = 0.3*x37;
+    const Scalar x50 = a5_x + x49;
+    const Scalar x51 = -0.3*x33;
+    const Scalar x52 = a5_z + x51;
+    const Scalar a6_x = cos_right_elbow*x50 - sin_right_elbow*x52;
+    const Scalar ac6_x = x48 + a6_x;
+    const Scalar F6_x = 1.2*ac6_x;
+    const Scalar w6_x = -sin_right_elbow*w5_z - cos_right_elbow*neg_w5_x;
+    const Scalar x53 = w6_z*w6_x;
+    const Scalar x54 = 0.125*x53;
+    const Scalar a6_z = sin_right_elbow*x50 + cos_right_elbow*x52;
+    const Scalar ac6_z = a6_z + x54;
+    const Scalar F6_z = 1.2*ac6_z;
+    const Scalar x55 = cos_right_elbow*wd5_x - sin_right_elbow*wd5_z;
+    const Scalar wd6_x = -w6_z*right_elbow_dot + x55;
+    const Scalar N6_x = 0.001*wd6_x;
+    const Scalar x56 = w6_y*w6_x;
+    const Scalar x57 = 0.0053*x56;
+    const Scalar x58 = sin_right_elbow*wd5_x + cos_right_elbow*wd5_z;
+    const Scalar wd6_z = right_elbow_dot*w6_x + x58;
+    const Scalar x59 = 0.0063*wd6_z;
+    const Scalar N6_z = x57 + x59;
+    const Scalar x60 = wd6_z + x56;
+    const Scalar x61 = 0.125*x60;
+    const Scalar x62 = 0.3*x39;
+    const Scalar a6_y = neg_a3_y + x62;
+    const Scalar ac6_y = a6_y + x61;
+    const Scalar F6_y = 1.2*ac6_y;
+    const Scalar x63 = 0.125*F6_y;
+    const Scalar neg_N6_y = 0.0053*x53;
+    const Scalar x64 = 0.125*F6_z;
+    // link 'right_lower': force and moment from its parent
+    const Scalar x65 = cos_right_elbow*F6_z - sin_right_elbow*F6_x;
+    const Scalar x66 = cos_right_elbow*F6_x + sin_right_elbow*F6_z;
+    const Scalar n6_z = x63 + N6_z;
+    const Scalar x67 = N6_x*cos_right_elbow + sin_right_elbow*n6_z;
+    const Scalar x68 = 0.3*F6_y;
+    const Scalar x69 = cos_right_elbow*n6_z - N6_x*sin_right_elbow;
+    const Scalar n6_y = -neg_N6_y - x64;
+    const Scalar x70 = 0.3*x65;
+    // link 'right_upper': force and moment from its parent
+    const Scalar f5_z = F5_z + x65;
+    const Scalar f5_x = x66 + F5_x;
+    const Scalar x71 = sin_right_shoulder*f5_z + f5_x*cos_right_shoulder;
+    const Scalar x72 = 0.22*x71;
+    const Scalar n5_x = N5_x + x67;
+    const Scalar n5_z = x68 + x69 + N5_z + x41;
+    const Scalar x73 = -sin_right_shoulder*n5_x + n5_z*cos_right_shoulder;
+    const Scalar n5_y = N5_y - x70 - x44 + n6_y;
+    // link 'left_lower': force and moment from its parent
+    const Scalar n4_z = N4_z + x18;
+    const Scalar x74 = -sin_left_elbow*N4_x + cos_left_elbow*n4_z;
+    const Scalar x75 = 0.3*F4_y;
+    const Scalar x76 = cos_left_elbow*N4_x + sin_left_elbow*n4_z;
+    const Scalar x77 = cos_left_elbow*F4_x + sin_left_elbow*F4_z;
+    const Scalar x78 = cos_left_elbow*F4_z - sin_left_elbow*F4_x;
+    const Scalar n4_y = -neg_N4_y - x32;
+    const Scalar x79 = 0.3*x78;
+    // link 'left_upper': force and moment from its parent
+    const Scalar n3_z = x74 + x75 + N3_z + x3;
+    const Scalar n3_x = x76 + N3_x;
+    const Scalar x80 = -n3_x*sin_left_shoulder + n3_z*cos_left_shoulder;
+    const Scalar f3_x = F3_x + x77;
+    const Scalar f3_z = x78 + F3_z;
+    const Scalar x81 = cos_left_shoulder*f3_x + f3_z*sin_left_shoulder;
+    const Scalar x82 = 0.22*x81;
+    const Scalar n3_y = -x12 - x79 + n4_y + N3_y;
+    // link 'torso': force and moment from its parent
+    const Scalar n1_z = -x82 + x80 + x72 + x73;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     VectorT<Scalar> h;
-    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    h[0] = n1_z;
+    h[1] = n3_y;
+    h[2] = n4_y;
+    h[3] = n5_y;
+    h[4] = n6_y;
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -1045,687 +1037,548 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
-/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
-/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 6;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 6;
+constexpr const char* frame_names[n_frames] = {"torso", "head", "left_upper", "left_lower", "right_upper", "right_lower"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
 template <class Scalar>
-inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
-                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
-                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'torso'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // recursive Newton-Euler, differentiated: 559 mul, 327 add, 8 calls.
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(1, 0) = sin_yaw;
+    X(1, 1) = cos_yaw;
+    X(2, 2) = 1.0;
+    X(2, 3) = 0.8;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'head'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(1, 0) = sin_yaw;
+    X(1, 1) = cos_yaw;
+    X(2, 2) = 1.0;
+    X(2, 3) = 1.4;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 2, 'left_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 6 mul, 2 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_left_shoulder*cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = cos_yaw*sin_left_shoulder;
+    X(0, 3) = -0.22*sin_yaw;
+    X(1, 0) = cos_left_shoulder*sin_yaw;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = sin_yaw*sin_left_shoulder;
+    X(1, 3) = 0.22*cos_yaw;
+    X(2, 0) = -sin_left_shoulder;
+    X(2, 2) = cos_left_shoulder;
+    X(2, 3) = 1.3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 3, 'left_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 11 mul, 6 add, 6 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar left_elbow = q[2];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar x0 = left_elbow + left_shoulder;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x2 = sin(x0);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = x1*cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = x2*cos_yaw;
+    X(0, 3) = 0.3*cos_left_shoulder*cos_yaw - 0.22*sin_yaw;
+    X(1, 0) = sin_yaw*x1;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = x2*sin_yaw;
+    X(1, 3) = 0.3*cos_left_shoulder*sin_yaw + 0.22*cos_yaw;
+    X(2, 0) = -x2;
+    X(2, 2) = x1;
+    X(2, 3) = 1.3 - 0.3*sin_left_shoulder;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 4, 'right_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 6 mul, 2 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_yaw*cos_right_shoulder;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = sin_right_shoulder*cos_yaw;
+    X(0, 3) = 0.22*sin_yaw;
+    X(1, 0) = sin_yaw*cos_right_shoulder;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = sin_right_shoulder*sin_yaw;
+    X(1, 3) = -0.22*cos_yaw;
+    X(2, 0) = -sin_right_shoulder;
+    X(2, 2) = cos_right_shoulder;
+    X(2, 3) = 1.3;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 5, 'right_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 11 mul, 6 add, 6 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar right_elbow = q[4];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar x0 = right_shoulder + right_elbow;
+    const Scalar x1 = cos(x0);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x2 = sin(x0);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = x1*cos_yaw;
+    X(0, 1) = -sin_yaw;
+    X(0, 2) = x2*cos_yaw;
+    X(0, 3) = 0.3*cos_yaw*cos_right_shoulder + 0.22*sin_yaw;
+    X(1, 0) = sin_yaw*x1;
+    X(1, 1) = cos_yaw;
+    X(1, 2) = x2*sin_yaw;
+    X(1, 3) = 0.3*sin_yaw*cos_right_shoulder - 0.22*cos_yaw;
+    X(2, 0) = -x2;
+    X(2, 2) = x1;
+    X(2, 3) = 1.3 - 0.3*sin_right_shoulder;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'torso'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'head'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 2, 'left_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.22*cos_yaw;
+    X(1, 0) = -0.22*sin_yaw;
+    X(3, 1) = -sin_yaw;
+    X(4, 1) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 3, 'left_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 5 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.3*cos_left_shoulder*sin_yaw - 0.22*cos_yaw;
+    X(0, 1) = -0.3*cos_yaw*sin_left_shoulder;
+    X(1, 0) = 0.3*cos_left_shoulder*cos_yaw - 0.22*sin_yaw;
+    X(1, 1) = -0.3*sin_yaw*sin_left_shoulder;
+    X(2, 1) = -0.3*cos_left_shoulder*(sin_yaw*sin_yaw) - 0.3*cos_left_shoulder*(cos_yaw*cos_yaw);
+    X(3, 1) = -sin_yaw;
+    X(3, 2) = -sin_yaw;
+    X(4, 1) = cos_yaw;
+    X(4, 2) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 4, 'right_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 0.22*cos_yaw;
+    X(1, 0) = 0.22*sin_yaw;
+    X(3, 3) = -sin_yaw;
+    X(4, 3) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 5, 'right_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 16 mul, 5 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = -0.3*sin_yaw*cos_right_shoulder + 0.22*cos_yaw;
+    X(0, 3) = -0.3*sin_right_shoulder*cos_yaw;
+    X(1, 0) = 0.3*cos_yaw*cos_right_shoulder + 0.22*sin_yaw;
+    X(1, 3) = -0.3*sin_right_shoulder*sin_yaw;
+    X(2, 3) = -0.3*cos_right_shoulder*(cos_yaw*cos_yaw) - 0.3*(sin_yaw*sin_yaw)*cos_right_shoulder;
+    X(3, 3) = -sin_yaw;
+    X(3, 4) = -sin_yaw;
+    X(4, 3) = cos_yaw;
+    X(4, 4) = cos_yaw;
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'torso'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'head'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 2, 'left_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 9 mul, 0 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar yaw_dot = qd[0];
+    const Scalar left_shoulder_dot = qd[1];
+    const Scalar x0 = yaw_dot*yaw_dot;
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_yaw = cos(yaw);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = 0.22*sin_yaw*x0;
+    X[1] = -0.22*cos_yaw*x0;
+    X[3] = -left_shoulder_dot*yaw_dot*cos_yaw;
+    X[4] = -left_shoulder_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 3, 'left_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 51 mul, 12 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar yaw_dot = qd[0];
+    const Scalar left_shoulder_dot = qd[1];
+    const Scalar left_elbow_dot = qd[2];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x0 = cos_left_shoulder*left_shoulder_dot*(cos_yaw*cos_yaw) + cos_left_shoulder*left_shoulder_dot*(sin_yaw*sin_yaw);
+    const Scalar x1 = yaw_dot*yaw_dot;
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    const Scalar x2 = cos_left_shoulder*yaw_dot*cos_yaw - left_shoulder_dot*sin_yaw*sin_left_shoulder;
+    const Scalar x3 = cos_left_shoulder*yaw_dot*sin_yaw + left_shoulder_dot*cos_yaw*sin_left_shoulder;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = 0.22*sin_yaw*x1 - 0.3*x2*yaw_dot - 0.3*left_shoulder_dot*cos_yaw*x0 + 0.3*left_shoulder_dot*yaw_dot*sin_yaw*sin_left_shoulder;
+    X[1] = -0.3*left_shoulder_dot*sin_yaw*x0 - 0.3*yaw_dot*x3 - 0.3*left_shoulder_dot*yaw_dot*cos_yaw*sin_left_shoulder - 0.22*x1*cos_yaw;
+    X[2] = 0.3*left_shoulder_dot*cos_yaw*x3 - 0.3*x2*left_shoulder_dot*sin_yaw;
+    X[3] = -left_shoulder_dot*yaw_dot*cos_yaw - left_elbow_dot*yaw_dot*cos_yaw;
+    X[4] = -left_shoulder_dot*yaw_dot*sin_yaw - left_elbow_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 4, 'right_upper'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 9 mul, 0 add, 2 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar yaw_dot = qd[0];
+    const Scalar right_shoulder_dot = qd[3];
+    const Scalar x0 = yaw_dot*yaw_dot;
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_yaw = cos(yaw);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -0.22*sin_yaw*x0;
+    X[1] = 0.22*cos_yaw*x0;
+    X[3] = -right_shoulder_dot*yaw_dot*cos_yaw;
+    X[4] = -right_shoulder_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 5, 'right_lower'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 51 mul, 12 add, 4 calls.
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar right_shoulder = q[3];
+    const Scalar yaw_dot = qd[0];
+    const Scalar right_shoulder_dot = qd[3];
+    const Scalar right_elbow_dot = qd[4];
+    const Scalar x0 = yaw_dot*yaw_dot;
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar x1 = -sin_right_shoulder*right_shoulder_dot*sin_yaw + yaw_dot*cos_yaw*cos_right_shoulder;
+    const Scalar x2 = right_shoulder_dot*cos_right_shoulder*(cos_yaw*cos_yaw) + right_shoulder_dot*(sin_yaw*sin_yaw)*cos_right_shoulder;
+    const Scalar x3 = sin_right_shoulder*right_shoulder_dot*cos_yaw + yaw_dot*sin_yaw*cos_right_shoulder;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = 0.3*sin_right_shoulder*right_shoulder_dot*yaw_dot*sin_yaw - 0.22*sin_yaw*x0 - 0.3*right_shoulder_dot*x2*cos_yaw - 0.3*yaw_dot*x1;
+    X[1] = -0.3*yaw_dot*x3 - 0.3*sin_right_shoulder*right_shoulder_dot*yaw_dot*cos_yaw + 0.22*cos_yaw*x0 - 0.3*right_shoulder_dot*x2*sin_yaw;
+    X[2] = 0.3*right_shoulder_dot*cos_yaw*x3 - 0.3*right_shoulder_dot*sin_yaw*x1;
+    X[3] = -right_elbow_dot*yaw_dot*cos_yaw - right_shoulder_dot*yaw_dot*cos_yaw;
+    X[4] = -right_shoulder_dot*yaw_dot*sin_yaw - right_elbow_dot*yaw_dot*sin_yaw;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // torso
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // head
+        case 2: return detail::frame_pose_2<Scalar>(q, p);  // left_upper
+        case 3: return detail::frame_pose_3<Scalar>(q, p);  // left_lower
+        case 4: return detail::frame_pose_4<Scalar>(q, p);  // right_upper
+        case 5: return detail::frame_pose_5<Scalar>(q, p);  // right_lower
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // torso
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // head
+        case 2: return detail::frame_jacobian_2<Scalar>(q, p);  // left_upper
+        case 3: return detail::frame_jacobian_3<Scalar>(q, p);  // left_lower
+        case 4: return detail::frame_jacobian_4<Scalar>(q, p);  // right_upper
+        case 5: return detail::frame_jacobian_5<Scalar>(q, p);  // right_lower
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // torso
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // head
+        case 2: return detail::frame_jacobian_dot_qd_2<Scalar>(q, qd, p);  // left_upper
+        case 3: return detail::frame_jacobian_dot_qd_3<Scalar>(q, qd, p);  // left_lower
+        case 4: return detail::frame_jacobian_dot_qd_4<Scalar>(q, qd, p);  // right_upper
+        case 5: return detail::frame_jacobian_dot_qd_5<Scalar>(q, qd, p);  // right_lower
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    (void)p;
+    const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    const Scalar yaw_dot = qd[0];
-    const Scalar left_shoulder_dot = qd[1];
-    const Scalar left_elbow_dot = qd[2];
-    const Scalar right_shoulder_dot = qd[3];
-    const Scalar right_elbow_dot = qd[4];
-    const Scalar yaw_ddot = qdd[0];
-    const Scalar left_shoulder_ddot = qdd[1];
-    const Scalar left_elbow_ddot = qdd[2];
-    const Scalar right_shoulder_ddot = qdd[3];
-    const Scalar right_elbow_ddot = qdd[4];
-    // link 'torso': velocities and accelerations
-    const Scalar x0 = yaw_dot*yaw_dot;
-    const Scalar x1 = 2.0*yaw_dot;
-    // link 'left_upper': velocities and accelerations
-    const Scalar sin_left_shoulder = sin(left_shoulder);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar x2 = cos_left_shoulder*yaw_ddot;
-    const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
-    const Scalar wd3_z = x2 - left_shoulder_dot*neg_w3_x;
-    const Scalar dN3_x_dleft_shoulder = -0.002*wd3_z;
-    const Scalar x3 = yaw_ddot*sin_left_shoulder;
-    const Scalar w3_z = cos_left_shoulder*yaw_dot;
-    const Scalar wd3_x = -left_shoulder_dot*w3_z - x3;
-    const Scalar x4 = left_shoulder_dot*w3_z;
-    const Scalar x5 = -x4 + wd3_x;
-    const Scalar x6 = left_shoulder_dot*neg_w3_x;
-    const Scalar x7 = -x6 + wd3_z;
-    const Scalar neg_a3_y = 0.22*x0;
-    const Scalar N3_x = 0.002*wd3_x;
-    const Scalar x8 = 0.015*wd3_z;
-    const Scalar x9 = 0.013*x6;
-    const Scalar N3_z = -x9 + x8;
-    const Scalar x10 = 0.15*x7;
-    const Scalar ac3_y = -neg_a3_y + x10;
-    const Scalar F3_y = 2.0*ac3_y;
-    const Scalar x11 = 0.15*F3_y;
-    const Scalar x12 = 0.015*wd3_x;
-    const Scalar x13 = 0.013*x4;
-    const Scalar dN3_z_dleft_shoulder = x12 - x13;
-    const Scalar dac3_y_dleft_shoulder = 0.15*x5;
-    const Scalar dF3_y_dleft_shoulder = 2.0*dac3_y_dleft_shoulder;
-    const Scalar x14 = 0.15*dF3_y_dleft_shoulder;
-    const Scalar x15 = 0.22*yaw_ddot;
-    const Scalar a3_x = -p.g*sin_left_shoulder - cos_left_shoulder*x15;
-    const Scalar x16 = -(neg_w3_x*neg_w3_x) + w3_z*w3_z;
-    const Scalar x17 = -0.15*x16;
-    const Scalar dac3_z_dleft_shoulder = x17 + a3_x;
-    const Scalar dF3_z_dleft_shoulder = 2.0*dac3_z_dleft_shoulder;
-    const Scalar a3_z = cos_left_shoulder*p.g - x15*sin_left_shoulder;
-    const Scalar x18 = -2.0*neg_w3_x*w3_z;
-    const Scalar x19 = neg_w3_x*w3_z;
-    const Scalar x20 = -x19 - left_shoulder_ddot;
-    const Scalar x21 = left_shoulder_dot*left_shoulder_dot;
-    const Scalar x22 = w3_z*w3_z;
-    const Scalar x23 = -x21 - x22;
-    const Scalar x24 = 0.15*x23;
-    const Scalar ac3_x = a3_x + x24;
-    const Scalar F3_x = 2.0*ac3_x;
-    const Scalar x25 = -0.15*x18;
-    const Scalar dac3_x_dleft_shoulder = x25 - a3_z;
-    const Scalar dF3_x_dleft_shoulder = 2.0*dac3_x_dleft_shoulder;
-    const Scalar x26 = 0.15*x20;
-    const Scalar ac3_z = a3_z + x26;
-    const Scalar F3_z = 2.0*ac3_z;
-    const Scalar x27 = 0.15*dF3_z_dleft_shoulder;
-    const Scalar dN3_y_dleft_shoulder = 0.013*x16;
-    const Scalar x28 = cos_left_shoulder*neg_w3_x + w3_z*sin_left_shoulder;
-    const Scalar x29 = 2.0*cos_left_shoulder*w3_z;
-    const Scalar dac3_x_dyaw_dot = -0.15*x29;
-    const Scalar dF3_x_dyaw_dot = 2.0*dac3_x_dyaw_dot;
-    const Scalar dac3_z_dyaw_dot = -0.15*x28;
-    const Scalar dF3_z_dyaw_dot = 2.0*dac3_z_dyaw_dot;
-    const Scalar dwd3_x_dyaw_dot = -cos_left_shoulder*left_shoulder_dot;
-    const Scalar neg_dwd3_z_dyaw_dot = left_shoulder_dot*sin_left_shoulder;
-    const Scalar dneg_a3_y_dyaw_dot = 0.22*x1;
-    const Scalar x30 = -2.0*neg_dwd3_z_dyaw_dot;
-    const Scalar dN3_x_dyaw_dot = 0.002*dwd3_x_dyaw_dot;
-    const Scalar x31 = 0.013*neg_dwd3_z_dyaw_dot;
-    const Scalar x32 = -0.015*neg_dwd3_z_dyaw_dot;
-    const Scalar dN3_z_dyaw_dot = -x31 + x32;
-    const Scalar x33 = 0.15*x30;
-    const Scalar dac3_y_dyaw_dot = -dneg_a3_y_dyaw_dot + x33;
-    const Scalar dF3_y_dyaw_dot = 2.0*dac3_y_dyaw_dot;
-    const Scalar x34 = 0.15*dF3_y_dyaw_dot;
-    const Scalar dN3_y_dyaw_dot = 0.013*x28;
-    const Scalar x35 = 0.15*dF3_z_dyaw_dot;
-    const Scalar x36 = -2.0*neg_w3_x;
-    const Scalar dac3_y_dleft_shoulder_dot = 0.15*x36;
-    const Scalar dF3_y_dleft_shoulder_dot = 2.0*dac3_y_dleft_shoulder_dot;
-    const Scalar x37 = 0.15*dF3_y_dleft_shoulder_dot;
-    const Scalar x38 = 0.013*neg_w3_x;
-    const Scalar x39 = -0.015*neg_w3_x;
-    const Scalar dN3_z_dleft_shoulder_dot = -x38 + x39;
-    const Scalar dN3_x_dleft_shoulder_dot = -0.002*w3_z;
-    const Scalar x40 = 2.0*left_shoulder_dot;
-    const Scalar dac3_x_dleft_shoulder_dot = -0.15*x40;
-    const Scalar dF3_x_dleft_shoulder_dot = 2.0*dac3_x_dleft_shoulder_dot;
-    // link 'left_lower': velocities and accelerations
-    const Scalar cos_left_elbow = cos(left_elbow);
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar x41 = cos_left_elbow*wd3_z + sin_left_elbow*wd3_x;
-    const Scalar w4_x = -sin_left_elbow*w3_z - cos_left_elbow*neg_w3_x;
-    const Scalar wd4_z = x41 + w4_x*left_elbow_dot;
-    const Scalar dN4_x_dleft_shoulder = -0.001*wd4_z;
-    const Scalar x42 = cos_left_elbow*wd3_x - sin_left_elbow*wd3_z;
-    const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
-    const Scalar wd4_x = -left_elbow_dot*w4_z + x42;
-    const Scalar w4_y = left_elbow_dot + left_shoulder_dot;
-    const Scalar x43 = -w4_z*w4_y;
-    const Scalar x44 = x43 + wd4_x;
-    const Scalar dac4_y_dleft_elbow = 0.125*x44;
-    const Scalar da4_y_dleft_shoulder = 0.3*x5;
-    const Scalar dac4_y_dleft_shoulder = dac4_y_dleft_elbow + da4_y_dleft_shoulder;
-    const Scalar dF4_y_dleft_shoulder = 1.2*dac4_y_dleft_shoulder;
-    const Scalar x45 = 0.125*dF4_y_dleft_shoulder;
-    const Scalar x46 = 0.0063*wd4_x;
-    const Scalar x47 = 0.0053*x43;
-    const Scalar dN4_z_dleft_shoulder = x47 + x46;
-    const Scalar x48 = 0.3*x7;
-    const Scalar a4_y = -neg_a3_y + x48;
-    const Scalar x49 = w4_x*w4_y;
-    const Scalar x50 = x49 + wd4_z;
-    const Scalar x51 = 0.125*x50;
-    const Scalar ac4_y = a4_y + x51;
-    const Scalar F4_y = 1.2*ac4_y;
-    const Scalar x52 = 0.125*F4_y;
-    const Scalar x53 = 0.0053*x49;
-    const Scalar x54 = 0.0063*wd4_z;
-    const Scalar N4_z = x53 + x54;
-    const Scalar N4_x = 0.001*wd4_x;
-    const Scalar x55 = -0.3*x18;
-    const Scalar x56 = -a3_z + x55;
-    const Scalar x57 = -0.3*x16;
-    const Scalar x58 = a3_x + x57;
-    const Scalar da4_x_dleft_shoulder = -sin_left_elbow*x58 + cos_left_elbow*x56;
-    const Scalar x59 = 2.0*w4_x*w4_z;
-    const Scalar x60 = -0.125*x59;
-    const Scalar dac4_x_dleft_shoulder = da4_x_dleft_shoulder + x60;
-    const Scalar dF4_x_dleft_shoulder = 1.2*dac4_x_dleft_shoulder;
-    const Scalar da4_z_dleft_shoulder = sin_left_elbow*x56 + cos_left_elbow*x58;
-    const Scalar x61 = -(w4_z*w4_z) + w4_x*w4_x;
-    const Scalar x62 = 0.125*x61;
-    const Scalar dac4_z_dleft_shoulder = da4_z_dleft_shoulder + x62;
-    const Scalar dF4_z_dleft_shoulder = 1.2*dac4_z_dleft_shoulder;
-    const Scalar x63 = 0.3*x20;
-    const Scalar x64 = a3_z + x63;
-    const Scalar x65 = 0.3*x23;
-    const Scalar x66 = a3_x + x65;
-    const Scalar a4_z = x66*sin_left_elbow + cos_left_elbow*x64;
-    const Scalar x67 = w4_x*w4_z;
-    const Scalar wd4_y = left_elbow_ddot + left_shoulder_ddot;
-    const Scalar x68 = -wd4_y + x67;
-    const Scalar x69 = 0.125*x68;
-    const Scalar ac4_z = x69 + a4_z;
-    const Scalar F4_z = 1.2*ac4_z;
-    const Scalar x70 = w4_z*w4_z;
-    const Scalar x71 = w4_y*w4_y;
-    const Scalar x72 = -x70 - x71;
-    const Scalar x73 = 0.125*x72;
-    const Scalar a4_x = x66*cos_left_elbow - sin_left_elbow*x64;
-    const Scalar ac4_x = a4_x + x73;
-    const Scalar F4_x = 1.2*ac4_x;
-    const Scalar x74 = 0.125*dF4_z_dleft_shoulder;
-    const Scalar neg_dN4_y_dleft_shoulder = 0.0053*x61;
-    const Scalar dF4_y_dleft_elbow = 1.2*dac4_y_dleft_elbow;
-    const Scalar x75 = 0.125*dF4_y_dleft_elbow;
-    const Scalar dac4_z_dleft_elbow = a4_x + x62;
-    const Scalar dF4_z_dleft_elbow = 1.2*dac4_z_dleft_elbow;
-    const Scalar dac4_x_dleft_elbow = -a4_z + x60;
-    const Scalar dF4_x_dleft_elbow = 1.2*dac4_x_dleft_elbow;
-    const Scalar x76 = 0.125*dF4_z_dleft_elbow;
-    const Scalar x77 = -0.3*x28;
-    const Scalar x78 = -0.3*x29;
-    const Scalar da4_z_dyaw_dot = x78*sin_left_elbow + cos_left_elbow*x77;
-    const Scalar dw4_x_dyaw_dot = -cos_left_shoulder*sin_left_elbow - cos_left_elbow*sin_left_shoulder;
-    const Scalar dw4_z_dyaw_dot = cos_left_shoulder*cos_left_elbow - sin_left_elbow*sin_left_shoulder;
-    const Scalar x79 = w4_x*dw4_z_dyaw_dot + w4_z*dw4_x_dyaw_dot;
-    const Scalar x80 = 0.125*x79;
-    const Scalar dac4_z_dyaw_dot = x80 + da4_z_dyaw_dot;
-    const Scalar dF4_z_dyaw_dot = 1.2*dac4_z_dyaw_dot;
-    const Scalar da4_x_dyaw_dot = x78*cos_left_elbow - sin_left_elbow*x77;
-    const Scalar x81 = 2.0*w4_z*dw4_z_dyaw_dot;
-    const Scalar x82 = -0.125*x81;
-    const Scalar dac4_x_dyaw_dot = x82 + da4_x_dyaw_dot;
-    const Scalar dF4_x_dyaw_dot = 1.2*dac4_x_dyaw_dot;
-    const Scalar x83 = cos_left_elbow*dwd3_x_dyaw_dot + sin_left_elbow*neg_dwd3_z_dyaw_dot;
-    const Scalar dwd4_x_dyaw_dot = x83 - left_elbow_dot*dw4_z_dyaw_dot;
-    const Scalar dN4_x_dyaw_dot = 0.001*dwd4_x_dyaw_dot;
-    const Scalar x84 = 0.3*x30;
-    const Scalar da4_y_dyaw_dot = -dneg_a3_y_dyaw_dot + x84;
-    const Scalar x85 = w4_y*dw4_x_dyaw_dot;
-    const Scalar x86 = -cos_left_elbow*neg_dwd3_z_dyaw_dot + sin_left_elbow*dwd3_x_dyaw_dot;
-    const Scalar dwd4_z_dyaw_dot = left_elbow_dot*dw4_x_dyaw_dot + x86;
-    const Scalar x87 = dwd4_z_dyaw_dot + x85;
-    const Scalar x88 = 0.125*x87;
-    const Scalar dac4_y_dyaw_dot = x88 + da4_y_dyaw_dot;
-    const Scalar dF4_y_dyaw_dot = 1.2*dac4_y_dyaw_dot;
-    const Scalar x89 = 0.125*dF4_y_dyaw_dot;
-    const Scalar x90 = 0.0053*x85;
-    const Scalar x91 = 0.0063*dwd4_z_dyaw_dot;
-    const Scalar dN4_z_dyaw_dot = x90 + x91;
-    const Scalar neg_dN4_y_dyaw_dot = 0.0053*x79;
-    const Scalar x92 = 0.125*dF4_z_dyaw_dot;
-    const Scalar x93 = 2.0*w4_x;
-    const Scalar dac4_y_dleft_elbow_dot = 0.125*x93;
-    const Scalar da4_y_dleft_shoulder_dot = 0.3*x36;
-    const Scalar dac4_y_dleft_shoulder_dot = dac4_y_dleft_elbow_dot + da4_y_dleft_shoulder_dot;
-    const Scalar dF4_y_dleft_shoulder_dot = 1.2*dac4_y_dleft_shoulder_dot;
-    const Scalar dN4_x_dleft_shoulder_dot = -0.001*w4_z;
-    const Scalar x94 = 0.125*dF4_y_dleft_shoulder_dot;
-    const Scalar x95 = 0.0053*w4_x;
-    const Scalar x96 = 0.0063*w4_x;
-    const Scalar dN4_z_dleft_shoulder_dot = x95 + x96;
-    const Scalar x97 = -0.3*x40;
-    const Scalar da4_x_dleft_shoulder_dot = x97*cos_left_elbow;
-    const Scalar x98 = 2.0*w4_y;
-    const Scalar dac4_x_dleft_elbow_dot = -0.125*x98;
-    const Scalar dac4_x_dleft_shoulder_dot = da4_x_dleft_shoulder_dot + dac4_x_dleft_elbow_dot;
-    const Scalar dF4_x_dleft_shoulder_dot = 1.2*dac4_x_dleft_shoulder_dot;
-    const Scalar da4_z_dleft_shoulder_dot = x97*sin_left_elbow;
-    const Scalar dF4_z_dleft_shoulder_dot = 1.2*da4_z_dleft_shoulder_dot;
-    const Scalar neg_dn4_y_dleft_shoulder_dot = 0.125*dF4_z_dleft_shoulder_dot;
-    const Scalar dF4_y_dleft_elbow_dot = 1.2*dac4_y_dleft_elbow_dot;
-    const Scalar x99 = 0.125*dF4_y_dleft_elbow_dot;
-    const Scalar dF4_x_dleft_elbow_dot = 1.2*dac4_x_dleft_elbow_dot;
-    // link 'right_upper': velocities and accelerations
+    const Scalar cos_yaw = cos(yaw);
     const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar w5_z = yaw_dot*cos_right_shoulder;
+    const Scalar x0 = right_shoulder + right_elbow;
+    const Scalar x1 = cos(x0);
+    const Scalar x2 = left_elbow + left_shoulder;
+    const Scalar x3 = cos(x2);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_yaw = sin(yaw);
     const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar x100 = sin_right_shoulder*yaw_ddot;
-    const Scalar wd5_x = -right_shoulder_dot*w5_z - x100;
-    const Scalar x101 = right_shoulder_dot*w5_z;
-    const Scalar x102 = -x101 + wd5_x;
-    const Scalar dac5_y_dright_shoulder = 0.15*x102;
-    const Scalar dF5_y_dright_shoulder = 2.0*dac5_y_dright_shoulder;
-    const Scalar x103 = 0.15*dF5_y_dright_shoulder;
-    const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
-    const Scalar x104 = yaw_ddot*cos_right_shoulder;
-    const Scalar wd5_z = -right_shoulder_dot*neg_w5_x + x104;
-    const Scalar x105 = 0.015*wd5_x;
-    const Scalar x106 = 0.013*x101;
-    const Scalar dN5_z_dright_shoulder = -x106 + x105;
-    const Scalar dN5_x_dright_shoulder = -0.002*wd5_z;
-    const Scalar x107 = right_shoulder_dot*neg_w5_x;
-    const Scalar x108 = -x107 + wd5_z;
-    const Scalar x109 = 0.15*x108;
-    const Scalar ac5_y = neg_a3_y + x109;
-    const Scalar F5_y = 2.0*ac5_y;
-    const Scalar x110 = 0.15*F5_y;
-    const Scalar x111 = 0.013*x107;
-    const Scalar x112 = 0.015*wd5_z;
-    const Scalar N5_z = -x111 + x112;
-    const Scalar N5_x = 0.002*wd5_x;
-    const Scalar x113 = w5_z*neg_w5_x;
-    const Scalar x114 = -x113 - right_shoulder_ddot;
-    const Scalar a5_z = p.g*cos_right_shoulder + sin_right_shoulder*x15;
-    const Scalar a5_x = -sin_right_shoulder*p.g + x15*cos_right_shoulder;
-    const Scalar x115 = w5_z*w5_z;
-    const Scalar x116 = right_shoulder_dot*right_shoulder_dot;
-    const Scalar x117 = -x115 - x116;
-    const Scalar x118 = 0.15*x114;
-    const Scalar ac5_z = x118 + a5_z;
-    const Scalar F5_z = 2.0*ac5_z;
-    const Scalar x119 = 0.15*x117;
-    const Scalar ac5_x = x119 + a5_x;
-    const Scalar F5_x = 2.0*ac5_x;
-    const Scalar x120 = -2.0*w5_z*neg_w5_x;
-    const Scalar x121 = -0.15*x120;
-    const Scalar dac5_x_dright_shoulder = x121 - a5_z;
-    const Scalar dF5_x_dright_shoulder = 2.0*dac5_x_dright_shoulder;
-    const Scalar x122 = -(neg_w5_x*neg_w5_x) + w5_z*w5_z;
-    const Scalar x123 = -0.15*x122;
-    const Scalar dac5_z_dright_shoulder = x123 + a5_x;
-    const Scalar dF5_z_dright_shoulder = 2.0*dac5_z_dright_shoulder;
-    const Scalar x124 = 0.15*dF5_z_dright_shoulder;
-    const Scalar dN5_y_dright_shoulder = 0.013*x122;
-    const Scalar x125 = 2.0*w5_z*cos_right_shoulder;
-    const Scalar x126 = sin_right_shoulder*w5_z + cos_right_shoulder*neg_w5_x;
-    const Scalar dac5_z_dyaw_dot = -0.15*x126;
-    const Scalar dF5_z_dyaw_dot = 2.0*dac5_z_dyaw_dot;
-    const Scalar dac5_x_dyaw_dot = -0.15*x125;
-    const Scalar dF5_x_dyaw_dot = 2.0*dac5_x_dyaw_dot;
-    const Scalar dwd5_z_dyaw_dot = -sin_right_shoulder*right_shoulder_dot;
-    const Scalar x127 = 0.015*dwd5_z_dyaw_dot;
-    const Scalar x128 = -0.013*dwd5_z_dyaw_dot;
-    const Scalar dN5_z_dyaw_dot = -x128 + x127;
-    const Scalar x129 = 2.0*dwd5_z_dyaw_dot;
-    const Scalar x130 = 0.15*x129;
-    const Scalar dac5_y_dyaw_dot = dneg_a3_y_dyaw_dot + x130;
-    const Scalar dF5_y_dyaw_dot = 2.0*dac5_y_dyaw_dot;
-    const Scalar x131 = 0.15*dF5_y_dyaw_dot;
-    const Scalar dwd5_x_dyaw_dot = -right_shoulder_dot*cos_right_shoulder;
-    const Scalar dN5_x_dyaw_dot = 0.002*dwd5_x_dyaw_dot;
-    const Scalar x132 = 0.15*dF5_z_dyaw_dot;
-    const Scalar dN5_y_dyaw_dot = 0.013*x126;
-    const Scalar x133 = -2.0*neg_w5_x;
-    const Scalar x134 = 0.013*neg_w5_x;
-    const Scalar x135 = -0.015*neg_w5_x;
-    const Scalar dN5_z_dright_shoulder_dot = x135 - x134;
-    const Scalar dac5_y_dright_shoulder_dot = 0.15*x133;
-    const Scalar dF5_y_dright_shoulder_dot = 2.0*dac5_y_dright_shoulder_dot;
-    const Scalar x136 = 0.15*dF5_y_dright_shoulder_dot;
-    const Scalar dN5_x_dright_shoulder_dot = -0.002*w5_z;
-    const Scalar x137 = 2.0*right_shoulder_dot;
-    const Scalar dac5_x_dright_shoulder_dot = -0.15*x137;
-    const Scalar dF5_x_dright_shoulder_dot = 2.0*dac5_x_dright_shoulder_dot;
-    // link 'right_lower': velocities and accelerations
-    const Scalar sin_right_elbow = sin(right_elbow);
-    const Scalar cos_right_elbow = cos(right_elbow);
-    const Scalar w6_x = -sin_right_elbow*w5_z - cos_right_elbow*neg_w5_x;
-    const Scalar x138 = sin_right_elbow*wd5_x + cos_right_elbow*wd5_z;
-    const Scalar wd6_z = right_elbow_dot*w6_x + x138;
-    const Scalar dN6_x_dright_shoulder = -0.001*wd6_z;
-    const Scalar da6_y_dright_shoulder = 0.3*x102;
-    const Scalar w6_z = -sin_right_elbow*neg_w5_x + cos_right_elbow*w5_z;
-    const Scalar x139 = cos_right_elbow*wd5_x - sin_right_elbow*wd5_z;
-    const Scalar wd6_x = -w6_z*right_elbow_dot + x139;
-    const Scalar w6_y = right_shoulder_dot + right_elbow_dot;
-    const Scalar x140 = -w6_z*w6_y;
-    const Scalar x141 = wd6_x + x140;
-    const Scalar dac6_y_dright_elbow = 0.125*x141;
-    const Scalar dac6_y_dright_shoulder = dac6_y_dright_elbow + da6_y_dright_shoulder;
-    const Scalar dF6_y_dright_shoulder = 1.2*dac6_y_dright_shoulder;
-    const Scalar x142 = 0.125*dF6_y_dright_shoulder;
-    const Scalar x143 = 0.0053*x140;
-    const Scalar x144 = 0.0063*wd6_x;
-    const Scalar dN6_z_dright_shoulder = x143 + x144;
-    const Scalar x145 = 0.3*x108;
-    const Scalar a6_y = neg_a3_y + x145;
-    const Scalar x146 = w6_y*w6_x;
-    const Scalar x147 = wd6_z + x146;
-    const Scalar x148 = 0.125*x147;
-    const Scalar ac6_y = a6_y + x148;
-    const Scalar F6_y = 1.2*ac6_y;
-    const Scalar N6_x = 0.001*wd6_x;
-    const Scalar x149 = 0.0063*wd6_z;
-    const Scalar x150 = 0.0053*x146;
-    const Scalar N6_z = x150 + x149;
-    const Scalar x151 = 0.125*F6_y;
-    const Scalar x152 = 0.3*x114;
-    const Scalar x153 = x152 + a5_z;
-    const Scalar x154 = 0.3*x117;
-    const Scalar x155 = x154 + a5_x;
-    const Scalar a6_x = cos_right_elbow*x155 - sin_right_elbow*x153;
-    const Scalar x156 = w6_y*w6_y;
-    const Scalar x157 = w6_z*w6_z;
-    const Scalar x158 = -x157 - x156;
-    const Scalar x159 = 0.125*x158;
-    const Scalar ac6_x = x159 + a6_x;
-    const Scalar F6_x = 1.2*ac6_x;
-    const Scalar a6_z = cos_right_elbow*x153 + sin_right_elbow*x155;
-    const Scalar x160 = w6_z*w6_x;
-    const Scalar wd6_y = right_shoulder_ddot + right_elbow_ddot;
-    const Scalar x161 = x160 - wd6_y;
-    const Scalar x162 = 0.125*x161;
-    const Scalar ac6_z = a6_z + x162;
-    const Scalar F6_z = 1.2*ac6_z;
-    const Scalar x163 = -0.3*x120;
-    const Scalar x164 = -a5_z + x163;
-    const Scalar x165 = -0.3*x122;
-    const Scalar x166 = x165 + a5_x;
-    const Scalar da6_x_dright_shoulder = cos_right_elbow*x164 - x166*sin_right_elbow;
-    const Scalar x167 = 2.0*w6_z*w6_x;
-    const Scalar x168 = -0.125*x167;
-    const Scalar dac6_x_dright_shoulder = da6_x_dright_shoulder + x168;
-    const Scalar dF6_x_dright_shoulder = 1.2*dac6_x_dright_shoulder;
-    const Scalar da6_z_dright_shoulder = sin_right_elbow*x164 + x166*cos_right_elbow;
-    const Scalar x169 = -(w6_z*w6_z) + w6_x*w6_x;
-    const Scalar x170 = 0.125*x169;
-    const Scalar dac6_z_dright_shoulder = x170 + da6_z_dright_shoulder;
-    const Scalar dF6_z_dright_shoulder = 1.2*dac6_z_dright_shoulder;
-    const Scalar neg_dN6_y_dright_shoulder = 0.0053*x169;
-    const Scalar x171 = 0.125*dF6_z_dright_shoulder;
-    const Scalar dac6_z_dright_elbow = x170 + a6_x;
-    const Scalar dF6_z_dright_elbow = 1.2*dac6_z_dright_elbow;
-    const Scalar dac6_x_dright_elbow = -a6_z + x168;
-    const Scalar dF6_x_dright_elbow = 1.2*dac6_x_dright_elbow;
-    const Scalar dF6_y_dright_elbow = 1.2*dac6_y_dright_elbow;
-    const Scalar x172 = 0.125*dF6_y_dright_elbow;
-    const Scalar x173 = 0.125*dF6_z_dright_elbow;
-    const Scalar dw6_z_dyaw_dot = cos_right_elbow*cos_right_shoulder - sin_right_shoulder*sin_right_elbow;
-    const Scalar x174 = 2.0*dw6_z_dyaw_dot*w6_z;
-    const Scalar x175 = -0.125*x174;
-    const Scalar x176 = -0.3*x125;
-    const Scalar x177 = -0.3*x126;
-    const Scalar da6_x_dyaw_dot = cos_right_elbow*x176 - sin_right_elbow*x177;
-    const Scalar dac6_x_dyaw_dot = x175 + da6_x_dyaw_dot;
-    const Scalar dF6_x_dyaw_dot = 1.2*dac6_x_dyaw_dot;
-    const Scalar da6_z_dyaw_dot = cos_right_elbow*x177 + sin_right_elbow*x176;
-    const Scalar dw6_x_dyaw_dot = -sin_right_elbow*cos_right_shoulder - sin_right_shoulder*cos_right_elbow;
-    const Scalar x178 = w6_z*dw6_x_dyaw_dot + dw6_z_dyaw_dot*w6_x;
-    const Scalar x179 = 0.125*x178;
-    const Scalar dac6_z_dyaw_dot = da6_z_dyaw_dot + x179;
-    const Scalar dF6_z_dyaw_dot = 1.2*dac6_z_dyaw_dot;
-    const Scalar x180 = dwd5_z_dyaw_dot*cos_right_elbow + sin_right_elbow*dwd5_x_dyaw_dot;
-    const Scalar dwd6_z_dyaw_dot = right_elbow_dot*dw6_x_dyaw_dot + x180;
-    const Scalar x181 = w6_y*dw6_x_dyaw_dot;
-    const Scalar x182 = x181 + dwd6_z_dyaw_dot;
-    const Scalar x183 = 0.125*x182;
-    const Scalar x184 = 0.3*x129;
-    const Scalar da6_y_dyaw_dot = dneg_a3_y_dyaw_dot + x184;
-    const Scalar dac6_y_dyaw_dot = x183 + da6_y_dyaw_dot;
-    const Scalar dF6_y_dyaw_dot = 1.2*dac6_y_dyaw_dot;
-    const Scalar x185 = 0.125*dF6_y_dyaw_dot;
-    const Scalar x186 = 0.0063*dwd6_z_dyaw_dot;
-    const Scalar x187 = 0.0053*x181;
-    const Scalar dN6_z_dyaw_dot = x186 + x187;
-    const Scalar x188 = -dwd5_z_dyaw_dot*sin_right_elbow + cos_right_elbow*dwd5_x_dyaw_dot;
-    const Scalar dwd6_x_dyaw_dot = -dw6_z_dyaw_dot*right_elbow_dot + x188;
-    const Scalar dN6_x_dyaw_dot = 0.001*dwd6_x_dyaw_dot;
-    const Scalar neg_dN6_y_dyaw_dot = 0.0053*x178;
-    const Scalar x189 = 0.125*dF6_z_dyaw_dot;
-    const Scalar dN6_x_dright_shoulder_dot = -0.001*w6_z;
-    const Scalar da6_y_dright_shoulder_dot = 0.3*x133;
-    const Scalar x190 = 2.0*w6_x;
-    const Scalar dac6_y_dright_elbow_dot = 0.125*x190;
-    const Scalar dac6_y_dright_shoulder_dot = dac6_y_dright_elbow_dot + da6_y_dright_shoulder_dot;
-    const Scalar dF6_y_dright_shoulder_dot = 1.2*dac6_y_dright_shoulder_dot;
-    const Scalar x191 = 0.125*dF6_y_dright_shoulder_dot;
-    const Scalar x192 = 0.0053*w6_x;
-    const Scalar x193 = 0.0063*w6_x;
-    const Scalar dN6_z_dright_shoulder_dot = x192 + x193;
-    const Scalar x194 = -0.3*x137;
-    const Scalar da6_z_dright_shoulder_dot = sin_right_elbow*x194;
-    const Scalar dF6_z_dright_shoulder_dot = 1.2*da6_z_dright_shoulder_dot;
-    const Scalar x195 = 2.0*w6_y;
-    const Scalar dac6_x_dright_elbow_dot = -0.125*x195;
-    const Scalar da6_x_dright_shoulder_dot = cos_right_elbow*x194;
-    const Scalar dac6_x_dright_shoulder_dot = dac6_x_dright_elbow_dot + da6_x_dright_shoulder_dot;
-    const Scalar dF6_x_dright_shoulder_dot = 1.2*dac6_x_dright_shoulder_dot;
-    const Scalar neg_dn6_y_dright_shoulder_dot = 0.125*dF6_z_dright_shoulder_dot;
-    const Scalar dF6_y_dright_elbow_dot = 1.2*dac6_y_dright_elbow_dot;
-    const Scalar x196 = 0.125*dF6_y_dright_elbow_dot;
-    const Scalar dF6_x_dright_elbow_dot = 1.2*dac6_x_dright_elbow_dot;
-    // link 'right_lower': force and moment from its parent
-    const Scalar dn6_z_dright_shoulder = x142 + dN6_z_dright_shoulder;
-    const Scalar x197 = -sin_right_elbow*dN6_x_dright_shoulder + cos_right_elbow*dn6_z_dright_shoulder;
-    const Scalar x198 = 0.3*dF6_y_dright_shoulder;
-    const Scalar x199 = cos_right_elbow*dN6_x_dright_shoulder + sin_right_elbow*dn6_z_dright_shoulder;
-    const Scalar x200 = 0.3*F6_y;
-    const Scalar n6_z = x151 + N6_z;
-    const Scalar x201 = cos_right_elbow*n6_z - N6_x*sin_right_elbow;
-    const Scalar x202 = N6_x*cos_right_elbow + sin_right_elbow*n6_z;
-    const Scalar x203 = cos_right_elbow*F6_z - sin_right_elbow*F6_x;
-    const Scalar x204 = cos_right_elbow*F6_x + sin_right_elbow*F6_z;
-    const Scalar x205 = sin_right_elbow*dF6_z_dright_shoulder + dF6_x_dright_shoulder*cos_right_elbow;
-    const Scalar x206 = -dF6_x_dright_shoulder*sin_right_elbow + cos_right_elbow*dF6_z_dright_shoulder;
-    const Scalar dn6_y_dright_shoulder = -x171 - neg_dN6_y_dright_shoulder;
-    const Scalar x207 = 0.3*x206;
-    const Scalar df5_z_dright_elbow = cos_right_elbow*dF6_z_dright_elbow - cos_right_elbow*F6_x - sin_right_elbow*dF6_x_dright_elbow - sin_right_elbow*F6_z;
-    const Scalar df5_x_dright_elbow = cos_right_elbow*F6_z + cos_right_elbow*dF6_x_dright_elbow + sin_right_elbow*dF6_z_dright_elbow - sin_right_elbow*F6_x;
-    const Scalar dn6_z_dright_elbow = x172 + dN6_z_dright_shoulder;
-    const Scalar x208 = -N6_x*cos_right_elbow - sin_right_elbow*dN6_x_dright_shoulder - sin_right_elbow*n6_z + cos_right_elbow*dn6_z_dright_elbow;
-    const Scalar x209 = 0.3*dF6_y_dright_elbow;
-    const Scalar dn5_x_dright_elbow = cos_right_elbow*n6_z + cos_right_elbow*dN6_x_dright_shoulder + sin_right_elbow*dn6_z_dright_elbow - N6_x*sin_right_elbow;
-    const Scalar dn6_y_dright_elbow = -x173 - neg_dN6_y_dright_shoulder;
-    const Scalar x210 = 0.3*df5_z_dright_elbow;
-    const Scalar x211 = -sin_right_elbow*dF6_x_dyaw_dot + cos_right_elbow*dF6_z_dyaw_dot;
-    const Scalar x212 = sin_right_elbow*dF6_z_dyaw_dot + cos_right_elbow*dF6_x_dyaw_dot;
-    const Scalar dn6_z_dyaw_dot = dN6_z_dyaw_dot + x185;
-    const Scalar x213 = dn6_z_dyaw_dot*cos_right_elbow - sin_right_elbow*dN6_x_dyaw_dot;
-    const Scalar x214 = 0.3*dF6_y_dyaw_dot;
-    const Scalar x215 = dn6_z_dyaw_dot*sin_right_elbow + cos_right_elbow*dN6_x_dyaw_dot;
-    const Scalar x216 = 0.3*x211;
-    const Scalar dn6_y_dyaw_dot = -neg_dN6_y_dyaw_dot - x189;
-    const Scalar dn6_z_dright_shoulder_dot = dN6_z_dright_shoulder_dot + x191;
-    const Scalar x217 = dn6_z_dright_shoulder_dot*cos_right_elbow - sin_right_elbow*dN6_x_dright_shoulder_dot;
-    const Scalar x218 = 0.3*dF6_y_dright_shoulder_dot;
-    const Scalar x219 = dn6_z_dright_shoulder_dot*sin_right_elbow + cos_right_elbow*dN6_x_dright_shoulder_dot;
-    const Scalar df5_z_dright_shoulder_dot = -sin_right_elbow*dF6_x_dright_shoulder_dot + cos_right_elbow*dF6_z_dright_shoulder_dot;
-    const Scalar x220 = sin_right_elbow*dF6_z_dright_shoulder_dot + cos_right_elbow*dF6_x_dright_shoulder_dot;
-    const Scalar x221 = 0.3*df5_z_dright_shoulder_dot;
-    const Scalar x222 = 0.3*dF6_y_dright_elbow_dot;
-    const Scalar dn6_z_dright_elbow_dot = dN6_z_dright_shoulder_dot + x196;
-    const Scalar x223 = cos_right_elbow*dn6_z_dright_elbow_dot - sin_right_elbow*dN6_x_dright_shoulder_dot;
-    const Scalar dn5_x_dright_elbow_dot = sin_right_elbow*dn6_z_dright_elbow_dot + cos_right_elbow*dN6_x_dright_shoulder_dot;
-    const Scalar df5_x_dright_elbow_dot = cos_right_elbow*dF6_x_dright_elbow_dot;
-    const Scalar df5_z_dright_elbow_dot = -sin_right_elbow*dF6_x_dright_elbow_dot;
-    const Scalar neg_dn5_y_dright_elbow_dot = 0.3*df5_z_dright_elbow_dot;
-    // link 'right_upper': force and moment from its parent
-    const Scalar dn5_z_dright_shoulder = dN5_z_dright_shoulder + x198 + x197 + x103;
-    const Scalar dn5_x_dright_shoulder = x199 + dN5_x_dright_shoulder;
-    const Scalar n5_z = x200 + N5_z + x201 + x110;
-    const Scalar n5_x = N5_x + x202;
-    const Scalar x224 = -sin_right_shoulder*dn5_x_dright_shoulder - sin_right_shoulder*n5_z - n5_x*cos_right_shoulder + dn5_z_dright_shoulder*cos_right_shoulder;
-    const Scalar f5_z = x203 + F5_z;
-    const Scalar f5_x = x204 + F5_x;
-    const Scalar df5_x_dright_shoulder = x205 + dF5_x_dright_shoulder;
-    const Scalar df5_z_dright_shoulder = x206 + dF5_z_dright_shoulder;
-    const Scalar x225 = sin_right_shoulder*df5_z_dright_shoulder + df5_x_dright_shoulder*cos_right_shoulder + f5_z*cos_right_shoulder - sin_right_shoulder*f5_x;
-    const Scalar x226 = 0.22*x225;
-    const Scalar dn5_y_dright_shoulder = -x207 + dn6_y_dright_shoulder + dN5_y_dright_shoulder - x124;
-    const Scalar x227 = sin_right_shoulder*df5_z_dright_elbow + cos_right_shoulder*df5_x_dright_elbow;
-    const Scalar x228 = 0.22*x227;
-    const Scalar dn5_z_dright_elbow = x208 + x209;
-    const Scalar x229 = -sin_right_shoulder*dn5_x_dright_elbow + dn5_z_dright_elbow*cos_right_shoulder;
-    const Scalar dn5_y_dright_elbow = dn6_y_dright_elbow - x210;
-    const Scalar df5_z_dyaw_dot = x211 + dF5_z_dyaw_dot;
-    const Scalar df5_x_dyaw_dot = x212 + dF5_x_dyaw_dot;
-    const Scalar x230 = cos_right_shoulder*df5_x_dyaw_dot + sin_right_shoulder*df5_z_dyaw_dot;
-    const Scalar x231 = 0.22*x230;
-    const Scalar dn5_z_dyaw_dot = x131 + x213 + dN5_z_dyaw_dot + x214;
-    const Scalar dn5_x_dyaw_dot = dN5_x_dyaw_dot + x215;
-    const Scalar x232 = dn5_z_dyaw_dot*cos_right_shoulder - sin_right_shoulder*dn5_x_dyaw_dot;
-    const Scalar dn5_y_dyaw_dot = dN5_y_dyaw_dot - x132 - x216 + dn6_y_dyaw_dot;
-    const Scalar dn5_z_dright_shoulder_dot = x218 + x217 + x136 + dN5_z_dright_shoulder_dot;
-    const Scalar dn5_x_dright_shoulder_dot = x219 + dN5_x_dright_shoulder_dot;
-    const Scalar x233 = dn5_z_dright_shoulder_dot*cos_right_shoulder - sin_right_shoulder*dn5_x_dright_shoulder_dot;
-    const Scalar df5_x_dright_shoulder_dot = x220 + dF5_x_dright_shoulder_dot;
-    const Scalar x234 = sin_right_shoulder*df5_z_dright_shoulder_dot + df5_x_dright_shoulder_dot*cos_right_shoulder;
-    const Scalar x235 = 0.22*x234;
-    const Scalar dn5_y_dright_shoulder_dot = -neg_dn6_y_dright_shoulder_dot - x221;
-    const Scalar dn5_z_dright_elbow_dot = x223 + x222;
-    const Scalar x236 = dn5_z_dright_elbow_dot*cos_right_shoulder - sin_right_shoulder*dn5_x_dright_elbow_dot;
-    const Scalar x237 = df5_x_dright_elbow_dot*cos_right_shoulder + sin_right_shoulder*df5_z_dright_elbow_dot;
-    const Scalar x238 = 0.22*x237;
-    // link 'left_lower': force and moment from its parent
-    const Scalar dn4_z_dleft_shoulder = x45 + dN4_z_dleft_shoulder;
-    const Scalar x239 = sin_left_elbow*dn4_z_dleft_shoulder + dN4_x_dleft_shoulder*cos_left_elbow;
-    const Scalar n4_z = N4_z + x52;
-    const Scalar x240 = cos_left_elbow*N4_x + sin_left_elbow*n4_z;
-    const Scalar x241 = -sin_left_elbow*N4_x + cos_left_elbow*n4_z;
-    const Scalar x242 = 0.3*F4_y;
-    const Scalar x243 = cos_left_elbow*dn4_z_dleft_shoulder - dN4_x_dleft_shoulder*sin_left_elbow;
-    const Scalar x244 = 0.3*dF4_y_dleft_shoulder;
-    const Scalar x245 = -dF4_x_dleft_shoulder*sin_left_elbow + dF4_z_dleft_shoulder*cos_left_elbow;
-    const Scalar x246 = cos_left_elbow*F4_x + sin_left_elbow*F4_z;
-    const Scalar x247 = dF4_z_dleft_shoulder*sin_left_elbow + dF4_x_dleft_shoulder*cos_left_elbow;
-    const Scalar x248 = cos_left_elbow*F4_z - sin_left_elbow*F4_x;
-    const Scalar x249 = 0.3*x245;
-    const Scalar dn4_y_dleft_shoulder = -x74 - neg_dN4_y_dleft_shoulder;
-    const Scalar dn4_z_dleft_elbow = x75 + dN4_z_dleft_shoulder;
-    const Scalar dn3_x_dleft_elbow = sin_left_elbow*dn4_z_dleft_elbow + dN4_x_dleft_shoulder*cos_left_elbow - sin_left_elbow*N4_x + cos_left_elbow*n4_z;
-    const Scalar x250 = -cos_left_elbow*N4_x + cos_left_elbow*dn4_z_dleft_elbow - dN4_x_dleft_shoulder*sin_left_elbow - sin_left_elbow*n4_z;
-    const Scalar x251 = 0.3*dF4_y_dleft_elbow;
-    const Scalar df3_z_dleft_elbow = -cos_left_elbow*F4_x - sin_left_elbow*F4_z - dF4_x_dleft_elbow*sin_left_elbow + dF4_z_dleft_elbow*cos_left_elbow;
-    const Scalar df3_x_dleft_elbow = cos_left_elbow*F4_z + dF4_z_dleft_elbow*sin_left_elbow - sin_left_elbow*F4_x + dF4_x_dleft_elbow*cos_left_elbow;
-    const Scalar x252 = 0.3*df3_z_dleft_elbow;
-    const Scalar dn4_y_dleft_elbow = -x76 - neg_dN4_y_dleft_shoulder;
-    const Scalar x253 = sin_left_elbow*dF4_z_dyaw_dot + dF4_x_dyaw_dot*cos_left_elbow;
-    const Scalar x254 = cos_left_elbow*dF4_z_dyaw_dot - dF4_x_dyaw_dot*sin_left_elbow;
-    const Scalar dn4_z_dyaw_dot = dN4_z_dyaw_dot + x89;
-    const Scalar x255 = sin_left_elbow*dn4_z_dyaw_dot + dN4_x_dyaw_dot*cos_left_elbow;
-    const Scalar x256 = 0.3*dF4_y_dyaw_dot;
-    const Scalar x257 = -dN4_x_dyaw_dot*sin_left_elbow + cos_left_elbow*dn4_z_dyaw_dot;
-    const Scalar dn4_y_dyaw_dot = -neg_dN4_y_dyaw_dot - x92;
-    const Scalar x258 = 0.3*x254;
-    const Scalar x259 = 0.3*dF4_y_dleft_shoulder_dot;
-    const Scalar dn4_z_dleft_shoulder_dot = x94 + dN4_z_dleft_shoulder_dot;
-    const Scalar x260 = -dN4_x_dleft_shoulder_dot*sin_left_elbow + dn4_z_dleft_shoulder_dot*cos_left_elbow;
-    const Scalar x261 = dN4_x_dleft_shoulder_dot*cos_left_elbow + dn4_z_dleft_shoulder_dot*sin_left_elbow;
-    const Scalar df3_z_dleft_shoulder_dot = -dF4_x_dleft_shoulder_dot*sin_left_elbow + dF4_z_dleft_shoulder_dot*cos_left_elbow;
-    const Scalar x262 = dF4_x_dleft_shoulder_dot*cos_left_elbow + dF4_z_dleft_shoulder_dot*sin_left_elbow;
-    const Scalar x263 = 0.3*df3_z_dleft_shoulder_dot;
-    const Scalar x264 = 0.3*dF4_y_dleft_elbow_dot;
-    const Scalar dn4_z_dleft_elbow_dot = x99 + dN4_z_dleft_shoulder_dot;
-    const Scalar x265 = cos_left_elbow*dn4_z_dleft_elbow_dot - dN4_x_dleft_shoulder_dot*sin_left_elbow;
-    const Scalar dn3_x_dleft_elbow_dot = dN4_x_dleft_shoulder_dot*cos_left_elbow + sin_left_elbow*dn4_z_dleft_elbow_dot;
-    const Scalar df3_z_dleft_elbow_dot = -sin_left_elbow*dF4_x_dleft_elbow_dot;
-    const Scalar df3_x_dleft_elbow_dot = cos_left_elbow*dF4_x_dleft_elbow_dot;
-    const Scalar neg_dn3_y_dleft_elbow_dot = 0.3*df3_z_dleft_elbow_dot;
-    // link 'left_upper': force and moment from its parent
-    const Scalar dn3_x_dleft_shoulder = dN3_x_dleft_shoulder + x239;
-    const Scalar n3_x = x240 + N3_x;
-    const Scalar n3_z = N3_z + x241 + x11 + x242;
-    const Scalar dn3_z_dleft_shoulder = x14 + x244 + x243 + dN3_z_dleft_shoulder;
-    const Scalar x266 = cos_left_shoulder*dn3_z_dleft_shoulder - cos_left_shoulder*n3_x - n3_z*sin_left_shoulder - dn3_x_dleft_shoulder*sin_left_shoulder;
-    const Scalar df3_z_dleft_shoulder = dF3_z_dleft_shoulder + x245;
-    const Scalar f3_x = F3_x + x246;
-    const Scalar df3_x_dleft_shoulder = x247 + dF3_x_dleft_shoulder;
-    const Scalar f3_z = x248 + F3_z;
-    const Scalar x267 = cos_left_shoulder*df3_x_dleft_shoulder + df3_z_dleft_shoulder*sin_left_shoulder + f3_z*cos_left_shoulder - f3_x*sin_left_shoulder;
-    const Scalar x268 = 0.22*x267;
-    const Scalar dn3_y_dleft_shoulder = dN3_y_dleft_shoulder - x249 - x27 + dn4_y_dleft_shoulder;
-    const Scalar dn3_z_dleft_elbow = x250 + x251;
-    const Scalar x269 = cos_left_shoulder*dn3_z_dleft_elbow - dn3_x_dleft_elbow*sin_left_shoulder;
-    const Scalar x270 = df3_z_dleft_elbow*sin_left_shoulder + cos_left_shoulder*df3_x_dleft_elbow;
-    const Scalar x271 = 0.22*x270;
-    const Scalar dn3_y_dleft_elbow = dn4_y_dleft_elbow - x252;
-    const Scalar df3_x_dyaw_dot = dF3_x_dyaw_dot + x253;
-    const Scalar df3_z_dyaw_dot = x254 + dF3_z_dyaw_dot;
-    const Scalar x272 = df3_z_dyaw_dot*sin_left_shoulder + df3_x_dyaw_dot*cos_left_shoulder;
-    const Scalar x273 = 0.22*x272;
-    const Scalar dn3_x_dyaw_dot = dN3_x_dyaw_dot + x255;
-    const Scalar dn3_z_dyaw_dot = x257 + dN3_z_dyaw_dot + x34 + x256;
-    const Scalar x274 = dn3_z_dyaw_dot*cos_left_shoulder - dn3_x_dyaw_dot*sin_left_shoulder;
-    const Scalar dn3_y_dyaw_dot = -x258 - x35 + dN3_y_dyaw_dot + dn4_y_dyaw_dot;
-    const Scalar dn3_z_dleft_shoulder_dot = dN3_z_dleft_shoulder_dot + x37 + x260 + x259;
-    const Scalar dn3_x_dleft_shoulder_dot = x261 + dN3_x_dleft_shoulder_dot;
-    const Scalar x275 = cos_left_shoulder*dn3_z_dleft_shoulder_dot - dn3_x_dleft_shoulder_dot*sin_left_shoulder;
-    const Scalar df3_x_dleft_shoulder_dot = x262 + dF3_x_dleft_shoulder_dot;
-    const Scalar x276 = cos_left_shoulder*df3_x_dleft_shoulder_dot + df3_z_dleft_shoulder_dot*sin_left_shoulder;
-    const Scalar x277 = 0.22*x276;
-    const Scalar dn3_y_dleft_shoulder_dot = -x263 - neg_dn4_y_dleft_shoulder_dot;
-    const Scalar dn3_z_dleft_elbow_dot = x265 + x264;
-    const Scalar x278 = cos_left_shoulder*dn3_z_dleft_elbow_dot - dn3_x_dleft_elbow_dot*sin_left_shoulder;
-    const Scalar x279 = df3_z_dleft_elbow_dot*sin_left_shoulder + cos_left_shoulder*df3_x_dleft_elbow_dot;
-    const Scalar x280 = 0.22*x279;
-    // link 'torso': force and moment from its parent
-    const Scalar dn1_z_dleft_shoulder = -x268 + x266;
-    const Scalar dn1_z_dleft_elbow = -x271 + x269;
-    const Scalar dn1_z_dright_shoulder = x226 + x224;
-    const Scalar dn1_z_dright_elbow = x229 + x228;
-    const Scalar dn1_z_dyaw_dot = -x273 + x274 + x231 + x232;
-    const Scalar dn1_z_dleft_shoulder_dot = x275 - x277;
-    const Scalar dn1_z_dleft_elbow_dot = x278 - x280;
-    const Scalar dn1_z_dright_shoulder_dot = x235 + x233;
-    const Scalar dn1_z_dright_elbow_dot = x238 + x236;
-    dtau_dq.setZero();
-    dtau_dq(0, 1) = dn1_z_dleft_shoulder;
-    dtau_dq(1, 1) = dn3_y_dleft_shoulder;
-    dtau_dq(2, 1) = dn4_y_dleft_shoulder;
-    dtau_dq(0, 2) = dn1_z_dleft_elbow;
-    dtau_dq(1, 2) = dn3_y_dleft_elbow;
-    dtau_dq(2, 2) = dn4_y_dleft_elbow;
-    dtau_dq(0, 3) = dn1_z_dright_shoulder;
-    dtau_dq(3, 3) = dn5_y_dright_shoulder;
-    dtau_dq(4, 3) = dn6_y_dright_shoulder;
-    dtau_dq(0, 4) = dn1_z_dright_elbow;
-    dtau_dq(3, 4) = dn5_y_dright_elbow;
-    dtau_dq(4, 4) = dn6_y_dright_elbow;
-    dtau_dqd.setZero();
-    dtau_dqd(0, 0) = dn1_z_dyaw_dot;
-    dtau_dqd(1, 0) = dn3_y_dyaw_dot;
-    dtau_dqd(2, 0) = dn4_y_dyaw_dot;
-    dtau_dqd(3, 0) = dn5_y_dyaw_dot;
-    dtau_dqd(4, 0) = dn6_y_dyaw_dot;
-    dtau_dqd(0, 1) = dn1_z_dleft_shoulder_dot;
-    dtau_dqd(1, 1) = dn3_y_dleft_shoulder_dot;
-    dtau_dqd(2, 1) = -neg_dn4_y_dleft_shoulder_dot;
-    dtau_dqd(0, 2) = dn1_z_dleft_elbow_dot;
-    dtau_dqd(1, 2) = -neg_dn3_y_dleft_elbow_dot;
-    dtau_dqd(0, 3) = dn1_z_dright_shoulder_dot;
-    dtau_dqd(3, 3) = dn5_y_dright_shoulder_dot;
-    dtau_dqd(4, 3) = -neg_dn6_y_dright_shoulder_dot;
-    dtau_dqd(0, 4) = dn1_z_dright_elbow_dot;
-    dtau_dqd(3, 4) = -neg_dn5_y_dright_elbow_dot;
+    const Scalar x4 = sin(x0);
+    const Scalar x5 = sin(x2);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c[0] = 0.007009345794392523*cos_yaw*x3 + 0.0308411214953271*cos_yaw*cos_right_shoulder + 0.002803738317757009*cos_yaw + 0.0308411214953271*cos_left_shoulder*cos_yaw + 0.007009345794392523*x1*cos_yaw;
+    c[1] = 0.007009345794392523*sin_yaw*x1 + 0.002803738317757009*sin_yaw + 0.007009345794392523*sin_yaw*x3 + 0.0308411214953271*sin_yaw*cos_right_shoulder + 0.0308411214953271*cos_left_shoulder*sin_yaw;
+    c[2] = -0.0308411214953271*sin_left_shoulder - 0.007009345794392523*x5 + 1.1878504672897197 - 0.007009345794392523*x4 - 0.0308411214953271*sin_right_shoulder;
+    return c;
 }
-inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
-                                         Matrix& dtau_dqd, const Parameters& p = {}) {
-    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
-}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
 
-/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
-/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
 template <class Scalar>
-inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
-                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
-                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
-                                         const ParametersT<Scalar>& p) {
-    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 757 mul, 451 add, 16 calls
-    // (the factorisation and its solves not counted).
-    MatrixT<Scalar> M;
-    VectorT<Scalar> h;
-    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
-    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<MatrixT<Scalar>> llt(M);
-    const VectorT<Scalar> qdd = llt.solve(tau - h);
-    MatrixT<Scalar> dtau_dq, dtau_dqd;
-    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
-    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
-    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
-    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
-    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar right_shoulder = q[3];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar x0 = 11.0*sin_yaw;
+    const Scalar x1 = 11.0*cos_yaw;
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    const Scalar x2 = f_ext(4, 3)*cos_yaw;
+    const Scalar x3 = sin_yaw*f_ext(3, 3);
+    const Scalar x4 = cos_yaw*cos_yaw;
+    const Scalar x5 = sin_yaw*sin_yaw;
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    const Scalar x6 = f_ext(3, 5)*sin_yaw;
+    const Scalar x7 = f_ext(4, 5)*cos_yaw;
+    // sum_k J_k' f_k: 56 mul, 33 add, 6 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(5, 4) - 0.02*f_ext(0, 5)*(15.0*sin_yaw*cos_right_shoulder - x1) + f_ext(5, 0) + f_ext(5, 2) - 0.22*f_ext(1, 2)*sin_yaw + f_ext(5, 1) + 0.02*f_ext(1, 3)*(15.0*cos_left_shoulder*cos_yaw - x0) + f_ext(5, 5) - 0.02*f_ext(0, 3)*(15.0*cos_left_shoulder*sin_yaw + x1) + 0.22*f_ext(1, 4)*sin_yaw + 0.02*(x0 + 15.0*cos_yaw*cos_right_shoulder)*f_ext(1, 5) - 0.22*f_ext(0, 2)*cos_yaw + f_ext(5, 3) + 0.22*f_ext(0, 4)*cos_yaw;
+    Q[1] = -sin_yaw*f_ext(3, 2) - 0.3*f_ext(0, 3)*cos_yaw*sin_left_shoulder + f_ext(4, 2)*cos_yaw - 0.3*f_ext(2, 3)*(cos_left_shoulder*x5 + cos_left_shoulder*x4) + x2 - 0.3*f_ext(1, 3)*sin_yaw*sin_left_shoulder - x3;
+    Q[2] = x2 - x3;
+    Q[3] = -0.3*sin_right_shoulder*f_ext(0, 5)*cos_yaw + f_ext(4, 4)*cos_yaw - x6 - 0.3*(x4*cos_right_shoulder + cos_right_shoulder*x5)*f_ext(2, 5) - 0.3*sin_right_shoulder*sin_yaw*f_ext(1, 5) - f_ext(3, 4)*sin_yaw + x7;
+    Q[4] = -x6 + x7;
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
 }
-inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
-                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
-    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
 }
 
 }  // namespace eom::torso_two_arms

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace eomgen::test {
@@ -34,6 +35,18 @@ struct GeneratedFunctions {
     void (*forward_dynamics_derivatives)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
                                          const double* p, Eigen::MatrixXd& dqdd_dq, Eigen::MatrixXd& dqdd_dqd,
                                          Eigen::MatrixXd& dqdd_dtau) = nullptr;
+    // Kinematics: frames are the links (file order), then the model's extra frames.
+    int n_links = 0;
+    std::vector<std::string> frame_names;
+    Eigen::Matrix4d (*frame_pose)(int frame, const Eigen::VectorXd& q, const double* p) = nullptr;
+    Eigen::MatrixXd (*frame_jacobian)(int frame, const Eigen::VectorXd& q, const double* p) = nullptr;
+    Eigen::VectorXd (*frame_jacobian_dot_qd)(int frame, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                             const double* p) = nullptr;
+    Eigen::Vector3d (*center_of_mass)(const Eigen::VectorXd& q, const double* p) = nullptr;
+    /// inverse_dynamics with external wrenches (6 × n_links).
+    Eigen::VectorXd (*inverse_dynamics_wrenches)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                 const Eigen::VectorXd& qdd, const Eigen::MatrixXd& f_ext,
+                                                 const double* p) = nullptr;
 
     // The function templates in other scalar types, at the default parameters
     // (ParametersT<Scalar>{}), runtime header only. Every function's outputs at one
@@ -51,6 +64,8 @@ struct GeneratedFunctions {
 /// Where each function's outputs are in the vectors of GeneratedFunctions::Outputs.
 struct OutputsLayout {
     int n;
+    int frames = 0;  // n_frames
+    int links = 0;   // n_links
     int M() const { return 0; }            // n*n, by columns
     int C() const { return n * n; }        // n*n, by columns
     int H() const { return 2 * n * n; }    // n
@@ -65,8 +80,17 @@ struct OutputsLayout {
     int dqdd_dq() const { return dtau_dqd() + n * n; }
     int dqdd_dqd() const { return dqdd_dq() + n * n; }
     int dqdd_dtau() const { return dqdd_dqd() + n * n; }
-    int size() const { return dqdd_dtau() + n * n; }
+    // The kinematics.
+    int poses() const { return dqdd_dtau() + n * n; }          // 16 per frame, by columns
+    int jacobians() const { return poses() + 16 * frames; }    // 6 n per frame, by columns
+    int jdot_qd() const { return jacobians() + 6 * n * frames; }  // 6 per frame
+    int com() const { return jdot_qd() + 6 * frames; }         // 3
+    int tau_wrenches() const { return com() + 3; }             // n: inverse_dynamics with test_wrench
+    int size() const { return tau_wrenches() + n; }
 };
+
+/// The external wrench on link k used by the Outputs vectors: entry r is 0.3 (r + 1) - 0.7 k.
+inline double test_wrench(int r, int k) { return 0.3 * (r + 1) - 0.7 * k; }
 
 /// The runtime header's templates in other scalar types (cpp_emitter_check_scalars.cpp).
 Eigen::MatrixXd scalar_outputs_double(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,

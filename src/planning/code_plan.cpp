@@ -294,6 +294,7 @@ public:
         choose(dtau);
         plan_.forward_dynamics_derivatives_operations = F.best().operations;
         plan_.forward_dynamics_derivatives_operations += dtau.best().operations;
+        plan_.kinematics = plan_kinematics(model_, prefix_, taken_);
     }
 
 private:
