@@ -12,6 +12,7 @@ packages=(
   procps  # pgrep and pkill (tests/cleanup_on_signal_test.sh)
   texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
   poppler-utils gnuplot-nox
+  python3 python3-numpy octave  # running the generated Python and MATLAB code (tests/target_emitters_test.cpp)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -11,11 +11,14 @@
 #include "dynamics/lagrange.hpp"
 #include "dynamics/method_agreement.hpp"
 #include "dynamics/newton_euler.hpp"
+#include "emitters/c_emitter.hpp"
 #include "emitters/cpp_emitter.hpp"
 #include "emitters/json.hpp"
 #include "emitters/latex.hpp"
 #include "emitters/linearize_summary.hpp"
+#include "emitters/matlab_emitter.hpp"
 #include "emitters/pdf.hpp"
+#include "emitters/python_emitter.hpp"
 #include "dynamics/link_energy.hpp"
 #include "dynamics/linearize.hpp"
 #include "emitters/summary.hpp"
@@ -36,6 +39,9 @@ struct DeriveArgs {
     std::string simplify = "auto";
     bool stats = false;
     std::string cpp;            // --cpp FILE
+    std::string c;              // --c FILE
+    std::string python;         // --python FILE
+    std::string matlab;         // --matlab FILE
     std::string bake;           // --bake NAMES
     std::string cpp_namespace;  // --namespace NS
     bool quiet = false;
@@ -56,6 +62,15 @@ std::string cpp_stats_text(const CppCode& code) {
           << " add, " << f.operations.divisions << " div, " << f.operations.calls << " calls, " << f.temporaries
           << " temporaries (" << f.formulation << ")\n";
     return s.str();
+}
+
+// The name of the MATLAB file's main function: the file's name without its directory
+// and .m ("" for stdout).
+std::string matlab_stem(const std::string& path) {
+    if (path == "-") return "";
+    std::string stem = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+    if (stem.size() > 2 && stem.compare(stem.size() - 2, 2, ".m") == 0) stem.resize(stem.size() - 2);
+    return stem;
 }
 
 std::vector<std::string> split_names(const std::string& list) {
@@ -139,8 +154,23 @@ Command add_derive_command(CLI::App& app) {
         ->check(CLI::IsMember({"auto", "always", "never"}));
     sub->add_option("--cpp", args->cpp,
                     "Write the optimized C++ header (docs/generated-api.md) to FILE ('-' for stdout)");
+    sub->add_option("--c", args->c,
+                    "Write a C99 header (no Eigen, no heap: for microcontrollers; docs/generated-c.md) with the "
+                    "same functions, NAME_mass_matrix(q, p, M) ..., to FILE ('-' for stdout)");
+    sub->add_option("--python", args->python,
+                    "Write a Python module (NumPy; docs/generated-python.md) with the same functions to FILE "
+                    "('-' for stdout)");
+    sub->add_option("--matlab", args->matlab,
+                    "Write a MATLAB / GNU Octave function file (docs/generated-matlab.md) to FILE, named NAME.m: "
+                    "NAME() returns a struct of the same functions ('-' for stdout: NAME is the model's name)")
+        ->check(CLI::Validator(
+            [](std::string& path) {
+                const std::string stem = matlab_stem(path);
+                return stem.empty() ? std::string() : matlab_function_name_problem(stem);
+            },
+            "NAME.m"));
     sub->add_option("--bake", args->bake,
-                    "Comma-separated parameters whose default values are folded into the generated C++ as "
+                    "Comma-separated parameters whose default values are folded into the generated code as "
                     "constants (dropped from its Parameters); 'all' for every parameter, 'non-inertial' for every "
                     "parameter not in a link's mass, centre of mass or inertia");
     sub->add_option("--namespace", args->cpp_namespace, "Namespace of the generated C++ (default eom::NAME)")
@@ -195,13 +225,21 @@ Command add_derive_command(CLI::App& app) {
             if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }
         std::optional<CppCode> cpp;
-        if (!args->cpp.empty() || args->stats) {
+        if (!args->cpp.empty() || !args->c.empty() || !args->python.empty() || !args->matlab.empty() || args->stats) {
             const auto bake = resolve_bake_names(model, split_names(args->bake));
             CodeOptions code;
             code.bake = bake;
             code.namespace_name = args->cpp_namespace;
-            cpp = emit_cpp(plan_code(model, d, code));
+            const CodePlan plan = plan_code(model, d, code);
+            cpp = emit_cpp(plan);
             if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
+            if (!args->c.empty()) outputs.push_back({args->c, emit_c(plan)});
+            if (!args->python.empty()) outputs.push_back({args->python, emit_python(plan)});
+            if (!args->matlab.empty()) {
+                std::string name = matlab_stem(args->matlab);
+                if (name.empty()) name = matlab_function_name_problem(model.name).empty() ? model.name : "eom_" + model.name;
+                outputs.push_back({args->matlab, emit_matlab(plan, name)});
+            }
         }
         const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
         write_outputs(outputs, {args->model});

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "emitters/cpp_expression.hpp"
+#include "emitters/straight_line_code.hpp"
 #include "emitters/templates.hpp"
 
 namespace eomgen {
@@ -27,41 +28,23 @@ const std::set<std::string> kReserved = {
     "namespace", "using", "operator", "private", "public", "protected", "virtual", "friend", "true", "false",
     "try", "catch", "throw", "bool", "and", "or", "not", "xor"};
 
-// Text for a // comment: one line, and no backslash at its end (with the newline
-// after it, a backslash would continue the comment onto the next line of code).
-std::string one_line(const std::string& s) {
-    std::string out;
-    for (char c : s) out += (c == '\n' || c == '\r') ? ' ' : c;
-    while (!out.empty() && (out.back() == '\\' || std::isspace(static_cast<unsigned char>(out.back())))) out.pop_back();
-    return out;
-}
-
-// The function arguments a body may read (p is always an argument).
-enum Arg { ArgQ = 1, ArgQd = 2, ArgQdd = 4, ArgP = 8 };
-
-std::string ops_text(const OperationCount& c) {
-    std::ostringstream s;
-    s << c.multiplications << " mul, " << c.additions << " add";
-    if (c.divisions) s << ", " << c.divisions << " div";
-    s << ", " << c.calls << " calls";
-    return s.str();
+CodeStyle cpp_style() {
+    CodeStyle style;
+    style.expression = cpp_syntax();
+    style.indent = "    ";
+    style.comment = "//";
+    style.reserved = kReserved;
+    style.element = [](const std::string& array, int i) { return array + "[" + std::to_string(i) + "]"; };
+    style.parameter = [](const std::string& name) { return "p." + name; };
+    style.define = [](const std::string& name, const std::string& value) { return "const double " + name + " = " + value + ";"; };
+    style.end_of_statement = ";";
+    return style;
 }
 
 class Emitter {
 public:
-    explicit Emitter(const CodePlan& plan) : plan_(plan), model_(plan.model), n_(plan.model.dof()) {
-        for (int i = 0; i < n_; ++i) {
-            const Joint& j = model_.coordinate(i);
-            const bool local = !kReserved.count(j.name);
-            const std::string idx = "[" + std::to_string(i) + "]";
-            coordinate_names_.push_back({local ? j.name : "q" + idx, local ? j.name + "_dot" : "qd" + idx,
-                                         local ? j.name + "_ddot" : "qdd" + idx});
-            names_[j.q] = coordinate_names_.back()[0];
-            names_[j.qd] = coordinate_names_.back()[1];
-            names_[j.qdd] = coordinate_names_.back()[2];
-        }
-        for (const auto& par : model_.parameters) names_[par.symbol] = "p." + par.name;
-    }
+    explicit Emitter(const CodePlan& plan)
+        : plan_(plan), model_(plan.model), n_(plan.model.dof()), code_(plan.model, cpp_style()) {}
 
     CppCode run() {
         std::map<std::string, std::string> v;
@@ -78,14 +61,14 @@ public:
         v["dof"] = std::to_string(n_);
         v["parameters"] = parameters_text();
         v["detail"] = detail_text();
-        v["mass_matrix"] = matrix_body(plan_.mass_matrix, "M", true, ArgQ);
-        v["bias"] = vector_body(plan_.bias, "H", ArgQ | ArgQd);
-        v["gravity"] = vector_body(plan_.gravity, "G", ArgQ);
-        v["coriolis"] = matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd);
-        v["inverse_dynamics"] = vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd);
+        v["mass_matrix"] = matrix_body(plan_.mass_matrix, "M", true, ReadsQ);
+        v["bias"] = vector_body(plan_.bias, "H", ReadsQ | ReadsQd);
+        v["gravity"] = vector_body(plan_.gravity, "G", ReadsQ);
+        v["coriolis"] = matrix_body(plan_.coriolis, "C", false, ReadsQ | ReadsQd);
+        v["inverse_dynamics"] = vector_body(plan_.inverse_dynamics, "tau", ReadsQ | ReadsQd | ReadsQdd);
         v["forward_dynamics"] = forward_body(plan_.forward_dynamics);
-        v["kinetic_energy"] = scalar_body(plan_.kinetic_energy, ArgQ | ArgQd);
-        v["potential_energy"] = scalar_body(plan_.potential_energy, ArgQ);
+        v["kinetic_energy"] = scalar_body(plan_.kinetic_energy, ReadsQ | ReadsQd);
+        v["potential_energy"] = scalar_body(plan_.potential_energy, ReadsQ);
 
         CppCode code;
         code.text = fill_template(cpp_header_template(), v);
@@ -107,84 +90,25 @@ private:
     }
 
     // The comment on the derivation used and the statements of its program.
-    std::string prologue(const FunctionPlan& f, int args, int passed = ArgQ | ArgP) {
-        std::ostringstream s;
+    std::string prologue(const FunctionPlan& f, int args, int passed = ReadsQ | ReadsP) {
         const Candidate& c = f.best();
-        s << "    // " << c.formulation << ": " << ops_text(c.operations) << ".\n";
-        for (size_t i = 0; i < f.candidates.size(); ++i)
-            if (i != f.chosen)
-                s << "    // (" << f.candidates[i].formulation << " would take " << ops_text(f.candidates[i].operations)
-                  << ".)\n";
         long temporaries = static_cast<long>(c.program.temps.size());
         if (c.calls_mass_matrix) temporaries += static_cast<long>(plan_.shared_mass_matrix->body.temps.size());
         stats_.push_back({f.function, c.formulation, c.operations, temporaries});
-        return s.str() + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
+        return code_.derivation_comment(f) + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
     }
 
-    // The local copies of the coordinates `p` reads, (void) for the arguments in
-    // `args` that neither it nor a call (`passed`) reads, and the temporaries.
+    // (void) for the arguments in `args` that neither `p` nor a call (`passed`)
+    // reads, the local copies of the coordinates `p` reads, and the temporaries.
     std::string statements(const Program& p, int args, int passed) {
-        std::ostringstream s;
-
-        std::set<ex, GiNaC::ex_is_less> used;
-        std::function<void(const ex&)> collect = [&](const ex& e) {
-            if (GiNaC::is_a<GiNaC::symbol>(e)) {
-                used.insert(e);
-                return;
-            }
-            for (size_t i = 0; i < e.nops(); ++i) collect(e.op(i));
-        };
-        for (const auto& e : p.definitions) collect(e);
-        for (const auto& e : p.outputs) collect(e);
-        bool q_used = passed & ArgQ, qd_used = passed & ArgQd, qdd_used = passed & ArgQdd, p_used = passed & ArgP;
-        const auto q = model_.q(), qd = model_.qd(), qdd = model_.qdd();
-        std::string locals;
-        for (int i = 0; i < n_; ++i) {
-            const std::string idx = "[" + std::to_string(i) + "]";
-            if (used.count(q[i])) {
-                q_used = true;
-                if (coordinate_names_[i][0] != "q" + idx)
-                    locals += "    const double " + coordinate_names_[i][0] + " = q" + idx + ";\n";
-            }
-        }
-        for (int i = 0; i < n_; ++i) {
-            const std::string idx = "[" + std::to_string(i) + "]";
-            if (used.count(qd[i])) {
-                qd_used = true;
-                if (coordinate_names_[i][1] != "qd" + idx)
-                    locals += "    const double " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
-            }
-        }
-        for (int i = 0; i < n_; ++i) {
-            const std::string idx = "[" + std::to_string(i) + "]";
-            if (used.count(qdd[i])) {
-                qdd_used = true;
-                if (coordinate_names_[i][2] != "qdd" + idx)
-                    locals += "    const double " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
-            }
-        }
-        for (const auto& par : model_.parameters)
-            if (used.count(par.symbol)) p_used = true;
-        if ((args & ArgQ) && !q_used) s << "    (void)q;\n";
-        if ((args & ArgQd) && !qd_used) s << "    (void)qd;\n";
-        if ((args & ArgQdd) && !qdd_used) s << "    (void)qdd;\n";
-        if (!p_used) s << "    (void)p;\n";
-        s << locals;
-        SymbolNames names = names_;
-        for (size_t i = 0; i < p.temps.size(); ++i) names[p.temps[i]] = p.temps[i].get_name();
-        // The recursion's stages (TempNote), each under a comment of its own.
-        std::string section;
-        for (size_t i = 0; i < p.temps.size(); ++i) {
-            const TempNote* note = p.note(p.temps[i]);
-            const std::string this_section = note ? note->section : "";
-            if (this_section != section) {
-                s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
-                section = this_section;
-            }
-            s << "    const double " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names) << ";\n";
-        }
-        names_with_temps_ = std::move(names);
-        return s.str();
+        StraightLineCode::Statements st = code_.statements(p, passed);
+        std::string s;
+        if ((args & ReadsQ) && !(st.reads & ReadsQ)) s += "    (void)q;\n";
+        if ((args & ReadsQd) && !(st.reads & ReadsQd)) s += "    (void)qd;\n";
+        if ((args & ReadsQdd) && !(st.reads & ReadsQdd)) s += "    (void)qdd;\n";
+        if (!(st.reads & ReadsP)) s += "    (void)p;\n";
+        names_with_temps_ = std::move(st.names);
+        return s + st.locals + st.temporaries;
     }
 
     std::string expr(const ex& e) const { return cpp_expression(e, names_with_temps_); }
@@ -213,9 +137,9 @@ private:
             else signature += arg;
         }
         s += signature + ") {\n";
-        s += "    // " + shared.formulation + ": " + ops_text(count_operations(shared.body)) + ".\n";
-        for (const auto& a : shared.arguments) names_[a] = a.get_name();
-        s += statements(shared.body, ArgQ, 0);
+        s += "    // " + shared.formulation + ": " + operations_text(count_operations(shared.body)) + ".\n";
+        for (const auto& a : shared.arguments) code_.names()[a] = a.get_name();
+        s += statements(shared.body, ReadsQ, 0);
         s += fill_matrix("M", shared.body.outputs, 0, true);
         s += "    return M;\n}\n\n}  // namespace detail\n\n";
         return s;
@@ -273,7 +197,7 @@ private:
 
     std::string forward_body(const FunctionPlan& f) {
         const Program& p = f.best().program;
-        std::string s = prologue(f, ArgQ | ArgQd);
+        std::string s = prologue(f, ReadsQ | ReadsQd);
         if (f.best().calls_mass_matrix) {
             s += "    const Matrix M = " + mass_matrix_call() + ";\n";
             s += fill_vector("h", p.outputs, 0);
@@ -288,7 +212,7 @@ private:
     }
 
     std::string scalar_body(const FunctionPlan& f, int args) {
-        std::string s = prologue(f, args, ArgQ | ArgQd | ArgP);
+        std::string s = prologue(f, args, ReadsQ | ReadsQd | ReadsP);
         if (f.best().calls_mass_matrix) {  // kinetic_energy: 1/2 qd' M qd over M's entries
             s += "    const Matrix M = " + mass_matrix_call() + ";\n";
             const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
@@ -305,8 +229,8 @@ private:
     const CodePlan& plan_;
     const Model& model_;
     const int n_;
-    std::vector<std::array<std::string, 3>> coordinate_names_;
-    SymbolNames names_, names_with_temps_;
+    StraightLineCode code_;
+    SymbolNames names_with_temps_;
     std::vector<CppFunctionStats> stats_;
 };
 

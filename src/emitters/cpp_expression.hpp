@@ -1,19 +1,15 @@
-// GiNaC expressions as C++ double arithmetic, for the generated headers.
-//
-// Numbers become double literals (the shortest decimal that reads back exactly),
-// integer powers become products (x*x*x; x^-2 as a division by x*x), sums with
-// negative terms subtractions, sqrt and other functions std:: calls. Symbols are
-// written as the names the caller maps them to.
+// GiNaC expressions as C++ double arithmetic, for the generated headers
+// (expression_printer.hpp): functions as std:: calls (std::sin, std::fabs, ...).
 #pragma once
 
-#include <ginac/ginac.h>
-
-#include <map>
 #include <string>
+
+#include "emitters/expression_printer.hpp"
 
 namespace eomgen {
 
-using SymbolNames = std::map<GiNaC::ex, std::string, GiNaC::ex_is_less>;
+/// The C++ way of writing calls.
+const ExpressionSyntax& cpp_syntax();
 
 /// The C++ text of `e`; every symbol in it must be in `names`
 /// (std::invalid_argument otherwise).
