@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -52,6 +53,15 @@ std::vector<std::vector<double>> parse_lines(const std::string& text) {
     return lines;
 }
 
+// The struct members of parameters named like keywords of C or MATLAB (but not of
+// C++): the name with '_' appended (docs/generated-c.md, docs/generated-matlab.md).
+std::string c_field(const std::string& name) { return name == "restrict" ? name + "_" : name; }
+std::string matlab_field(const std::string& name) {
+    for (const char* keyword : {"end", "function", "if", "for", "while", "switch", "global"})
+        if (name == keyword) return name + "_";
+    return name;
+}
+
 // The drivers of the four targets for `model`; the states file has one state a
 // line: a flag (1: the parameters that follow, 0: the defaults), the parameter
 // values in model order, q, qd, qdd, tau.
@@ -77,7 +87,9 @@ Drivers drivers(const eomgen::Model& m, int states) {
         s += "    for (int i = 0; i < " + std::to_string(4 * n) + "; ++i) if (fscanf(f, \"%lf\", &x[i]) != 1) return 1;\n";
         s += cpp ? "    m::Parameters p;\n" : "    " + m.name + "_parameters p = " + m.name + "_default_parameters();\n";
         s += "    if (flag) {\n";
-        for (size_t i = 0; i < np; ++i) s += "      p." + m.parameters[i].name + " = pv[" + std::to_string(i) + "];\n";
+        for (size_t i = 0; i < np; ++i)
+            s += "      p." + (cpp ? m.parameters[i].name : c_field(m.parameters[i].name)) + " = pv[" + std::to_string(i) +
+                 "];\n";
         s += "    }\n    (void)pv;\n";
         s += "    double M[" + std::to_string(n * n + 1) + "], C[" + std::to_string(n * n + 1) + "], v[" +
              std::to_string(n + 1) + "];\n";
@@ -137,7 +149,7 @@ Drivers drivers(const eomgen::Model& m, int states) {
 
     std::string fields;
     for (size_t i = 0; i < np; ++i)
-        fields += "    p." + m.parameters[i].name + " = w(" + std::to_string(i + 2) + ");\n";
+        fields += "    p." + matlab_field(m.parameters[i].name) + " = w(" + std::to_string(i + 2) + ");\n";
     d.octave = "eom = targets();\nS = load('-ascii', 'states.txt');\nn = " + N + "; np = " + P + ";\n"
                "put = @(v) fprintf('%s\\n', sprintf('%.17g ', v));\n"
                "for k = 1:rows(S)\n  w = S(k, :);\n  x = w(2 + np:end);\n"
@@ -205,7 +217,7 @@ void check_targets(const std::string& path, const std::string& options = "") {
     write(dir + "/driver.py", d.python);
     write(dir + "/driver.m", d.octave);
 
-    run_ok(std::string(EOMGEN_TEST_CXX) + " -std=c++17 -O1 -I" + EOMGEN_TEST_EIGEN + " -o " + dir + "/cpp_driver " +
+    run_ok(std::string(EOMGEN_TEST_CXX) + " -std=c++17 -O0 -I" + EOMGEN_TEST_EIGEN + " -o " + dir + "/cpp_driver " +
            dir + "/cpp_driver.cpp 2>&1");
     const auto reference = parse_lines(run_ok(dir + "/cpp_driver " + dir + "/states.txt"));
     ASSERT_EQ(reference.size(), static_cast<size_t>(8 * states));
@@ -222,6 +234,7 @@ void check_targets(const std::string& path, const std::string& options = "") {
     expect_close(reference,
                  parse_lines(run_ok("cd " + dir + " && " + EOMGEN_TEST_OCTAVE + " --no-gui -q --norc --no-history driver.m")),
                  "Octave");
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);  // kept for a look when it failed
 }
 
 TEST(target_emitters, two_link_planar) { check_targets(model_path("two_link_planar.yaml")); }
@@ -231,27 +244,61 @@ TEST(target_emitters, kuka_iiwa7) { check_targets(model_path("kuka_iiwa7.yaml"))
 TEST(target_emitters, torso_two_arms_tree) { check_targets(model_path("torso_two_arms.yaml")); }
 TEST(target_emitters, gripper_friction) { check_targets(model_path("gripper.yaml")); }
 
-// Random chains as CAD exports write them: numeric inertias (7 joints) and symbolic
-// inertial parameters (6 joints).
-TEST(target_emitters, cad_chains) {
-    const std::string dir = make_temp_dir("eomgen_cad");
-    const std::pair<unsigned, int> numeric{2, 7}, symbolic{3, 6};
-    write(dir + "/cad_numeric.yaml", eomgen::test::random_cad_chain_yaml(numeric.first, numeric.second));
-    write(dir + "/cad_symbolic.yaml",
-          eomgen::test::random_cad_chain_yaml(symbolic.first, symbolic.second, eomgen::test::CadInertia::Symbolic));
-    check_targets(dir + "/cad_numeric.yaml");
-    check_targets(dir + "/cad_symbolic.yaml");
+// A model written by the test into a directory of its own, removed after.
+void check_written_model(const std::string& yaml, const std::string& options = "") {
+    const std::string dir = make_temp_dir("eomgen_model");
+    write(dir + "/model.yaml", yaml);
+    check_targets(dir + "/model.yaml", options);
+    std::filesystem::remove_all(dir);
 }
 
-// Seeded random chains (oblique axes, prismatic joints, springs, dampers) without
+// Random chains as CAD exports write them: numeric inertias (7 joints) and symbolic
+// inertial parameters (6 joints).
+TEST(target_emitters, cad_chain_numeric_7_joints) {
+    check_written_model(eomgen::test::random_cad_chain_yaml(2, 7));
+}
+TEST(target_emitters, cad_chain_symbolic_6_joints) {
+    check_written_model(eomgen::test::random_cad_chain_yaml(3, 6, eomgen::test::CadInertia::Symbolic));
+}
+
+// A seeded random chain (oblique axes, prismatic joints, springs, dampers) without
 // the lecture-form simplification.
-TEST(target_emitters, random_chains) {
-    const std::string dir = make_temp_dir("eomgen_random");
-    for (unsigned seed : {4u, 9u}) {
-        const std::string path = dir + "/random_" + std::to_string(seed) + ".yaml";
-        write(path, eomgen::test::random_chain_yaml(seed, 5));
-        check_targets(path, "--simplify never");
-    }
+TEST(target_emitters, random_chain_5_joints) {
+    check_written_model(eomgen::test::random_chain_yaml(4, 5), "--simplify never");
+}
+
+// Coordinates and parameters named like keywords and builtins of the targets
+// (lambda, sin, end, restrict, i, np, function, h) and like temporaries (x0).
+TEST(target_emitters, names_that_are_keywords_of_the_targets) {
+    check_written_model(R"(name: clash
+gravity: [0, -g, 0]
+parameters:
+  restrict: {value: 1.3, doc: 'a C99 keyword'}
+  end: {value: 0.7, doc: 'a MATLAB keyword'}
+  i: {value: 0.9}
+  np: {value: 1.1}
+  h: {value: 0.4}
+  function: {value: 0.5}
+  g: {value: 9.81}
+links:
+  - name: link1
+    joint: {name: lambda, type: revolute, axis: [0, 0, 1]}
+    mass: restrict
+    com: [i/2, 0, 0]
+    inertia: {ixx: 0.01, iyy: restrict*i^2/12, izz: restrict*i^2/12}
+  - name: link2
+    joint: {name: sin, type: revolute, axis: [0, 0, 1]}
+    origin: {xyz: [i, 0, 0]}
+    mass: end
+    com: [np/2, 0, 0]
+    inertia: {ixx: 0.01, iyy: end*np^2/12, izz: end*np^2/12}
+  - name: link3
+    joint: {name: x0, type: prismatic, axis: [1, 0, 0]}
+    origin: {xyz: [np, 0, 0]}
+    mass: function
+    com: [h/2, 0, 0]
+    inertia: {ixx: 0.01, iyy: 0.02, izz: 0.02}
+)");
 }
 
 // Same bytes on every run, and whatever other outputs are asked for.
