@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Same input, same bytes. For each model, every output of `eomgen derive`
-# (--cpp, --json, --latex) is first written alone; then every combination and
+# (--cpp, --json, --latex, --c, --python) is first written alone; then every combination and
 # order of outputs, with and without --stats, with address-space randomisation on
 # and off (`setarch -R`), and with an unrelated library preloaded (LD_PRELOAD),
 # must write each file byte for byte the same; and the summary by each method must
@@ -27,7 +27,8 @@ else
 fi
 
 # derive MODEL DIR LABEL [env/wrapper words...] -- OUTPUTS...: runs eomgen, writing
-# each output (cpp, json, latex) as DIR/LABEL.EXT.
+# each output (cpp, json, latex, c, python) as DIR/LABEL.EXT. (--matlab's file name
+# is its function's name: target_emitters_test checks it.)
 derive() {
     local model=$1 dir=$2 label=$3
     shift 3
@@ -67,9 +68,9 @@ for model in "$@"; do
     dir="$work/$stem"
     rm -rf "$dir"
     mkdir -p "$dir"
-    for o in cpp json latex; do derive "$model" "$dir" alone env -- "$o"; done
+    for o in cpp json latex c python; do derive "$model" "$dir" alone env -- "$o"; done
     # Each output alone again (a fresh address layout), then together.
-    for o in cpp json latex; do
+    for o in cpp json latex c python; do
         derive "$model" "$dir" "again-$o" env -- "$o"
         compare "$model" "$dir" "again-$o" "$o"
     done
@@ -78,8 +79,9 @@ for model in "$@"; do
         "json-cpp:json cpp"
         "latex-cpp:latex cpp"
         "json-latex:json latex"
-        "all-stats:cpp json latex stats"
-        "reversed:latex json cpp"
+        "c-python:c python"
+        "all-stats:cpp json latex c python stats"
+        "reversed:python c latex json cpp"
     )
     for r in "${runs[@]}"; do
         label=${r%%:*}
@@ -89,11 +91,11 @@ for model in "$@"; do
     done
     if [[ -n $norandom ]]; then
         # shellcheck disable=SC2086
-        derive "$model" "$dir" norandom $norandom -- cpp json latex
-        compare "$model" "$dir" norandom cpp json latex
+        derive "$model" "$dir" norandom $norandom -- cpp json latex c python
+        compare "$model" "$dir" norandom cpp json latex c python
     fi
-    derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex
-    compare "$model" "$dir" preload cpp json latex
+    derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex c python
+    compare "$model" "$dir" preload cpp json latex c python
     # The summary (stdout) by each method, in three fresh address layouts.
     for method in lagrange newton-euler; do
         for run in 1 2 3; do
