@@ -1,23 +1,20 @@
 // GiNaC expressions as C++ arithmetic, for the generated headers (double or any
-// scalar type that mixes with double).
-//
-// Numbers become double literals (the shortest decimal that reads back exactly),
-// integer powers become products (x*x*x; x^-2 as a division by x*x), sums with
-// negative terms subtractions, sqrt and other functions unqualified calls (sin(x),
-// abs(x)) for which the caller declares `using std::sin;` ..., so that a scalar
-// type's own overloads are found by argument-dependent lookup. Symbols are written
-// as the names the caller maps them to.
+// scalar type that mixes with double; expression_printer.hpp): sqrt and other
+// functions unqualified calls (sin(x), abs(x)) for which the caller declares
+// `using std::sin;` ..., so that a scalar type's own overloads are found by
+// argument-dependent lookup.
 #pragma once
 
-#include <ginac/ginac.h>
-
-#include <map>
 #include <set>
 #include <string>
 
+#include "emitters/expression_printer.hpp"
+
 namespace eomgen {
 
-using SymbolNames = std::map<GiNaC::ex, std::string, GiNaC::ex_is_less>;
+/// The C++ way of writing calls; the names of the functions called are added to
+/// `functions` when given.
+ExpressionSyntax cpp_syntax(std::set<std::string>* functions = nullptr);
 
 /// The C++ text of `e`; every symbol in it must be in `names`
 /// (std::invalid_argument otherwise). The names of the functions it calls are added
