@@ -247,7 +247,10 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
             for (int i = b.first; i < b.first + b.size; ++i) {
                 ASSERT_LE(iv(i, 0), d[i]) << "interval lower bound, entry " << i - b.first;
                 ASSERT_GE(iv(i, 1), d[i]) << "interval upper bound, entry " << i - b.first;
-                ASSERT_LE(iv(i, 1) - iv(i, 0), 1e-8 * std::max(1.0, ref.norm())) << "interval width";
+                // Intervals widen at each step of the Cholesky elimination and of M^-1 by
+                // about M's condition (interval arithmetic's dependency problem): a 7-joint
+                // CAD chain reaches 1e-3; elsewhere 1e-8. The enclosure is checked above.
+                ASSERT_LE(iv(i, 1) - iv(i, 0), (forward ? 1e-2 : 1e-8) * std::max(1.0, ref.norm())) << "interval width";
             }
             const double value_tol = forward ? 1e-12 : 0.0;  // Eigen's LLT may order its sums otherwise
             ASSERT_LE(rel_err(ad.col(0).segment(b.first, b.size), ref), value_tol) << "AutoDiffScalar value";
