@@ -24,6 +24,7 @@
 #include "support/dynamics_evaluator.hpp"
 #include "support/random_chain.hpp"
 #include "support/run_command.hpp"
+#include "support/run_csv.hpp"
 #include "support/test_paths.hpp"
 
 namespace eomgen {
@@ -57,33 +58,8 @@ double tracking_error(const test::CommandResult& r) {
     return std::stod(r.output.substr(at + key.size()));
 }
 
-struct Table {
-    std::vector<std::string> header;
-    std::vector<std::vector<double>> rows;
-    size_t column(const std::string& name) const {
-        for (size_t i = 0; i < header.size(); ++i)
-            if (header[i] == name) return i;
-        ADD_FAILURE() << "no column " << name;
-        return 0;
-    }
-};
-
-Table read_csv(const std::string& path) {
-    Table t;
-    std::ifstream f(path);
-    std::string line, cell;
-    if (std::getline(f, line)) {
-        std::istringstream s(line);
-        while (std::getline(s, cell, ',')) t.header.push_back(cell);
-    }
-    while (std::getline(f, line)) {
-        std::istringstream s(line);
-        std::vector<double> row;
-        while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));
-        t.rows.push_back(row);
-    }
-    return t;
-}
+using test::read_csv;
+using test::Table;
 
 // ---- trajectory profiles (exam_: known boundary values) ----
 

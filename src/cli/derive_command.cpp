@@ -152,8 +152,9 @@ Command add_derive_command(CLI::App& app) {
     sub->add_option("--pdf", args->pdf, "Write the derivation document as PDF (compiled with pdflatex) to FILE");
     CLI::Option* linearize_flag =
         sub->add_flag("--linearize", args->linearize,
-                      "Small oscillations about an equilibrium: M0 dq'' + K dq = 0 and the natural frequencies "
-                      "(in the summary and the LaTeX document)");
+                      "Small oscillations about an equilibrium: M0 dq'' + D0 dq' + K dq = 0, the natural "
+                      "frequencies, mode shapes and damping ratios, and the state-space A, B (in the summary, "
+                      "the LaTeX document and, with --json, the JSON's \"linearization\")");
     sub->add_option("--at", args->at,
                     "The equilibrium for --linearize as NAME=VALUE,... (values may use the parameters and pi); "
                     "coordinates not named are 0")
@@ -186,9 +187,13 @@ Command add_derive_command(CLI::App& app) {
             agreement_text = describe(*agreement, d, ne);
         }
         std::vector<PendingOutput> outputs;
-        if (!args->json.empty()) outputs.push_back({args->json, emit_json(model, d)});
         std::optional<Linearization> lin;
         if (args->linearize) lin = linearize(model, d, parse_operating_point(model, args->at));
+        if (!args->json.empty()) {
+            JsonOptions json_options;
+            json_options.linearization = lin ? &*lin : nullptr;
+            outputs.push_back({args->json, emit_json(model, d, json_options)});
+        }
         if (!args->latex.empty() || !args->pdf.empty()) {
             const std::string tex = emit_latex(model, d, plan_document(model, d), lin ? &*lin : nullptr);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});

@@ -7,6 +7,7 @@
 // dynamics come from code generated for the model and compiled into a cache
 // (src/simulation/compiled_dynamics.hpp), the Evaluator tape when no compiler is
 // available.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -96,6 +97,21 @@ std::unique_ptr<NumericDynamics> make_dynamics(const SimulateArgs& args, const C
     return std::make_unique<TapeDynamics>(inputs.model, inputs.lagrange);
 }
 
+// What the controller does on an underactuated model (simulation/controller.hpp).
+std::string underactuated_method(ControlLaw law) {
+    const std::string pfl =
+        "collocated partial feedback linearization: the actuated torques that give the actuated joints the "
+        "commanded acceleration v, with the passive accelerations from the full dynamics (their rows of "
+        "M qdd + H + G + D = 0), at the measured state";
+    switch (law) {
+        case ControlLaw::None: return pfl + ", v = qdd_ref (no feedback)";
+        case ControlLaw::PD: return pfl + ", v = qdd_ref, plus PD on the actuated joints";
+        case ControlLaw::ComputedTorque: return pfl + ", v = qdd_ref + Kd e' + Kp e on the actuated joints";
+        case ControlLaw::Free: break;
+    }
+    return "free motion";
+}
+
 int run_simulate(const SimulateArgs& args) {
     Model model = args.model.empty() ? builtin_model() : load_any_model(args.model, {}, args.model_options);
     print_warnings(model, std::cerr);
@@ -120,17 +136,39 @@ int run_simulate(const SimulateArgs& args) {
     const std::vector<double> from = args.from.empty() ? std::vector<double>(static_cast<size_t>(n), 0.0)
                                                        : parse.joints("--from", args.from, model);
     const Profile profile = parse_profile(args.profile);
+    std::vector<bool> actuated;
+    std::string passive_names;
+    for (int i = 0; i < n; ++i) {
+        actuated.push_back(model.coordinate(i).actuated);
+        if (!actuated.back()) passive_names += (passive_names.empty() ? "" : ", ") + model.coordinate(i).name;
+    }
+    const bool underactuated = !passive_names.empty();
+    if (underactuated && std::find(actuated.begin(), actuated.end(), true) == actuated.end() && !args.free)
+        throw std::invalid_argument("every joint of " + model.name + " is passive (actuated: false): there is nothing to "
+                                    "plan; simulate its free motion with --free");
+    setup.actuated = actuated;
     ControlLaw law = parse_control_law(args.controller);
     if (args.free) {
         if (!args.to.empty() || !args.via.empty()) throw std::invalid_argument("--free simulates no plan: drop --to and --via");
         if (law != ControlLaw::None) throw std::invalid_argument("--free applies no control: drop --controller");
         law = ControlLaw::Free;
     } else {
-        if (args.to.empty()) throw std::invalid_argument("--to is required (the goal, one value per joint), or --free");
+        if (args.to.empty())
+            throw std::invalid_argument(std::string("--to is required (the goal, one value per ") +
+                                        (underactuated ? "actuated " : "") + "joint), or --free");
+        // The plan lists the actuated joints only; a passive joint's entries stay at
+        // its --from value (the controller never reads them).
+        auto full_point = [&](const std::vector<double>& actuated_values) {
+            std::vector<double> p = from;
+            size_t k = 0;
+            for (int i = 0; i < n; ++i)
+                if (actuated[static_cast<size_t>(i)]) p[static_cast<size_t>(i)] = actuated_values[k++];
+            return p;
+        };
         std::vector<std::vector<double>> points = {from};
         if (!args.via.empty())
-            for (auto& p : parse.points("--via", args.via, model)) points.push_back(std::move(p));
-        points.push_back(parse.joints("--to", args.to, model));
+            for (auto& p : parse.points("--via", args.via, model, true)) points.push_back(full_point(p));
+        points.push_back(full_point(parse.joints("--to", args.to, model, true)));
         std::vector<double> times = {0.0};
         const size_t vias = points.size() - 2;
         if (!args.via_times.empty()) {
@@ -215,6 +253,9 @@ int run_simulate(const SimulateArgs& args) {
     out << "simulated " << model.name << ": " << what << " over " << args.duration << " s, " << result.samples.size()
         << " samples at " << args.rate << " Hz\n";
     out << "dynamics: " << dynamics->description() << "\n";
+    if (underactuated && !args.free)
+        out << "underactuated: " << passive_names << " passive (actuated: false): no torque there, no plan for "
+            << (passive_names.find(',') == std::string::npos ? "it" : "them") << "; " << underactuated_method(law) << "\n";
     out << "integration: " << args.stepper << ", rtol " << sci(args.rtol) << ", atol " << sci(args.atol) << ": "
         << result.stats.accepted << " steps (" << result.stats.rejected << " rejected), " << result.stats.evaluations
         << " evaluations, " << fixed(result.wall_seconds, 3) << " s\n";
@@ -226,7 +267,8 @@ int run_simulate(const SimulateArgs& args) {
         const char* unit = prismatic[i] ? "m" : "rad";
         const char* force = prismatic[i] ? "N" : "N·m";
         out << std::setw(16) << names[i] << std::setw(20)
-            << (args.free ? std::string() : sci(result.max_error[i]) + " " + unit) << std::setw(20)
+            << (args.free ? std::string() : !actuated[i] ? std::string("passive") : sci(result.max_error[i]) + " " + unit)
+            << std::setw(20)
             << general(result.peak_torque[i]) + " " + force << general(result.peak_power[i]) << " W\n";
     }
     if (!args.free)
@@ -257,9 +299,13 @@ Command add_simulate_command(CLI::App& app) {
     sub->add_option("MODEL", args->model,
                     "Model file (YAML, docs/model-file.md, or URDF by its .urdf extension); default: the built-in "
                     "lecture arm");
-    sub->add_option("--from", args->from, "Start position, one value per joint (default all 0)");
-    sub->add_option("--to", args->to, "Goal position, one value per joint (required unless --free)");
-    sub->add_option("--via", args->via, "Via points between start and goal: \"q1, q2; q1, q2; ...\"");
+    sub->add_option("--from", args->from,
+                    "Start position, one value per joint, passive joints included (default all 0)");
+    sub->add_option("--to", args->to,
+                    "Goal position, one value per joint (required unless --free); with passive joints "
+                    "(actuated: false) one value per actuated joint");
+    sub->add_option("--via", args->via,
+                    "Via points between start and goal: \"q1, q2; q1, q2; ...\" (actuated joints only, like --to)");
     sub->add_option("--via-times", args->via_times,
                     "Times of the via points in s, increasing within (0, duration) (default: evenly spaced)");
     sub->add_option("--duration", args->duration, "Duration of the motion and of the simulation, s (default 10)");

@@ -167,7 +167,137 @@ ex square_root(const ex& e) {
     return square ? root : GiNaC::sqrt(e);
 }
 
+using Numbers = std::vector<std::vector<double>>;
+
+Eigen::MatrixXd eigen_of(const Numbers& v) {
+    const int r = static_cast<int>(v.size()), c = r ? static_cast<int>(v[0].size()) : 0;
+    Eigen::MatrixXd m(r, c);
+    for (int i = 0; i < r; ++i)
+        for (int j = 0; j < c; ++j) m(i, j) = v[i][j];
+    return m;
+}
+
+Numbers numbers_of(const Eigen::MatrixXd& m) {
+    Numbers v(m.rows(), std::vector<double>(m.cols()));
+    for (int i = 0; i < m.rows(); ++i)
+        for (int j = 0; j < m.cols(); ++j) v[i][j] = m(i, j) == 0 ? 0.0 : m(i, j);
+    return v;
+}
+
+// D0 = ∂D/∂q̇ at q̇ = 0: per joint its viscous damping and viscous friction (the
+// Coulomb term has no derivative there).
+ExMatrix damping_matrix(const Model& model, bool& coulomb) {
+    const int n = model.dof();
+    ExMatrix D0(n, ExVector(n, 0));
+    coulomb = false;
+    for (int i = 0; i < n; ++i) {
+        const Joint& j = model.coordinate(i);
+        if (j.damping) D0[i][i] += *j.damping;
+        if (j.friction) {
+            D0[i][i] += j.friction->viscous;
+            coulomb = coulomb || !j.friction->coulomb.is_zero();
+        }
+    }
+    return D0;
+}
+
+// The state-space A and B from M0, K, D0 (exact), or nothing when M0 is singular.
+void exact_state_space(Linearization& lin, int n) {
+    GiNaC::matrix M(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) M(i, j) = lin.M0[i][j];
+    if (trig_is_zero(GiNaC::normal(M.determinant()))) return;
+    const GiNaC::matrix Minv = M.inverse();
+    lin.A.assign(2 * n, ExVector(2 * n, 0));
+    lin.B.assign(2 * n, ExVector(n, 0));
+    for (int i = 0; i < n; ++i) {
+        lin.A[i][n + i] = 1;
+        for (int j = 0; j < n; ++j) {
+            ex k = 0, c = 0;
+            for (int l = 0; l < n; ++l) {
+                k += Minv(i, l) * lin.K[l][j];
+                c += Minv(i, l) * lin.D0[l][j];
+            }
+            lin.A[n + i][j] = trig_canonical(GiNaC::normal(-k));
+            lin.A[n + i][n + j] = trig_canonical(GiNaC::normal(-c));
+            lin.B[n + i][j] = trig_canonical(GiNaC::normal(Minv(i, j)));
+        }
+    }
+}
+
+// Exact damping ratios when every coordinate is a mode of its own.
+void exact_decoupled_modes(Linearization& lin, int n) {
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            if (i != j && !(trig_is_zero(lin.M0[i][j]) && trig_is_zero(lin.K[i][j]) && trig_is_zero(lin.D0[i][j])))
+                return;
+    for (int i = 0; i < n; ++i) {
+        if (trig_is_zero(lin.K[i][i]) || trig_is_zero(lin.M0[i][i])) continue;
+        const ex zeta = GiNaC::normal(lin.D0[i][i] / (2 * GiNaC::sqrt(lin.K[i][i] * lin.M0[i][i])));
+        lin.exact_modes.push_back({i, GiNaC::normal(lin.K[i][i] / lin.M0[i][i]), zeta});
+    }
+}
+
+// Everything at the parameters' defaults: A, B, the mode shapes, the modal damping.
+void numeric_analysis(Linearization& lin, const Numbers& Mv, const Numbers& Kv, const Numbers& Dv) {
+    const int n = static_cast<int>(Mv.size());
+    lin.M0_numeric = Mv;
+    lin.K_numeric = Kv;
+    lin.D0_numeric = Dv;
+    const Eigen::MatrixXd M = eigen_of(Mv), K = eigen_of(Kv), D = eigen_of(Dv);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+    if (lu.isInvertible()) {
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n), B = Eigen::MatrixXd::Zero(2 * n, n);
+        A.topRightCorner(n, n).setIdentity();
+        A.bottomLeftCorner(n, n) = -lu.solve(K);
+        A.bottomRightCorner(n, n) = -lu.solve(D);
+        B.bottomRows(n) = lu.inverse();
+        lin.A_numeric = numbers_of(A);
+        lin.B_numeric = numbers_of(B);
+        Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+        for (int i = 0; i < 2 * n; ++i) lin.eigenvalues.push_back(es.eigenvalues()(i));
+        const double scale = std::max(es.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
+        for (auto& l : lin.eigenvalues) {  // round-off to exact zeros: no -0 or 1e-17 i
+            if (std::abs(l.real()) <= 1e-12 * scale) l.real(0.0);
+            if (std::abs(l.imag()) <= 1e-12 * scale) l.imag(0.0);
+        }
+        std::sort(lin.eigenvalues.begin(), lin.eigenvalues.end(), [](auto a, auto b) {
+            return a.imag() != b.imag() ? a.imag() < b.imag() : a.real() < b.real();
+        });
+    }
+    // Mode shapes: M0 symmetric positive definite.
+    const Eigen::MatrixXd Ms = 0.5 * (M + M.transpose()), Ks = 0.5 * (K + K.transpose());
+    Eigen::LLT<Eigen::MatrixXd> llt(Ms);
+    if (llt.info() != Eigen::Success || lin.omega2_numeric.size() != static_cast<size_t>(n)) return;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(Ks, Ms);
+    if (ges.info() != Eigen::Success) return;
+    const Eigen::MatrixXd Phi = ges.eigenvectors();  // Φᵀ M0 Φ = I
+    const Eigen::MatrixXd C = Phi.transpose() * D * Phi;
+    const double cscale = C.cwiseAbs().maxCoeff();
+    lin.proportional = true;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            if (i != j && std::abs(C(i, j)) > 1e-9 * cscale) lin.proportional = false;
+    for (int k = 0; k < n; ++k) {
+        Eigen::VectorXd v = Phi.col(k);
+        Eigen::Index at = 0;
+        v.cwiseAbs().maxCoeff(&at);
+        v /= v(at);
+        Linearization::Mode mode;
+        mode.omega2 = lin.omega2_numeric[k];
+        for (int i = 0; i < n; ++i) mode.shape.push_back(std::abs(v(i)) < 1e-12 ? 0.0 : v(i));
+        mode.zeta = lin.proportional && mode.omega2 > 0 ? C(k, k) / (2 * std::sqrt(mode.omega2))
+                                                         : std::numeric_limits<double>::quiet_NaN();
+        lin.modes.push_back(mode);
+    }
+}
+
 }  // namespace
+
+double damping_ratio(std::complex<double> lambda) {
+    const double r = std::abs(lambda);
+    return r == 0 ? std::numeric_limits<double>::quiet_NaN() : -lambda.real() / r;
+}
 
 Linearization linearize(const Model& model, const Dynamics& d, const std::vector<std::pair<std::string, ex>>& point) {
     const int n = model.dof();
@@ -229,6 +359,9 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
 
     lin.M0.assign(n, ExVector(n, 0));
     lin.K.assign(n, ExVector(n, 0));
+    lin.D0 = damping_matrix(model, lin.coulomb_left_out);
+    for (auto& row : lin.D0)
+        for (auto& e : row) e = at_point(e);
     const auto dG = differentiate_shared(d.G, q);  // dG[j][i] = ∂G_i/∂q_j, shared
     GiNaC::matrix pencil(n, n);
     for (int i = 0; i < n; ++i)
@@ -242,10 +375,23 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
         bool ok = true;
         const auto Kn = numeric_matrix(lin.K, {}, ok);
         const auto Mn = numeric_matrix(lin.M0, {}, ok);
+        const auto Dn = numeric_matrix(lin.D0, {}, ok);
         if (ok) {
             lin.omega2_numeric = generalized_frequencies_squared(Kn, Mn);
             lin.infinite = static_cast<int>(std::count(lin.omega2_numeric.begin(), lin.omega2_numeric.end(),
                                                        std::numeric_limits<double>::infinity()));
+            numeric_analysis(lin, Mn, Kn, Dn);
+            // The numbers are the state-space matrices themselves.
+            if (!lin.A_numeric.empty()) {
+                auto as_ex = [](const Numbers& v) {
+                    ExMatrix m(v.size(), ExVector(v.empty() ? 0 : v[0].size()));
+                    for (size_t i = 0; i < v.size(); ++i)
+                        for (size_t j = 0; j < v[i].size(); ++j) m[i][j] = v[i][j];
+                    return m;
+                };
+                lin.A = as_ex(lin.A_numeric);
+                lin.B = as_ex(lin.B_numeric);
+            }
         }
         return lin;
     }
@@ -276,15 +422,20 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
         lin.symbolic = degree <= 2;
     }
 
+    exact_state_space(lin, n);
+    exact_decoupled_modes(lin, n);
+
     bool ok = true;
     const GiNaC::exmap defaults = model.default_values();
     const auto Kn = numeric_matrix(lin.K, defaults, ok);
     const auto Mn = numeric_matrix(lin.M0, defaults, ok);
+    const auto Dn = numeric_matrix(lin.D0, defaults, ok);
     if (ok) {
         lin.omega2_numeric = generalized_frequencies_squared(Kn, Mn);
         if (degree < 0)
             lin.infinite = static_cast<int>(std::count(lin.omega2_numeric.begin(), lin.omega2_numeric.end(),
                                                        std::numeric_limits<double>::infinity()));
+        numeric_analysis(lin, Mn, Kn, Dn);
     }
     return lin;
 }

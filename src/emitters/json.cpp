@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "emitters/linearize_json.hpp"
 #include "model/cpp_names.hpp"
 #include "simplification/cse.hpp"
 #include "simplification/ginac_syntax.hpp"
@@ -23,6 +24,11 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     std::vector<std::string> coords;
     for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
     j["coordinates"] = coords;
+    // Passive joints (actuated: false), only where a model has them: tau is 0 there.
+    std::vector<std::string> passive;
+    for (int i = 0; i < n; ++i)
+        if (!model.coordinate(i).actuated) passive.push_back(coords[static_cast<size_t>(i)]);
+    if (!passive.empty()) j["passive"] = passive;
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (const auto& p : model.parameters) {
         if (p.value)
@@ -116,6 +122,7 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
             j["coriolis_pairs"] = pairs;
         }
     }
+    if (options.linearization) j["linearization"] = linearization_json(*options.linearization, str);
     return j.dump(2) + "\n";
 }
 

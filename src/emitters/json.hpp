@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dynamics/equations.hpp"
+#include "dynamics/linearize.hpp"
 #include "model/model.hpp"
 
 namespace eomgen {
@@ -16,6 +17,8 @@ namespace eomgen {
 struct JsonOptions {
     /// Share subexpressions ("subexpressions" key) even for simplified results.
     bool force_subexpressions = false;
+    /// --linearize: adds the "linearization" object (emitters/linearize_json.hpp).
+    const Linearization* linearization = nullptr;
 };
 
 std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options = {});

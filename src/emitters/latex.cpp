@@ -447,6 +447,65 @@ void results_section(Writer& w) {
                "here), so the centripetal matrix is not a full matrix of distinct terms.\n\n";
 }
 
+// The damping of the modes and the state-space form of the linearized model.
+void linearize_damping(Writer& w, const Linearization& lin) {
+    auto& out = w.out;
+    const int n = w.model_.dof();
+    auto idx = [](int i) { return std::to_string(i + 1); };
+    bool damped = false;
+    for (const auto& row : lin.D0)
+        for (const auto& e : row) damped = damped || !e.is_zero();
+    if (damped) {
+        out << "\\subsection*{Damping}\n"
+               "With $\\Phi$ the mode shapes normalised by $\\Phi^{\\mathsf T} M_0 \\Phi = I$ (so that $\\Phi^{\\mathsf T} K "
+               "\\Phi = \\operatorname{diag}(\\omega_k^2)$), the damping is proportional when $\\Phi^{\\mathsf T} D_0 \\Phi$ "
+               "is diagonal; mode $k$ then has the damping ratio $\\zeta_k = (\\Phi^{\\mathsf T} D_0 \\Phi)_{kk} / "
+               "(2\\omega_k)$.\n";
+        if (!lin.exact_modes.empty()) {
+            out << "Here every coordinate is a mode of its own ($M_0$, $K$ and $D_0$ are diagonal):\n";
+            std::vector<Writer::Eq> eqs;
+            for (const auto& m : lin.exact_modes) eqs.push_back({"\\zeta_{" + idx(m.coordinate) + "}", m.zeta});
+            w.equations(eqs);
+        }
+        if (lin.modes.empty() && !lin.omega2_numeric.empty()) {
+            out << "$M_0$ is not positive definite: the modal damping is not defined.\n\n";
+        } else if (!lin.modes.empty() && lin.proportional) {
+            out << "At the parameters' default values: ";
+            for (size_t k = 0; k < lin.modes.size(); ++k)
+                out << (k ? ", " : "") << "$\\zeta_{" << k + 1 << "} = "
+                    << (std::isnan(lin.modes[k].zeta) ? std::string("\\text{undefined}") : number_text(lin.modes[k].zeta))
+                    << "$";
+            out << ".\n\n";
+        } else if (!lin.modes.empty()) {
+            out << "Here $\\Phi^{\\mathsf T} D_0 \\Phi$ is not diagonal (the damping is not proportional): the modes do "
+                   "not decouple, and the damping ratios are those of the eigenvalues $\\lambda = -\\zeta\\omega_n \\pm "
+                   "i\\,\\omega_n\\sqrt{1-\\zeta^2}$ of $A$ below, $\\zeta = -\\operatorname{Re}\\lambda / |\\lambda|$.\n\n";
+        }
+    }
+    out << "\\subsection*{State space}\n";
+    if (lin.A.empty()) {
+        out << "$M_0$ is singular: the linearized model has no state-space form $\\dot x = A x + B\\tau$.\n\n";
+        return;
+    }
+    out << "With the state $x = (\\delta q, \\delta\\dot q)$ and the joint torques $\\tau$ as the input, $\\dot x = A x + B "
+           "\\tau$ with\n\\[ A = \\begin{bmatrix} 0 & I \\\\ -M_0^{-1} K & -M_0^{-1} D_0 \\end{bmatrix},\\qquad B = "
+           "\\begin{bmatrix} 0 \\\\ M_0^{-1} \\end{bmatrix}: \\]\n";
+    ExMatrix A_low(lin.A.begin() + n, lin.A.end()), B_low(lin.B.begin() + n, lin.B.end());
+    w.matrix("\\begin{bmatrix} -M_0^{-1} K & -M_0^{-1} D_0 \\end{bmatrix}", A_low,
+             [&](int i, int j) { return "A_{" + idx(n + i) + "," + idx(j) + "}"; }, false);
+    w.matrix("M_0^{-1}", B_low, [&](int i, int j) { return "B_{" + idx(n + i) + "," + idx(j) + "}"; }, false);
+    if (!lin.eigenvalues.empty()) {
+        out << "At the parameters' default values the eigenvalues of $A$ are ";
+        for (size_t k = 0; k < lin.eigenvalues.size(); ++k) {
+            const auto l = lin.eigenvalues[k];
+            out << (k ? ", " : "") << "$" << number_text(l.real() == 0 ? 0.0 : l.real());
+            if (l.imag() != 0) out << (l.imag() < 0 ? " - " : " + ") << number_text(std::abs(l.imag())) << "i";
+            out << "$";
+        }
+        out << ".\n\n";
+    }
+}
+
 void linearize_section(Writer& w, const Linearization& lin) {
     const Model& m = w.model_;
     auto& out = w.out;
@@ -456,11 +515,14 @@ void linearize_section(Writer& w, const Linearization& lin) {
     out << "About the equilibrium $";
     for (int i = 0; i < n; ++i) out << (i ? ",\\ " : "") << w.q(i) << " = " << w.ln_.expression_latex(lin.point[i].second);
     out << "$ (where $G(q_0) = 0$), with $\\dot q = 0$ and $q = q_0 + \\delta q$, the equations of motion become to "
-           "first order (the velocity terms are quadratic and drop out; damping is left out)\n"
-           "\\[ M_0\\,\\delta\\ddot q + K\\,\\delta q = 0,\\qquad M_0 = M(q_0),\\quad K = \\left.\\frac{\\partial G}{"
-           "\\partial q}\\right|_{q_0}, \\]\n";
+           "first order (the velocity terms are quadratic and drop out)\n"
+           "\\[ M_0\\,\\delta\\ddot q + D_0\\,\\delta\\dot q + K\\,\\delta q = 0,\\qquad M_0 = M(q_0),\\quad K = "
+           "\\left.\\frac{\\partial G}{\\partial q}\\right|_{q_0},\\quad D_0 = \\left.\\frac{\\partial D}{\\partial \\dot "
+           "q}\\right|_{\\dot q = 0}, \\]\n";
     w.matrix("M_0", lin.M0, [&](int i, int j) { return "M_{0," + idx(i) + idx(j) + "}"; }, true);
     w.matrix("K", lin.K, [&](int i, int j) { return "K_{" + idx(i) + idx(j) + "}"; }, false);
+    w.matrix("D_0", lin.D0, [&](int i, int j) { return "D_{0," + idx(i) + idx(j) + "}"; }, false);
+    if (lin.coulomb_left_out) out << "(Coulomb friction has no derivative at $\\dot q = 0$ and is left out of $D_0$.)\n\n";
     if (!lin.exact) out << "($M_0$ and $K$ at the parameters' default values.) ";
     out << "Trying $\\delta q = v\\cos\\omega t$ gives $(K - \\omega^2 M_0)\\,v = 0$, so the natural frequencies are the "
            "roots of $\\det(K - \\omega^2 M_0) = 0$" << (lin.exact ? ",\n" : ".\n\n");
@@ -504,6 +566,7 @@ void linearize_section(Writer& w, const Linearization& lin) {
         }
         out << "\\bottomrule\n\\end{tabular}\\end{center}\n";
     }
+    linearize_damping(w, lin);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <iomanip>
 #include <sstream>
 #include <vector>
@@ -91,6 +92,70 @@ std::string product_text(const Notation& notation, const GiNaC::ex& f) {
 // A double for the summary: 0 for -0.
 double no_negative_zero(double x) { return x == 0 ? 0.0 : x; }
 
+bool any_nonzero(const ExMatrix& m) {
+    for (const auto& row : m)
+        for (const auto& e : row)
+            if (!e.is_zero()) return true;
+    return false;
+}
+
+std::string complex_text(std::complex<double> l) {
+    std::ostringstream s;
+    s << std::setprecision(8) << no_negative_zero(l.real());
+    if (l.imag() != 0) s << (l.imag() < 0 ? " - " : " + ") << std::abs(l.imag()) << "i";
+    return s.str();
+}
+
+// D0, the state-space A and B, and the damping of the modes.
+void damping_and_state_space(std::ostringstream& out, const Notation& notation, const Linearization& lin, int n) {
+    const bool damped = any_nonzero(lin.D0);
+    if (!damped)
+        out << "D0 = 0 (no joint damping)\n";
+    else
+        for (int i = 0; i < n; ++i)
+            if (!lin.D0[i][i].is_zero()) out << "D0_" << i + 1 << i + 1 << " = " << notation.text(lin.D0[i][i]) << "\n";
+    if (lin.coulomb_left_out)
+        out << "(Coulomb friction is left out of D0: it has no derivative at qdot = 0)\n";
+    if (lin.A.empty()) {
+        out << "no state-space form: M0 is singular\n";
+    } else if (!lin.exact) {
+        out << "state space, x = (dq, dq_dot): x_dot = A*x + B*tau, A = [[0, I], [-M0^-1*K, -M0^-1*D0]], B = [[0], [M0^-1]] (numeric A below)\n";
+    } else {
+        out << "state space, x = (dq, dq_dot): x_dot = A*x + B*tau, A = [[0, I], [-M0^-1*K, -M0^-1*D0]], B = [[0], [M0^-1]]\n";
+        for (int i = n; i < 2 * n; ++i)
+            for (int j = 0; j < 2 * n; ++j)
+                out << "A_" << i + 1 << "," << j + 1 << " = " << fraction_text(notation, lin.A[i][j]) << "\n";
+        for (int i = n; i < 2 * n; ++i)
+            for (int j = 0; j < n; ++j)
+                out << "B_" << i + 1 << "," << j + 1 << " = " << fraction_text(notation, lin.B[i][j]) << "\n";
+    }
+    if (damped)
+        for (const auto& m : lin.exact_modes)
+            out << "zeta (" << lin.point[m.coordinate].first << " mode, omega^2 = " << fraction_text(notation, m.omega2)
+                << ") = " << notation.text(m.zeta) << "\n";
+}
+
+// The numeric damping: modal ratios (proportional D0) or A's eigenvalues.
+void numeric_damping(std::ostringstream& out, const Linearization& lin) {
+    if (!any_nonzero(lin.D0)) return;
+    if (lin.modes.empty()) {
+        out << "  modal damping: not defined (M0 is not positive definite: no mode shapes)\n";
+    } else if (lin.proportional) {
+        out << "  modal damping (D0 is proportional: Phi^T*D0*Phi is diagonal):";
+        for (size_t k = 0; k < lin.modes.size(); ++k) {
+            out << "\n    mode " << k + 1 << ": zeta = ";
+            if (std::isnan(lin.modes[k].zeta))
+                out << "not defined (omega^2 <= 0)";
+            else
+                out << std::setprecision(8) << lin.modes[k].zeta;
+        }
+        out << "\n";
+    } else {
+        out << "  modal damping: not defined, D0 is not proportional (Phi^T*D0*Phi is not diagonal, the modes do "
+               "not decouple); the damping ratios of A's eigenvalues instead, zeta = -Re(lambda)/|lambda|\n";
+    }
+}
+
 }  // namespace
 
 std::string emit_linearize_summary(const Model& model, const Linearization& lin) {
@@ -99,11 +164,12 @@ std::string emit_linearize_summary(const Model& model, const Linearization& lin)
     std::ostringstream out;
     out << "\nsmall oscillations about (";
     for (int i = 0; i < n; ++i) out << (i ? ", " : "") << lin.point[i].first << " = " << notation.text(lin.point[i].second);
-    out << "): M0 * dq_ddot + K * dq = 0" << (lin.exact ? "" : " (M0 and K at the parameters' defaults)") << "\n";
+    out << "): M0 * dq_ddot + D0 * dq_dot + K * dq = 0" << (lin.exact ? "" : " (M0, D0 and K at the parameters' defaults)") << "\n";
     for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) out << "M0_" << i + 1 << j + 1 << " = " << notation.text(lin.M0[i][j]) << "\n";
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) out << "K_" << i + 1 << j + 1 << " = " << notation.text(lin.K[i][j]) << "\n";
+    damping_and_state_space(out, notation, lin, n);
     // The characteristic polynomial while it is short (degree 2 at most); its roots.
     if (lin.exact && lin.symbolic)
         out << "det(K - omega^2*M0) = " << product_text(notation, factored_characteristic(lin)) << "   (omega2 = omega^2)\n";
@@ -133,6 +199,31 @@ std::string emit_linearize_summary(const Model& model, const Linearization& lin)
                     << std::sqrt(w2) / (2 * M_PI) << " Hz";
         }
         out << "\n";
+        out << "  mode shapes (largest component 1):";
+        if (lin.modes.empty()) out << " not defined (M0 is not positive definite)";
+        for (size_t k = 0; k < lin.modes.size(); ++k) {
+            out << "\n    mode " << k + 1 << ": (";
+            for (size_t i = 0; i < lin.modes[k].shape.size(); ++i)
+                out << (i ? ", " : "") << std::setprecision(8) << lin.modes[k].shape[i];
+            out << ")";
+        }
+        out << "\n";
+        numeric_damping(out, lin);
+        if (!lin.A_numeric.empty()) {
+            out << "  A =";
+            for (const auto& row : lin.A_numeric) {
+                out << "\n   ";
+                for (double v : row) out << " " << std::setw(12) << std::setprecision(6) << no_negative_zero(v);
+            }
+            out << "\n  eigenvalues of A:";
+            for (const auto& l : lin.eigenvalues) {
+                out << "\n    " << complex_text(l);
+                const double z = damping_ratio(l);
+                if (any_nonzero(lin.D0) && l.imag() > 0 && !std::isnan(z))
+                    out << " (omega_n = " << std::setprecision(8) << std::abs(l) << ", zeta = " << z << ")";
+            }
+            out << "\n";
+        }
     } else {
         out << "at the defaults: not every parameter has a value, no numeric frequencies\n";
     }

@@ -98,6 +98,14 @@ std::string emit_summary(const Model& model, const Dynamics& d) {
     if (!model.title.empty()) out << ": " << model.title;
     out << "\n" << n << " coordinate" << (n == 1 ? "" : "s") << ":";
     for (int i = 0; i < n; ++i) out << " " << model.coordinate(i).name;
+    {
+        std::string passive;
+        for (int i = 0; i < n; ++i)
+            if (!model.coordinate(i).actuated)
+                passive += (passive.empty() ? "" : ", ") + model.coordinate(i).name + " (tau_" + std::to_string(i + 1) + " = 0)";
+        if (!passive.empty())
+            out << "\npassive (actuated: false, no torque; its row of the equations below equals 0): " << passive;
+    }
     out << "\nmethod: " << (d.method == Method::Lagrange ? "Lagrange-Euler" : "Newton-Euler")
         << "\ntau = M(q)*qddot + H(q, qdot) + G(q)";
     bool damped = false;

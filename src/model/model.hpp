@@ -114,6 +114,7 @@ struct Joint {
     std::optional<GiNaC::ex> damping;  // viscous: generalized force -b qdot
     std::optional<Rotor> rotor;        // reflected rotor inertia (equations.hpp: reflected_inertia)
     std::optional<Friction> friction;  // viscous and Coulomb friction (equations.hpp: joint_friction)
+    bool actuated = true;  // `actuated: false`: a passive joint (no torque in `simulate`)
 };
 
 enum class PlacementKind { Origin, DH, MDH };

@@ -382,7 +382,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
         if (!ln["joint"]) r.fail(ln, "link '" + link.name + "' has no 'joint'");
         const YAML::Node jn = ln["joint"];
         r.require_map(jn, "joint");
-        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping", "rotor", "friction"}, "a joint");
+        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping", "rotor", "friction", "actuated"}, "a joint");
         std::string type = "revolute";
         if (jn["type"]) type = r.scalar(jn["type"], "joint type");
         if (type == "revolute" || type == "continuous")
@@ -415,6 +415,11 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             r.fail(jn, "a fixed joint cannot have a spring or damping");
         } else if (jn["rotor"] || jn["friction"]) {
             r.fail(jn, "a fixed joint cannot have a rotor or friction");
+        }
+        if (jn["actuated"]) {
+            if (link.joint.type == JointType::Fixed)
+                r.fail(jn["actuated"], "a fixed joint has no actuator ('actuated' is for moving joints)");
+            link.joint.actuated = r.boolean(jn["actuated"], "actuated");
         }
         m.links.push_back(std::move(link));
     }

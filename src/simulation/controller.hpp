@@ -11,6 +11,21 @@
 //                    ë + Kd ė + Kp e = 0 when the model is exact; Kp in 1/s², Kd in 1/s.
 //   free             τ = 0 (free motion).
 // The same scalar gains apply to every joint.
+//
+// Underactuated models (joints with `actuated: false`): a passive joint gets no
+// torque, and the plan is a plan for the actuated joints a only. The controller
+// is collocated partial feedback linearization (Spong, "The swing up control
+// problem for the Acrobot", 1995): with p the passive joints, the passive rows
+//   M_pa q̈_a + M_pp q̈_p + h_p = 0      (h = H + G + D, no torque there)
+// give the passive accelerations q̈_p = −M_pp⁻¹ (h_p + M_pa v) for a commanded
+// actuated acceleration v, and the actuated torques that realise v are
+//   τ_a = M_aa v + M_ap q̈_p + h_a = (M_aa − M_ap M_pp⁻¹ M_pa) v + h_a − M_ap M_pp⁻¹ h_p,
+// at the measured state. Then q̈_a = v exactly when the model is exact, and the
+// passive joints move freely under the coupling (their own zero dynamics):
+//   none             v = q̈_ref (no feedback: errors are not corrected);
+//   pd               that τ_a plus Kp e_a + Kd ė_a on the actuated joints;
+//   computed-torque  v = q̈_ref + Kd ė_a + Kp e_a: the actuated error obeys
+//                    ë + Kd ė + Kp e = 0 (exact model).
 #pragma once
 
 #include <string>
@@ -34,19 +49,28 @@ struct Gains {
 class Controller {
 public:
     /// `model`: the dynamics the controller believes in, with `parameters`.
-    Controller(ControlLaw law, Gains gains, const NumericDynamics& model, std::vector<double> parameters);
+    /// `actuated`: per joint whether it has an actuator (empty: every joint).
+    Controller(ControlLaw law, Gains gains, const NumericDynamics& model, std::vector<double> parameters,
+               std::vector<bool> actuated = {});
 
     /// τ for the reference (q_ref, q̇_ref, q̈_ref) and the state (q, q̇).
     void torque(const double* q_ref, const double* qd_ref, const double* qdd_ref, const double* q, const double* qd,
                 double* tau) const;
     ControlLaw law() const { return law_; }
+    /// Whether some joint is passive.
+    bool underactuated() const { return underactuated_; }
 
 private:
+    void partial_feedback_linearization(const double* q_ref, const double* qd_ref, const double* qdd_ref,
+                                        const double* q, const double* qd, double* tau) const;
+
     ControlLaw law_;
     Gains gains_;
     const NumericDynamics& model_;
     std::vector<double> parameters_;
-    mutable std::vector<double> work_;
+    std::vector<bool> actuated_;
+    bool underactuated_ = false;
+    mutable std::vector<double> work_, h_, column_;
 };
 
 }  // namespace eomgen

@@ -38,7 +38,8 @@ SimulationResult simulate(const SimulationSetup& s) {
     if (s.plan && s.plan->dof() != n) throw std::invalid_argument("the plan has the wrong number of joints");
 
     const ControlLaw law = s.plan ? s.law : ControlLaw::Free;
-    const Controller controller(law, s.gains, dyn, s.model_parameters);
+    const Controller controller(law, s.gains, dyn, s.model_parameters, s.actuated);
+    auto passive = [&](size_t i) { return !s.actuated.empty() && !s.actuated[i]; };
 
     // Output times t_k, the last one the end of the run.
     std::vector<double> times;
@@ -61,7 +62,14 @@ SimulationResult simulate(const SimulationSetup& s) {
         else
             std::copy(s.q0.begin(), s.q0.end(), q_ref.begin());
         controller.torque(q_ref.data(), qd_ref.data(), qdd_ref.data(), q, qd, tau.data());
-        for (size_t i = 0; i < un; ++i) tau[i] += noise[static_cast<size_t>(interval) * un + i];
+        for (size_t i = 0; i < un; ++i) {
+            if (passive(i)) {  // no plan, no actuator: the reference is the joint itself
+                q_ref[i] = q[i];
+                tau[i] = 0;
+                continue;
+            }
+            tau[i] += noise[static_cast<size_t>(interval) * un + i];
+        }
         dyn.forward_dynamics(q, qd, tau.data(), s.plant_parameters.data(), qdd.data());
         for (size_t i = 0; i < un; ++i)
             if (!std::isfinite(qdd[i]))

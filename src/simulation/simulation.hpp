@@ -30,6 +30,10 @@ struct SimulationSetup {
     std::vector<double> q0, qd0;           // the plant's initial state
     ControlLaw law = ControlLaw::None;
     Gains gains;
+    /// Per joint whether it has an actuator (empty: every joint). A passive joint
+    /// gets no torque and no torque noise, and its q_ref is its own q (no plan):
+    /// controller.hpp, underactuated models.
+    std::vector<bool> actuated;
     double duration = 10;
     double rate = 100;         // output samples per second
     double noise_sigma = 0;    // standard deviation of the torque noise, N·m (N)

@@ -53,21 +53,30 @@ std::vector<double> ValueParser::list(const std::string& option, const std::stri
     return out;
 }
 
-std::vector<double> ValueParser::joints(const std::string& option, const std::string& text, const Model& m) const {
+std::vector<double> ValueParser::joints(const std::string& option, const std::string& text, const Model& m,
+                                        bool actuated_only) const {
     std::vector<double> v = list(option, text);
-    if (static_cast<int>(v.size()) != m.dof()) {
-        std::string names;
-        for (int i = 0; i < m.dof(); ++i) names += (i ? ", " : "") + m.coordinate(i).name;
-        throw std::invalid_argument(option + ": expected " + std::to_string(m.dof()) + " comma-separated values (" +
-                                    names + "), got " + std::to_string(v.size()));
+    std::string names;
+    int count = 0;
+    bool passive = false;
+    for (int i = 0; i < m.dof(); ++i) {
+        if (actuated_only && !m.coordinate(i).actuated) {
+            passive = true;
+            continue;
+        }
+        names += (count++ ? ", " : "") + m.coordinate(i).name;
     }
+    if (static_cast<int>(v.size()) != count)
+        throw std::invalid_argument(option + ": expected " + std::to_string(count) + " comma-separated values (" +
+                                    names + (passive ? ": the actuated joints only" : "") + "), got " +
+                                    std::to_string(v.size()));
     return v;
 }
 
 std::vector<std::vector<double>> ValueParser::points(const std::string& option, const std::string& text,
-                                                     const Model& model) const {
+                                                     const Model& model, bool actuated_only) const {
     std::vector<std::vector<double>> out;
-    for (const auto& p : split(text, ';')) out.push_back(joints(option, p, model));
+    for (const auto& p : split(text, ';')) out.push_back(joints(option, p, model, actuated_only));
     return out;
 }
 

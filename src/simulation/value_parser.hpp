@@ -28,11 +28,13 @@ public:
     double value(const std::string& option, const std::string& text) const;
     /// Comma-separated values, any number of them.
     std::vector<double> list(const std::string& option, const std::string& text) const;
-    /// Comma-separated values, one per coordinate of `model`.
-    std::vector<double> joints(const std::string& option, const std::string& text, const Model& model) const;
+    /// Comma-separated values, one per coordinate of `model` (with `actuated_only`:
+    /// one per actuated coordinate, those without `actuated: false`, in order).
+    std::vector<double> joints(const std::string& option, const std::string& text, const Model& model,
+                               bool actuated_only = false) const;
     /// Semicolon-separated points, each as `joints`.
-    std::vector<std::vector<double>> points(const std::string& option, const std::string& text,
-                                            const Model& model) const;
+    std::vector<std::vector<double>> points(const std::string& option, const std::string& text, const Model& model,
+                                            bool actuated_only = false) const;
 
 private:
     GiNaC::symtab table_;
