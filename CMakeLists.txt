@@ -83,6 +83,15 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/templates/latex_document.tex ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
   COMMENT "Embedding templates/latex_document.tex")
 target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/latex_document_template.cpp)
+# The HTML document frame (src/emitters/html.cpp), embedded the same way.
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/generated_src/html_document_template.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/templates/html_document.html
+          -DOUTPUT=${PROJECT_BINARY_DIR}/generated_src/html_document_template.cpp -DFUNCTION=html_document_template
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/templates/html_document.html ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+  COMMENT "Embedding templates/html_document.html")
+target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/html_document_template.cpp)
 
 file(GLOB EOMGEN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(eomgen ${EOMGEN_CLI_SOURCES})

@@ -12,6 +12,7 @@ packages=(
   procps  # pgrep and pkill (tests/cleanup_on_signal_test.sh)
   texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
   poppler-utils gnuplot-nox
+  chromium zlib1g-dev  # rendering the --html document and decoding its screenshot (tests/html_test.cpp)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -41,6 +41,9 @@ foreach(test_source ${EOMGEN_TESTS})
   endif()
   gtest_discover_tests(${test_name} TEST_PREFIX "${test_name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${test_timeout})
 endforeach()
+# The HTML test decodes Chromium's screenshot (PNG) with zlib.
+find_package(ZLIB REQUIRED)
+target_link_libraries(html_test PRIVATE ZLIB::ZLIB)
 
 # Generated C++. For every shipped model and 20 seeded random chains: generate the
 # header twice at build time with eomgen_generate (runtime parameters, and every

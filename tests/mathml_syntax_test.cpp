@@ -1,6 +1,6 @@
 // The MathML printer (emitters/mathml_syntax.hpp): the markup of random and
 // shipped-model expressions is read back by an independent little MathML
-// evaluator below (mrow, mi, mn, mo, mfrac, msqrt, msup, msub, mover) and must
+// evaluator (tests/support/mathml_evaluator.hpp) and must
 // give the expression's value at random points; well-formedness (every element
 // closed); names as letters with subscripts and dots.
 #include <gtest/gtest.h>
@@ -16,132 +16,25 @@
 #include "dynamics/lagrange.hpp"
 #include "emitters/mathml_syntax.hpp"
 #include "model/model_loader.hpp"
+#include "support/mathml_evaluator.hpp"
 #include "support/test_paths.hpp"
 
 using namespace eomgen;
 
 namespace {
 
-struct Node {
-    std::string tag, text;
-    std::vector<std::unique_ptr<Node>> children;
-};
-
-// A minimal XML reader: elements with attributes (ignored) and text.
-class Reader {
-public:
-    explicit Reader(const std::string& s) : s_(s) {}
-    std::vector<std::unique_ptr<Node>> nodes(const std::string& closing) {
-        std::vector<std::unique_ptr<Node>> out;
-        while (true) {
-            if (at_ >= s_.size()) {
-                if (!closing.empty()) throw std::runtime_error("unclosed <" + closing + ">");
-                return out;
-            }
-            if (s_.compare(at_, 2, "</") == 0) {
-                const size_t end = s_.find('>', at_);
-                const std::string tag = s_.substr(at_ + 2, end - at_ - 2);
-                if (tag != closing) throw std::runtime_error("</" + tag + "> closes <" + closing + ">");
-                at_ = end + 1;
-                return out;
-            }
-            if (s_[at_] != '<') throw std::runtime_error("text outside a token element at " + std::to_string(at_));
-            const size_t end = s_.find('>', at_);
-            std::string head = s_.substr(at_ + 1, end - at_ - 1);
-            at_ = end + 1;
-            auto n = std::make_unique<Node>();
-            n->tag = head.substr(0, head.find(' '));
-            if (n->tag == "mi" || n->tag == "mn" || n->tag == "mo" || n->tag == "mtext") {
-                const size_t close = s_.find("</" + n->tag + ">", at_);
-                n->text = s_.substr(at_, close - at_);
-                at_ = close + n->tag.size() + 3;
-            } else {
-                n->children = nodes(n->tag);
-            }
-            out.push_back(std::move(n));
-        }
-    }
-
-private:
-    const std::string& s_;
-    size_t at_ = 0;
-};
-
-// Evaluates a sequence of MathML items: operators + - (binary and unary), the
-// invisible times, function application; schemata by their meaning.
-class Evaluator {
-public:
-    explicit Evaluator(std::map<std::string, double> values) : values_(std::move(values)) {}
-
-    double row(const std::vector<std::unique_ptr<Node>>& items) {
-        // Parentheses: (mo "(") row (mo ")").
-        if (items.size() == 3 && items[0]->tag == "mo" && items[0]->text == "(") return element(*items[1]);
-        size_t k = 0;
-        double sum = 0;
-        int sign = 1;
-        if (k < items.size() && is_op(*items[k], "-")) {
-            sign = -1;
-            ++k;
-        }
-        while (k < items.size()) {
-            double product = factor(items, k);
-            while (k < items.size() && is_op(*items[k], "&#x2062;")) {
-                ++k;
-                product *= factor(items, k);
-            }
-            sum += sign * product;
-            if (k < items.size()) {
-                if (is_op(*items[k], "+")) sign = 1;
-                else if (is_op(*items[k], "-")) sign = -1;
-                else throw std::runtime_error("unexpected <" + items[k]->tag + ">" + items[k]->text);
-                ++k;
-            }
-        }
-        return sum;
-    }
-
-private:
-    static bool is_op(const Node& n, const std::string& t) { return n.tag == "mo" && n.text == t; }
-
-    double factor(const std::vector<std::unique_ptr<Node>>& items, size_t& k) {
-        if (k + 1 < items.size() && items[k]->tag == "mi" && is_op(*items[k + 1], "&#x2061;")) {
-            const std::string f = items[k]->text;
-            k += 2;
-            const double x = factor(items, k);
-            if (f == "sin") return std::sin(x);
-            if (f == "cos") return std::cos(x);
-            if (f == "tan") return std::tan(x);
-            if (f == "exp") return std::exp(x);
-            throw std::runtime_error("function " + f);
-        }
-        return element(*items[k++]);
-    }
-
-    double element(const Node& n) {
-        if (n.tag == "mn") return std::stod(n.text);
-        if (n.tag == "mi") {
-            if (n.text == "&#x3C0;") return M_PI;
-            auto it = values_.find(n.text);
-            if (it == values_.end()) throw std::runtime_error("unknown <mi>" + n.text);
-            return it->second;
-        }
-        if (n.tag == "mrow") return row(n.children);
-        if (n.tag == "mfrac") return element(*n.children.at(0)) / element(*n.children.at(1));
-        if (n.tag == "msqrt") return std::sqrt(row(n.children));
-        if (n.tag == "msup") return std::pow(element(*n.children.at(0)), element(*n.children.at(1)));
-        throw std::runtime_error("element <" + n.tag + ">");
-    }
-
-    std::map<std::string, double> values_;
-};
-
 // Symbols print as their plain names, so that the evaluator can look them up.
 std::string plain(const GiNaC::symbol& s) { return "<mi>" + s.get_name() + "</mi>"; }
 
+// The evaluator's values by the identifiers' markup.
+std::map<std::string, double> by_markup(const std::map<std::string, double>& values) {
+    std::map<std::string, double> out;
+    for (const auto& [name, v] : values) out["<mi>" + name + "</mi>"] = v;
+    return out;
+}
+
 double mathml_value(const std::string& markup, const std::map<std::string, double>& values) {
-    Reader r(markup);
-    const auto nodes = r.nodes("");
-    return Evaluator(values).row(nodes);
+    return eomgen::test::mathml_value(markup, by_markup(values));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "dynamics/newton_euler.hpp"
 #include "emitters/cpp_emitter.hpp"
 #include "emitters/json.hpp"
+#include "emitters/html.hpp"
 #include "emitters/latex.hpp"
 #include "emitters/linearize_summary.hpp"
 #include "emitters/pdf.hpp"
@@ -41,6 +42,7 @@ struct DeriveArgs {
     bool quiet = false;
     std::string latex;       // --latex FILE
     std::string pdf;         // --pdf FILE
+    std::string html;        // --html FILE
     bool linearize = false;  // --linearize
     std::string at;          // --at NAME=VALUE,...
     UrdfOptions urdf;        // --root LINK, --tip LINK (URDF models)
@@ -150,11 +152,14 @@ Command add_derive_command(CLI::App& app) {
     sub->add_option("--latex", args->latex,
                     "Write the step-by-step derivation as a LaTeX document to FILE ('-' for stdout)");
     sub->add_option("--pdf", args->pdf, "Write the derivation document as PDF (compiled with pdflatex) to FILE");
+    sub->add_option("--html", args->html,
+                    "Write the derivation document as one self-contained HTML page with MathML (no scripts or "
+                    "downloads; readable on a phone) to FILE ('-' for stdout)");
     CLI::Option* linearize_flag =
         sub->add_flag("--linearize", args->linearize,
                       "Small oscillations about an equilibrium: M0 dq'' + D0 dq' + K dq = 0, the natural "
                       "frequencies, mode shapes and damping ratios, and the state-space A, B (in the summary, "
-                      "the LaTeX document and, with --json, the JSON's \"linearization\")");
+                      "the LaTeX and HTML documents and, with --json, the JSON's \"linearization\")");
     sub->add_option("--at", args->at,
                     "The equilibrium for --linearize as NAME=VALUE,... (values may use the parameters and pi); "
                     "coordinates not named are 0")
@@ -194,8 +199,11 @@ Command add_derive_command(CLI::App& app) {
             json_options.linearization = lin ? &*lin : nullptr;
             outputs.push_back({args->json, emit_json(model, d, json_options)});
         }
+        std::optional<DocumentPlan> plan;
+        if (!args->latex.empty() || !args->pdf.empty() || !args->html.empty()) plan = plan_document(model, d);
+        if (!args->html.empty()) outputs.push_back({args->html, emit_html(model, d, *plan, lin ? &*lin : nullptr)});
         if (!args->latex.empty() || !args->pdf.empty()) {
-            const std::string tex = emit_latex(model, d, plan_document(model, d), lin ? &*lin : nullptr);
+            const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});
             if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }

@@ -142,20 +142,12 @@ public:
         std::string s = "Abbreviations: ";
         bool first = true;
         for (const auto& [abbr, meaning] : notation_.legend()) {
-            // meaning is "sin(theta1 + theta2)"
-            const bool is_sin = meaning.rfind("sin(", 0) == 0;
-            std::string args = meaning.substr(4, meaning.size() - 5), tex;
-            size_t at = 0;
-            while (at <= args.size()) {
-                size_t plus = args.find(" + ", at);
-                const std::string coord = args.substr(at, plus == std::string::npos ? std::string::npos : plus - at);
-                tex += (tex.empty() ? "" : " + ") + name(coord);
-                if (plus == std::string::npos) break;
-                at = plus + 3;
-            }
-            const bool sum = args.find('+') != std::string::npos;
+            const AbbreviationMeaning am = abbreviation_meaning(meaning);
+            std::string tex;
+            for (const auto& coord : am.coordinates) tex += (tex.empty() ? "" : " + ") + name(coord);
+            const bool sum = am.coordinates.size() > 1;
             s += std::string(first ? "" : ", ") + "$" + LatexNotation::abbreviation_latex(abbr) + " = " +
-                 (is_sin ? "\\sin" : "\\cos") + (sum ? "(" + tex + ")" : " " + tex) + "$";
+                 (am.is_sin ? "\\sin" : "\\cos") + (sum ? "(" + tex + ")" : " " + tex) + "$";
             first = false;
         }
         return s + ".\n\n";

@@ -31,7 +31,7 @@ protected:
     std::string apply_to_symbol(const std::string& f, const std::string& argument) const override;
     std::string apply(const std::string& f, const std::vector<std::string>& arguments) const override;
     std::string function_name(const std::string& f) const override;
-    std::string minus(bool) const override { return "<mo>-</mo>"; }
+    std::string minus(bool) const override { return "<mo>&#x2212;</mo>"; }
     std::string plus() const override { return "<mo>+</mo>"; }
     std::string times() const override { return "<mo>&#x2062;</mo>"; }  // invisible times
 };

@@ -104,6 +104,18 @@ std::string Notation::abbreviation(const ex& trig) const {
     return name;
 }
 
+AbbreviationMeaning abbreviation_meaning(const std::string& meaning) {
+    AbbreviationMeaning m;
+    m.is_sin = meaning.rfind("sin(", 0) == 0;
+    const std::string args = meaning.substr(4, meaning.size() - 5);
+    for (size_t at = 0;;) {
+        const size_t plus = args.find(" + ", at);
+        m.coordinates.push_back(args.substr(at, plus == std::string::npos ? std::string::npos : plus - at));
+        if (plus == std::string::npos) return m;
+        at = plus + 3;
+    }
+}
+
 std::vector<NotationTerm> Notation::terms(const ex& e) const {
     std::vector<NotationTerm> out;
     auto factor_order = [&](const Factor& a, const Factor& b) {

@@ -58,6 +58,14 @@ private:
     mutable std::map<std::string, std::string> legend_;
 };
 
+/// An abbreviation's meaning (a Notation::legend value such as "cos(theta1 + theta2)")
+/// taken apart: sine or cosine of the sum of these coordinates.
+struct AbbreviationMeaning {
+    bool is_sin = false;
+    std::vector<std::string> coordinates;
+};
+AbbreviationMeaning abbreviation_meaning(const std::string& meaning);
+
 /// "1/3" etc. for the summary.
 std::string rational_text(const GiNaC::numeric& n);
 

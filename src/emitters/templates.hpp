@@ -12,6 +12,8 @@ namespace eomgen {
 const char* cpp_header_template();
 /// templates/latex_document.tex (the frame of `eomgen derive --latex`)
 const char* latex_document_template();
+/// templates/html_document.html (the frame of `eomgen derive --html`)
+const char* html_document_template();
 
 /// `text` with every {{key}} replaced by values.at(key); std::logic_error for a
 /// placeholder without a value.

@@ -1,0 +1,440 @@
+#include "emitters/html.hpp"
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+
+#include "emitters/mathml_notation.hpp"
+#include "emitters/mathml_syntax.hpp"
+#include "emitters/notation.hpp"
+#include "emitters/templates.hpp"
+#include "simplification/trig_canonical.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+std::string mi(const std::string& text) { return "<mi>" + xml_escape(text) + "</mi>"; }
+std::string mo(const std::string& text) { return "<mo>" + text + "</mo>"; }
+std::string mrow(const std::string& content) { return "<mrow>" + content + "</mrow>"; }
+/// base with a subscript of digits and letters: sub(mi("M"), "11"), sub(mi("x"), "c1").
+std::string sub(const std::string& base, const std::string& index) {
+    std::string s;
+    for (size_t i = 0; i < index.size();) {
+        size_t j = i;
+        const bool digit = std::isdigit(static_cast<unsigned char>(index[i]));
+        while (j < index.size() && (std::isdigit(static_cast<unsigned char>(index[j])) != 0) == digit) ++j;
+        const std::string part = index.substr(i, j - i);
+        s += digit ? "<mn>" + part + "</mn>" : mi(part);
+        i = j;
+    }
+    return "<msub>" + base + mrow(s) + "</msub>";
+}
+std::string sup(const std::string& base, const std::string& exponent) {
+    return "<msup>" + mrow(base) + mrow(exponent) + "</msup>";
+}
+std::string dotted(const std::string& base) { return "<mover accent=\"true\">" + base + "<mo>&#x2D9;</mo></mover>"; }
+std::string math(const std::string& content) { return "<math>" + content + "</math>"; }
+const std::string kTau = "<mi>&#x3C4;</mi>", kOmega = "<mi>&#x3C9;</mi>", kGamma = "<mi>&#x3B3;</mi>",
+                  kLagrangian = "<mi mathvariant=\"script\">L</mi>", kPartial = "<mo>&#x2202;</mo>";
+std::string idx(int i) { return std::to_string(i + 1); }
+std::string partial(const std::string& of, const std::string& by) {
+    return "<mfrac>" + mrow(kPartial + of) + mrow(kPartial + by) + "</mfrac>";
+}
+std::string column(int n, const std::function<std::string(int)>& s) {
+    std::string rows;
+    for (int i = 0; i < n; ++i) rows += "<mtr><mtd>" + s(i) + "</mtd></mtr>";
+    return "<mrow><mo>[</mo><mtable>" + rows + "</mtable><mo>]</mo></mrow>";
+}
+std::string symbol_matrix(int r, int c, const std::function<std::string(int, int)>& s) {
+    std::string rows;
+    for (int i = 0; i < r; ++i) {
+        rows += "<mtr>";
+        for (int j = 0; j < c; ++j) rows += "<mtd>" + s(i, j) + "</mtd>";
+        rows += "</mtr>";
+    }
+    return "<mrow><mo>[</mo><mtable>" + rows + "</mtable><mo>]</mo></mrow>";
+}
+
+std::string number_text(double v) {
+    std::ostringstream s;
+    s << std::setprecision(6) << v;
+    return s.str();
+}
+
+const char* joint_type(JointType t) {
+    return t == JointType::Revolute ? "revolute" : t == JointType::Prismatic ? "prismatic" : "fixed";
+}
+
+class Writer {
+public:
+    Writer(const Model& model, const Dynamics& d) : model_(model), d_(d), notation_(model), mn_(notation_) {}
+
+    struct Eq {
+        std::string lhs;  // MathML
+        ex rhs;
+        std::string id;
+    };
+
+    std::string q(int i) const { return mathml_identifier(model_.coordinate(i).name); }
+    std::string qd(int i) const { return mathml_identifier(model_.coordinate(i).name + "_dot"); }
+    std::string qdd(int i) const { return mathml_identifier(model_.coordinate(i).name + "_ddot"); }
+    /// Inline math of an expression in lecture notation.
+    std::string m(const ex& e) const { return math(mn_.terms(e)); }
+    std::string row3(const Vec3& v) const {
+        return "<mrow><mo>(</mo>" + mrow(mn_.terms(v[0])) + mo(",") + mrow(mn_.terms(v[1])) + mo(",") +
+               mrow(mn_.terms(v[2])) + "<mo>)</mo></mrow>";
+    }
+    std::string tuple(const Vec3& v) const { return math(row3(v)); }
+
+    /// One display equation in its own horizontally scrolling box.
+    void display(const std::string& content, const std::string& id = "") {
+        out << "<div class=\"eq\"" << (id.empty() ? "" : " id=\"" + id + "\"") << "><math display=\"block\">" << content
+            << "</math></div>\n";
+    }
+    void equations(const std::vector<Eq>& eqs) {
+        for (const auto& e : eqs) display(mrow(e.lhs) + mo("=") + mrow(mn_.terms(e.rhs)), e.id);
+    }
+    /// One equation per entry (the upper triangle, M12 = M21, when symmetric), box ids `id`+row+column.
+    void matrix(const ExMatrix& A, const std::function<std::string(int, int)>& name, const std::string& id,
+                bool symmetric) {
+        std::vector<Eq> eqs;
+        for (size_t i = 0; i < A.size(); ++i)
+            for (size_t j = symmetric ? i : 0; j < A[i].size(); ++j) {
+                const int r = static_cast<int>(i), c = static_cast<int>(j);
+                std::string l = name(r, c);
+                if (symmetric && i != j) l += mo("=") + name(c, r);
+                eqs.push_back({l, A[i][j], id.empty() ? "" : id + idx(r) + idx(c)});
+            }
+        equations(eqs);
+    }
+    void vector(const ExVector& v, const std::function<std::string(int)>& name, const std::string& id) {
+        std::vector<Eq> eqs;
+        for (size_t i = 0; i < v.size(); ++i)
+            eqs.push_back({name(static_cast<int>(i)), v[i], id.empty() ? "" : id + idx(static_cast<int>(i))});
+        equations(eqs);
+    }
+
+    /// The abbreviations used so far, one equation each.
+    std::string legend() {
+        if (notation_.legend().empty()) return "";
+        std::ostringstream s;
+        s << "<p>Abbreviations:</p>\n";
+        for (const auto& [abbr, meaning] : notation_.legend()) {
+            const AbbreviationMeaning am = abbreviation_meaning(meaning);
+            std::string arg;
+            for (const auto& c : am.coordinates) arg += (arg.empty() ? "" : mo("+")) + mathml_identifier(c);
+            if (am.coordinates.size() > 1) arg = "<mrow><mo>(</mo>" + mrow(arg) + "<mo>)</mo></mrow>";
+            s << "<div class=\"eq\" id=\"legend-" << abbr << "\"><math display=\"block\">"
+              << MathmlNotation::abbreviation(abbr) << mo("=") << "<mrow>" << mi(am.is_sin ? "sin" : "cos")
+              << "<mo>&#x2061;</mo>" << arg << "</mrow></math></div>\n";
+        }
+        return s.str();
+    }
+
+    const Model& model_;
+    const Dynamics& d_;
+    Notation notation_;
+    MathmlNotation mn_;
+    std::ostringstream out;
+};
+
+void model_section(Writer& w) {
+    const Model& m = w.model_;
+    auto& out = w.out;
+    out << "<h2>The model</h2>\n<p>Model <code>" << xml_escape(m.name) << "</code>";
+    if (!m.source.empty() && m.source != "<built-in>") out << ", read from <code>" << xml_escape(m.source) << "</code>";
+    out << ". Gravity " << math("<mi mathvariant=\"bold\">g</mi>" + mo("=") + w.row3(m.gravity))
+        << " in the base frame.</p>\n";
+    out << "<div class=\"wide\"><table>\n<tr><th>Link</th><th>Parent</th><th>Joint</th><th>Mass</th>"
+           "<th>Centre of mass (link frame)</th><th>Inertia about the centre of mass</th></tr>\n";
+    static const char* axes[3] = {"x", "y", "z"};
+    for (const auto& link : m.links) {
+        out << "<tr><td><code>" << xml_escape(link.name) << "</code></td><td>"
+            << (link.parent < 0 ? std::string("base") : "<code>" + xml_escape(m.links[link.parent].name) + "</code>")
+            << "</td><td>";
+        if (link.joint.type == JointType::Fixed) {
+            out << "fixed";
+        } else {
+            out << math(mathml_identifier(link.joint.name)) << ", " << joint_type(link.joint.type) << " along "
+                << w.tuple(link.joint.axis);
+            if (link.placement != PlacementKind::Origin)
+                out << " (" << (link.placement == PlacementKind::DH ? "DH" : "modified DH") << ")";
+            if (link.joint.spring_stiffness) out << "; spring " << w.m(*link.joint.spring_stiffness);
+            if (link.joint.damping) out << "; damping " << w.m(*link.joint.damping);
+        }
+        out << "</td><td>" << w.m(link.mass) << "</td><td>" << w.tuple(link.com) << "</td><td>";
+        if (!link.has_inertia) {
+            out << "point mass";
+        } else {
+            std::string entries;
+            for (int i = 0; i < 3; ++i)
+                for (int j = i; j < 3; ++j)
+                    if (!link.inertia[i][j].is_zero())
+                        entries += (entries.empty() ? "" : ", ") +
+                                   math(sub(mi("I"), std::string(axes[i]) + axes[j]) + mo("=") + w.mn_.terms(link.inertia[i][j]));
+            out << (entries.empty() ? "0" : entries);
+        }
+        out << "</td></tr>\n";
+    }
+    out << "</table></div>\n";
+    out << "<div class=\"wide\"><table>\n<tr><th>Parameter</th><th>Name</th><th>Default</th><th>Meaning</th></tr>\n";
+    for (const auto& p : m.parameters)
+        out << "<tr><td>" << math(mathml_identifier(p.name)) << "</td><td><code>" << xml_escape(p.name) << "</code></td><td>"
+            << (p.value ? number_text(*p.value) : "&#x2014;") << "</td><td>" << xml_escape(p.doc) << "</td></tr>\n";
+    out << "</table></div>\n<h3>Generalized coordinates</h3>\n<p>";
+    for (int i = 0; i < m.dof(); ++i) {
+        const auto& link = m.links[m.coordinate_links[i]];
+        out << (i ? "; " : "") << math(w.q(i)) << ", the " << joint_type(link.joint.type) << " joint of <code>"
+            << xml_escape(link.name) << "</code>";
+    }
+    out << ". Velocities " << math(w.qd(0)) << ", &#x2026;, accelerations " << math(w.qdd(0)) << ", &#x2026;.</p>\n@LEGEND@";
+}
+
+void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
+    auto& out = w.out;
+    out << "<h2>Kinetic and potential energy of each link</h2>\n<p>For link <i>i</i> with mass <i>m<sub>i</sub></i>, "
+           "T<sub>i</sub> = &#xBD; m<sub>i</sub> v<sub>ci</sub><sup>2</sup> + &#xBD; &#x3C9;<sub>i</sub><sup>T</sup> "
+           "I<sub>i</sub> &#x3C9;<sub>i</sub> and V<sub>i</sub> = &#x2212;m<sub>i</sub> g&#xB7;p<sub>ci</sub> (plus "
+           "&#xBD;k(q&#x2212;q<sub>0</sub>)<sup>2</sup> for a spring at its joint); the velocity is the time derivative "
+           "of the position by the chain rule.</p>\n";
+    static const char* comp[3] = {"x", "y", "z"};
+    for (size_t i = 0; i < links.size(); ++i) {
+        const LinkEnergy& e = links[i];
+        const std::string k = std::to_string(i + 1);
+        out << "<h3>Link " << k << ": <code>" << xml_escape(e.link) << "</code></h3>\n";
+        if (!e.has_mass && !e.has_inertia) out << "<p>A massless link: it carries no kinetic or gravitational energy.</p>\n";
+        std::vector<Writer::Eq> eqs;
+        if (e.has_mass || e.has_inertia) {
+            for (int c = 0; c < 3; ++c) eqs.push_back({sub(mi(comp[c]), "c" + k), e.com[c], ""});
+            for (int c = 0; c < 3; ++c) eqs.push_back({sub(dotted(mi(comp[c])), "c" + k), e.velocity[c], ""});
+            eqs.push_back({sup(sub(mi("v"), "c" + k), "<mn>2</mn>"), e.v2, ""});
+            if (e.has_inertia)
+                for (int c = 0; c < 3; ++c)
+                    if (!e.omega[c].is_zero()) eqs.push_back({sub(kOmega, k + comp[c]), e.omega[c], ""});
+        }
+        eqs.push_back({sub(mi("T"), k), e.T, ""});
+        eqs.push_back({sub(mi("V"), k), e.V, ""});
+        w.equations(eqs);
+    }
+}
+
+void lagrange_section(Writer& w, bool steps) {
+    const Dynamics& d = w.d_;
+    auto& out = w.out;
+    const int n = w.model_.dof();
+    out << "<h2>The Lagrangian and the Lagrange equations</h2>\n";
+    if (!steps) {
+        out << "<p class=\"note\">The intermediate steps (the per-link energies and the literal Lagrange derivatives) are "
+               "left out"
+            << (d.simplified ? " for a model of " + std::to_string(n) + " coordinates; the results follow."
+                             : ": the expressions are too large to print (see --json or --cpp).")
+            << "</p>\n";
+        return;
+    }
+    out << "<p>Summing over the links, T = &#x3A3; T<sub>i</sub> and V = &#x3A3; V<sub>i</sub>:</p>\n";
+    w.equations({{mi("T"), d.T, ""}, {mi("V"), d.V, ""}, {kLagrangian + mo("=") + mi("T") + mo("&#x2212;") + mi("V"),
+                                                         trig_canonical(d.T - d.V), ""}});
+    out << "<p>For each coordinate, "
+        << math(sub(kTau, "i") + mo("=") + "<mfrac><mi>d</mi><mrow><mi>d</mi><mi>t</mi></mrow></mfrac>" +
+                partial(kLagrangian, sub(dotted(mi("q")), "i")) + mo("&#x2212;") + partial(kLagrangian, sub(mi("q"), "i")))
+        << " (plus the damping force where a joint has one).</p>\n";
+    for (int i = 0; i < n; ++i) {
+        const LagrangeSteps& s = d.steps[i];
+        out << "<h3>Coordinate " << math(w.q(i)) << "</h3>\n";
+        w.equations({{partial(kLagrangian, w.qd(i)), s.dL_dqd, ""},
+                     {"<mfrac><mi>d</mi><mrow><mi>d</mi><mi>t</mi></mrow></mfrac>" + partial(kLagrangian, w.qd(i)),
+                      s.ddt_dL_dqd, ""},
+                     {partial(kLagrangian, w.q(i)), s.dL_dq, ""},
+                     {sub(kTau, idx(i)), s.tau, ""}});
+    }
+}
+
+void newton_euler_section(Writer& w, const std::vector<LinkMotion>& motion) {
+    const Model& m = w.model_;
+    const Dynamics& d = w.d_;
+    auto& out = w.out;
+    out << "<h2>Newton&#x2013;Euler: force and moment balance of each link</h2>\n<p>For link <i>i</i> with parent "
+           "<i>p</i>, every vector in base-frame components: the parent's force f<sub>p,i</sub> and moment "
+           "n<sub>p,i</sub> on the link balance gravity, the children's forces and the link's inertia; solving from "
+           "the tip inward eliminates the interaction forces, and each joint torque is the projection on the joint "
+           "axis.</p>\n";
+    if (motion.size() != m.links.size() || d.reactions.size() != m.links.size()) {
+        out << "<p class=\"note\">The per-link quantities are left out for a model of this size; the results follow.</p>\n";
+        return;
+    }
+    static const char* axis[3] = {"x", "y", "z"};
+    for (size_t i = 0; i < m.links.size(); ++i) {
+        const LinkMotion& lm = motion[i];
+        const std::string k = std::to_string(i + 1);
+        const std::string parent = m.links[i].parent < 0 ? "0" : std::to_string(m.links[i].parent + 1);
+        out << "<h3>Link " << k << ": <code>" << xml_escape(m.links[i].name) << "</code></h3>\n";
+        auto three = [&](const std::string& base, const Vec3& v, bool canonical) {
+            for (int c = 0; c < 3; ++c)
+                w.equations({{sub("<mrow><mo>(</mo>" + base + "<mo>)</mo></mrow>", axis[c]),
+                              canonical ? trig_canonical(v[c]) : v[c], ""}});
+        };
+        three(sub(kOmega, k), lm.omega, false);
+        three(sub(dotted(kOmega), k), lm.omega_dot, false);
+        three(sub(dotted(mi("v")), "c" + k), lm.acceleration, false);
+        three("<msub><mi>f</mi><mrow><mn>" + parent + "</mn><mo>,</mo><mn>" + k + "</mn></mrow></msub>",
+              d.reactions[i].force, true);
+        three("<msub><mi>n</mi><mrow><mn>" + parent + "</mn><mo>,</mo><mn>" + k + "</mn></mrow></msub>",
+              d.reactions[i].moment, true);
+        const int qi = m.coordinate_index(static_cast<int>(i));
+        if (qi >= 0) w.equations({{sub(kTau, idx(qi)), d.tau[qi], ""}});
+    }
+}
+
+void results_section(Writer& w) {
+    const Model& m = w.model_;
+    const Dynamics& d = w.d_;
+    auto& out = w.out;
+    const int n = m.dof();
+    bool damped = false;
+    for (const auto& e : d.D) damped = damped || !e.is_zero();
+    auto Mij = [&](int i, int j) { return sub(mi("M"), idx(i) + idx(j)); };
+    auto named = [](const std::string& kernel) { return [kernel](int i) { return sub(mi(kernel), idx(i)); }; };
+    const std::string tau = column(n, [&](int i) { return sub(kTau, idx(i)); });
+    const std::string qdd = column(n, [&](int i) { return w.qdd(i); });
+    out << "<h2>Equations of motion</h2>\n";
+    w.display(tau + mo("=") + symbol_matrix(n, n, Mij) + qdd + mo("+") + column(n, named("H")) + mo("+") +
+              column(n, named("G")) + (damped ? mo("+") + column(n, named("D")) : ""));
+    out << "<p>with the mass matrix M (effective and coupling inertias), the centrifugal and Coriolis terms H and the "
+           "gravity (and spring) terms G"
+        << (damped ? ", and the damping D" : "") << ":</p>\n";
+    if (!d.simplified) {
+        out << "<p class=\"note\">(not printed: the expressions are too large; see --json or --cpp)</p>\n";
+        return;
+    }
+    w.matrix(d.M, Mij, "M", true);
+    w.vector(d.H, named("H"), "H");
+    w.vector(d.G, named("G"), "G");
+    if (damped) w.vector(d.D, named("D"), "D");
+
+    const int pairs = n * (n - 1) / 2;
+    std::vector<std::pair<int, int>> pair_of(pairs);
+    for (int j = 0; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) pair_of[coriolis_pair_index(n, j, k)] = {j, k};
+    out << "<h3>In the form of the generalized inertia, centripetal and Coriolis matrices</h3>\n<p>Collecting H by the "
+           "squares of the velocities (centripetal terms) and their products (Coriolis terms):</p>\n";
+    if (n <= kMaxStepsDof)
+        w.display(tau + mo("=") + symbol_matrix(n, n, Mij) + qdd + mo("+") +
+                  symbol_matrix(n, n, [&](int i, int j) { return sub(mi("h"), idx(i) + idx(j)); }) +
+                  column(n, [&](int j) { return sup(w.qd(j), "<mn>2</mn>"); }) +
+                  (pairs > 0 ? mo("+") + symbol_matrix(n, pairs, [&](int i, int p) { return sub(mi("c"), idx(i) + idx(p)); }) +
+                                   column(pairs, [&](int p) { return w.qd(pair_of[p].first) + w.qd(pair_of[p].second); })
+                             : "") +
+                  mo("+") + column(n, [&](int i) { return sub(kGamma, idx(i)); }));
+    std::vector<Writer::Eq> eqs;
+    int zeros = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            if (n > kMaxStepsDof && d.centripetal_coefficients[i][j].is_zero()) ++zeros;
+            else eqs.push_back({sub(mi("h"), idx(i) + idx(j)), d.centripetal_coefficients[i][j], "h" + idx(i) + idx(j)});
+        }
+    for (int i = 0; i < n; ++i)
+        for (int p = 0; p < pairs; ++p) {
+            if (n > kMaxStepsDof && d.coriolis_coefficients[i][p].is_zero()) ++zeros;
+            else eqs.push_back({sub(mi("c"), idx(i) + idx(p)), d.coriolis_coefficients[i][p], "c" + idx(i) + idx(p)});
+        }
+    for (int i = 0; i < n; ++i) eqs.push_back({sub(kGamma, idx(i)), d.G[i], "gamma" + idx(i)});
+    out << "<p>The centripetal coefficients h<sub>ij</sub> (of the j-th velocity squared in &#x3C4;<sub>i</sub>), the "
+           "Coriolis coefficients c<sub>ip</sub> (of the p-th product) and the gravity vector &#x3B3; = G are</p>\n";
+    w.equations(eqs);
+    if (zeros > 0) out << "<p>and the other " << zeros << " coefficients are zero.</p>\n";
+}
+
+void linearize_section(Writer& w, const Linearization& lin) {
+    const int n = w.model_.dof();
+    auto& out = w.out;
+    auto entry = [](const std::string& kernel) {
+        return [kernel](int i, int j) { return sub(kernel, idx(i) + idx(j)); };
+    };
+    out << "<h2>Small oscillations</h2>\n<p>About the equilibrium ";
+    for (int i = 0; i < n; ++i) out << (i ? ", " : "") << math(w.q(i) + mo("=") + w.mn_.expression(lin.point[i].second));
+    out << " (where G(q<sub>0</sub>) = 0), with q = q<sub>0</sub> + &#x3B4;q, the equations of motion become to first "
+           "order M<sub>0</sub> &#x3B4;q&#x308; + D<sub>0</sub> &#x3B4;q&#x307; + K &#x3B4;q = 0 with M<sub>0</sub> = "
+           "M(q<sub>0</sub>), K = &#x2202;G/&#x2202;q and D<sub>0</sub> = &#x2202;D/&#x2202;q&#x307; there:</p>\n";
+    w.matrix(lin.M0, entry("<msub><mi>M</mi><mn>0</mn></msub>"), "", true);
+    w.matrix(lin.K, entry(mi("K")), "", false);
+    w.matrix(lin.D0, entry("<msub><mi>D</mi><mn>0</mn></msub>"), "", false);
+    if (lin.coulomb_left_out) out << "<p>(Coulomb friction has no derivative at zero velocity and is left out of D<sub>0</sub>.)</p>\n";
+    if (!lin.exact) out << "<p>(M<sub>0</sub> and K at the parameters' default values.)</p>\n";
+    out << "<p>The natural frequencies are the roots of det(K &#x2212; &#x3C9;<sup>2</sup> M<sub>0</sub>) = 0";
+    if (lin.exact && lin.infinite > 0)
+        out << "; M<sub>0</sub> is singular, so " << lin.infinite << " of the " << n << " frequencies "
+            << (lin.infinite == 1 ? "is" : "are") << " infinite";
+    out << ".</p>\n";
+    if (lin.exact && lin.symbolic)
+        for (size_t k = 0; k < lin.omega2.size(); ++k)
+            w.display(sup(sub(kOmega, std::to_string(k + 1)), "<mn>2</mn>") + mo("=") + mrow(w.mn_.expression(lin.omega2[k])));
+    if (!lin.omega2_numeric.empty()) {
+        out << "<p>At the parameters' default values:</p>\n<div class=\"wide\"><table>\n<tr><th></th><th>&#x3C9;<sup>2"
+               "</sup> (1/s<sup>2</sup>)</th><th>&#x3C9; (rad/s)</th><th>f (Hz)</th></tr>\n";
+        for (size_t k = 0; k < lin.omega2_numeric.size(); ++k) {
+            const double w2 = lin.omega2_numeric[k];
+            out << "<tr><td>" << k + 1 << "</td><td>";
+            if (std::isinf(w2)) out << "&#x221E;</td><td>&#x221E;</td><td>&#x221E;";
+            else if (w2 < 0) out << number_text(w2) << "</td><td colspan=\"2\">unstable";
+            else out << number_text(w2) << "</td><td>" << number_text(std::sqrt(w2)) << "</td><td>" << number_text(std::sqrt(w2) / (2 * M_PI));
+            out << "</td></tr>\n";
+        }
+        out << "</table></div>\n";
+    }
+    for (const auto& mode : lin.exact_modes)
+        w.display(sub("<mi>&#x3B6;</mi>", idx(mode.coordinate)) + mo("=") + mrow(w.mn_.terms(mode.zeta)));
+    out << "<h3>State space</h3>\n";
+    if (lin.A.empty()) {
+        out << "<p>M<sub>0</sub> is singular: the linearized model has no state-space form.</p>\n";
+        return;
+    }
+    out << "<p>With the state x = (&#x3B4;q, &#x3B4;q&#x307;) and the joint torques &#x3C4; as the input, x&#x307; = A x "
+           "+ B &#x3C4;, where the upper half of A is [0 I], of B zero, and the lower halves are:</p>\n";
+    const ExMatrix A_low(lin.A.begin() + n, lin.A.end()), B_low(lin.B.begin() + n, lin.B.end());
+    w.matrix(A_low, [&](int i, int j) { return sub(mi("A"), idx(n + i) + "," + idx(j)); }, "", false);
+    w.matrix(B_low, [&](int i, int j) { return sub(mi("B"), idx(n + i) + "," + idx(j)); }, "", false);
+    if (!lin.eigenvalues.empty()) {
+        out << "<p>At the parameters' default values the eigenvalues of A are ";
+        for (size_t k = 0; k < lin.eigenvalues.size(); ++k) {
+            const auto l = lin.eigenvalues[k];
+            out << (k ? ", " : "") << number_text(l.real() == 0 ? 0.0 : l.real());
+            if (l.imag() != 0) out << (l.imag() < 0 ? " &#x2212; " : " + ") << number_text(std::abs(l.imag())) << "i";
+        }
+        out << ".</p>\n";
+    }
+}
+
+std::string replace_once(std::string s, const std::string& from, const std::string& to) {
+    const size_t at = s.find(from);
+    return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+std::string emit_html(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
+    Writer w(model, d);
+    const bool steps = plan.energies.size() == model.links.size();
+    model_section(w);
+    if (d.method == Method::NewtonEuler) {
+        newton_euler_section(w, plan.motion);
+    } else {
+        if (steps) links_section(w, plan.energies);
+        lagrange_section(w, steps);
+    }
+    results_section(w);
+    if (lin) linearize_section(w, *lin);
+    const std::string body = replace_once(w.out.str(), "@LEGEND@", w.legend());
+    return fill_template(html_document_template(),
+                         {{"version", EOMGEN_VERSION},
+                          {"name", xml_escape(model.name)},
+                          {"title", xml_escape(model.title.empty() ? model.name : model.title)},
+                          {"subtitle", std::string("Generated by eomgen " EOMGEN_VERSION " (") +
+                                           (d.method == Method::Lagrange ? "Lagrange&#x2013;Euler" : "Newton&#x2013;Euler") + ")"},
+                          {"body", body}});
+}
+
+}  // namespace eomgen
