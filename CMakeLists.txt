@@ -74,24 +74,19 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/src/dynamics/newton_euler.cpp)
   target_compile_definitions(eomgen_core PUBLIC $<BUILD_INTERFACE:EOMGEN_HAVE_NEWTON_EULER>)
 endif()
 
-# The LaTeX document frame (src/emitters/latex.cpp), embedded the same way.
-add_custom_command(
-  OUTPUT ${PROJECT_BINARY_DIR}/generated_src/latex_document_template.cpp
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/templates/latex_document.tex
-          -DOUTPUT=${PROJECT_BINARY_DIR}/generated_src/latex_document_template.cpp -DFUNCTION=latex_document_template
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
-  DEPENDS ${PROJECT_SOURCE_DIR}/templates/latex_document.tex ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
-  COMMENT "Embedding templates/latex_document.tex")
-target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/latex_document_template.cpp)
-# The HTML document frame (src/emitters/html.cpp), embedded the same way.
-add_custom_command(
-  OUTPUT ${PROJECT_BINARY_DIR}/generated_src/html_document_template.cpp
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/templates/html_document.html
-          -DOUTPUT=${PROJECT_BINARY_DIR}/generated_src/html_document_template.cpp -DFUNCTION=html_document_template
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
-  DEPENDS ${PROJECT_SOURCE_DIR}/templates/html_document.html ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
-  COMMENT "Embedding templates/html_document.html")
-target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/html_document_template.cpp)
+# The frames of the derivation documents (src/emitters/latex.cpp, html.cpp), embedded the same way.
+function(eomgen_embed_template file function)
+  add_custom_command(
+    OUTPUT ${PROJECT_BINARY_DIR}/generated_src/${function}.cpp
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/templates/${file}
+            -DOUTPUT=${PROJECT_BINARY_DIR}/generated_src/${function}.cpp -DFUNCTION=${function}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/templates/${file} ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
+    COMMENT "Embedding templates/${file}")
+  target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/${function}.cpp)
+endfunction()
+eomgen_embed_template(latex_document.tex latex_document_template)
+eomgen_embed_template(html_document.html html_document_template)
 
 file(GLOB EOMGEN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(eomgen ${EOMGEN_CLI_SOURCES})

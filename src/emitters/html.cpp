@@ -201,23 +201,17 @@ void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
            "I<sub>i</sub> &#x3C9;<sub>i</sub> and V<sub>i</sub> = &#x2212;m<sub>i</sub> g&#xB7;p<sub>ci</sub> (plus "
            "&#xBD;k(q&#x2212;q<sub>0</sub>)<sup>2</sup> for a spring at its joint); the velocity is the time derivative "
            "of the position by the chain rule.</p>\n";
-    static const char* comp[3] = {"x", "y", "z"};
     for (size_t i = 0; i < links.size(); ++i) {
         const LinkEnergy& e = links[i];
         const std::string k = std::to_string(i + 1);
         out << "<h3>Link " << k << ": <code>" << xml_escape(e.link) << "</code></h3>\n";
         if (!e.has_mass && !e.has_inertia) out << "<p>A massless link: it carries no kinetic or gravitational energy.</p>\n";
         std::vector<Writer::Eq> eqs;
-        if (e.has_mass || e.has_inertia) {
-            for (int c = 0; c < 3; ++c) eqs.push_back({sub(mi(comp[c]), "c" + k), e.com[c], ""});
-            for (int c = 0; c < 3; ++c) eqs.push_back({sub(dotted(mi(comp[c])), "c" + k), e.velocity[c], ""});
-            eqs.push_back({sup(sub(mi("v"), "c" + k), "<mn>2</mn>"), e.v2, ""});
-            if (e.has_inertia)
-                for (int c = 0; c < 3; ++c)
-                    if (!e.omega[c].is_zero()) eqs.push_back({sub(kOmega, k + comp[c]), e.omega[c], ""});
+        for (const auto& [label, value] : link_energy_equations(e, static_cast<int>(i) + 1)) {
+            const std::string kernel = mathml_identifier(label.kernel);
+            const std::string name = sub(label.dot ? dotted(kernel) : kernel, label.subscript);
+            eqs.push_back({label.power != 1 ? sup(name, "<mn>" + std::to_string(label.power) + "</mn>") : name, value, ""});
         }
-        eqs.push_back({sub(mi("T"), k), e.T, ""});
-        eqs.push_back({sub(mi("V"), k), e.V, ""});
         w.equations(eqs);
     }
 }
@@ -315,10 +309,8 @@ void results_section(Writer& w) {
     w.vector(d.G, named("G"), "G");
     if (damped) w.vector(d.D, named("D"), "D");
 
-    const int pairs = n * (n - 1) / 2;
-    std::vector<std::pair<int, int>> pair_of(pairs);
-    for (int j = 0; j < n; ++j)
-        for (int k = j + 1; k < n; ++k) pair_of[coriolis_pair_index(n, j, k)] = {j, k};
+    const auto pair_of = coriolis_pairs(n);
+    const int pairs = static_cast<int>(pair_of.size());
     out << "<h3>In the form of the generalized inertia, centripetal and Coriolis matrices</h3>\n<p>Collecting H by the "
            "squares of the velocities (centripetal terms) and their products (Coriolis terms):</p>\n";
     if (n <= kMaxStepsDof)
@@ -329,19 +321,16 @@ void results_section(Writer& w) {
                                    column(pairs, [&](int p) { return w.qd(pair_of[p].first) + w.qd(pair_of[p].second); })
                              : "") +
                   mo("+") + column(n, [&](int i) { return sub(kGamma, idx(i)); }));
-    std::vector<Writer::Eq> eqs;
     int zeros = 0;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            if (n > kMaxStepsDof && d.centripetal_coefficients[i][j].is_zero()) ++zeros;
-            else eqs.push_back({sub(mi("h"), idx(i) + idx(j)), d.centripetal_coefficients[i][j], "h" + idx(i) + idx(j)});
+    std::vector<Writer::Eq> eqs;
+    for (const auto& c : coefficient_equations(d, n, zeros)) {
+        if (c.kind == CoefficientEquation::Gravity)
+            eqs.push_back({sub(kGamma, idx(c.i)), c.value, "gamma" + idx(c.i)});
+        else {
+            const std::string k = c.kind == CoefficientEquation::Centripetal ? "h" : "c";
+            eqs.push_back({sub(mi(k), idx(c.i) + idx(c.j)), c.value, k + idx(c.i) + idx(c.j)});
         }
-    for (int i = 0; i < n; ++i)
-        for (int p = 0; p < pairs; ++p) {
-            if (n > kMaxStepsDof && d.coriolis_coefficients[i][p].is_zero()) ++zeros;
-            else eqs.push_back({sub(mi("c"), idx(i) + idx(p)), d.coriolis_coefficients[i][p], "c" + idx(i) + idx(p)});
-        }
-    for (int i = 0; i < n; ++i) eqs.push_back({sub(kGamma, idx(i)), d.G[i], "gamma" + idx(i)});
+    }
     out << "<p>The centripetal coefficients h<sub>ij</sub> (of the j-th velocity squared in &#x3C4;<sub>i</sub>), the "
            "Coriolis coefficients c<sub>ip</sub> (of the p-th product) and the gravity vector &#x3B3; = G are</p>\n";
     w.equations(eqs);
@@ -417,16 +406,7 @@ std::string replace_once(std::string s, const std::string& from, const std::stri
 
 std::string emit_html(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
     Writer w(model, d);
-    const bool steps = plan.energies.size() == model.links.size();
-    model_section(w);
-    if (d.method == Method::NewtonEuler) {
-        newton_euler_section(w, plan.motion);
-    } else {
-        if (steps) links_section(w, plan.energies);
-        lagrange_section(w, steps);
-    }
-    results_section(w);
-    if (lin) linearize_section(w, *lin);
+    print_sections(w, model, d, plan, lin);
     const std::string body = replace_once(w.out.str(), "@LEGEND@", w.legend());
     return fill_template(html_document_template(),
                          {{"version", EOMGEN_VERSION},

@@ -240,23 +240,18 @@ void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
            "$T_i = \\frac{1}{2} m_i v_{ci}^2 + \\frac{1}{2}\\boldsymbol{\\omega}_i^T \\mathbf{I}_i \\boldsymbol{\\omega}_i$ "
            "and $V_i = -m_i\\,\\mathbf{g}\\cdot\\mathbf{p}_{ci}$ (plus $\\frac{1}{2}k(q-q_0)^2$ for a spring at its joint); "
            "the velocity is the time derivative of the position by the chain rule.\n\n";
-    static const char* comp[3] = {"x", "y", "z"};
     for (size_t i = 0; i < links.size(); ++i) {
         const LinkEnergy& e = links[i];
         const std::string k = std::to_string(i + 1);
         out << "\\subsection*{Link " << k << ": " << tt(e.link) << "}\n";
         if (!e.has_mass && !e.has_inertia) out << "A massless link: it carries no kinetic or gravitational energy.\n";
         std::vector<Writer::Eq> eqs;
-        if (e.has_mass || e.has_inertia) {
-            for (int c = 0; c < 3; ++c) eqs.push_back({std::string(comp[c]) + "_{c" + k + "}", e.com[c]});
-            for (int c = 0; c < 3; ++c) eqs.push_back({std::string("\\dot{") + comp[c] + "}_{c" + k + "}", e.velocity[c]});
-            eqs.push_back({"v_{c" + k + "}^2", e.v2});
-            if (e.has_inertia)
-                for (int c = 0; c < 3; ++c)
-                    if (!e.omega[c].is_zero()) eqs.push_back({std::string("\\omega_{" + k + comp[c] + "}"), e.omega[c]});
+        for (const auto& [label, value] : link_energy_equations(e, static_cast<int>(i) + 1)) {
+            const std::string kernel = label.kernel == "omega" ? "\\omega" : label.kernel;
+            eqs.push_back({(label.dot ? "\\dot{" + kernel + "}" : kernel) + "_{" + label.subscript + "}" +
+                               (label.power != 1 ? "^" + std::to_string(label.power) : ""),
+                           value});
         }
-        eqs.push_back({"T_{" + k + "}", e.T});
-        eqs.push_back({"V_{" + k + "}", e.V});
         w.equations(eqs);
     }
 }
@@ -390,10 +385,8 @@ void results_section(Writer& w) {
     if (damped) w.vector("D(\\dot q)", d.D, [&](int i) { return "D_{" + idx(i) + "}"; });
 
     // Lecture 2's form.
-    const int pairs = n * (n - 1) / 2;
-    std::vector<std::pair<int, int>> pair_of(pairs);
-    for (int j = 0; j < n; ++j)
-        for (int k = j + 1; k < n; ++k) pair_of[coriolis_pair_index(n, j, k)] = {j, k};
+    const auto pair_of = coriolis_pairs(n);
+    const int pairs = static_cast<int>(pair_of.size());
     out << "\\subsection*{In the form of the generalized inertia, centripetal and Coriolis matrices}\n";
     out << "Collecting $H$ by the squares $\\dot q_j^2$ (centripetal terms) and the products $\\dot q_j \\dot q_k$, "
            "$j<k$ (Coriolis terms):\n";
@@ -407,30 +400,18 @@ void results_section(Writer& w) {
                 << w.column(pairs, [&](int p) { return w.qd(pair_of[p].first) + " " + w.qd(pair_of[p].second); });
         out << " + " << w.column(n, [&](int i) { return "\\gamma_{" + idx(i) + "}"; }) << "\n\\]\n";
     }
+    int zeros = 0;
     std::vector<Writer::Eq> eqs;
-    std::vector<std::string> zeros;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const std::string l = "h_{" + idx(i) + idx(j) + "}";
-            if (n > kMaxStepsDof && d.centripetal_coefficients[i][j].is_zero())
-                zeros.push_back(l);
-            else
-                eqs.push_back({l, d.centripetal_coefficients[i][j]});
-        }
-    for (int i = 0; i < n; ++i)
-        for (int p = 0; p < pairs; ++p) {
-            const std::string l = "c_{" + idx(i) + idx(p) + "}";
-            if (n > kMaxStepsDof && d.coriolis_coefficients[i][p].is_zero())
-                zeros.push_back(l);
-            else
-                eqs.push_back({l, d.coriolis_coefficients[i][p]});
-        }
-    for (int i = 0; i < n; ++i) eqs.push_back({"\\gamma_{" + idx(i) + "}", d.G[i]});
+    for (const auto& c : coefficient_equations(d, n, zeros))
+        eqs.push_back({c.kind == CoefficientEquation::Centripetal ? "h_{" + idx(c.i) + idx(c.j) + "}"
+                       : c.kind == CoefficientEquation::Coriolis  ? "c_{" + idx(c.i) + idx(c.j) + "}"
+                                                                  : "\\gamma_{" + idx(c.i) + "}",
+                       c.value});
     out << "The generalized inertia matrix is $M$ above; the centripetal coefficients $h_{ij}$ (of "
            "$\\dot q_j^2$ in $\\tau_i$), the Coriolis coefficients $c_{ip}$ (of the $p$-th product)"
            " and the gravity vector $\\gamma = G$ are\n";
     w.equations(eqs);
-    if (!zeros.empty()) out << "and the other " << zeros.size() << " coefficients are zero.\n";
+    if (zeros > 0) out << "and the other " << zeros << " coefficients are zero.\n";
     bool diagonal_zero = true;
     for (int i = 0; i < n; ++i) diagonal_zero = diagonal_zero && d.centripetal_coefficients[i][i].is_zero();
     if (diagonal_zero && n > 1)
@@ -565,16 +546,7 @@ void linearize_section(Writer& w, const Linearization& lin) {
 
 std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
     Writer w(model, d);
-    const bool steps = plan.energies.size() == model.links.size();
-    model_section(w);
-    if (d.method == Method::NewtonEuler) {
-        newton_euler_section(w, plan.motion);
-    } else {
-        if (steps) links_section(w, plan.energies);
-        lagrange_section(w, steps);
-    }
-    results_section(w);
-    if (lin) linearize_section(w, *lin);
+    print_sections(w, model, d, plan, lin);
     std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
     const std::string doc = fill_template(
         latex_document_template(),

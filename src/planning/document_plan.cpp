@@ -48,4 +48,45 @@ DocumentPlan plan_document(const Model& model, const Dynamics& d) {
     return plan;
 }
 
+std::vector<std::pair<EquationLabel, GiNaC::ex>> link_energy_equations(const LinkEnergy& e, int k) {
+    static const char* comp[3] = {"x", "y", "z"};
+    const std::string n = std::to_string(k);
+    std::vector<std::pair<EquationLabel, GiNaC::ex>> eqs;
+    if (e.has_mass || e.has_inertia) {
+        for (int c = 0; c < 3; ++c) eqs.push_back({{comp[c], "c" + n}, e.com[c]});
+        for (int c = 0; c < 3; ++c) eqs.push_back({{comp[c], "c" + n, true}, e.velocity[c]});
+        eqs.push_back({{"v", "c" + n, false, 2}, e.v2});
+        if (e.has_inertia)
+            for (int c = 0; c < 3; ++c)
+                if (!e.omega[c].is_zero()) eqs.push_back({{"omega", n + comp[c]}, e.omega[c]});
+    }
+    eqs.push_back({{"T", n}, e.T});
+    eqs.push_back({{"V", n}, e.V});
+    return eqs;
+}
+
+std::vector<std::pair<int, int>> coriolis_pairs(int n) {
+    std::vector<std::pair<int, int>> pair_of(static_cast<size_t>(n * (n - 1) / 2));
+    for (int j = 0; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) pair_of[static_cast<size_t>(coriolis_pair_index(n, j, k))] = {j, k};
+    return pair_of;
+}
+
+std::vector<CoefficientEquation> coefficient_equations(const Dynamics& d, int n, int& zeros) {
+    std::vector<CoefficientEquation> eqs;
+    zeros = 0;
+    auto add = [&](CoefficientEquation::Kind kind, int i, int j, const GiNaC::ex& e) {
+        if (n > kMaxStepsDof && e.is_zero()) ++zeros;
+        else eqs.push_back({kind, i, j, e});
+    };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) add(CoefficientEquation::Centripetal, i, j, d.centripetal_coefficients[i][j]);
+    const int pairs = n * (n - 1) / 2;
+    for (int i = 0; i < n; ++i)
+        for (int p = 0; p < pairs; ++p) add(CoefficientEquation::Coriolis, i, p, d.coriolis_coefficients[i][p]);
+    for (int i = 0; i < n; ++i) eqs.push_back({CoefficientEquation::Gravity, i, 0, d.G[i]});
+    return eqs;
+}
+
 }  // namespace eomgen
+

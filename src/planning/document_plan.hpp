@@ -7,9 +7,12 @@
 // only (at most kMaxStepsDof coordinates); otherwise the document gives the results.
 #pragma once
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "dynamics/equations.hpp"
+#include "dynamics/linearize.hpp"
 #include "dynamics/link_energy.hpp"
 #include "model/model.hpp"
 
@@ -41,5 +44,55 @@ bool latex_shows_steps(const Model& model, const Dynamics& d);
 
 /// What the document of `d` (derived from `model`) shows beyond the results.
 DocumentPlan plan_document(const Model& model, const Dynamics& d);
+
+/// The derivation document's sections in their order, which each of its emitters
+/// (LaTeX, HTML) prints with its own section functions, found by argument-dependent
+/// lookup beside its writer type: model_section(w) (links, joints, parameters,
+/// coordinates); newton_euler_section(w, plan.motion) for a Newton–Euler derivation,
+/// else links_section(w, plan.energies) when the plan has every link's energies and
+/// lagrange_section(w, steps); results_section(w) (M, H, G, D and the centripetal and
+/// Coriolis coefficients); linearize_section(w, *lin) when `lin` is not null.
+template <class Writer>
+void print_sections(Writer& w, const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
+    model_section(w);
+    if (d.method == Method::NewtonEuler) {
+        newton_euler_section(w, plan.motion);
+    } else {
+        const bool steps = plan.energies.size() == model.links.size();
+        if (steps) links_section(w, plan.energies);
+        lagrange_section(w, steps);
+    }
+    results_section(w);
+    if (lin) linearize_section(w, *lin);
+}
+
+/// The name of a quantity on the left of a document equation, for each emitter to
+/// write in its markup: kernel (a letter, or a Greek letter's name such as "omega"),
+/// with a dot above (a time derivative), a subscript and a power.
+struct EquationLabel {
+    std::string kernel;
+    std::string subscript;
+    bool dot = false;
+    int power = 1;
+};
+
+/// The equations of link k's (1-based) energies as the document shows them: the
+/// centre of mass x_ck, y_ck, z_ck, its velocity, v_ck^2 and the nonzero angular
+/// velocity components omega_kx... (when the link has mass or inertia), then T_k, V_k.
+std::vector<std::pair<EquationLabel, GiNaC::ex>> link_energy_equations(const LinkEnergy& e, int k);
+
+/// The velocity pair (j, k), j < k, of each column of Dynamics::coriolis_coefficients.
+std::vector<std::pair<int, int>> coriolis_pairs(int n);
+
+/// One equation of the centripetal/Coriolis form: h_ij, c_ip or gamma_i (j unused).
+struct CoefficientEquation {
+    enum Kind { Centripetal, Coriolis, Gravity } kind;
+    int i, j;
+    GiNaC::ex value;
+};
+/// The document's coefficient equations in order (every h_ij, then c_ip, row by row,
+/// then gamma_i = G_i); above kMaxStepsDof coordinates the zero h and c are left
+/// out and counted in `zeros`.
+std::vector<CoefficientEquation> coefficient_equations(const Dynamics& d, int n, int& zeros);
 
 }  // namespace eomgen
