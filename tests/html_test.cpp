@@ -16,6 +16,7 @@
 #include <set>
 
 #include "dynamics/lagrange.hpp"
+#include "dynamics/linearize.hpp"
 #include "emitters/mathml_syntax.hpp"
 #include "model/model_loader.hpp"
 #include "support/mathml_evaluator.hpp"
@@ -95,24 +96,11 @@ std::set<std::string> symbol_names(const GiNaC::ex& e) {
     return out;
 }
 
-// Every result equation of `d` on the page: its value at two random points and its symbols.
-void expect_results_match(const Model& model, const Dynamics& d, const std::string& html) {
-    const int n = model.dof();
-    auto id = [](const std::string& k, int i) { return k + std::to_string(i + 1); };
-    std::vector<std::pair<std::string, GiNaC::ex>> expected;
-    for (int i = 0; i < n; ++i)
-        for (int j = i; j < n; ++j) expected.push_back({id(id("M", i), j), d.M[i][j]});
-    for (int i = 0; i < n; ++i) {
-        expected.push_back({id("H", i), d.H[i]});
-        expected.push_back({id("G", i), d.G[i]});
-        expected.push_back({id("gamma", i), d.G[i]});
-        for (int j = 0; j < n; ++j) expected.push_back({id(id("h", i), j), d.centripetal_coefficients[i][j]});
-        for (size_t p = 0; p < d.coriolis_coefficients[i].size(); ++p)
-            expected.push_back({id(id("c", i), static_cast<int>(p)), d.coriolis_coefficients[i][p]});
-    }
-    bool damped = false;
-    for (const auto& e : d.D) damped = damped || !e.is_zero();
-    for (int i = 0; damped && i < n; ++i) expected.push_back({id("D", i), d.D[i]});
+std::string id(const std::string& k, int i) { return k + std::to_string(i + 1); }
+
+// These equations on the page (by id): their values at two random points and their symbols.
+void expect_equations_match(const Model& model, const std::vector<std::pair<std::string, GiNaC::ex>>& expected,
+                            const std::string& html) {
     for (unsigned seed : {1u, 2u}) {
         const Point p = random_point(model, html, seed);
         for (const auto& [name, e] : expected) {
@@ -130,6 +118,26 @@ void expect_results_match(const Model& model, const Dynamics& d, const std::stri
             EXPECT_EQ(shown, symbol_names(e)) << rhs;
         }
     }
+}
+
+// Every result equation of `d` on the page.
+void expect_results_match(const Model& model, const Dynamics& d, const std::string& html) {
+    const int n = model.dof();
+    std::vector<std::pair<std::string, GiNaC::ex>> expected;
+    for (int i = 0; i < n; ++i)
+        for (int j = i; j < n; ++j) expected.push_back({id(id("M", i), j), d.M[i][j]});
+    for (int i = 0; i < n; ++i) {
+        expected.push_back({id("H", i), d.H[i]});
+        expected.push_back({id("G", i), d.G[i]});
+        expected.push_back({id("gamma", i), d.G[i]});
+        for (int j = 0; j < n; ++j) expected.push_back({id(id("h", i), j), d.centripetal_coefficients[i][j]});
+        for (size_t p = 0; p < d.coriolis_coefficients[i].size(); ++p)
+            expected.push_back({id(id("c", i), static_cast<int>(p)), d.coriolis_coefficients[i][p]});
+    }
+    bool damped = false;
+    for (const auto& e : d.D) damped = damped || !e.is_zero();
+    for (int i = 0; damped && i < n; ++i) expected.push_back({id("D", i), d.D[i]});
+    expect_equations_match(model, expected, html);
 }
 
 }  // namespace
@@ -189,6 +197,15 @@ TEST(HtmlDocument, NewtonEulerAndSmallOscillations) {
     const std::string lin = write_html("cart_spring_pendulum.yaml", "--linearize");
     EXPECT_NE(lin.find("<h2>Small oscillations"), std::string::npos);
     EXPECT_NE(lin.find("<h3>State space"), std::string::npos);
+    const Linearization l = linearize(model, derive_lagrange(model), parse_operating_point(model, ""));
+    std::vector<std::pair<std::string, GiNaC::ex>> expected;
+    for (int i = 0; i < model.dof(); ++i)
+        for (int j = 0; j < model.dof(); ++j) {
+            if (j >= i) expected.push_back({id(id("M0-", i), j), l.M0[i][j]});
+            expected.push_back({id(id("K", i), j), l.K[i][j]});
+            expected.push_back({id(id("D0-", i), j), l.D0[i][j]});
+        }
+    expect_equations_match(model, expected, lin);
     EXPECT_EQ(write_html("cart_spring_pendulum.yaml").find("Small oscillations"), std::string::npos);
 }
 

@@ -20,13 +20,18 @@ namespace {
 std::string mi(const std::string& text) { return "<mi>" + xml_escape(text) + "</mi>"; }
 std::string mo(const std::string& text) { return "<mo>" + text + "</mo>"; }
 std::string mrow(const std::string& content) { return "<mrow>" + content + "</mrow>"; }
-/// base with a subscript of digits and letters: sub(mi("M"), "11"), sub(mi("x"), "c1").
+/// base with a subscript of digits, letters and commas: sub(mi("M"), "11"), sub(mi("x"), "c1"), sub(mi("A"), "3,1").
 std::string sub(const std::string& base, const std::string& index) {
     std::string s;
     for (size_t i = 0; i < index.size();) {
         size_t j = i;
+        if (index[i] == ',') {
+            s += mo(",");
+            ++i;
+            continue;
+        }
         const bool digit = std::isdigit(static_cast<unsigned char>(index[i]));
-        while (j < index.size() && (std::isdigit(static_cast<unsigned char>(index[j])) != 0) == digit) ++j;
+        while (j < index.size() && index[j] != ',' && (std::isdigit(static_cast<unsigned char>(index[j])) != 0) == digit) ++j;
         const std::string part = index.substr(i, j - i);
         s += digit ? "<mn>" + part + "</mn>" : mi(part);
         i = j;
@@ -340,17 +345,18 @@ void results_section(Writer& w) {
 void linearize_section(Writer& w, const Linearization& lin) {
     const int n = w.model_.dof();
     auto& out = w.out;
-    auto entry = [](const std::string& kernel) {
-        return [kernel](int i, int j) { return sub(kernel, idx(i) + idx(j)); };
+    // M_{0,11}, K_{11}.
+    auto entry = [](const std::string& kernel, const std::string& prefix) {
+        return [kernel, prefix](int i, int j) { return sub(mi(kernel), prefix + idx(i) + idx(j)); };
     };
     out << "<h2>Small oscillations</h2>\n<p>About the equilibrium ";
     for (int i = 0; i < n; ++i) out << (i ? ", " : "") << math(w.q(i) + mo("=") + w.mn_.expression(lin.point[i].second));
     out << " (where G(q<sub>0</sub>) = 0), with q = q<sub>0</sub> + &#x3B4;q, the equations of motion become to first "
            "order M<sub>0</sub> &#x3B4;q&#x308; + D<sub>0</sub> &#x3B4;q&#x307; + K &#x3B4;q = 0 with M<sub>0</sub> = "
            "M(q<sub>0</sub>), K = &#x2202;G/&#x2202;q and D<sub>0</sub> = &#x2202;D/&#x2202;q&#x307; there:</p>\n";
-    w.matrix(lin.M0, entry("<msub><mi>M</mi><mn>0</mn></msub>"), "", true);
-    w.matrix(lin.K, entry(mi("K")), "", false);
-    w.matrix(lin.D0, entry("<msub><mi>D</mi><mn>0</mn></msub>"), "", false);
+    w.matrix(lin.M0, entry("M", "0,"), "M0-", true);
+    w.matrix(lin.K, entry("K", ""), "K", false);
+    w.matrix(lin.D0, entry("D", "0,"), "D0-", false);
     if (lin.coulomb_left_out) out << "<p>(Coulomb friction has no derivative at zero velocity and is left out of D<sub>0</sub>.)</p>\n";
     if (!lin.exact) out << "<p>(M<sub>0</sub> and K at the parameters' default values.)</p>\n";
     out << "<p>The natural frequencies are the roots of det(K &#x2212; &#x3C9;<sup>2</sup> M<sub>0</sub>) = 0";

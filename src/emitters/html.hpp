@@ -7,7 +7,7 @@
 // scripts, fonts or style sheets are loaded: the style is inline and responsive
 // (templates/html_document.html), and each equation scrolls sideways in its own
 // box on a narrow screen. Each result equation's box has an id: M11, H1, G1, D1,
-// h11, c11, gamma1 (1-based indices).
+// h11, c11, gamma1 (1-based indices), and with --linearize M0-11, K11, D0-11.
 #pragma once
 
 #include <string>
