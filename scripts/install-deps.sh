@@ -13,6 +13,7 @@ packages=(
   texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
   poppler-utils gnuplot-nox
   python3 python3-numpy octave  # running the generated Python and MATLAB code (tests/target_emitters_test.cpp)
+  chromium zlib1g-dev  # rendering the --html document and decoding its screenshot (tests/html_test.cpp)
 )
 missing=()
 for p in "${packages[@]}"; do

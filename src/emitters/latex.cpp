@@ -142,20 +142,12 @@ public:
         std::string s = "Abbreviations: ";
         bool first = true;
         for (const auto& [abbr, meaning] : notation_.legend()) {
-            // meaning is "sin(theta1 + theta2)"
-            const bool is_sin = meaning.rfind("sin(", 0) == 0;
-            std::string args = meaning.substr(4, meaning.size() - 5), tex;
-            size_t at = 0;
-            while (at <= args.size()) {
-                size_t plus = args.find(" + ", at);
-                const std::string coord = args.substr(at, plus == std::string::npos ? std::string::npos : plus - at);
-                tex += (tex.empty() ? "" : " + ") + name(coord);
-                if (plus == std::string::npos) break;
-                at = plus + 3;
-            }
-            const bool sum = args.find('+') != std::string::npos;
+            const AbbreviationMeaning am = abbreviation_meaning(meaning);
+            std::string tex;
+            for (const auto& coord : am.coordinates) tex += (tex.empty() ? "" : " + ") + name(coord);
+            const bool sum = am.coordinates.size() > 1;
             s += std::string(first ? "" : ", ") + "$" + LatexNotation::abbreviation_latex(abbr) + " = " +
-                 (is_sin ? "\\sin" : "\\cos") + (sum ? "(" + tex + ")" : " " + tex) + "$";
+                 (am.is_sin ? "\\sin" : "\\cos") + (sum ? "(" + tex + ")" : " " + tex) + "$";
             first = false;
         }
         return s + ".\n\n";
@@ -248,23 +240,18 @@ void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
            "$T_i = \\frac{1}{2} m_i v_{ci}^2 + \\frac{1}{2}\\boldsymbol{\\omega}_i^T \\mathbf{I}_i \\boldsymbol{\\omega}_i$ "
            "and $V_i = -m_i\\,\\mathbf{g}\\cdot\\mathbf{p}_{ci}$ (plus $\\frac{1}{2}k(q-q_0)^2$ for a spring at its joint); "
            "the velocity is the time derivative of the position by the chain rule.\n\n";
-    static const char* comp[3] = {"x", "y", "z"};
     for (size_t i = 0; i < links.size(); ++i) {
         const LinkEnergy& e = links[i];
         const std::string k = std::to_string(i + 1);
         out << "\\subsection*{Link " << k << ": " << tt(e.link) << "}\n";
         if (!e.has_mass && !e.has_inertia) out << "A massless link: it carries no kinetic or gravitational energy.\n";
         std::vector<Writer::Eq> eqs;
-        if (e.has_mass || e.has_inertia) {
-            for (int c = 0; c < 3; ++c) eqs.push_back({std::string(comp[c]) + "_{c" + k + "}", e.com[c]});
-            for (int c = 0; c < 3; ++c) eqs.push_back({std::string("\\dot{") + comp[c] + "}_{c" + k + "}", e.velocity[c]});
-            eqs.push_back({"v_{c" + k + "}^2", e.v2});
-            if (e.has_inertia)
-                for (int c = 0; c < 3; ++c)
-                    if (!e.omega[c].is_zero()) eqs.push_back({std::string("\\omega_{" + k + comp[c] + "}"), e.omega[c]});
+        for (const auto& [label, value] : link_energy_equations(e, static_cast<int>(i) + 1)) {
+            const std::string kernel = label.kernel == "omega" ? "\\omega" : label.kernel;
+            eqs.push_back({(label.dot ? "\\dot{" + kernel + "}" : kernel) + "_{" + label.subscript + "}" +
+                               (label.power != 1 ? "^" + std::to_string(label.power) : ""),
+                           value});
         }
-        eqs.push_back({"T_{" + k + "}", e.T});
-        eqs.push_back({"V_{" + k + "}", e.V});
         w.equations(eqs);
     }
 }
@@ -443,10 +430,8 @@ void results_section(Writer& w) {
     if (damped) w.vector("D(\\dot q)", d.D, [&](int i) { return "D_{" + idx(i) + "}"; });
 
     // Lecture 2's form.
-    const int pairs = n * (n - 1) / 2;
-    std::vector<std::pair<int, int>> pair_of(pairs);
-    for (int j = 0; j < n; ++j)
-        for (int k = j + 1; k < n; ++k) pair_of[coriolis_pair_index(n, j, k)] = {j, k};
+    const auto pair_of = coriolis_pairs(n);
+    const int pairs = static_cast<int>(pair_of.size());
     out << "\\subsection*{In the form of the generalized inertia, centripetal and Coriolis matrices}\n";
     out << "Collecting $H$ by the squares $\\dot q_j^2$ (centripetal terms) and the products $\\dot q_j \\dot q_k$, "
            "$j<k$ (Coriolis terms):\n";
@@ -460,36 +445,83 @@ void results_section(Writer& w) {
                 << w.column(pairs, [&](int p) { return w.qd(pair_of[p].first) + " " + w.qd(pair_of[p].second); });
         out << " + " << w.column(n, [&](int i) { return "\\gamma_{" + idx(i) + "}"; }) << "\n\\]\n";
     }
+    int zeros = 0;
     std::vector<Writer::Eq> eqs;
-    std::vector<std::string> zeros;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const std::string l = "h_{" + idx(i) + idx(j) + "}";
-            if (n > kMaxStepsDof && d.centripetal_coefficients[i][j].is_zero())
-                zeros.push_back(l);
-            else
-                eqs.push_back({l, d.centripetal_coefficients[i][j]});
-        }
-    for (int i = 0; i < n; ++i)
-        for (int p = 0; p < pairs; ++p) {
-            const std::string l = "c_{" + idx(i) + idx(p) + "}";
-            if (n > kMaxStepsDof && d.coriolis_coefficients[i][p].is_zero())
-                zeros.push_back(l);
-            else
-                eqs.push_back({l, d.coriolis_coefficients[i][p]});
-        }
-    for (int i = 0; i < n; ++i) eqs.push_back({"\\gamma_{" + idx(i) + "}", d.G[i]});
+    for (const auto& c : coefficient_equations(d, n, zeros))
+        eqs.push_back({c.kind == CoefficientEquation::Centripetal ? "h_{" + idx(c.i) + idx(c.j) + "}"
+                       : c.kind == CoefficientEquation::Coriolis  ? "c_{" + idx(c.i) + idx(c.j) + "}"
+                                                                  : "\\gamma_{" + idx(c.i) + "}",
+                       c.value});
     out << "The generalized inertia matrix is $M$ above; the centripetal coefficients $h_{ij}$ (of "
            "$\\dot q_j^2$ in $\\tau_i$), the Coriolis coefficients $c_{ip}$ (of the $p$-th product)"
            " and the gravity vector $\\gamma = G$ are\n";
     w.equations(eqs);
-    if (!zeros.empty()) out << "and the other " << zeros.size() << " coefficients are zero.\n";
+    if (zeros > 0) out << "and the other " << zeros << " coefficients are zero.\n";
     bool diagonal_zero = true;
     for (int i = 0; i < n; ++i) diagonal_zero = diagonal_zero && d.centripetal_coefficients[i][i].is_zero();
     if (diagonal_zero && n > 1)
         out << "Note that $h_{ii} = 0$ for every $i$: a joint's own velocity squared never enters its own equation "
                "($\\Gamma_{iii} = \\frac{1}{2}\\partial M_{ii}/\\partial q_i$, and $M_{ii}$ does not depend on $q_i$ "
                "here), so the centripetal matrix is not a full matrix of distinct terms.\n\n";
+}
+
+// The damping of the modes and the state-space form of the linearized model.
+void linearize_damping(Writer& w, const Linearization& lin) {
+    auto& out = w.out;
+    const int n = w.model_.dof();
+    auto idx = [](int i) { return std::to_string(i + 1); };
+    bool damped = false;
+    for (const auto& row : lin.D0)
+        for (const auto& e : row) damped = damped || !e.is_zero();
+    if (damped) {
+        out << "\\subsection*{Damping}\n"
+               "With $\\Phi$ the mode shapes normalised by $\\Phi^{\\mathsf T} M_0 \\Phi = I$ (so that $\\Phi^{\\mathsf T} K "
+               "\\Phi = \\operatorname{diag}(\\omega_k^2)$), the damping is proportional when $\\Phi^{\\mathsf T} D_0 \\Phi$ "
+               "is diagonal; mode $k$ then has the damping ratio $\\zeta_k = (\\Phi^{\\mathsf T} D_0 \\Phi)_{kk} / "
+               "(2\\omega_k)$.\n";
+        if (!lin.exact_modes.empty()) {
+            out << "Here every coordinate is a mode of its own ($M_0$, $K$ and $D_0$ are diagonal):\n";
+            std::vector<Writer::Eq> eqs;
+            for (const auto& m : lin.exact_modes) eqs.push_back({"\\zeta_{" + idx(m.coordinate) + "}", m.zeta});
+            w.equations(eqs);
+        }
+        if (lin.modes.empty() && !lin.omega2_numeric.empty()) {
+            out << "$M_0$ is not positive definite: the modal damping is not defined.\n\n";
+        } else if (!lin.modes.empty() && lin.proportional) {
+            out << "At the parameters' default values: ";
+            for (size_t k = 0; k < lin.modes.size(); ++k)
+                out << (k ? ", " : "") << "$\\zeta_{" << k + 1 << "} = "
+                    << (std::isnan(lin.modes[k].zeta) ? std::string("\\text{undefined}") : number_text(lin.modes[k].zeta))
+                    << "$";
+            out << ".\n\n";
+        } else if (!lin.modes.empty()) {
+            out << "Here $\\Phi^{\\mathsf T} D_0 \\Phi$ is not diagonal (the damping is not proportional): the modes do "
+                   "not decouple, and the damping ratios are those of the eigenvalues $\\lambda = -\\zeta\\omega_n \\pm "
+                   "i\\,\\omega_n\\sqrt{1-\\zeta^2}$ of $A$ below, $\\zeta = -\\operatorname{Re}\\lambda / |\\lambda|$.\n\n";
+        }
+    }
+    out << "\\subsection*{State space}\n";
+    if (lin.A.empty()) {
+        out << "$M_0$ is singular: the linearized model has no state-space form $\\dot x = A x + B\\tau$.\n\n";
+        return;
+    }
+    out << "With the state $x = (\\delta q, \\delta\\dot q)$ and the joint torques $\\tau$ as the input, $\\dot x = A x + B "
+           "\\tau$ with\n\\[ A = \\begin{bmatrix} 0 & I \\\\ -M_0^{-1} K & -M_0^{-1} D_0 \\end{bmatrix},\\qquad B = "
+           "\\begin{bmatrix} 0 \\\\ M_0^{-1} \\end{bmatrix}: \\]\n";
+    ExMatrix A_low(lin.A.begin() + n, lin.A.end()), B_low(lin.B.begin() + n, lin.B.end());
+    w.matrix("\\begin{bmatrix} -M_0^{-1} K & -M_0^{-1} D_0 \\end{bmatrix}", A_low,
+             [&](int i, int j) { return "A_{" + idx(n + i) + "," + idx(j) + "}"; }, false);
+    w.matrix("M_0^{-1}", B_low, [&](int i, int j) { return "B_{" + idx(n + i) + "," + idx(j) + "}"; }, false);
+    if (!lin.eigenvalues.empty()) {
+        out << "At the parameters' default values the eigenvalues of $A$ are ";
+        for (size_t k = 0; k < lin.eigenvalues.size(); ++k) {
+            const auto l = lin.eigenvalues[k];
+            out << (k ? ", " : "") << "$" << number_text(l.real() == 0 ? 0.0 : l.real());
+            if (l.imag() != 0) out << (l.imag() < 0 ? " - " : " + ") << number_text(std::abs(l.imag())) << "i";
+            out << "$";
+        }
+        out << ".\n\n";
+    }
 }
 
 void linearize_section(Writer& w, const Linearization& lin) {
@@ -501,11 +533,14 @@ void linearize_section(Writer& w, const Linearization& lin) {
     out << "About the equilibrium $";
     for (int i = 0; i < n; ++i) out << (i ? ",\\ " : "") << w.q(i) << " = " << w.ln_.expression_latex(lin.point[i].second);
     out << "$ (where $G(q_0) = 0$), with $\\dot q = 0$ and $q = q_0 + \\delta q$, the equations of motion become to "
-           "first order (the velocity terms are quadratic and drop out; damping is left out)\n"
-           "\\[ M_0\\,\\delta\\ddot q + K\\,\\delta q = 0,\\qquad M_0 = M(q_0),\\quad K = \\left.\\frac{\\partial G}{"
-           "\\partial q}\\right|_{q_0}, \\]\n";
+           "first order (the velocity terms are quadratic and drop out)\n"
+           "\\[ M_0\\,\\delta\\ddot q + D_0\\,\\delta\\dot q + K\\,\\delta q = 0,\\qquad M_0 = M(q_0),\\quad K = "
+           "\\left.\\frac{\\partial G}{\\partial q}\\right|_{q_0},\\quad D_0 = \\left.\\frac{\\partial D}{\\partial \\dot "
+           "q}\\right|_{\\dot q = 0}, \\]\n";
     w.matrix("M_0", lin.M0, [&](int i, int j) { return "M_{0," + idx(i) + idx(j) + "}"; }, true);
     w.matrix("K", lin.K, [&](int i, int j) { return "K_{" + idx(i) + idx(j) + "}"; }, false);
+    w.matrix("D_0", lin.D0, [&](int i, int j) { return "D_{0," + idx(i) + idx(j) + "}"; }, false);
+    if (lin.coulomb_left_out) out << "(Coulomb friction has no derivative at $\\dot q = 0$ and is left out of $D_0$.)\n\n";
     if (!lin.exact) out << "($M_0$ and $K$ at the parameters' default values.) ";
     out << "Trying $\\delta q = v\\cos\\omega t$ gives $(K - \\omega^2 M_0)\\,v = 0$, so the natural frequencies are the "
            "roots of $\\det(K - \\omega^2 M_0) = 0$" << (lin.exact ? ",\n" : ".\n\n");
@@ -549,24 +584,14 @@ void linearize_section(Writer& w, const Linearization& lin) {
         }
         out << "\\bottomrule\n\\end{tabular}\\end{center}\n";
     }
+    linearize_damping(w, lin);
 }
 
 }  // namespace
 
 std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
     Writer w(model, d);
-    const bool steps = plan.energies.size() == model.links.size();
-    model_section(w);
-    if (d.method == Method::NewtonEuler) {
-        if (!plan.loads.empty()) loads_section(w, plan.loads);
-        newton_euler_section(w, plan.motion);
-    } else {
-        if (steps) links_section(w, plan.energies);
-        if (!plan.loads.empty()) loads_section(w, plan.loads);
-        lagrange_section(w, steps);
-    }
-    results_section(w);
-    if (lin) linearize_section(w, *lin);
+    print_sections(w, model, d, plan, lin);
     std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
     const std::string doc = fill_template(
         latex_document_template(),
