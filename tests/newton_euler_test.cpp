@@ -31,6 +31,7 @@
 #include "support/numeric_model.hpp"
 #include "support/numeric_rne.hpp"
 #include "support/random_chain.hpp"
+#include "support/state_inputs.hpp"
 #include "support/test_paths.hpp"
 
 namespace {
@@ -75,34 +76,9 @@ std::vector<Case> all_cases() {
     return cases;
 }
 
-// Inputs of the evaluators: q, q̇, q̈, then every parameter (at its default value).
-struct Inputs {
-    std::vector<GiNaC::symbol> symbols;
-    std::vector<double> values;
-};
-
-Inputs inputs_of(const Model& m) {
-    Inputs in;
-    for (const auto& v : {m.q(), m.qd(), m.qdd()}) in.symbols.insert(in.symbols.end(), v.begin(), v.end());
-    in.values.assign(in.symbols.size(), 0.0);
-    for (const auto& p : m.parameters) {
-        in.symbols.push_back(p.symbol);
-        in.values.push_back(p.value ? *p.value : 1.0);
-    }
-    return in;
-}
-
-// A random state in place of the first 3n inputs (the same ranges as oracle_test).
-void random_state(const Model& m, std::mt19937& e, std::vector<double>& x, bool at_rest = false) {
-    using eomgen::test::uniform;
-    const int n = m.dof();
-    for (int i = 0; i < n; ++i) {
-        const bool prismatic = m.coordinate(i).type == eomgen::JointType::Prismatic;
-        x[i] = prismatic ? uniform(e, -1.0, 1.0) : uniform(e, -M_PI, M_PI);
-        x[n + i] = at_rest ? 0.0 : uniform(e, -2.0, 2.0);
-        x[2 * n + i] = at_rest ? 0.0 : uniform(e, -3.0, 3.0);
-    }
-}
+using eomgen::test::Inputs;
+using eomgen::test::inputs_of;
+using eomgen::test::random_state;
 
 // NaN-safe (+inf when not finite); worst_of keeps a NaN where std::max drops it.
 using eomgen::test::rel_err;

@@ -18,6 +18,9 @@
 #include "emitters/pdf.hpp"
 #include "dynamics/link_energy.hpp"
 #include "dynamics/linearize.hpp"
+#include "dynamics/base_parameters.hpp"
+#include "dynamics/regressor.hpp"
+#include "emitters/regressor_summary.hpp"
 #include "emitters/summary.hpp"
 #include "model/bake.hpp"
 #include "model/cpp_names.hpp"
@@ -42,6 +45,7 @@ struct DeriveArgs {
     std::string latex;       // --latex FILE
     std::string pdf;         // --pdf FILE
     bool linearize = false;  // --linearize
+    bool regressor = false;  // --regressor
     std::string at;          // --at NAME=VALUE,...
     UrdfOptions urdf;        // --root LINK, --tip LINK (URDF models)
     ModelOptions model_options;  // --allow-inconsistent-inertia
@@ -150,6 +154,9 @@ Command add_derive_command(CLI::App& app) {
     sub->add_option("--latex", args->latex,
                     "Write the step-by-step derivation as a LaTeX document to FILE ('-' for stdout)");
     sub->add_option("--pdf", args->pdf, "Write the derivation document as PDF (compiled with pdflatex) to FILE");
+    sub->add_flag("--regressor", args->regressor,
+                  "Derive the inertial-parameter regressor Y (tau = Y pi) and the base parameters "
+                  "(docs/identification.md): in the summary, the JSON and the LaTeX document");
     CLI::Option* linearize_flag =
         sub->add_flag("--linearize", args->linearize,
                       "Small oscillations about an equilibrium: M0 dq'' + K dq = 0 and the natural frequencies "
@@ -185,12 +192,27 @@ Command add_derive_command(CLI::App& app) {
             agreement = compare_methods(model, d, ne, ao);
             agreement_text = describe(*agreement, d, ne);
         }
+        std::optional<Regressor> regressor;
+        std::optional<BaseParameters> base;
+        double regressor_seconds = 0;
+        if (args->regressor) {
+            const auto tr = std::chrono::steady_clock::now();
+            regressor = standard_regressor(model);
+            base = base_parameters(model, *regressor);
+            regressor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tr).count();
+        }
         std::vector<PendingOutput> outputs;
-        if (!args->json.empty()) outputs.push_back({args->json, emit_json(model, d)});
+        JsonOptions json_options;
+        if (regressor) {
+            json_options.regressor = &*regressor;
+            json_options.base = &*base;
+        }
+        if (!args->json.empty()) outputs.push_back({args->json, emit_json(model, d, json_options)});
         std::optional<Linearization> lin;
         if (args->linearize) lin = linearize(model, d, parse_operating_point(model, args->at));
         if (!args->latex.empty() || !args->pdf.empty()) {
-            const std::string tex = emit_latex(model, d, plan_document(model, d), lin ? &*lin : nullptr);
+            const std::string tex = emit_latex(model, d, plan_document(model, d), lin ? &*lin : nullptr,
+                                               regressor ? &*regressor : nullptr, base ? &*base : nullptr);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});
             if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }
@@ -205,9 +227,12 @@ Command add_derive_command(CLI::App& app) {
         }
         const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
         write_outputs(outputs, {args->model});
-        if (!args->quiet && !stdout_taken) std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "");
+        if (!args->quiet && !stdout_taken)
+            std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "")
+                      << (regressor ? regressor_summary(model, *regressor, *base) : "");
         if (args->stats) std::cerr << stats_text(model, d, load_seconds);
         if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
+        if (args->stats && regressor) std::cerr << regressor_stats_text(model, *regressor, *base, regressor_seconds);
         if (agreement) (stdout_taken ? std::cerr : std::cout) << agreement_text;
         check_stdout();
         return agreement && !agreement->ok() ? 1 : 0;

@@ -31,6 +31,7 @@
 #include <chrono>
 #include <set>
 
+#include "dynamics/link_motion.hpp"
 #include "kinematics/kinematics.hpp"
 #include "model/bake.hpp"
 #include "model/geometry.hpp"
@@ -47,59 +48,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-
-long cost(const ex& e) {
-    const OperationCount c = count_operations(e);
-    return c.multiplications + c.additions + c.divisions + 10 * c.calls;
-}
-
-bool has_negative_coefficient(const ex& e) {
-    if (!GiNaC::is_a<GiNaC::mul>(e)) return false;
-    const ex c = e.op(e.nops() - 1);  // a mul's numeric coefficient comes last
-    return GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative();
-}
-
-// How the recursion keeps an intermediate: as a temporary of a program being
-// built, or (without a builder) as the plain expression, shared in a DAG.
-// Before a definition is recorded it is expanded where that is cheaper (products
-// of numeric constants cancel, a − a vanishes), and −(a·b) is recorded as a·b and
-// used negated, so that sign-flipped copies share one temporary.
-class Keep {
-public:
-    explicit Keep(ProgramBuilder* builder) : builder_(builder) {}
-    ex operator()(const ex& e) const {
-        if (!builder_ || is_trivial(e)) return e;
-        ex best = e;
-        if (!GiNaC::is_a<GiNaC::function>(e)) {
-            const ex x = e.expand();
-            if (cost(x) < cost(e)) best = x;
-        }
-        if (has_negative_coefficient(best) && !is_trivial(best)) return -(*this)(-best);
-        return builder_->define(best);
-    }
-    Vec3 operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
-    Mat3 operator()(const Mat3& m) const { return {(*this)(m[0]), (*this)(m[1]), (*this)(m[2])}; }
-
-    // For the reader of the generated code (ProgramBuilder::set_section, name).
-    void section(const std::string& s) const {
-        if (builder_) builder_->set_section(s);
-    }
-    // The components of a kept vector: NAME_x, NAME_y, NAME_z.
-    void name(const Vec3& v, const std::string& name) const {
-        if (!builder_) return;
-        static const char* const axis[] = {"_x", "_y", "_z"};
-        for (int a = 0; a < 3; ++a) builder_->name(v[a], name + axis[a]);
-    }
-
-private:
-    static bool is_trivial(const ex& e) {
-        if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::constant>(e))
-            return true;
-        return GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2 && e.op(1).is_equal(-1) &&
-               GiNaC::is_a<GiNaC::symbol>(e.op(0));
-    }
-    ProgramBuilder* builder_;
-};
 
 void collect_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out) {
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
@@ -134,86 +82,6 @@ Program live_part(const Program& p, const std::vector<ex>& outputs, const std::s
     return out;
 }
 
-// The state the recursion is run at: q̇ and q̈ may be the symbols, zeros or a unit
-// vector (Walker & Orin's method for the mass matrix columns).
-struct State {
-    ExVector qd, qdd;
-    bool gravity = true;
-    bool springs = true;
-    bool damping = true;
-};
-
-struct Result {
-    ExVector tau;
-    std::vector<Vec3> f, n;  // per link, link frame: the parent's force on it and moment about o_i
-};
-
-Vec3 apply(const Mat3& R, const Vec3& v, const Keep& keep) { return is_identity(R) ? v : keep(mul(R, v)); }
-
-// The constant offsets and the rotation factors between a link and its parent.
-struct JointFrames {
-    Mat3 pre_R, post_R, joint_R;  // joint_R = Joint(q), its sine and cosine kept once
-    Mat3 pre_Rt, post_Rt, joint_Rt;
-    Vec3 z, r, s;
-    Vec3 slide;  // prismatic: q · axis in the joint frame; else 0
-
-    JointFrames(const Link& link, const Keep& keep) {
-        pre_R = keep(link.pre.R);
-        post_R = keep(link.post.R);
-        joint_R = mat3_identity();
-        slide = {0, 0, 0};
-        if (link.joint.type == JointType::Revolute) {
-            const ex q = link.joint.q;
-            const ex c = keep(GiNaC::cos(q)), sn = keep(GiNaC::sin(q));
-            GiNaC::exmap trig{{GiNaC::cos(q), c}, {GiNaC::sin(q), sn}};
-            joint_R = keep(subs(rot_axis(link.joint.axis, q), trig));
-        } else if (link.joint.type == JointType::Prismatic) {
-            slide = scale(link.joint.q, link.joint.axis);
-        }
-        pre_Rt = transpose(pre_R);
-        post_Rt = transpose(post_R);
-        joint_Rt = transpose(joint_R);
-        z = keep(mul(post_Rt, link.joint.axis));
-        r = keep(mul(post_Rt, link.post.p));
-        s = keep(link.pre.p);
-    }
-    // ⁱR_p v and ᵖR_i v, one factor at a time.
-    Vec3 to_child(const Vec3& v, const Keep& keep) const {
-        return apply(post_Rt, apply(joint_Rt, apply(pre_Rt, v, keep), keep), keep);
-    }
-    Vec3 to_parent(const Vec3& v, const Keep& keep) const {
-        return apply(pre_R, apply(joint_R, apply(post_R, v, keep), keep), keep);
-    }
-    // The moved joint point M relative to the parent's origin, parent frame.
-    Vec3 arm(const Keep& keep) const { return is_zero(slide) ? s : keep(add(s, mul(pre_R, slide))); }
-};
-
-// U = [ω̇×] + [ω×]², so that ω̇ × v + ω × (ω × v) = U v; also the products ω_a ω_b.
-struct Spin {
-    Mat3 U = mat3_zero();
-    Mat3 P = mat3_zero();  // P[a][b] = ω_a ω_b
-
-    Spin() = default;
-    Spin(const Vec3& w, const Vec3& wd, const Keep& keep) {
-        for (int a = 0; a < 3; ++a)
-            for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = keep(w[a] * w[b]);
-        U = Mat3{{{-(P[1][1] + P[2][2]), P[0][1] - wd[2], P[0][2] + wd[1]},
-                  {P[0][1] + wd[2], -(P[0][0] + P[2][2]), P[1][2] - wd[0]},
-                  {P[0][2] - wd[1], P[1][2] + wd[0], -(P[0][0] + P[1][1])}}};
-    }
-    Vec3 times(const Vec3& v, const Keep& keep) const {
-        if (is_zero(v)) return {0, 0, 0};
-        Vec3 out;
-        for (int a = 0; a < 3; ++a) {
-            ex e = 0;
-            for (int b = 0; b < 3; ++b)
-                if (!v[b].is_zero()) e += keep(U[a][b]) * v[b];
-            out[a] = keep(e);
-        }
-        return out;
-    }
-};
-
 bool is_diagonal(const Mat3& I) {
     return I[0][1].is_zero() && I[0][2].is_zero() && I[1][2].is_zero() && I[1][0].is_zero() && I[2][0].is_zero() &&
            I[2][1].is_zero();
@@ -227,68 +95,36 @@ Vec3 gyroscopic(const Mat3& I, const Vec3& w, const Spin& spin, const Keep& keep
     return keep(cross(w, keep(mul(I, w))));
 }
 
-Result recursion(const Model& model, const State& st, const Keep& keep) {
+struct Result {
+    ExVector tau;
+    std::vector<Vec3> f, n;  // per link, link frame: the parent's force on it and moment about o_i
+};
+
+Result recursion(const Model& model, const RecursionState& st, const Keep& keep) {
     const size_t nl = model.links.size();
     // The generated code shows the recursion link by link (names as in Craig §6.5:
     // w ω, wd ω̇, a the frame's and ac the centre of mass's acceleration, F and N
     // the inertial force and moment, f and n those of the parent on the link; 1-based
     // link numbers in model order).
-    auto outward = [&](size_t i) { return "link '" + model.links[i].name + "': velocities and accelerations"; };
     auto inward = [&](size_t i) { return "link '" + model.links[i].name + "': force and moment from its parent"; };
     auto label = [](const std::string& quantity, size_t i) { return quantity + std::to_string(i + 1); };
     const Vec3 zero{0, 0, 0};
-    keep.section("the base: gravity as its acceleration");
-    const Vec3 a_base = st.gravity ? keep(scale(-1, model.gravity)) : zero;
-    std::vector<JointFrames> frames;  // each made in its link's step, so that its temporaries are in its section
-    frames.reserve(nl);
 
-    // Outward.
-    std::vector<Vec3> w(nl), wd(nl), a(nl), F(nl), n(nl);
-    std::vector<Spin> spin(nl);
-    const Spin base_spin;
-    for (size_t i = 0; i < nl; ++i) {
+    // Outward: the motion, then per link the inertial force and moment.
+    std::vector<Vec3> F(nl), n(nl);
+    const LinkMotion motion = outward_pass(model, st, keep, [&](size_t i, const LinkMotion& m) {
         const Link& link = model.links[i];
-        keep.section(outward(i));
-        const JointFrames& fr = frames.emplace_back(link, keep);
-        const int p = link.parent;
-        const Vec3& wp = p >= 0 ? w[p] : zero;
-        const Vec3& wdp = p >= 0 ? wd[p] : zero;
-        const Vec3& ap = p >= 0 ? a[p] : a_base;
-        const Spin& sp = p >= 0 ? spin[p] : base_spin;
-        const int qi = model.coordinate_index(static_cast<int>(i));
-        const ex qd = qi >= 0 ? st.qd[qi] : ex(0), qdd = qi >= 0 ? st.qdd[qi] : ex(0);
-
-        const Vec3 aJ = keep(add(ap, sp.times(fr.s, keep)));
-        const Vec3 wp_i = fr.to_child(wp, keep);
-        const Vec3 wdp_i = fr.to_child(wdp, keep);
-        Vec3 aM = fr.to_child(aJ, keep);
-        if (link.joint.type == JointType::Revolute) {
-            w[i] = keep(add(wp_i, scale(qd, fr.z)));
-            wd[i] = keep(add(add(wdp_i, cross(wp_i, scale(qd, fr.z))), scale(qdd, fr.z)));
-            spin[i] = Spin(w[i], wd[i], keep);
-        } else {
-            w[i] = wp_i;
-            wd[i] = wdp_i;
-            spin[i] = Spin(w[i], wd[i], keep);
-            if (link.joint.type == JointType::Prismatic) {
-                const ex q = link.joint.q;
-                aM = keep(add(add(aM, spin[i].times(scale(q, fr.z), keep)),
-                              add(scale(2, cross(w[i], scale(qd, fr.z))), scale(qdd, fr.z))));
-            }
-        }
-        a[i] = keep(add(aM, spin[i].times(fr.r, keep)));
-        const Vec3 ac = keep(add(a[i], spin[i].times(link.com, keep)));
+        const Vec3 ac = keep(add(m.a[i], m.spin[i].times(link.com, keep)));
         F[i] = keep(scale(link.mass, ac));
-        const Vec3 N = link.has_inertia ? keep(add(keep(mul(link.inertia, wd[i])), gyroscopic(link.inertia, w[i], spin[i], keep)))
-                                        : zero;
-        keep.name(w[i], label("w", i));
-        keep.name(wd[i], label("wd", i));
-        keep.name(a[i], label("a", i));
+        const Vec3 N = link.has_inertia
+                           ? keep(add(keep(mul(link.inertia, m.wd[i])), gyroscopic(link.inertia, m.w[i], m.spin[i], keep)))
+                           : zero;
         keep.name(ac, label("ac", i));
         keep.name(F[i], label("F", i));
         keep.name(N, label("N", i));
         n[i] = add(N, keep(cross(link.com, F[i])));  // completed by the children below
-    }
+    });
+    const std::vector<JointFrames>& frames = motion.frames;
 
     // Inward.
     Result res;
@@ -334,7 +170,7 @@ Program newton_euler_tau_program(const Model& model_in, const NewtonEulerOptions
     const Model model = substitute_into_model(model_in, options.substitutions);
     ProgramBuilder builder("_ne");
     const Keep keep(&builder);
-    State st;
+    RecursionState st;
     const auto qd = model.qd(), qdd = model.qdd();
     st.qd.assign(qd.begin(), qd.end());
     st.qdd.assign(qdd.begin(), qdd.end());
@@ -358,7 +194,7 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
 
     // τ and the reactions at the full state.
     auto t0 = Clock::now();
-    const Result full = recursion(model, State{qd_v, qdd_v, true, true, true}, plain);
+    const Result full = recursion(model, RecursionState{qd_v, qdd_v, true, true, true}, plain);
     d.tau.resize(n);
     for (int i = 0; i < n; ++i) d.tau[i] = canon(full.tau[i]);
     const Kinematics kin = forward_kinematics(model);
@@ -375,8 +211,8 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
 
     // G = τ(q, 0, 0): gravity and springs; H = τ(q, q̇, 0) without gravity.
     t0 = Clock::now();
-    const Result g = recursion(model, State{zeros, zeros, true, true, false}, plain);
-    const Result h = recursion(model, State{qd_v, zeros, false, false, false}, plain);
+    const Result g = recursion(model, RecursionState{zeros, zeros, true, true, false}, plain);
+    const Result h = recursion(model, RecursionState{qd_v, zeros, false, false, false}, plain);
     d.G.resize(n);
     d.H.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -392,7 +228,7 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     for (int j = 0; j < n; ++j) {
         ExVector e(n, ex(0));
         e[j] = 1;
-        const Result col = recursion(model, State{zeros, e, false, false, false}, plain);
+        const Result col = recursion(model, RecursionState{zeros, e, false, false, false}, plain);
         for (int i = j; i < n; ++i) d.M[i][j] = d.M[j][i] = canon(col.tau[i]);
     }
     d.timings.emplace_back("mass matrix", seconds_since(t0));

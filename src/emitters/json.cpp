@@ -11,6 +11,43 @@ namespace eomgen {
 
 using GiNaC::ex;
 
+namespace {
+
+// The "regressor" object (json.hpp); Y and Y_base through their own shared subexpressions.
+nlohmann::ordered_json regressor_json(const Model& model, const Regressor& r, const BaseParameters& b, GinacSyntax& str) {
+    const int n = model.dof();
+    const size_t cols = r.standard.size();
+    std::vector<ex> all;
+    for (const auto& row : r.Y) all.insert(all.end(), row.begin(), row.end());
+    const Program p = eliminate_common_subexpressions(all, temporary_prefix(model, "y"));
+    nlohmann::ordered_json out, subs = nlohmann::ordered_json::array(), names = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < p.temps.size(); ++i) subs.push_back({p.temps[i].get_name(), str(p.definitions[i])});
+    for (const auto& s : r.standard) names.push_back(s.name);
+    auto matrix = [&](const std::vector<int>& columns) {
+        nlohmann::ordered_json m = nlohmann::ordered_json::array();
+        for (int i = 0; i < n; ++i) {
+            nlohmann::ordered_json row = nlohmann::ordered_json::array();
+            for (int c : columns) row.push_back(str(p.outputs[i * cols + c]));
+            m.push_back(row);
+        }
+        return m;
+    };
+    std::vector<int> every(cols);
+    for (size_t c = 0; c < cols; ++c) every[c] = static_cast<int>(c);
+    nlohmann::ordered_json base = nlohmann::ordered_json::array(), assumptions = nlohmann::ordered_json::array();
+    for (const auto& e : b.parameters) base.push_back(str(e));
+    for (const auto& e : b.assumptions) assumptions.push_back(str(e));
+    out["subexpressions"] = subs;
+    out["standard"] = names;
+    out["Y"] = matrix(every);
+    out["base"] = base;
+    out["Y_base"] = matrix(b.independent);
+    out["assumptions"] = assumptions;
+    return out;
+}
+
+}  // namespace
+
 std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options) {
     const int n = model.dof();
     // Operands in structural order: the same result, the same text (ginac_syntax.hpp).
@@ -116,6 +153,7 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
             j["coriolis_pairs"] = pairs;
         }
     }
+    if (options.regressor && options.base) j["regressor"] = regressor_json(model, *options.regressor, *options.base, str);
     return j.dump(2) + "\n";
 }
 

@@ -8,7 +8,9 @@
 
 #include <string>
 
+#include "dynamics/base_parameters.hpp"
 #include "dynamics/equations.hpp"
+#include "dynamics/regressor.hpp"
 #include "model/model.hpp"
 
 namespace eomgen {
@@ -16,6 +18,11 @@ namespace eomgen {
 struct JsonOptions {
     /// Share subexpressions ("subexpressions" key) even for simplified results.
     bool force_subexpressions = false;
+    /// With both set (--regressor): the "regressor" object, {"subexpressions": [[name,
+    /// expr], ...] (its own, used by Y and Y_base only), "standard": [names], "Y": [[expr]],
+    /// "base": [expr of the standard names], "Y_base": [[expr]], "assumptions": [expr]}.
+    const Regressor* regressor = nullptr;
+    const BaseParameters* base = nullptr;
 };
 
 std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options = {});

@@ -506,9 +506,35 @@ void linearize_section(Writer& w, const Linearization& lin) {
     }
 }
 
+// The standard and the base inertial parameters (docs/identification.md).
+void regressor_section(Writer& w, const Regressor& r, const BaseParameters& b) {
+    auto& out = w.out;
+    out << "\\section{Inertial parameters}\n";
+    out << "The equations of motion are linear in the " << r.standard.size()
+        << " standard parameters $\\pi$: per link $k$ its mass $m_k$, first moments $m_k c_{k}$ and the inertia "
+           "tensor $I_k$ about the link frame's origin (tensor elements, link axes), then the joints' rotor "
+           "inertias, friction coefficients and spring constants: $\\tau = Y(q, \\dot q, \\ddot q)\\,\\pi$, with "
+           "$Y$ from the Newton--Euler recursion in its linear form. Only "
+        << b.parameters.size()
+        << " combinations of them are identifiable from joint torques, the base parameters of "
+           "$\\tau = Y_b\\,\\pi_b$:\n";
+    std::vector<Writer::Eq> eqs;
+    for (size_t k = 0; k < b.parameters.size(); ++k)
+        eqs.push_back({"\\pi_{b," + std::to_string(k + 1) + "}", b.parameters[k]});
+    w.equations(eqs);
+    if (!b.assumptions.empty()) {
+        out << "These hold where ";
+        for (size_t k = 0; k < b.assumptions.size(); ++k)
+            out << (k ? ", " : "") << "$" << w.ln_.expression_latex(b.assumptions[k]) << " \\neq 0$";
+        out << ".\n";
+    }
+    out << "\n";
+}
+
 }  // namespace
 
-std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
+std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin,
+                       const Regressor* regressor, const BaseParameters* base) {
     Writer w(model, d);
     const bool steps = plan.energies.size() == model.links.size();
     model_section(w);
@@ -520,6 +546,7 @@ std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan
     }
     results_section(w);
     if (lin) linearize_section(w, *lin);
+    if (regressor && base) regressor_section(w, *regressor, *base);
     std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
     const std::string doc = fill_template(
         latex_document_template(),

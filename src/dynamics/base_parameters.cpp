@@ -1,0 +1,245 @@
+// Base parameters by numeric rank and exact reconstruction (base_parameters.hpp).
+#include "dynamics/base_parameters.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "simplification/cse.hpp"
+#include "simplification/evaluator.hpp"
+#include "simplification/inexact_numbers.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+constexpr double kIndependent = 1e-7;  // relative residual of an independent column
+constexpr double kZero = 1e-11;        // relative norm of a zero column
+
+// A portable uniform double in [lo, hi) (the standard distributions are implementation-defined).
+double uniform(std::mt19937& e, double lo, double hi) { return lo + (hi - lo) * (e() / 4294967296.0); }
+
+bool has_inexact(const ex& e) {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return is_inexact(GiNaC::ex_to<GiNaC::numeric>(e));
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_inexact(e.op(i))) return true;
+    return false;
+}
+
+double to_double(const ex& e) {
+    const ex v = e.evalf();
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) 
+        throw BaseParameterError(std::string("base parameters: a value is not numeric (") +
+                                 GiNaC::ex_to<GiNaC::basic>(v).class_name() + ")");
+    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+// Y at states with rational sines and cosines, exactly, every model parameter kept a
+// symbol: entries[state][i * cols + c].
+std::vector<ExVector> exact_samples(const Model& model, const Regressor& r, int states, std::mt19937& rng) {
+    const int n = model.dof();
+    ExVector all;
+    for (const auto& row : r.Y) all.insert(all.end(), row.begin(), row.end());
+    const Program p = eliminate_common_subexpressions(all, "base_t", Noise::AlreadyRemoved);
+    const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
+    auto small_rational = [&](int lo, int hi, int den) {
+        return GiNaC::numeric(lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)), den);
+    };
+    std::vector<ExVector> out;
+    for (int s = 0; s < states; ++s) {
+        GiNaC::exmap trig, values;
+        for (int i = 0; i < n; ++i) {
+            // sin, cos = 2t/(1+t²), (1−t²)/(1+t²): a point of the unit circle with rational t.
+            GiNaC::numeric t = small_rational(-9, 9, 5);
+            if (t.is_zero()) t = GiNaC::numeric(7, 5);
+            trig[GiNaC::sin(q[i])] = 2 * t / (1 + t * t);
+            trig[GiNaC::cos(q[i])] = (1 - t * t) / (1 + t * t);
+            values[q[i]] = small_rational(-9, 9, 7);  // a prismatic coordinate (or a spring's stretch)
+            values[qd[i]] = small_rational(-12, 12, 7);
+            values[qdd[i]] = small_rational(-15, 15, 7);
+        }
+        for (size_t k = 0; k < p.temps.size(); ++k) {
+            const ex v = p.definitions[k].subs(trig, GiNaC::subs_options::no_pattern)
+                             .subs(values, GiNaC::subs_options::no_pattern)
+                             .expand();
+            values[p.temps[k]] = v;
+        }
+        ExVector row;
+        row.reserve(p.outputs.size());
+        for (const auto& o : p.outputs)
+            row.push_back(o.subs(trig, GiNaC::subs_options::no_pattern).subs(values, GiNaC::subs_options::no_pattern).expand());
+        out.push_back(std::move(row));
+    }
+    return out;
+}
+
+}  // namespace
+
+BaseParameters base_parameters(const Model& model, const Regressor& r) {
+    BaseParameters b;
+    const int n = model.dof();
+    const int cols = static_cast<int>(r.standard.size());
+    if (n == 0 || cols == 0) return b;
+    std::mt19937 rng(20140101u);
+
+    // 1. Y stacked over random states, random generic parameter values.
+    std::vector<GiNaC::symbol> inputs;
+    for (const auto& v : {model.q(), model.qd(), model.qdd()}) inputs.insert(inputs.end(), v.begin(), v.end());
+    GiNaC::exmap generic;
+    std::vector<double> x(inputs.size(), 0.0);
+    for (const auto& p : model.parameters) {
+        const double d = p.value ? *p.value : 0.0;
+        const double v = d != 0.0 ? d * uniform(rng, 0.8, 1.25) : uniform(rng, 0.5, 1.5);
+        inputs.push_back(p.symbol);
+        x.push_back(v);
+        generic[p.symbol] = GiNaC::numeric(v);
+    }
+    ExVector all;
+    for (const auto& row : r.Y) all.insert(all.end(), row.begin(), row.end());
+    const Evaluator Y(all, inputs);
+    const int states = std::max(12, 2 * cols / n + 6);
+    Eigen::MatrixXd W(states * n, cols);
+    for (int s = 0; s < states; ++s) {
+        for (int i = 0; i < n; ++i) {
+            const bool prismatic = model.coordinate(i).type == JointType::Prismatic;
+            x[i] = prismatic ? uniform(rng, -1.0, 1.0) : uniform(rng, -M_PI, M_PI);
+            x[n + i] = uniform(rng, -2.0, 2.0);
+            x[2 * n + i] = uniform(rng, -3.0, 3.0);
+        }
+        const std::vector<double> y = Y(x);
+        for (int i = 0; i < n; ++i)
+            for (int c = 0; c < cols; ++c) W(s * n + i, c) = y[i * cols + c];
+    }
+    double largest = 0;
+    for (int c = 0; c < cols; ++c) largest = std::max(largest, W.col(c).norm());
+    std::vector<Eigen::VectorXd> basis;
+    std::vector<bool> independent(cols, false);
+    for (int c = 0; c < cols; ++c) {
+        Eigen::VectorXd v = W.col(c);
+        const double norm = v.norm();
+        if (norm <= kZero * largest) continue;
+        for (int pass = 0; pass < 2; ++pass)
+            for (const auto& u : basis) v -= u.dot(v) * u;
+        if (v.norm() <= kIndependent * norm) continue;
+        basis.push_back(v / v.norm());
+        independent[c] = true;
+        b.independent.push_back(c);
+    }
+    const int nb = static_cast<int>(b.independent.size());
+    Eigen::MatrixXd WI(W.rows(), nb);
+    for (int k = 0; k < nb; ++k) WI.col(k) = W.col(b.independent[k]);
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(WI);
+
+    // 2. The dependent columns' coefficients, exactly.
+    const int exact_states = (nb + n - 1) / n + 3, check_states = 2;
+    const std::vector<ExVector> E = exact_samples(model, r, exact_states + check_states, rng);
+    auto entry = [&](int state, int row, int col) -> const ex& { return E[state][row * cols + col]; };
+    // The numeric values of the exact samples at the generic parameter values.
+    std::vector<std::vector<double>> E_num(E.size());
+    for (size_t s = 0; s < E.size(); ++s)
+        for (const auto& e : E[s]) E_num[s].push_back(to_double(e.subs(generic, GiNaC::subs_options::no_pattern)));
+
+    std::vector<GiNaC::exmap> coefficient(nb);  // independent k -> (dependent symbol -> β)
+    b.exact = true;
+    for (int d = 0; d < cols; ++d) {
+        if (independent[d]) continue;
+        const Eigen::VectorXd beta_num = qr.solve(Eigen::VectorXd(W.col(d)));
+        const double dnorm = W.col(d).norm();
+        std::vector<int> S;  // positions in b.independent
+        for (int k = 0; k < nb; ++k)
+            if (std::abs(beta_num[k]) * WI.col(k).norm() > 1e-8 * std::max(dnorm, 1e-300)) S.push_back(k);
+        if (dnorm <= kZero * largest) S.clear();
+        const int s = static_cast<int>(S.size());
+        // Rows of the exact samples whose block on S is non-singular, picked numerically.
+        std::vector<std::pair<int, int>> rows;  // (state, row)
+        std::vector<Eigen::VectorXd> row_basis;
+        for (int st = 0; st < exact_states && static_cast<int>(rows.size()) < s; ++st)
+            for (int i = 0; i < n && static_cast<int>(rows.size()) < s; ++i) {
+                Eigen::VectorXd v(s);
+                for (int k = 0; k < s; ++k) v[k] = E_num[st][i * cols + b.independent[S[k]]];
+                const double norm = v.norm();
+                for (int pass = 0; pass < 2; ++pass)
+                    for (const auto& u : row_basis) v -= u.dot(v) * u;
+                if (norm == 0 || v.norm() <= 1e-6 * norm) continue;
+                row_basis.push_back(v / v.norm());
+                rows.emplace_back(st, i);
+            }
+        if (static_cast<int>(rows.size()) < s)
+            throw BaseParameterError("base parameters: no non-singular exact block for column " + r.standard[d].name);
+        GiNaC::matrix A(s, s), rhs(s, 1), vars(s, 1);
+        for (int k = 0; k < s; ++k) {
+            vars(k, 0) = GiNaC::symbol("beta" + std::to_string(k));
+            rhs(k, 0) = entry(rows[k].first, rows[k].second, d);
+            for (int l = 0; l < s; ++l) A(k, l) = entry(rows[k].first, rows[k].second, b.independent[S[l]]);
+        }
+        ExVector beta(s);
+        if (s > 0) {
+            // Fraction-free elimination where the entries are polynomials in model
+            // parameters; GiNaC's choice (Markowitz for sparse) for plain numbers.
+            bool symbolic = false;
+            for (unsigned k = 0; k < A.nops() && !symbolic; ++k) symbolic = !GiNaC::is_a<GiNaC::numeric>(A.op(k));
+            const GiNaC::matrix sol =
+                A.solve(vars, rhs, symbolic ? GiNaC::solve_algo::bareiss : GiNaC::solve_algo::automatic);
+            for (int k = 0; k < s; ++k) beta[k] = sol(k, 0).normal();
+        }
+        // 3. Verified: against the numeric coefficients, and Y_d − Y_S β at every exact sample.
+        for (int k = 0; k < s; ++k) {
+            const double v = to_double(beta[k].subs(generic, GiNaC::subs_options::no_pattern));
+            if (std::abs(v - beta_num[S[k]]) > 1e-6 * std::max(1.0, std::abs(v)))
+                throw BaseParameterError("base parameters: exact and numeric coefficients differ for " + r.standard[d].name);
+            if (has_inexact(beta[k])) b.exact = false;
+        }
+        for (int st = 0; st < exact_states + check_states; ++st)
+            for (int i = 0; i < n; ++i) {
+                ex residual = entry(st, i, d);
+                for (int k = 0; k < s; ++k) residual -= beta[k] * entry(st, i, b.independent[S[k]]);
+                const bool zero = b.exact ? residual.normal().is_zero()
+                                          : std::abs(to_double(residual.subs(generic, GiNaC::subs_options::no_pattern))) <=
+                                                1e-8 * std::max(1.0, std::abs(E_num[st][i * cols + d]));
+                if (!zero)
+                    throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
+                                             " does not hold identically");
+            }
+        for (int k = 0; k < s; ++k) {
+            coefficient[S[k]][r.standard[d].symbol] = beta[k];
+            // The denominator's irreducible factors, each once (a2 for a2^2 and a2*a3).
+            const ex den = GiNaC::factor(beta[k].denom());
+            const ex factors = GiNaC::is_a<GiNaC::mul>(den) ? den : GiNaC::ex(GiNaC::lst{den});
+            for (size_t f = 0; f < factors.nops(); ++f) {
+                ex base = factors.op(f);
+                if (GiNaC::is_a<GiNaC::power>(base)) base = base.op(0);
+                if (GiNaC::is_a<GiNaC::numeric>(base)) continue;
+                if (std::none_of(b.assumptions.begin(), b.assumptions.end(), [&](const ex& a) { return a.is_equal(base); }))
+                    b.assumptions.push_back(base);
+            }
+        }
+    }
+
+    for (int k = 0; k < nb; ++k) {
+        ex p = r.standard[b.independent[k]].symbol;
+        for (int d = 0; d < cols; ++d) {
+            auto it = coefficient[k].find(r.standard[d].symbol);
+            if (it != coefficient[k].end()) p += it->second * it->first;
+        }
+        b.parameters.push_back(p);
+    }
+    b.Y_base.assign(n, ExVector{});
+    for (int i = 0; i < n; ++i)
+        for (int c : b.independent) b.Y_base[i].push_back(r.Y[i][c]);
+    return b;
+}
+
+ExVector base_values(const Regressor& r, const BaseParameters& b) {
+    GiNaC::exmap values;
+    for (const auto& p : r.standard) values[p.symbol] = p.value;
+    ExVector out;
+    for (const auto& p : b.parameters) out.push_back(p.subs(values, GiNaC::subs_options::no_pattern));
+    return out;
+}
+
+}  // namespace eomgen

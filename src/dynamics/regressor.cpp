@@ -1,0 +1,127 @@
+// The standard regressor from the linear form of the Newton–Euler recursion
+// (regressor.hpp).
+#include "dynamics/regressor.hpp"
+
+#include <array>
+#include <utility>
+
+#include "dynamics/link_motion.hpp"
+#include "model/geometry.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+// The tensor elements of π in order, as (row, column) of the symmetric tensor.
+constexpr std::array<std::pair<int, int>, 6> kTensorElements{{{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}}};
+const char* const kTensorNames[6] = {"Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+
+struct Wrench {
+    Vec3 f, n;  // link frame; n about the link frame's origin
+};
+
+// The ten wrenches of link i per unit of each of its inertial parameters.
+std::array<Wrench, 10> unit_wrenches(const LinkMotion& m, size_t i) {
+    const Vec3 zero{0, 0, 0};
+    std::array<Wrench, 10> out;
+    out[0] = {m.a[i], zero};
+    for (int k = 0; k < 3; ++k) {
+        Vec3 e{0, 0, 0};
+        e[k] = 1;
+        out[1 + k] = {m.spin[i].times(e, Keep(nullptr)), cross(e, m.a[i])};
+    }
+    for (int t = 0; t < 6; ++t) {
+        Mat3 E = mat3_zero();
+        E[kTensorElements[t].first][kTensorElements[t].second] = 1;
+        E[kTensorElements[t].second][kTensorElements[t].first] = 1;
+        out[4 + t] = {zero, add(mul(E, m.wd[i]), cross(m.w[i], mul(E, m.w[i])))};
+    }
+    return out;
+}
+
+// The inertia tensor about the link frame's origin: I_c + m (|c|² E − c cᵀ).
+Mat3 inertia_about_origin(const Link& link) {
+    Mat3 I = link.has_inertia ? link.inertia : mat3_zero();
+    const ex cc = dot(link.com, link.com);
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) I[a][b] += link.mass * ((a == b ? cc : ex(0)) - link.com[a] * link.com[b]);
+    return I;
+}
+
+}  // namespace
+
+Regressor standard_regressor(const Model& model) {
+    const int n = model.dof();
+    const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
+    RecursionState st;
+    st.qd.assign(qd.begin(), qd.end());
+    st.qdd.assign(qdd.begin(), qdd.end());
+    const Keep plain(nullptr);
+    const LinkMotion motion = outward_pass(model, st, plain, [](size_t, const LinkMotion&) {});
+
+    Regressor r;
+    auto add_parameter = [&](const std::string& name, size_t link, const ex& value) {
+        const std::string full = name + std::to_string(link + 1);
+        r.standard.push_back({full, GiNaC::symbol(full), value, static_cast<int>(link)});
+        for (auto& row : r.Y) row.push_back(0);
+    };
+    r.Y.assign(n, ExVector{});
+
+    // A link's wrench, carried inward through every ancestor joint into column `col`.
+    auto carry = [&](size_t link, Wrench w, size_t col) {
+        for (int k = static_cast<int>(link);;) {
+            const Link& l = model.links[k];
+            const JointFrames& fr = motion.frames[k];
+            const Vec3 nM = add(w.n, cross(fr.r, w.f));  // about the joint point
+            const int qi = model.coordinate_index(k);
+            if (qi >= 0) r.Y[qi][col] += l.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, w.f);
+            if (l.parent < 0) break;
+            const Vec3 fp = fr.to_parent(w.f, plain);
+            w = {fp, add(fr.to_parent(nM, plain), cross(fr.arm(plain), fp))};
+            k = l.parent;
+        }
+    };
+
+    for (size_t i = 0; i < model.links.size(); ++i) {
+        const Link& link = model.links[i];
+        const Mat3 I = inertia_about_origin(link);
+        const std::array<Wrench, 10> unit = unit_wrenches(motion, i);
+        add_parameter("m", i, link.mass);
+        const char* const first_moment[3] = {"mcx", "mcy", "mcz"};
+        for (int k = 0; k < 3; ++k) add_parameter(first_moment[k], i, link.mass * link.com[k]);
+        for (int t = 0; t < 6; ++t) add_parameter(kTensorNames[t], i, I[kTensorElements[t].first][kTensorElements[t].second]);
+        for (int p = 0; p < 10; ++p) carry(i, unit[p], r.standard.size() - 10 + p);
+    }
+
+    // The joints' own parameters, each a column with one entry.
+    for (size_t i = 0; i < model.links.size(); ++i) {
+        const int qi = model.coordinate_index(static_cast<int>(i));
+        if (qi < 0) continue;
+        const Joint& j = model.links[i].joint;
+        auto joint_column = [&](const char* name, const ex& value, const ex& entry) {
+            add_parameter(name, i, value);
+            r.Y[qi].back() = entry;
+        };
+        if (j.rotor) joint_column("Ia", reflected_inertia(j), qdd[qi]);
+        ex viscous = j.damping ? *j.damping : ex(0);
+        if (j.friction) viscous += j.friction->viscous;
+        if (j.damping || (j.friction && !j.friction->viscous.is_zero())) joint_column("fv", viscous, qd[qi]);
+        if (j.friction && !j.friction->coulomb.is_zero()) {
+            const Friction& f = *j.friction;
+            joint_column("fc", f.coulomb,
+                         f.model == CoulombModel::Smooth ? GiNaC::tanh(qd[qi] / f.smoothing) : GiNaC::csgn(qd[qi]));
+        }
+        if (j.spring_stiffness) joint_column("k", *j.spring_stiffness, q[qi] - j.spring_rest);
+    }
+    return r;
+}
+
+ExVector standard_values(const Regressor& r) {
+    ExVector v;
+    for (const auto& p : r.standard) v.push_back(p.value);
+    return v;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,45 @@
+#include "emitters/regressor_summary.hpp"
+
+#include <sstream>
+
+#include "model/cpp_names.hpp"
+#include "simplification/cse.hpp"
+#include "simplification/ginac_syntax.hpp"
+
+namespace eomgen {
+
+std::string regressor_summary(const Model& model, const Regressor& r, const BaseParameters& b) {
+    (void)model;
+    CanonicalOrder order;
+    GinacSyntax str(order);
+    std::ostringstream s;
+    s << "\nRegressor: tau = Y pi with " << r.standard.size() << " standard parameters, " << b.parameters.size()
+      << " base parameters:\n";
+    for (size_t k = 0; k < b.parameters.size(); ++k) s << "  pi_base" << k + 1 << " = " << str(b.parameters[k]) << "\n";
+    if (!b.assumptions.empty()) {
+        s << "  assuming non-zero:";
+        for (const auto& a : b.assumptions) s << " " << str(a);
+        s << "\n";
+    }
+    if (!b.exact) s << "  (floating-point coefficients: the model holds floating-point numbers)\n";
+    return s.str();
+}
+
+std::string regressor_stats_text(const Model& model, const Regressor& r, const BaseParameters& b, double seconds) {
+    auto count = [&](const ExMatrix& Y) {
+        std::vector<GiNaC::ex> all;
+        for (const auto& row : Y) all.insert(all.end(), row.begin(), row.end());
+        return count_operations(eliminate_common_subexpressions(all, temporary_prefix(model, "y")));
+    };
+    const OperationCount y = count(r.Y), yb = count(b.Y_base);
+    std::ostringstream s;
+    s << "  regressor: " << r.standard.size() << " standard, " << b.parameters.size() << " base parameters, "
+      << seconds << " s\n";
+    s << "    Y: " << y.multiplications << " mul, " << y.additions << " add, " << y.divisions << " div, " << y.calls
+      << " calls\n";
+    s << "    Y_base: " << yb.multiplications << " mul, " << yb.additions << " add, " << yb.divisions << " div, "
+      << yb.calls << " calls\n";
+    return s.str();
+}
+
+}  // namespace eomgen

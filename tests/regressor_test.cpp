@@ -1,0 +1,195 @@
+// The standard regressor (src/dynamics/regressor.cpp) and the base parameters
+// (src/dynamics/base_parameters.cpp) against independent references:
+//  - Y π = τ of the plain numeric world-frame Newton–Euler (support/numeric_rne, with
+//    springs, damping, rotors and friction) at random states, on every shipped model,
+//    seeded random chains and trees and CAD-style chains;
+//  - the number of base parameters equals the numeric rank of Y stacked over many
+//    random states (Eigen's column-pivoting QR, computed here), and Y_base π_base = τ.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dynamics/base_parameters.hpp"
+#include "dynamics/regressor.hpp"
+#include "model/model.hpp"
+#include "simplification/evaluator.hpp"
+#include "support/compare.hpp"
+#include "support/numeric_model.hpp"
+#include "support/numeric_rne.hpp"
+#include "support/random_chain.hpp"
+#include "support/state_inputs.hpp"
+#include "support/test_paths.hpp"
+
+namespace {
+
+using eomgen::Model;
+using Eigen::VectorXd;
+using GiNaC::ex;
+
+struct Case {
+    std::string name;
+    Model model;
+};
+
+std::vector<Case> all_cases() {
+    std::vector<Case> cases;
+    std::vector<std::string> paths;
+    for (const auto& e : std::filesystem::directory_iterator(eomgen::test::source_dir() + "/models"))
+        if (e.path().extension() == ".yaml" && e.path().stem().extension() != ".expected")
+            paths.push_back(e.path().string());
+    std::sort(paths.begin(), paths.end());
+    for (const auto& p : paths) cases.push_back({p, eomgen::load_model(p)});
+    for (unsigned seed = 1; seed <= 8; ++seed)
+        cases.push_back({"random chain " + std::to_string(seed),
+                         eomgen::parse_model(eomgen::test::random_chain_yaml(seed, 2 + static_cast<int>(seed % 5)),
+                                             "<random chain>")});
+    for (unsigned seed = 1; seed <= 4; ++seed)
+        cases.push_back({"random tree " + std::to_string(seed),
+                         eomgen::parse_model(eomgen::test::random_tree_yaml(seed, 3 + static_cast<int>(seed % 3)),
+                                             "<random tree>")});
+    cases.push_back({"cad chain 6", eomgen::parse_model(eomgen::test::random_cad_chain_yaml(1, 6), "<cad>")});
+    cases.push_back({"cad chain 7 symbolic",
+                     eomgen::parse_model(eomgen::test::random_cad_chain_yaml(3, 7, eomgen::test::CadInertia::Symbolic),
+                                         "<cad>")});
+    return cases;
+}
+
+using eomgen::test::Inputs;
+using eomgen::test::inputs_of;
+using eomgen::test::random_state;
+
+std::vector<ex> flatten(const eomgen::ExMatrix& Y) {
+    std::vector<ex> out;
+    for (const auto& row : Y) out.insert(out.end(), row.begin(), row.end());
+    return out;
+}
+
+// Y π at a state, as an n vector, from the row-major values of Y and π.
+VectorXd times(const std::vector<double>& Y, const std::vector<double>& pi, int n) {
+    VectorXd tau = VectorXd::Zero(n);
+    const size_t cols = pi.size();
+    for (int i = 0; i < n; ++i)
+        for (size_t c = 0; c < cols; ++c) tau[i] += Y[i * cols + c] * pi[c];
+    return tau;
+}
+
+double relative_difference(const VectorXd& a, const VectorXd& b) {
+    return (a - b).norm() / std::max(1.0, b.norm());
+}
+
+// The worst relative difference, over 40 random states, between Y π (Y's entries
+// and π's values as expressions) and the numeric Newton–Euler τ with everything.
+double worst_against_numeric_rne(const Model& m, const eomgen::ExMatrix& Y_ex, const std::vector<ex>& pi_ex,
+                                 unsigned seed) {
+    Inputs in = inputs_of(m);
+    const eomgen::Evaluator Y(flatten(Y_ex), in.symbols);
+    const eomgen::Evaluator pi(pi_ex, in.symbols);
+    const eomgen::test::NumericModel num(m);
+    std::mt19937 rng(seed);
+    double worst = 0;
+    const int n = m.dof();
+    for (int k = 0; k < 40; ++k) {
+        random_state(m, rng, in.values);
+        const VectorXd q = Eigen::Map<VectorXd>(in.values.data(), n);
+        const VectorXd qd = Eigen::Map<VectorXd>(in.values.data() + n, n);
+        const VectorXd qdd = Eigen::Map<VectorXd>(in.values.data() + 2 * n, n);
+        const VectorXd ref = eomgen::test::inverse_dynamics_full(num, q, qd, qdd);
+        worst = std::max(worst, relative_difference(times(Y(in.values), pi(in.values), n), ref));
+    }
+    return worst;
+}
+
+TEST(Regressor, check_Y_pi_equals_numeric_newton_euler_tau) {
+    for (const auto& c : all_cases()) {
+        SCOPED_TRACE(c.name);
+        const Model& m = c.model;
+        const eomgen::Regressor r = eomgen::standard_regressor(m);
+        ASSERT_EQ(r.Y.size(), static_cast<size_t>(m.dof()));
+        EXPECT_GE(r.standard.size(), 10 * m.links.size());
+        const double worst = worst_against_numeric_rne(m, r.Y, eomgen::standard_values(r), 7);
+        EXPECT_LE(worst, 1e-9);
+    }
+}
+
+TEST(Regressor, exam_planar_two_link_columns) {
+    // Lecture 1's arm: τ1 from Izz1 is q̈1 alone, from Izz2 q̈1 + q̈2; m1's column is zero
+    // (its frame's origin sits on joint 1's axis).
+    const Model m = eomgen::builtin_model();
+    const eomgen::Regressor r = eomgen::standard_regressor(m);
+    ASSERT_EQ(r.standard.size(), 20u);
+    EXPECT_EQ(r.standard[0].name, "m1");
+    EXPECT_EQ(r.standard[1].name, "mcx1");
+    EXPECT_EQ(r.standard[9].name, "Izz1");
+    EXPECT_EQ(r.standard[19].name, "Izz2");
+    const auto qdd = m.qdd();
+    EXPECT_TRUE((r.Y[0][9] - qdd[0]).expand().is_zero());
+    EXPECT_TRUE(r.Y[1][9].is_zero());
+    EXPECT_TRUE((r.Y[0][19] - qdd[0] - qdd[1]).expand().is_zero());
+    EXPECT_TRUE((r.Y[1][19] - qdd[0] - qdd[1]).expand().is_zero());
+    EXPECT_TRUE(r.Y[0][0].expand().is_zero());
+    EXPECT_TRUE(r.Y[1][0].is_zero());
+}
+
+// The numeric rank of Y stacked over 60 random states at the parameters' defaults
+// (Eigen's column-pivoting QR, a threshold relative to the largest pivot).
+int numeric_rank(const Model& m, const eomgen::Regressor& r) {
+    Inputs in = inputs_of(m);
+    const eomgen::Evaluator Y(flatten(r.Y), in.symbols);
+    const int n = m.dof(), cols = static_cast<int>(r.standard.size());
+    const int states = 60;
+    Eigen::MatrixXd W(states * n, cols);
+    std::mt19937 rng(3);
+    for (int s = 0; s < states; ++s) {
+        random_state(m, rng, in.values);
+        const auto y = Y(in.values);
+        for (int i = 0; i < n; ++i)
+            for (int c = 0; c < cols; ++c) W(s * n + i, c) = y[i * cols + c];
+    }
+    // Columns scaled to unit norm (zero columns stay zero), so the threshold is scale-free.
+    for (int c = 0; c < cols; ++c)
+        if (W.col(c).norm() > 1e-12 * W.norm()) W.col(c) /= W.col(c).norm();
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+    qr.setThreshold(1e-9);
+    return static_cast<int>(qr.rank());
+}
+
+TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
+    for (const auto& c : all_cases()) {
+        SCOPED_TRACE(c.name);
+        const Model& m = c.model;
+        const eomgen::Regressor r = eomgen::standard_regressor(m);
+        const eomgen::BaseParameters b = eomgen::base_parameters(m, r);
+        std::cerr << "DEBUG " << c.name << " done\n";
+        EXPECT_EQ(static_cast<int>(b.parameters.size()), numeric_rank(m, r));
+        ASSERT_EQ(b.Y_base.size(), static_cast<size_t>(m.dof()));
+        const double worst = worst_against_numeric_rne(m, b.Y_base, eomgen::base_values(r, b), 17);
+        EXPECT_LE(worst, 1e-9);
+    }
+}
+
+TEST(BaseParameters, exam_planar_two_link_is_the_textbook_grouping) {
+    // Lecture 1's arm (gravity in the plane): the classic base parameters are
+    // mcx1 + L1 m2, mcy1, Izz1 + L1² m2, mcx2, mcy2, Izz2 (Gautier & Khalil).
+    const Model m = eomgen::builtin_model();
+    const eomgen::Regressor r = eomgen::standard_regressor(m);
+    const eomgen::BaseParameters b = eomgen::base_parameters(m, r);
+    ASSERT_EQ(b.parameters.size(), 6u);
+    EXPECT_TRUE(b.exact);
+    GiNaC::symtab names;
+    for (const auto& p : r.standard) names[p.name] = p.symbol;
+    const GiNaC::ex L1 = m.find_parameter("L1")->symbol;
+    const std::vector<ex> expected = {names["mcx1"] + L1 * names["m2"], names["mcy1"], names["Izz1"] + L1 * L1 * names["m2"],
+                                      names["mcx2"], names["mcy2"], names["Izz2"]};
+    for (size_t k = 0; k < expected.size(); ++k)
+        EXPECT_TRUE((b.parameters[k] - expected[k]).expand().is_zero()) << b.parameters[k];
+}
+
+}  // namespace
