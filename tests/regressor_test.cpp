@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,6 +25,7 @@
 #include "support/numeric_model.hpp"
 #include "support/numeric_rne.hpp"
 #include "support/random_chain.hpp"
+#include "support/run_command.hpp"
 #include "support/state_inputs.hpp"
 #include "support/test_paths.hpp"
 
@@ -162,17 +163,33 @@ int numeric_rank(const Model& m, const eomgen::Regressor& r) {
 }
 
 TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
-    for (const auto& c : all_cases()) {
+    int derived = 0, refused = 0;
+    const auto cases = all_cases();
+    for (const auto& c : cases) {
         SCOPED_TRACE(c.name);
         const Model& m = c.model;
         const eomgen::Regressor r = eomgen::standard_regressor(m);
-        const eomgen::BaseParameters b = eomgen::base_parameters(m, r);
-        std::cerr << "DEBUG " << c.name << " done\n";
+        eomgen::BaseParameters b;
+        try {
+            b = eomgen::base_parameters(m, r);
+        } catch (const eomgen::BaseParameterError& e) {
+            // The one refusal: floating-point geometry next to symbols (the random
+            // chains' decimal rpy angles beside symbolic lengths).
+            EXPECT_NE(std::string(e.what()).find("floating-point numbers in the geometry next to symbols"),
+                      std::string::npos)
+                << e.what();
+            EXPECT_EQ(c.name.rfind("random", 0), 0u) << "refused: " << e.what();
+            ++refused;
+            continue;
+        }
+        ++derived;
         EXPECT_EQ(static_cast<int>(b.parameters.size()), numeric_rank(m, r));
         ASSERT_EQ(b.Y_base.size(), static_cast<size_t>(m.dof()));
         const double worst = worst_against_numeric_rne(m, b.Y_base, eomgen::base_values(r, b), 17);
         EXPECT_LE(worst, 1e-9);
     }
+    EXPECT_GE(derived, 13);  // every shipped model and both CAD chains at least
+    EXPECT_EQ(derived + refused, static_cast<int>(cases.size()));
 }
 
 TEST(BaseParameters, exam_planar_two_link_is_the_textbook_grouping) {
@@ -190,6 +207,39 @@ TEST(BaseParameters, exam_planar_two_link_is_the_textbook_grouping) {
                                       names["mcx2"], names["mcy2"], names["Izz2"]};
     for (size_t k = 0; k < expected.size(); ++k)
         EXPECT_TRUE((b.parameters[k] - expected[k]).expand().is_zero()) << b.parameters[k];
+}
+
+TEST(RegressorCli, exam_derive_regressor_json_summary_and_latex) {
+    const std::string dir = eomgen::test::make_temp_dir("regressor_cli");
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive --regressor --json " + dir +
+                                             "/two.json --latex " + dir + "/two.tex");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("20 standard parameters, 6 base parameters"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("pi_base1 = L1*m2+mcx1"), std::string::npos) << r.output;
+    const auto j = nlohmann::json::parse(eomgen::test::read_file(dir + "/two.json"));
+    const auto& reg = j.at("regressor");
+    ASSERT_EQ(reg.at("standard").size(), 20u);
+    EXPECT_EQ(reg.at("standard")[4], "Ixx1");
+    ASSERT_EQ(reg.at("Y").size(), 2u);
+    EXPECT_EQ(reg.at("Y")[0].size(), 20u);
+    ASSERT_EQ(reg.at("base").size(), 6u);
+    EXPECT_EQ(reg.at("base")[2], "L1^2*m2+Izz1");
+    EXPECT_EQ(reg.at("Y_base")[1].size(), 6u);
+    EXPECT_EQ(reg.at("Y_base")[0][2], "theta1_ddot");  // Izz1's column: qdd1 in tau1
+    EXPECT_TRUE(reg.at("assumptions").empty());
+    EXPECT_NE(eomgen::test::read_file(dir + "/two.tex").find("\\section{Inertial parameters}"), std::string::npos);
+    // Without --regressor, no regressor key.
+    const auto plain = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q --json -", false);
+    ASSERT_EQ(plain.status, 0);
+    EXPECT_FALSE(nlohmann::json::parse(plain.output).contains("regressor"));
+    // PUMA 560: 36 base parameters, assuming a2 and a3 non-zero.
+    const auto puma = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q --regressor --json - " +
+                                                    eomgen::test::model_path("puma560.yaml"),
+                                                false);
+    ASSERT_EQ(puma.status, 0);
+    const auto pj = nlohmann::json::parse(puma.output).at("regressor");
+    EXPECT_EQ(pj.at("base").size(), 36u);
+    EXPECT_EQ(pj.at("assumptions"), nlohmann::json::parse(R"(["a2", "a3"])"));
 }
 
 }  // namespace

@@ -177,14 +177,27 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             rhs(k, 0) = entry(rows[k].first, rows[k].second, d);
             for (int l = 0; l < s; ++l) A(k, l) = entry(rows[k].first, rows[k].second, b.independent[S[l]]);
         }
+        // Floating-point numbers in the model (URDF, CAD exports) make the system
+        // floating-point too; without symbols the numeric coefficients are the answer.
+        // Floats beside symbols (a symbolic length next to a decimal rpy angle) are
+        // refused: GiNaC's exact elimination needs rationals (its gcd refuses floats),
+        // and with the floats made rationals it was found far too slow.
+        bool inexact = false, symbolic = false;
+        for (int k = 0; k < s; ++k)
+            for (int l = 0; l <= s; ++l) {
+                const ex& e = l < s ? A(k, l) : rhs(k, 0);
+                inexact = inexact || has_inexact(e);
+                symbolic = symbolic || !GiNaC::is_a<GiNaC::numeric>(e);
+            }
+        if (inexact && symbolic)
+            throw BaseParameterError(
+                "base parameters: the model has floating-point numbers in the geometry next to symbols; "
+                "write its decimals as fractions (1107/1000) or the symbols as numbers");
         ExVector beta(s);
-        if (s > 0) {
-            // Fraction-free elimination where the entries are polynomials in model
-            // parameters; GiNaC's choice (Markowitz for sparse) for plain numbers.
-            bool symbolic = false;
-            for (unsigned k = 0; k < A.nops() && !symbolic; ++k) symbolic = !GiNaC::is_a<GiNaC::numeric>(A.op(k));
-            const GiNaC::matrix sol =
-                A.solve(vars, rhs, symbolic ? GiNaC::solve_algo::bareiss : GiNaC::solve_algo::automatic);
+        if (inexact) {
+            for (int k = 0; k < s; ++k) beta[k] = GiNaC::numeric(beta_num[S[k]]);
+        } else if (s > 0) {
+            const GiNaC::matrix sol = A.solve(vars, rhs);
             for (int k = 0; k < s; ++k) beta[k] = sol(k, 0).normal();
         }
         // 3. Verified: against the numeric coefficients, and Y_d − Y_S β at every exact sample.
@@ -192,13 +205,13 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             const double v = to_double(beta[k].subs(generic, GiNaC::subs_options::no_pattern));
             if (std::abs(v - beta_num[S[k]]) > 1e-6 * std::max(1.0, std::abs(v)))
                 throw BaseParameterError("base parameters: exact and numeric coefficients differ for " + r.standard[d].name);
-            if (has_inexact(beta[k])) b.exact = false;
+            if (inexact) b.exact = false;
         }
         for (int st = 0; st < exact_states + check_states; ++st)
             for (int i = 0; i < n; ++i) {
                 ex residual = entry(st, i, d);
                 for (int k = 0; k < s; ++k) residual -= beta[k] * entry(st, i, b.independent[S[k]]);
-                const bool zero = b.exact ? residual.normal().is_zero()
+                const bool zero = !inexact ? residual.normal().is_zero()
                                           : std::abs(to_double(residual.subs(generic, GiNaC::subs_options::no_pattern))) <=
                                                 1e-8 * std::max(1.0, std::abs(E_num[st][i * cols + d]));
                 if (!zero)
@@ -208,6 +221,7 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
         for (int k = 0; k < s; ++k) {
             coefficient[S[k]][r.standard[d].symbol] = beta[k];
             // The denominator's irreducible factors, each once (a2 for a2^2 and a2*a3).
+            if (inexact) continue;  // a floating-point coefficient has no symbolic denominator
             const ex den = GiNaC::factor(beta[k].denom());
             const ex factors = GiNaC::is_a<GiNaC::mul>(den) ? den : GiNaC::ex(GiNaC::lst{den});
             for (size_t f = 0; f < factors.nops(); ++f) {
