@@ -232,14 +232,15 @@ TEST(RegressorCli, exam_derive_regressor_json_summary_and_latex) {
     const auto plain = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q --json -", false);
     ASSERT_EQ(plain.status, 0);
     EXPECT_FALSE(nlohmann::json::parse(plain.output).contains("regressor"));
-    // PUMA 560: 36 base parameters, assuming a2 and a3 non-zero.
+    // PUMA 560: 36 base parameters, none dividing by a length (inertias absorb masses).
     const auto puma = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q --regressor --json - " +
                                                     eomgen::test::model_path("puma560.yaml"),
                                                 false);
     ASSERT_EQ(puma.status, 0);
     const auto pj = nlohmann::json::parse(puma.output).at("regressor");
     EXPECT_EQ(pj.at("base").size(), 36u);
-    EXPECT_EQ(pj.at("assumptions"), nlohmann::json::parse(R"(["a2", "a3"])"));
+    EXPECT_TRUE(pj.at("assumptions").empty());
+    EXPECT_NE(std::find(pj.at("base").begin(), pj.at("base").end(), "Izz6"), pj.at("base").end());
 }
 
 }  // namespace

@@ -117,9 +117,24 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
     }
     double largest = 0;
     for (int c = 0; c < cols; ++c) largest = std::max(largest, W.col(c).norm());
+    // The scan's order: link by link; within a link the inertia tensor, then the first
+    // moments, then the mass, so that (as in Khalil & Dombre's grouping) a mass or a
+    // first moment is what gets grouped into inertias (Izz2 + a2^2 m2), not the reverse
+    // (which would divide by the lengths); the joints' own parameters last.
+    std::vector<int> scan;
+    for (int c = 0; c < cols; ++c) {
+        const bool starts_link = r.standard[c].name.rfind("m", 0) == 0 && c + 10 <= cols &&
+                                 r.standard[c].name == "m" + std::to_string(r.standard[c].link + 1);
+        if (!starts_link) {
+            scan.push_back(c);
+            continue;
+        }
+        for (int k : {4, 5, 6, 7, 8, 9, 1, 2, 3, 0}) scan.push_back(c + k);
+        c += 9;
+    }
     std::vector<Eigen::VectorXd> basis;
     std::vector<bool> independent(cols, false);
-    for (int c = 0; c < cols; ++c) {
+    for (int c : scan) {
         Eigen::VectorXd v = W.col(c);
         const double norm = v.norm();
         if (norm <= kZero * largest) continue;
@@ -128,8 +143,9 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
         if (v.norm() <= kIndependent * norm) continue;
         basis.push_back(v / v.norm());
         independent[c] = true;
-        b.independent.push_back(c);
     }
+    for (int c = 0; c < cols; ++c)
+        if (independent[c]) b.independent.push_back(c);
     const int nb = static_cast<int>(b.independent.size());
     Eigen::MatrixXd WI(W.rows(), nb);
     for (int k = 0; k < nb; ++k) WI.col(k) = W.col(b.independent[k]);

@@ -6,11 +6,13 @@
 //
 // Method (docs/identification.md): numeric rank with exact reconstruction.
 //  1. Y is evaluated at many random states with random values of every model
-//     parameter (generic geometry) and stacked; scanning the columns in standard
-//     order, a column is independent when it is not (to a relative 1e-7) in the span
-//     of the independent columns before it (Gram–Schmidt with re-orthogonalisation).
-//     So the parameters of links nearer the base absorb those of their successors,
-//     as in the grouping rules of Gautier & Khalil.
+//     parameter (generic geometry) and stacked; scanning the columns link by link
+//     (within a link: inertia tensor, first moments, mass; the joints' parameters
+//     last), a column is independent when it is not (to a relative 1e-7) in the span
+//     of the independent columns scanned before it (Gram–Schmidt with
+//     re-orthogonalisation). So the inertias of links nearer the base absorb the
+//     masses and first moments of their successors, as in the grouping rules of
+//     Gautier & Khalil.
 //  2. Each dependent column's numeric coefficients give its support S (the
 //     independent columns it involves). The coefficients are then solved exactly:
 //     Y is evaluated at states with rational sines and cosines (Pythagorean triples),

@@ -518,10 +518,27 @@ void regressor_section(Writer& w, const Regressor& r, const BaseParameters& b) {
         << b.parameters.size()
         << " combinations of them are identifiable from joint torques, the base parameters of "
            "$\\tau = Y_b\\,\\pi_b$:\n";
-    std::vector<Writer::Eq> eqs;
-    for (size_t k = 0; k < b.parameters.size(); ++k)
-        eqs.push_back({"\\pi_{b," + std::to_string(k + 1) + "}", b.parameters[k]});
-    w.equations(eqs);
+    // Terms in the order of the standard parameters (a fixed order, whatever GiNaC's).
+    out << "\\begin{align*}\n";
+    for (size_t k = 0; k < b.parameters.size(); ++k) {
+        const ex p = b.parameters[k].expand();
+        std::string rhs;
+        for (const auto& sp : r.standard) {
+            const ex c = p.coeff(sp.symbol, 1);
+            if (c.is_zero()) continue;
+            const std::string name = w.name(sp.name);
+            std::string term = c.is_equal(1)    ? name
+                               : c.is_equal(-1) ? "-" + name
+                               : GiNaC::is_a<GiNaC::add>(c) ? "\\left(" + w.ln_.expression_latex(c) + "\\right) " + name
+                                                            : w.ln_.expression_latex(c) + "\\, " + name;
+            if (rhs.empty())
+                rhs = term;
+            else
+                rhs += term[0] == '-' ? " - " + term.substr(1) : " + " + term;
+        }
+        out << "\\pi_{b," << k + 1 << "} &= " << rhs << (k + 1 < b.parameters.size() ? " \\\\\n" : "\n");
+    }
+    out << "\\end{align*}\n";
     if (!b.assumptions.empty()) {
         out << "These hold where ";
         for (size_t k = 0; k < b.assumptions.size(); ++k)
