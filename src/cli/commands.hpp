@@ -17,5 +17,7 @@ Command add_derive_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 /// eomgen simulate [MODEL] --to ... (simulate_command.cpp)
 Command add_simulate_command(CLI::App& app);
+/// eomgen identify MODEL DATA.csv (identify_command.cpp)
+Command add_identify_command(CLI::App& app);
 
 }  // namespace eomgen

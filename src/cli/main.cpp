@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     commands.push_back(eomgen::add_derive_command(app));
     commands.push_back(eomgen::add_check_command(app));
     commands.push_back(eomgen::add_simulate_command(app));
+    commands.push_back(eomgen::add_identify_command(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

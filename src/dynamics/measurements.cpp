@@ -1,0 +1,157 @@
+#include "dynamics/measurements.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <optional>
+
+#include "model/model.hpp"
+
+namespace eomgen {
+
+namespace {
+
+struct Field {
+    std::string text;
+    int column;  // 1-based
+};
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::vector<Field> split(const std::string& line) {
+    std::vector<Field> out;
+    size_t start = 0;
+    for (;;) {
+        const size_t comma = line.find(',', start);
+        const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const size_t lead = raw.find_first_not_of(" \t");
+        out.push_back({trim(raw), static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1});
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+}  // namespace
+
+Measurements parse_measurements(const std::string& text, const std::string& file,
+                                const std::vector<std::string>& coordinates) {
+    auto fail = [&](int line, int column, const std::string& message) -> void {
+        throw ModelError({file, line, column}, message);
+    };
+    std::vector<std::string> lines;
+    for (size_t start = 0; start < text.size();) {
+        const size_t nl = text.find('\n', start);
+        lines.push_back(text.substr(start, nl == std::string::npos ? std::string::npos : nl - start));
+        start = nl == std::string::npos ? text.size() : nl + 1;
+    }
+    if (lines.empty() || trim(lines[0]).empty()) fail(1, 1, "expected a header line of column names (t, q, q_dot, ...)");
+
+    // Header: the columns by name.
+    const std::vector<Field> header = split(lines[0]);
+    std::map<std::string, size_t> index;
+    for (size_t k = 0; k < header.size(); ++k) {
+        if (header[k].text.empty()) fail(1, header[k].column, "empty column name");
+        if (!index.emplace(header[k].text, k).second)
+            fail(1, header[k].column, "column '" + header[k].text + "' appears twice");
+    }
+    auto find = [&](const std::string& name) -> std::optional<size_t> {
+        const auto it = index.find(name);
+        if (it == index.end()) return std::nullopt;
+        return it->second;
+    };
+    const size_t n = coordinates.size();
+    bool have_qdd = true;
+    for (const auto& c : coordinates) have_qdd = have_qdd && find(c + "_ddot");
+    std::vector<std::string> missing;
+    std::vector<size_t> cq(n), cqd(n), cqdd(n), ctau(n);
+    for (size_t i = 0; i < n; ++i) {
+        const std::string& c = coordinates[i];
+        for (const auto& [name, slot] : {std::pair<std::string, size_t*>{c, &cq[i]}, {c + "_dot", &cqd[i]},
+                                         {"tau_" + c, &ctau[i]}}) {
+            if (auto k = find(name))
+                *slot = *k;
+            else
+                missing.push_back(name);
+        }
+        if (have_qdd) cqdd[i] = *find(c + "_ddot");
+    }
+    std::optional<size_t> ct = find("t");
+    if (!have_qdd && !ct) missing.push_back("t (or the accelerations " + coordinates[0] + "_ddot, ...)");
+    if (!missing.empty()) {
+        std::string list;
+        for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+        fail(1, 1, "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list);
+    }
+
+    // Data rows.
+    std::vector<std::vector<double>> rows;  // the needed columns: q, qd, qdd (if read), tau, t (if needed)
+    std::vector<size_t> needed;
+    for (const auto* cols : {&cq, &cqd, &cqdd, &ctau})
+        if (cols != &cqdd || have_qdd) needed.insert(needed.end(), cols->begin(), cols->end());
+    if (!have_qdd) needed.push_back(*ct);
+    std::vector<int> row_line;
+    for (size_t l = 1; l < lines.size(); ++l) {
+        const int line = static_cast<int>(l) + 1;
+        if (trim(lines[l]).empty()) continue;
+        const std::vector<Field> f = split(lines[l]);
+        if (f.size() != header.size())
+            fail(line, static_cast<int>(lines[l].size()) + 1,
+                 "expected " + std::to_string(header.size()) + " fields as in the header, found " +
+                     std::to_string(f.size()));
+        std::vector<double> row;
+        for (size_t k : needed) {
+            const std::string& s = f[k].text;
+            char* end = nullptr;
+            const double v = s.empty() ? 0 : std::strtod(s.c_str(), &end);
+            if (s.empty() || end != s.c_str() + s.size())
+                fail(line, f[k].column, "column '" + header[k].text + "': expected a number, found '" + s + "'");
+            if (!std::isfinite(v)) fail(line, f[k].column, "column '" + header[k].text + "': not a finite number");
+            row.push_back(v);
+        }
+        rows.push_back(std::move(row));
+        row_line.push_back(line);
+    }
+    if (rows.empty()) fail(static_cast<int>(lines.size()) + 1, 1, "no data rows after the header");
+
+    Measurements m;
+    m.rows_read = static_cast<int>(rows.size());
+    m.qdd_estimated = !have_qdd;
+    const int first = have_qdd ? 0 : 1;
+    const int count = static_cast<int>(rows.size()) - 2 * first;
+    if (count < 1) fail(row_line.back(), 1, "estimating the accelerations by central differences needs at least 3 rows");
+    const int un = static_cast<int>(n);
+    m.q.resize(count, un);
+    m.qd.resize(count, un);
+    m.qdd.resize(count, un);
+    m.tau.resize(count, un);
+    const size_t tau_at = have_qdd ? 3 * n : 2 * n, t_at = 3 * n;
+    if (!have_qdd)
+        for (size_t k = 1; k < rows.size(); ++k)
+            if (!(rows[k][t_at] > rows[k - 1][t_at]))
+                fail(row_line[k], split(lines[static_cast<size_t>(row_line[k] - 1)])[*ct].column,
+                     "the times t must increase strictly (needed to estimate the accelerations)");
+    for (int s = 0; s < count; ++s) {
+        const auto& r = rows[static_cast<size_t>(s + first)];
+        for (size_t i = 0; i < n; ++i) {
+            const int ii = static_cast<int>(i);
+            m.q(s, ii) = r[i];
+            m.qd(s, ii) = r[n + i];
+            m.tau(s, ii) = r[tau_at + i];
+            if (have_qdd) {
+                m.qdd(s, ii) = r[2 * n + i];
+            } else {
+                const auto& a = rows[static_cast<size_t>(s)];
+                const auto& b = rows[static_cast<size_t>(s + 2)];
+                m.qdd(s, ii) = (b[n + i] - a[n + i]) / (b[t_at] - a[t_at]);
+            }
+        }
+    }
+    return m;
+}
+
+}  // namespace eomgen
