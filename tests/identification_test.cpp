@@ -237,6 +237,42 @@ TEST(Identification, check_noisy_torques_within_three_sigma) {
     }
 }
 
+// The reported standard deviations are the estimates' spread: over 24 noise seeds the
+// empirical standard deviation of each estimate matches the mean reported one.
+TEST(Identification, check_standard_deviations_match_the_spread_over_noise_seeds) {
+    const std::string dir = eomgen::test::make_temp_dir("identify");
+    const Table clean = read_table(simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7"));
+    const size_t t1 = column(clean, "tau_theta1"), t2 = column(clean, "tau_theta2");
+    const int runs = 24;
+    std::vector<std::vector<double>> estimates;
+    std::vector<double> mean_std;
+    for (int seed = 1; seed <= runs; ++seed) {
+        Table t = clean;
+        std::mt19937 rng(static_cast<unsigned>(seed));
+        std::normal_distribution<double> normal(0.0, 0.1);
+        for (auto& row : t.rows)
+            for (size_t c : {t1, t2}) row[c] = number(std::stod(row[c]) + normal(rng));
+        write_table(t, dir + "/noisy.csv");
+        const IdentifyRun r = identify("two_link_planar", dir + "/noisy.csv");
+        ASSERT_EQ(r.status, 0) << r.output;
+        std::vector<double> e;
+        mean_std.resize(r.json["base"].size());
+        for (size_t k = 0; k < r.json["base"].size(); ++k) {
+            e.push_back(r.json["base"][k]["estimate"]);
+            mean_std[k] += r.json["base"][k]["std"].get<double>() / runs;
+        }
+        estimates.push_back(e);
+    }
+    for (size_t k = 0; k < mean_std.size(); ++k) {
+        double mean = 0, var = 0;
+        for (const auto& e : estimates) mean += e[k] / runs;
+        for (const auto& e : estimates) var += (e[k] - mean) * (e[k] - mean) / (runs - 1);
+        const double ratio = std::sqrt(var) / mean_std[k];
+        EXPECT_GT(ratio, 0.6) << "pi_base" << k + 1;
+        EXPECT_LT(ratio, 1.5) << "pi_base" << k + 1;
+    }
+}
+
 // A joint held still: its inertia and its first moment across the arm never act.
 TEST(Identification, exam_joint_held_still_is_not_identifiable) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
