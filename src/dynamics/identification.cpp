@@ -103,6 +103,7 @@ Identification identify(const BaseRegressorEvaluator& Y, const Measurements& dat
     const int n = static_cast<int>(data.q.cols());
     const Stacked s = stack(Y, data);
     const int nb = static_cast<int>(s.A.cols());
+    if (nb == 0) throw std::invalid_argument("the model has no base parameters to identify (no inertia moves)");
     if (s.A.rows() <= nb)
         throw std::invalid_argument(std::to_string(data.samples()) + " samples give " + std::to_string(s.A.rows()) +
                                     " equations, not more than the " + std::to_string(nb) +
