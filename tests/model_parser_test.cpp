@@ -728,7 +728,7 @@ TEST(model_parser_cli, BuiltinModelHasNoWarnings) {
 
 TEST(model_parser_cli, HelpDocumentsTheFlag) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen-help-cli");
-    for (const char* command : {"derive", "check", "simulate"}) {
+    for (const char* command : {"derive", "check", "simulate", "identify"}) {
         const ProgramRun r = eomgen_run(dir, std::string(command) + " --help");
         EXPECT_NE(r.out.find("--allow-inconsistent-inertia"), std::string::npos) << command;
     }
