@@ -158,6 +158,35 @@ TEST(Identification, exam_noise_free_simulate_runs_give_the_true_base_parameters
     EXPECT_EQ(two.json["base"][2]["expression"], "L1^2*m2+Izz1");
 }
 
+// Columns are found by name: reordered columns, extra columns and CRLF line ends give
+// the same estimates (to rounding: the evaluation order of the regressor's terms
+// follows GiNaC's internal order, which varies from run to run).
+TEST(Identification, check_columns_by_name_in_any_order) {
+    const std::string dir = eomgen::test::make_temp_dir("identify");
+    const std::string csv = simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7");
+    const IdentifyRun plain = identify("two_link_planar", csv);
+    ASSERT_EQ(plain.status, 0) << plain.output;
+    const Table t = read_table(csv);
+    Table shuffled;
+    std::vector<size_t> order;
+    for (size_t k = t.header.size(); k-- > 0;) order.push_back(k);
+    for (size_t k : order) shuffled.header.push_back(t.header[k]);
+    shuffled.header.push_back("comment");
+    for (const auto& row : t.rows) {
+        std::vector<std::string> r;
+        for (size_t k : order) r.push_back(row[k]);
+        r.push_back("x");
+        r.back() += "\r";
+        shuffled.rows.push_back(r);
+    }
+    write_table(shuffled, dir + "/shuffled.csv");
+    const IdentifyRun r = identify("two_link_planar", dir + "/shuffled.csv");
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (size_t k = 0; k < plain.json["base"].size(); ++k)
+        EXPECT_NEAR(r.json["base"][k]["estimate"].get<double>(), plain.json["base"][k]["estimate"].get<double>(), 1e-13);
+    EXPECT_EQ(r.json["samples"], plain.json["samples"]);
+}
+
 // Without the _ddot columns the accelerations come from central differences of
 // the velocities (O(h^2): about 3e-3 of the parameters at 100 Hz here).
 TEST(Identification, check_accelerations_by_central_differences) {
