@@ -8,8 +8,10 @@
 
 #include <string>
 
+#include "dynamics/base_parameters.hpp"
 #include "dynamics/equations.hpp"
 #include "dynamics/linearize.hpp"
+#include "dynamics/regressor.hpp"
 #include "model/model.hpp"
 
 namespace eomgen {
@@ -19,6 +21,11 @@ struct JsonOptions {
     bool force_subexpressions = false;
     /// --linearize: adds the "linearization" object (emitters/linearize_json.hpp).
     const Linearization* linearization = nullptr;
+    /// With both set (--regressor): the "regressor" object, {"subexpressions": [[name,
+    /// expr], ...] (its own, used by Y and Y_base only), "standard": [names], "Y": [[expr]],
+    /// "base": [expr of the standard names], "Y_base": [[expr]], "assumptions": [expr]}.
+    const Regressor* regressor = nullptr;
+    const BaseParameters* base = nullptr;
 };
 
 std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options = {});

@@ -587,11 +587,55 @@ void linearize_section(Writer& w, const Linearization& lin) {
     linearize_damping(w, lin);
 }
 
+// The standard and the base inertial parameters (docs/identification.md).
+void regressor_section(Writer& w, const Regressor& r, const BaseParameters& b) {
+    auto& out = w.out;
+    out << "\\section{Inertial parameters}\n";
+    out << "The equations of motion are linear in the " << r.standard.size()
+        << " standard parameters $\\pi$: per link $k$ its mass $m_k$, first moments $m_k c_{k}$ and the inertia "
+           "tensor $I_k$ about the link frame's origin (tensor elements, link axes), then the joints' rotor "
+           "inertias, friction coefficients and spring constants: $\\tau = Y(q, \\dot q, \\ddot q)\\,\\pi$, with "
+           "$Y$ from the Newton--Euler recursion in its linear form. Only "
+        << b.parameters.size()
+        << " combinations of them are identifiable from joint torques, the base parameters of "
+           "$\\tau = Y_b\\,\\pi_b$:\n";
+    // Terms in the order of the standard parameters (a fixed order, whatever GiNaC's).
+    out << "\\begin{align*}\n";
+    for (size_t k = 0; k < b.parameters.size(); ++k) {
+        const ex p = b.parameters[k].expand();
+        std::string rhs;
+        for (const auto& sp : r.standard) {
+            const ex c = p.coeff(sp.symbol, 1);
+            if (c.is_zero()) continue;
+            const std::string name = w.name(sp.name);
+            std::string term = c.is_equal(1)    ? name
+                               : c.is_equal(-1) ? "-" + name
+                               : GiNaC::is_a<GiNaC::add>(c) ? "\\left(" + w.ln_.expression_latex(c) + "\\right) " + name
+                                                            : w.ln_.expression_latex(c) + "\\, " + name;
+            if (rhs.empty())
+                rhs = term;
+            else
+                rhs += term[0] == '-' ? " - " + term.substr(1) : " + " + term;
+        }
+        out << "\\pi_{b," << k + 1 << "} &= " << rhs << (k + 1 < b.parameters.size() ? " \\\\\n" : "\n");
+    }
+    out << "\\end{align*}\n";
+    if (!b.assumptions.empty()) {
+        out << "These hold where ";
+        for (size_t k = 0; k < b.assumptions.size(); ++k)
+            out << (k ? ", " : "") << "$" << w.ln_.expression_latex(b.assumptions[k]) << " \\neq 0$";
+        out << ".\n";
+    }
+    out << "\n";
+}
+
 }  // namespace
 
-std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
+std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin,
+                       const Regressor* regressor, const BaseParameters* base) {
     Writer w(model, d);
     print_sections(w, model, d, plan, lin);
+    if (regressor && base) regressor_section(w, *regressor, *base);
     std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
     const std::string doc = fill_template(
         latex_document_template(),
