@@ -5,38 +5,48 @@
 // Coordinates, in the order of q: theta1, theta2.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::acrobot {
 
 /// Number of generalized coordinates.
 constexpr int dof = 2;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double m1 = 1.0;  ///< mass of link 1
-    double m2 = 1.0;  ///< mass of link 2
-    double l1 = 1.0;  ///< length of link 1
-    double l2 = 1.0;  ///< length of link 2
-    double g = 9.81;  ///< acceleration of gravity
+template <class Scalar>
+struct ParametersT {
+    Scalar m1 = Scalar(1.0);  ///< mass of link 1
+    Scalar m2 = Scalar(1.0);  ///< mass of link 2
+    Scalar l1 = Scalar(1.0);  ///< length of link 1
+    Scalar l2 = Scalar(1.0);  ///< length of link 2
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta2) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2) {
     // Lagrange closed form: 14 mul, 4 add, 0 calls.
     (void)q;
-    const double x0 = 0.3333333333333333*p.m2*(p.l2*p.l2);
-    const double x1 = p.l1*p.l1;
-    Matrix M;
+    const Scalar x0 = 0.3333333333333333*p.m2*(p.l2*p.l2);
+    const Scalar x1 = p.l1*p.l1;
+    MatrixT<Scalar> M;
     M(0, 0) = x1*p.m2 + cos_theta2*p.l1*p.m2*p.l2 + x0 + 0.3333333333333333*p.m1*x1;
     M(1, 0) = 0.5*cos_theta2*p.l1*p.m2*p.l2 + x0;
     M(1, 1) = x0;
@@ -44,190 +54,492 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta
     return M;
 }
 
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::cos; using std::sin;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta2 = sin(theta2);
+    // link 'link1': velocities and accelerations
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar F1_x = p.m1*a1_x;
+    const Scalar x0 = 0.5*F1_x*p.l1;
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const Scalar x2 = x1*p.l1;
+    const Scalar x3 = x2 + a1_y;
+    const Scalar a2_x = sin_theta2*x3 + cos_theta2*a1_x;
+    const Scalar F2_x = a2_x*p.m2;
+    const Scalar a2_y = -sin_theta2*a1_x + cos_theta2*x3;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x4 = w2_z*w2_z;
+    const Scalar x5 = 0.5*x4*p.l2;
+    const Scalar ac2_y = a2_y + x5;
+    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar n2_z = 0.5*F2_x*p.l2;
+    // link 'link2': force and moment from its parent
+    const Scalar x6 = F2_x*cos_theta2 - sin_theta2*F2_y;
+    const Scalar x7 = x6*p.l1;
+    // link 'link1': force and moment from its parent
+    const Scalar n1_z = x0 + n2_z + x7;
+    M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    h[0] = n1_z;
+    h[1] = n2_z;
+}
+
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form (detail::mass_matrix): 14 mul, 4 add, 1 calls.
     // (composite-rigid-body recursion would take 20 mul, 6 add, 1 calls.)
-    const double theta2 = q[1];
-    const double cos_theta2 = std::cos(theta2);
-    return detail::mass_matrix(q, p, cos_theta2);
+    const Scalar theta2 = q[1];
+    const Scalar cos_theta2 = cos(theta2);
+    return detail::mass_matrix<Scalar>(q, p, cos_theta2);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 17 mul, 1 add, 1 calls.
     // (Newton-Euler recursion at qdd = 0 would take 14 mul, 4 add, 2 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double sin_theta2 = std::sin(theta2);
-    Vector H;
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar sin_theta2 = sin(theta2);
+    VectorT<Scalar> H;
     H[0] = -0.5*sin_theta2*(2.0*theta2_dot*theta1_dot*p.l1*p.m2*p.l2 + (theta2_dot*theta2_dot)*p.l1*p.m2*p.l2);
     H[1] = 0.5*sin_theta2*(theta1_dot*theta1_dot)*p.l1*p.m2*p.l2;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 11 mul, 3 add, 2 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 16 mul, 5 add, 4 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double sin_theta1 = std::sin(theta1);
-    const double x0 = std::sin(theta1 + theta2);
-    const double x1 = 0.5*p.g*x0*p.m2*p.l2;
-    Vector G;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x0 = sin(theta1 + theta2);
+    const Scalar x1 = 0.5*p.g*x0*p.m2*p.l2;
+    VectorT<Scalar> G;
     G[0] = 0.5*(p.m1*p.g*p.l1 + 2.0*p.g*p.l1*p.m2)*sin_theta1 + x1;
     G[1] = x1;
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 13 mul, 1 add, 1 calls.
     // (Lagrange closed form would take 18 mul, 1 add, 1 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
     // link 'link2': inertia about its frame
-    const double h2_y = -0.5*p.m2*p.l2;
+    const Scalar h2_y = -0.5*p.m2*p.l2;
     // link 'link2': composite body
-    const double sin_theta2 = std::sin(theta2);
-    const double hc1_x = -sin_theta2*h2_y;
-    const double dIc1_zz_dtheta2 = -2.0*hc1_x*p.l1;
-    const double x0 = -hc1_x*p.l1;
-    Matrix C;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar hc1_x = -sin_theta2*h2_y;
+    const Scalar dIc1_zz_dtheta2 = -2.0*hc1_x*p.l1;
+    const Scalar x0 = -hc1_x*p.l1;
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
     C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
     C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // recursive Newton-Euler: 34 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 55 mul, 15 add, 4 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double theta1_ddot = qdd[0];
-    const double theta2_ddot = qdd[1];
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
     // link 'link1': velocities and accelerations
-    const double sin_theta1 = std::sin(theta1);
-    const double a1_x = sin_theta1*p.g;
-    const double cos_theta1 = std::cos(theta1);
-    const double a1_y = p.g*cos_theta1;
-    const double x0 = theta1_dot*theta1_dot;
-    const double N1_z = 0.08333333333333333*p.m1*(p.l1*p.l1)*theta1_ddot;
-    const double x1 = 0.5*theta1_ddot*p.l1;
-    const double ac1_x = x1 + a1_x;
-    const double F1_x = p.m1*ac1_x;
-    const double x2 = 0.5*F1_x*p.l1;
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar x0 = theta1_dot*theta1_dot;
+    const Scalar N1_z = 0.08333333333333333*p.m1*(p.l1*p.l1)*theta1_ddot;
+    const Scalar x1 = 0.5*theta1_ddot*p.l1;
+    const Scalar ac1_x = x1 + a1_x;
+    const Scalar F1_x = p.m1*ac1_x;
+    const Scalar x2 = 0.5*F1_x*p.l1;
     // link 'link2': velocities and accelerations
-    const double x3 = theta1_ddot*p.l1;
-    const double x4 = a1_x + x3;
-    const double sin_theta2 = std::sin(theta2);
-    const double cos_theta2 = std::cos(theta2);
-    const double x5 = x0*p.l1;
-    const double x6 = x5 + a1_y;
-    const double a2_y = -sin_theta2*x4 + cos_theta2*x6;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x7 = w2_z*w2_z;
-    const double x8 = 0.5*x7*p.l2;
-    const double ac2_y = a2_y + x8;
-    const double F2_y = ac2_y*p.m2;
-    const double a2_x = cos_theta2*x4 + sin_theta2*x6;
-    const double wd2_z = theta2_ddot + theta1_ddot;
-    const double x9 = 0.5*wd2_z*p.l2;
-    const double ac2_x = x9 + a2_x;
-    const double F2_x = ac2_x*p.m2;
-    const double x10 = 0.5*F2_x*p.l2;
-    const double N2_z = 0.08333333333333333*wd2_z*p.m2*(p.l2*p.l2);
+    const Scalar x3 = theta1_ddot*p.l1;
+    const Scalar x4 = a1_x + x3;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x5 = x0*p.l1;
+    const Scalar x6 = x5 + a1_y;
+    const Scalar a2_y = -sin_theta2*x4 + cos_theta2*x6;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x7 = w2_z*w2_z;
+    const Scalar x8 = 0.5*x7*p.l2;
+    const Scalar ac2_y = a2_y + x8;
+    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar a2_x = cos_theta2*x4 + sin_theta2*x6;
+    const Scalar wd2_z = theta2_ddot + theta1_ddot;
+    const Scalar x9 = 0.5*wd2_z*p.l2;
+    const Scalar ac2_x = x9 + a2_x;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar x10 = 0.5*F2_x*p.l2;
+    const Scalar N2_z = 0.08333333333333333*wd2_z*p.m2*(p.l2*p.l2);
     // link 'link2': force and moment from its parent
-    const double x11 = F2_x*cos_theta2 - sin_theta2*F2_y;
-    const double x12 = x11*p.l1;
-    const double n2_z = N2_z + x10;
+    const Scalar x11 = F2_x*cos_theta2 - sin_theta2*F2_y;
+    const Scalar x12 = x11*p.l1;
+    const Scalar n2_z = N2_z + x10;
     // link 'link1': force and moment from its parent
-    const double n1_z = x12 + N1_z + x2 + n2_z;
-    Vector tau;
+    const Scalar n1_z = x12 + N1_z + x2 + n2_z;
+    VectorT<Scalar> tau;
     tau[0] = n1_z;
     tau[1] = n2_z;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
     // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 12 add, 4 calls.
     // (Lagrange closed form would take 42 mul, 10 add, 4 calls.)
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double cos_theta2 = std::cos(theta2);
-    const double sin_theta1 = std::sin(theta1);
-    const double cos_theta1 = std::cos(theta1);
-    const double sin_theta2 = std::sin(theta2);
-    // link 'link1': velocities and accelerations
-    const double a1_x = sin_theta1*p.g;
-    const double F1_x = p.m1*a1_x;
-    const double x0 = 0.5*F1_x*p.l1;
-    const double a1_y = p.g*cos_theta1;
-    const double x1 = theta1_dot*theta1_dot;
-    // link 'link2': velocities and accelerations
-    const double x2 = x1*p.l1;
-    const double x3 = x2 + a1_y;
-    const double a2_x = sin_theta2*x3 + cos_theta2*a1_x;
-    const double F2_x = a2_x*p.m2;
-    const double a2_y = -sin_theta2*a1_x + cos_theta2*x3;
-    const double w2_z = theta2_dot + theta1_dot;
-    const double x4 = w2_z*w2_z;
-    const double x5 = 0.5*x4*p.l2;
-    const double ac2_y = a2_y + x5;
-    const double F2_y = ac2_y*p.m2;
-    const double n2_z = 0.5*F2_x*p.l2;
-    // link 'link2': force and moment from its parent
-    const double x6 = F2_x*cos_theta2 - sin_theta2*F2_y;
-    const double x7 = x6*p.l1;
-    // link 'link1': force and moment from its parent
-    const double n1_z = x0 + n2_z + x7;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
-    Vector h;
-    h[0] = n1_z;
-    h[1] = n2_z;
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos;
     // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 21 mul, 6 add, 1 calls.
     // (Lagrange closed form would take 29 mul, 6 add, 1 calls.)
-    const double theta2 = q[1];
-    const double theta1_dot = qd[0];
-    const double theta2_dot = qd[1];
-    const double cos_theta2 = std::cos(theta2);
-    const double half_theta1_dot = 0.5*theta1_dot;
-    const double half_theta2_dot = 0.5*theta2_dot;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta2);
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar half_theta1_dot = 0.5*theta1_dot;
+    const Scalar half_theta2_dot = 0.5*theta2_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
     return theta2_dot*(M(1, 1)*half_theta2_dot + M(1, 0)*theta1_dot) + half_theta1_dot*M(0, 0)*theta1_dot;
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form: 11 mul, 3 add, 2 calls.
-    const double theta1 = q[0];
-    const double theta2 = q[1];
-    const double cos_theta1 = std::cos(theta1);
-    const double x0 = std::cos(theta1 + theta2);
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar x0 = cos(theta1 + theta2);
     return -0.5*p.g*x0*p.m2*p.l2 - 0.5*(p.m1*p.g*p.l1 + 2.0*p.g*p.l1*p.m2)*cos_theta1;
+}
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // Lagrange closed form, differentiated: 57 mul, 10 add, 4 calls.
+    // (recursive Newton-Euler, differentiated would take 56 mul, 20 add, 4 calls.)
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
+    const Scalar x0 = cos(theta1 + theta2);
+    const Scalar x1 = 0.5*p.g*x0*p.m2*p.l2;
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar sin_theta2 = sin(theta2);
+    dtau_dq(0, 0) = 0.5*(p.m1*p.g*p.l1 + 2.0*p.g*p.l1*p.m2)*cos_theta1 + x1;
+    dtau_dq(1, 0) = x1;
+    dtau_dq(0, 1) = -0.5*(theta2_ddot*p.l1*p.m2*p.l2 + 2.0*theta1_ddot*p.l1*p.m2*p.l2)*sin_theta2 - 0.5*cos_theta2*(2.0*theta2_dot*theta1_dot*p.l1*p.m2*p.l2 + (theta2_dot*theta2_dot)*p.l1*p.m2*p.l2) + x1;
+    dtau_dq(1, 1) = 0.5*cos_theta2*(theta1_dot*theta1_dot)*p.l1*p.m2*p.l2 + x1 - 0.5*sin_theta2*theta1_ddot*p.l1*p.m2*p.l2;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 0) = -theta2_dot*sin_theta2*p.l1*p.m2*p.l2;
+    dtau_dqd(1, 0) = sin_theta2*theta1_dot*p.l1*p.m2*p.l2;
+    dtau_dqd(0, 1) = -sin_theta2*(theta1_dot*p.l1*p.m2*p.l2 + theta2_dot*p.l1*p.m2*p.l2);
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 92 mul, 22 add, 8 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 2;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 2;
+constexpr const char* frame_names[n_frames] = {"link1", "link2"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar theta1 = q[0];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_theta1;
+    X(0, 1) = -sin_theta1;
+    X(1, 0) = sin_theta1;
+    X(1, 1) = cos_theta1;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 3 add, 4 calls.
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar x0 = cos(theta1 + theta2);
+    const Scalar x1 = sin(theta1 + theta2);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar cos_theta1 = cos(theta1);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = x0;
+    X(0, 1) = -x1;
+    X(0, 3) = sin_theta1*p.l1;
+    X(1, 0) = x1;
+    X(1, 1) = x0;
+    X(1, 3) = -p.l1*cos_theta1;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(5, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 2 mul, 0 add, 2 calls.
+    const Scalar theta1 = q[0];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = p.l1*cos_theta1;
+    X(1, 0) = sin_theta1*p.l1;
+    X(5, 0) = 1.0;
+    X(5, 1) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'link1'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'link2'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 5 mul, 0 add, 2 calls.
+    const Scalar theta1 = q[0];
+    const Scalar theta1_dot = qd[0];
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x0 = theta1_dot*theta1_dot;
+    const Scalar cos_theta1 = cos(theta1);
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    X[0] = -sin_theta1*x0*p.l1;
+    X[1] = x0*p.l1*cos_theta1;
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // link2
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // link1
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // link2
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // link1
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // link2
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x0 = theta1 + theta2;
+    const Scalar x1 = sin(x0);
+    const Scalar x2 = 1.0/(p.m1 + p.m2);
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar x3 = cos(x0);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c.setZero();
+    c[0] = 0.5*(p.m2*(x1*p.l2 + 2.0*sin_theta1*p.l1) + p.m1*sin_theta1*p.l1)*x2;
+    c[1] = -0.5*(p.m1*p.l1*cos_theta1 + p.m2*(p.l2*x3 + 2.0*p.l1*cos_theta1))*x2;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar theta1 = q[0];
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar cos_theta1 = cos(theta1);
+    // sum_k J_k' f_k: 4 mul, 3 add, 2 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(5, 0) + f_ext(0, 1)*p.l1*cos_theta1 + f_ext(5, 1) + sin_theta1*f_ext(1, 1)*p.l1;
+    Q[1] = f_ext(5, 1);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
 }
 
 }  // namespace eom::acrobot

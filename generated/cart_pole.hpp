@@ -5,41 +5,51 @@
 // Coordinates, in the order of q: x, theta.
 // Baked parameters (folded in as constants): none.
 // Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state.
+// no global state. Every function is a template on the scalar type (float, double,
+// automatic-differentiation and interval types; elementary functions are called
+// unqualified, so that a type's own overloads are found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace eom::cart_pole {
 
 /// Number of generalized coordinates.
 constexpr int dof = 2;
-using Vector = Eigen::Matrix<double, dof, 1>;
-using Matrix = Eigen::Matrix<double, dof, dof>;
+template <class Scalar>
+using VectorT = Eigen::Matrix<Scalar, dof, 1>;
+template <class Scalar>
+using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
-struct Parameters {
-    double mc = 1.0;  ///< mass of the cart
-    double m = 0.2;  ///< mass at the tip of the pole
-    double l = 0.5;  ///< length of the pole
-    double g = 9.81;  ///< acceleration of gravity
+template <class Scalar>
+struct ParametersT {
+    Scalar mc = Scalar(1.0);  ///< mass of the cart
+    Scalar m = Scalar(0.2);  ///< mass at the tip of the pole
+    Scalar l = Scalar(0.5);  ///< length of the pole
+    Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
+using Parameters = ParametersT<double>;
 
 namespace detail {
 
 /// M(q) by the composite-rigid-body recursion, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta) {
     // composite-rigid-body recursion: 3 mul, 1 add, 0 calls.
     (void)q;
     // link 'pole': inertia about its frame
-    const double h2_y = p.m*p.l;
-    const double I2_xx = h2_y*p.l;
+    const Scalar h2_y = p.m*p.l;
+    const Scalar I2_xx = h2_y*p.l;
     // link 'pole': composite body
-    const double mc1 = p.m + p.mc;
-    const double neg_hc1_y = -cos_theta*h2_y;
-    Matrix M;
+    const Scalar mc1 = p.m + p.mc;
+    const Scalar neg_hc1_y = -cos_theta*h2_y;
+    MatrixT<Scalar> M;
     M(0, 0) = mc1;
     M(1, 0) = neg_hc1_y;
     M(1, 1) = I2_xx;
@@ -47,128 +57,400 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p, double cos_theta
     return M;
 }
 
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::cos; using std::sin;
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar sin_theta = sin(theta);
+    M = detail::mass_matrix<Scalar>(q, p, cos_theta);
+    h[0] = (theta_dot*theta_dot)*p.m*sin_theta*p.l;
+    h[1] = -p.m*sin_theta*p.g*p.l;
+}
+
 }  // namespace detail
 
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // composite-rigid-body recursion (detail::mass_matrix): 3 mul, 1 add, 1 calls.
     // (Lagrange closed form would take 4 mul, 1 add, 1 calls.)
-    const double theta = q[1];
-    const double cos_theta = std::cos(theta);
-    return detail::mass_matrix(q, p, cos_theta);
+    const Scalar theta = q[1];
+    const Scalar cos_theta = cos(theta);
+    return detail::mass_matrix<Scalar>(q, p, cos_theta);
 }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 4 mul, 0 add, 1 calls.
     // (Newton-Euler recursion at qdd = 0 would take 4 mul, 0 add, 1 calls.)
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double sin_theta = std::sin(theta);
-    Vector H;
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar sin_theta = sin(theta);
+    VectorT<Scalar> H;
     H.setZero();
     H[0] = (theta_dot*theta_dot)*p.m*sin_theta*p.l;
     return H;
 }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
-inline Vector gravity(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 3 mul, 0 add, 1 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 7 mul, 2 add, 2 calls.)
-    const double theta = q[1];
-    const double sin_theta = std::sin(theta);
-    Vector G;
+    const Scalar theta = q[1];
+    const Scalar sin_theta = sin(theta);
+    VectorT<Scalar> G;
     G.setZero();
     G[1] = -p.m*sin_theta*p.g*p.l;
     return G;
 }
+inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::sin;
     // Lagrange closed form: 3 mul, 0 add, 1 calls.
     // (Christoffel symbols of the composite-rigid-body M would take 3 mul, 0 add, 1 calls.)
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double sin_theta = std::sin(theta);
-    Matrix C;
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar sin_theta = sin(theta);
+    MatrixT<Scalar> C;
     C.setZero();
     C(0, 1) = theta_dot*p.m*sin_theta*p.l;
     return C;
 }
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return coriolis<double>(q, qd, p);
+}
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
     // recursive Newton-Euler: 13 mul, 7 add, 2 calls.
     // (Lagrange closed form would take 18 mul, 5 add, 2 calls.)
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double x_ddot = qdd[0];
-    const double theta_ddot = qdd[1];
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar x_ddot = qdd[0];
+    const Scalar theta_ddot = qdd[1];
     // link 'cart': velocities and accelerations
-    const double F1_x = p.mc*x_ddot;
+    const Scalar F1_x = p.mc*x_ddot;
     // link 'pole': velocities and accelerations
-    const double sin_theta = std::sin(theta);
-    const double cos_theta = std::cos(theta);
-    const double a2_x = sin_theta*p.g + cos_theta*x_ddot;
-    const double x0 = theta_ddot*p.l;
-    const double ac2_x = a2_x - x0;
-    const double F2_x = p.m*ac2_x;
-    const double x1 = theta_dot*theta_dot;
-    const double x2 = x1*p.l;
-    const double a2_y = -sin_theta*x_ddot + cos_theta*p.g;
-    const double ac2_y = a2_y - x2;
-    const double F2_y = p.m*ac2_y;
-    const double neg_n2_z = F2_x*p.l;
+    const Scalar sin_theta = sin(theta);
+    const Scalar cos_theta = cos(theta);
+    const Scalar a2_x = sin_theta*p.g + cos_theta*x_ddot;
+    const Scalar x0 = theta_ddot*p.l;
+    const Scalar ac2_x = a2_x - x0;
+    const Scalar F2_x = p.m*ac2_x;
+    const Scalar x1 = theta_dot*theta_dot;
+    const Scalar x2 = x1*p.l;
+    const Scalar a2_y = -sin_theta*x_ddot + cos_theta*p.g;
+    const Scalar ac2_y = a2_y - x2;
+    const Scalar F2_y = p.m*ac2_y;
+    const Scalar neg_n2_z = F2_x*p.l;
     // link 'pole': force and moment from its parent
-    const double x3 = -sin_theta*F2_y + cos_theta*F2_x;
+    const Scalar x3 = -sin_theta*F2_y + cos_theta*F2_x;
     // link 'cart': force and moment from its parent
-    const double f1_x = F1_x + x3;
-    Vector tau;
+    const Scalar f1_x = F1_x + x3;
+    VectorT<Scalar> tau;
     tau[0] = f1_x;
     tau[1] = -neg_n2_z;
     return tau;
 }
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, p);
+}
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
 /// (fixed-size Cholesky factorisation, no heap).
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau,
-                               const Parameters& p = {}) {
+template <class Scalar>
+inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                        const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
     // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 10 mul, 1 add, 2 calls.
     // (Lagrange closed form would take 11 mul, 1 add, 2 calls.)
-    const double theta = q[1];
-    const double theta_dot = qd[1];
-    const double cos_theta = std::cos(theta);
-    const double sin_theta = std::sin(theta);
-    const Matrix M = detail::mass_matrix(q, p, cos_theta);
-    Vector h;
-    h[0] = (theta_dot*theta_dot)*p.m*sin_theta*p.l;
-    h[1] = -p.m*sin_theta*p.g*p.l;
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<Matrix> llt(M);
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
+}
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+    return forward_dynamics<double>(q, qd, tau, p);
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    using std::cos;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 10 mul, 3 add, 1 calls.
     // (Lagrange closed form would take 14 mul, 3 add, 1 calls.)
-    const double theta = q[1];
-    const double x_dot = qd[0];
-    const double theta_dot = qd[1];
-    const double cos_theta = std::cos(theta);
-    const double half_x_dot = 0.5*x_dot;
-    const double half_theta_dot = 0.5*theta_dot;
-    const Matrix M = detail::mass_matrix(q, p, cos_theta);
+    const Scalar theta = q[1];
+    const Scalar x_dot = qd[0];
+    const Scalar theta_dot = qd[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar half_x_dot = 0.5*x_dot;
+    const Scalar half_theta_dot = 0.5*theta_dot;
+    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta);
     return x_dot*M(0, 0)*half_x_dot + theta_dot*(M(1, 0)*x_dot + half_theta_dot*M(1, 1));
+}
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+    return kinetic_energy<double>(q, qd, p);
 }
 
 /// Potential energy V(q): gravity and springs.
-inline double potential_energy(const Vector& q, const Parameters& p = {}) {
+template <class Scalar>
+inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos;
     // Lagrange closed form: 3 mul, 0 add, 1 calls.
-    const double theta = q[1];
-    const double cos_theta = std::cos(theta);
+    const Scalar theta = q[1];
+    const Scalar cos_theta = cos(theta);
     return cos_theta*p.m*p.g*p.l;
+}
+inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // Lagrange closed form, differentiated: 17 mul, 2 add, 2 calls.
+    // (recursive Newton-Euler, differentiated would take 20 mul, 8 add, 2 calls.)
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar x_ddot = qdd[0];
+    const Scalar theta_ddot = qdd[1];
+    const Scalar sin_theta = sin(theta);
+    const Scalar cos_theta = cos(theta);
+    dtau_dq.setZero();
+    dtau_dq(0, 1) = cos_theta*(theta_dot*theta_dot)*p.m*p.l + p.m*sin_theta*theta_ddot*p.l;
+    dtau_dq(1, 1) = -cos_theta*p.m*p.g*p.l + p.m*sin_theta*x_ddot*p.l;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 1) = 2.0*theta_dot*p.m*sin_theta*p.l;
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 27 mul, 3 add, 4 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+/// Number of links in the model file, fixed links included.
+constexpr int n_links = 2;
+/// Number of named frames: every link's frame, in file order, then the model's `frames:`.
+constexpr int n_frames = 2;
+constexpr const char* frame_names[n_frames] = {"cart", "pole"};
+/// External wrenches, one column per link (file order): (force; moment) acting on the
+/// link, base axes, the moment about the link frame's origin.
+template <class Scalar>
+using WrenchesT = Eigen::Matrix<Scalar, 6, n_links>;
+using Wrenches = WrenchesT<double>;
+
+namespace detail {
+
+/// frame_pose of frame 0, 'cart'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)p;
+    const Scalar x = q[0];
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = 1.0;
+    X(0, 3) = x;
+    X(1, 1) = 1.0;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_pose of frame 1, 'pole'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // 0 mul, 1 add, 2 calls.
+    (void)p;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar sin_theta = sin(theta);
+    Eigen::Matrix<Scalar, 4, 4> X;
+    X.setZero();
+    X(0, 0) = cos_theta;
+    X(0, 1) = -sin_theta;
+    X(0, 3) = x;
+    X(1, 0) = sin_theta;
+    X(1, 1) = cos_theta;
+    X(2, 2) = 1.0;
+    X(3, 3) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 0, 'cart'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 1.0;
+    return X;
+}
+
+/// frame_jacobian of frame 1, 'pole'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, dof> X;
+    X.setZero();
+    X(0, 0) = 1.0;
+    X(5, 1) = 1.0;
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 0, 'cart'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+/// frame_jacobian_dot_qd of frame 1, 'pole'.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
+    // 0 mul, 0 add, 0 calls.
+    (void)q;
+    (void)qd;
+    (void)p;
+    Eigen::Matrix<Scalar, 6, 1> X;
+    X.setZero();
+    return X;
+}
+
+}  // namespace detail
+
+/// Pose of frame `frame` (an index into frame_names): the homogeneous transform
+/// base <- frame. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_pose_0<Scalar>(q, p);  // cart
+        case 1: return detail::frame_pose_1<Scalar>(q, p);  // pole
+    }
+    return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_pose<double>(frame, q, p);
+}
+
+/// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
+/// angular velocity, both in base axes (v = J qd). An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_0<Scalar>(q, p);  // cart
+        case 1: return detail::frame_jacobian_1<Scalar>(q, p);  // pole
+    }
+    return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+    return frame_jacobian<double>(frame, q, p);
+}
+
+/// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
+/// qdd = 0, so that its acceleration is J qdd + Jdot qd. An index out of range gives NaN.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                                         const ParametersT<Scalar>& p) {
+    switch (frame) {
+        case 0: return detail::frame_jacobian_dot_qd_0<Scalar>(q, qd, p);  // cart
+        case 1: return detail::frame_jacobian_dot_qd_1<Scalar>(q, qd, p);  // pole
+    }
+    return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
+}
+inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
+                                                         const Parameters& p = {}) {
+    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Centre of mass of the whole system, base frame.
+template <class Scalar>
+inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar sin_theta = sin(theta);
+    const Scalar x0 = 1.0/(p.m + p.mc);
+    const Scalar cos_theta = cos(theta);
+    Eigen::Matrix<Scalar, 3, 1> c;
+    c.setZero();
+    c[0] = -x0*(p.m*(sin_theta*p.l - x) - p.mc*x);
+    c[1] = cos_theta*p.m*x0*p.l;
+    return c;
+}
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+
+/// Inverse dynamics with external wrenches on the links (see WrenchesT):
+/// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
+template <class Scalar>
+inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
+                                        const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
+    // sum_k J_k' f_k: 0 mul, 1 add, 0 calls.
+    VectorT<Scalar> Q;
+    Q[0] = f_ext(0, 1) + f_ext(0, 0);
+    Q[1] = f_ext(5, 1);
+    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
+}
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
+                               const Parameters& p = {}) {
+    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
 }
 
 }  // namespace eom::cart_pole

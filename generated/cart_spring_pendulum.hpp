@@ -22,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = VectorT<double>;
-using Matrix = MatrixT<double>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -54,6 +54,22 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(1, 1) = I2_xx;
     M(0, 1) = M(1, 0);
     return M;
+}
+
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::cos; using std::sin;
+    const Scalar x = q[0];
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar cos_theta = cos(theta);
+    const Scalar sin_theta = sin(theta);
+    M = detail::mass_matrix<Scalar>(q, p, cos_theta);
+    h[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l + p.k*x;
+    h[1] = p.m*sin_theta*p.g*p.l;
 }
 
 }  // namespace detail
@@ -163,18 +179,11 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 11 mul, 1 add, 2 calls.
     // (Lagrange closed form would take 12 mul, 1 add, 2 calls.)
-    const Scalar x = q[0];
-    const Scalar theta = q[1];
-    const Scalar theta_dot = qd[1];
-    const Scalar cos_theta = cos(theta);
-    const Scalar sin_theta = sin(theta);
-    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta);
+    MatrixT<Scalar> M;
     VectorT<Scalar> h;
-    h[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l + p.k*x;
-    h[1] = p.m*sin_theta*p.g*p.l;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -214,6 +223,59 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // Lagrange closed form, differentiated: 17 mul, 2 add, 2 calls.
+    // (recursive Newton-Euler, differentiated would take 20 mul, 7 add, 2 calls.)
+    const Scalar theta = q[1];
+    const Scalar theta_dot = qd[1];
+    const Scalar x_ddot = qdd[0];
+    const Scalar theta_ddot = qdd[1];
+    const Scalar sin_theta = sin(theta);
+    const Scalar cos_theta = cos(theta);
+    dtau_dq.setZero();
+    dtau_dq(0, 0) = p.k;
+    dtau_dq(0, 1) = -cos_theta*(theta_dot*theta_dot)*p.m*p.l - p.m*sin_theta*theta_ddot*p.l;
+    dtau_dq(1, 1) = cos_theta*p.m*p.g*p.l - p.m*sin_theta*x_ddot*p.l;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 1) = -2.0*theta_dot*p.m*sin_theta*p.l;
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 28 mul, 3 add, 4 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
 /// Number of links in the model file, fixed links included.
 constexpr int n_links = 2;
 /// Number of named frames: every link's frame, in file order, then the model's `frames:`.

@@ -22,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = VectorT<double>;
-using Matrix = MatrixT<double>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -51,6 +51,30 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(1, 1) = 0.08;
     M(2, 2) = 0.08;
     return M;
+}
+
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (Lagrange closed form).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::tanh;
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 0.0012*x0;
+    const Scalar x2 = tanh(100.0*left_dot);
+    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
+    M.setZero();
+    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
+    M(1, 1) = 0.08;
+    M(2, 2) = 0.08;
+    h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
+    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
+    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
 }
 
 }  // namespace detail
@@ -159,26 +183,10 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    using std::tanh;
     // Lagrange closed form: 30 mul, 15 add, 2 calls.
-    const Scalar left = q[1];
-    const Scalar right = q[2];
-    const Scalar wrist_dot = qd[0];
-    const Scalar left_dot = qd[1];
-    const Scalar right_dot = qd[2];
-    const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar x1 = 0.0012*x0;
-    const Scalar x2 = tanh(100.0*left_dot);
-    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
     MatrixT<Scalar> M;
-    M.setZero();
-    M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
-    M(1, 1) = 0.08;
-    M(2, 2) = 0.08;
     VectorT<Scalar> h;
-    h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
-    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
-    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -214,6 +222,71 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::tanh;
+    // Lagrange closed form, differentiated: 35 mul, 14 add, 1 calls.
+    // (recursive Newton-Euler, differentiated would take 39 mul, 25 add, 1 calls.)
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar wrist_dot = qd[0];
+    const Scalar left_dot = qd[1];
+    const Scalar right_dot = qd[2];
+    const Scalar wrist_ddot = qdd[0];
+    const Scalar x0 = wrist_dot*wrist_dot;
+    const Scalar x1 = 2.0*wrist_dot;
+    const Scalar x2 = 0.0012*x1;
+    const Scalar x3 = tanh(100.0*left_dot);
+    const Scalar x4 = -100.0*(x3*x3) + 100.0;
+    dtau_dq.setZero();
+    dtau_dq(0, 1) = 0.16*wrist_dot*left_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*left;
+    dtau_dq(1, 1) = -0.08*x0;
+    dtau_dq(0, 2) = 0.16*wrist_dot*right_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*right;
+    dtau_dq(2, 2) = -0.08*x0;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 0) = 0.16*left_dot*left + 0.16*right_dot*right + 0.0024*left_dot + 0.0024*right_dot + 0.01;
+    dtau_dqd(1, 0) = -x2 - 0.08*x1*left;
+    dtau_dqd(2, 0) = -x2 - 0.08*x1*right;
+    dtau_dqd(0, 1) = 0.16*wrist_dot*left + 0.0024*wrist_dot;
+    dtau_dqd(1, 1) = p.bf + x4*p.fc;
+    dtau_dqd(0, 2) = 0.0024*wrist_dot + 0.16*wrist_dot*right;
+    dtau_dqd(2, 2) = p.bf;
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 65 mul, 29 add, 3 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
 /// Number of links in the model file, fixed links included.
 constexpr int n_links = 3;
 /// Number of named frames: every link's frame, in file order, then the model's `frames:`.

@@ -22,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = VectorT<double>;
-using Matrix = MatrixT<double>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -106,6 +106,26 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(0, 3) = M(3, 0);
     M(1, 3) = M(3, 1);
     return M;
+}
+
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::cos; using std::sin;
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar x0 = theta2_dot*theta2_dot;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    h.setZero();
+    h[0] = -sin_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2);
+    h[1] = sin_theta2*(p.a1*p.lc2*x1*p.m2 + p.a1*p.m4*x1*p.a2 + p.a1*p.m3*x1*p.a2);
+    h[2] = -p.m4*p.g - p.m3*p.g;
 }
 
 }  // namespace detail
@@ -319,22 +339,11 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 61 mul, 24 add, 2 calls.
     // (Lagrange closed form would take 59 mul, 33 add, 2 calls.)
-    const Scalar theta2 = q[1];
-    const Scalar theta1_dot = qd[0];
-    const Scalar theta2_dot = qd[1];
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar x0 = theta2_dot*theta2_dot;
-    const Scalar x1 = theta1_dot*theta1_dot;
-    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    MatrixT<Scalar> M;
     VectorT<Scalar> h;
-    h.setZero();
-    h[0] = -sin_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2);
-    h[1] = sin_theta2*(p.a1*p.lc2*x1*p.m2 + p.a1*p.m4*x1*p.a2 + p.a1*p.m3*x1*p.a2);
-    h[2] = -p.m4*p.g - p.m3*p.g;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -375,6 +384,65 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // Lagrange closed form, differentiated: 109 mul, 25 add, 2 calls.
+    // (recursive Newton-Euler, differentiated would take 87 mul, 48 add, 4 calls.)
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x0 = theta2_dot*theta2_dot;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar x1 = theta1_dot*theta1_dot;
+    const Scalar x2 = 2.0*theta1_dot;
+    const Scalar x3 = 2.0*theta2_dot;
+    dtau_dq.setZero();
+    dtau_dq(0, 1) = -cos_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2) - sin_theta2*(p.a1*theta2_ddot*p.m4*p.a2 + p.a1*theta2_ddot*p.m3*p.a2 + 2.0*p.a1*p.m3*theta1_ddot*p.a2 + p.a1*theta2_ddot*p.lc2*p.m2 + 2.0*p.a1*p.lc2*theta1_ddot*p.m2 + 2.0*p.a1*p.m4*theta1_ddot*p.a2);
+    dtau_dq(1, 1) = cos_theta2*(p.a1*p.lc2*x1*p.m2 + p.a1*p.m4*x1*p.a2 + p.a1*p.m3*x1*p.a2) - (p.a1*p.m3*theta1_ddot*p.a2 + p.a1*p.lc2*theta1_ddot*p.m2 + p.a1*p.m4*theta1_ddot*p.a2)*sin_theta2;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 0) = -2.0*(theta2_dot*p.a1*p.lc2*p.m2 + theta2_dot*p.a1*p.m4*p.a2 + theta2_dot*p.a1*p.m3*p.a2)*sin_theta2;
+    dtau_dqd(1, 0) = sin_theta2*x2*(p.a1*p.m4*p.a2 + p.a1*p.m3*p.a2 + p.a1*p.lc2*p.m2);
+    dtau_dqd(0, 1) = -sin_theta2*(p.a1*p.m4*p.a2 + p.a1*p.m3*p.a2 + p.a1*p.lc2*p.m2)*x3 - 2.0*sin_theta2*(p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.lc2*theta1_dot*p.m2);
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 170 mul, 49 add, 4 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
 /// Number of links in the model file, fixed links included.
 constexpr int n_links = 4;
 /// Number of named frames: every link's frame, in file order, then the model's `frames:`.

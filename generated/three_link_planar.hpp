@@ -22,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = VectorT<double>;
-using Matrix = MatrixT<double>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -67,6 +67,73 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(0, 2) = M(2, 0);
     M(1, 2) = M(2, 1);
     return M;
+}
+
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::cos; using std::sin;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta3_dot = qd[2];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar cos_theta3 = cos(theta3);
+    const Scalar cos_0 = cos(theta3 + theta2);
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar sin_theta3 = sin(theta3);
+    // link 'link1': velocities and accelerations
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar F1_y = p.m1*a1_y;
+    const Scalar x0 = 0.5*F1_y*p.L1;
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const Scalar x2 = p.L1*x1;
+    const Scalar x3 = -x2 + a1_x;
+    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
+    const Scalar F2_y = a2_y*p.m2;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x4 = w2_z*w2_z;
+    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
+    const Scalar x5 = 0.5*p.L2*x4;
+    const Scalar ac2_x = a2_x - x5;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar x6 = 0.5*p.L2*F2_y;
+    // link 'link3': velocities and accelerations
+    const Scalar x7 = p.L2*x4;
+    const Scalar x8 = a2_x - x7;
+    const Scalar a3_y = -x8*sin_theta3 + a2_y*cos_theta3;
+    const Scalar F3_y = p.m3*a3_y;
+    const Scalar a3_x = a2_y*sin_theta3 + cos_theta3*x8;
+    const Scalar w3_z = theta3_dot + w2_z;
+    const Scalar x9 = w3_z*w3_z;
+    const Scalar x10 = 0.5*p.L3*x9;
+    const Scalar ac3_x = a3_x - x10;
+    const Scalar F3_x = p.m3*ac3_x;
+    const Scalar n3_z = 0.5*F3_y*p.L3;
+    // link 'link3': force and moment from its parent
+    const Scalar x11 = F3_x*sin_theta3 + F3_y*cos_theta3;
+    const Scalar x12 = -F3_y*sin_theta3 + cos_theta3*F3_x;
+    const Scalar x13 = p.L2*x11;
+    // link 'link2': force and moment from its parent
+    const Scalar f2_y = x11 + F2_y;
+    const Scalar f2_x = x12 + F2_x;
+    const Scalar x14 = sin_theta2*f2_x + cos_theta2*f2_y;
+    const Scalar x15 = x14*p.L1;
+    const Scalar n2_z = n3_z + x6 + x13;
+    // link 'link1': force and moment from its parent
+    const Scalar n1_z = x15 + x0 + n2_z;
+    M = detail::mass_matrix<Scalar>(q, p, cos_theta2, cos_theta3, cos_0);
+    h[0] = n1_z;
+    h[1] = n2_z;
+    h[2] = n3_z;
 }
 
 }  // namespace detail
@@ -306,69 +373,11 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 72 mul, 40 add, 7 calls.
     // (Lagrange closed form would take 142 mul, 50 add, 9 calls.)
-    const Scalar theta1 = q[0];
-    const Scalar theta2 = q[1];
-    const Scalar theta3 = q[2];
-    const Scalar theta1_dot = qd[0];
-    const Scalar theta2_dot = qd[1];
-    const Scalar theta3_dot = qd[2];
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar cos_theta3 = cos(theta3);
-    const Scalar cos_0 = cos(theta3 + theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar sin_theta3 = sin(theta3);
-    // link 'link1': velocities and accelerations
-    const Scalar a1_y = p.g*cos_theta1;
-    const Scalar F1_y = p.m1*a1_y;
-    const Scalar x0 = 0.5*F1_y*p.L1;
-    const Scalar a1_x = sin_theta1*p.g;
-    const Scalar x1 = theta1_dot*theta1_dot;
-    // link 'link2': velocities and accelerations
-    const Scalar x2 = p.L1*x1;
-    const Scalar x3 = -x2 + a1_x;
-    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
-    const Scalar F2_y = a2_y*p.m2;
-    const Scalar w2_z = theta2_dot + theta1_dot;
-    const Scalar x4 = w2_z*w2_z;
-    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
-    const Scalar x5 = 0.5*p.L2*x4;
-    const Scalar ac2_x = a2_x - x5;
-    const Scalar F2_x = ac2_x*p.m2;
-    const Scalar x6 = 0.5*p.L2*F2_y;
-    // link 'link3': velocities and accelerations
-    const Scalar x7 = p.L2*x4;
-    const Scalar x8 = a2_x - x7;
-    const Scalar a3_y = -x8*sin_theta3 + a2_y*cos_theta3;
-    const Scalar F3_y = p.m3*a3_y;
-    const Scalar a3_x = a2_y*sin_theta3 + cos_theta3*x8;
-    const Scalar w3_z = theta3_dot + w2_z;
-    const Scalar x9 = w3_z*w3_z;
-    const Scalar x10 = 0.5*p.L3*x9;
-    const Scalar ac3_x = a3_x - x10;
-    const Scalar F3_x = p.m3*ac3_x;
-    const Scalar n3_z = 0.5*F3_y*p.L3;
-    // link 'link3': force and moment from its parent
-    const Scalar x11 = F3_x*sin_theta3 + F3_y*cos_theta3;
-    const Scalar x12 = -F3_y*sin_theta3 + cos_theta3*F3_x;
-    const Scalar x13 = p.L2*x11;
-    // link 'link2': force and moment from its parent
-    const Scalar f2_y = x11 + F2_y;
-    const Scalar f2_x = x12 + F2_x;
-    const Scalar x14 = sin_theta2*f2_x + cos_theta2*f2_y;
-    const Scalar x15 = x14*p.L1;
-    const Scalar n2_z = n3_z + x6 + x13;
-    // link 'link1': force and moment from its parent
-    const Scalar n1_z = x15 + x0 + n2_z;
-    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2, cos_theta3, cos_0);
+    MatrixT<Scalar> M;
     VectorT<Scalar> h;
-    h[0] = n1_z;
-    h[1] = n2_z;
-    h[2] = n3_z;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -416,6 +425,222 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // recursive Newton-Euler, differentiated: 151 mul, 76 add, 6 calls.
+    // (Lagrange closed form, differentiated would take 310 mul, 85 add, 9 calls.)
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta3_dot = qd[2];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
+    const Scalar theta3_ddot = qdd[2];
+    // link 'link1': velocities and accelerations
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar dF1_y_dtheta1 = -p.m1*a1_x;
+    const Scalar x0 = 0.5*p.L1*dF1_y_dtheta1;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    const Scalar x2 = 2.0*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar da2_y_dtheta1 = -sin_theta2*a1_y - cos_theta2*a1_x;
+    const Scalar dF2_y_dtheta1 = da2_y_dtheta1*p.m2;
+    const Scalar da2_x_dtheta1 = -sin_theta2*a1_x + cos_theta2*a1_y;
+    const Scalar dF2_x_dtheta1 = da2_x_dtheta1*p.m2;
+    const Scalar x3 = 0.5*p.L2*dF2_y_dtheta1;
+    const Scalar x4 = p.L1*x1;
+    const Scalar x5 = -x4 + a1_x;
+    const Scalar x6 = p.L1*theta1_ddot;
+    const Scalar x7 = x6 + a1_y;
+    const Scalar a2_y = cos_theta2*x7 - sin_theta2*x5;
+    const Scalar wd2_z = theta2_ddot + theta1_ddot;
+    const Scalar x8 = 0.5*p.L2*wd2_z;
+    const Scalar ac2_y = a2_y + x8;
+    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x9 = w2_z*w2_z;
+    const Scalar a2_x = sin_theta2*x7 + cos_theta2*x5;
+    const Scalar x10 = 0.5*p.L2*x9;
+    const Scalar ac2_x = -x10 + a2_x;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar dF2_y_dtheta2 = -a2_x*p.m2;
+    const Scalar dF2_x_dtheta2 = a2_y*p.m2;
+    const Scalar x11 = 0.5*p.L2*dF2_y_dtheta2;
+    const Scalar x12 = p.L1*x2;
+    const Scalar da2_x_dtheta1_dot = -x12*cos_theta2;
+    const Scalar x13 = 2.0*w2_z;
+    const Scalar da2_y_dtheta1_dot = x12*sin_theta2;
+    const Scalar dF2_y_dtheta1_dot = da2_y_dtheta1_dot*p.m2;
+    const Scalar x14 = 0.5*p.L2*dF2_y_dtheta1_dot;
+    const Scalar neg_dac2_x_dtheta2_dot = 0.5*p.L2*x13;
+    const Scalar dac2_x_dtheta1_dot = -neg_dac2_x_dtheta2_dot + da2_x_dtheta1_dot;
+    const Scalar dF2_x_dtheta1_dot = dac2_x_dtheta1_dot*p.m2;
+    const Scalar dF2_x_dtheta2_dot = -neg_dac2_x_dtheta2_dot*p.m2;
+    // link 'link3': velocities and accelerations
+    const Scalar cos_theta3 = cos(theta3);
+    const Scalar sin_theta3 = sin(theta3);
+    const Scalar da3_y_dtheta1 = da2_y_dtheta1*cos_theta3 - da2_x_dtheta1*sin_theta3;
+    const Scalar dF3_y_dtheta1 = da3_y_dtheta1*p.m3;
+    const Scalar da3_x_dtheta1 = da2_y_dtheta1*sin_theta3 + cos_theta3*da2_x_dtheta1;
+    const Scalar dF3_x_dtheta1 = da3_x_dtheta1*p.m3;
+    const Scalar dn3_z_dtheta1 = 0.5*p.L3*dF3_y_dtheta1;
+    const Scalar wd3_z = theta3_ddot + wd2_z;
+    const Scalar x15 = 0.5*p.L3*wd3_z;
+    const Scalar x16 = p.L2*x9;
+    const Scalar x17 = -x16 + a2_x;
+    const Scalar x18 = p.L2*wd2_z;
+    const Scalar x19 = a2_y + x18;
+    const Scalar a3_y = x19*cos_theta3 - x17*sin_theta3;
+    const Scalar ac3_y = x15 + a3_y;
+    const Scalar F3_y = ac3_y*p.m3;
+    const Scalar a3_x = x19*sin_theta3 + x17*cos_theta3;
+    const Scalar w3_z = theta3_dot + w2_z;
+    const Scalar x20 = w3_z*w3_z;
+    const Scalar x21 = 0.5*p.L3*x20;
+    const Scalar ac3_x = a3_x - x21;
+    const Scalar F3_x = p.m3*ac3_x;
+    const Scalar da3_y_dtheta2 = -a2_y*sin_theta3 - cos_theta3*a2_x;
+    const Scalar dF3_y_dtheta2 = p.m3*da3_y_dtheta2;
+    const Scalar da3_x_dtheta2 = a2_y*cos_theta3 - a2_x*sin_theta3;
+    const Scalar dF3_x_dtheta2 = p.m3*da3_x_dtheta2;
+    const Scalar dn3_z_dtheta2 = 0.5*p.L3*dF3_y_dtheta2;
+    const Scalar dF3_y_dtheta3 = -a3_x*p.m3;
+    const Scalar dF3_x_dtheta3 = p.m3*a3_y;
+    const Scalar dn3_z_dtheta3 = 0.5*p.L3*dF3_y_dtheta3;
+    const Scalar x22 = p.L2*x13;
+    const Scalar x23 = da2_x_dtheta1_dot - x22;
+    const Scalar da3_y_dtheta1_dot = -x23*sin_theta3 + da2_y_dtheta1_dot*cos_theta3;
+    const Scalar dF3_y_dtheta1_dot = p.m3*da3_y_dtheta1_dot;
+    const Scalar da3_x_dtheta1_dot = x23*cos_theta3 + da2_y_dtheta1_dot*sin_theta3;
+    const Scalar x24 = 2.0*w3_z;
+    const Scalar neg_dac3_x_dtheta3_dot = 0.5*p.L3*x24;
+    const Scalar dac3_x_dtheta1_dot = da3_x_dtheta1_dot - neg_dac3_x_dtheta3_dot;
+    const Scalar dF3_x_dtheta1_dot = p.m3*dac3_x_dtheta1_dot;
+    const Scalar dn3_z_dtheta1_dot = 0.5*dF3_y_dtheta1_dot*p.L3;
+    const Scalar da3_y_dtheta2_dot = sin_theta3*x22;
+    const Scalar dF3_y_dtheta2_dot = p.m3*da3_y_dtheta2_dot;
+    const Scalar da3_x_dtheta2_dot = -cos_theta3*x22;
+    const Scalar dac3_x_dtheta2_dot = -neg_dac3_x_dtheta3_dot + da3_x_dtheta2_dot;
+    const Scalar dF3_x_dtheta2_dot = dac3_x_dtheta2_dot*p.m3;
+    const Scalar dn3_z_dtheta2_dot = 0.5*p.L3*dF3_y_dtheta2_dot;
+    const Scalar dF3_x_dtheta3_dot = -p.m3*neg_dac3_x_dtheta3_dot;
+    // link 'link3': force and moment from its parent
+    const Scalar x25 = dF3_y_dtheta1*cos_theta3 + dF3_x_dtheta1*sin_theta3;
+    const Scalar x26 = -dF3_y_dtheta1*sin_theta3 + dF3_x_dtheta1*cos_theta3;
+    const Scalar x27 = x25*p.L2;
+    const Scalar x28 = F3_x*sin_theta3 + F3_y*cos_theta3;
+    const Scalar x29 = -F3_y*sin_theta3 + cos_theta3*F3_x;
+    const Scalar x30 = dF3_x_dtheta2*sin_theta3 + cos_theta3*dF3_y_dtheta2;
+    const Scalar x31 = -dF3_y_dtheta2*sin_theta3 + dF3_x_dtheta2*cos_theta3;
+    const Scalar x32 = p.L2*x30;
+    const Scalar df2_x_dtheta3 = -dF3_y_dtheta3*sin_theta3 - F3_x*sin_theta3 - F3_y*cos_theta3 + dF3_x_dtheta3*cos_theta3;
+    const Scalar df2_y_dtheta3 = dF3_x_dtheta3*sin_theta3 - F3_y*sin_theta3 + cos_theta3*F3_x + dF3_y_dtheta3*cos_theta3;
+    const Scalar x33 = p.L2*df2_y_dtheta3;
+    const Scalar x34 = sin_theta3*dF3_x_dtheta1_dot + dF3_y_dtheta1_dot*cos_theta3;
+    const Scalar x35 = p.L2*x34;
+    const Scalar x36 = cos_theta3*dF3_x_dtheta1_dot - dF3_y_dtheta1_dot*sin_theta3;
+    const Scalar df2_y_dtheta2_dot = dF3_x_dtheta2_dot*sin_theta3 + dF3_y_dtheta2_dot*cos_theta3;
+    const Scalar x37 = dF3_x_dtheta2_dot*cos_theta3 - dF3_y_dtheta2_dot*sin_theta3;
+    const Scalar x38 = df2_y_dtheta2_dot*p.L2;
+    const Scalar df2_y_dtheta3_dot = dF3_x_dtheta3_dot*sin_theta3;
+    const Scalar dn2_z_dtheta3_dot = p.L2*df2_y_dtheta3_dot;
+    const Scalar df2_x_dtheta3_dot = dF3_x_dtheta3_dot*cos_theta3;
+    // link 'link2': force and moment from its parent
+    const Scalar df2_y_dtheta1 = x25 + dF2_y_dtheta1;
+    const Scalar df2_x_dtheta1 = dF2_x_dtheta1 + x26;
+    const Scalar x39 = cos_theta2*df2_y_dtheta1 + sin_theta2*df2_x_dtheta1;
+    const Scalar x40 = p.L1*x39;
+    const Scalar dn2_z_dtheta1 = dn3_z_dtheta1 + x27 + x3;
+    const Scalar f2_y = x28 + F2_y;
+    const Scalar f2_x = F2_x + x29;
+    const Scalar df2_y_dtheta2 = x30 + dF2_y_dtheta2;
+    const Scalar df2_x_dtheta2 = dF2_x_dtheta2 + x31;
+    const Scalar x41 = sin_theta2*df2_x_dtheta2 - sin_theta2*f2_y + cos_theta2*f2_x + df2_y_dtheta2*cos_theta2;
+    const Scalar x42 = p.L1*x41;
+    const Scalar dn2_z_dtheta2 = dn3_z_dtheta2 + x11 + x32;
+    const Scalar x43 = cos_theta2*df2_y_dtheta3 + sin_theta2*df2_x_dtheta3;
+    const Scalar x44 = p.L1*x43;
+    const Scalar dn2_z_dtheta3 = dn3_z_dtheta3 + x33;
+    const Scalar dn2_z_dtheta1_dot = x14 + x35 + dn3_z_dtheta1_dot;
+    const Scalar df2_y_dtheta1_dot = dF2_y_dtheta1_dot + x34;
+    const Scalar df2_x_dtheta1_dot = x36 + dF2_x_dtheta1_dot;
+    const Scalar x45 = df2_x_dtheta1_dot*sin_theta2 + df2_y_dtheta1_dot*cos_theta2;
+    const Scalar x46 = x45*p.L1;
+    const Scalar df2_x_dtheta2_dot = x37 + dF2_x_dtheta2_dot;
+    const Scalar x47 = df2_y_dtheta2_dot*cos_theta2 + sin_theta2*df2_x_dtheta2_dot;
+    const Scalar x48 = x47*p.L1;
+    const Scalar dn2_z_dtheta2_dot = dn3_z_dtheta2_dot + x38;
+    const Scalar x49 = cos_theta2*df2_y_dtheta3_dot + sin_theta2*df2_x_dtheta3_dot;
+    const Scalar x50 = p.L1*x49;
+    // link 'link1': force and moment from its parent
+    const Scalar dn1_z_dtheta1 = x40 + dn2_z_dtheta1 + x0;
+    const Scalar dn1_z_dtheta2 = dn2_z_dtheta2 + x42;
+    const Scalar dn1_z_dtheta3 = dn2_z_dtheta3 + x44;
+    const Scalar dn1_z_dtheta1_dot = x46 + dn2_z_dtheta1_dot;
+    const Scalar dn1_z_dtheta2_dot = x48 + dn2_z_dtheta2_dot;
+    const Scalar dn1_z_dtheta3_dot = dn2_z_dtheta3_dot + x50;
+    dtau_dq(0, 0) = dn1_z_dtheta1;
+    dtau_dq(1, 0) = dn2_z_dtheta1;
+    dtau_dq(2, 0) = dn3_z_dtheta1;
+    dtau_dq(0, 1) = dn1_z_dtheta2;
+    dtau_dq(1, 1) = dn2_z_dtheta2;
+    dtau_dq(2, 1) = dn3_z_dtheta2;
+    dtau_dq(0, 2) = dn1_z_dtheta3;
+    dtau_dq(1, 2) = dn2_z_dtheta3;
+    dtau_dq(2, 2) = dn3_z_dtheta3;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 0) = dn1_z_dtheta1_dot;
+    dtau_dqd(1, 0) = dn2_z_dtheta1_dot;
+    dtau_dqd(2, 0) = dn3_z_dtheta1_dot;
+    dtau_dqd(0, 1) = dn1_z_dtheta2_dot;
+    dtau_dqd(1, 1) = dn2_z_dtheta2_dot;
+    dtau_dqd(2, 1) = dn3_z_dtheta2_dot;
+    dtau_dqd(0, 2) = dn1_z_dtheta3_dot;
+    dtau_dqd(1, 2) = dn2_z_dtheta3_dot;
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 223 mul, 116 add, 13 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
 /// Number of links in the model file, fixed links included.
 constexpr int n_links = 3;
 /// Number of named frames: every link's frame, in file order, then the model's `frames:`.

@@ -22,8 +22,8 @@ template <class Scalar>
 using VectorT = Eigen::Matrix<Scalar, dof, 1>;
 template <class Scalar>
 using MatrixT = Eigen::Matrix<Scalar, dof, dof>;
-using Vector = VectorT<double>;
-using Matrix = MatrixT<double>;
+using Vector = Eigen::Matrix<double, dof, 1>;  // VectorT<double>
+using Matrix = Eigen::Matrix<double, dof, dof>;  // MatrixT<double>
 
 /// The model's runtime parameters, each with its default value.
 template <class Scalar>
@@ -52,6 +52,48 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     M(1, 1) = x0;
     M(0, 1) = M(1, 0);
     return M;
+}
+
+/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
+/// forward_dynamics_derivatives (M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0).
+template <class Scalar>
+inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
+                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {
+    using std::cos; using std::sin;
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar sin_theta2 = sin(theta2);
+    // link 'link1': velocities and accelerations
+    const Scalar a1_y = p.g*cos_theta1;
+    const Scalar F1_y = p.m1*a1_y;
+    const Scalar x0 = 0.5*F1_y*p.L1;
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    // link 'link2': velocities and accelerations
+    const Scalar x2 = p.L1*x1;
+    const Scalar x3 = -x2 + a1_x;
+    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
+    const Scalar w2_z = theta2_dot + theta1_dot;
+    const Scalar x4 = w2_z*w2_z;
+    const Scalar x5 = 0.5*p.L2*x4;
+    const Scalar ac2_x = a2_x - x5;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
+    const Scalar F2_y = a2_y*p.m2;
+    const Scalar n2_z = 0.5*p.L2*F2_y;
+    // link 'link2': force and moment from its parent
+    const Scalar x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
+    const Scalar x7 = p.L1*x6;
+    // link 'link1': force and moment from its parent
+    const Scalar n1_z = x0 + n2_z + x7;
+    M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    h[0] = n1_z;
+    h[1] = n2_z;
 }
 
 }  // namespace detail
@@ -194,44 +236,11 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 12 add, 4 calls.
     // (Lagrange closed form would take 42 mul, 10 add, 4 calls.)
-    const Scalar theta1 = q[0];
-    const Scalar theta2 = q[1];
-    const Scalar theta1_dot = qd[0];
-    const Scalar theta2_dot = qd[1];
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar sin_theta2 = sin(theta2);
-    // link 'link1': velocities and accelerations
-    const Scalar a1_y = p.g*cos_theta1;
-    const Scalar F1_y = p.m1*a1_y;
-    const Scalar x0 = 0.5*F1_y*p.L1;
-    const Scalar a1_x = sin_theta1*p.g;
-    const Scalar x1 = theta1_dot*theta1_dot;
-    // link 'link2': velocities and accelerations
-    const Scalar x2 = p.L1*x1;
-    const Scalar x3 = -x2 + a1_x;
-    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
-    const Scalar w2_z = theta2_dot + theta1_dot;
-    const Scalar x4 = w2_z*w2_z;
-    const Scalar x5 = 0.5*p.L2*x4;
-    const Scalar ac2_x = a2_x - x5;
-    const Scalar F2_x = ac2_x*p.m2;
-    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
-    const Scalar F2_y = a2_y*p.m2;
-    const Scalar n2_z = 0.5*p.L2*F2_y;
-    // link 'link2': force and moment from its parent
-    const Scalar x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
-    const Scalar x7 = p.L1*x6;
-    // link 'link1': force and moment from its parent
-    const Scalar n1_z = x0 + n2_z + x7;
-    const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    MatrixT<Scalar> M;
     VectorT<Scalar> h;
-    h[0] = n1_z;
-    h[1] = n2_z;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
     const Eigen::LLT<MatrixT<Scalar>> llt(M);
     return llt.solve(tau - h);
@@ -272,6 +281,66 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
+/// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
+/// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
+template <class Scalar>
+inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
+                                         MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // Lagrange closed form, differentiated: 57 mul, 10 add, 4 calls.
+    // (recursive Newton-Euler, differentiated would take 56 mul, 20 add, 4 calls.)
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta1_dot = qd[0];
+    const Scalar theta2_dot = qd[1];
+    const Scalar theta1_ddot = qdd[0];
+    const Scalar theta2_ddot = qdd[1];
+    const Scalar x0 = sin(theta1 + theta2);
+    const Scalar x1 = -0.5*p.L2*p.g*x0*p.m2;
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar cos_theta2 = cos(theta2);
+    dtau_dq(0, 0) = x1 - 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g);
+    dtau_dq(1, 0) = x1;
+    dtau_dq(0, 1) = -0.5*sin_theta2*(2.0*p.L2*p.L1*theta1_ddot*p.m2 + p.L2*theta2_ddot*p.L1*p.m2) - 0.5*cos_theta2*(p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2 + 2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2) + x1;
+    dtau_dq(1, 1) = 0.5*p.L2*cos_theta2*p.L1*(theta1_dot*theta1_dot)*p.m2 - 0.5*p.L2*sin_theta2*p.L1*theta1_ddot*p.m2 + x1;
+    dtau_dqd.setZero();
+    dtau_dqd(0, 0) = -theta2_dot*p.L2*sin_theta2*p.L1*p.m2;
+    dtau_dqd(1, 0) = p.L2*sin_theta2*p.L1*theta1_dot*p.m2;
+    dtau_dqd(0, 1) = -(p.L2*p.L1*theta1_dot*p.m2 + theta2_dot*p.L2*p.L1*p.m2)*sin_theta2;
+}
+inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
+                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+}
+
+/// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
+/// dqdd_dqd = d qdd / d qd and dqdd_dtau = d qdd / d tau = M^-1.
+template <class Scalar>
+inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
+                                         const VectorT<Scalar>& tau, MatrixT<Scalar>& dqdd_dq,
+                                         MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
+                                         const ParametersT<Scalar>& p) {
+    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 92 mul, 22 add, 8 calls
+    // (the factorisation and its solves not counted).
+    MatrixT<Scalar> M;
+    VectorT<Scalar> h;
+    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
+    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
+    const Eigen::LLT<MatrixT<Scalar>> llt(M);
+    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    MatrixT<Scalar> dtau_dq, dtau_dqd;
+    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
+    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
+    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
+}
+inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
 /// Number of links in the model file, fixed links included.
 constexpr int n_links = 2;
 /// Number of named frames: every link's frame, in file order, then the model's `frames:`.
