@@ -67,12 +67,27 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalar
 
 # Extra arguments are eomgen options (the random chains skip the lecture-form
 # simplification, which is slow for them and irrelevant to the generated code).
+# The scalar types (float, Boost.Interval, AutoDiffScalar) are instantiated for the
+# models of EOMGEN_SCALAR_CHECKS only: the instantiations are the same code paths on
+# every model, and compiling them takes minutes per model (a tree, friction, DH, the
+# 7-joint arm, extra frames and random chains cover them). The other checkers skip
+# CppEmitterCheck.ScalarTemplatesAgreeWithDouble and check the derivatives against
+# central differences alone.
+set(EOMGEN_SCALAR_CHECKS two_link_planar cart_spring_pendulum three_link_planar puma560 gripper torso_two_arms
+    kuka_iiwa7 random_chain_1 random_chain_2 random_chain_3 random_chain_4)
 function(eomgen_cpp_check model)
   get_filename_component(stem "${model}" NAME_WE)
   eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp OPTIONS ${ARGN})
   eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp OPTIONS ${ARGN})
+  set(scalar_sources "")
+  if(stem IN_LIST EOMGEN_SCALAR_CHECKS)
+    set(scalar_sources ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalars.cpp)
+  endif()
   add_executable(cpp_emitter_check_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_model.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalars.cpp $<TARGET_OBJECTS:cpp_emitter_check_common>)
+                 ${scalar_sources} $<TARGET_OBJECTS:cpp_emitter_check_common>)
+  if(stem IN_LIST EOMGEN_SCALAR_CHECKS)
+    target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOMGEN_CHECK_SCALARS)
+  endif()
   target_include_directories(cpp_emitter_check_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Always -Werror here: the generated header must compile without warnings; with
   # assertions (Eigen checks the sizes of AutoDiffScalar derivative vectors).

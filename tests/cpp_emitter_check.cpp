@@ -259,6 +259,7 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
     const eomgen::Model model = eomgen::load_model(t::kModelPath);
     const t::NumericModel m(model);
     const t::GeneratedFunctions& rt = t::runtime_header();
+    if (!rt.in_double) GTEST_SKIP() << "scalar types are checked on the models of EOMGEN_SCALAR_CHECKS (tests/CMakeLists.txt)";
     const int n = rt.dof;
     const int frames = static_cast<int>(rt.frame_names.size());
     const t::OutputsLayout at{n, frames, rt.n_links};
@@ -360,9 +361,12 @@ TEST(CppEmitterCheck, DerivativesAgreeWithAutoDiffAndCentralDifferences) {
         MatrixXd dtau_dq, dtau_dqd;
         rt.inverse_dynamics_derivatives(s.q, s.qd, s.qdd, p, dtau_dq, dtau_dqd);
         const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, p);
-        const MatrixXd ad = rt.in_autodiff(s.q, s.qd, s.qdd, tau);
-        ASSERT_LT(rel_err(dtau_dq, by(ad, at.tau(), 0)), 1e-9) << "dtau/dq vs AutoDiffScalar";
-        ASSERT_LT(rel_err(dtau_dqd, by(ad, at.tau(), n)), 1e-9) << "dtau/dqd vs AutoDiffScalar";
+        // AutoDiffScalar where the checker has the scalar types (EOMGEN_SCALAR_CHECKS).
+        const MatrixXd ad = rt.in_autodiff ? rt.in_autodiff(s.q, s.qd, s.qdd, tau) : MatrixXd();
+        if (rt.in_autodiff) {
+            ASSERT_LT(rel_err(dtau_dq, by(ad, at.tau(), 0)), 1e-9) << "dtau/dq vs AutoDiffScalar";
+            ASSERT_LT(rel_err(dtau_dqd, by(ad, at.tau(), n)), 1e-9) << "dtau/dqd vs AutoDiffScalar";
+        }
         MatrixXd cd_q(n, n), cd_qd(n, n);
         for (int j = 0; j < n; ++j) {
             const double hq = 1e-6 * std::max(1.0, std::abs(s.q[j])), hqd = 1e-6 * std::max(1.0, std::abs(s.qd[j]));
@@ -381,8 +385,10 @@ TEST(CppEmitterCheck, DerivativesAgreeWithAutoDiffAndCentralDifferences) {
         if (!well_conditioned(m, s.q)) continue;
         MatrixXd dqdd_dq, dqdd_dqd, dqdd_dtau;
         rt.forward_dynamics_derivatives(s.q, s.qd, tau, p, dqdd_dq, dqdd_dqd, dqdd_dtau);
-        ASSERT_LT(rel_err(dqdd_dq, by(ad, at.qdd(), 0)), 1e-9) << "dqdd/dq vs AutoDiffScalar";
-        ASSERT_LT(rel_err(dqdd_dqd, by(ad, at.qdd(), n)), 1e-9) << "dqdd/dqd vs AutoDiffScalar";
+        if (rt.in_autodiff) {
+            ASSERT_LT(rel_err(dqdd_dq, by(ad, at.qdd(), 0)), 1e-9) << "dqdd/dq vs AutoDiffScalar";
+            ASSERT_LT(rel_err(dqdd_dqd, by(ad, at.qdd(), n)), 1e-9) << "dqdd/dqd vs AutoDiffScalar";
+        }
         ASSERT_LT(rel_err(rt.mass_matrix(s.q, p) * dqdd_dtau, MatrixXd::Identity(n, n)), 1e-9) << "M dqdd/dtau = 1";
         MatrixXd cd_tau(n, n);
         for (int j = 0; j < n; ++j) {

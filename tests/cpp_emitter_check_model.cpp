@@ -100,10 +100,12 @@ const char* const kModelPath = EOM_MODEL_PATH;
 const GeneratedFunctions& runtime_header() {
     static const GeneratedFunctions f = [] {
         GeneratedFunctions g = EOMGEN_CHECK_FUNCTIONS(eom::check_runtime);
+#ifdef EOMGEN_CHECK_SCALARS  // for the models of tests/CMakeLists.txt's EOMGEN_SCALAR_CHECKS
         g.in_double = scalar_outputs_double;
         g.in_float = scalar_outputs_float;
         g.in_interval = scalar_outputs_interval;
         g.in_autodiff = scalar_outputs_autodiff;
+#endif
         return g;
     }();
     return f;
