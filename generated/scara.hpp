@@ -443,6 +443,8 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
 inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
                                          Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
     forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+}
+
 /// Number of links in the model file, fixed links included.
 constexpr int n_links = 4;
 /// Number of named frames: every link's frame, in file order, then the model's `frames:`.
