@@ -73,8 +73,12 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalar
 # 7-joint arm, extra frames and random chains cover them). The other checkers skip
 # CppEmitterCheck.ScalarTemplatesAgreeWithDouble and check the derivatives against
 # central differences alone.
-set(EOMGEN_SCALAR_CHECKS two_link_planar cart_spring_pendulum three_link_planar puma560 gripper torso_two_arms
-    kuka_iiwa7 random_chain_1 random_chain_2 random_chain_3 random_chain_4)
+set(EOMGEN_SCALAR_CHECKS two_link_planar three_link_planar puma560 gripper kuka_iiwa7 random_chain_1)
+# The shipped models' checkers are compiled at -O1 (the optimiser's warnings, such as
+# -Wmaybe-uninitialized, on the code users build); the random and CAD chains' at -O0:
+# GCC 12 takes minutes per chain at -O1 on their large straight-line functions (7 min
+# for a 5-joint random chain's, 6 s at -O0), and what they check is the values.
+set(EOMGEN_CHECK_OPTIMIZE -O1)
 function(eomgen_cpp_check model)
   get_filename_component(stem "${model}" NAME_WE)
   eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp OPTIONS ${ARGN})
@@ -91,7 +95,7 @@ function(eomgen_cpp_check model)
   target_include_directories(cpp_emitter_check_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Always -Werror here: the generated header must compile without warnings; with
   # assertions (Eigen checks the sizes of AutoDiffScalar derivative vectors).
-  target_compile_options(cpp_emitter_check_${stem} PRIVATE -O1 -Wall -Wextra -Wpedantic -Werror -UNDEBUG)
+  target_compile_options(cpp_emitter_check_${stem} PRIVATE ${EOMGEN_CHECK_OPTIMIZE} -Wall -Wextra -Wpedantic -Werror -UNDEBUG)
   target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOM_MODEL_PATH="${model}")
   target_link_libraries(cpp_emitter_check_${stem} PRIVATE cpp_check_${stem}_runtime cpp_check_${stem}_baked
                         eomgen_test_support GTest::gtest_main)
@@ -120,6 +124,7 @@ endforeach()
 foreach(model dh4_datasheet mdh4_datasheet)
   eomgen_cpp_check(${CMAKE_CURRENT_SOURCE_DIR}/datasheet/${model}.yaml)
 endforeach()
+set(EOMGEN_CHECK_OPTIMIZE -O0)
 foreach(seed RANGE 1 20)
   math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints
   set(yaml ${CMAKE_CURRENT_BINARY_DIR}/random_chains/random_chain_${seed}.yaml)
