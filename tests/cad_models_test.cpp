@@ -168,7 +168,7 @@ TEST(check_cad_models, linearize_a_7_joint_chain) {
     const std::string file = write_model(dir, "cad7_sprung", yaml);
     const auto run = run_eomgen("derive '" + file + "' --linearize");
     ASSERT_EQ(run.status, 0) << run.output;
-    EXPECT_NE(run.output.find("M0 and K at the parameters' defaults"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("(M0, D0 and K at the parameters' defaults)"), std::string::npos) << run.output;
     const std::string numeric = run.output.substr(run.output.find("at the defaults:"));
     size_t frequencies = 0;
     for (size_t at = numeric.find("rad/s"); at != std::string::npos; at = numeric.find("rad/s", at + 1)) ++frequencies;

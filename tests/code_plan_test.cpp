@@ -372,7 +372,11 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
     EXPECT_EQ(plan.shared_mass_matrix->arguments[1].get_name(), "cos_q2");
     EXPECT_EQ(count_operations(plan.shared_mass_matrix->body).calls, 0);
     EXPECT_EQ(plan.forward_dynamics.best().operations.calls, 10);
-    const std::string header = emit_cpp(plan).text;
+    // The dynamics part of the header (the kinematics functions after it compute their
+    // own sines and cosines, frame by frame).
+    const std::string full_header = emit_cpp(plan).text;
+    const std::string header = full_header.substr(0, full_header.find("/// Number of links in the model file"));
+    ASSERT_LT(header.size(), full_header.size());
     auto count = [&](const std::string& what) {
         size_t n = 0;
         for (size_t at = header.find(what); at != std::string::npos; at = header.find(what, at + 1)) ++n;
