@@ -3,7 +3,8 @@
 // models/cart_pole.yaml, the Acrobot of models/acrobot.yaml): no torque at the
 // passive joint, the plan for the actuated joints only, the passive row of the
 // equations of motion satisfied by the run (checked with the independent numeric
-// Newton–Euler of tests/support), the energy balance E(t) − E(0) = ∫ τ·q̇ dt, and
+// Newton–Euler of tests/support), the energy balance E(t) − E(0) = ∫ τ·q̇ dt (by
+// quadrature of the samples and the run's own W_tau), and
 // the actuated joint on its plan under computed torque.
 #include <gtest/gtest.h>
 
@@ -91,6 +92,16 @@ void check_run(const Model& model, const Table& t, const std::vector<bool>& actu
         worst_energy = std::max(worst_energy, std::abs(E - E0 - work));
     }
     EXPECT_LT(worst_energy, 1e-4 * energy_scale);
+    // The run's own balance (its W_tau integrated with the state) closes to the
+    // integration error, far below the trapezoidal rule's; the passive joints put
+    // no work in, and these models neither dissipate nor carry loads.
+    double worst_balance = 0;
+    for (const auto& row : t.rows) {
+        worst_balance = std::max(worst_balance, std::abs(row[T] + row[V] - E0 - row[t.column("W_tau")]));
+        EXPECT_EQ(row[t.column("W_loads")], 0.0);
+        EXPECT_EQ(row[t.column("E_dissipated")], 0.0);
+    }
+    EXPECT_LT(worst_balance, 1e-8 * energy_scale);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include "simulation/progress_bar.hpp"
 #include "simulation/run_table.hpp"
 #include "simulation/simulation.hpp"
+#include "simulation/summary_table.hpp"
 #include "simulation/tape_dynamics.hpp"
 #include "simulation/value_parser.hpp"
 
@@ -81,7 +82,8 @@ std::unique_ptr<NumericDynamics> make_dynamics(const SimulateArgs& args, const C
             std::vector<std::string> names;
             for (const auto& p : inputs.model.parameters) names.push_back(p.name);
             const std::string dir = args.cache_dir.empty() ? default_cache_dir() : args.cache_dir;
-            auto c = load_compiled_dynamics(code.text, kNamespace, inputs.model.dof(), names, dir);
+            auto c = load_compiled_dynamics(code.text, kNamespace, inputs.model.dof(), names,
+                                            power_terms_code(inputs.model, inputs.lagrange), dir);
             if (!c->info().cache_hit)
                 std::cerr << "eomgen simulate: compiled the dynamics of " << inputs.model.name << " in "
                           << fixed(c->info().compile_seconds, 1) << " s ("
@@ -243,6 +245,7 @@ int run_simulate(const SimulateArgs& args) {
         spec.coordinates = names;
         spec.prismatic = prismatic;
         spec.reference = !args.free;
+        spec.torques = !args.free || args.noise > 0;  // a free run applies no torque but the noise
         spec.csv = csv;
         outputs.push_back({args.plot, render_plot(spec)});
     }
@@ -259,26 +262,37 @@ int run_simulate(const SimulateArgs& args) {
     out << "integration: " << args.stepper << ", rtol " << sci(args.rtol) << ", atol " << sci(args.atol) << ": "
         << result.stats.accepted << " steps (" << result.stats.rejected << " rejected), " << result.stats.evaluations
         << " evaluations, " << fixed(result.wall_seconds, 3) << " s\n";
-    out << std::left << std::setw(16) << "joint" << std::setw(20) << (args.free ? "" : "max error") << std::setw(20)
-        << "peak torque" << "peak power\n";
+    // The per-joint table (no tracking error in free runs).
+    std::vector<std::string> headers = {"joint"};
+    if (!args.free) headers.push_back("max error");
+    headers.insert(headers.end(), {"peak torque", "peak power"});
+    std::vector<std::vector<SummaryCell>> rows;
     size_t worst = 0;
     for (size_t i = 0; i < names.size(); ++i) {
         if (result.max_error[i] > result.max_error[worst]) worst = i;
-        const char* unit = prismatic[i] ? "m" : "rad";
-        const char* force = prismatic[i] ? "N" : "N·m";
-        out << std::setw(16) << names[i] << std::setw(20)
-            << (args.free ? std::string() : !actuated[i] ? std::string("passive") : sci(result.max_error[i]) + " " + unit)
-            << std::setw(20)
-            << general(result.peak_torque[i]) + " " + force << general(result.peak_power[i]) << " W\n";
+        std::vector<SummaryCell> row;
+        if (!args.free)
+            row.push_back(actuated[i] ? SummaryCell{sci(result.max_error[i]), prismatic[i] ? "m" : "rad"}
+                                      : SummaryCell{"passive", ""});
+        row.push_back({general(result.peak_torque[i]), prismatic[i] ? "N" : "N·m"});
+        row.push_back({general(result.peak_power[i]), "W"});
+        rows.push_back(std::move(row));
     }
+    out << summary_table(headers, names, rows);
     if (!args.free)
         out << "max tracking error: " << sci(result.max_error[worst]) << " " << (prismatic[worst] ? "m" : "rad") << " ("
             << names[worst] << ")\n";
-    const double scale = std::max(std::abs(result.initial_energy), result.max_kinetic_energy);
-    out << "energy: E(0) = " << fixed(result.initial_energy, 6) << " J, E(end) = "
-        << fixed(result.samples.back().T + result.samples.back().V, 6) << " J, max |E - E(0)| = "
-        << sci(result.max_energy_drift) << " J"
-        << (args.free && scale > 0 ? " (relative " + sci(result.max_energy_drift / scale) + ")" : "") << "\n";
+    const Sample& end = result.samples.back();
+    out << "energy: E(0) = " << fixed(result.initial_energy, 6) << " J, E(end) = " << fixed(end.T + end.V, 6)
+        << " J, max |E - E(0)| = " << sci(result.max_energy_change) << " J\n";
+    // What flowed in and out (simulation.hpp), then the drift net of it.
+    out << "energy in and out: work of the torques W_tau = " << fixed(end.work_torque, 6) << " J";
+    if (dynamics->has_loads()) out << ", of the loads W_loads = " << fixed(end.work_loads, 6) << " J";
+    out << ", dissipated by damping and friction E_dissipated = " << fixed(end.dissipated, 6) << " J\n";
+    out << "energy drift: max |E - E(0) - W_tau" << (dynamics->has_loads() ? " - W_loads" : "")
+        << " + E_dissipated| = " << sci(result.max_energy_drift) << " J";
+    if (result.energy_scale > 0) out << " (relative " << sci(result.max_energy_drift / result.energy_scale) << ")";
+    out << "\n";
     check_stdout();
     return 0;
 }
@@ -340,8 +354,11 @@ Command add_simulate_command(CLI::App& app) {
         ->check(CLI::IsMember({"dopri5", "cash-karp54"}));
     sub->add_option("--rate", args->rate, "Output samples per second in the CSV (default 100)");
     sub->add_option("--out", args->out,
-                    "Write the run as CSV to FILE ('-' for stdout): t, q, qd, qdd, tau, q_ref per joint, T, V");
-    sub->add_option("--plot", args->plot, "Draw positions against the reference, and torques, as PNG (gnuplot)");
+                    "Write the run as CSV to FILE ('-' for stdout): t, q, qd, qdd, tau, q_ref per joint, T, V, "
+                    "W_tau, W_loads, E_dissipated (the work of the torques and loads and the dissipated energy since t = 0)");
+    sub->add_option("--plot", args->plot,
+                    "Draw positions against the reference, and torques, as PNG (gnuplot; a --free run without "
+                    "--noise has no torques to draw)");
     sub->add_option("--cache-dir", args->cache_dir,
                     "Where compiled model dynamics are kept, a directory of yours with mode 0700 (default $XDG_CACHE_HOME/eomgen "
                     "or ~/.cache/eomgen; with neither variable set, nothing is kept)");

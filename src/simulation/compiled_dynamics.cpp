@@ -1,5 +1,6 @@
 #include "simulation/compiled_dynamics.hpp"
 
+#include "emitters/cpp_expression.hpp"
 #include "simulation/cleanup_on_signal.hpp"
 #include "simulation/subprocess.hpp"
 
@@ -7,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <chrono>
@@ -23,7 +25,7 @@ namespace eomgen {
 namespace {
 
 // Bumped whenever the wrapper's functions change: part of the cache key.
-constexpr int kAbiVersion = 1;
+constexpr int kAbiVersion = 2;
 // The compiler is stopped after this long (a generated header of a large model
 // takes a minute or two at -O2 on a slow machine).
 constexpr int kCompileTimeoutSeconds = 900;
@@ -133,7 +135,8 @@ std::string eigen_include_dir() {
 
 // The translation unit: the generated header, then extern "C" entry points over
 // double arrays.
-std::string wrapper_source(const std::string& header, const std::string& ns, const std::vector<std::string>& params) {
+std::string wrapper_source(const std::string& header, const std::string& ns, const std::vector<std::string>& params,
+                           const PowerTermsCode& power) {
     std::ostringstream s;
     // The header becomes the main file: its include guard would only draw a warning.
     std::string body = header;
@@ -169,8 +172,24 @@ std::string wrapper_source(const std::string& header, const std::string& ns, con
       << "}\n"
       << "double eomgen_simulation_potential_energy(const double* q, const double* p) {\n"
       << "    return model::potential_energy(vec(q), parameters(p));\n"
-      << "}\n"
-      << "}  // extern \"C\"\n";
+      << "}\n";
+    auto nonzero = [](const std::vector<std::string>& v) {
+        return std::any_of(v.begin(), v.end(), [](const std::string& e) { return e != "0"; });
+    };
+    // D(qd) and Q(q), over the arrays themselves.
+    auto force = [&](const char* name, const char* x, const std::vector<std::string>& rows) {
+        s << "void eomgen_simulation_" << name << "(const double* " << x << ", const double* p, double* out) {\n"
+          << "    (void)" << x << ";\n"
+          << "    (void)p;\n";
+        for (const auto& f : power.functions) s << "    using std::" << f << ";\n";
+        for (size_t i = 0; i < rows.size(); ++i) s << "    out[" << i << "] = " << rows[i] << ";\n";
+        s << "}\n";
+    };
+    s << "int eomgen_simulation_has_dissipation() { return " << (nonzero(power.dissipation) ? 1 : 0) << "; }\n"
+      << "int eomgen_simulation_has_loads() { return " << (nonzero(power.loads) ? 1 : 0) << "; }\n";
+    force("dissipation", "qd", power.dissipation);
+    force("loads", "q", power.loads);
+    s << "}  // extern \"C\"\n";
     return s.str();
 }
 
@@ -182,6 +201,29 @@ void write_file(const std::string& path, const std::string& text) {
 }
 
 }  // namespace
+
+PowerTermsCode power_terms_code(const Model& model, const Dynamics& d) {
+    SymbolNames names;
+    const auto q = model.q(), qd = model.qd();
+    for (size_t i = 0; i < q.size(); ++i) {
+        names[q[i]] = "q[" + std::to_string(i) + "]";
+        names[qd[i]] = "qd[" + std::to_string(i) + "]";
+    }
+    for (size_t k = 0; k < model.parameters.size(); ++k)
+        names[model.parameters[k].symbol] = "p[" + std::to_string(k) + "]";
+    PowerTermsCode code;
+    auto rows = [&](const ExVector& v) {
+        std::vector<std::string> out;
+        for (size_t i = 0; i < q.size(); ++i) {
+            const GiNaC::ex e = i < v.size() ? v[i] : GiNaC::ex(0);
+            out.push_back(e.is_zero() ? "0" : cpp_expression(e, names, &code.functions));
+        }
+        return out;
+    };
+    code.dissipation = rows(d.D);
+    code.loads = rows(d.Q);
+    return code;
+}
 
 std::string default_cache_dir() {
     if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/eomgen";
@@ -211,8 +253,11 @@ std::string CompiledDynamics::description() const {
 
 std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& header, const std::string& header_namespace,
                                                          int dof, const std::vector<std::string>& parameters,
+                                                         const PowerTermsCode& power_terms,
                                                          const std::string& cache_dir) {
-    const std::string source = wrapper_source(header, header_namespace, parameters);
+    if (power_terms.dissipation.size() != static_cast<size_t>(dof) || power_terms.loads.size() != static_cast<size_t>(dof))
+        throw std::runtime_error("D and Q of the wrong size for the compiled dynamics");
+    const std::string source = wrapper_source(header, header_namespace, parameters, power_terms);
     const std::optional<std::string> compiler = find_compiler();
     const std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-shared", "-fPIC"};
     const std::string eigen = eigen_include_dir();
@@ -254,9 +299,15 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
         c->fd_ = reinterpret_cast<CompiledDynamics::Id>(sym("eomgen_simulation_forward_dynamics"));
         c->T_ = reinterpret_cast<CompiledDynamics::Energy2>(sym("eomgen_simulation_kinetic_energy"));
         c->V_ = reinterpret_cast<CompiledDynamics::Energy1>(sym("eomgen_simulation_potential_energy"));
-        if (!abi || !n || !np || !c->id_ || !c->fd_ || !c->T_ || !c->V_ || abi() != kAbiVersion || n() != dof ||
-            np() != static_cast<int>(parameters.size()))
+        c->D_ = reinterpret_cast<CompiledDynamics::Force>(sym("eomgen_simulation_dissipation"));
+        c->Q_ = reinterpret_cast<CompiledDynamics::Force>(sym("eomgen_simulation_loads"));
+        auto has_d = reinterpret_cast<int (*)()>(sym("eomgen_simulation_has_dissipation"));
+        auto has_q = reinterpret_cast<int (*)()>(sym("eomgen_simulation_has_loads"));
+        if (!abi || !n || !np || !c->id_ || !c->fd_ || !c->T_ || !c->V_ || !c->D_ || !c->Q_ || !has_d || !has_q ||
+            abi() != kAbiVersion || n() != dof || np() != static_cast<int>(parameters.size()))
             return nullptr;  // the destructor closes the handle
+        c->has_dissipation_ = has_d() != 0;
+        c->has_loads_ = has_q() != 0;
         c->dof_ = dof;
         c->np_ = np();
         c->info_.library = library;

@@ -2,7 +2,8 @@
 //
 // The generated header (emit_cpp) is wrapped in a small translation unit of
 // extern "C" functions over double arrays (the parameters as an array in model
-// order, copied into the generated Parameters struct), compiled with the system
+// order, copied into the generated Parameters struct), with D(q̇) and Q(q) for the
+// power balance printed from the derivation (power_terms_code), compiled with the system
 // compiler (`$CXX` or `c++`, -O2 -shared -fPIC, Eigen from pkg-config eigen3) into
 // a shared library and loaded with dlopen. Libraries are cached: the file name is
 // the FNV-1a 128-bit hash of the generated header, the wrapper, the compile command
@@ -19,12 +20,27 @@
 
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "dynamics/equations.hpp"
+#include "model/model.hpp"
 #include "simulation/numeric_dynamics.hpp"
 
 namespace eomgen {
+
+/// D(q̇) and Q(q) of NumericDynamics::dissipative_forces and load_forces as C++
+/// expressions over the wrapper's double arrays qd, q and p (model parameter
+/// order), one per coordinate ("0" where zero), and the functions they call.
+struct PowerTermsCode {
+    std::vector<std::string> dissipation, loads;
+    std::set<std::string> functions;
+};
+
+/// From `d`, derived from `model`. Throws std::invalid_argument for a symbol that is
+/// neither a velocity, a coordinate nor a parameter.
+PowerTermsCode power_terms_code(const Model& model, const Dynamics& d);
 
 /// $XDG_CACHE_HOME/eomgen, else $HOME/.cache/eomgen, else "" (no cache).
 std::string default_cache_dir();
@@ -43,10 +59,12 @@ class CompiledDynamics;
 
 /// Loads (or builds into `cache_dir`, "" for none, and loads) the library for `header`, which
 /// must declare namespace `header_namespace` with the generated functions; `parameters`
-/// names the Parameters members in model order. Throws std::runtime_error with
-/// the reason (no compiler, compiler errors with the log's path, dlopen failure).
+/// names the Parameters members in model order; `power_terms` (power_terms_code of the
+/// same model) become its D and Q. Throws std::runtime_error with the reason (no
+/// compiler, compiler errors with the log's path, dlopen failure).
 std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& header, const std::string& header_namespace,
                                                          int dof, const std::vector<std::string>& parameters,
+                                                         const PowerTermsCode& power_terms,
                                                          const std::string& cache_dir);
 
 class CompiledDynamics : public NumericDynamics {
@@ -64,22 +82,29 @@ public:
     }
     double kinetic_energy(const double* q, const double* qd, const double* p) const override { return T_(q, qd, p); }
     double potential_energy(const double* q, const double* p) const override { return V_(q, p); }
+    void dissipative_forces(const double* qd, const double* p, double* D) const override { D_(qd, p, D); }
+    void load_forces(const double* q, const double* p, double* Q) const override { Q_(q, p, Q); }
+    bool has_dissipation() const override { return has_dissipation_; }
+    bool has_loads() const override { return has_loads_; }
     std::string description() const override;
     const CompiledDynamicsInfo& info() const { return info_; }
 
 private:
     friend std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string&, const std::string&, int,
                                                                     const std::vector<std::string>&,
-                                                                    const std::string&);
+                                                                    const PowerTermsCode&, const std::string&);
     CompiledDynamics() = default;
     using Id = void (*)(const double*, const double*, const double*, const double*, double*);
     using Energy2 = double (*)(const double*, const double*, const double*);
     using Energy1 = double (*)(const double*, const double*);
+    using Force = void (*)(const double*, const double*, double*);
     void* handle_ = nullptr;
     int dof_ = 0, np_ = 0;
     Id id_ = nullptr, fd_ = nullptr;
     Energy2 T_ = nullptr;
     Energy1 V_ = nullptr;
+    Force D_ = nullptr, Q_ = nullptr;
+    bool has_dissipation_ = false, has_loads_ = false;
     CompiledDynamicsInfo info_;
 };
 

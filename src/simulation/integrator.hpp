@@ -3,7 +3,10 @@
 // AIP Conf. Proc. 1389, 2011): Dormand–Prince 5(4) (default) or Cash–Karp 5(4),
 // each step accepted when its error estimate err_i satisfies
 //   |err_i| ≤ atol + rtol · (|x_i| + dt |ẋ_i|)      (odeint's default_error_checker).
-// The state is x = [q; q̇]. The caller advances one interval at a time: the
+// The state is x = [q; q̇], possibly followed by quantities integrated along with it
+// (the simulation's work and dissipated energy): those are integrated by the same
+// steps with the same method, but only the first `controlled` components enter the
+// error test, so that they never change the steps taken. The caller advances one interval at a time: the
 // stepper restarts at each interval's start (the right-hand side may change there:
 // torque noise held per output interval, a profile's acceleration jumps), and
 // the step size carries over from one interval to the next.
@@ -25,6 +28,8 @@ struct IntegratorOptions {
     double rtol = 1e-8;
     double atol = 1e-10;
     long max_steps = 5'000'000;  // over the whole run, accepted and rejected
+    /// How many leading components of the state the error test judges (0: all).
+    size_t controlled = 0;
 };
 
 struct IntegrationStats {

@@ -26,42 +26,56 @@ std::string unit_label(const std::vector<bool>& prismatic, const char* revolute,
     return p ? linear : revolute;
 }
 
-std::string script(const PlotSpec& s, const std::string& terminal, const std::string& data, const std::string& png) {
+// Per joint a light shade (the position) and a dark shade (the reference) of one
+// hue, cycling through six.
+const char* const kLight[] = {"#7fb2e5", "#f4a582", "#8fd18f", "#c2a5cf", "#f7c873", "#80cdc1"};
+const char* const kDark[] = {"#08306b", "#7f2704", "#00441b", "#3f007d", "#7a4a00", "#003c30"};
+
+std::string colour(const char* const (&shades)[6], size_t i) { return std::string("rgb '") + shades[i % 6] + "'"; }
+
+}  // namespace
+
+std::string plot_script(const PlotSpec& s, const std::string& terminal, const std::string& data, const std::string& png) {
     const size_t n = s.coordinates.size();
     const bool cairo = terminal == "pngcairo";
     const char* torque_unit = cairo ? "N·m" : "N m";
     std::ostringstream g;
-    g << "set terminal " << terminal << " noenhanced size 1100,850" << (cairo ? " font 'Sans,10'" : "") << "\n"
+    g << "set terminal " << terminal << " noenhanced size 1100," << (s.torques ? 850 : 500)
+      << (cairo ? " font 'Sans,10'" : "") << "\n"
       << "set output " << quoted(png) << "\n"
       << "set datafile separator ','\n"
       << "set grid\n"
       << "set key outside right top\n"
-      << "set multiplot layout 2,1 title " << quoted(s.title) << "\n"
+      << "set multiplot layout " << (s.torques ? 2 : 1) << ",1 title " << quoted(s.title) << "\n"
       << "set title 'Joint positions" << (s.reference ? " (solid) and reference (dashed)" : "") << "'\n"
       << "set xlabel 't [s]'\n"
       << "set ylabel " << quoted("q [" + unit_label(s.prismatic, "rad", "m") + "]") << "\n"
       << "plot ";
     // Columns (1-based): t, q (2..n+1), qd, qdd, tau (3n+2..4n+1), q_ref (4n+2..5n+1).
+    // Every position first, then every reference: later curves are drawn on top.
     for (size_t i = 0; i < n; ++i) {
         const std::string unit = s.prismatic[i] ? "m" : "rad";
-        g << (i ? ", " : "") << quoted(data) << " skip 1 using 1:" << 2 + i << " with lines lw 2 lc " << i + 1
-          << " title " << quoted(s.coordinates[i] + " [" + unit + "]");
-        if (s.reference)
-            g << ", " << quoted(data) << " skip 1 using 1:" << 4 * n + 2 + i << " with lines dt 2 lw 1.5 lc " << i + 1
-              << " title " << quoted(s.coordinates[i] + " reference");
+        g << (i ? ", " : "") << quoted(data) << " skip 1 using 1:" << 2 + i << " with lines dt 1 lw 3 lc "
+          << colour(kLight, i) << " title " << quoted(s.coordinates[i] + " [" + unit + "]");
     }
-    g << "\n"
-      << "set title 'Joint torques'\n"
-      << "set ylabel " << quoted(std::string("tau [") + unit_label(s.prismatic, torque_unit, "N") + "]") << "\n"
-      << "plot ";
-    for (size_t i = 0; i < n; ++i)
-        g << (i ? ", " : "") << quoted(data) << " skip 1 using 1:" << 3 * n + 2 + i << " with lines lw 2 lc " << i + 1
-          << " title " << quoted("tau_" + s.coordinates[i] + " [" + (s.prismatic[i] ? "N" : torque_unit) + "]");
-    g << "\nunset multiplot\nunset output\n";
+    if (s.reference)
+        for (size_t i = 0; i < n; ++i)
+            g << ", " << quoted(data) << " skip 1 using 1:" << 4 * n + 2 + i << " with lines dt 2 lw 1.5 lc "
+              << colour(kDark, i) << " title " << quoted(s.coordinates[i] + " reference");
+    g << "\n";
+    if (s.torques) {
+        g << "set title 'Joint torques'\n"
+          << "set ylabel " << quoted(std::string("tau [") + unit_label(s.prismatic, torque_unit, "N") + "]") << "\n"
+          << "plot ";
+        for (size_t i = 0; i < n; ++i)
+            g << (i ? ", " : "") << quoted(data) << " skip 1 using 1:" << 3 * n + 2 + i << " with lines dt 1 lw 2 lc "
+              << colour(kDark, i) << " title "
+              << quoted("tau_" + s.coordinates[i] + " [" + (s.prismatic[i] ? "N" : torque_unit) + "]");
+        g << "\n";
+    }
+    g << "unset multiplot\nunset output\n";
     return g.str();
 }
-
-}  // namespace
 
 std::string render_plot(const PlotSpec& spec) {
     const std::string dir = make_private_temp_dir("eomgen-plot");
@@ -76,7 +90,7 @@ std::string render_plot(const PlotSpec& spec) {
     for (const std::string terminal : {"pngcairo", "png"}) {
         {
             std::ofstream f(gp, std::ios::binary | std::ios::trunc);
-            f << script(spec, terminal, data, png);
+            f << plot_script(spec, terminal, data, png);
         }
         std::remove(png.c_str());
         const int status = run_program({"gnuplot", gp}, log);

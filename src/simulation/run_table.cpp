@@ -11,8 +11,7 @@ std::vector<std::string> run_table_columns(const std::vector<std::string>& c) {
     for (const auto& q : c) cols.push_back(q + "_ddot");
     for (const auto& q : c) cols.push_back("tau_" + q);
     for (const auto& q : c) cols.push_back(q + "_ref");
-    cols.push_back("T");
-    cols.push_back("V");
+    for (const char* c : {"T", "V", "W_tau", "W_loads", "E_dissipated"}) cols.push_back(c);
     return cols;
 }
 
@@ -31,8 +30,7 @@ std::string run_table_csv(const std::vector<std::string>& coordinates, const Sim
         put(s.t, true);
         for (const auto* v : {&s.q, &s.qd, &s.qdd, &s.tau, &s.q_ref})
             for (double x : *v) put(x);
-        put(s.T);
-        put(s.V);
+        for (double x : {s.T, s.V, s.work_torque, s.work_loads, s.dissipated}) put(x);
         out += "\n";
     }
     return out;

@@ -78,12 +78,25 @@ SimulationResult simulate(const SimulationSetup& s) {
                                          "the axis leave a coordinate without inertia), so M qdd = tau - H - G - D "
                                          "has no unique solution");
     };
+    // The state: q, qd, then the energy flows W_τ, W_Q, E_D (simulation.hpp).
+    const size_t kWorkTorque = 2 * un, kWorkLoads = 2 * un + 1, kDissipated = 2 * un + 2;
+    std::vector<double> dissipative(un, 0.0), loads(un, 0.0);
     const OdeSystem system = [&](const State& x, State& dxdt, double t) {
         evaluate(x, t);
+        const double* qd = x.data() + n;
+        if (dyn.has_dissipation()) dyn.dissipative_forces(qd, s.plant_parameters.data(), dissipative.data());
+        if (dyn.has_loads()) dyn.load_forces(x.data(), s.plant_parameters.data(), loads.data());
+        double p_tau = 0, p_loads = 0, p_dissipated = 0;
         for (size_t i = 0; i < un; ++i) {
             dxdt[i] = x[un + i];
             dxdt[un + i] = qdd[i];
+            p_tau += tau[i] * qd[i];
+            p_loads += loads[i] * qd[i];
+            p_dissipated += dissipative[i] * qd[i];
         }
+        dxdt[kWorkTorque] = p_tau;
+        dxdt[kWorkLoads] = p_loads;
+        dxdt[kDissipated] = p_dissipated;
     };
 
     SimulationResult r;
@@ -101,7 +114,12 @@ SimulationResult simulate(const SimulationSetup& s) {
         const auto [T, V] = energy(x);
         const double E = T + V;
         if (first) r.initial_energy = last_energy = E;
-        r.max_energy_drift = std::max(r.max_energy_drift, std::abs(E - r.initial_energy));
+        const double w_tau = x[kWorkTorque], w_loads = x[kWorkLoads], dissipated = x[kDissipated];
+        r.max_energy_change = std::max(r.max_energy_change, std::abs(E - r.initial_energy));
+        r.max_energy_drift =
+            std::max(r.max_energy_drift, std::abs(E - r.initial_energy - (w_tau + w_loads) + dissipated));
+        r.energy_scale = std::max({r.energy_scale, std::abs(r.initial_energy), T, std::abs(w_tau), std::abs(w_loads),
+                                   std::abs(dissipated)});
         r.max_energy_step = std::max(r.max_energy_step, E - last_energy);
         r.max_kinetic_energy = std::max(r.max_kinetic_energy, T);
         last_energy = E;
@@ -116,16 +134,19 @@ SimulationResult simulate(const SimulationSetup& s) {
         Sample smp;
         smp.t = t;
         smp.q.assign(x.begin(), x.begin() + n);
-        smp.qd.assign(x.begin() + n, x.end());
+        smp.qd.assign(x.begin() + n, x.begin() + 2 * n);
         smp.qdd = qdd;
         smp.tau = tau;
         smp.q_ref = q_ref;
         smp.T = T;
         smp.V = V;
+        smp.work_torque = x[kWorkTorque];
+        smp.work_loads = x[kWorkLoads];
+        smp.dissipated = x[kDissipated];
         r.samples.push_back(std::move(smp));
     };
 
-    State x(2 * un);
+    State x(2 * un + 3, 0.0);
     std::copy(s.q0.begin(), s.q0.end(), x.begin());
     std::copy(s.qd0.begin(), s.qd0.end(), x.begin() + n);
     evaluate(x, 0.0);
@@ -133,7 +154,9 @@ SimulationResult simulate(const SimulationSetup& s) {
         const auto [T, V] = record(x, true);
         sample(x, 0.0, T, V);
     }
-    AdaptiveIntegrator integrator(s.integrator);
+    IntegratorOptions options = s.integrator;
+    options.controlled = 2 * un;  // the energy flows follow the motion's steps
+    AdaptiveIntegrator integrator(options);
     const auto on_step = [&](double t, const State& xs) {
         evaluate(xs, t);
         record(xs, false);

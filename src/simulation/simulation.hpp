@@ -8,7 +8,15 @@
 // The result holds the state at the output times t_k = k / rate (and at the end)
 // and the run's figures, taken at every accepted integration step as well:
 // maximum tracking error |q − q_ref|, peak |τ| and peak power |τ q̇| per joint,
-// and the drift of the total energy E = T + V.
+// the change of the total energy E = T + V and its drift net of the energy that
+// flowed in and out. Along the motion dE/dt = q̇ᵀτ + q̇ᵀQ − q̇ᵀD (Q the loads'
+// generalized forces, D damping and friction; H does no work and G = ∂V/∂q), so
+//   W_τ(t) = ∫ q̇ᵀτ dt,  W_Q(t) = ∫ q̇ᵀQ dt,  E_D(t) = ∫ q̇ᵀD dt
+// are integrated with the state (the same steps and Runge–Kutta method, outside
+// the error test so that the steps stay those of the motion alone), and
+//   drift(t) = E(t) − E(0) − W_in(t) + E_D(t),   W_in = W_τ + W_Q,
+// is zero for the exact solution: what remains is integration error. Without
+// torques, loads, damping and friction it is E(t) − E(0).
 #pragma once
 
 #include <functional>
@@ -47,6 +55,9 @@ struct Sample {
     double t = 0;
     std::vector<double> q, qd, qdd, tau, q_ref;
     double T = 0, V = 0;
+    double work_torque = 0;  // W_τ(t): the work of the applied torques (noise included)
+    double work_loads = 0;   // W_Q(t): the work of the model's loads
+    double dissipated = 0;   // E_D(t): the energy damping and friction took
 };
 
 struct SimulationResult {
@@ -55,7 +66,11 @@ struct SimulationResult {
     std::vector<double> peak_torque;  // per joint, max |τ| (applied, noise included)
     std::vector<double> peak_power;   // per joint, max |τ q̇|
     double initial_energy = 0;
-    double max_energy_drift = 0;      // max |E(t) − E(0)|
+    double max_energy_change = 0;     // max |E(t) − E(0)|
+    double max_energy_drift = 0;      // max |E(t) − E(0) − W_in(t) + E_D(t)|
+    /// The largest energy in play, the scale of the drift: max of |E(0)|, T, |W_τ|,
+    /// |W_Q| and E_D over the run.
+    double energy_scale = 0;
     double max_kinetic_energy = 0;
     double max_energy_step = 0;       // max E(t_{k+1}) − E(t_k) over consecutive steps (> 0: a rise)
     IntegrationStats stats;

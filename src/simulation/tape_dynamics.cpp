@@ -22,13 +22,23 @@ TapeDynamics::TapeDynamics(const Model& model, const Dynamics& d) : n_(model.dof
     np_ = static_cast<int>(params.size());
     const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
     tau_ = std::make_unique<Evaluator>(d.tau, concat({q, qd, qdd, params}));
-    std::vector<GiNaC::ex> mh;  // lower triangle of M row by row, then H + G + D
+    // D and Q (d.Q is empty without loads).
+    const std::vector<GiNaC::ex> zeros(static_cast<size_t>(n_), GiNaC::ex(0));
+    const std::vector<GiNaC::ex>& D = d.D.empty() ? zeros : d.D;
+    const std::vector<GiNaC::ex>& Q = d.Q.empty() ? zeros : d.Q;
+    std::vector<GiNaC::ex> mh;  // lower triangle of M row by row, then H + G + D - Q
     for (int i = 0; i < n_; ++i)
         for (int j = 0; j <= i; ++j) mh.push_back(d.M[i][j]);
-    for (int i = 0; i < n_; ++i) mh.push_back(d.H[i] + d.G[i] + d.D[i]);
+    for (int i = 0; i < n_; ++i) mh.push_back(d.H[i] + d.G[i] + D[i] - Q[i]);
     m_and_h_ = std::make_unique<Evaluator>(mh, concat({q, qd, params}));
     T_ = std::make_unique<Evaluator>(std::vector<GiNaC::ex>{d.T}, concat({q, qd, params}));
     V_ = std::make_unique<Evaluator>(std::vector<GiNaC::ex>{d.V}, concat({q, params}));
+    D_ = std::make_unique<Evaluator>(D, concat({qd, params}));
+    Q_ = std::make_unique<Evaluator>(Q, concat({q, params}));
+    for (int i = 0; i < n_; ++i) {
+        has_dissipation_ = has_dissipation_ || !D[static_cast<size_t>(i)].is_zero();
+        has_loads_ = has_loads_ || !Q[static_cast<size_t>(i)].is_zero();
+    }
 }
 
 void TapeDynamics::inverse_dynamics(const double* q, const double* qd, const double* qdd, const double* p,
@@ -74,6 +84,18 @@ double TapeDynamics::potential_energy(const double* q, const double* p) const {
     double V = 0;
     V_->evaluate(in.data(), &V);
     return V;
+}
+
+void TapeDynamics::dissipative_forces(const double* qd, const double* p, double* D) const {
+    std::vector<double> in(qd, qd + n_);
+    in.insert(in.end(), p, p + np_);
+    D_->evaluate(in.data(), D);
+}
+
+void TapeDynamics::load_forces(const double* q, const double* p, double* Q) const {
+    std::vector<double> in(q, q + n_);
+    in.insert(in.end(), p, p + np_);
+    Q_->evaluate(in.data(), Q);
 }
 
 std::string TapeDynamics::description() const {
