@@ -4,6 +4,7 @@
 // are the base expressions evaluated at the model's defaults.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -344,12 +345,16 @@ TEST(Identification, exam_bad_csv_is_located) {
         bad_number.clear();
         for (const auto& x : lines) bad_number += x + "\n";
         const std::string where = ":4:" + std::to_string(col) + ": error: column 'theta2_dot': expected a number";
+        // The header's fields (simulate's columns, energy flows included).
+        const std::string header = good.substr(0, good.find('\n'));
+        const long header_fields = 1 + std::count(header.begin(), header.end(), ',');
+        EXPECT_EQ(header_fields, 16);
         for (const Case& c :
              {Case{bad_number, where},
               Case{"t,theta1,theta1_dot,theta1_ddot,tau_theta1\n0,0,0,0,0\n",
                    ":1:1: error: missing columns theta2, theta2_dot, tau_theta2"},
               Case{good.substr(0, good.find('\n', good.find('\n') + 1)) + "\n0,1,2\n",
-                   ":3:6: error: expected 13 fields as in the header, found 3"},
+                   ":3:6: error: expected " + std::to_string(header_fields) + " fields as in the header, found 3"},
               Case{"", ":1:1: error: expected a header line"}}) {
             SCOPED_TRACE(c.expected);
             const std::string path = dir + "/bad.csv";
