@@ -47,7 +47,7 @@ target_link_libraries(html_test PRIVATE ZLIB::ZLIB)
 
 # Generated C++. For every shipped model and 20 seeded random chains: generate the
 # header twice at build time with eomgen_generate (runtime parameters, and every
-# parameter baked), compile both with -Wall -Wextra -Wpedantic -Werror (-O1 keeps
+# parameter baked; both with the regressor functions, --regressor), compile both with -Wall -Wextra -Wpedantic -Werror (-O1 keeps
 # the build short) into the model's part of a checker (cpp_emitter_check_model.cpp),
 # and run it as a CTest test against the numeric Newton–Euler and KDL. The checks
 # themselves (cpp_emitter_check.cpp) are compiled once, for every model.
@@ -81,8 +81,10 @@ set(EOMGEN_SCALAR_CHECKS two_link_planar three_link_planar puma560 gripper kuka_
 set(EOMGEN_CHECK_OPTIMIZE -O1)
 function(eomgen_cpp_check model)
   get_filename_component(stem "${model}" NAME_WE)
-  eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp OPTIONS ${ARGN})
-  eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp OPTIONS ${ARGN})
+  eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp
+                  OPTIONS --regressor ${ARGN})
+  eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp
+                  OPTIONS --regressor ${ARGN})
   set(scalar_sources "")
   if(stem IN_LIST EOMGEN_SCALAR_CHECKS)
     set(scalar_sources ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalars.cpp)

@@ -9,10 +9,13 @@
 // (eom::check_baked). Compiled once for all models.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <random>
+
+#include <Eigen/SVD>
 
 #include "cpp_emitter_check.hpp"
 #include "model/model.hpp"
@@ -413,6 +416,108 @@ TEST(CppEmitterCheck, DerivativesAgreeWithAutoDiffAndCentralDifferences) {
 }  // namespace
 
 namespace {
+
+// The value of standard parameter `name` (m3, mcx3, Ixy3, Ia3, fv3, fc3, k3: the
+// 1-based link number last) from the numeric model: m, m c and the tensor about the
+// link frame's origin, I_c + m (|c|^2 E - c c'), tensor elements as the model writes
+// them; the rotor's r^2 J_m, the viscous damping plus friction, the Coulomb
+// coefficient, the spring stiffness.
+double standard_parameter_value(const t::NumericModel& m, const std::string& name) {
+    size_t digits = name.size();
+    while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+    const std::string kind = name.substr(0, digits);
+    const int link = std::stoi(name.substr(digits)) - 1;
+    const t::NumericLink& l = m.links.at(static_cast<size_t>(link));
+    const Eigen::Matrix3d I_o = l.inertia + l.mass * (l.com.squaredNorm() * Eigen::Matrix3d::Identity() - l.com * l.com.transpose());
+    const std::map<std::string, double> values = {
+        {"m", l.mass}, {"mcx", l.mass * l.com.x()}, {"mcy", l.mass * l.com.y()}, {"mcz", l.mass * l.com.z()},
+        {"Ixx", I_o(0, 0)}, {"Ixy", I_o(0, 1)}, {"Ixz", I_o(0, 2)}, {"Iyy", I_o(1, 1)}, {"Iyz", I_o(1, 2)},
+        {"Izz", I_o(2, 2)}, {"Ia", l.gear_ratio * l.gear_ratio * l.rotor_inertia},
+        {"fv", l.damping + l.friction_viscous}, {"fc", l.friction_coulomb}, {"k", l.spring_stiffness}};
+    return values.at(kind);
+}
+
+// The regressor functions: the standard parameters equal the numeric model's;
+// regressor * standard_parameters and base_regressor * base_parameters equal
+// inverse_dynamics (itself checked against KDL and the numeric Newton-Euler) at
+// perturbed parameters and in the baked header; the base regressor's columns are
+// columns of the regressor, and there are as many as the rank of the regressor
+// stacked over random states.
+TEST(CppEmitterCheck, RegressorReproducesInverseDynamics) {
+    const eomgen::Model model = eomgen::load_model(t::kModelPath);
+    std::mt19937 e(4099u);
+    std::map<std::string, double> values;
+    std::vector<double> raw;
+    for (const auto& par : model.parameters) {
+        const double v = par.value.value_or(0.0) * t::uniform(e, 0.9, 1.1);
+        values[par.name] = v;
+        raw.push_back(v);
+    }
+    const t::NumericModel m(model, values);
+    const t::GeneratedFunctions& rt = t::runtime_header();
+    const t::GeneratedFunctions& bk = t::baked_header();
+    const double* p = raw.empty() ? nullptr : raw.data();
+    const double* none = nullptr;
+    const int n_standard = static_cast<int>(rt.standard_parameter_names.size());
+    const int n_base = static_cast<int>(rt.base_parameter_expressions.size());
+    ASSERT_GE(n_standard, 10 * static_cast<int>(m.links.size()));
+    ASSERT_EQ(bk.standard_parameter_names, rt.standard_parameter_names);
+    ASSERT_EQ(static_cast<int>(bk.base_parameter_expressions.size()), n_base);
+    ASSERT_GT(n_base, 0);
+    ASSERT_LE(n_base, n_standard);
+
+    // pi, name by name, at the perturbed parameters and (baked) at the defaults.
+    const t::NumericModel defaults(model);
+    const VectorXd pi = rt.standard_parameters(p), pi_baked = bk.standard_parameters(none);
+    ASSERT_EQ(pi.size(), n_standard);
+    for (int c = 0; c < n_standard; ++c) {
+        const std::string& name = rt.standard_parameter_names[static_cast<size_t>(c)];
+        if (c < 10 * static_cast<int>(m.links.size())) {
+            static const char* const kinds[10] = {"m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+            EXPECT_EQ(name, kinds[c % 10] + std::to_string(c / 10 + 1)) << "per link in file order";
+        }
+        const double expected = standard_parameter_value(m, name);
+        EXPECT_NEAR(pi[c], expected, 1e-12 * (1 + std::abs(expected))) << name;
+        const double expected_default = standard_parameter_value(defaults, name);
+        EXPECT_NEAR(pi_baked[c], expected_default, 1e-12 * (1 + std::abs(expected_default))) << name << " (baked)";
+    }
+    const VectorXd pi_base = rt.base_parameters(p), pi_base_baked = bk.base_parameters(none);
+
+    const int states = std::max(40, 3 * n_standard / std::max(1, m.dof()) + 10);
+    MatrixXd stacked(states * m.dof(), n_standard);
+    for (int k = 0; k < states; ++k) {
+        SCOPED_TRACE("state " + std::to_string(k));
+        const State s = random_state(m, e);
+        const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, p);
+        const MatrixXd Y = rt.regressor(s.q, s.qd, s.qdd, p), Y_base = rt.base_regressor(s.q, s.qd, s.qdd, p);
+        ASSERT_LT(rel_err(VectorXd(Y * pi), tau), kTol) << "Y pi = tau";
+        ASSERT_LT(rel_err(VectorXd(Y_base * pi_base), tau), kTol) << "Y_base pi_base = tau";
+        const VectorXd tau_baked = bk.inverse_dynamics(s.q, s.qd, s.qdd, none);
+        ASSERT_LT(rel_err(VectorXd(bk.regressor(s.q, s.qd, s.qdd, none) * pi_baked), tau_baked), kTol) << "baked";
+        ASSERT_LT(rel_err(VectorXd(bk.base_regressor(s.q, s.qd, s.qdd, none) * pi_base_baked), tau_baked), kTol)
+            << "baked base";
+        stacked.middleRows(k * m.dof(), m.dof()) = Y;
+        if (k == 0) {  // every column of Y_base is a column of Y
+            for (int b = 0; b < n_base; ++b) {
+                bool found = false;
+                for (int c = 0; c < n_standard && !found; ++c)
+                    found = (Y.col(c) - Y_base.col(b)).norm() <= 1e-12 * (1 + Y_base.col(b).norm());
+                EXPECT_TRUE(found) << "base column " << b << " (" << rt.base_parameter_expressions[static_cast<size_t>(b)]
+                                   << ") is no column of the regressor";
+            }
+        }
+    }
+    // The rank, columns scaled to unit norm (the parameters' units differ).
+    for (int c = 0; c < n_standard; ++c) {
+        const double norm = stacked.col(c).norm();
+        if (norm > 0) stacked.col(c) /= norm;
+    }
+    const Eigen::JacobiSVD<MatrixXd> svd(stacked);
+    const VectorXd sv = svd.singularValues();
+    int rank = 0;
+    for (int i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-9 * sv[0];
+    EXPECT_EQ(rank, n_base) << "the number of base parameters is the rank of the stacked regressor";
+}
 
 // Hand-checked on the planar 3R arm (L_i = m_i = 1, g = 9.81 along -y): link 3's frame
 // sits at the end of link 2, so its Jacobian's first two columns are the planar 2R

@@ -48,6 +48,16 @@ struct GeneratedFunctions {
                                                  const Eigen::VectorXd& qdd, const Eigen::MatrixXd& f_ext,
                                                  const double* p) = nullptr;
 
+    // The regressor (both headers are generated with --regressor).
+    std::vector<std::string> standard_parameter_names;
+    std::vector<std::string> base_parameter_expressions;  // n_base entries
+    Eigen::VectorXd (*standard_parameters)(const double* p) = nullptr;
+    Eigen::MatrixXd (*regressor)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                 const double* p) = nullptr;
+    Eigen::VectorXd (*base_parameters)(const double* p) = nullptr;
+    Eigen::MatrixXd (*base_regressor)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                      const double* p) = nullptr;
+
     // The function templates in other scalar types, at the default parameters
     // (ParametersT<Scalar>{}), runtime header only. Every function's outputs at one
     // state in one vector, laid out as outputs_layout says.

@@ -191,7 +191,8 @@ Command add_derive_command(CLI::App& app) {
                     "downloads; readable on a phone) to FILE ('-' for stdout)");
     sub->add_flag("--regressor", args->regressor,
                   "Derive the inertial-parameter regressor Y (tau = Y pi) and the base parameters "
-                  "(docs/identification.md): in the summary, the JSON and the LaTeX document");
+                  "(docs/identification.md): in the summary, the JSON, the LaTeX document and, with --cpp, "
+                  "the header's standard_parameters, regressor, base_parameters and base_regressor");
     CLI::Option* linearize_flag =
         sub->add_flag("--linearize", args->linearize,
                       "Small oscillations about an equilibrium: M0 dq'' + D0 dq' + K dq = 0, the natural "
@@ -228,13 +229,17 @@ Command add_derive_command(CLI::App& app) {
             agreement = compare_methods(model, d, ne, ao);
             agreement_text = describe(*agreement, d, ne);
         }
-        std::optional<Regressor> regressor;
-        std::optional<BaseParameters> base;
+        std::optional<RegressorResult> derived_regressor;
+        const Regressor* regressor = nullptr;
+        const BaseParameters* base = nullptr;
         double regressor_seconds = 0;
         if (args->regressor) {
             const auto tr = std::chrono::steady_clock::now();
-            regressor = standard_regressor(model);
-            base = base_parameters(model, *regressor);
+            Regressor r = standard_regressor(model);
+            BaseParameters b = base_parameters(model, r);
+            derived_regressor = RegressorResult{std::move(r), std::move(b)};
+            regressor = &derived_regressor->regressor;
+            base = &derived_regressor->base;
             regressor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tr).count();
         }
         std::vector<PendingOutput> outputs;
@@ -243,18 +248,15 @@ Command add_derive_command(CLI::App& app) {
         if (!args->json.empty()) {
             JsonOptions json_options;
             json_options.linearization = lin ? &*lin : nullptr;
-            if (regressor) {
-                json_options.regressor = &*regressor;
-                json_options.base = &*base;
-            }
+            json_options.regressor = regressor;
+            json_options.base = base;
             outputs.push_back({args->json, emit_json(model, d, json_options)});
         }
         std::optional<DocumentPlan> plan;
         if (!args->latex.empty() || !args->pdf.empty() || !args->html.empty()) plan = plan_document(model, d);
         if (!args->html.empty()) outputs.push_back({args->html, emit_html(model, d, *plan, lin ? &*lin : nullptr)});
         if (!args->latex.empty() || !args->pdf.empty()) {
-            const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr, regressor ? &*regressor : nullptr,
-                                               base ? &*base : nullptr);
+            const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr, regressor, base);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});
             if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }
@@ -264,6 +266,8 @@ Command add_derive_command(CLI::App& app) {
             CodeOptions code;
             code.bake = bake;
             code.namespace_name = args->cpp_namespace;
+            code.regressor = args->regressor;
+            code.regressor_derived = derived_regressor ? &*derived_regressor : nullptr;
             const CodePlan plan = plan_code(model, d, code);
             cpp = emit_cpp(plan);
             if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});

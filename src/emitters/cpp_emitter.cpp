@@ -23,7 +23,9 @@ const std::set<std::string> kReserved = {
     "gravity", "coriolis", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy",
     "inverse_dynamics_derivatives", "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd",
     "dqdd_dq", "dqdd_dqd", "dqdd_dtau", "X", "c", "Q", "f_ext", "frame", "n_links", "n_frames", "frame_names",
-    "Wrenches", "WrenchesT", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "auto",
+    "Wrenches", "WrenchesT", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "n_standard",
+    "n_base", "standard_parameter_names", "base_parameter_expressions", "standard_parameters", "base_parameters",
+    "regressor", "base_regressor", "auto",
     "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
@@ -39,6 +41,16 @@ std::string one_line(const std::string& s) {
     std::string out;
     for (char c : s) out += (c == '\n' || c == '\r') ? ' ' : c;
     while (!out.empty() && (out.back() == '\\' || std::isspace(static_cast<unsigned char>(out.back())))) out.pop_back();
+    return out;
+}
+
+// `s` inside a C++ string literal: backslashes and quotes escaped.
+std::string cpp_string_literal_body(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '\\' || c == '"') out += '\\';
+        out += c;
+    }
     return out;
 }
 
@@ -95,6 +107,7 @@ public:
         v["inverse_dynamics_derivatives"] = with_usings(derivatives_body(plan_.inverse_dynamics_derivatives));
         v["forward_dynamics_derivatives"] = forward_derivatives_body();
         kinematics(v);
+        v["regressor"] = regressor();
 
         CppCode code;
         code.text = fill_template(cpp_header_template(), v);
@@ -517,6 +530,76 @@ private:
         v["inverse_dynamics_wrenches"] = with_usings(s) + "    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;\n";
         stats_.push_back({"inverse_dynamics (wrenches)", "sum_k J_k' f_k after inverse_dynamics", count_operations(w),
                           static_cast<long>(w.temps.size())});
+    }
+
+    // A braced list of string literals, on lines of at most 120 columns.
+    static std::string string_list(const std::vector<std::string>& items) {
+        std::string one;
+        for (const auto& i : items) one += (one.empty() ? "\"" : ", \"") + cpp_string_literal_body(i) + "\"";
+        if (one.size() < 60) return "{" + one + "}";
+        std::string s = "{\n", line = "   ";
+        for (const auto& i : items) {
+            const std::string item = " \"" + cpp_string_literal_body(i) + "\",";
+            if (line.size() + item.size() > 120 && line.size() > 3) {
+                s += line + "\n";
+                line = "   ";
+            }
+            line += item;
+        }
+        return s + line + "\n}";
+    }
+
+    // The body of a function returning one program's outputs as a rows × cols `type`.
+    std::string program_body(const std::string& name, const std::string& formulation, const Program& program,
+                             const std::string& type, int rows, int cols, int args) {
+        std::string body = "    // " + formulation + ": " + ops_text(count_operations(program)) + ".\n";
+        body += statements(program, args, 0);
+        body += fill_entries(type, "X", rows, cols, program.outputs);
+        stats_.push_back({name, formulation, count_operations(program), static_cast<long>(program.temps.size())});
+        return with_usings(body) + "    return X;\n";
+    }
+
+    // With a regressor plan (--regressor): the standard parameters, the regressor and
+    // the base parameters where available.
+    std::string regressor() {
+        if (!plan_.regressor) return "";
+        const RegressorPlan& r = *plan_.regressor;
+        const int n_standard = static_cast<int>(r.standard_names.size());
+        const std::string loads_note =
+            model_.loads.empty() ? "" : "\n///     - Q(q, p) (Q: the generalized forces of the model's loads)";
+        std::map<std::string, std::string> v;
+        v["n_standard"] = std::to_string(n_standard);
+        v["standard_parameter_names"] = string_list(r.standard_names);
+        v["loads_note"] = loads_note;
+        v["standard_parameters"] = program_body("standard_parameters", "pi from the parameters", r.standard_values,
+                                                "Eigen::Matrix<Scalar, n_standard, 1>", n_standard, 1, 0);
+        v["regressor_body"] = program_body("regressor", "linear form of the Newton-Euler recursion", r.Y,
+                                           "Eigen::Matrix<Scalar, dof, n_standard>", n_, n_standard,
+                                           ArgQ | ArgQd | ArgQdd);
+        const int n_base = static_cast<int>(r.base_expressions.size());
+        if (!r.has_base || n_base == 0) {
+            v["base_regressor"] = "// No base parameters: " +
+                                  one_line(r.has_base ? "no parameter has an effect on tau" : r.base_unavailable) +
+                                  "\n\n";
+            return fill_template(regressor_template(), v);
+        }
+        std::map<std::string, std::string> b;
+        b["n_base"] = std::to_string(n_base);
+        std::string note;
+        if (!r.assumptions.empty()) {
+            note += ", assuming non-zero:";
+            for (const auto& a : r.assumptions) note += " " + one_line(a);
+        }
+        if (!r.base_exact) note += "\n/// (floating-point coefficients: the model holds floating-point numbers)";
+        b["base_note"] = note;
+        b["base_parameter_expressions"] = string_list(r.base_expressions);
+        b["loads_note"] = loads_note;
+        b["base_parameters"] = program_body("base_parameters", "pi_base from the parameters", r.base_values,
+                                            "Eigen::Matrix<Scalar, n_base, 1>", n_base, 1, 0);
+        b["base_regressor"] = program_body("base_regressor", "the base parameters' columns of the regressor", r.Y_base,
+                                           "Eigen::Matrix<Scalar, dof, n_base>", n_, n_base, ArgQ | ArgQd | ArgQdd);
+        v["base_regressor"] = fill_template(base_regressor_template(), b);
+        return fill_template(regressor_template(), v);
     }
 
     const CodePlan& plan_;

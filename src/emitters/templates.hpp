@@ -10,6 +10,10 @@ namespace eomgen {
 
 /// templates/cpp_header.hpp.in
 const char* cpp_header_template();
+/// templates/regressor.hpp.in (the regressor's part of the C++ header, `--regressor`)
+const char* regressor_template();
+/// templates/base_regressor.hpp.in (the base parameters' part of the C++ header)
+const char* base_regressor_template();
 /// templates/latex_document.tex (the frame of `eomgen derive --latex`)
 const char* latex_document_template();
 /// templates/html_document.html (the frame of `eomgen derive --html`)

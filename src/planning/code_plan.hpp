@@ -32,6 +32,7 @@
 #include "dynamics/equations.hpp"
 #include "model/model.hpp"
 #include "planning/kinematics_plan.hpp"
+#include "planning/regressor_plan.hpp"
 #include "simplification/cse.hpp"
 
 namespace eomgen {
@@ -101,6 +102,9 @@ struct CodePlan {
     /// Frame poses, Jacobians, J̇ q̇, the centre of mass and the generalized forces of
     /// external wrenches (planning/kinematics_plan.hpp).
     KinematicsPlan kinematics;
+    /// The standard parameters, the regressor and the base parameters
+    /// (planning/regressor_plan.hpp), where CodeOptions::regressor asks for them.
+    std::optional<RegressorPlan> regressor;
     bool emits_shared_mass_matrix() const { return !mass_matrix.candidates.empty() && mass_matrix.best().calls_mass_matrix; }
     /// The plans in the order of the generated header.
     std::vector<const FunctionPlan*> functions() const;
@@ -114,6 +118,10 @@ Program complete_program(const CodePlan& plan, const FunctionPlan& function, con
 struct CodeOptions {
     std::vector<std::string> bake;  // parameter names (resolved) folded in as constants
     std::string namespace_name;     // default eom::NAME
+    bool regressor = false;         // plan the regressor functions too (derive --regressor)
+    /// With nothing baked: the model's regressor and base parameters where the caller
+    /// derived them already (not derived again).
+    const RegressorResult* regressor_derived = nullptr;
 };
 
 /// Plans the code for `model`, whose derivation the caller holds as `derived` (by
