@@ -107,3 +107,27 @@ TEST(exam_cpp_emitter, bad_bake_name_is_rejected_and_nothing_written) {
     EXPECT_EQ(test::read_file(out), "keep");
     fs::remove_all(dir);
 }
+
+// The regressor functions come with --regressor, after everything else, which stays
+// the same bytes; the lecture arm's base parameters as the summary gives them.
+TEST(exam_cpp_emitter, regressor_functions_with_the_option) {
+    const std::string plain = emit("");
+    const std::string with = emit("--regressor");
+    EXPECT_EQ(plain.find("regressor("), std::string::npos);
+    EXPECT_EQ(plain.find("n_standard"), std::string::npos);
+    const std::string closing = "}  // namespace eom::two_link_planar\n";
+    ASSERT_GE(plain.size(), closing.size());
+    ASSERT_EQ(plain.substr(plain.size() - closing.size()), closing);
+    EXPECT_EQ(with.substr(0, plain.size() - closing.size()), plain.substr(0, plain.size() - closing.size()))
+        << "the rest of the header is unchanged";
+    for (const char* text :
+         {"constexpr int n_standard = 20;", "constexpr int n_base = 6;",
+          "inline Eigen::Matrix<double, n_standard, 1> standard_parameters(const Parameters& p = {})",
+          "inline Eigen::Matrix<double, dof, n_standard> regressor(const Vector& q, const Vector& qd, const Vector& qdd,",
+          "inline Eigen::Matrix<double, n_base, 1> base_parameters(const Parameters& p = {})",
+          "inline Eigen::Matrix<double, dof, n_base> base_regressor(const Vector& q, const Vector& qd, const Vector& qdd,",
+          "inline Eigen::Matrix<Scalar, dof, n_standard> regressor(const VectorT<Scalar>& q,",
+          "\"L1*m2+mcx1\"", "\"L1^2*m2+Izz1\"", "\"Izz2\"", "\"m1\", \"mcx1\""})
+        EXPECT_NE(with.find(text), std::string::npos) << text;
+    EXPECT_EQ(with.substr(with.size() - closing.size()), closing);
+}

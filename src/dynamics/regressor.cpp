@@ -7,6 +7,7 @@
 
 #include "dynamics/link_motion.hpp"
 #include "model/geometry.hpp"
+#include "simplification/program_builder.hpp"
 
 namespace eomgen {
 
@@ -23,20 +24,20 @@ struct Wrench {
 };
 
 // The ten wrenches of link i per unit of each of its inertial parameters.
-std::array<Wrench, 10> unit_wrenches(const OutwardMotion& m, size_t i) {
+std::array<Wrench, 10> unit_wrenches(const OutwardMotion& m, size_t i, const Keep& keep) {
     const Vec3 zero{0, 0, 0};
     std::array<Wrench, 10> out;
     out[0] = {m.a[i], zero};
     for (int k = 0; k < 3; ++k) {
         Vec3 e{0, 0, 0};
         e[k] = 1;
-        out[1 + k] = {m.spin[i].times(e, Keep(nullptr)), cross(e, m.a[i])};
+        out[1 + k] = {keep(m.spin[i].times(e, keep)), keep(cross(e, m.a[i]))};
     }
     for (int t = 0; t < 6; ++t) {
         Mat3 E = mat3_zero();
         E[kTensorElements[t].first][kTensorElements[t].second] = 1;
         E[kTensorElements[t].second][kTensorElements[t].first] = 1;
-        out[4 + t] = {zero, add(mul(E, m.wd[i]), cross(m.w[i], mul(E, m.w[i])))};
+        out[4 + t] = {zero, keep(add(mul(E, m.wd[i]), cross(m.w[i], mul(E, m.w[i]))))};
     }
     return out;
 }
@@ -50,16 +51,15 @@ Mat3 inertia_about_origin(const Link& link) {
     return I;
 }
 
-}  // namespace
-
-Regressor standard_regressor(const Model& model) {
+// The regressor, its intermediate quantities kept by `keep` (plain expressions, or
+// the temporaries of a program).
+Regressor regressor_with(const Model& model, const Keep& keep) {
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
     RecursionState st;
     st.qd.assign(qd.begin(), qd.end());
     st.qdd.assign(qdd.begin(), qdd.end());
-    const Keep plain(nullptr);
-    const OutwardMotion motion = outward_pass(model, st, plain, [](size_t, const OutwardMotion&) {});
+    const OutwardMotion motion = outward_pass(model, st, keep, [](size_t, const OutwardMotion&) {});
 
     Regressor r;
     auto add_parameter = [&](const std::string& name, size_t link, const ex& value) {
@@ -78,8 +78,8 @@ Regressor standard_regressor(const Model& model) {
             const int qi = model.coordinate_index(k);
             if (qi >= 0) r.Y[qi][col] += l.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, w.f);
             if (l.parent < 0) break;
-            const Vec3 fp = fr.to_parent(w.f, plain);
-            w = {fp, add(fr.to_parent(nM, plain), cross(fr.arm(plain), fp))};
+            const Vec3 fp = keep(fr.to_parent(w.f, keep));
+            w = {fp, keep(add(fr.to_parent(keep(nM), keep), cross(fr.arm(keep), fp)))};
             k = l.parent;
         }
     };
@@ -87,7 +87,8 @@ Regressor standard_regressor(const Model& model) {
     for (size_t i = 0; i < model.links.size(); ++i) {
         const Link& link = model.links[i];
         const Mat3 I = inertia_about_origin(link);
-        const std::array<Wrench, 10> unit = unit_wrenches(motion, i);
+        keep.section("link '" + link.name + "': its parameters' wrenches, carried to the base");
+        std::array<Wrench, 10> unit = unit_wrenches(motion, i, keep);
         add_parameter("m", i, link.mass);
         const char* const first_moment[3] = {"mcx", "mcy", "mcz"};
         for (int k = 0; k < 3; ++k) add_parameter(first_moment[k], i, link.mass * link.com[k]);
@@ -116,6 +117,18 @@ Regressor standard_regressor(const Model& model) {
         if (j.spring_stiffness) joint_column("k", *j.spring_stiffness, q[qi] - j.spring_rest);
     }
     return r;
+}
+
+}  // namespace
+
+Regressor standard_regressor(const Model& model) { return regressor_with(model, Keep(nullptr)); }
+
+Program standard_regressor_program(const Model& model) {
+    ProgramBuilder builder("_y");
+    const Regressor r = regressor_with(model, Keep(&builder));
+    Program p = builder.program();
+    for (const auto& row : r.Y) p.outputs.insert(p.outputs.end(), row.begin(), row.end());
+    return p;
 }
 
 ExVector standard_values(const Regressor& r) {

@@ -26,6 +26,7 @@
 
 #include "dynamics/equations.hpp"
 #include "model/model.hpp"
+#include "simplification/cse.hpp"
 
 namespace eomgen {
 
@@ -43,6 +44,11 @@ struct Regressor {
 
 /// The standard regressor of `model`: Y π = τ of Dynamics (docs/identification.md).
 Regressor standard_regressor(const Model& model);
+
+/// The same Y as a straight-line program (outputs: Y by rows), the recursion's
+/// quantities and the carried wrenches each a temporary: for code, where a number
+/// multiplying a sum would otherwise be distributed over it (baked geometry).
+Program standard_regressor_program(const Model& model);
 
 /// The values of π (StandardParameter::value), in order.
 ExVector standard_values(const Regressor& r);

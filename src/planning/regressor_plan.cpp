@@ -8,16 +8,6 @@ namespace eomgen {
 
 using GiNaC::ex;
 
-namespace {
-
-std::vector<ex> by_rows(const ExMatrix& Y) {
-    std::vector<ex> all;
-    for (const auto& row : Y) all.insert(all.end(), row.begin(), row.end());
-    return all;
-}
-
-}  // namespace
-
 RegressorPlan plan_regressor(const Model& model, const std::string& prefix, const std::set<std::string>& taken,
                              const RegressorResult* derived) {
     auto program = [&](const std::vector<ex>& outputs) {
@@ -27,7 +17,25 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
     RegressorPlan plan;
     for (const auto& s : r.standard) plan.standard_names.push_back(s.name);
     plan.standard_values = program(standard_values(r));
-    plan.Y = program(by_rows(r.Y));
+    // Two derivations of Y, the cheaper kept: the recursion as a program (each
+    // quantity a temporary), and the common subexpressions of its plain expressions.
+    const Program kept = standard_regressor_program(model);
+    auto cheaper = [&](const std::vector<size_t>& columns) {
+        const size_t cols = r.standard.size();
+        Program subset = kept;
+        subset.outputs.clear();
+        std::vector<ex> plain;
+        for (size_t i = 0; i < r.Y.size(); ++i)
+            for (size_t c : columns) {
+                subset.outputs.push_back(kept.outputs[i * cols + c]);
+                plain.push_back(r.Y[i][c]);
+            }
+        Program a = prepare_for_code(subset, prefix, taken), b = program(plain);
+        return total_operations(count_operations(b)) < total_operations(count_operations(a)) ? b : a;
+    };
+    std::vector<size_t> all_columns(r.standard.size());
+    for (size_t c = 0; c < all_columns.size(); ++c) all_columns[c] = c;
+    plan.Y = cheaper(all_columns);
     BaseParameters b;
     try {
         b = derived ? derived->base : base_parameters(model, r);
@@ -42,7 +50,7 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
     for (const auto& e : b.assumptions) plan.assumptions.push_back(str(e));
     plan.base_exact = b.exact;
     plan.base_values = program(base_values(r, b));
-    plan.Y_base = program(by_rows(b.Y_base));
+    plan.Y_base = cheaper(std::vector<size_t>(b.independent.begin(), b.independent.end()));
     return plan;
 }
 
