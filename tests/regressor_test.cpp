@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,7 +23,7 @@
 #include "support/compare.hpp"
 #include "support/numeric_model.hpp"
 #include "support/numeric_rne.hpp"
-#include "support/random_chain.hpp"
+#include "support/regressor_cases.hpp"
 #include "support/run_command.hpp"
 #include "support/state_inputs.hpp"
 #include "support/test_paths.hpp"
@@ -35,43 +34,11 @@ using eomgen::Model;
 using Eigen::VectorXd;
 using GiNaC::ex;
 
-struct Case {
-    std::string name;
-    Model model;
-};
-
-std::vector<Case> all_cases() {
-    std::vector<Case> cases;
-    std::vector<std::string> paths;
-    for (const auto& e : std::filesystem::directory_iterator(eomgen::test::source_dir() + "/models"))
-        if (e.path().extension() == ".yaml" && e.path().stem().extension() != ".expected")
-            paths.push_back(e.path().string());
-    std::sort(paths.begin(), paths.end());
-    for (const auto& p : paths) cases.push_back({p, eomgen::load_model(p)});
-    for (unsigned seed = 1; seed <= 8; ++seed)
-        cases.push_back({"random chain " + std::to_string(seed),
-                         eomgen::parse_model(eomgen::test::random_chain_yaml(seed, 2 + static_cast<int>(seed % 5)),
-                                             "<random chain>")});
-    for (unsigned seed = 1; seed <= 4; ++seed)
-        cases.push_back({"random tree " + std::to_string(seed),
-                         eomgen::parse_model(eomgen::test::random_tree_yaml(seed, 3 + static_cast<int>(seed % 3)),
-                                             "<random tree>")});
-    cases.push_back({"cad chain 6", eomgen::parse_model(eomgen::test::random_cad_chain_yaml(1, 6), "<cad>")});
-    cases.push_back({"cad chain 7 symbolic",
-                     eomgen::parse_model(eomgen::test::random_cad_chain_yaml(3, 7, eomgen::test::CadInertia::Symbolic),
-                                         "<cad>")});
-    return cases;
-}
+using eomgen::test::flatten;
 
 using eomgen::test::Inputs;
 using eomgen::test::inputs_of;
 using eomgen::test::random_state;
-
-std::vector<ex> flatten(const eomgen::ExMatrix& Y) {
-    std::vector<ex> out;
-    for (const auto& row : Y) out.insert(out.end(), row.begin(), row.end());
-    return out;
-}
 
 // Y π at a state, as an n vector, from the row-major values of Y and π.
 VectorXd times(const std::vector<double>& Y, const std::vector<double>& pi, int n) {
@@ -109,7 +76,7 @@ double worst_against_numeric_rne(const Model& m, const eomgen::ExMatrix& Y_ex, c
 }
 
 TEST(Regressor, check_Y_pi_equals_numeric_newton_euler_tau) {
-    for (const auto& c : all_cases()) {
+    for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
         const Model& m = c.model;
         const eomgen::Regressor r = eomgen::standard_regressor(m);
@@ -164,7 +131,7 @@ int numeric_rank(const Model& m, const eomgen::Regressor& r) {
 
 TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
     int derived = 0, refused = 0;
-    const auto cases = all_cases();
+    const auto cases = eomgen::test::regressor_cases();
     for (const auto& c : cases) {
         SCOPED_TRACE(c.name);
         const Model& m = c.model;

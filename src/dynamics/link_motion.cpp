@@ -78,8 +78,13 @@ Vec3 JointFrames::to_parent(const Vec3& v, const Keep& keep) const {
 Vec3 JointFrames::arm(const Keep& keep) const { return is_zero(slide) ? s : keep(add(s, mul(pre_R, slide))); }
 
 Spin::Spin(const Vec3& w, const Vec3& wd, const Keep& keep) {
+    Mat3 products = mat3_zero();
     for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = keep(w[a] * w[b]);
+        for (int b = a; b < 3; ++b) products[a][b] = products[b][a] = keep(w[a] * w[b]);
+    *this = Spin(products, wd);
+}
+
+Spin::Spin(const Mat3& products, const Vec3& wd) : P(products) {
     U = Mat3{{{-(P[1][1] + P[2][2]), P[0][1] - wd[2], P[0][2] + wd[1]},
               {P[0][1] + wd[2], -(P[0][0] + P[2][2]), P[1][2] - wd[0]},
               {P[0][2] - wd[1], P[1][2] + wd[0], -(P[0][0] + P[1][1])}}};

@@ -63,6 +63,9 @@ struct Spin {
 
     Spin() = default;
     Spin(const Vec3& w, const Vec3& wd, const Keep& keep);
+    /// From given products P (ω_a ω_b, or in the adaptive regressor the symmetric
+    /// bilinear ½(ω_a ω_r,b + ω_r,a ω_b) in their place: [ω×]² = P − tr(P) E is linear in P).
+    Spin(const Mat3& products, const Vec3& wd);
     Vec3 times(const Vec3& v, const Keep& keep) const;
 };
 

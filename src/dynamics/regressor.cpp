@@ -18,29 +18,6 @@ namespace {
 constexpr std::array<std::pair<int, int>, 6> kTensorElements{{{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}}};
 const char* const kTensorNames[6] = {"Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
 
-struct Wrench {
-    Vec3 f, n;  // link frame; n about the link frame's origin
-};
-
-// The ten wrenches of link i per unit of each of its inertial parameters.
-std::array<Wrench, 10> unit_wrenches(const OutwardMotion& m, size_t i) {
-    const Vec3 zero{0, 0, 0};
-    std::array<Wrench, 10> out;
-    out[0] = {m.a[i], zero};
-    for (int k = 0; k < 3; ++k) {
-        Vec3 e{0, 0, 0};
-        e[k] = 1;
-        out[1 + k] = {m.spin[i].times(e, Keep(nullptr)), cross(e, m.a[i])};
-    }
-    for (int t = 0; t < 6; ++t) {
-        Mat3 E = mat3_zero();
-        E[kTensorElements[t].first][kTensorElements[t].second] = 1;
-        E[kTensorElements[t].second][kTensorElements[t].first] = 1;
-        out[4 + t] = {zero, add(mul(E, m.wd[i]), cross(m.w[i], mul(E, m.w[i])))};
-    }
-    return out;
-}
-
 // The inertia tensor about the link frame's origin: I_c + m (|c|² E − c cᵀ).
 Mat3 inertia_about_origin(const Link& link) {
     Mat3 I = link.has_inertia ? link.inertia : mat3_zero();
@@ -52,14 +29,30 @@ Mat3 inertia_about_origin(const Link& link) {
 
 }  // namespace
 
-Regressor standard_regressor(const Model& model) {
+UnitWrenches unit_wrenches(const Vec3& a, const Spin& spin, const Vec3& wd,
+                           const std::function<Vec3(const Mat3&)>& gyroscopic) {
+    const Vec3 zero{0, 0, 0};
+    UnitWrenches out;
+    out[0] = {a, zero};
+    for (int k = 0; k < 3; ++k) {
+        Vec3 e{0, 0, 0};
+        e[k] = 1;
+        out[1 + k] = {spin.times(e, Keep(nullptr)), cross(e, a)};
+    }
+    for (int t = 0; t < 6; ++t) {
+        Mat3 E = mat3_zero();
+        E[kTensorElements[t].first][kTensorElements[t].second] = 1;
+        E[kTensorElements[t].second][kTensorElements[t].first] = 1;
+        out[4 + t] = {zero, add(mul(E, wd), gyroscopic(E))};
+    }
+    return out;
+}
+
+Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFrames>& frames,
+                                  const std::function<UnitWrenches(size_t)>& unit, const ExVector& rotor_acceleration) {
     const int n = model.dof();
-    const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
-    RecursionState st;
-    st.qd.assign(qd.begin(), qd.end());
-    st.qdd.assign(qdd.begin(), qdd.end());
+    const auto q = model.q(), qd = model.qd();
     const Keep plain(nullptr);
-    const OutwardMotion motion = outward_pass(model, st, plain, [](size_t, const OutwardMotion&) {});
 
     Regressor r;
     auto add_parameter = [&](const std::string& name, size_t link, const ex& value) {
@@ -70,10 +63,10 @@ Regressor standard_regressor(const Model& model) {
     r.Y.assign(n, ExVector{});
 
     // A link's wrench, carried inward through every ancestor joint into column `col`.
-    auto carry = [&](size_t link, Wrench w, size_t col) {
+    auto carry = [&](size_t link, LinkWrench w, size_t col) {
         for (int k = static_cast<int>(link);;) {
             const Link& l = model.links[k];
-            const JointFrames& fr = motion.frames[k];
+            const JointFrames& fr = frames[k];
             const Vec3 nM = add(w.n, cross(fr.r, w.f));  // about the joint point
             const int qi = model.coordinate_index(k);
             if (qi >= 0) r.Y[qi][col] += l.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, w.f);
@@ -87,12 +80,12 @@ Regressor standard_regressor(const Model& model) {
     for (size_t i = 0; i < model.links.size(); ++i) {
         const Link& link = model.links[i];
         const Mat3 I = inertia_about_origin(link);
-        const std::array<Wrench, 10> unit = unit_wrenches(motion, i);
+        const UnitWrenches wrenches = unit(i);
         add_parameter("m", i, link.mass);
         const char* const first_moment[3] = {"mcx", "mcy", "mcz"};
         for (int k = 0; k < 3; ++k) add_parameter(first_moment[k], i, link.mass * link.com[k]);
         for (int t = 0; t < 6; ++t) add_parameter(kTensorNames[t], i, I[kTensorElements[t].first][kTensorElements[t].second]);
-        for (int p = 0; p < 10; ++p) carry(i, unit[p], r.standard.size() - 10 + p);
+        for (int p = 0; p < 10; ++p) carry(i, wrenches[p], r.standard.size() - 10 + p);
     }
 
     // The joints' own parameters, each a column with one entry.
@@ -104,7 +97,7 @@ Regressor standard_regressor(const Model& model) {
             add_parameter(name, i, value);
             r.Y[qi].back() = entry;
         };
-        if (j.rotor) joint_column("Ia", reflected_inertia(j), qdd[qi]);
+        if (j.rotor) joint_column("Ia", reflected_inertia(j), rotor_acceleration[qi]);
         ex viscous = j.damping ? *j.damping : ex(0);
         if (j.friction) viscous += j.friction->viscous;
         if (j.damping || (j.friction && !j.friction->viscous.is_zero())) joint_column("fv", viscous, qd[qi]);
@@ -116,6 +109,22 @@ Regressor standard_regressor(const Model& model) {
         if (j.spring_stiffness) joint_column("k", *j.spring_stiffness, q[qi] - j.spring_rest);
     }
     return r;
+}
+
+Regressor standard_regressor(const Model& model) {
+    const auto qd = model.qd(), qdd = model.qdd();
+    RecursionState st;
+    st.qd.assign(qd.begin(), qd.end());
+    st.qdd.assign(qdd.begin(), qdd.end());
+    const OutwardMotion motion = outward_pass(model, st, Keep(nullptr), [](size_t, const OutwardMotion&) {});
+    return regressor_from_wrenches(
+        model, motion.frames,
+        [&](size_t i) {
+            const Vec3& w = motion.w[i];
+            return unit_wrenches(motion.a[i], motion.spin[i], motion.wd[i],
+                                 [&](const Mat3& E) { return cross(w, mul(E, w)); });
+        },
+        ExVector(qdd.begin(), qdd.end()));
 }
 
 ExVector standard_values(const Regressor& r) {

@@ -21,10 +21,13 @@
 
 #include <ginac/ginac.h>
 
+#include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "dynamics/equations.hpp"
+#include "dynamics/link_motion.hpp"
 #include "model/model.hpp"
 
 namespace eomgen {
@@ -46,5 +49,30 @@ Regressor standard_regressor(const Model& model);
 
 /// The values of π (StandardParameter::value), in order.
 ExVector standard_values(const Regressor& r);
+
+// The linear form's building blocks, shared with the adaptive-control form
+// (adaptive_regressor.hpp), which runs them on its own motion.
+
+/// A wrench on a link: link-frame components, the moment about the link frame's origin.
+struct LinkWrench {
+    Vec3 f, n;
+};
+/// A link's wrenches per unit of each of its ten parameters, in π's order
+/// (m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz).
+using UnitWrenches = std::array<LinkWrench, 10>;
+
+/// The unit wrenches of a link whose origin accelerates by `a` (gravity included),
+/// with `spin`'s U = [ω̇×] + [ω×]², angular acceleration `wd`, and `gyroscopic(E)` the
+/// moment ω × (E ω) of a symmetric tensor E:
+///   m: (a, 0),   m·c_k: (U e_k, e_k × a),   I_ab: (0, E_ab ω̇ + gyroscopic(E_ab)).
+UnitWrenches unit_wrenches(const Vec3& a, const Spin& spin, const Vec3& wd,
+                           const std::function<Vec3(const Mat3&)>& gyroscopic);
+
+/// Y from each link's unit wrenches (`unit(i)` for link i), carried inward through
+/// every ancestor joint (`frames` from the outward pass) and projected on its axis,
+/// then the joints' own columns: Ia on `rotor_acceleration` (q̈, or q̈_r), fv on q̇,
+/// fc on tanh(q̇/ε) or csgn(q̇), k on q − rest.
+Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFrames>& frames,
+                                  const std::function<UnitWrenches(size_t)>& unit, const ExVector& rotor_acceleration);
 
 }  // namespace eomgen

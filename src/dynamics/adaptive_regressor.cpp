@@ -1,0 +1,131 @@
+// The adaptive-control form of the regressor: the linear Newton–Euler recursion with
+// two velocities and every velocity product polarized (adaptive_regressor.hpp).
+#include "dynamics/adaptive_regressor.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "dynamics/link_motion.hpp"
+#include "model/geometry.hpp"
+
+namespace eomgen {
+
+using GiNaC::ex;
+
+namespace {
+
+// ½(x × y_r + x_r × y): the polarization of x × y for x, y linear in the velocity.
+Vec3 polarized_cross(const Vec3& x, const Vec3& x_r, const Vec3& y, const Vec3& y_r) {
+    return scale(GiNaC::numeric(1, 2), add(cross(x, y_r), cross(x_r, y)));
+}
+
+// U = [ω̇×] + [ω×]² with the products ω_a ω_b polarized: ½(ω_a ω_r,b + ω_r,a ω_b).
+Spin polarized_spin(const Vec3& w, const Vec3& w_r, const Vec3& wd) {
+    Mat3 P = mat3_zero();
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = (w[a] * w_r[b] + w_r[a] * w[b]) / 2;
+    return Spin(P, wd);
+}
+
+// Per link (model order, link frame): ω from q̇, ω_r from q̇_r, and the polarized
+// angular acceleration, origin acceleration (gravity as the base's −g) and spin.
+struct TwoVelocityMotion {
+    std::vector<JointFrames> frames;
+    std::vector<Vec3> w, w_r, wd, a;
+    std::vector<Spin> spin;
+};
+
+TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector& qd_r, const ExVector& qdd_r) {
+    const Keep plain(nullptr);
+    const size_t nl = model.links.size();
+    const Vec3 zero{0, 0, 0};
+    const Vec3 a_base = scale(-1, model.gravity);
+    const Spin at_rest;
+    TwoVelocityMotion m;
+    m.frames.reserve(nl);
+    m.w.resize(nl);
+    m.w_r.resize(nl);
+    m.wd.resize(nl);
+    m.a.resize(nl);
+    m.spin.resize(nl);
+    for (size_t i = 0; i < nl; ++i) {
+        const Link& link = model.links[i];
+        const JointFrames& fr = m.frames.emplace_back(link, plain);
+        const int p = link.parent;
+        const int qi = model.coordinate_index(static_cast<int>(i));
+        const Vec3 w_p = fr.to_child(p >= 0 ? m.w[p] : zero, plain);
+        const Vec3 w_rp = fr.to_child(p >= 0 ? m.w_r[p] : zero, plain);
+        const Vec3 wd_p = fr.to_child(p >= 0 ? m.wd[p] : zero, plain);
+        const Vec3 a_joint = add(p >= 0 ? m.a[p] : a_base, (p >= 0 ? m.spin[p] : at_rest).times(fr.s, plain));
+        Vec3 a_origin = fr.to_child(a_joint, plain);
+        m.w[i] = w_p;
+        m.w_r[i] = w_rp;
+        m.wd[i] = wd_p;
+        Vec3 dz{0, 0, 0}, dz_r{0, 0, 0}, ddz_r{0, 0, 0};  // q̇ z, q̇_r z, q̈_r z
+        if (qi >= 0) {
+            dz = scale(qd[qi], fr.z);
+            dz_r = scale(qd_r[qi], fr.z);
+            ddz_r = scale(qdd_r[qi], fr.z);
+        }
+        if (link.joint.type == JointType::Revolute) {
+            m.w[i] = add(w_p, dz);
+            m.w_r[i] = add(w_rp, dz_r);
+            m.wd[i] = add(add(wd_p, polarized_cross(w_p, w_rp, dz, dz_r)), ddz_r);
+        }
+        m.spin[i] = polarized_spin(m.w[i], m.w_r[i], m.wd[i]);
+        if (link.joint.type == JointType::Prismatic) {
+            // U (q z) + 2 ω × q̇ z + q̈ z, polarized: 2·½(ω × q̇_r z + ω_r × q̇ z).
+            const Vec3 coriolis = add(cross(m.w[i], dz_r), cross(m.w_r[i], dz));
+            a_origin = add(add(a_origin, m.spin[i].times(scale(link.joint.q, fr.z), plain)), add(coriolis, ddz_r));
+        }
+        m.a[i] = add(a_origin, m.spin[i].times(fr.r, plain));
+    }
+    return m;
+}
+
+// `wanted`, with underscores appended until no symbol of the model has that name.
+std::string free_name(const GiNaC::symtab& taken, std::string wanted) {
+    while (taken.count(wanted)) wanted += "_";
+    return wanted;
+}
+
+}  // namespace
+
+AdaptiveRegressor adaptive_regressor(const Model& model, const Regressor& r) {
+    const int n = model.dof();
+    const GiNaC::symtab taken = model.symbols();
+    AdaptiveRegressor out;
+    for (int i = 0; i < n; ++i) {
+        const std::string& name = model.coordinate(i).name;
+        out.qd_r.emplace_back(free_name(taken, name + "_dot_r"));
+        out.qdd_r.emplace_back(free_name(taken, name + "_ddot_r"));
+    }
+    const auto qd = model.qd();
+    const ExVector qd_r(out.qd_r.begin(), out.qd_r.end()), qdd_r(out.qdd_r.begin(), out.qdd_r.end());
+    const TwoVelocityMotion m = outward(model, ExVector(qd.begin(), qd.end()), qd_r, qdd_r);
+    Regressor y = regressor_from_wrenches(
+        model, m.frames,
+        [&](size_t i) {
+            const Vec3 &w = m.w[i], &w_r = m.w_r[i];
+            return unit_wrenches(m.a[i], m.spin[i], m.wd[i],
+                                 [&](const Mat3& E) { return polarized_cross(w, w_r, mul(E, w), mul(E, w_r)); });
+        },
+        qdd_r);
+    if (y.standard.size() != r.standard.size())
+        throw std::logic_error("adaptive regressor: the parameters differ from the standard regressor's");
+    for (size_t c = 0; c < r.standard.size(); ++c)
+        if (y.standard[c].name != r.standard[c].name)
+            throw std::logic_error("adaptive regressor: parameter " + y.standard[c].name + " in place of " +
+                                   r.standard[c].name);
+    out.Y = std::move(y.Y);
+    return out;
+}
+
+ExMatrix adaptive_base_regressor(const AdaptiveRegressor& a, const BaseParameters& b) {
+    ExMatrix Y(a.Y.size());
+    for (size_t i = 0; i < a.Y.size(); ++i)
+        for (int c : b.independent) Y[i].push_back(a.Y[i][c]);
+    return Y;
+}
+
+}  // namespace eomgen
