@@ -316,4 +316,33 @@ TEST(AdaptiveRegressor, exam_planar_two_link_is_slotine_li_textbook_form) {
     }
 }
 
+TEST(AdaptiveRegressorCli, exam_derive_regressor_adaptive_json_summary_and_latex) {
+    const std::string dir = eomgen::test::make_temp_dir("adaptive_regressor_cli");
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive --regressor --adaptive --json " +
+                                             dir + "/two.json --latex " + dir + "/two.tex");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Adaptive-control form: Y_r(q, qd, qd_r, qdd_r) pi"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("reference velocities qd_r: theta1_dot_r, theta2_dot_r"), std::string::npos) << r.output;
+    const auto j = nlohmann::json::parse(eomgen::test::read_file(dir + "/two.json"));
+    const auto& reg = j.at("regressor");
+    EXPECT_EQ(reg.at("reference_velocities"), nlohmann::json::parse(R"(["theta1_dot_r", "theta2_dot_r"])"));
+    EXPECT_EQ(reg.at("reference_accelerations"), nlohmann::json::parse(R"(["theta1_ddot_r", "theta2_ddot_r"])"));
+    ASSERT_EQ(reg.at("Y_adaptive").size(), 2u);
+    EXPECT_EQ(reg.at("Y_adaptive")[1].size(), 20u);
+    ASSERT_EQ(reg.at("Y_base_adaptive").size(), 2u);
+    EXPECT_EQ(reg.at("Y_base_adaptive")[0].size(), 6u);
+    EXPECT_EQ(reg.at("Y_base_adaptive")[0][2], "theta1_ddot_r");  // Izz1's column: qdd_r1 in tau1
+    EXPECT_EQ(reg.at("Y_base")[0][2], "theta1_ddot");
+    const std::string tex = eomgen::test::read_file(dir + "/two.tex");
+    EXPECT_NE(tex.find("\\subsection{Adaptive-control form}"), std::string::npos);
+    EXPECT_NE(tex.find("C(q, \\dot q)\\,\\dot q_r"), std::string::npos);
+    // Without --adaptive, none of it; --adaptive alone is a usage error.
+    const auto plain = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q --regressor --json -", false);
+    ASSERT_EQ(plain.status, 0);
+    EXPECT_FALSE(nlohmann::json::parse(plain.output).at("regressor").contains("Y_adaptive"));
+    const auto alone = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q --adaptive");
+    EXPECT_EQ(alone.status, 2) << alone.output;
+    EXPECT_NE(alone.output.find("--regressor"), std::string::npos) << alone.output;
+}
+
 }  // namespace

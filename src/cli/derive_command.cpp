@@ -22,6 +22,7 @@
 #include "emitters/python_emitter.hpp"
 #include "dynamics/link_energy.hpp"
 #include "dynamics/linearize.hpp"
+#include "dynamics/adaptive_regressor.hpp"
 #include "dynamics/base_parameters.hpp"
 #include "dynamics/regressor.hpp"
 #include "emitters/regressor_summary.hpp"
@@ -54,6 +55,7 @@ struct DeriveArgs {
     std::string html;        // --html FILE
     bool linearize = false;  // --linearize
     bool regressor = false;  // --regressor
+    bool adaptive = false;   // --adaptive
     std::string at;          // --at NAME=VALUE,...
     UrdfOptions urdf;        // --root LINK, --tip LINK (URDF models)
     ModelOptions model_options;  // --allow-inconsistent-inertia
@@ -189,9 +191,16 @@ Command add_derive_command(CLI::App& app) {
     sub->add_option("--html", args->html,
                     "Write the derivation document as one self-contained HTML page with MathML (no scripts or "
                     "downloads; readable on a phone) to FILE ('-' for stdout)");
-    sub->add_flag("--regressor", args->regressor,
-                  "Derive the inertial-parameter regressor Y (tau = Y pi) and the base parameters "
-                  "(docs/identification.md): in the summary, the JSON and the LaTeX document");
+    CLI::Option* regressor_flag =
+        sub->add_flag("--regressor", args->regressor,
+                      "Derive the inertial-parameter regressor Y (tau = Y pi) and the base parameters "
+                      "(docs/identification.md): in the summary, the JSON and the LaTeX document");
+    sub->add_flag("--adaptive", args->adaptive,
+                  "With --regressor: also its adaptive-control (Slotine-Li) form Y_r(q, qd, qd_r, qdd_r) pi = "
+                  "M qdd_r + C(q, qd) qd_r + G + D(qd), C of Christoffel symbols, and Y_r,base pi_base, with the "
+                  "reference velocities and accelerations NAME_dot_r, NAME_ddot_r (the JSON's \"Y_adaptive\" and "
+                  "\"Y_base_adaptive\")")
+        ->needs(regressor_flag);
     CLI::Option* linearize_flag =
         sub->add_flag("--linearize", args->linearize,
                       "Small oscillations about an equilibrium: M0 dq'' + D0 dq' + K dq = 0, the natural "
@@ -230,12 +239,18 @@ Command add_derive_command(CLI::App& app) {
         }
         std::optional<Regressor> regressor;
         std::optional<BaseParameters> base;
-        double regressor_seconds = 0;
+        std::optional<AdaptiveRegressor> adaptive;
+        double regressor_seconds = 0, adaptive_seconds = 0;
         if (args->regressor) {
             const auto tr = std::chrono::steady_clock::now();
             regressor = standard_regressor(model);
             base = base_parameters(model, *regressor);
-            regressor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tr).count();
+            const auto ta = std::chrono::steady_clock::now();
+            regressor_seconds = std::chrono::duration<double>(ta - tr).count();
+            if (args->adaptive) {
+                adaptive = adaptive_regressor(model, *regressor);
+                adaptive_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
+            }
         }
         std::vector<PendingOutput> outputs;
         std::optional<Linearization> lin;
@@ -246,6 +261,7 @@ Command add_derive_command(CLI::App& app) {
             if (regressor) {
                 json_options.regressor = &*regressor;
                 json_options.base = &*base;
+                json_options.adaptive = adaptive ? &*adaptive : nullptr;
             }
             outputs.push_back({args->json, emit_json(model, d, json_options)});
         }
@@ -254,7 +270,7 @@ Command add_derive_command(CLI::App& app) {
         if (!args->html.empty()) outputs.push_back({args->html, emit_html(model, d, *plan, lin ? &*lin : nullptr)});
         if (!args->latex.empty() || !args->pdf.empty()) {
             const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr, regressor ? &*regressor : nullptr,
-                                               base ? &*base : nullptr);
+                                               base ? &*base : nullptr, adaptive ? &*adaptive : nullptr);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});
             if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }
@@ -279,10 +295,11 @@ Command add_derive_command(CLI::App& app) {
         write_outputs(outputs, {args->model});
         if (!args->quiet && !stdout_taken)
             std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "")
-                      << (regressor ? regressor_summary(model, *regressor, *base) : "");
+                      << (regressor ? regressor_summary(model, *regressor, *base, adaptive ? &*adaptive : nullptr) : "");
         if (args->stats) std::cerr << stats_text(model, d, load_seconds);
         if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
-        if (args->stats && regressor) std::cerr << regressor_stats_text(model, *regressor, *base, regressor_seconds);
+        if (args->stats && regressor) std::cerr << regressor_stats_text(model, *regressor, *base, regressor_seconds,
+                                                                  adaptive ? &*adaptive : nullptr, adaptive_seconds);
         if (agreement) (stdout_taken ? std::cerr : std::cout) << agreement_text;
         check_stdout();
         return agreement && !agreement->ok() ? 1 : 0;

@@ -14,28 +14,32 @@ using GiNaC::ex;
 
 namespace {
 
-// ½(x × y_r + x_r × y): the polarization of x × y for x, y linear in the velocity.
-Vec3 polarized_cross(const Vec3& x, const Vec3& x_r, const Vec3& y, const Vec3& y_r) {
-    return scale(GiNaC::numeric(1, 2), add(cross(x, y_r), cross(x_r, y)));
+// The reference velocities enter only through the polarized products ½(x y_r + x_r y),
+// so the recursion carries the halves x_h = x_r / 2 (from q̇_r / 2) and writes
+// x y_h + x_h y: no factor ½ at every product.
+
+// x × y_h + x_h × y = ½(x × y_r + x_r × y), the polarization of x × y.
+Vec3 polarized_cross(const Vec3& x, const Vec3& x_h, const Vec3& y, const Vec3& y_h) {
+    return add(cross(x, y_h), cross(x_h, y));
 }
 
-// U = [ω̇×] + [ω×]² with the products ω_a ω_b polarized: ½(ω_a ω_r,b + ω_r,a ω_b).
-Spin polarized_spin(const Vec3& w, const Vec3& w_r, const Vec3& wd) {
+// U = [ω̇×] + [ω×]² with the products ω_a ω_b polarized: ω_a ω_h,b + ω_h,a ω_b.
+Spin polarized_spin(const Vec3& w, const Vec3& w_h, const Vec3& wd) {
     Mat3 P = mat3_zero();
     for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = (w[a] * w_r[b] + w_r[a] * w[b]) / 2;
+        for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = w[a] * w_h[b] + w_h[a] * w[b];
     return Spin(P, wd);
 }
 
-// Per link (model order, link frame): ω from q̇, ω_r from q̇_r, and the polarized
-// angular acceleration, origin acceleration (gravity as the base's −g) and spin.
+// Per link (model order, link frame): ω from q̇, ω_h = ω_r / 2 from q̇_r / 2, and the
+// polarized angular acceleration, origin acceleration (gravity as the base's −g) and spin.
 struct TwoVelocityMotion {
     std::vector<JointFrames> frames;
-    std::vector<Vec3> w, w_r, wd, a;
+    std::vector<Vec3> w, w_h, wd, a;
     std::vector<Spin> spin;
 };
 
-TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector& qd_r, const ExVector& qdd_r) {
+TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector& qd_h, const ExVector& qdd_r) {
     const Keep plain(nullptr);
     const size_t nl = model.links.size();
     const Vec3 zero{0, 0, 0};
@@ -44,7 +48,7 @@ TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector
     TwoVelocityMotion m;
     m.frames.reserve(nl);
     m.w.resize(nl);
-    m.w_r.resize(nl);
+    m.w_h.resize(nl);
     m.wd.resize(nl);
     m.a.resize(nl);
     m.spin.resize(nl);
@@ -54,29 +58,29 @@ TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector
         const int p = link.parent;
         const int qi = model.coordinate_index(static_cast<int>(i));
         const Vec3 w_p = fr.to_child(p >= 0 ? m.w[p] : zero, plain);
-        const Vec3 w_rp = fr.to_child(p >= 0 ? m.w_r[p] : zero, plain);
+        const Vec3 w_hp = fr.to_child(p >= 0 ? m.w_h[p] : zero, plain);
         const Vec3 wd_p = fr.to_child(p >= 0 ? m.wd[p] : zero, plain);
         const Vec3 a_joint = add(p >= 0 ? m.a[p] : a_base, (p >= 0 ? m.spin[p] : at_rest).times(fr.s, plain));
         Vec3 a_origin = fr.to_child(a_joint, plain);
         m.w[i] = w_p;
-        m.w_r[i] = w_rp;
+        m.w_h[i] = w_hp;
         m.wd[i] = wd_p;
-        Vec3 dz{0, 0, 0}, dz_r{0, 0, 0}, ddz_r{0, 0, 0};  // q̇ z, q̇_r z, q̈_r z
+        Vec3 dz{0, 0, 0}, dz_h{0, 0, 0}, ddz{0, 0, 0};  // q̇ z, q̇_r z / 2, q̈_r z
         if (qi >= 0) {
             dz = scale(qd[qi], fr.z);
-            dz_r = scale(qd_r[qi], fr.z);
-            ddz_r = scale(qdd_r[qi], fr.z);
+            dz_h = scale(qd_h[qi], fr.z);
+            ddz = scale(qdd_r[qi], fr.z);
         }
         if (link.joint.type == JointType::Revolute) {
             m.w[i] = add(w_p, dz);
-            m.w_r[i] = add(w_rp, dz_r);
-            m.wd[i] = add(add(wd_p, polarized_cross(w_p, w_rp, dz, dz_r)), ddz_r);
+            m.w_h[i] = add(w_hp, dz_h);
+            m.wd[i] = add(add(wd_p, polarized_cross(w_p, w_hp, dz, dz_h)), ddz);
         }
-        m.spin[i] = polarized_spin(m.w[i], m.w_r[i], m.wd[i]);
+        m.spin[i] = polarized_spin(m.w[i], m.w_h[i], m.wd[i]);
         if (link.joint.type == JointType::Prismatic) {
-            // U (q z) + 2 ω × q̇ z + q̈ z, polarized: 2·½(ω × q̇_r z + ω_r × q̇ z).
-            const Vec3 coriolis = add(cross(m.w[i], dz_r), cross(m.w_r[i], dz));
-            a_origin = add(add(a_origin, m.spin[i].times(scale(link.joint.q, fr.z), plain)), add(coriolis, ddz_r));
+            // U (q z) + 2 ω × q̇ z + q̈ z, polarized: 2 (ω × q̇_h z + ω_h × q̇ z).
+            const Vec3 coriolis = scale(2, polarized_cross(m.w[i], m.w_h[i], dz, dz_h));
+            a_origin = add(add(a_origin, m.spin[i].times(scale(link.joint.q, fr.z), plain)), add(coriolis, ddz));
         }
         m.a[i] = add(a_origin, m.spin[i].times(fr.r, plain));
     }
@@ -101,14 +105,16 @@ AdaptiveRegressor adaptive_regressor(const Model& model, const Regressor& r) {
         out.qdd_r.emplace_back(free_name(taken, name + "_ddot_r"));
     }
     const auto qd = model.qd();
-    const ExVector qd_r(out.qd_r.begin(), out.qd_r.end()), qdd_r(out.qdd_r.begin(), out.qdd_r.end());
-    const TwoVelocityMotion m = outward(model, ExVector(qd.begin(), qd.end()), qd_r, qdd_r);
+    ExVector qd_h;
+    for (const auto& v : out.qd_r) qd_h.push_back(v / 2);
+    const ExVector qdd_r(out.qdd_r.begin(), out.qdd_r.end());
+    const TwoVelocityMotion m = outward(model, ExVector(qd.begin(), qd.end()), qd_h, qdd_r);
     Regressor y = regressor_from_wrenches(
         model, m.frames,
         [&](size_t i) {
-            const Vec3 &w = m.w[i], &w_r = m.w_r[i];
+            const Vec3 &w = m.w[i], &w_h = m.w_h[i];
             return unit_wrenches(m.a[i], m.spin[i], m.wd[i],
-                                 [&](const Mat3& E) { return polarized_cross(w, w_r, mul(E, w), mul(E, w_r)); });
+                                 [&](const Mat3& E) { return polarized_cross(w, w_h, mul(E, w), mul(E, w_h)); });
         },
         qdd_r);
     if (y.standard.size() != r.standard.size())

@@ -8,16 +8,16 @@
 // friction the arm has, compensated as it is), springs on q − rest (part of G).
 //
 // Derivation: the Newton–Euler recursion in its linear form, run with two velocities
-// (Niemeyer & Slotine, "Performance in adaptive manipulator control", IJRR 10(2),
-// 1991): ω and the origins' velocities from q̇, ω_r from q̇_r, the accelerations from
-// q̈_r and gravity. With the Christoffel C, C(q, q̇) q̇_r = Σ_jk Γ_ijk q̇_j q̇_r,k is the
+// (in the manner of Niemeyer & Slotine, "Performance in adaptive manipulator control",
+// IJRR 10(2), 1991): ω from q̇, ω_r from q̇_r, the accelerations from q̈_r and gravity. With the Christoffel C, C(q, q̇) q̇_r = Σ_jk Γ_ijk q̇_j q̇_r,k is the
 // symmetric bilinear form of the quadratic H(q, q̇) = C(q, q̇) q̇ (Γ_ijk = Γ_ikj), so
 // every product of two velocity-linear quantities x·y of the ordinary recursion
 // (ω × q̇_i z, [ω×]², ω × (I ω)) is replaced by its polarization ½(x·y_r + x_r·y):
 //   ω̇_i  = R ω̇_p + ½(ω_p × q̇_r,i z + ω_r,p × q̇_i z) + q̈_r,i z,
 //   P_ab = ½(ω_a ω_r,b + ω_r,a ω_b) in place of ω_a ω_b (U = [ω̇×] + P − tr(P) E),
 //   n(I) = I ω̇ + ½(ω × I ω_r + ω_r × I ω),
-// and the inward pass (linear) is the standard regressor's. Each column of Y_r is so
+// (carried as ω_r / 2, so that no factor ½ is multiplied out at each product), and the
+// unit wrenches and the inward pass (linear) are the standard regressor's. Each column of Y_r is so
 // M_j q̈_r + C_j q̇_r + G_j with M_j = ∂Y_j/∂q̈ and C_j the Christoffel matrix of M_j,
 // at about the standard regressor's cost. With q̇_r = q̇ and q̈_r = q̈, Y_r = Y.
 //

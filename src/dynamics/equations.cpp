@@ -117,6 +117,12 @@ GiNaC::ex joint_dissipation(const Joint& joint, const GiNaC::ex& qd) {
     return f;
 }
 
+bool has_joint_dissipation(const Model& model) {
+    for (int i = 0; i < model.dof(); ++i)
+        if (!joint_dissipation(model.coordinate(i), model.coordinate(i).qd).is_zero()) return true;
+    return false;
+}
+
 void add_actuator_terms(const Model& model, Dynamics& d) {
     const int n = model.dof();
     const auto qd = model.qd();

@@ -86,6 +86,8 @@ GiNaC::ex reflected_inertia(const Joint& joint);
 /// The joint's dissipative generalized force at velocity `qd`:
 ///   b q̇ (damping) + b_v q̇ + f_c tanh(q̇/ε) (smooth) or + f_c csgn(q̇) (sign).
 GiNaC::ex joint_dissipation(const Joint& joint, const GiNaC::ex& qd);
+/// Whether some joint of `model` has a dissipative force (D(q̇) is not 0).
+bool has_joint_dissipation(const Model& model);
 /// Adds the reflected rotor inertias to the diagonal of d.M and sets d.D from
 /// joint_dissipation, for a derivation whose M does not contain them yet.
 void add_actuator_terms(const Model& model, Dynamics& d);

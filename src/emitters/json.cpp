@@ -14,21 +14,26 @@ using GiNaC::ex;
 
 namespace {
 
-// The "regressor" object (json.hpp); Y and Y_base through their own shared subexpressions.
-nlohmann::ordered_json regressor_json(const Model& model, const Regressor& r, const BaseParameters& b, GinacSyntax& str) {
+// The "regressor" object (json.hpp); Y, Y_base (and Y_adaptive, Y_base_adaptive)
+// through their own shared subexpressions.
+nlohmann::ordered_json regressor_json(const Model& model, const Regressor& r, const BaseParameters& b,
+                                      const AdaptiveRegressor* adaptive, GinacSyntax& str) {
     const int n = model.dof();
     const size_t cols = r.standard.size();
     std::vector<ex> all;
     for (const auto& row : r.Y) all.insert(all.end(), row.begin(), row.end());
+    if (adaptive)
+        for (const auto& row : adaptive->Y) all.insert(all.end(), row.begin(), row.end());
     const Program p = eliminate_common_subexpressions(all, temporary_prefix(model, "y"));
     nlohmann::ordered_json out, subs = nlohmann::ordered_json::array(), names = nlohmann::ordered_json::array();
     for (size_t i = 0; i < p.temps.size(); ++i) subs.push_back({p.temps[i].get_name(), str(p.definitions[i])});
     for (const auto& s : r.standard) names.push_back(s.name);
-    auto matrix = [&](const std::vector<int>& columns) {
+    // The columns `columns` of the matrix whose entries start at p.outputs[offset].
+    auto matrix = [&](const std::vector<int>& columns, size_t offset) {
         nlohmann::ordered_json m = nlohmann::ordered_json::array();
         for (int i = 0; i < n; ++i) {
             nlohmann::ordered_json row = nlohmann::ordered_json::array();
-            for (int c : columns) row.push_back(str(p.outputs[i * cols + c]));
+            for (int c : columns) row.push_back(str(p.outputs[offset + i * cols + c]));
             m.push_back(row);
         }
         return m;
@@ -40,10 +45,21 @@ nlohmann::ordered_json regressor_json(const Model& model, const Regressor& r, co
     for (const auto& e : b.assumptions) assumptions.push_back(str(e));
     out["subexpressions"] = subs;
     out["standard"] = names;
-    out["Y"] = matrix(every);
+    out["Y"] = matrix(every, 0);
     out["base"] = base;
-    out["Y_base"] = matrix(b.independent);
+    out["Y_base"] = matrix(b.independent, 0);
     out["assumptions"] = assumptions;
+    if (adaptive) {
+        auto symbol_names = [](const std::vector<GiNaC::symbol>& v) {
+            nlohmann::ordered_json a = nlohmann::ordered_json::array();
+            for (const auto& s : v) a.push_back(s.get_name());
+            return a;
+        };
+        out["reference_velocities"] = symbol_names(adaptive->qd_r);
+        out["reference_accelerations"] = symbol_names(adaptive->qdd_r);
+        out["Y_adaptive"] = matrix(every, n * cols);
+        out["Y_base_adaptive"] = matrix(b.independent, n * cols);
+    }
     return out;
 }
 
@@ -162,7 +178,7 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
         }
     }
     if (options.linearization) j["linearization"] = linearization_json(*options.linearization, str);
-    if (options.regressor && options.base) j["regressor"] = regressor_json(model, *options.regressor, *options.base, str);
+    if (options.regressor && options.base) j["regressor"] = regressor_json(model, *options.regressor, *options.base, options.adaptive, str);
     return j.dump(2) + "\n";
 }
 

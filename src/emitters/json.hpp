@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "dynamics/adaptive_regressor.hpp"
 #include "dynamics/base_parameters.hpp"
 #include "dynamics/equations.hpp"
 #include "dynamics/linearize.hpp"
@@ -26,6 +27,11 @@ struct JsonOptions {
     /// "base": [expr of the standard names], "Y_base": [[expr]], "assumptions": [expr]}.
     const Regressor* regressor = nullptr;
     const BaseParameters* base = nullptr;
+    /// --adaptive (with both above): the regressor object also gets
+    /// "reference_velocities" and "reference_accelerations" (the symbols' names),
+    /// "Y_adaptive" and "Y_base_adaptive" ([[expr]]); its subexpressions are then
+    /// shared by all four matrices.
+    const AdaptiveRegressor* adaptive = nullptr;
 };
 
 std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options = {});

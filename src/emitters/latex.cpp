@@ -587,8 +587,32 @@ void linearize_section(Writer& w, const Linearization& lin) {
     linearize_damping(w, lin);
 }
 
+// The adaptive-control form of the regressor (dynamics/adaptive_regressor.hpp).
+void adaptive_regressor_section(Writer& w, const Model& model) {
+    const bool damped = has_joint_dissipation(model);
+    auto& out = w.out;
+    out << "\\subsection{Adaptive-control form}\n";
+    out << "For Slotine and Li's adaptive controller, with reference velocities $\\dot q_r$ and accelerations "
+           "$\\ddot q_r$ (e.g.\\ $\\dot q_r = \\dot q_d - \\Lambda (q - q_d)$), the same parameters enter "
+           "linearly in\n";
+    out << "\\[ Y_r(q, \\dot q, \\dot q_r, \\ddot q_r)\\,\\pi = Y_{r,b}\\,\\pi_b = M(q)\\,\\ddot q_r + "
+           "C(q, \\dot q)\\,\\dot q_r + G(q)"
+        << (damped ? " + D(\\dot q)" : "") << " \\]\n";
+    out << "with $C$ of the Christoffel symbols of $M$,\n";
+    out << "\\[ C_{ij} = \\sum_k \\Gamma_{ijk}\\,\\dot q_k, \\qquad \\Gamma_{ijk} = \\tfrac12 "
+           "\\Bigl(\\frac{\\partial M_{ij}}{\\partial q_k} + \\frac{\\partial M_{ik}}{\\partial q_j} - "
+           "\\frac{\\partial M_{jk}}{\\partial q_i}\\Bigr), \\]\n";
+    out << "so that $\\dot M - 2C$ is skew-symmetric"
+        << (damped ? "; the friction $D$ acts on the measured $\\dot q$" : "")
+        << ". $Y_r$ has the columns of $Y$ and equals it at $\\dot q_r = \\dot q$, $\\ddot q_r = \\ddot q$. "
+           "It comes from the same recursion run with two angular velocities, $\\omega$ from $\\dot q$ and "
+           "$\\omega_r$ from $\\dot q_r$, each product $x\\,y$ of two velocity terms replaced by "
+           "$\\tfrac12(x\\,y_r + x_r\\,y)$.\n\n";
+}
+
 // The standard and the base inertial parameters (docs/identification.md).
-void regressor_section(Writer& w, const Regressor& r, const BaseParameters& b) {
+void regressor_section(Writer& w, const Model& model, const Regressor& r, const BaseParameters& b,
+                       const AdaptiveRegressor* adaptive) {
     auto& out = w.out;
     out << "\\section{Inertial parameters}\n";
     out << "The equations of motion are linear in the " << r.standard.size()
@@ -627,15 +651,16 @@ void regressor_section(Writer& w, const Regressor& r, const BaseParameters& b) {
         out << ".\n";
     }
     out << "\n";
+    if (adaptive) adaptive_regressor_section(w, model);
 }
 
 }  // namespace
 
 std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin,
-                       const Regressor* regressor, const BaseParameters* base) {
+                       const Regressor* regressor, const BaseParameters* base, const AdaptiveRegressor* adaptive) {
     Writer w(model, d);
     print_sections(w, model, d, plan, lin);
-    if (regressor && base) regressor_section(w, *regressor, *base);
+    if (regressor && base) regressor_section(w, model, *regressor, *base, adaptive);
     std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
     const std::string doc = fill_template(
         latex_document_template(),

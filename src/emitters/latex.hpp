@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/adaptive_regressor.hpp"
 #include "dynamics/base_parameters.hpp"
 #include "dynamics/equations.hpp"
 #include "dynamics/linearize.hpp"
@@ -29,9 +30,10 @@ namespace eomgen {
 
 /// The complete LaTeX document of `d`, derived from `model`; `plan` is
 /// plan_document(model, d). `lin` adds the small-oscillation section when not null;
-/// `regressor` and `base` (both or neither) the section on the base parameters.
+/// `regressor` and `base` (both or neither) the section on the base parameters,
+/// `adaptive` (with them) its subsection on the adaptive-control form.
 std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan,
                        const Linearization* lin = nullptr, const Regressor* regressor = nullptr,
-                       const BaseParameters* base = nullptr);
+                       const BaseParameters* base = nullptr, const AdaptiveRegressor* adaptive = nullptr);
 
 }  // namespace eomgen

@@ -8,8 +8,8 @@
 
 namespace eomgen {
 
-std::string regressor_summary(const Model& model, const Regressor& r, const BaseParameters& b) {
-    (void)model;
+std::string regressor_summary(const Model& model, const Regressor& r, const BaseParameters& b,
+                              const AdaptiveRegressor* adaptive) {
     CanonicalOrder order;
     GinacSyntax str(order);
     std::ostringstream s;
@@ -22,10 +22,22 @@ std::string regressor_summary(const Model& model, const Regressor& r, const Base
         s << "\n";
     }
     if (!b.exact) s << "  (floating-point coefficients: the model holds floating-point numbers)\n";
+    if (adaptive) {
+        auto names = [](const std::vector<GiNaC::symbol>& v) {
+            std::string out;
+            for (const auto& x : v) out += (out.empty() ? "" : ", ") + x.get_name();
+            return out;
+        };
+        s << "Adaptive-control form: Y_r(q, qd, qd_r, qdd_r) pi = Y_r,base pi_base = M qdd_r + C(q, qd) qd_r + G"
+          << (has_joint_dissipation(model) ? " + D(qd)" : "") << ", C of Christoffel symbols\n";
+        s << "  reference velocities qd_r: " << names(adaptive->qd_r) << "\n";
+        s << "  reference accelerations qdd_r: " << names(adaptive->qdd_r) << "\n";
+    }
     return s.str();
 }
 
-std::string regressor_stats_text(const Model& model, const Regressor& r, const BaseParameters& b, double seconds) {
+std::string regressor_stats_text(const Model& model, const Regressor& r, const BaseParameters& b, double seconds,
+                                 const AdaptiveRegressor* adaptive, double adaptive_seconds) {
     auto count = [&](const ExMatrix& Y) {
         std::vector<GiNaC::ex> all;
         for (const auto& row : Y) all.insert(all.end(), row.begin(), row.end());
@@ -39,6 +51,13 @@ std::string regressor_stats_text(const Model& model, const Regressor& r, const B
       << " calls\n";
     s << "    Y_base: " << yb.multiplications << " mul, " << yb.additions << " add, " << yb.divisions << " div, "
       << yb.calls << " calls\n";
+    if (adaptive) {
+        const OperationCount yr = count(adaptive->Y), yrb = count(adaptive_base_regressor(*adaptive, b));
+        s << "    Y_r (adaptive): " << yr.multiplications << " mul, " << yr.additions << " add, " << yr.divisions
+          << " div, " << yr.calls << " calls, " << adaptive_seconds << " s\n";
+        s << "    Y_r,base (adaptive): " << yrb.multiplications << " mul, " << yrb.additions << " add, " << yrb.divisions
+          << " div, " << yrb.calls << " calls\n";
+    }
     return s.str();
 }
 
