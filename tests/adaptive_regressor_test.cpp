@@ -316,6 +316,25 @@ TEST(AdaptiveRegressor, exam_planar_two_link_is_slotine_li_textbook_form) {
     }
 }
 
+TEST(AdaptiveRegressor, exam_reference_names_avoid_the_models_names) {
+    // A parameter already called theta1_dot_r: the reference velocity gets another name.
+    const Model m = eomgen::parse_model(R"(name: taken
+gravity: [0, -9.81, 0]
+parameters:
+  theta1_dot_r: {value: 0.5}
+links:
+  - name: link1
+    joint: {name: theta1, type: revolute, axis: [0, 0, 1]}
+    mass: 1
+    com: [theta1_dot_r, 0, 0]
+)",
+                                        "<taken>");
+    const Regressor r = eomgen::standard_regressor(m);
+    const AdaptiveRegressor a = eomgen::adaptive_regressor(m, r);
+    EXPECT_EQ(a.qd_r[0].get_name(), "theta1_dot_r_");
+    EXPECT_EQ(a.qdd_r[0].get_name(), "theta1_ddot_r");
+}
+
 TEST(AdaptiveRegressorCli, exam_derive_regressor_adaptive_json_summary_and_latex) {
     const std::string dir = eomgen::test::make_temp_dir("adaptive_regressor_cli");
     const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive --regressor --adaptive --json " +
