@@ -3,6 +3,7 @@
 // between N = 1001 and N = 1 runs, divided by 1000).
 // MODEL: puma560 | kuka_iiwa7; FUNCTION: tau | M | G | fd | dtau (inverse_dynamics_derivatives) |
 // dfd (forward_dynamics_derivatives) | J (frame_jacobian of every link, one call per link) |
+// Y (regressor) | Yb (base_regressor) |
 // kdl_tau | kdl_M | kdl_G.
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -57,9 +58,12 @@ double run_kdl(const std::string& model, const std::string& what, long n) {
     return sum;
 }
 
-template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Dtau, class Dfd, class Jac>
+template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Dtau, class Dfd, class Jac, class Reg,
+          class BaseReg>
 double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd, Dtau dtau, Dfd dfd, int links,
-           Jac jac) {
+           Jac jac, Reg reg, BaseReg base_reg) {
+    if (what == "Y") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return reg(q, qd, qdd); });
+    if (what == "Yb") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return base_reg(q, qd, qdd); });
     if (what == "dtau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return dtau(q, qd, qdd); });
     if (what == "dfd") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& t) { return dfd(q, qd, t); });
     if (what == "J")
@@ -92,11 +96,13 @@ double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd
             NS::forward_dynamics_derivatives(q, qd, t, a, b, c);                                                  \
             return a.sum() + b.sum() + c.sum();                                                                   \
         },                                                                                                        \
-        NS::n_links, [](int k, auto& q) { return NS::frame_jacobian(k, q); })
+        NS::n_links, [](int k, auto& q) { return NS::frame_jacobian(k, q); },                                 \
+        [](auto& q, auto& qd, auto& qdd) { return NS::regressor(q, qd, qdd).sum(); },                          \
+        [](auto& q, auto& qd, auto& qdd) { return NS::base_regressor(q, qd, qdd).sum(); })
 
 int main(int argc, char** argv) {
     if (argc != 4) {
-        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|dtau|dfd|J|kdl_tau|kdl_M|kdl_G N\n";
+        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|dtau|dfd|J|Y|Yb|kdl_tau|kdl_M|kdl_G N\n";
         return 2;
     }
     const std::string model = argv[1], what = argv[2];

@@ -128,7 +128,25 @@ struct Kuka {
             benchmark::DoNotOptimize(dtau);                                                      \
         }                                                                                        \
     }                                                                                            \
+    void NAME##_regressor(benchmark::State& st) {                                                \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::regressor(s.q, s.qd, s.qdd, s.p);                                       \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_base_regressor(benchmark::State& st) {                                           \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::base_regressor(s.q, s.qd, s.qdd, s.p);                                  \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
     BENCHMARK(NAME##_inverse_dynamics);                                                          \
+    BENCHMARK(NAME##_regressor);                                                                 \
+    BENCHMARK(NAME##_base_regressor);                                                            \
     BENCHMARK(NAME##_inverse_dynamics_derivatives);                                              \
     BENCHMARK(NAME##_forward_dynamics_derivatives);                                              \
     BENCHMARK(NAME##_mass_matrix);                                                               \

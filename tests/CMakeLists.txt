@@ -79,12 +79,20 @@ set(EOMGEN_SCALAR_CHECKS two_link_planar three_link_planar puma560 gripper kuka_
 # GCC 12 takes minutes per chain at -O1 on their large straight-line functions (7 min
 # for a 5-joint random chain's, 6 s at -O0), and what they check is the values.
 set(EOMGEN_CHECK_OPTIMIZE -O1)
+# The headers are generated with the regressor functions (--regressor), except for the
+# datasheets: their twists typed as 1.5707963268 next to symbolic lengths are what the
+# base-parameter step refuses (docs/identification.md).
+set(EOMGEN_CHECK_REGRESSOR ON)
 function(eomgen_cpp_check model)
   get_filename_component(stem "${model}" NAME_WE)
+  set(regressor_option "")
+  if(EOMGEN_CHECK_REGRESSOR)
+    set(regressor_option --regressor)
+  endif()
   eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp
-                  OPTIONS --regressor ${ARGN})
+                  OPTIONS ${regressor_option} ${ARGN})
   eomgen_generate(cpp_check_${stem}_baked "${model}" BAKE all NAMESPACE eom::check_baked HEADER baked.hpp
-                  OPTIONS --regressor ${ARGN})
+                  OPTIONS ${regressor_option} ${ARGN})
   set(scalar_sources "")
   if(stem IN_LIST EOMGEN_SCALAR_CHECKS)
     set(scalar_sources ${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalars.cpp)
@@ -93,6 +101,9 @@ function(eomgen_cpp_check model)
                  ${scalar_sources} $<TARGET_OBJECTS:cpp_emitter_check_common>)
   if(stem IN_LIST EOMGEN_SCALAR_CHECKS)
     target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOMGEN_CHECK_SCALARS)
+  endif()
+  if(EOMGEN_CHECK_REGRESSOR)
+    target_compile_definitions(cpp_emitter_check_${stem} PRIVATE EOMGEN_CHECK_REGRESSOR)
   endif()
   target_include_directories(cpp_emitter_check_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Always -Werror here: the generated header must compile without warnings; with
@@ -123,9 +134,11 @@ foreach(model two_link_planar two_link_general cart_spring_pendulum three_link_p
               gripper torso_two_arms ur5 panda kuka_iiwa7)
   eomgen_cpp_check(${PROJECT_SOURCE_DIR}/models/${model}.yaml)
 endforeach()
+set(EOMGEN_CHECK_REGRESSOR OFF)
 foreach(model dh4_datasheet mdh4_datasheet)
   eomgen_cpp_check(${CMAKE_CURRENT_SOURCE_DIR}/datasheet/${model}.yaml)
 endforeach()
+set(EOMGEN_CHECK_REGRESSOR ON)
 set(EOMGEN_CHECK_OPTIMIZE -O0)
 foreach(seed RANGE 1 20)
   math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints

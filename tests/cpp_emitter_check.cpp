@@ -444,6 +444,7 @@ double standard_parameter_value(const t::NumericModel& m, const std::string& nam
 // columns of the regressor, and there are as many as the rank of the regressor
 // stacked over random states.
 TEST(CppEmitterCheck, RegressorReproducesInverseDynamics) {
+    if (!t::runtime_header().regressor) GTEST_SKIP() << "headers generated without --regressor (tests/CMakeLists.txt)";
     const eomgen::Model model = eomgen::load_model(t::kModelPath);
     std::mt19937 e(4099u);
     std::map<std::string, double> values;

@@ -29,6 +29,24 @@ std::vector<double> defaults() {
 
 }  // namespace
 
+// The regressor functions of NS, where the headers have them (--regressor).
+#ifdef EOMGEN_CHECK_REGRESSOR
+#define EOMGEN_CHECK_REGRESSOR_FUNCTIONS(NS)                                                                \
+        f.standard_parameter_names.assign(NS::standard_parameter_names, NS::standard_parameter_names + NS::n_standard); \
+        f.base_parameter_expressions.assign(NS::base_parameter_expressions,                                 \
+                                            NS::base_parameter_expressions + NS::n_base);                   \
+        f.standard_parameters = [](const double* p) -> V { return NS::standard_parameters(parameters<P>(p)); }; \
+        f.regressor = [](const V& q, const V& qd, const V& qdd, const double* p) -> Eigen::MatrixXd {       \
+            return NS::regressor(q, qd, qdd, parameters<P>(p));                                             \
+        };                                                                                                  \
+        f.base_parameters = [](const double* p) -> V { return NS::base_parameters(parameters<P>(p)); };     \
+        f.base_regressor = [](const V& q, const V& qd, const V& qdd, const double* p) -> Eigen::MatrixXd {  \
+            return NS::base_regressor(q, qd, qdd, parameters<P>(p));                                        \
+        };
+#else
+#define EOMGEN_CHECK_REGRESSOR_FUNCTIONS(NS)
+#endif
+
 // The functions of namespace NS as GeneratedFunctions.
 #define EOMGEN_CHECK_FUNCTIONS(NS)                                                                          \
     [] {                                                                                                    \
@@ -90,17 +108,7 @@ std::vector<double> defaults() {
             const NS::Wrenches f_ext = w;                                                                   \
             return NS::inverse_dynamics(q, qd, qdd, f_ext, parameters<P>(p));                               \
         };                                                                                                  \
-        f.standard_parameter_names.assign(NS::standard_parameter_names, NS::standard_parameter_names + NS::n_standard); \
-        f.base_parameter_expressions.assign(NS::base_parameter_expressions,                                 \
-                                            NS::base_parameter_expressions + NS::n_base);                   \
-        f.standard_parameters = [](const double* p) -> V { return NS::standard_parameters(parameters<P>(p)); }; \
-        f.regressor = [](const V& q, const V& qd, const V& qdd, const double* p) -> Eigen::MatrixXd {       \
-            return NS::regressor(q, qd, qdd, parameters<P>(p));                                             \
-        };                                                                                                  \
-        f.base_parameters = [](const double* p) -> V { return NS::base_parameters(parameters<P>(p)); };     \
-        f.base_regressor = [](const V& q, const V& qd, const V& qdd, const double* p) -> Eigen::MatrixXd {  \
-            return NS::base_regressor(q, qd, qdd, parameters<P>(p));                                        \
-        };                                                                                                  \
+        EOMGEN_CHECK_REGRESSOR_FUNCTIONS(NS)                                                                \
         return f;                                                                                           \
     }()
 

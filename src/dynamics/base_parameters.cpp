@@ -227,7 +227,10 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             for (int i = 0; i < n; ++i) {
                 ex residual = entry(st, i, d);
                 for (int k = 0; k < s; ++k) residual -= beta[k] * entry(st, i, b.independent[S[k]]);
-                const bool zero = !inexact ? residual.normal().is_zero()
+                // Floating-point numbers in the residual (a column with entries such as
+                // cos(1.5707963268) = -5.1e-12, judged zero or dependent numerically, as
+                // its support S may be empty) are tested numerically too.
+                const bool zero = !(inexact || has_inexact(residual)) ? residual.normal().is_zero()
                                           : std::abs(to_double(residual.subs(generic, GiNaC::subs_options::no_pattern))) <=
                                                 1e-8 * std::max(1.0, std::abs(E_num[st][i * cols + d]));
                 if (!zero)
