@@ -61,7 +61,8 @@ target_compile_options(eomgen_core PRIVATE ${EOMGEN_WARNING_FLAGS})
 target_link_libraries(eomgen_core PUBLIC ${CMAKE_DL_LIBS})
 # The frames of the generated files, embedded into the binary (no files needed at run time).
 set(EOMGEN_TEMPLATES ${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in ${PROJECT_SOURCE_DIR}/templates/regressor.hpp.in
-                     ${PROJECT_SOURCE_DIR}/templates/base_regressor.hpp.in)
+                     ${PROJECT_SOURCE_DIR}/templates/base_regressor.hpp.in
+                     ${PROJECT_SOURCE_DIR}/templates/adaptive_regressor.hpp.in)
 add_custom_command(
   OUTPUT ${PROJECT_BINARY_DIR}/generated_src/cpp_header_template.cpp
   COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in
@@ -90,6 +91,7 @@ eomgen_embed_template(latex_document.tex latex_document_template)
 eomgen_embed_template(html_document.html html_document_template)
 eomgen_embed_template(regressor.hpp.in regressor_template)
 eomgen_embed_template(base_regressor.hpp.in base_regressor_template)
+eomgen_embed_template(adaptive_regressor.hpp.in adaptive_regressor_template)
 
 file(GLOB EOMGEN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(eomgen ${EOMGEN_CLI_SOURCES})

@@ -79,15 +79,14 @@ set(EOMGEN_SCALAR_CHECKS two_link_planar three_link_planar puma560 gripper kuka_
 # GCC 12 takes minutes per chain at -O1 on their large straight-line functions (7 min
 # for a 5-joint random chain's, 6 s at -O0), and what they check is the values.
 set(EOMGEN_CHECK_OPTIMIZE -O1)
-# The headers are generated with the regressor functions (--regressor), except for the
-# datasheets: their twists typed as 1.5707963268 next to symbolic lengths are what the
-# base-parameter step refuses (docs/identification.md).
+# The headers are generated with the regressor functions (--regressor --adaptive);
+# EOMGEN_CHECK_REGRESSOR OFF around a model leaves them out.
 set(EOMGEN_CHECK_REGRESSOR ON)
 function(eomgen_cpp_check model)
   get_filename_component(stem "${model}" NAME_WE)
   set(regressor_option "")
   if(EOMGEN_CHECK_REGRESSOR)
-    set(regressor_option --regressor)
+    set(regressor_option --regressor --adaptive)
   endif()
   eomgen_generate(cpp_check_${stem}_runtime "${model}" NAMESPACE eom::check_runtime HEADER runtime.hpp
                   OPTIONS ${regressor_option} ${ARGN})
@@ -134,11 +133,9 @@ foreach(model two_link_planar two_link_general cart_spring_pendulum three_link_p
               gripper torso_two_arms ur5 panda kuka_iiwa7)
   eomgen_cpp_check(${PROJECT_SOURCE_DIR}/models/${model}.yaml)
 endforeach()
-set(EOMGEN_CHECK_REGRESSOR OFF)
 foreach(model dh4_datasheet mdh4_datasheet)
   eomgen_cpp_check(${CMAKE_CURRENT_SOURCE_DIR}/datasheet/${model}.yaml)
 endforeach()
-set(EOMGEN_CHECK_REGRESSOR ON)
 set(EOMGEN_CHECK_OPTIMIZE -O0)
 foreach(seed RANGE 1 20)
   math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints

@@ -498,6 +498,24 @@ TEST(CppEmitterCheck, RegressorReproducesInverseDynamics) {
         ASSERT_LT(rel_err(VectorXd(bk.base_regressor(s.q, s.qd, s.qdd, none) * pi_base_baked), tau_baked), kTol)
             << "baked base";
         stacked.middleRows(k * m.dof(), m.dof()) = Y;
+        // The adaptive-control form: M qdd_r + C(q, qd) qd_r + G + D(qd), D = tau(q, qd, 0) - H - G,
+        // from the header's own M, C (Christoffel) and G; Y at qd_r = qd, qdd_r = qdd.
+        const State r = random_state(m, e);
+        const VectorXd D = rt.inverse_dynamics(s.q, s.qd, VectorXd::Zero(m.dof()), p) - rt.bias(s.q, s.qd, p) -
+                           rt.gravity(s.q, p);
+        const VectorXd adaptive_tau = rt.mass_matrix(s.q, p) * r.qdd + rt.coriolis(s.q, s.qd, p) * r.qd +
+                                      rt.gravity(s.q, p) + D;
+        ASSERT_LT(rel_err(VectorXd(rt.adaptive_regressor(s.q, s.qd, r.qd, r.qdd, p) * pi), adaptive_tau), kTol)
+            << "Y_r pi = M qdd_r + C qd_r + G + D";
+        ASSERT_LT(rel_err(VectorXd(rt.adaptive_base_regressor(s.q, s.qd, r.qd, r.qdd, p) * pi_base), adaptive_tau), kTol)
+            << "Y_r,base pi_base";
+        ASSERT_LT(rel_err(rt.adaptive_regressor(s.q, s.qd, s.qd, s.qdd, p), Y), kTol) << "Y_r(qd, qdd) = Y";
+        const VectorXd D_baked = bk.inverse_dynamics(s.q, s.qd, VectorXd::Zero(m.dof()), none) -
+                                 bk.bias(s.q, s.qd, none) - bk.gravity(s.q, none);
+        ASSERT_LT(rel_err(VectorXd(bk.adaptive_base_regressor(s.q, s.qd, r.qd, r.qdd, none) * pi_base_baked),
+                          VectorXd(bk.mass_matrix(s.q, none) * r.qdd + bk.coriolis(s.q, s.qd, none) * r.qd +
+                                   bk.gravity(s.q, none) + D_baked)), kTol)
+            << "baked adaptive form";
         if (k == 0) {  // every column of Y_base is a column of Y
             for (int b = 0; b < n_base; ++b) {
                 bool found = false;

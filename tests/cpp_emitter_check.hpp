@@ -57,6 +57,12 @@ struct GeneratedFunctions {
     Eigen::VectorXd (*base_parameters)(const double* p) = nullptr;
     Eigen::MatrixXd (*base_regressor)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                       const double* p) = nullptr;
+    // The adaptive-control form (--adaptive): (q, qd, qd_r, qdd_r, p).
+    Eigen::MatrixXd (*adaptive_regressor)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qd_r,
+                                          const Eigen::VectorXd& qdd_r, const double* p) = nullptr;
+    Eigen::MatrixXd (*adaptive_base_regressor)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                               const Eigen::VectorXd& qd_r, const Eigen::VectorXd& qdd_r,
+                                               const double* p) = nullptr;
 
     // The function templates in other scalar types, at the default parameters
     // (ParametersT<Scalar>{}), runtime header only. Every function's outputs at one

@@ -42,6 +42,13 @@ std::vector<double> defaults() {
         f.base_parameters = [](const double* p) -> V { return NS::base_parameters(parameters<P>(p)); };     \
         f.base_regressor = [](const V& q, const V& qd, const V& qdd, const double* p) -> Eigen::MatrixXd {  \
             return NS::base_regressor(q, qd, qdd, parameters<P>(p));                                        \
+        };                                                                                                  \
+        f.adaptive_regressor = [](const V& q, const V& qd, const V& r, const V& rr, const double* p) -> Eigen::MatrixXd { \
+            return NS::adaptive_regressor(q, qd, r, rr, parameters<P>(p));                                  \
+        };                                                                                                  \
+        f.adaptive_base_regressor = [](const V& q, const V& qd, const V& r, const V& rr,                    \
+                                       const double* p) -> Eigen::MatrixXd {                                \
+            return NS::adaptive_base_regressor(q, qd, r, rr, parameters<P>(p));                             \
         };
 #else
 #define EOMGEN_CHECK_REGRESSOR_FUNCTIONS(NS)

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -55,12 +56,17 @@ double relative_difference(const VectorXd& a, const VectorXd& b) {
 
 // The worst relative difference, over 40 random states, between Y π (Y's entries
 // and π's values as expressions) and the numeric Newton–Euler τ with everything.
+// With `overrides`, at those parameter values instead of the defaults.
 double worst_against_numeric_rne(const Model& m, const eomgen::ExMatrix& Y_ex, const std::vector<ex>& pi_ex,
-                                 unsigned seed) {
+                                 unsigned seed, const std::map<std::string, double>& overrides = {}) {
     Inputs in = inputs_of(m);
+    for (size_t k = 0; k < m.parameters.size(); ++k) {
+        auto it = overrides.find(m.parameters[k].name);
+        if (it != overrides.end()) in.values[3 * static_cast<size_t>(m.dof()) + k] = it->second;
+    }
     const eomgen::Evaluator Y(flatten(Y_ex), in.symbols);
     const eomgen::Evaluator pi(pi_ex, in.symbols);
-    const eomgen::test::NumericModel num(m);
+    const eomgen::test::NumericModel num(m, overrides);
     std::mt19937 rng(seed);
     double worst = 0;
     const int n = m.dof();
@@ -140,12 +146,9 @@ TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
         try {
             b = eomgen::base_parameters(m, r);
         } catch (const eomgen::BaseParameterError& e) {
-            // The one refusal: floating-point geometry next to symbols (the random
-            // chains' decimal rpy angles beside symbolic lengths).
-            EXPECT_NE(std::string(e.what()).find("floating-point numbers in the geometry next to symbols"),
-                      std::string::npos)
-                << e.what();
-            EXPECT_EQ(c.name.rfind("random", 0), 0u) << "refused: " << e.what();
+            // None is refused: the random chains' decimal rpy angles beside symbolic
+            // lengths get coefficients fitted as polynomials in the lengths.
+            ADD_FAILURE() << "refused: " << e.what();
             ++refused;
             continue;
         }
@@ -154,9 +157,16 @@ TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
         ASSERT_EQ(b.Y_base.size(), static_cast<size_t>(m.dof()));
         const double worst = worst_against_numeric_rne(m, b.Y_base, eomgen::base_values(r, b), 17);
         EXPECT_LE(worst, 1e-9);
+        // The coefficients hold for other values of the geometry's symbols too (they
+        // are fitted at random ones where the model has decimals next to symbols):
+        // every parameter 0.7 to 1.3 times its default.
+        std::mt19937 e(5u);
+        std::map<std::string, double> other;
+        for (const auto& p : m.parameters) other[p.name] = (p.value ? *p.value : 1.0) * (0.7 + 0.6 * (e() / 4294967296.0));
+        EXPECT_LE(worst_against_numeric_rne(m, b.Y_base, eomgen::base_values(r, b), 19, other), 1e-9) << "other geometry";
     }
-    EXPECT_GE(derived, 13);  // every shipped model and both CAD chains at least
-    EXPECT_EQ(derived + refused, static_cast<int>(cases.size()));
+    EXPECT_EQ(refused, 0);
+    EXPECT_EQ(derived, static_cast<int>(cases.size()));
 }
 
 TEST(BaseParameters, exam_planar_two_link_is_the_textbook_grouping) {

@@ -241,19 +241,20 @@ Command add_derive_command(CLI::App& app) {
         std::optional<RegressorResult> derived_regressor;
         const Regressor* regressor = nullptr;
         const BaseParameters* base = nullptr;
-        std::optional<AdaptiveRegressor> adaptive;
+        const AdaptiveRegressor* adaptive = nullptr;
         double regressor_seconds = 0, adaptive_seconds = 0;
         if (args->regressor) {
             const auto tr = std::chrono::steady_clock::now();
             Regressor r = standard_regressor(model);
             BaseParameters b = base_parameters(model, r);
-            derived_regressor = RegressorResult{std::move(r), std::move(b)};
+            derived_regressor = RegressorResult{std::move(r), std::move(b), std::nullopt};
             regressor = &derived_regressor->regressor;
             base = &derived_regressor->base;
             const auto ta = std::chrono::steady_clock::now();
             regressor_seconds = std::chrono::duration<double>(ta - tr).count();
             if (args->adaptive) {
-                adaptive = adaptive_regressor(model, *regressor);
+                derived_regressor->adaptive = adaptive_regressor(model, *regressor);
+                adaptive = &*derived_regressor->adaptive;
                 adaptive_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
             }
         }
@@ -265,7 +266,7 @@ Command add_derive_command(CLI::App& app) {
             json_options.linearization = lin ? &*lin : nullptr;
             json_options.regressor = regressor;
             json_options.base = base;
-            json_options.adaptive = adaptive ? &*adaptive : nullptr;
+            json_options.adaptive = adaptive;
             outputs.push_back({args->json, emit_json(model, d, json_options)});
         }
         std::optional<DocumentPlan> plan;
@@ -273,7 +274,7 @@ Command add_derive_command(CLI::App& app) {
         if (!args->html.empty()) outputs.push_back({args->html, emit_html(model, d, *plan, lin ? &*lin : nullptr)});
         if (!args->latex.empty() || !args->pdf.empty()) {
             const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr, regressor, base,
-                                               adaptive ? &*adaptive : nullptr);
+                                               adaptive);
             if (!args->latex.empty()) outputs.push_back({args->latex, tex});
             if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
         }
@@ -285,6 +286,7 @@ Command add_derive_command(CLI::App& app) {
             code.namespace_name = args->cpp_namespace;
             code.regressor = args->regressor;
             code.regressor_derived = derived_regressor ? &*derived_regressor : nullptr;
+            code.adaptive = args->adaptive;
             const CodePlan plan = plan_code(model, d, code);
             cpp = emit_cpp(plan);
             if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
@@ -300,11 +302,11 @@ Command add_derive_command(CLI::App& app) {
         write_outputs(outputs, {args->model});
         if (!args->quiet && !stdout_taken)
             std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "")
-                      << (regressor ? regressor_summary(model, *regressor, *base, adaptive ? &*adaptive : nullptr) : "");
+                      << (regressor ? regressor_summary(model, *regressor, *base, adaptive) : "");
         if (args->stats) std::cerr << stats_text(model, d, load_seconds);
         if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
         if (args->stats && regressor) std::cerr << regressor_stats_text(model, *regressor, *base, regressor_seconds,
-                                                                  adaptive ? &*adaptive : nullptr, adaptive_seconds);
+                                                                  adaptive, adaptive_seconds);
         if (agreement) (stdout_taken ? std::cerr : std::cout) << agreement_text;
         check_stdout();
         return agreement && !agreement->ok() ? 1 : 0;

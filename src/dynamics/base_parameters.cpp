@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <random>
+#include <set>
+#include <unordered_set>
 
 #include "simplification/cse.hpp"
 #include "simplification/evaluator.hpp"
@@ -29,6 +32,17 @@ bool has_inexact(const ex& e) {
     for (size_t i = 0; i < e.nops(); ++i)
         if (has_inexact(e.op(i))) return true;
     return false;
+}
+
+// `c` as a fraction with a small denominator when it is one to 1e-11 (a coefficient
+// fitted to 1.0000000000002 is 1), else itself.
+ex snapped(double c) {
+    for (int den = 1; den <= 12; ++den) {
+        const double num = std::round(c * den);
+        if (std::abs(c * den - num) <= 1e-11 * std::max(1.0, std::abs(c * den)))
+            return GiNaC::numeric(static_cast<long>(num), den);
+    }
+    return GiNaC::numeric(c);
 }
 
 double to_double(const ex& e) {
@@ -151,6 +165,106 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
     for (int k = 0; k < nb; ++k) WI.col(k) = W.col(b.independent[k]);
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(WI);
 
+    // For floating-point numbers next to symbols in the geometry: the coefficients as
+    // polynomials of degree <= 2 in the symbols that Y holds (the geometry, as the
+    // parallel-axis terms m a^2 and m a b are), fitted to the numeric coefficients at
+    // random values of those symbols and verified at others (fit_coefficients).
+    std::vector<GiNaC::symbol> geometry;  // model order
+    {
+        // Y's symbols, each shared node of its DAG visited once (the nodes kept alive:
+        // op() of a sum or product can make a new object, whose address would be reused).
+        std::set<ex, GiNaC::ex_is_less> in_Y;
+        std::unordered_set<const GiNaC::basic*> visited;
+        std::vector<ex> alive;
+        std::function<void(const ex&)> walk = [&](const ex& e) {
+            if (!visited.insert(&GiNaC::ex_to<GiNaC::basic>(e)).second) return;
+            alive.push_back(e);
+            if (GiNaC::is_a<GiNaC::symbol>(e)) in_Y.insert(e);
+            for (size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
+        };
+        for (const auto& e : all) walk(e);
+        for (const auto& p : model.parameters)
+            if (in_Y.count(p.symbol)) geometry.push_back(p.symbol);
+    }
+    std::vector<ex> monomials{1};
+    for (size_t a = 0; a < geometry.size(); ++a) monomials.push_back(geometry[a]);
+    for (size_t a = 0; a < geometry.size(); ++a)
+        for (size_t c = a; c < geometry.size(); ++c) monomials.push_back(geometry[a] * geometry[c]);
+    struct GeometrySample {
+        std::vector<double> values;      // of `geometry`
+        Eigen::MatrixXd W;               // Y stacked over states there
+    };
+    std::vector<GeometrySample> samples;  // made on first need: fit points, then check points
+    const int fit_points = static_cast<int>(2 * monomials.size() + 8), check_points = 8;
+    auto geometry_samples = [&]() -> const std::vector<GeometrySample>& {
+        if (!samples.empty()) return samples;
+        std::mt19937 grng(19700101u);
+        std::vector<double> xs = x;
+        for (int j = 0; j < fit_points + check_points; ++j) {
+            GeometrySample g;
+            for (const auto& sym : geometry) {
+                size_t at = 3 * static_cast<size_t>(n);
+                while (!inputs[at].is_equal(sym)) ++at;
+                const double d = x[at] != 0.0 ? x[at] : 1.0;
+                xs[at] = d * uniform(grng, 0.5, 1.5);
+                g.values.push_back(xs[at]);
+            }
+            g.W.resize(states * n, cols);
+            for (int st = 0; st < states; ++st) {
+                for (int i = 0; i < n; ++i) {
+                    const bool prismatic = model.coordinate(i).type == JointType::Prismatic;
+                    xs[i] = prismatic ? uniform(grng, -1.0, 1.0) : uniform(grng, -M_PI, M_PI);
+                    xs[n + i] = uniform(grng, -2.0, 2.0);
+                    xs[2 * n + i] = uniform(grng, -3.0, 3.0);
+                }
+                const std::vector<double> y = Y(xs);
+                for (int i = 0; i < n; ++i)
+                    for (int c = 0; c < cols; ++c) g.W(st * n + i, c) = y[i * cols + c];
+            }
+            samples.push_back(std::move(g));
+        }
+        return samples;
+    };
+    // The coefficients of dependent column d on the independent columns S (positions
+    // in b.independent), as polynomials in `geometry`; empty when they are not such.
+    auto fit_coefficients = [&](int d, const std::vector<int>& S) -> ExVector {
+        const std::vector<GeometrySample>& gs = geometry_samples();
+        const int s = static_cast<int>(S.size());
+        auto numeric_beta = [&](const GeometrySample& g) {
+            Eigen::MatrixXd A(g.W.rows(), s);
+            for (int k = 0; k < s; ++k) A.col(k) = g.W.col(b.independent[S[k]]);
+            return Eigen::VectorXd(A.colPivHouseholderQr().solve(Eigen::VectorXd(g.W.col(d))));
+        };
+        auto monomial_values = [&](const GeometrySample& g) {
+            Eigen::VectorXd v(static_cast<int>(monomials.size()));
+            v[0] = 1;
+            size_t m = 1;
+            for (size_t a = 0; a < geometry.size(); ++a) v[static_cast<int>(m++)] = g.values[a];
+            for (size_t a = 0; a < geometry.size(); ++a)
+                for (size_t c = a; c < geometry.size(); ++c) v[static_cast<int>(m++)] = g.values[a] * g.values[c];
+            return v;
+        };
+        Eigen::MatrixXd V(fit_points, static_cast<int>(monomials.size())), B(fit_points, s);
+        for (int j = 0; j < fit_points; ++j) {
+            V.row(j) = monomial_values(gs[j]).transpose();
+            B.row(j) = numeric_beta(gs[j]).transpose();
+        }
+        const Eigen::MatrixXd C = V.colPivHouseholderQr().solve(B);  // monomials × s
+        for (int j = fit_points; j < fit_points + check_points; ++j) {
+            const Eigen::VectorXd fitted = C.transpose() * monomial_values(gs[j]), actual = numeric_beta(gs[j]);
+            if ((fitted - actual).norm() > 1e-7 * std::max(1.0, actual.norm())) return {};
+        }
+        ExVector beta(s);
+        for (int k = 0; k < s; ++k) {
+            const double scale = C.col(k).cwiseAbs().maxCoeff();
+            ex e = 0;
+            for (int m = 0; m < C.rows(); ++m)
+                if (std::abs(C(m, k)) > 1e-10 * scale) e += snapped(C(m, k)) * monomials[static_cast<size_t>(m)];
+            beta[k] = e;
+        }
+        return beta;
+    };
+
     // 2. The dependent columns' coefficients, exactly.
     const int exact_states = (nb + n - 1) / n + 3, check_states = 2;
     const std::vector<ExVector> E = exact_samples(model, r, exact_states + check_states, rng);
@@ -195,9 +309,10 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
         }
         // Floating-point numbers in the model (URDF, CAD exports) make the system
         // floating-point too; without symbols the numeric coefficients are the answer.
-        // Floats beside symbols (a symbolic length next to a decimal rpy angle) are
-        // refused: GiNaC's exact elimination needs rationals (its gcd refuses floats),
-        // and with the floats made rationals it was found far too slow.
+        // Floats beside symbols (a symbolic length next to a decimal rpy angle): GiNaC's
+        // exact elimination needs rationals (its gcd refuses floats) and with the floats
+        // made rationals it is far too slow (minutes for a 4-joint chain), so the
+        // coefficients are fitted as polynomials in the geometry's symbols instead.
         bool inexact = false, symbolic = false;
         for (int k = 0; k < s; ++k)
             for (int l = 0; l <= s; ++l) {
@@ -205,13 +320,17 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
                 inexact = inexact || has_inexact(e);
                 symbolic = symbolic || !GiNaC::is_a<GiNaC::numeric>(e);
             }
-        if (inexact && symbolic)
-            throw BaseParameterError(
-                "base parameters: the model has floating-point numbers in the geometry next to symbols; "
-                "write its decimals as fractions (1107/1000) or the symbols as numbers");
         ExVector beta(s);
-        if (inexact) {
-            for (int k = 0; k < s; ++k) beta[k] = GiNaC::numeric(beta_num[S[k]]);
+        if (inexact && symbolic) {
+            beta = fit_coefficients(d, S);
+            if (static_cast<int>(beta.size()) != s)
+                throw BaseParameterError(
+                    "base parameters: the model has floating-point numbers in the geometry next to symbols, and the "
+                    "coefficients of column " + r.standard[d].name +
+                    " are no polynomials of degree 2 or less in them; write its decimals as fractions (1107/1000) "
+                    "or the symbols as numbers");
+        } else if (inexact) {
+            for (int k = 0; k < s; ++k) beta[k] = snapped(beta_num[S[k]]);
         } else if (s > 0) {
             const GiNaC::matrix sol = A.solve(vars, rhs);
             for (int k = 0; k < s; ++k) beta[k] = sol(k, 0).normal();

@@ -20,6 +20,9 @@
 //     block are picked numerically and the |S|×|S| system solved by GiNaC.
 //  3. Verified: at further exact states Y_d − Y_S β vanishes identically in the model
 //     parameters (and numerically at the random states); otherwise an error.
+// Floating-point numbers next to symbols in the geometry: step 2's coefficients are
+// fitted as polynomials of degree ≤ 2 in the symbols of Y instead (least squares over
+// random values of those symbols, checked at others), and verified numerically.
 // Genericity: the result holds for all parameter values except where a denominator
 // of a coefficient vanishes (BaseParameters::assumptions lists those denominators) or
 // where the geometry is special in a way the random values are not (e.g. a length

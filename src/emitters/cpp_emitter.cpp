@@ -25,7 +25,7 @@ const std::set<std::string> kReserved = {
     "dqdd_dq", "dqdd_dqd", "dqdd_dtau", "X", "c", "Q", "f_ext", "frame", "n_links", "n_frames", "frame_names",
     "Wrenches", "WrenchesT", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "n_standard",
     "n_base", "standard_parameter_names", "base_parameter_expressions", "standard_parameters", "base_parameters",
-    "regressor", "base_regressor", "auto",
+    "regressor", "base_regressor", "adaptive_regressor", "adaptive_base_regressor", "qd_r", "qdd_r", "auto",
     "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
@@ -598,8 +598,31 @@ private:
                                             "Eigen::Matrix<Scalar, n_base, 1>", n_base, 1, 0);
         b["base_regressor"] = program_body("base_regressor", "the base parameters' columns of the regressor", r.Y_base,
                                            "Eigen::Matrix<Scalar, dof, n_base>", n_, n_base, ArgQ | ArgQd | ArgQdd);
-        v["base_regressor"] = fill_template(base_regressor_template(), b);
+        v["base_regressor"] = fill_template(base_regressor_template(), b) + adaptive_regressor();
         return fill_template(regressor_template(), v);
+    }
+
+    // With --adaptive: Y_r(q, qd, qd_r, qdd_r) and its base columns.
+    std::string adaptive_regressor() {
+        const RegressorPlan& r = *plan_.regressor;
+        if (!r.has_adaptive) return "";
+        for (int i = 0; i < n_; ++i) {
+            names_[r.qd_r[static_cast<size_t>(i)]] = "qd_r[" + std::to_string(i) + "]";
+            names_[r.qdd_r[static_cast<size_t>(i)]] = "qdd_r[" + std::to_string(i) + "]";
+        }
+        std::map<std::string, std::string> v;
+        const int n_standard = static_cast<int>(r.standard_names.size());
+        const int n_base = static_cast<int>(r.base_expressions.size());
+        const std::string reads = "    (void)qd_r;\n    (void)qdd_r;\n";
+        v["adaptive_regressor"] = reads + program_body("adaptive_regressor", "linear form of the Newton-Euler recursion, "
+                                                       "velocity products polarized", r.Y_adaptive,
+                                                       "Eigen::Matrix<Scalar, dof, n_standard>", n_, n_standard,
+                                                       ArgQ | ArgQd);
+        v["adaptive_base_regressor"] = reads + program_body("adaptive_base_regressor",
+                                                            "the base parameters' columns of adaptive_regressor",
+                                                            r.Y_base_adaptive, "Eigen::Matrix<Scalar, dof, n_base>", n_,
+                                                            n_base, ArgQ | ArgQd);
+        return fill_template(adaptive_regressor_template(), v);
     }
 
     const CodePlan& plan_;

@@ -14,6 +14,8 @@ const char* cpp_header_template();
 const char* regressor_template();
 /// templates/base_regressor.hpp.in (the base parameters' part of the C++ header)
 const char* base_regressor_template();
+/// templates/adaptive_regressor.hpp.in (`--regressor --adaptive`)
+const char* adaptive_regressor_template();
 /// templates/latex_document.tex (the frame of `eomgen derive --latex`)
 const char* latex_document_template();
 /// templates/html_document.html (the frame of `eomgen derive --html`)

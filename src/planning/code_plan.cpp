@@ -180,7 +180,7 @@ public:
 
     void run(const std::optional<Program>& crb_M, const std::optional<Program>& ne_tau,
              const std::optional<Program>& ne_tau_without_gravity, const std::optional<Program>& ne_gravity,
-             bool with_regressor, const RegressorResult* regressor_derived) {
+             bool with_regressor, bool adaptive, const RegressorResult* regressor_derived) {
         const Dynamics& d = plan_.lagrange;
         closed_form_ = d.simplified;
         std::vector<ex> M_lower, h, C_all;
@@ -296,7 +296,7 @@ public:
         plan_.forward_dynamics_derivatives_operations = F.best().operations;
         plan_.forward_dynamics_derivatives_operations += dtau.best().operations;
         plan_.kinematics = plan_kinematics(model_, prefix_, taken_);
-        if (with_regressor) plan_.regressor = plan_regressor(model_, prefix_, taken_, regressor_derived);
+        if (with_regressor) plan_.regressor = plan_regressor(model_, prefix_, taken_, regressor_derived, adaptive);
     }
 
 private:
@@ -394,7 +394,7 @@ CodePlan plan_code(const Model& model, const Dynamics& derived, const CodeOption
     const std::optional<Program> crb_M = composite_rigid_body_mass_matrix(plan.model);
     plan.model_file = model.source.empty() ? "<built-in>" : std::filesystem::path(model.source).filename().string();
     plan.namespace_name = options.namespace_name.empty() ? "eom::" + model.name : options.namespace_name;
-    Planner(plan).run(crb_M, ne_tau, ne_tau_without_gravity, ne_gravity, options.regressor,
+    Planner(plan).run(crb_M, ne_tau, ne_tau_without_gravity, ne_gravity, options.regressor, options.adaptive,
                       options.bake.empty() ? options.regressor_derived : nullptr);
     return plan;
 }

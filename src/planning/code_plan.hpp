@@ -119,6 +119,7 @@ struct CodeOptions {
     std::vector<std::string> bake;  // parameter names (resolved) folded in as constants
     std::string namespace_name;     // default eom::NAME
     bool regressor = false;         // plan the regressor functions too (derive --regressor)
+    bool adaptive = false;          // and their adaptive-control form (--adaptive)
     /// With nothing baked: the model's regressor and base parameters where the caller
     /// derived them already (not derived again).
     const RegressorResult* regressor_derived = nullptr;

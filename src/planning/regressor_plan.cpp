@@ -9,7 +9,7 @@ namespace eomgen {
 using GiNaC::ex;
 
 RegressorPlan plan_regressor(const Model& model, const std::string& prefix, const std::set<std::string>& taken,
-                             const RegressorResult* derived) {
+                             const RegressorResult* derived, bool adaptive) {
     auto program = [&](const std::vector<ex>& outputs) {
         return prepare_for_code(eliminate_common_subexpressions(outputs, "_r"), prefix, taken);
     };
@@ -51,6 +51,17 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
     plan.base_exact = b.exact;
     plan.base_values = program(base_values(r, b));
     plan.Y_base = cheaper(std::vector<size_t>(b.independent.begin(), b.independent.end()));
+    if (adaptive) {
+        const AdaptiveRegressor a = derived && derived->adaptive ? *derived->adaptive : adaptive_regressor(model, r);
+        plan.has_adaptive = true;
+        plan.qd_r = a.qd_r;
+        plan.qdd_r = a.qdd_r;
+        std::vector<ex> all, base;
+        for (const auto& row : a.Y) all.insert(all.end(), row.begin(), row.end());
+        for (const auto& row : adaptive_base_regressor(a, b)) base.insert(base.end(), row.begin(), row.end());
+        plan.Y_adaptive = program(all);
+        plan.Y_base_adaptive = program(base);
+    }
     return plan;
 }
 

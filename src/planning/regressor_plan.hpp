@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "dynamics/adaptive_regressor.hpp"
 #include "dynamics/base_parameters.hpp"
 #include "dynamics/regressor.hpp"
 #include "model/model.hpp"
@@ -20,6 +23,7 @@ namespace eomgen {
 struct RegressorResult {
     Regressor regressor;
     BaseParameters base;
+    std::optional<AdaptiveRegressor> adaptive;  // with --adaptive
 };
 
 struct RegressorPlan {
@@ -35,13 +39,19 @@ struct RegressorPlan {
     bool base_exact = true;                     // false: floating-point coefficients
     Program base_values;                        // the n_base values of π_base, over the parameters
     Program Y_base;                             // dof × n_base by rows
+    /// With the adaptive-control form (--adaptive): Y_r(q, qd, qd_r, qdd_r) and its
+    /// base columns, by rows; the symbols of qd_r and qdd_r (adaptive_regressor.hpp).
+    bool has_adaptive = false;
+    std::vector<GiNaC::symbol> qd_r, qdd_r;
+    Program Y_adaptive, Y_base_adaptive;
 };
 
 /// Plans the regressor functions of `model`; temporaries are named as
 /// prepare_for_code names them (`prefix`, avoiding `taken`). `derived`, when given,
 /// is the model's regressor and base parameters (the base-parameter step's result)
 /// already derived, which is then not derived again.
+/// With `adaptive`, the adaptive-control form too.
 RegressorPlan plan_regressor(const Model& model, const std::string& prefix, const std::set<std::string>& taken,
-                             const RegressorResult* derived = nullptr);
+                             const RegressorResult* derived = nullptr, bool adaptive = false);
 
 }  // namespace eomgen
