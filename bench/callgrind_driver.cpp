@@ -3,9 +3,14 @@
 // between N = 1001 and N = 1 runs, divided by 1000).
 // MODEL: puma560 | kuka_iiwa7; FUNCTION: tau | M | G | fd | dtau (inverse_dynamics_derivatives) |
 // dfd (forward_dynamics_derivatives) | J (frame_jacobian of every link, one call per link) |
-// kdl_tau | kdl_M | kdl_G.
+// J_all (frame_jacobians: every frame at once) | X_all (frame_poses) | J_read, J_all_read (as J
+// and J_all, every entry then summed) | kdl_tau | kdl_M | kdl_G | kdl_J (ChainJntToJacSolver for
+// every link). A result is read whole (one entry would let the compiler drop the code of the
+// others): summed, or, for the kinematics, escaped (an empty asm statement that may read it,
+// so that every entry is stored and nothing else is counted).
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -15,6 +20,12 @@
 #include "puma560.hpp"
 #include "support/kdl_oracle.hpp"
 #include "support/numeric_model.hpp"
+
+// Makes the compiler store all of `x`, as if something read it.
+template <class T>
+void escape(const T& x) {
+    asm volatile("" : : "g"(&x) : "memory");
+}
 
 template <class Vector, class F>
 double run_generated(long n, F f) {
@@ -38,7 +49,9 @@ double run_kdl(const std::string& model, const std::string& what, long n) {
     const KDL::Vector g(m.gravity[0], m.gravity[1], m.gravity[2]);
     KDL::ChainIdSolver_RNE rne(chain, g);
     KDL::ChainDynParam param(chain, g);
+    KDL::ChainJntToJacSolver jac(chain);
     const unsigned dof = chain.getNrOfJoints();
+    KDL::Jacobian J(dof);
     KDL::JntArray q(dof), qd(dof), qdd(dof), tau(dof);
     KDL::JntSpaceInertiaMatrix M(dof);
     KDL::Wrenches w(chain.getNrOfSegments(), KDL::Wrench::Zero());
@@ -53,21 +66,32 @@ double run_kdl(const std::string& model, const std::string& what, long n) {
         if (what == "kdl_tau") rne.CartToJnt(q, qd, qdd, w, tau), sum += tau(0);
         if (what == "kdl_M") param.JntToMass(q, M), sum += M(0, 0);
         if (what == "kdl_G") param.JntToGravity(q, tau), sum += tau(0);
+        if (what == "kdl_J")  // every link's Jacobian (link l ends at segment 2 l + 2: support/kdl_oracle)
+            for (size_t l = 0; l < m.links.size(); ++l)
+                jac.JntToJac(q, J, static_cast<int>(2 * l + 2)), sum += J.data.sum();
     }
     return sum;
 }
 
-template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Dtau, class Dfd, class Jac>
+template <class NS_Vector, class Tau, class Mass, class Grav, class Fd, class Dtau, class Dfd, class Jac, class Jall,
+          class Xall>
 double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd, Dtau dtau, Dfd dfd, int links,
-           Jac jac) {
+           Jac jac, Jall jac_all, Xall poses_all) {
     if (what == "dtau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return dtau(q, qd, qdd); });
     if (what == "dfd") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& t) { return dfd(q, qd, t); });
-    if (what == "J")
+    if (what == "J" || what == "J_read")
         return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) {
             double s = 0;
-            for (int k = 0; k < links; ++k) s += jac(k, q)(0, 0);
+            for (int k = 0; k < links; ++k) {
+                const auto J = jac(k, q);
+                if (what == "J") escape(J), s += J(0, 0);
+                else s += J.sum();
+            }
             return s;
         });
+    if (what == "J_all" || what == "J_all_read")
+        return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return jac_all(q, what == "J_all"); });
+    if (what == "X_all") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return poses_all(q); });
     if (what == "tau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return tau(q, qd, qdd)[0]; });
     if (what == "M") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return mass(q)(0, 0); });
     if (what == "G") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return grav(q)[0]; });
@@ -92,11 +116,25 @@ double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd
             NS::forward_dynamics_derivatives(q, qd, t, a, b, c);                                                  \
             return a.sum() + b.sum() + c.sum();                                                                   \
         },                                                                                                        \
-        NS::n_links, [](int k, auto& q) { return NS::frame_jacobian(k, q); })
+        NS::n_links, [](int k, auto& q) { return NS::frame_jacobian(k, q); },                                   \
+        [](auto& q, bool escaped) {                                                                               \
+            NS::FrameJacobians J;                                                                                 \
+            NS::frame_jacobians(q, J);                                                                            \
+            if (escaped) return escape(J), J[0](0, 0);                                                            \
+            double s = 0;                                                                                         \
+            for (const auto& j : J) s += j.sum();                                                                 \
+            return s;                                                                                             \
+        },                                                                                                        \
+        [](auto& q) {                                                                                             \
+            NS::FramePoses X;                                                                                     \
+            NS::frame_poses(q, X);                                                                                \
+            escape(X);                                                                                            \
+            return X[0](0, 0);                                                                                    \
+        })
 
 int main(int argc, char** argv) {
     if (argc != 4) {
-        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|dtau|dfd|J|kdl_tau|kdl_M|kdl_G N\n";
+        std::cerr << "usage: callgrind_driver puma560|kuka_iiwa7 tau|M|G|fd|dtau|dfd|J|J_all|X_all|J_read|J_all_read|kdl_tau|kdl_M|kdl_G|kdl_J N\n";
         return 2;
     }
     const std::string model = argv[1], what = argv[2];

@@ -1,11 +1,13 @@
 // Generated dynamics (eomgen --bake non-inertial) against Orocos KDL on the same
 // models, in one process: inverse dynamics (KDL ChainIdSolver_RNE), mass matrix,
-// gravity (KDL ChainDynParam), forward dynamics and the derivatives of inverse and
-// forward dynamics. Run: build/bench/bench
+// gravity (KDL ChainDynParam), forward dynamics, the derivatives of inverse and
+// forward dynamics, and every link's Jacobian (frame_jacobians at once, frame_jacobian
+// link by link; KDL ChainJntToJacSolver link by link). Run: build/bench/bench
 #include <benchmark/benchmark.h>
 
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
 #include <random>
 
 #include "kuka_iiwa7.hpp"
@@ -32,6 +34,8 @@ struct Kdl {
           gravity(numeric.gravity[0], numeric.gravity[1], numeric.gravity[2]),
           rne(chain, gravity),
           param(chain, gravity),
+          jac(chain),
+          J(chain.getNrOfJoints()),
           q(chain.getNrOfJoints()), qd(chain.getNrOfJoints()), qdd(chain.getNrOfJoints()),
           tau(chain.getNrOfJoints()), g(chain.getNrOfJoints()), M(chain.getNrOfJoints()),
           wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()) {
@@ -47,6 +51,8 @@ struct Kdl {
     KDL::Vector gravity;
     KDL::ChainIdSolver_RNE rne;
     KDL::ChainDynParam param;
+    KDL::ChainJntToJacSolver jac;
+    KDL::Jacobian J;
     KDL::JntArray q, qd, qdd, tau, g;
     KDL::JntSpaceInertiaMatrix M;
     KDL::Wrenches wrenches;
@@ -128,6 +134,29 @@ struct Kuka {
             benchmark::DoNotOptimize(dtau);                                                      \
         }                                                                                        \
     }                                                                                            \
+    /* every link's Jacobian: all at once, and link by link */                                  \
+    void NAME##_frame_jacobians(benchmark::State& st) {                                          \
+        State<TAG> s;                                                                            \
+        NS::FrameJacobians J;                                                                    \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            NS::frame_jacobians(s.q, J, s.p);                                                    \
+            benchmark::DoNotOptimize(J);                                                         \
+            benchmark::ClobberMemory();                                                          \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_frame_jacobian_each_link(benchmark::State& st) {                                 \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            for (int k = 0; k < NS::n_links; ++k) {                                              \
+                auto J = NS::frame_jacobian(k, s.q, s.p);                                        \
+                benchmark::DoNotOptimize(J);                                                     \
+            }                                                                                    \
+        }                                                                                        \
+    }                                                                                            \
+    BENCHMARK(NAME##_frame_jacobians);                                                           \
+    BENCHMARK(NAME##_frame_jacobian_each_link);                                                  \
     BENCHMARK(NAME##_inverse_dynamics);                                                          \
     BENCHMARK(NAME##_inverse_dynamics_derivatives);                                              \
     BENCHMARK(NAME##_forward_dynamics_derivatives);                                              \
@@ -157,6 +186,17 @@ struct Kuka {
             benchmark::DoNotOptimize(k.g.data);                                                  \
         }                                                                                        \
     }                                                                                            \
+    /* every link's Jacobian (link l ends at segment 2 l + 2: support/kdl_oracle) */            \
+    void NAME##_kdl_jacobian_each_link(benchmark::State& st) {                                   \
+        Kdl k(FILE);                                                                             \
+        for (auto _ : st) {                                                                      \
+            for (size_t l = 0; l < k.numeric.links.size(); ++l) {                                \
+                k.jac.JntToJac(k.q, k.J, static_cast<int>(2 * l + 2));                           \
+                benchmark::DoNotOptimize(k.J.data);                                              \
+            }                                                                                    \
+        }                                                                                        \
+    }                                                                                            \
+    BENCHMARK(NAME##_kdl_jacobian_each_link);                                                    \
     BENCHMARK(NAME##_kdl_rne);                                                                   \
     BENCHMARK(NAME##_kdl_mass_matrix);                                                           \
     BENCHMARK(NAME##_kdl_gravity);

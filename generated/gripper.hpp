@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -521,6 +522,141 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = {}) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
+/// entry k: fixed-size arrays, filled in place (no heap).
+template <class Scalar>
+using FramePosesT = std::array<Eigen::Matrix<Scalar, 4, 4>, n_frames>;
+using FramePoses = FramePosesT<double>;
+template <class Scalar>
+using FrameJacobiansT = std::array<Eigen::Matrix<Scalar, 6, dof>, n_frames>;
+using FrameJacobians = FrameJacobiansT<double>;
+
+/// The pose of every frame, X[k] = frame_pose(k, q, p), from one program for all
+/// frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // common subexpressions of the frames' closed forms: 6 mul, 7 add, 2 calls.
+    // (outward recursion over the links would take 6 mul, 7 add, 2 calls.)
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar x0 = 0.01*sin_wrist;
+    const Scalar x1 = 0.01*cos_wrist;
+    // 0: palm
+    X[0](0, 0) = cos_wrist;
+    X[0](1, 0) = sin_wrist;
+    X[0](2, 0) = Scalar(0);
+    X[0](3, 0) = Scalar(0);
+    X[0](0, 1) = -sin_wrist;
+    X[0](1, 1) = cos_wrist;
+    X[0](2, 1) = Scalar(0);
+    X[0](3, 1) = Scalar(0);
+    X[0](0, 2) = Scalar(0);
+    X[0](1, 2) = Scalar(0);
+    X[0](2, 2) = 1.0;
+    X[0](3, 2) = Scalar(0);
+    X[0](0, 3) = Scalar(0);
+    X[0](1, 3) = Scalar(0);
+    X[0](2, 3) = Scalar(0);
+    X[0](3, 3) = 1.0;
+    // 1: finger_left
+    X[1](0, 0) = cos_wrist;
+    X[1](1, 0) = sin_wrist;
+    X[1](2, 0) = Scalar(0);
+    X[1](3, 0) = Scalar(0);
+    X[1](0, 1) = -sin_wrist;
+    X[1](1, 1) = cos_wrist;
+    X[1](2, 1) = Scalar(0);
+    X[1](3, 1) = Scalar(0);
+    X[1](0, 2) = Scalar(0);
+    X[1](1, 2) = Scalar(0);
+    X[1](2, 2) = 1.0;
+    X[1](3, 2) = Scalar(0);
+    X[1](0, 3) = -sin_wrist*left - x0;
+    X[1](1, 3) = x1 + cos_wrist*left;
+    X[1](2, 3) = 0.06;
+    X[1](3, 3) = 1.0;
+    // 2: finger_right
+    X[2](0, 0) = cos_wrist;
+    X[2](1, 0) = sin_wrist;
+    X[2](2, 0) = Scalar(0);
+    X[2](3, 0) = Scalar(0);
+    X[2](0, 1) = -sin_wrist;
+    X[2](1, 1) = cos_wrist;
+    X[2](2, 1) = Scalar(0);
+    X[2](3, 1) = Scalar(0);
+    X[2](0, 2) = Scalar(0);
+    X[2](1, 2) = Scalar(0);
+    X[2](2, 2) = 1.0;
+    X[2](3, 2) = Scalar(0);
+    X[2](0, 3) = x0 + sin_wrist*right;
+    X[2](1, 3) = -cos_wrist*right - x1;
+    X[2](2, 3) = 0.06;
+    X[2](3, 3) = 1.0;
+}
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+
+/// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
+/// all frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // common subexpressions of the frames' closed forms: 6 mul, 6 add, 2 calls.
+    // (outward recursion over the links would take 6 mul, 8 add, 2 calls.)
+    (void)p;
+    const Scalar wrist = q[0];
+    const Scalar left = q[1];
+    const Scalar right = q[2];
+    const Scalar cos_wrist = cos(wrist);
+    const Scalar x0 = 0.01*cos_wrist;
+    const Scalar sin_wrist = sin(wrist);
+    const Scalar x1 = 0.01*sin_wrist;
+    // 0: palm
+    J[0](0, 0) = Scalar(0);
+    J[0](1, 0) = Scalar(0);
+    J[0](2, 0) = Scalar(0);
+    J[0](3, 0) = Scalar(0);
+    J[0](4, 0) = Scalar(0);
+    J[0](5, 0) = 1.0;
+    J[0].col(1).setZero();
+    J[0].col(2).setZero();
+    // 1: finger_left
+    J[1](0, 0) = -cos_wrist*left - x0;
+    J[1](1, 0) = -sin_wrist*left - x1;
+    J[1](2, 0) = Scalar(0);
+    J[1](3, 0) = Scalar(0);
+    J[1](4, 0) = Scalar(0);
+    J[1](5, 0) = 1.0;
+    J[1](0, 1) = -sin_wrist;
+    J[1](1, 1) = cos_wrist;
+    J[1](2, 1) = Scalar(0);
+    J[1](3, 1) = Scalar(0);
+    J[1](4, 1) = Scalar(0);
+    J[1](5, 1) = Scalar(0);
+    J[1].col(2).setZero();
+    // 2: finger_right
+    J[2](0, 0) = cos_wrist*right + x0;
+    J[2](1, 0) = x1 + sin_wrist*right;
+    J[2](2, 0) = Scalar(0);
+    J[2](3, 0) = Scalar(0);
+    J[2](4, 0) = Scalar(0);
+    J[2](5, 0) = 1.0;
+    J[2].col(1).setZero();
+    J[2](0, 2) = sin_wrist;
+    J[2](1, 2) = -cos_wrist;
+    J[2](2, 2) = Scalar(0);
+    J[2](3, 2) = Scalar(0);
+    J[2](4, 2) = Scalar(0);
+    J[2](5, 2) = Scalar(0);
+}
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+    frame_jacobians<double>(q, J, p);
 }
 
 /// Centre of mass of the whole system, base frame.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -6480,6 +6481,537 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = {}) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
+/// entry k: fixed-size arrays, filled in place (no heap).
+template <class Scalar>
+using FramePosesT = std::array<Eigen::Matrix<Scalar, 4, 4>, n_frames>;
+using FramePoses = FramePosesT<double>;
+template <class Scalar>
+using FrameJacobiansT = std::array<Eigen::Matrix<Scalar, 6, dof>, n_frames>;
+using FrameJacobians = FrameJacobiansT<double>;
+
+/// The pose of every frame, X[k] = frame_pose(k, q, p), from one program for all
+/// frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 71 mul, 51 add, 14 calls.
+    // (common subexpressions of the frames' closed forms would take 85 mul, 58 add, 14 calls.)
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q7 = q[6];
+    // link 'link1': pose
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    // link 'link2': pose
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x0 = cos_q1*cos_q2;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x1 = cos_q1*sin_q2;
+    const Scalar x2 = sin_q1*cos_q2;
+    const Scalar x3 = sin_q1*sin_q2;
+    // link 'link3': pose
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x4 = x0*cos_q3 - sin_q1*sin_q3;
+    const Scalar x5 = -sin_q1*cos_q3 - sin_q3*x0;
+    const Scalar x6 = x2*cos_q3 + cos_q1*sin_q3;
+    const Scalar x7 = -x2*sin_q3 + cos_q1*cos_q3;
+    const Scalar x8 = sin_q2*cos_q3;
+    const Scalar x9 = sin_q2*sin_q3;
+    const Scalar x10 = x1*p.d3;
+    const Scalar x11 = p.d3*x3;
+    const Scalar x12 = cos_q2*p.d3;
+    const Scalar x13 = x12 + p.d1;
+    // link 'link4': pose
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x14 = cos_q4*x4 + sin_q4*x1;
+    const Scalar x15 = cos_q4*x1 - sin_q4*x4;
+    const Scalar x16 = sin_q4*x3 + x6*cos_q4;
+    const Scalar x17 = -sin_q4*x6 + cos_q4*x3;
+    const Scalar x18 = -cos_q4*x8 + sin_q4*cos_q2;
+    const Scalar x19 = cos_q4*cos_q2 + sin_q4*x8;
+    // link 'link5': pose
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x20 = sin_q5*x5 + x14*cos_q5;
+    const Scalar x21 = cos_q5*x5 - x14*sin_q5;
+    const Scalar x22 = x16*cos_q5 + sin_q5*x7;
+    const Scalar x23 = cos_q5*x7 - x16*sin_q5;
+    const Scalar x24 = cos_q5*x18 + sin_q5*x9;
+    const Scalar x25 = x9*cos_q5 - sin_q5*x18;
+    const Scalar x26 = p.d5*x15;
+    const Scalar x27 = x26 + x10;
+    const Scalar x28 = x17*p.d5;
+    const Scalar x29 = x28 + x11;
+    const Scalar x30 = p.d5*x19;
+    const Scalar x31 = x30 + x13;
+    // link 'link6': pose
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x32 = -x15*sin_q6 + x20*cos_q6;
+    const Scalar x33 = -sin_q6*x20 - x15*cos_q6;
+    const Scalar x34 = -x17*sin_q6 + cos_q6*x22;
+    const Scalar x35 = -sin_q6*x22 - x17*cos_q6;
+    const Scalar x36 = x24*cos_q6 - x19*sin_q6;
+    const Scalar x37 = -sin_q6*x24 - x19*cos_q6;
+    // link 'link7': pose
+    const Scalar cos_q7 = cos(q7);
+    const Scalar sin_q7 = sin(q7);
+    const Scalar x38 = sin_q7*x21 + cos_q7*x32;
+    const Scalar x39 = -sin_q7*x32 + x21*cos_q7;
+    const Scalar x40 = x23*sin_q7 + cos_q7*x34;
+    const Scalar x41 = x23*cos_q7 - sin_q7*x34;
+    const Scalar x42 = x25*sin_q7 + cos_q7*x36;
+    const Scalar x43 = -sin_q7*x36 + x25*cos_q7;
+    const Scalar x44 = p.d7*x33;
+    const Scalar x45 = x27 - x44;
+    const Scalar x46 = p.d7*x35;
+    const Scalar x47 = -x46 + x29;
+    const Scalar x48 = p.d7*x37;
+    const Scalar x49 = x31 - x48;
+    // 0: link1
+    X[0](0, 0) = cos_q1;
+    X[0](1, 0) = sin_q1;
+    X[0](2, 0) = Scalar(0);
+    X[0](3, 0) = Scalar(0);
+    X[0](0, 1) = Scalar(0);
+    X[0](1, 1) = Scalar(0);
+    X[0](2, 1) = -1.0;
+    X[0](3, 1) = Scalar(0);
+    X[0](0, 2) = -sin_q1;
+    X[0](1, 2) = cos_q1;
+    X[0](2, 2) = Scalar(0);
+    X[0](3, 2) = Scalar(0);
+    X[0](0, 3) = Scalar(0);
+    X[0](1, 3) = Scalar(0);
+    X[0](2, 3) = p.d1;
+    X[0](3, 3) = 1.0;
+    // 1: link2
+    X[1](0, 0) = x0;
+    X[1](1, 0) = x2;
+    X[1](2, 0) = -sin_q2;
+    X[1](3, 0) = Scalar(0);
+    X[1](0, 1) = -sin_q1;
+    X[1](1, 1) = cos_q1;
+    X[1](2, 1) = Scalar(0);
+    X[1](3, 1) = Scalar(0);
+    X[1](0, 2) = x1;
+    X[1](1, 2) = x3;
+    X[1](2, 2) = cos_q2;
+    X[1](3, 2) = Scalar(0);
+    X[1](0, 3) = Scalar(0);
+    X[1](1, 3) = Scalar(0);
+    X[1](2, 3) = p.d1;
+    X[1](3, 3) = 1.0;
+    // 2: link3
+    X[2](0, 0) = x4;
+    X[2](1, 0) = x6;
+    X[2](2, 0) = -x8;
+    X[2](3, 0) = Scalar(0);
+    X[2](0, 1) = x1;
+    X[2](1, 1) = x3;
+    X[2](2, 1) = cos_q2;
+    X[2](3, 1) = Scalar(0);
+    X[2](0, 2) = -x5;
+    X[2](1, 2) = -x7;
+    X[2](2, 2) = -x9;
+    X[2](3, 2) = Scalar(0);
+    X[2](0, 3) = x10;
+    X[2](1, 3) = x11;
+    X[2](2, 3) = x13;
+    X[2](3, 3) = 1.0;
+    // 3: link4
+    X[3](0, 0) = x14;
+    X[3](1, 0) = x16;
+    X[3](2, 0) = x18;
+    X[3](3, 0) = Scalar(0);
+    X[3](0, 1) = x5;
+    X[3](1, 1) = x7;
+    X[3](2, 1) = x9;
+    X[3](3, 1) = Scalar(0);
+    X[3](0, 2) = x15;
+    X[3](1, 2) = x17;
+    X[3](2, 2) = x19;
+    X[3](3, 2) = Scalar(0);
+    X[3](0, 3) = x10;
+    X[3](1, 3) = x11;
+    X[3](2, 3) = x13;
+    X[3](3, 3) = 1.0;
+    // 4: link5
+    X[4](0, 0) = x20;
+    X[4](1, 0) = x22;
+    X[4](2, 0) = x24;
+    X[4](3, 0) = Scalar(0);
+    X[4](0, 1) = -x15;
+    X[4](1, 1) = -x17;
+    X[4](2, 1) = -x19;
+    X[4](3, 1) = Scalar(0);
+    X[4](0, 2) = x21;
+    X[4](1, 2) = x23;
+    X[4](2, 2) = x25;
+    X[4](3, 2) = Scalar(0);
+    X[4](0, 3) = x27;
+    X[4](1, 3) = x29;
+    X[4](2, 3) = x31;
+    X[4](3, 3) = 1.0;
+    // 5: link6
+    X[5](0, 0) = x32;
+    X[5](1, 0) = x34;
+    X[5](2, 0) = x36;
+    X[5](3, 0) = Scalar(0);
+    X[5](0, 1) = x21;
+    X[5](1, 1) = x23;
+    X[5](2, 1) = x25;
+    X[5](3, 1) = Scalar(0);
+    X[5](0, 2) = -x33;
+    X[5](1, 2) = -x35;
+    X[5](2, 2) = -x37;
+    X[5](3, 2) = Scalar(0);
+    X[5](0, 3) = x27;
+    X[5](1, 3) = x29;
+    X[5](2, 3) = x31;
+    X[5](3, 3) = 1.0;
+    // 6: link7
+    X[6](0, 0) = x38;
+    X[6](1, 0) = x40;
+    X[6](2, 0) = x42;
+    X[6](3, 0) = Scalar(0);
+    X[6](0, 1) = x39;
+    X[6](1, 1) = x41;
+    X[6](2, 1) = x43;
+    X[6](3, 1) = Scalar(0);
+    X[6](0, 2) = -x33;
+    X[6](1, 2) = -x35;
+    X[6](2, 2) = -x37;
+    X[6](3, 2) = Scalar(0);
+    X[6](0, 3) = x45;
+    X[6](1, 3) = x47;
+    X[6](2, 3) = x49;
+    X[6](3, 3) = 1.0;
+}
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+
+/// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
+/// all frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 119 mul, 84 add, 12 calls.
+    // (common subexpressions of the frames' closed forms would take 142 mul, 88 add, 12 calls.)
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    // link 'link1': pose
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    // link 'link2': pose
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x0 = sin_q1*sin_q2;
+    const Scalar x1 = cos_q1*sin_q2;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x2 = cos_q1*cos_q2;
+    const Scalar x3 = sin_q1*cos_q2;
+    // link 'link3': pose
+    const Scalar x4 = x0*p.d3;
+    const Scalar x5 = x1*p.d3;
+    const Scalar x6 = cos_q2*p.d3;
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x7 = -sin_q1*cos_q3 - x2*sin_q3;
+    const Scalar x8 = cos_q1*cos_q3 - sin_q3*x3;
+    const Scalar x9 = sin_q2*sin_q3;
+    const Scalar x10 = cos_q3*x3 + cos_q1*sin_q3;
+    const Scalar x11 = x2*cos_q3 - sin_q1*sin_q3;
+    const Scalar x12 = sin_q2*cos_q3;
+    // link 'link4': pose
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x13 = -sin_q4*x10 + cos_q4*x0;
+    const Scalar x14 = cos_q4*x1 - sin_q4*x11;
+    const Scalar x15 = x12*sin_q4 + cos_q4*cos_q2;
+    const Scalar x16 = cos_q4*x11 + sin_q4*x1;
+    const Scalar x17 = x10*cos_q4 + sin_q4*x0;
+    const Scalar x18 = -x12*cos_q4 + sin_q4*cos_q2;
+    // link 'link5': pose
+    const Scalar x19 = p.d5*x13;
+    const Scalar x20 = x19 + x4;
+    const Scalar x21 = x14*p.d5;
+    const Scalar x22 = x21 + x5;
+    const Scalar x23 = p.d5*x15;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x24 = cos_q5*x7 - x16*sin_q5;
+    const Scalar x25 = cos_q5*x8 - x17*sin_q5;
+    const Scalar x26 = x9*cos_q5 - sin_q5*x18;
+    const Scalar x27 = x17*cos_q5 + sin_q5*x8;
+    const Scalar x28 = x16*cos_q5 + sin_q5*x7;
+    const Scalar x29 = cos_q5*x18 + sin_q5*x9;
+    // link 'link6': pose
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x30 = -x13*cos_q6 - sin_q6*x27;
+    const Scalar x31 = -x28*sin_q6 - x14*cos_q6;
+    const Scalar x32 = -x15*cos_q6 - sin_q6*x29;
+    // link 'link7': pose
+    const Scalar x33 = p.d7*x30;
+    const Scalar x34 = p.d7*x31;
+    const Scalar x35 = p.d7*x32;
+    // frame 2: Jacobian
+    const Scalar x36 = cos_q1*x6;
+    const Scalar x37 = sin_q1*x6;
+    const Scalar x38 = -cos_q1*x5 - sin_q1*x4;
+    const Scalar x39 = x6*x0 - x4*cos_q2;
+    const Scalar x40 = x5*cos_q2 - x6*x1;
+    const Scalar x41 = x4*x1 - x0*x5;
+    // frame 4: Jacobian
+    const Scalar x42 = x23 + x6;
+    const Scalar x43 = cos_q1*x42;
+    const Scalar x44 = sin_q1*x42;
+    const Scalar x45 = -sin_q1*x20 - cos_q1*x22;
+    const Scalar x46 = x0*x42 - x20*cos_q2;
+    const Scalar x47 = x22*cos_q2 - x1*x42;
+    const Scalar x48 = -x0*x22 + x20*x1;
+    const Scalar x49 = x19*x9 - x23*x8;
+    const Scalar x50 = x23*x7 - x21*x9;
+    const Scalar x51 = x21*x8 - x19*x7;
+    const Scalar x52 = x23*x13 - x19*x15;
+    const Scalar x53 = -x14*x23 + x21*x15;
+    const Scalar x54 = x14*x19 - x21*x13;
+    // frame 6: Jacobian
+    const Scalar x55 = x19 - x33;
+    const Scalar x56 = x4 + x55;
+    const Scalar x57 = x21 - x34;
+    const Scalar x58 = x57 + x5;
+    const Scalar x59 = x23 - x35;
+    const Scalar x60 = x6 + x59;
+    const Scalar x61 = cos_q1*x60;
+    const Scalar x62 = sin_q1*x60;
+    const Scalar x63 = -cos_q1*x58 - sin_q1*x56;
+    const Scalar x64 = -x56*cos_q2 + x0*x60;
+    const Scalar x65 = -x1*x60 + x58*cos_q2;
+    const Scalar x66 = x1*x56 - x0*x58;
+    const Scalar x67 = x55*x9 - x59*x8;
+    const Scalar x68 = -x57*x9 + x59*x7;
+    const Scalar x69 = x57*x8 - x55*x7;
+    const Scalar x70 = x13*x59 - x15*x55;
+    const Scalar x71 = x15*x57 - x14*x59;
+    const Scalar x72 = x14*x55 - x13*x57;
+    const Scalar x73 = x26*x33 - x25*x35;
+    const Scalar x74 = -x26*x34 + x35*x24;
+    const Scalar x75 = -x33*x24 + x25*x34;
+    const Scalar x76 = x30*x35 - x33*x32;
+    const Scalar x77 = -x35*x31 + x34*x32;
+    const Scalar x78 = -x30*x34 + x31*x33;
+    // 0: link1
+    J[0](0, 0) = Scalar(0);
+    J[0](1, 0) = Scalar(0);
+    J[0](2, 0) = Scalar(0);
+    J[0](3, 0) = Scalar(0);
+    J[0](4, 0) = Scalar(0);
+    J[0](5, 0) = 1.0;
+    J[0].col(1).setZero();
+    J[0].col(2).setZero();
+    J[0].col(3).setZero();
+    J[0].col(4).setZero();
+    J[0].col(5).setZero();
+    J[0].col(6).setZero();
+    // 1: link2
+    J[1](0, 0) = Scalar(0);
+    J[1](1, 0) = Scalar(0);
+    J[1](2, 0) = Scalar(0);
+    J[1](3, 0) = Scalar(0);
+    J[1](4, 0) = Scalar(0);
+    J[1](5, 0) = 1.0;
+    J[1](0, 1) = Scalar(0);
+    J[1](1, 1) = Scalar(0);
+    J[1](2, 1) = Scalar(0);
+    J[1](3, 1) = -sin_q1;
+    J[1](4, 1) = cos_q1;
+    J[1](5, 1) = Scalar(0);
+    J[1].col(2).setZero();
+    J[1].col(3).setZero();
+    J[1].col(4).setZero();
+    J[1].col(5).setZero();
+    J[1].col(6).setZero();
+    // 2: link3
+    J[2](0, 0) = -x4;
+    J[2](1, 0) = x5;
+    J[2](2, 0) = Scalar(0);
+    J[2](3, 0) = Scalar(0);
+    J[2](4, 0) = Scalar(0);
+    J[2](5, 0) = 1.0;
+    J[2](0, 1) = x36;
+    J[2](1, 1) = x37;
+    J[2](2, 1) = x38;
+    J[2](3, 1) = -sin_q1;
+    J[2](4, 1) = cos_q1;
+    J[2](5, 1) = Scalar(0);
+    J[2](0, 2) = x39;
+    J[2](1, 2) = x40;
+    J[2](2, 2) = x41;
+    J[2](3, 2) = x1;
+    J[2](4, 2) = x0;
+    J[2](5, 2) = cos_q2;
+    J[2].col(3).setZero();
+    J[2].col(4).setZero();
+    J[2].col(5).setZero();
+    J[2].col(6).setZero();
+    // 3: link4
+    J[3](0, 0) = -x4;
+    J[3](1, 0) = x5;
+    J[3](2, 0) = Scalar(0);
+    J[3](3, 0) = Scalar(0);
+    J[3](4, 0) = Scalar(0);
+    J[3](5, 0) = 1.0;
+    J[3](0, 1) = x36;
+    J[3](1, 1) = x37;
+    J[3](2, 1) = x38;
+    J[3](3, 1) = -sin_q1;
+    J[3](4, 1) = cos_q1;
+    J[3](5, 1) = Scalar(0);
+    J[3](0, 2) = x39;
+    J[3](1, 2) = x40;
+    J[3](2, 2) = x41;
+    J[3](3, 2) = x1;
+    J[3](4, 2) = x0;
+    J[3](5, 2) = cos_q2;
+    J[3](0, 3) = Scalar(0);
+    J[3](1, 3) = Scalar(0);
+    J[3](2, 3) = Scalar(0);
+    J[3](3, 3) = -x7;
+    J[3](4, 3) = -x8;
+    J[3](5, 3) = -x9;
+    J[3].col(4).setZero();
+    J[3].col(5).setZero();
+    J[3].col(6).setZero();
+    // 4: link5
+    J[4](0, 0) = -x20;
+    J[4](1, 0) = x22;
+    J[4](2, 0) = Scalar(0);
+    J[4](3, 0) = Scalar(0);
+    J[4](4, 0) = Scalar(0);
+    J[4](5, 0) = 1.0;
+    J[4](0, 1) = x43;
+    J[4](1, 1) = x44;
+    J[4](2, 1) = x45;
+    J[4](3, 1) = -sin_q1;
+    J[4](4, 1) = cos_q1;
+    J[4](5, 1) = Scalar(0);
+    J[4](0, 2) = x46;
+    J[4](1, 2) = x47;
+    J[4](2, 2) = x48;
+    J[4](3, 2) = x1;
+    J[4](4, 2) = x0;
+    J[4](5, 2) = cos_q2;
+    J[4](0, 3) = x49;
+    J[4](1, 3) = x50;
+    J[4](2, 3) = x51;
+    J[4](3, 3) = -x7;
+    J[4](4, 3) = -x8;
+    J[4](5, 3) = -x9;
+    J[4](0, 4) = x52;
+    J[4](1, 4) = x53;
+    J[4](2, 4) = x54;
+    J[4](3, 4) = x14;
+    J[4](4, 4) = x13;
+    J[4](5, 4) = x15;
+    J[4].col(5).setZero();
+    J[4].col(6).setZero();
+    // 5: link6
+    J[5](0, 0) = -x20;
+    J[5](1, 0) = x22;
+    J[5](2, 0) = Scalar(0);
+    J[5](3, 0) = Scalar(0);
+    J[5](4, 0) = Scalar(0);
+    J[5](5, 0) = 1.0;
+    J[5](0, 1) = x43;
+    J[5](1, 1) = x44;
+    J[5](2, 1) = x45;
+    J[5](3, 1) = -sin_q1;
+    J[5](4, 1) = cos_q1;
+    J[5](5, 1) = Scalar(0);
+    J[5](0, 2) = x46;
+    J[5](1, 2) = x47;
+    J[5](2, 2) = x48;
+    J[5](3, 2) = x1;
+    J[5](4, 2) = x0;
+    J[5](5, 2) = cos_q2;
+    J[5](0, 3) = x49;
+    J[5](1, 3) = x50;
+    J[5](2, 3) = x51;
+    J[5](3, 3) = -x7;
+    J[5](4, 3) = -x8;
+    J[5](5, 3) = -x9;
+    J[5](0, 4) = x52;
+    J[5](1, 4) = x53;
+    J[5](2, 4) = x54;
+    J[5](3, 4) = x14;
+    J[5](4, 4) = x13;
+    J[5](5, 4) = x15;
+    J[5](0, 5) = Scalar(0);
+    J[5](1, 5) = Scalar(0);
+    J[5](2, 5) = Scalar(0);
+    J[5](3, 5) = x24;
+    J[5](4, 5) = x25;
+    J[5](5, 5) = x26;
+    J[5].col(6).setZero();
+    // 6: link7
+    J[6](0, 0) = -x56;
+    J[6](1, 0) = x58;
+    J[6](2, 0) = Scalar(0);
+    J[6](3, 0) = Scalar(0);
+    J[6](4, 0) = Scalar(0);
+    J[6](5, 0) = 1.0;
+    J[6](0, 1) = x61;
+    J[6](1, 1) = x62;
+    J[6](2, 1) = x63;
+    J[6](3, 1) = -sin_q1;
+    J[6](4, 1) = cos_q1;
+    J[6](5, 1) = Scalar(0);
+    J[6](0, 2) = x64;
+    J[6](1, 2) = x65;
+    J[6](2, 2) = x66;
+    J[6](3, 2) = x1;
+    J[6](4, 2) = x0;
+    J[6](5, 2) = cos_q2;
+    J[6](0, 3) = x67;
+    J[6](1, 3) = x68;
+    J[6](2, 3) = x69;
+    J[6](3, 3) = -x7;
+    J[6](4, 3) = -x8;
+    J[6](5, 3) = -x9;
+    J[6](0, 4) = x70;
+    J[6](1, 4) = x71;
+    J[6](2, 4) = x72;
+    J[6](3, 4) = x14;
+    J[6](4, 4) = x13;
+    J[6](5, 4) = x15;
+    J[6](0, 5) = x73;
+    J[6](1, 5) = x74;
+    J[6](2, 5) = x75;
+    J[6](3, 5) = x24;
+    J[6](4, 5) = x25;
+    J[6](5, 5) = x26;
+    J[6](0, 6) = x76;
+    J[6](1, 6) = x77;
+    J[6](2, 6) = x78;
+    J[6](3, 6) = -x31;
+    J[6](4, 6) = -x30;
+    J[6](5, 6) = -x32;
+}
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+    frame_jacobians<double>(q, J, p);
 }
 
 /// Centre of mass of the whole system, base frame.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -7215,6 +7216,684 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = {}) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
+/// entry k: fixed-size arrays, filled in place (no heap).
+template <class Scalar>
+using FramePosesT = std::array<Eigen::Matrix<Scalar, 4, 4>, n_frames>;
+using FramePoses = FramePosesT<double>;
+template <class Scalar>
+using FrameJacobiansT = std::array<Eigen::Matrix<Scalar, 6, dof>, n_frames>;
+using FrameJacobians = FrameJacobiansT<double>;
+
+/// The pose of every frame, X[k] = frame_pose(k, q, p), from one program for all
+/// frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 80 mul, 63 add, 14 calls.
+    // (common subexpressions of the frames' closed forms would take 145 mul, 135 add, 14 calls.)
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    const Scalar q7 = q[6];
+    // link 'link1': pose
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    // link 'link2': pose
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x0 = cos_q1*cos_q2;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x1 = cos_q1*sin_q2;
+    const Scalar x2 = sin_q1*cos_q2;
+    const Scalar x3 = sin_q1*sin_q2;
+    // link 'link3': pose
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x4 = x0*cos_q3 - sin_q1*sin_q3;
+    const Scalar x5 = -sin_q1*cos_q3 - sin_q3*x0;
+    const Scalar x6 = x2*cos_q3 + cos_q1*sin_q3;
+    const Scalar x7 = -x2*sin_q3 + cos_q1*cos_q3;
+    const Scalar x8 = sin_q2*cos_q3;
+    const Scalar x9 = sin_q2*sin_q3;
+    const Scalar x10 = 0.316*x1;
+    const Scalar x11 = 0.316*x3;
+    const Scalar x12 = 0.316*cos_q2;
+    const Scalar x13 = x12 + 0.333;
+    // link 'link4': pose
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x14 = cos_q4*x4 + sin_q4*x1;
+    const Scalar x15 = cos_q4*x1 - sin_q4*x4;
+    const Scalar x16 = sin_q4*x3 + x6*cos_q4;
+    const Scalar x17 = -sin_q4*x6 + cos_q4*x3;
+    const Scalar x18 = -cos_q4*x8 + sin_q4*cos_q2;
+    const Scalar x19 = cos_q4*cos_q2 + sin_q4*x8;
+    const Scalar x20 = 0.0825*x4;
+    const Scalar x21 = x10 + x20;
+    const Scalar x22 = 0.0825*x6;
+    const Scalar x23 = x11 + x22;
+    const Scalar x24 = 0.0825*x8;
+    const Scalar x25 = x13 - x24;
+    // link 'link5': pose
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x26 = sin_q5*x5 + x14*cos_q5;
+    const Scalar x27 = cos_q5*x5 - x14*sin_q5;
+    const Scalar x28 = x16*cos_q5 + sin_q5*x7;
+    const Scalar x29 = cos_q5*x7 - x16*sin_q5;
+    const Scalar x30 = cos_q5*x18 + sin_q5*x9;
+    const Scalar x31 = x9*cos_q5 - sin_q5*x18;
+    const Scalar x32 = 0.0825*x14;
+    const Scalar x33 = x21 - x32;
+    const Scalar x34 = 0.384*x15;
+    const Scalar x35 = x34 + x33;
+    const Scalar x36 = 0.0825*x16;
+    const Scalar x37 = x23 - x36;
+    const Scalar x38 = 0.384*x17;
+    const Scalar x39 = x37 + x38;
+    const Scalar x40 = 0.384*x19;
+    const Scalar x41 = 0.0825*x18;
+    const Scalar x42 = x25 - x41;
+    const Scalar x43 = x40 + x42;
+    // link 'link6': pose
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x44 = x26*cos_q6 + x15*sin_q6;
+    const Scalar x45 = -x26*sin_q6 + x15*cos_q6;
+    const Scalar x46 = x28*cos_q6 + x17*sin_q6;
+    const Scalar x47 = -x28*sin_q6 + x17*cos_q6;
+    const Scalar x48 = x30*cos_q6 + x19*sin_q6;
+    const Scalar x49 = x19*cos_q6 - x30*sin_q6;
+    // link 'link7': pose
+    const Scalar sin_q7 = sin(q7);
+    const Scalar cos_q7 = cos(q7);
+    const Scalar x50 = cos_q7*x44 - sin_q7*x27;
+    const Scalar x51 = -sin_q7*x44 - cos_q7*x27;
+    const Scalar x52 = -sin_q7*x29 + cos_q7*x46;
+    const Scalar x53 = -sin_q7*x46 - cos_q7*x29;
+    const Scalar x54 = -sin_q7*x31 + cos_q7*x48;
+    const Scalar x55 = -sin_q7*x48 - x31*cos_q7;
+    const Scalar x56 = 0.088*x44;
+    const Scalar x57 = x35 + x56;
+    const Scalar x58 = 0.088*x46;
+    const Scalar x59 = x39 + x58;
+    const Scalar x60 = 0.088*x48;
+    const Scalar x61 = x43 + x60;
+    // frame 'flange': pose
+    const Scalar x62 = 0.107*x45;
+    const Scalar x63 = -x62 + x57;
+    const Scalar x64 = 0.107*x47;
+    const Scalar x65 = x59 - x64;
+    const Scalar x66 = 0.107*x49;
+    const Scalar x67 = -x66 + x61;
+    // 0: link1
+    X[0](0, 0) = cos_q1;
+    X[0](1, 0) = sin_q1;
+    X[0](2, 0) = Scalar(0);
+    X[0](3, 0) = Scalar(0);
+    X[0](0, 1) = -sin_q1;
+    X[0](1, 1) = cos_q1;
+    X[0](2, 1) = Scalar(0);
+    X[0](3, 1) = Scalar(0);
+    X[0](0, 2) = Scalar(0);
+    X[0](1, 2) = Scalar(0);
+    X[0](2, 2) = 1.0;
+    X[0](3, 2) = Scalar(0);
+    X[0](0, 3) = Scalar(0);
+    X[0](1, 3) = Scalar(0);
+    X[0](2, 3) = 0.333;
+    X[0](3, 3) = 1.0;
+    // 1: link2
+    X[1](0, 0) = x0;
+    X[1](1, 0) = x2;
+    X[1](2, 0) = -sin_q2;
+    X[1](3, 0) = Scalar(0);
+    X[1](0, 1) = -x1;
+    X[1](1, 1) = -x3;
+    X[1](2, 1) = -cos_q2;
+    X[1](3, 1) = Scalar(0);
+    X[1](0, 2) = -sin_q1;
+    X[1](1, 2) = cos_q1;
+    X[1](2, 2) = Scalar(0);
+    X[1](3, 2) = Scalar(0);
+    X[1](0, 3) = Scalar(0);
+    X[1](1, 3) = Scalar(0);
+    X[1](2, 3) = 0.333;
+    X[1](3, 3) = 1.0;
+    // 2: link3
+    X[2](0, 0) = x4;
+    X[2](1, 0) = x6;
+    X[2](2, 0) = -x8;
+    X[2](3, 0) = Scalar(0);
+    X[2](0, 1) = x5;
+    X[2](1, 1) = x7;
+    X[2](2, 1) = x9;
+    X[2](3, 1) = Scalar(0);
+    X[2](0, 2) = x1;
+    X[2](1, 2) = x3;
+    X[2](2, 2) = cos_q2;
+    X[2](3, 2) = Scalar(0);
+    X[2](0, 3) = x10;
+    X[2](1, 3) = x11;
+    X[2](2, 3) = x13;
+    X[2](3, 3) = 1.0;
+    // 3: link4
+    X[3](0, 0) = x14;
+    X[3](1, 0) = x16;
+    X[3](2, 0) = x18;
+    X[3](3, 0) = Scalar(0);
+    X[3](0, 1) = x15;
+    X[3](1, 1) = x17;
+    X[3](2, 1) = x19;
+    X[3](3, 1) = Scalar(0);
+    X[3](0, 2) = -x5;
+    X[3](1, 2) = -x7;
+    X[3](2, 2) = -x9;
+    X[3](3, 2) = Scalar(0);
+    X[3](0, 3) = x21;
+    X[3](1, 3) = x23;
+    X[3](2, 3) = x25;
+    X[3](3, 3) = 1.0;
+    // 4: link5
+    X[4](0, 0) = x26;
+    X[4](1, 0) = x28;
+    X[4](2, 0) = x30;
+    X[4](3, 0) = Scalar(0);
+    X[4](0, 1) = x27;
+    X[4](1, 1) = x29;
+    X[4](2, 1) = x31;
+    X[4](3, 1) = Scalar(0);
+    X[4](0, 2) = x15;
+    X[4](1, 2) = x17;
+    X[4](2, 2) = x19;
+    X[4](3, 2) = Scalar(0);
+    X[4](0, 3) = x35;
+    X[4](1, 3) = x39;
+    X[4](2, 3) = x43;
+    X[4](3, 3) = 1.0;
+    // 5: link6
+    X[5](0, 0) = x44;
+    X[5](1, 0) = x46;
+    X[5](2, 0) = x48;
+    X[5](3, 0) = Scalar(0);
+    X[5](0, 1) = x45;
+    X[5](1, 1) = x47;
+    X[5](2, 1) = x49;
+    X[5](3, 1) = Scalar(0);
+    X[5](0, 2) = -x27;
+    X[5](1, 2) = -x29;
+    X[5](2, 2) = -x31;
+    X[5](3, 2) = Scalar(0);
+    X[5](0, 3) = x35;
+    X[5](1, 3) = x39;
+    X[5](2, 3) = x43;
+    X[5](3, 3) = 1.0;
+    // 6: link7
+    X[6](0, 0) = x50;
+    X[6](1, 0) = x52;
+    X[6](2, 0) = x54;
+    X[6](3, 0) = Scalar(0);
+    X[6](0, 1) = x51;
+    X[6](1, 1) = x53;
+    X[6](2, 1) = x55;
+    X[6](3, 1) = Scalar(0);
+    X[6](0, 2) = -x45;
+    X[6](1, 2) = -x47;
+    X[6](2, 2) = -x49;
+    X[6](3, 2) = Scalar(0);
+    X[6](0, 3) = x57;
+    X[6](1, 3) = x59;
+    X[6](2, 3) = x61;
+    X[6](3, 3) = 1.0;
+    // 7: flange
+    X[7](0, 0) = x50;
+    X[7](1, 0) = x52;
+    X[7](2, 0) = x54;
+    X[7](3, 0) = Scalar(0);
+    X[7](0, 1) = x51;
+    X[7](1, 1) = x53;
+    X[7](2, 1) = x55;
+    X[7](3, 1) = Scalar(0);
+    X[7](0, 2) = -x45;
+    X[7](1, 2) = -x47;
+    X[7](2, 2) = -x49;
+    X[7](3, 2) = Scalar(0);
+    X[7](0, 3) = x63;
+    X[7](1, 3) = x65;
+    X[7](2, 3) = x67;
+    X[7](3, 3) = 1.0;
+}
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+
+/// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
+/// all frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 172 mul, 151 add, 12 calls.
+    // (common subexpressions of the frames' closed forms would take 472 mul, 308 add, 12 calls.)
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    // link 'link1': pose
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    // link 'link2': pose
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x0 = sin_q1*sin_q2;
+    const Scalar x1 = cos_q1*sin_q2;
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x2 = sin_q1*cos_q2;
+    const Scalar x3 = cos_q1*cos_q2;
+    // link 'link3': pose
+    const Scalar x4 = 0.316*x0;
+    const Scalar x5 = 0.316*x1;
+    const Scalar x6 = 0.316*cos_q2;
+    const Scalar cos_q3 = cos(q3);
+    const Scalar sin_q3 = sin(q3);
+    const Scalar x7 = x2*cos_q3 + cos_q1*sin_q3;
+    const Scalar x8 = cos_q3*x3 - sin_q1*sin_q3;
+    const Scalar x9 = sin_q2*cos_q3;
+    const Scalar x10 = -sin_q1*cos_q3 - sin_q3*x3;
+    const Scalar x11 = -x2*sin_q3 + cos_q1*cos_q3;
+    const Scalar x12 = sin_q2*sin_q3;
+    // link 'link4': pose
+    const Scalar x13 = 0.0825*x7;
+    const Scalar x14 = x13 + x4;
+    const Scalar x15 = 0.0825*x8;
+    const Scalar x16 = x15 + x5;
+    const Scalar x17 = 0.0825*x9;
+    const Scalar sin_q4 = sin(q4);
+    const Scalar cos_q4 = cos(q4);
+    const Scalar x18 = cos_q4*x7 + sin_q4*x0;
+    const Scalar x19 = cos_q4*x0 - sin_q4*x7;
+    const Scalar x20 = cos_q4*x8 + sin_q4*x1;
+    const Scalar x21 = cos_q4*x1 - sin_q4*x8;
+    const Scalar x22 = -cos_q4*x9 + sin_q4*cos_q2;
+    const Scalar x23 = cos_q4*cos_q2 + sin_q4*x9;
+    // link 'link5': pose
+    const Scalar x24 = 0.0825*x18;
+    const Scalar x25 = 0.384*x19;
+    const Scalar x26 = 0.0825*x20;
+    const Scalar x27 = 0.384*x21;
+    const Scalar x28 = 0.0825*x22;
+    const Scalar x29 = 0.384*x23;
+    const Scalar sin_q5 = sin(q5);
+    const Scalar cos_q5 = cos(q5);
+    const Scalar x30 = -sin_q5*x20 + x10*cos_q5;
+    const Scalar x31 = cos_q5*x11 - sin_q5*x18;
+    const Scalar x32 = x12*cos_q5 - sin_q5*x22;
+    const Scalar x33 = sin_q5*x11 + cos_q5*x18;
+    const Scalar x34 = sin_q5*x10 + x20*cos_q5;
+    const Scalar x35 = x12*sin_q5 + cos_q5*x22;
+    // link 'link6': pose
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x36 = x33*cos_q6 + x19*sin_q6;
+    const Scalar x37 = x34*cos_q6 + x21*sin_q6;
+    const Scalar x38 = x23*sin_q6 + x35*cos_q6;
+    const Scalar x39 = x21*cos_q6 - sin_q6*x34;
+    const Scalar x40 = -sin_q6*x33 + x19*cos_q6;
+    const Scalar x41 = -x35*sin_q6 + x23*cos_q6;
+    // link 'link7': pose
+    const Scalar x42 = 0.088*x36;
+    const Scalar x43 = 0.088*x37;
+    const Scalar x44 = 0.088*x38;
+    // frame 'flange': pose
+    const Scalar x45 = 0.107*x40;
+    const Scalar x46 = 0.107*x39;
+    const Scalar x47 = 0.107*x41;
+    // frame 2: Jacobian
+    const Scalar x48 = cos_q1*x6;
+    const Scalar x49 = sin_q1*x6;
+    const Scalar x50 = -cos_q1*x5 - sin_q1*x4;
+    const Scalar x51 = x6*x0 - x4*cos_q2;
+    const Scalar x52 = x5*cos_q2 - x6*x1;
+    const Scalar x53 = x4*x1 - x0*x5;
+    // frame 3: Jacobian
+    const Scalar x54 = -x17 + x6;
+    const Scalar x55 = cos_q1*x54;
+    const Scalar x56 = sin_q1*x54;
+    const Scalar x57 = -x14*sin_q1 - x16*cos_q1;
+    const Scalar x58 = -x14*cos_q2 + x54*x0;
+    const Scalar x59 = x16*cos_q2 - x54*x1;
+    const Scalar x60 = -x16*x0 + x14*x1;
+    // frame 4: Jacobian
+    const Scalar x61 = x25 - x24;
+    const Scalar x62 = x61 + x13;
+    const Scalar x63 = x62 + x4;
+    const Scalar x64 = -x26 + x27;
+    const Scalar x65 = x15 + x64;
+    const Scalar x66 = x5 + x65;
+    const Scalar x67 = -x28 + x29;
+    const Scalar x68 = -x17 + x67;
+    const Scalar x69 = x68 + x6;
+    const Scalar x70 = cos_q1*x69;
+    const Scalar x71 = sin_q1*x69;
+    const Scalar x72 = -x66*cos_q1 - sin_q1*x63;
+    const Scalar x73 = -x63*cos_q2 + x69*x0;
+    const Scalar x74 = -x69*x1 + x66*cos_q2;
+    const Scalar x75 = -x66*x0 + x1*x63;
+    const Scalar x76 = x12*x61 - x67*x11;
+    const Scalar x77 = x10*x67 - x12*x64;
+    const Scalar x78 = x11*x64 - x61*x10;
+    const Scalar x79 = -x23*x25 + x19*x29;
+    const Scalar x80 = x23*x27 - x21*x29;
+    const Scalar x81 = -x19*x27 + x25*x21;
+    // frame 6: Jacobian
+    const Scalar x82 = x25 + x42;
+    const Scalar x83 = x82 - x24;
+    const Scalar x84 = x13 + x83;
+    const Scalar x85 = x84 + x4;
+    const Scalar x86 = x43 + x27;
+    const Scalar x87 = -x26 + x86;
+    const Scalar x88 = x87 + x15;
+    const Scalar x89 = x88 + x5;
+    const Scalar x90 = x44 + x29;
+    const Scalar x91 = -x28 + x90;
+    const Scalar x92 = -x17 + x91;
+    const Scalar x93 = x6 + x92;
+    const Scalar x94 = x93*cos_q1;
+    const Scalar x95 = x93*sin_q1;
+    const Scalar x96 = -cos_q1*x89 - sin_q1*x85;
+    const Scalar x97 = -x85*cos_q2 + x93*x0;
+    const Scalar x98 = -x93*x1 + x89*cos_q2;
+    const Scalar x99 = -x0*x89 + x1*x85;
+    const Scalar x100 = x12*x83 - x11*x91;
+    const Scalar x101 = -x12*x87 + x10*x91;
+    const Scalar x102 = -x10*x83 + x87*x11;
+    const Scalar x103 = x19*x90 - x82*x23;
+    const Scalar x104 = -x21*x90 + x23*x86;
+    const Scalar x105 = x82*x21 - x19*x86;
+    const Scalar x106 = -x31*x44 + x32*x42;
+    const Scalar x107 = -x43*x32 + x30*x44;
+    const Scalar x108 = -x30*x42 + x31*x43;
+    // frame 7: Jacobian
+    const Scalar x109 = -x45 + x42;
+    const Scalar x110 = x25 + x109;
+    const Scalar x111 = -x24 + x110;
+    const Scalar x112 = x13 + x111;
+    const Scalar x113 = x4 + x112;
+    const Scalar x114 = -x46 + x43;
+    const Scalar x115 = x27 + x114;
+    const Scalar x116 = x115 - x26;
+    const Scalar x117 = x15 + x116;
+    const Scalar x118 = x117 + x5;
+    const Scalar x119 = -x47 + x44;
+    const Scalar x120 = x119 + x29;
+    const Scalar x121 = x120 - x28;
+    const Scalar x122 = -x17 + x121;
+    const Scalar x123 = x6 + x122;
+    const Scalar x124 = cos_q1*x123;
+    const Scalar x125 = sin_q1*x123;
+    const Scalar x126 = -x118*cos_q1 - sin_q1*x113;
+    const Scalar x127 = -x113*cos_q2 + x123*x0;
+    const Scalar x128 = x118*cos_q2 - x123*x1;
+    const Scalar x129 = -x118*x0 + x113*x1;
+    const Scalar x130 = -x121*x11 + x12*x111;
+    const Scalar x131 = -x12*x116 + x10*x121;
+    const Scalar x132 = x11*x116 - x10*x111;
+    const Scalar x133 = -x23*x110 + x19*x120;
+    const Scalar x134 = -x21*x120 + x23*x115;
+    const Scalar x135 = -x115*x19 + x21*x110;
+    const Scalar x136 = -x31*x119 + x109*x32;
+    const Scalar x137 = x30*x119 - x114*x32;
+    const Scalar x138 = -x30*x109 + x31*x114;
+    const Scalar x139 = x40*x47 - x45*x41;
+    const Scalar x140 = x46*x41 - x47*x39;
+    const Scalar x141 = x45*x39 - x40*x46;
+    // 0: link1
+    J[0](0, 0) = Scalar(0);
+    J[0](1, 0) = Scalar(0);
+    J[0](2, 0) = Scalar(0);
+    J[0](3, 0) = Scalar(0);
+    J[0](4, 0) = Scalar(0);
+    J[0](5, 0) = 1.0;
+    J[0].col(1).setZero();
+    J[0].col(2).setZero();
+    J[0].col(3).setZero();
+    J[0].col(4).setZero();
+    J[0].col(5).setZero();
+    J[0].col(6).setZero();
+    // 1: link2
+    J[1](0, 0) = Scalar(0);
+    J[1](1, 0) = Scalar(0);
+    J[1](2, 0) = Scalar(0);
+    J[1](3, 0) = Scalar(0);
+    J[1](4, 0) = Scalar(0);
+    J[1](5, 0) = 1.0;
+    J[1](0, 1) = Scalar(0);
+    J[1](1, 1) = Scalar(0);
+    J[1](2, 1) = Scalar(0);
+    J[1](3, 1) = -sin_q1;
+    J[1](4, 1) = cos_q1;
+    J[1](5, 1) = Scalar(0);
+    J[1].col(2).setZero();
+    J[1].col(3).setZero();
+    J[1].col(4).setZero();
+    J[1].col(5).setZero();
+    J[1].col(6).setZero();
+    // 2: link3
+    J[2](0, 0) = -x4;
+    J[2](1, 0) = x5;
+    J[2](2, 0) = Scalar(0);
+    J[2](3, 0) = Scalar(0);
+    J[2](4, 0) = Scalar(0);
+    J[2](5, 0) = 1.0;
+    J[2](0, 1) = x48;
+    J[2](1, 1) = x49;
+    J[2](2, 1) = x50;
+    J[2](3, 1) = -sin_q1;
+    J[2](4, 1) = cos_q1;
+    J[2](5, 1) = Scalar(0);
+    J[2](0, 2) = x51;
+    J[2](1, 2) = x52;
+    J[2](2, 2) = x53;
+    J[2](3, 2) = x1;
+    J[2](4, 2) = x0;
+    J[2](5, 2) = cos_q2;
+    J[2].col(3).setZero();
+    J[2].col(4).setZero();
+    J[2].col(5).setZero();
+    J[2].col(6).setZero();
+    // 3: link4
+    J[3](0, 0) = -x14;
+    J[3](1, 0) = x16;
+    J[3](2, 0) = Scalar(0);
+    J[3](3, 0) = Scalar(0);
+    J[3](4, 0) = Scalar(0);
+    J[3](5, 0) = 1.0;
+    J[3](0, 1) = x55;
+    J[3](1, 1) = x56;
+    J[3](2, 1) = x57;
+    J[3](3, 1) = -sin_q1;
+    J[3](4, 1) = cos_q1;
+    J[3](5, 1) = Scalar(0);
+    J[3](0, 2) = x58;
+    J[3](1, 2) = x59;
+    J[3](2, 2) = x60;
+    J[3](3, 2) = x1;
+    J[3](4, 2) = x0;
+    J[3](5, 2) = cos_q2;
+    J[3](0, 3) = Scalar(0);
+    J[3](1, 3) = Scalar(0);
+    J[3](2, 3) = Scalar(0);
+    J[3](3, 3) = -x10;
+    J[3](4, 3) = -x11;
+    J[3](5, 3) = -x12;
+    J[3].col(4).setZero();
+    J[3].col(5).setZero();
+    J[3].col(6).setZero();
+    // 4: link5
+    J[4](0, 0) = -x63;
+    J[4](1, 0) = x66;
+    J[4](2, 0) = Scalar(0);
+    J[4](3, 0) = Scalar(0);
+    J[4](4, 0) = Scalar(0);
+    J[4](5, 0) = 1.0;
+    J[4](0, 1) = x70;
+    J[4](1, 1) = x71;
+    J[4](2, 1) = x72;
+    J[4](3, 1) = -sin_q1;
+    J[4](4, 1) = cos_q1;
+    J[4](5, 1) = Scalar(0);
+    J[4](0, 2) = x73;
+    J[4](1, 2) = x74;
+    J[4](2, 2) = x75;
+    J[4](3, 2) = x1;
+    J[4](4, 2) = x0;
+    J[4](5, 2) = cos_q2;
+    J[4](0, 3) = x76;
+    J[4](1, 3) = x77;
+    J[4](2, 3) = x78;
+    J[4](3, 3) = -x10;
+    J[4](4, 3) = -x11;
+    J[4](5, 3) = -x12;
+    J[4](0, 4) = x79;
+    J[4](1, 4) = x80;
+    J[4](2, 4) = x81;
+    J[4](3, 4) = x21;
+    J[4](4, 4) = x19;
+    J[4](5, 4) = x23;
+    J[4].col(5).setZero();
+    J[4].col(6).setZero();
+    // 5: link6
+    J[5](0, 0) = -x63;
+    J[5](1, 0) = x66;
+    J[5](2, 0) = Scalar(0);
+    J[5](3, 0) = Scalar(0);
+    J[5](4, 0) = Scalar(0);
+    J[5](5, 0) = 1.0;
+    J[5](0, 1) = x70;
+    J[5](1, 1) = x71;
+    J[5](2, 1) = x72;
+    J[5](3, 1) = -sin_q1;
+    J[5](4, 1) = cos_q1;
+    J[5](5, 1) = Scalar(0);
+    J[5](0, 2) = x73;
+    J[5](1, 2) = x74;
+    J[5](2, 2) = x75;
+    J[5](3, 2) = x1;
+    J[5](4, 2) = x0;
+    J[5](5, 2) = cos_q2;
+    J[5](0, 3) = x76;
+    J[5](1, 3) = x77;
+    J[5](2, 3) = x78;
+    J[5](3, 3) = -x10;
+    J[5](4, 3) = -x11;
+    J[5](5, 3) = -x12;
+    J[5](0, 4) = x79;
+    J[5](1, 4) = x80;
+    J[5](2, 4) = x81;
+    J[5](3, 4) = x21;
+    J[5](4, 4) = x19;
+    J[5](5, 4) = x23;
+    J[5](0, 5) = Scalar(0);
+    J[5](1, 5) = Scalar(0);
+    J[5](2, 5) = Scalar(0);
+    J[5](3, 5) = -x30;
+    J[5](4, 5) = -x31;
+    J[5](5, 5) = -x32;
+    J[5].col(6).setZero();
+    // 6: link7
+    J[6](0, 0) = -x85;
+    J[6](1, 0) = x89;
+    J[6](2, 0) = Scalar(0);
+    J[6](3, 0) = Scalar(0);
+    J[6](4, 0) = Scalar(0);
+    J[6](5, 0) = 1.0;
+    J[6](0, 1) = x94;
+    J[6](1, 1) = x95;
+    J[6](2, 1) = x96;
+    J[6](3, 1) = -sin_q1;
+    J[6](4, 1) = cos_q1;
+    J[6](5, 1) = Scalar(0);
+    J[6](0, 2) = x97;
+    J[6](1, 2) = x98;
+    J[6](2, 2) = x99;
+    J[6](3, 2) = x1;
+    J[6](4, 2) = x0;
+    J[6](5, 2) = cos_q2;
+    J[6](0, 3) = x100;
+    J[6](1, 3) = x101;
+    J[6](2, 3) = x102;
+    J[6](3, 3) = -x10;
+    J[6](4, 3) = -x11;
+    J[6](5, 3) = -x12;
+    J[6](0, 4) = x103;
+    J[6](1, 4) = x104;
+    J[6](2, 4) = x105;
+    J[6](3, 4) = x21;
+    J[6](4, 4) = x19;
+    J[6](5, 4) = x23;
+    J[6](0, 5) = x106;
+    J[6](1, 5) = x107;
+    J[6](2, 5) = x108;
+    J[6](3, 5) = -x30;
+    J[6](4, 5) = -x31;
+    J[6](5, 5) = -x32;
+    J[6](0, 6) = Scalar(0);
+    J[6](1, 6) = Scalar(0);
+    J[6](2, 6) = Scalar(0);
+    J[6](3, 6) = -x39;
+    J[6](4, 6) = -x40;
+    J[6](5, 6) = -x41;
+    // 7: flange
+    J[7](0, 0) = -x113;
+    J[7](1, 0) = x118;
+    J[7](2, 0) = Scalar(0);
+    J[7](3, 0) = Scalar(0);
+    J[7](4, 0) = Scalar(0);
+    J[7](5, 0) = 1.0;
+    J[7](0, 1) = x124;
+    J[7](1, 1) = x125;
+    J[7](2, 1) = x126;
+    J[7](3, 1) = -sin_q1;
+    J[7](4, 1) = cos_q1;
+    J[7](5, 1) = Scalar(0);
+    J[7](0, 2) = x127;
+    J[7](1, 2) = x128;
+    J[7](2, 2) = x129;
+    J[7](3, 2) = x1;
+    J[7](4, 2) = x0;
+    J[7](5, 2) = cos_q2;
+    J[7](0, 3) = x130;
+    J[7](1, 3) = x131;
+    J[7](2, 3) = x132;
+    J[7](3, 3) = -x10;
+    J[7](4, 3) = -x11;
+    J[7](5, 3) = -x12;
+    J[7](0, 4) = x133;
+    J[7](1, 4) = x134;
+    J[7](2, 4) = x135;
+    J[7](3, 4) = x21;
+    J[7](4, 4) = x19;
+    J[7](5, 4) = x23;
+    J[7](0, 5) = x136;
+    J[7](1, 5) = x137;
+    J[7](2, 5) = x138;
+    J[7](3, 5) = -x30;
+    J[7](4, 5) = -x31;
+    J[7](5, 5) = -x32;
+    J[7](0, 6) = x139;
+    J[7](1, 6) = x140;
+    J[7](2, 6) = x141;
+    J[7](3, 6) = -x39;
+    J[7](4, 6) = -x40;
+    J[7](5, 6) = -x41;
+}
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+    frame_jacobians<double>(q, J, p);
 }
 
 /// Centre of mass of the whole system, base frame.

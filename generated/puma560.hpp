@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -4835,6 +4836,398 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = {}) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
+/// entry k: fixed-size arrays, filled in place (no heap).
+template <class Scalar>
+using FramePosesT = std::array<Eigen::Matrix<Scalar, 4, 4>, n_frames>;
+using FramePoses = FramePosesT<double>;
+template <class Scalar>
+using FrameJacobiansT = std::array<Eigen::Matrix<Scalar, 6, dof>, n_frames>;
+using FrameJacobians = FrameJacobiansT<double>;
+
+/// The pose of every frame, X[k] = frame_pose(k, q, p), from one program for all
+/// frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 61 mul, 38 add, 12 calls.
+    // (common subexpressions of the frames' closed forms would take 71 mul, 48 add, 12 calls.)
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    // link 'link1': pose
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    // link 'link2': pose
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x0 = cos_q1*cos_q2;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x1 = cos_q1*sin_q2;
+    const Scalar x2 = sin_q1*cos_q2;
+    const Scalar x3 = sin_q1*sin_q2;
+    const Scalar x4 = x0*p.a2;
+    const Scalar x5 = x2*p.a2;
+    const Scalar x6 = sin_q2*p.a2;
+    // link 'link3': pose
+    const Scalar sin_q3 = sin(q3);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar x7 = x0*cos_q3 - sin_q3*x1;
+    const Scalar x8 = -x1*cos_q3 - sin_q3*x0;
+    const Scalar x9 = x2*cos_q3 - sin_q3*x3;
+    const Scalar x10 = -x2*sin_q3 - cos_q3*x3;
+    const Scalar x11 = sin_q2*cos_q3 + sin_q3*cos_q2;
+    const Scalar x12 = -sin_q2*sin_q3 + cos_q3*cos_q2;
+    const Scalar x13 = sin_q1*p.d3 + p.a3*x7;
+    const Scalar x14 = x13 + x4;
+    const Scalar x15 = -cos_q1*p.d3 + x9*p.a3;
+    const Scalar x16 = x15 + x5;
+    const Scalar x17 = p.a3*x11;
+    const Scalar x18 = x17 + x6;
+    // link 'link4': pose
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x19 = cos_q4*x7 - sin_q4*sin_q1;
+    const Scalar x20 = -sin_q1*cos_q4 - sin_q4*x7;
+    const Scalar x21 = cos_q1*sin_q4 + cos_q4*x9;
+    const Scalar x22 = -sin_q4*x9 + cos_q1*cos_q4;
+    const Scalar x23 = cos_q4*x11;
+    const Scalar x24 = sin_q4*x11;
+    const Scalar x25 = p.d4*x8;
+    const Scalar x26 = x14 + x25;
+    const Scalar x27 = x10*p.d4;
+    const Scalar x28 = x16 + x27;
+    const Scalar x29 = x12*p.d4;
+    const Scalar x30 = x18 + x29;
+    // link 'link5': pose
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x31 = x19*cos_q5 + sin_q5*x8;
+    const Scalar x32 = -sin_q5*x19 + cos_q5*x8;
+    const Scalar x33 = x21*cos_q5 + sin_q5*x10;
+    const Scalar x34 = -sin_q5*x21 + x10*cos_q5;
+    const Scalar x35 = x23*cos_q5 + x12*sin_q5;
+    const Scalar x36 = -x23*sin_q5 + x12*cos_q5;
+    // link 'link6': pose
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x37 = sin_q6*x20 + x31*cos_q6;
+    const Scalar x38 = -x31*sin_q6 + x20*cos_q6;
+    const Scalar x39 = sin_q6*x22 + x33*cos_q6;
+    const Scalar x40 = cos_q6*x22 - sin_q6*x33;
+    const Scalar x41 = -sin_q6*x24 + x35*cos_q6;
+    const Scalar x42 = -x24*cos_q6 - x35*sin_q6;
+    // 0: link1
+    X[0](0, 0) = cos_q1;
+    X[0](1, 0) = sin_q1;
+    X[0](2, 0) = Scalar(0);
+    X[0](3, 0) = Scalar(0);
+    X[0](0, 1) = Scalar(0);
+    X[0](1, 1) = Scalar(0);
+    X[0](2, 1) = 1.0;
+    X[0](3, 1) = Scalar(0);
+    X[0](0, 2) = sin_q1;
+    X[0](1, 2) = -cos_q1;
+    X[0](2, 2) = Scalar(0);
+    X[0](3, 2) = Scalar(0);
+    X[0](0, 3) = Scalar(0);
+    X[0](1, 3) = Scalar(0);
+    X[0](2, 3) = Scalar(0);
+    X[0](3, 3) = 1.0;
+    // 1: link2
+    X[1](0, 0) = x0;
+    X[1](1, 0) = x2;
+    X[1](2, 0) = sin_q2;
+    X[1](3, 0) = Scalar(0);
+    X[1](0, 1) = -x1;
+    X[1](1, 1) = -x3;
+    X[1](2, 1) = cos_q2;
+    X[1](3, 1) = Scalar(0);
+    X[1](0, 2) = sin_q1;
+    X[1](1, 2) = -cos_q1;
+    X[1](2, 2) = Scalar(0);
+    X[1](3, 2) = Scalar(0);
+    X[1](0, 3) = x4;
+    X[1](1, 3) = x5;
+    X[1](2, 3) = x6;
+    X[1](3, 3) = 1.0;
+    // 2: link3
+    X[2](0, 0) = x7;
+    X[2](1, 0) = x9;
+    X[2](2, 0) = x11;
+    X[2](3, 0) = Scalar(0);
+    X[2](0, 1) = -sin_q1;
+    X[2](1, 1) = cos_q1;
+    X[2](2, 1) = Scalar(0);
+    X[2](3, 1) = Scalar(0);
+    X[2](0, 2) = x8;
+    X[2](1, 2) = x10;
+    X[2](2, 2) = x12;
+    X[2](3, 2) = Scalar(0);
+    X[2](0, 3) = x14;
+    X[2](1, 3) = x16;
+    X[2](2, 3) = x18;
+    X[2](3, 3) = 1.0;
+    // 3: link4
+    X[3](0, 0) = x19;
+    X[3](1, 0) = x21;
+    X[3](2, 0) = x23;
+    X[3](3, 0) = Scalar(0);
+    X[3](0, 1) = x8;
+    X[3](1, 1) = x10;
+    X[3](2, 1) = x12;
+    X[3](3, 1) = Scalar(0);
+    X[3](0, 2) = -x20;
+    X[3](1, 2) = -x22;
+    X[3](2, 2) = x24;
+    X[3](3, 2) = Scalar(0);
+    X[3](0, 3) = x26;
+    X[3](1, 3) = x28;
+    X[3](2, 3) = x30;
+    X[3](3, 3) = 1.0;
+    // 4: link5
+    X[4](0, 0) = x31;
+    X[4](1, 0) = x33;
+    X[4](2, 0) = x35;
+    X[4](3, 0) = Scalar(0);
+    X[4](0, 1) = x20;
+    X[4](1, 1) = x22;
+    X[4](2, 1) = -x24;
+    X[4](3, 1) = Scalar(0);
+    X[4](0, 2) = x32;
+    X[4](1, 2) = x34;
+    X[4](2, 2) = x36;
+    X[4](3, 2) = Scalar(0);
+    X[4](0, 3) = x26;
+    X[4](1, 3) = x28;
+    X[4](2, 3) = x30;
+    X[4](3, 3) = 1.0;
+    // 5: link6
+    X[5](0, 0) = x37;
+    X[5](1, 0) = x39;
+    X[5](2, 0) = x41;
+    X[5](3, 0) = Scalar(0);
+    X[5](0, 1) = x38;
+    X[5](1, 1) = x40;
+    X[5](2, 1) = x42;
+    X[5](3, 1) = Scalar(0);
+    X[5](0, 2) = x32;
+    X[5](1, 2) = x34;
+    X[5](2, 2) = x36;
+    X[5](3, 2) = Scalar(0);
+    X[5](0, 3) = x26;
+    X[5](1, 3) = x28;
+    X[5](2, 3) = x30;
+    X[5](3, 3) = 1.0;
+}
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+
+/// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
+/// all frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // common subexpressions of the frames' closed forms: 69 mul, 65 add, 10 calls.
+    // (outward recursion over the links would take 69 mul, 68 add, 10 calls.)
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar cos_q2 = cos(q2);
+    const Scalar sin_q1 = sin(q1);
+    const Scalar x0 = sin_q1*p.a2*cos_q2;
+    const Scalar cos_q1 = cos(q1);
+    const Scalar x1 = cos_q1*p.a2*cos_q2;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x2 = cos_q1*p.d3;
+    const Scalar x3 = q3 + q2;
+    const Scalar x4 = cos(x3);
+    const Scalar x5 = sin_q1*x4*p.a3;
+    const Scalar x6 = -x2 + x0 + x5;
+    const Scalar x7 = sin_q1*p.d3;
+    const Scalar x8 = cos_q1*x4*p.a3;
+    const Scalar x9 = x1 + x8 + x7;
+    const Scalar x10 = sin(x3);
+    const Scalar x11 = x10*p.a3;
+    const Scalar x12 = sin_q2*p.a2;
+    const Scalar x13 = x12 + x11;
+    const Scalar x14 = sin_q1*x10*p.d4;
+    const Scalar x15 = x14 + x2 - x0 - x5;
+    const Scalar x16 = cos_q1*x10*p.d4;
+    const Scalar x17 = -x16 + x1 + x8 + x7;
+    const Scalar x18 = x4*p.d4;
+    const Scalar x19 = x12 + x18 + x11;
+    const Scalar x20 = cos_q1*x19;
+    const Scalar x21 = sin_q1*x19;
+    const Scalar x22 = -x17*cos_q1 + sin_q1*x15;
+    const Scalar x23 = x18 + x11;
+    const Scalar x24 = x23*cos_q1;
+    const Scalar x25 = x23*sin_q1;
+    const Scalar x26 = -cos_q1*(x16 - x8 - x7) - sin_q1*(x14 + x2 - x5);
+    const Scalar x27 = cos_q1*x10;
+    const Scalar x28 = sin_q1*x10;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x29 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
+    const Scalar x30 = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
+    const Scalar x31 = sin_q4*x10;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q5 = sin(q5);
+    // 0: link1
+    J[0](0, 0) = Scalar(0);
+    J[0](1, 0) = Scalar(0);
+    J[0](2, 0) = Scalar(0);
+    J[0](3, 0) = Scalar(0);
+    J[0](4, 0) = Scalar(0);
+    J[0](5, 0) = 1.0;
+    J[0].col(1).setZero();
+    J[0].col(2).setZero();
+    J[0].col(3).setZero();
+    J[0].col(4).setZero();
+    J[0].col(5).setZero();
+    // 1: link2
+    J[1](0, 0) = -x0;
+    J[1](1, 0) = x1;
+    J[1](2, 0) = Scalar(0);
+    J[1](3, 0) = Scalar(0);
+    J[1](4, 0) = Scalar(0);
+    J[1](5, 0) = 1.0;
+    J[1](0, 1) = -cos_q1*sin_q2*p.a2;
+    J[1](1, 1) = -sin_q1*sin_q2*p.a2;
+    J[1](2, 1) = p.a2*cos_q2*(sin_q1*sin_q1) + (cos_q1*cos_q1)*p.a2*cos_q2;
+    J[1](3, 1) = sin_q1;
+    J[1](4, 1) = -cos_q1;
+    J[1](5, 1) = Scalar(0);
+    J[1].col(2).setZero();
+    J[1].col(3).setZero();
+    J[1].col(4).setZero();
+    J[1].col(5).setZero();
+    // 2: link3
+    J[2](0, 0) = -x6;
+    J[2](1, 0) = x9;
+    J[2](2, 0) = Scalar(0);
+    J[2](3, 0) = Scalar(0);
+    J[2](4, 0) = Scalar(0);
+    J[2](5, 0) = 1.0;
+    J[2](0, 1) = -cos_q1*x13;
+    J[2](1, 1) = -sin_q1*x13;
+    J[2](2, 1) = cos_q1*x9 + sin_q1*x6;
+    J[2](3, 1) = sin_q1;
+    J[2](4, 1) = -cos_q1;
+    J[2](5, 1) = Scalar(0);
+    J[2](0, 2) = -cos_q1*x10*p.a3;
+    J[2](1, 2) = -sin_q1*x10*p.a3;
+    J[2](2, 2) = cos_q1*(x8 + x7) - sin_q1*(x2 - x5);
+    J[2](3, 2) = sin_q1;
+    J[2](4, 2) = -cos_q1;
+    J[2](5, 2) = Scalar(0);
+    J[2].col(3).setZero();
+    J[2].col(4).setZero();
+    J[2].col(5).setZero();
+    // 3: link4
+    J[3](0, 0) = x15;
+    J[3](1, 0) = x17;
+    J[3](2, 0) = Scalar(0);
+    J[3](3, 0) = Scalar(0);
+    J[3](4, 0) = Scalar(0);
+    J[3](5, 0) = 1.0;
+    J[3](0, 1) = -x20;
+    J[3](1, 1) = -x21;
+    J[3](2, 1) = -x22;
+    J[3](3, 1) = sin_q1;
+    J[3](4, 1) = -cos_q1;
+    J[3](5, 1) = Scalar(0);
+    J[3](0, 2) = -x24;
+    J[3](1, 2) = -x25;
+    J[3](2, 2) = x26;
+    J[3](3, 2) = sin_q1;
+    J[3](4, 2) = -cos_q1;
+    J[3](5, 2) = Scalar(0);
+    J[3](0, 3) = Scalar(0);
+    J[3](1, 3) = Scalar(0);
+    J[3](2, 3) = Scalar(0);
+    J[3](3, 3) = -x27;
+    J[3](4, 3) = -x28;
+    J[3](5, 3) = x4;
+    J[3].col(4).setZero();
+    J[3].col(5).setZero();
+    // 4: link5
+    J[4](0, 0) = x15;
+    J[4](1, 0) = x17;
+    J[4](2, 0) = Scalar(0);
+    J[4](3, 0) = Scalar(0);
+    J[4](4, 0) = Scalar(0);
+    J[4](5, 0) = 1.0;
+    J[4](0, 1) = -x20;
+    J[4](1, 1) = -x21;
+    J[4](2, 1) = -x22;
+    J[4](3, 1) = sin_q1;
+    J[4](4, 1) = -cos_q1;
+    J[4](5, 1) = Scalar(0);
+    J[4](0, 2) = -x24;
+    J[4](1, 2) = -x25;
+    J[4](2, 2) = x26;
+    J[4](3, 2) = sin_q1;
+    J[4](4, 2) = -cos_q1;
+    J[4](5, 2) = Scalar(0);
+    J[4](0, 3) = Scalar(0);
+    J[4](1, 3) = Scalar(0);
+    J[4](2, 3) = Scalar(0);
+    J[4](3, 3) = -x27;
+    J[4](4, 3) = -x28;
+    J[4](5, 3) = x4;
+    J[4](0, 4) = Scalar(0);
+    J[4](1, 4) = Scalar(0);
+    J[4](2, 4) = Scalar(0);
+    J[4](3, 4) = x29;
+    J[4](4, 4) = x30;
+    J[4](5, 4) = x31;
+    J[4].col(5).setZero();
+    // 5: link6
+    J[5](0, 0) = x15;
+    J[5](1, 0) = x17;
+    J[5](2, 0) = Scalar(0);
+    J[5](3, 0) = Scalar(0);
+    J[5](4, 0) = Scalar(0);
+    J[5](5, 0) = 1.0;
+    J[5](0, 1) = -x20;
+    J[5](1, 1) = -x21;
+    J[5](2, 1) = -x22;
+    J[5](3, 1) = sin_q1;
+    J[5](4, 1) = -cos_q1;
+    J[5](5, 1) = Scalar(0);
+    J[5](0, 2) = -x24;
+    J[5](1, 2) = -x25;
+    J[5](2, 2) = x26;
+    J[5](3, 2) = sin_q1;
+    J[5](4, 2) = -cos_q1;
+    J[5](5, 2) = Scalar(0);
+    J[5](0, 3) = Scalar(0);
+    J[5](1, 3) = Scalar(0);
+    J[5](2, 3) = Scalar(0);
+    J[5](3, 3) = -x27;
+    J[5](4, 3) = -x28;
+    J[5](5, 3) = x4;
+    J[5](0, 4) = Scalar(0);
+    J[5](1, 4) = Scalar(0);
+    J[5](2, 4) = Scalar(0);
+    J[5](3, 4) = x29;
+    J[5](4, 4) = x30;
+    J[5](5, 4) = x31;
+    J[5](0, 5) = Scalar(0);
+    J[5](1, 5) = Scalar(0);
+    J[5](2, 5) = Scalar(0);
+    J[5](3, 5) = -cos_q1*x10*cos_q5 - sin_q5*(cos_q1*cos_q4*x4 - sin_q4*sin_q1);
+    J[5](4, 5) = -sin_q1*x10*cos_q5 - sin_q5*(sin_q1*cos_q4*x4 + cos_q1*sin_q4);
+    J[5](5, 5) = x4*cos_q5 - sin_q5*x10*cos_q4;
+}
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+    frame_jacobians<double>(q, J, p);
 }
 
 /// Centre of mass of the whole system, base frame.

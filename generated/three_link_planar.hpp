@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -979,6 +980,196 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = {}) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
+/// entry k: fixed-size arrays, filled in place (no heap).
+template <class Scalar>
+using FramePosesT = std::array<Eigen::Matrix<Scalar, 4, 4>, n_frames>;
+using FramePoses = FramePosesT<double>;
+template <class Scalar>
+using FrameJacobiansT = std::array<Eigen::Matrix<Scalar, 6, dof>, n_frames>;
+using FrameJacobians = FrameJacobiansT<double>;
+
+/// The pose of every frame, X[k] = frame_pose(k, q, p), from one program for all
+/// frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // common subexpressions of the frames' closed forms: 6 mul, 16 add, 6 calls.
+    // (outward recursion over the links would take 14 mul, 12 add, 6 calls.)
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x0 = cos(theta1 + theta2);
+    const Scalar x1 = sin(theta1 + theta2);
+    const Scalar x2 = p.L1*cos_theta1;
+    const Scalar x3 = sin_theta1*p.L1;
+    const Scalar x4 = cos(theta3 + theta1 + theta2);
+    const Scalar x5 = sin(theta3 + theta1 + theta2);
+    const Scalar x6 = p.L2*x0;
+    const Scalar x7 = p.L2*x1;
+    // 0: link1
+    X[0](0, 0) = cos_theta1;
+    X[0](1, 0) = sin_theta1;
+    X[0](2, 0) = Scalar(0);
+    X[0](3, 0) = Scalar(0);
+    X[0](0, 1) = -sin_theta1;
+    X[0](1, 1) = cos_theta1;
+    X[0](2, 1) = Scalar(0);
+    X[0](3, 1) = Scalar(0);
+    X[0](0, 2) = Scalar(0);
+    X[0](1, 2) = Scalar(0);
+    X[0](2, 2) = 1.0;
+    X[0](3, 2) = Scalar(0);
+    X[0](0, 3) = Scalar(0);
+    X[0](1, 3) = Scalar(0);
+    X[0](2, 3) = Scalar(0);
+    X[0](3, 3) = 1.0;
+    // 1: link2
+    X[1](0, 0) = x0;
+    X[1](1, 0) = x1;
+    X[1](2, 0) = Scalar(0);
+    X[1](3, 0) = Scalar(0);
+    X[1](0, 1) = -x1;
+    X[1](1, 1) = x0;
+    X[1](2, 1) = Scalar(0);
+    X[1](3, 1) = Scalar(0);
+    X[1](0, 2) = Scalar(0);
+    X[1](1, 2) = Scalar(0);
+    X[1](2, 2) = 1.0;
+    X[1](3, 2) = Scalar(0);
+    X[1](0, 3) = x2;
+    X[1](1, 3) = x3;
+    X[1](2, 3) = Scalar(0);
+    X[1](3, 3) = 1.0;
+    // 2: link3
+    X[2](0, 0) = x4;
+    X[2](1, 0) = x5;
+    X[2](2, 0) = Scalar(0);
+    X[2](3, 0) = Scalar(0);
+    X[2](0, 1) = -x5;
+    X[2](1, 1) = x4;
+    X[2](2, 1) = Scalar(0);
+    X[2](3, 1) = Scalar(0);
+    X[2](0, 2) = Scalar(0);
+    X[2](1, 2) = Scalar(0);
+    X[2](2, 2) = 1.0;
+    X[2](3, 2) = Scalar(0);
+    X[2](0, 3) = x6 + x2;
+    X[2](1, 3) = x7 + x3;
+    X[2](2, 3) = Scalar(0);
+    X[2](3, 3) = 1.0;
+    // 3: tip
+    X[3](0, 0) = x4;
+    X[3](1, 0) = x5;
+    X[3](2, 0) = Scalar(0);
+    X[3](3, 0) = Scalar(0);
+    X[3](0, 1) = -x5;
+    X[3](1, 1) = x4;
+    X[3](2, 1) = Scalar(0);
+    X[3](3, 1) = Scalar(0);
+    X[3](0, 2) = Scalar(0);
+    X[3](1, 2) = Scalar(0);
+    X[3](2, 2) = 1.0;
+    X[3](3, 2) = Scalar(0);
+    X[3](0, 3) = x6 + x2 + p.L3*x4;
+    X[3](1, 3) = p.L3*x5 + x7 + x3;
+    X[3](2, 3) = Scalar(0);
+    X[3](3, 3) = 1.0;
+}
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+
+/// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
+/// all frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // common subexpressions of the frames' closed forms: 6 mul, 14 add, 6 calls.
+    // (outward recursion over the links would take 14 mul, 14 add, 6 calls.)
+    const Scalar theta1 = q[0];
+    const Scalar theta2 = q[1];
+    const Scalar theta3 = q[2];
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x0 = sin_theta1*p.L1;
+    const Scalar cos_theta1 = cos(theta1);
+    const Scalar x1 = p.L1*cos_theta1;
+    const Scalar x2 = theta1 + theta2;
+    const Scalar x3 = sin(x2);
+    const Scalar x4 = p.L2*x3;
+    const Scalar x5 = cos(x2);
+    const Scalar x6 = p.L2*x5;
+    const Scalar x7 = theta3 + theta1 + theta2;
+    const Scalar x8 = sin(x7);
+    const Scalar x9 = p.L3*x8;
+    const Scalar x10 = cos(x7);
+    const Scalar x11 = p.L3*x10;
+    // 0: link1
+    J[0](0, 0) = Scalar(0);
+    J[0](1, 0) = Scalar(0);
+    J[0](2, 0) = Scalar(0);
+    J[0](3, 0) = Scalar(0);
+    J[0](4, 0) = Scalar(0);
+    J[0](5, 0) = 1.0;
+    J[0].col(1).setZero();
+    J[0].col(2).setZero();
+    // 1: link2
+    J[1](0, 0) = -x0;
+    J[1](1, 0) = x1;
+    J[1](2, 0) = Scalar(0);
+    J[1](3, 0) = Scalar(0);
+    J[1](4, 0) = Scalar(0);
+    J[1](5, 0) = 1.0;
+    J[1](0, 1) = Scalar(0);
+    J[1](1, 1) = Scalar(0);
+    J[1](2, 1) = Scalar(0);
+    J[1](3, 1) = Scalar(0);
+    J[1](4, 1) = Scalar(0);
+    J[1](5, 1) = 1.0;
+    J[1].col(2).setZero();
+    // 2: link3
+    J[2](0, 0) = -x4 - x0;
+    J[2](1, 0) = x6 + x1;
+    J[2](2, 0) = Scalar(0);
+    J[2](3, 0) = Scalar(0);
+    J[2](4, 0) = Scalar(0);
+    J[2](5, 0) = 1.0;
+    J[2](0, 1) = -x4;
+    J[2](1, 1) = x6;
+    J[2](2, 1) = Scalar(0);
+    J[2](3, 1) = Scalar(0);
+    J[2](4, 1) = Scalar(0);
+    J[2](5, 1) = 1.0;
+    J[2](0, 2) = Scalar(0);
+    J[2](1, 2) = Scalar(0);
+    J[2](2, 2) = Scalar(0);
+    J[2](3, 2) = Scalar(0);
+    J[2](4, 2) = Scalar(0);
+    J[2](5, 2) = 1.0;
+    // 3: tip
+    J[3](0, 0) = -x4 - x9 - x0;
+    J[3](1, 0) = x6 + x1 + x11;
+    J[3](2, 0) = Scalar(0);
+    J[3](3, 0) = Scalar(0);
+    J[3](4, 0) = Scalar(0);
+    J[3](5, 0) = 1.0;
+    J[3](0, 1) = -x4 - x9;
+    J[3](1, 1) = x6 + x11;
+    J[3](2, 1) = Scalar(0);
+    J[3](3, 1) = Scalar(0);
+    J[3](4, 1) = Scalar(0);
+    J[3](5, 1) = 1.0;
+    J[3](0, 2) = -x9;
+    J[3](1, 2) = x11;
+    J[3](2, 2) = Scalar(0);
+    J[3](3, 2) = Scalar(0);
+    J[3](4, 2) = Scalar(0);
+    J[3](5, 2) = 1.0;
+}
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+    frame_jacobians<double>(q, J, p);
 }
 
 /// Centre of mass of the whole system, base frame.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -2204,6 +2205,294 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = {}) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
+/// entry k: fixed-size arrays, filled in place (no heap).
+template <class Scalar>
+using FramePosesT = std::array<Eigen::Matrix<Scalar, 4, 4>, n_frames>;
+using FramePoses = FramePosesT<double>;
+template <class Scalar>
+using FrameJacobiansT = std::array<Eigen::Matrix<Scalar, 6, dof>, n_frames>;
+using FrameJacobians = FrameJacobiansT<double>;
+
+/// The pose of every frame, X[k] = frame_pose(k, q, p), from one program for all
+/// frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // common subexpressions of the frames' closed forms: 28 mul, 20 add, 10 calls.
+    // (outward recursion over the links would take 40 mul, 28 add, 10 calls.)
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar left_elbow = q[2];
+    const Scalar right_shoulder = q[3];
+    const Scalar right_elbow = q[4];
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    const Scalar x0 = 0.22*sin_yaw;
+    const Scalar x1 = 0.22*cos_yaw;
+    const Scalar x2 = left_elbow + left_shoulder;
+    const Scalar x3 = cos(x2);
+    const Scalar x4 = sin(x2);
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    const Scalar x5 = right_shoulder + right_elbow;
+    const Scalar x6 = cos(x5);
+    const Scalar x7 = sin(x5);
+    // 0: torso
+    X[0](0, 0) = cos_yaw;
+    X[0](1, 0) = sin_yaw;
+    X[0](2, 0) = Scalar(0);
+    X[0](3, 0) = Scalar(0);
+    X[0](0, 1) = -sin_yaw;
+    X[0](1, 1) = cos_yaw;
+    X[0](2, 1) = Scalar(0);
+    X[0](3, 1) = Scalar(0);
+    X[0](0, 2) = Scalar(0);
+    X[0](1, 2) = Scalar(0);
+    X[0](2, 2) = 1.0;
+    X[0](3, 2) = Scalar(0);
+    X[0](0, 3) = Scalar(0);
+    X[0](1, 3) = Scalar(0);
+    X[0](2, 3) = 0.8;
+    X[0](3, 3) = 1.0;
+    // 1: head
+    X[1](0, 0) = cos_yaw;
+    X[1](1, 0) = sin_yaw;
+    X[1](2, 0) = Scalar(0);
+    X[1](3, 0) = Scalar(0);
+    X[1](0, 1) = -sin_yaw;
+    X[1](1, 1) = cos_yaw;
+    X[1](2, 1) = Scalar(0);
+    X[1](3, 1) = Scalar(0);
+    X[1](0, 2) = Scalar(0);
+    X[1](1, 2) = Scalar(0);
+    X[1](2, 2) = 1.0;
+    X[1](3, 2) = Scalar(0);
+    X[1](0, 3) = Scalar(0);
+    X[1](1, 3) = Scalar(0);
+    X[1](2, 3) = 1.4;
+    X[1](3, 3) = 1.0;
+    // 2: left_upper
+    X[2](0, 0) = cos_left_shoulder*cos_yaw;
+    X[2](1, 0) = cos_left_shoulder*sin_yaw;
+    X[2](2, 0) = -sin_left_shoulder;
+    X[2](3, 0) = Scalar(0);
+    X[2](0, 1) = -sin_yaw;
+    X[2](1, 1) = cos_yaw;
+    X[2](2, 1) = Scalar(0);
+    X[2](3, 1) = Scalar(0);
+    X[2](0, 2) = cos_yaw*sin_left_shoulder;
+    X[2](1, 2) = sin_yaw*sin_left_shoulder;
+    X[2](2, 2) = cos_left_shoulder;
+    X[2](3, 2) = Scalar(0);
+    X[2](0, 3) = -x0;
+    X[2](1, 3) = x1;
+    X[2](2, 3) = 1.3;
+    X[2](3, 3) = 1.0;
+    // 3: left_lower
+    X[3](0, 0) = cos_yaw*x3;
+    X[3](1, 0) = sin_yaw*x3;
+    X[3](2, 0) = -x4;
+    X[3](3, 0) = Scalar(0);
+    X[3](0, 1) = -sin_yaw;
+    X[3](1, 1) = cos_yaw;
+    X[3](2, 1) = Scalar(0);
+    X[3](3, 1) = Scalar(0);
+    X[3](0, 2) = x4*cos_yaw;
+    X[3](1, 2) = x4*sin_yaw;
+    X[3](2, 2) = x3;
+    X[3](3, 2) = Scalar(0);
+    X[3](0, 3) = 0.3*cos_left_shoulder*cos_yaw - x0;
+    X[3](1, 3) = 0.3*cos_left_shoulder*sin_yaw + x1;
+    X[3](2, 3) = 1.3 - 0.3*sin_left_shoulder;
+    X[3](3, 3) = 1.0;
+    // 4: right_upper
+    X[4](0, 0) = cos_yaw*cos_right_shoulder;
+    X[4](1, 0) = sin_yaw*cos_right_shoulder;
+    X[4](2, 0) = -sin_right_shoulder;
+    X[4](3, 0) = Scalar(0);
+    X[4](0, 1) = -sin_yaw;
+    X[4](1, 1) = cos_yaw;
+    X[4](2, 1) = Scalar(0);
+    X[4](3, 1) = Scalar(0);
+    X[4](0, 2) = sin_right_shoulder*cos_yaw;
+    X[4](1, 2) = sin_right_shoulder*sin_yaw;
+    X[4](2, 2) = cos_right_shoulder;
+    X[4](3, 2) = Scalar(0);
+    X[4](0, 3) = x0;
+    X[4](1, 3) = -x1;
+    X[4](2, 3) = 1.3;
+    X[4](3, 3) = 1.0;
+    // 5: right_lower
+    X[5](0, 0) = x6*cos_yaw;
+    X[5](1, 0) = x6*sin_yaw;
+    X[5](2, 0) = -x7;
+    X[5](3, 0) = Scalar(0);
+    X[5](0, 1) = -sin_yaw;
+    X[5](1, 1) = cos_yaw;
+    X[5](2, 1) = Scalar(0);
+    X[5](3, 1) = Scalar(0);
+    X[5](0, 2) = cos_yaw*x7;
+    X[5](1, 2) = sin_yaw*x7;
+    X[5](2, 2) = x6;
+    X[5](3, 2) = Scalar(0);
+    X[5](0, 3) = x0 + 0.3*cos_yaw*cos_right_shoulder;
+    X[5](1, 3) = -x1 + 0.3*sin_yaw*cos_right_shoulder;
+    X[5](2, 3) = 1.3 - 0.3*sin_right_shoulder;
+    X[5](3, 3) = 1.0;
+}
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+
+/// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
+/// all frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 20 mul, 20 add, 6 calls.
+    // (common subexpressions of the frames' closed forms would take 28 mul, 14 add, 6 calls.)
+    (void)p;
+    const Scalar yaw = q[0];
+    const Scalar left_shoulder = q[1];
+    const Scalar right_shoulder = q[3];
+    // link 'torso': pose
+    const Scalar cos_yaw = cos(yaw);
+    const Scalar sin_yaw = sin(yaw);
+    // link 'left_upper': pose
+    const Scalar x0 = 0.22*cos_yaw;
+    const Scalar x1 = 0.22*sin_yaw;
+    const Scalar cos_left_shoulder = cos(left_shoulder);
+    const Scalar x2 = cos_left_shoulder*sin_yaw;
+    const Scalar x3 = cos_left_shoulder*cos_yaw;
+    const Scalar sin_left_shoulder = sin(left_shoulder);
+    // link 'left_lower': pose
+    const Scalar x4 = 0.3*x2;
+    const Scalar x5 = x4 + x0;
+    const Scalar x6 = 0.3*x3;
+    const Scalar x7 = x6 - x1;
+    const Scalar x8 = 0.3*sin_left_shoulder;
+    // link 'right_upper': pose
+    const Scalar cos_right_shoulder = cos(right_shoulder);
+    const Scalar x9 = sin_yaw*cos_right_shoulder;
+    const Scalar x10 = cos_yaw*cos_right_shoulder;
+    const Scalar sin_right_shoulder = sin(right_shoulder);
+    // link 'right_lower': pose
+    const Scalar x11 = 0.3*x9;
+    const Scalar x12 = x11 - x0;
+    const Scalar x13 = 0.3*x10;
+    const Scalar x14 = x13 + x1;
+    const Scalar x15 = 0.3*sin_right_shoulder;
+    // frame 3: Jacobian
+    const Scalar x16 = cos_yaw*x8;
+    const Scalar x17 = sin_yaw*x8;
+    const Scalar x18 = -x6*cos_yaw - x4*sin_yaw;
+    // frame 5: Jacobian
+    const Scalar x19 = x15*cos_yaw;
+    const Scalar x20 = x15*sin_yaw;
+    const Scalar x21 = -x13*cos_yaw - sin_yaw*x11;
+    // 0: torso
+    J[0](0, 0) = Scalar(0);
+    J[0](1, 0) = Scalar(0);
+    J[0](2, 0) = Scalar(0);
+    J[0](3, 0) = Scalar(0);
+    J[0](4, 0) = Scalar(0);
+    J[0](5, 0) = 1.0;
+    J[0].col(1).setZero();
+    J[0].col(2).setZero();
+    J[0].col(3).setZero();
+    J[0].col(4).setZero();
+    // 1: head
+    J[1](0, 0) = Scalar(0);
+    J[1](1, 0) = Scalar(0);
+    J[1](2, 0) = Scalar(0);
+    J[1](3, 0) = Scalar(0);
+    J[1](4, 0) = Scalar(0);
+    J[1](5, 0) = 1.0;
+    J[1].col(1).setZero();
+    J[1].col(2).setZero();
+    J[1].col(3).setZero();
+    J[1].col(4).setZero();
+    // 2: left_upper
+    J[2](0, 0) = -x0;
+    J[2](1, 0) = -x1;
+    J[2](2, 0) = Scalar(0);
+    J[2](3, 0) = Scalar(0);
+    J[2](4, 0) = Scalar(0);
+    J[2](5, 0) = 1.0;
+    J[2](0, 1) = Scalar(0);
+    J[2](1, 1) = Scalar(0);
+    J[2](2, 1) = Scalar(0);
+    J[2](3, 1) = -sin_yaw;
+    J[2](4, 1) = cos_yaw;
+    J[2](5, 1) = Scalar(0);
+    J[2].col(2).setZero();
+    J[2].col(3).setZero();
+    J[2].col(4).setZero();
+    // 3: left_lower
+    J[3](0, 0) = -x5;
+    J[3](1, 0) = x7;
+    J[3](2, 0) = Scalar(0);
+    J[3](3, 0) = Scalar(0);
+    J[3](4, 0) = Scalar(0);
+    J[3](5, 0) = 1.0;
+    J[3](0, 1) = -x16;
+    J[3](1, 1) = -x17;
+    J[3](2, 1) = x18;
+    J[3](3, 1) = -sin_yaw;
+    J[3](4, 1) = cos_yaw;
+    J[3](5, 1) = Scalar(0);
+    J[3](0, 2) = Scalar(0);
+    J[3](1, 2) = Scalar(0);
+    J[3](2, 2) = Scalar(0);
+    J[3](3, 2) = -sin_yaw;
+    J[3](4, 2) = cos_yaw;
+    J[3](5, 2) = Scalar(0);
+    J[3].col(3).setZero();
+    J[3].col(4).setZero();
+    // 4: right_upper
+    J[4](0, 0) = x0;
+    J[4](1, 0) = x1;
+    J[4](2, 0) = Scalar(0);
+    J[4](3, 0) = Scalar(0);
+    J[4](4, 0) = Scalar(0);
+    J[4](5, 0) = 1.0;
+    J[4].col(1).setZero();
+    J[4].col(2).setZero();
+    J[4](0, 3) = Scalar(0);
+    J[4](1, 3) = Scalar(0);
+    J[4](2, 3) = Scalar(0);
+    J[4](3, 3) = -sin_yaw;
+    J[4](4, 3) = cos_yaw;
+    J[4](5, 3) = Scalar(0);
+    J[4].col(4).setZero();
+    // 5: right_lower
+    J[5](0, 0) = -x12;
+    J[5](1, 0) = x14;
+    J[5](2, 0) = Scalar(0);
+    J[5](3, 0) = Scalar(0);
+    J[5](4, 0) = Scalar(0);
+    J[5](5, 0) = 1.0;
+    J[5].col(1).setZero();
+    J[5].col(2).setZero();
+    J[5](0, 3) = -x19;
+    J[5](1, 3) = -x20;
+    J[5](2, 3) = x21;
+    J[5](3, 3) = -sin_yaw;
+    J[5](4, 3) = cos_yaw;
+    J[5](5, 3) = Scalar(0);
+    J[5](0, 4) = Scalar(0);
+    J[5](1, 4) = Scalar(0);
+    J[5](2, 4) = Scalar(0);
+    J[5](3, 4) = -sin_yaw;
+    J[5](4, 4) = cos_yaw;
+    J[5](5, 4) = Scalar(0);
+}
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+    frame_jacobians<double>(q, J, p);
 }
 
 /// Centre of mass of the whole system, base frame.

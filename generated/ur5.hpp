@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -3961,6 +3962,490 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = {}) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+}
+
+/// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
+/// entry k: fixed-size arrays, filled in place (no heap).
+template <class Scalar>
+using FramePosesT = std::array<Eigen::Matrix<Scalar, 4, 4>, n_frames>;
+using FramePoses = FramePosesT<double>;
+template <class Scalar>
+using FrameJacobiansT = std::array<Eigen::Matrix<Scalar, 6, dof>, n_frames>;
+using FrameJacobians = FrameJacobiansT<double>;
+
+/// The pose of every frame, X[k] = frame_pose(k, q, p), from one program for all
+/// frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 64 mul, 47 add, 12 calls.
+    // (common subexpressions of the frames' closed forms would take 73 mul, 60 add, 12 calls.)
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    const Scalar q6 = q[5];
+    // link 'link1': pose
+    const Scalar cos_q1 = cos(q1);
+    const Scalar sin_q1 = sin(q1);
+    // link 'link2': pose
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x0 = cos_q1*cos_q2;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x1 = cos_q1*sin_q2;
+    const Scalar x2 = sin_q1*cos_q2;
+    const Scalar x3 = sin_q1*sin_q2;
+    const Scalar x4 = 0.425*x0;
+    const Scalar x5 = 0.425*x2;
+    const Scalar x6 = 0.425*sin_q2;
+    const Scalar x7 = -x6 + 0.089159;
+    // link 'link3': pose
+    const Scalar sin_q3 = sin(q3);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar x8 = x0*cos_q3 - sin_q3*x1;
+    const Scalar x9 = -x1*cos_q3 - sin_q3*x0;
+    const Scalar x10 = x2*cos_q3 - sin_q3*x3;
+    const Scalar x11 = -x2*sin_q3 - cos_q3*x3;
+    const Scalar x12 = sin_q2*cos_q3 + sin_q3*cos_q2;
+    const Scalar x13 = -sin_q2*sin_q3 + cos_q3*cos_q2;
+    const Scalar x14 = 0.39225*x8;
+    const Scalar x15 = -x14 - x4;
+    const Scalar x16 = 0.39225*x10;
+    const Scalar x17 = -x16 - x5;
+    const Scalar x18 = 0.39225*x12;
+    const Scalar x19 = -x18 + x7;
+    // link 'link4': pose
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x20 = cos_q4*x8 + sin_q4*x9;
+    const Scalar x21 = cos_q4*x9 - sin_q4*x8;
+    const Scalar x22 = x10*cos_q4 + sin_q4*x11;
+    const Scalar x23 = cos_q4*x11 - sin_q4*x10;
+    const Scalar x24 = x12*cos_q4 + sin_q4*x13;
+    const Scalar x25 = -x12*sin_q4 + x13*cos_q4;
+    const Scalar x26 = 0.10915*sin_q1;
+    const Scalar x27 = x26 + x15;
+    const Scalar x28 = 0.10915*cos_q1;
+    const Scalar x29 = x17 - x28;
+    // link 'link5': pose
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x30 = x20*cos_q5 + sin_q1*sin_q5;
+    const Scalar x31 = -sin_q5*x20 + sin_q1*cos_q5;
+    const Scalar x32 = cos_q5*x22 - cos_q1*sin_q5;
+    const Scalar x33 = -cos_q1*cos_q5 - sin_q5*x22;
+    const Scalar x34 = cos_q5*x24;
+    const Scalar x35 = sin_q5*x24;
+    const Scalar x36 = 0.09465*x21;
+    const Scalar x37 = -x36 + x27;
+    const Scalar x38 = 0.09465*x23;
+    const Scalar x39 = -x38 + x29;
+    const Scalar x40 = 0.09465*x25;
+    const Scalar x41 = -x40 + x19;
+    // link 'link6': pose
+    const Scalar sin_q6 = sin(q6);
+    const Scalar cos_q6 = cos(q6);
+    const Scalar x42 = x21*sin_q6 + x30*cos_q6;
+    const Scalar x43 = x21*cos_q6 - x30*sin_q6;
+    const Scalar x44 = x32*cos_q6 + x23*sin_q6;
+    const Scalar x45 = -sin_q6*x32 + x23*cos_q6;
+    const Scalar x46 = x34*cos_q6 + x25*sin_q6;
+    const Scalar x47 = -sin_q6*x34 + x25*cos_q6;
+    const Scalar x48 = 0.0823*x31;
+    const Scalar x49 = x37 + x48;
+    const Scalar x50 = 0.0823*x33;
+    const Scalar x51 = x39 + x50;
+    const Scalar x52 = 0.0823*x35;
+    const Scalar x53 = x41 - x52;
+    // 0: link1
+    X[0](0, 0) = cos_q1;
+    X[0](1, 0) = sin_q1;
+    X[0](2, 0) = Scalar(0);
+    X[0](3, 0) = Scalar(0);
+    X[0](0, 1) = Scalar(0);
+    X[0](1, 1) = Scalar(0);
+    X[0](2, 1) = 1.0;
+    X[0](3, 1) = Scalar(0);
+    X[0](0, 2) = sin_q1;
+    X[0](1, 2) = -cos_q1;
+    X[0](2, 2) = Scalar(0);
+    X[0](3, 2) = Scalar(0);
+    X[0](0, 3) = Scalar(0);
+    X[0](1, 3) = Scalar(0);
+    X[0](2, 3) = 0.089159;
+    X[0](3, 3) = 1.0;
+    // 1: link2
+    X[1](0, 0) = x0;
+    X[1](1, 0) = x2;
+    X[1](2, 0) = sin_q2;
+    X[1](3, 0) = Scalar(0);
+    X[1](0, 1) = -x1;
+    X[1](1, 1) = -x3;
+    X[1](2, 1) = cos_q2;
+    X[1](3, 1) = Scalar(0);
+    X[1](0, 2) = sin_q1;
+    X[1](1, 2) = -cos_q1;
+    X[1](2, 2) = Scalar(0);
+    X[1](3, 2) = Scalar(0);
+    X[1](0, 3) = -x4;
+    X[1](1, 3) = -x5;
+    X[1](2, 3) = x7;
+    X[1](3, 3) = 1.0;
+    // 2: link3
+    X[2](0, 0) = x8;
+    X[2](1, 0) = x10;
+    X[2](2, 0) = x12;
+    X[2](3, 0) = Scalar(0);
+    X[2](0, 1) = x9;
+    X[2](1, 1) = x11;
+    X[2](2, 1) = x13;
+    X[2](3, 1) = Scalar(0);
+    X[2](0, 2) = sin_q1;
+    X[2](1, 2) = -cos_q1;
+    X[2](2, 2) = Scalar(0);
+    X[2](3, 2) = Scalar(0);
+    X[2](0, 3) = x15;
+    X[2](1, 3) = x17;
+    X[2](2, 3) = x19;
+    X[2](3, 3) = 1.0;
+    // 3: link4
+    X[3](0, 0) = x20;
+    X[3](1, 0) = x22;
+    X[3](2, 0) = x24;
+    X[3](3, 0) = Scalar(0);
+    X[3](0, 1) = sin_q1;
+    X[3](1, 1) = -cos_q1;
+    X[3](2, 1) = Scalar(0);
+    X[3](3, 1) = Scalar(0);
+    X[3](0, 2) = -x21;
+    X[3](1, 2) = -x23;
+    X[3](2, 2) = -x25;
+    X[3](3, 2) = Scalar(0);
+    X[3](0, 3) = x27;
+    X[3](1, 3) = x29;
+    X[3](2, 3) = x19;
+    X[3](3, 3) = 1.0;
+    // 4: link5
+    X[4](0, 0) = x30;
+    X[4](1, 0) = x32;
+    X[4](2, 0) = x34;
+    X[4](3, 0) = Scalar(0);
+    X[4](0, 1) = x21;
+    X[4](1, 1) = x23;
+    X[4](2, 1) = x25;
+    X[4](3, 1) = Scalar(0);
+    X[4](0, 2) = x31;
+    X[4](1, 2) = x33;
+    X[4](2, 2) = -x35;
+    X[4](3, 2) = Scalar(0);
+    X[4](0, 3) = x37;
+    X[4](1, 3) = x39;
+    X[4](2, 3) = x41;
+    X[4](3, 3) = 1.0;
+    // 5: link6
+    X[5](0, 0) = x42;
+    X[5](1, 0) = x44;
+    X[5](2, 0) = x46;
+    X[5](3, 0) = Scalar(0);
+    X[5](0, 1) = x43;
+    X[5](1, 1) = x45;
+    X[5](2, 1) = x47;
+    X[5](3, 1) = Scalar(0);
+    X[5](0, 2) = x31;
+    X[5](1, 2) = x33;
+    X[5](2, 2) = -x35;
+    X[5](3, 2) = Scalar(0);
+    X[5](0, 3) = x49;
+    X[5](1, 3) = x51;
+    X[5](2, 3) = x53;
+    X[5](3, 3) = 1.0;
+}
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+
+/// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
+/// all frames (each sine and cosine and each subexpression computed once).
+template <class Scalar>
+inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
+    using std::cos; using std::sin;
+    // outward recursion over the links: 107 mul, 99 add, 10 calls.
+    // (common subexpressions of the frames' closed forms would take 172 mul, 114 add, 10 calls.)
+    (void)p;
+    const Scalar q1 = q[0];
+    const Scalar q2 = q[1];
+    const Scalar q3 = q[2];
+    const Scalar q4 = q[3];
+    const Scalar q5 = q[4];
+    // link 'link1': pose
+    const Scalar sin_q1 = sin(q1);
+    const Scalar cos_q1 = cos(q1);
+    // link 'link2': pose
+    const Scalar cos_q2 = cos(q2);
+    const Scalar x0 = sin_q1*cos_q2;
+    const Scalar x1 = 0.425*x0;
+    const Scalar x2 = cos_q1*cos_q2;
+    const Scalar x3 = 0.425*x2;
+    const Scalar sin_q2 = sin(q2);
+    const Scalar x4 = 0.425*sin_q2;
+    const Scalar x5 = sin_q1*sin_q2;
+    const Scalar x6 = cos_q1*sin_q2;
+    // link 'link3': pose
+    const Scalar sin_q3 = sin(q3);
+    const Scalar cos_q3 = cos(q3);
+    const Scalar x7 = x0*cos_q3 - sin_q3*x5;
+    const Scalar x8 = 0.39225*x7;
+    const Scalar x9 = -x1 - x8;
+    const Scalar x10 = x2*cos_q3 - x6*sin_q3;
+    const Scalar x11 = 0.39225*x10;
+    const Scalar x12 = -x11 - x3;
+    const Scalar x13 = sin_q2*cos_q3 + sin_q3*cos_q2;
+    const Scalar x14 = 0.39225*x13;
+    const Scalar x15 = -cos_q3*x5 - sin_q3*x0;
+    const Scalar x16 = -x6*cos_q3 - x2*sin_q3;
+    const Scalar x17 = -sin_q2*sin_q3 + cos_q3*cos_q2;
+    // link 'link4': pose
+    const Scalar x18 = 0.10915*cos_q1;
+    const Scalar x19 = 0.10915*sin_q1;
+    const Scalar cos_q4 = cos(q4);
+    const Scalar sin_q4 = sin(q4);
+    const Scalar x20 = x15*cos_q4 - sin_q4*x7;
+    const Scalar x21 = x16*cos_q4 - sin_q4*x10;
+    const Scalar x22 = -sin_q4*x13 + x17*cos_q4;
+    const Scalar x23 = sin_q4*x15 + cos_q4*x7;
+    const Scalar x24 = x10*cos_q4 + x16*sin_q4;
+    const Scalar x25 = x13*cos_q4 + x17*sin_q4;
+    // link 'link5': pose
+    const Scalar x26 = 0.09465*x20;
+    const Scalar x27 = 0.09465*x21;
+    const Scalar x28 = 0.09465*x22;
+    const Scalar cos_q5 = cos(q5);
+    const Scalar sin_q5 = sin(q5);
+    const Scalar x29 = -x23*sin_q5 - cos_q1*cos_q5;
+    const Scalar x30 = sin_q1*cos_q5 - sin_q5*x24;
+    const Scalar x31 = x25*sin_q5;
+    // link 'link6': pose
+    const Scalar x32 = 0.0823*x29;
+    const Scalar x33 = 0.0823*x30;
+    const Scalar x34 = 0.0823*x31;
+    // frame 1: Jacobian
+    const Scalar x35 = cos_q1*x4;
+    const Scalar x36 = sin_q1*x4;
+    const Scalar x37 = -cos_q1*x3 - sin_q1*x1;
+    // frame 2: Jacobian
+    const Scalar x38 = -x14 - x4;
+    const Scalar x39 = cos_q1*x38;
+    const Scalar x40 = sin_q1*x38;
+    const Scalar x41 = sin_q1*x9 + x12*cos_q1;
+    const Scalar x42 = x14*cos_q1;
+    const Scalar x43 = x14*sin_q1;
+    const Scalar x44 = -cos_q1*x11 - sin_q1*x8;
+    // frame 3: Jacobian
+    const Scalar x45 = -x18 - x8;
+    const Scalar x46 = x45 - x1;
+    const Scalar x47 = x19 - x11;
+    const Scalar x48 = x47 - x3;
+    const Scalar x49 = cos_q1*x48 + sin_q1*x46;
+    const Scalar x50 = x45*sin_q1 + x47*cos_q1;
+    const Scalar x51 = -sin_q1*x18 + cos_q1*x19;
+    // frame 4: Jacobian
+    const Scalar x52 = -x26 - x18;
+    const Scalar x53 = x52 - x8;
+    const Scalar x54 = x53 - x1;
+    const Scalar x55 = x19 - x27;
+    const Scalar x56 = x55 - x11;
+    const Scalar x57 = x56 - x3;
+    const Scalar x58 = -x14 - x28;
+    const Scalar x59 = -x4 + x58;
+    const Scalar x60 = cos_q1*x59;
+    const Scalar x61 = sin_q1*x59;
+    const Scalar x62 = cos_q1*x57 + sin_q1*x54;
+    const Scalar x63 = cos_q1*x58;
+    const Scalar x64 = sin_q1*x58;
+    const Scalar x65 = x53*sin_q1 + cos_q1*x56;
+    const Scalar x66 = cos_q1*x28;
+    const Scalar x67 = sin_q1*x28;
+    const Scalar x68 = sin_q1*x52 + cos_q1*x55;
+    const Scalar x69 = x28*x20 - x26*x22;
+    const Scalar x70 = x27*x22 - x21*x28;
+    const Scalar x71 = -x20*x27 + x26*x21;
+    // frame 5: Jacobian
+    const Scalar x72 = -x26 + x32;
+    const Scalar x73 = -x18 + x72;
+    const Scalar x74 = -x8 + x73;
+    const Scalar x75 = x74 - x1;
+    const Scalar x76 = -x27 + x33;
+    const Scalar x77 = x19 + x76;
+    const Scalar x78 = -x11 + x77;
+    const Scalar x79 = x78 - x3;
+    const Scalar x80 = -x28 - x34;
+    const Scalar x81 = -x14 + x80;
+    const Scalar x82 = x81 - x4;
+    const Scalar x83 = x82*cos_q1;
+    const Scalar x84 = x82*sin_q1;
+    const Scalar x85 = x79*cos_q1 + sin_q1*x75;
+    const Scalar x86 = x81*cos_q1;
+    const Scalar x87 = x81*sin_q1;
+    const Scalar x88 = x78*cos_q1 + x74*sin_q1;
+    const Scalar x89 = cos_q1*x80;
+    const Scalar x90 = sin_q1*x80;
+    const Scalar x91 = sin_q1*x73 + cos_q1*x77;
+    const Scalar x92 = -x80*x20 + x22*x72;
+    const Scalar x93 = -x76*x22 + x21*x80;
+    const Scalar x94 = x20*x76 - x21*x72;
+    const Scalar x95 = -x29*x34 + x31*x32;
+    const Scalar x96 = x30*x34 - x31*x33;
+    const Scalar x97 = x30*x32 - x29*x33;
+    // 0: link1
+    J[0](0, 0) = Scalar(0);
+    J[0](1, 0) = Scalar(0);
+    J[0](2, 0) = Scalar(0);
+    J[0](3, 0) = Scalar(0);
+    J[0](4, 0) = Scalar(0);
+    J[0](5, 0) = 1.0;
+    J[0].col(1).setZero();
+    J[0].col(2).setZero();
+    J[0].col(3).setZero();
+    J[0].col(4).setZero();
+    J[0].col(5).setZero();
+    // 1: link2
+    J[1](0, 0) = x1;
+    J[1](1, 0) = -x3;
+    J[1](2, 0) = Scalar(0);
+    J[1](3, 0) = Scalar(0);
+    J[1](4, 0) = Scalar(0);
+    J[1](5, 0) = 1.0;
+    J[1](0, 1) = x35;
+    J[1](1, 1) = x36;
+    J[1](2, 1) = x37;
+    J[1](3, 1) = sin_q1;
+    J[1](4, 1) = -cos_q1;
+    J[1](5, 1) = Scalar(0);
+    J[1].col(2).setZero();
+    J[1].col(3).setZero();
+    J[1].col(4).setZero();
+    J[1].col(5).setZero();
+    // 2: link3
+    J[2](0, 0) = -x9;
+    J[2](1, 0) = x12;
+    J[2](2, 0) = Scalar(0);
+    J[2](3, 0) = Scalar(0);
+    J[2](4, 0) = Scalar(0);
+    J[2](5, 0) = 1.0;
+    J[2](0, 1) = -x39;
+    J[2](1, 1) = -x40;
+    J[2](2, 1) = x41;
+    J[2](3, 1) = sin_q1;
+    J[2](4, 1) = -cos_q1;
+    J[2](5, 1) = Scalar(0);
+    J[2](0, 2) = x42;
+    J[2](1, 2) = x43;
+    J[2](2, 2) = x44;
+    J[2](3, 2) = sin_q1;
+    J[2](4, 2) = -cos_q1;
+    J[2](5, 2) = Scalar(0);
+    J[2].col(3).setZero();
+    J[2].col(4).setZero();
+    J[2].col(5).setZero();
+    // 3: link4
+    J[3](0, 0) = -x46;
+    J[3](1, 0) = x48;
+    J[3](2, 0) = Scalar(0);
+    J[3](3, 0) = Scalar(0);
+    J[3](4, 0) = Scalar(0);
+    J[3](5, 0) = 1.0;
+    J[3](0, 1) = -x39;
+    J[3](1, 1) = -x40;
+    J[3](2, 1) = x49;
+    J[3](3, 1) = sin_q1;
+    J[3](4, 1) = -cos_q1;
+    J[3](5, 1) = Scalar(0);
+    J[3](0, 2) = x42;
+    J[3](1, 2) = x43;
+    J[3](2, 2) = x50;
+    J[3](3, 2) = sin_q1;
+    J[3](4, 2) = -cos_q1;
+    J[3](5, 2) = Scalar(0);
+    J[3](0, 3) = Scalar(0);
+    J[3](1, 3) = Scalar(0);
+    J[3](2, 3) = x51;
+    J[3](3, 3) = sin_q1;
+    J[3](4, 3) = -cos_q1;
+    J[3](5, 3) = Scalar(0);
+    J[3].col(4).setZero();
+    J[3].col(5).setZero();
+    // 4: link5
+    J[4](0, 0) = -x54;
+    J[4](1, 0) = x57;
+    J[4](2, 0) = Scalar(0);
+    J[4](3, 0) = Scalar(0);
+    J[4](4, 0) = Scalar(0);
+    J[4](5, 0) = 1.0;
+    J[4](0, 1) = -x60;
+    J[4](1, 1) = -x61;
+    J[4](2, 1) = x62;
+    J[4](3, 1) = sin_q1;
+    J[4](4, 1) = -cos_q1;
+    J[4](5, 1) = Scalar(0);
+    J[4](0, 2) = -x63;
+    J[4](1, 2) = -x64;
+    J[4](2, 2) = x65;
+    J[4](3, 2) = sin_q1;
+    J[4](4, 2) = -cos_q1;
+    J[4](5, 2) = Scalar(0);
+    J[4](0, 3) = x66;
+    J[4](1, 3) = x67;
+    J[4](2, 3) = x68;
+    J[4](3, 3) = sin_q1;
+    J[4](4, 3) = -cos_q1;
+    J[4](5, 3) = Scalar(0);
+    J[4](0, 4) = x69;
+    J[4](1, 4) = x70;
+    J[4](2, 4) = x71;
+    J[4](3, 4) = -x21;
+    J[4](4, 4) = -x20;
+    J[4](5, 4) = -x22;
+    J[4].col(5).setZero();
+    // 5: link6
+    J[5](0, 0) = -x75;
+    J[5](1, 0) = x79;
+    J[5](2, 0) = Scalar(0);
+    J[5](3, 0) = Scalar(0);
+    J[5](4, 0) = Scalar(0);
+    J[5](5, 0) = 1.0;
+    J[5](0, 1) = -x83;
+    J[5](1, 1) = -x84;
+    J[5](2, 1) = x85;
+    J[5](3, 1) = sin_q1;
+    J[5](4, 1) = -cos_q1;
+    J[5](5, 1) = Scalar(0);
+    J[5](0, 2) = -x86;
+    J[5](1, 2) = -x87;
+    J[5](2, 2) = x88;
+    J[5](3, 2) = sin_q1;
+    J[5](4, 2) = -cos_q1;
+    J[5](5, 2) = Scalar(0);
+    J[5](0, 3) = -x89;
+    J[5](1, 3) = -x90;
+    J[5](2, 3) = x91;
+    J[5](3, 3) = sin_q1;
+    J[5](4, 3) = -cos_q1;
+    J[5](5, 3) = Scalar(0);
+    J[5](0, 4) = x92;
+    J[5](1, 4) = x93;
+    J[5](2, 4) = x94;
+    J[5](3, 4) = -x21;
+    J[5](4, 4) = -x20;
+    J[5](5, 4) = -x22;
+    J[5](0, 5) = x95;
+    J[5](1, 5) = x96;
+    J[5](2, 5) = x97;
+    J[5](3, 5) = x30;
+    J[5](4, 5) = x29;
+    J[5](5, 5) = -x31;
+}
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+    frame_jacobians<double>(q, J, p);
 }
 
 /// Centre of mass of the whole system, base frame.

@@ -114,13 +114,24 @@ void check_kinematics(const t::NumericModel& m, const t::KdlOracle& kdl, const S
     ASSERT_EQ(rt.n_links, static_cast<int>(m.links.size()));
     ASSERT_EQ(rt.frame_names.size(), m.links.size() + m.frames.size());
     VectorXd wrench_forces = VectorXd::Zero(m.dof());
+    // Every frame at once: another program (shared across the frames), the same values.
+    const std::vector<Eigen::Matrix4d> all_poses = rt.frame_poses(q, p);
+    const std::vector<MatrixXd> all_jacobians = rt.frame_jacobians(q, p);
+    ASSERT_EQ(all_poses.size(), rt.frame_names.size());
+    ASSERT_EQ(all_jacobians.size(), rt.frame_names.size());
     for (size_t k = 0; k < rt.frame_names.size(); ++k) {
         const int frame = static_cast<int>(k);
         SCOPED_TRACE("frame " + rt.frame_names[k]);
         ASSERT_EQ(rt.frame_names[k], k < m.links.size() ? m.links[k].name : m.frames[k - m.links.size()].name);
-        ASSERT_LT(rel_err(MatrixXd(rt.frame_pose(frame, q, p)), MatrixXd(kdl.frame_pose(q, frame))), kTol) << "pose vs KDL";
+        const MatrixXd kdl_pose = kdl.frame_pose(q, frame);
+        ASSERT_LT(rel_err(MatrixXd(rt.frame_pose(frame, q, p)), kdl_pose), kTol) << "pose vs KDL";
+        ASSERT_LT(rel_err(MatrixXd(all_poses[k]), kdl_pose), kTol) << "frame_poses vs KDL";
+        ASSERT_LT(rel_err(MatrixXd(all_poses[k]), MatrixXd(rt.frame_pose(frame, q, p))), 1e-12) << "frame_poses vs frame_pose";
         const MatrixXd J = rt.frame_jacobian(frame, q, p);
-        ASSERT_LT(rel_err(J, kdl.frame_jacobian(q, frame)), kTol) << "Jacobian vs KDL";
+        const MatrixXd kdl_J = kdl.frame_jacobian(q, frame);
+        ASSERT_LT(rel_err(J, kdl_J), kTol) << "Jacobian vs KDL";
+        ASSERT_LT(rel_err(all_jacobians[k], kdl_J), kTol) << "frame_jacobians vs KDL";
+        ASSERT_LT(rel_err(all_jacobians[k], J), 1e-12) << "frame_jacobians vs frame_jacobian";
         ASSERT_LT(rel_err(rt.frame_jacobian_dot_qd(frame, q, qd, p), kdl.frame_jacobian_dot_qd(q, qd, frame)), kTol)
             << "Jdot qd vs KDL";
         if (k < m.links.size()) wrench_forces += J.transpose() * wrenches.col(static_cast<long>(k));
@@ -211,7 +222,12 @@ TEST(CppEmitterCheck, AgreesWithReferencesAtDefaults) {
         ASSERT_LT(rel_err(bk.inverse_dynamics_wrenches(q, qd, qdd, wrenches, none),
                           rt.inverse_dynamics_wrenches(q, qd, qdd, wrenches, p)), 1e-11);
         ASSERT_LT(rel_err(bk.center_of_mass(q, none), rt.center_of_mass(q, p)), 1e-11);
+        const std::vector<Eigen::Matrix4d> bk_poses = bk.frame_poses(q, none), rt_poses = rt.frame_poses(q, p);
+        const std::vector<MatrixXd> bk_jacobians = bk.frame_jacobians(q, none), rt_jacobians = rt.frame_jacobians(q, p);
         for (int f = 0; f < static_cast<int>(rt.frame_names.size()); ++f) {
+            const size_t k = static_cast<size_t>(f);
+            ASSERT_LT(rel_err(MatrixXd(bk_poses[k]), MatrixXd(rt_poses[k])), 1e-11) << "frame_poses, baked";
+            ASSERT_LT(rel_err(bk_jacobians[k], rt_jacobians[k]), 1e-11) << "frame_jacobians, baked";
             ASSERT_LT(rel_err(MatrixXd(bk.frame_pose(f, q, none)), MatrixXd(rt.frame_pose(f, q, p))), 1e-11);
             ASSERT_LT(rel_err(bk.frame_jacobian(f, q, none), rt.frame_jacobian(f, q, p)), 1e-11);
             ASSERT_LT(rel_err(bk.frame_jacobian_dot_qd(f, q, qd, none), rt.frame_jacobian_dot_qd(f, q, qd, p)), 1e-11);
@@ -285,6 +301,8 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
         blocks.push_back({"frame_pose", at.poses() + 16 * k, 16});
         blocks.push_back({"frame_jacobian", at.jacobians() + 6 * n * k, 6 * n});
         blocks.push_back({"frame_jacobian_dot_qd", at.jdot_qd() + 6 * k, 6});
+        blocks.push_back({"frame_poses", at.all_poses() + 16 * k, 16});
+        blocks.push_back({"frame_jacobians", at.all_jacobians() + 6 * n * k, 6 * n});
     }
     double mass = 0;
     for (const auto& l : m.links) mass += l.mass;

@@ -42,6 +42,9 @@ struct GeneratedFunctions {
     Eigen::MatrixXd (*frame_jacobian)(int frame, const Eigen::VectorXd& q, const double* p) = nullptr;
     Eigen::VectorXd (*frame_jacobian_dot_qd)(int frame, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                              const double* p) = nullptr;
+    /// Every frame at once (frame_poses, frame_jacobians): entry k for frame k.
+    std::vector<Eigen::Matrix4d> (*frame_poses)(const Eigen::VectorXd& q, const double* p) = nullptr;
+    std::vector<Eigen::MatrixXd> (*frame_jacobians)(const Eigen::VectorXd& q, const double* p) = nullptr;
     Eigen::Vector3d (*center_of_mass)(const Eigen::VectorXd& q, const double* p) = nullptr;
     /// inverse_dynamics with external wrenches (6 × n_links).
     Eigen::VectorXd (*inverse_dynamics_wrenches)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -86,7 +89,9 @@ struct OutputsLayout {
     int jdot_qd() const { return jacobians() + 6 * n * frames; }  // 6 per frame
     int com() const { return jdot_qd() + 6 * frames; }         // 3
     int tau_wrenches() const { return com() + 3; }             // n: inverse_dynamics with test_wrench
-    int size() const { return tau_wrenches() + n; }
+    int all_poses() const { return tau_wrenches() + n; }       // frame_poses: as poses()
+    int all_jacobians() const { return all_poses() + 16 * frames; }  // frame_jacobians: as jacobians()
+    int size() const { return all_jacobians() + 6 * n * frames; }
 };
 
 /// The external wrench on link k used by the Outputs vectors: entry r is 0.3 (r + 1) - 0.7 k.

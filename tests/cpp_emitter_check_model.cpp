@@ -82,6 +82,16 @@ std::vector<double> defaults() {
         f.frame_jacobian_dot_qd = [](int k, const V& q, const V& qd, const double* p) -> V {                \
             return NS::frame_jacobian_dot_qd(k, q, qd, parameters<P>(p));                                   \
         };                                                                                                  \
+        f.frame_poses = [](const V& q, const double* p) {                                                   \
+            NS::FramePoses X;                                                                               \
+            NS::frame_poses(q, X, parameters<P>(p));                                                        \
+            return std::vector<Eigen::Matrix4d>(X.begin(), X.end());                                        \
+        };                                                                                                  \
+        f.frame_jacobians = [](const V& q, const double* p) {                                               \
+            NS::FrameJacobians J;                                                                           \
+            NS::frame_jacobians(q, J, parameters<P>(p));                                                    \
+            return std::vector<Eigen::MatrixXd>(J.begin(), J.end());                                        \
+        };                                                                                                  \
         f.center_of_mass = [](const V& q, const double* p) -> Eigen::Vector3d {                             \
             return NS::center_of_mass(q, parameters<P>(p));                                                 \
         };                                                                                                  \

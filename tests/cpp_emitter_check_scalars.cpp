@@ -66,6 +66,17 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> all_outputs(const Eigen::VectorXd& q, c
             for (int r = 0; r < 6; ++r) out[at.jacobians() + 6 * n * k + 6 * c + r] = J(r, c);
         out.segment(at.jdot_qd() + 6 * k, 6) = ns::frame_jacobian_dot_qd(k, qs, qds, p);
     }
+    ns::FramePosesT<Scalar> all_X;
+    ns::FrameJacobiansT<Scalar> all_J;
+    ns::frame_poses(qs, all_X, p);
+    ns::frame_jacobians(qs, all_J, p);
+    for (int k = 0; k < ns::n_frames; ++k) {
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) out[at.all_poses() + 16 * k + 4 * c + r] = all_X[static_cast<size_t>(k)](r, c);
+        for (int c = 0; c < n; ++c)
+            for (int r = 0; r < 6; ++r)
+                out[at.all_jacobians() + 6 * n * k + 6 * c + r] = all_J[static_cast<size_t>(k)](r, c);
+    }
     out.segment(at.com(), 3) = ns::center_of_mass(qs, p);
     ns::WrenchesT<Scalar> f_ext;
     for (int k = 0; k < ns::n_links; ++k)

@@ -23,7 +23,8 @@ const std::set<std::string> kReserved = {
     "gravity", "coriolis", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy",
     "inverse_dynamics_derivatives", "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd",
     "dqdd_dq", "dqdd_dqd", "dqdd_dtau", "X", "c", "Q", "f_ext", "frame", "n_links", "n_frames", "frame_names",
-    "Wrenches", "WrenchesT", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "auto",
+    "Wrenches", "WrenchesT", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "J",
+    "frame_poses", "frame_jacobians", "FramePoses", "FramePosesT", "FrameJacobians", "FrameJacobiansT", "auto",
     "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
@@ -417,13 +418,34 @@ private:
         return s;
     }
 
+    // Every entry of `var` (rows × cols) from `entries` (by rows), in storage order
+    // (column by column): a zero column by setZero, a zero entry by Scalar(0), so
+    // that no entry is written twice.
+    std::string every_entry(const std::string& var, int rows, int cols, const std::vector<ex>& entries) {
+        std::string s;
+        for (int c = 0; c < cols; ++c) {
+            bool zero = true;
+            for (int r = 0; r < rows; ++r) zero = zero && entries[static_cast<size_t>(r * cols + c)].is_zero();
+            if (zero) {
+                s += "    " + var + ".col(" + std::to_string(c) + ").setZero();\n";
+                continue;
+            }
+            for (int r = 0; r < rows; ++r) {
+                const ex& e = entries[static_cast<size_t>(r * cols + c)];
+                s += "    " + var + "(" + std::to_string(r) + ", " + std::to_string(c) + ") = " +
+                     (e.is_zero() ? std::string("Scalar(0)") : expr(e)) + ";\n";
+            }
+        }
+        return s;
+    }
+
     // One frame function: detail::NAME_K per frame (its own straight-line program),
     // and the cases of the public NAME's switch over the frames.
     struct FrameFunction {
         std::string name, type, signature, call;
         int args;
         Program FramePrograms::*program;
-        std::function<std::vector<ex>(const Program&)> entries;  // by rows
+        std::function<std::vector<ex>(const std::vector<ex>&)> entries;  // a frame's outputs -> entries by rows
         int rows, cols;
     };
 
@@ -437,7 +459,7 @@ private:
             detail += "template <class Scalar>\ninline " + f.type + " " + name + "(" + f.signature + ") {\n";
             std::string body = "    // " + ops_text(count_operations(program)) + ".\n";
             body += statements(program, f.args, 0);
-            body += fill_entries(f.type, "X", f.rows, f.cols, f.entries(program));
+            body += fill_entries(f.type, "X", f.rows, f.cols, f.entries(program.outputs));
             detail += with_usings(body) + "    return X;\n}\n\n";
             cases += "        case " + std::to_string(k) + ": return detail::" + name + "<Scalar>(" + f.call + ");  // " +
                      frames[k].name + "\n";
@@ -445,6 +467,27 @@ private:
         }
         stats_.push_back({f.name, "per frame, " + std::to_string(frames.size()) + " frames together",
                           operations_of(frames, f.program), temporaries});
+    }
+
+    // The body of the function that gives every frame's f at once into the array
+    // `var` (frame k: var[k]), from `program` (every frame's outputs in frame order,
+    // `per_frame` each, as f's programs give them).
+    std::string all_frames_body(const FrameFunction& f, const std::string& name, const AllFrames& all,
+                                const std::string& var, size_t per_frame) {
+        const auto& frames = plan_.kinematics.frames;
+        const Program& program = all.program;
+        std::string s = "    // " + all.formulation + ": " + ops_text(count_operations(program)) + ".\n";
+        s += "    // (" + all.other_formulation + " would take " + ops_text(all.other_operations) + ".)\n";
+        s += statements(program, f.args, 0);
+        for (size_t k = 0; k < frames.size(); ++k) {
+            const std::vector<ex> outputs(program.outputs.begin() + static_cast<long>(k * per_frame),
+                                          program.outputs.begin() + static_cast<long>((k + 1) * per_frame));
+            s += "    // " + std::to_string(k) + ": " + one_line(frames[k].name) + "\n";
+            s += every_entry(var + "[" + std::to_string(k) + "]", f.rows, f.cols, f.entries(outputs));
+        }
+        stats_.push_back({name, all.formulation + ", all " + std::to_string(frames.size()) + " frames in one program",
+                          count_operations(program), static_cast<long>(program.temps.size())});
+        return with_usings(s);
     }
 
     void kinematics(std::map<std::string, std::string>& v) {
@@ -458,11 +501,11 @@ private:
         const std::string q_p = "const VectorT<Scalar>& q, const ParametersT<Scalar>& p";
         const FrameFunction pose{"frame_pose", "Eigen::Matrix<Scalar, 4, 4>", q_p, "q, p", ArgQ,
                                  &FramePrograms::pose,
-                                 [](const Program& p) {
+                                 [](const std::vector<ex>& out) {
                                      std::vector<ex> e;
                                      for (int r = 0; r < 3; ++r) {
-                                         for (int c = 0; c < 3; ++c) e.push_back(p.outputs[static_cast<size_t>(3 * r + c)]);
-                                         e.push_back(p.outputs[static_cast<size_t>(9 + r)]);
+                                         for (int c = 0; c < 3; ++c) e.push_back(out[static_cast<size_t>(3 * r + c)]);
+                                         e.push_back(out[static_cast<size_t>(9 + r)]);
                                      }
                                      e.insert(e.end(), {ex(0), ex(0), ex(0), ex(1)});
                                      return e;
@@ -471,17 +514,17 @@ private:
         const int n = n_;
         const FrameFunction jacobian{"frame_jacobian", "Eigen::Matrix<Scalar, 6, dof>", q_p, "q, p", ArgQ,
                                      &FramePrograms::jacobian,
-                                     [n](const Program& p) {
+                                     [n](const std::vector<ex>& out) {
                                          std::vector<ex> e;  // the program gives columns
                                          for (int r = 0; r < 6; ++r)
-                                             for (int c = 0; c < n; ++c) e.push_back(p.outputs[static_cast<size_t>(6 * c + r)]);
+                                             for (int c = 0; c < n; ++c) e.push_back(out[static_cast<size_t>(6 * c + r)]);
                                          return e;
                                      },
                                      6, n_};
         const FrameFunction jdot{"frame_jacobian_dot_qd", "Eigen::Matrix<Scalar, 6, 1>",
                                  "const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p",
                                  "q, qd, p", ArgQ | ArgQd,
-                                 &FramePrograms::jacobian_dot_qd, [](const Program& p) { return p.outputs; }, 6, 1};
+                                 &FramePrograms::jacobian_dot_qd, [](const std::vector<ex>& out) { return out; }, 6, 1};
         std::string pose_cases, jacobian_cases, jdot_cases;
         frame_function(pose, detail, pose_cases);
         frame_function(jacobian, detail, jacobian_cases);
@@ -490,6 +533,8 @@ private:
         v["frame_pose_cases"] = pose_cases;
         v["frame_jacobian_cases"] = jacobian_cases;
         v["frame_jacobian_dot_qd_cases"] = jdot_cases;
+        v["frame_poses"] = all_frames_body(pose, "frame_poses", kin.all_poses, "X", 12);
+        v["frame_jacobians"] = all_frames_body(jacobian, "frame_jacobians", kin.all_jacobians, "J", static_cast<size_t>(6 * n_));
 
         if (kin.center_of_mass) {
             std::string s = statements(*kin.center_of_mass, ArgQ, 0);

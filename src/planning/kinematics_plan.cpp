@@ -1,6 +1,7 @@
 #include "planning/kinematics_plan.hpp"
 
 #include "kinematics/frame_kinematics.hpp"
+#include "kinematics/frame_recursion.hpp"
 #include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
 #include "simplification/program_transforms.hpp"
@@ -13,6 +14,18 @@ namespace {
 
 void append(std::vector<ex>& out, const Vec3& v) { out.insert(out.end(), v.begin(), v.end()); }
 
+const char* const kClosedForms = "common subexpressions of the frames' closed forms";
+const char* const kRecursion = "outward recursion over the links";
+
+// The program of `a` and `b` (formulation, program) with fewer operations, `a` on ties.
+AllFrames cheaper(const std::pair<std::string, Program>& a, const std::pair<std::string, Program>& b) {
+    const OperationCount ca = count_operations(a.second), cb = count_operations(b.second);
+    const bool first = total_operations(ca) <= total_operations(cb);
+    const auto& chosen = first ? a : b;
+    const auto& other = first ? b : a;
+    return {chosen.second, chosen.first, other.first, first ? cb : ca};
+}
+
 }  // namespace
 
 KinematicsPlan plan_kinematics(const Model& model, const std::string& prefix, const std::set<std::string>& taken) {
@@ -24,6 +37,7 @@ KinematicsPlan plan_kinematics(const Model& model, const std::string& prefix, co
     };
     KinematicsPlan plan;
     plan.n_links = static_cast<int>(model.links.size());
+    std::vector<ex> all_poses, all_jacobians;
     for (const FrameKinematics& f : frames) {
         std::vector<ex> pose, jacobian, jdot;
         for (const auto& row : f.R) pose.insert(pose.end(), row.begin(), row.end());
@@ -35,7 +49,16 @@ KinematicsPlan plan_kinematics(const Model& model, const std::string& prefix, co
         append(jdot, f.Jdot_qd_linear);
         append(jdot, f.Jdot_qd_angular);
         plan.frames.push_back({f.name, program(pose), program(jacobian), program(jdot)});
+        all_poses.insert(all_poses.end(), pose.begin(), pose.end());
+        all_jacobians.insert(all_jacobians.end(), jacobian.begin(), jacobian.end());
     }
+    // Every frame at once: one program, so that the frames share their sines, cosines
+    // and subexpressions (a frame's pose and Jacobian build on its parent's).
+    const FrameRecursionPrograms recursion = frame_recursion_programs(model, "_kr");
+    plan.all_poses = cheaper({kClosedForms, program(all_poses)},
+                             {kRecursion, prepare_for_code(recursion.poses, prefix, taken)});
+    plan.all_jacobians = cheaper({kClosedForms, program(all_jacobians)},
+                                 {kRecursion, prepare_for_code(recursion.jacobians, prefix, taken)});
     // Centre of mass: Σ m_i c_i / Σ m_i.
     ex mass = 0;
     Vec3 moment{0, 0, 0};

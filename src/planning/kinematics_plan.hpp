@@ -3,7 +3,9 @@
 // for its pose, one for its Jacobian and one for J̇ q̇; one for the centre of mass of
 // the whole system; and one for the generalized forces of external wrenches on the
 // links, Σ_k J_kᵀ f_k. Each is straight-line code with its common subexpressions
-// shared (a program per frame: a frame's function runs only what that frame needs).
+// shared (a program per frame: a frame's function runs only what that frame needs);
+// and, for the functions that give every frame at once, one program of all frames'
+// poses and one of all frames' Jacobians, shared across the frames.
 #pragma once
 
 #include <optional>
@@ -25,9 +27,22 @@ struct FramePrograms {
     Program pose, jacobian, jacobian_dot_qd;
 };
 
+/// A program for every frame at once: of two derivations, the one with fewer
+/// operations (the first on ties): the common subexpressions of all the frames'
+/// closed forms together, and the outward recursion of kinematics/frame_recursion.hpp.
+struct AllFrames {
+    Program program;
+    std::string formulation;
+    std::string other_formulation;  // the one not chosen, and its cost
+    OperationCount other_operations;
+};
+
 struct KinematicsPlan {
     int n_links = 0;
     std::vector<FramePrograms> frames;  // n_links link frames, then the extra frames
+    /// Every frame's pose (12 outputs per frame, as FramePrograms::pose) and every
+    /// frame's Jacobian (6 dof per frame, as FramePrograms::jacobian), in frame order.
+    AllFrames all_poses, all_jacobians;
     /// The centre of mass (3 outputs); absent when the model has no mass at all.
     std::optional<Program> center_of_mass;
     /// The wrench on link k is (wrench_inputs[6k .. 6k+2]; wrench_inputs[6k+3 .. 6k+5]):
