@@ -79,18 +79,19 @@ double run(const std::string& what, long n, Tau tau, Mass mass, Grav grav, Fd fd
            Jac jac, Jall jac_all, Xall poses_all) {
     if (what == "dtau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return dtau(q, qd, qdd); });
     if (what == "dfd") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& t) { return dfd(q, qd, t); });
+    const bool escaped = what == "J" || what == "J_all";  // (compared once, not in the loop)
     if (what == "J" || what == "J_read")
         return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) {
             double s = 0;
             for (int k = 0; k < links; ++k) {
                 const auto J = jac(k, q);
-                if (what == "J") escape(J), s += J(0, 0);
+                if (escaped) escape(J), s += J(0, 0);
                 else s += J.sum();
             }
             return s;
         });
     if (what == "J_all" || what == "J_all_read")
-        return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return jac_all(q, what == "J_all"); });
+        return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return jac_all(q, escaped); });
     if (what == "X_all") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return poses_all(q); });
     if (what == "tau") return run_generated<NS_Vector>(n, [&](auto& q, auto& qd, auto& qdd) { return tau(q, qd, qdd)[0]; });
     if (what == "M") return run_generated<NS_Vector>(n, [&](auto& q, auto&, auto&) { return mass(q)(0, 0); });
