@@ -1,9 +1,11 @@
 # bench: generated inverse_dynamics, mass_matrix, gravity and forward_dynamics for
 # PUMA 560 and the KUKA LBR iiwa 7 (geometry and gravity baked, inertial parameters
-# at runtime: --bake non-inertial) against KDL's ChainIdSolver_RNE and ChainDynParam
-# on the same model, in one process (dynamics_bench.cpp). callgrind_driver runs one
-# function N times, for instruction counts:
+# at runtime: --bake non-inertial) against KDL's ChainIdSolver_RNE and ChainDynParam,
+# and every link's Jacobian (frame_jacobians) against KDL's ChainJntToJacSolver, on the
+# same model, in one process (dynamics_bench.cpp). callgrind_driver runs one function
+# N times, for instruction counts:
 #   valgrind --tool=callgrind bench/callgrind_driver puma560 tau 1000
+#   valgrind --tool=callgrind bench/callgrind_driver kuka_iiwa7 J_all 1000
 # bench_scaling: derivation time and peak memory against the number of joints (random CAD
 # chains, numeric and symbolic, and planar n-link arms; derive_scaling.sh), with the growth
 # exponents and an operation count against a numeric Newton-Euler. About 12 minutes;
