@@ -6767,14 +6767,14 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x33 = p.d7*x30;
     const Scalar x34 = p.d7*x31;
     const Scalar x35 = p.d7*x32;
-    // frame 2: Jacobian
+    // frame 'link3': Jacobian
     const Scalar x36 = cos_q1*x6;
     const Scalar x37 = sin_q1*x6;
     const Scalar x38 = -cos_q1*x5 - sin_q1*x4;
     const Scalar x39 = x6*x0 - x4*cos_q2;
     const Scalar x40 = x5*cos_q2 - x6*x1;
     const Scalar x41 = x4*x1 - x0*x5;
-    // frame 4: Jacobian
+    // frame 'link5': Jacobian
     const Scalar x42 = x23 + x6;
     const Scalar x43 = cos_q1*x42;
     const Scalar x44 = sin_q1*x42;
@@ -6788,7 +6788,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x52 = x23*x13 - x19*x15;
     const Scalar x53 = -x14*x23 + x21*x15;
     const Scalar x54 = x14*x19 - x21*x13;
-    // frame 6: Jacobian
+    // frame 'link7': Jacobian
     const Scalar x55 = x19 - x33;
     const Scalar x56 = x4 + x55;
     const Scalar x57 = x21 - x34;

@@ -7553,14 +7553,14 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x45 = 0.107*x40;
     const Scalar x46 = 0.107*x39;
     const Scalar x47 = 0.107*x41;
-    // frame 2: Jacobian
+    // frame 'link3': Jacobian
     const Scalar x48 = cos_q1*x6;
     const Scalar x49 = sin_q1*x6;
     const Scalar x50 = -cos_q1*x5 - sin_q1*x4;
     const Scalar x51 = x6*x0 - x4*cos_q2;
     const Scalar x52 = x5*cos_q2 - x6*x1;
     const Scalar x53 = x4*x1 - x0*x5;
-    // frame 3: Jacobian
+    // frame 'link4': Jacobian
     const Scalar x54 = -x17 + x6;
     const Scalar x55 = cos_q1*x54;
     const Scalar x56 = sin_q1*x54;
@@ -7568,7 +7568,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x58 = -x14*cos_q2 + x54*x0;
     const Scalar x59 = x16*cos_q2 - x54*x1;
     const Scalar x60 = -x16*x0 + x14*x1;
-    // frame 4: Jacobian
+    // frame 'link5': Jacobian
     const Scalar x61 = x25 - x24;
     const Scalar x62 = x61 + x13;
     const Scalar x63 = x62 + x4;
@@ -7590,7 +7590,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x79 = -x23*x25 + x19*x29;
     const Scalar x80 = x23*x27 - x21*x29;
     const Scalar x81 = -x19*x27 + x25*x21;
-    // frame 6: Jacobian
+    // frame 'link7': Jacobian
     const Scalar x82 = x25 + x42;
     const Scalar x83 = x82 - x24;
     const Scalar x84 = x13 + x83;
@@ -7618,7 +7618,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x106 = -x31*x44 + x32*x42;
     const Scalar x107 = -x43*x32 + x30*x44;
     const Scalar x108 = -x30*x42 + x31*x43;
-    // frame 7: Jacobian
+    // frame 'flange': Jacobian
     const Scalar x109 = -x45 + x42;
     const Scalar x110 = x25 + x109;
     const Scalar x111 = -x24 + x110;

@@ -2386,11 +2386,11 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x13 = 0.3*x10;
     const Scalar x14 = x13 + x1;
     const Scalar x15 = 0.3*sin_right_shoulder;
-    // frame 3: Jacobian
+    // frame 'left_lower': Jacobian
     const Scalar x16 = cos_yaw*x8;
     const Scalar x17 = sin_yaw*x8;
     const Scalar x18 = -x6*cos_yaw - x4*sin_yaw;
-    // frame 5: Jacobian
+    // frame 'right_lower': Jacobian
     const Scalar x19 = x15*cos_yaw;
     const Scalar x20 = x15*sin_yaw;
     const Scalar x21 = -x13*cos_yaw - sin_yaw*x11;

@@ -4228,11 +4228,11 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x32 = 0.0823*x29;
     const Scalar x33 = 0.0823*x30;
     const Scalar x34 = 0.0823*x31;
-    // frame 1: Jacobian
+    // frame 'link2': Jacobian
     const Scalar x35 = cos_q1*x4;
     const Scalar x36 = sin_q1*x4;
     const Scalar x37 = -cos_q1*x3 - sin_q1*x1;
-    // frame 2: Jacobian
+    // frame 'link3': Jacobian
     const Scalar x38 = -x14 - x4;
     const Scalar x39 = cos_q1*x38;
     const Scalar x40 = sin_q1*x38;
@@ -4240,7 +4240,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x42 = x14*cos_q1;
     const Scalar x43 = x14*sin_q1;
     const Scalar x44 = -cos_q1*x11 - sin_q1*x8;
-    // frame 3: Jacobian
+    // frame 'link4': Jacobian
     const Scalar x45 = -x18 - x8;
     const Scalar x46 = x45 - x1;
     const Scalar x47 = x19 - x11;
@@ -4248,7 +4248,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x49 = cos_q1*x48 + sin_q1*x46;
     const Scalar x50 = x45*sin_q1 + x47*cos_q1;
     const Scalar x51 = -sin_q1*x18 + cos_q1*x19;
-    // frame 4: Jacobian
+    // frame 'link5': Jacobian
     const Scalar x52 = -x26 - x18;
     const Scalar x53 = x52 - x8;
     const Scalar x54 = x53 - x1;
@@ -4269,7 +4269,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x69 = x28*x20 - x26*x22;
     const Scalar x70 = x27*x22 - x21*x28;
     const Scalar x71 = -x20*x27 + x26*x21;
-    // frame 5: Jacobian
+    // frame 'link6': Jacobian
     const Scalar x72 = -x26 + x32;
     const Scalar x73 = -x18 + x72;
     const Scalar x74 = -x8 + x73;

@@ -56,27 +56,27 @@ FrameRecursionPrograms frame_recursion_programs(const Model& model, const std::s
     // The frames: the links', then the extra ones (their link, their offset from its
     // origin in base axes, their orientation).
     struct Placed {
+        std::string name;
         int link;
         Vec3 offset;
         Mat3 R;
         Vec3 p;
     };
     std::vector<Placed> frames;
-    for (size_t i = 0; i < links; ++i) frames.push_back({static_cast<int>(i), {0, 0, 0}, R[i], p[i]});
+    for (size_t i = 0; i < links; ++i) frames.push_back({model.links[i].name, static_cast<int>(i), {0, 0, 0}, R[i], p[i]});
     for (const Frame& extra : model.frames) {
         keep.section("frame '" + extra.name + "': pose");
         const Vec3 offset = times(R[extra.parent], extra.origin.p, keep);
-        frames.push_back({extra.parent, offset, times(R[extra.parent], keep(extra.origin.R), keep),
+        frames.push_back({extra.name, extra.parent, offset, times(R[extra.parent], keep(extra.origin.R), keep),
                           plus(p[extra.parent], offset, keep)});
     }
     FrameRecursionPrograms out;
     std::vector<ex> poses, jacobians;
     const int n = model.dof();
-    for (size_t k = 0; k < frames.size(); ++k) {
-        const Placed& f = frames[k];
+    for (const Placed& f : frames) {
         for (const auto& row : f.R) poses.insert(poses.end(), row.begin(), row.end());
         append(poses, f.p);
-        keep.section("frame " + std::to_string(k) + ": Jacobian");
+        keep.section("frame '" + f.name + "': Jacobian");
         std::vector<Vec3> v(n, Vec3{0, 0, 0}), w(n, Vec3{0, 0, 0});
         Vec3 d = f.offset;  // p_f − p_i for the link i reached
         for (int i = f.link; i >= 0; i = model.links[i].parent) {
