@@ -544,16 +544,22 @@ TEST(CppEmitterCheck, RegressorReproducesInverseDynamics) {
             }
         }
     }
-    // The rank, columns scaled to unit norm (the parameters' units differ).
+    // The rank, columns scaled to unit norm (the parameters' units differ); a column
+    // below 1e-10 of the largest is zero, as the base-parameter step takes it (a
+    // product with cos(1.5707963268) = -5.1e-12 has no effect worth identifying).
+    double largest = 0;
+    for (int c = 0; c < n_standard; ++c) largest = std::max(largest, stacked.col(c).norm());
     for (int c = 0; c < n_standard; ++c) {
         const double norm = stacked.col(c).norm();
-        if (norm > 0) stacked.col(c) /= norm;
+        if (norm > 1e-10 * largest) stacked.col(c) /= norm;
+        else stacked.col(c).setZero();
     }
     const Eigen::JacobiSVD<MatrixXd> svd(stacked);
     const VectorXd sv = svd.singularValues();
     int rank = 0;
     for (int i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-9 * sv[0];
-    EXPECT_EQ(rank, n_base) << "the number of base parameters is the rank of the stacked regressor";
+    EXPECT_EQ(rank, n_base) << "the number of base parameters is the rank of the stacked regressor; singular values "
+                            << sv.transpose();
 }
 
 // Hand-checked on the planar 3R arm (L_i = m_i = 1, g = 9.81 along -y): link 3's frame
