@@ -117,18 +117,24 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
     for (const auto& row : r.Y) all.insert(all.end(), row.begin(), row.end());
     const Evaluator Y(all, inputs);
     const int states = std::max(12, 2 * cols / n + 6);
-    Eigen::MatrixXd W(states * n, cols);
-    for (int s = 0; s < states; ++s) {
-        for (int i = 0; i < n; ++i) {
-            const bool prismatic = model.coordinate(i).type == JointType::Prismatic;
-            x[i] = prismatic ? uniform(rng, -1.0, 1.0) : uniform(rng, -M_PI, M_PI);
-            x[n + i] = uniform(rng, -2.0, 2.0);
-            x[2 * n + i] = uniform(rng, -3.0, 3.0);
+    // Y stacked over `states` random states drawn from `e`, the parameters as `values`
+    // holds them (its first 3n entries, the state, overwritten).
+    auto stacked = [&](std::mt19937& e, std::vector<double>& values) {
+        Eigen::MatrixXd out(states * n, cols);
+        for (int s = 0; s < states; ++s) {
+            for (int i = 0; i < n; ++i) {
+                const bool prismatic = model.coordinate(i).type == JointType::Prismatic;
+                values[i] = prismatic ? uniform(e, -1.0, 1.0) : uniform(e, -M_PI, M_PI);
+                values[n + i] = uniform(e, -2.0, 2.0);
+                values[2 * n + i] = uniform(e, -3.0, 3.0);
+            }
+            const std::vector<double> y = Y(values);
+            for (int i = 0; i < n; ++i)
+                for (int c = 0; c < cols; ++c) out(s * n + i, c) = y[i * cols + c];
         }
-        const std::vector<double> y = Y(x);
-        for (int i = 0; i < n; ++i)
-            for (int c = 0; c < cols; ++c) W(s * n + i, c) = y[i * cols + c];
-    }
+        return out;
+    };
+    const Eigen::MatrixXd W = stacked(rng, x);
     double largest = 0;
     for (int c = 0; c < cols; ++c) largest = std::max(largest, W.col(c).norm());
     // The scan's order: link by link; within a link the inertia tensor, then the first
@@ -209,18 +215,7 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
                 xs[at] = d * uniform(grng, 0.5, 1.5);
                 g.values.push_back(xs[at]);
             }
-            g.W.resize(states * n, cols);
-            for (int st = 0; st < states; ++st) {
-                for (int i = 0; i < n; ++i) {
-                    const bool prismatic = model.coordinate(i).type == JointType::Prismatic;
-                    xs[i] = prismatic ? uniform(grng, -1.0, 1.0) : uniform(grng, -M_PI, M_PI);
-                    xs[n + i] = uniform(grng, -2.0, 2.0);
-                    xs[2 * n + i] = uniform(grng, -3.0, 3.0);
-                }
-                const std::vector<double> y = Y(xs);
-                for (int i = 0; i < n; ++i)
-                    for (int c = 0; c < cols; ++c) g.W(st * n + i, c) = y[i * cols + c];
-            }
+            g.W = stacked(grng, xs);
             samples.push_back(std::move(g));
         }
         return samples;
