@@ -3,8 +3,9 @@
 # (--cpp, --json, --latex, --c, --python) is first written alone; then every combination and
 # order of outputs, with and without --stats, with address-space randomisation on
 # and off (`setarch -R`), and with an unrelated library preloaded (LD_PRELOAD),
-# must write each file byte for byte the same; and the summary by each method must
-# be the same in three runs. Fails naming the model, the run and the file that
+# must write each file byte for byte the same; the same for --cpp, --json and --latex
+# with --regressor --adaptive (base parameters fitted numerically where the geometry
+# has decimals); and the summary by each method must be the same in three runs. Fails naming the model, the run and the file that
 # differs.
 #
 # usage: determinism_test.sh EOMGEN WORK_DIR MODEL...
@@ -39,6 +40,7 @@ derive() {
     for o in "$@"; do
         case $o in
             stats) args+=(--stats) ;;
+            regressor) args+=(--regressor --adaptive) ;;
             *) args+=("--$o" "$dir/$label.$o") ;;
         esac
     done
@@ -49,14 +51,14 @@ derive() {
     fi
 }
 
-compare() {  # model dir label outputs...
-    local model=$1 dir=$2 label=$3
+compare() {  # model dir label outputs... (against run 'alone', or $reference when set)
+    local model=$1 dir=$2 label=$3 ref=${reference:-alone}
     shift 3
     for o in "$@"; do
-        [[ $o == stats ]] && continue
-        if ! cmp -s "$dir/alone.$o" "$dir/$label.$o"; then
-            echo "FAIL $model: --$o written by run '$label' differs from --$o written alone" >&2
-            diff "$dir/alone.$o" "$dir/$label.$o" | head -5 >&2
+        [[ $o == stats || $o == regressor ]] && continue
+        if ! cmp -s "$dir/$ref.$o" "$dir/$label.$o"; then
+            echo "FAIL $model: --$o written by run '$label' differs from --$o written by run '$ref'" >&2
+            diff "$dir/$ref.$o" "$dir/$label.$o" | head -5 >&2
             failures=$((failures + 1))
         fi
     done
@@ -96,6 +98,23 @@ for model in "$@"; do
     fi
     derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex c python
     compare "$model" "$dir" preload cpp json latex c python
+    # With the regressor, its base parameters and the adaptive form (numeric fits
+    # where the geometry has decimals): the same bytes in fresh address layouts, with
+    # randomisation off and with a preloaded library.
+    derive "$model" "$dir" reg-1 env -- regressor cpp json latex
+    reference=reg-1
+    derive "$model" "$dir" reg-2 env -- regressor cpp json latex
+    compare "$model" "$dir" reg-2 cpp json latex
+    derive "$model" "$dir" reg-json env -- regressor json
+    compare "$model" "$dir" reg-json json
+    if [[ -n $norandom ]]; then
+        # shellcheck disable=SC2086
+        derive "$model" "$dir" reg-norandom $norandom -- regressor latex json cpp
+        compare "$model" "$dir" reg-norandom cpp json latex
+    fi
+    derive "$model" "$dir" reg-preload env "LD_PRELOAD=$preload" -- regressor cpp json latex
+    compare "$model" "$dir" reg-preload cpp json latex
+    unset reference
     # The summary (stdout) by each method, in three fresh address layouts.
     for method in lagrange newton-euler; do
         for run in 1 2 3; do

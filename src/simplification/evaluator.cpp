@@ -1,5 +1,7 @@
 #include "simplification/evaluator.hpp"
 
+#include "simplification/canonical_order.hpp"
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -22,12 +24,21 @@ Evaluator::Evaluator(const std::vector<ex>& outputs, const std::vector<GiNaC::sy
         slots_[symbol] = constant(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
     }
     const Program p = eliminate_common_subexpressions(outputs, "__eval_t");
+    // Sums and products are computed in CanonicalOrder, not in GiNaC's hash order
+    // (which changes from run to run): the rounding of every result, and so what
+    // `simulate`, `identify` and the base-parameter fit compute from it, is then the
+    // same in every run.
+    GiNaC::exmap definitions;
+    for (size_t i = 0; i < p.temps.size(); ++i) definitions[p.temps[i]] = p.definitions[i];
+    CanonicalOrder order(&definitions);
+    order_ = &order;
     for (size_t i = 0; i < p.temps.size(); ++i) {
         const int s = compile(p.definitions[i]);
         slots_[p.temps[i]] = s;
     }
     for (const auto& o : p.outputs) output_slots_.push_back(compile(o));
     slots_.clear();
+    order_ = nullptr;
 }
 
 int Evaluator::constant(double v) {
@@ -56,9 +67,10 @@ int Evaluator::compile(const ex& e) {
         s << e;
         throw std::invalid_argument("symbol '" + s.str() + "' has no value");
     } else if (GiNaC::is_a<GiNaC::add>(e)) {
-        result = compile(e.op(0));
-        for (size_t i = 1; i < e.nops(); ++i) {
-            const ex t = e.op(i);
+        const std::vector<ex> terms = order_->operands(e);
+        result = compile(terms[0]);
+        for (size_t i = 1; i < terms.size(); ++i) {
+            const ex& t = terms[i];
             // a + (-1)*b as a subtraction
             if (GiNaC::is_a<GiNaC::mul>(t) && t.nops() == 2 && t.op(1).is_equal(-1))
                 result = emit(Op::Sub, result, compile(t.op(0)));
@@ -66,9 +78,10 @@ int Evaluator::compile(const ex& e) {
                 result = emit(Op::Add, result, compile(t));
         }
     } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-        result = compile(e.op(0));
-        for (size_t i = 1; i < e.nops(); ++i) {
-            const ex f = e.op(i);
+        const std::vector<ex> factors = order_->operands(e);
+        result = compile(factors[0]);
+        for (size_t i = 1; i < factors.size(); ++i) {
+            const ex& f = factors[i];
             if (GiNaC::is_a<GiNaC::power>(f) && f.op(1).is_equal(-1))
                 result = emit(Op::Div, result, compile(f.op(0)));
             else

@@ -13,6 +13,8 @@
 
 namespace eomgen {
 
+class CanonicalOrder;
+
 class Evaluator {
 public:
     /// `inputs`: the symbols whose values are given at each call, in order. Any other
@@ -46,6 +48,7 @@ private:
     size_t slot_count_ = 0;
     std::vector<int> output_slots_;
     std::map<GiNaC::ex, int, GiNaC::ex_is_less> slots_;  // used while compiling
+    CanonicalOrder* order_ = nullptr;                    // used while compiling
 };
 
 }  // namespace eomgen
