@@ -169,6 +169,24 @@ TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
     EXPECT_EQ(derived, static_cast<int>(cases.size()));
 }
 
+TEST(BaseParameters, check_geometry_typed_to_nine_digits_gives_approximate_dependencies) {
+    // 3.14159265 for pi (3.6e-9 short) makes columns that exact geometry makes dependent
+    // dependent only to about 1e-9 of their terms. Step 1 (1e-7) judges them dependent;
+    // the relation must then pass its check, be reported, and reproduce τ to that order.
+    for (const char* file : {"typed_pi_cad6.yaml", "typed_pi_cad6_symbolic.yaml"}) {
+        SCOPED_TRACE(file);
+        const Model m = eomgen::load_model(eomgen::test::source_dir() + "/tests/regressor/" + file);
+        const eomgen::Regressor r = eomgen::standard_regressor(m);
+        eomgen::BaseParameters b;
+        ASSERT_NO_THROW(b = eomgen::base_parameters(m, r));
+        EXPECT_FALSE(b.exact);
+        EXPECT_GT(b.relation_error, 1e-12);
+        EXPECT_LT(b.relation_error, 1e-7);
+        EXPECT_LE(worst_against_numeric_rne(m, b.Y_base, eomgen::base_values(r, b), 23), 1e-6);
+        EXPECT_LE(worst_against_numeric_rne(m, r.Y, eomgen::standard_values(r), 29), 1e-9);
+    }
+}
+
 TEST(BaseParameters, exam_planar_two_link_is_the_textbook_grouping) {
     // Lecture 1's arm (gravity in the plane): the classic base parameters are
     // mcx1 + L1 m2, mcy1, Izz1 + L1² m2, mcx2, mcy2, Izz2 (Gautier & Khalil).

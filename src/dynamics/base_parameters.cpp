@@ -337,20 +337,42 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
                 throw BaseParameterError("base parameters: exact and numeric coefficients differ for " + r.standard[d].name);
             if (inexact) b.exact = false;
         }
+        // Floating-point numbers in the residual (a column with entries such as
+        // cos(1.5707963268) = -5.1e-12, judged zero or dependent numerically, as its
+        // support S may be empty) are tested numerically, over the column: its norm
+        // at most 1e-6 of the norm of its terms. Geometry typed to 9 digits
+        // (3.14159265 for pi) makes a column dependent only to about that order,
+        // which step 1 (1e-7) judges dependent (no data could tell such a parameter
+        // apart); BaseParameters::relation_error reports the largest such error.
+        std::vector<double> beta_value(s);
+        for (int k = 0; k < s; ++k) beta_value[k] = to_double(beta[k].subs(generic, GiNaC::subs_options::no_pattern));
+        double residual_norm2 = 0, size_norm2 = 0;
+        bool numeric = false;
         for (int st = 0; st < exact_states + check_states; ++st)
             for (int i = 0; i < n; ++i) {
                 ex residual = entry(st, i, d);
                 for (int k = 0; k < s; ++k) residual -= beta[k] * entry(st, i, b.independent[S[k]]);
-                // Floating-point numbers in the residual (a column with entries such as
-                // cos(1.5707963268) = -5.1e-12, judged zero or dependent numerically, as
-                // its support S may be empty) are tested numerically too.
-                const bool zero = !(inexact || has_inexact(residual)) ? residual.normal().is_zero()
-                                          : std::abs(to_double(residual.subs(generic, GiNaC::subs_options::no_pattern))) <=
-                                                1e-8 * std::max(1.0, std::abs(E_num[st][i * cols + d]));
-                if (!zero)
-                    throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
-                                             " does not hold identically");
+                if (!(inexact || has_inexact(residual))) {
+                    if (!residual.normal().is_zero())
+                        throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
+                                                 " does not hold identically");
+                    continue;
+                }
+                numeric = true;
+                const double value = to_double(residual.subs(generic, GiNaC::subs_options::no_pattern));
+                double size = std::abs(E_num[st][i * cols + d]);
+                for (int k = 0; k < s; ++k) size += std::abs(beta_value[k] * E_num[st][i * cols + b.independent[S[k]]]);
+                residual_norm2 += value * value;
+                size_norm2 += size * size;
             }
+        if (numeric) {
+            const double residual_norm = std::sqrt(residual_norm2), size_norm = std::sqrt(size_norm2);
+            if (residual_norm > 1e-6 * size_norm && residual_norm > 1e-12 * largest)
+                throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
+                                         " does not hold identically (to " + std::to_string(residual_norm / size_norm) +
+                                         " of its terms)");
+            if (size_norm > 0) b.relation_error = std::max(b.relation_error, residual_norm / size_norm);
+        }
         for (int k = 0; k < s; ++k) {
             coefficient[S[k]][r.standard[d].symbol] = beta[k];
             // The denominator's irreducible factors, each once (a2 for a2^2 and a2*a3).

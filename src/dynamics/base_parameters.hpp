@@ -19,7 +19,10 @@
 //     exactly, keeping every model parameter a symbol; |S| rows with a non-singular
 //     block are picked numerically and the |S|×|S| system solved by GiNaC.
 //  3. Verified: at further exact states Y_d − Y_S β vanishes identically in the model
-//     parameters (and numerically at the random states); otherwise an error.
+//     parameters (and numerically at the random states); otherwise an error. With
+//     floating-point geometry, numerically: to 1e-6 of the size of its terms (a
+//     dependency that decimals make approximate, below step 1's 1e-7, passes, and
+//     BaseParameters::relation_error says how approximate).
 // Floating-point numbers next to symbols in the geometry: step 2's coefficients are
 // fitted as polynomials of degree ≤ 2 in the symbols of Y instead (least squares over
 // random values of those symbols, checked at others), and verified numerically.
@@ -50,6 +53,11 @@ struct BaseParameters {
     /// Whether the coefficients are exact (rational or symbolic); false when the model
     /// holds floating-point numbers, which make them floating-point too.
     bool exact = true;
+    /// With floating-point geometry: the largest error, relative to the size of its
+    /// terms, with which a dependent column's relation Y_d = Y_S β holds at the check
+    /// states (rounding, about 1e-15, or more where decimals make a dependency only
+    /// approximate: 3.14159265 typed for pi gives about 1e-9); 0 when exact.
+    double relation_error = 0;
 };
 
 /// Thrown when the reconstruction cannot be verified (should not happen; the message says where).

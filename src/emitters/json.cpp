@@ -1,5 +1,7 @@
 #include "emitters/json.hpp"
 
+#include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -49,6 +51,9 @@ nlohmann::ordered_json regressor_json(const Model& model, const Regressor& r, co
     out["base"] = base;
     out["Y_base"] = matrix(b.independent, 0);
     out["assumptions"] = assumptions;
+    // With floating-point geometry: how closely the dependencies hold (one significant
+    // digit, so that rounding cannot change the text).
+    if (!b.exact) out["relation_error"] = std::stod(fmt::format("{:.0e}", b.relation_error));
     if (adaptive) {
         auto symbol_names = [](const std::vector<GiNaC::symbol>& v) {
             nlohmann::ordered_json a = nlohmann::ordered_json::array();

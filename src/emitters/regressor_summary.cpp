@@ -1,5 +1,7 @@
 #include "emitters/regressor_summary.hpp"
 
+#include <fmt/format.h>
+
 #include <sstream>
 
 #include "model/cpp_names.hpp"
@@ -22,6 +24,10 @@ std::string regressor_summary(const Model& model, const Regressor& r, const Base
         s << "\n";
     }
     if (!b.exact) s << "  (floating-point coefficients: the model holds floating-point numbers)\n";
+    if (b.relation_error > 1e-10)
+        s << "  (some of these dependencies hold only to about " << fmt::format("{:.0e}", b.relation_error)
+          << " of their terms: decimals in the geometry, such as 3.14159265 typed for pi, make them approximate, and "
+             "Y_base pi_base reproduces tau to that order)\n";
     if (adaptive) {
         auto names = [](const std::vector<GiNaC::symbol>& v) {
             std::string out;
