@@ -269,6 +269,15 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
     for (size_t s = 0; s < E.size(); ++s)
         for (const auto& e : E[s]) E_num[s].push_back(to_double(e.subs(generic, GiNaC::subs_options::no_pattern)));
 
+    // The largest column norm over the exact samples: the scale below which a residual
+    // is a column judged zero (step 1: 1e-11 of the largest) at these states.
+    double largest_exact = 0;
+    for (int c = 0; c < cols; ++c) {
+        double norm2 = 0;
+        for (const auto& row : E_num)
+            for (int i = 0; i < n; ++i) norm2 += row[i * cols + c] * row[i * cols + c];
+        largest_exact = std::max(largest_exact, std::sqrt(norm2));
+    }
     std::vector<GiNaC::exmap> coefficient(nb);  // independent k -> (dependent symbol -> β)
     b.exact = true;
     for (int d = 0; d < cols; ++d) {
@@ -340,7 +349,8 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
         // Floating-point numbers in the residual (a column with entries such as
         // cos(1.5707963268) = -5.1e-12, judged zero or dependent numerically, as its
         // support S may be empty) are tested numerically, over the column: its norm
-        // at most 1e-6 of the norm of its terms. Geometry typed to 9 digits
+        // at most 1e-6 of the norm of its terms, or 1e-9 of the largest column (a
+        // column judged zero, or a relation negligible beside τ). Geometry typed to 9 digits
         // (3.14159265 for pi) makes a column dependent only to about that order,
         // which step 1 (1e-7) judges dependent (no data could tell such a parameter
         // apart); BaseParameters::relation_error reports the largest such error.
@@ -367,11 +377,11 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             }
         if (numeric) {
             const double residual_norm = std::sqrt(residual_norm2), size_norm = std::sqrt(size_norm2);
-            if (residual_norm > 1e-6 * size_norm && residual_norm > 1e-12 * largest)
+            if (residual_norm > 1e-6 * size_norm && residual_norm > 1e-9 * largest_exact)
                 throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
                                          " does not hold identically (to " + std::to_string(residual_norm / size_norm) +
                                          " of its terms)");
-            if (size_norm > 0) b.relation_error = std::max(b.relation_error, residual_norm / size_norm);
+            if (residual_norm > 1e-9 * largest_exact) b.relation_error = std::max(b.relation_error, residual_norm / size_norm);
         }
         for (int k = 0; k < s; ++k) {
             coefficient[S[k]][r.standard[d].symbol] = beta[k];
