@@ -372,6 +372,28 @@ TEST(hostile_input_output, SameFileTwiceOrTheInputIsRefused) {
     fs::remove_all(dir);
 }
 
+// An output that cannot be written (a missing directory, a directory as the file) is
+// refused before the work that makes the outputs, and nothing is written: `simulate`
+// does not even compile the dynamics into its cache.
+TEST(hostile_input_output, UnwritableTargetIsRefusedBeforeAnyWork) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/ok.json --cpp " +
+                                       dir + "/missing/x.hpp");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/missing/x.hpp: no such directory"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/ok.json"));
+    r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/ok.json --latex " + dir);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + ": is a directory"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/ok.json"));
+    r = eomgen::test::run_command(eomgen_cmd() + " simulate " + model_cmd() + " --to '1, 1' --duration 0.1 --cache-dir " +
+                                  dir + "/cache --out " + dir + "/missing/run.csv");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("run.csv: no such directory"), std::string::npos) << r.output;
+    EXPECT_TRUE(!fs::exists(dir + "/cache") || fs::is_empty(dir + "/cache"));
+    fs::remove_all(dir);
+}
+
 // ---------------------------------------------------------------------------
 // pdflatex.
 

@@ -222,6 +222,8 @@ Command add_derive_command(CLI::App& app) {
         const auto t0 = std::chrono::steady_clock::now();
         const Model model = args->model.empty() ? builtin_model() : load_any_model(args->model, args->urdf, args->model_options);
         print_warnings(model, std::cerr);
+        check_output_targets({args->json, args->cpp, args->c, args->python, args->matlab, args->latex, args->pdf, args->html},
+                             {args->model});
         const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         DeriveOptions options;
         options.simplify = args->simplify == "always"  ? SimplifyMode::Always

@@ -55,6 +55,7 @@ std::string read_data(const std::string& path) {
 
 int run_identify(const IdentifyArgs& args) {
     const Model model = load_any_model(args.model, {}, args.model_options);
+    check_output_targets({args.json}, {args.model, args.data});
     print_warnings(model, std::cerr);
     const int n = model.dof();
     if (n == 0) throw std::invalid_argument(model.name + " has no moving joints to identify");

@@ -70,21 +70,36 @@ std::string create_temporary(const std::string& path, int& fd) {
 
 }  // namespace
 
-void write_outputs(const std::vector<PendingOutput>& outputs, const std::vector<std::string>& inputs) {
+void check_output_targets(const std::vector<std::string>& paths, const std::vector<std::string>& inputs) {
     // Nothing is written when two outputs, or an output and an input, are one file.
-    for (size_t i = 0; i < outputs.size(); ++i) {
-        if (outputs[i].path == "-") continue;
-        for (size_t j = i + 1; j < outputs.size(); ++j)
-            if (outputs[j].path != "-" && same_file(outputs[i].path, outputs[j].path))
-                throw std::runtime_error(outputs[i].path + ": given for two outputs" +
-                                         (outputs[i].path == outputs[j].path ? "" : " (as '" + outputs[j].path + "')") +
-                                         "; nothing written");
+    for (size_t i = 0; i < paths.size(); ++i) {
+        if (paths[i] == "-" || paths[i].empty()) continue;
+        for (size_t j = i + 1; j < paths.size(); ++j)
+            if (paths[j] != "-" && !paths[j].empty() && same_file(paths[i], paths[j]))
+                throw std::runtime_error(paths[i] + ": given for two outputs" +
+                                         (paths[i] == paths[j] ? "" : " (as '" + paths[j] + "')") + "; nothing written");
         for (const auto& in : inputs)
-            if (!in.empty() && same_file(outputs[i].path, in))
-                throw std::runtime_error(outputs[i].path + ": is the input model" +
-                                         (outputs[i].path == in ? "" : " '" + in + "'") +
+            if (!in.empty() && same_file(paths[i], in))
+                throw std::runtime_error(paths[i] + ": is the input model" + (paths[i] == in ? "" : " '" + in + "'") +
                                          "; it is not overwritten (nothing written)");
+        struct stat st{};
+        if (::stat(paths[i].c_str(), &st) == 0) {
+            if (S_ISDIR(st.st_mode)) throw std::runtime_error(paths[i] + ": is a directory; nothing written");
+            if (!S_ISREG(st.st_mode)) continue;  // a device or FIFO, written in place
+        }
+        const fs::path target(paths[i]);
+        const std::string dir = target.has_parent_path() ? target.parent_path().string() : std::string(".");
+        if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+            throw std::runtime_error(paths[i] + ": no such directory '" + dir + "'; nothing written");
+        if (::access(dir.c_str(), W_OK) != 0)
+            throw std::runtime_error(paths[i] + ": cannot write in directory '" + dir + "'; nothing written");
     }
+}
+
+void write_outputs(const std::vector<PendingOutput>& outputs, const std::vector<std::string>& inputs) {
+    std::vector<std::string> paths;
+    for (const auto& o : outputs) paths.push_back(o.path);
+    check_output_targets(paths, inputs);
     // Stage every regular file first; rename only when all were written.
     std::vector<std::pair<std::string, std::string>> staged;  // temp, final
     std::vector<std::unique_ptr<RemoveOnSignal>> remove_on_signal;  // the temporaries, if stopped by a signal

@@ -22,6 +22,12 @@ struct PendingOutput {
 /// one of `inputs` (the model: the same file by device and inode, or by path).
 void write_outputs(const std::vector<PendingOutput>& outputs, const std::vector<std::string>& inputs = {});
 
+/// What write_outputs refuses, checked before the work that makes the outputs (a
+/// derivation can take seconds): a file given for two outputs, an output that is one
+/// of `inputs`, a directory, and a file whose directory does not exist or cannot be
+/// written. Throws std::runtime_error naming the file; "-" and empty paths are skipped.
+void check_output_targets(const std::vector<std::string>& paths, const std::vector<std::string>& inputs = {});
+
 /// Flushes stdout; throws std::runtime_error when what was written to it was lost
 /// (a full device, a closed stdout), so that the command does not exit with 0.
 void check_stdout();

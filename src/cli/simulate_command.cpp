@@ -116,6 +116,7 @@ std::string underactuated_method(ControlLaw law) {
 
 int run_simulate(const SimulateArgs& args) {
     Model model = args.model.empty() ? builtin_model() : load_any_model(args.model, {}, args.model_options);
+    check_output_targets({args.out, args.plot}, {args.model});
     print_warnings(model, std::cerr);
     if (args.damping_free)
         for (auto& l : model.links) l.joint.damping.reset();
