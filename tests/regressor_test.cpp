@@ -20,6 +20,7 @@
 #include "dynamics/base_parameters.hpp"
 #include "dynamics/regressor.hpp"
 #include "model/model.hpp"
+#include "simplification/cse.hpp"
 #include "simplification/evaluator.hpp"
 #include "support/compare.hpp"
 #include "support/numeric_model.hpp"
@@ -90,6 +91,45 @@ TEST(Regressor, check_Y_pi_equals_numeric_newton_euler_tau) {
         EXPECT_GE(r.standard.size(), 10 * m.links.size());
         const double worst = worst_against_numeric_rne(m, r.Y, eomgen::standard_values(r), 7);
         EXPECT_LE(worst, 1e-9);
+    }
+}
+
+// The two orders of projection (RegressorForm) give the same Y entry by entry, as
+// plain expressions and as the straight-line programs the code is made from, and
+// the projected order's Y π is the numeric Newton–Euler τ on its own.
+TEST(Regressor, check_projected_axes_equal_carried_wrenches_entry_by_entry) {
+    using eomgen::RegressorForm;
+    for (const auto& c : eomgen::test::regressor_cases()) {
+        SCOPED_TRACE(c.name);
+        const Model& m = c.model;
+        const eomgen::Regressor carried = eomgen::standard_regressor(m, RegressorForm::CarriedWrenches);
+        const eomgen::Regressor projected = eomgen::standard_regressor(m, RegressorForm::ProjectedAxes);
+        ASSERT_EQ(projected.standard.size(), carried.standard.size());
+        for (size_t k = 0; k < carried.standard.size(); ++k) EXPECT_EQ(projected.standard[k].name, carried.standard[k].name);
+        EXPECT_LE(worst_against_numeric_rne(m, projected.Y, eomgen::standard_values(projected), 23), 1e-9);
+        Inputs in = inputs_of(m);
+        const eomgen::Evaluator a(flatten(carried.Y), in.symbols), b(flatten(projected.Y), in.symbols);
+        const eomgen::Evaluator pa(eomgen::inline_program(eomgen::standard_regressor_program(m, RegressorForm::CarriedWrenches)),
+                                   in.symbols);
+        const eomgen::Evaluator pb(eomgen::inline_program(eomgen::standard_regressor_program(m, RegressorForm::ProjectedAxes)),
+                                   in.symbols);
+        std::mt19937 rng(29);
+        double worst = 0, largest = 0;
+        for (int k = 0; k < 10; ++k) {
+            random_state(m, rng, in.values);
+            const auto ya = a(in.values), yb = b(in.values), ypa = pa(in.values), ypb = pb(in.values);
+            ASSERT_EQ(yb.size(), ya.size());
+            ASSERT_EQ(ypa.size(), ya.size());
+            ASSERT_EQ(ypb.size(), ya.size());
+            for (size_t e = 0; e < ya.size(); ++e) {
+                const double scale = std::max(1.0, std::abs(ya[e]));
+                largest = std::max(largest, std::abs(ya[e]));
+                worst = std::max({worst, std::abs(yb[e] - ya[e]) / scale, std::abs(ypa[e] - ya[e]) / scale,
+                                  std::abs(ypb[e] - ya[e]) / scale});
+            }
+        }
+        EXPECT_LE(worst, 1e-9);
+        EXPECT_GT(largest, 0.0);  // the comparison is not of zeros only
     }
 }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <utility>
+#include <vector>
 
 #include "dynamics/link_motion.hpp"
 #include "model/geometry.hpp"
@@ -51,7 +52,7 @@ UnitWrenches unit_wrenches(const Vec3& a, const Spin& spin, const Vec3& wd,
 
 Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFrames>& frames,
                                   const std::function<UnitWrenches(size_t)>& unit, const ExVector& rotor_acceleration,
-                                  const Keep& keep) {
+                                  const Keep& keep, RegressorForm form) {
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd();
 
@@ -78,16 +79,56 @@ Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFra
         }
     };
 
+    // The other order: per link, for each joint at or above it (parents' first, then
+    // its own), the axis u = z and the arm v = z × (o − M) in the link's frame, so that
+    // a wrench (f, n) on the link gives u · n + v · f at that joint. From the parent's
+    // (u', v') through the joint (f' = R f, n' = R (n + r × f) + arm × f'):
+    //   u = Rᵀ u',   v = Rᵀ (v' + u' × arm) + u × r.
+    struct AxisRow {
+        int coordinate;
+        Vec3 u, v;
+    };
+    std::vector<std::vector<AxisRow>> rows(form == RegressorForm::ProjectedAxes ? model.links.size() : 0);
+    auto project = [&](size_t link, const UnitWrenches& wrenches, size_t first_col) {
+        const Link& l = model.links[link];
+        const JointFrames& fr = frames[link];
+        std::vector<AxisRow>& mine = rows[link];
+        if (l.parent >= 0) {
+            const Vec3 arm = fr.arm(keep);
+            for (const AxisRow& p : rows[static_cast<size_t>(l.parent)]) {
+                const Vec3 u = keep(fr.to_child(p.u, keep));
+                const Vec3 v = keep(add(fr.to_child(keep(add(p.v, cross(p.u, arm))), keep), cross(u, fr.r)));
+                mine.push_back({p.coordinate, u, v});
+            }
+        }
+        const int qi = model.coordinate_index(static_cast<int>(link));
+        if (qi >= 0) {
+            if (l.joint.type == JointType::Revolute)
+                mine.push_back({qi, fr.z, keep(cross(fr.z, fr.r))});
+            else
+                mine.push_back({qi, Vec3{0, 0, 0}, fr.z});
+        }
+        for (const AxisRow& row : mine)
+            for (int p = 0; p < 10; ++p)
+                r.Y[row.coordinate][first_col + p] = dot(row.u, wrenches[p].n) + dot(row.v, wrenches[p].f);
+    };
+
     for (size_t i = 0; i < model.links.size(); ++i) {
         const Link& link = model.links[i];
         const Mat3 I = inertia_about_origin(link);
-        keep.section("link '" + link.name + "': its parameters' wrenches, carried to the base");
+        keep.section("link '" + link.name + (form == RegressorForm::ProjectedAxes
+                                                 ? "': its parameters' wrenches, projected on the joint axes above it"
+                                                 : "': its parameters' wrenches, carried to the base"));
         const UnitWrenches wrenches = unit(i);
         add_parameter("m", i, link.mass);
         const char* const first_moment[3] = {"mcx", "mcy", "mcz"};
         for (int k = 0; k < 3; ++k) add_parameter(first_moment[k], i, link.mass * link.com[k]);
         for (int t = 0; t < 6; ++t) add_parameter(kTensorNames[t], i, I[kTensorElements[t].first][kTensorElements[t].second]);
-        for (int p = 0; p < 10; ++p) carry(i, wrenches[p], r.standard.size() - 10 + p);
+        const size_t first_col = r.standard.size() - 10;
+        if (form == RegressorForm::ProjectedAxes)
+            project(i, wrenches, first_col);
+        else
+            for (int p = 0; p < 10; ++p) carry(i, wrenches[p], first_col + p);
     }
 
     // The joints' own parameters, each a column with one entry.
@@ -117,7 +158,7 @@ namespace {
 
 // The standard regressor, its intermediate quantities kept by `keep` (plain
 // expressions, or the temporaries of a program).
-Regressor regressor_with(const Model& model, const Keep& keep) {
+Regressor regressor_with(const Model& model, const Keep& keep, RegressorForm form) {
     const auto qd = model.qd(), qdd = model.qdd();
     RecursionState st;
     st.qd.assign(qd.begin(), qd.end());
@@ -130,16 +171,18 @@ Regressor regressor_with(const Model& model, const Keep& keep) {
             return unit_wrenches(motion.a[i], motion.spin[i], motion.wd[i],
                                  [&](const Mat3& E) { return cross(w, mul(E, w)); }, keep);
         },
-        ExVector(qdd.begin(), qdd.end()), keep);
+        ExVector(qdd.begin(), qdd.end()), keep, form);
 }
 
 }  // namespace
 
-Regressor standard_regressor(const Model& model) { return regressor_with(model, Keep(nullptr)); }
+Regressor standard_regressor(const Model& model, RegressorForm form) {
+    return regressor_with(model, Keep(nullptr), form);
+}
 
-Program standard_regressor_program(const Model& model) {
+Program standard_regressor_program(const Model& model, RegressorForm form) {
     ProgramBuilder builder("_y");
-    const Regressor r = regressor_with(model, Keep(&builder));
+    const Regressor r = regressor_with(model, Keep(&builder), form);
     Program p = builder.program();
     for (const auto& row : r.Y) p.outputs.insert(p.outputs.end(), row.begin(), row.end());
     return p;

@@ -14,9 +14,14 @@
 // outward pass (link_motion.hpp) gives each link's ω, ω̇ and origin acceleration a;
 // the link's wrench about its origin is then linear in its ten parameters,
 //   f = m a + U (m c),   n = I_o ω̇ + ω × (I_o ω) + (m c) × a,   U = [ω̇×] + [ω×]²,
-// and each parameter's wrench is carried inward to every ancestor joint, projected on
-// its axis. The results are plain shared expressions (a DAG); the emitters share
-// their subexpressions.
+// and each parameter's wrench is projected on the axis of every ancestor joint i,
+//   Y_i = z_i · (n + (o_j − M_i) × f)   (revolute),   z_i · f   (prismatic),
+// in one of two orders (RegressorForm, the same Y): the ten wrenches carried inward
+// through each joint to joint i, or joint i's axis and moment arm carried outward into
+// link j's frame (u = z_i, v = z_i × (o_j − M_i), Y_i = u · n + v · f: six numbers per
+// pair of a link and an ancestor joint in place of sixty), as in Khalil & Dombre's
+// customized regressor. The results are plain shared expressions (a DAG); the
+// emitters share their subexpressions.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -40,18 +45,24 @@ struct StandardParameter {
     int link = 0;          // model link index
 };
 
+/// The order in which each link's parameter wrenches meet its ancestor joints' axes.
+enum class RegressorForm {
+    CarriedWrenches,  // each wrench carried inward, joint by joint, projected on each axis it reaches
+    ProjectedAxes,    // each ancestor joint's axis and moment arm carried outward into the link's frame
+};
+
 struct Regressor {
     std::vector<StandardParameter> standard;  // π
     ExMatrix Y;                               // dof × n_standard
 };
 
 /// The standard regressor of `model`: Y π = τ of Dynamics (docs/identification.md).
-Regressor standard_regressor(const Model& model);
+Regressor standard_regressor(const Model& model, RegressorForm form = RegressorForm::CarriedWrenches);
 
 /// The same Y as a straight-line program (outputs: Y by rows), the recursion's
-/// quantities and the carried wrenches each a temporary: for code, where a number
-/// multiplying a sum would otherwise be distributed over it (baked geometry).
-Program standard_regressor_program(const Model& model);
+/// quantities and the carried wrenches (or axes) each a temporary: for code, where a
+/// number multiplying a sum would otherwise be distributed over it (baked geometry).
+Program standard_regressor_program(const Model& model, RegressorForm form = RegressorForm::CarriedWrenches);
 
 /// The values of π (StandardParameter::value), in order.
 ExVector standard_values(const Regressor& r);
@@ -75,13 +86,14 @@ using UnitWrenches = std::array<LinkWrench, 10>;
 UnitWrenches unit_wrenches(const Vec3& a, const Spin& spin, const Vec3& wd,
                            const std::function<Vec3(const Mat3&)>& gyroscopic, const Keep& keep = Keep(nullptr));
 
-/// Y from each link's unit wrenches (`unit(i)` for link i), carried inward through
-/// every ancestor joint (`frames` from the outward pass) and projected on its axis,
+/// Y from each link's unit wrenches (`unit(i)` for link i), projected on the axis of
+/// every ancestor joint (`frames` from the outward pass) in the order `form` says,
 /// then the joints' own columns: Ia on `rotor_acceleration` (q̈, or q̈_r), fv on q̇,
 /// fc on tanh(q̇/ε) or csgn(q̇), k on q − rest.
-/// `keep` keeps the carried wrenches.
+/// `keep` keeps the carried wrenches (or axes).
 Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFrames>& frames,
                                   const std::function<UnitWrenches(size_t)>& unit, const ExVector& rotor_acceleration,
-                                  const Keep& keep = Keep(nullptr));
+                                  const Keep& keep = Keep(nullptr),
+                                  RegressorForm form = RegressorForm::CarriedWrenches);
 
 }  // namespace eomgen

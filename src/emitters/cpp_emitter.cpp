@@ -618,7 +618,7 @@ private:
         v["loads_note"] = loads_note;
         v["standard_parameters"] = program_body("standard_parameters", "pi from the parameters", r.standard_values,
                                                 "Eigen::Matrix<Scalar, n_standard, 1>", n_standard, 1, 0);
-        v["regressor_body"] = program_body("regressor", "linear form of the Newton-Euler recursion", r.Y,
+        v["regressor_body"] = program_body("regressor", r.Y_formulation, r.Y,
                                            "Eigen::Matrix<Scalar, dof, n_standard>", n_, n_standard,
                                            ArgQ | ArgQd | ArgQdd);
         const int n_base = static_cast<int>(r.base_expressions.size());
@@ -641,7 +641,7 @@ private:
         b["loads_note"] = loads_note;
         b["base_parameters"] = program_body("base_parameters", "pi_base from the parameters", r.base_values,
                                             "Eigen::Matrix<Scalar, n_base, 1>", n_base, 1, 0);
-        b["base_regressor"] = program_body("base_regressor", "the base parameters' columns of the regressor", r.Y_base,
+        b["base_regressor"] = program_body("base_regressor", "the base parameters' columns of the regressor: " + r.Y_base_formulation, r.Y_base,
                                            "Eigen::Matrix<Scalar, dof, n_base>", n_, n_base, ArgQ | ArgQd | ArgQdd);
         v["base_regressor"] = fill_template(base_regressor_template(), b) + adaptive_regressor();
         return fill_template(regressor_template(), v);

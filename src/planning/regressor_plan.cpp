@@ -1,5 +1,10 @@
 #include "planning/regressor_plan.hpp"
 
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "simplification/canonical_order.hpp"
 #include "simplification/ginac_syntax.hpp"
 #include "simplification/program_transforms.hpp"
@@ -17,25 +22,49 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
     RegressorPlan plan;
     for (const auto& s : r.standard) plan.standard_names.push_back(s.name);
     plan.standard_values = program(standard_values(r));
-    // Two derivations of Y, the cheaper kept: the recursion as a program (each
-    // quantity a temporary), and the common subexpressions of its plain expressions.
-    const Program kept = standard_regressor_program(model);
-    auto cheaper = [&](const std::vector<size_t>& columns) {
+    // Derivations of Y, the cheapest kept (the first of equal cost): the recursion as a
+    // program (each quantity a temporary) in each order of projection, and the common
+    // subexpressions of the plain expressions in each order.
+    struct Derivation {
+        std::string formulation;
+        Program kept;
+        ExMatrix plain;
+    };
+    std::vector<Derivation> derivations;
+    derivations.push_back({"linear form of the Newton-Euler recursion, wrenches carried to each joint",
+                           standard_regressor_program(model, RegressorForm::CarriedWrenches), r.Y});
+    derivations.push_back({"linear form of the Newton-Euler recursion, joint axes projected into each link",
+                           standard_regressor_program(model, RegressorForm::ProjectedAxes),
+                           standard_regressor(model, RegressorForm::ProjectedAxes).Y});
+    auto cheapest = [&](const std::vector<size_t>& columns, std::string& formulation) {
         const size_t cols = r.standard.size();
-        Program subset = kept;
-        subset.outputs.clear();
-        std::vector<ex> plain;
-        for (size_t i = 0; i < r.Y.size(); ++i)
-            for (size_t c : columns) {
-                subset.outputs.push_back(kept.outputs[i * cols + c]);
-                plain.push_back(r.Y[i][c]);
+        std::optional<Program> best;
+        long best_cost = 0;
+        auto consider = [&](Program p, const std::string& name) {
+            const long cost = total_operations(count_operations(p));
+            if (!best || cost < best_cost) {
+                best = std::move(p);
+                best_cost = cost;
+                formulation = name;
             }
-        Program a = prepare_for_code(subset, prefix, taken), b = program(plain);
-        return total_operations(count_operations(b)) < total_operations(count_operations(a)) ? b : a;
+        };
+        for (const Derivation& d : derivations) {
+            Program subset = d.kept;
+            subset.outputs.clear();
+            std::vector<ex> plain;
+            for (size_t i = 0; i < d.plain.size(); ++i)
+                for (size_t c : columns) {
+                    subset.outputs.push_back(d.kept.outputs[i * cols + c]);
+                    plain.push_back(d.plain[i][c]);
+                }
+            consider(prepare_for_code(subset, prefix, taken), d.formulation);
+            consider(program(plain), d.formulation + ", common subexpressions");
+        }
+        return *best;
     };
     std::vector<size_t> all_columns(r.standard.size());
     for (size_t c = 0; c < all_columns.size(); ++c) all_columns[c] = c;
-    plan.Y = cheaper(all_columns);
+    plan.Y = cheapest(all_columns, plan.Y_formulation);
     BaseParameters b;
     try {
         b = derived ? derived->base : base_parameters(model, r);
@@ -50,7 +79,7 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
     for (const auto& e : b.assumptions) plan.assumptions.push_back(str(e));
     plan.base_exact = b.exact;
     plan.base_values = program(base_values(r, b));
-    plan.Y_base = cheaper(std::vector<size_t>(b.independent.begin(), b.independent.end()));
+    plan.Y_base = cheapest(std::vector<size_t>(b.independent.begin(), b.independent.end()), plan.Y_base_formulation);
     if (adaptive) {
         const AdaptiveRegressor a = derived && derived->adaptive ? *derived->adaptive : adaptive_regressor(model, r);
         plan.has_adaptive = true;

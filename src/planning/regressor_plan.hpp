@@ -30,6 +30,7 @@ struct RegressorPlan {
     std::vector<std::string> standard_names;  // m1, mcx1, ..., as docs/identification.md names them
     Program standard_values;                  // the n_standard values of π, over the parameters
     Program Y;                                // dof × n_standard by rows, over q, qd, qdd and the parameters
+    std::string Y_formulation;                // how Y was derived (for the generated code's comment)
     /// Whether the base parameters are available; when not, `base_unavailable` says why
     /// (the base-parameter step's message) and the base fields are empty.
     bool has_base = false;
@@ -39,6 +40,7 @@ struct RegressorPlan {
     bool base_exact = true;                     // false: floating-point coefficients
     Program base_values;                        // the n_base values of π_base, over the parameters
     Program Y_base;                             // dof × n_base by rows
+    std::string Y_base_formulation;             // how Y_base was derived
     /// With the adaptive-control form (--adaptive): Y_r(q, qd, qd_r, qdd_r) and its
     /// base columns, by rows; the symbols of qd_r and qdd_r (adaptive_regressor.hpp).
     bool has_adaptive = false;
