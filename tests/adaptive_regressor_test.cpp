@@ -26,6 +26,7 @@
 #include "dynamics/lagrange.hpp"
 #include "dynamics/regressor.hpp"
 #include "model/model.hpp"
+#include "simplification/cse.hpp"
 #include "simplification/evaluator.hpp"
 #include "support/compare.hpp"
 #include "support/regressor_cases.hpp"
@@ -163,6 +164,42 @@ TEST(AdaptiveRegressor, check_is_the_standard_regressor_at_qd_r_qd_and_qdd_r_qdd
         }
         EXPECT_LE(worst, 1e-12);
         EXPECT_GT(differs, 1e-3);  // at other references Y_r is not Y
+    }
+}
+
+// The two orders of projection (RegressorForm) give the same Y_r entry by entry, as
+// plain expressions and as the straight-line programs the code is made from.
+TEST(AdaptiveRegressor, check_projected_axes_and_programs_equal_carried_wrenches_entry_by_entry) {
+    using eomgen::RegressorForm;
+    for (const auto& c : eomgen::test::regressor_cases()) {
+        SCOPED_TRACE(c.name);
+        AdaptiveCase s(c.model);
+        const AdaptiveRegressor projected = eomgen::adaptive_regressor(s.m, s.r, RegressorForm::ProjectedAxes, &s.a);
+        ASSERT_EQ(projected.qd_r, s.a.qd_r);
+        ASSERT_EQ(projected.qdd_r, s.a.qdd_r);
+        const eomgen::Evaluator carried(flatten(s.a.Y), s.symbols), other(flatten(projected.Y), s.symbols);
+        const eomgen::Evaluator pc(
+            eomgen::inline_program(eomgen::adaptive_regressor_program(s.m, s.r, s.a, RegressorForm::CarriedWrenches)),
+            s.symbols);
+        const eomgen::Evaluator pp(
+            eomgen::inline_program(eomgen::adaptive_regressor_program(s.m, s.r, s.a, RegressorForm::ProjectedAxes)),
+            s.symbols);
+        std::mt19937 rng(31);
+        double worst = 0, largest = 0;
+        for (int k = 0; k < 10; ++k) {
+            s.random(rng);
+            const std::vector<double> y = carried(s.x), yp = other(s.x), ypc = pc(s.x), ypp = pp(s.x);
+            ASSERT_EQ(yp.size(), y.size());
+            ASSERT_EQ(ypc.size(), y.size());
+            ASSERT_EQ(ypp.size(), y.size());
+            for (size_t e = 0; e < y.size(); ++e) {
+                largest = std::max(largest, std::abs(y[e]));
+                for (double v : {yp[e], ypc[e], ypp[e]})
+                    worst = eomgen::test::worst_of(worst, eomgen::test::rel_err(v, y[e]));
+            }
+        }
+        EXPECT_LE(worst, 1e-9);
+        EXPECT_GT(largest, 0.0);  // the comparison is not of zeros only
     }
 }
 

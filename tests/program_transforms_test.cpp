@@ -124,6 +124,30 @@ TEST(program_transforms, AProgramWithoutNotesIsNumberedInOrder) {
     EXPECT_TRUE(p.notes.empty());
 }
 
+TEST(program_transforms, RepeatedProductsAreMultipliedOnce) {
+    // a·b is a term of t0 and t1 (3·a·b) and all of t2; t0·d of t1 and of an output
+    // (2·t0·d); a² of two outputs. Each becomes a temporary: 10 multiplications to 6.
+    const symbol a("a"), b("b"), c("c"), d("d");
+    const symbol t0("t0"), t1("t1"), t2("t2");
+    Program p;
+    p.temps = {t0, t1, t2};
+    p.definitions = {a * b + c, 3 * a * b + t0 * d, a * b};
+    p.outputs = {t1 + t2 * c, 2 * t0 * d + GiNaC::pow(a, 2), GiNaC::pow(a, 2) - c, b * c};
+    p.notes[t0] = TempNote{"w1_x", "link 'one'"};
+    EXPECT_EQ(count_operations(p).multiplications, 11);
+    const Program shared = share_repeated_products(p, "s");
+    expect_same_values(shared, p);
+    EXPECT_EQ(count_operations(shared).multiplications, 7);  // b·c occurs once: not shared
+    EXPECT_EQ(shared.temps.size(), 5u);                      // t0, t1, a·b, a², t0·d (t2 is a·b's)
+    for (size_t i = 0; i < shared.temps.size(); ++i)         // each defined before it is used
+        for (size_t j = i; j < shared.temps.size(); ++j) EXPECT_FALSE(shared.definitions[i].has(shared.temps[j]));
+    ASSERT_NE(shared.note(t0), nullptr);
+    EXPECT_EQ(shared.note(t0)->name, "w1_x");
+    const Program code = prepare_for_code(shared, "v");
+    expect_same_values(code, p);
+    EXPECT_EQ(count_operations(code).multiplications, 7);
+}
+
 TEST(program_transforms, SpecialiseAndConcatenateCarryTheNotes) {
     const symbol q("q"), qd("qd"), qdd("qdd"), m("m");
     ProgramBuilder b("_b");

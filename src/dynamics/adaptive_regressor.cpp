@@ -24,10 +24,10 @@ Vec3 polarized_cross(const Vec3& x, const Vec3& x_h, const Vec3& y, const Vec3& 
 }
 
 // U = [ω̇×] + [ω×]² with the products ω_a ω_b polarized: ω_a ω_h,b + ω_h,a ω_b.
-Spin polarized_spin(const Vec3& w, const Vec3& w_h, const Vec3& wd) {
+Spin polarized_spin(const Vec3& w, const Vec3& w_h, const Vec3& wd, const Keep& keep) {
     Mat3 P = mat3_zero();
     for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = w[a] * w_h[b] + w_h[a] * w[b];
+        for (int b = a; b < 3; ++b) P[a][b] = P[b][a] = keep(w[a] * w_h[b] + w_h[a] * w[b]);
     return Spin(P, wd);
 }
 
@@ -39,8 +39,9 @@ struct TwoVelocityMotion {
     std::vector<Spin> spin;
 };
 
-TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector& qd_h, const ExVector& qdd_r) {
-    const Keep plain(nullptr);
+TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector& qd_h, const ExVector& qdd_r,
+                          const Keep& keep) {
+    auto label = [](const std::string& quantity, size_t i) { return quantity + std::to_string(i + 1); };
     const size_t nl = model.links.size();
     const Vec3 zero{0, 0, 0};
     const Vec3 a_base = scale(-1, model.gravity);
@@ -54,14 +55,15 @@ TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector
     m.spin.resize(nl);
     for (size_t i = 0; i < nl; ++i) {
         const Link& link = model.links[i];
-        const JointFrames& fr = m.frames.emplace_back(link, plain);
+        keep.section("link '" + link.name + "': velocities (both) and accelerations");
+        const JointFrames& fr = m.frames.emplace_back(link, keep);
         const int p = link.parent;
         const int qi = model.coordinate_index(static_cast<int>(i));
-        const Vec3 w_p = fr.to_child(p >= 0 ? m.w[p] : zero, plain);
-        const Vec3 w_hp = fr.to_child(p >= 0 ? m.w_h[p] : zero, plain);
-        const Vec3 wd_p = fr.to_child(p >= 0 ? m.wd[p] : zero, plain);
-        const Vec3 a_joint = add(p >= 0 ? m.a[p] : a_base, (p >= 0 ? m.spin[p] : at_rest).times(fr.s, plain));
-        Vec3 a_origin = fr.to_child(a_joint, plain);
+        const Vec3 w_p = fr.to_child(p >= 0 ? m.w[p] : zero, keep);
+        const Vec3 w_hp = fr.to_child(p >= 0 ? m.w_h[p] : zero, keep);
+        const Vec3 wd_p = fr.to_child(p >= 0 ? m.wd[p] : zero, keep);
+        const Vec3 a_joint = keep(add(p >= 0 ? m.a[p] : a_base, (p >= 0 ? m.spin[p] : at_rest).times(fr.s, keep)));
+        Vec3 a_origin = fr.to_child(a_joint, keep);
         m.w[i] = w_p;
         m.w_h[i] = w_hp;
         m.wd[i] = wd_p;
@@ -72,17 +74,21 @@ TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector
             ddz = scale(qdd_r[qi], fr.z);
         }
         if (link.joint.type == JointType::Revolute) {
-            m.w[i] = add(w_p, dz);
-            m.w_h[i] = add(w_hp, dz_h);
-            m.wd[i] = add(add(wd_p, polarized_cross(w_p, w_hp, dz, dz_h)), ddz);
+            m.w[i] = keep(add(w_p, dz));
+            m.w_h[i] = keep(add(w_hp, dz_h));
+            m.wd[i] = keep(add(add(wd_p, polarized_cross(w_p, w_hp, dz, dz_h)), ddz));
         }
-        m.spin[i] = polarized_spin(m.w[i], m.w_h[i], m.wd[i]);
+        m.spin[i] = polarized_spin(m.w[i], m.w_h[i], m.wd[i], keep);
         if (link.joint.type == JointType::Prismatic) {
             // U (q z) + 2 ω × q̇ z + q̈ z, polarized: 2 (ω × q̇_h z + ω_h × q̇ z).
             const Vec3 coriolis = scale(2, polarized_cross(m.w[i], m.w_h[i], dz, dz_h));
-            a_origin = add(add(a_origin, m.spin[i].times(scale(link.joint.q, fr.z), plain)), add(coriolis, ddz));
+            a_origin = keep(add(add(a_origin, m.spin[i].times(scale(link.joint.q, fr.z), keep)), add(coriolis, ddz)));
         }
-        m.a[i] = add(a_origin, m.spin[i].times(fr.r, plain));
+        m.a[i] = keep(add(a_origin, m.spin[i].times(fr.r, keep)));
+        keep.name(m.w[i], label("w", i));
+        keep.name(m.w_h[i], label("w_h", i));
+        keep.name(m.wd[i], label("wd", i));
+        keep.name(m.a[i], label("a", i));
     }
     return m;
 }
@@ -93,30 +99,36 @@ std::string free_name(const GiNaC::symtab& taken, std::string wanted) {
     return wanted;
 }
 
-}  // namespace
-
-AdaptiveRegressor adaptive_regressor(const Model& model, const Regressor& r) {
+// The adaptive form, its intermediate quantities kept by `keep`.
+AdaptiveRegressor adaptive_with(const Model& model, const Regressor& r, RegressorForm form,
+                                const AdaptiveRegressor* symbols_of, const Keep& keep) {
     const int n = model.dof();
     const GiNaC::symtab taken = model.symbols();
     AdaptiveRegressor out;
-    for (int i = 0; i < n; ++i) {
-        const std::string& name = model.coordinate(i).name;
-        out.qd_r.emplace_back(free_name(taken, name + "_dot_r"));
-        out.qdd_r.emplace_back(free_name(taken, name + "_ddot_r"));
+    if (symbols_of) {
+        out.qd_r = symbols_of->qd_r;
+        out.qdd_r = symbols_of->qdd_r;
+    } else {
+        for (int i = 0; i < n; ++i) {
+            const std::string& name = model.coordinate(i).name;
+            out.qd_r.emplace_back(free_name(taken, name + "_dot_r"));
+            out.qdd_r.emplace_back(free_name(taken, name + "_ddot_r"));
+        }
     }
     const auto qd = model.qd();
     ExVector qd_h;
     for (const auto& v : out.qd_r) qd_h.push_back(v / 2);
     const ExVector qdd_r(out.qdd_r.begin(), out.qdd_r.end());
-    const TwoVelocityMotion m = outward(model, ExVector(qd.begin(), qd.end()), qd_h, qdd_r);
+    const TwoVelocityMotion m = outward(model, ExVector(qd.begin(), qd.end()), qd_h, qdd_r, keep);
     Regressor y = regressor_from_wrenches(
         model, m.frames,
         [&](size_t i) {
             const Vec3 &w = m.w[i], &w_h = m.w_h[i];
             return unit_wrenches(m.a[i], m.spin[i], m.wd[i],
-                                 [&](const Mat3& E) { return polarized_cross(w, w_h, mul(E, w), mul(E, w_h)); });
+                                 [&](const Mat3& E) { return polarized_cross(w, w_h, mul(E, w), mul(E, w_h)); },
+                                 keep);
         },
-        qdd_r);
+        qdd_r, keep, form);
     if (y.standard.size() != r.standard.size())
         throw std::logic_error("adaptive regressor: the parameters differ from the standard regressor's");
     for (size_t c = 0; c < r.standard.size(); ++c)
@@ -125,6 +137,22 @@ AdaptiveRegressor adaptive_regressor(const Model& model, const Regressor& r) {
                                    r.standard[c].name);
     out.Y = std::move(y.Y);
     return out;
+}
+
+}  // namespace
+
+AdaptiveRegressor adaptive_regressor(const Model& model, const Regressor& r, RegressorForm form,
+                                     const AdaptiveRegressor* symbols_of) {
+    return adaptive_with(model, r, form, symbols_of, Keep(nullptr));
+}
+
+Program adaptive_regressor_program(const Model& model, const Regressor& r, const AdaptiveRegressor& symbols_of,
+                                   RegressorForm form) {
+    ProgramBuilder builder("_a");
+    const AdaptiveRegressor a = adaptive_with(model, r, form, &symbols_of, Keep(&builder));
+    Program p = builder.program();
+    for (const auto& row : a.Y) p.outputs.insert(p.outputs.end(), row.begin(), row.end());
+    return p;
 }
 
 ExMatrix adaptive_base_regressor(const AdaptiveRegressor& a, const BaseParameters& b) {

@@ -36,6 +36,7 @@
 #include "dynamics/equations.hpp"
 #include "dynamics/regressor.hpp"
 #include "model/model.hpp"
+#include "simplification/cse.hpp"
 
 namespace eomgen {
 
@@ -49,8 +50,18 @@ struct AdaptiveRegressor {
     ExMatrix Y;
 };
 
-/// The adaptive-control form of `r` (standard_regressor(model)).
-AdaptiveRegressor adaptive_regressor(const Model& model, const Regressor& r);
+/// The adaptive-control form of `r` (standard_regressor(model)), its wrenches and
+/// joint axes meeting in the order `form` says (the same Y_r). With `symbols_of`, in
+/// its q̇_r and q̈_r symbols (another form of the same Y_r, in the same symbols).
+AdaptiveRegressor adaptive_regressor(const Model& model, const Regressor& r,
+                                     RegressorForm form = RegressorForm::CarriedWrenches,
+                                     const AdaptiveRegressor* symbols_of = nullptr);
+
+/// The same Y_r (in the symbols of `symbols_of`) as a straight-line program (outputs:
+/// Y_r by rows), the recursion's quantities each a temporary, as
+/// standard_regressor_program.
+Program adaptive_regressor_program(const Model& model, const Regressor& r, const AdaptiveRegressor& symbols_of,
+                                   RegressorForm form);
 
 /// Y_r,base: dof × n_base, the columns `b.independent` of a.Y (Y_r,base π_base = Y_r π).
 ExMatrix adaptive_base_regressor(const AdaptiveRegressor& a, const BaseParameters& b);

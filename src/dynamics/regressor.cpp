@@ -108,9 +108,10 @@ Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFra
             else
                 mine.push_back({qi, Vec3{0, 0, 0}, fr.z});
         }
+        // Each part kept on its own: parallel axes (the same u) share their moment parts.
         for (const AxisRow& row : mine)
             for (int p = 0; p < 10; ++p)
-                r.Y[row.coordinate][first_col + p] = dot(row.u, wrenches[p].n) + dot(row.v, wrenches[p].f);
+                r.Y[row.coordinate][first_col + p] = keep(dot(row.u, wrenches[p].n)) + keep(dot(row.v, wrenches[p].f));
     };
 
     for (size_t i = 0; i < model.links.size(); ++i) {

@@ -659,12 +659,12 @@ private:
         const int n_standard = static_cast<int>(r.standard_names.size());
         const int n_base = static_cast<int>(r.base_expressions.size());
         const std::string reads = "    (void)qd_r;\n    (void)qdd_r;\n";
-        v["adaptive_regressor"] = reads + program_body("adaptive_regressor", "linear form of the Newton-Euler recursion, "
-                                                       "velocity products polarized", r.Y_adaptive,
+        v["adaptive_regressor"] = reads + program_body("adaptive_regressor", r.Y_adaptive_formulation, r.Y_adaptive,
                                                        "Eigen::Matrix<Scalar, dof, n_standard>", n_, n_standard,
                                                        ArgQ | ArgQd);
         v["adaptive_base_regressor"] = reads + program_body("adaptive_base_regressor",
-                                                            "the base parameters' columns of adaptive_regressor",
+                                                            "the base parameters' columns of adaptive_regressor: " +
+                                                                r.Y_base_adaptive_formulation,
                                                             r.Y_base_adaptive, "Eigen::Matrix<Scalar, dof, n_base>", n_,
                                                             n_base, ArgQ | ArgQd);
         return fill_template(adaptive_regressor_template(), v);

@@ -24,28 +24,27 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
     plan.standard_values = program(standard_values(r));
     // Derivations of Y, the cheapest kept (the first of equal cost): the recursion as a
     // program (each quantity a temporary) in each order of projection, and the common
-    // subexpressions of the plain expressions in each order.
+    // subexpressions of the plain expressions in each order; each also with its
+    // repeated products shared.
     struct Derivation {
         std::string formulation;
         Program kept;
         ExMatrix plain;
     };
-    std::vector<Derivation> derivations;
-    derivations.push_back({"linear form of the Newton-Euler recursion, wrenches carried to each joint",
-                           standard_regressor_program(model, RegressorForm::CarriedWrenches), r.Y});
-    derivations.push_back({"linear form of the Newton-Euler recursion, joint axes projected into each link",
-                           standard_regressor_program(model, RegressorForm::ProjectedAxes),
-                           standard_regressor(model, RegressorForm::ProjectedAxes).Y});
-    auto cheapest = [&](const std::vector<size_t>& columns, std::string& formulation) {
+    auto cheapest = [&](const std::vector<Derivation>& derivations, const std::vector<size_t>& columns,
+                        std::string& formulation) {
         const size_t cols = r.standard.size();
         std::optional<Program> best;
         long best_cost = 0;
-        auto consider = [&](Program p, const std::string& name) {
-            const long cost = total_operations(count_operations(p));
-            if (!best || cost < best_cost) {
-                best = std::move(p);
-                best_cost = cost;
-                formulation = name;
+        auto consider = [&](const Program& p, const std::string& name) {
+            for (int shared = 0; shared < 2; ++shared) {
+                Program c = shared ? prepare_for_code(share_repeated_products(p, "_p"), prefix, taken) : p;
+                const long cost = total_operations(count_operations(c));
+                if (!best || cost < best_cost) {
+                    best = std::move(c);
+                    best_cost = cost;
+                    formulation = shared ? name + ", repeated products shared" : name;
+                }
             }
         };
         for (const Derivation& d : derivations) {
@@ -62,9 +61,15 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
         }
         return *best;
     };
+    const std::string linear = "linear form of the Newton-Euler recursion";
+    const std::string carried = ", wrenches carried to each joint", projected = ", joint axes projected into each link";
+    std::vector<Derivation> derivations;
+    derivations.push_back({linear + carried, standard_regressor_program(model, RegressorForm::CarriedWrenches), r.Y});
+    derivations.push_back({linear + projected, standard_regressor_program(model, RegressorForm::ProjectedAxes),
+                           standard_regressor(model, RegressorForm::ProjectedAxes).Y});
     std::vector<size_t> all_columns(r.standard.size());
     for (size_t c = 0; c < all_columns.size(); ++c) all_columns[c] = c;
-    plan.Y = cheapest(all_columns, plan.Y_formulation);
+    plan.Y = cheapest(derivations, all_columns, plan.Y_formulation);
     BaseParameters b;
     try {
         b = derived ? derived->base : base_parameters(model, r);
@@ -79,17 +84,20 @@ RegressorPlan plan_regressor(const Model& model, const std::string& prefix, cons
     for (const auto& e : b.assumptions) plan.assumptions.push_back(str(e));
     plan.base_exact = b.exact;
     plan.base_values = program(base_values(r, b));
-    plan.Y_base = cheapest(std::vector<size_t>(b.independent.begin(), b.independent.end()), plan.Y_base_formulation);
+    const std::vector<size_t> independent(b.independent.begin(), b.independent.end());
+    plan.Y_base = cheapest(derivations, independent, plan.Y_base_formulation);
     if (adaptive) {
         const AdaptiveRegressor a = derived && derived->adaptive ? *derived->adaptive : adaptive_regressor(model, r);
         plan.has_adaptive = true;
         plan.qd_r = a.qd_r;
         plan.qdd_r = a.qdd_r;
-        std::vector<ex> all, base;
-        for (const auto& row : a.Y) all.insert(all.end(), row.begin(), row.end());
-        for (const auto& row : adaptive_base_regressor(a, b)) base.insert(base.end(), row.begin(), row.end());
-        plan.Y_adaptive = program(all);
-        plan.Y_base_adaptive = program(base);
+        const std::string polarized = linear + ", velocity products polarized";
+        std::vector<Derivation> forms;
+        forms.push_back({polarized + carried, adaptive_regressor_program(model, r, a, RegressorForm::CarriedWrenches), a.Y});
+        forms.push_back({polarized + projected, adaptive_regressor_program(model, r, a, RegressorForm::ProjectedAxes),
+                         adaptive_regressor(model, r, RegressorForm::ProjectedAxes, &a).Y});
+        plan.Y_adaptive = cheapest(forms, all_columns, plan.Y_adaptive_formulation);
+        plan.Y_base_adaptive = cheapest(forms, independent, plan.Y_base_adaptive_formulation);
     }
     return plan;
 }

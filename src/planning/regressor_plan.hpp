@@ -46,6 +46,7 @@ struct RegressorPlan {
     bool has_adaptive = false;
     std::vector<GiNaC::symbol> qd_r, qdd_r;
     Program Y_adaptive, Y_base_adaptive;
+    std::string Y_adaptive_formulation, Y_base_adaptive_formulation;
 };
 
 /// Plans the regressor functions of `model`; temporaries are named as

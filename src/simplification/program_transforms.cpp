@@ -1,8 +1,10 @@
 #include "simplification/program_transforms.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "simplification/canonical_order.hpp"
@@ -258,6 +260,114 @@ Program prepare_for_code(const Program& p, const std::string& prefix, const std:
         out.definitions.push_back(lowered.definitions[k].subs(rename, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
     }
     for (const auto& o : outputs) out.outputs.push_back(o.subs(rename, GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product));
+    return out;
+}
+
+namespace {
+
+// A term c·x·y or c·x² (c numeric, x and y symbols): its product without c, else 0.
+ex two_factor_product(const ex& term) {
+    auto is_square = [](const ex& e) {
+        return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::symbol>(e.op(0)) && e.op(1).is_equal(2);
+    };
+    if (is_square(term)) return term;
+    if (!GiNaC::is_a<GiNaC::mul>(term)) return 0;
+    std::vector<ex> factors;
+    for (size_t i = 0; i < term.nops(); ++i) {
+        const ex& f = term.op(i);
+        if (GiNaC::is_a<GiNaC::numeric>(f)) continue;
+        if (!GiNaC::is_a<GiNaC::symbol>(f) && !is_square(f)) return 0;
+        factors.push_back(f);
+    }
+    if (factors.size() == 1 && is_square(factors[0])) return factors[0];
+    if (factors.size() != 2 || is_square(factors[0]) || is_square(factors[1])) return 0;
+    return factors[0] * factors[1];
+}
+
+// The terms of e (itself when it is not a sum).
+std::vector<ex> terms_of(const ex& e) {
+    std::vector<ex> t;
+    if (GiNaC::is_a<GiNaC::add>(e))
+        for (size_t i = 0; i < e.nops(); ++i) t.push_back(e.op(i));
+    else
+        t.push_back(e);
+    return t;
+}
+
+}  // namespace
+
+Program share_repeated_products(const Program& p, const std::string& prefix) {
+    // Occurrences, and each product's first use (expressions in program order, the
+    // terms of each in CanonicalOrder: the decisions do not follow GiNaC's hash order).
+    CanonicalOrder order;
+    std::map<ex, size_t, GiNaC::ex_is_less> count;
+    std::vector<std::pair<ex, size_t>> first_use;  // (product, index of the expression using it first)
+    const size_t n_defs = p.definitions.size();
+    auto scan = [&](const ex& e, size_t at) {
+        std::vector<ex> terms = GiNaC::is_a<GiNaC::add>(e) ? order.operands(e) : terms_of(e);
+        for (const ex& t : terms) {
+            const ex k = two_factor_product(t);
+            if (k.is_zero()) continue;
+            if (count[k]++ == 0) first_use.push_back({k, at});
+        }
+    };
+    for (size_t i = 0; i < n_defs; ++i) scan(p.definitions[i], i);
+    for (size_t i = 0; i < p.outputs.size(); ++i) scan(p.outputs[i], n_defs + i);
+
+    // Where each shared product is defined: right after the last definition of its factors.
+    std::map<ex, size_t, GiNaC::ex_is_less> index_of;
+    for (size_t i = 0; i < n_defs; ++i) index_of[p.temps[i]] = i + 1;
+    std::vector<std::vector<std::pair<ex, size_t>>> before(n_defs + 1);  // by place: (product, first use)
+    for (const auto& [k, at] : first_use) {
+        if (count[k] < 2) continue;
+        size_t place = 0;
+        std::set<ex, GiNaC::ex_is_less> operands;
+        used_symbols(k, operands);
+        for (const ex& o : operands)
+            if (auto it = index_of.find(o); it != index_of.end()) place = std::max(place, it->second);
+        before[place].push_back({k, at});
+    }
+
+    Program out;
+    out.notes = p.notes;
+    std::map<ex, ex, GiNaC::ex_is_less> shared;  // product -> its temporary
+    GiNaC::exmap alias;                          // a definition that was a shared product -> its temporary
+    // The terms matched as they were scanned (in the original temporaries), the rest
+    // with the aliases substituted.
+    auto rewrite = [&](const ex& e) {
+        ex sum = 0;
+        for (const ex& t : terms_of(e)) {
+            const ex k = two_factor_product(t);
+            auto it = k.is_zero() ? shared.end() : shared.find(k);
+            sum += it == shared.end() ? t.subs(alias, GiNaC::subs_options::no_pattern) : (t / k).expand() * it->second;
+        }
+        return sum;
+    };
+    long counter = 0;
+    auto define_shared = [&](size_t place) {
+        for (const auto& [k, at] : before[place]) {
+            const GiNaC::symbol t(prefix + std::to_string(counter++));
+            out.temps.push_back(t);
+            out.definitions.push_back(k.subs(alias, GiNaC::subs_options::no_pattern));
+            if (at < n_defs)
+                if (const TempNote* note = p.note(p.temps[at]); note && !note->section.empty())
+                    out.notes[t] = TempNote{"", note->section};
+            shared[k] = t;
+        }
+    };
+    define_shared(0);
+    for (size_t i = 0; i < n_defs; ++i) {
+        const ex d = rewrite(p.definitions[i]);
+        if (GiNaC::is_a<GiNaC::symbol>(d) && shared.count(p.definitions[i])) {
+            alias[p.temps[i]] = d;  // the product itself: its temporary in its place
+            out.notes.erase(p.temps[i]);
+        } else {
+            out.temps.push_back(p.temps[i]);
+            out.definitions.push_back(d);
+        }
+        define_shared(i + 1);
+    }
+    for (const ex& o : p.outputs) out.outputs.push_back(rewrite(o));
     return out;
 }
 

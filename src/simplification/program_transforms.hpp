@@ -32,6 +32,14 @@ Program specialise(const Program& p, const GiNaC::exmap& values);
 /// The result notes the sections (and the names kept).
 Program prepare_for_code(const Program& p, const std::string& prefix, const std::set<std::string>& taken = {});
 
+/// Each product of two factors (symbols or temporaries, or the square of one) that is
+/// a term, up to a numeric coefficient, of more than one definition or output gets a
+/// temporary of its own (named prefix0, prefix1, ...), so that it is multiplied once:
+/// value numbering (program_builder.hpp) shares whole definitions, not the products
+/// inside sums. Definitions that were exactly such a product become that temporary.
+/// For a program from prepare_for_code (run it again afterwards).
+Program share_repeated_products(const Program& p, const std::string& prefix);
+
 /// Several programs as one: temporaries of each (renamed apart), outputs in order.
 Program concatenate(const std::vector<Program>& programs, const std::string& prefix);
 
