@@ -10,6 +10,7 @@
 #include "dynamics/lagrange.hpp"
 #include "model/bake.hpp"
 #include "model/cpp_names.hpp"
+#include "simplification/common_operands.hpp"
 #include "simplification/program_derivative.hpp"
 #include "simplification/program_transforms.hpp"
 #ifdef EOMGEN_HAVE_NEWTON_EULER
@@ -157,6 +158,11 @@ Program with_calls(const std::vector<GiNaC::symbol>& arguments, const std::vecto
     return p;
 }
 
+// Whether a candidate's shared partial sums and products are looked for: not in the
+// derivatives of programs that had them shared already (the largest programs, where
+// the product rule's terms pair in little more).
+enum class Sharing { Share, AlreadyShared };
+
 class Planner {
 public:
     Planner(CodePlan& plan) : plan_(plan), model_(plan.model), n_(plan.model.dof()) {
@@ -291,7 +297,8 @@ public:
         dtau = FunctionPlan{};
         dtau.function = "inverse_dynamics_derivatives";
         for (const Candidate& c : tau.candidates)
-            dtau.candidates.push_back(candidate(c.formulation + ", differentiated", differentiate_program(c.program, q_qd, "_dt")));
+            dtau.candidates.push_back(candidate(c.formulation + ", differentiated",
+                                                differentiate_program(c.program, q_qd, "_dt"), Sharing::AlreadyShared));
         choose(dtau);
         plan_.forward_dynamics_derivatives_operations = F.best().operations;
         plan_.forward_dynamics_derivatives_operations += dtau.best().operations;
@@ -300,8 +307,13 @@ public:
     }
 
 private:
-    Candidate candidate(const std::string& formulation, const Program& raw) const {
-        Candidate c{formulation, prepare_for_code(raw, prefix_, taken_), {}};
+    // `raw` ready for code, with `sharing` its shared partial sums and products
+    // computed once (common_operands.hpp) where that takes fewer operations.
+    Candidate candidate(const std::string& formulation, const Program& raw, Sharing sharing = Sharing::Share) const {
+        const Program lowered = lower_for_code(raw);
+        Candidate c{formulation,
+                    order_for_code(sharing == Sharing::Share ? share_common_operands(lowered) : lowered, prefix_, taken_),
+                    {}};
         c.operations = count_operations(c.program);
         return c;
     }

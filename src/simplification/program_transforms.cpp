@@ -170,6 +170,10 @@ Program specialise(const Program& p, const GiNaC::exmap& values) {
 }
 
 Program prepare_for_code(const Program& p, const std::string& prefix, const std::set<std::string>& taken) {
+    return order_for_code(lower_for_code(p), prefix, taken);
+}
+
+Program lower_for_code(const Program& p) {
     // 1. Fold and hoist, with value numbering, into temporaries named _l0, _l1, ...
     ProgramBuilder b("_l");
     Lowerer lowerer(b);
@@ -187,8 +191,13 @@ Program prepare_for_code(const Program& p, const std::string& prefix, const std:
     // All outputs at once: one that is all noise beside the others is 0.
     outputs = without_rounding_noise(outputs, &b.magnitudes());
     for (auto& o : outputs) o = lowerer.lower(o);
-    const Program& lowered = b.program();
+    Program lowered = std::move(b.program());
+    lowered.outputs = std::move(outputs);
+    return lowered;
+}
 
+Program order_for_code(const Program& lowered, const std::string& prefix, const std::set<std::string>& taken) {
+    const std::vector<ex>& outputs = lowered.outputs;
     // 2. Liveness, backwards from the outputs.
     std::set<ex, GiNaC::ex_is_less> live;
     for (const auto& o : outputs) used_symbols(o, live);

@@ -32,6 +32,15 @@ Program specialise(const Program& p, const GiNaC::exmap& values);
 /// The result notes the sections (and the names kept).
 Program prepare_for_code(const Program& p, const std::string& prefix, const std::set<std::string>& taken = {});
 
+/// prepare_for_code in its two steps, for passes that go between them
+/// (share_common_operands): prepare_for_code(p) is order_for_code(lower_for_code(p)).
+/// lower_for_code folds, hoists and merges (its temporaries unordered and unnamed,
+/// unused ones kept); order_for_code drops the unused temporaries, orders and names
+/// the rest. A pass between them must keep the lowered form: numbers as doubles,
+/// calls and integer powers of a symbol or temporary only.
+Program lower_for_code(const Program& p);
+Program order_for_code(const Program& lowered, const std::string& prefix, const std::set<std::string>& taken = {});
+
 /// Several programs as one: temporaries of each (renamed apart), outputs in order.
 Program concatenate(const std::vector<Program>& programs, const std::string& prefix);
 
