@@ -58,7 +58,7 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 }
 
 /// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
-/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form).
+/// forward_dynamics_derivatives (Lagrange closed form).
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
@@ -66,11 +66,16 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar x = q[0];
     const Scalar theta = q[1];
     const Scalar theta_dot = qd[1];
+    const Scalar x0 = p.m*p.l;
     const Scalar cos_theta = cos(theta);
     const Scalar sin_theta = sin(theta);
-    M = detail::mass_matrix<Scalar>(q, p, cos_theta);
-    h[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l + p.k*x;
-    h[1] = p.m*sin_theta*p.g*p.l;
+    const Scalar x1 = sin_theta*x0;
+    M(0, 0) = p.m;
+    M(1, 0) = cos_theta*x0;
+    M(1, 1) = p.m*(p.l*p.l);
+    M(0, 1) = M(1, 0);
+    h[0] = -(theta_dot*theta_dot)*x1 + p.k*x;
+    h[1] = p.g*x1;
 }
 
 }  // namespace detail
@@ -142,33 +147,21 @@ template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // recursive Newton-Euler: 13 mul, 6 add, 2 calls.
-    // (Lagrange closed form would take 18 mul, 5 add, 2 calls.)
+    // Lagrange closed form: 13 mul, 5 add, 2 calls.
+    // (recursive Newton-Euler would take 13 mul, 6 add, 2 calls.)
     const Scalar x = q[0];
     const Scalar theta = q[1];
     const Scalar theta_dot = qd[1];
     const Scalar x_ddot = qdd[0];
     const Scalar theta_ddot = qdd[1];
-    // link 'pendulum': velocities and accelerations
+    const Scalar x0 = p.m*p.l;
     const Scalar sin_theta = sin(theta);
+    const Scalar x1 = sin_theta*x0;
     const Scalar cos_theta = cos(theta);
-    const Scalar a2_x = sin_theta*p.g + cos_theta*x_ddot;
-    const Scalar x0 = theta_ddot*p.l;
-    const Scalar ac2_x = a2_x + x0;
-    const Scalar F2_x = p.m*ac2_x;
-    const Scalar x1 = theta_dot*theta_dot;
-    const Scalar x2 = x1*p.l;
-    const Scalar a2_y = -sin_theta*x_ddot + cos_theta*p.g;
-    const Scalar ac2_y = a2_y + x2;
-    const Scalar F2_y = p.m*ac2_y;
-    const Scalar n2_z = F2_x*p.l;
-    // link 'pendulum': force and moment from its parent
-    const Scalar f1_x = -sin_theta*F2_y + cos_theta*F2_x;
-    // link 'block': force and moment from its parent
-    const Scalar x3 = f1_x + p.k*x;
+    const Scalar x2 = cos_theta*x0;
     VectorT<Scalar> tau;
-    tau[0] = x3;
-    tau[1] = n2_z;
+    tau[0] = -(theta_dot*theta_dot)*x1 + p.k*x + x2*theta_ddot + p.m*x_ddot;
+    tau[1] = x2*x_ddot + p.m*theta_ddot*(p.l*p.l) + p.g*x1;
     return tau;
 }
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
@@ -180,8 +173,8 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 11 mul, 1 add, 2 calls.
-    // (Lagrange closed form would take 12 mul, 1 add, 2 calls.)
+    // Lagrange closed form: 9 mul, 1 add, 2 calls.
+    // (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form would take 9 mul, 1 add, 2 calls.)
     MatrixT<Scalar> M;
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
@@ -231,20 +224,23 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // Lagrange closed form, differentiated: 17 mul, 2 add, 2 calls.
+    // Lagrange closed form, differentiated: 10 mul, 2 add, 2 calls.
     // (recursive Newton-Euler, differentiated would take 20 mul, 7 add, 2 calls.)
     const Scalar theta = q[1];
     const Scalar theta_dot = qd[1];
     const Scalar x_ddot = qdd[0];
     const Scalar theta_ddot = qdd[1];
+    const Scalar x0 = p.m*p.l;
     const Scalar sin_theta = sin(theta);
+    const Scalar x1 = sin_theta*x0;
     const Scalar cos_theta = cos(theta);
+    const Scalar x2 = cos_theta*x0;
     dtau_dq.setZero();
     dtau_dq(0, 0) = p.k;
-    dtau_dq(0, 1) = -cos_theta*(theta_dot*theta_dot)*p.m*p.l - p.m*sin_theta*theta_ddot*p.l;
-    dtau_dq(1, 1) = cos_theta*p.m*p.g*p.l - p.m*sin_theta*x_ddot*p.l;
+    dtau_dq(0, 1) = -x1*theta_ddot - (theta_dot*theta_dot)*x2;
+    dtau_dq(1, 1) = x2*p.g - x1*x_ddot;
     dtau_dqd.setZero();
-    dtau_dqd(0, 1) = -2.0*theta_dot*p.m*sin_theta*p.l;
+    dtau_dqd(0, 1) = -2.0*theta_dot*x1;
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
                                          Matrix& dtau_dqd, const Parameters& p = {}) {
@@ -259,7 +255,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 28 mul, 3 add, 4 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 19 mul, 3 add, 4 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

@@ -65,17 +65,19 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar wrist_dot = qd[0];
     const Scalar left_dot = qd[1];
     const Scalar right_dot = qd[2];
-    const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar x1 = 0.0012*x0;
-    const Scalar x2 = tanh(100.0*left_dot);
-    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
+    const Scalar x0 = wrist_dot*right_dot;
+    const Scalar x1 = wrist_dot*left_dot;
+    const Scalar x2 = wrist_dot*wrist_dot;
+    const Scalar x3 = 0.0012*x2;
+    const Scalar x4 = tanh(100.0*left_dot);
+    const Scalar x5 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
     M.setZero();
     M(0, 0) = 0.000948 + 0.08*(left*left) + (p.r*p.r)*p.Jm + 0.0024*left + 0.0024*right + 0.08*(right*right);
     M(1, 1) = 0.08;
     M(2, 2) = 0.08;
-    h[0] = 0.0024*wrist_dot*right_dot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
-    h[1] = left_dot*p.bf - 0.08*x0*left + x2*p.fc - x1;
-    h[2] = -0.08*x0*right - x1 + p.fc*x3 + right_dot*p.bf;
+    h[0] = 0.16*x1*left + 0.0024*x1 + 0.16*x0*right + 0.01*wrist_dot + 0.0024*x0;
+    h[1] = left_dot*p.bf - 0.08*x2*left + x4*p.fc - x3;
+    h[2] = p.fc*x5 + right_dot*p.bf - 0.08*x2*right - x3;
 }
 
 }  // namespace detail
@@ -92,7 +94,7 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    // Lagrange closed form: 16 mul, 5 add, 0 calls.
+    // Lagrange closed form: 14 mul, 5 add, 0 calls.
     // (Newton-Euler recursion at qdd = 0 would take 17 mul, 10 add, 0 calls.)
     (void)p;
     const Scalar left = q[1];
@@ -100,12 +102,14 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar wrist_dot = qd[0];
     const Scalar left_dot = qd[1];
     const Scalar right_dot = qd[2];
-    const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar x1 = 0.0012*x0;
+    const Scalar x0 = wrist_dot*right_dot;
+    const Scalar x1 = wrist_dot*left_dot;
+    const Scalar x2 = wrist_dot*wrist_dot;
+    const Scalar x3 = 0.0012*x2;
     VectorT<Scalar> H;
-    H[0] = 0.0024*wrist_dot*right_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.16*wrist_dot*right_dot*right;
-    H[1] = -0.08*x0*left - x1;
-    H[2] = -0.08*x0*right - x1;
+    H[0] = 0.16*x1*left + 0.0024*x1 + 0.16*x0*right + 0.0024*x0;
+    H[1] = -0.08*x2*left - x3;
+    H[2] = -0.08*x2*right - x3;
     return H;
 }
 inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
@@ -126,24 +130,30 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    // Lagrange closed form: 11 mul, 7 add, 0 calls.
-    // (Christoffel symbols of the composite-rigid-body M would take 14 mul, 5 add, 0 calls.)
+    // Christoffel symbols of the composite-rigid-body M: 10 mul, 7 add, 0 calls.
+    // (Lagrange closed form would take 11 mul, 7 add, 0 calls.)
     (void)p;
     const Scalar left = q[1];
     const Scalar right = q[2];
     const Scalar wrist_dot = qd[0];
     const Scalar left_dot = qd[1];
     const Scalar right_dot = qd[2];
-    const Scalar x0 = 0.0012*wrist_dot;
-    const Scalar x1 = 0.08*wrist_dot*left + x0;
-    const Scalar x2 = 0.08*wrist_dot*right + x0;
+    // link 'finger_left': composite body
+    const Scalar x0 = 0.0008 + 0.16*left;
+    const Scalar dIc1_xx_dleft = x0 + 0.0016;
+    // link 'finger_right': composite body
+    const Scalar x1 = 0.0008 + 0.16*right;
+    const Scalar dIc1_xx_dright = x1 + 0.0016;
+    // combined
+    const Scalar x2 = 0.5*wrist_dot*dIc1_xx_dleft;
+    const Scalar x3 = 0.5*wrist_dot*dIc1_xx_dright;
     MatrixT<Scalar> C;
     C.setZero();
-    C(0, 0) = 0.08*left_dot*left + 0.0012*right_dot + 0.08*right_dot*right + 0.0012*left_dot;
-    C(0, 1) = x1;
-    C(0, 2) = x2;
-    C(1, 0) = -x1;
-    C(2, 0) = -x2;
+    C(0, 0) = 0.5*left_dot*dIc1_xx_dleft + 0.5*dIc1_xx_dright*right_dot;
+    C(0, 1) = x2;
+    C(0, 2) = x3;
+    C(1, 0) = -x2;
+    C(2, 0) = -x3;
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
@@ -155,7 +165,7 @@ template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
     using std::tanh;
-    // Lagrange closed form: 38 mul, 18 add, 2 calls.
+    // Lagrange closed form: 36 mul, 18 add, 2 calls.
     // (recursive Newton-Euler would take 32 mul, 26 add, 2 calls.)
     const Scalar left = q[1];
     const Scalar right = q[2];
@@ -165,14 +175,16 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar wrist_ddot = qdd[0];
     const Scalar left_ddot = qdd[1];
     const Scalar right_ddot = qdd[2];
-    const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar x1 = 0.0012*x0;
-    const Scalar x2 = tanh(100.0*left_dot);
-    const Scalar x3 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
+    const Scalar x0 = wrist_dot*right_dot;
+    const Scalar x1 = wrist_dot*left_dot;
+    const Scalar x2 = wrist_dot*wrist_dot;
+    const Scalar x3 = 0.0012*x2;
+    const Scalar x4 = tanh(100.0*left_dot);
+    const Scalar x5 = (double((right_dot) > 0.0) - double((right_dot) < 0.0));
     VectorT<Scalar> tau;
-    tau[0] = 0.0024*wrist_dot*right_dot + 0.08*(left*left)*wrist_ddot + (p.r*p.r)*wrist_ddot*p.Jm + 0.0024*wrist_ddot*right + 0.08*(right*right)*wrist_ddot + 0.01*wrist_dot + 0.0024*wrist_dot*left_dot + 0.16*wrist_dot*left_dot*left + 0.000948*wrist_ddot + 0.0024*wrist_ddot*left + 0.16*wrist_dot*right_dot*right;
-    tau[1] = left_dot*p.bf - 0.08*x0*left + 0.08*left_ddot + x2*p.fc - x1;
-    tau[2] = -0.08*x0*right - x1 + 0.08*right_ddot + p.fc*x3 + right_dot*p.bf;
+    tau[0] = 0.16*x1*left + 0.0024*x1 + 0.08*(left*left)*wrist_ddot + 0.16*x0*right + (p.r*p.r)*wrist_ddot*p.Jm + 0.0024*wrist_ddot*right + 0.08*(right*right)*wrist_ddot + 0.01*wrist_dot + 0.0024*x0 + 0.000948*wrist_ddot + 0.0024*wrist_ddot*left;
+    tau[1] = left_dot*p.bf + 0.08*left_ddot - 0.08*x2*left + x4*p.fc - x3;
+    tau[2] = p.fc*x5 + 0.08*right_ddot + right_dot*p.bf - 0.08*x2*right - x3;
     return tau;
 }
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
@@ -184,7 +196,7 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    // Lagrange closed form: 30 mul, 15 add, 2 calls.
+    // Lagrange closed form: 28 mul, 15 add, 2 calls.
     MatrixT<Scalar> M;
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
@@ -238,23 +250,25 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar left_dot = qd[1];
     const Scalar right_dot = qd[2];
     const Scalar wrist_ddot = qdd[0];
-    const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar x1 = 2.0*wrist_dot;
-    const Scalar x2 = 0.0012*x1;
-    const Scalar x3 = tanh(100.0*left_dot);
-    const Scalar x4 = -100.0*(x3*x3) + 100.0;
+    const Scalar x0 = wrist_dot*left_dot;
+    const Scalar x1 = wrist_dot*wrist_dot;
+    const Scalar x2 = wrist_dot*right_dot;
+    const Scalar x3 = 2.0*wrist_dot;
+    const Scalar x4 = 0.0012*x3;
+    const Scalar x5 = tanh(100.0*left_dot);
+    const Scalar x6 = 100.0 - 100.0*(x5*x5);
     dtau_dq.setZero();
-    dtau_dq(0, 1) = 0.16*wrist_dot*left_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*left;
-    dtau_dq(1, 1) = -0.08*x0;
-    dtau_dq(0, 2) = 0.16*wrist_dot*right_dot + 0.0024*wrist_ddot + 0.16*wrist_ddot*right;
-    dtau_dq(2, 2) = -0.08*x0;
+    dtau_dq(0, 1) = 0.0024*wrist_ddot + 0.16*wrist_ddot*left + 0.16*x0;
+    dtau_dq(1, 1) = -0.08*x1;
+    dtau_dq(0, 2) = 0.16*x2 + 0.0024*wrist_ddot + 0.16*wrist_ddot*right;
+    dtau_dq(2, 2) = -0.08*x1;
     dtau_dqd.setZero();
-    dtau_dqd(0, 0) = 0.16*left_dot*left + 0.16*right_dot*right + 0.0024*left_dot + 0.0024*right_dot + 0.01;
-    dtau_dqd(1, 0) = -x2 - 0.08*x1*left;
-    dtau_dqd(2, 0) = -x2 - 0.08*x1*right;
-    dtau_dqd(0, 1) = 0.16*wrist_dot*left + 0.0024*wrist_dot;
-    dtau_dqd(1, 1) = p.bf + x4*p.fc;
-    dtau_dqd(0, 2) = 0.0024*wrist_dot + 0.16*wrist_dot*right;
+    dtau_dqd(0, 0) = 0.0008*left_dot*(3.0 + 200.0*left) + 0.0008*right_dot*(3.0 + 200.0*right) + 0.01;
+    dtau_dqd(1, 0) = -x4 - 0.08*left*x3;
+    dtau_dqd(2, 0) = -x4 - 0.08*right*x3;
+    dtau_dqd(0, 1) = 0.0008*wrist_dot*(3.0 + 200.0*left);
+    dtau_dqd(1, 1) = x6*p.fc + p.bf;
+    dtau_dqd(0, 2) = 0.0008*wrist_dot*(3.0 + 200.0*right);
     dtau_dqd(2, 2) = p.bf;
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
@@ -270,7 +284,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 65 mul, 29 add, 3 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 63 mul, 29 add, 3 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

@@ -62,7 +62,7 @@ namespace detail {
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2) {
-    // composite-rigid-body recursion: 22 mul, 16 add, 0 calls.
+    // composite-rigid-body recursion: 17 mul, 14 add, 0 calls.
     (void)q;
     // link 'link1': inertia about its frame
     const Scalar h1_x = p.m1*p.lc1;
@@ -74,35 +74,33 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar I2_zz = p.Izz2 + x1;
     // link 'quill': inertia about its frame
     const Scalar h3_z = -0.5*p.L3*p.m3;
-    const Scalar x2 = -0.5*p.L3*h3_z;
-    const Scalar I3_zz = p.Izz3 + x2 + 0.5*p.L3*h3_z;
-    // link 'wrist': inertia about its frame
-    const Scalar h4_z = -p.m4*p.lc4;
-    const Scalar x3 = -p.lc4*h4_z;
-    const Scalar I4_zz = p.lc4*h4_z + p.Izz4 + x3;
+    const Scalar x2 = p.L3*h3_z;
+    const Scalar x3 = -0.5*x2;
+    const Scalar I3_zz = p.Izz3 + 0.5*x2 + x3;
     // link 'wrist': composite body
-    const Scalar Ic3_zz = I3_zz + I4_zz;
+    const Scalar Ic3_zz = I3_zz + p.Izz4;
     const Scalar mc3 = p.m4 + p.m3;
     // link 'quill': composite body
     const Scalar x4 = mc3*(p.a2*p.a2) + Ic3_zz;
     const Scalar Ic2_zz = I2_zz + x4;
+    const Scalar mc2 = mc3 + p.m2;
     const Scalar x5 = mc3*p.a2;
     const Scalar hc2_x = h2_x + x5;
-    const Scalar mc2 = mc3 + p.m2;
     // link 'link2': composite body
     const Scalar x6 = cos_theta2*hc2_x;
-    const Scalar x7 = Ic2_zz + 2.0*p.a1*x6 + mc2*(p.a1*p.a1);
-    const Scalar Ic1_zz = I1_zz + x7;
-    const Scalar x8 = Ic2_zz + p.a1*x6;
+    const Scalar x7 = p.a1*x6;
+    const Scalar x8 = Ic2_zz + 2.0*x7 + mc2*(p.a1*p.a1);
+    const Scalar Ic1_zz = I1_zz + x8;
+    const Scalar x9 = Ic2_zz + x7;
     MatrixT<Scalar> M;
     M.setZero();
     M(0, 0) = Ic1_zz;
-    M(1, 0) = x8;
+    M(1, 0) = x9;
     M(1, 1) = Ic2_zz;
     M(2, 2) = mc3;
-    M(3, 0) = I4_zz;
-    M(3, 1) = I4_zz;
-    M(3, 3) = I4_zz;
+    M(3, 0) = p.Izz4;
+    M(3, 1) = p.Izz4;
+    M(3, 3) = p.Izz4;
     M(0, 1) = M(1, 0);
     M(0, 3) = M(3, 0);
     M(1, 3) = M(3, 1);
@@ -110,7 +108,7 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 }
 
 /// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
-/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form).
+/// forward_dynamics_derivatives (Lagrange closed form).
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
@@ -118,14 +116,37 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
+    const Scalar x0 = p.a1*p.a1;
+    const Scalar x1 = (p.lc2*p.lc2)*p.m2;
+    const Scalar x2 = p.a2*p.a2;
+    const Scalar x3 = p.m4*x2;
+    const Scalar x4 = p.m3*x2;
+    const Scalar x5 = p.Izz3 + p.Izz2 + x4 + x1 + p.Izz4 + x3;
     const Scalar cos_theta2 = cos(theta2);
+    const Scalar x6 = p.a1*p.a2;
+    const Scalar x7 = p.m4*x6;
+    const Scalar x8 = p.a1*p.lc2*p.m2;
+    const Scalar x9 = p.m3*x6;
+    const Scalar x10 = x9 + x8 + x7;
+    const Scalar x11 = cos_theta2*x10;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar x0 = theta2_dot*theta2_dot;
-    const Scalar x1 = theta1_dot*theta1_dot;
-    M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
+    const Scalar x12 = theta2_dot*theta2_dot;
+    const Scalar x13 = theta2_dot*theta1_dot;
+    const Scalar x14 = theta1_dot*theta1_dot;
+    M.setZero();
+    M(0, 0) = p.m3*x0 + 2.0*x11 + p.m4*x0 + x0*p.m2 + p.m1*(p.lc1*p.lc1) + x5 + p.Izz1;
+    M(1, 0) = x11 + x5;
+    M(1, 1) = x5;
+    M(2, 2) = p.m4 + p.m3;
+    M(3, 0) = p.Izz4;
+    M(3, 1) = p.Izz4;
+    M(3, 3) = p.Izz4;
+    M(0, 1) = M(1, 0);
+    M(0, 3) = M(3, 0);
+    M(1, 3) = M(3, 1);
     h.setZero();
-    h[0] = -sin_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2);
-    h[1] = sin_theta2*(p.a1*p.lc2*x1*p.m2 + p.a1*p.m4*x1*p.a2 + p.a1*p.m3*x1*p.a2);
+    h[0] = -sin_theta2*(x12*x7 + 2.0*x13*x8 + 2.0*x13*x7 + x12*x9 + 2.0*x13*x9 + x12*x8);
+    h[1] = (x14*x9 + x14*x8 + x14*x7)*sin_theta2;
     h[2] = -p.m4*p.g - p.m3*p.g;
 }
 
@@ -135,8 +156,8 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos;
-    // composite-rigid-body recursion (detail::mass_matrix): 22 mul, 16 add, 1 calls.
-    // (Lagrange closed form would take 20 mul, 25 add, 1 calls.)
+    // composite-rigid-body recursion (detail::mass_matrix): 17 mul, 14 add, 1 calls.
+    // (Lagrange closed form would take 18 mul, 15 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar cos_theta2 = cos(theta2);
     return detail::mass_matrix<Scalar>(q, p, cos_theta2);
@@ -146,59 +167,24 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
-    // Newton-Euler recursion at qdd = 0: 26 mul, 14 add, 4 calls.
-    // (Lagrange closed form would take 37 mul, 7 add, 1 calls.)
+    using std::sin;
+    // Lagrange closed form: 22 mul, 7 add, 1 calls.
+    // (Newton-Euler recursion at qdd = 0 would take 26 mul, 14 add, 4 calls.)
     const Scalar theta2 = q[1];
-    const Scalar theta4 = q[3];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
-    // link 'link1': velocities and accelerations
-    const Scalar x0 = theta1_dot*theta1_dot;
-    // link 'link2': velocities and accelerations
-    const Scalar w2_z = theta2_dot + theta1_dot;
-    const Scalar x1 = w2_z*w2_z;
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar x2 = p.a1*x0;
-    const Scalar a2_x = -cos_theta2*x2;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar a2_y = sin_theta2*x2;
-    const Scalar x3 = p.lc2*x1;
-    const Scalar ac2_x = a2_x - x3;
-    const Scalar F2_x = ac2_x*p.m2;
-    const Scalar F2_y = a2_y*p.m2;
-    const Scalar x4 = p.lc2*F2_y;
-    // link 'quill': velocities and accelerations
-    const Scalar x5 = x1*p.a2;
-    const Scalar a3_x = a2_x - x5;
-    const Scalar F3_x = a3_x*p.m3;
-    const Scalar F3_y = a2_y*p.m3;
-    // link 'wrist': velocities and accelerations
-    const Scalar sin_theta4 = sin(theta4);
-    const Scalar cos_theta4 = cos(theta4);
-    const Scalar a4_x = a3_x*cos_theta4 + a2_y*sin_theta4;
-    const Scalar F4_x = a4_x*p.m4;
-    const Scalar a4_y = a2_y*cos_theta4 - a3_x*sin_theta4;
-    const Scalar F4_y = a4_y*p.m4;
-    // link 'wrist': force and moment from its parent
-    const Scalar x6 = -sin_theta4*F4_y + cos_theta4*F4_x;
-    const Scalar x7 = sin_theta4*F4_x + F4_y*cos_theta4;
-    // link 'quill': force and moment from its parent
-    const Scalar f3_x = x6 + F3_x;
-    const Scalar f3_y = F3_y + x7;
-    const Scalar x8 = f3_y*p.a2;
-    // link 'link2': force and moment from its parent
-    const Scalar f2_x = F2_x + f3_x;
-    const Scalar f2_y = f3_y + F2_y;
-    const Scalar x9 = sin_theta2*f2_x + cos_theta2*f2_y;
-    const Scalar x10 = p.a1*x9;
-    const Scalar n2_z = x4 + x8;
-    // link 'link1': force and moment from its parent
-    const Scalar n1_z = x10 + n2_z;
+    const Scalar x0 = p.a1*p.lc2*p.m2;
+    const Scalar x1 = theta2_dot*theta2_dot;
+    const Scalar x2 = p.a1*p.a2;
+    const Scalar x3 = p.m3*x2;
+    const Scalar x4 = p.m4*x2;
+    const Scalar x5 = theta2_dot*theta1_dot;
+    const Scalar x6 = theta1_dot*theta1_dot;
     VectorT<Scalar> H;
     H.setZero();
-    H[0] = n1_z;
-    H[1] = n2_z;
+    H[0] = -sin_theta2*(2.0*x0*x5 + x4*x1 + x1*x3 + 2.0*x4*x5 + 2.0*x5*x3 + x1*x0);
+    H[1] = sin_theta2*(x6*x0 + x6*x3 + x6*x4);
     return H;
 }
 inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
@@ -220,8 +206,8 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Christoffel symbols of the composite-rigid-body M: 13 mul, 3 add, 1 calls.
-    // (Lagrange closed form would take 21 mul, 9 add, 1 calls.)
+    // Christoffel symbols of the composite-rigid-body M: 11 mul, 3 add, 1 calls.
+    // (Lagrange closed form would take 14 mul, 5 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
@@ -235,13 +221,15 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar hc2_x = dIc2_xz_dd3 + h2_x;
     // link 'link2': composite body
     const Scalar neg_hc1_y = -sin_theta2*hc2_x;
-    const Scalar dIc1_zz_dtheta2 = 2.0*p.a1*neg_hc1_y;
     const Scalar x0 = p.a1*neg_hc1_y;
+    const Scalar dIc1_zz_dtheta2 = 2.0*x0;
+    // combined
+    const Scalar x1 = dIc1_zz_dtheta2*theta1_dot;
     MatrixT<Scalar> C;
     C.setZero();
     C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
-    C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
-    C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
+    C(0, 1) = 0.5*x1 + theta2_dot*x0;
+    C(1, 0) = -0.5*x1;
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
@@ -254,7 +242,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
     // recursive Newton-Euler: 40 mul, 28 add, 4 calls.
-    // (Lagrange closed form would take 105 mul, 52 add, 2 calls.)
+    // (Lagrange closed form would take 64 mul, 38 add, 2 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta4 = q[3];
     const Scalar theta1_dot = qd[0];
@@ -340,8 +328,8 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form: 61 mul, 24 add, 2 calls.
-    // (Lagrange closed form would take 59 mul, 33 add, 2 calls.)
+    // Lagrange closed form: 37 mul, 23 add, 2 calls.
+    // (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form would take 41 mul, 22 add, 2 calls.)
     MatrixT<Scalar> M;
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
@@ -357,8 +345,8 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos;
-    // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 37 mul, 22 add, 1 calls.
-    // (Lagrange closed form would take 99 mul, 33 add, 1 calls.)
+    // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 32 mul, 20 add, 1 calls.
+    // (Lagrange closed form would take 76 mul, 33 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
@@ -379,9 +367,12 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 /// Potential energy V(q): gravity and springs.
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    // Lagrange closed form: 19 mul, 8 add, 0 calls.
+    // Lagrange closed form: 13 mul, 8 add, 0 calls.
     const Scalar d3 = q[2];
-    return p.h1*p.m3*p.g + p.m4*p.h1*p.g - p.m4*p.lc4*p.g - p.m3*p.g*d3 - p.L3*p.m4*p.g - 0.5*p.L3*p.m3*p.g - p.m4*p.g*d3 + p.m1*p.h1*p.g + p.h1*p.g*p.m2;
+    const Scalar x0 = p.h1*p.g;
+    const Scalar x1 = p.m4*p.g;
+    const Scalar x2 = p.m3*p.g;
+    return p.m3*x0 - p.L3*x1 - p.lc4*x1 + p.m4*x0 - x2*d3 - x1*d3 + p.m1*x0 + x0*p.m2 - 0.5*p.L3*x2;
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
@@ -392,26 +383,34 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // Lagrange closed form, differentiated: 109 mul, 25 add, 2 calls.
+    // Lagrange closed form, differentiated: 45 mul, 25 add, 2 calls.
     // (recursive Newton-Euler, differentiated would take 87 mul, 48 add, 4 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar theta1_ddot = qdd[0];
     const Scalar theta2_ddot = qdd[1];
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar x0 = theta2_dot*theta2_dot;
+    const Scalar x0 = p.a1*p.a2;
+    const Scalar x1 = p.m4*x0;
+    const Scalar x2 = theta1_ddot*x1;
+    const Scalar x3 = p.a1*p.lc2*p.m2;
+    const Scalar x4 = p.m3*x0;
+    const Scalar x5 = theta1_ddot*x4;
+    const Scalar x6 = theta1_ddot*x3;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar x1 = theta1_dot*theta1_dot;
-    const Scalar x2 = 2.0*theta1_dot;
-    const Scalar x3 = 2.0*theta2_dot;
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x7 = theta2_dot*theta2_dot;
+    const Scalar x8 = theta2_dot*theta1_dot;
+    const Scalar x9 = theta1_dot*theta1_dot;
+    const Scalar x10 = 2.0*theta1_dot;
+    const Scalar x11 = 2.0*theta2_dot;
     dtau_dq.setZero();
-    dtau_dq(0, 1) = -cos_theta2*(2.0*theta2_dot*p.a1*p.lc2*theta1_dot*p.m2 + 2.0*theta2_dot*p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.m3*x0*p.a2 + 2.0*theta2_dot*p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*x0*p.a2 + p.a1*p.lc2*x0*p.m2) - sin_theta2*(p.a1*theta2_ddot*p.m4*p.a2 + p.a1*theta2_ddot*p.m3*p.a2 + 2.0*p.a1*p.m3*theta1_ddot*p.a2 + p.a1*theta2_ddot*p.lc2*p.m2 + 2.0*p.a1*p.lc2*theta1_ddot*p.m2 + 2.0*p.a1*p.m4*theta1_ddot*p.a2);
-    dtau_dq(1, 1) = cos_theta2*(p.a1*p.lc2*x1*p.m2 + p.a1*p.m4*x1*p.a2 + p.a1*p.m3*x1*p.a2) - (p.a1*p.m3*theta1_ddot*p.a2 + p.a1*p.lc2*theta1_ddot*p.m2 + p.a1*p.m4*theta1_ddot*p.a2)*sin_theta2;
+    dtau_dq(0, 1) = -(x7*x3 + 2.0*x4*x8 + x1*x7 + x4*x7 + 2.0*x1*x8 + 2.0*x8*x3)*cos_theta2 - sin_theta2*(theta2_ddot*x3 + 2.0*x6 + 2.0*x2 + theta2_ddot*x1 + theta2_ddot*x4 + 2.0*x5);
+    dtau_dq(1, 1) = -sin_theta2*(x6 + x2 + x5) + cos_theta2*(x1*x9 + x9*x3 + x4*x9);
     dtau_dqd.setZero();
-    dtau_dqd(0, 0) = -2.0*(theta2_dot*p.a1*p.lc2*p.m2 + theta2_dot*p.a1*p.m4*p.a2 + theta2_dot*p.a1*p.m3*p.a2)*sin_theta2;
-    dtau_dqd(1, 0) = sin_theta2*x2*(p.a1*p.m4*p.a2 + p.a1*p.m3*p.a2 + p.a1*p.lc2*p.m2);
-    dtau_dqd(0, 1) = -sin_theta2*(p.a1*p.m4*p.a2 + p.a1*p.m3*p.a2 + p.a1*p.lc2*p.m2)*x3 - 2.0*sin_theta2*(p.a1*p.m3*theta1_dot*p.a2 + p.a1*p.m4*theta1_dot*p.a2 + p.a1*p.lc2*theta1_dot*p.m2);
+    dtau_dqd(0, 0) = -2.0*theta2_dot*sin_theta2*(x4 + x1 + x3);
+    dtau_dqd(1, 0) = sin_theta2*(x4 + x1 + x3)*x10;
+    dtau_dqd(0, 1) = -sin_theta2*(x4 + x1 + x3)*x11 - 2.0*sin_theta2*(x4 + x1 + x3)*theta1_dot;
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
                                          Matrix& dtau_dqd, const Parameters& p = {}) {
@@ -426,7 +425,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 170 mul, 49 add, 4 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 82 mul, 48 add, 4 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

@@ -46,24 +46,30 @@ namespace detail {
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2,
                                    Scalar cos_theta3, Scalar cos_0) {
-    // Lagrange closed form: 34 mul, 20 add, 0 calls.
+    // Lagrange closed form: 25 mul, 13 add, 0 calls.
     (void)q;
     const Scalar x0 = p.L2*p.L2;
     const Scalar x1 = p.m3*x0;
-    const Scalar x2 = 2.0*p.L2*p.L1*p.m3 + p.L2*p.L1*p.m2;
-    const Scalar x3 = p.L2*p.L3*p.m3*cos_theta3;
-    const Scalar x4 = p.L1*p.L1;
-    const Scalar x5 = 0.3333333333333333*x0*p.m2;
-    const Scalar x7 = 0.3333333333333333*p.m3*(p.L3*p.L3);
-    const Scalar x8 = 0.5*p.L3*p.L1*p.m3*cos_0;
-    const Scalar x9 = 0.5*p.L2*p.L3*p.m3*cos_theta3;
+    const Scalar x2 = p.L3*p.m3;
+    const Scalar x3 = p.L2*x2*cos_theta3;
+    const Scalar x4 = 0.3333333333333333*x0*p.m2;
+    const Scalar x5 = 0.3333333333333333*p.m3*(p.L3*p.L3);
+    const Scalar x6 = x4 + x1 + x5 + x3;
+    const Scalar x8 = p.L1*cos_0*x2;
+    const Scalar x9 = p.L1*p.L1;
+    const Scalar x10 = p.L2*p.L1;
+    const Scalar x11 = x10*p.m2 + 2.0*x10*p.m3;
+    const Scalar x12 = cos_theta2*x11;
+    const Scalar x13 = 0.5*x8;
+    const Scalar x14 = 0.5*x3;
+    const Scalar x15 = x14 + x5;
     MatrixT<Scalar> M;
-    M(0, 0) = x4*p.m2 + p.L3*p.L1*p.m3*cos_0 + p.m3*x4 + 0.3333333333333333*p.m1*x4 + cos_theta2*x2 + x1 + x5 + x7 + x3;
-    M(1, 0) = 0.5*cos_theta2*x2 + x1 + x8 + x5 + x7 + x3;
-    M(1, 1) = x1 + x5 + x7 + x3;
-    M(2, 0) = x9 + x8 + x7;
-    M(2, 1) = x9 + x7;
-    M(2, 2) = x7;
+    M(0, 0) = x12 + x6 + x9*p.m2 + 0.3333333333333333*p.m1*x9 + p.m3*x9 + x8;
+    M(1, 0) = x6 + x13 + 0.5*x12;
+    M(1, 1) = x6;
+    M(2, 0) = x15 + x13;
+    M(2, 1) = x15;
+    M(2, 2) = x5;
     M(0, 1) = M(1, 0);
     M(0, 2) = M(2, 0);
     M(1, 2) = M(2, 1);
@@ -102,14 +108,14 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar F2_y = a2_y*p.m2;
     const Scalar w2_z = theta2_dot + theta1_dot;
     const Scalar x4 = w2_z*w2_z;
+    const Scalar x5 = p.L2*x4;
     const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
-    const Scalar x5 = 0.5*p.L2*x4;
-    const Scalar ac2_x = a2_x - x5;
+    const Scalar x6 = 0.5*x5;
+    const Scalar ac2_x = -x6 + a2_x;
     const Scalar F2_x = ac2_x*p.m2;
-    const Scalar x6 = 0.5*p.L2*F2_y;
+    const Scalar x7 = 0.5*p.L2*F2_y;
     // link 'link3': velocities and accelerations
-    const Scalar x7 = p.L2*x4;
-    const Scalar x8 = a2_x - x7;
+    const Scalar x8 = a2_x - x5;
     const Scalar a3_y = -x8*sin_theta3 + a2_y*cos_theta3;
     const Scalar F3_y = p.m3*a3_y;
     const Scalar a3_x = a2_y*sin_theta3 + cos_theta3*x8;
@@ -128,7 +134,7 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar f2_x = x12 + F2_x;
     const Scalar x14 = sin_theta2*f2_x + cos_theta2*f2_y;
     const Scalar x15 = x14*p.L1;
-    const Scalar n2_z = n3_z + x6 + x13;
+    const Scalar n2_z = n3_z + x13 + x7;
     // link 'link1': force and moment from its parent
     const Scalar n1_z = x15 + x0 + n2_z;
     M = detail::mass_matrix<Scalar>(q, p, cos_theta2, cos_theta3, cos_0);
@@ -143,8 +149,8 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos;
-    // Lagrange closed form (detail::mass_matrix): 34 mul, 21 add, 3 calls.
-    // (composite-rigid-body recursion would take 39 mul, 17 add, 4 calls.)
+    // Lagrange closed form (detail::mass_matrix): 25 mul, 14 add, 3 calls.
+    // (composite-rigid-body recursion would take 36 mul, 17 add, 4 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar cos_theta2 = cos(theta2);
@@ -158,8 +164,8 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // Newton-Euler recursion at qdd = 0: 31 mul, 15 add, 4 calls.
-    // (Lagrange closed form would take 87 mul, 18 add, 3 calls.)
+    // Newton-Euler recursion at qdd = 0: 30 mul, 15 add, 4 calls.
+    // (Lagrange closed form would take 52 mul, 18 add, 3 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar theta1_dot = qd[0];
@@ -173,16 +179,16 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar a2_x = -cos_theta2*x1;
     const Scalar w2_z = theta2_dot + theta1_dot;
     const Scalar x2 = w2_z*w2_z;
+    const Scalar x3 = p.L2*x2;
     const Scalar sin_theta2 = sin(theta2);
     const Scalar a2_y = sin_theta2*x1;
     const Scalar F2_y = a2_y*p.m2;
-    const Scalar x3 = 0.5*p.L2*F2_y;
-    const Scalar x4 = 0.5*p.L2*x2;
-    const Scalar ac2_x = -x4 + a2_x;
+    const Scalar x4 = 0.5*p.L2*F2_y;
+    const Scalar x5 = 0.5*x3;
+    const Scalar ac2_x = a2_x - x5;
     const Scalar F2_x = ac2_x*p.m2;
     // link 'link3': velocities and accelerations
-    const Scalar x5 = p.L2*x2;
-    const Scalar x6 = a2_x - x5;
+    const Scalar x6 = a2_x - x3;
     const Scalar sin_theta3 = sin(theta3);
     const Scalar cos_theta3 = cos(theta3);
     const Scalar a3_y = a2_y*cos_theta3 - x6*sin_theta3;
@@ -199,9 +205,9 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x10 = p.L2*x9;
     const Scalar x11 = -F3_y*sin_theta3 + cos_theta3*F3_x;
     // link 'link2': force and moment from its parent
-    const Scalar n2_z = n3_z + x10 + x3;
-    const Scalar f2_x = F2_x + x11;
+    const Scalar n2_z = n3_z + x10 + x4;
     const Scalar f2_y = x9 + F2_y;
+    const Scalar f2_x = F2_x + x11;
     const Scalar x12 = sin_theta2*f2_x + cos_theta2*f2_y;
     const Scalar x13 = x12*p.L1;
     // link 'link1': force and moment from its parent
@@ -218,20 +224,23 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos;
-    // Lagrange closed form: 21 mul, 9 add, 3 calls.
+    // Lagrange closed form: 18 mul, 8 add, 3 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 29 mul, 13 add, 6 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
-    const Scalar x0 = cos(theta3 + theta1 + theta2);
-    const Scalar x1 = 0.5*p.L3*p.m3*p.g*x0;
-    const Scalar x2 = cos(theta1 + theta2);
-    const Scalar x3 = 0.5*(2.0*p.L2*p.m3*p.g + p.L2*p.g*p.m2)*x2;
+    const Scalar x0 = p.L1*p.g;
     const Scalar cos_theta1 = cos(theta1);
+    const Scalar x1 = p.m3*p.g;
+    const Scalar x2 = cos(theta3 + theta1 + theta2);
+    const Scalar x3 = 0.5*p.L3*x2*x1;
+    const Scalar x4 = cos(theta1 + theta2);
+    const Scalar x5 = 0.5*(2.0*p.L2*x1 + p.L2*p.g*p.m2)*x4;
+    const Scalar x6 = x5 + x3;
     VectorT<Scalar> G;
-    G[0] = 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g + 2.0*p.L1*p.m3*p.g)*cos_theta1 + x1 + x3;
-    G[1] = x1 + x3;
-    G[2] = x1;
+    G[0] = 0.5*(2.0*x0*p.m2 + p.m1*x0 + 2.0*p.m3*x0)*cos_theta1 + x6;
+    G[1] = x6;
+    G[2] = x3;
     return G;
 }
 inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
@@ -240,39 +249,51 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 56 mul, 22 add, 3 calls.
-    // (Christoffel symbols of the composite-rigid-body M would take 55 mul, 23 add, 4 calls.)
+    // Lagrange closed form: 36 mul, 18 add, 3 calls.
+    // (Christoffel symbols of the composite-rigid-body M would take 43 mul, 19 add, 4 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar theta3_dot = qd[2];
-    const Scalar sin_theta3 = sin(theta3);
-    const Scalar x0 = 0.5*theta3_dot*p.L2*p.L3*p.m3*sin_theta3;
-    const Scalar x1 = theta2_dot*p.L3*p.L1*p.m3;
-    const Scalar x2 = theta3_dot*p.L3*p.L1*p.m3;
-    const Scalar x3 = sin(theta3 + theta2);
-    const Scalar x4 = theta2_dot*p.L2*p.L1*p.m2;
-    const Scalar x5 = 2.0*theta2_dot*p.L2*p.L1*p.m3;
+    const Scalar x0 = sin(theta3 + theta2);
+    const Scalar x1 = p.L3*p.m3;
+    const Scalar x2 = p.L1*x1;
+    const Scalar x3 = theta2_dot*x2;
+    const Scalar x4 = theta3_dot*x2;
+    const Scalar x5 = x4 + x3;
+    const Scalar x6 = p.L2*p.L1;
+    const Scalar x7 = p.m3*x6;
+    const Scalar x8 = 2.0*theta2_dot*x7;
+    const Scalar x9 = x6*p.m2;
+    const Scalar x10 = theta2_dot*x9;
+    const Scalar x11 = x10 + x8;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar x6 = 0.5*(x2 + p.L3*p.L1*p.m3*theta1_dot + x1)*x3;
-    const Scalar x7 = p.L2*p.L1*theta1_dot*p.m2;
-    const Scalar x8 = 2.0*p.L2*p.L1*p.m3*theta1_dot;
-    const Scalar x9 = theta2_dot*p.L2*p.L3*p.m3;
-    const Scalar x10 = p.L2*p.L3*p.m3*theta1_dot;
-    const Scalar x11 = 0.5*(x10 + theta3_dot*p.L2*p.L3*p.m3 + x9)*sin_theta3;
-    const Scalar x12 = 0.5*p.L3*p.L1*p.m3*theta1_dot*x3;
-    const Scalar x13 = 0.5*(x10 + x9)*sin_theta3;
+    const Scalar x12 = p.L2*x1;
+    const Scalar x13 = x12*theta3_dot;
+    const Scalar sin_theta3 = sin(theta3);
+    const Scalar x14 = 0.5*x13*sin_theta3;
+    const Scalar x15 = x2*theta1_dot;
+    const Scalar x16 = 0.5*(x15 + x5)*x0;
+    const Scalar x17 = 2.0*theta1_dot*x7;
+    const Scalar x18 = theta1_dot*x9;
+    const Scalar x19 = x17 + x18;
+    const Scalar x20 = x12*theta2_dot;
+    const Scalar x21 = x12*theta1_dot;
+    const Scalar x22 = x21 + x20;
+    const Scalar x23 = 0.5*(x13 + x22)*sin_theta3;
+    const Scalar x24 = 0.5*x15*x0;
+    const Scalar x25 = 0.5*sin_theta3*x22;
     MatrixT<Scalar> C;
     C.setZero();
-    C(0, 0) = -0.5*(x2 + x1)*x3 - 0.5*sin_theta2*(x4 + x5) - x0;
-    C(0, 1) = -x6 - 0.5*(x4 + x8 + x5 + x7)*sin_theta2 - x0;
-    C(0, 2) = -x6 - x11;
-    C(1, 0) = x12 - x0 + 0.5*sin_theta2*(x8 + x7);
-    C(1, 1) = -x0;
-    C(1, 2) = -x11;
-    C(2, 0) = x12 + x13;
-    C(2, 1) = x13;
+    C(0, 0) = -x14 - 0.5*x0*x5 - 0.5*sin_theta2*x11;
+    C(0, 1) = -x14 - x16 - 0.5*sin_theta2*(x19 + x11);
+    C(0, 2) = -x23 - x16;
+    C(1, 0) = -x14 + 0.5*sin_theta2*x19 + x24;
+    C(1, 1) = -x14;
+    C(1, 2) = -x23;
+    C(2, 0) = x25 + x24;
+    C(2, 1) = x25;
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
@@ -284,8 +305,8 @@ template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // recursive Newton-Euler: 58 mul, 29 add, 6 calls.
-    // (Lagrange closed form would take 201 mul, 67 add, 9 calls.)
+    // recursive Newton-Euler: 55 mul, 29 add, 6 calls.
+    // (Lagrange closed form would take 121 mul, 53 add, 9 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
@@ -296,69 +317,69 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar theta2_ddot = qdd[1];
     const Scalar theta3_ddot = qdd[2];
     // link 'link1': velocities and accelerations
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar a1_x = sin_theta1*p.g;
-    const Scalar x0 = theta1_dot*theta1_dot;
     const Scalar cos_theta1 = cos(theta1);
     const Scalar a1_y = p.g*cos_theta1;
-    const Scalar x1 = 0.5*p.L1*theta1_ddot;
-    const Scalar ac1_y = x1 + a1_y;
+    const Scalar x0 = p.L1*theta1_ddot;
+    const Scalar sin_theta1 = sin(theta1);
+    const Scalar a1_x = sin_theta1*p.g;
+    const Scalar x1 = theta1_dot*theta1_dot;
+    const Scalar x2 = 0.5*x0;
+    const Scalar ac1_y = x2 + a1_y;
     const Scalar F1_y = p.m1*ac1_y;
-    const Scalar x2 = 0.5*F1_y*p.L1;
+    const Scalar x3 = 0.5*F1_y*p.L1;
     const Scalar N1_z = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
     // link 'link2': velocities and accelerations
-    const Scalar x3 = p.L1*x0;
-    const Scalar x4 = a1_x - x3;
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar x5 = p.L1*theta1_ddot;
-    const Scalar x6 = x5 + a1_y;
-    const Scalar a2_y = -sin_theta2*x4 + cos_theta2*x6;
     const Scalar wd2_z = theta2_ddot + theta1_ddot;
     const Scalar w2_z = theta2_dot + theta1_dot;
-    const Scalar x7 = w2_z*w2_z;
-    const Scalar a2_x = cos_theta2*x4 + sin_theta2*x6;
-    const Scalar x8 = 0.5*p.L2*x7;
-    const Scalar ac2_x = a2_x - x8;
-    const Scalar F2_x = ac2_x*p.m2;
-    const Scalar x9 = 0.5*p.L2*wd2_z;
-    const Scalar ac2_y = a2_y + x9;
-    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar x4 = w2_z*w2_z;
+    const Scalar x5 = p.L2*x4;
+    const Scalar x6 = x0 + a1_y;
+    const Scalar sin_theta2 = sin(theta2);
+    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x7 = p.L1*x1;
+    const Scalar x8 = a1_x - x7;
+    const Scalar a2_x = sin_theta2*x6 + cos_theta2*x8;
+    const Scalar a2_y = -sin_theta2*x8 + cos_theta2*x6;
+    const Scalar x9 = p.L2*wd2_z;
     const Scalar N2_z = 0.08333333333333333*(p.L2*p.L2)*wd2_z*p.m2;
-    const Scalar x10 = 0.5*p.L2*F2_y;
+    const Scalar x10 = 0.5*x9;
+    const Scalar ac2_y = a2_y + x10;
+    const Scalar F2_y = ac2_y*p.m2;
+    const Scalar x11 = 0.5*p.L2*F2_y;
+    const Scalar x12 = 0.5*x5;
+    const Scalar ac2_x = -x12 + a2_x;
+    const Scalar F2_x = ac2_x*p.m2;
     // link 'link3': velocities and accelerations
-    const Scalar x11 = p.L2*wd2_z;
-    const Scalar x12 = a2_y + x11;
-    const Scalar sin_theta3 = sin(theta3);
     const Scalar cos_theta3 = cos(theta3);
-    const Scalar x13 = p.L2*x7;
-    const Scalar x14 = -x13 + a2_x;
-    const Scalar a3_x = x12*sin_theta3 + x14*cos_theta3;
-    const Scalar w3_z = theta3_dot + w2_z;
-    const Scalar x15 = w3_z*w3_z;
-    const Scalar x16 = 0.5*p.L3*x15;
-    const Scalar ac3_x = a3_x - x16;
-    const Scalar F3_x = p.m3*ac3_x;
     const Scalar wd3_z = theta3_ddot + wd2_z;
-    const Scalar x17 = 0.5*p.L3*wd3_z;
-    const Scalar a3_y = x12*cos_theta3 - x14*sin_theta3;
-    const Scalar ac3_y = x17 + a3_y;
+    const Scalar x13 = 0.5*p.L3*wd3_z;
+    const Scalar x14 = a2_x - x5;
+    const Scalar sin_theta3 = sin(theta3);
+    const Scalar x15 = a2_y + x9;
+    const Scalar a3_y = -x14*sin_theta3 + x15*cos_theta3;
+    const Scalar ac3_y = x13 + a3_y;
     const Scalar F3_y = ac3_y*p.m3;
+    const Scalar a3_x = x14*cos_theta3 + x15*sin_theta3;
+    const Scalar w3_z = theta3_dot + w2_z;
+    const Scalar x16 = w3_z*w3_z;
+    const Scalar x17 = 0.5*x16*p.L3;
+    const Scalar ac3_x = -x17 + a3_x;
+    const Scalar F3_x = p.m3*ac3_x;
     const Scalar N3_z = 0.08333333333333333*p.m3*(p.L3*p.L3)*wd3_z;
     const Scalar x18 = 0.5*F3_y*p.L3;
     // link 'link3': force and moment from its parent
-    const Scalar x19 = -F3_y*sin_theta3 + cos_theta3*F3_x;
-    const Scalar x20 = F3_x*sin_theta3 + F3_y*cos_theta3;
-    const Scalar x21 = p.L2*x20;
+    const Scalar x19 = F3_x*sin_theta3 + F3_y*cos_theta3;
+    const Scalar x20 = p.L2*x19;
     const Scalar n3_z = N3_z + x18;
+    const Scalar x21 = -F3_y*sin_theta3 + cos_theta3*F3_x;
     // link 'link2': force and moment from its parent
-    const Scalar f2_x = F2_x + x19;
-    const Scalar f2_y = x20 + F2_y;
+    const Scalar n2_z = n3_z + N2_z + x20 + x11;
+    const Scalar f2_y = x19 + F2_y;
+    const Scalar f2_x = F2_x + x21;
     const Scalar x22 = sin_theta2*f2_x + cos_theta2*f2_y;
     const Scalar x23 = p.L1*x22;
-    const Scalar n2_z = n3_z + N2_z + x21 + x10;
     // link 'link1': force and moment from its parent
-    const Scalar n1_z = x23 + N1_z + x2 + n2_z;
+    const Scalar n1_z = x23 + N1_z + n2_z + x3;
     VectorT<Scalar> tau;
     tau[0] = n1_z;
     tau[1] = n2_z;
@@ -374,8 +395,8 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 72 mul, 40 add, 7 calls.
-    // (Lagrange closed form would take 142 mul, 50 add, 9 calls.)
+    // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 62 mul, 33 add, 7 calls.
+    // (Lagrange closed form would take 88 mul, 41 add, 9 calls.)
     MatrixT<Scalar> M;
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
@@ -391,8 +412,8 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos;
-    // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 46 mul, 26 add, 3 calls.
-    // (Lagrange closed form would take 107 mul, 27 add, 3 calls.)
+    // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 37 mul, 19 add, 3 calls.
+    // (Lagrange closed form would take 71 mul, 27 add, 3 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar theta1_dot = qd[0];
@@ -415,14 +436,16 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 21 mul, 8 add, 3 calls.
+    // Lagrange closed form: 18 mul, 8 add, 3 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar x0 = sin(theta3 + theta1 + theta2);
+    const Scalar x1 = p.m3*p.g;
+    const Scalar x2 = sin(theta1 + theta2);
+    const Scalar x3 = p.L1*p.g;
     const Scalar sin_theta1 = sin(theta1);
-    const Scalar x1 = sin(theta1 + theta2);
-    return 0.5*(2.0*p.L2*p.m3*p.g + p.L2*p.g*p.m2)*x1 + 0.5*p.L3*p.m3*p.g*x0 + 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g + 2.0*p.L1*p.m3*p.g);
+    return 0.5*(2.0*p.L2*x1 + p.L2*p.g*p.m2)*x2 + 0.5*p.L3*x1*x0 + 0.5*sin_theta1*(2.0*p.m3*x3 + 2.0*p.m2*x3 + p.m1*x3);
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
@@ -433,8 +456,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // recursive Newton-Euler, differentiated: 151 mul, 76 add, 6 calls.
-    // (Lagrange closed form, differentiated would take 310 mul, 85 add, 9 calls.)
+    // recursive Newton-Euler, differentiated: 148 mul, 76 add, 6 calls.
+    // (Lagrange closed form, differentiated would take 159 mul, 78 add, 9 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
@@ -451,8 +474,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar a1_x = sin_theta1*p.g;
     const Scalar dF1_y_dtheta1 = -p.m1*a1_x;
     const Scalar x0 = 0.5*p.L1*dF1_y_dtheta1;
-    const Scalar x1 = theta1_dot*theta1_dot;
-    const Scalar x2 = 2.0*theta1_dot;
+    const Scalar x1 = p.L1*theta1_ddot;
+    const Scalar x2 = theta1_dot*theta1_dot;
+    const Scalar x3 = 2.0*theta1_dot;
     // link 'link2': velocities and accelerations
     const Scalar cos_theta2 = cos(theta2);
     const Scalar sin_theta2 = sin(theta2);
@@ -460,32 +484,34 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF2_y_dtheta1 = da2_y_dtheta1*p.m2;
     const Scalar da2_x_dtheta1 = -sin_theta2*a1_x + cos_theta2*a1_y;
     const Scalar dF2_x_dtheta1 = da2_x_dtheta1*p.m2;
-    const Scalar x3 = 0.5*p.L2*dF2_y_dtheta1;
-    const Scalar x4 = p.L1*x1;
-    const Scalar x5 = -x4 + a1_x;
-    const Scalar x6 = p.L1*theta1_ddot;
-    const Scalar x7 = x6 + a1_y;
-    const Scalar a2_y = cos_theta2*x7 - sin_theta2*x5;
+    const Scalar x4 = 0.5*p.L2*dF2_y_dtheta1;
+    const Scalar x5 = x1 + a1_y;
+    const Scalar x6 = p.L1*x2;
+    const Scalar x7 = -x6 + a1_x;
+    const Scalar a2_x = cos_theta2*x7 + sin_theta2*x5;
+    const Scalar a2_y = -sin_theta2*x7 + cos_theta2*x5;
+    const Scalar dF2_y_dtheta2 = -a2_x*p.m2;
+    const Scalar x8 = 0.5*p.L2*dF2_y_dtheta2;
     const Scalar wd2_z = theta2_ddot + theta1_ddot;
-    const Scalar x8 = 0.5*p.L2*wd2_z;
-    const Scalar ac2_y = a2_y + x8;
+    const Scalar x9 = p.L2*wd2_z;
+    const Scalar x10 = 0.5*x9;
+    const Scalar ac2_y = a2_y + x10;
     const Scalar F2_y = ac2_y*p.m2;
     const Scalar w2_z = theta2_dot + theta1_dot;
-    const Scalar x9 = w2_z*w2_z;
-    const Scalar a2_x = sin_theta2*x7 + cos_theta2*x5;
-    const Scalar x10 = 0.5*p.L2*x9;
-    const Scalar ac2_x = -x10 + a2_x;
-    const Scalar F2_x = ac2_x*p.m2;
-    const Scalar dF2_y_dtheta2 = -a2_x*p.m2;
+    const Scalar x11 = w2_z*w2_z;
+    const Scalar x12 = p.L2*x11;
     const Scalar dF2_x_dtheta2 = a2_y*p.m2;
-    const Scalar x11 = 0.5*p.L2*dF2_y_dtheta2;
-    const Scalar x12 = p.L1*x2;
-    const Scalar da2_x_dtheta1_dot = -x12*cos_theta2;
-    const Scalar x13 = 2.0*w2_z;
-    const Scalar da2_y_dtheta1_dot = x12*sin_theta2;
+    const Scalar x13 = 0.5*x12;
+    const Scalar ac2_x = -x13 + a2_x;
+    const Scalar F2_x = ac2_x*p.m2;
+    const Scalar x14 = p.L1*x3;
+    const Scalar da2_x_dtheta1_dot = -x14*cos_theta2;
+    const Scalar x15 = 2.0*w2_z;
+    const Scalar x16 = p.L2*x15;
+    const Scalar da2_y_dtheta1_dot = x14*sin_theta2;
     const Scalar dF2_y_dtheta1_dot = da2_y_dtheta1_dot*p.m2;
-    const Scalar x14 = 0.5*p.L2*dF2_y_dtheta1_dot;
-    const Scalar neg_dac2_x_dtheta2_dot = 0.5*p.L2*x13;
+    const Scalar x17 = 0.5*p.L2*dF2_y_dtheta1_dot;
+    const Scalar neg_dac2_x_dtheta2_dot = 0.5*x16;
     const Scalar dac2_x_dtheta1_dot = -neg_dac2_x_dtheta2_dot + da2_x_dtheta1_dot;
     const Scalar dF2_x_dtheta1_dot = dac2_x_dtheta1_dot*p.m2;
     const Scalar dF2_x_dtheta2_dot = -neg_dac2_x_dtheta2_dot*p.m2;
@@ -497,31 +523,28 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar da3_x_dtheta1 = da2_y_dtheta1*sin_theta3 + cos_theta3*da2_x_dtheta1;
     const Scalar dF3_x_dtheta1 = da3_x_dtheta1*p.m3;
     const Scalar dn3_z_dtheta1 = 0.5*p.L3*dF3_y_dtheta1;
-    const Scalar wd3_z = theta3_ddot + wd2_z;
-    const Scalar x15 = 0.5*p.L3*wd3_z;
-    const Scalar x16 = p.L2*x9;
-    const Scalar x17 = -x16 + a2_x;
-    const Scalar x18 = p.L2*wd2_z;
-    const Scalar x19 = a2_y + x18;
-    const Scalar a3_y = x19*cos_theta3 - x17*sin_theta3;
-    const Scalar ac3_y = x15 + a3_y;
-    const Scalar F3_y = ac3_y*p.m3;
-    const Scalar a3_x = x19*sin_theta3 + x17*cos_theta3;
-    const Scalar w3_z = theta3_dot + w2_z;
-    const Scalar x20 = w3_z*w3_z;
-    const Scalar x21 = 0.5*p.L3*x20;
-    const Scalar ac3_x = a3_x - x21;
-    const Scalar F3_x = p.m3*ac3_x;
     const Scalar da3_y_dtheta2 = -a2_y*sin_theta3 - cos_theta3*a2_x;
     const Scalar dF3_y_dtheta2 = p.m3*da3_y_dtheta2;
+    const Scalar dn3_z_dtheta2 = 0.5*p.L3*dF3_y_dtheta2;
     const Scalar da3_x_dtheta2 = a2_y*cos_theta3 - a2_x*sin_theta3;
     const Scalar dF3_x_dtheta2 = p.m3*da3_x_dtheta2;
-    const Scalar dn3_z_dtheta2 = 0.5*p.L3*dF3_y_dtheta2;
+    const Scalar wd3_z = theta3_ddot + wd2_z;
+    const Scalar x18 = 0.5*p.L3*wd3_z;
+    const Scalar x19 = -x12 + a2_x;
+    const Scalar x20 = a2_y + x9;
+    const Scalar a3_y = -x19*sin_theta3 + cos_theta3*x20;
+    const Scalar ac3_y = x18 + a3_y;
+    const Scalar F3_y = ac3_y*p.m3;
+    const Scalar a3_x = x19*cos_theta3 + x20*sin_theta3;
+    const Scalar w3_z = theta3_dot + w2_z;
+    const Scalar x21 = w3_z*w3_z;
+    const Scalar x22 = 0.5*p.L3*x21;
+    const Scalar ac3_x = a3_x - x22;
+    const Scalar F3_x = p.m3*ac3_x;
     const Scalar dF3_y_dtheta3 = -a3_x*p.m3;
     const Scalar dF3_x_dtheta3 = p.m3*a3_y;
     const Scalar dn3_z_dtheta3 = 0.5*p.L3*dF3_y_dtheta3;
-    const Scalar x22 = p.L2*x13;
-    const Scalar x23 = da2_x_dtheta1_dot - x22;
+    const Scalar x23 = -x16 + da2_x_dtheta1_dot;
     const Scalar da3_y_dtheta1_dot = -x23*sin_theta3 + da2_y_dtheta1_dot*cos_theta3;
     const Scalar dF3_y_dtheta1_dot = p.m3*da3_y_dtheta1_dot;
     const Scalar da3_x_dtheta1_dot = x23*cos_theta3 + da2_y_dtheta1_dot*sin_theta3;
@@ -530,9 +553,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dac3_x_dtheta1_dot = da3_x_dtheta1_dot - neg_dac3_x_dtheta3_dot;
     const Scalar dF3_x_dtheta1_dot = p.m3*dac3_x_dtheta1_dot;
     const Scalar dn3_z_dtheta1_dot = 0.5*dF3_y_dtheta1_dot*p.L3;
-    const Scalar da3_y_dtheta2_dot = sin_theta3*x22;
+    const Scalar da3_y_dtheta2_dot = x16*sin_theta3;
     const Scalar dF3_y_dtheta2_dot = p.m3*da3_y_dtheta2_dot;
-    const Scalar da3_x_dtheta2_dot = -cos_theta3*x22;
+    const Scalar da3_x_dtheta2_dot = -x16*cos_theta3;
     const Scalar dac3_x_dtheta2_dot = -neg_dac3_x_dtheta3_dot + da3_x_dtheta2_dot;
     const Scalar dF3_x_dtheta2_dot = dac3_x_dtheta2_dot*p.m3;
     const Scalar dn3_z_dtheta2_dot = 0.5*p.L3*dF3_y_dtheta2_dot;
@@ -541,11 +564,11 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x25 = dF3_y_dtheta1*cos_theta3 + dF3_x_dtheta1*sin_theta3;
     const Scalar x26 = -dF3_y_dtheta1*sin_theta3 + dF3_x_dtheta1*cos_theta3;
     const Scalar x27 = x25*p.L2;
-    const Scalar x28 = F3_x*sin_theta3 + F3_y*cos_theta3;
-    const Scalar x29 = -F3_y*sin_theta3 + cos_theta3*F3_x;
-    const Scalar x30 = dF3_x_dtheta2*sin_theta3 + cos_theta3*dF3_y_dtheta2;
+    const Scalar x28 = dF3_x_dtheta2*sin_theta3 + cos_theta3*dF3_y_dtheta2;
+    const Scalar x29 = p.L2*x28;
+    const Scalar x30 = F3_x*sin_theta3 + F3_y*cos_theta3;
     const Scalar x31 = -dF3_y_dtheta2*sin_theta3 + dF3_x_dtheta2*cos_theta3;
-    const Scalar x32 = p.L2*x30;
+    const Scalar x32 = -F3_y*sin_theta3 + cos_theta3*F3_x;
     const Scalar df2_x_dtheta3 = -dF3_y_dtheta3*sin_theta3 - F3_x*sin_theta3 - F3_y*cos_theta3 + dF3_x_dtheta3*cos_theta3;
     const Scalar df2_y_dtheta3 = dF3_x_dtheta3*sin_theta3 - F3_y*sin_theta3 + cos_theta3*F3_x + dF3_y_dtheta3*cos_theta3;
     const Scalar x33 = p.L2*df2_y_dtheta3;
@@ -563,18 +586,18 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar df2_x_dtheta1 = dF2_x_dtheta1 + x26;
     const Scalar x39 = cos_theta2*df2_y_dtheta1 + sin_theta2*df2_x_dtheta1;
     const Scalar x40 = p.L1*x39;
-    const Scalar dn2_z_dtheta1 = dn3_z_dtheta1 + x27 + x3;
-    const Scalar f2_y = x28 + F2_y;
-    const Scalar f2_x = F2_x + x29;
-    const Scalar df2_y_dtheta2 = x30 + dF2_y_dtheta2;
+    const Scalar dn2_z_dtheta1 = dn3_z_dtheta1 + x4 + x27;
+    const Scalar dn2_z_dtheta2 = dn3_z_dtheta2 + x29 + x8;
+    const Scalar f2_y = x30 + F2_y;
+    const Scalar df2_y_dtheta2 = dF2_y_dtheta2 + x28;
     const Scalar df2_x_dtheta2 = dF2_x_dtheta2 + x31;
+    const Scalar f2_x = F2_x + x32;
     const Scalar x41 = sin_theta2*df2_x_dtheta2 - sin_theta2*f2_y + cos_theta2*f2_x + df2_y_dtheta2*cos_theta2;
     const Scalar x42 = p.L1*x41;
-    const Scalar dn2_z_dtheta2 = dn3_z_dtheta2 + x11 + x32;
     const Scalar x43 = cos_theta2*df2_y_dtheta3 + sin_theta2*df2_x_dtheta3;
     const Scalar x44 = p.L1*x43;
     const Scalar dn2_z_dtheta3 = dn3_z_dtheta3 + x33;
-    const Scalar dn2_z_dtheta1_dot = x14 + x35 + dn3_z_dtheta1_dot;
+    const Scalar dn2_z_dtheta1_dot = x17 + x35 + dn3_z_dtheta1_dot;
     const Scalar df2_y_dtheta1_dot = dF2_y_dtheta1_dot + x34;
     const Scalar df2_x_dtheta1_dot = x36 + dF2_x_dtheta1_dot;
     const Scalar x45 = df2_x_dtheta1_dot*sin_theta2 + df2_y_dtheta1_dot*cos_theta2;
@@ -624,7 +647,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 223 mul, 116 add, 13 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 210 mul, 109 add, 13 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

@@ -46,7 +46,7 @@ namespace detail {
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2) {
-    // composite-rigid-body recursion: 10 mul, 6 add, 0 calls.
+    // composite-rigid-body recursion: 9 mul, 6 add, 0 calls.
     (void)q;
     // link 'link1': inertia about its frame
     const Scalar h1_x = p.m1*p.lc1;
@@ -58,19 +58,20 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar I2_yy = p.I2 + x1;
     // link 'link2': composite body
     const Scalar x2 = cos_theta2*h2_x;
-    const Scalar x3 = 2.0*x2*p.l1 + (p.l1*p.l1)*p.m2 + I2_yy;
-    const Scalar Ic1_zz = I1_yy + x3;
-    const Scalar x4 = x2*p.l1 + I2_yy;
+    const Scalar x3 = x2*p.l1;
+    const Scalar x4 = 2.0*x3 + (p.l1*p.l1)*p.m2 + I2_yy;
+    const Scalar Ic1_zz = I1_yy + x4;
+    const Scalar x5 = I2_yy + x3;
     MatrixT<Scalar> M;
     M(0, 0) = Ic1_zz;
-    M(1, 0) = x4;
+    M(1, 0) = x5;
     M(1, 1) = I2_yy;
     M(0, 1) = M(1, 0);
     return M;
 }
 
 /// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
-/// forward_dynamics_derivatives (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0).
+/// forward_dynamics_derivatives (Lagrange closed form).
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
@@ -80,35 +81,21 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar cos_theta2 = cos(theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x0 = p.l1*p.m2;
+    const Scalar x1 = p.lc2*x0;
+    const Scalar x2 = cos_theta2*x1;
+    const Scalar x3 = (p.lc2*p.lc2)*p.m2;
+    const Scalar x4 = p.I2 + x3;
     const Scalar sin_theta2 = sin(theta2);
-    // link 'link1': velocities and accelerations
-    const Scalar a1_y = p.g*cos_theta1;
-    const Scalar F1_y = p.m1*a1_y;
-    const Scalar x0 = p.lc1*F1_y;
-    const Scalar a1_x = sin_theta1*p.g;
-    const Scalar x1 = theta1_dot*theta1_dot;
-    // link 'link2': velocities and accelerations
-    const Scalar x2 = x1*p.l1;
-    const Scalar x3 = -x2 + a1_x;
-    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
-    const Scalar F2_y = a2_y*p.m2;
-    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
-    const Scalar w2_z = theta2_dot + theta1_dot;
-    const Scalar x4 = w2_z*w2_z;
-    const Scalar x5 = p.lc2*x4;
-    const Scalar ac2_x = a2_x - x5;
-    const Scalar F2_x = ac2_x*p.m2;
-    const Scalar n2_z = p.lc2*F2_y;
-    // link 'link2': force and moment from its parent
-    const Scalar x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
-    const Scalar x7 = x6*p.l1;
-    // link 'link1': force and moment from its parent
-    const Scalar n1_z = x0 + n2_z + x7;
-    M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
-    h[0] = n1_z;
-    h[1] = n2_z;
+    const Scalar x5 = cos(theta1 + theta2);
+    const Scalar x6 = p.lc2*p.g*x5*p.m2;
+    const Scalar cos_theta1 = cos(theta1);
+    M(0, 0) = 2.0*x2 + p.I1 + x4 + (p.l1*p.l1)*p.m2 + p.m1*(p.lc1*p.lc1);
+    M(1, 0) = x2 + x4;
+    M(1, 1) = x4;
+    M(0, 1) = M(1, 0);
+    h[0] = x6 + (p.g*x0 + p.m1*p.lc1*p.g)*cos_theta1 - sin_theta2*(2.0*theta2_dot*theta1_dot*x1 + (theta2_dot*theta2_dot)*x1);
+    h[1] = x6 + sin_theta2*x1*(theta1_dot*theta1_dot);
 }
 
 }  // namespace detail
@@ -117,8 +104,8 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos;
-    // composite-rigid-body recursion (detail::mass_matrix): 10 mul, 6 add, 1 calls.
-    // (Lagrange closed form would take 13 mul, 8 add, 1 calls.)
+    // composite-rigid-body recursion (detail::mass_matrix): 9 mul, 6 add, 1 calls.
+    // (Lagrange closed form would take 10 mul, 6 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar cos_theta2 = cos(theta2);
     return detail::mass_matrix<Scalar>(q, p, cos_theta2);
@@ -129,15 +116,16 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 15 mul, 1 add, 1 calls.
+    // Lagrange closed form: 11 mul, 1 add, 1 calls.
     // (Newton-Euler recursion at qdd = 0 would take 12 mul, 4 add, 2 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar sin_theta2 = sin(theta2);
+    const Scalar x0 = p.lc2*p.l1*p.m2;
     VectorT<Scalar> H;
-    H[0] = -sin_theta2*(2.0*theta2_dot*p.lc2*theta1_dot*p.l1*p.m2 + p.lc2*(theta2_dot*theta2_dot)*p.l1*p.m2);
-    H[1] = sin_theta2*p.lc2*(theta1_dot*theta1_dot)*p.l1*p.m2;
+    H[0] = -sin_theta2*((theta2_dot*theta2_dot)*x0 + 2.0*theta2_dot*theta1_dot*x0);
+    H[1] = sin_theta2*x0*(theta1_dot*theta1_dot);
     return H;
 }
 inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
@@ -146,16 +134,17 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos;
-    // Lagrange closed form: 8 mul, 3 add, 2 calls.
+    // Lagrange closed form: 7 mul, 3 add, 2 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 14 mul, 5 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
+    const Scalar x0 = p.g*p.m2;
     const Scalar cos_theta1 = cos(theta1);
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = p.lc2*p.g*x0*p.m2;
+    const Scalar x1 = cos(theta1 + theta2);
+    const Scalar x2 = p.lc2*x1*x0;
     VectorT<Scalar> G;
-    G[0] = x1 + (p.g*p.l1*p.m2 + p.m1*p.lc1*p.g)*cos_theta1;
-    G[1] = x1;
+    G[0] = (x0*p.l1 + p.m1*p.lc1*p.g)*cos_theta1 + x2;
+    G[1] = x2;
     return G;
 }
 inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
@@ -164,23 +153,19 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Christoffel symbols of the composite-rigid-body M: 12 mul, 1 add, 1 calls.
-    // (Lagrange closed form would take 15 mul, 1 add, 1 calls.)
+    // Lagrange closed form: 8 mul, 1 add, 1 calls.
+    // (Christoffel symbols of the composite-rigid-body M would take 10 mul, 1 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
-    // link 'link2': inertia about its frame
-    const Scalar h2_x = p.lc2*p.m2;
-    // link 'link2': composite body
+    const Scalar x0 = p.lc2*p.l1*p.m2;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar neg_hc1_y = -sin_theta2*h2_x;
-    const Scalar dIc1_zz_dtheta2 = 2.0*neg_hc1_y*p.l1;
-    const Scalar x0 = neg_hc1_y*p.l1;
+    const Scalar x1 = sin_theta2*x0;
     MatrixT<Scalar> C;
     C.setZero();
-    C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
-    C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
-    C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
+    C(0, 0) = -theta2_dot*x1;
+    C(0, 1) = -sin_theta2*(theta1_dot*x0 + theta2_dot*x0);
+    C(1, 0) = theta1_dot*x1;
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
@@ -193,7 +178,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
     // recursive Newton-Euler: 23 mul, 14 add, 4 calls.
-    // (Lagrange closed form would take 49 mul, 20 add, 4 calls.)
+    // (Lagrange closed form would take 36 mul, 16 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
@@ -251,8 +236,8 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    // M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 28 mul, 14 add, 4 calls.
-    // (Lagrange closed form would take 36 mul, 14 add, 4 calls.)
+    // Lagrange closed form: 26 mul, 12 add, 4 calls.
+    // (M by composite-rigid-body recursion (detail::mass_matrix), H + G + D by Lagrange closed form would take 27 mul, 12 add, 4 calls.)
     MatrixT<Scalar> M;
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
@@ -268,8 +253,8 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos;
-    // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 17 mul, 8 add, 1 calls.
-    // (Lagrange closed form would take 36 mul, 10 add, 1 calls.)
+    // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 16 mul, 8 add, 1 calls.
+    // (Lagrange closed form would take 30 mul, 10 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
@@ -287,12 +272,13 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 8 mul, 3 add, 2 calls.
+    // Lagrange closed form: 7 mul, 3 add, 2 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar x0 = sin(theta1 + theta2);
+    const Scalar x1 = p.g*p.m2;
     const Scalar sin_theta1 = sin(theta1);
-    return p.lc2*p.g*x0*p.m2 + sin_theta1*(p.g*p.l1*p.m2 + p.m1*p.lc1*p.g);
+    return (x1*p.l1 + p.m1*p.lc1*p.g)*sin_theta1 + p.lc2*x1*x0;
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
@@ -303,7 +289,7 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // Lagrange closed form, differentiated: 53 mul, 10 add, 4 calls.
+    // Lagrange closed form, differentiated: 33 mul, 10 add, 4 calls.
     // (recursive Newton-Euler, differentiated would take 49 mul, 20 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
@@ -311,19 +297,22 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar theta2_dot = qd[1];
     const Scalar theta1_ddot = qdd[0];
     const Scalar theta2_ddot = qdd[1];
+    const Scalar x0 = p.l1*p.m2;
     const Scalar sin_theta1 = sin(theta1);
-    const Scalar x0 = sin(theta1 + theta2);
-    const Scalar x1 = -p.lc2*p.g*x0*p.m2;
-    const Scalar cos_theta2 = cos(theta2);
+    const Scalar x1 = sin(theta1 + theta2);
+    const Scalar x2 = -p.lc2*p.g*x1*p.m2;
+    const Scalar x3 = p.lc2*x0;
+    const Scalar x4 = theta1_ddot*x3;
     const Scalar sin_theta2 = sin(theta2);
-    dtau_dq(0, 0) = -sin_theta1*(p.g*p.l1*p.m2 + p.m1*p.lc1*p.g) + x1;
-    dtau_dq(1, 0) = x1;
-    dtau_dq(0, 1) = -sin_theta2*(theta2_ddot*p.lc2*p.l1*p.m2 + 2.0*p.lc2*theta1_ddot*p.l1*p.m2) - cos_theta2*(2.0*theta2_dot*p.lc2*theta1_dot*p.l1*p.m2 + p.lc2*(theta2_dot*theta2_dot)*p.l1*p.m2) + x1;
-    dtau_dq(1, 1) = x1 - sin_theta2*p.lc2*theta1_ddot*p.l1*p.m2 + cos_theta2*p.lc2*(theta1_dot*theta1_dot)*p.l1*p.m2;
+    const Scalar cos_theta2 = cos(theta2);
+    dtau_dq(0, 0) = x2 - sin_theta1*(p.g*x0 + p.m1*p.lc1*p.g);
+    dtau_dq(1, 0) = x2;
+    dtau_dq(0, 1) = x2 - cos_theta2*((theta2_dot*theta2_dot)*x3 + 2.0*theta2_dot*theta1_dot*x3) - sin_theta2*(theta2_ddot*x3 + 2.0*x4);
+    dtau_dq(1, 1) = -sin_theta2*x4 + x2 + cos_theta2*(theta1_dot*theta1_dot)*x3;
     dtau_dqd.setZero();
-    dtau_dqd(0, 0) = -2.0*theta2_dot*sin_theta2*p.lc2*p.l1*p.m2;
-    dtau_dqd(1, 0) = 2.0*sin_theta2*p.lc2*theta1_dot*p.l1*p.m2;
-    dtau_dqd(0, 1) = -2.0*sin_theta2*(p.lc2*theta1_dot*p.l1*p.m2 + theta2_dot*p.lc2*p.l1*p.m2);
+    dtau_dqd(0, 0) = -2.0*theta2_dot*sin_theta2*x3;
+    dtau_dqd(1, 0) = 2.0*sin_theta2*theta1_dot*x3;
+    dtau_dqd(0, 1) = -2.0*sin_theta2*(theta1_dot*x3 + theta2_dot*x3);
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
                                          Matrix& dtau_dqd, const Parameters& p = {}) {
@@ -338,7 +327,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 81 mul, 24 add, 8 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 59 mul, 22 add, 8 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

@@ -43,20 +43,21 @@ namespace detail {
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p, Scalar cos_theta2) {
-    // Lagrange closed form: 14 mul, 4 add, 0 calls.
+    // Lagrange closed form: 11 mul, 4 add, 0 calls.
     (void)q;
     const Scalar x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
-    const Scalar x1 = p.L1*p.L1;
+    const Scalar x1 = p.L2*cos_theta2*p.L1*p.m2;
+    const Scalar x2 = p.L1*p.L1;
     MatrixT<Scalar> M;
-    M(0, 0) = p.L2*cos_theta2*p.L1*p.m2 + x1*p.m2 + x0 + 0.3333333333333333*p.m1*x1;
-    M(1, 0) = x0 + 0.5*p.L2*cos_theta2*p.L1*p.m2;
+    M(0, 0) = 0.3333333333333333*p.m1*x2 + x1 + x0 + x2*p.m2;
+    M(1, 0) = 0.5*x1 + x0;
     M(1, 1) = x0;
     M(0, 1) = M(1, 0);
     return M;
 }
 
 /// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and
-/// forward_dynamics_derivatives (M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0).
+/// forward_dynamics_derivatives (Lagrange closed form).
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
@@ -65,36 +66,22 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
+    const Scalar x0 = 0.3333333333333333*(p.L2*p.L2)*p.m2;
+    const Scalar x1 = p.L1*p.L1;
     const Scalar cos_theta2 = cos(theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    const Scalar x2 = p.L1*p.m2;
+    const Scalar x3 = p.L2*x2;
+    const Scalar x4 = cos_theta2*x3;
     const Scalar sin_theta2 = sin(theta2);
-    // link 'link1': velocities and accelerations
-    const Scalar a1_y = p.g*cos_theta1;
-    const Scalar F1_y = p.m1*a1_y;
-    const Scalar x0 = 0.5*F1_y*p.L1;
-    const Scalar a1_x = sin_theta1*p.g;
-    const Scalar x1 = theta1_dot*theta1_dot;
-    // link 'link2': velocities and accelerations
-    const Scalar x2 = p.L1*x1;
-    const Scalar x3 = -x2 + a1_x;
-    const Scalar a2_x = sin_theta2*a1_y + cos_theta2*x3;
-    const Scalar w2_z = theta2_dot + theta1_dot;
-    const Scalar x4 = w2_z*w2_z;
-    const Scalar x5 = 0.5*p.L2*x4;
-    const Scalar ac2_x = a2_x - x5;
-    const Scalar F2_x = ac2_x*p.m2;
-    const Scalar a2_y = -sin_theta2*x3 + cos_theta2*a1_y;
-    const Scalar F2_y = a2_y*p.m2;
-    const Scalar n2_z = 0.5*p.L2*F2_y;
-    // link 'link2': force and moment from its parent
-    const Scalar x6 = F2_x*sin_theta2 + cos_theta2*F2_y;
-    const Scalar x7 = p.L1*x6;
-    // link 'link1': force and moment from its parent
-    const Scalar n1_z = x0 + n2_z + x7;
-    M = detail::mass_matrix<Scalar>(q, p, cos_theta2);
-    h[0] = n1_z;
-    h[1] = n2_z;
+    const Scalar x5 = cos(theta1 + theta2);
+    const Scalar x6 = 0.5*p.L2*p.g*x5*p.m2;
+    const Scalar cos_theta1 = cos(theta1);
+    M(0, 0) = x1*p.m2 + x4 + x0 + 0.3333333333333333*p.m1*x1;
+    M(1, 0) = 0.5*x4 + x0;
+    M(1, 1) = x0;
+    M(0, 1) = M(1, 0);
+    h[0] = 0.5*(p.m1*p.L1*p.g + 2.0*x2*p.g)*cos_theta1 - 0.5*sin_theta2*((theta2_dot*theta2_dot)*x3 + 2.0*theta2_dot*theta1_dot*x3) + x6;
+    h[1] = 0.5*sin_theta2*(theta1_dot*theta1_dot)*x3 + x6;
 }
 
 }  // namespace detail
@@ -103,8 +90,8 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos;
-    // Lagrange closed form (detail::mass_matrix): 14 mul, 4 add, 1 calls.
-    // (composite-rigid-body recursion would take 20 mul, 6 add, 1 calls.)
+    // Lagrange closed form (detail::mass_matrix): 11 mul, 4 add, 1 calls.
+    // (composite-rigid-body recursion would take 19 mul, 6 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar cos_theta2 = cos(theta2);
     return detail::mass_matrix<Scalar>(q, p, cos_theta2);
@@ -115,15 +102,16 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 17 mul, 1 add, 1 calls.
+    // Lagrange closed form: 13 mul, 1 add, 1 calls.
     // (Newton-Euler recursion at qdd = 0 would take 14 mul, 4 add, 2 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
+    const Scalar x0 = p.L2*p.L1*p.m2;
     const Scalar sin_theta2 = sin(theta2);
     VectorT<Scalar> H;
-    H[0] = -0.5*sin_theta2*(p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2 + 2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2);
-    H[1] = 0.5*p.L2*sin_theta2*p.L1*(theta1_dot*theta1_dot)*p.m2;
+    H[0] = -0.5*sin_theta2*((theta2_dot*theta2_dot)*x0 + 2.0*theta2_dot*theta1_dot*x0);
+    H[1] = 0.5*sin_theta2*x0*(theta1_dot*theta1_dot);
     return H;
 }
 inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
@@ -132,16 +120,17 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::cos;
-    // Lagrange closed form: 11 mul, 3 add, 2 calls.
+    // Lagrange closed form: 10 mul, 3 add, 2 calls.
     // (Newton-Euler recursion at qd = qdd = 0 would take 16 mul, 5 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar cos_theta1 = cos(theta1);
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = 0.5*p.L2*p.g*x0*p.m2;
+    const Scalar x0 = p.L1*p.g;
+    const Scalar x1 = cos(theta1 + theta2);
+    const Scalar x2 = 0.5*p.L2*p.g*x1*p.m2;
     VectorT<Scalar> G;
-    G[0] = 0.5*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g)*cos_theta1 + x1;
-    G[1] = x1;
+    G[0] = 0.5*(2.0*x0*p.m2 + p.m1*x0)*cos_theta1 + x2;
+    G[1] = x2;
     return G;
 }
 inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
@@ -150,23 +139,19 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Christoffel symbols of the composite-rigid-body M: 13 mul, 1 add, 1 calls.
-    // (Lagrange closed form would take 18 mul, 1 add, 1 calls.)
+    // Lagrange closed form: 11 mul, 1 add, 1 calls.
+    // (Christoffel symbols of the composite-rigid-body M would take 11 mul, 1 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
-    // link 'link2': inertia about its frame
-    const Scalar h2_x = 0.5*p.L2*p.m2;
-    // link 'link2': composite body
+    const Scalar x0 = p.L2*p.L1*p.m2;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar neg_hc1_y = -sin_theta2*h2_x;
-    const Scalar dIc1_zz_dtheta2 = 2.0*p.L1*neg_hc1_y;
-    const Scalar x0 = p.L1*neg_hc1_y;
+    const Scalar x1 = sin_theta2*x0;
     MatrixT<Scalar> C;
     C.setZero();
-    C(0, 0) = 0.5*theta2_dot*dIc1_zz_dtheta2;
-    C(0, 1) = theta2_dot*x0 + 0.5*dIc1_zz_dtheta2*theta1_dot;
-    C(1, 0) = -0.5*dIc1_zz_dtheta2*theta1_dot;
+    C(0, 0) = -0.5*theta2_dot*x1;
+    C(0, 1) = -0.5*sin_theta2*(theta1_dot*x0 + theta2_dot*x0);
+    C(1, 0) = 0.5*theta1_dot*x1;
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
@@ -178,8 +163,8 @@ template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // recursive Newton-Euler: 34 mul, 14 add, 4 calls.
-    // (Lagrange closed form would take 55 mul, 15 add, 4 calls.)
+    // recursive Newton-Euler: 33 mul, 14 add, 4 calls.
+    // (Lagrange closed form would take 41 mul, 13 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
@@ -189,29 +174,29 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     // link 'link1': velocities and accelerations
     const Scalar cos_theta1 = cos(theta1);
     const Scalar a1_y = p.g*cos_theta1;
-    const Scalar x0 = 0.5*p.L1*theta1_ddot;
-    const Scalar ac1_y = x0 + a1_y;
+    const Scalar x0 = p.L1*theta1_ddot;
+    const Scalar x1 = 0.5*x0;
+    const Scalar ac1_y = x1 + a1_y;
     const Scalar F1_y = p.m1*ac1_y;
-    const Scalar x1 = 0.5*F1_y*p.L1;
+    const Scalar x2 = 0.5*F1_y*p.L1;
     const Scalar N1_z = 0.08333333333333333*(p.L1*p.L1)*p.m1*theta1_ddot;
     const Scalar sin_theta1 = sin(theta1);
     const Scalar a1_x = sin_theta1*p.g;
-    const Scalar x2 = theta1_dot*theta1_dot;
+    const Scalar x3 = theta1_dot*theta1_dot;
     // link 'link2': velocities and accelerations
     const Scalar wd2_z = theta2_ddot + theta1_ddot;
     const Scalar N2_z = 0.08333333333333333*(p.L2*p.L2)*wd2_z*p.m2;
-    const Scalar x3 = p.L1*x2;
-    const Scalar x4 = a1_x - x3;
+    const Scalar x4 = p.L1*x3;
+    const Scalar x5 = -x4 + a1_x;
     const Scalar sin_theta2 = sin(theta2);
     const Scalar cos_theta2 = cos(theta2);
-    const Scalar x5 = p.L1*theta1_ddot;
-    const Scalar x6 = x5 + a1_y;
-    const Scalar a2_y = -sin_theta2*x4 + cos_theta2*x6;
+    const Scalar x6 = x0 + a1_y;
+    const Scalar a2_y = cos_theta2*x6 - sin_theta2*x5;
     const Scalar x7 = 0.5*p.L2*wd2_z;
     const Scalar ac2_y = a2_y + x7;
     const Scalar F2_y = ac2_y*p.m2;
     const Scalar x8 = 0.5*p.L2*F2_y;
-    const Scalar a2_x = cos_theta2*x4 + sin_theta2*x6;
+    const Scalar a2_x = cos_theta2*x5 + sin_theta2*x6;
     const Scalar w2_z = theta2_dot + theta1_dot;
     const Scalar x9 = w2_z*w2_z;
     const Scalar x10 = 0.5*p.L2*x9;
@@ -222,7 +207,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x11 = F2_x*sin_theta2 + cos_theta2*F2_y;
     const Scalar x12 = p.L1*x11;
     // link 'link1': force and moment from its parent
-    const Scalar n1_z = x12 + N1_z + x1 + n2_z;
+    const Scalar n1_z = x12 + N1_z + x2 + n2_z;
     VectorT<Scalar> tau;
     tau[0] = n1_z;
     tau[1] = n2_z;
@@ -237,8 +222,7 @@ inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& tau, const ParametersT<Scalar>& p) {
-    // M by Lagrange closed form (detail::mass_matrix), H + G + D by Newton-Euler recursion at qdd = 0: 35 mul, 12 add, 4 calls.
-    // (Lagrange closed form would take 42 mul, 10 add, 4 calls.)
+    // Lagrange closed form: 32 mul, 10 add, 4 calls.
     MatrixT<Scalar> M;
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
@@ -254,8 +238,8 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos;
-    // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 21 mul, 6 add, 1 calls.
-    // (Lagrange closed form would take 29 mul, 6 add, 1 calls.)
+    // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 18 mul, 6 add, 1 calls.
+    // (Lagrange closed form would take 24 mul, 6 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
@@ -273,12 +257,13 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 11 mul, 3 add, 2 calls.
+    // Lagrange closed form: 10 mul, 3 add, 2 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar sin_theta1 = sin(theta1);
-    const Scalar x0 = sin(theta1 + theta2);
-    return 0.5*p.L2*p.g*x0*p.m2 + 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g);
+    const Scalar x0 = p.L1*p.g;
+    const Scalar x1 = sin(theta1 + theta2);
+    return 0.5*sin_theta1*(2.0*x0*p.m2 + p.m1*x0) + 0.5*p.L2*p.g*x1*p.m2;
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 
@@ -289,7 +274,7 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // Lagrange closed form, differentiated: 57 mul, 10 add, 4 calls.
+    // Lagrange closed form, differentiated: 37 mul, 10 add, 4 calls.
     // (recursive Newton-Euler, differentiated would take 56 mul, 20 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
@@ -300,16 +285,19 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x0 = sin(theta1 + theta2);
     const Scalar x1 = -0.5*p.L2*p.g*x0*p.m2;
     const Scalar sin_theta1 = sin(theta1);
+    const Scalar x2 = p.L1*p.m2;
+    const Scalar x3 = p.L2*x2;
+    const Scalar x4 = theta1_ddot*x3;
     const Scalar sin_theta2 = sin(theta2);
     const Scalar cos_theta2 = cos(theta2);
-    dtau_dq(0, 0) = x1 - 0.5*sin_theta1*(2.0*p.L1*p.g*p.m2 + p.m1*p.L1*p.g);
+    dtau_dq(0, 0) = -0.5*sin_theta1*(p.m1*p.L1*p.g + 2.0*x2*p.g) + x1;
     dtau_dq(1, 0) = x1;
-    dtau_dq(0, 1) = -0.5*sin_theta2*(2.0*p.L2*p.L1*theta1_ddot*p.m2 + p.L2*theta2_ddot*p.L1*p.m2) - 0.5*cos_theta2*(p.L2*p.L1*(theta2_dot*theta2_dot)*p.m2 + 2.0*theta2_dot*p.L2*p.L1*theta1_dot*p.m2) + x1;
-    dtau_dq(1, 1) = 0.5*p.L2*cos_theta2*p.L1*(theta1_dot*theta1_dot)*p.m2 - 0.5*p.L2*sin_theta2*p.L1*theta1_ddot*p.m2 + x1;
+    dtau_dq(0, 1) = -0.5*sin_theta2*(theta2_ddot*x3 + 2.0*x4) - 0.5*cos_theta2*((theta2_dot*theta2_dot)*x3 + 2.0*theta2_dot*theta1_dot*x3) + x1;
+    dtau_dq(1, 1) = x1 - 0.5*sin_theta2*x4 + 0.5*cos_theta2*(theta1_dot*theta1_dot)*x3;
     dtau_dqd.setZero();
-    dtau_dqd(0, 0) = -theta2_dot*p.L2*sin_theta2*p.L1*p.m2;
-    dtau_dqd(1, 0) = p.L2*sin_theta2*p.L1*theta1_dot*p.m2;
-    dtau_dqd(0, 1) = -(p.L2*p.L1*theta1_dot*p.m2 + theta2_dot*p.L2*p.L1*p.m2)*sin_theta2;
+    dtau_dqd(0, 0) = -theta2_dot*sin_theta2*x3;
+    dtau_dqd(1, 0) = sin_theta2*theta1_dot*x3;
+    dtau_dqd(0, 1) = -sin_theta2*(theta1_dot*x3 + theta2_dot*x3);
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
                                          Matrix& dtau_dqd, const Parameters& p = {}) {
@@ -324,7 +312,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 92 mul, 22 add, 8 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 69 mul, 20 add, 8 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;
