@@ -346,7 +346,7 @@ template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 32 mul, 20 add, 1 calls.
-    // (Lagrange closed form would take 76 mul, 33 add, 1 calls.)
+    // (Lagrange closed form would take 75 mul, 33 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];

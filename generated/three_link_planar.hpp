@@ -250,7 +250,7 @@ template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
     // Lagrange closed form: 36 mul, 18 add, 3 calls.
-    // (Christoffel symbols of the composite-rigid-body M would take 43 mul, 19 add, 4 calls.)
+    // (Christoffel symbols of the composite-rigid-body M would take 43 mul, 18 add, 4 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar theta1_dot = qd[0];
@@ -413,7 +413,7 @@ template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos;
     // 1/2 qd' M qd, M by Lagrange closed form (detail::mass_matrix): 37 mul, 19 add, 3 calls.
-    // (Lagrange closed form would take 71 mul, 27 add, 3 calls.)
+    // (Lagrange closed form would take 72 mul, 27 add, 3 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar theta1_dot = qd[0];
@@ -457,7 +457,7 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
     // recursive Newton-Euler, differentiated: 148 mul, 76 add, 6 calls.
-    // (Lagrange closed form, differentiated would take 159 mul, 78 add, 9 calls.)
+    // (Lagrange closed form, differentiated would take 159 mul, 77 add, 9 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];

@@ -153,19 +153,20 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 8 mul, 1 add, 1 calls.
+    // Lagrange closed form: 7 mul, 1 add, 1 calls.
     // (Christoffel symbols of the composite-rigid-body M would take 10 mul, 1 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar x0 = p.lc2*p.l1*p.m2;
+    const Scalar x1 = theta2_dot*x0;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar x1 = sin_theta2*x0;
+    const Scalar x2 = theta1_dot*x0;
     MatrixT<Scalar> C;
     C.setZero();
-    C(0, 0) = -theta2_dot*x1;
-    C(0, 1) = -sin_theta2*(theta1_dot*x0 + theta2_dot*x0);
-    C(1, 0) = theta1_dot*x1;
+    C(0, 0) = -sin_theta2*x1;
+    C(0, 1) = -sin_theta2*(x2 + x1);
+    C(1, 0) = sin_theta2*x2;
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {

@@ -139,19 +139,20 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::sin;
-    // Lagrange closed form: 11 mul, 1 add, 1 calls.
+    // Lagrange closed form: 10 mul, 1 add, 1 calls.
     // (Christoffel symbols of the composite-rigid-body M would take 11 mul, 1 add, 1 calls.)
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar x0 = p.L2*p.L1*p.m2;
+    const Scalar x1 = theta2_dot*x0;
     const Scalar sin_theta2 = sin(theta2);
-    const Scalar x1 = sin_theta2*x0;
+    const Scalar x2 = theta1_dot*x0;
     MatrixT<Scalar> C;
     C.setZero();
-    C(0, 0) = -0.5*theta2_dot*x1;
-    C(0, 1) = -0.5*sin_theta2*(theta1_dot*x0 + theta2_dot*x0);
-    C(1, 0) = 0.5*theta1_dot*x1;
+    C(0, 0) = -0.5*sin_theta2*x1;
+    C(0, 1) = -0.5*sin_theta2*(x2 + x1);
+    C(1, 0) = 0.5*sin_theta2*x2;
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
@@ -164,7 +165,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
     // recursive Newton-Euler: 33 mul, 14 add, 4 calls.
-    // (Lagrange closed form would take 41 mul, 13 add, 4 calls.)
+    // (Lagrange closed form would take 42 mul, 13 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];

@@ -945,7 +945,7 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
     using std::cos; using std::sin;
-    // Christoffel symbols of the composite-rigid-body M: 377 mul, 253 add, 8 calls.
+    // Christoffel symbols of the composite-rigid-body M: 377 mul, 251 add, 8 calls.
     (void)p;
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1192,27 +1192,27 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar x143 = dIc1_yy_dq4*q1_dot;
     const Scalar x144 = 0.5*q6_dot*x11 + 0.5*dIc1_yy_dq5*q1_dot;
     const Scalar x145 = 0.5*q3_dot*x5 + 0.5*q5_dot*x11 + 0.5*q4_dot*x5 + 0.5*q2_dot*x5;
-    const Scalar x146 = dIc1_yz_dq5 - x28;
+    const Scalar x146 = -dIc1_yz_dq5 + x28;
     const Scalar x147 = x110 + x42;
     const Scalar x148 = x79 + x112;
     const Scalar x149 = q2_dot*dIc1_zz_dq3;
     const Scalar x150 = q2_dot*dIc1_zz_dq4;
     const Scalar x151 = x83 + x44;
     const Scalar x152 = q6_dot*x0;
-    const Scalar x153 = 0.5*q2_dot*dIc1_zz_dq5 + 0.5*x146*q1_dot + 0.5*x152;
+    const Scalar x153 = 0.5*q2_dot*dIc1_zz_dq5 - 0.5*x146*q1_dot + 0.5*x152;
     const Scalar x154 = q5_dot*x0;
     const Scalar x155 = q1_dot*x5;
-    const Scalar x156 = -0.5*x154 + 0.5*x155;
-    const Scalar x157 = -x30 + x109;
-    const Scalar x158 = x110 - x42;
-    const Scalar x159 = x79 - x112;
-    const Scalar x160 = x82 + x43;
-    const Scalar x161 = -0.5*dIc2_zz_dq4*q3_dot + 0.5*q2_dot*x159;
-    const Scalar x162 = 0.5*q2_dot*x158 + 0.5*q1_dot*x157 + 0.5*dIc2_zz_dq5*q3_dot + 0.5*x152;
+    const Scalar x156 = 0.5*x154 - 0.5*x155;
+    const Scalar x157 = x30 - x109;
+    const Scalar x158 = x79 - x112;
+    const Scalar x159 = -x110 + x42;
+    const Scalar x160 = -0.5*q2_dot*x158 + 0.5*dIc2_zz_dq4*q3_dot;
+    const Scalar x161 = x82 + x43;
+    const Scalar x162 = 0.5*q1_dot*x157 + 0.5*q2_dot*x159 - 0.5*dIc2_zz_dq5*q3_dot - 0.5*x152;
     const Scalar x163 = -x78 + x33;
     const Scalar x164 = -x83 + x44;
     const Scalar x165 = x82 - x43;
-    const Scalar x166 = -0.5*q3_dot*x165 + 0.5*dIc4_xx_dq5*q4_dot + 0.5*q2_dot*x164 + 0.5*q1_dot*x163 - 0.5*x152;
+    const Scalar x166 = 0.5*q3_dot*x165 - 0.5*dIc4_xx_dq5*q4_dot - 0.5*q2_dot*x164 - 0.5*q1_dot*x163 + 0.5*x152;
     const Scalar x167 = 0.5*q2_dot*x0 + 0.5*q1_dot*x11 + 0.5*q4_dot*x0 + 0.5*q3_dot*x0;
     const Scalar x168 = 0.5*x154 + 0.5*x155;
     MatrixT<Scalar> C;
@@ -1223,28 +1223,28 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     C(0, 3) = 0.5*x143 + q2_dot*dIc1_yz_dq4 + x138 + 0.5*q5_dot*x142 + q3_dot*dIc1_yz_dq4;
     C(0, 4) = x41*q5_dot + 0.5*q2_dot*x136 + x144 + 0.5*q4_dot*x142 + 0.5*q3_dot*x141;
     C(0, 5) = x145;
-    C(1, 0) = -0.5*x137 + 0.5*x135 + 0.5*x146*q5_dot;
+    C(1, 0) = -0.5*x137 + 0.5*x135 - 0.5*x146*q5_dot;
     C(1, 1) = 0.5*q3_dot*dIc1_zz_dq3 + 0.5*dIc1_zz_dq4*q4_dot + 0.5*dIc1_zz_dq5*q5_dot;
     C(1, 2) = q3_dot*x111 + 0.5*q5_dot*x147 + 0.5*x149 + 0.5*x148*q4_dot;
     C(1, 3) = x81*q4_dot + 0.5*x148*q3_dot + 0.5*x150 + 0.5*q5_dot*x151;
     C(1, 4) = 0.5*q4_dot*x151 + 0.5*q3_dot*x147 + q5_dot*x58 + x153;
-    C(1, 5) = -x156;
-    C(2, 0) = -0.5*x137 - 0.5*x140 + 0.5*q5_dot*x157;
-    C(2, 1) = -0.5*x159*q4_dot - 0.5*x149 + 0.5*x158*q5_dot;
+    C(1, 5) = x156;
+    C(2, 0) = -0.5*x137 - 0.5*x140 - 0.5*q5_dot*x157;
+    C(2, 1) = -0.5*x158*q4_dot - 0.5*x159*q5_dot - 0.5*x149;
     C(2, 2) = 0.5*dIc2_zz_dq5*q5_dot + 0.5*dIc2_zz_dq4*q4_dot;
-    C(2, 3) = -x161 + 0.5*x160*q5_dot + q4_dot*x80;
-    C(2, 4) = q5_dot*x52 + 0.5*x160*q4_dot + x162;
-    C(2, 5) = -x156;
+    C(2, 3) = x160 + q4_dot*x80 + 0.5*x161*q5_dot;
+    C(2, 4) = q5_dot*x52 + 0.5*x161*q4_dot - x162;
+    C(2, 5) = x156;
     C(3, 0) = -0.5*x143 - 0.5*x137 - 0.5*q5_dot*x163;
-    C(3, 1) = 0.5*q3_dot*x159 - 0.5*x164*q5_dot - 0.5*x150;
-    C(3, 2) = x161 + 0.5*q5_dot*x165;
+    C(3, 1) = 0.5*q3_dot*x158 - 0.5*x164*q5_dot - 0.5*x150;
+    C(3, 2) = -x160 + 0.5*q5_dot*x165;
     C(3, 3) = -0.5*dIc4_xx_dq5*q5_dot;
-    C(3, 4) = -x166 + q5_dot*Ic4_xz;
-    C(3, 5) = -x156;
-    C(4, 0) = -0.5*q2_dot*x146 - x144 - 0.5*q3_dot*x157 + 0.5*q4_dot*x163;
-    C(4, 1) = -0.5*q3_dot*x158 + 0.5*x164*q4_dot - x153;
-    C(4, 2) = -0.5*q4_dot*x165 - x162;
-    C(4, 3) = x166;
+    C(3, 4) = x166 + q5_dot*Ic4_xz;
+    C(3, 5) = x156;
+    C(4, 0) = 0.5*q2_dot*x146 - x144 + 0.5*q3_dot*x157 + 0.5*q4_dot*x163;
+    C(4, 1) = 0.5*q3_dot*x159 + 0.5*x164*q4_dot - x153;
+    C(4, 2) = -0.5*q4_dot*x165 + x162;
+    C(4, 3) = -x166;
     C(4, 5) = -x167;
     C(5, 0) = x145;
     C(5, 1) = x168;
@@ -1664,13 +1664,13 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x1 = sin(x0);
     const Scalar x2 = sin_q5*x1;
     const Scalar x3 = cos(x0);
+    const Scalar x4 = sin(q3 + q2);
+    const Scalar x5 = 392250.0*x4;
     const Scalar sin_q2 = sin(q2);
-    const Scalar x4 = 425000.0*sin_q2;
-    const Scalar x5 = -89159.0 + x4;
-    const Scalar x6 = sin(q3 + q2);
-    const Scalar x7 = 392250.0*x6;
-    const Scalar x8 = x5 + x7;
-    return -1.219e-06*p.g*(16340.0*x3 + x8) + 0.2351313*p.g - 2.33e-06*p.g*(242250.0*x6 + x5) - 1.879e-07*(x8 + 94650.0*x3 + 81141.0*x2)*p.g + 8.393e-06*p.g*(89159.0 - 212500.0*sin_q2) - 1.219e-06*p.g*(16340.0*x2 + x8 + 92850.0*x3);
+    const Scalar x6 = 425000.0*sin_q2;
+    const Scalar x7 = 89159.0 - x6;
+    const Scalar x8 = -x5 + x7;
+    return -1.219e-06*p.g*(16340.0*x3 - x8) + 0.2351313*p.g - 2.33e-06*(242250.0*x4 - x7)*p.g - 1.219e-06*(16340.0*x2 - x8 + 92850.0*x3)*p.g + 1.879e-07*p.g*(x8 - 94650.0*x3 - 81141.0*x2) + 8.393e-06*p.g*(89159.0 - 212500.0*sin_q2);
 }
 inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
 

@@ -53,7 +53,24 @@ std::pair<int, ex> split_sign(const ex& e) {
 
 class Sharer {
 public:
-    Sharer(std::string prefix, const CommonOperandLimits& limits) : prefix_(std::move(prefix)), limits_(limits) {}
+    // The input's temporaries are keyed through their definitions, the new ones by
+    // what they stand for: no key (and so no choice) depends on a temporary's name.
+    Sharer(const Program& p, std::string prefix, const CommonOperandLimits& limits)
+        : prefix_(std::move(prefix)), limits_(limits), definitions_(definitions_of(p)), order_(&definitions_) {}
+
+    static GiNaC::exmap definitions_of(const Program& p) {
+        GiNaC::exmap d;
+        for (size_t i = 0; i < p.temps.size(); ++i) d[p.temps[i]] = p.definitions[i];
+        return d;
+    }
+
+    Key key_of(const ex& e) {
+        if (GiNaC::is_a<GiNaC::symbol>(e)) {
+            auto it = new_keys_.find(e);
+            if (it != new_keys_.end()) return it->second;
+        }
+        return order_.key(e);
+    }
 
     Program run(const Program& p) {
         // 1. Nodes, from every sum and product of the definitions and outputs.
@@ -208,6 +225,7 @@ private:
         if (it != defined_.end()) reused_ = true;
         if (it == defined_.end()) {
             const GiNaC::symbol name(prefix_ + std::to_string(counter_++));
+            new_keys_[name] = m;
             make_node(e, s, name);
             it = defined_.emplace(m, ex(name)).first;
         }
@@ -238,7 +256,7 @@ private:
                 } else {
                     x = t;
                 }
-                n.operands.push_back(operand(x, order_.key(x), c));
+                n.operands.push_back(operand(x, key_of(x), c));
             }
         } else {
             const CanonicalOrder::Product pr = order_.product(e);
@@ -246,7 +264,7 @@ private:
             for (const ex& f : pr.factors) {
                 const auto [sign, v] = split_sign(flatten(f));
                 n.coefficient *= sign;
-                n.operands.push_back(operand(v, order_.key(v), 1));
+                n.operands.push_back(operand(v, key_of(v), 1));
             }
         }
         std::set<Key> keys;
@@ -299,7 +317,9 @@ private:
     void merge(const PairKey& pk) {
         const std::set<size_t> at = occurrences_.at(pk);
         const GiNaC::symbol name(prefix_ + std::to_string(counter_++));
-        const Key key = 0x6a09e667f3bcc909ULL ^ (static_cast<Key>(counter_) * 0x9e3779b97f4a7c15ULL);
+        Key key = 0x6a09e667f3bcc909ULL;  // from the pair's keys
+        for (Key k : pk) key = (key ^ k) * 0x9e3779b97f4a7c15ULL + (key >> 29);
+        new_keys_[name] = key;
         Node pair;
         pair.sum = pk[0] == 1;
         pair.name = name;
@@ -418,7 +438,9 @@ private:
 
     std::string prefix_;
     CommonOperandLimits limits_;
+    GiNaC::exmap definitions_;
     CanonicalOrder order_;
+    std::map<ex, Key, GiNaC::ex_is_less> new_keys_;  // of the new temporaries
     long counter_ = 0;
     std::deque<Node> nodes_;  // (a deque: GiNaC's symbols are copied, not moved, when a vector grows)
     std::map<ex, size_t, GiNaC::ex_is_less> node_names_;
@@ -443,7 +465,7 @@ private:
 }  // namespace
 
 Program share_common_operands(const Program& p, const std::string& prefix, const CommonOperandLimits& limits) {
-    return Sharer(prefix, limits).run(p);
+    return Sharer(p, prefix, limits).run(p);
 }
 
 }  // namespace eomgen
