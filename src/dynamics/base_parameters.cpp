@@ -340,8 +340,9 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             for (int k = 0; k < s; ++k) beta[k] = sol(k, 0).normal();
         }
         // 3. Verified: against the numeric coefficients, and Y_d − Y_S β at every exact sample.
+        std::vector<double> beta_value(s);  // β at the generic parameter values
         for (int k = 0; k < s; ++k) {
-            const double v = to_double(beta[k].subs(generic, GiNaC::subs_options::no_pattern));
+            const double v = beta_value[k] = to_double(beta[k].subs(generic, GiNaC::subs_options::no_pattern));
             if (std::abs(v - beta_num[S[k]]) > 1e-6 * std::max(1.0, std::abs(v)))
                 throw BaseParameterError("base parameters: exact and numeric coefficients differ for " + r.standard[d].name);
             if (inexact) b.exact = false;
@@ -354,8 +355,6 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
         // (3.14159265 for pi) makes a column dependent only to about that order,
         // which step 1 (1e-7) judges dependent (no data could tell such a parameter
         // apart); BaseParameters::relation_error reports the largest such error.
-        std::vector<double> beta_value(s);
-        for (int k = 0; k < s; ++k) beta_value[k] = to_double(beta[k].subs(generic, GiNaC::subs_options::no_pattern));
         double residual_norm2 = 0, size_norm2 = 0;
         bool numeric = false;
         for (int st = 0; st < exact_states + check_states; ++st)
@@ -377,11 +376,13 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             }
         if (numeric) {
             const double residual_norm = std::sqrt(residual_norm2), size_norm = std::sqrt(size_norm2);
-            if (residual_norm > 1e-6 * size_norm && residual_norm > 1e-9 * largest_exact)
-                throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
-                                         " does not hold identically (to " + std::to_string(residual_norm / size_norm) +
-                                         " of its terms)");
-            if (residual_norm > 1e-9 * largest_exact) b.relation_error = std::max(b.relation_error, residual_norm / size_norm);
+            if (residual_norm > 1e-9 * largest_exact) {  // not negligible beside τ
+                if (residual_norm > 1e-6 * size_norm)
+                    throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
+                                             " does not hold identically (to " + std::to_string(residual_norm / size_norm) +
+                                             " of its terms)");
+                b.relation_error = std::max(b.relation_error, residual_norm / size_norm);
+            }
         }
         for (int k = 0; k < s; ++k) {
             coefficient[S[k]][r.standard[d].symbol] = beta[k];
