@@ -8,6 +8,8 @@
 // kdl_G | kdl_J (ChainJntToJacSolver for every link). A result is read whole (one entry would
 // let the compiler drop the code of the others): summed, or, for the kinematics, escaped (an
 // empty asm statement that may read it, so that every entry is stored and nothing else is counted).
+// The inputs are escaped before every call, so that the compiler cannot compute a part of
+// the call (the sine of a joint that the loop does not change) once outside the loop.
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
@@ -38,6 +40,9 @@ double run_generated(long n, F f) {
     double sum = 0;
     for (long k = 0; k < n; ++k) {
         q[0] += 1e-3;
+        // Unknown inputs at every call: nothing of a call (a joint's sine, say) is
+        // computed once before the loop.
+        escape(q), escape(qd), escape(qdd);
         sum += f(q, qd, qdd);
     }
     return sum;

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::acrobot {
 
@@ -39,6 +40,55 @@ using Parameters = ParametersT<double>;
 
 namespace detail {
 
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
+
+namespace detail {
+
 /// M(q) by the Lagrange closed form, run by mass_matrix, forward_dynamics and
 /// kinetic_energy; the sines and cosines it reads are computed by its callers.
 template <class Scalar>
@@ -61,14 +111,15 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
+    using std::sin;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar x0 = 0.3333333333333333*p.m2*(p.l2*p.l2);
     const Scalar x1 = p.l1*p.l1;
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x2 = p.m2*p.l2;
     const Scalar x3 = x2*p.l1;
     const Scalar x4 = cos_theta2*x3;
@@ -76,7 +127,6 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar x5 = p.g*p.l1;
     const Scalar x6 = sin(theta1 + theta2);
     const Scalar x7 = 0.5*x6*x2*p.g;
-    const Scalar sin_theta2 = sin(theta2);
     M(0, 0) = x1*p.m2 + x4 + x0 + 0.3333333333333333*p.m1*x1;
     M(1, 0) = 0.5*x4 + x0;
     M(1, 1) = x0;
@@ -164,7 +214,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 33 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 41 mul, 13 add, 4 calls.)
     const Scalar theta1 = q[0];
@@ -174,10 +223,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar theta1_ddot = qdd[0];
     const Scalar theta2_ddot = qdd[1];
     // link 'link1': velocities and accelerations
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar a1_x = sin_theta1*p.g;
     const Scalar x0 = theta1_ddot*p.l1;
-    const Scalar cos_theta1 = cos(theta1);
     const Scalar a1_y = p.g*cos_theta1;
     const Scalar x1 = theta1_dot*theta1_dot;
     const Scalar N1_z = 0.08333333333333333*p.m1*(p.l1*p.l1)*theta1_ddot;
@@ -187,8 +236,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x3 = 0.5*F1_x*p.l1;
     // link 'link2': velocities and accelerations
     const Scalar x4 = a1_x + x0;
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x5 = x1*p.l1;
     const Scalar x6 = x5 + a1_y;
     const Scalar a2_y = -sin_theta2*x4 + cos_theta2*x6;
@@ -275,7 +324,7 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
+    using std::cos;
     // Lagrange closed form, differentiated: 36 mul, 10 add, 4 calls.
     // (recursive Newton-Euler, differentiated would take 56 mul, 20 add, 4 calls.)
     const Scalar theta1 = q[0];
@@ -289,10 +338,10 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x1 = cos(theta1 + theta2);
     const Scalar x2 = p.m2*p.l2;
     const Scalar x3 = 0.5*x2*p.g*x1;
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x4 = x2*p.l1;
     const Scalar x5 = theta1_ddot*x4;
-    const Scalar sin_theta2 = sin(theta2);
     dtau_dq(0, 0) = 0.5*(2.0*x0*p.m2 + p.m1*x0)*cos_theta1 + x3;
     dtau_dq(1, 0) = x3;
     dtau_dq(0, 1) = -0.5*cos_theta2*(2.0*theta2_dot*x4*theta1_dot + x4*(theta2_dot*theta2_dot)) - 0.5*(theta2_ddot*x4 + 2.0*x5)*sin_theta2 + x3;
@@ -351,12 +400,11 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar theta1 = q[0];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_theta1;
@@ -371,14 +419,13 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 3 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -407,11 +454,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = p.l1*cos_theta1;
@@ -436,13 +482,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 5 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
     const Scalar theta1_dot = qd[0];
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -sin_theta1*x0*p.l1;
@@ -509,15 +554,14 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 2 mul, 4 add, 4 calls.
     // (outward recursion over the links would take 6 mul, 5 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
     // 0: link1
     X[0](0, 0) = cos_theta1;
     X[0](1, 0) = sin_theta1;
@@ -559,12 +603,11 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 2 mul, 0 add, 2 calls.
     // (outward recursion over the links would take 2 mul, 0 add, 2 calls.)
     const Scalar theta1 = q[0];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     // 0: link1
     J[0](0, 0) = Scalar(0);
     J[0](1, 0) = Scalar(0);
@@ -594,15 +637,14 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = sin(x0);
+    Scalar x1, x3;
+    detail::sincos<Scalar>(x0, x1, x3);
     const Scalar x2 = 1.0/(p.m1 + p.m2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar x3 = cos(x0);
     Eigen::Matrix<Scalar, 3, 1> c;
     c.setZero();
     c[0] = 0.5*(p.m2*(x1*p.l2 + 2.0*sin_theta1*p.l1) + p.m1*sin_theta1*p.l1)*x2;
@@ -616,10 +658,9 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     // sum_k J_k' f_k: 4 mul, 3 add, 2 calls.
     VectorT<Scalar> Q;
     Q[0] = f_ext(5, 0) + f_ext(0, 1)*p.l1*cos_theta1 + f_ext(5, 1) + sin_theta1*f_ext(1, 1)*p.l1;

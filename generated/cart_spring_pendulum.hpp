@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::cart_spring_pendulum {
 
@@ -35,6 +36,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -62,13 +112,12 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
     const Scalar x = q[0];
     const Scalar theta = q[1];
     const Scalar theta_dot = qd[1];
     const Scalar x0 = p.m*p.l;
-    const Scalar cos_theta = cos(theta);
-    const Scalar sin_theta = sin(theta);
+    Scalar sin_theta, cos_theta;
+    detail::sincos<Scalar>(theta, sin_theta, cos_theta);
     const Scalar x1 = sin_theta*x0;
     M(0, 0) = p.m;
     M(1, 0) = cos_theta*x0;
@@ -146,7 +195,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Lagrange closed form: 13 mul, 5 add, 2 calls.
     // (recursive Newton-Euler would take 13 mul, 6 add, 2 calls.)
     const Scalar x = q[0];
@@ -155,9 +203,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x_ddot = qdd[0];
     const Scalar theta_ddot = qdd[1];
     const Scalar x0 = p.m*p.l;
-    const Scalar sin_theta = sin(theta);
+    Scalar sin_theta, cos_theta;
+    detail::sincos<Scalar>(theta, sin_theta, cos_theta);
     const Scalar x1 = sin_theta*x0;
-    const Scalar cos_theta = cos(theta);
     const Scalar x2 = cos_theta*x0;
     VectorT<Scalar> tau;
     tau[0] = -(theta_dot*theta_dot)*x1 + p.k*x + x2*theta_ddot + p.m*x_ddot;
@@ -223,7 +271,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Lagrange closed form, differentiated: 10 mul, 2 add, 2 calls.
     // (recursive Newton-Euler, differentiated would take 20 mul, 7 add, 2 calls.)
     const Scalar theta = q[1];
@@ -231,9 +278,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x_ddot = qdd[0];
     const Scalar theta_ddot = qdd[1];
     const Scalar x0 = p.m*p.l;
-    const Scalar sin_theta = sin(theta);
+    Scalar sin_theta, cos_theta;
+    detail::sincos<Scalar>(theta, sin_theta, cos_theta);
     const Scalar x1 = sin_theta*x0;
-    const Scalar cos_theta = cos(theta);
     const Scalar x2 = cos_theta*x0;
     dtau_dq.setZero();
     dtau_dq(0, 0) = p.k;
@@ -307,13 +354,12 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'pendulum'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar x = q[0];
     const Scalar theta = q[1];
-    const Scalar cos_theta = cos(theta);
-    const Scalar sin_theta = sin(theta);
+    Scalar sin_theta, cos_theta;
+    detail::sincos<Scalar>(theta, sin_theta, cos_theta);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_theta;
@@ -434,14 +480,13 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 0 mul, 1 add, 2 calls.
     // (outward recursion over the links would take 0 mul, 1 add, 2 calls.)
     (void)p;
     const Scalar x = q[0];
     const Scalar theta = q[1];
-    const Scalar cos_theta = cos(theta);
-    const Scalar sin_theta = sin(theta);
+    Scalar sin_theta, cos_theta;
+    detail::sincos<Scalar>(theta, sin_theta, cos_theta);
     // 0: block
     X[0](0, 0) = 1.0;
     X[0](1, 0) = Scalar(0);
@@ -516,11 +561,10 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar x = q[0];
     const Scalar theta = q[1];
-    const Scalar sin_theta = sin(theta);
-    const Scalar cos_theta = cos(theta);
+    Scalar sin_theta, cos_theta;
+    detail::sincos<Scalar>(theta, sin_theta, cos_theta);
     Eigen::Matrix<Scalar, 3, 1> c;
     c.setZero();
     c[0] = sin_theta*p.l + x;

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::gripper {
 
@@ -36,6 +37,55 @@ struct ParametersT {
     Scalar fc = Scalar(0.5);  ///< finger Coulomb friction
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -320,12 +370,11 @@ namespace detail {
 /// frame_pose of frame 0, 'palm'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar wrist = q[0];
-    const Scalar cos_wrist = cos(wrist);
-    const Scalar sin_wrist = sin(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_wrist;
@@ -340,13 +389,12 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'finger_left'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 3 add, 2 calls.
     (void)p;
     const Scalar wrist = q[0];
     const Scalar left = q[1];
-    const Scalar cos_wrist = cos(wrist);
-    const Scalar sin_wrist = sin(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_wrist;
@@ -364,13 +412,12 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'finger_right'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 3 add, 2 calls.
     (void)p;
     const Scalar wrist = q[0];
     const Scalar right = q[2];
-    const Scalar cos_wrist = cos(wrist);
-    const Scalar sin_wrist = sin(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_wrist;
@@ -400,13 +447,12 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'finger_left'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 3 add, 2 calls.
     (void)p;
     const Scalar wrist = q[0];
     const Scalar left = q[1];
-    const Scalar cos_wrist = cos(wrist);
-    const Scalar sin_wrist = sin(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.01*cos_wrist - cos_wrist*left;
@@ -420,13 +466,12 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'finger_right'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 3 add, 2 calls.
     (void)p;
     const Scalar wrist = q[0];
     const Scalar right = q[2];
-    const Scalar cos_wrist = cos(wrist);
-    const Scalar sin_wrist = sin(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = cos_wrist*right + 0.01*cos_wrist;
@@ -452,7 +497,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'finger_left'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 15 mul, 4 add, 2 calls.
     (void)p;
     const Scalar wrist = q[0];
@@ -460,8 +504,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
     const Scalar wrist_dot = qd[0];
     const Scalar left_dot = qd[1];
     const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar sin_wrist = sin(wrist);
-    const Scalar cos_wrist = cos(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -2.0*wrist_dot*left_dot*cos_wrist + 0.01*(sin_wrist + 100.0*sin_wrist*left)*x0;
@@ -472,16 +516,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'finger_right'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 15 mul, 4 add, 2 calls.
     (void)p;
     const Scalar wrist = q[0];
     const Scalar right = q[2];
     const Scalar wrist_dot = qd[0];
     const Scalar right_dot = qd[2];
-    const Scalar cos_wrist = cos(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     const Scalar x0 = wrist_dot*wrist_dot;
-    const Scalar sin_wrist = sin(wrist);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -0.01*(sin_wrist + 100.0*sin_wrist*right)*x0 + 2.0*wrist_dot*cos_wrist*right_dot;
@@ -551,15 +594,14 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 6 mul, 7 add, 2 calls.
     // (outward recursion over the links would take 6 mul, 7 add, 2 calls.)
     (void)p;
     const Scalar wrist = q[0];
     const Scalar left = q[1];
     const Scalar right = q[2];
-    const Scalar cos_wrist = cos(wrist);
-    const Scalar sin_wrist = sin(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     const Scalar x0 = 0.01*sin_wrist;
     const Scalar x1 = 0.01*cos_wrist;
     // 0: palm
@@ -620,16 +662,15 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 6 mul, 6 add, 2 calls.
     // (outward recursion over the links would take 6 mul, 8 add, 2 calls.)
     (void)p;
     const Scalar wrist = q[0];
     const Scalar left = q[1];
     const Scalar right = q[2];
-    const Scalar cos_wrist = cos(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     const Scalar x0 = 0.01*cos_wrist;
-    const Scalar sin_wrist = sin(wrist);
     const Scalar x1 = 0.01*sin_wrist;
     // 0: palm
     J[0](0, 0) = Scalar(0);
@@ -676,13 +717,12 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     (void)p;
     const Scalar wrist = q[0];
     const Scalar left = q[1];
     const Scalar right = q[2];
-    const Scalar sin_wrist = sin(wrist);
-    const Scalar cos_wrist = cos(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     Eigen::Matrix<Scalar, 3, 1> c;
     c[0] = -0.10526315789473684*sin_wrist*left + 0.10526315789473684*sin_wrist*right;
     c[1] = 0.10526315789473684*cos_wrist*left - 0.10526315789473684*cos_wrist*right;
@@ -696,12 +736,11 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar wrist = q[0];
     const Scalar left = q[1];
     const Scalar right = q[2];
-    const Scalar sin_wrist = sin(wrist);
-    const Scalar cos_wrist = cos(wrist);
+    Scalar sin_wrist, cos_wrist;
+    detail::sincos<Scalar>(wrist, sin_wrist, cos_wrist);
     // sum_k J_k' f_k: 20 mul, 12 add, 2 calls.
     VectorT<Scalar> Q;
     Q[0] = f_ext(5, 0) + f_ext(5, 2) + 0.01*f_ext(1, 2)*(sin_wrist + 100.0*sin_wrist*right) - 0.01*(sin_wrist + 100.0*sin_wrist*left)*f_ext(1, 1) + f_ext(5, 1) + 0.01*(cos_wrist + 100.0*cos_wrist*right)*f_ext(0, 2) - 0.01*f_ext(0, 1)*(cos_wrist + 100.0*cos_wrist*left);

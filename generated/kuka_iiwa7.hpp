@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::kuka_iiwa7 {
 
@@ -85,6 +86,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -420,7 +470,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
@@ -434,18 +483,18 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     // link 'link1': velocities and accelerations
     const Scalar x0 = q1_dot*q1_dot;
     const Scalar ac1_z = -p.cz1*x0;
@@ -829,7 +878,6 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // composite-rigid-body recursion (detail::mass_matrix): 236 mul, 225 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -837,18 +885,18 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5, sin_q6, cos_q6, sin_q7, cos_q7);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -856,7 +904,6 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 303 mul, 270 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -879,12 +926,12 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar F1_x = p.m1*ac1_x;
     const Scalar x1 = p.cz1*F1_x - F1_z*p.cx1;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x2 = neg_w2_x*neg_w2_x;
     const Scalar x3 = q2_dot*q2_dot;
     const Scalar x4 = -x2 - x3;
-    const Scalar cos_q2 = cos(q2);
     const Scalar w2_z = q1_dot*cos_q2;
     const Scalar x5 = neg_w2_x*w2_z;
     const Scalar ac2_z = -p.cx2*x5 + x4*p.cz2;
@@ -915,8 +962,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x20 = -p.cx2*F2_z + F2_x*p.cz2;
     // link 'link3': velocities and accelerations
     const Scalar w3_y = q3_dot + w2_z;
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar neg_w3_z = neg_w2_x*sin_q3 + q2_dot*cos_q3;
     const Scalar x21 = -sin_q3*wd2_x;
@@ -966,8 +1013,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x52 = x32*x51;
     const Scalar N3_y = -x52 + x50;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar w4_y = -q4_dot + neg_w3_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -1018,8 +1065,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x84 = -p.cz4*F4_y + F4_z*p.cy4;
     // link 'link5': velocities and accelerations
     const Scalar w5_y = -w4_z - q5_dot;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar x85 = w5_y*w5_z;
     const Scalar x86 = -sin_q5*wd3_z + wd4_x*cos_q5;
@@ -1074,8 +1121,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x121 = x120*x104;
     const Scalar N5_y = x121 + x119;
     // link 'link6': velocities and accelerations
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar neg_w6_z = w5_y*cos_q6 - sin_q6*w5_x;
     const Scalar x122 = -sin_q6*wd4_z + wd5_x*cos_q6;
     const Scalar wd6_x = x122 + q6_dot*neg_w6_z;
@@ -1125,8 +1172,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N6_z = x150 + x152;
     const Scalar x153 = F6_y*p.cx6 - F6_x*p.cy6;
     // link 'link7': velocities and accelerations
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x154 = sin_q7*wd5_z + wd6_x*cos_q7;
     const Scalar w7_y = cos_q7*w6_y - sin_q7*w6_x;
     const Scalar wd7_x = w7_y*q7_dot + x154;
@@ -1257,7 +1304,6 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qd = qdd = 0: 113 mul, 77 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1266,19 +1312,19 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_a2_x = sin_q2*p.g;
     const Scalar F2_x = -neg_a2_x*p.m2;
     const Scalar x0 = -F2_x*p.cy2;
-    const Scalar cos_q2 = cos(q2);
     const Scalar a2_z = p.g*cos_q2;
     const Scalar F2_z = a2_z*p.m2;
     const Scalar x1 = p.cy2*F2_z;
     const Scalar x2 = -p.cx2*F2_z + F2_x*p.cz2;
     // link 'link3': velocities and accelerations
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar neg_a3_x = neg_a2_x*cos_q3;
-    const Scalar sin_q3 = sin(q3);
     const Scalar neg_a3_z = sin_q3*neg_a2_x;
     const Scalar F3_x = -p.m3*neg_a3_x;
     const Scalar F3_z = -p.m3*neg_a3_z;
@@ -1287,8 +1333,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x4 = -p.cz3*F3_y + p.cy3*F3_z;
     const Scalar x5 = F3_y*p.cx3 - p.cy3*F3_x;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar a4_x = -cos_q4*neg_a3_x + sin_q4*a2_z;
     const Scalar a4_z = sin_q4*neg_a3_x + cos_q4*a2_z;
     const Scalar F4_y = p.m4*neg_a3_z;
@@ -1298,8 +1344,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = -F4_x*p.cy4 + F4_y*p.cx4;
     const Scalar x8 = p.cz4*F4_x - p.cx4*F4_z;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_z = neg_a3_z*cos_q5 - a4_x*sin_q5;
     const Scalar F5_z = p.m5*a5_z;
     const Scalar a5_x = a4_x*cos_q5 + sin_q5*neg_a3_z;
@@ -1310,8 +1356,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x11 = -p.cx5*F5_z + F5_x*p.cz5;
     // link 'link6': velocities and accelerations
     const Scalar F6_y = p.m6*a5_z;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar a6_x = cos_q6*a5_x - a4_z*sin_q6;
     const Scalar F6_x = p.m6*a6_x;
     const Scalar x12 = F6_y*p.cx6 - F6_x*p.cy6;
@@ -1320,8 +1366,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x13 = -F6_y*p.cz6 + p.cy6*F6_z;
     const Scalar x14 = F6_x*p.cz6 - F6_z*p.cx6;
     // link 'link7': velocities and accelerations
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar a7_y = -sin_q7*a6_x + cos_q7*a5_z;
     const Scalar F7_y = p.m7*a7_y;
     const Scalar a7_x = cos_q7*a6_x + sin_q7*a5_z;
@@ -1401,7 +1447,6 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 1058 mul, 722 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1499,12 +1544,12 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar I7_yy = -x19 + p.Iyy7 + x22;
     const Scalar I7_xy = -h7_x*p.cy7;
     // link 'link7': composite body
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar dhc6_y_dq7 = -sin_q7*h7_y + cos_q7*h7_x;
     const Scalar hc6_x = h6_x + dhc6_y_dq7;
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x23 = p.d7*p.m7 + h7_z;
     const Scalar hc6_z = x23 + h6_z;
     const Scalar x24 = I7_xz - p.d7*h7_x;
@@ -1525,14 +1570,14 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar Ic6_xy = I6_xy + x34;
     const Scalar neg_dIc6_xz_dq7 = sin_q7*x24 + x25*cos_q7;
     const Scalar Ic6_yz = neg_dIc6_xz_dq7 + I6_yz;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar mc6 = p.m7 + p.m6;
     const Scalar x35 = x28 + x27 - x33;
     const Scalar Ic6_yy = I6_yy + x35;
@@ -2134,7 +2179,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 315 mul, 296 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2165,10 +2209,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x1 = p.cz1*F1_x - F1_z*p.cx1;
     const Scalar neg_N1_y = p.Iyy1*q1_ddot;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x2 = neg_w2_x*neg_w2_x;
-    const Scalar cos_q2 = cos(q2);
     const Scalar w2_z = q1_dot*cos_q2;
     const Scalar x3 = w2_z*w2_z;
     const Scalar x4 = -x2 - x3;
@@ -2214,8 +2258,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x32 = q2_ddot*p.Iyy2;
     const Scalar N2_y = -x31 + x32;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar x33 = w3_x*w3_x;
     const Scalar neg_w3_z = neg_w2_x*sin_q3 + q2_dot*cos_q3;
@@ -2272,8 +2316,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N3_y = x68 - x67;
     const Scalar x69 = p.cz3*F3_x - p.cx3*F3_z;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar a4_z = -a3_x*sin_q4 + cos_q4*a3_y;
     const Scalar w4_y = -q4_dot + neg_w3_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -2324,8 +2368,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N4_x = x99 + x100;
     const Scalar x101 = -p.cz4*F4_y + F4_z*p.cy4;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
     const Scalar x102 = w5_x*w5_x;
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
@@ -2382,8 +2426,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N5_y = x137 + x136;
     const Scalar x138 = -p.cx5*F5_z + F5_x*p.cz5;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar a6_x = cos_q6*a5_x + sin_q6*a5_y;
     const Scalar wd6_y = q6_ddot + wd5_z;
     const Scalar neg_w6_z = w5_y*cos_q6 - sin_q6*w5_x;
@@ -2436,8 +2480,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     // link 'link7': velocities and accelerations
     const Scalar w7_z = q7_dot - neg_w6_z;
     const Scalar x171 = w7_z*w7_z;
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_y = cos_q7*w6_y - sin_q7*w6_x;
     const Scalar x172 = w7_y*w7_y;
     const Scalar x173 = -x172 - x171;
@@ -2586,7 +2630,6 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 278 mul, 252 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2601,18 +2644,18 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar half_q1_dot = 0.5*q1_dot;
     const Scalar half_q2_dot = 0.5*q2_dot;
     const Scalar half_q3_dot = 0.5*q3_dot;
@@ -2630,7 +2673,6 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 /// Potential energy V(q): gravity and springs.
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Lagrange closed form: 52 mul, 35 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2638,29 +2680,29 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q2*cos_q3;
-    const Scalar sin_q3 = sin(q3);
     const Scalar x1 = sin_q2*sin_q3;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x2 = cos_q2*p.d3;
     const Scalar x3 = p.d1 + x2;
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x4 = -sin_q4*cos_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x5 = -x4*cos_q5 + sin_q5*x1;
     const Scalar x6 = cos_q4*cos_q2 + sin_q4*x0;
     const Scalar x7 = p.d5*x6;
     const Scalar x8 = x7 + x3;
     const Scalar x9 = x1*cos_q5 + sin_q5*x4;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x10 = -cos_q6*x5 + x6*sin_q6;
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x11 = x6*cos_q6 + sin_q6*x5;
     return -p.m4*p.g*(p.cx4*x4 - p.cz4*x6 - x1*p.cy4 - x3) + p.m7*((cos_q7*x9 + sin_q7*x10)*p.cy7 + p.cz7*x11 + p.d7*x11 - (cos_q7*x10 - sin_q7*x9)*p.cx7 + x8)*p.g - p.m3*p.g*(p.cz3*x1 - p.cy3*cos_q2 + p.cx3*x0 - x3) + (x9*p.cz5 + p.cx5*x5 + x8 - x6*p.cy5)*p.m5*p.g + p.m1*p.g*(p.d1 - p.cy1) + (p.cy6*x9 - x10*p.cx6 + x11*p.cz6 + x8)*p.m6*p.g - p.g*(p.cx2*sin_q2 - p.d1 - p.cz2*cos_q2)*p.m2;
 }
@@ -2672,7 +2714,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler, differentiated: 2872 mul, 2296 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2702,10 +2743,10 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF1_x_dq1_dot = dac1_x_dq1_dot*p.m1;
     const Scalar x1 = p.cz1*dF1_x_dq1_dot - dF1_z_dq1_dot*p.cx1;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x2 = neg_w2_x*neg_w2_x;
-    const Scalar cos_q2 = cos(q2);
     const Scalar w2_z = q1_dot*cos_q2;
     const Scalar x3 = w2_z*w2_z;
     const Scalar x4 = -x2 - x3;
@@ -2809,8 +2850,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN2_x_dq2_dot = x61 + x62;
     const Scalar x63 = dF2_x_dq2_dot*p.cz2 - dF2_z_dq2_dot*p.cx2;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar neg_w3_z = neg_w2_x*sin_q3 + q2_dot*cos_q3;
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar x64 = neg_w3_z*w3_x;
@@ -3038,8 +3079,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x207 = dF3_y_dq3_dot*p.cx3 - p.cy3*dF3_x_dq3_dot;
     const Scalar x208 = -dF3_z_dq3_dot*p.cx3 + p.cz3*dF3_x_dq3_dot;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar a4_x = a3_x*cos_q4 + sin_q4*a3_y;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
     const Scalar w4_y = -q4_dot + neg_w3_z;
@@ -3336,8 +3377,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x397 = -dF4_x_dq4_dot*p.cy4 + p.cx4*dF4_y_dq4_dot;
     const Scalar x398 = p.cz4*dF4_x_dq4_dot - dF4_z_dq4_dot*p.cx4;
     // link 'link5': velocities and accelerations
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
     const Scalar x399 = w5_z*w5_x;
@@ -3765,8 +3806,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN5_x_dq5_dot = x678 + x677;
     const Scalar x679 = -p.cx5*dF5_z_dq5_dot + dF5_x_dq5_dot*p.cz5;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar neg_a6_z = -sin_q6*a5_x + a5_y*cos_q6;
     const Scalar neg_w6_z = w5_y*cos_q6 - sin_q6*w5_x;
     const Scalar w6_y = q6_dot + w5_z;
@@ -4241,8 +4282,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     // link 'link7': velocities and accelerations
     const Scalar w7_z = q7_dot - neg_w6_z;
     const Scalar x986 = w7_z*w7_z;
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_y = cos_q7*w6_y - sin_q7*w6_x;
     const Scalar x987 = w7_y*w7_y;
     const Scalar x988 = -x986 - x987;
@@ -5613,11 +5654,10 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     const Scalar q1 = q[0];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1;
@@ -5633,14 +5673,13 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 2 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -5659,17 +5698,16 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 21 mul, 5 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
@@ -5691,21 +5729,20 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 36 mul, 11 add, 8 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
@@ -5728,26 +5765,25 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 52 mul, 22 add, 10 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x2 = cos_q4*x1 + cos_q1*sin_q4*sin_q2;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x3 = sin_q4*x1 - cos_q1*sin_q2*cos_q4;
     const Scalar x4 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x5 = sin_q4*sin_q1*sin_q2 + cos_q4*x4;
@@ -5776,7 +5812,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 64 mul, 26 add, 12 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -5784,22 +5819,22 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x6 = -sin_q4*x5 + sin_q1*sin_q2*cos_q4;
@@ -5830,7 +5865,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 6, 'link7'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 79 mul, 36 add, 14 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -5839,26 +5873,26 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = sin_q6*x1 + x4*cos_q6;
-    const Scalar sin_q7 = sin(q7);
     const Scalar x6 = sin_q5*x3 + x2*cos_q5;
     const Scalar x7 = -x4*sin_q6 + x1*cos_q6;
     const Scalar x8 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
@@ -5908,12 +5942,11 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar q1 = q[0];
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(3, 1) = -sin_q1;
@@ -5925,14 +5958,13 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 16 mul, 2 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_q1*sin_q2*p.d3;
@@ -5952,17 +5984,16 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 23 mul, 4 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_q1*sin_q2*p.d3;
@@ -5985,20 +6016,19 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 60 mul, 22 add, 8 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x0 = -sin_q4*(sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3) + sin_q1*sin_q2*cos_q4;
     const Scalar x1 = sin_q1*sin_q2*p.d3 + p.d5*x0;
     const Scalar x2 = sin_q4*(cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3) - cos_q1*sin_q2*cos_q4;
@@ -6038,22 +6068,21 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 76 mul, 28 add, 10 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = sin_q1*sin_q2*p.d3 + p.d5*x1;
     const Scalar x3 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
@@ -6063,8 +6092,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar x7 = cos_q2*p.d3 + p.d5*x6;
     const Scalar x8 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x9 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -x2;
@@ -6099,7 +6128,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 6, 'link7'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 104 mul, 48 add, 12 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -6107,22 +6135,22 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar sin_q6 = sin(q6);
     const Scalar x4 = sin_q6*(sin_q5*x3 + x2*cos_q5) + x1*cos_q6;
     const Scalar x5 = p.d7*x4;
     const Scalar x6 = p.d5*x1;
@@ -6202,14 +6230,13 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 0 add, 2 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[3] = -q2_dot*cos_q1*q1_dot;
@@ -6220,18 +6247,17 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 69 mul, 23 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x1 = q3_dot*cos_q2 + q1_dot;
     const Scalar x2 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
     const Scalar x3 = x2*cos_q2*p.d3 + cos_q1*sin_q2*x1*p.d3;
@@ -6253,7 +6279,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 89 mul, 33 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -6262,13 +6287,13 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
-    const Scalar sin_q1 = sin(q1);
     const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
     const Scalar x2 = x1 + x0;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x3 = q3_dot*cos_q2 + q1_dot;
     const Scalar x4 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
     const Scalar x5 = x4*cos_q2*p.d3 + cos_q1*sin_q2*p.d3*x3;
@@ -6283,8 +6308,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar x14 = q2_dot*cos_q1*q1_dot;
     const Scalar x15 = x12 + x14 - x13;
     const Scalar x16 = -x10*cos_q2*p.d3 + sin_q1*sin_q2*p.d3*x3;
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x17 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x18 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     Eigen::Matrix<Scalar, 6, 1> X;
@@ -6300,7 +6325,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 153 mul, 76 add, 8 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -6311,10 +6335,11 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
-    const Scalar sin_q1 = sin(q1);
     const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
     const Scalar x2 = x1 + x0;
     const Scalar x3 = q3_dot*sin_q1*sin_q2;
@@ -6324,15 +6349,14 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar x7 = q2_dot*sin_q1;
     const Scalar x8 = -x6 + x7;
     const Scalar x9 = sin_q1*sin_q2*x8*p.d3 + cos_q1*sin_q2*x5*p.d3;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x10 = q3_dot*cos_q2;
     const Scalar x11 = x10 + q1_dot;
     const Scalar x12 = cos_q1*sin_q2*x11*p.d3 + x8*cos_q2*p.d3;
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x13 = sin_q2*sin_q3*q4_dot;
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x14 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
     const Scalar x15 = -x10 + x13 - q1_dot - x14*q5_dot;
     const Scalar x16 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
@@ -6374,7 +6398,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 181 mul, 103 add, 10 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -6387,15 +6410,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x3 = q3_dot*cos_q1*sin_q2;
@@ -6451,8 +6474,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x53 = -x47 - x45 + x46 + x52 - x51 + x50 + x49;
     const Scalar x54 = sin_q1*x26*sin_q2*p.d3 - x10*cos_q2*p.d3;
     const Scalar x55 = x40*p.d5*x1 + p.d5*x43*x34;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x56 = -sin_q5*(sin_q4*sin_q1*sin_q2 + cos_q4*x0) + x2*cos_q5;
     const Scalar x57 = sin_q2*sin_q3*cos_q5 + (sin_q2*cos_q4*cos_q3 - sin_q4*cos_q2)*sin_q5;
     const Scalar x58 = cos_q5*x7 + sin_q5*(x12*cos_q4 + cos_q1*sin_q4*sin_q2);
@@ -6469,7 +6492,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 6, 'link7'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 242 mul, 159 add, 12 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -6484,26 +6506,26 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     const Scalar x1 = q4_dot*x0;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x2 = q3_dot*cos_q1*sin_q2;
     const Scalar x3 = q2_dot*sin_q1;
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x4 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar cos_q4 = cos(q4);
     const Scalar x5 = sin_q4*x4 - cos_q1*sin_q2*cos_q4;
     const Scalar x6 = q5_dot*x5;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x7 = cos_q4*x4 + cos_q1*sin_q4*sin_q2;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x8 = cos_q6*x5 + (sin_q5*x0 - cos_q5*x7)*sin_q6;
     const Scalar x9 = cos_q5*x0 + sin_q5*x7;
     const Scalar x10 = q6_dot*x9;
@@ -6663,7 +6685,6 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 71 mul, 51 add, 14 calls.
     // (common subexpressions of the frames' closed forms would take 85 mul, 58 add, 14 calls.)
     const Scalar q1 = q[0];
@@ -6674,18 +6695,18 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link1': pose
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     // link 'link2': pose
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
     const Scalar x3 = sin_q1*sin_q2;
     // link 'link3': pose
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x4 = x0*cos_q3 - sin_q1*sin_q3;
     const Scalar x5 = -sin_q1*cos_q3 - sin_q3*x0;
     const Scalar x6 = x2*cos_q3 + cos_q1*sin_q3;
@@ -6697,8 +6718,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x12 = cos_q2*p.d3;
     const Scalar x13 = x12 + p.d1;
     // link 'link4': pose
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x14 = cos_q4*x4 + sin_q4*x1;
     const Scalar x15 = cos_q4*x1 - sin_q4*x4;
     const Scalar x16 = sin_q4*x3 + x6*cos_q4;
@@ -6706,8 +6727,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x18 = -cos_q4*x8 + sin_q4*cos_q2;
     const Scalar x19 = cos_q4*cos_q2 + sin_q4*x8;
     // link 'link5': pose
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x20 = sin_q5*x5 + x14*cos_q5;
     const Scalar x21 = cos_q5*x5 - x14*sin_q5;
     const Scalar x22 = x16*cos_q5 + sin_q5*x7;
@@ -6721,8 +6742,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x30 = p.d5*x19;
     const Scalar x31 = x30 + x13;
     // link 'link6': pose
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x32 = -x15*sin_q6 + x20*cos_q6;
     const Scalar x33 = -sin_q6*x20 - x15*cos_q6;
     const Scalar x34 = -x17*sin_q6 + cos_q6*x22;
@@ -6730,8 +6751,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x36 = x24*cos_q6 - x19*sin_q6;
     const Scalar x37 = -sin_q6*x24 - x19*cos_q6;
     // link 'link7': pose
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x38 = sin_q7*x21 + cos_q7*x32;
     const Scalar x39 = -sin_q7*x32 + x21*cos_q7;
     const Scalar x40 = x23*sin_q7 + cos_q7*x34;
@@ -6870,7 +6891,6 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 119 mul, 84 add, 12 calls.
     // (common subexpressions of the frames' closed forms would take 142 mul, 88 add, 12 calls.)
     const Scalar q1 = q[0];
@@ -6880,21 +6900,21 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     // link 'link2': pose
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*sin_q2;
     const Scalar x1 = cos_q1*sin_q2;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x2 = cos_q1*cos_q2;
     const Scalar x3 = sin_q1*cos_q2;
     // link 'link3': pose
     const Scalar x4 = x0*p.d3;
     const Scalar x5 = x1*p.d3;
     const Scalar x6 = cos_q2*p.d3;
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x7 = -sin_q1*cos_q3 - x2*sin_q3;
     const Scalar x8 = cos_q1*cos_q3 - sin_q3*x3;
     const Scalar x9 = sin_q2*sin_q3;
@@ -6902,8 +6922,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x11 = x2*cos_q3 - sin_q1*sin_q3;
     const Scalar x12 = sin_q2*cos_q3;
     // link 'link4': pose
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x13 = -sin_q4*x10 + cos_q4*x0;
     const Scalar x14 = cos_q4*x1 - sin_q4*x11;
     const Scalar x15 = x12*sin_q4 + cos_q4*cos_q2;
@@ -6916,8 +6936,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x21 = x14*p.d5;
     const Scalar x22 = x21 + x5;
     const Scalar x23 = p.d5*x15;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x24 = cos_q5*x7 - x16*sin_q5;
     const Scalar x25 = cos_q5*x8 - x17*sin_q5;
     const Scalar x26 = x9*cos_q5 - sin_q5*x18;
@@ -6925,8 +6945,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x28 = x16*cos_q5 + sin_q5*x7;
     const Scalar x29 = cos_q5*x18 + sin_q5*x9;
     // link 'link6': pose
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x30 = -x13*cos_q6 - sin_q6*x27;
     const Scalar x31 = -x28*sin_q6 - x14*cos_q6;
     const Scalar x32 = -x15*cos_q6 - sin_q6*x29;
@@ -7184,7 +7204,6 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -7193,30 +7212,30 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     const Scalar x0 = 1.0/(p.m7 + p.m1 + p.m6 + p.m4 + p.m3 + p.m5 + p.m2);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x2 = sin_q4*x1 - cos_q1*sin_q2*cos_q4;
     const Scalar x3 = p.d5*x2;
     const Scalar x4 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x5 = cos_q4*x1 + cos_q1*sin_q4*sin_q2;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x6 = cos_q5*x5 - sin_q5*x4;
     const Scalar x7 = sin_q5*x5 + x4*cos_q5;
     const Scalar x8 = cos_q1*sin_q2*p.d3;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x9 = -x6*sin_q6 + x2*cos_q6;
     const Scalar x10 = x6*cos_q6 + x2*sin_q6;
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x11 = sin_q1*sin_q2*p.d3;
     const Scalar x12 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x13 = -x12*sin_q4 + sin_q1*sin_q2*cos_q4;
@@ -7248,22 +7267,21 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
     const Scalar x2 = p.d5*x1;
     const Scalar x3 = cos_q1*sin_q2*p.d3;
@@ -7273,12 +7291,12 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x7 = p.d5*x6;
     const Scalar x8 = sin_q1*sin_q2*p.d3;
     const Scalar x9 = x8 + x7;
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x10 = sin_q4*sin_q1*sin_q2 + cos_q4*x5;
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x11 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar sin_q6 = sin(q6);
     const Scalar x12 = x6*cos_q6 + sin_q6*(sin_q5*x11 + x10*cos_q5);
     const Scalar x13 = x12*p.d7;
     const Scalar x14 = x13 + x8 + x7;

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::panda {
 
@@ -32,6 +33,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -298,7 +348,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
@@ -312,18 +361,18 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     // link 'link1': velocities and accelerations
     const Scalar x0 = q1_dot*q1_dot;
     const Scalar ac1_y = -0.002081*x0;
@@ -726,7 +775,6 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // composite-rigid-body recursion (detail::mass_matrix): 188 mul, 189 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -734,18 +782,18 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5, sin_q6, cos_q6, sin_q7, cos_q7);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -753,7 +801,6 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 421 mul, 348 add, 12 calls.
     (void)p;
     const Scalar q2 = q[1];
@@ -777,9 +824,9 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar F1_x = 4.970684*ac1_x;
     const Scalar x1 = -0.002081*F1_x + 0.003875*F1_y;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_w2_x = sin_q2*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar neg_w2_y = q1_dot*cos_q2;
     const Scalar x2 = neg_w2_x*neg_w2_y;
     const Scalar x3 = neg_w2_x*neg_w2_x;
@@ -814,9 +861,9 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x22 = x17*neg_w2_y - neg_w2_x*x13;
     const Scalar N2_z = x21 + x22;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x23 = -sin_q3*wd2_x;
-    const Scalar cos_q3 = cos(q3);
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar wd3_y = x23 - q3_dot*w3_x;
     const Scalar w3_z = q3_dot + neg_w2_y;
@@ -866,12 +913,12 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N3_z = x53 + x52;
     const Scalar x54 = -0.039252*F3_x + 0.027518*F3_y;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x55 = 0.0825*x25;
     const Scalar x56 = a3_z + x55;
     const Scalar x57 = 0.0825*x31;
     const Scalar x58 = a3_x + x57;
-    const Scalar cos_q4 = cos(q4);
     const Scalar a4_x = cos_q4*x58 + sin_q4*x56;
     const Scalar w4_z = -w3_y + q4_dot;
     const Scalar w4_x = sin_q4*w3_z + cos_q4*w3_x;
@@ -923,8 +970,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x91 = -0.008641*wd3_y + 0.019552*wd4_y + 0.007796*wd4_x;
     const Scalar N4_y = x90 + x91;
     // link 'link5': velocities and accelerations
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_x = w4_x*cos_q5 - sin_q5*w4_z;
     const Scalar w5_z = w4_y + q5_dot;
     const Scalar x92 = w5_z*w5_x;
@@ -988,8 +1035,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     // link 'link6': velocities and accelerations
     const Scalar w6_z = q6_dot - w5_y;
     const Scalar x135 = w6_z*w6_z;
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_x = w5_z*sin_q6 + w5_x*cos_q6;
     const Scalar x136 = w6_x*w6_x;
     const Scalar x137 = -x135 - x136;
@@ -1037,8 +1084,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N6_x = x164 + x165;
     const Scalar x166 = 0.010517*F6_y - 0.014117*F6_z;
     // link 'link7': velocities and accelerations
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_y = w6_z*cos_q7 - sin_q7*w6_x;
     const Scalar x167 = w7_y*w7_y;
     const Scalar w7_x = sin_q7*w6_z + cos_q7*w6_x;
@@ -1174,7 +1221,6 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qd = qdd = 0: 119 mul, 80 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1183,29 +1229,29 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link2': velocities and accelerations
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_a2_y = p.g*cos_q2;
     const Scalar F2_y = -0.646926*neg_a2_y;
     const Scalar x0 = -0.003495*F2_y;
-    const Scalar sin_q2 = sin(q2);
     const Scalar neg_a2_x = sin_q2*p.g;
     const Scalar F2_x = -0.646926*neg_a2_x;
     const Scalar x1 = 0.003495*F2_x;
     const Scalar x2 = -0.003141*F2_y + 0.02872*F2_x;
     // link 'link3': velocities and accelerations
     const Scalar F3_z = 3.228604*neg_a2_y;
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar a3_y = sin_q3*neg_a2_x;
     const Scalar F3_y = 3.228604*a3_y;
     const Scalar x3 = 0.066502*F3_y + 0.039252*F3_z;
-    const Scalar cos_q3 = cos(q3);
     const Scalar neg_a3_x = neg_a2_x*cos_q3;
     const Scalar F3_x = -3.228604*neg_a3_x;
     const Scalar x4 = -0.027518*F3_z - 0.066502*F3_x;
     const Scalar x5 = -0.039252*F3_x + 0.027518*F3_y;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar a4_x = -cos_q4*neg_a3_x + sin_q4*neg_a2_y;
     const Scalar a4_y = neg_a2_y*cos_q4 + sin_q4*neg_a3_x;
     const Scalar F4_x = 3.587895*a4_x;
@@ -1215,8 +1261,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = -0.027454*F4_y + 0.104419*F4_z;
     const Scalar x8 = -0.05317*F4_y - 0.104419*F4_x;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_y = cos_q5*a3_y - a4_x*sin_q5;
     const Scalar a5_x = sin_q5*a3_y + a4_x*cos_q5;
     const Scalar F5_x = 1.225946*a5_x;
@@ -1227,8 +1273,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x11 = 0.011953*F5_z - 0.038437*F5_x;
     // link 'link6': velocities and accelerations
     const Scalar F6_z = -1.666555*a5_y;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar a6_x = cos_q6*a5_x + a4_y*sin_q6;
     const Scalar F6_x = 1.666555*a6_x;
     const Scalar x12 = -0.010517*F6_x - 0.060149*F6_z;
@@ -1237,8 +1283,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x13 = 0.010517*F6_y - 0.014117*F6_z;
     const Scalar x14 = 0.014117*F6_x + 0.060149*F6_y;
     // link 'link7': velocities and accelerations
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar a7_y = -cos_q7*a5_y - sin_q7*a6_x;
     const Scalar F7_y = 0.735522*a7_y;
     const Scalar a7_x = -sin_q7*a5_y + cos_q7*a6_x;
@@ -1323,7 +1369,6 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 1115 mul, 774 add, 12 calls.
     (void)p;
     const Scalar q2 = q[1];
@@ -1340,9 +1385,10 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
     // link 'link7': composite body
-    const Scalar cos_q6 = cos(q6);
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar dhc6_x_dq7 = 0.003127439544*cos_q7 - 0.007735484874*sin_q7;
     const Scalar x0 = sin_q7*cos_q7;
     const Scalar x1 = cos_q7*cos_q7;
@@ -1351,9 +1397,8 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar Ic6_xz = -0.000103758917218685 + x3;
     const Scalar dIc6_xy_dq7 = -0.000548359106408232*cos_q7 - 0.001672482661783778*sin_q7;
     const Scalar Ic6_yz = 9.3569097314605e-05 - dIc6_xy_dq7;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar dhc6_z_dq7 = 0.007735484874*cos_q7 + 0.003127439544*sin_q7;
     const Scalar x4 = 0.064725936 + dhc6_z_dq7;
     const Scalar hc6_x = x4 + 0.100241616695;
@@ -1369,12 +1414,12 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar x10 = 0.005695882368 + 0.176*dhc6_z_dq7 + x9;
     const Scalar Ic6_zz = x10 + 0.01179456023023895;
     const Scalar hc6_z = -0.017527158935 - dhc6_x_dq7;
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar dhc5_x_dq7 = dhc6_x_dq7*cos_q6;
     const Scalar dhc4_x_dq7 = sin_q5*dhc6_z_dq7 + dhc5_x_dq7*cos_q5;
     const Scalar dhc5_z_dq7 = sin_q6*dhc6_x_dq7;
@@ -2053,7 +2098,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 435 mul, 376 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2085,11 +2129,11 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N1_z = 0.009117*q1_ddot;
     // link 'link2': velocities and accelerations
     const Scalar x2 = q2_dot*q2_dot;
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_w2_y = q1_dot*cos_q2;
     const Scalar x3 = neg_w2_y*neg_w2_y;
     const Scalar x4 = -x2 - x3;
-    const Scalar sin_q2 = sin(q2);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x5 = q2_dot*neg_w2_x;
     const Scalar x6 = q1_ddot*cos_q2;
@@ -2134,8 +2178,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N2_z = x31 + x32;
     // link 'link3': velocities and accelerations
     const Scalar wd3_z = q3_ddot - wd2_y;
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x33 = q2_ddot*cos_q3 - sin_q3*wd2_x;
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar wd3_y = x33 - q3_dot*w3_x;
@@ -2191,8 +2235,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N3_y = x68 + x67;
     const Scalar x69 = -0.027518*F3_z - 0.066502*F3_x;
     // link 'link4': velocities and accelerations
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar w4_x = sin_q4*w3_z + cos_q4*w3_x;
     const Scalar w4_y = cos_q4*w3_z - sin_q4*w3_x;
     const Scalar w4_z = -w3_y + q4_dot;
@@ -2251,8 +2295,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     // link 'link5': velocities and accelerations
     const Scalar x107 = 0.0825*x78;
     const Scalar x108 = -x107 - neg_a4_z;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x109 = 0.0825*x81;
     const Scalar x110 = a4_x - x109;
     const Scalar x111 = -x108*cos_q5 - sin_q5*x110;
@@ -2313,8 +2357,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x149 = -w5_x*x140 + w5_z*x136;
     const Scalar N5_y = x148 + x149;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x150 = wd5_x*cos_q6 + wd5_z*sin_q6;
     const Scalar w6_y = -sin_q6*w5_x + w5_z*cos_q6;
     const Scalar wd6_x = x150 + q6_dot*w6_y;
@@ -2365,10 +2409,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x181 = 0.000341*wd6_y - 0.001158*wd6_x + 0.005433*wd6_z;
     const Scalar N6_z = x181 + x180;
     // link 'link7': velocities and accelerations
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_z = q7_dot - w6_y;
     const Scalar x182 = w7_z*w7_z;
-    const Scalar sin_q7 = sin(q7);
     const Scalar w7_x = sin_q7*w6_z + cos_q7*w6_x;
     const Scalar x183 = w7_x*w7_x;
     const Scalar x184 = -x183 - x182;
@@ -2522,7 +2566,6 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 230 mul, 216 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2537,18 +2580,18 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar half_q1_dot = 0.5*q1_dot;
     const Scalar half_q2_dot = 0.5*q2_dot;
     const Scalar half_q3_dot = 0.5*q3_dot;
@@ -2566,7 +2609,6 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 /// Potential energy V(q): gravity and springs.
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Lagrange closed form: 67 mul, 47 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2574,50 +2616,50 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q2*cos_q3;
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x1 = cos_q4*x0;
     const Scalar x2 = 82500.0*x1;
     const Scalar x3 = 316000.0*cos_q2;
     const Scalar x4 = 82500.0*x0;
     const Scalar x5 = 333000.0 - x4 + x3;
-    const Scalar sin_q4 = sin(q4);
     const Scalar x6 = sin_q4*cos_q2;
     const Scalar x7 = 82500.0*x6;
     const Scalar x8 = x2 + x5 - x7;
     const Scalar x9 = x6;
     const Scalar x10 = x1;
     const Scalar x11 = x10 - x9;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x12 = sin_q5*x11;
     const Scalar x13 = sin_q4*x0;
     const Scalar x14 = x13;
-    const Scalar sin_q3 = sin(q3);
     const Scalar x15 = sin_q2*sin_q3;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x16 = x15*cos_q5;
     const Scalar x17 = sin_q5*x15;
     const Scalar x18 = cos_q4*cos_q2;
     const Scalar x19 = x18;
     const Scalar x20 = cos_q5*x11;
     const Scalar x21 = x17 - x20;
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x22 = x21*cos_q6;
-    const Scalar sin_q6 = sin(q6);
     const Scalar x23 = x14 + x19;
     const Scalar x24 = x23*sin_q6;
     const Scalar x25 = x24 + x22;
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x26 = x12 + x16;
     const Scalar x27 = x23*cos_q6;
     const Scalar x28 = x21*sin_q6;
     const Scalar x29 = 384000.0*x18;
     const Scalar x30 = 384000.0*x13;
     const Scalar x31 = x30 + x29 + x8;
-    const Scalar sin_q7 = sin(q7);
     const Scalar x32 = x15;
     return 1.41853379992*p.g - 1.225946e-06*p.g*(11953.0*x17 - 41065.0*x12 - 345563.0*x14 - 11953.0*x20 - 345563.0*x19 - x8 - 41065.0*x16) - 3.587895e-06*p.g*(27454.0*x32 - 104419.0*x19 - 53170.0*x10 - 104419.0*x14 + 53170.0*x9 - x5) + 7.35522e-07*p.g*(x31 + 61597.0*x28 - 10517.0*sin_q7*x26 + 10517.0*x25*cos_q7 + 88000.0*x22 - 61597.0*x27 + 88000.0*x24 + 4252.0*x26*cos_q7 + 4252.0*x25*sin_q7) + 1.666555e-06*p.g*(60149.0*x24 - 14117.0*x27 + x31 + 10517.0*x12 + 10517.0*x16 + 60149.0*x22 + 14117.0*x28) + 6.46926e-07*(28720.0*cos_q2 + 3141.0*sin_q2 + 333000.0)*p.g - 6.457208e-06*p.g*(13759.0*x0 - 124749.0*cos_q2 - 166500.0 - 19626.0*x32);
 }
@@ -2629,7 +2671,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler, differentiated: 4056 mul, 3296 add, 12 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2659,9 +2700,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF1_x_dq1_dot = 4.970684*dac1_x_dq1_dot;
     const Scalar x1 = -0.002081*dF1_x_dq1_dot + 0.003875*dF1_y_dq1_dot;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar neg_a2_x = sin_q2*p.g;
-    const Scalar cos_q2 = cos(q2);
     const Scalar neg_w2_y = q1_dot*cos_q2;
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x2 = neg_w2_y*neg_w2_y - (neg_w2_x*neg_w2_x);
@@ -2774,8 +2815,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x70 = -0.003495*dF2_y_dq2_dot - 0.02872*dF2_z_dq2_dot;
     const Scalar x71 = 0.02872*dF2_x_dq2_dot - 0.003141*dF2_y_dq2_dot;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar dw3_x_dq2 = -neg_w2_y*cos_q3;
     const Scalar dw3_y_dq2 = neg_w2_y*sin_q3;
     const Scalar x72 = -wd2_y*sin_q3;
@@ -3015,8 +3056,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x228 = 0.01083*w3_y - x106 + 0.012805*w3_z;
     const Scalar dN3_x_dq3_dot = x148 + x228;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar dw4_x_dq2 = cos_q4*dw3_x_dq2 - neg_w2_x*sin_q4;
     const Scalar x229 = sin_q4*wd2_x + dwd3_x_dq2*cos_q4;
     const Scalar dw4_y_dq2 = -neg_w2_x*cos_q4 - sin_q4*dw3_x_dq2;
@@ -3366,8 +3407,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN4_y_dq4_dot = x463 + x343;
     const Scalar x464 = -0.104419*dF4_x_dq4_dot - 0.05317*dF4_y_dq4_dot;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar dw5_y_dq2 = dw3_y_dq2*cos_q5 - sin_q5*dw4_x_dq2;
     const Scalar x465 = sin_q5*dwd3_y_dq2 + cos_q5*dwd4_x_dq2;
     const Scalar dwd5_x_dq2 = x465 + dw5_y_dq2*q5_dot;
@@ -3870,8 +3911,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN5_x_dq5_dot = x640 + x819;
     const Scalar x820 = -0.041065*dF5_x_dq5_dot - 0.011953*dF5_y_dq5_dot;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_y = -sin_q6*w5_x + w5_z*cos_q6;
     const Scalar dw6_y_dq2 = -dw5_x_dq2*sin_q6 + dw4_y_dq2*cos_q6;
     const Scalar w6_z = q6_dot - w5_y;
@@ -4374,8 +4415,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN6_x_dq6_dot = x1155 + x987;
     const Scalar x1156 = 0.014117*dF6_x_dq6_dot + 0.060149*dF6_y_dq6_dot;
     // link 'link7': velocities and accelerations
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_y = w6_z*cos_q7 - sin_q7*w6_x;
     const Scalar dw7_x_dq2 = -sin_q7*dw5_y_dq2 + cos_q7*dw6_x_dq2;
     const Scalar w7_x = sin_q7*w6_z + cos_q7*w6_x;
@@ -5881,12 +5922,11 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar q1 = q[0];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1;
@@ -5902,15 +5942,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 3 add, 4 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -5929,18 +5968,17 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 21 mul, 5 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
@@ -5962,22 +6000,21 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 48 mul, 16 add, 8 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
@@ -6000,7 +6037,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 91 mul, 34 add, 10 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6008,19 +6044,19 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x2 = cos_q4*x1 + cos_q1*sin_q4*sin_q2;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x3 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x4 = sin_q4*sin_q1*sin_q2 + cos_q4*x3;
     const Scalar x5 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
@@ -6046,7 +6082,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 103 mul, 40 add, 12 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6055,22 +6090,22 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x6 = -sin_q4*x5 + sin_q1*sin_q2*cos_q4;
@@ -6101,7 +6136,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 6, 'link7'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 127 mul, 52 add, 14 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6111,26 +6145,26 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = sin_q6*x1 - x4*cos_q6;
-    const Scalar sin_q7 = sin(q7);
     const Scalar x6 = sin_q5*x3 + x2*cos_q5;
     const Scalar x7 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x8 = sin_q4*sin_q1*sin_q2 + cos_q4*x7;
@@ -6165,7 +6199,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 7, 'flange'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_7(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 139 mul, 58 add, 14 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6175,26 +6208,26 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_7(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar cos_q7 = cos(q7);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = sin_q6*x1 - x4*cos_q6;
-    const Scalar sin_q7 = sin(q7);
     const Scalar x6 = sin_q5*x3 + x2*cos_q5;
     const Scalar x7 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x8 = sin_q4*sin_q1*sin_q2 + cos_q4*x7;
@@ -6241,12 +6274,11 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar q1 = q[0];
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(3, 1) = -sin_q1;
@@ -6258,15 +6290,14 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 16 mul, 2 add, 4 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.316*sin_q1*sin_q2;
@@ -6286,18 +6317,17 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 64 mul, 16 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = 165.0*sin_q2*cos_q3 - 632.0*cos_q2;
     const Scalar x1 = 165.0*cos_q1*cos_q3*cos_q2 - 165.0*sin_q1*sin_q3 + 632.0*cos_q1*sin_q2;
     const Scalar x2 = 632.0*sin_q1*sin_q2 + 165.0*cos_q1*sin_q3 + 165.0*sin_q1*cos_q3*cos_q2;
@@ -6326,22 +6356,21 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 173 mul, 54 add, 8 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q4 = sin(q4);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x2 = -165.0*sin_q2*cos_q4*cos_q3 - 768.0*cos_q4*cos_q2 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2 + 165.0*sin_q4*cos_q2 - 768.0*sin_q4*sin_q2*cos_q3;
     const Scalar x3 = 632.0*sin_q1*sin_q2 - 165.0*sin_q4*sin_q1*sin_q2 - 768.0*sin_q4*x0 + 165.0*cos_q1*sin_q3 + 165.0*sin_q1*cos_q3*cos_q2 - 165.0*cos_q4*x0 + 768.0*sin_q1*sin_q2*cos_q4;
@@ -6382,7 +6411,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 189 mul, 60 add, 10 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6390,15 +6418,15 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q4 = sin(q4);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x2 = -165.0*sin_q2*cos_q4*cos_q3 - 768.0*cos_q4*cos_q2 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2 + 165.0*sin_q4*cos_q2 - 768.0*sin_q4*sin_q2*cos_q3;
     const Scalar x3 = 632.0*sin_q1*sin_q2 - 165.0*sin_q4*sin_q1*sin_q2 - 768.0*sin_q4*x0 + 165.0*cos_q1*sin_q3 + 165.0*sin_q1*cos_q3*cos_q2 - 165.0*cos_q4*x0 + 768.0*sin_q1*sin_q2*cos_q4;
@@ -6408,8 +6436,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar x7 = 55.0*sin_q2*cos_q4*cos_q3 + 256.0*sin_q4*sin_q2*cos_q3 - 55.0*sin_q4*cos_q2 + 256.0*cos_q4*cos_q2;
     const Scalar x8 = -55.0*cos_q1*sin_q4*sin_q2 - 256.0*sin_q4*x1 + 256.0*cos_q1*sin_q2*cos_q4 - 55.0*cos_q4*x1;
     const Scalar x9 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.0825*cos_q1*sin_q3 + 0.384*sin_q4*x0 - 0.384*sin_q1*sin_q2*cos_q4 + 0.0825*sin_q4*sin_q1*sin_q2 - 0.316*sin_q1*sin_q2 - 0.0825*sin_q1*cos_q3*cos_q2 + 0.0825*cos_q4*x0;
@@ -6444,7 +6472,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 6, 'link7'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 249 mul, 103 add, 12 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6453,23 +6480,23 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q4 = sin(q4);
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
-    const Scalar sin_q5 = sin(q5);
     const Scalar x4 = sin_q5*x3 + x2*cos_q5;
-    const Scalar cos_q6 = cos(q6);
     const Scalar x5 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     const Scalar x6 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x7 = x6*cos_q4 + cos_q1*sin_q4*sin_q2;
@@ -6554,7 +6581,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 7, 'flange'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_7(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 275 mul, 131 add, 12 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6563,23 +6589,23 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_7(const VectorT<Scalar>& q, 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q4 = sin(q4);
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
-    const Scalar sin_q5 = sin(q5);
     const Scalar x4 = sin_q5*x3 + x2*cos_q5;
-    const Scalar cos_q6 = cos(q6);
     const Scalar x5 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x6 = sin_q4*x5 - cos_q1*sin_q2*cos_q4;
     const Scalar x7 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
@@ -6694,14 +6720,13 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 0 add, 2 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[3] = -q2_dot*cos_q1*q1_dot;
@@ -6712,7 +6737,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 69 mul, 23 add, 4 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6720,11 +6744,11 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x1 = q3_dot*cos_q2 + q1_dot;
     const Scalar x2 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
     const Scalar x3 = cos_q1*sin_q2*x1 + x2*cos_q2;
@@ -6746,7 +6770,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 129 mul, 50 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6756,15 +6779,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
-    const Scalar sin_q1 = sin(q1);
     const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
     const Scalar x2 = x1 + x0;
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x3 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x4 = q2_dot*cos_q1 + q3_dot*sin_q1*sin_q2;
     const Scalar x5 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
@@ -6799,7 +6822,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 226 mul, 120 add, 8 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6811,15 +6833,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     const Scalar x3 = x2*q4_dot;
@@ -6894,7 +6916,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 245 mul, 144 add, 10 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -6908,15 +6929,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q4 = cos(q4);
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     const Scalar x3 = x2*q4_dot;
@@ -6984,8 +7005,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x65 = x36*q5_dot*x1;
     const Scalar x66 = -x54 + x55 + x59 - x56 + x64 - x58 + x65;
     const Scalar x67 = x30*sin_q1*sin_q2 - x18*cos_q2;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x68 = -sin_q5*x15 + x10*cos_q5;
     const Scalar x69 = sin_q2*sin_q3*cos_q5 + sin_q5*x39;
     const Scalar x70 = sin_q5*x43 + x2*cos_q5;
@@ -7002,7 +7023,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 6, 'link7'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 309 mul, 209 add, 12 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -7018,20 +7038,20 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*sin_q1*sin_q2;
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = -sin_q4*x1 + sin_q1*sin_q2*cos_q4;
     const Scalar x6 = q5_dot*x5;
@@ -7040,8 +7060,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>
     const Scalar x9 = -x6 - x0 - x8 + q6_dot*x4 + x7;
     const Scalar x10 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x11 = sin_q4*x10 - cos_q1*sin_q2*cos_q4;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x12 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     const Scalar x13 = x10*cos_q4 + cos_q1*sin_q4*sin_q2;
     const Scalar x14 = x13*cos_q5 - x12*sin_q5;
@@ -7141,7 +7161,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 7, 'flange'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_7(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 342 mul, 240 add, 12 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -7157,20 +7176,20 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_7(const VectorT<Scalar>
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*sin_q1*sin_q2;
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = q6_dot*x4;
     const Scalar x6 = -sin_q4*x1 + sin_q1*sin_q2*cos_q4;
@@ -7189,9 +7208,9 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_7(const VectorT<Scalar>
     const Scalar x19 = cos_q5*x11 + sin_q5*x18;
     const Scalar x20 = q6_dot*x19;
     const Scalar x21 = x12 - x14 - x17 + x13 + x20;
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x22 = sin_q5*x3 + x2*cos_q5;
-    const Scalar cos_q6 = cos(q6);
     const Scalar x23 = cos_q6*x22 + x6*sin_q6;
     const Scalar x24 = -sin_q5*x11 + cos_q5*x18;
     const Scalar x25 = x16*sin_q6 - x24*cos_q6;
@@ -7366,7 +7385,6 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 80 mul, 63 add, 14 calls.
     // (common subexpressions of the frames' closed forms would take 145 mul, 135 add, 14 calls.)
     (void)p;
@@ -7378,18 +7396,18 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link1': pose
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     // link 'link2': pose
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
     const Scalar x3 = sin_q1*sin_q2;
     // link 'link3': pose
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x4 = x0*cos_q3 - sin_q1*sin_q3;
     const Scalar x5 = -sin_q1*cos_q3 - sin_q3*x0;
     const Scalar x6 = x2*cos_q3 + cos_q1*sin_q3;
@@ -7401,8 +7419,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x12 = 0.316*cos_q2;
     const Scalar x13 = x12 + 0.333;
     // link 'link4': pose
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x14 = cos_q4*x4 + sin_q4*x1;
     const Scalar x15 = cos_q4*x1 - sin_q4*x4;
     const Scalar x16 = sin_q4*x3 + x6*cos_q4;
@@ -7416,8 +7434,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x24 = 0.0825*x8;
     const Scalar x25 = x13 - x24;
     // link 'link5': pose
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x26 = sin_q5*x5 + x14*cos_q5;
     const Scalar x27 = cos_q5*x5 - x14*sin_q5;
     const Scalar x28 = x16*cos_q5 + sin_q5*x7;
@@ -7437,8 +7455,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x42 = x25 - x41;
     const Scalar x43 = x40 + x42;
     // link 'link6': pose
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x44 = x26*cos_q6 + x15*sin_q6;
     const Scalar x45 = -x26*sin_q6 + x15*cos_q6;
     const Scalar x46 = x28*cos_q6 + x17*sin_q6;
@@ -7446,8 +7464,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x48 = x30*cos_q6 + x19*sin_q6;
     const Scalar x49 = x19*cos_q6 - x30*sin_q6;
     // link 'link7': pose
-    const Scalar sin_q7 = sin(q7);
-    const Scalar cos_q7 = cos(q7);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x50 = cos_q7*x44 - sin_q7*x27;
     const Scalar x51 = -sin_q7*x44 - cos_q7*x27;
     const Scalar x52 = -sin_q7*x29 + cos_q7*x46;
@@ -7610,7 +7628,6 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 172 mul, 151 add, 12 calls.
     // (common subexpressions of the frames' closed forms would take 472 mul, 308 add, 12 calls.)
     (void)p;
@@ -7621,21 +7638,21 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     // link 'link2': pose
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*sin_q2;
     const Scalar x1 = cos_q1*sin_q2;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x2 = sin_q1*cos_q2;
     const Scalar x3 = cos_q1*cos_q2;
     // link 'link3': pose
     const Scalar x4 = 0.316*x0;
     const Scalar x5 = 0.316*x1;
     const Scalar x6 = 0.316*cos_q2;
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x7 = x2*cos_q3 + cos_q1*sin_q3;
     const Scalar x8 = cos_q3*x3 - sin_q1*sin_q3;
     const Scalar x9 = sin_q2*cos_q3;
@@ -7648,8 +7665,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x15 = 0.0825*x8;
     const Scalar x16 = x15 + x5;
     const Scalar x17 = 0.0825*x9;
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x18 = cos_q4*x7 + sin_q4*x0;
     const Scalar x19 = cos_q4*x0 - sin_q4*x7;
     const Scalar x20 = cos_q4*x8 + sin_q4*x1;
@@ -7663,8 +7680,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x27 = 0.384*x21;
     const Scalar x28 = 0.0825*x22;
     const Scalar x29 = 0.384*x23;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x30 = -sin_q5*x20 + x10*cos_q5;
     const Scalar x31 = cos_q5*x11 - sin_q5*x18;
     const Scalar x32 = x12*cos_q5 - sin_q5*x22;
@@ -7672,8 +7689,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x34 = sin_q5*x10 + x20*cos_q5;
     const Scalar x35 = x12*sin_q5 + cos_q5*x22;
     // link 'link6': pose
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x36 = x33*cos_q6 + x19*sin_q6;
     const Scalar x37 = x34*cos_q6 + x21*sin_q6;
     const Scalar x38 = x23*sin_q6 + x35*cos_q6;
@@ -8034,7 +8051,6 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -8043,26 +8059,26 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x2 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
-    const Scalar sin_q5 = sin(q5);
     const Scalar x3 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q7 = sin(q7);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q7, cos_q7;
+    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x4 = x1*cos_q5 + sin_q5*x2;
     const Scalar x5 = -sin_q5*x1 + x2*cos_q5;
-    const Scalar cos_q7 = cos(q7);
     const Scalar x6 = -cos_q6*x5 + sin_q6*x3;
     const Scalar x7 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x8 = sin_q4*sin_q1*sin_q2 + cos_q4*x7;
@@ -8089,28 +8105,27 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = 632.0*sin_q1*sin_q2;
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x1 = 165.0*cos_q1*sin_q3;
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q3 = cos(q3);
     const Scalar x2 = 165.0*sin_q1*cos_q3*cos_q2;
     const Scalar x3 = x2 + x1 + x0;
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x4 = 165.0*sin_q4*sin_q1*sin_q2;
     const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x6 = 768.0*sin_q4*x5;
-    const Scalar cos_q4 = cos(q4);
     const Scalar x7 = 165.0*cos_q4*x5;
     const Scalar x8 = 768.0*sin_q1*sin_q2*cos_q4;
     const Scalar x9 = -x6 + x2 - x4 + x1 + x0 + x8 - x7;
@@ -8124,15 +8139,15 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x17 = 165.0*cos_q1*sin_q4*sin_q2;
     const Scalar x18 = 165.0*x15*cos_q4;
     const Scalar x19 = -x12 - x14 + x17 + x16 - x10 + x18 + x11;
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x20 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x21 = x15*cos_q4 + cos_q1*sin_q4*sin_q2;
-    const Scalar cos_q5 = cos(q5);
     const Scalar x22 = x21*cos_q5 - sin_q5*x20;
     const Scalar x23 = 176.0*cos_q6*x22;
     const Scalar x24 = sin_q4*x15 - cos_q1*sin_q2*cos_q4;
-    const Scalar sin_q6 = sin(q6);
     const Scalar x25 = 176.0*sin_q6*x24;
     const Scalar x26 = -x12 - x14 - x23 + x25 + x17 + x16 - x10 + x18 + x11;
     const Scalar x27 = sin_q4*sin_q1*sin_q2 + cos_q4*x5;

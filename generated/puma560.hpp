@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::puma560 {
 
@@ -78,6 +79,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -372,7 +422,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
@@ -384,16 +433,16 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     // link 'link1': velocities and accelerations
     const Scalar x0 = q1_dot*q1_dot;
     const Scalar ac1_z = -p.rz1*x0;
@@ -718,23 +767,22 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // composite-rigid-body recursion (detail::mass_matrix): 215 mul, 201 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5, sin_q6, cos_q6);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -742,7 +790,6 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 263 mul, 232 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -763,9 +810,9 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar F1_x = p.m1*ac1_x;
     const Scalar x1 = p.rz1*F1_x - F1_z*p.rx1;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar w2_x = sin_q2*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar wd2_y = -q2_dot*w2_x;
     const Scalar wd2_x = q2_dot*w2_y;
@@ -804,8 +851,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N2_z = x6*x22;
     const Scalar x23 = F2_y*p.rx2 - p.ry2*F2_x;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_z = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar x24 = w3_z*w3_z;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
@@ -857,8 +904,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x56 = p.Ixx3 - p.Izz3;
     const Scalar N3_y = x36*x56;
     // link 'link4': velocities and accelerations
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x57 = neg_w4_z*neg_w4_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -914,8 +961,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x93 = x92*x73;
     const Scalar N4_y = -x93 + x91;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_z = a4_y*cos_q5 - a4_x*sin_q5;
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar w5_y = -q5_dot + neg_w4_z;
@@ -965,8 +1012,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x125 = wd5_z*p.Izz5;
     const Scalar N5_z = x124 + x125;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_x = w5_y*sin_q6 + w5_x*cos_q6;
     const Scalar x126 = -wd5_x*sin_q6 - cos_q6*wd4_z;
     const Scalar wd6_y = -q6_dot*w6_x + x126;
@@ -1085,7 +1132,6 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qd = qdd = 0: 95 mul, 64 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1093,18 +1139,18 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar a2_x = sin_q2*p.g;
     const Scalar F2_x = a2_x*p.m2;
     const Scalar x0 = F2_x*p.rz2;
-    const Scalar cos_q2 = cos(q2);
     const Scalar a2_y = p.g*cos_q2;
     const Scalar F2_y = a2_y*p.m2;
     const Scalar x1 = -p.rz2*F2_y;
     const Scalar x2 = F2_y*p.rx2 - p.ry2*F2_x;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar a3_z = a2_y*cos_q3 - sin_q3*a2_x;
     const Scalar a3_x = a2_x*cos_q3 + a2_y*sin_q3;
     const Scalar F3_z = a3_z*p.m3;
@@ -1113,9 +1159,9 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x4 = -p.ry3*F3_x;
     const Scalar x5 = p.rz3*F3_x - p.rx3*F3_z;
     // link 'link4': velocities and accelerations
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar a4_x = a3_x*cos_q4;
-    const Scalar sin_q4 = sin(q4);
     const Scalar neg_a4_z = -a3_x*sin_q4;
     const Scalar F4_y = a3_z*p.m4;
     const Scalar F4_z = -p.m4*neg_a4_z;
@@ -1124,8 +1170,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = F4_y*p.rx4 - p.ry4*F4_x;
     const Scalar x8 = F4_x*p.rz4 - F4_z*p.rx4;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_x = a3_z*sin_q5 + a4_x*cos_q5;
     const Scalar F5_x = p.m5*a5_x;
     const Scalar a5_z = -a4_x*sin_q5 + a3_z*cos_q5;
@@ -1135,8 +1181,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x10 = p.ry5*F5_z - F5_y*p.rz5;
     const Scalar x11 = -F5_z*p.rx5 + F5_x*p.rz5;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar a6_y = neg_a4_z*cos_q6 - sin_q6*a5_x;
     const Scalar F6_y = a6_y*p.m6;
     const Scalar a6_x = neg_a4_z*sin_q6 + cos_q6*a5_x;
@@ -1208,7 +1254,6 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 750 mul, 549 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1288,21 +1333,21 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar I6_yz = -p.rz6*h6_y;
     const Scalar I6_zz = x17 - x15 + p.Izz6;
     // link 'link6': composite body
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar dhc5_x_dq6 = -h6_x*sin_q6 - cos_q6*h6_y;
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar dhc4_x_dq6 = dhc5_x_dq6*cos_q5;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar dhc5_y_dq6 = -sin_q6*h6_y + h6_x*cos_q6;
     const Scalar dhc3_x_dq6 = dhc4_x_dq6*cos_q4 - sin_q4*dhc5_y_dq6;
-    const Scalar sin_q5 = sin(q5);
     const Scalar dhc4_y_dq6 = dhc5_x_dq6*sin_q5;
-    const Scalar cos_q3 = cos(q3);
     const Scalar dhc2_y_dq6 = dhc4_y_dq6*cos_q3 + sin_q3*dhc3_x_dq6;
     const Scalar dhc3_y_dq6 = sin_q4*dhc4_x_dq6 + cos_q4*dhc5_y_dq6;
     const Scalar x18 = dhc3_y_dq6*p.d3;
@@ -1816,7 +1861,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 274 mul, 257 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1844,9 +1888,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x1 = p.rz1*F1_x - F1_z*p.rx1;
     const Scalar N1_y = p.Iyy1*q1_ddot;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar w2_x = sin_q2*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar x2 = q2_dot*w2_y;
     const Scalar x3 = sin_q2*q1_ddot;
@@ -1899,8 +1943,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x37 = x12*x36;
     const Scalar N2_z = x37 + x35;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_z = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar x38 = w3_z*w3_z;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
@@ -1957,8 +2001,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x74 = x56*x73;
     const Scalar N3_y = x74 + x72;
     // link 'link4': velocities and accelerations
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
     const Scalar x75 = -sin_q4*wd3_x + wd3_y*cos_q4;
     const Scalar wd4_z = -x75 + w4_x*q4_dot;
@@ -2015,8 +2059,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x111 = x76*x110;
     const Scalar N4_z = x111 + x109;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_x = a4_y*sin_q5 + a4_x*cos_q5;
     const Scalar w5_y = -q5_dot + neg_w4_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -2067,8 +2111,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x143 = p.Iyy5*wd5_y;
     const Scalar N5_y = x143 + x142;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_y = w5_y*cos_q6 - sin_q6*w5_x;
     const Scalar w6_x = w5_y*sin_q6 + w5_x*cos_q6;
     const Scalar x144 = w6_y*w6_x;
@@ -2207,7 +2251,6 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 248 mul, 221 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2220,16 +2263,16 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar half_q1_dot = 0.5*q1_dot;
     const Scalar half_q2_dot = 0.5*q2_dot;
     const Scalar half_q3_dot = 0.5*q3_dot;
@@ -2246,32 +2289,31 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 /// Potential energy V(q): gravity and springs.
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Lagrange closed form: 38 mul, 25 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q2*p.a2;
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = sin(x1);
-    const Scalar x3 = cos(x1);
+    Scalar x2, x3;
+    detail::sincos<Scalar>(x1, x2, x3);
     const Scalar x4 = x2*p.a3;
     const Scalar x5 = x4 + x0;
     const Scalar x6 = p.d4*x3;
     const Scalar x7 = x6 + x5;
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x8 = x2*cos_q4;
-    const Scalar sin_q4 = sin(q4);
     const Scalar x9 = sin_q4*x2;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x10 = sin_q5*x3 + cos_q5*x8;
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x11 = cos_q5*x3 - sin_q5*x8;
     return -((sin_q6*x9 - x10*cos_q6)*p.rx6 + p.ry6*(x9*cos_q6 + x10*sin_q6) - x11*p.rz6 - x7)*p.m6*p.g + (x10*p.rx5 - p.ry5*x9 + x11*p.rz5 + x7)*p.m5*p.g + p.ry1*p.m1*p.g + (x9*p.rz4 + p.rx4*x8 + p.ry4*x3 + x7)*p.m4*p.g + (sin_q2*p.rx2 + p.ry2*cos_q2 + x0)*p.g*p.m2 + (p.rx3*x2 + x5 + p.rz3*x3)*p.m3*p.g;
 }
@@ -2283,7 +2325,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler, differentiated: 1843 mul, 1494 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -2310,10 +2351,10 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF1_z_dq1_dot = p.m1*dac1_z_dq1_dot;
     const Scalar x1 = -dF1_z_dq1_dot*p.rx1 + p.rz1*dF1_x_dq1_dot;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar w2_x = sin_q2*q1_dot;
     const Scalar x2 = q2_dot*w2_x;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x3 = q1_ddot*cos_q2;
     const Scalar wd2_y = -x2 + x3;
     const Scalar x4 = -wd2_y + x2;
@@ -2439,8 +2480,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x75 = -dF2_z_dq2_dot*p.rx2 + dF2_x_dq2_dot*p.rz2;
     const Scalar x76 = -p.ry2*dF2_x_dq2_dot + dF2_y_dq2_dot*p.rx2;
     // link 'link3': velocities and accelerations
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_z = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar x77 = wd2_y*sin_q3 + wd2_x*cos_q3;
     const Scalar wd3_x = q3_dot*w3_z + x77;
@@ -2611,8 +2652,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x171 = dF3_y_dq3_dot*p.rx3 - p.ry3*dF3_x_dq3_dot;
     const Scalar x172 = -dF3_z_dq3_dot*p.rx3 + p.rz3*dF3_x_dq3_dot;
     // link 'link4': velocities and accelerations
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x173 = neg_w4_z*neg_w4_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -2877,8 +2918,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN4_z_dq4_dot = x335 + x334;
     const Scalar x336 = -dF4_z_dq4_dot*p.rx4 + dF4_x_dq4_dot*p.rz4;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_x = a4_y*sin_q5 + a4_x*cos_q5;
     const Scalar w5_y = -q5_dot + neg_w4_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -3197,8 +3238,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x531 = -p.ry5*dF5_x_dq5_dot + dF5_y_dq5_dot*p.rx5;
     const Scalar x532 = dF5_x_dq5_dot*p.rz5 - p.rx5*dF5_z_dq5_dot;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_y = w5_y*cos_q6 - sin_q6*w5_x;
     const Scalar w6_x = w5_y*sin_q6 + w5_x*cos_q6;
     const Scalar x533 = w6_y*w6_x;
@@ -4190,12 +4231,11 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar q1 = q[0];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1;
@@ -4210,14 +4250,13 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 9 mul, 1 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -4238,18 +4277,17 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 16 mul, 7 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar x2 = sin(x0);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*x1;
@@ -4270,21 +4308,20 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 33 mul, 13 add, 8 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar x2 = sin(x0);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q4*x1 - sin_q4*sin_q1;
@@ -4306,7 +4343,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 48 mul, 19 add, 10 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -4314,18 +4350,18 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q1 = sin(q1);
+    Scalar x3, x1;
+    detail::sincos<Scalar>(x0, x3, x1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x2 = -cos_q1*cos_q4*x1 + sin_q4*sin_q1;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar x3 = sin(x0);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x4 = cos_q1*sin_q4 + sin_q1*cos_q4*x1;
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = -cos_q1*sin_q5*x3 - x2*cos_q5;
@@ -4347,7 +4383,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 61 mul, 25 add, 12 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -4356,25 +4391,25 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar sin_q1 = sin(q1);
+    Scalar x3, x1;
+    detail::sincos<Scalar>(x0, x3, x1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x2 = -cos_q1*cos_q4*x1 + sin_q4*sin_q1;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar x3 = sin(x0);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x4 = cos_q1*sin_q5*x3 + x2*cos_q5;
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x5 = sin_q1*cos_q4 + cos_q1*sin_q4*x1;
-    const Scalar sin_q6 = sin(q6);
     const Scalar x6 = sin_q4*sin_q1*x1 - cos_q1*cos_q4;
     const Scalar x7 = cos_q1*sin_q4 + sin_q1*cos_q4*x1;
     const Scalar x8 = sin_q1*sin_q5*x3 - cos_q5*x7;
     const Scalar x9 = cos_q4*cos_q5*x3 + sin_q5*x1;
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = -sin_q6*x5 - x4*cos_q6;
@@ -4408,14 +4443,13 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 14 mul, 2 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_q1*p.a2*cos_q2;
@@ -4432,24 +4466,23 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 22 mul, 13 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = cos(x1);
+    Scalar x8, x2;
+    detail::sincos<Scalar>(x1, x8, x2);
     const Scalar x3 = sin_q1*x2*p.a3;
     const Scalar x4 = -x0 + sin_q1*p.a2*cos_q2 + x3;
     const Scalar x5 = sin_q1*p.d3;
     const Scalar x6 = cos_q1*x2*p.a3;
     const Scalar x7 = x6 + cos_q1*p.a2*cos_q2 + x5;
-    const Scalar x8 = sin(x1);
-    const Scalar sin_q2 = sin(q2);
     const Scalar x9 = sin_q2*p.a2 + p.a3*x8;
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
@@ -4472,19 +4505,19 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 27 mul, 18 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = sin(x1);
+    Scalar x2, x4;
+    detail::sincos<Scalar>(x1, x2, x4);
     const Scalar x3 = sin_q1*x2*p.d4;
-    const Scalar x4 = cos(x1);
     const Scalar x5 = sin_q1*x4*p.a3;
     const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
     const Scalar x7 = cos_q1*x2*p.d4;
@@ -4492,7 +4525,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
     const Scalar x9 = cos_q1*x4*p.a3;
     const Scalar x10 = cos_q1*p.a2*cos_q2 + x9 + x8 - x7;
     const Scalar x11 = x2*p.a3;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x12 = x4*p.d4;
     const Scalar x13 = x12 + sin_q2*p.a2 + x11;
     const Scalar x14 = x12 + x11;
@@ -4520,20 +4552,20 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 34 mul, 20 add, 8 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = sin(x1);
+    Scalar x2, x4;
+    detail::sincos<Scalar>(x1, x2, x4);
     const Scalar x3 = sin_q1*x2*p.d4;
-    const Scalar x4 = cos(x1);
     const Scalar x5 = sin_q1*x4*p.a3;
     const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
     const Scalar x7 = cos_q1*x2*p.d4;
@@ -4541,12 +4573,11 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
     const Scalar x9 = cos_q1*x4*p.a3;
     const Scalar x10 = cos_q1*p.a2*cos_q2 + x9 + x8 - x7;
     const Scalar x11 = x2*p.a3;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x12 = x4*p.d4;
     const Scalar x13 = x12 + sin_q2*p.a2 + x11;
     const Scalar x14 = x12 + x11;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = x6;
@@ -4574,21 +4605,21 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 49 mul, 25 add, 10 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = sin(x1);
+    Scalar x2, x4;
+    detail::sincos<Scalar>(x1, x2, x4);
     const Scalar x3 = sin_q1*x2*p.d4;
-    const Scalar x4 = cos(x1);
     const Scalar x5 = sin_q1*x4*p.a3;
     const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
     const Scalar x7 = cos_q1*x2*p.d4;
@@ -4596,14 +4627,13 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar x9 = cos_q1*x4*p.a3;
     const Scalar x10 = cos_q1*p.a2*cos_q2 + x9 + x8 - x7;
     const Scalar x11 = x2*p.a3;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x12 = x4*p.d4;
     const Scalar x13 = x12 + sin_q2*p.a2 + x11;
     const Scalar x14 = x12 + x11;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = x6;
@@ -4646,17 +4676,16 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 42 mul, 8 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x1 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
     const Scalar x2 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
     Eigen::Matrix<Scalar, 6, 1> X;
@@ -4672,7 +4701,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 76 mul, 28 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -4680,21 +4708,21 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = cos(x1);
+    Scalar x4, x2;
+    detail::sincos<Scalar>(x1, x4, x2);
     const Scalar x3 = sin_q1*p.d3 + cos_q1*x2*p.a3;
-    const Scalar x4 = sin(x1);
     const Scalar x5 = q3_dot*sin_q1 + q2_dot*sin_q1;
     const Scalar x6 = q1_dot*x3 - x4*p.a3*x5;
     const Scalar x7 = q3_dot*sin_q1*q1_dot + q2_dot*sin_q1*q1_dot;
     const Scalar x8 = q2_dot*cos_q1 + q3_dot*cos_q1;
     const Scalar x9 = -cos_q1*p.d3 + sin_q1*x2*p.a3;
     const Scalar x10 = x9*x5 + x8*x3;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x11 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
     const Scalar x12 = q1_dot*x9 + x4*p.a3*x8;
     const Scalar x13 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
@@ -4712,7 +4740,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 135 mul, 56 add, 6 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -4721,31 +4748,31 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*sin_q1;
     const Scalar x1 = q2_dot*sin_q1;
     const Scalar x2 = x1 + x0;
-    const Scalar cos_q1 = cos(q1);
     const Scalar x3 = q3 + q2;
-    const Scalar x4 = cos(x3);
+    Scalar x15, x4;
+    detail::sincos<Scalar>(x3, x15, x4);
     const Scalar x5 = -cos_q1*p.d3 + sin_q1*x4*p.a3;
     const Scalar x6 = q3_dot*cos_q1;
     const Scalar x7 = q2_dot*cos_q1;
     const Scalar x8 = x6 + x7;
     const Scalar x9 = sin_q1*p.d3 + cos_q1*x4*p.a3;
     const Scalar x10 = x9*x8 + x2*x5;
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x11 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x12 = q2_dot*sin_q1*q1_dot;
     const Scalar x13 = q3_dot*sin_q1*q1_dot;
     const Scalar x14 = x12 + x13;
-    const Scalar x15 = sin(x3);
     const Scalar x16 = x12 + x13 - x2*q4_dot*x4 - cos_q1*x15*q4_dot*q1_dot;
     const Scalar x17 = sin_q1*x15*x2*q4_dot + cos_q1*x15*q4_dot*x8;
     const Scalar x18 = -cos_q1*x15*q4_dot + x1 + x0;
     const Scalar x19 = x6 + sin_q1*x15*q4_dot + x7;
     const Scalar x20 = sin_q1*x15*p.d4*x18 + cos_q1*x19*x15*p.d4;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x21 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
     const Scalar x22 = q1_dot*x9 - x15*x2*p.a3;
     const Scalar x23 = q1_dot + q4_dot*x4;
@@ -4770,7 +4797,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 155 mul, 70 add, 8 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -4781,22 +4807,23 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*sin_q1;
     const Scalar x1 = q2_dot*sin_q1;
     const Scalar x2 = x1 + x0;
-    const Scalar cos_q1 = cos(q1);
     const Scalar x3 = q3 + q2;
-    const Scalar x4 = cos(x3);
+    Scalar x12, x4;
+    detail::sincos<Scalar>(x3, x12, x4);
     const Scalar x5 = -cos_q1*p.d3 + sin_q1*x4*p.a3;
     const Scalar x6 = q3_dot*cos_q1;
     const Scalar x7 = q2_dot*cos_q1;
     const Scalar x8 = x6 + x7;
     const Scalar x9 = sin_q1*p.d3 + cos_q1*x4*p.a3;
     const Scalar x10 = x9*x8 + x2*x5;
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x11 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
-    const Scalar x12 = sin(x3);
     const Scalar x13 = x12*cos_q1*q4_dot*q1_dot;
     const Scalar x14 = q2_dot*sin_q1*q1_dot;
     const Scalar x15 = q3_dot*sin_q1*q1_dot;
@@ -4806,7 +4833,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar x19 = -x12*cos_q1*q4_dot + x1 + x0;
     const Scalar x20 = x12*sin_q1*q4_dot + x6 + x7;
     const Scalar x21 = x12*sin_q1*x19*p.d4 + x12*cos_q1*p.d4*x20;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x22 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
     const Scalar x23 = q1_dot*x9 - x12*x2*p.a3;
     const Scalar x24 = x12*sin_q1*x2*q4_dot;
@@ -4823,8 +4849,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar x35 = q4_dot*x4*x8;
     const Scalar x36 = -x35 + x31 + x34 + x32;
     const Scalar x37 = x12*p.a3*x8 + q1_dot*x5;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x38 = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
     const Scalar x39 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
     Eigen::Matrix<Scalar, 6, 1> X;
@@ -4840,7 +4866,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 186 mul, 89 add, 10 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
@@ -4853,11 +4878,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*cos_q1;
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = sin(x1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar x2, x12;
+    detail::sincos<Scalar>(x1, x2, x12);
     const Scalar x3 = sin_q1*x2*q4_dot;
     const Scalar x4 = q2_dot*cos_q1;
     const Scalar x5 = x4 + x0 + x3;
@@ -4867,12 +4893,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x9 = x6 + x8 - x7;
     const Scalar x10 = cos_q1*x2*p.d4*x5 + sin_q1*x2*p.d4*x9;
     const Scalar x11 = x6 + x8;
-    const Scalar x12 = cos(x1);
     const Scalar x13 = -cos_q1*p.d3 + x12*sin_q1*p.a3;
     const Scalar x14 = x4 + x0;
     const Scalar x15 = sin_q1*p.d3 + x12*cos_q1*p.a3;
     const Scalar x16 = x13*x11 + x14*x15;
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x17 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x18 = cos_q1*x2*q4_dot*q1_dot;
     const Scalar x19 = q2_dot*sin_q1*q1_dot;
@@ -4883,7 +4909,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x24 = x12*q4_dot;
     const Scalar x25 = q1_dot + x24;
     const Scalar x26 = x12*p.d4*x9 + x25*cos_q1*x2*p.d4;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x27 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
     const Scalar x28 = -x2*p.a3*x11 + x15*q1_dot;
     const Scalar x29 = sin_q1*x2*q4_dot*x11;
@@ -4898,12 +4923,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x38 = x12*x14*q4_dot;
     const Scalar x39 = x37 + x35 - x38 + x34;
     const Scalar x40 = x14*x2*p.a3 + x13*q1_dot;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x41 = -cos_q1*cos_q4 + x12*sin_q4*sin_q1;
     const Scalar x42 = q1_dot + x24 + sin_q4*x2*q5_dot;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x43 = sin_q1*x2*cos_q5 + (x12*sin_q1*cos_q4 + cos_q1*sin_q4)*sin_q5;
     const Scalar x44 = -x41*q5_dot + x4 + x0 + x3;
     const Scalar x45 = -sin_q5*x2*cos_q4 + x12*cos_q5;
@@ -4991,7 +5016,6 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 61 mul, 38 add, 12 calls.
     // (common subexpressions of the frames' closed forms would take 71 mul, 48 add, 12 calls.)
     const Scalar q1 = q[0];
@@ -5001,12 +5025,12 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     // link 'link2': pose
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
     const Scalar x3 = sin_q1*sin_q2;
@@ -5014,8 +5038,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x5 = x2*p.a2;
     const Scalar x6 = sin_q2*p.a2;
     // link 'link3': pose
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x7 = x0*cos_q3 - sin_q3*x1;
     const Scalar x8 = -x1*cos_q3 - sin_q3*x0;
     const Scalar x9 = x2*cos_q3 - sin_q3*x3;
@@ -5029,8 +5053,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x17 = p.a3*x11;
     const Scalar x18 = x17 + x6;
     // link 'link4': pose
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x19 = cos_q4*x7 - sin_q4*sin_q1;
     const Scalar x20 = -sin_q1*cos_q4 - sin_q4*x7;
     const Scalar x21 = cos_q1*sin_q4 + cos_q4*x9;
@@ -5044,8 +5068,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x29 = x12*p.d4;
     const Scalar x30 = x18 + x29;
     // link 'link5': pose
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x31 = x19*cos_q5 + sin_q5*x8;
     const Scalar x32 = -sin_q5*x19 + cos_q5*x8;
     const Scalar x33 = x21*cos_q5 + sin_q5*x10;
@@ -5053,8 +5077,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x35 = x23*cos_q5 + x12*sin_q5;
     const Scalar x36 = -x23*sin_q5 + x12*cos_q5;
     // link 'link6': pose
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x37 = sin_q6*x20 + x31*cos_q6;
     const Scalar x38 = -x31*sin_q6 + x20*cos_q6;
     const Scalar x39 = sin_q6*x22 + x33*cos_q6;
@@ -5170,7 +5194,6 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 69 mul, 65 add, 10 calls.
     // (outward recursion over the links would take 69 mul, 68 add, 10 calls.)
     const Scalar q1 = q[0];
@@ -5178,21 +5201,21 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = sin_q1*p.a2*cos_q2;
-    const Scalar cos_q1 = cos(q1);
     const Scalar x1 = cos_q1*p.a2*cos_q2;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x2 = cos_q1*p.d3;
     const Scalar x3 = q3 + q2;
-    const Scalar x4 = cos(x3);
+    Scalar x10, x4;
+    detail::sincos<Scalar>(x3, x10, x4);
     const Scalar x5 = sin_q1*x4*p.a3;
     const Scalar x6 = -x2 + x0 + x5;
     const Scalar x7 = sin_q1*p.d3;
     const Scalar x8 = cos_q1*x4*p.a3;
     const Scalar x9 = x1 + x8 + x7;
-    const Scalar x10 = sin(x3);
     const Scalar x11 = x10*p.a3;
     const Scalar x12 = sin_q2*p.a2;
     const Scalar x13 = x12 + x11;
@@ -5211,13 +5234,13 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x26 = -cos_q1*(x16 - x8 - x7) - sin_q1*(x14 + x2 - x5);
     const Scalar x27 = cos_q1*x10;
     const Scalar x28 = sin_q1*x10;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x29 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
     const Scalar x30 = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
     const Scalar x31 = sin_q4*x10;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     // 0: link1
     J[0](0, 0) = Scalar(0);
     J[0](1, 0) = Scalar(0);
@@ -5373,7 +5396,6 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -5381,27 +5403,27 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar x0 = 1.0/(p.m1 + p.m6 + p.m4 + p.m3 + p.m5 + p.m2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = sin(x1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar x2, x4;
+    detail::sincos<Scalar>(x1, x2, x4);
     const Scalar x3 = sin_q1*p.d3;
-    const Scalar x4 = cos(x1);
     const Scalar x5 = cos_q1*x4*p.a3;
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x6 = cos_q1*p.a2*cos_q2;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x7 = -cos_q1*cos_q4*x4 + sin_q4*sin_q1;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x8 = cos_q1*sin_q5*x2 + cos_q5*x7;
     const Scalar x9 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
     const Scalar x10 = cos_q1*x2*p.d4;
     const Scalar x11 = -cos_q1*x2*cos_q5 + sin_q5*x7;
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x12 = sin_q1*p.a2*cos_q2;
     const Scalar x13 = cos_q1*p.d3;
     const Scalar x14 = sin_q1*x4*p.a3;
@@ -5428,22 +5450,22 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = sin_q1*p.a2*cos_q2;
-    const Scalar cos_q1 = cos(q1);
     const Scalar x1 = cos_q1*p.d3;
     const Scalar x2 = q3 + q2;
-    const Scalar x3 = cos(x2);
+    Scalar x6, x3;
+    detail::sincos<Scalar>(x2, x6, x3);
     const Scalar x4 = sin_q1*p.a3*x3;
     const Scalar x5 = x4 - x1 + x0;
-    const Scalar x6 = sin(x2);
     const Scalar x7 = sin_q1*x6*p.d4;
     const Scalar x8 = -x4 + x1 - x0 + x7;
     const Scalar x9 = sin_q1*p.d3;
@@ -5454,7 +5476,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x14 = x10 - x13 + x9 + x11;
     const Scalar x15 = sin_q1*f_ext(3, 2);
     const Scalar x16 = x6*p.a3;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x17 = sin_q2*p.a2;
     const Scalar x18 = p.d4*x3;
     const Scalar x19 = x17 + x16 + x18;
@@ -5469,12 +5490,12 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x28 = cos_q1*f_ext(4, 2);
     const Scalar x29 = (x4 - x1 - x7)*sin_q1 + cos_q1*(x10 - x13 + x9);
     const Scalar x30 = x16 + x18;
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x31 = sin_q4*sin_q1*x3 - cos_q1*cos_q4;
     const Scalar x32 = sin_q1*cos_q4 + cos_q1*sin_q4*x3;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     // sum_k J_k' f_k: 151 mul, 106 add, 10 calls.
     VectorT<Scalar> Q;
     Q[0] = -f_ext(0, 2)*x5 + f_ext(5, 4) + x14*f_ext(1, 4) + x14*f_ext(1, 3) + x14*f_ext(1, 5) + f_ext(5, 0) + f_ext(0, 4)*x8 + f_ext(0, 3)*x8 + f_ext(5, 2) - sin_q1*f_ext(0, 1)*p.a2*cos_q2 + x12*f_ext(1, 2) + f_ext(5, 1) + f_ext(5, 5) + f_ext(0, 5)*x8 + f_ext(5, 3) + cos_q1*f_ext(1, 1)*p.a2*cos_q2;

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::scara {
 
@@ -55,6 +56,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -112,7 +162,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
@@ -122,14 +171,14 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar x3 = p.m4*x2;
     const Scalar x4 = p.m3*x2;
     const Scalar x5 = p.Izz3 + p.Izz2 + x4 + x1 + p.Izz4 + x3;
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x6 = p.a1*p.a2;
     const Scalar x7 = p.m4*x6;
     const Scalar x8 = p.a1*p.lc2*p.m2;
     const Scalar x9 = p.m3*x6;
     const Scalar x10 = x9 + x8 + x7;
     const Scalar x11 = cos_theta2*x10;
-    const Scalar sin_theta2 = sin(theta2);
     const Scalar x12 = theta2_dot*theta2_dot;
     const Scalar x13 = theta2_dot*theta1_dot;
     const Scalar x14 = theta1_dot*theta1_dot;
@@ -240,7 +289,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 40 mul, 28 add, 4 calls.
     // (Lagrange closed form would take 64 mul, 38 add, 2 calls.)
     const Scalar theta2 = q[1];
@@ -258,10 +306,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x1 = theta1_dot*theta1_dot;
     const Scalar N1_z = theta1_ddot*p.Izz1;
     // link 'link2': velocities and accelerations
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar wd2_z = theta2_ddot + theta1_ddot;
     const Scalar x2 = p.a1*x1;
-    const Scalar sin_theta2 = sin(theta2);
     const Scalar x3 = p.a1*theta1_ddot;
     const Scalar a2_y = sin_theta2*x2 + cos_theta2*x3;
     const Scalar w2_z = theta2_dot + theta1_dot;
@@ -286,8 +334,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar a3_z = -d3_ddot + p.g;
     const Scalar F3_z = a3_z*p.m3;
     // link 'wrist': velocities and accelerations
-    const Scalar sin_theta4 = sin(theta4);
-    const Scalar cos_theta4 = cos(theta4);
+    Scalar sin_theta4, cos_theta4;
+    detail::sincos<Scalar>(theta4, sin_theta4, cos_theta4);
     const Scalar a4_x = sin_theta4*a3_y + a3_x*cos_theta4;
     const Scalar F4_x = a4_x*p.m4;
     const Scalar a4_y = cos_theta4*a3_y - a3_x*sin_theta4;
@@ -382,7 +430,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Lagrange closed form, differentiated: 45 mul, 25 add, 2 calls.
     // (recursive Newton-Euler, differentiated would take 87 mul, 48 add, 4 calls.)
     const Scalar theta2 = q[1];
@@ -397,8 +444,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x4 = p.m3*x0;
     const Scalar x5 = theta1_ddot*x4;
     const Scalar x6 = theta1_ddot*x3;
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x7 = theta2_dot*theta2_dot;
     const Scalar x8 = theta2_dot*theta1_dot;
     const Scalar x9 = theta1_dot*theta1_dot;
@@ -461,11 +508,10 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     const Scalar theta1 = q[0];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_theta1;
@@ -481,14 +527,13 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 3 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -506,15 +551,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'quill'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 6 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar d3 = q[2];
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -532,19 +576,18 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 3, 'wrist'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 10 add, 6 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar d3 = q[2];
     const Scalar theta4 = q[3];
-    const Scalar x0 = cos(theta4 + theta1 + theta2);
-    const Scalar x1 = sin(theta4 + theta1 + theta2);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta4 + theta1 + theta2, x1, x0);
     const Scalar x2 = theta1 + theta2;
-    const Scalar x3 = cos(x2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar x4 = sin(x2);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar x4, x3;
+    detail::sincos<Scalar>(x2, x4, x3);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -574,11 +617,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -p.a1*sin_theta1;
@@ -591,16 +633,15 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'quill'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 4 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = sin(x0);
+    Scalar x1, x3;
+    detail::sincos<Scalar>(x0, x1, x3);
     const Scalar x2 = x1*p.a2;
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar x3 = cos(x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x4 = p.a2*x3;
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
@@ -617,16 +658,15 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 3, 'wrist'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 4 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = sin(x0);
+    Scalar x1, x3;
+    detail::sincos<Scalar>(x0, x1, x3);
     const Scalar x2 = x1*p.a2;
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar x3 = cos(x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x4 = p.a2*x3;
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
@@ -656,13 +696,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 5 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
     const Scalar theta1_dot = qd[0];
     const Scalar x0 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -p.a1*x0*cos_theta1;
@@ -673,20 +712,19 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'quill'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 10 mul, 4 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = cos(x0);
+    Scalar x5, x1;
+    detail::sincos<Scalar>(x0, x5, x1);
     const Scalar x2 = theta2_dot + theta1_dot;
     const Scalar x3 = x2*x2;
     const Scalar x4 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x5 = sin(x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -x1*p.a2*x3 - p.a1*x4*cos_theta1;
@@ -697,20 +735,19 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 3, 'wrist'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 10 mul, 4 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = cos(x0);
+    Scalar x5, x1;
+    detail::sincos<Scalar>(x0, x5, x1);
     const Scalar x2 = theta2_dot + theta1_dot;
     const Scalar x3 = x2*x2;
     const Scalar x4 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x5 = sin(x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -x1*p.a2*x3 - p.a1*x4*cos_theta1;
@@ -783,23 +820,22 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 4 mul, 15 add, 6 calls.
     // (outward recursion over the links would take 12 mul, 12 add, 6 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar d3 = q[2];
     const Scalar theta4 = q[3];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
     const Scalar x2 = p.a1*cos_theta1;
     const Scalar x3 = p.a1*sin_theta1;
     const Scalar x4 = x0*p.a2 + x2;
     const Scalar x5 = x1*p.a2 + x3;
-    const Scalar x6 = cos(theta4 + theta1 + theta2);
-    const Scalar x7 = sin(theta4 + theta1 + theta2);
+    Scalar x7, x6;
+    detail::sincos<Scalar>(theta4 + theta1 + theta2, x7, x6);
     // 0: link1
     X[0](0, 0) = cos_theta1;
     X[0](1, 0) = sin_theta1;
@@ -875,20 +911,19 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 4 mul, 8 add, 4 calls.
     // (outward recursion over the links would take 8 mul, 7 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = p.a1*sin_theta1;
-    const Scalar cos_theta1 = cos(theta1);
     const Scalar x1 = p.a1*cos_theta1;
     const Scalar x2 = theta1 + theta2;
-    const Scalar x3 = sin(x2);
+    Scalar x3, x6;
+    detail::sincos<Scalar>(x2, x3, x6);
     const Scalar x4 = p.a2*x3;
     const Scalar x5 = x4 + x0;
-    const Scalar x6 = cos(x2);
     const Scalar x7 = x6*p.a2;
     const Scalar x8 = x1 + x7;
     // 0: link1
@@ -969,18 +1004,17 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar d3 = q[2];
     const Scalar x0 = 1.0/(p.m1 + p.m4 + p.m3 + p.m2);
     const Scalar x1 = theta1 + theta2;
-    const Scalar x2 = cos(x1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar x5, x2;
+    detail::sincos<Scalar>(x1, x5, x2);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x3 = p.a1*cos_theta1;
     const Scalar x4 = x2*p.a2 + x3;
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x5 = sin(x1);
     const Scalar x6 = p.a1*sin_theta1;
     const Scalar x7 = x6 + p.a2*x5;
     Eigen::Matrix<Scalar, 3, 1> c;
@@ -996,15 +1030,14 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = sin(x0);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar x1, x3;
+    detail::sincos<Scalar>(x0, x1, x3);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x2 = p.a1*sin_theta1 + x1*p.a2;
-    const Scalar x3 = cos(x0);
-    const Scalar cos_theta1 = cos(theta1);
     const Scalar x4 = p.a1*cos_theta1 + p.a2*x3;
     // sum_k J_k' f_k: 20 mul, 19 add, 4 calls.
     VectorT<Scalar> Q;

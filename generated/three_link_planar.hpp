@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::three_link_planar {
 
@@ -38,6 +39,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -81,20 +131,20 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
+    using std::cos;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar theta3_dot = qd[2];
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar cos_theta3 = cos(theta3);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
+    Scalar sin_theta3, cos_theta3;
+    detail::sincos<Scalar>(theta3, sin_theta3, cos_theta3);
     const Scalar cos_0 = cos(theta3 + theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar sin_theta3 = sin(theta3);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     // link 'link1': velocities and accelerations
     const Scalar a1_y = p.g*cos_theta1;
     const Scalar F1_y = p.m1*a1_y;
@@ -163,7 +213,6 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 30 mul, 15 add, 4 calls.
     // (Lagrange closed form would take 52 mul, 18 add, 3 calls.)
     const Scalar theta2 = q[1];
@@ -174,13 +223,13 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     // link 'link1': velocities and accelerations
     const Scalar x0 = theta1_dot*theta1_dot;
     // link 'link2': velocities and accelerations
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x1 = p.L1*x0;
     const Scalar a2_x = -cos_theta2*x1;
     const Scalar w2_z = theta2_dot + theta1_dot;
     const Scalar x2 = w2_z*w2_z;
     const Scalar x3 = p.L2*x2;
-    const Scalar sin_theta2 = sin(theta2);
     const Scalar a2_y = sin_theta2*x1;
     const Scalar F2_y = a2_y*p.m2;
     const Scalar x4 = 0.5*p.L2*F2_y;
@@ -189,8 +238,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar F2_x = ac2_x*p.m2;
     // link 'link3': velocities and accelerations
     const Scalar x6 = a2_x - x3;
-    const Scalar sin_theta3 = sin(theta3);
-    const Scalar cos_theta3 = cos(theta3);
+    Scalar sin_theta3, cos_theta3;
+    detail::sincos<Scalar>(theta3, sin_theta3, cos_theta3);
     const Scalar a3_y = a2_y*cos_theta3 - x6*sin_theta3;
     const Scalar F3_y = p.m3*a3_y;
     const Scalar n3_z = 0.5*F3_y*p.L3;
@@ -304,7 +353,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 55 mul, 29 add, 6 calls.
     // (Lagrange closed form would take 121 mul, 53 add, 9 calls.)
     const Scalar theta1 = q[0];
@@ -317,10 +365,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar theta2_ddot = qdd[1];
     const Scalar theta3_ddot = qdd[2];
     // link 'link1': velocities and accelerations
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar a1_y = p.g*cos_theta1;
     const Scalar x0 = p.L1*theta1_ddot;
-    const Scalar sin_theta1 = sin(theta1);
     const Scalar a1_x = sin_theta1*p.g;
     const Scalar x1 = theta1_dot*theta1_dot;
     const Scalar x2 = 0.5*x0;
@@ -334,8 +382,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x4 = w2_z*w2_z;
     const Scalar x5 = p.L2*x4;
     const Scalar x6 = x0 + a1_y;
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x7 = p.L1*x1;
     const Scalar x8 = a1_x - x7;
     const Scalar a2_x = sin_theta2*x6 + cos_theta2*x8;
@@ -350,11 +398,11 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar ac2_x = -x12 + a2_x;
     const Scalar F2_x = ac2_x*p.m2;
     // link 'link3': velocities and accelerations
-    const Scalar cos_theta3 = cos(theta3);
+    Scalar sin_theta3, cos_theta3;
+    detail::sincos<Scalar>(theta3, sin_theta3, cos_theta3);
     const Scalar wd3_z = theta3_ddot + wd2_z;
     const Scalar x13 = 0.5*p.L3*wd3_z;
     const Scalar x14 = a2_x - x5;
-    const Scalar sin_theta3 = sin(theta3);
     const Scalar x15 = a2_y + x9;
     const Scalar a3_y = -x14*sin_theta3 + x15*cos_theta3;
     const Scalar ac3_y = x13 + a3_y;
@@ -455,7 +503,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler, differentiated: 148 mul, 76 add, 6 calls.
     // (Lagrange closed form, differentiated would take 159 mul, 77 add, 9 calls.)
     const Scalar theta1 = q[0];
@@ -468,9 +515,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar theta2_ddot = qdd[1];
     const Scalar theta3_ddot = qdd[2];
     // link 'link1': velocities and accelerations
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar a1_y = p.g*cos_theta1;
-    const Scalar sin_theta1 = sin(theta1);
     const Scalar a1_x = sin_theta1*p.g;
     const Scalar dF1_y_dtheta1 = -p.m1*a1_x;
     const Scalar x0 = 0.5*p.L1*dF1_y_dtheta1;
@@ -478,8 +525,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x2 = theta1_dot*theta1_dot;
     const Scalar x3 = 2.0*theta1_dot;
     // link 'link2': velocities and accelerations
-    const Scalar cos_theta2 = cos(theta2);
-    const Scalar sin_theta2 = sin(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar da2_y_dtheta1 = -sin_theta2*a1_y - cos_theta2*a1_x;
     const Scalar dF2_y_dtheta1 = da2_y_dtheta1*p.m2;
     const Scalar da2_x_dtheta1 = -sin_theta2*a1_x + cos_theta2*a1_y;
@@ -516,8 +563,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF2_x_dtheta1_dot = dac2_x_dtheta1_dot*p.m2;
     const Scalar dF2_x_dtheta2_dot = -neg_dac2_x_dtheta2_dot*p.m2;
     // link 'link3': velocities and accelerations
-    const Scalar cos_theta3 = cos(theta3);
-    const Scalar sin_theta3 = sin(theta3);
+    Scalar sin_theta3, cos_theta3;
+    detail::sincos<Scalar>(theta3, sin_theta3, cos_theta3);
     const Scalar da3_y_dtheta1 = da2_y_dtheta1*cos_theta3 - da2_x_dtheta1*sin_theta3;
     const Scalar dF3_y_dtheta1 = da3_y_dtheta1*p.m3;
     const Scalar da3_x_dtheta1 = da2_y_dtheta1*sin_theta3 + cos_theta3*da2_x_dtheta1;
@@ -683,12 +730,11 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar theta1 = q[0];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_theta1;
@@ -703,14 +749,13 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 3 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -727,18 +772,17 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 8 add, 6 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
-    const Scalar x0 = cos(theta3 + theta1 + theta2);
-    const Scalar x1 = sin(theta3 + theta1 + theta2);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta3 + theta1 + theta2, x1, x0);
     const Scalar x2 = theta1 + theta2;
-    const Scalar x3 = cos(x2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x4 = sin(x2);
+    Scalar x4, x3;
+    detail::sincos<Scalar>(x2, x4, x3);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -755,18 +799,17 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 3, 'tip'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 6 mul, 10 add, 6 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
-    const Scalar x0 = cos(theta3 + theta1 + theta2);
-    const Scalar x1 = sin(theta3 + theta1 + theta2);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta3 + theta1 + theta2, x1, x0);
     const Scalar x2 = theta1 + theta2;
-    const Scalar x3 = cos(x2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x4 = sin(x2);
+    Scalar x4, x3;
+    detail::sincos<Scalar>(x2, x4, x3);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -795,11 +838,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_theta1*p.L1;
@@ -812,17 +854,16 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 4 mul, 4 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = sin(x0);
+    Scalar x1, x3;
+    detail::sincos<Scalar>(x0, x1, x3);
     const Scalar x2 = p.L2*x1;
-    const Scalar x3 = cos(x0);
     const Scalar x4 = p.L2*x3;
-    const Scalar cos_theta1 = cos(theta1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_theta1*p.L1 - x2;
@@ -838,23 +879,22 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 3, 'tip'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 6 mul, 10 add, 6 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
     const Scalar x0 = theta3 + theta1 + theta2;
-    const Scalar x1 = sin(x0);
+    Scalar x1, x6;
+    detail::sincos<Scalar>(x0, x1, x6);
     const Scalar x2 = p.L3*x1;
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x3 = theta1 + theta2;
-    const Scalar x4 = sin(x3);
+    Scalar x4, x8;
+    detail::sincos<Scalar>(x3, x4, x8);
     const Scalar x5 = p.L2*x4;
-    const Scalar x6 = cos(x0);
     const Scalar x7 = p.L3*x6;
-    const Scalar x8 = cos(x3);
     const Scalar x9 = p.L2*x8;
-    const Scalar cos_theta1 = cos(theta1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_theta1*p.L1 - x2 - x5;
@@ -884,13 +924,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 5 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
     const Scalar theta1_dot = qd[0];
     const Scalar x0 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -p.L1*x0*cos_theta1;
@@ -901,20 +940,19 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 10 mul, 4 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = cos(x0);
+    Scalar x5, x1;
+    detail::sincos<Scalar>(x0, x5, x1);
     const Scalar x2 = theta2_dot + theta1_dot;
     const Scalar x3 = x2*x2;
     const Scalar x4 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar x5 = sin(x0);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -p.L2*x1*x3 - p.L1*x4*cos_theta1;
@@ -925,7 +963,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 3, 'tip'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 15 mul, 10 add, 6 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
@@ -934,18 +971,18 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar theta2_dot = qd[1];
     const Scalar theta3_dot = qd[2];
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = cos(x0);
+    Scalar x9, x1;
+    detail::sincos<Scalar>(x0, x9, x1);
     const Scalar x2 = theta2_dot + theta1_dot;
     const Scalar x3 = x2*x2;
     const Scalar x4 = theta3 + theta1 + theta2;
-    const Scalar x5 = cos(x4);
+    Scalar x10, x5;
+    detail::sincos<Scalar>(x4, x10, x5);
     const Scalar x6 = theta2_dot + theta3_dot + theta1_dot;
     const Scalar x7 = x6*x6;
     const Scalar x8 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar x9 = sin(x0);
-    const Scalar x10 = sin(x4);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -p.L2*x1*x3 - p.L1*x8*cos_theta1 - p.L3*x5*x7;
@@ -1018,20 +1055,19 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 6 mul, 16 add, 6 calls.
     // (outward recursion over the links would take 14 mul, 12 add, 6 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
     const Scalar x2 = p.L1*cos_theta1;
     const Scalar x3 = sin_theta1*p.L1;
-    const Scalar x4 = cos(theta3 + theta1 + theta2);
-    const Scalar x5 = sin(theta3 + theta1 + theta2);
+    Scalar x5, x4;
+    detail::sincos<Scalar>(theta3 + theta1 + theta2, x5, x4);
     const Scalar x6 = p.L2*x0;
     const Scalar x7 = p.L2*x1;
     // 0: link1
@@ -1109,25 +1145,24 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 6 mul, 14 add, 6 calls.
     // (outward recursion over the links would take 14 mul, 14 add, 6 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = sin_theta1*p.L1;
-    const Scalar cos_theta1 = cos(theta1);
     const Scalar x1 = p.L1*cos_theta1;
     const Scalar x2 = theta1 + theta2;
-    const Scalar x3 = sin(x2);
+    Scalar x3, x5;
+    detail::sincos<Scalar>(x2, x3, x5);
     const Scalar x4 = p.L2*x3;
-    const Scalar x5 = cos(x2);
     const Scalar x6 = p.L2*x5;
     const Scalar x7 = theta3 + theta1 + theta2;
-    const Scalar x8 = sin(x7);
+    Scalar x8, x10;
+    detail::sincos<Scalar>(x7, x8, x10);
     const Scalar x9 = p.L3*x8;
-    const Scalar x10 = cos(x7);
     const Scalar x11 = p.L3*x10;
     // 0: link1
     J[0](0, 0) = Scalar(0);
@@ -1198,21 +1233,20 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta3 = q[2];
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = 2.0*p.L1*cos_theta1;
     const Scalar x1 = theta1 + theta2;
-    const Scalar x2 = cos(x1);
+    Scalar x7, x2;
+    detail::sincos<Scalar>(x1, x7, x2);
     const Scalar x3 = theta3 + theta1 + theta2;
-    const Scalar x4 = cos(x3);
+    Scalar x8, x4;
+    detail::sincos<Scalar>(x3, x8, x4);
     const Scalar x5 = 1.0/(p.m1 + p.m3 + p.m2);
-    const Scalar sin_theta1 = sin(theta1);
     const Scalar x6 = 2.0*sin_theta1*p.L1;
-    const Scalar x7 = sin(x1);
-    const Scalar x8 = sin(x3);
     Eigen::Matrix<Scalar, 3, 1> c;
     c.setZero();
     c[0] = 0.5*x5*((p.L2*x2 + x0)*p.m2 + p.m1*p.L1*cos_theta1 + (2.0*p.L2*x2 + x0 + p.L3*x4)*p.m3);
@@ -1226,14 +1260,13 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = sin(x0);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar x2 = cos(x0);
+    Scalar x1, x2;
+    detail::sincos<Scalar>(x0, x1, x2);
     // sum_k J_k' f_k: 14 mul, 12 add, 4 calls.
     VectorT<Scalar> Q;
     Q[0] = f_ext(5, 0) + f_ext(5, 2) + (p.L1*cos_theta1 + p.L2*x2)*f_ext(1, 2) - sin_theta1*p.L1*f_ext(0, 1) + f_ext(5, 1) - f_ext(0, 2)*(p.L2*x1 + sin_theta1*p.L1) + p.L1*f_ext(1, 1)*cos_theta1;

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::torso_two_arms {
 
@@ -32,6 +33,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -134,7 +184,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
@@ -144,14 +193,14 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar left_elbow_dot = qd[2];
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
-    const Scalar sin_left_shoulder = sin(left_shoulder);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_right_elbow = sin(right_elbow);
-    const Scalar cos_right_elbow = cos(right_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     // link 'torso': velocities and accelerations
     const Scalar x0 = yaw_dot*yaw_dot;
     // link 'left_upper': velocities and accelerations
@@ -338,20 +387,19 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // composite-rigid-body recursion (detail::mass_matrix): 54 mul, 41 add, 8 calls.
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    const Scalar sin_left_shoulder = sin(left_shoulder);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_right_elbow = sin(right_elbow);
-    const Scalar cos_right_elbow = cos(right_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     return detail::mass_matrix<Scalar>(q, p, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -359,7 +407,6 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 138 mul, 75 add, 8 calls.
     (void)p;
     const Scalar left_shoulder = q[1];
@@ -374,14 +421,14 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     // link 'torso': velocities and accelerations
     const Scalar x0 = yaw_dot*yaw_dot;
     // link 'left_upper': velocities and accelerations
-    const Scalar cos_left_shoulder = cos(left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar x1 = left_shoulder_dot*left_shoulder_dot;
     const Scalar w3_z = cos_left_shoulder*yaw_dot;
     const Scalar x2 = w3_z*w3_z;
     const Scalar x3 = -x2 - x1;
     const Scalar ac3_x = 0.15*x3;
     const Scalar F3_x = 2.0*ac3_x;
-    const Scalar sin_left_shoulder = sin(left_shoulder);
     const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
     const Scalar x4 = neg_w3_x*w3_z;
     const Scalar ac3_z = -0.15*x4;
@@ -401,8 +448,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N3_y = 0.013*x4;
     const Scalar x10 = 0.15*F3_z;
     // link 'left_lower': velocities and accelerations
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar w4_x = -sin_left_elbow*w3_z - cos_left_elbow*neg_w3_x;
     const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
     const Scalar x11 = w4_x*w4_z;
@@ -439,8 +486,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar neg_N4_y = 0.0053*x11;
     const Scalar x28 = 0.125*F4_z;
     // link 'right_upper': velocities and accelerations
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar w5_z = yaw_dot*cos_right_shoulder;
     const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
     const Scalar wd5_x = -right_shoulder_dot*w5_z;
@@ -465,8 +512,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x38 = 0.15*F5_z;
     const Scalar N5_y = 0.013*x37;
     // link 'right_lower': velocities and accelerations
-    const Scalar cos_right_elbow = cos(right_elbow);
-    const Scalar sin_right_elbow = sin(right_elbow);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar w6_z = -sin_right_elbow*neg_w5_x + cos_right_elbow*w5_z;
     const Scalar x39 = cos_right_elbow*wd5_x - sin_right_elbow*wd5_z;
     const Scalar wd6_x = -w6_z*right_elbow_dot + x39;
@@ -553,39 +600,38 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qd = qdd = 0: 40 mul, 21 add, 8 calls.
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
     // link 'left_upper': velocities and accelerations
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar a3_x = -p.g*sin_left_shoulder;
     const Scalar F3_x = 2.0*a3_x;
     const Scalar a3_z = cos_left_shoulder*p.g;
     const Scalar F3_z = 2.0*a3_z;
     const Scalar x0 = 0.15*F3_z;
     // link 'left_lower': velocities and accelerations
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar a4_x = -a3_z*sin_left_elbow + a3_x*cos_left_elbow;
     const Scalar F4_x = 1.2*a4_x;
     const Scalar a4_z = a3_z*cos_left_elbow + a3_x*sin_left_elbow;
     const Scalar F4_z = 1.2*a4_z;
     const Scalar neg_n4_y = 0.125*F4_z;
     // link 'right_upper': velocities and accelerations
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar a5_z = p.g*cos_right_shoulder;
     const Scalar F5_z = 2.0*a5_z;
     const Scalar a5_x = -sin_right_shoulder*p.g;
     const Scalar F5_x = 2.0*a5_x;
     const Scalar x1 = 0.15*F5_z;
     // link 'right_lower': velocities and accelerations
-    const Scalar sin_right_elbow = sin(right_elbow);
-    const Scalar cos_right_elbow = cos(right_elbow);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar a6_z = cos_right_elbow*a5_z + sin_right_elbow*a5_x;
     const Scalar F6_z = 1.2*a6_z;
     const Scalar a6_x = -sin_right_elbow*a5_z + cos_right_elbow*a5_x;
@@ -626,7 +672,6 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 120 mul, 67 add, 8 calls.
     (void)p;
     const Scalar left_shoulder = q[1];
@@ -639,10 +684,11 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
     // link 'right_lower': composite body
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar sin_right_elbow = sin(right_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar hc5_z = -0.15*sin_right_elbow;
-    const Scalar cos_right_elbow = cos(right_elbow);
     const Scalar x0 = 0.001*cos_right_elbow;
     const Scalar x1 = 0.02505*sin_right_elbow;
     const Scalar x2 = -cos_right_elbow*x1 + sin_right_elbow*x0;
@@ -653,7 +699,6 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar x5 = sin_right_elbow*x3 - cos_right_elbow*x4;
     const Scalar x6 = -0.6*dhc5_z_dright_elbow + 0.108 - x5;
     const Scalar Ic5_zz = x6 + 0.06;
-    const Scalar cos_right_shoulder = cos(right_shoulder);
     const Scalar x7 = sin_right_elbow*x1 + cos_right_elbow*x0;
     const Scalar Ic5_xx = 0.002 + x7;
     const Scalar x8 = -x5 - x7;
@@ -681,11 +726,11 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar dhc1_z_dright_shoulder = -hc5_x*cos_right_shoulder - x10;
     const Scalar neg_dIc1_yz_dright_shoulder = -0.22*dhc1_z_dright_shoulder;
     // link 'left_lower': composite body
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
-    const Scalar sin_left_elbow = sin(left_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar x20 = 0.02505*sin_left_elbow;
-    const Scalar cos_left_elbow = cos(left_elbow);
     const Scalar x21 = 0.001*cos_left_elbow;
     const Scalar x22 = x21*cos_left_elbow + sin_left_elbow*x20;
     const Scalar Ic3_xx = 0.002 + x22;
@@ -758,7 +803,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 158 mul, 106 add, 8 calls.
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
@@ -783,9 +827,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar F2_y = 3.0*ac2_y;
     const Scalar x1 = 0.02*F2_y;
     // link 'left_upper': velocities and accelerations
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
-    const Scalar cos_left_shoulder = cos(left_shoulder);
     const Scalar w3_z = cos_left_shoulder*yaw_dot;
     const Scalar x2 = 0.22*yaw_ddot;
     const Scalar a3_x = -p.g*sin_left_shoulder - cos_left_shoulder*x2;
@@ -821,8 +865,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x20 = 0.015*left_shoulder_ddot;
     const Scalar N3_y = x19 + x20;
     // link 'left_lower': velocities and accelerations
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
     const Scalar x21 = w4_z*w4_z;
     const Scalar w4_y = left_elbow_dot + left_shoulder_dot;
@@ -865,9 +909,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x43 = 0.0063*wd4_y;
     const Scalar N4_y = x43 - x42;
     // link 'right_upper': velocities and accelerations
-    const Scalar cos_right_shoulder = cos(right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar w5_z = yaw_dot*cos_right_shoulder;
-    const Scalar sin_right_shoulder = sin(right_shoulder);
     const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
     const Scalar x44 = w5_z*neg_w5_x;
     const Scalar x45 = -right_shoulder_ddot - x44;
@@ -901,10 +945,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N5_y = x59 + x60;
     const Scalar x61 = 0.15*F5_z;
     // link 'right_lower': velocities and accelerations
-    const Scalar cos_right_elbow = cos(right_elbow);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar x62 = 0.3*x45;
     const Scalar x63 = x62 + a5_z;
-    const Scalar sin_right_elbow = sin(right_elbow);
     const Scalar x64 = 0.3*x48;
     const Scalar x65 = x64 + a5_x;
     const Scalar a6_x = -sin_right_elbow*x63 + cos_right_elbow*x65;
@@ -1016,7 +1060,6 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 75 mul, 51 add, 8 calls.
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
@@ -1027,14 +1070,14 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar left_elbow_dot = qd[2];
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
-    const Scalar sin_left_shoulder = sin(left_shoulder);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_right_elbow = sin(right_elbow);
-    const Scalar cos_right_elbow = cos(right_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar half_yaw_dot = 0.5*yaw_dot;
     const Scalar half_left_shoulder_dot = 0.5*left_shoulder_dot;
     const Scalar half_left_elbow_dot = 0.5*left_elbow_dot;
@@ -1070,7 +1113,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler, differentiated: 577 mul, 343 add, 8 calls.
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
@@ -1090,8 +1132,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x0 = yaw_dot*yaw_dot;
     const Scalar x1 = 2.0*yaw_dot;
     // link 'left_upper': velocities and accelerations
-    const Scalar sin_left_shoulder = sin(left_shoulder);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar x2 = cos_left_shoulder*yaw_ddot;
     const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
     const Scalar dwd3_x_dleft_shoulder = -x2 + left_shoulder_dot*neg_w3_x;
@@ -1177,8 +1219,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF3_x_dleft_shoulder_dot = 2.0*dac3_x_dleft_shoulder_dot;
     // link 'left_lower': velocities and accelerations
     const Scalar w4_y = left_elbow_dot + left_shoulder_dot;
-    const Scalar sin_left_elbow = sin(left_elbow);
-    const Scalar cos_left_elbow = cos(left_elbow);
+    Scalar sin_left_elbow, cos_left_elbow;
+    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
     const Scalar x41 = -w4_z*w4_y;
     const Scalar x42 = 0.0053*x41;
@@ -1313,9 +1355,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x104 = 0.125*dF4_y_dleft_elbow_dot;
     const Scalar dF4_x_dleft_elbow_dot = 1.2*dac4_x_dleft_elbow_dot;
     // link 'right_upper': velocities and accelerations
-    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
-    const Scalar cos_right_shoulder = cos(right_shoulder);
     const Scalar x105 = yaw_ddot*cos_right_shoulder;
     const Scalar dwd5_x_dright_shoulder = right_shoulder_dot*neg_w5_x - x105;
     const Scalar dN5_x_dright_shoulder = 0.002*dwd5_x_dright_shoulder;
@@ -1396,8 +1438,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dac5_x_dright_shoulder_dot = -0.15*x142;
     const Scalar dF5_x_dright_shoulder_dot = 2.0*dac5_x_dright_shoulder_dot;
     // link 'right_lower': velocities and accelerations
-    const Scalar cos_right_elbow = cos(right_elbow);
-    const Scalar sin_right_elbow = sin(right_elbow);
+    Scalar sin_right_elbow, cos_right_elbow;
+    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar x143 = -sin_right_elbow*dwd5_z_dright_shoulder + cos_right_elbow*dwd5_x_dright_shoulder;
     const Scalar w6_x = -sin_right_elbow*w5_z - cos_right_elbow*neg_w5_x;
     const Scalar dwd6_x_dright_shoulder = x143 - right_elbow_dot*w6_x;
@@ -1785,12 +1827,11 @@ namespace detail {
 /// frame_pose of frame 0, 'torso'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar yaw = q[0];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_yaw = sin(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_yaw;
@@ -1806,12 +1847,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'head'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar yaw = q[0];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_yaw = sin(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_yaw;
@@ -1827,15 +1867,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'left_upper'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 6 mul, 2 add, 4 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_left_shoulder*cos_yaw;
@@ -1856,19 +1895,18 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 3, 'left_lower'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 11 mul, 6 add, 6 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
-    const Scalar cos_yaw = cos(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     const Scalar x0 = left_elbow + left_shoulder;
-    const Scalar x1 = cos(x0);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar x2 = sin(x0);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x1*cos_yaw;
@@ -1889,15 +1927,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 4, 'right_upper'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 6 mul, 2 add, 4 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar right_shoulder = q[3];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_yaw*cos_right_shoulder;
@@ -1918,19 +1955,18 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 5, 'right_lower'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 11 mul, 6 add, 6 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    const Scalar cos_yaw = cos(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     const Scalar x0 = right_shoulder + right_elbow;
-    const Scalar x1 = cos(x0);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar x2 = sin(x0);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x1*cos_yaw;
@@ -1975,12 +2011,11 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'left_upper'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 1 add, 2 calls.
     (void)p;
     const Scalar yaw = q[0];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_yaw = sin(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.22*cos_yaw;
@@ -1994,15 +2029,14 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 3, 'left_lower'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 16 mul, 5 add, 4 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.3*cos_left_shoulder*sin_yaw - 0.22*cos_yaw;
@@ -2021,12 +2055,11 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 4, 'right_upper'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 1 add, 2 calls.
     (void)p;
     const Scalar yaw = q[0];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_yaw = sin(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = 0.22*cos_yaw;
@@ -2040,15 +2073,14 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 5, 'right_lower'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 16 mul, 5 add, 4 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar right_shoulder = q[3];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.3*sin_yaw*cos_right_shoulder + 0.22*cos_yaw;
@@ -2091,15 +2123,14 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'left_upper'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 9 mul, 0 add, 2 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar yaw_dot = qd[0];
     const Scalar left_shoulder_dot = qd[1];
     const Scalar x0 = yaw_dot*yaw_dot;
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar cos_yaw = cos(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = 0.22*sin_yaw*x0;
@@ -2112,7 +2143,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 3, 'left_lower'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 51 mul, 12 add, 4 calls.
     (void)p;
     const Scalar yaw = q[0];
@@ -2120,12 +2150,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar yaw_dot = qd[0];
     const Scalar left_shoulder_dot = qd[1];
     const Scalar left_elbow_dot = qd[2];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_yaw = sin(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar x0 = cos_left_shoulder*left_shoulder_dot*(cos_yaw*cos_yaw) + cos_left_shoulder*left_shoulder_dot*(sin_yaw*sin_yaw);
     const Scalar x1 = yaw_dot*yaw_dot;
-    const Scalar sin_left_shoulder = sin(left_shoulder);
     const Scalar x2 = cos_left_shoulder*yaw_dot*cos_yaw - left_shoulder_dot*sin_yaw*sin_left_shoulder;
     const Scalar x3 = cos_left_shoulder*yaw_dot*sin_yaw + left_shoulder_dot*cos_yaw*sin_left_shoulder;
     Eigen::Matrix<Scalar, 6, 1> X;
@@ -2141,15 +2171,14 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 4, 'right_upper'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 9 mul, 0 add, 2 calls.
     (void)p;
     const Scalar yaw = q[0];
     const Scalar yaw_dot = qd[0];
     const Scalar right_shoulder_dot = qd[3];
     const Scalar x0 = yaw_dot*yaw_dot;
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar cos_yaw = cos(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -0.22*sin_yaw*x0;
@@ -2162,7 +2191,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 5, 'right_lower'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 51 mul, 12 add, 4 calls.
     (void)p;
     const Scalar yaw = q[0];
@@ -2171,10 +2199,10 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
     const Scalar x0 = yaw_dot*yaw_dot;
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar x1 = -sin_right_shoulder*right_shoulder_dot*sin_yaw + yaw_dot*cos_yaw*cos_right_shoulder;
     const Scalar x2 = right_shoulder_dot*cos_right_shoulder*(cos_yaw*cos_yaw) + right_shoulder_dot*(sin_yaw*sin_yaw)*cos_right_shoulder;
     const Scalar x3 = sin_right_shoulder*right_shoulder_dot*cos_yaw + yaw_dot*sin_yaw*cos_right_shoulder;
@@ -2259,7 +2287,6 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 28 mul, 20 add, 10 calls.
     // (outward recursion over the links would take 40 mul, 28 add, 10 calls.)
     (void)p;
@@ -2268,20 +2295,20 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar x0 = 0.22*sin_yaw;
     const Scalar x1 = 0.22*cos_yaw;
     const Scalar x2 = left_elbow + left_shoulder;
-    const Scalar x3 = cos(x2);
-    const Scalar x4 = sin(x2);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
+    Scalar x4, x3;
+    detail::sincos<Scalar>(x2, x4, x3);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar x5 = right_shoulder + right_elbow;
-    const Scalar x6 = cos(x5);
-    const Scalar x7 = sin(x5);
+    Scalar x7, x6;
+    detail::sincos<Scalar>(x5, x7, x6);
     // 0: torso
     X[0](0, 0) = cos_yaw;
     X[0](1, 0) = sin_yaw;
@@ -2391,7 +2418,6 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 20 mul, 20 add, 6 calls.
     // (common subexpressions of the frames' closed forms would take 28 mul, 14 add, 6 calls.)
     (void)p;
@@ -2399,15 +2425,15 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar left_shoulder = q[1];
     const Scalar right_shoulder = q[3];
     // link 'torso': pose
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar sin_yaw = sin(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
     // link 'left_upper': pose
     const Scalar x0 = 0.22*cos_yaw;
     const Scalar x1 = 0.22*sin_yaw;
-    const Scalar cos_left_shoulder = cos(left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar x2 = cos_left_shoulder*sin_yaw;
     const Scalar x3 = cos_left_shoulder*cos_yaw;
-    const Scalar sin_left_shoulder = sin(left_shoulder);
     // link 'left_lower': pose
     const Scalar x4 = 0.3*x2;
     const Scalar x5 = x4 + x0;
@@ -2415,10 +2441,10 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x7 = x6 - x1;
     const Scalar x8 = 0.3*sin_left_shoulder;
     // link 'right_upper': pose
-    const Scalar cos_right_shoulder = cos(right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar x9 = sin_yaw*cos_right_shoulder;
     const Scalar x10 = cos_yaw*cos_right_shoulder;
-    const Scalar sin_right_shoulder = sin(right_shoulder);
     // link 'right_lower': pose
     const Scalar x11 = 0.3*x9;
     const Scalar x12 = x11 - x0;
@@ -2537,25 +2563,24 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     (void)p;
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar x0 = right_shoulder + right_elbow;
-    const Scalar x1 = cos(x0);
+    Scalar x4, x1;
+    detail::sincos<Scalar>(x0, x4, x1);
     const Scalar x2 = left_elbow + left_shoulder;
-    const Scalar x3 = cos(x2);
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_yaw = sin(yaw);
-    const Scalar sin_right_shoulder = sin(right_shoulder);
-    const Scalar x4 = sin(x0);
-    const Scalar x5 = sin(x2);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar x5, x3;
+    detail::sincos<Scalar>(x2, x5, x3);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     Eigen::Matrix<Scalar, 3, 1> c;
     c[0] = 0.007009345794392523*cos_yaw*x3 + 0.0308411214953271*cos_yaw*cos_right_shoulder + 0.002803738317757009*cos_yaw + 0.0308411214953271*cos_left_shoulder*cos_yaw + 0.007009345794392523*x1*cos_yaw;
     c[1] = 0.007009345794392523*sin_yaw*x1 + 0.002803738317757009*sin_yaw + 0.007009345794392523*sin_yaw*x3 + 0.0308411214953271*sin_yaw*cos_right_shoulder + 0.0308411214953271*cos_left_shoulder*sin_yaw;
@@ -2569,22 +2594,21 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
     const Scalar right_shoulder = q[3];
-    const Scalar cos_yaw = cos(yaw);
-    const Scalar cos_right_shoulder = cos(right_shoulder);
-    const Scalar sin_yaw = sin(yaw);
+    Scalar sin_yaw, cos_yaw;
+    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_right_shoulder, cos_right_shoulder;
+    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     const Scalar x0 = 11.0*sin_yaw;
     const Scalar x1 = 11.0*cos_yaw;
-    const Scalar cos_left_shoulder = cos(left_shoulder);
-    const Scalar sin_left_shoulder = sin(left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder;
+    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar x2 = f_ext(4, 3)*cos_yaw;
     const Scalar x3 = sin_yaw*f_ext(3, 3);
     const Scalar x4 = cos_yaw*cos_yaw;
     const Scalar x5 = sin_yaw*sin_yaw;
-    const Scalar sin_right_shoulder = sin(right_shoulder);
     const Scalar x6 = f_ext(3, 5)*sin_yaw;
     const Scalar x7 = f_ext(4, 5)*cos_yaw;
     // sum_k J_k' f_k: 56 mul, 33 add, 6 calls.

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::two_link_general {
 
@@ -39,6 +40,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -75,18 +125,18 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
+    using std::cos;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
     const Scalar theta1_dot = qd[0];
     const Scalar theta2_dot = qd[1];
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x0 = p.l1*p.m2;
     const Scalar x1 = p.lc2*x0;
     const Scalar x2 = cos_theta2*x1;
     const Scalar x3 = (p.lc2*p.lc2)*p.m2;
     const Scalar x4 = p.I2 + x3;
-    const Scalar sin_theta2 = sin(theta2);
     const Scalar x5 = cos(theta1 + theta2);
     const Scalar x6 = p.lc2*p.g*x5*p.m2;
     const Scalar cos_theta1 = cos(theta1);
@@ -177,7 +227,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 23 mul, 14 add, 4 calls.
     // (Lagrange closed form would take 36 mul, 16 add, 4 calls.)
     const Scalar theta1 = q[0];
@@ -187,10 +236,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar theta1_ddot = qdd[0];
     const Scalar theta2_ddot = qdd[1];
     // link 'link1': velocities and accelerations
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar a1_x = sin_theta1*p.g;
     const Scalar x0 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
     const Scalar a1_y = p.g*cos_theta1;
     const Scalar N1_z = theta1_ddot*p.I1;
     const Scalar x1 = p.lc1*theta1_ddot;
@@ -198,10 +247,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar F1_y = p.m1*ac1_y;
     const Scalar x2 = p.lc1*F1_y;
     // link 'link2': velocities and accelerations
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     const Scalar x3 = x0*p.l1;
     const Scalar x4 = a1_x - x3;
-    const Scalar sin_theta2 = sin(theta2);
     const Scalar x5 = theta1_ddot*p.l1;
     const Scalar x6 = x5 + a1_y;
     const Scalar a2_y = -sin_theta2*x4 + cos_theta2*x6;
@@ -289,7 +338,7 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
+    using std::sin;
     // Lagrange closed form, differentiated: 33 mul, 10 add, 4 calls.
     // (recursive Newton-Euler, differentiated would take 49 mul, 20 add, 4 calls.)
     const Scalar theta1 = q[0];
@@ -304,8 +353,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x2 = -p.lc2*p.g*x1*p.m2;
     const Scalar x3 = p.lc2*x0;
     const Scalar x4 = theta1_ddot*x3;
-    const Scalar sin_theta2 = sin(theta2);
-    const Scalar cos_theta2 = cos(theta2);
+    Scalar sin_theta2, cos_theta2;
+    detail::sincos<Scalar>(theta2, sin_theta2, cos_theta2);
     dtau_dq(0, 0) = x2 - sin_theta1*(p.g*x0 + p.m1*p.lc1*p.g);
     dtau_dq(1, 0) = x2;
     dtau_dq(0, 1) = x2 - cos_theta2*((theta2_dot*theta2_dot)*x3 + 2.0*theta2_dot*theta1_dot*x3) - sin_theta2*(theta2_ddot*x3 + 2.0*x4);
@@ -364,12 +413,11 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar theta1 = q[0];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_theta1;
@@ -384,14 +432,13 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 3 add, 4 calls.
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x0;
@@ -420,11 +467,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 2 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_theta1*p.l1;
@@ -449,13 +495,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 5 mul, 0 add, 2 calls.
     const Scalar theta1 = q[0];
     const Scalar theta1_dot = qd[0];
     const Scalar x0 = theta1_dot*theta1_dot;
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     Eigen::Matrix<Scalar, 6, 1> X;
     X.setZero();
     X[0] = -x0*p.l1*cos_theta1;
@@ -522,15 +567,14 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 2 mul, 4 add, 4 calls.
     // (outward recursion over the links would take 6 mul, 4 add, 4 calls.)
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar cos_theta1 = cos(theta1);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x0 = cos(theta1 + theta2);
-    const Scalar x1 = sin(theta1 + theta2);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
+    Scalar x1, x0;
+    detail::sincos<Scalar>(theta1 + theta2, x1, x0);
     // 0: link1
     X[0](0, 0) = cos_theta1;
     X[0](1, 0) = sin_theta1;
@@ -572,12 +616,11 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // common subexpressions of the frames' closed forms: 2 mul, 0 add, 2 calls.
     // (outward recursion over the links would take 2 mul, 1 add, 2 calls.)
     const Scalar theta1 = q[0];
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     // 0: link1
     J[0](0, 0) = Scalar(0);
     J[0](1, 0) = Scalar(0);
@@ -607,15 +650,14 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
     const Scalar theta2 = q[1];
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     const Scalar x0 = theta1 + theta2;
-    const Scalar x1 = cos(x0);
+    Scalar x3, x1;
+    detail::sincos<Scalar>(x0, x3, x1);
     const Scalar x2 = 1.0/(p.m1 + p.m2);
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar x3 = sin(x0);
     Eigen::Matrix<Scalar, 3, 1> c;
     c.setZero();
     c[0] = x2*(p.m1*p.lc1*cos_theta1 + (p.l1*cos_theta1 + p.lc2*x1)*p.m2);
@@ -629,10 +671,9 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar theta1 = q[0];
-    const Scalar sin_theta1 = sin(theta1);
-    const Scalar cos_theta1 = cos(theta1);
+    Scalar sin_theta1, cos_theta1;
+    detail::sincos<Scalar>(theta1, sin_theta1, cos_theta1);
     // sum_k J_k' f_k: 4 mul, 3 add, 2 calls.
     VectorT<Scalar> Q;
     Q[0] = f_ext(1, 1)*p.l1*cos_theta1 - sin_theta1*f_ext(0, 1)*p.l1 + f_ext(5, 0) + f_ext(5, 1);

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace eom::ur5 {
 
@@ -32,6 +33,55 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+
+namespace detail {
+
+/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
+/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
+/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
+/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
+/// other scalar type or under -ffast-math (which would regroup the reduction), the
+/// type's own sin and cos.
+template <class Scalar>
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#ifndef __FAST_MATH__
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x >= -1.0e5 && x <= 1.0e5) {
+            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+            const double kd = static_cast<double>(k);
+            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double z = r * r;
+            const double sr =
+                r + r * z *
+                        (-0.16666666666666666 +
+                         z * (0.008333333333333333 +
+                              z * (-0.0001984126984126984 +
+                                   z * (2.7557319223985893e-06 +
+                                        z * (-2.505210838544172e-08 +
+                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
+            const double cr =
+                1.0 + z * (-0.5 +
+                           z * (0.041666666666666664 +
+                                z * (-0.001388888888888889 +
+                                     z * (2.48015873015873e-05 +
+                                          z * (-2.755731922398589e-07 +
+                                               z * (2.08767569878681e-09 +
+                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
+            s = (k & 2) ? -a : a;
+            c = ((k + 1) & 2) ? -b : b;
+            return;
+        }
+    }
+#endif
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+
+}  // namespace detail
 
 namespace detail {
 
@@ -196,7 +246,6 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
 template <class Scalar>
 inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p,
                                    MatrixT<Scalar>& M, VectorT<Scalar>& h) {
-    using std::cos; using std::sin;
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
@@ -208,16 +257,16 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     // link 'link2': velocities and accelerations
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar w2_x = sin_q2*q1_dot;
@@ -500,20 +549,19 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
 /// M(q): the symmetric, positive-definite mass (inertia) matrix.
 template <class Scalar>
 inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // composite-rigid-body recursion (detail::mass_matrix): 94 mul, 86 add, 8 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -521,7 +569,6 @@ inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return ma
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
 inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qdd = 0: 222 mul, 167 add, 10 calls.
     (void)p;
     const Scalar q2 = q[1];
@@ -536,8 +583,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar wd2_x = q2_dot*w2_y;
     const Scalar N2_x = 0.0151074*wd2_x;
@@ -570,8 +617,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x14 = 0.2125*F2_y;
     const Scalar N2_z = 0.21178327591*x0;
     // link 'link3': velocities and accelerations
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x15 = -neg_a2_x*cos_q3 - neg_a2_y*sin_q3;
     const Scalar w3_z = q2_dot + q3_dot;
     const Scalar x16 = w3_z*w3_z;
@@ -616,8 +663,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x40 = 0.15*F3_y;
     const Scalar N3_z = 0.045348313556*x20;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x41 = a3_x*cos_q4 + sin_q4*a3_y;
     const Scalar w4_y = q4_dot + w3_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -663,8 +710,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N4_y = 0.108247244469*x46;
     // link 'link5': velocities and accelerations
     const Scalar x67 = -0.111172755531*wd4_z;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
     const Scalar x68 = w5_z*w5_x;
@@ -711,8 +758,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x95 = 0.111172755531*wd5_x;
     const Scalar N5_x = x95 + x94;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_y = w5_y*cos_q6 - sin_q6*w5_x;
     const Scalar w6_z = q6_dot + w5_z;
     const Scalar x96 = w6_z*w6_y;
@@ -823,7 +870,6 @@ inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
 inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Newton-Euler recursion at qd = qdd = 0: 84 mul, 53 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -831,8 +877,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link2': velocities and accelerations
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar a2_x = sin_q2*p.g;
     const Scalar F2_x = 8.393*a2_x;
     const Scalar x0 = 0.11336*F2_x;
@@ -841,8 +887,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x1 = 0.11336*F2_y;
     const Scalar x2 = 0.2125*F2_y;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar a3_y = a2_y*cos_q3 - sin_q3*a2_x;
     const Scalar F3_y = 2.33*a3_y;
     const Scalar x3 = 0.0265*F3_y;
@@ -851,8 +897,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x4 = 0.0265*F3_x;
     const Scalar x5 = 0.15*F3_y;
     // link 'link4': velocities and accelerations
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar a4_x = a3_x*cos_q4 + sin_q4*a3_y;
     const Scalar neg_a4_z = -a3_x*sin_q4 + cos_q4*a3_y;
     const Scalar F4_x = 1.219*a4_x;
@@ -861,10 +907,10 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = -0.0018*F4_z;
     const Scalar x8 = 0.01634*F4_x;
     // link 'link5': velocities and accelerations
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_z = -a4_x*sin_q5;
     const Scalar F5_z = 1.219*a5_z;
-    const Scalar cos_q5 = cos(q5);
     const Scalar a5_x = a4_x*cos_q5;
     const Scalar F5_x = 1.219*a5_x;
     const Scalar x9 = 0.01634*F5_x;
@@ -872,8 +918,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar neg_n5_z = 0.0018*F5_x;
     // link 'link6': velocities and accelerations
     const Scalar F6_z = 0.1879*a5_z;
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar a6_x = neg_a4_z*sin_q6 + cos_q6*a5_x;
     const Scalar F6_x = 0.1879*a6_x;
     const Scalar a6_y = neg_a4_z*cos_q6 - sin_q6*a5_x;
@@ -944,7 +990,6 @@ inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravit
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
 inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // Christoffel symbols of the composite-rigid-body M: 377 mul, 251 add, 8 calls.
     (void)p;
     const Scalar q2 = q[1];
@@ -958,14 +1003,14 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     // link 'link6': composite body
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q5 = cos(q5);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = -0.033822*sin_q5;
     const Scalar x1 = cos_q4*x0;
     const Scalar x2 = sin_q4*x0;
@@ -1261,7 +1306,6 @@ inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = 
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                         const VectorT<Scalar>& qdd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler: 236 mul, 190 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1286,9 +1330,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar F1_x = 3.7*ac1_x;
     const Scalar x0 = 0.00193*F1_x;
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar w2_x = sin_q2*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar x1 = q2_dot*w2_x;
     const Scalar x2 = q1_ddot*cos_q2;
@@ -1333,8 +1377,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N2_z = x26 + x27;
     const Scalar x28 = 0.2125*F2_y;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_y = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
     const Scalar x29 = wd2_y*sin_q3 + wd2_x*cos_q3;
@@ -1383,8 +1427,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x57 = 0.049443313556*wd3_z;
     const Scalar N3_z = x57 + x56;
     // link 'link4': velocities and accelerations
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x58 = sin_q4*wd3_y + cos_q4*wd3_x;
     const Scalar wd4_x = q4_dot*neg_w4_z + x58;
@@ -1433,8 +1477,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x86 = 0.108247244469*x80;
     const Scalar N4_y = x85 + x86;
     // link 'link5': velocities and accelerations
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar x87 = w5_z*w5_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -1483,9 +1527,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N5_y = x113 - x114;
     const Scalar x115 = 0.01634*F5_x;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_z = q6_dot + w5_z;
-    const Scalar cos_q6 = cos(q6);
     const Scalar w6_x = w5_y*sin_q6 + w5_x*cos_q6;
     const Scalar x116 = w6_z*w6_x;
     const Scalar x117 = wd5_y*cos_q6 - wd5_x*sin_q6;
@@ -1617,7 +1661,6 @@ inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
 template <class Scalar>
 inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 1/2 qd' M qd, M by composite-rigid-body recursion (detail::mass_matrix): 126 mul, 105 add, 8 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1629,14 +1672,14 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
-    const Scalar sin_q4 = sin(q4);
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar half_q1_dot = 0.5*q1_dot;
     const Scalar half_q2_dot = 0.5*q2_dot;
     const Scalar half_q3_dot = 0.5*q3_dot;
@@ -1653,7 +1696,7 @@ inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters
 /// Potential energy V(q): gravity and springs.
 template <class Scalar>
 inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
+    using std::sin;
     // Lagrange closed form: 21 mul, 17 add, 5 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1661,9 +1704,9 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar sin_q5 = sin(q5);
     const Scalar x0 = q3 + q2 + q4;
-    const Scalar x1 = sin(x0);
+    Scalar x1, x3;
+    detail::sincos<Scalar>(x0, x1, x3);
     const Scalar x2 = sin_q5*x1;
-    const Scalar x3 = cos(x0);
     const Scalar x4 = sin(q3 + q2);
     const Scalar x5 = 392250.0*x4;
     const Scalar sin_q2 = sin(q2);
@@ -1680,7 +1723,6 @@ template <class Scalar>
 inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
                                          const VectorT<Scalar>& qdd, MatrixT<Scalar>& dtau_dq,
                                          MatrixT<Scalar>& dtau_dqd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // recursive Newton-Euler, differentiated: 1306 mul, 1024 add, 10 calls.
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
@@ -1700,9 +1742,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar q5_ddot = qdd[4];
     const Scalar q6_ddot = qdd[5];
     // link 'link2': velocities and accelerations
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar w2_x = sin_q2*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar x0 = q2_dot*w2_x;
     const Scalar x1 = q1_ddot*cos_q2;
@@ -1810,8 +1852,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x57 = -0.2125*dF2_z_dq2_dot + 0.11336*dF2_x_dq2_dot;
     const Scalar dN2_x_dq2_dot = 0.0151074*w2_y;
     // link 'link3': velocities and accelerations
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_y = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
     const Scalar x58 = wd2_y*sin_q3 + wd2_x*cos_q3;
@@ -1962,8 +2004,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF3_x_dq3_dot = 2.33*dac3_x_dq3_dot;
     const Scalar x136 = -0.15*dF3_z_dq3_dot + 0.0265*dF3_x_dq3_dot;
     // link 'link4': velocities and accelerations
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x137 = sin_q4*wd3_y + cos_q4*wd3_x;
     const Scalar wd4_x = x137 + q4_dot*neg_w4_z;
@@ -2124,8 +2166,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF4_y_dq4_dot = 1.219*dac4_y_dq4_dot;
     const Scalar x217 = -0.0018*dF4_z_dq4_dot - 0.01634*dF4_y_dq4_dot;
     // link 'link5': velocities and accelerations
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar x218 = w5_z*w5_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -2383,9 +2425,9 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN5_x_dq5_dot = x358 + x357;
     const Scalar dN5_z_dq5_dot = -0.21942*w5_x;
     // link 'link6': velocities and accelerations
-    const Scalar sin_q6 = sin(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar w6_z = q6_dot + w5_z;
-    const Scalar cos_q6 = cos(q6);
     const Scalar w6_x = w5_y*sin_q6 + w5_x*cos_q6;
     const Scalar x359 = w6_z*w6_x;
     const Scalar x360 = wd5_y*cos_q6 - wd5_x*sin_q6;
@@ -3222,12 +3264,11 @@ namespace detail {
 /// frame_pose of frame 0, 'link1'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 0 mul, 1 add, 2 calls.
     (void)p;
     const Scalar q1 = q[0];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1;
@@ -3243,15 +3284,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_0(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 9 mul, 2 add, 4 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -3272,19 +3312,18 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 14 mul, 6 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar x2 = sin(x0);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*x1;
@@ -3305,23 +3344,22 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 16 mul, 11 add, 8 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2 + q4;
-    const Scalar x1 = cos(x0);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar x2 = sin(x0);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
     const Scalar x3 = q3 + q2;
-    const Scalar x4 = cos(x3);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar x5 = sin(x3);
+    Scalar x5, x4;
+    detail::sincos<Scalar>(x3, x5, x4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*x1;
@@ -3342,7 +3380,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 33 mul, 16 add, 10 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -3350,18 +3387,18 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x0 = q3 + q2 + q4;
-    const Scalar x1 = cos(x0);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar x2 = sin(x0);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
     const Scalar x3 = q3 + q2;
-    const Scalar x4 = cos(x3);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar x5 = sin(x3);
+    Scalar x5, x4;
+    detail::sincos<Scalar>(x3, x5, x4);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = sin_q1*sin_q5 + cos_q1*x1*cos_q5;
@@ -3383,7 +3420,6 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
 /// frame_pose of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 60 mul, 27 add, 12 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -3392,22 +3428,22 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x0 = q3 + q2 + q4;
-    const Scalar x1 = cos(x0);
-    const Scalar sin_q5 = sin(q5);
-    const Scalar sin_q1 = sin(q1);
+    Scalar x3, x1;
+    detail::sincos<Scalar>(x0, x3, x1);
     const Scalar x2 = sin_q1*sin_q5 + cos_q1*x1*cos_q5;
-    const Scalar cos_q6 = cos(q6);
-    const Scalar sin_q6 = sin(q6);
-    const Scalar x3 = sin(x0);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x4 = sin_q1*x1*cos_q5 - cos_q1*sin_q5;
     const Scalar x5 = q3 + q2;
-    const Scalar x6 = cos(x5);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar x7 = sin(x5);
+    Scalar x7, x6;
+    detail::sincos<Scalar>(x5, x7, x6);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x2*cos_q6 - cos_q1*sin_q6*x3;
@@ -3441,15 +3477,14 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_0(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 14 mul, 2 add, 4 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = 0.425*sin_q1*cos_q2;
@@ -3466,19 +3501,18 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 36 mul, 10 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar x2 = sin(x0);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
     const Scalar x3 = 1700.0*sin_q2 + 1569.0*x2;
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
@@ -3501,19 +3535,18 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 38 mul, 17 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q2 = sin(q2);
-    const Scalar x2 = sin(x0);
+    Scalar x2, x1;
+    detail::sincos<Scalar>(x0, x2, x1);
     const Scalar x3 = 1700.0*sin_q2 + 1569.0*x2;
     const Scalar x4 = 7845.0*cos_q1*x1;
     const Scalar x5 = 2183.0*sin_q1;
@@ -3542,23 +3575,22 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 59 mul, 31 add, 8 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
+    Scalar x4, x1;
+    detail::sincos<Scalar>(x0, x4, x1);
     const Scalar x2 = q3 + q2 + q4;
-    const Scalar x3 = sin(x2);
-    const Scalar x4 = sin(x0);
-    const Scalar x5 = cos(x2);
-    const Scalar sin_q2 = sin(q2);
+    Scalar x3, x5;
+    detail::sincos<Scalar>(x2, x3, x5);
     const Scalar x6 = 8500.0*sin_q2 + 1893.0*x5 + 7845.0*x4;
     const Scalar x7 = 2183.0*cos_q1;
     const Scalar x8 = 1893.0*sin_q1*x3;
@@ -3596,7 +3628,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
 /// frame_jacobian of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 102 mul, 59 add, 10 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -3604,21 +3635,21 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar cos_q2 = cos(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar sin_q5 = sin(q5);
+    Scalar x7, x1;
+    detail::sincos<Scalar>(x0, x7, x1);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x2 = q3 + q2 + q4;
-    const Scalar x3 = cos(x2);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar x4 = sin(x2);
-    const Scalar cos_q5 = cos(q5);
+    Scalar x4, x3;
+    detail::sincos<Scalar>(x2, x4, x3);
     const Scalar x5 = 1646.0*sin_q5*x4;
     const Scalar x6 = 1893.0*x3;
-    const Scalar x7 = sin(x0);
     const Scalar x8 = 7845.0*x7;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x9 = 8500.0*sin_q2 + x6 + x8 + x5;
     const Scalar x10 = 2183.0*cos_q1;
     const Scalar x11 = 1893.0*sin_q1*x4;
@@ -3681,17 +3712,16 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_0(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 1, 'link2'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 42 mul, 8 add, 4 calls.
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
     const Scalar x1 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
     const Scalar x2 = sin_q1*q1_dot*cos_q2 + q2_dot*cos_q1*sin_q2;
@@ -3708,7 +3738,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 2, 'link3'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 82 mul, 26 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -3717,15 +3746,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
     const Scalar x1 = q3 + q2;
-    const Scalar x2 = sin(x1);
+    Scalar x2, x4;
+    detail::sincos<Scalar>(x1, x2, x4);
     const Scalar x3 = q3_dot*sin_q1 + q2_dot*sin_q1;
-    const Scalar x4 = cos(x1);
     const Scalar x5 = -x2*x3 + cos_q1*x4*q1_dot;
     const Scalar x6 = q2_dot*cos_q1 + q3_dot*cos_q1;
     const Scalar x7 = sin_q1*x4*x3 + cos_q1*x6*x4;
@@ -3747,7 +3776,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 3, 'link4'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 117 mul, 47 add, 6 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -3757,14 +3785,16 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*sin_q1*q1_dot;
     const Scalar x1 = q3_dot*sin_q1*q1_dot;
     const Scalar x2 = x1 + x0;
     const Scalar x3 = q3 + q2;
-    const Scalar x4 = sin(x3);
-    const Scalar cos_q1 = cos(q1);
+    Scalar x4, x17;
+    detail::sincos<Scalar>(x3, x4, x17);
     const Scalar x5 = q3_dot*cos_q1;
     const Scalar x6 = q2_dot*cos_q1;
     const Scalar x7 = x6 + cos_q1*q4_dot + x5;
@@ -3773,12 +3803,10 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar x10 = x9 + sin_q1*q4_dot + x8;
     const Scalar x11 = -cos_q1*x10 + sin_q1*x7;
     const Scalar x12 = q1_dot*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x13 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
     const Scalar x14 = x9 + x8;
     const Scalar x15 = x6 + x5;
     const Scalar x16 = x14*cos_q1*q4_dot - sin_q1*x15*q4_dot;
-    const Scalar x17 = cos(x3);
     const Scalar x18 = x17*cos_q1*x15 + x14*x17*sin_q1;
     const Scalar x19 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
     const Scalar x20 = -x14*x4 + x17*cos_q1*q1_dot;
@@ -3802,7 +3830,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 4, 'link5'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 176 mul, 81 add, 8 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -3814,34 +3841,34 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*sin_q1;
     const Scalar x1 = q2_dot*sin_q1;
     const Scalar x2 = sin_q1*q4_dot;
-    const Scalar cos_q1 = cos(q1);
     const Scalar x3 = q3 + q2 + q4;
-    const Scalar x4 = sin(x3);
+    Scalar x4, x6;
+    detail::sincos<Scalar>(x3, x4, x6);
     const Scalar x5 = cos_q1*x4*q5_dot + x2 + x1 + x0;
-    const Scalar x6 = cos(x3);
     const Scalar x7 = x6*q5_dot - q1_dot;
     const Scalar x8 = -cos_q1*x4*x7 + x6*x5;
-    const Scalar sin_q2 = sin(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x9 = q2_dot*sin_q1*q1_dot;
     const Scalar x10 = q3_dot*sin_q1*q1_dot;
     const Scalar x11 = x10 + x9;
     const Scalar x12 = q3 + q2;
-    const Scalar x13 = sin(x12);
+    Scalar x13, x23;
+    detail::sincos<Scalar>(x12, x13, x23);
     const Scalar x14 = q3_dot*cos_q1;
     const Scalar x15 = q2_dot*cos_q1;
     const Scalar x16 = cos_q1*q4_dot;
     const Scalar x17 = x14 + x16 - sin_q1*x4*q5_dot + x15;
     const Scalar x18 = x17*cos_q1*x4 + sin_q1*x4*x5;
     const Scalar x19 = q1_dot*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x20 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
     const Scalar x21 = x14 + x15;
     const Scalar x22 = x1 + x0;
-    const Scalar x23 = cos(x12);
     const Scalar x24 = x23*cos_q1*x21 + x23*sin_q1*x22;
     const Scalar x25 = cos_q1*q4_dot*x22;
     const Scalar x26 = sin_q1*x21*q4_dot;
@@ -3875,7 +3902,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
 /// frame_jacobian_dot_qd of frame 5, 'link6'.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // 234 mul, 125 add, 10 calls.
     (void)p;
     const Scalar q1 = q[0];
@@ -3889,16 +3915,18 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    const Scalar sin_q2 = sin(q2);
-    const Scalar sin_q1 = sin(q1);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x0 = q2_dot*sin_q1*q1_dot;
     const Scalar x1 = q3 + q2 + q4;
-    const Scalar x2 = cos(x1);
+    Scalar x13, x2;
+    detail::sincos<Scalar>(x1, x13, x2);
     const Scalar x3 = x2*q5_dot;
     const Scalar x4 = -q1_dot + x3;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar cos_q1 = cos(q1);
     const Scalar x5 = -cos_q1*sin_q5*x2 + sin_q1*cos_q5;
     const Scalar x6 = sin_q1*q4_dot*q1_dot;
     const Scalar x7 = q3_dot*sin_q1;
@@ -3907,14 +3935,14 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x10 = x9 + x8 + x7;
     const Scalar x11 = x10*x2*q5_dot;
     const Scalar x12 = q3_dot*sin_q1*q1_dot;
-    const Scalar x13 = sin(x1);
     const Scalar x14 = cos_q1*x13*q5_dot;
     const Scalar x15 = x14 + x9 + x8 + x7;
     const Scalar x16 = cos_q1*x13*q5_dot*q1_dot;
     const Scalar x17 = x12 + x16 + x6 + q6_dot*sin_q5*x15*x13 + x11 + x0 - q6_dot*x4*x5;
     const Scalar x18 = x12 + x0;
     const Scalar x19 = q3 + q2;
-    const Scalar x20 = sin(x19);
+    Scalar x20, x39;
+    detail::sincos<Scalar>(x19, x20, x39);
     const Scalar x21 = x12 + x16 + x6 + x11 + x0;
     const Scalar x22 = sin_q1*sin_q5*x2 + cos_q1*cos_q5;
     const Scalar x23 = x8 + x7;
@@ -3931,10 +3959,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x34 = sin_q1*x10*x13*q5_dot;
     const Scalar x35 = -q6_dot*x15*x22 + x28 + x34 + x33 - x24 + q6_dot*x31*x5;
     const Scalar x36 = q1_dot*q1_dot;
-    const Scalar cos_q2 = cos(q2);
     const Scalar x37 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
     const Scalar x38 = x28 + x34 + x33 - x24;
-    const Scalar x39 = cos(x19);
     const Scalar x40 = cos_q1*x39*x27 + x23*sin_q1*x39;
     const Scalar x41 = -q1_dot + q6_dot*sin_q5*x13 + x3;
     const Scalar x42 = x14 + x9 + x8 + q6_dot*x5 + x7;
@@ -4040,7 +4066,6 @@ using FrameJacobians = FrameJacobiansT<double>;
 /// frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 64 mul, 47 add, 12 calls.
     // (common subexpressions of the frames' closed forms would take 73 mul, 60 add, 12 calls.)
     (void)p;
@@ -4051,12 +4076,12 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    const Scalar cos_q1 = cos(q1);
-    const Scalar sin_q1 = sin(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     // link 'link2': pose
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
     const Scalar x3 = sin_q1*sin_q2;
@@ -4065,8 +4090,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x6 = 0.425*sin_q2;
     const Scalar x7 = -x6 + 0.089159;
     // link 'link3': pose
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x8 = x0*cos_q3 - sin_q3*x1;
     const Scalar x9 = -x1*cos_q3 - sin_q3*x0;
     const Scalar x10 = x2*cos_q3 - sin_q3*x3;
@@ -4080,8 +4105,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x18 = 0.39225*x12;
     const Scalar x19 = -x18 + x7;
     // link 'link4': pose
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x20 = cos_q4*x8 + sin_q4*x9;
     const Scalar x21 = cos_q4*x9 - sin_q4*x8;
     const Scalar x22 = x10*cos_q4 + sin_q4*x11;
@@ -4093,8 +4118,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x28 = 0.10915*cos_q1;
     const Scalar x29 = x17 - x28;
     // link 'link5': pose
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x30 = x20*cos_q5 + sin_q1*sin_q5;
     const Scalar x31 = -sin_q5*x20 + sin_q1*cos_q5;
     const Scalar x32 = cos_q5*x22 - cos_q1*sin_q5;
@@ -4108,8 +4133,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x40 = 0.09465*x25;
     const Scalar x41 = -x40 + x19;
     // link 'link6': pose
-    const Scalar sin_q6 = sin(q6);
-    const Scalar cos_q6 = cos(q6);
+    Scalar sin_q6, cos_q6;
+    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x42 = x21*sin_q6 + x30*cos_q6;
     const Scalar x43 = x21*cos_q6 - x30*sin_q6;
     const Scalar x44 = x32*cos_q6 + x23*sin_q6;
@@ -4231,7 +4256,6 @@ inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}
 /// all frames (each sine and cosine and each subexpression computed once).
 template <class Scalar>
 inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     // outward recursion over the links: 107 mul, 99 add, 10 calls.
     // (common subexpressions of the frames' closed forms would take 172 mul, 114 add, 10 calls.)
     (void)p;
@@ -4241,21 +4265,21 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     // link 'link1': pose
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     // link 'link2': pose
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*cos_q2;
     const Scalar x1 = 0.425*x0;
     const Scalar x2 = cos_q1*cos_q2;
     const Scalar x3 = 0.425*x2;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x4 = 0.425*sin_q2;
     const Scalar x5 = sin_q1*sin_q2;
     const Scalar x6 = cos_q1*sin_q2;
     // link 'link3': pose
-    const Scalar sin_q3 = sin(q3);
-    const Scalar cos_q3 = cos(q3);
+    Scalar sin_q3, cos_q3;
+    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x7 = x0*cos_q3 - sin_q3*x5;
     const Scalar x8 = 0.39225*x7;
     const Scalar x9 = -x1 - x8;
@@ -4270,8 +4294,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     // link 'link4': pose
     const Scalar x18 = 0.10915*cos_q1;
     const Scalar x19 = 0.10915*sin_q1;
-    const Scalar cos_q4 = cos(q4);
-    const Scalar sin_q4 = sin(q4);
+    Scalar sin_q4, cos_q4;
+    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x20 = x15*cos_q4 - sin_q4*x7;
     const Scalar x21 = x16*cos_q4 - sin_q4*x10;
     const Scalar x22 = -sin_q4*x13 + x17*cos_q4;
@@ -4282,8 +4306,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x26 = 0.09465*x20;
     const Scalar x27 = 0.09465*x21;
     const Scalar x28 = 0.09465*x22;
-    const Scalar cos_q5 = cos(q5);
-    const Scalar sin_q5 = sin(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x29 = -x23*sin_q5 - cos_q1*cos_q5;
     const Scalar x30 = sin_q1*cos_q5 - sin_q5*x24;
     const Scalar x31 = x25*sin_q5;
@@ -4514,25 +4538,24 @@ inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters
 /// Centre of mass of the whole system, base frame.
 template <class Scalar>
 inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    const Scalar sin_q1 = sin(q1);
-    const Scalar cos_q1 = cos(q1);
-    const Scalar cos_q2 = cos(q2);
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar sin_q5 = sin(q5);
+    Scalar x5, x1;
+    detail::sincos<Scalar>(x0, x5, x1);
     const Scalar x2 = q3 + q2 + q4;
-    const Scalar x3 = cos(x2);
-    const Scalar x4 = sin(x2);
-    const Scalar x5 = sin(x0);
-    const Scalar sin_q2 = sin(q2);
+    Scalar x4, x3;
+    detail::sincos<Scalar>(x2, x4, x3);
     Eigen::Matrix<Scalar, 3, 1> c;
     c[0] = 0.0020625878443770564*sin_q1*cos_q5 + 0.07652923443741239*sin_q1 + 0.00885026863903243*cos_q1*x4 - 0.0020625878443770564*cos_q1*sin_q5*x3 - 0.09352226683246427*cos_q1*x1 - 0.2281537225275531*cos_q1*cos_q2;
     c[1] = -0.2281537225275531*sin_q1*cos_q2 - 0.0020625878443770564*cos_q1*cos_q5 - 0.09352226683246427*sin_q1*x1 + 0.00885026863903243*sin_q1*x4 - 0.07652923443741239*cos_q1 - 0.0020625878443770564*sin_q1*sin_q5*x3;
@@ -4546,31 +4569,32 @@ inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {})
 template <class Scalar>
 inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const VectorT<Scalar>& qdd,
                                         const WrenchesT<Scalar>& f_ext, const ParametersT<Scalar>& p) {
-    using std::cos; using std::sin;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar x0 = q3 + q2;
-    const Scalar x1 = cos(x0);
-    const Scalar cos_q1 = cos(q1);
+    Scalar x27, x1;
+    detail::sincos<Scalar>(x0, x27, x1);
+    Scalar sin_q1, cos_q1;
+    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
     const Scalar x2 = 7845.0*cos_q1*x1;
-    const Scalar sin_q1 = sin(q1);
     const Scalar x3 = 2183.0*sin_q1;
-    const Scalar cos_q2 = cos(q2);
+    Scalar sin_q2, cos_q2;
+    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x4 = 8500.0*cos_q1*cos_q2;
     const Scalar x5 = x2 + x4 - x3;
     const Scalar x6 = 8500.0*sin_q1*cos_q2;
     const Scalar x7 = 2183.0*cos_q1;
     const Scalar x8 = q3 + q2 + q4;
-    const Scalar x9 = sin(x8);
+    Scalar x9, x13;
+    detail::sincos<Scalar>(x8, x9, x13);
     const Scalar x10 = 1893.0*sin_q1*x9;
     const Scalar x11 = 7845.0*sin_q1*x1;
-    const Scalar cos_q5 = cos(q5);
+    Scalar sin_q5, cos_q5;
+    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x12 = 1646.0*cos_q1*cos_q5;
-    const Scalar sin_q5 = sin(q5);
-    const Scalar x13 = cos(x8);
     const Scalar x14 = 1646.0*sin_q1*sin_q5*x13;
     const Scalar x15 = x12 + x14 - x10 + x6 + x11 + x7;
     const Scalar x16 = x6 + x11 + x7;
@@ -4584,9 +4608,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x24 = 1569.0*cos_q1*x1 + 1700.0*cos_q1*cos_q2;
     const Scalar x25 = 1646.0*sin_q5*x9;
     const Scalar x26 = 1893.0*x13;
-    const Scalar x27 = sin(x0);
     const Scalar x28 = 7845.0*x27;
-    const Scalar sin_q2 = sin(q2);
     const Scalar x29 = 8500.0*sin_q2;
     const Scalar x30 = x25 + x26 + x28 + x29;
     const Scalar x31 = sin_q1*f_ext(3, 2);

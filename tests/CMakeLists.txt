@@ -136,6 +136,8 @@ endforeach()
 foreach(model dh4_datasheet mdh4_datasheet)
   eomgen_cpp_check(${CMAKE_CURRENT_SOURCE_DIR}/datasheet/${model}.yaml)
 endforeach()
+# The header's detail::sincos (cpp_header_sincos_test.cpp), from one generated header.
+target_link_libraries(cpp_header_sincos_test PRIVATE cpp_check_two_link_planar_runtime)
 set(EOMGEN_CHECK_OPTIMIZE -O0)
 foreach(seed RANGE 1 20)
   math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints

@@ -387,7 +387,7 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
     // Once in each function with a program of its own (mass_matrix, bias, gravity,
     // coriolis, inverse_dynamics, detail::forward_dynamics_terms, kinetic_energy,
     // potential_energy, inverse_dynamics_derivatives), never in detail::mass_matrix.
-    EXPECT_EQ(count(" = sin(q2)"), 9u);
+    EXPECT_EQ(count("detail::sincos<Scalar>(q2, sin_q2, cos_q2);"), 9u);
 
     // The recursions' temporaries are named by link and quantity, under a comment per
     // link, and hold what their names say.
@@ -395,7 +395,7 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
     EXPECT_EQ(count("    // link 'link3': velocities and accelerations\n"), 5u);
     EXPECT_EQ(count("    // link 'link3': force and moment from its parent\n"), 5u);
     EXPECT_EQ(count("    // link 'link3': composite body\n"), 2u);  // detail::mass_matrix, coriolis
-    EXPECT_EQ(count("    const Scalar sin_q2 = sin(q2);\n"), 9u);
+    EXPECT_EQ(count("    Scalar sin_q2, cos_q2;\n    detail::sincos<Scalar>(q2, sin_q2, cos_q2);\n"), 9u);
     const size_t nl = m.links.size();
     EXPECT_GE(check_named_temporaries(m, plan.inverse_dynamics.best().program, 4), 15 * nl);
     EXPECT_GE(check_named_temporaries(m, plan.bias.best().program, 5, At::RestNoGravity), 10 * nl);

@@ -347,15 +347,23 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
             // float: its rounding (2^-24) amplified by the cancellations of the
             // sums; forward dynamics also by M's condition.
             ASSERT_LT(rel_err(f.segment(b.first, b.size), ref), 2e-4) << "float";
+            // The intervals take their sines and cosines from std::sin and std::cos
+            // (Boost.Interval trusts them to be exact), the double code from
+            // detail::sincos, within 3 ulp of the exact values: the double result lies
+            // in the interval up to a few units of rounding.
+            const double slack = 1e-14 * std::max(1.0, ref.norm());
             for (int i = b.first; i < b.first + b.size; ++i) {
-                ASSERT_LE(iv(i, 0), d[i]) << "interval lower bound, entry " << i - b.first;
-                ASSERT_GE(iv(i, 1), d[i]) << "interval upper bound, entry " << i - b.first;
+                ASSERT_LE(iv(i, 0) - slack, d[i]) << "interval lower bound, entry " << i - b.first;
+                ASSERT_GE(iv(i, 1) + slack, d[i]) << "interval upper bound, entry " << i - b.first;
                 // Intervals widen at each step of the Cholesky elimination and of M^-1 by
                 // about M's condition (interval arithmetic's dependency problem): a 7-joint
                 // CAD chain reaches 1e-3; elsewhere 1e-8. The enclosure is checked above.
                 ASSERT_LE(iv(i, 1) - iv(i, 0), (forward ? 1e-2 : 1e-8) * std::max(1.0, ref.norm())) << "interval width";
             }
-            const double value_tol = forward ? 1e-12 : 0.0;  // Eigen's LLT may order its sums otherwise
+            // Not bit for bit: the double code takes its sines and cosines from
+            // detail::sincos's own polynomials (within 3 ulp), AutoDiffScalar from std::sin
+            // and std::cos; and Eigen's LLT may order its sums otherwise.
+            const double value_tol = 1e-12;
             ASSERT_LE(rel_err(ad.col(0).segment(b.first, b.size), ref), value_tol) << "AutoDiffScalar value";
             const MatrixXd dad = ad.block(b.first, 1, b.size, 2 * n);
             ASSERT_LT(rel_err(dad, fd.middleRows(b.first, b.size)), 1e-6) << "AutoDiffScalar derivatives vs central differences";

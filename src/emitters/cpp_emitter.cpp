@@ -3,6 +3,7 @@
 #include <array>
 #include <functional>
 #include <cctype>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -205,14 +206,40 @@ private:
         s << locals;
         SymbolNames names = names_;
         for (size_t i = 0; i < p.temps.size(); ++i) names[p.temps[i]] = p.temps[i].get_name();
+        // A sine and a cosine of the same argument are computed together, where the
+        // first of the two is defined (detail::sincos).
+        const auto call_of = [&](size_t i, const char* fn) {
+            const ex& d = p.definitions[i];
+            return GiNaC::is_a<GiNaC::function>(d) && d.nops() == 1 && GiNaC::ex_to<GiNaC::function>(d).get_name() == fn;
+        };
+        std::map<ex, size_t, GiNaC::ex_is_less> sine_of, cosine_of;  // argument -> temporary
+        for (size_t i = 0; i < p.temps.size(); ++i) {
+            if (call_of(i, "sin")) sine_of.emplace(p.definitions[i].op(0), i);
+            if (call_of(i, "cos")) cosine_of.emplace(p.definitions[i].op(0), i);
+        }
+        std::vector<long> partner(p.temps.size(), -1);  // the other of a pair
+        for (const auto& [argument, i] : sine_of)
+            if (auto it = cosine_of.find(argument); it != cosine_of.end()) {
+                partner[i] = static_cast<long>(it->second);
+                partner[it->second] = static_cast<long>(i);
+            }
         // The recursion's stages (TempNote), each under a comment of its own.
         std::string section;
         for (size_t i = 0; i < p.temps.size(); ++i) {
+            if (partner[i] >= 0 && static_cast<size_t>(partner[i]) < i) continue;  // computed with its partner
             const TempNote* note = p.note(p.temps[i]);
             const std::string this_section = note ? note->section : "";
             if (this_section != section) {
                 s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
                 section = this_section;
+            }
+            if (partner[i] >= 0) {
+                const size_t si = call_of(i, "sin") ? i : static_cast<size_t>(partner[i]);
+                const size_t ci = si == i ? static_cast<size_t>(partner[i]) : i;
+                s << "    Scalar " << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ";\n"
+                  << "    detail::sincos<Scalar>(" << cpp_expression(p.definitions[si].op(0), names, &functions_) << ", "
+                  << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ");\n";
+                continue;
             }
             s << "    const Scalar " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names, &functions_)
               << ";\n";
