@@ -85,6 +85,33 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     c = cos(x);
 }
 
+/// M^-1 = L^-T L^-1 from the factor of M = L L' (the lower triangle of `factor`, as
+/// Eigen::LLT::matrixLLT holds it): L^-1 by columns, then the lower triangle of
+/// L^-T L^-1, mirrored; dof divisions, about dof^3/3 multiplications. (Eigen's
+/// solve with an identity right-hand side takes its blocked matrix path: about five
+/// times the instructions at 7 joints.)
+template <class Scalar>
+inline void inverse_from_cholesky(const MatrixT<Scalar>& factor, MatrixT<Scalar>& inverse) {
+    MatrixT<Scalar> W = MatrixT<Scalar>::Zero();  // L^-1, lower triangular
+    VectorT<Scalar> d;                            // 1 / L(i, i)
+    for (int i = 0; i < dof; ++i) d[i] = Scalar(1) / factor(i, i);
+    for (int j = 0; j < dof; ++j) {
+        W(j, j) = d[j];
+        for (int i = j + 1; i < dof; ++i) {
+            Scalar sum = factor(i, j) * W(j, j);
+            for (int k = j + 1; k < i; ++k) sum += factor(i, k) * W(k, j);
+            W(i, j) = -sum * d[i];
+        }
+    }
+    for (int j = 0; j < dof; ++j)
+        for (int i = j; i < dof; ++i) {
+            Scalar sum = W(i, i) * W(i, j);
+            for (int k = i + 1; k < dof; ++k) sum += W(k, i) * W(k, j);
+            inverse(i, j) = sum;
+            inverse(j, i) = sum;
+        }
+}
+
 }  // namespace detail
 
 namespace detail {
@@ -375,7 +402,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     MatrixT<Scalar> dtau_dq, dtau_dqd;
     inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
     // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
-    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());
+    detail::inverse_from_cholesky<Scalar>(llt.matrixLLT(), dqdd_dtau);
     dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
     dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
 }

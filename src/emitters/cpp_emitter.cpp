@@ -421,7 +421,7 @@ private:
         s += "    MatrixT<Scalar> dtau_dq, dtau_dqd;\n";
         s += "    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);\n";
         s += "    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.\n";
-        s += "    dqdd_dtau = llt.solve(MatrixT<Scalar>::Identity());\n";
+        s += "    detail::inverse_from_cholesky<Scalar>(llt.matrixLLT(), dqdd_dtau);\n";
         s += "    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;\n";
         s += "    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;\n";
         return s;
