@@ -81,11 +81,49 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     c = cos(x);
 }
 
-/// M^-1 = L^-T L^-1 from the factor of M = L L' (the lower triangle of `factor`, as
-/// Eigen::LLT::matrixLLT holds it): L^-1 by columns, then the lower triangle of
-/// L^-T L^-1, mirrored; dof divisions, about dof^3/3 multiplications. (Eigen's
-/// solve with an identity right-hand side takes its blocked matrix path: about five
-/// times the instructions at 7 joints.)
+/// The Cholesky factor L of M = L L' (lower triangular, the upper triangle zero),
+/// from M's lower triangle; M must be positive definite, otherwise L holds NaN or
+/// infinities. Loops of fixed length, which the compiler unrolls (fewer instructions
+/// than Eigen::LLT's general loops).
+template <class Scalar>
+inline MatrixT<Scalar> cholesky_factor(const MatrixT<Scalar>& M) {
+    using std::sqrt;
+    MatrixT<Scalar> L = MatrixT<Scalar>::Zero();
+    for (int j = 0; j < dof; ++j) {
+        Scalar pivot = M(j, j);
+        for (int k = 0; k < j; ++k) pivot -= L(j, k) * L(j, k);
+        L(j, j) = sqrt(pivot);
+        const Scalar reciprocal = Scalar(1) / L(j, j);
+        for (int i = j + 1; i < dof; ++i) {
+            Scalar sum = M(i, j);
+            for (int k = 0; k < j; ++k) sum -= L(i, k) * L(j, k);
+            L(i, j) = sum * reciprocal;
+        }
+    }
+    return L;
+}
+
+/// x with L L' x = b (L from cholesky_factor): forward, then back substitution.
+template <class Scalar>
+inline VectorT<Scalar> cholesky_solve(const MatrixT<Scalar>& L, const VectorT<Scalar>& b) {
+    VectorT<Scalar> y;
+    for (int i = 0; i < dof; ++i) {
+        Scalar sum = b[i];
+        for (int k = 0; k < i; ++k) sum -= L(i, k) * y[k];
+        y[i] = sum / L(i, i);
+    }
+    for (int i = dof; i-- > 0;) {
+        Scalar sum = y[i];
+        for (int k = i + 1; k < dof; ++k) sum -= L(k, i) * y[k];
+        y[i] = sum / L(i, i);
+    }
+    return y;
+}
+
+/// M^-1 = L^-T L^-1 from M's Cholesky factor L (the lower triangle of `factor`):
+/// L^-1 by columns, then the lower triangle of L^-T L^-1, mirrored; dof divisions,
+/// about dof^3/3 multiplications. (Eigen's solve with an identity right-hand side
+/// takes its blocked matrix path: about five times the instructions at 7 joints.)
 template <class Scalar>
 inline void inverse_from_cholesky(const MatrixT<Scalar>& factor, MatrixT<Scalar>& inverse) {
     MatrixT<Scalar> W = MatrixT<Scalar>::Zero();  // L^-1, lower triangular
@@ -1678,8 +1716,8 @@ inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<MatrixT<Scalar>> llt(M);
-    return llt.solve(tau - h);
+    const MatrixT<Scalar> L = detail::cholesky_factor<Scalar>(M);
+    return detail::cholesky_solve<Scalar>(L, tau - h);
 }
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
     return forward_dynamics<double>(q, qd, tau, p);
@@ -3261,12 +3299,12 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     VectorT<Scalar> h;
     detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);
     // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).
-    const Eigen::LLT<MatrixT<Scalar>> llt(M);
-    const VectorT<Scalar> qdd = llt.solve(tau - h);
+    const MatrixT<Scalar> L = detail::cholesky_factor<Scalar>(M);
+    const VectorT<Scalar> qdd = detail::cholesky_solve<Scalar>(L, tau - h);
     MatrixT<Scalar> dtau_dq, dtau_dqd;
     inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);
     // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.
-    detail::inverse_from_cholesky<Scalar>(llt.matrixLLT(), dqdd_dtau);
+    detail::inverse_from_cholesky<Scalar>(L, dqdd_dtau);
     dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;
     dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;
 }

@@ -19,7 +19,7 @@ namespace {
 // Names the generated code declares itself; a coordinate with one of these names
 // is read as q[i] instead of getting a local variable of its own name.
 const std::set<std::string> kReserved = {
-    "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "llt", "dof", "Vector", "Matrix",
+    "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "L", "llt", "dof", "Vector", "Matrix",
     "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias",
     "gravity", "coriolis", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy",
     "inverse_dynamics_derivatives", "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd",
@@ -373,17 +373,17 @@ private:
         return s;
     }
 
-    // M and h by detail::forward_dynamics_terms, and M's Cholesky factorisation `llt`.
+    // M and h by detail::forward_dynamics_terms, and M's Cholesky factor `L`.
     static std::string factorised_terms() {
         return "    MatrixT<Scalar> M;\n"
                "    VectorT<Scalar> h;\n"
                "    detail::forward_dynamics_terms<Scalar>(q, qd, p, M, h);\n"
                "    // M qdd = tau - h by the Cholesky factorisation M = L L' (fixed size: no heap).\n"
-               "    const Eigen::LLT<MatrixT<Scalar>> llt(M);\n";
+               "    const MatrixT<Scalar> L = detail::cholesky_factor<Scalar>(M);\n";
     }
 
     std::string forward_body(const FunctionPlan& f) {
-        return comment(f) + factorised_terms() + "    return llt.solve(tau - h);\n";
+        return comment(f) + factorised_terms() + "    return detail::cholesky_solve<Scalar>(L, tau - h);\n";
     }
 
     // dtau_dq and dtau_dqd, the outputs by columns (code_plan.hpp).
@@ -417,11 +417,11 @@ private:
                         "    // factorisation, inverse_dynamics_derivatives at the solved qdd: " + ops_text(ops) + "\n"
                         "    // (the factorisation and its solves not counted).\n";
         s += factorised_terms();
-        s += "    const VectorT<Scalar> qdd = llt.solve(tau - h);\n";
+        s += "    const VectorT<Scalar> qdd = detail::cholesky_solve<Scalar>(L, tau - h);\n";
         s += "    MatrixT<Scalar> dtau_dq, dtau_dqd;\n";
         s += "    inverse_dynamics_derivatives<Scalar>(q, qd, qdd, dtau_dq, dtau_dqd, p);\n";
         s += "    // qdd = M^-1 (tau - h(q, qd)): d qdd = -M^-1 d tau(q, qd, qdd) at the solved qdd.\n";
-        s += "    detail::inverse_from_cholesky<Scalar>(llt.matrixLLT(), dqdd_dtau);\n";
+        s += "    detail::inverse_from_cholesky<Scalar>(L, dqdd_dtau);\n";
         s += "    dqdd_dq.noalias() = -dqdd_dtau * dtau_dq;\n";
         s += "    dqdd_dqd.noalias() = -dqdd_dtau * dtau_dqd;\n";
         return s;
