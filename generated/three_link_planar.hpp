@@ -129,7 +129,7 @@ inline VectorT<Scalar> cholesky_solve(const MatrixT<Scalar>& L, const VectorT<Sc
 /// M^-1 = L^-T L^-1 from M's Cholesky factor L (the lower triangle of `factor`):
 /// L^-1 by columns, then the lower triangle of L^-T L^-1, mirrored; dof divisions,
 /// about dof^3/3 multiplications. (Eigen's solve with an identity right-hand side
-/// takes its blocked matrix path: about five times the instructions at 7 joints.)
+/// takes its blocked matrix path: about 3.5 times the instructions at 7 joints.)
 template <class Scalar>
 inline void inverse_from_cholesky(const MatrixT<Scalar>& factor, MatrixT<Scalar>& inverse) {
     MatrixT<Scalar> W = MatrixT<Scalar>::Zero();  // L^-1, lower triangular

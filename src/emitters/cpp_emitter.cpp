@@ -19,7 +19,7 @@ namespace {
 // Names the generated code declares itself; a coordinate with one of these names
 // is read as q[i] instead of getting a local variable of its own name.
 const std::set<std::string> kReserved = {
-    "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "L", "llt", "dof", "Vector", "Matrix",
+    "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "L", "dof", "Vector", "Matrix",
     "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias",
     "gravity", "coriolis", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy",
     "inverse_dynamics_derivatives", "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd",
