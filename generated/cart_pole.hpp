@@ -15,6 +15,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
+#endif
 
 namespace eom::cart_pole {
 
@@ -39,12 +42,30 @@ using Parameters = ParametersT<double>;
 
 namespace detail {
 
+// detail::sincos_pair is inlined where it is called, as detail::sincos is by itself: as
+// a call, its arguments and results would pass through memory.
+#if defined(__GNUC__)
+#define EOMGEN_INLINED inline __attribute__((always_inline))
+#else
+#define EOMGEN_INLINED inline
+#endif
+
+/// sqrt(v) for v >= 0 (no test for a negative v, which std::sqrt makes to set errno).
+inline double sqrt_of_nonnegative(double v) {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_set_sd(v), _mm_set_sd(v)));
+#else
+    return std::sqrt(v);
+#endif
+}
+
 /// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
 /// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
-/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
-/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
-/// other scalar type or under -ffast-math (which would regroup the reduction), the
-/// type's own sin and cos.
+/// so that k times each is exact), then the Taylor polynomial of sin r (to r^15) and
+/// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a
+/// second polynomial), within 3 ulp of the exact values; otherwise, and for any other
+/// scalar type or under -ffast-math (which would regroup the reduction), the type's
+/// own sin and cos.
 template <class Scalar>
 inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
 #ifndef __FAST_MATH__
@@ -62,14 +83,7 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
                                    z * (2.7557319223985893e-06 +
                                         z * (-2.505210838544172e-08 +
                                              z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
-            const double cr =
-                1.0 + z * (-0.5 +
-                           z * (0.041666666666666664 +
-                                z * (-0.001388888888888889 +
-                                     z * (2.48015873015873e-05 +
-                                          z * (-2.755731922398589e-07 +
-                                               z * (2.08767569878681e-09 +
-                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            const double cr = sqrt_of_nonnegative(1.0 - sr * sr);
             // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
             const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
             s = (k & 2) ? -a : a;
@@ -83,6 +97,76 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     s = sin(x);
     c = cos(x);
 }
+
+/// The sines and cosines of two angles: for double on SSE2 (every x86-64 processor),
+/// where both are within detail::sincos's range, its operations on both at once, one
+/// angle in each lane of the 128-bit registers (about half the instructions of two
+/// calls; the same results); otherwise two calls of detail::sincos.
+template <class Scalar>
+EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
+#if defined(__SSE2__) && !defined(__FAST_MATH__)
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x0 >= -1.0e5 && x0 <= 1.0e5 && x1 >= -1.0e5 && x1 <= 1.0e5) {
+            // detail::sincos's constants, each twice: loaded whole, as operands (GCC
+            // would build each by copying one double into both lanes, two instructions,
+            // if it saw the values; the empty asm hides them).
+            alignas(16) static constexpr double constants[][2] = {
+                {-0.0, -0.0},
+                {0.5, 0.5},
+                {0.6366197723675814, 0.6366197723675814},
+                {1.5707963267341256, 1.5707963267341256},
+                {6.077100506303966e-11, 6.077100506303966e-11},
+                {2.0222662487959506e-21, 2.0222662487959506e-21},
+                {-7.647163731819816e-13, -7.647163731819816e-13},
+                {1.6059043836821613e-10, 1.6059043836821613e-10},
+                {-2.505210838544172e-08, -2.505210838544172e-08},
+                {2.7557319223985893e-06, 2.7557319223985893e-06},
+                {-0.0001984126984126984, -0.0001984126984126984},
+                {0.008333333333333333, 0.008333333333333333},
+                {-0.16666666666666666, -0.16666666666666666},
+                {1.0, 1.0}};
+            const double(*k_)[2] = constants;
+#if defined(__GNUC__)
+            __asm__("" : "+r"(k_));
+#endif
+            const auto constant = [k_](int i) { return _mm_load_pd(k_[i]); };
+            const __m128d x = _mm_set_pd(x1, x0);
+            const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
+            const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(2)), half));
+            const __m128d kd = _mm_cvtepi32_pd(k);
+            const __m128d r = _mm_sub_pd(
+                _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(3))), _mm_mul_pd(kd, constant(4))),
+                _mm_mul_pd(kd, constant(5)));
+            const __m128d z = _mm_mul_pd(r, r);
+            __m128d t = _mm_add_pd(constant(7), _mm_mul_pd(z, constant(6)));
+            t = _mm_add_pd(constant(8), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(9), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
+            const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
+            const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(13), _mm_mul_pd(sr, sr)));
+            // The quadrants: k of each lane in both halves of its 64 bits; an odd k swaps
+            // sine and cosine, bit 2 of k (of k + 1) negates the sine (the cosine).
+            const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
+            const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
+            const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
+            const __m128d a = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+            const __m128d b = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+            const __m128d s = _mm_xor_pd(a, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
+            const __m128d c = _mm_xor_pd(b, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+            s0 = _mm_cvtsd_f64(s);
+            s1 = _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
+            c0 = _mm_cvtsd_f64(c);
+            c1 = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+            return;
+        }
+    }
+#endif
+    sincos<Scalar>(x0, s0, c0);
+    sincos<Scalar>(x1, s1, c1);
+}
+#undef EOMGEN_INLINED
 
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the

@@ -15,6 +15,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
+#endif
 
 namespace eom::kuka_iiwa7 {
 
@@ -89,12 +92,30 @@ using Parameters = ParametersT<double>;
 
 namespace detail {
 
+// detail::sincos_pair is inlined where it is called, as detail::sincos is by itself: as
+// a call, its arguments and results would pass through memory.
+#if defined(__GNUC__)
+#define EOMGEN_INLINED inline __attribute__((always_inline))
+#else
+#define EOMGEN_INLINED inline
+#endif
+
+/// sqrt(v) for v >= 0 (no test for a negative v, which std::sqrt makes to set errno).
+inline double sqrt_of_nonnegative(double v) {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_set_sd(v), _mm_set_sd(v)));
+#else
+    return std::sqrt(v);
+#endif
+}
+
 /// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
 /// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
-/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
-/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
-/// other scalar type or under -ffast-math (which would regroup the reduction), the
-/// type's own sin and cos.
+/// so that k times each is exact), then the Taylor polynomial of sin r (to r^15) and
+/// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a
+/// second polynomial), within 3 ulp of the exact values; otherwise, and for any other
+/// scalar type or under -ffast-math (which would regroup the reduction), the type's
+/// own sin and cos.
 template <class Scalar>
 inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
 #ifndef __FAST_MATH__
@@ -112,14 +133,7 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
                                    z * (2.7557319223985893e-06 +
                                         z * (-2.505210838544172e-08 +
                                              z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
-            const double cr =
-                1.0 + z * (-0.5 +
-                           z * (0.041666666666666664 +
-                                z * (-0.001388888888888889 +
-                                     z * (2.48015873015873e-05 +
-                                          z * (-2.755731922398589e-07 +
-                                               z * (2.08767569878681e-09 +
-                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            const double cr = sqrt_of_nonnegative(1.0 - sr * sr);
             // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
             const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
             s = (k & 2) ? -a : a;
@@ -133,6 +147,76 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     s = sin(x);
     c = cos(x);
 }
+
+/// The sines and cosines of two angles: for double on SSE2 (every x86-64 processor),
+/// where both are within detail::sincos's range, its operations on both at once, one
+/// angle in each lane of the 128-bit registers (about half the instructions of two
+/// calls; the same results); otherwise two calls of detail::sincos.
+template <class Scalar>
+EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
+#if defined(__SSE2__) && !defined(__FAST_MATH__)
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x0 >= -1.0e5 && x0 <= 1.0e5 && x1 >= -1.0e5 && x1 <= 1.0e5) {
+            // detail::sincos's constants, each twice: loaded whole, as operands (GCC
+            // would build each by copying one double into both lanes, two instructions,
+            // if it saw the values; the empty asm hides them).
+            alignas(16) static constexpr double constants[][2] = {
+                {-0.0, -0.0},
+                {0.5, 0.5},
+                {0.6366197723675814, 0.6366197723675814},
+                {1.5707963267341256, 1.5707963267341256},
+                {6.077100506303966e-11, 6.077100506303966e-11},
+                {2.0222662487959506e-21, 2.0222662487959506e-21},
+                {-7.647163731819816e-13, -7.647163731819816e-13},
+                {1.6059043836821613e-10, 1.6059043836821613e-10},
+                {-2.505210838544172e-08, -2.505210838544172e-08},
+                {2.7557319223985893e-06, 2.7557319223985893e-06},
+                {-0.0001984126984126984, -0.0001984126984126984},
+                {0.008333333333333333, 0.008333333333333333},
+                {-0.16666666666666666, -0.16666666666666666},
+                {1.0, 1.0}};
+            const double(*k_)[2] = constants;
+#if defined(__GNUC__)
+            __asm__("" : "+r"(k_));
+#endif
+            const auto constant = [k_](int i) { return _mm_load_pd(k_[i]); };
+            const __m128d x = _mm_set_pd(x1, x0);
+            const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
+            const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(2)), half));
+            const __m128d kd = _mm_cvtepi32_pd(k);
+            const __m128d r = _mm_sub_pd(
+                _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(3))), _mm_mul_pd(kd, constant(4))),
+                _mm_mul_pd(kd, constant(5)));
+            const __m128d z = _mm_mul_pd(r, r);
+            __m128d t = _mm_add_pd(constant(7), _mm_mul_pd(z, constant(6)));
+            t = _mm_add_pd(constant(8), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(9), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
+            const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
+            const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(13), _mm_mul_pd(sr, sr)));
+            // The quadrants: k of each lane in both halves of its 64 bits; an odd k swaps
+            // sine and cosine, bit 2 of k (of k + 1) negates the sine (the cosine).
+            const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
+            const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
+            const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
+            const __m128d a = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+            const __m128d b = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+            const __m128d s = _mm_xor_pd(a, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
+            const __m128d c = _mm_xor_pd(b, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+            s0 = _mm_cvtsd_f64(s);
+            s1 = _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
+            c0 = _mm_cvtsd_f64(c);
+            c1 = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+            return;
+        }
+    }
+#endif
+    sincos<Scalar>(x0, s0, c0);
+    sincos<Scalar>(x1, s1, c1);
+}
+#undef EOMGEN_INLINED
 
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
@@ -593,18 +677,12 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     // link 'link1': velocities and accelerations
     const Scalar x0 = q1_dot*q1_dot;
     const Scalar ac1_z = -p.cz1*x0;
@@ -995,18 +1073,12 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5, sin_q6, cos_q6, sin_q7, cos_q7);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -1036,8 +1108,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar F1_x = p.m1*ac1_x;
     const Scalar x1 = p.cz1*F1_x - F1_z*p.cx1;
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x2 = neg_w2_x*neg_w2_x;
     const Scalar x3 = q2_dot*q2_dot;
@@ -1072,8 +1144,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x20 = -p.cx2*F2_z + F2_x*p.cz2;
     // link 'link3': velocities and accelerations
     const Scalar w3_y = q3_dot + w2_z;
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar neg_w3_z = neg_w2_x*sin_q3 + q2_dot*cos_q3;
     const Scalar x21 = -sin_q3*wd2_x;
@@ -1123,8 +1193,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x52 = x32*x51;
     const Scalar N3_y = -x52 + x50;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar w4_y = -q4_dot + neg_w3_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -1175,8 +1245,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x84 = -p.cz4*F4_y + F4_z*p.cy4;
     // link 'link5': velocities and accelerations
     const Scalar w5_y = -w4_z - q5_dot;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar x85 = w5_y*w5_z;
     const Scalar x86 = -sin_q5*wd3_z + wd4_x*cos_q5;
@@ -1231,8 +1299,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x121 = x120*x104;
     const Scalar N5_y = x121 + x119;
     // link 'link6': velocities and accelerations
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar neg_w6_z = w5_y*cos_q6 - sin_q6*w5_x;
     const Scalar x122 = -sin_q6*wd4_z + wd5_x*cos_q6;
     const Scalar wd6_x = x122 + q6_dot*neg_w6_z;
@@ -1282,8 +1350,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N6_z = x150 + x152;
     const Scalar x153 = F6_y*p.cx6 - F6_x*p.cy6;
     // link 'link7': velocities and accelerations
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x154 = sin_q7*wd5_z + wd6_x*cos_q7;
     const Scalar w7_y = cos_q7*w6_y - sin_q7*w6_x;
     const Scalar wd7_x = w7_y*q7_dot + x154;
@@ -1422,8 +1488,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_a2_x = sin_q2*p.g;
     const Scalar F2_x = -neg_a2_x*p.m2;
     const Scalar x0 = -F2_x*p.cy2;
@@ -1432,8 +1498,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x1 = p.cy2*F2_z;
     const Scalar x2 = -p.cx2*F2_z + F2_x*p.cz2;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar neg_a3_x = neg_a2_x*cos_q3;
     const Scalar neg_a3_z = sin_q3*neg_a2_x;
     const Scalar F3_x = -p.m3*neg_a3_x;
@@ -1443,8 +1507,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x4 = -p.cz3*F3_y + p.cy3*F3_z;
     const Scalar x5 = F3_y*p.cx3 - p.cy3*F3_x;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar a4_x = -cos_q4*neg_a3_x + sin_q4*a2_z;
     const Scalar a4_z = sin_q4*neg_a3_x + cos_q4*a2_z;
     const Scalar F4_y = p.m4*neg_a3_z;
@@ -1454,8 +1518,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = -F4_x*p.cy4 + F4_y*p.cx4;
     const Scalar x8 = p.cz4*F4_x - p.cx4*F4_z;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_z = neg_a3_z*cos_q5 - a4_x*sin_q5;
     const Scalar F5_z = p.m5*a5_z;
     const Scalar a5_x = a4_x*cos_q5 + sin_q5*neg_a3_z;
@@ -1466,8 +1528,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x11 = -p.cx5*F5_z + F5_x*p.cz5;
     // link 'link6': velocities and accelerations
     const Scalar F6_y = p.m6*a5_z;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar a6_x = cos_q6*a5_x - a4_z*sin_q6;
     const Scalar F6_x = p.m6*a6_x;
     const Scalar x12 = F6_y*p.cx6 - F6_x*p.cy6;
@@ -1476,8 +1538,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x13 = -F6_y*p.cz6 + p.cy6*F6_z;
     const Scalar x14 = F6_x*p.cz6 - F6_z*p.cx6;
     // link 'link7': velocities and accelerations
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar a7_y = -sin_q7*a6_x + cos_q7*a5_z;
     const Scalar F7_y = p.m7*a7_y;
     const Scalar a7_x = cos_q7*a6_x + sin_q7*a5_z;
@@ -1654,12 +1714,10 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar I7_yy = -x19 + p.Iyy7 + x22;
     const Scalar I7_xy = -h7_x*p.cy7;
     // link 'link7': composite body
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q7, cos_q7, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q7, q6, sin_q7, cos_q7, sin_q6, cos_q6);
     const Scalar dhc6_y_dq7 = -sin_q7*h7_y + cos_q7*h7_x;
     const Scalar hc6_x = h6_x + dhc6_y_dq7;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x23 = p.d7*p.m7 + h7_z;
     const Scalar hc6_z = x23 + h6_z;
     const Scalar x24 = I7_xz - p.d7*h7_x;
@@ -1680,14 +1738,10 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar Ic6_xy = I6_xy + x34;
     const Scalar neg_dIc6_xz_dq7 = sin_q7*x24 + x25*cos_q7;
     const Scalar Ic6_yz = neg_dIc6_xz_dq7 + I6_yz;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q5, cos_q5, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q5, q4, sin_q5, cos_q5, sin_q4, cos_q4);
+    Scalar sin_q3, cos_q3, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q3, q2, sin_q3, cos_q3, sin_q2, cos_q2);
     const Scalar mc6 = p.m7 + p.m6;
     const Scalar x35 = x28 + x27 - x33;
     const Scalar Ic6_yy = I6_yy + x35;
@@ -2319,8 +2373,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x1 = p.cz1*F1_x - F1_z*p.cx1;
     const Scalar neg_N1_y = p.Iyy1*q1_ddot;
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x2 = neg_w2_x*neg_w2_x;
     const Scalar w2_z = q1_dot*cos_q2;
@@ -2368,8 +2422,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x32 = q2_ddot*p.Iyy2;
     const Scalar N2_y = -x31 + x32;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar x33 = w3_x*w3_x;
     const Scalar neg_w3_z = neg_w2_x*sin_q3 + q2_dot*cos_q3;
@@ -2426,8 +2478,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N3_y = x68 - x67;
     const Scalar x69 = p.cz3*F3_x - p.cx3*F3_z;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar a4_z = -a3_x*sin_q4 + cos_q4*a3_y;
     const Scalar w4_y = -q4_dot + neg_w3_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -2478,8 +2530,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N4_x = x99 + x100;
     const Scalar x101 = -p.cz4*F4_y + F4_z*p.cy4;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
     const Scalar x102 = w5_x*w5_x;
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
@@ -2536,8 +2586,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N5_y = x137 + x136;
     const Scalar x138 = -p.cx5*F5_z + F5_x*p.cz5;
     // link 'link6': velocities and accelerations
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar a6_x = cos_q6*a5_x + sin_q6*a5_y;
     const Scalar wd6_y = q6_ddot + wd5_z;
     const Scalar neg_w6_z = w5_y*cos_q6 - sin_q6*w5_x;
@@ -2590,8 +2640,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     // link 'link7': velocities and accelerations
     const Scalar w7_z = q7_dot - neg_w6_z;
     const Scalar x171 = w7_z*w7_z;
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_y = cos_q7*w6_y - sin_q7*w6_x;
     const Scalar x172 = w7_y*w7_y;
     const Scalar x173 = -x172 - x171;
@@ -2754,18 +2802,12 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar half_q1_dot = 0.5*q1_dot;
     const Scalar half_q2_dot = 0.5*q2_dot;
     const Scalar half_q3_dot = 0.5*q3_dot;
@@ -2790,29 +2832,23 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar x0 = sin_q2*cos_q3;
     const Scalar x1 = sin_q2*sin_q3;
     const Scalar x2 = cos_q2*p.d3;
     const Scalar x3 = p.d1 + x2;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar x4 = -sin_q4*cos_q2 + cos_q4*x0;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x5 = -x4*cos_q5 + sin_q5*x1;
     const Scalar x6 = cos_q4*cos_q2 + sin_q4*x0;
     const Scalar x7 = p.d5*x6;
     const Scalar x8 = x7 + x3;
     const Scalar x9 = x1*cos_q5 + sin_q5*x4;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar x10 = -cos_q6*x5 + x6*sin_q6;
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x11 = x6*cos_q6 + sin_q6*x5;
     return -p.m4*p.g*(p.cx4*x4 - p.cz4*x6 - x1*p.cy4 - x3) + p.m7*((cos_q7*x9 + sin_q7*x10)*p.cy7 + p.cz7*x11 + p.d7*x11 - (cos_q7*x10 - sin_q7*x9)*p.cx7 + x8)*p.g - p.m3*p.g*(p.cz3*x1 - p.cy3*cos_q2 + p.cx3*x0 - x3) + (x9*p.cz5 + p.cx5*x5 + x8 - x6*p.cy5)*p.m5*p.g + p.m1*p.g*(p.d1 - p.cy1) + (p.cy6*x9 - x10*p.cx6 + x11*p.cz6 + x8)*p.m6*p.g - p.g*(p.cx2*sin_q2 - p.d1 - p.cz2*cos_q2)*p.m2;
 }
@@ -2847,8 +2883,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar q6_ddot = qdd[5];
     const Scalar q7_ddot = qdd[6];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x0 = neg_w2_x*neg_w2_x;
     const Scalar w2_z = q1_dot*cos_q2;
@@ -2892,8 +2928,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar N2_z = -x25 + x26;
     const Scalar x27 = -p.Izz2 + p.Ixx2;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar x28 = w3_x*w3_x;
     const Scalar neg_w3_z = neg_w2_x*sin_q3 + q2_dot*cos_q3;
@@ -2950,8 +2984,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar N3_y = -x62 + x63;
     const Scalar x64 = p.cz3*F3_x - p.cx3*F3_z;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar a4_z = -a3_x*sin_q4 + cos_q4*a3_y;
     const Scalar w4_y = -q4_dot + neg_w3_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -3002,8 +3036,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar N4_x = x95 + x94;
     const Scalar x96 = -p.cz4*F4_y + F4_z*p.cy4;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
     const Scalar x97 = w5_x*w5_x;
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
@@ -3060,8 +3092,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar N5_y = x131 + x132;
     const Scalar x133 = -p.cx5*F5_z + F5_x*p.cz5;
     // link 'link6': velocities and accelerations
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar a6_x = cos_q6*a5_x + sin_q6*a5_y;
     const Scalar wd6_y = q6_ddot + wd5_z;
     const Scalar neg_w6_z = w5_y*cos_q6 - sin_q6*w5_x;
@@ -3114,8 +3146,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     // link 'link7': velocities and accelerations
     const Scalar w7_z = q7_dot - neg_w6_z;
     const Scalar x166 = w7_z*w7_z;
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_y = cos_q7*w6_y - sin_q7*w6_x;
     const Scalar x167 = w7_y*w7_y;
     const Scalar x168 = -x166 - x167;
@@ -6015,10 +6045,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
     // 4 mul, 2 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -6041,10 +6069,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     Scalar sin_q3, cos_q3;
     detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     Eigen::Matrix<Scalar, 4, 4> X;
@@ -6073,15 +6099,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
@@ -6110,15 +6132,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q1, q3, sin_q1, cos_q1, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q2, q5, sin_q2, cos_q2, sin_q5, cos_q5);
     const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     Scalar sin_q4, cos_q4;
     detail::sincos<Scalar>(q4, sin_q4, cos_q4);
@@ -6158,21 +6176,15 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q4, q1, sin_q4, cos_q4, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
@@ -6212,20 +6224,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q7, cos_q7, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q7, q4, sin_q7, cos_q7, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q3, q6, sin_q3, cos_q3, sin_q6, cos_q6);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     Scalar sin_q5, cos_q5;
     detail::sincos<Scalar>(q5, sin_q5, cos_q5);
@@ -6300,10 +6306,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
     // 16 mul, 2 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_q1*sin_q2*p.d3;
@@ -6327,10 +6331,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     Scalar sin_q3, cos_q3;
     detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     Eigen::Matrix<Scalar, 6, dof> X;
@@ -6360,14 +6362,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x0 = -sin_q4*(sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3) + sin_q1*sin_q2*cos_q4;
     const Scalar x1 = sin_q1*sin_q2*p.d3 + p.d5*x0;
     const Scalar x2 = sin_q4*(cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3) - cos_q1*sin_q2*cos_q4;
@@ -6413,14 +6411,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = sin_q1*sin_q2*p.d3 + p.d5*x1;
@@ -6474,21 +6468,15 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q4, q2, sin_q4, cos_q4, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q1, q3, sin_q1, cos_q1, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x4 = sin_q6*(sin_q5*x3 + x2*cos_q5) + x1*cos_q6;
     const Scalar x5 = p.d7*x4;
@@ -6592,10 +6580,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
     const Scalar x1 = q3_dot*cos_q2 + q1_dot;
     const Scalar x2 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
@@ -6626,10 +6612,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
     const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
     const Scalar x2 = x1 + x0;
@@ -6674,10 +6658,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
     const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
     const Scalar x2 = x1 + x0;
@@ -6691,11 +6673,9 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar x10 = q3_dot*cos_q2;
     const Scalar x11 = x10 + q1_dot;
     const Scalar x12 = cos_q1*sin_q2*x11*p.d3 + x8*cos_q2*p.d3;
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x13 = sin_q2*sin_q3*q4_dot;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x14 = cos_q4*cos_q2 + sin_q4*sin_q2*cos_q3;
     const Scalar x15 = -x10 + x13 - q1_dot - x14*q5_dot;
     const Scalar x16 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
@@ -6749,14 +6729,10 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q4, q2, sin_q4, cos_q4, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q1, q3, sin_q1, cos_q1, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
@@ -6845,26 +6821,20 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q1, q3, sin_q1, cos_q1, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q2, q4, sin_q2, cos_q2, sin_q4, cos_q4);
     const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     const Scalar x1 = q4_dot*x0;
     const Scalar x2 = q3_dot*cos_q1*sin_q2;
     const Scalar x3 = q2_dot*sin_q1;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x4 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x5 = sin_q4*x4 - cos_q1*sin_q2*cos_q4;
     const Scalar x6 = q5_dot*x5;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x7 = cos_q4*x4 + cos_q1*sin_q4*sin_q2;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x8 = cos_q6*x5 + (sin_q5*x0 - cos_q5*x7)*sin_q6;
     const Scalar x9 = cos_q5*x0 + sin_q5*x7;
     const Scalar x10 = q6_dot*x9;
@@ -7034,18 +7004,16 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link1': pose
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     // link 'link2': pose
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
     const Scalar x3 = sin_q1*sin_q2;
     // link 'link3': pose
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x4 = x0*cos_q3 - sin_q1*sin_q3;
     const Scalar x5 = -sin_q1*cos_q3 - sin_q3*x0;
     const Scalar x6 = x2*cos_q3 + cos_q1*sin_q3;
@@ -7057,8 +7025,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x12 = cos_q2*p.d3;
     const Scalar x13 = x12 + p.d1;
     // link 'link4': pose
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x14 = cos_q4*x4 + sin_q4*x1;
     const Scalar x15 = cos_q4*x1 - sin_q4*x4;
     const Scalar x16 = sin_q4*x3 + x6*cos_q4;
@@ -7066,8 +7032,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x18 = -cos_q4*x8 + sin_q4*cos_q2;
     const Scalar x19 = cos_q4*cos_q2 + sin_q4*x8;
     // link 'link5': pose
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x20 = sin_q5*x5 + x14*cos_q5;
     const Scalar x21 = cos_q5*x5 - x14*sin_q5;
     const Scalar x22 = x16*cos_q5 + sin_q5*x7;
@@ -7081,8 +7047,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x30 = p.d5*x19;
     const Scalar x31 = x30 + x13;
     // link 'link6': pose
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x32 = -x15*sin_q6 + x20*cos_q6;
     const Scalar x33 = -sin_q6*x20 - x15*cos_q6;
     const Scalar x34 = -x17*sin_q6 + cos_q6*x22;
@@ -7239,11 +7203,9 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     // link 'link2': pose
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*sin_q2;
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = cos_q1*cos_q2;
@@ -7252,8 +7214,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x4 = x0*p.d3;
     const Scalar x5 = x1*p.d3;
     const Scalar x6 = cos_q2*p.d3;
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x7 = -sin_q1*cos_q3 - x2*sin_q3;
     const Scalar x8 = cos_q1*cos_q3 - sin_q3*x3;
     const Scalar x9 = sin_q2*sin_q3;
@@ -7261,8 +7223,6 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x11 = x2*cos_q3 - sin_q1*sin_q3;
     const Scalar x12 = sin_q2*cos_q3;
     // link 'link4': pose
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x13 = -sin_q4*x10 + cos_q4*x0;
     const Scalar x14 = cos_q4*x1 - sin_q4*x11;
     const Scalar x15 = x12*sin_q4 + cos_q4*cos_q2;
@@ -7275,8 +7235,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x21 = x14*p.d5;
     const Scalar x22 = x21 + x5;
     const Scalar x23 = p.d5*x15;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x24 = cos_q5*x7 - x16*sin_q5;
     const Scalar x25 = cos_q5*x8 - x17*sin_q5;
     const Scalar x26 = x9*cos_q5 - sin_q5*x18;
@@ -7284,8 +7244,6 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x28 = x16*cos_q5 + sin_q5*x7;
     const Scalar x29 = cos_q5*x18 + sin_q5*x9;
     // link 'link6': pose
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x30 = -x13*cos_q6 - sin_q6*x27;
     const Scalar x31 = -x28*sin_q6 - x14*cos_q6;
     const Scalar x32 = -x15*cos_q6 - sin_q6*x29;
@@ -7551,26 +7509,20 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     const Scalar x0 = 1.0/(p.m7 + p.m1 + p.m6 + p.m4 + p.m3 + p.m5 + p.m2);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q4, q1, sin_q4, cos_q4, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x2 = sin_q4*x1 - cos_q1*sin_q2*cos_q4;
     const Scalar x3 = p.d5*x2;
     const Scalar x4 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x5 = cos_q4*x1 + cos_q1*sin_q4*sin_q2;
     const Scalar x6 = cos_q5*x5 - sin_q5*x4;
     const Scalar x7 = sin_q5*x5 + x4*cos_q5;
     const Scalar x8 = cos_q1*sin_q2*p.d3;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x9 = -x6*sin_q6 + x2*cos_q6;
     const Scalar x10 = x6*cos_q6 + x2*sin_q6;
     Scalar sin_q7, cos_q7;
@@ -7612,14 +7564,10 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q4, q1, sin_q4, cos_q4, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
     const Scalar x2 = p.d5*x1;
@@ -7630,11 +7578,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x7 = p.d5*x6;
     const Scalar x8 = sin_q1*sin_q2*p.d3;
     const Scalar x9 = x8 + x7;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar x10 = sin_q4*sin_q1*sin_q2 + cos_q4*x5;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x11 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x12 = x6*cos_q6 + sin_q6*(sin_q5*x11 + x10*cos_q5);
     const Scalar x13 = x12*p.d7;

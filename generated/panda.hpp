@@ -15,6 +15,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
+#endif
 
 namespace eom::panda {
 
@@ -36,12 +39,30 @@ using Parameters = ParametersT<double>;
 
 namespace detail {
 
+// detail::sincos_pair is inlined where it is called, as detail::sincos is by itself: as
+// a call, its arguments and results would pass through memory.
+#if defined(__GNUC__)
+#define EOMGEN_INLINED inline __attribute__((always_inline))
+#else
+#define EOMGEN_INLINED inline
+#endif
+
+/// sqrt(v) for v >= 0 (no test for a negative v, which std::sqrt makes to set errno).
+inline double sqrt_of_nonnegative(double v) {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_set_sd(v), _mm_set_sd(v)));
+#else
+    return std::sqrt(v);
+#endif
+}
+
 /// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
 /// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
-/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
-/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
-/// other scalar type or under -ffast-math (which would regroup the reduction), the
-/// type's own sin and cos.
+/// so that k times each is exact), then the Taylor polynomial of sin r (to r^15) and
+/// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a
+/// second polynomial), within 3 ulp of the exact values; otherwise, and for any other
+/// scalar type or under -ffast-math (which would regroup the reduction), the type's
+/// own sin and cos.
 template <class Scalar>
 inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
 #ifndef __FAST_MATH__
@@ -59,14 +80,7 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
                                    z * (2.7557319223985893e-06 +
                                         z * (-2.505210838544172e-08 +
                                              z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
-            const double cr =
-                1.0 + z * (-0.5 +
-                           z * (0.041666666666666664 +
-                                z * (-0.001388888888888889 +
-                                     z * (2.48015873015873e-05 +
-                                          z * (-2.755731922398589e-07 +
-                                               z * (2.08767569878681e-09 +
-                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            const double cr = sqrt_of_nonnegative(1.0 - sr * sr);
             // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
             const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
             s = (k & 2) ? -a : a;
@@ -80,6 +94,76 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     s = sin(x);
     c = cos(x);
 }
+
+/// The sines and cosines of two angles: for double on SSE2 (every x86-64 processor),
+/// where both are within detail::sincos's range, its operations on both at once, one
+/// angle in each lane of the 128-bit registers (about half the instructions of two
+/// calls; the same results); otherwise two calls of detail::sincos.
+template <class Scalar>
+EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
+#if defined(__SSE2__) && !defined(__FAST_MATH__)
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x0 >= -1.0e5 && x0 <= 1.0e5 && x1 >= -1.0e5 && x1 <= 1.0e5) {
+            // detail::sincos's constants, each twice: loaded whole, as operands (GCC
+            // would build each by copying one double into both lanes, two instructions,
+            // if it saw the values; the empty asm hides them).
+            alignas(16) static constexpr double constants[][2] = {
+                {-0.0, -0.0},
+                {0.5, 0.5},
+                {0.6366197723675814, 0.6366197723675814},
+                {1.5707963267341256, 1.5707963267341256},
+                {6.077100506303966e-11, 6.077100506303966e-11},
+                {2.0222662487959506e-21, 2.0222662487959506e-21},
+                {-7.647163731819816e-13, -7.647163731819816e-13},
+                {1.6059043836821613e-10, 1.6059043836821613e-10},
+                {-2.505210838544172e-08, -2.505210838544172e-08},
+                {2.7557319223985893e-06, 2.7557319223985893e-06},
+                {-0.0001984126984126984, -0.0001984126984126984},
+                {0.008333333333333333, 0.008333333333333333},
+                {-0.16666666666666666, -0.16666666666666666},
+                {1.0, 1.0}};
+            const double(*k_)[2] = constants;
+#if defined(__GNUC__)
+            __asm__("" : "+r"(k_));
+#endif
+            const auto constant = [k_](int i) { return _mm_load_pd(k_[i]); };
+            const __m128d x = _mm_set_pd(x1, x0);
+            const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
+            const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(2)), half));
+            const __m128d kd = _mm_cvtepi32_pd(k);
+            const __m128d r = _mm_sub_pd(
+                _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(3))), _mm_mul_pd(kd, constant(4))),
+                _mm_mul_pd(kd, constant(5)));
+            const __m128d z = _mm_mul_pd(r, r);
+            __m128d t = _mm_add_pd(constant(7), _mm_mul_pd(z, constant(6)));
+            t = _mm_add_pd(constant(8), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(9), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
+            const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
+            const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(13), _mm_mul_pd(sr, sr)));
+            // The quadrants: k of each lane in both halves of its 64 bits; an odd k swaps
+            // sine and cosine, bit 2 of k (of k + 1) negates the sine (the cosine).
+            const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
+            const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
+            const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
+            const __m128d a = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+            const __m128d b = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+            const __m128d s = _mm_xor_pd(a, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
+            const __m128d c = _mm_xor_pd(b, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+            s0 = _mm_cvtsd_f64(s);
+            s1 = _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
+            c0 = _mm_cvtsd_f64(c);
+            c1 = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+            return;
+        }
+    }
+#endif
+    sincos<Scalar>(x0, s0, c0);
+    sincos<Scalar>(x1, s1, c1);
+}
+#undef EOMGEN_INLINED
 
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
@@ -471,18 +555,12 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     // link 'link1': velocities and accelerations
     const Scalar x0 = q1_dot*q1_dot;
     const Scalar ac1_y = -0.002081*x0;
@@ -892,18 +970,12 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5, sin_q6, cos_q6, sin_q7, cos_q7);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -934,8 +1006,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar F1_x = 4.970684*ac1_x;
     const Scalar x1 = -0.002081*F1_x + 0.003875*F1_y;
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar neg_w2_y = q1_dot*cos_q2;
     const Scalar x2 = neg_w2_x*neg_w2_y;
@@ -971,8 +1043,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x22 = x17*neg_w2_y - neg_w2_x*x13;
     const Scalar N2_z = x21 + x22;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x23 = -sin_q3*wd2_x;
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar wd3_y = x23 - q3_dot*w3_x;
@@ -1023,8 +1093,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N3_z = x53 + x52;
     const Scalar x54 = -0.039252*F3_x + 0.027518*F3_y;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar x55 = 0.0825*x25;
     const Scalar x56 = a3_z + x55;
     const Scalar x57 = 0.0825*x31;
@@ -1080,8 +1150,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x91 = -0.008641*wd3_y + 0.019552*wd4_y + 0.007796*wd4_x;
     const Scalar N4_y = x90 + x91;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_x = w4_x*cos_q5 - sin_q5*w4_z;
     const Scalar w5_z = w4_y + q5_dot;
     const Scalar x92 = w5_z*w5_x;
@@ -1145,8 +1213,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     // link 'link6': velocities and accelerations
     const Scalar w6_z = q6_dot - w5_y;
     const Scalar x135 = w6_z*w6_z;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar w6_x = w5_z*sin_q6 + w5_x*cos_q6;
     const Scalar x136 = w6_x*w6_x;
     const Scalar x137 = -x135 - x136;
@@ -1194,8 +1262,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N6_x = x164 + x165;
     const Scalar x166 = 0.010517*F6_y - 0.014117*F6_z;
     // link 'link7': velocities and accelerations
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_y = w6_z*cos_q7 - sin_q7*w6_x;
     const Scalar x167 = w7_y*w7_y;
     const Scalar w7_x = sin_q7*w6_z + cos_q7*w6_x;
@@ -1339,8 +1405,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_a2_y = p.g*cos_q2;
     const Scalar F2_y = -0.646926*neg_a2_y;
     const Scalar x0 = -0.003495*F2_y;
@@ -1350,8 +1416,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x2 = -0.003141*F2_y + 0.02872*F2_x;
     // link 'link3': velocities and accelerations
     const Scalar F3_z = 3.228604*neg_a2_y;
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar a3_y = sin_q3*neg_a2_x;
     const Scalar F3_y = 3.228604*a3_y;
     const Scalar x3 = 0.066502*F3_y + 0.039252*F3_z;
@@ -1360,8 +1424,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x4 = -0.027518*F3_z - 0.066502*F3_x;
     const Scalar x5 = -0.039252*F3_x + 0.027518*F3_y;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar a4_x = -cos_q4*neg_a3_x + sin_q4*neg_a2_y;
     const Scalar a4_y = neg_a2_y*cos_q4 + sin_q4*neg_a3_x;
     const Scalar F4_x = 3.587895*a4_x;
@@ -1371,8 +1435,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = -0.027454*F4_y + 0.104419*F4_z;
     const Scalar x8 = -0.05317*F4_y - 0.104419*F4_x;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_y = cos_q5*a3_y - a4_x*sin_q5;
     const Scalar a5_x = sin_q5*a3_y + a4_x*cos_q5;
     const Scalar F5_x = 1.225946*a5_x;
@@ -1383,8 +1445,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x11 = 0.011953*F5_z - 0.038437*F5_x;
     // link 'link6': velocities and accelerations
     const Scalar F6_z = -1.666555*a5_y;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar a6_x = cos_q6*a5_x + a4_y*sin_q6;
     const Scalar F6_x = 1.666555*a6_x;
     const Scalar x12 = -0.010517*F6_x - 0.060149*F6_z;
@@ -1393,8 +1455,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x13 = 0.010517*F6_y - 0.014117*F6_z;
     const Scalar x14 = 0.014117*F6_x + 0.060149*F6_y;
     // link 'link7': velocities and accelerations
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar a7_y = -cos_q7*a5_y - sin_q7*a6_x;
     const Scalar F7_y = 0.735522*a7_y;
     const Scalar a7_x = -sin_q7*a5_y + cos_q7*a6_x;
@@ -1495,10 +1555,8 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
     // link 'link7': composite body
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar dhc6_x_dq7 = 0.003127439544*cos_q7 - 0.007735484874*sin_q7;
     const Scalar x0 = sin_q7*cos_q7;
     const Scalar x1 = cos_q7*cos_q7;
@@ -1507,8 +1565,8 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar Ic6_xz = -0.000103758917218685 + x3;
     const Scalar dIc6_xy_dq7 = -0.000548359106408232*cos_q7 - 0.001672482661783778*sin_q7;
     const Scalar Ic6_yz = 9.3569097314605e-05 - dIc6_xy_dq7;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q5, q4, sin_q5, cos_q5, sin_q4, cos_q4);
     const Scalar dhc6_z_dq7 = 0.007735484874*cos_q7 + 0.003127439544*sin_q7;
     const Scalar x4 = 0.064725936 + dhc6_z_dq7;
     const Scalar hc6_x = x4 + 0.100241616695;
@@ -1524,12 +1582,8 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar x10 = 0.005695882368 + 0.176*dhc6_z_dq7 + x9;
     const Scalar Ic6_zz = x10 + 0.01179456023023895;
     const Scalar hc6_z = -0.017527158935 - dhc6_x_dq7;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar dhc5_x_dq7 = dhc6_x_dq7*cos_q6;
     const Scalar dhc4_x_dq7 = sin_q5*dhc6_z_dq7 + dhc5_x_dq7*cos_q5;
     const Scalar dhc5_z_dq7 = sin_q6*dhc6_x_dq7;
@@ -2239,8 +2293,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N1_z = 0.009117*q1_ddot;
     // link 'link2': velocities and accelerations
     const Scalar x2 = q2_dot*q2_dot;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_w2_y = q1_dot*cos_q2;
     const Scalar x3 = neg_w2_y*neg_w2_y;
     const Scalar x4 = -x2 - x3;
@@ -2288,8 +2342,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N2_z = x31 + x32;
     // link 'link3': velocities and accelerations
     const Scalar wd3_z = q3_ddot - wd2_y;
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x33 = q2_ddot*cos_q3 - sin_q3*wd2_x;
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
     const Scalar wd3_y = x33 - q3_dot*w3_x;
@@ -2345,8 +2397,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N3_y = x68 + x67;
     const Scalar x69 = -0.027518*F3_z - 0.066502*F3_x;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar w4_x = sin_q4*w3_z + cos_q4*w3_x;
     const Scalar w4_y = cos_q4*w3_z - sin_q4*w3_x;
     const Scalar w4_z = -w3_y + q4_dot;
@@ -2405,8 +2457,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     // link 'link5': velocities and accelerations
     const Scalar x107 = 0.0825*x78;
     const Scalar x108 = -x107 - neg_a4_z;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x109 = 0.0825*x81;
     const Scalar x110 = a4_x - x109;
     const Scalar x111 = -x108*cos_q5 - sin_q5*x110;
@@ -2467,8 +2517,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x149 = -w5_x*x140 + w5_z*x136;
     const Scalar N5_y = x148 + x149;
     // link 'link6': velocities and accelerations
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar x150 = wd5_x*cos_q6 + wd5_z*sin_q6;
     const Scalar w6_y = -sin_q6*w5_x + w5_z*cos_q6;
     const Scalar wd6_x = x150 + q6_dot*w6_y;
@@ -2519,8 +2569,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x181 = 0.000341*wd6_y - 0.001158*wd6_x + 0.005433*wd6_z;
     const Scalar N6_z = x181 + x180;
     // link 'link7': velocities and accelerations
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_z = q7_dot - w6_y;
     const Scalar x182 = w7_z*w7_z;
     const Scalar w7_x = sin_q7*w6_z + cos_q7*w6_x;
@@ -2690,18 +2738,12 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar half_q1_dot = 0.5*q1_dot;
     const Scalar half_q2_dot = 0.5*q2_dot;
     const Scalar half_q3_dot = 0.5*q3_dot;
@@ -2726,13 +2768,11 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar x0 = sin_q2*cos_q3;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar x1 = cos_q4*x0;
     const Scalar x2 = 82500.0*x1;
     const Scalar x3 = 316000.0*cos_q2;
@@ -2744,8 +2784,6 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x9 = x6;
     const Scalar x10 = x1;
     const Scalar x11 = x10 - x9;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x12 = sin_q5*x11;
     const Scalar x13 = sin_q4*x0;
     const Scalar x14 = x13;
@@ -2756,14 +2794,12 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x19 = x18;
     const Scalar x20 = cos_q5*x11;
     const Scalar x21 = x17 - x20;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar x22 = x21*cos_q6;
     const Scalar x23 = x14 + x19;
     const Scalar x24 = x23*sin_q6;
     const Scalar x25 = x24 + x22;
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x26 = x12 + x16;
     const Scalar x27 = x23*cos_q6;
     const Scalar x28 = x21*sin_q6;
@@ -2804,8 +2840,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar q6_ddot = qdd[5];
     const Scalar q7_ddot = qdd[6];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar neg_w2_y = q1_dot*cos_q2;
     const Scalar neg_w2_x = sin_q2*q1_dot;
     const Scalar x0 = -0.010254*neg_w2_x - 0.000704*neg_w2_y + 0.025995*q2_dot;
@@ -2849,8 +2885,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x27 = 0.000704*q2_ddot - 0.003925*wd2_x + 0.02811*wd2_y;
     const Scalar N2_y = x26 + x27;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_z = q3_dot + neg_w2_y;
     const Scalar w3_y = neg_w2_x*sin_q3 + q2_dot*cos_q3;
     const Scalar w3_x = q2_dot*sin_q3 - neg_w2_x*cos_q3;
@@ -2907,8 +2941,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar N3_z = x62 + x63;
     const Scalar x64 = -0.039252*F3_x + 0.027518*F3_y;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar w4_y = cos_q4*w3_z - sin_q4*w3_x;
     const Scalar w4_x = sin_q4*w3_z + cos_q4*w3_x;
     const Scalar w4_z = -w3_y + q4_dot;
@@ -2965,8 +2999,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x101 = 0.028323*wd4_z - 0.001332*wd4_x + 0.008641*wd4_y;
     const Scalar N4_z = x101 + x100;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_x = w4_x*cos_q5 - sin_q5*w4_z;
     const Scalar w5_z = w4_y + q5_dot;
     const Scalar w5_y = -w4_x*sin_q5 - w4_z*cos_q5;
@@ -3029,8 +3061,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x144 = w5_z*x103 - w5_x*x102;
     const Scalar N5_y = x143 + x144;
     // link 'link6': velocities and accelerations
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q7, cos_q7;
+    detail::sincos_pair<Scalar>(q6, q7, sin_q6, cos_q6, sin_q7, cos_q7);
     const Scalar w6_z = q6_dot - w5_y;
     const Scalar w6_y = -sin_q6*w5_x + w5_z*cos_q6;
     const Scalar w6_x = w5_z*sin_q6 + w5_x*cos_q6;
@@ -3081,8 +3113,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x176 = 0.000341*wd6_y - 0.001158*wd6_x + 0.005433*wd6_z;
     const Scalar N6_z = x175 + x176;
     // link 'link7': velocities and accelerations
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar w7_x = sin_q7*w6_z + cos_q7*w6_x;
     const Scalar w7_z = q7_dot - w6_y;
     const Scalar w7_y = w6_z*cos_q7 - sin_q7*w6_x;
@@ -6161,10 +6191,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -6188,10 +6216,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     Scalar sin_q3, cos_q3;
     detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     Eigen::Matrix<Scalar, 4, 4> X;
@@ -6221,15 +6247,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
@@ -6259,15 +6281,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q1, q3, sin_q1, cos_q1, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q2, q5, sin_q2, cos_q2, sin_q5, cos_q5);
     const Scalar x0 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     Scalar sin_q4, cos_q4;
     detail::sincos<Scalar>(q4, sin_q4, cos_q4);
@@ -6305,21 +6323,15 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q4, q1, sin_q4, cos_q4, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
@@ -6360,20 +6372,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_6(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q7, cos_q7, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q7, q4, sin_q7, cos_q7, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q3, q6, sin_q3, cos_q3, sin_q6, cos_q6);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     Scalar sin_q5, cos_q5;
     detail::sincos<Scalar>(q5, sin_q5, cos_q5);
@@ -6423,20 +6429,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_7(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q7, cos_q7;
-    detail::sincos<Scalar>(q7, sin_q7, cos_q7);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q7, cos_q7, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q7, q4, sin_q7, cos_q7, sin_q4, cos_q4);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q3, q6, sin_q3, cos_q3, sin_q6, cos_q6);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     Scalar sin_q5, cos_q5;
     detail::sincos<Scalar>(q5, sin_q5, cos_q5);
@@ -6509,10 +6509,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.316*sin_q1*sin_q2;
@@ -6537,10 +6535,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     Scalar sin_q3, cos_q3;
     detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x0 = 165.0*sin_q2*cos_q3 - 632.0*cos_q2;
@@ -6577,14 +6573,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x2 = -165.0*sin_q2*cos_q4*cos_q3 - 768.0*cos_q4*cos_q2 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2 + 165.0*sin_q4*cos_q2 - 768.0*sin_q4*sin_q2*cos_q3;
@@ -6633,14 +6625,10 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x2 = -165.0*sin_q2*cos_q4*cos_q3 - 768.0*cos_q4*cos_q2 + 165.0*sin_q2*cos_q3 - 632.0*cos_q2 + 165.0*sin_q4*cos_q2 - 768.0*sin_q4*sin_q2*cos_q3;
@@ -6695,21 +6683,15 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_6(const VectorT<Scalar>& q, 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x4 = sin_q5*x3 + x2*cos_q5;
     const Scalar x5 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
@@ -6804,21 +6786,15 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_7(const VectorT<Scalar>& q, 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x0;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x4 = sin_q5*x3 + x2*cos_q5;
     const Scalar x5 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
@@ -6959,10 +6935,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
     const Scalar x1 = q3_dot*cos_q2 + q1_dot;
     const Scalar x2 = q2_dot*sin_q1 - q3_dot*cos_q1*sin_q2;
@@ -6994,10 +6968,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*q3_dot*sin_q2;
     const Scalar x1 = q2_dot*q3_dot*sin_q2*(sin_q1*sin_q1);
     const Scalar x2 = x1 + x0;
@@ -7048,14 +7020,10 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q4, q2, sin_q4, cos_q4, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q1, q3, sin_q1, cos_q1, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
@@ -7144,14 +7112,10 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q4, q2, sin_q4, cos_q4, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q1, q3, sin_q1, cos_q1, sin_q3, cos_q3);
     const Scalar x0 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x1 = sin_q1*sin_q2*cos_q4 - sin_q4*x0;
     const Scalar x2 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
@@ -7253,19 +7217,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*sin_q1*sin_q2;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = -sin_q4*x1 + sin_q1*sin_q2*cos_q4;
@@ -7275,8 +7235,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_6(const VectorT<Scalar>
     const Scalar x9 = -x6 - x0 - x8 + q6_dot*x4 + x7;
     const Scalar x10 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x11 = sin_q4*x10 - cos_q1*sin_q2*cos_q4;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x12 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
     const Scalar x13 = x10*cos_q4 + cos_q1*sin_q4*sin_q2;
     const Scalar x14 = x13*cos_q5 - x12*sin_q5;
@@ -7391,19 +7349,15 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_7(const VectorT<Scalar>
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     const Scalar q7_dot = qd[6];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q3_dot*sin_q1*sin_q2;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x1 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x2 = sin_q4*sin_q1*sin_q2 + cos_q4*x1;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x3 = -sin_q1*sin_q3*cos_q2 + cos_q1*cos_q3;
     const Scalar x4 = cos_q5*x3 - sin_q5*x2;
     const Scalar x5 = q6_dot*x4;
@@ -7423,8 +7377,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_7(const VectorT<Scalar>
     const Scalar x19 = cos_q5*x11 + sin_q5*x18;
     const Scalar x20 = q6_dot*x19;
     const Scalar x21 = x12 - x14 - x17 + x13 + x20;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x22 = sin_q5*x3 + x2*cos_q5;
     const Scalar x23 = cos_q6*x22 + x6*sin_q6;
     const Scalar x24 = -sin_q5*x11 + cos_q5*x18;
@@ -7611,18 +7563,16 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
     // link 'link1': pose
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     // link 'link2': pose
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
     const Scalar x3 = sin_q1*sin_q2;
     // link 'link3': pose
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x4 = x0*cos_q3 - sin_q1*sin_q3;
     const Scalar x5 = -sin_q1*cos_q3 - sin_q3*x0;
     const Scalar x6 = x2*cos_q3 + cos_q1*sin_q3;
@@ -7634,8 +7584,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x12 = 0.316*cos_q2;
     const Scalar x13 = x12 + 0.333;
     // link 'link4': pose
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x14 = cos_q4*x4 + sin_q4*x1;
     const Scalar x15 = cos_q4*x1 - sin_q4*x4;
     const Scalar x16 = sin_q4*x3 + x6*cos_q4;
@@ -7649,8 +7597,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x24 = 0.0825*x8;
     const Scalar x25 = x13 - x24;
     // link 'link5': pose
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x26 = sin_q5*x5 + x14*cos_q5;
     const Scalar x27 = cos_q5*x5 - x14*sin_q5;
     const Scalar x28 = x16*cos_q5 + sin_q5*x7;
@@ -7670,8 +7618,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x42 = x25 - x41;
     const Scalar x43 = x40 + x42;
     // link 'link6': pose
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x44 = x26*cos_q6 + x15*sin_q6;
     const Scalar x45 = -x26*sin_q6 + x15*cos_q6;
     const Scalar x46 = x28*cos_q6 + x17*sin_q6;
@@ -7853,11 +7799,9 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     // link 'link2': pose
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*sin_q2;
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
@@ -7866,8 +7810,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x4 = 0.316*x0;
     const Scalar x5 = 0.316*x1;
     const Scalar x6 = 0.316*cos_q2;
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x7 = x2*cos_q3 + cos_q1*sin_q3;
     const Scalar x8 = cos_q3*x3 - sin_q1*sin_q3;
     const Scalar x9 = sin_q2*cos_q3;
@@ -7880,8 +7824,6 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x15 = 0.0825*x8;
     const Scalar x16 = x15 + x5;
     const Scalar x17 = 0.0825*x9;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x18 = cos_q4*x7 + sin_q4*x0;
     const Scalar x19 = cos_q4*x0 - sin_q4*x7;
     const Scalar x20 = cos_q4*x8 + sin_q4*x1;
@@ -7895,8 +7837,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x27 = 0.384*x21;
     const Scalar x28 = 0.0825*x22;
     const Scalar x29 = 0.384*x23;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x30 = -sin_q5*x20 + x10*cos_q5;
     const Scalar x31 = cos_q5*x11 - sin_q5*x18;
     const Scalar x32 = x12*cos_q5 - sin_q5*x22;
@@ -7904,8 +7846,6 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x34 = sin_q5*x10 + x20*cos_q5;
     const Scalar x35 = x12*sin_q5 + cos_q5*x22;
     // link 'link6': pose
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x36 = x33*cos_q6 + x19*sin_q6;
     const Scalar x37 = x34*cos_q6 + x21*sin_q6;
     const Scalar x38 = x23*sin_q6 + x35*cos_q6;
@@ -8274,22 +8214,16 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar q7 = q[6];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
+    Scalar sin_q4, cos_q4, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q4, q3, sin_q4, cos_q4, sin_q3, cos_q3);
     const Scalar x0 = cos_q1*cos_q3*cos_q2 - sin_q1*sin_q3;
     const Scalar x1 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x2 = cos_q1*sin_q4*sin_q2 + cos_q4*x0;
     const Scalar x3 = -cos_q1*sin_q2*cos_q4 + sin_q4*x0;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     Scalar sin_q7, cos_q7;
     detail::sincos<Scalar>(q7, sin_q7, cos_q7);
     const Scalar x4 = x1*cos_q5 + sin_q5*x2;
@@ -8326,18 +8260,14 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = 632.0*sin_q1*sin_q2;
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x1 = 165.0*cos_q1*sin_q3;
     const Scalar x2 = 165.0*sin_q1*cos_q3*cos_q2;
     const Scalar x3 = x2 + x1 + x0;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x4 = 165.0*sin_q4*sin_q1*sin_q2;
     const Scalar x5 = sin_q1*cos_q3*cos_q2 + cos_q1*sin_q3;
     const Scalar x6 = 768.0*sin_q4*x5;
@@ -8354,11 +8284,9 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x17 = 165.0*cos_q1*sin_q4*sin_q2;
     const Scalar x18 = 165.0*x15*cos_q4;
     const Scalar x19 = -x12 - x14 + x17 + x16 - x10 + x18 + x11;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar x20 = sin_q1*cos_q3 + cos_q1*sin_q3*cos_q2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x21 = x15*cos_q4 + cos_q1*sin_q4*sin_q2;
     const Scalar x22 = x21*cos_q5 - sin_q5*x20;
     const Scalar x23 = 176.0*cos_q6*x22;

@@ -15,6 +15,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
+#endif
 
 namespace eom::puma560 {
 
@@ -82,12 +85,30 @@ using Parameters = ParametersT<double>;
 
 namespace detail {
 
+// detail::sincos_pair is inlined where it is called, as detail::sincos is by itself: as
+// a call, its arguments and results would pass through memory.
+#if defined(__GNUC__)
+#define EOMGEN_INLINED inline __attribute__((always_inline))
+#else
+#define EOMGEN_INLINED inline
+#endif
+
+/// sqrt(v) for v >= 0 (no test for a negative v, which std::sqrt makes to set errno).
+inline double sqrt_of_nonnegative(double v) {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_set_sd(v), _mm_set_sd(v)));
+#else
+    return std::sqrt(v);
+#endif
+}
+
 /// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
 /// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
-/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
-/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
-/// other scalar type or under -ffast-math (which would regroup the reduction), the
-/// type's own sin and cos.
+/// so that k times each is exact), then the Taylor polynomial of sin r (to r^15) and
+/// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a
+/// second polynomial), within 3 ulp of the exact values; otherwise, and for any other
+/// scalar type or under -ffast-math (which would regroup the reduction), the type's
+/// own sin and cos.
 template <class Scalar>
 inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
 #ifndef __FAST_MATH__
@@ -105,14 +126,7 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
                                    z * (2.7557319223985893e-06 +
                                         z * (-2.505210838544172e-08 +
                                              z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
-            const double cr =
-                1.0 + z * (-0.5 +
-                           z * (0.041666666666666664 +
-                                z * (-0.001388888888888889 +
-                                     z * (2.48015873015873e-05 +
-                                          z * (-2.755731922398589e-07 +
-                                               z * (2.08767569878681e-09 +
-                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            const double cr = sqrt_of_nonnegative(1.0 - sr * sr);
             // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
             const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
             s = (k & 2) ? -a : a;
@@ -126,6 +140,76 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     s = sin(x);
     c = cos(x);
 }
+
+/// The sines and cosines of two angles: for double on SSE2 (every x86-64 processor),
+/// where both are within detail::sincos's range, its operations on both at once, one
+/// angle in each lane of the 128-bit registers (about half the instructions of two
+/// calls; the same results); otherwise two calls of detail::sincos.
+template <class Scalar>
+EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
+#if defined(__SSE2__) && !defined(__FAST_MATH__)
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x0 >= -1.0e5 && x0 <= 1.0e5 && x1 >= -1.0e5 && x1 <= 1.0e5) {
+            // detail::sincos's constants, each twice: loaded whole, as operands (GCC
+            // would build each by copying one double into both lanes, two instructions,
+            // if it saw the values; the empty asm hides them).
+            alignas(16) static constexpr double constants[][2] = {
+                {-0.0, -0.0},
+                {0.5, 0.5},
+                {0.6366197723675814, 0.6366197723675814},
+                {1.5707963267341256, 1.5707963267341256},
+                {6.077100506303966e-11, 6.077100506303966e-11},
+                {2.0222662487959506e-21, 2.0222662487959506e-21},
+                {-7.647163731819816e-13, -7.647163731819816e-13},
+                {1.6059043836821613e-10, 1.6059043836821613e-10},
+                {-2.505210838544172e-08, -2.505210838544172e-08},
+                {2.7557319223985893e-06, 2.7557319223985893e-06},
+                {-0.0001984126984126984, -0.0001984126984126984},
+                {0.008333333333333333, 0.008333333333333333},
+                {-0.16666666666666666, -0.16666666666666666},
+                {1.0, 1.0}};
+            const double(*k_)[2] = constants;
+#if defined(__GNUC__)
+            __asm__("" : "+r"(k_));
+#endif
+            const auto constant = [k_](int i) { return _mm_load_pd(k_[i]); };
+            const __m128d x = _mm_set_pd(x1, x0);
+            const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
+            const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(2)), half));
+            const __m128d kd = _mm_cvtepi32_pd(k);
+            const __m128d r = _mm_sub_pd(
+                _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(3))), _mm_mul_pd(kd, constant(4))),
+                _mm_mul_pd(kd, constant(5)));
+            const __m128d z = _mm_mul_pd(r, r);
+            __m128d t = _mm_add_pd(constant(7), _mm_mul_pd(z, constant(6)));
+            t = _mm_add_pd(constant(8), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(9), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
+            const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
+            const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(13), _mm_mul_pd(sr, sr)));
+            // The quadrants: k of each lane in both halves of its 64 bits; an odd k swaps
+            // sine and cosine, bit 2 of k (of k + 1) negates the sine (the cosine).
+            const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
+            const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
+            const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
+            const __m128d a = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+            const __m128d b = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+            const __m128d s = _mm_xor_pd(a, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
+            const __m128d c = _mm_xor_pd(b, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+            s0 = _mm_cvtsd_f64(s);
+            s1 = _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
+            c0 = _mm_cvtsd_f64(c);
+            c1 = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+            return;
+        }
+    }
+#endif
+    sincos<Scalar>(x0, s0, c0);
+    sincos<Scalar>(x1, s1, c1);
+}
+#undef EOMGEN_INLINED
 
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
@@ -543,14 +627,10 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     Scalar sin_q6, cos_q6;
     detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     // link 'link1': velocities and accelerations
@@ -883,14 +963,10 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     Scalar sin_q6, cos_q6;
     detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5, sin_q6, cos_q6);
@@ -920,8 +996,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar F1_x = p.m1*ac1_x;
     const Scalar x1 = p.rz1*F1_x - F1_z*p.rx1;
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar w2_x = sin_q2*q1_dot;
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar wd2_y = -q2_dot*w2_x;
@@ -961,8 +1037,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N2_z = x6*x22;
     const Scalar x23 = F2_y*p.rx2 - p.ry2*F2_x;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_z = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar x24 = w3_z*w3_z;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
@@ -1014,8 +1088,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x56 = p.Ixx3 - p.Izz3;
     const Scalar N3_y = x36*x56;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x57 = neg_w4_z*neg_w4_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -1071,8 +1145,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x93 = x92*x73;
     const Scalar N4_y = -x93 + x91;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_z = a4_y*cos_q5 - a4_x*sin_q5;
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar w5_y = -q5_dot + neg_w4_z;
@@ -1249,8 +1321,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar a2_x = sin_q2*p.g;
     const Scalar F2_x = a2_x*p.m2;
     const Scalar x0 = F2_x*p.rz2;
@@ -1259,8 +1331,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x1 = -p.rz2*F2_y;
     const Scalar x2 = F2_y*p.rx2 - p.ry2*F2_x;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar a3_z = a2_y*cos_q3 - sin_q3*a2_x;
     const Scalar a3_x = a2_x*cos_q3 + a2_y*sin_q3;
     const Scalar F3_z = a3_z*p.m3;
@@ -1269,8 +1339,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x4 = -p.ry3*F3_x;
     const Scalar x5 = p.rz3*F3_x - p.rx3*F3_z;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar a4_x = a3_x*cos_q4;
     const Scalar neg_a4_z = -a3_x*sin_q4;
     const Scalar F4_y = a3_z*p.m4;
@@ -1280,8 +1350,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = F4_y*p.rx4 - p.ry4*F4_x;
     const Scalar x8 = F4_x*p.rz4 - F4_z*p.rx4;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_x = a3_z*sin_q5 + a4_x*cos_q5;
     const Scalar F5_x = p.m5*a5_x;
     const Scalar a5_z = -a4_x*sin_q5 + a3_z*cos_q5;
@@ -1443,15 +1511,11 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar I6_yz = -p.rz6*h6_y;
     const Scalar I6_zz = x17 - x15 + p.Izz6;
     // link 'link6': composite body
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q6, cos_q6, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q6, q5, sin_q6, cos_q6, sin_q5, cos_q5);
     const Scalar dhc5_x_dq6 = -h6_x*sin_q6 - cos_q6*h6_y;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar dhc4_x_dq6 = dhc5_x_dq6*cos_q5;
     Scalar sin_q4, cos_q4;
     detail::sincos<Scalar>(q4, sin_q4, cos_q4);
@@ -1998,8 +2062,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x1 = p.rz1*F1_x - F1_z*p.rx1;
     const Scalar N1_y = p.Iyy1*q1_ddot;
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar w2_x = sin_q2*q1_dot;
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar x2 = q2_dot*w2_y;
@@ -2053,8 +2117,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x37 = x12*x36;
     const Scalar N2_z = x37 + x35;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_z = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar x38 = w3_z*w3_z;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
@@ -2111,8 +2173,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x74 = x56*x73;
     const Scalar N3_y = x74 + x72;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
     const Scalar x75 = -sin_q4*wd3_x + wd3_y*cos_q4;
     const Scalar wd4_z = -x75 + w4_x*q4_dot;
@@ -2169,8 +2231,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x111 = x76*x110;
     const Scalar N4_z = x111 + x109;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_x = a4_y*sin_q5 + a4_x*cos_q5;
     const Scalar w5_y = -q5_dot + neg_w4_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -2373,14 +2433,10 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     Scalar sin_q6, cos_q6;
     detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar half_q1_dot = 0.5*q1_dot;
@@ -2405,22 +2461,18 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q2, q4, sin_q2, cos_q2, sin_q4, cos_q4);
     const Scalar x0 = sin_q2*p.a2;
     const Scalar x1 = q3 + q2;
-    Scalar x2, x3;
-    detail::sincos<Scalar>(x1, x2, x3);
+    Scalar x2, x3, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(x1, q5, x2, x3, sin_q5, cos_q5);
     const Scalar x4 = x2*p.a3;
     const Scalar x5 = x4 + x0;
     const Scalar x6 = p.d4*x3;
     const Scalar x7 = x6 + x5;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x8 = x2*cos_q4;
     const Scalar x9 = sin_q4*x2;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x10 = sin_q5*x3 + cos_q5*x8;
     Scalar sin_q6, cos_q6;
     detail::sincos<Scalar>(q6, sin_q6, cos_q6);
@@ -2462,8 +2514,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF1_z_dq1_dot = p.m1*dac1_z_dq1_dot;
     const Scalar x1 = -dF1_z_dq1_dot*p.rx1 + p.rz1*dF1_x_dq1_dot;
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar w2_x = sin_q2*q1_dot;
     const Scalar x2 = q2_dot*w2_x;
     const Scalar x3 = q1_ddot*cos_q2;
@@ -2591,8 +2643,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x75 = -dF2_z_dq2_dot*p.rx2 + dF2_x_dq2_dot*p.rz2;
     const Scalar x76 = -p.ry2*dF2_x_dq2_dot + dF2_y_dq2_dot*p.rx2;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_z = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar x77 = wd2_y*sin_q3 + wd2_x*cos_q3;
     const Scalar wd3_x = q3_dot*w3_z + x77;
@@ -2763,8 +2813,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x171 = dF3_y_dq3_dot*p.rx3 - p.ry3*dF3_x_dq3_dot;
     const Scalar x172 = -dF3_z_dq3_dot*p.rx3 + p.rz3*dF3_x_dq3_dot;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x173 = neg_w4_z*neg_w4_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -3029,8 +3079,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dN4_z_dq4_dot = x335 + x334;
     const Scalar x336 = -dF4_z_dq4_dot*p.rx4 + dF4_x_dq4_dot*p.rz4;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_x = a4_y*sin_q5 + a4_x*cos_q5;
     const Scalar w5_y = -q5_dot + neg_w4_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -4364,10 +4412,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
     // 9 mul, 1 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -4393,10 +4439,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar x0 = q3 + q2;
-    Scalar x2, x1;
-    detail::sincos<Scalar>(x0, x2, x1);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar x2, x1, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(x0, q1, x2, x1, sin_q1, cos_q1);
     Scalar sin_q2, cos_q2;
     detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
@@ -4425,14 +4469,10 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar x0 = q3 + q2;
-    Scalar x2, x1;
-    detail::sincos<Scalar>(x0, x2, x1);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar x2, x1, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(x0, q1, x2, x1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q4, q2, sin_q4, cos_q4, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q4*x1 - sin_q4*sin_q1;
@@ -4461,15 +4501,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar x0 = q3 + q2;
-    Scalar x3, x1;
-    detail::sincos<Scalar>(x0, x3, x1);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar x3, x1, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(x0, q1, x3, x1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar x2 = -cos_q1*cos_q4*x1 + sin_q4*sin_q1;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x4 = cos_q1*sin_q4 + sin_q1*cos_q4*x1;
     Scalar sin_q2, cos_q2;
     detail::sincos<Scalar>(q2, sin_q2, cos_q2);
@@ -4502,25 +4538,19 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar x0 = q3 + q2;
-    Scalar x3, x1;
-    detail::sincos<Scalar>(x0, x3, x1);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar x3, x1, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(x0, q1, x3, x1, sin_q1, cos_q1);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar x2 = -cos_q1*cos_q4*x1 + sin_q4*sin_q1;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x4 = cos_q1*sin_q5*x3 + x2*cos_q5;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
+    Scalar sin_q6, cos_q6, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q6, q2, sin_q6, cos_q6, sin_q2, cos_q2);
     const Scalar x5 = sin_q1*cos_q4 + cos_q1*sin_q4*x1;
     const Scalar x6 = sin_q4*sin_q1*x1 - cos_q1*cos_q4;
     const Scalar x7 = cos_q1*sin_q4 + sin_q1*cos_q4*x1;
     const Scalar x8 = sin_q1*sin_q5*x3 - cos_q5*x7;
     const Scalar x9 = cos_q4*cos_q5*x3 + sin_q5*x1;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = -sin_q6*x5 - x4*cos_q6;
@@ -4557,10 +4587,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
     // 14 mul, 2 add, 4 calls.
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -sin_q1*p.a2*cos_q2;
@@ -4581,10 +4609,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
     Scalar x8, x2;
@@ -4620,10 +4646,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
     Scalar x2, x4;
@@ -4668,14 +4692,12 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
-    Scalar x2, x4;
-    detail::sincos<Scalar>(x1, x2, x4);
+    Scalar x2, x4, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(x1, q4, x2, x4, sin_q4, cos_q4);
     const Scalar x3 = sin_q1*x2*p.d4;
     const Scalar x5 = sin_q1*x4*p.a3;
     const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
@@ -4687,8 +4709,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
     const Scalar x12 = x4*p.d4;
     const Scalar x13 = x12 + sin_q2*p.a2 + x11;
     const Scalar x14 = x12 + x11;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = x6;
@@ -4722,14 +4742,12 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = cos_q1*p.d3;
     const Scalar x1 = q3 + q2;
-    Scalar x2, x4;
-    detail::sincos<Scalar>(x1, x2, x4);
+    Scalar x2, x4, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(x1, q4, x2, x4, sin_q4, cos_q4);
     const Scalar x3 = sin_q1*x2*p.d4;
     const Scalar x5 = sin_q1*x4*p.a3;
     const Scalar x6 = x0 - x5 - sin_q1*p.a2*cos_q2 + x3;
@@ -4741,8 +4759,6 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar x12 = x4*p.d4;
     const Scalar x13 = x12 + sin_q2*p.a2 + x11;
     const Scalar x14 = x12 + x11;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     Scalar sin_q5, cos_q5;
     detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     Eigen::Matrix<Scalar, 6, dof> X;
@@ -4792,10 +4808,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
     const Scalar q2 = q[1];
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x0 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x1 = cos_q1*q1_dot*p.a2*cos_q2 - q2_dot*sin_q1*sin_q2*p.a2;
     const Scalar x2 = q2_dot*cos_q1*sin_q2*p.a2 + sin_q1*q1_dot*p.a2*cos_q2;
@@ -4819,10 +4833,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x0 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x1 = q3 + q2;
     Scalar x4, x2;
@@ -4859,8 +4871,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x0 = q3_dot*sin_q1;
     const Scalar x1 = q2_dot*sin_q1;
     const Scalar x2 = x1 + x0;
@@ -4873,8 +4885,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar x8 = x6 + x7;
     const Scalar x9 = sin_q1*p.d3 + cos_q1*x4*p.a3;
     const Scalar x10 = x9*x8 + x2*x5;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x11 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x12 = q2_dot*sin_q1*q1_dot;
     const Scalar x13 = q3_dot*sin_q1*q1_dot;
@@ -4918,22 +4928,20 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x0 = q3_dot*sin_q1;
     const Scalar x1 = q2_dot*sin_q1;
     const Scalar x2 = x1 + x0;
     const Scalar x3 = q3 + q2;
-    Scalar x12, x4;
-    detail::sincos<Scalar>(x3, x12, x4);
+    Scalar x12, x4, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(x3, q4, x12, x4, sin_q4, cos_q4);
     const Scalar x5 = -cos_q1*p.d3 + sin_q1*x4*p.a3;
     const Scalar x6 = q3_dot*cos_q1;
     const Scalar x7 = q2_dot*cos_q1;
     const Scalar x8 = x6 + x7;
     const Scalar x9 = sin_q1*p.d3 + cos_q1*x4*p.a3;
     const Scalar x10 = x9*x8 + x2*x5;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x11 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x13 = x12*cos_q1*q4_dot*q1_dot;
     const Scalar x14 = q2_dot*sin_q1*q1_dot;
@@ -4960,8 +4968,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar x35 = q4_dot*x4*x8;
     const Scalar x36 = -x35 + x31 + x34 + x32;
     const Scalar x37 = x12*p.a3*x8 + q1_dot*x5;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x38 = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
     const Scalar x39 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
     Eigen::Matrix<Scalar, 6, 1> X;
@@ -4989,12 +4995,12 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x0 = q3_dot*cos_q1;
     const Scalar x1 = q3 + q2;
-    Scalar x2, x12;
-    detail::sincos<Scalar>(x1, x2, x12);
+    Scalar x2, x12, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(x1, q4, x2, x12, sin_q4, cos_q4);
     const Scalar x3 = sin_q1*x2*q4_dot;
     const Scalar x4 = q2_dot*cos_q1;
     const Scalar x5 = x4 + x0 + x3;
@@ -5008,8 +5014,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x14 = x4 + x0;
     const Scalar x15 = sin_q1*p.d3 + x12*cos_q1*p.a3;
     const Scalar x16 = x13*x11 + x14*x15;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x17 = q2_dot*p.a2*cos_q2*(sin_q1*sin_q1) + q2_dot*(cos_q1*cos_q1)*p.a2*cos_q2;
     const Scalar x18 = cos_q1*x2*q4_dot*q1_dot;
     const Scalar x19 = q2_dot*sin_q1*q1_dot;
@@ -5034,8 +5038,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar x38 = x12*x14*q4_dot;
     const Scalar x39 = x37 + x35 - x38 + x34;
     const Scalar x40 = x14*x2*p.a3 + x13*q1_dot;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x41 = -cos_q1*cos_q4 + x12*sin_q4*sin_q1;
     const Scalar x42 = q1_dot + x24 + sin_q4*x2*q5_dot;
     Scalar sin_q5, cos_q5;
@@ -5136,11 +5138,9 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     // link 'link2': pose
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
@@ -5149,8 +5149,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x5 = x2*p.a2;
     const Scalar x6 = sin_q2*p.a2;
     // link 'link3': pose
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x7 = x0*cos_q3 - sin_q3*x1;
     const Scalar x8 = -x1*cos_q3 - sin_q3*x0;
     const Scalar x9 = x2*cos_q3 - sin_q3*x3;
@@ -5164,8 +5164,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x17 = p.a3*x11;
     const Scalar x18 = x17 + x6;
     // link 'link4': pose
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x19 = cos_q4*x7 - sin_q4*sin_q1;
     const Scalar x20 = -sin_q1*cos_q4 - sin_q4*x7;
     const Scalar x21 = cos_q1*sin_q4 + cos_q4*x9;
@@ -5179,8 +5177,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x29 = x12*p.d4;
     const Scalar x30 = x18 + x29;
     // link 'link5': pose
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x31 = x19*cos_q5 + sin_q5*x8;
     const Scalar x32 = -sin_q5*x19 + cos_q5*x8;
     const Scalar x33 = x21*cos_q5 + sin_q5*x10;
@@ -5188,8 +5186,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x35 = x23*cos_q5 + x12*sin_q5;
     const Scalar x36 = -x23*sin_q5 + x12*cos_q5;
     // link 'link6': pose
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x37 = sin_q6*x20 + x31*cos_q6;
     const Scalar x38 = -x31*sin_q6 + x20*cos_q6;
     const Scalar x39 = sin_q6*x22 + x33*cos_q6;
@@ -5312,16 +5308,14 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = sin_q1*p.a2*cos_q2;
     const Scalar x1 = cos_q1*p.a2*cos_q2;
     const Scalar x2 = cos_q1*p.d3;
     const Scalar x3 = q3 + q2;
-    Scalar x10, x4;
-    detail::sincos<Scalar>(x3, x10, x4);
+    Scalar x10, x4, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(x3, q4, x10, x4, sin_q4, cos_q4);
     const Scalar x5 = sin_q1*x4*p.a3;
     const Scalar x6 = -x2 + x0 + x5;
     const Scalar x7 = sin_q1*p.d3;
@@ -5345,8 +5339,6 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x26 = -cos_q1*(x16 - x8 - x7) - sin_q1*(x14 + x2 - x5);
     const Scalar x27 = cos_q1*x10;
     const Scalar x28 = sin_q1*x10;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x29 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
     const Scalar x30 = sin_q4*sin_q1*x4 - cos_q1*cos_q4;
     const Scalar x31 = sin_q4*x10;
@@ -5514,27 +5506,21 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     const Scalar x0 = 1.0/(p.m1 + p.m6 + p.m4 + p.m3 + p.m5 + p.m2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x1 = q3 + q2;
-    Scalar x2, x4;
-    detail::sincos<Scalar>(x1, x2, x4);
+    Scalar x2, x4, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(x1, q4, x2, x4, sin_q4, cos_q4);
     const Scalar x3 = sin_q1*p.d3;
     const Scalar x5 = cos_q1*x4*p.a3;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x6 = cos_q1*p.a2*cos_q2;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x7 = -cos_q1*cos_q4*x4 + sin_q4*sin_q1;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x8 = cos_q1*sin_q5*x2 + cos_q5*x7;
     const Scalar x9 = sin_q1*cos_q4 + cos_q1*sin_q4*x4;
     const Scalar x10 = cos_q1*x2*p.d4;
     const Scalar x11 = -cos_q1*x2*cos_q5 + sin_q5*x7;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x12 = sin_q1*p.a2*cos_q2;
     const Scalar x13 = cos_q1*p.d3;
     const Scalar x14 = sin_q1*x4*p.a3;
@@ -5566,15 +5552,13 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = sin_q1*p.a2*cos_q2;
     const Scalar x1 = cos_q1*p.d3;
     const Scalar x2 = q3 + q2;
-    Scalar x6, x3;
-    detail::sincos<Scalar>(x2, x6, x3);
+    Scalar x6, x3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(x2, q4, x6, x3, sin_q4, cos_q4);
     const Scalar x4 = sin_q1*p.a3*x3;
     const Scalar x5 = x4 - x1 + x0;
     const Scalar x7 = sin_q1*x6*p.d4;
@@ -5601,8 +5585,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x28 = cos_q1*f_ext(4, 2);
     const Scalar x29 = (x4 - x1 - x7)*sin_q1 + cos_q1*(x10 - x13 + x9);
     const Scalar x30 = x16 + x18;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x31 = sin_q4*sin_q1*x3 - cos_q1*cos_q4;
     const Scalar x32 = sin_q1*cos_q4 + cos_q1*sin_q4*x3;
     Scalar sin_q5, cos_q5;

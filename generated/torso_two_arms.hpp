@@ -15,6 +15,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
+#endif
 
 namespace eom::torso_two_arms {
 
@@ -36,12 +39,30 @@ using Parameters = ParametersT<double>;
 
 namespace detail {
 
+// detail::sincos_pair is inlined where it is called, as detail::sincos is by itself: as
+// a call, its arguments and results would pass through memory.
+#if defined(__GNUC__)
+#define EOMGEN_INLINED inline __attribute__((always_inline))
+#else
+#define EOMGEN_INLINED inline
+#endif
+
+/// sqrt(v) for v >= 0 (no test for a negative v, which std::sqrt makes to set errno).
+inline double sqrt_of_nonnegative(double v) {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_set_sd(v), _mm_set_sd(v)));
+#else
+    return std::sqrt(v);
+#endif
+}
+
 /// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
 /// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
-/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
-/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
-/// other scalar type or under -ffast-math (which would regroup the reduction), the
-/// type's own sin and cos.
+/// so that k times each is exact), then the Taylor polynomial of sin r (to r^15) and
+/// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a
+/// second polynomial), within 3 ulp of the exact values; otherwise, and for any other
+/// scalar type or under -ffast-math (which would regroup the reduction), the type's
+/// own sin and cos.
 template <class Scalar>
 inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
 #ifndef __FAST_MATH__
@@ -59,14 +80,7 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
                                    z * (2.7557319223985893e-06 +
                                         z * (-2.505210838544172e-08 +
                                              z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
-            const double cr =
-                1.0 + z * (-0.5 +
-                           z * (0.041666666666666664 +
-                                z * (-0.001388888888888889 +
-                                     z * (2.48015873015873e-05 +
-                                          z * (-2.755731922398589e-07 +
-                                               z * (2.08767569878681e-09 +
-                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            const double cr = sqrt_of_nonnegative(1.0 - sr * sr);
             // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
             const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
             s = (k & 2) ? -a : a;
@@ -80,6 +94,76 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     s = sin(x);
     c = cos(x);
 }
+
+/// The sines and cosines of two angles: for double on SSE2 (every x86-64 processor),
+/// where both are within detail::sincos's range, its operations on both at once, one
+/// angle in each lane of the 128-bit registers (about half the instructions of two
+/// calls; the same results); otherwise two calls of detail::sincos.
+template <class Scalar>
+EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
+#if defined(__SSE2__) && !defined(__FAST_MATH__)
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x0 >= -1.0e5 && x0 <= 1.0e5 && x1 >= -1.0e5 && x1 <= 1.0e5) {
+            // detail::sincos's constants, each twice: loaded whole, as operands (GCC
+            // would build each by copying one double into both lanes, two instructions,
+            // if it saw the values; the empty asm hides them).
+            alignas(16) static constexpr double constants[][2] = {
+                {-0.0, -0.0},
+                {0.5, 0.5},
+                {0.6366197723675814, 0.6366197723675814},
+                {1.5707963267341256, 1.5707963267341256},
+                {6.077100506303966e-11, 6.077100506303966e-11},
+                {2.0222662487959506e-21, 2.0222662487959506e-21},
+                {-7.647163731819816e-13, -7.647163731819816e-13},
+                {1.6059043836821613e-10, 1.6059043836821613e-10},
+                {-2.505210838544172e-08, -2.505210838544172e-08},
+                {2.7557319223985893e-06, 2.7557319223985893e-06},
+                {-0.0001984126984126984, -0.0001984126984126984},
+                {0.008333333333333333, 0.008333333333333333},
+                {-0.16666666666666666, -0.16666666666666666},
+                {1.0, 1.0}};
+            const double(*k_)[2] = constants;
+#if defined(__GNUC__)
+            __asm__("" : "+r"(k_));
+#endif
+            const auto constant = [k_](int i) { return _mm_load_pd(k_[i]); };
+            const __m128d x = _mm_set_pd(x1, x0);
+            const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
+            const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(2)), half));
+            const __m128d kd = _mm_cvtepi32_pd(k);
+            const __m128d r = _mm_sub_pd(
+                _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(3))), _mm_mul_pd(kd, constant(4))),
+                _mm_mul_pd(kd, constant(5)));
+            const __m128d z = _mm_mul_pd(r, r);
+            __m128d t = _mm_add_pd(constant(7), _mm_mul_pd(z, constant(6)));
+            t = _mm_add_pd(constant(8), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(9), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
+            const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
+            const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(13), _mm_mul_pd(sr, sr)));
+            // The quadrants: k of each lane in both halves of its 64 bits; an odd k swaps
+            // sine and cosine, bit 2 of k (of k + 1) negates the sine (the cosine).
+            const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
+            const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
+            const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
+            const __m128d a = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+            const __m128d b = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+            const __m128d s = _mm_xor_pd(a, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
+            const __m128d c = _mm_xor_pd(b, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+            s0 = _mm_cvtsd_f64(s);
+            s1 = _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
+            c0 = _mm_cvtsd_f64(c);
+            c1 = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+            return;
+        }
+    }
+#endif
+    sincos<Scalar>(x0, s0, c0);
+    sincos<Scalar>(x1, s1, c1);
+}
+#undef EOMGEN_INLINED
 
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
@@ -303,14 +387,10 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar left_elbow_dot = qd[2];
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     // link 'torso': velocities and accelerations
     const Scalar x0 = yaw_dot*yaw_dot;
     // link 'left_upper': velocities and accelerations
@@ -502,14 +582,10 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     return detail::mass_matrix<Scalar>(q, p, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -531,8 +607,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     // link 'torso': velocities and accelerations
     const Scalar x0 = yaw_dot*yaw_dot;
     // link 'left_upper': velocities and accelerations
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
     const Scalar x1 = left_shoulder_dot*left_shoulder_dot;
     const Scalar w3_z = cos_left_shoulder*yaw_dot;
     const Scalar x2 = w3_z*w3_z;
@@ -558,8 +634,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N3_y = 0.013*x4;
     const Scalar x10 = 0.15*F3_z;
     // link 'left_lower': velocities and accelerations
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar w4_x = -sin_left_elbow*w3_z - cos_left_elbow*neg_w3_x;
     const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
     const Scalar x11 = w4_x*w4_z;
@@ -596,8 +670,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar neg_N4_y = 0.0053*x11;
     const Scalar x28 = 0.125*F4_z;
     // link 'right_upper': velocities and accelerations
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     const Scalar w5_z = yaw_dot*cos_right_shoulder;
     const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
     const Scalar wd5_x = -right_shoulder_dot*w5_z;
@@ -622,8 +696,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x38 = 0.15*F5_z;
     const Scalar N5_y = 0.013*x37;
     // link 'right_lower': velocities and accelerations
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar w6_z = -sin_right_elbow*neg_w5_x + cos_right_elbow*w5_z;
     const Scalar x39 = cos_right_elbow*wd5_x - sin_right_elbow*wd5_z;
     const Scalar wd6_x = -w6_z*right_elbow_dot + x39;
@@ -716,32 +788,28 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
     // link 'left_upper': velocities and accelerations
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
     const Scalar a3_x = -p.g*sin_left_shoulder;
     const Scalar F3_x = 2.0*a3_x;
     const Scalar a3_z = cos_left_shoulder*p.g;
     const Scalar F3_z = 2.0*a3_z;
     const Scalar x0 = 0.15*F3_z;
     // link 'left_lower': velocities and accelerations
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar a4_x = -a3_z*sin_left_elbow + a3_x*cos_left_elbow;
     const Scalar F4_x = 1.2*a4_x;
     const Scalar a4_z = a3_z*cos_left_elbow + a3_x*sin_left_elbow;
     const Scalar F4_z = 1.2*a4_z;
     const Scalar neg_n4_y = 0.125*F4_z;
     // link 'right_upper': velocities and accelerations
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     const Scalar a5_z = p.g*cos_right_shoulder;
     const Scalar F5_z = 2.0*a5_z;
     const Scalar a5_x = -sin_right_shoulder*p.g;
     const Scalar F5_x = 2.0*a5_x;
     const Scalar x1 = 0.15*F5_z;
     // link 'right_lower': velocities and accelerations
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar a6_z = cos_right_elbow*a5_z + sin_right_elbow*a5_x;
     const Scalar F6_z = 1.2*a6_z;
     const Scalar a6_x = -sin_right_elbow*a5_z + cos_right_elbow*a5_x;
@@ -794,10 +862,8 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
     // link 'right_lower': composite body
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     const Scalar hc5_z = -0.15*sin_right_elbow;
     const Scalar x0 = 0.001*cos_right_elbow;
     const Scalar x1 = 0.02505*sin_right_elbow;
@@ -836,10 +902,8 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar dhc1_z_dright_shoulder = -hc5_x*cos_right_shoulder - x10;
     const Scalar neg_dIc1_yz_dright_shoulder = -0.22*dhc1_z_dright_shoulder;
     // link 'left_lower': composite body
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
     const Scalar x20 = 0.02505*sin_left_elbow;
     const Scalar x21 = 0.001*cos_left_elbow;
     const Scalar x22 = x21*cos_left_elbow + sin_left_elbow*x20;
@@ -937,8 +1001,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar F2_y = 3.0*ac2_y;
     const Scalar x1 = 0.02*F2_y;
     // link 'left_upper': velocities and accelerations
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
     const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
     const Scalar w3_z = cos_left_shoulder*yaw_dot;
     const Scalar x2 = 0.22*yaw_ddot;
@@ -975,8 +1039,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x20 = 0.015*left_shoulder_ddot;
     const Scalar N3_y = x19 + x20;
     // link 'left_lower': velocities and accelerations
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
     const Scalar x21 = w4_z*w4_z;
     const Scalar w4_y = left_elbow_dot + left_shoulder_dot;
@@ -1019,8 +1081,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x43 = 0.0063*wd4_y;
     const Scalar N4_y = x43 - x42;
     // link 'right_upper': velocities and accelerations
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     const Scalar w5_z = yaw_dot*cos_right_shoulder;
     const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
     const Scalar x44 = w5_z*neg_w5_x;
@@ -1055,8 +1117,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N5_y = x59 + x60;
     const Scalar x61 = 0.15*F5_z;
     // link 'right_lower': velocities and accelerations
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar x62 = 0.3*x45;
     const Scalar x63 = x62 + a5_z;
     const Scalar x64 = 0.3*x48;
@@ -1180,14 +1240,10 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar left_elbow_dot = qd[2];
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     const Scalar half_yaw_dot = 0.5*yaw_dot;
     const Scalar half_left_shoulder_dot = 0.5*left_shoulder_dot;
     const Scalar half_left_elbow_dot = 0.5*left_elbow_dot;
@@ -1242,8 +1298,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     // link 'torso': velocities and accelerations
     const Scalar x0 = yaw_dot*yaw_dot;
     // link 'left_upper': velocities and accelerations
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow;
+    detail::sincos_pair<Scalar>(left_shoulder, left_elbow, sin_left_shoulder, cos_left_shoulder, sin_left_elbow, cos_left_elbow);
     const Scalar w3_z = cos_left_shoulder*yaw_dot;
     const Scalar neg_w3_x = yaw_dot*sin_left_shoulder;
     const Scalar x1 = cos_left_shoulder*yaw_ddot;
@@ -1276,8 +1332,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar F3_z = 2.0*ac3_z;
     const Scalar N3_x = 0.002*wd3_x;
     // link 'left_lower': velocities and accelerations
-    Scalar sin_left_elbow, cos_left_elbow;
-    detail::sincos<Scalar>(left_elbow, sin_left_elbow, cos_left_elbow);
     const Scalar w4_y = left_elbow_dot + left_shoulder_dot;
     const Scalar w4_z = cos_left_elbow*w3_z - sin_left_elbow*neg_w3_x;
     const Scalar w4_x = -sin_left_elbow*w3_z - cos_left_elbow*neg_w3_x;
@@ -1316,8 +1370,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar ac4_x = a4_x + x36;
     const Scalar F4_x = 1.2*ac4_x;
     // link 'right_upper': velocities and accelerations
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow;
+    detail::sincos_pair<Scalar>(right_shoulder, right_elbow, sin_right_shoulder, cos_right_shoulder, sin_right_elbow, cos_right_elbow);
     const Scalar w5_z = yaw_dot*cos_right_shoulder;
     const Scalar neg_w5_x = sin_right_shoulder*yaw_dot;
     const Scalar x37 = w5_z*neg_w5_x;
@@ -1348,8 +1402,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar F5_z = 2.0*ac5_z;
     const Scalar N5_x = 0.002*wd5_x;
     // link 'right_lower': velocities and accelerations
-    Scalar sin_right_elbow, cos_right_elbow;
-    detail::sincos<Scalar>(right_elbow, sin_right_elbow, cos_right_elbow);
     const Scalar w6_x = -sin_right_elbow*w5_z - cos_right_elbow*neg_w5_x;
     const Scalar w6_z = -sin_right_elbow*neg_w5_x + cos_right_elbow*w5_z;
     const Scalar w6_y = right_shoulder_dot + right_elbow_dot;
@@ -1849,10 +1901,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
     (void)p;
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder;
+    detail::sincos_pair<Scalar>(yaw, left_shoulder, sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_left_shoulder*cos_yaw;
@@ -1878,13 +1928,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
     const Scalar left_elbow = q[2];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder;
+    detail::sincos_pair<Scalar>(yaw, left_shoulder, sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder);
     const Scalar x0 = left_elbow + left_shoulder;
     Scalar x2, x1;
     detail::sincos<Scalar>(x0, x2, x1);
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x1*cos_yaw;
@@ -1909,10 +1957,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     (void)p;
     const Scalar yaw = q[0];
     const Scalar right_shoulder = q[3];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder;
+    detail::sincos_pair<Scalar>(yaw, right_shoulder, sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_yaw*cos_right_shoulder;
@@ -1938,13 +1984,11 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar yaw = q[0];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder;
+    detail::sincos_pair<Scalar>(yaw, right_shoulder, sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder);
     const Scalar x0 = right_shoulder + right_elbow;
     Scalar x2, x1;
     detail::sincos<Scalar>(x0, x2, x1);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x1*cos_yaw;
@@ -2011,10 +2055,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
     (void)p;
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_left_shoulder, cos_left_shoulder, sin_yaw, cos_yaw;
+    detail::sincos_pair<Scalar>(left_shoulder, yaw, sin_left_shoulder, cos_left_shoulder, sin_yaw, cos_yaw);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.3*cos_left_shoulder*sin_yaw - 0.22*cos_yaw;
@@ -2055,10 +2097,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     (void)p;
     const Scalar yaw = q[0];
     const Scalar right_shoulder = q[3];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder;
+    detail::sincos_pair<Scalar>(yaw, right_shoulder, sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = -0.3*sin_yaw*cos_right_shoulder + 0.22*cos_yaw;
@@ -2128,10 +2168,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar yaw_dot = qd[0];
     const Scalar left_shoulder_dot = qd[1];
     const Scalar left_elbow_dot = qd[2];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder;
+    detail::sincos_pair<Scalar>(yaw, left_shoulder, sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder);
     const Scalar x0 = cos_left_shoulder*left_shoulder_dot*(cos_yaw*cos_yaw) + cos_left_shoulder*left_shoulder_dot*(sin_yaw*sin_yaw);
     const Scalar x1 = yaw_dot*yaw_dot;
     const Scalar x2 = cos_left_shoulder*yaw_dot*cos_yaw - left_shoulder_dot*sin_yaw*sin_left_shoulder;
@@ -2177,10 +2215,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar right_shoulder_dot = qd[3];
     const Scalar right_elbow_dot = qd[4];
     const Scalar x0 = yaw_dot*yaw_dot;
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder;
+    detail::sincos_pair<Scalar>(yaw, right_shoulder, sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder);
     const Scalar x1 = -sin_right_shoulder*right_shoulder_dot*sin_yaw + yaw_dot*cos_yaw*cos_right_shoulder;
     const Scalar x2 = right_shoulder_dot*cos_right_shoulder*(cos_yaw*cos_yaw) + right_shoulder_dot*(sin_yaw*sin_yaw)*cos_right_shoulder;
     const Scalar x3 = sin_right_shoulder*right_shoulder_dot*cos_yaw + yaw_dot*sin_yaw*cos_right_shoulder;
@@ -2273,17 +2309,13 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder;
+    detail::sincos_pair<Scalar>(yaw, left_shoulder, sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder);
     const Scalar x0 = 0.22*sin_yaw;
     const Scalar x1 = 0.22*cos_yaw;
     const Scalar x2 = left_elbow + left_shoulder;
-    Scalar x4, x3;
-    detail::sincos<Scalar>(x2, x4, x3);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar x4, x3, sin_right_shoulder, cos_right_shoulder;
+    detail::sincos_pair<Scalar>(x2, right_shoulder, x4, x3, sin_right_shoulder, cos_right_shoulder);
     const Scalar x5 = right_shoulder + right_elbow;
     Scalar x7, x6;
     detail::sincos<Scalar>(x5, x7, x6);
@@ -2403,13 +2435,11 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar left_shoulder = q[1];
     const Scalar right_shoulder = q[3];
     // link 'torso': pose
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
+    Scalar sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder;
+    detail::sincos_pair<Scalar>(yaw, left_shoulder, sin_yaw, cos_yaw, sin_left_shoulder, cos_left_shoulder);
     // link 'left_upper': pose
     const Scalar x0 = 0.22*cos_yaw;
     const Scalar x1 = 0.22*sin_yaw;
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     const Scalar x2 = cos_left_shoulder*sin_yaw;
     const Scalar x3 = cos_left_shoulder*cos_yaw;
     // link 'left_lower': pose
@@ -2547,18 +2577,14 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar left_elbow = q[2];
     const Scalar right_shoulder = q[3];
     const Scalar right_elbow = q[4];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder;
+    detail::sincos_pair<Scalar>(yaw, right_shoulder, sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder);
     const Scalar x0 = right_shoulder + right_elbow;
-    Scalar x4, x1;
-    detail::sincos<Scalar>(x0, x4, x1);
+    Scalar x4, x1, sin_left_shoulder, cos_left_shoulder;
+    detail::sincos_pair<Scalar>(x0, left_shoulder, x4, x1, sin_left_shoulder, cos_left_shoulder);
     const Scalar x2 = left_elbow + left_shoulder;
     Scalar x5, x3;
     detail::sincos<Scalar>(x2, x5, x3);
-    Scalar sin_left_shoulder, cos_left_shoulder;
-    detail::sincos<Scalar>(left_shoulder, sin_left_shoulder, cos_left_shoulder);
     Eigen::Matrix<Scalar, 3, 1> c;
     c[0] = 0.007009345794392523*cos_yaw*x3 + 0.0308411214953271*cos_yaw*cos_right_shoulder + 0.002803738317757009*cos_yaw + 0.0308411214953271*cos_left_shoulder*cos_yaw + 0.007009345794392523*x1*cos_yaw;
     c[1] = 0.007009345794392523*sin_yaw*x1 + 0.002803738317757009*sin_yaw + 0.007009345794392523*sin_yaw*x3 + 0.0308411214953271*sin_yaw*cos_right_shoulder + 0.0308411214953271*cos_left_shoulder*sin_yaw;
@@ -2575,10 +2601,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar yaw = q[0];
     const Scalar left_shoulder = q[1];
     const Scalar right_shoulder = q[3];
-    Scalar sin_yaw, cos_yaw;
-    detail::sincos<Scalar>(yaw, sin_yaw, cos_yaw);
-    Scalar sin_right_shoulder, cos_right_shoulder;
-    detail::sincos<Scalar>(right_shoulder, sin_right_shoulder, cos_right_shoulder);
+    Scalar sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder;
+    detail::sincos_pair<Scalar>(yaw, right_shoulder, sin_yaw, cos_yaw, sin_right_shoulder, cos_right_shoulder);
     const Scalar x0 = 11.0*sin_yaw;
     const Scalar x1 = 11.0*cos_yaw;
     Scalar sin_left_shoulder, cos_left_shoulder;

@@ -15,6 +15,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
+#endif
 
 namespace eom::ur5 {
 
@@ -36,12 +39,30 @@ using Parameters = ParametersT<double>;
 
 namespace detail {
 
+// detail::sincos_pair is inlined where it is called, as detail::sincos is by itself: as
+// a call, its arguments and results would pass through memory.
+#if defined(__GNUC__)
+#define EOMGEN_INLINED inline __attribute__((always_inline))
+#else
+#define EOMGEN_INLINED inline
+#endif
+
+/// sqrt(v) for v >= 0 (no test for a negative v, which std::sqrt makes to set errno).
+inline double sqrt_of_nonnegative(double v) {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_set_sd(v), _mm_set_sd(v)));
+#else
+    return std::sqrt(v);
+#endif
+}
+
 /// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
 /// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
-/// so that k times each is exact), then the Taylor polynomials of sin r (to r^15)
-/// and cos r (to r^16), within 3 ulp of the exact values; otherwise, and for any
-/// other scalar type or under -ffast-math (which would regroup the reduction), the
-/// type's own sin and cos.
+/// so that k times each is exact), then the Taylor polynomial of sin r (to r^15) and
+/// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a
+/// second polynomial), within 3 ulp of the exact values; otherwise, and for any other
+/// scalar type or under -ffast-math (which would regroup the reduction), the type's
+/// own sin and cos.
 template <class Scalar>
 inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
 #ifndef __FAST_MATH__
@@ -59,14 +80,7 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
                                    z * (2.7557319223985893e-06 +
                                         z * (-2.505210838544172e-08 +
                                              z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
-            const double cr =
-                1.0 + z * (-0.5 +
-                           z * (0.041666666666666664 +
-                                z * (-0.001388888888888889 +
-                                     z * (2.48015873015873e-05 +
-                                          z * (-2.755731922398589e-07 +
-                                               z * (2.08767569878681e-09 +
-                                                    z * (-1.1470745597729725e-11 + z * 4.779477332387385e-14)))))));
+            const double cr = sqrt_of_nonnegative(1.0 - sr * sr);
             // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
             const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
             s = (k & 2) ? -a : a;
@@ -80,6 +94,76 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     s = sin(x);
     c = cos(x);
 }
+
+/// The sines and cosines of two angles: for double on SSE2 (every x86-64 processor),
+/// where both are within detail::sincos's range, its operations on both at once, one
+/// angle in each lane of the 128-bit registers (about half the instructions of two
+/// calls; the same results); otherwise two calls of detail::sincos.
+template <class Scalar>
+EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
+#if defined(__SSE2__) && !defined(__FAST_MATH__)
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (x0 >= -1.0e5 && x0 <= 1.0e5 && x1 >= -1.0e5 && x1 <= 1.0e5) {
+            // detail::sincos's constants, each twice: loaded whole, as operands (GCC
+            // would build each by copying one double into both lanes, two instructions,
+            // if it saw the values; the empty asm hides them).
+            alignas(16) static constexpr double constants[][2] = {
+                {-0.0, -0.0},
+                {0.5, 0.5},
+                {0.6366197723675814, 0.6366197723675814},
+                {1.5707963267341256, 1.5707963267341256},
+                {6.077100506303966e-11, 6.077100506303966e-11},
+                {2.0222662487959506e-21, 2.0222662487959506e-21},
+                {-7.647163731819816e-13, -7.647163731819816e-13},
+                {1.6059043836821613e-10, 1.6059043836821613e-10},
+                {-2.505210838544172e-08, -2.505210838544172e-08},
+                {2.7557319223985893e-06, 2.7557319223985893e-06},
+                {-0.0001984126984126984, -0.0001984126984126984},
+                {0.008333333333333333, 0.008333333333333333},
+                {-0.16666666666666666, -0.16666666666666666},
+                {1.0, 1.0}};
+            const double(*k_)[2] = constants;
+#if defined(__GNUC__)
+            __asm__("" : "+r"(k_));
+#endif
+            const auto constant = [k_](int i) { return _mm_load_pd(k_[i]); };
+            const __m128d x = _mm_set_pd(x1, x0);
+            const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
+            const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(2)), half));
+            const __m128d kd = _mm_cvtepi32_pd(k);
+            const __m128d r = _mm_sub_pd(
+                _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(3))), _mm_mul_pd(kd, constant(4))),
+                _mm_mul_pd(kd, constant(5)));
+            const __m128d z = _mm_mul_pd(r, r);
+            __m128d t = _mm_add_pd(constant(7), _mm_mul_pd(z, constant(6)));
+            t = _mm_add_pd(constant(8), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(9), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
+            t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
+            const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
+            const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(13), _mm_mul_pd(sr, sr)));
+            // The quadrants: k of each lane in both halves of its 64 bits; an odd k swaps
+            // sine and cosine, bit 2 of k (of k + 1) negates the sine (the cosine).
+            const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
+            const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
+            const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
+            const __m128d a = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+            const __m128d b = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+            const __m128d s = _mm_xor_pd(a, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
+            const __m128d c = _mm_xor_pd(b, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+            s0 = _mm_cvtsd_f64(s);
+            s1 = _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
+            c0 = _mm_cvtsd_f64(c);
+            c1 = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+            return;
+        }
+    }
+#endif
+    sincos<Scalar>(x0, s0, c0);
+    sincos<Scalar>(x1, s1, c1);
+}
+#undef EOMGEN_INLINED
 
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
@@ -367,14 +451,10 @@ inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scala
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     Scalar sin_q6, cos_q6;
     detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     // link 'link2': velocities and accelerations
@@ -664,14 +744,10 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5);
 }
 inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
@@ -693,8 +769,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar wd2_x = q2_dot*w2_y;
     const Scalar N2_x = 0.0151074*wd2_x;
@@ -727,8 +803,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x14 = 0.2125*F2_y;
     const Scalar N2_z = 0.21178327591*x0;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar x15 = -neg_a2_x*cos_q3 - neg_a2_y*sin_q3;
     const Scalar w3_z = q2_dot + q3_dot;
     const Scalar x16 = w3_z*w3_z;
@@ -773,8 +847,8 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar x40 = 0.15*F3_y;
     const Scalar N3_z = 0.045348313556*x20;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar x41 = a3_x*cos_q4 + sin_q4*a3_y;
     const Scalar w4_y = q4_dot + w3_z;
     const Scalar w4_x = cos_q4*w3_x + sin_q4*w3_y;
@@ -820,8 +894,6 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     const Scalar N4_y = 0.108247244469*x46;
     // link 'link5': velocities and accelerations
     const Scalar x67 = -0.111172755531*wd4_z;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
     const Scalar x68 = w5_z*w5_x;
@@ -987,8 +1059,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar a2_x = sin_q2*p.g;
     const Scalar F2_x = 8.393*a2_x;
     const Scalar x0 = 0.11336*F2_x;
@@ -997,8 +1069,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x1 = 0.11336*F2_y;
     const Scalar x2 = 0.2125*F2_y;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar a3_y = a2_y*cos_q3 - sin_q3*a2_x;
     const Scalar F3_y = 2.33*a3_y;
     const Scalar x3 = 0.0265*F3_y;
@@ -1007,8 +1077,8 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x4 = 0.0265*F3_x;
     const Scalar x5 = 0.15*F3_y;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar a4_x = a3_x*cos_q4 + sin_q4*a3_y;
     const Scalar neg_a4_z = -a3_x*sin_q4 + cos_q4*a3_y;
     const Scalar F4_x = 1.219*a4_x;
@@ -1017,8 +1087,6 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x7 = -0.0018*F4_z;
     const Scalar x8 = 0.01634*F4_x;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar a5_z = -a4_x*sin_q5;
     const Scalar F5_z = 1.219*a5_z;
     const Scalar a5_x = a4_x*cos_q5;
@@ -1113,14 +1181,10 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
     // link 'link6': composite body
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
+    Scalar sin_q5, cos_q5, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q5, q2, sin_q5, cos_q5, sin_q2, cos_q2);
     const Scalar x0 = -0.033822*sin_q5;
     const Scalar x1 = cos_q4*x0;
     const Scalar x2 = sin_q4*x0;
@@ -1440,8 +1504,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar F1_x = 3.7*ac1_x;
     const Scalar x0 = 0.00193*F1_x;
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar w2_x = sin_q2*q1_dot;
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar x1 = q2_dot*w2_x;
@@ -1487,8 +1551,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar N2_z = x26 + x27;
     const Scalar x28 = 0.2125*F2_y;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_y = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
     const Scalar x29 = wd2_y*sin_q3 + wd2_x*cos_q3;
@@ -1537,8 +1599,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x57 = 0.049443313556*wd3_z;
     const Scalar N3_z = x57 + x56;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x58 = sin_q4*wd3_y + cos_q4*wd3_x;
     const Scalar wd4_x = q4_dot*neg_w4_z + x58;
@@ -1587,8 +1649,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar x86 = 0.108247244469*x80;
     const Scalar N4_y = x85 + x86;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar x87 = w5_z*w5_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -1782,14 +1842,10 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar half_q1_dot = 0.5*q1_dot;
     const Scalar half_q2_dot = 0.5*q2_dot;
     const Scalar half_q3_dot = 0.5*q3_dot;
@@ -1853,8 +1909,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar q5_ddot = qdd[4];
     const Scalar q6_ddot = qdd[5];
     // link 'link2': velocities and accelerations
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q3, cos_q3;
+    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);
     const Scalar w2_x = sin_q2*q1_dot;
     const Scalar w2_y = q1_dot*cos_q2;
     const Scalar x0 = q2_dot*w2_x;
@@ -1963,8 +2019,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar x57 = -0.2125*dF2_z_dq2_dot + 0.11336*dF2_x_dq2_dot;
     const Scalar dN2_x_dq2_dot = 0.0151074*w2_y;
     // link 'link3': velocities and accelerations
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
     const Scalar w3_y = -w2_x*sin_q3 + w2_y*cos_q3;
     const Scalar w3_x = w2_x*cos_q3 + sin_q3*w2_y;
     const Scalar x58 = wd2_y*sin_q3 + wd2_x*cos_q3;
@@ -2115,8 +2169,8 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF3_x_dq3_dot = 2.33*dac3_x_dq3_dot;
     const Scalar x136 = -0.15*dF3_z_dq3_dot + 0.0265*dF3_x_dq3_dot;
     // link 'link4': velocities and accelerations
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
+    Scalar sin_q4, cos_q4, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q4, q5, sin_q4, cos_q4, sin_q5, cos_q5);
     const Scalar neg_w4_z = w3_y*cos_q4 - sin_q4*w3_x;
     const Scalar x137 = sin_q4*wd3_y + cos_q4*wd3_x;
     const Scalar wd4_x = x137 + q4_dot*neg_w4_z;
@@ -2277,8 +2331,6 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     const Scalar dF4_y_dq4_dot = 1.219*dac4_y_dq4_dot;
     const Scalar x217 = -0.0018*dF4_z_dq4_dot - 0.01634*dF4_y_dq4_dot;
     // link 'link5': velocities and accelerations
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar w5_z = -w4_x*sin_q5 + w4_y*cos_q5;
     const Scalar x218 = w5_z*w5_z;
     const Scalar w5_x = w4_x*cos_q5 + sin_q5*w4_y;
@@ -3399,10 +3451,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_1(const VectorT<Scalar>& q, const 
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*cos_q2;
@@ -3429,10 +3479,8 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_2(const VectorT<Scalar>& q, const 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar x0 = q3 + q2;
-    Scalar x2, x1;
-    detail::sincos<Scalar>(x0, x2, x1);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar x2, x1, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(x0, q1, x2, x1, sin_q1, cos_q1);
     Scalar sin_q2, cos_q2;
     detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
@@ -3461,16 +3509,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_3(const VectorT<Scalar>& q, const 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x0 = q3 + q2 + q4;
     Scalar x2, x1;
     detail::sincos<Scalar>(x0, x2, x1);
     const Scalar x3 = q3 + q2;
     Scalar x5, x4;
     detail::sincos<Scalar>(x3, x5, x4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = cos_q1*x1;
@@ -3498,18 +3544,14 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_4(const VectorT<Scalar>& q, const 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q1, cos_q1, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q1, q5, sin_q1, cos_q1, sin_q5, cos_q5);
     const Scalar x0 = q3 + q2 + q4;
-    Scalar x2, x1;
-    detail::sincos<Scalar>(x0, x2, x1);
+    Scalar x2, x1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(x0, q2, x2, x1, sin_q2, cos_q2);
     const Scalar x3 = q3 + q2;
     Scalar x5, x4;
     detail::sincos<Scalar>(x3, x5, x4);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = sin_q1*sin_q5 + cos_q1*x1*cos_q5;
@@ -3539,22 +3581,16 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose_5(const VectorT<Scalar>& q, const 
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q1, cos_q1, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q1, q5, sin_q1, cos_q1, sin_q5, cos_q5);
     const Scalar x0 = q3 + q2 + q4;
-    Scalar x3, x1;
-    detail::sincos<Scalar>(x0, x3, x1);
+    Scalar x3, x1, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(x0, q6, x3, x1, sin_q6, cos_q6);
     const Scalar x2 = sin_q1*sin_q5 + cos_q1*x1*cos_q5;
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x4 = sin_q1*x1*cos_q5 - cos_q1*sin_q5;
     const Scalar x5 = q3 + q2;
-    Scalar x7, x6;
-    detail::sincos<Scalar>(x5, x7, x6);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar x7, x6, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(x5, q2, x7, x6, sin_q2, cos_q2);
     Eigen::Matrix<Scalar, 4, 4> X;
     X.setZero();
     X(0, 0) = x2*cos_q6 - cos_q1*sin_q6*x3;
@@ -3592,10 +3628,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_1(const VectorT<Scalar>& q, 
     (void)p;
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     Eigen::Matrix<Scalar, 6, dof> X;
     X.setZero();
     X(0, 0) = 0.425*sin_q1*cos_q2;
@@ -3617,10 +3651,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_2(const VectorT<Scalar>& q, 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
     Scalar x2, x1;
     detail::sincos<Scalar>(x0, x2, x1);
@@ -3651,10 +3683,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_3(const VectorT<Scalar>& q, 
     const Scalar q1 = q[0];
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
     Scalar x2, x1;
     detail::sincos<Scalar>(x0, x2, x1);
@@ -3692,10 +3722,8 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_4(const VectorT<Scalar>& q, 
     const Scalar q2 = q[1];
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
     Scalar x4, x1;
     detail::sincos<Scalar>(x0, x4, x1);
@@ -3746,15 +3774,11 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian_5(const VectorT<Scalar>& q, 
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q3 + q2;
-    Scalar x7, x1;
-    detail::sincos<Scalar>(x0, x7, x1);
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar x7, x1, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(x0, q5, x7, x1, sin_q5, cos_q5);
     const Scalar x2 = q3 + q2 + q4;
     Scalar x4, x3;
     detail::sincos<Scalar>(x2, x4, x3);
@@ -3829,10 +3853,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_1(const VectorT<Scalar>
     const Scalar q2 = q[1];
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
     const Scalar x1 = cos_q1*q1_dot*cos_q2 - q2_dot*sin_q1*sin_q2;
     const Scalar x2 = sin_q1*q1_dot*cos_q2 + q2_dot*cos_q1*sin_q2;
@@ -3857,10 +3879,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_2(const VectorT<Scalar>
     const Scalar q1_dot = qd[0];
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*(cos_q1*cos_q1)*cos_q2 + q2_dot*cos_q2*(sin_q1*sin_q1);
     const Scalar x1 = q3 + q2;
     Scalar x2, x4;
@@ -3896,10 +3916,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_3(const VectorT<Scalar>
     const Scalar q2_dot = qd[1];
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     const Scalar x0 = q2_dot*sin_q1*q1_dot;
     const Scalar x1 = q3_dot*sin_q1*q1_dot;
     const Scalar x2 = x1 + x0;
@@ -3952,8 +3970,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar q3_dot = qd[2];
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     const Scalar x0 = q3_dot*sin_q1;
     const Scalar x1 = q2_dot*sin_q1;
     const Scalar x2 = sin_q1*q4_dot;
@@ -3963,8 +3981,6 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_4(const VectorT<Scalar>
     const Scalar x5 = cos_q1*x4*q5_dot + x2 + x1 + x0;
     const Scalar x7 = x6*q5_dot - q1_dot;
     const Scalar x8 = -cos_q1*x4*x7 + x6*x5;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x9 = q2_dot*sin_q1*q1_dot;
     const Scalar x10 = q3_dot*sin_q1*q1_dot;
     const Scalar x11 = x10 + x9;
@@ -4026,10 +4042,8 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd_5(const VectorT<Scalar>
     const Scalar q4_dot = qd[3];
     const Scalar q5_dot = qd[4];
     const Scalar q6_dot = qd[5];
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q2, cos_q2, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(q2, q1, sin_q2, cos_q2, sin_q1, cos_q1);
     Scalar sin_q5, cos_q5;
     detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x0 = q2_dot*sin_q1*q1_dot;
@@ -4187,11 +4201,9 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar q5 = q[4];
     const Scalar q6 = q[5];
     // link 'link1': pose
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     // link 'link2': pose
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = cos_q1*cos_q2;
     const Scalar x1 = cos_q1*sin_q2;
     const Scalar x2 = sin_q1*cos_q2;
@@ -4201,8 +4213,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x6 = 0.425*sin_q2;
     const Scalar x7 = -x6 + 0.089159;
     // link 'link3': pose
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x8 = x0*cos_q3 - sin_q3*x1;
     const Scalar x9 = -x1*cos_q3 - sin_q3*x0;
     const Scalar x10 = x2*cos_q3 - sin_q3*x3;
@@ -4216,8 +4228,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x18 = 0.39225*x12;
     const Scalar x19 = -x18 + x7;
     // link 'link4': pose
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x20 = cos_q4*x8 + sin_q4*x9;
     const Scalar x21 = cos_q4*x9 - sin_q4*x8;
     const Scalar x22 = x10*cos_q4 + sin_q4*x11;
@@ -4229,8 +4239,8 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x28 = 0.10915*cos_q1;
     const Scalar x29 = x17 - x28;
     // link 'link5': pose
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
+    Scalar sin_q5, cos_q5, sin_q6, cos_q6;
+    detail::sincos_pair<Scalar>(q5, q6, sin_q5, cos_q5, sin_q6, cos_q6);
     const Scalar x30 = x20*cos_q5 + sin_q1*sin_q5;
     const Scalar x31 = -sin_q5*x20 + sin_q1*cos_q5;
     const Scalar x32 = cos_q5*x22 - cos_q1*sin_q5;
@@ -4244,8 +4254,6 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     const Scalar x40 = 0.09465*x25;
     const Scalar x41 = -x40 + x19;
     // link 'link6': pose
-    Scalar sin_q6, cos_q6;
-    detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     const Scalar x42 = x21*sin_q6 + x30*cos_q6;
     const Scalar x43 = x21*cos_q6 - x30*sin_q6;
     const Scalar x44 = x32*cos_q6 + x23*sin_q6;
@@ -4376,11 +4384,9 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     // link 'link1': pose
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     // link 'link2': pose
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
     const Scalar x0 = sin_q1*cos_q2;
     const Scalar x1 = 0.425*x0;
     const Scalar x2 = cos_q1*cos_q2;
@@ -4389,8 +4395,8 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     const Scalar x5 = sin_q1*sin_q2;
     const Scalar x6 = cos_q1*sin_q2;
     // link 'link3': pose
-    Scalar sin_q3, cos_q3;
-    detail::sincos<Scalar>(q3, sin_q3, cos_q3);
+    Scalar sin_q3, cos_q3, sin_q4, cos_q4;
+    detail::sincos_pair<Scalar>(q3, q4, sin_q3, cos_q3, sin_q4, cos_q4);
     const Scalar x7 = x0*cos_q3 - sin_q3*x5;
     const Scalar x8 = 0.39225*x7;
     const Scalar x9 = -x1 - x8;
@@ -4405,8 +4411,6 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     // link 'link4': pose
     const Scalar x18 = 0.10915*cos_q1;
     const Scalar x19 = 0.10915*sin_q1;
-    Scalar sin_q4, cos_q4;
-    detail::sincos<Scalar>(q4, sin_q4, cos_q4);
     const Scalar x20 = x15*cos_q4 - sin_q4*x7;
     const Scalar x21 = x16*cos_q4 - sin_q4*x10;
     const Scalar x22 = -sin_q4*x13 + x17*cos_q4;
@@ -4655,10 +4659,8 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     const Scalar q3 = q[2];
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q1, cos_q1, sin_q2, cos_q2;
+    detail::sincos_pair<Scalar>(q1, q2, sin_q1, cos_q1, sin_q2, cos_q2);
     Scalar sin_q5, cos_q5;
     detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x0 = q3 + q2;
@@ -4686,14 +4688,12 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     const Scalar q4 = q[3];
     const Scalar q5 = q[4];
     const Scalar x0 = q3 + q2;
-    Scalar x27, x1;
-    detail::sincos<Scalar>(x0, x27, x1);
-    Scalar sin_q1, cos_q1;
-    detail::sincos<Scalar>(q1, sin_q1, cos_q1);
+    Scalar x27, x1, sin_q1, cos_q1;
+    detail::sincos_pair<Scalar>(x0, q1, x27, x1, sin_q1, cos_q1);
     const Scalar x2 = 7845.0*cos_q1*x1;
     const Scalar x3 = 2183.0*sin_q1;
-    Scalar sin_q2, cos_q2;
-    detail::sincos<Scalar>(q2, sin_q2, cos_q2);
+    Scalar sin_q2, cos_q2, sin_q5, cos_q5;
+    detail::sincos_pair<Scalar>(q2, q5, sin_q2, cos_q2, sin_q5, cos_q5);
     const Scalar x4 = 8500.0*cos_q1*cos_q2;
     const Scalar x5 = x2 + x4 - x3;
     const Scalar x6 = 8500.0*sin_q1*cos_q2;
@@ -4703,8 +4703,6 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     detail::sincos<Scalar>(x8, x9, x13);
     const Scalar x10 = 1893.0*sin_q1*x9;
     const Scalar x11 = 7845.0*sin_q1*x1;
-    Scalar sin_q5, cos_q5;
-    detail::sincos<Scalar>(q5, sin_q5, cos_q5);
     const Scalar x12 = 1646.0*cos_q1*cos_q5;
     const Scalar x14 = 1646.0*sin_q1*sin_q5*x13;
     const Scalar x15 = x12 + x14 - x10 + x6 + x11 + x7;

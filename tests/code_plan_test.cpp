@@ -386,8 +386,12 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
     EXPECT_EQ(count("detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2,"), 3u);  // mass_matrix, forward, T
     // Once in each function with a program of its own (mass_matrix, bias, gravity,
     // coriolis, inverse_dynamics, detail::forward_dynamics_terms, kinetic_energy,
-    // potential_energy, inverse_dynamics_derivatives), never in detail::mass_matrix.
-    EXPECT_EQ(count("detail::sincos<Scalar>(q2, sin_q2, cos_q2);"), 9u);
+    // potential_energy, inverse_dynamics_derivatives), never in detail::mass_matrix;
+    // mostly together with the next joint's (detail::sincos_pair).
+    EXPECT_EQ(count("detail::sincos<Scalar>(q2, sin_q2, cos_q2);") + count("detail::sincos_pair<Scalar>(q2, ") +
+                  count(", q2, sin_q3, cos_q3, sin_q2, cos_q2);"),
+              9u);
+    EXPECT_EQ(count("detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);"), 8u);
 
     // The recursions' temporaries are named by link and quantity, under a comment per
     // link, and hold what their names say.
@@ -395,7 +399,9 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
     EXPECT_EQ(count("    // link 'link3': velocities and accelerations\n"), 5u);
     EXPECT_EQ(count("    // link 'link3': force and moment from its parent\n"), 5u);
     EXPECT_EQ(count("    // link 'link3': composite body\n"), 2u);  // detail::mass_matrix, coriolis
-    EXPECT_EQ(count("    Scalar sin_q2, cos_q2;\n    detail::sincos<Scalar>(q2, sin_q2, cos_q2);\n"), 9u);
+    EXPECT_EQ(count("    Scalar sin_q2, cos_q2, sin_q3, cos_q3;\n"
+                    "    detail::sincos_pair<Scalar>(q2, q3, sin_q2, cos_q2, sin_q3, cos_q3);\n"),
+              8u);
     const size_t nl = m.links.size();
     EXPECT_GE(check_named_temporaries(m, plan.inverse_dynamics.best().program, 4), 15 * nl);
     EXPECT_GE(check_named_temporaries(m, plan.bias.best().program, 5, At::RestNoGravity), 10 * nl);

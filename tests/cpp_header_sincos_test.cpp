@@ -1,12 +1,14 @@
-// detail::sincos of the generated header (templates/cpp_header.hpp.in): every
-// function of the header computes its joints' sines and cosines with it. For double
-// it reduces the angle by pi/2 in three parts and sums Taylor polynomials; checked
+// detail::sincos and detail::sincos_pair of the generated header
+// (templates/cpp_header.hpp.in): every function of the header computes its joints'
+// sines and cosines with them. For double they reduce the angle by pi/2 in three
+// parts, sum the Taylor polynomial of the sine and take the cosine's square root; checked
 // here against the long-double sinl and cosl (glibc: correctly rounded to far more
 // than double's 53 bits), and, outside its range and for the other scalar types,
 // for being exactly the type's own sin and cos.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <unsupported/Eigen/AutoDiff>
 #include <cmath>
 #include <limits>
@@ -89,6 +91,64 @@ TEST(CppHeaderSincos, OutsideTheRangeAndForOtherScalarsTheTypesOwnFunctions) {
     EXPECT_DOUBLE_EQ(s.derivatives()[0], std::cos(0.7));
     EXPECT_DOUBLE_EQ(c.derivatives()[0], -std::sin(0.7));
     EXPECT_EQ(s.derivatives()[1], 0.0);
+}
+
+// detail::sincos_pair: both lanes within 3 ulp, each the same as detail::sincos of its
+// own angle (the same operations, lane by lane; where the compiler may fuse multiplies
+// and adds, within an ulp of it), so that the two angles cannot have been swapped or
+// mixed; and where either angle is out of the range, two calls of detail::sincos.
+TEST(CppHeaderSincos, PairsAgreeWithSingleAnglesLaneByLane) {
+    std::mt19937_64 random(20261217);
+    std::uniform_real_distribution<double> exponent(-20, 5), unit(0, 1);
+    const auto angle = [&] { return std::pow(10.0, exponent(random)) * (unit(random) < 0.5 ? -1 : 1); };
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double x0 = i == 0 ? 1.0e5 : angle(), x1 = i == 0 ? -1.0e5 : angle();
+        double s0 = 0, c0 = 0, s1 = 0, c1 = 0, t0 = 0, d0 = 0, t1 = 0, d1 = 0;
+        gen::sincos_pair<double>(x0, x1, s0, c0, s1, c1);
+        gen::sincos<double>(x0, t0, d0);
+        gen::sincos<double>(x1, t1, d1);
+#if defined(__FMA__)
+        ASSERT_LE(std::fabs(s0 - t0), 2.3e-16 * std::fabs(t0)) << x0;
+        ASSERT_LE(std::fabs(c0 - d0), 2.3e-16 * std::fabs(d0)) << x0;
+        ASSERT_LE(std::fabs(s1 - t1), 2.3e-16 * std::fabs(t1)) << x1;
+        ASSERT_LE(std::fabs(c1 - d1), 2.3e-16 * std::fabs(d1)) << x1;
+#else
+        ASSERT_EQ(s0, t0) << x0;
+        ASSERT_EQ(c0, d0) << x0;
+        ASSERT_EQ(s1, t1) << x1;
+        ASSERT_EQ(c1, d1) << x1;
+#endif
+        for (double e : {ulps(s0, sinl(static_cast<long double>(x0))), ulps(c0, cosl(static_cast<long double>(x0))),
+                         ulps(s1, sinl(static_cast<long double>(x1))), ulps(c1, cosl(static_cast<long double>(x1)))})
+            worst = std::max(worst, e);
+    }
+    EXPECT_LE(worst, 3.0);
+    // One angle out of the range (or not a number): each is its own function's.
+    for (double far : {1.0000001e5, -3.0e7, 1e300, std::numeric_limits<double>::quiet_NaN()}) {
+        double s0 = 0, c0 = 0, s1 = 0, c1 = 0, t = 0, d = 0;
+        gen::sincos_pair<double>(0.3, far, s0, c0, s1, c1);
+        gen::sincos<double>(0.3, t, d);
+        EXPECT_EQ(s0, t);
+        EXPECT_EQ(c0, d);
+        if (std::isnan(far)) {
+            EXPECT_TRUE(std::isnan(s1) && std::isnan(c1));
+        } else {
+            EXPECT_EQ(s1, std::sin(far)) << far;
+            EXPECT_EQ(c1, std::cos(far)) << far;
+        }
+        gen::sincos_pair<double>(far, -2.0, s1, c1, s0, c0);
+        gen::sincos<double>(-2.0, t, d);
+        EXPECT_EQ(s0, t);
+        EXPECT_EQ(c0, d);
+    }
+    // Other scalar types: the type's own functions, each angle its own.
+    float fs0 = 0, fc0 = 0, fs1 = 0, fc1 = 0;
+    gen::sincos_pair<float>(0.3f, -2.5f, fs0, fc0, fs1, fc1);
+    EXPECT_EQ(fs0, std::sin(0.3f));
+    EXPECT_EQ(fc0, std::cos(0.3f));
+    EXPECT_EQ(fs1, std::sin(-2.5f));
+    EXPECT_EQ(fc1, std::cos(-2.5f));
 }
 
 }  // namespace

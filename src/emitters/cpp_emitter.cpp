@@ -223,19 +223,55 @@ private:
                 partner[i] = static_cast<long>(it->second);
                 partner[it->second] = static_cast<long>(i);
             }
+        // Two such pairs are computed together (detail::sincos_pair), where the first is
+        // defined, when the second's argument is known there (the joints' own angles
+        // always are); in order of definition, each with the next that can.
+        std::map<ex, size_t, GiNaC::ex_is_less> index_of;  // temporary -> its index
+        for (size_t i = 0; i < p.temps.size(); ++i) index_of.emplace(p.temps[i], i);
+        const auto known_before = [&](const ex& e, size_t position) {
+            for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+                if (auto found = index_of.find(*it); found != index_of.end() && found->second >= position) return false;
+            return true;
+        };
+        std::vector<long> joined(p.temps.size(), -1);  // first of a pair -> first of the pair computed with it
+        std::vector<bool> deferred(p.temps.size(), false);  // first of a pair computed with an earlier one
+        for (size_t i = 0; i < p.temps.size(); ++i) {
+            if (partner[i] < static_cast<long>(i) || deferred[i]) continue;  // not the first of a pair, or taken
+            for (size_t j = i + 1; j < p.temps.size(); ++j)
+                if (partner[j] > static_cast<long>(j) && !deferred[j] && known_before(p.definitions[j].op(0), i)) {
+                    joined[i] = static_cast<long>(j);
+                    deferred[j] = true;
+                    break;
+                }
+        }
+        const auto sine_first = [&](size_t i) {
+            const size_t si = call_of(i, "sin") ? i : static_cast<size_t>(partner[i]);
+            return std::pair<size_t, size_t>(si, si == i ? static_cast<size_t>(partner[i]) : i);
+        };
         // The recursion's stages (TempNote), each under a comment of its own.
         std::string section;
         for (size_t i = 0; i < p.temps.size(); ++i) {
             if (partner[i] >= 0 && static_cast<size_t>(partner[i]) < i) continue;  // computed with its partner
+            if (deferred[i]) continue;  // computed with an earlier pair
             const TempNote* note = p.note(p.temps[i]);
             const std::string this_section = note ? note->section : "";
             if (this_section != section) {
                 s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
                 section = this_section;
             }
+            if (partner[i] >= 0 && joined[i] >= 0) {
+                const auto [si, ci] = sine_first(i);
+                const auto [sj, cj] = sine_first(static_cast<size_t>(joined[i]));
+                s << "    Scalar " << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ", "
+                  << p.temps[sj].get_name() << ", " << p.temps[cj].get_name() << ";\n"
+                  << "    detail::sincos_pair<Scalar>(" << cpp_expression(p.definitions[si].op(0), names, &functions_)
+                  << ", " << cpp_expression(p.definitions[sj].op(0), names, &functions_) << ", "
+                  << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ", " << p.temps[sj].get_name()
+                  << ", " << p.temps[cj].get_name() << ");\n";
+                continue;
+            }
             if (partner[i] >= 0) {
-                const size_t si = call_of(i, "sin") ? i : static_cast<size_t>(partner[i]);
-                const size_t ci = si == i ? static_cast<size_t>(partner[i]) : i;
+                const auto [si, ci] = sine_first(i);
                 s << "    Scalar " << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ";\n"
                   << "    detail::sincos<Scalar>(" << cpp_expression(p.definitions[si].op(0), names, &functions_) << ", "
                   << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ");\n";
