@@ -4,10 +4,11 @@
 //   tau = M(q) qdd + H(q, qd) + G(q) + D(qd),   H = C(q, qd) qd.
 // Coordinates, in the order of q: x, theta.
 // Baked parameters (folded in as constants): none.
-// Self-contained: C++17, Eigen 3 and <cmath>; no heap allocation, no exceptions,
-// no global state. Every function is a template on the scalar type (float, double,
-// automatic-differentiation and interval types; elementary functions are called
-// unqualified, so that a type's own overloads are found), with a double overload.
+// Self-contained: C++17, Eigen 3, <cmath> (and SSE2's <emmintrin.h> on x86-64); no
+// heap allocation, no exceptions, no global state. Every function is a template on
+// the scalar type (float, double, automatic-differentiation and interval types;
+// elementary functions are called unqualified, so that a type's own overloads are
+// found), with a double overload.
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,7 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
-#if defined(__SSE2__)
+#if defined(__SSE2__) && !defined(EOMGEN_NO_SIMD)
 #include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
 #endif
 
@@ -39,52 +40,139 @@ struct ParametersT {
     Scalar g = Scalar(9.81);  ///< acceleration of gravity
 };
 using Parameters = ParametersT<double>;
+/// The default parameters, the default argument of every double function: one
+/// constant, where `p = {}` would build the whole struct again at every call (about 50
+/// instructions for the 60 parameters of a six-joint arm).
+inline constexpr Parameters default_parameters{};
 
 namespace detail {
 
-// detail::sincos_pair is inlined where it is called, as detail::sincos is by itself: as
-// a call, its arguments and results would pass through memory.
+// The header's own sine and cosine for double (detail::sincos, detail::sincos_pair):
+// on SSE2 (every x86-64 processor) two angles at a time, one in each half of the
+// 128-bit registers, unless EOMGEN_NO_SIMD is defined; elsewhere the same operations
+// one angle at a time. Inlined where they are called (as a call, arguments and results
+// would pass through memory).
+#if defined(__SSE2__) && !defined(EOMGEN_NO_SIMD) && !defined(__FAST_MATH__)
+#define EOMGEN_SINCOS_SSE2 1
+#endif
 #if defined(__GNUC__)
 #define EOMGEN_INLINED inline __attribute__((always_inline))
+#define EOMGEN_LIKELY(c) __builtin_expect(static_cast<bool>(c), 1)
 #else
 #define EOMGEN_INLINED inline
+#define EOMGEN_LIKELY(c) (c)
 #endif
 
-/// sqrt(v) for v >= 0 (no test for a negative v, which std::sqrt makes to set errno).
-inline double sqrt_of_nonnegative(double v) {
-#if defined(__SSE2__)
-    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_set_sd(v), _mm_set_sd(v)));
-#else
-    return std::sqrt(v);
+// x = k pi/2 + r with |r| <= pi/4, for |x| <= 1e5: k the nearest integer to x / (pi/2),
+// pi/2 in three parts, the first two of 33 bits, so that k times each is exact. Then
+// sin r = r + r z P(z), z = r^2, P of degree 5 the minimax polynomial for the relative
+// error on |r| <= pi/4 (2^-58; Remez exchange, scripts/sincos_minimax.py), and
+// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a second
+// polynomial). The quadrant k mod 4 turns (sin r, cos r) by k quarter turns. Within
+// 3 ulp of the exact values.
+constexpr double sincos_constants[] = {
+    0.6366197723675814,      // 2 / pi
+    1.5707963267341256,      // pi/2, the first 33 bits
+    6.077100506303966e-11,   // the next 33
+    2.0222662487959506e-21,  // the rest
+    1.5896230173932965e-10,  // P(z), from z^5 down to z^0 (near -1/3!: the Taylor polynomial's)
+    -2.5050747763152984e-08,
+    2.7557313621387726e-06,
+    -0.00019841269829589544,
+    0.008333333333322118,
+    -0.1666666666666663};
+
+#if defined(EOMGEN_SINCOS_SSE2)
+// The constants of the SSE2 code, each twice, loaded whole as operands (GCC would build
+// each by copying one double into both lanes, two instructions, if it saw the values;
+// the empty asm hides them).
+alignas(16) constexpr double sincos_pairs[][2] = {
+    {-0.0, -0.0},
+    {0.5, 0.5},
+    {1.0, 1.0},
+    {1.0e5, 1.0e5},
+    {sincos_constants[0], sincos_constants[0]},
+    {sincos_constants[1], sincos_constants[1]},
+    {sincos_constants[2], sincos_constants[2]},
+    {sincos_constants[3], sincos_constants[3]},
+    {sincos_constants[4], sincos_constants[4]},
+    {sincos_constants[5], sincos_constants[5]},
+    {sincos_constants[6], sincos_constants[6]},
+    {sincos_constants[7], sincos_constants[7]},
+    {sincos_constants[8], sincos_constants[8]},
+    {sincos_constants[9], sincos_constants[9]}};
+
+EOMGEN_INLINED const double (*sincos_table())[2] {
+    const double(*table)[2] = sincos_pairs;
+#if defined(__GNUC__)
+    __asm__("" : "+r"(table));
 #endif
+    return table;
 }
 
-/// s = sin(x) and c = cos(x), computed together. For double, where |x| <= 1e5:
-/// x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, the first two of 33 bits,
-/// so that k times each is exact), then the Taylor polynomial of sin r (to r^15) and
-/// cos r = sqrt(1 - sin^2 r) (cos r >= 0.7 there: one square root in place of a
-/// second polynomial), within 3 ulp of the exact values; otherwise, and for any other
-/// scalar type or under -ffast-math (which would regroup the reduction), the type's
-/// own sin and cos.
+/// (sin, cos) of both lanes of x, each |x| <= 1e5.
+EOMGEN_INLINED void sincos_lanes(__m128d x, __m128d& s, __m128d& c) {
+    const double(*table)[2] = sincos_table();
+    const auto constant = [table](int i) { return _mm_load_pd(table[i]); };
+    const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
+    const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(4)), half));
+    const __m128d kd = _mm_cvtepi32_pd(k);
+    const __m128d r = _mm_sub_pd(_mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(5))), _mm_mul_pd(kd, constant(6))),
+                                 _mm_mul_pd(kd, constant(7)));
+    const __m128d z = _mm_mul_pd(r, r);
+    __m128d t = _mm_add_pd(constant(9), _mm_mul_pd(z, constant(8)));
+    t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
+    t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
+    t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
+    t = _mm_add_pd(constant(13), _mm_mul_pd(z, t));
+    const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
+    const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(2), _mm_mul_pd(sr, sr)));
+    // k in both halves of each lane's 64 bits; an odd k swaps sine and cosine (both
+    // XORed with their difference), bit 2 of k (of k + 1) negates the sine (the cosine).
+    const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
+    const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
+    const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
+    const __m128d swap = _mm_and_pd(_mm_xor_pd(sr, cr), odd);
+    s = _mm_xor_pd(_mm_xor_pd(sr, swap), _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
+    c = _mm_xor_pd(_mm_xor_pd(cr, swap), _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+}
+
+/// Both lanes within 1e5 in magnitude (not NaN).
+EOMGEN_INLINED bool sincos_in_range(__m128d x) {
+    const double(*table)[2] = sincos_table();
+    const __m128d magnitude = _mm_andnot_pd(_mm_load_pd(table[0]), x);
+    return _mm_movemask_pd(_mm_cmple_pd(magnitude, _mm_load_pd(table[3]))) == 3;
+}
+#endif
+
+/// s = sin(x) and c = cos(x), computed together: for double, where |x| <= 1e5, the
+/// header's own code (above); otherwise, for any other scalar type or under
+/// -ffast-math (which would regroup the reduction), the type's own sin and cos.
 template <class Scalar>
-inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
-#ifndef __FAST_MATH__
+EOMGEN_INLINED void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+#if defined(EOMGEN_SINCOS_SSE2)
     if constexpr (std::is_same<Scalar, double>::value) {
-        if (x >= -1.0e5 && x <= 1.0e5) {
-            const long k = static_cast<long>(x * 0.6366197723675814 + std::copysign(0.5, x));  // nearest to x / (pi/2)
+        const __m128d both = _mm_set1_pd(x);
+        if (EOMGEN_LIKELY(sincos_in_range(both))) {
+            __m128d sv, cv;
+            sincos_lanes(both, sv, cv);
+            s = _mm_cvtsd_f64(sv);
+            c = _mm_cvtsd_f64(cv);
+            return;
+        }
+    }
+#elif !defined(__FAST_MATH__)
+    if constexpr (std::is_same<Scalar, double>::value) {
+        if (EOMGEN_LIKELY(x >= -1.0e5 && x <= 1.0e5)) {
+            const double* k_ = sincos_constants;
+            const long k = static_cast<long>(x * k_[0] + std::copysign(0.5, x));
             const double kd = static_cast<double>(k);
-            const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) - kd * 2.0222662487959506e-21;
+            const double r = ((x - kd * k_[1]) - kd * k_[2]) - kd * k_[3];
             const double z = r * r;
-            const double sr =
-                r + r * z *
-                        (-0.16666666666666666 +
-                         z * (0.008333333333333333 +
-                              z * (-0.0001984126984126984 +
-                                   z * (2.7557319223985893e-06 +
-                                        z * (-2.505210838544172e-08 +
-                                             z * (1.6059043836821613e-10 + z * -7.647163731819816e-13))))));
-            const double cr = sqrt_of_nonnegative(1.0 - sr * sr);
-            // The quadrant k mod 4 turns (sin r, cos r) by k quarter turns.
+            double t = k_[5] + z * k_[4];
+            for (int i = 6; i <= 9; ++i) t = k_[i] + z * t;
+            const double sr = r + r * z * t;
+            const double cr = std::sqrt(1.0 - sr * sr);
             const double a = (k & 1) ? cr : sr, b = (k & 1) ? sr : cr;
             s = (k & 2) ? -a : a;
             c = ((k + 1) & 2) ? -b : b;
@@ -98,63 +186,17 @@ inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
     c = cos(x);
 }
 
-/// The sines and cosines of two angles: for double on SSE2 (every x86-64 processor),
-/// where both are within detail::sincos's range, its operations on both at once, one
-/// angle in each lane of the 128-bit registers (about half the instructions of two
-/// calls; the same results); otherwise two calls of detail::sincos.
+/// The sines and cosines of two angles: on SSE2, where both are within detail::sincos's
+/// range, its operations on both at once (about half the instructions of two calls;
+/// the same results); otherwise two calls of detail::sincos.
 template <class Scalar>
 EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
-#if defined(__SSE2__) && !defined(__FAST_MATH__)
+#if defined(EOMGEN_SINCOS_SSE2)
     if constexpr (std::is_same<Scalar, double>::value) {
-        if (x0 >= -1.0e5 && x0 <= 1.0e5 && x1 >= -1.0e5 && x1 <= 1.0e5) {
-            // detail::sincos's constants, each twice: loaded whole, as operands (GCC
-            // would build each by copying one double into both lanes, two instructions,
-            // if it saw the values; the empty asm hides them).
-            alignas(16) static constexpr double constants[][2] = {
-                {-0.0, -0.0},
-                {0.5, 0.5},
-                {0.6366197723675814, 0.6366197723675814},
-                {1.5707963267341256, 1.5707963267341256},
-                {6.077100506303966e-11, 6.077100506303966e-11},
-                {2.0222662487959506e-21, 2.0222662487959506e-21},
-                {-7.647163731819816e-13, -7.647163731819816e-13},
-                {1.6059043836821613e-10, 1.6059043836821613e-10},
-                {-2.505210838544172e-08, -2.505210838544172e-08},
-                {2.7557319223985893e-06, 2.7557319223985893e-06},
-                {-0.0001984126984126984, -0.0001984126984126984},
-                {0.008333333333333333, 0.008333333333333333},
-                {-0.16666666666666666, -0.16666666666666666},
-                {1.0, 1.0}};
-            const double(*k_)[2] = constants;
-#if defined(__GNUC__)
-            __asm__("" : "+r"(k_));
-#endif
-            const auto constant = [k_](int i) { return _mm_load_pd(k_[i]); };
-            const __m128d x = _mm_set_pd(x1, x0);
-            const __m128d half = _mm_or_pd(_mm_and_pd(x, constant(0)), constant(1));  // copysign(0.5, x)
-            const __m128i k = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(x, constant(2)), half));
-            const __m128d kd = _mm_cvtepi32_pd(k);
-            const __m128d r = _mm_sub_pd(
-                _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kd, constant(3))), _mm_mul_pd(kd, constant(4))),
-                _mm_mul_pd(kd, constant(5)));
-            const __m128d z = _mm_mul_pd(r, r);
-            __m128d t = _mm_add_pd(constant(7), _mm_mul_pd(z, constant(6)));
-            t = _mm_add_pd(constant(8), _mm_mul_pd(z, t));
-            t = _mm_add_pd(constant(9), _mm_mul_pd(z, t));
-            t = _mm_add_pd(constant(10), _mm_mul_pd(z, t));
-            t = _mm_add_pd(constant(11), _mm_mul_pd(z, t));
-            t = _mm_add_pd(constant(12), _mm_mul_pd(z, t));
-            const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), t));
-            const __m128d cr = _mm_sqrt_pd(_mm_sub_pd(constant(13), _mm_mul_pd(sr, sr)));
-            // The quadrants: k of each lane in both halves of its 64 bits; an odd k swaps
-            // sine and cosine, bit 2 of k (of k + 1) negates the sine (the cosine).
-            const __m128i kk = _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 1, 0, 0));
-            const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
-            const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
-            const __m128d a = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
-            const __m128d b = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
-            const __m128d s = _mm_xor_pd(a, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, two), 62)));
-            const __m128d c = _mm_xor_pd(b, _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi32(kk, one), two), 62)));
+        const __m128d x = _mm_set_pd(x1, x0);
+        if (EOMGEN_LIKELY(sincos_in_range(x))) {
+            __m128d s, c;
+            sincos_lanes(x, s, c);
             s0 = _mm_cvtsd_f64(s);
             s1 = _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
             c0 = _mm_cvtsd_f64(c);
@@ -167,6 +209,8 @@ EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, 
     sincos<Scalar>(x1, s1, c1);
 }
 #undef EOMGEN_INLINED
+#undef EOMGEN_LIKELY
+#undef EOMGEN_SINCOS_SSE2
 
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
@@ -333,7 +377,7 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar cos_theta = cos(theta);
     return detail::mass_matrix<Scalar>(q, p, cos_theta);
 }
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = {}) { return mass_matrix<double>(q, p); }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = default_parameters) { return mass_matrix<double>(q, p); }
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
@@ -349,7 +393,7 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     H[0] = (theta_dot*theta_dot)*p.m*sin_theta*p.l;
     return H;
 }
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {}) { return bias<double>(q, qd, p); }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) { return bias<double>(q, qd, p); }
 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
@@ -364,7 +408,7 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     G[1] = -p.m*sin_theta*p.g*p.l;
     return G;
 }
-inline Vector gravity(const Vector& q, const Parameters& p = {}) { return gravity<double>(q, p); }
+inline Vector gravity(const Vector& q, const Parameters& p = default_parameters) { return gravity<double>(q, p); }
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
@@ -380,7 +424,7 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     C(0, 1) = theta_dot*p.m*sin_theta*p.l;
     return C;
 }
-inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
     return coriolis<double>(q, qd, p);
 }
 
@@ -404,7 +448,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     tau[1] = -x2*x_ddot + p.m*theta_ddot*(p.l*p.l) - p.g*x1;
     return tau;
 }
-inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = {}) {
+inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = default_parameters) {
     return inverse_dynamics<double>(q, qd, qdd, p);
 }
 
@@ -422,7 +466,7 @@ inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<
     const MatrixT<Scalar> L = detail::cholesky_factor<Scalar>(M);
     return detail::cholesky_solve<Scalar>(L, tau - h);
 }
-inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = {}) {
+inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = default_parameters) {
     return forward_dynamics<double>(q, qd, tau, p);
 }
 
@@ -441,7 +485,7 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     const MatrixT<Scalar> M = detail::mass_matrix<Scalar>(q, p, cos_theta);
     return x_dot*M(0, 0)*half_x_dot + theta_dot*(M(1, 0)*x_dot + half_theta_dot*M(1, 1));
 }
-inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {}) {
+inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
     return kinetic_energy<double>(q, qd, p);
 }
 
@@ -454,7 +498,7 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar cos_theta = cos(theta);
     return cos_theta*p.m*p.g*p.l;
 }
-inline double potential_energy(const Vector& q, const Parameters& p = {}) { return potential_energy<double>(q, p); }
+inline double potential_energy(const Vector& q, const Parameters& p = default_parameters) { return potential_energy<double>(q, p); }
 
 /// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
 /// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
@@ -482,7 +526,7 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     dtau_dqd(0, 1) = 2.0*theta_dot*x1;
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
-                                         Matrix& dtau_dqd, const Parameters& p = {}) {
+                                         Matrix& dtau_dqd, const Parameters& p = default_parameters) {
     inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
 }
 
@@ -510,7 +554,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
     detail::negated_product<Scalar>(dqdd_dtau, dtau_dqd, dqdd_dqd);
 }
 inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
-                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = {}) {
+                                         Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = default_parameters) {
     forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
 }
 
@@ -625,7 +669,7 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& 
     }
     return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
 }
-inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = {}) {
+inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = default_parameters) {
     return frame_pose<double>(frame, q, p);
 }
 
@@ -639,7 +683,7 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Sca
     }
     return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
 }
-inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = {}) {
+inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = default_parameters) {
     return frame_jacobian<double>(frame, q, p);
 }
 
@@ -655,7 +699,7 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
     return Eigen::Matrix<Scalar, 6, 1>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
 }
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
-                                                         const Parameters& p = {}) {
+                                                         const Parameters& p = default_parameters) {
     return frame_jacobian_dot_qd<double>(frame, q, qd, p);
 }
 
@@ -714,7 +758,7 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     X[1](2, 3) = Scalar(0);
     X[1](3, 3) = 1.0;
 }
-inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = {}) { frame_poses<double>(q, X, p); }
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = default_parameters) { frame_poses<double>(q, X, p); }
 
 /// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
 /// all frames (each sine and cosine and each subexpression computed once).
@@ -746,7 +790,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     J[1](4, 1) = Scalar(0);
     J[1](5, 1) = 1.0;
 }
-inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = {}) {
+inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = default_parameters) {
     frame_jacobians<double>(q, J, p);
 }
 
@@ -764,7 +808,7 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     c[1] = cos_theta*p.m*x0*p.l;
     return c;
 }
-inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = {}) { return center_of_mass<double>(q, p); }
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = default_parameters) { return center_of_mass<double>(q, p); }
 
 /// Inverse dynamics with external wrenches on the links (see WrenchesT):
 /// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
@@ -778,7 +822,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;
 }
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
-                               const Parameters& p = {}) {
+                               const Parameters& p = default_parameters) {
     return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
 }
 

@@ -138,6 +138,15 @@ foreach(model dh4_datasheet mdh4_datasheet)
 endforeach()
 # The header's detail::sincos (cpp_header_sincos_test.cpp), from one generated header.
 target_link_libraries(cpp_header_sincos_test PRIVATE cpp_check_two_link_planar_runtime)
+# The same tests of the portable code, one angle at a time (what processors without
+# SSE2 run; EOMGEN_NO_SIMD selects it on any).
+add_executable(cpp_header_sincos_portable_test ${CMAKE_CURRENT_SOURCE_DIR}/cpp_header_sincos_test.cpp)
+target_compile_definitions(cpp_header_sincos_portable_test PRIVATE EOMGEN_NO_SIMD)
+target_compile_options(cpp_header_sincos_portable_test PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1> ${EOMGEN_WARNING_FLAGS})
+target_link_libraries(cpp_header_sincos_portable_test PRIVATE eomgen_test_support GTest::gtest_main
+                                                              cpp_check_two_link_planar_runtime)
+gtest_discover_tests(cpp_header_sincos_portable_test TEST_PREFIX "cpp_header_sincos_portable_test."
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 set(EOMGEN_CHECK_OPTIMIZE -O0)
 foreach(seed RANGE 1 20)
   math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints
@@ -185,7 +194,12 @@ set(determinism_models
   ${CMAKE_CURRENT_BINARY_DIR}/random_chains/cad_symbolic_chain_3_6.yaml
   # Datasheet DH and MDH: twists typed as 1.5707963268, exact and floating-point terms mixed.
   ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/dh4_datasheet.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/mdh4_datasheet.yaml)
+  ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/mdh4_datasheet.yaml
+  # Outputs of these once differed from run to run (the noise test's sums, a coefficient
+  # exact or floating by GiNaC's order, 1.0 or 1 in the documents).
+  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_mdh7.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_fixed_rotations6.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_oblique3.yaml)
 # A signal that stops eomgen removes its temporaries and stops its helpers.
 add_test(NAME cleanup_on_signal
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cleanup_on_signal_test.sh $<TARGET_FILE:eomgen>

@@ -38,14 +38,14 @@ TEST(exam_cpp_emitter, frame_of_the_builtin_arm) {
                               "Scalar L2 = Scalar(1.0);", "Scalar g = Scalar(9.81);"})
         EXPECT_NE(h.find(field), std::string::npos) << field;
     for (const char* signature :
-         {"Matrix mass_matrix(const Vector& q, const Parameters& p = {})",
-          "Vector bias(const Vector& q, const Vector& qd, const Parameters& p = {})",
-          "Vector gravity(const Vector& q, const Parameters& p = {})",
-          "Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = {})",
+         {"Matrix mass_matrix(const Vector& q, const Parameters& p = default_parameters)",
+          "Vector bias(const Vector& q, const Vector& qd, const Parameters& p = default_parameters)",
+          "Vector gravity(const Vector& q, const Parameters& p = default_parameters)",
+          "Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = default_parameters)",
           "Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd",
           "Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau",
-          "double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = {})",
-          "double potential_energy(const Vector& q, const Parameters& p = {})",
+          "double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = default_parameters)",
+          "double potential_energy(const Vector& q, const Parameters& p = default_parameters)",
           "void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,",
           "void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,",
           // and each a template on the scalar type
@@ -122,9 +122,9 @@ TEST(exam_cpp_emitter, regressor_functions_with_the_option) {
         << "the rest of the header is unchanged";
     for (const char* text :
          {"constexpr int n_standard = 20;", "constexpr int n_base = 6;",
-          "inline Eigen::Matrix<double, n_standard, 1> standard_parameters(const Parameters& p = {})",
+          "inline Eigen::Matrix<double, n_standard, 1> standard_parameters(const Parameters& p = default_parameters)",
           "inline Eigen::Matrix<double, dof, n_standard> regressor(const Vector& q, const Vector& qd, const Vector& qdd,",
-          "inline Eigen::Matrix<double, n_base, 1> base_parameters(const Parameters& p = {})",
+          "inline Eigen::Matrix<double, n_base, 1> base_parameters(const Parameters& p = default_parameters)",
           "inline Eigen::Matrix<double, dof, n_base> base_regressor(const Vector& q, const Vector& qd, const Vector& qdd,",
           "inline Eigen::Matrix<Scalar, dof, n_standard> regressor(const VectorT<Scalar>& q,",
           "\"L1*m2+mcx1\"", "\"L1^2*m2+Izz1\"", "\"Izz2\"", "\"m1\", \"mcx1\""})

@@ -1,7 +1,7 @@
 // detail::sincos and detail::sincos_pair of the generated header
 // (templates/cpp_header.hpp.in): every function of the header computes its joints'
 // sines and cosines with them. For double they reduce the angle by pi/2 in three
-// parts, sum the Taylor polynomial of the sine and take the cosine's square root; checked
+// parts, sum the minimax polynomial of the sine and take the cosine's square root; checked
 // here against the long-double sinl and cosl (glibc: correctly rounded to far more
 // than double's 53 bits), and, outside its range and for the other scalar types,
 // for being exactly the type's own sin and cos.

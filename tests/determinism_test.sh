@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Same input, same bytes. For each model, every output of `eomgen derive`
-# (--cpp, --json, --latex, --c, --python) is first written alone; then every combination and
+# (--cpp, --json, --latex, --c, --python, --html) is first written alone; then every combination and
 # order of outputs, with and without --stats, with address-space randomisation on
 # and off (`setarch -R`), and with an unrelated library preloaded (LD_PRELOAD),
 # must write each file byte for byte the same; the same for --cpp, --json and --latex
@@ -28,7 +28,7 @@ else
 fi
 
 # derive MODEL DIR LABEL [env/wrapper words...] -- OUTPUTS...: runs eomgen, writing
-# each output (cpp, json, latex, c, python) as DIR/LABEL.EXT. (--matlab's file name
+# each output (cpp, json, latex, c, python, html) as DIR/LABEL.EXT. (--matlab's file name
 # is its function's name: target_emitters_test checks it.)
 derive() {
     local model=$1 dir=$2 label=$3
@@ -70,9 +70,9 @@ for model in "$@"; do
     dir="$work/$stem"
     rm -rf "$dir"
     mkdir -p "$dir"
-    for o in cpp json latex c python; do derive "$model" "$dir" alone env -- "$o"; done
+    for o in cpp json latex c python html; do derive "$model" "$dir" alone env -- "$o"; done
     # Each output alone again (a fresh address layout), then together.
-    for o in cpp json latex c python; do
+    for o in cpp json latex c python html; do
         derive "$model" "$dir" "again-$o" env -- "$o"
         compare "$model" "$dir" "again-$o" "$o"
     done
@@ -82,8 +82,8 @@ for model in "$@"; do
         "latex-cpp:latex cpp"
         "json-latex:json latex"
         "c-python:c python"
-        "all-stats:cpp json latex c python stats"
-        "reversed:python c latex json cpp"
+        "all-stats:cpp json latex c python html stats"
+        "reversed:html python c latex json cpp"
     )
     for r in "${runs[@]}"; do
         label=${r%%:*}
@@ -93,11 +93,11 @@ for model in "$@"; do
     done
     if [[ -n $norandom ]]; then
         # shellcheck disable=SC2086
-        derive "$model" "$dir" norandom $norandom -- cpp json latex c python
-        compare "$model" "$dir" norandom cpp json latex c python
+        derive "$model" "$dir" norandom $norandom -- cpp json latex c python html
+        compare "$model" "$dir" norandom cpp json latex c python html
     fi
-    derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex c python
-    compare "$model" "$dir" preload cpp json latex c python
+    derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex c python html
+    compare "$model" "$dir" preload cpp json latex c python html
     # With the regressor, its base parameters and the adaptive form (numeric fits
     # where the geometry has decimals): the same bytes in fresh address layouts, with
     # randomisation off and with a preloaded library.

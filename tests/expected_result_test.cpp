@@ -98,6 +98,37 @@ TEST(ExpectedResult, PastTheSymbolicBudgetTheComparisonIsNumeric) {
     EXPECT_GT(off.largest_relative_difference, 1e-5);
 }
 
+// Floating-point data (a CAD angle through a rotation): round-off is forgiven, a
+// wrong term is not, however its decimals are typed. The tolerance is relative to the
+// coefficients' values: a decimal typed as 5.481523181952036 is the fraction
+// 5481523181952036 / 10^15, whose numerator alone once made the scale 5e15 and let an
+// added 1000 pass.
+TEST(ExpectedResult, WithFloatingPointDataAWrongTermDiffersHoweverItIsTyped) {
+    const Model m = parse_model(
+        "name: pendulum_cad\n"
+        "gravity: [0, 0, -9.81]\n"
+        "links:\n"
+        "  - name: link1\n"
+        "    joint: {name: q1, type: revolute, axis: [1, 0, 0]}\n"
+        "    origin: {xyz: [0, 0, 0], rpy: [0, 0.9778957, 0]}\n"
+        "    mass: 2\n"
+        "    com: [0, 0.5, 0]\n"
+        "    inertia: {ixx: 0.1, iyy: 0.1, izz: 0.1}\n",
+        "pendulum_cad.yaml");
+    const Dynamics d = derive_lagrange(m);
+    // G1 = m g r cos(pitch) cos(q1) with g r m = 9.81: 5.481523181952036... C1.
+    const auto outcome = [&](const std::string& g) {
+        const auto entries = read_expected_results(m, d, "G: [\"" + g + "\"]\n", "expected.yaml");
+        return check_expected_entry(m, entries.at(0)).outcome;
+    };
+    using O = EntryCheck::Outcome;
+    EXPECT_EQ(outcome("5.481523181952036*C1"), O::Equal);
+    EXPECT_EQ(outcome("5.4815231819520*C1"), O::Equal);  // 1e-14 off: round-off
+    for (const char* wrong : {"5.481523181952036*C1 + 1000", "5.481523181952036*C1 + 1e-3", "5.481523181952036*C1 + q1",
+                              "5.481523181952036*C1 + S1", "2*5.481523181952036*C1", "5.4815*C1", "6*C1"})
+        EXPECT_EQ(outcome(wrong), O::Differs) << wrong;
+}
+
 TEST(ExpectedResult, BadInputIsRejectedAtItsLocation) {
     EXPECT_EQ(error_of("- \"1\"\n"), "expected.yaml:1:1: error: expected a mapping with keys M, C, H, G, D, tau, T, V");
     EXPECT_EQ(error_of("T: \"0\"\nK: \"0\"\n"),

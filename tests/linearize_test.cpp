@@ -180,6 +180,26 @@ TEST(Linearize, exam_ElasticPendulumRootsReadAsTheTextbookGivesThem) {
     for (int run = 0; run < 2; ++run) EXPECT_EQ(test::run_command(command).output, r.output);
 }
 
+// The same equilibrium given in numbers (r = 0.8 + 1.5 * 9.81 / 40): G(q0) vanishes at
+// the parameters' defaults, not for every g. Linearized there, in numbers, with the same
+// frequencies; a point that is no equilibrium even there is still rejected.
+TEST(Linearize, AnEquilibriumAtTheDefaultsOnlyIsLinearizedThere) {
+    const Model model = parse_model(kElasticPendulum, "elastic_pendulum.yaml");
+    const Dynamics d = derive_lagrange(model);
+    const Linearization lin = linearize(model, d, parse_operating_point(model, "r=1.167875"));
+    EXPECT_FALSE(lin.exact);
+    ASSERT_EQ(lin.omega2_numeric.size(), 2u);
+    const double pendulum = 9.81 / 1.167875, spring = 40 / 1.5;
+    EXPECT_NEAR(lin.omega2_numeric[0], std::min(pendulum, spring), 1e-9 * spring);
+    EXPECT_NEAR(lin.omega2_numeric[1], std::max(pendulum, spring), 1e-9 * spring);
+    EXPECT_THROW(linearize(model, d, parse_operating_point(model, "r=1.2")), ModelError);
+
+    const std::string path = write_model("elastic_pendulum_numbers.yaml", kElasticPendulum);
+    const auto r = test::run_command(test::eomgen_binary() + " derive '" + path + "' --linearize --at r=1.167875");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("at the parameters' defaults"), std::string::npos) << r.output;
+}
+
 TEST(Linearize, AFreeCoordinateHasAZeroFrequencyNotAMinusZero) {
     // A pendulum on a cart without a spring: x is free, K has a zero row.
     const std::string path = write_model("free_cart.yaml", R"(name: free_cart

@@ -330,23 +330,43 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
 
     // The point must be an equilibrium: G(q0) = 0 (with q̇ = 0, H and D vanish too);
     // exactly for exact data, up to round-off (relative to the size of G) otherwise.
-    std::vector<ex> G0(n);
-    for (int i = 0; i < n; ++i) G0[i] = at_point(d.G[i]);
     const double g_scale = gravity_scale(model, d);
-    std::string offending;
-    for (int i = 0; i < n; ++i) {
-        // (Shared results are numbers here; evalf of anything else would walk a tree.)
-        const ex v = lin.exact || GiNaC::is_a<GiNaC::numeric>(G0[i]) ? GiNaC::evalf(G0[i]) : G0[i];
-        const bool numeric_value = GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real();
-        const bool zero = numeric_value && !(lin.exact && GiNaC::is_a<GiNaC::numeric>(G0[i]) &&
-                                              GiNaC::ex_to<GiNaC::numeric>(G0[i]).is_rational())
-                              ? std::abs(GiNaC::ex_to<GiNaC::numeric>(v).to_double()) <= 1e-9 * g_scale
-                              : trig_is_zero(G0[i]);
-        if (!zero) {
-            std::ostringstream s;
-            // In structural order: GiNaC's own printer orders terms differently from run to run.
-            s << (offending.empty() ? "" : ", ") << "G" << i + 1 << " = " << ginac_syntax(G0[i]);
-            offending += s.str();
+    const auto offending_entries = [&] {
+        std::vector<ex> G0(n);
+        for (int i = 0; i < n; ++i) G0[i] = at_point(d.G[i]);
+        std::string offending;
+        for (int i = 0; i < n; ++i) {
+            // (Shared results are numbers here; evalf of anything else would walk a tree.)
+            const ex v = lin.exact || GiNaC::is_a<GiNaC::numeric>(G0[i]) ? GiNaC::evalf(G0[i]) : G0[i];
+            const bool numeric_value = GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real();
+            const bool zero = numeric_value && !(lin.exact && GiNaC::is_a<GiNaC::numeric>(G0[i]) &&
+                                                  GiNaC::ex_to<GiNaC::numeric>(G0[i]).is_rational())
+                                  ? std::abs(GiNaC::ex_to<GiNaC::numeric>(v).to_double()) <= 1e-9 * g_scale
+                                  : trig_is_zero(G0[i]);
+            if (!zero) {
+                std::ostringstream s;
+                // In structural order: GiNaC's own printer orders terms differently from run to run.
+                s << (offending.empty() ? "" : ", ") << "G" << i + 1 << " = " << ginac_syntax(G0[i]);
+                offending += s.str();
+            }
+        }
+        return offending;
+    };
+    std::string offending = offending_entries();
+    // A point that is an equilibrium only at the parameters' default values (a spring
+    // that balances gravity's g, the point given in numbers): linearized there, as a
+    // large model is, when every parameter has a default.
+    const bool all_defaults = std::all_of(model.parameters.begin(), model.parameters.end(),
+                                          [](const auto& p) { return static_cast<bool>(p.value); });
+    if (!offending.empty() && lin.exact && all_defaults) {
+        const GiNaC::exmap exact_at = at;
+        lin.exact = false;
+        for (const auto& [symbol, value] : model.default_values()) at[symbol] = value;
+        if (offending_entries().empty()) {
+            offending.clear();
+        } else {
+            lin.exact = true;
+            at = exact_at;
         }
     }
     if (!offending.empty()) {

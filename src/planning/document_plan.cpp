@@ -3,6 +3,7 @@
 #include "dynamics/lagrange.hpp"
 #include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
+#include "simplification/inexact_numbers.hpp"
 #include "simplification/trig_canonical.hpp"
 
 namespace eomgen {
@@ -14,6 +15,22 @@ bool latex_shows_steps(const Model& model, const Dynamics& d) {
 namespace {
 
 Vec3 canonical(const Vec3& v) { return {trig_canonical(v[0]), trig_canonical(v[1]), trig_canonical(v[2])}; }
+
+// The document's expressions without rounding noise, their floating-point numbers
+// that are short fractions written as fractions and, where they hold floating-point
+// numbers, their long fractions as decimals, as the results are (dynamics/
+// equations.cpp): otherwise GiNaC's order of arithmetic, which varies from run to
+// run, decides whether a coefficient reads 1.0 or 1, a fraction or its decimal.
+void clean(const std::vector<GiNaC::ex*>& fields) {
+    std::vector<GiNaC::ex> values;
+    values.reserve(fields.size());
+    for (const GiNaC::ex* f : fields) values.push_back(without_rounding_noise(*f));
+    values = with_short_fractions(values);
+    for (size_t i = 0; i < fields.size(); ++i) *fields[i] = values[i];
+}
+void add_fields(std::vector<GiNaC::ex*>& fields, Vec3& v) {
+    for (auto& e : v) fields.push_back(&e);
+}
 
 std::vector<LinkMotion> link_motion(const Model& m) {
     const Kinematics kin = forward_kinematics(m);
@@ -54,6 +71,16 @@ DocumentPlan plan_document(const Model& model, const Dynamics& d) {
                 l.torque = canonical(l.torque);
             }
     }
+    std::vector<GiNaC::ex*> fields;
+    for (LinkEnergy& e : plan.energies) {
+        for (Vec3* v : {&e.com, &e.velocity, &e.omega}) add_fields(fields, *v);
+        for (GiNaC::ex* x : {&e.v2, &e.T, &e.V}) fields.push_back(x);
+    }
+    for (LinkMotion& m : plan.motion)
+        for (Vec3* v : {&m.omega, &m.omega_dot, &m.acceleration}) add_fields(fields, *v);
+    for (AppliedLoad& l : plan.loads)
+        for (Vec3* v : {&l.force, &l.point, &l.torque}) add_fields(fields, *v);
+    clean(fields);
     return plan;
 }
 

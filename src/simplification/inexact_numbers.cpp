@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
+#include <unordered_set>
+#include <vector>
 
 #include <cln/real.h>
 #include <cln/real_ring.h>
@@ -117,11 +119,21 @@ double Magnitudes::value(const ex& e) {
     auto it = memo_.find(node);
     if (it != memo_.end()) return it->second.second;
     double v = 1;
-    if (GiNaC::is_a<GiNaC::add>(e)) {
-        v = 0;
-        for (size_t i = 0; i < e.nops(); ++i) v += value(e.op(i));
-    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-        for (size_t i = 0; i < e.nops(); ++i) v *= value(e.op(i));
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+        // The operands' values in an order of their own, smallest magnitude first:
+        // GiNaC's order of the operands varies from run to run (hash order), and a sum
+        // that cancels comes out as 0 in one order and as 1e-17 of its terms in
+        // another, which would decide differently what is noise. (With an infinity or
+        // NaN among them, the result is the same in any order.)
+        std::vector<double> operands(e.nops());
+        for (size_t i = 0; i < e.nops(); ++i) operands[i] = value(e.op(i));
+        if (std::all_of(operands.begin(), operands.end(), [](double x) { return std::isfinite(x); }))
+            std::sort(operands.begin(), operands.end(), [](double a, double b) {
+                return std::fabs(a) < std::fabs(b) || (std::fabs(a) == std::fabs(b) && a < b);
+            });
+        const bool sum = GiNaC::is_a<GiNaC::add>(e);
+        v = sum ? 0 : 1;
+        for (double x : operands) v = sum ? v + x : v * x;
     } else if (GiNaC::is_a<GiNaC::power>(e)) {
         v = std::pow(std::fabs(value(e.op(0))), value(e.op(1)));
     } else if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
@@ -351,6 +363,9 @@ std::optional<numeric> short_fraction(const numeric& x) {
 
 class ShortFractions {
 public:
+    /// `long_fractions_inexact`: also write each exact fraction that is not short
+    /// (p/q with q > 10⁶ or |p| > 10¹²) as a floating-point number.
+    explicit ShortFractions(bool long_fractions_inexact) : long_fractions_inexact_(long_fractions_inexact) {}
     ex operator()(const ex& e) { return visit(e).first; }
 
 private:
@@ -358,6 +373,9 @@ private:
     std::pair<ex, bool> visit(const ex& e) {
         if (GiNaC::is_a<numeric>(e)) {
             const numeric& n = GiNaC::ex_to<numeric>(e);
+            if (long_fractions_inexact_ && n.is_rational() && !n.is_integer() &&
+                (n.denom() > 1000000 || GiNaC::abs(n.numer()) > numeric(1000000000000LL)))
+                return {to_working_precision(n), true};
             if (!n.is_real() || !is_inexact(n)) return {e, false};
             const std::optional<numeric> f = short_fraction(n);
             return f ? std::make_pair(ex(*f), true) : std::make_pair(e, false);
@@ -382,12 +400,27 @@ private:
         std::pair<ex, bool> result;
     };
     std::unordered_map<const GiNaC::basic*, Entry> memo_;
+    bool long_fractions_inexact_;
 };
+
+// Whether e holds a floating-point number (each shared node visited once).
+bool holds_inexact_number(const ex& e, std::unordered_set<const GiNaC::basic*>& seen) {
+    if (GiNaC::is_a<numeric>(e)) return is_inexact(GiNaC::ex_to<numeric>(e));
+    if (e.nops() == 0 || !seen.insert(&GiNaC::ex_to<GiNaC::basic>(e)).second) return false;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (holds_inexact_number(e.op(i), seen)) return true;
+    return false;
+}
 
 }  // namespace
 
 std::vector<ex> with_short_fractions(const std::vector<ex>& es) {
-    ShortFractions f;
+    // With floating-point numbers among the results, a coefficient such as
+    // 1889048421/500000000 (a CAD decimal times an exact factor) comes out exact or
+    // floating by the order of GiNaC's arithmetic: written as a floating-point number
+    // always, it reads the same in every run.
+    std::unordered_set<const GiNaC::basic*> seen;
+    ShortFractions f(std::any_of(es.begin(), es.end(), [&](const ex& e) { return holds_inexact_number(e, seen); }));
     std::vector<ex> out;
     out.reserve(es.size());
     for (const auto& e : es) out.push_back(f(e));

@@ -392,18 +392,26 @@ bool trig_is_zero(const ex& e) { return trig_terms(e).empty(); }
 
 namespace {
 
+// The largest |numeric coefficient| of a polynomial, expanded in its symbols.
+double largest_number_of(const ex& polynomial) {
+    const ex p = polynomial.expand();
+    double largest = 0;
+    const size_t k = GiNaC::is_a<GiNaC::add>(p) ? p.nops() : 1;
+    for (size_t i = 0; i < k; ++i) largest = std::max(largest, abs(term_number(k > 1 ? p.op(i) : p)).to_double());
+    return largest;
+}
+
 // The largest |numeric coefficient| of the canonical terms, each coefficient's
-// numerator expanded in the symbols.
+// numerator expanded in the symbols, over the largest numeric coefficient of its
+// denominator: numer_denom moves a rational number's denominator there (a decimal
+// typed as 5.481523181952036 is 5481523181952036 / 10^15), which the numerator's
+// numbers alone would take for a coefficient of 5.5e15.
 double largest_coefficient(const std::vector<TrigTerm>& terms) {
     double largest = 0;
     for (const auto& t : terms) {
-        const ex num = GiNaC::numer_denom(t.coefficient).op(0).expand();
-        const size_t k = GiNaC::is_a<GiNaC::add>(num) ? num.nops() : 1;
-        for (size_t i = 0; i < k; ++i) {
-            const ex term = GiNaC::is_a<GiNaC::add>(num) ? num.op(i) : num;
-            const numeric c = term_number(term);
-            largest = std::max(largest, abs(c).to_double());
-        }
+        const ex nd = GiNaC::numer_denom(t.coefficient);
+        const double den = largest_number_of(nd.op(1));
+        largest = std::max(largest, largest_number_of(nd.op(0)) / (den > 0 ? den : 1.0));
     }
     return largest;
 }
