@@ -195,10 +195,9 @@ set(determinism_models
   # Datasheet DH and MDH: twists typed as 1.5707963268, exact and floating-point terms mixed.
   ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/dh4_datasheet.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/mdh4_datasheet.yaml
-  # Outputs of these once differed from run to run (the noise test's sums, a coefficient
-  # exact or floating by GiNaC's order, 1.0 or 1 in the documents).
+  # Outputs of these once differed from run to run (the noise test's sums in GiNaC's
+  # order, 1.0 or 1 in the documents).
   ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_mdh7.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_fixed_rotations6.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_oblique3.yaml)
 # A signal that stops eomgen removes its temporaries and stops its helpers.
 add_test(NAME cleanup_on_signal

@@ -16,11 +16,10 @@ namespace {
 
 Vec3 canonical(const Vec3& v) { return {trig_canonical(v[0]), trig_canonical(v[1]), trig_canonical(v[2])}; }
 
-// The document's expressions without rounding noise, their floating-point numbers
-// that are short fractions written as fractions and, where they hold floating-point
-// numbers, their long fractions as decimals, as the results are (dynamics/
-// equations.cpp): otherwise GiNaC's order of arithmetic, which varies from run to
-// run, decides whether a coefficient reads 1.0 or 1, a fraction or its decimal.
+// The document's expressions without rounding noise and with their floating-point
+// numbers that are short fractions written as fractions, as the results are
+// (dynamics/equations.cpp): otherwise GiNaC's order of arithmetic, which varies from
+// run to run, decides whether a coefficient reads 1.0 or 1.
 void clean(const std::vector<GiNaC::ex*>& fields) {
     std::vector<GiNaC::ex> values;
     values.reserve(fields.size());

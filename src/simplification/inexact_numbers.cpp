@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include <cln/real.h>
@@ -363,9 +362,6 @@ std::optional<numeric> short_fraction(const numeric& x) {
 
 class ShortFractions {
 public:
-    /// `long_fractions_inexact`: also write each exact fraction that is not short
-    /// (p/q with q > 10⁶ or |p| > 10¹²) as a floating-point number.
-    explicit ShortFractions(bool long_fractions_inexact) : long_fractions_inexact_(long_fractions_inexact) {}
     ex operator()(const ex& e) { return visit(e).first; }
 
 private:
@@ -373,9 +369,6 @@ private:
     std::pair<ex, bool> visit(const ex& e) {
         if (GiNaC::is_a<numeric>(e)) {
             const numeric& n = GiNaC::ex_to<numeric>(e);
-            if (long_fractions_inexact_ && n.is_rational() && !n.is_integer() &&
-                (n.denom() > 1000000 || GiNaC::abs(n.numer()) > numeric(1000000000000LL)))
-                return {to_working_precision(n), true};
             if (!n.is_real() || !is_inexact(n)) return {e, false};
             const std::optional<numeric> f = short_fraction(n);
             return f ? std::make_pair(ex(*f), true) : std::make_pair(e, false);
@@ -400,27 +393,12 @@ private:
         std::pair<ex, bool> result;
     };
     std::unordered_map<const GiNaC::basic*, Entry> memo_;
-    bool long_fractions_inexact_;
 };
-
-// Whether e holds a floating-point number (each shared node visited once).
-bool holds_inexact_number(const ex& e, std::unordered_set<const GiNaC::basic*>& seen) {
-    if (GiNaC::is_a<numeric>(e)) return is_inexact(GiNaC::ex_to<numeric>(e));
-    if (e.nops() == 0 || !seen.insert(&GiNaC::ex_to<GiNaC::basic>(e)).second) return false;
-    for (size_t i = 0; i < e.nops(); ++i)
-        if (holds_inexact_number(e.op(i), seen)) return true;
-    return false;
-}
 
 }  // namespace
 
 std::vector<ex> with_short_fractions(const std::vector<ex>& es) {
-    // With floating-point numbers among the results, a coefficient such as
-    // 1889048421/500000000 (a CAD decimal times an exact factor) comes out exact or
-    // floating by the order of GiNaC's arithmetic: written as a floating-point number
-    // always, it reads the same in every run.
-    std::unordered_set<const GiNaC::basic*> seen;
-    ShortFractions f(std::any_of(es.begin(), es.end(), [&](const ex& e) { return holds_inexact_number(e, seen); }));
+    ShortFractions f;
     std::vector<ex> out;
     out.reserve(es.size());
     for (const auto& e : es) out.push_back(f(e));

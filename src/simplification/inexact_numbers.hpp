@@ -78,10 +78,7 @@ GiNaC::ex without_rounding_noise(const GiNaC::ex& e, Magnitudes* magnitudes = nu
 /// such a coefficient comes out exact or floating depends on the order in which
 /// GiNaC combined exact and floating-point terms, which varies from run to run;
 /// this makes it the same. A genuinely inexact value (sin 1.5707963268 =
-/// 1 − 1.3e-23) is kept. And where es hold a floating-point number, every exact
-/// fraction that is not short (a CAD decimal times an exact factor, which comes out
-/// exact or floating by the same order) is written as a floating-point number. Each
-/// distinct node is rebuilt once.
+/// 1 − 1.3e-23) is kept. Each distinct node is rebuilt once.
 std::vector<GiNaC::ex> with_short_fractions(const std::vector<GiNaC::ex>& es);
 
 /// The cheap part of it, for the intermediates of a recursion: terms below the
