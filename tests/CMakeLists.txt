@@ -196,9 +196,12 @@ set(determinism_models
   ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/dh4_datasheet.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/datasheet/mdh4_datasheet.yaml
   # Outputs of these once differed from run to run (the noise test's sums in GiNaC's
-  # order, 1.0 or 1 in the documents).
+  # order, 1.0 or 1 in the documents; a power's base with GiNaC's sign; a CAD
+  # coefficient exact in one run and floating in another).
   ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_mdh7.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_oblique3.yaml)
+  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_oblique3.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_features5.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_fixed_rotations6.yaml)
 # A signal that stops eomgen removes its temporaries and stops its helpers.
 add_test(NAME cleanup_on_signal
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cleanup_on_signal_test.sh $<TARGET_FILE:eomgen>

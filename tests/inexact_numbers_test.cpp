@@ -134,6 +134,22 @@ TEST(InexactNumbers, ShortFractionsBecomeExact) {
     EXPECT_TRUE(eomgen::with_short_fractions({2 * x * y + w / 2})[0].is_equal(out[0]));
 }
 
+// A CAD coefficient such as 1.853239271 · 0.5 comes out as the exact fraction
+// 1853239271/2000000000 in one run and as a float in another (the order in which
+// GiNaC combined exact and floating terms): the documents write both as the same
+// decimal. Short fractions (a half, three thousandths, a third) stay fractions.
+TEST(InexactNumbers, LongDecimalFractionsAreWrittenAsDecimals) {
+    EXPECT_TRUE(eomgen::written_as_decimal(numeric(1853239271, 2000000000)));
+    EXPECT_TRUE(eomgen::written_as_decimal(numeric(-1889048421, 500000000)));
+    EXPECT_TRUE(eomgen::written_as_decimal(GiNaC::ex_to<numeric>(eomgen::to_working_precision(ex(numeric(1, 3))))));
+    EXPECT_FALSE(eomgen::written_as_decimal(numeric(1, 2)));
+    EXPECT_FALSE(eomgen::written_as_decimal(numeric(3, 1000)));
+    EXPECT_FALSE(eomgen::written_as_decimal(numeric(7, 1000000)));
+    EXPECT_FALSE(eomgen::written_as_decimal(numeric(1, 3)));
+    EXPECT_FALSE(eomgen::written_as_decimal(numeric(1, 3000000000LL)));  // not a decimal
+    EXPECT_FALSE(eomgen::written_as_decimal(numeric(12)));
+}
+
 TEST(InexactNumbers, ShortestDoubleText) {
     EXPECT_EQ(eomgen::shortest_double_text(0.1), "0.1");
     EXPECT_EQ(eomgen::shortest_double_text(1.0), "1.0");

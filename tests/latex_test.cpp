@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "emitters/latex_notation.hpp"
+#include "emitters/notation.hpp"
+#include "simplification/inexact_numbers.hpp"
 #include "model/model.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
@@ -48,6 +50,26 @@ TEST(LatexNames, DefaultsAndLatexKey) {
     EXPECT_EQ(latex_name(cart, "theta"), "\\theta");
     EXPECT_EQ(latex_name(cart, "x_dot"), "\\dot{x}");
     EXPECT_EQ(latex_name(cart, "lc2"), "l_{c2}");  // not a parameter there: the default rule
+}
+
+// A coefficient that is a product of CAD decimals comes out exact in one run and
+// floating in another (GiNaC's order of combining exact and floating terms): both
+// are written as the same decimal, a short fraction stays a fraction.
+TEST(LatexNotation, ALongDecimalFractionIsWrittenAsTheFloatItEquals) {
+    const Model m = load_model(test::model_path("two_link_general.yaml"));
+    const Notation notation(m);
+    const LatexNotation latex(notation);
+    const GiNaC::symbol g("g");
+    const GiNaC::ex exact = GiNaC::numeric(1853239271, 2000000000) * g;
+    const GiNaC::ex floating = to_working_precision(exact);
+    ASSERT_FALSE(exact.is_equal(floating));
+    EXPECT_EQ(latex.expression_latex(exact), latex.expression_latex(floating));
+    EXPECT_EQ(latex.expression_latex(exact), "0.9266196355 g");
+    EXPECT_EQ(latex.expression_latex(g / 2), "\\frac{g}{2}");
+    // The summary's text, the same way.
+    EXPECT_EQ(notation.text(exact), notation.text(floating));
+    EXPECT_EQ(notation.text(-exact), "-0.9266196355*g");
+    EXPECT_EQ(notation.text(g / 2), "g/2");
 }
 
 TEST(LatexDocument, EveryShippedModelCompilesWithoutOverfullBoxes) {

@@ -18,7 +18,7 @@ bool is_negative_real(const ex& e) {
 }  // namespace
 
 std::string InfixSyntax::number_text(const ex& e) {
-    if (GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_real() && is_inexact(GiNaC::ex_to<numeric>(e)))
+    if (GiNaC::is_a<numeric>(e) && written_as_decimal(GiNaC::ex_to<numeric>(e)))
         return shortest_double_text(GiNaC::ex_to<numeric>(e).to_double());
     std::ostringstream s;
     s << e;
@@ -48,7 +48,7 @@ std::string InfixSyntax::number(const numeric& n, int& level) {
         return minus(true) + s;
     }
     level = 3;
-    if (n.is_integer() || !n.is_rational()) return digits(number_text(n));
+    if (n.is_integer() || written_as_decimal(n)) return digits(number_text(n));
     return fraction(digits(number_text(n.numer())), digits(number_text(n.denom())));
 }
 
@@ -114,7 +114,7 @@ std::string InfixSyntax::print_product(const CanonicalOrder::Product& p, bool ma
             num.push_back(at_least(f, 2));
     }
     std::string top, bottom;
-    if (c.is_rational() && !c.is_integer()) {
+    if (c.is_rational() && !c.is_integer() && !written_as_decimal(c)) {
         if (!c.numer().is_equal(1)) top = digits(number_text(c.numer()));
         bottom = digits(number_text(c.denom()));
     } else if (!c.is_equal(1)) {

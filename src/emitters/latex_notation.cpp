@@ -120,7 +120,7 @@ std::string coefficient_latex(const numeric& a, bool body_empty) {
     // a > 0
     if (a.is_equal(1)) return body_empty ? "1" : "";
     std::ostringstream s;
-    if (is_inexact(a)) return shortest_double_text(a.to_double()) + (body_empty ? "" : " ");
+    if (written_as_decimal(a)) return shortest_double_text(a.to_double()) + (body_empty ? "" : " ");
     if (a.is_integer()) {
         s << a;
         return s.str() + (body_empty ? "" : " ");

@@ -57,7 +57,7 @@ std::string MathmlNotation::factor(const Factor& f) const {
 // |number| · factors, the number left out when it is 1 and other factors follow.
 std::string MathmlNotation::product(const numeric& a, const std::vector<std::string>& factors) const {
     std::vector<std::string> items;
-    if (is_inexact(a))
+    if (written_as_decimal(a))
         items.push_back("<mn>" + shortest_double_text(a.to_double()) + "</mn>");
     else if (a.is_integer() && (!a.is_equal(1) || factors.empty()))
         items.push_back(mn(a));

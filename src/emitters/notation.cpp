@@ -40,7 +40,7 @@ void collect_symbols(const ex& e, std::vector<ex>& out) {
 }  // namespace
 
 std::string rational_text(const numeric& n) {
-    if (n.is_real() && is_inexact(n)) return shortest_double_text(n.to_double());
+    if (written_as_decimal(n)) return shortest_double_text(n.to_double());
     std::ostringstream s;
     s << n;
     return s.str();
@@ -321,8 +321,9 @@ std::string product_text(const numeric& c, const std::string& body) {
     const numeric a = abs(c);
     const numeric num = a.numer(), den = a.denom();
     std::string s;
-    if (body.empty()) {
+    if (body.empty() || written_as_decimal(a)) {
         s = rational_text(a);
+        if (!body.empty()) s += "*" + body;
     } else {
         s = (num.is_equal(1) ? "" : rational_text(num) + "*") + body;
         if (!den.is_equal(1)) s += "/" + rational_text(den);

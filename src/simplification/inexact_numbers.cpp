@@ -302,6 +302,17 @@ bool is_inexact(const numeric& n) {
     return !n.real().is_rational() || !n.imag().is_rational();
 }
 
+bool written_as_decimal(const numeric& n) {
+    if (!n.is_real()) return false;
+    if (is_inexact(n)) return true;
+    if (n.is_integer()) return false;
+    numeric d = n.denom();
+    if (d <= numeric(1000000)) return false;
+    for (const int f : {2, 5})
+        while (GiNaC::irem(d, numeric(f)).is_zero()) d = d / f;
+    return d.is_equal(1);
+}
+
 std::vector<ex> without_rounding_noise(const std::vector<ex>& es, Magnitudes* magnitudes) {
     Magnitudes own;
     if (!magnitudes) magnitudes = &own;

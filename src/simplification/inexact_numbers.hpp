@@ -41,6 +41,16 @@ GiNaC::ex to_working_precision(const GiNaC::ex& e);
 /// True for a floating-point (not exact rational) number.
 bool is_inexact(const GiNaC::numeric& n);
 
+/// True for a real number that the documents and the summary write as a decimal
+/// (shortest_double_text of its double): a floating-point number, and an exact
+/// decimal fraction beyond the short ones (denominator 2^a 5^b above 10^6, such as
+/// 1889048421/500000000, a product of CAD decimals). Whether such a coefficient
+/// comes out exact or floating depends on the order in which GiNaC combined exact
+/// and floating-point terms, which varies from run to run (with_short_fractions
+/// makes only the short ones exact); written alike, both give the same text. A
+/// short fraction (1/2, 3/1000) stays a fraction.
+bool written_as_decimal(const GiNaC::numeric& n);
+
 /// The shortest decimal that reads back as the double nearest to x, always with a
 /// '.' or an exponent (so that it stays a floating-point number when read back):
 /// how every emitter writes an inexact number.

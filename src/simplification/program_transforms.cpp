@@ -48,8 +48,18 @@ public:
         for (size_t i = 0; i < e.nops(); ++i) children.push_back(lower(e.op(i)));
         if (GiNaC::is_a<GiNaC::power>(e) && !is_atom(children[0]) && GiNaC::is_a<GiNaC::numeric>(children[1]) &&
             GiNaC::ex_to<GiNaC::numeric>(children[1]).is_integer() && !children[1].is_equal(1) &&
-            !children[1].is_equal(-1))
+            !children[1].is_equal(-1)) {
+            // The base in sign-normal form: GiNaC stores (x - y)^2 as (y - x)^2 in
+            // some runs (its hash order picks the sign of an even power's base), and
+            // the temporary must not follow it.
+            if (order_.sign(children[0]) < 0) {
+                const ex t = builder_.define_atom(-children[0]);
+                const bool odd = GiNaC::ex_to<GiNaC::numeric>(children[1]).is_odd();
+                const ex p = GiNaC::pow(t, children[1]);
+                return odd ? ex(-p) : p;
+            }
             children[0] = builder_.define_atom(children[0]);
+        }
         // Each distinct call (sin, cos, sqrt, ...) is computed once.
         if (GiNaC::is_a<GiNaC::function>(e)) return builder_.define_atom(with_operands(e, children));
         return with_operands(e, children);
