@@ -17,7 +17,7 @@
 #include <limits>
 #include <type_traits>
 #if defined(__SSE2__) && !defined(EOMGEN_NO_SIMD)
-#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair, two angles at once
+#include <emmintrin.h>  // SSE2 (every x86-64 processor): detail::sincos_pair and detail::lanes, two values at once
 #endif
 
 namespace eom::two_link_general {
@@ -212,6 +212,65 @@ EOMGEN_INLINED void sincos_pair(const Scalar& x0, const Scalar& x1, Scalar& s0, 
     sincos<Scalar>(x0, s0, c0);
     sincos<Scalar>(x1, s1, c1);
 }
+
+/// Two values, operated on lane by lane: inverse_dynamics_derivatives computes two
+/// columns at a time (the tangents of two directions follow the same chain rule with
+/// the same partial derivatives). A pair is added to a pair, negated, and multiplied
+/// by a scalar or by a pair; lo() and hi() are its lanes. For double on SSE2 it is
+/// one 128-bit register (one instruction per operation on both lanes).
+template <class Scalar>
+struct lanes {
+    Scalar a, b;
+    EOMGEN_INLINED lanes(const Scalar& x, const Scalar& y) : a(x), b(y) {}
+    EOMGEN_INLINED Scalar lo() const { return a; }
+    EOMGEN_INLINED Scalar hi() const { return b; }
+};
+template <class Scalar>
+EOMGEN_INLINED lanes<Scalar> operator+(const lanes<Scalar>& x, const lanes<Scalar>& y) {
+    return lanes<Scalar>(x.a + y.a, x.b + y.b);
+}
+template <class Scalar>
+EOMGEN_INLINED lanes<Scalar> operator-(const lanes<Scalar>& x, const lanes<Scalar>& y) {
+    return lanes<Scalar>(x.a - y.a, x.b - y.b);
+}
+template <class Scalar>
+EOMGEN_INLINED lanes<Scalar> operator-(const lanes<Scalar>& x) {
+    return lanes<Scalar>(-x.a, -x.b);
+}
+template <class Scalar>
+EOMGEN_INLINED lanes<Scalar> operator*(const lanes<Scalar>& x, const lanes<Scalar>& y) {
+    return lanes<Scalar>(x.a * y.a, x.b * y.b);
+}
+/// A scalar (Scalar, a double literal or an expression of the scalar type) times a pair.
+template <class Scalar, class Factor>
+EOMGEN_INLINED lanes<Scalar> operator*(const Factor& c, const lanes<Scalar>& x) {
+    return lanes<Scalar>(c * x.a, c * x.b);
+}
+#if defined(__SSE2__) && !defined(EOMGEN_NO_SIMD)
+template <>
+struct lanes<double> {
+    __m128d v;
+    EOMGEN_INLINED explicit lanes(__m128d x) : v(x) {}
+    EOMGEN_INLINED lanes(double x, double y) : v(_mm_set_pd(y, x)) {}
+    EOMGEN_INLINED double lo() const { return _mm_cvtsd_f64(v); }
+    EOMGEN_INLINED double hi() const { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
+};
+EOMGEN_INLINED lanes<double> operator+(const lanes<double>& x, const lanes<double>& y) {
+    return lanes<double>(_mm_add_pd(x.v, y.v));
+}
+EOMGEN_INLINED lanes<double> operator-(const lanes<double>& x, const lanes<double>& y) {
+    return lanes<double>(_mm_sub_pd(x.v, y.v));
+}
+EOMGEN_INLINED lanes<double> operator-(const lanes<double>& x) {
+    return lanes<double>(_mm_xor_pd(x.v, _mm_set1_pd(-0.0)));
+}
+EOMGEN_INLINED lanes<double> operator*(const lanes<double>& x, const lanes<double>& y) {
+    return lanes<double>(_mm_mul_pd(x.v, y.v));
+}
+EOMGEN_INLINED lanes<double> operator*(double c, const lanes<double>& x) {
+    return lanes<double>(_mm_mul_pd(_mm_set1_pd(c), x.v));
+}
+#endif
 #undef EOMGEN_INLINED
 #undef EOMGEN_LIKELY
 #undef EOMGEN_SINCOS_SSE2

@@ -151,4 +151,44 @@ TEST(CppHeaderSincos, PairsAgreeWithSingleAnglesLaneByLane) {
     EXPECT_EQ(fc1, std::cos(-2.5f));
 }
 
+// detail::lanes, the pairs in which inverse_dynamics_derivatives computes two columns
+// at once: every operation lane by lane, for double (SSE2, or the portable code under
+// EOMGEN_NO_SIMD) exactly as two doubles would give, and for other scalar types too.
+TEST(CppHeaderLanes, OperateLaneByLaneExactlyAsScalars) {
+    std::mt19937_64 random(20261217);
+    std::uniform_real_distribution<double> value(-3, 3);
+    for (int i = 0; i < 1000; ++i) {
+        const double a = value(random), b = value(random), c = value(random), d = value(random), k = value(random);
+        const gen::lanes<double> x(a, b), y(c, d);
+        const gen::lanes<double> sum = x + y, difference = x - y, negated = -x, product = x * y, scaled = k * x,
+                                 literal = 2.5 * y, chain = k * x - y * x + (-y);
+        EXPECT_EQ(sum.lo(), a + c);
+        EXPECT_EQ(sum.hi(), b + d);
+        EXPECT_EQ(difference.lo(), a - c);
+        EXPECT_EQ(difference.hi(), b - d);
+        EXPECT_EQ(negated.lo(), -a);
+        EXPECT_EQ(negated.hi(), -b);
+        EXPECT_EQ(product.lo(), a * c);
+        EXPECT_EQ(product.hi(), b * d);
+        EXPECT_EQ(scaled.lo(), k * a);
+        EXPECT_EQ(scaled.hi(), k * b);
+        EXPECT_EQ(literal.lo(), 2.5 * c);
+        EXPECT_EQ(literal.hi(), 2.5 * d);
+        EXPECT_EQ(chain.lo(), (k * a - c * a) + (-c));
+        EXPECT_EQ(chain.hi(), (k * b - d * b) + (-d));
+    }
+    // -0.0 stays negative zero lane by lane (a sign flip, not 0 - x).
+    EXPECT_TRUE(std::signbit((-gen::lanes<double>(0.0, 1.0)).lo()));
+    // Another scalar type: lanes of AutoDiffScalar carry their derivatives.
+    using AD = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+    const AD u(1.5, 2, 0), v(-0.5, 2, 1);
+    const gen::lanes<AD> w = u * gen::lanes<AD>(u, v) + 3.0 * gen::lanes<AD>(v, u);
+    EXPECT_DOUBLE_EQ(w.lo().value(), 1.5 * 1.5 + 3.0 * -0.5);
+    EXPECT_DOUBLE_EQ(w.lo().derivatives()[0], 2 * 1.5);
+    EXPECT_DOUBLE_EQ(w.lo().derivatives()[1], 3.0);
+    EXPECT_DOUBLE_EQ(w.hi().value(), 1.5 * -0.5 + 3.0 * 1.5);
+    EXPECT_DOUBLE_EQ(w.hi().derivatives()[0], -0.5 + 3.0);
+    EXPECT_DOUBLE_EQ(w.hi().derivatives()[1], 1.5);
+}
+
 }  // namespace

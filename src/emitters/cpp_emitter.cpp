@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "emitters/cpp_expression.hpp"
+#include "simplification/canonical_order.hpp"
+#include "simplification/paired_derivative.hpp"
 #include "emitters/templates.hpp"
 
 namespace eomgen {
@@ -23,6 +25,7 @@ const std::set<std::string> kReserved = {
     "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias",
     "gravity", "coriolis", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy",
     "inverse_dynamics_derivatives", "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd",
+    "dtau_pair", "lanes",
     "dqdd_dq", "dqdd_dqd", "dqdd_dtau", "X", "c", "Q", "f_ext", "frame", "n_links", "n_frames", "frame_names",
     "Wrenches", "WrenchesT", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "J",
     "frame_poses", "frame_jacobians", "FramePoses", "FramePosesT", "FrameJacobians", "FrameJacobiansT", "n_standard",
@@ -248,6 +251,8 @@ private:
             const size_t si = call_of(i, "sin") ? i : static_cast<size_t>(partner[i]);
             return std::pair<size_t, size_t>(si, si == i ? static_cast<size_t>(partner[i]) : i);
         };
+        // The temporaries that hold two directions of a derivative (paired_derivative.hpp).
+        GiNaC::exset pairs = paired_temporaries(p);
         // The recursion's stages (TempNote), each under a comment of its own.
         std::string section;
         for (size_t i = 0; i < p.temps.size(); ++i) {
@@ -277,11 +282,63 @@ private:
                   << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ");\n";
                 continue;
             }
+            if (pairs.count(p.temps[i])) {
+                s << "    const detail::lanes<Scalar> " << p.temps[i].get_name() << " = "
+                  << pair_expression(p.definitions[i], names, pairs) << ";\n";
+                continue;
+            }
             s << "    const Scalar " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names, &functions_)
               << ";\n";
         }
         names_with_temps_ = std::move(names);
+        pairs_ = std::move(pairs);
         return s.str();
+    }
+
+    // A pair's expression (paired_derivative.hpp): a sum of terms c*t, c a scalar
+    // expression and t a pair, and of lanes calls; each product written as the
+    // scalar's value times the pair (one multiplication of a pair).
+    std::string pair_expression(const ex& e, const SymbolNames& names, const GiNaC::exset& pairs) {
+        const auto is_pair = [&](const ex& x) {
+            return is_lanes_call(x) || (GiNaC::is_a<GiNaC::symbol>(x) && pairs.count(x));
+        };
+        const auto pair_text = [&](const ex& x) {
+            if (!is_lanes_call(x)) return names.at(x);
+            return "detail::lanes<Scalar>(" + cpp_expression(x.op(0), names, &functions_) + ", " +
+                   cpp_expression(x.op(1), names, &functions_) + ")";
+        };
+        // (negated, text) of one term.
+        const auto term = [&](const ex& t) -> std::pair<bool, std::string> {
+            if (is_pair(t)) return {false, pair_text(t)};
+            if (!GiNaC::is_a<GiNaC::mul>(t)) throw std::logic_error("generated code: a scalar term in a pair's sum");
+            // The scalar factors first (their product is one scalar), then the pairs
+            // (lanes(c1, c2) t multiplies lane by lane).
+            std::string pair_factors;
+            GiNaC::exvector rest;
+            for (const ex& f : order_.operands(t)) {  // in an order of their own, not GiNaC's
+                if (!is_pair(f)) {
+                    rest.push_back(f);
+                    continue;
+                }
+                pair_factors += (pair_factors.empty() ? "" : "*") + pair_text(f);
+            }
+            if (pair_factors.empty()) throw std::logic_error("generated code: a scalar term in a pair's sum");
+            ex c = GiNaC::mul(rest);
+            const bool negated = order_.sign(c) < 0;
+            if (negated) c = -c;
+            if (c.is_equal(1)) return {negated, pair_factors};
+            std::string scalar = cpp_expression(c, names, &functions_);
+            if (GiNaC::is_a<GiNaC::add>(c)) scalar = "(" + scalar + ")";
+            return {negated, scalar + "*" + pair_factors};
+        };
+        const std::vector<ex> terms = GiNaC::is_a<GiNaC::add>(e) ? order_.operands(e) : std::vector<ex>{e};
+        std::string out;
+        for (const ex& t : terms) {
+            const auto [negated, text] = term(t);
+            out += out.empty() ? (negated ? "-" : "") : (negated ? " - " : " + ");
+            out += text;
+        }
+        return out;
     }
 
     std::string expr(const ex& e) { return cpp_expression(e, names_with_temps_, &functions_); }
@@ -424,6 +481,7 @@ private:
 
     // dtau_dq and dtau_dqd, the outputs by columns (code_plan.hpp).
     std::string derivatives_body(const FunctionPlan& f) {
+        if (plan_.inverse_dynamics_derivatives_in_pairs) return paired_derivatives_body(f);
         const std::vector<ex>& outs = f.best().program.outputs;
         std::string s = prologue(f, ArgQ | ArgQd | ArgQdd);
         const char* names[2] = {"dtau_dq", "dtau_dqd"};
@@ -438,6 +496,47 @@ private:
                         s += std::string("    ") + names[m] + "(" + std::to_string(i) + ", " + std::to_string(k) +
                              ") = " + expr(e) + ";\n";
                 }
+        }
+        return s;
+    }
+
+    // The same two columns at a time: outputs [pair][row], each a pair whose lanes
+    // are the columns of its directions.
+    std::string paired_derivatives_body(const FunctionPlan& f) {
+        const CodePlan::PairedDerivatives& paired = *plan_.inverse_dynamics_derivatives_in_pairs;
+        const Candidate& c = paired.candidate;
+        std::ostringstream head;
+        head << "    // " << paired.formulation << ": " << ops_text(c.operations)
+             << ", each on a pair of values (detail::lanes).\n";
+        for (const Candidate& other : f.candidates)
+            head << "    // (" << other.formulation << " would take " << ops_text(other.operations) << ".)\n";
+        stats_.push_back({f.function, paired.formulation, c.operations, temporaries(c)});
+        std::string s = head.str() + statements(c.program, ArgQ | ArgQd | ArgQdd, 0);
+        const std::vector<ex>& outs = c.program.outputs;
+        size_t columns = 0;  // every entry written?
+        for (const auto& [k1, k2] : paired.directions) columns += k2 >= 0 ? 2 : 1;
+        bool complete = columns == static_cast<size_t>(2 * n_);
+        for (const ex& e : outs) complete = complete && !e.is_zero();
+        if (!complete) s += "    dtau_dq.setZero();\n    dtau_dqd.setZero();\n";
+        const auto entry = [&](int k, int row) {
+            return std::string(k < n_ ? "dtau_dq" : "dtau_dqd") + "(" + std::to_string(row) + ", " +
+                   std::to_string(k < n_ ? k : k - n_) + ")";
+        };
+        for (size_t j = 0; j < paired.directions.size(); ++j) {
+            const auto [k1, k2] = paired.directions[j];
+            for (int row = 0; row < n_; ++row) {
+                const ex& e = outs[j * static_cast<size_t>(n_) + static_cast<size_t>(row)];
+                if (e.is_zero()) continue;
+                const bool named = GiNaC::is_a<GiNaC::symbol>(e) && pairs_.count(e);
+                const std::string value = named ? names_with_temps_.at(e) : "dtau_pair";
+                const std::string indent = named ? "    " : "        ";
+                if (!named)
+                    s += "    {\n        const detail::lanes<Scalar> dtau_pair = " +
+                         pair_expression(e, names_with_temps_, pairs_) + ";\n";
+                s += indent + entry(k1, row) + " = " + value + ".lo();\n";
+                if (k2 >= 0) s += indent + entry(k2, row) + " = " + value + ".hi();\n";
+                if (!named) s += "    }\n";
+            }
         }
         return s;
     }
@@ -738,6 +837,8 @@ private:
     const int n_;
     std::vector<std::array<std::string, 3>> coordinate_names_;
     SymbolNames names_, names_with_temps_;
+    GiNaC::exset pairs_;  // the temporaries of the last statements() that hold pairs
+    CanonicalOrder order_;
     std::vector<CppFunctionStats> stats_;
     std::set<std::string> functions_;  // the elementary functions called since the last with_usings
 };

@@ -11,6 +11,7 @@
 #include "model/bake.hpp"
 #include "model/cpp_names.hpp"
 #include "simplification/common_operands.hpp"
+#include "simplification/paired_derivative.hpp"
 #include "simplification/program_derivative.hpp"
 #include "simplification/vertex_elimination.hpp"
 #include "simplification/program_transforms.hpp"
@@ -297,14 +298,33 @@ public:
         FunctionPlan& dtau = plan_.inverse_dynamics_derivatives;
         dtau = FunctionPlan{};
         dtau.function = "inverse_dynamics_derivatives";
+        std::vector<CodePlan::PairedDerivatives> in_pairs;
         for (const Candidate& c : tau.candidates) {
+            const ForwardTangents tangents = forward_tangents(c.program, q_qd, "_dt");
             dtau.candidates.push_back(candidate(c.formulation + ", differentiated",
-                                                differentiate_program(c.program, q_qd, "_dt"), Sharing::AlreadyShared));
+                                                differentiate_program(c.program, q_qd, tangents),
+                                                Sharing::AlreadyShared));
             dtau.candidates.push_back(candidate(c.formulation + ", differentiated in reverse mode",
                                                 jacobian_by_vertex_elimination(c.program, q_qd, "_dv"),
                                                 Sharing::AlreadyShared));
+            if (std::optional<PairedProgram> paired = pair_tangents(c.program, q_qd, tangents, "_dp"))
+                in_pairs.push_back({c.formulation + ", differentiated two directions at a time",
+                                    std::move(paired->directions),
+                                    candidate("", paired->program, Sharing::AlreadyShared)});
         }
         choose(dtau);
+        // In pairs where that takes at most 85% of the operations: a pair's operations
+        // cost more instructions than a scalar's (register copies, the pairs of
+        // lanes(...) assembled); measured, PUMA 560 at 78% of the operations took 84%
+        // of the instructions, the UR5 at 93% about as many.
+        plan_.inverse_dynamics_derivatives_in_pairs.reset();
+        for (auto& c : in_pairs) {
+            const long ops = total_operations(c.candidate.operations);
+            if (100 * ops <= 85 * total_operations(dtau.best().operations) &&
+                (!plan_.inverse_dynamics_derivatives_in_pairs ||
+                 ops < total_operations(plan_.inverse_dynamics_derivatives_in_pairs->candidate.operations)))
+                plan_.inverse_dynamics_derivatives_in_pairs = std::move(c);
+        }
         plan_.forward_dynamics_derivatives_operations = F.best().operations;
         plan_.forward_dynamics_derivatives_operations += dtau.best().operations;
         plan_.kinematics = plan_kinematics(model_, prefix_, taken_);

@@ -95,6 +95,17 @@ struct CodePlan {
     /// then inverse_dynamics_derivatives' at the solved qdd), the Cholesky
     /// factorisation and its solves not counted (as in forward_dynamics).
     OperationCount forward_dynamics_derivatives_operations;
+    /// inverse_dynamics_derivatives for the C++ header: the forward-mode derivative
+    /// two directions per value (paired_derivative.hpp; detail::lanes, one SSE2
+    /// register for double), where that takes at most 85% of the operations (each
+    /// on a pair) that the chosen candidate takes on scalars. The other targets
+    /// write the chosen one.
+    struct PairedDerivatives {
+        std::string formulation;
+        std::vector<std::pair<int, int>> directions;  // PairedProgram::directions
+        Candidate candidate;
+    };
+    std::optional<PairedDerivatives> inverse_dynamics_derivatives_in_pairs;
     /// The chosen M as a function of its sines and cosines (absent without
     /// coordinates). Emitted when more than one function runs it: then
     /// mass_matrix.best() calls it too.

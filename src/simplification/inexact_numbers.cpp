@@ -147,6 +147,11 @@ double Magnitudes::value(const ex& e) {
         else if (name == "abs") v = std::fabs(x);
         else if (name == "tanh") v = std::tanh(x);
         else if (name == "csgn") v = x < 0 ? -1 : 1;
+    } else if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 2 &&
+               GiNaC::ex_to<GiNaC::function>(e).get_name() == "lanes") {
+        // A pair of values (paired_derivative.hpp): the larger of the two.
+        const double a = value(e.op(0)), b = value(e.op(1));
+        v = std::fabs(a) >= std::fabs(b) ? a : b;
     } else if (GiNaC::is_a<GiNaC::constant>(e)) {
         v = GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double();
     }

@@ -26,22 +26,22 @@ ex without_sign_derivatives(const ex& e) {
     return no_sign_derivatives(e);
 }
 
-Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>& variables,
-                              const std::string& prefix) {
+ForwardTangents forward_tangents(const Program& p, const std::vector<GiNaC::symbol>& variables,
+                                 const std::string& prefix) {
     // The derivatives are new temporaries over the program's ones (value numbering
     // in symbol space). Forming them as expressions directly would multiply out
     // GiNaC's numeric factors level by level and lose the sharing.
-    Program r;
-    r.temps = p.temps;
-    r.definitions = p.definitions;
-    r.notes = p.notes;
+    ForwardTangents r;
+    size_t counter = p.temps.size();
     // The temporaries' values (their definitions'), for the noise thresholds.
     Magnitudes magnitudes;
     for (size_t i = 0; i < p.temps.size(); ++i) magnitudes.set(p.temps[i], magnitudes.value(p.definitions[i]));
-    for (size_t k = 0; k < variables.size(); ++k) {
+    for (const GiNaC::symbol& variable : variables) {
+        ForwardTangents::Direction direction;
+        direction.tangent.resize(p.temps.size());
         GiNaC::exmap derivative;  // temporary -> its derivative temporary
         auto chain = [&](const ex& e) {
-            ex d = e.diff(variables[k]);
+            ex d = e.diff(variable);
             GiNaC::exset used;  // the temporaries e uses that have derivatives
             std::vector<ex> stack{e};
             while (!stack.empty()) {
@@ -61,16 +61,40 @@ Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>
             // GiNaC's arithmetic) which later terms cancel and which are merged.
             const ex di = without_rounding_noise(chain(p.definitions[i]), &magnitudes);
             if (di.is_zero()) continue;
-            GiNaC::symbol dt(prefix + std::to_string(r.temps.size()));
+            GiNaC::symbol dt(prefix + std::to_string(counter++));
             magnitudes.set(dt, magnitudes.value(di));
+            direction.tangent[i] = std::make_pair(dt, di);
+            derivative[p.temps[i]] = dt;
+        }
+        for (const auto& o : p.outputs) direction.outputs.push_back(without_rounding_noise(chain(o), &magnitudes));
+        r.directions.push_back(std::move(direction));
+    }
+    return r;
+}
+
+Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>& variables,
+                              const std::string& prefix) {
+    return differentiate_program(p, variables, forward_tangents(p, variables, prefix));
+}
+
+Program differentiate_program(const Program& p, const std::vector<GiNaC::symbol>& variables,
+                              const ForwardTangents& tangents) {
+    Program r;
+    r.temps = p.temps;
+    r.definitions = p.definitions;
+    r.notes = p.notes;
+    for (size_t k = 0; k < variables.size(); ++k) {
+        const ForwardTangents::Direction& direction = tangents.directions[k];
+        for (size_t i = 0; i < p.temps.size(); ++i) {
+            if (!direction.tangent[i]) continue;
+            const auto& [dt, di] = *direction.tangent[i];
             r.temps.push_back(dt);
             r.definitions.push_back(di);
-            derivative[p.temps[i]] = dt;
             // ∂w2_x/∂q1 is dw2_x_dq1, in the section of w2_x.
             if (const TempNote* note = p.note(p.temps[i]))
                 r.notes[dt] = {note->name.empty() ? "" : "d" + note->name + "_d" + variables[k].get_name(), note->section};
         }
-        for (const auto& o : p.outputs) r.outputs.push_back(without_rounding_noise(chain(o), &magnitudes));
+        for (const auto& o : direction.outputs) r.outputs.push_back(o);
     }
     return r;
 }
