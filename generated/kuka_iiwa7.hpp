@@ -4978,7 +4978,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 3104 mul, 2559 add, 24 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 2377 mul, 2020 add, 57 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

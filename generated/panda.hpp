@@ -5085,7 +5085,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 4075 mul, 3228 add, 24 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 3176 mul, 2657 add, 61 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

@@ -4094,7 +4094,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
                                          MatrixT<Scalar>& dqdd_dqd, MatrixT<Scalar>& dqdd_dtau,
                                          const ParametersT<Scalar>& p) {
     // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky
-    // factorisation, inverse_dynamics_derivatives at the solved qdd: 2323 mul, 1929 add, 20 calls
+    // factorisation, inverse_dynamics_derivatives at the solved qdd: 1882 mul, 1596 add, 47 calls
     // (the factorisation and its solves not counted).
     MatrixT<Scalar> M;
     VectorT<Scalar> h;

@@ -543,8 +543,11 @@ private:
 
     std::string forward_derivatives_body() {
         const Candidate& fd = plan_.forward_dynamics.best();
-        const Candidate& dtau = plan_.inverse_dynamics_derivatives.best();
-        const OperationCount& ops = plan_.forward_dynamics_derivatives_operations;
+        const Candidate& dtau = plan_.inverse_dynamics_derivatives_in_pairs
+                                    ? plan_.inverse_dynamics_derivatives_in_pairs->candidate
+                                    : plan_.inverse_dynamics_derivatives.best();
+        OperationCount ops = fd.operations;  // as the code runs them: the header's own dtau
+        ops += dtau.operations;
         const std::string formulation = "M and H + G + D as forward_dynamics, one Cholesky factorisation, "
                                         "inverse_dynamics_derivatives at the solved qdd";
         stats_.push_back({"forward_dynamics_derivatives", formulation, ops, temporaries(fd) + temporaries(dtau)});

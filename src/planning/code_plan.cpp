@@ -325,8 +325,6 @@ public:
                  ops < total_operations(plan_.inverse_dynamics_derivatives_in_pairs->candidate.operations)))
                 plan_.inverse_dynamics_derivatives_in_pairs = std::move(c);
         }
-        plan_.forward_dynamics_derivatives_operations = F.best().operations;
-        plan_.forward_dynamics_derivatives_operations += dtau.best().operations;
         plan_.kinematics = plan_kinematics(model_, prefix_, taken_);
         if (with_regressor) plan_.regressor = plan_regressor(model_, prefix_, taken_, regressor_derived, adaptive);
     }

@@ -91,10 +91,6 @@ struct CodePlan {
     std::string namespace_name;      // e.g. eom::puma560
     FunctionPlan mass_matrix, bias, gravity, coriolis, inverse_dynamics, forward_dynamics, kinetic_energy,
         potential_energy, inverse_dynamics_derivatives;
-    /// What forward_dynamics_derivatives runs (forward_dynamics' program for M and h,
-    /// then inverse_dynamics_derivatives' at the solved qdd), the Cholesky
-    /// factorisation and its solves not counted (as in forward_dynamics).
-    OperationCount forward_dynamics_derivatives_operations;
     /// inverse_dynamics_derivatives for the C++ header: the forward-mode derivative
     /// two directions per value (paired_derivative.hpp; detail::lanes, one SSE2
     /// register for double), where that takes at most 85% of the operations (each

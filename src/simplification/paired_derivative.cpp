@@ -89,11 +89,10 @@ std::vector<std::pair<int, int>> pairing(const ForwardTangents& tangents) {
         for (const auto& o : d.outputs) support[k].push_back(!o.is_zero());
         for (bool b : support[k]) size[k] += b;
     }
-    const auto shared = [&](size_t a, size_t b) {
-        size_t c = 0;
-        for (size_t i = 0; i < support[a].size(); ++i) c += support[a][i] && support[b][i];
-        return c;
-    };
+    std::vector<std::vector<size_t>> shared(m, std::vector<size_t>(m, 0));
+    for (size_t a = 0; a < m; ++a)
+        for (size_t b = a + 1; b < m; ++b)
+            for (size_t i = 0; i < support[a].size(); ++i) shared[a][b] += support[a][i] && support[b][i];
     // Greedily, the two directions that share the most, of those left (the first
     // such in the variables' order on a tie); a direction that is 0 throughout in
     // none.
@@ -105,8 +104,8 @@ std::vector<std::pair<int, int>> pairing(const ForwardTangents& tangents) {
         size_t a = 0, b = 0;
         for (size_t i = 0; i < m; ++i)
             for (size_t j = i + 1; j < m; ++j)
-                if (left[i] && left[j] && static_cast<long>(shared(i, j)) > best) {
-                    best = static_cast<long>(shared(i, j));
+                if (left[i] && left[j] && static_cast<long>(shared[i][j]) > best) {
+                    best = static_cast<long>(shared[i][j]);
                     a = i;
                     b = j;
                 }
