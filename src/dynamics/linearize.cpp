@@ -310,16 +310,19 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
     // defaults: every walk below is then proportional to the graph, and M0, K are
     // numbers. Small (simplified) results stay exact and symbolic.
     lin.exact = d.simplified;
+    std::string missing;  // the parameters without a default value
+    for (const auto& p : model.parameters)
+        if (!p.value) missing += (missing.empty() ? "" : ", ") + p.name;
+    const auto at_defaults = [&] {
+        for (const auto& [symbol, value] : model.default_values()) at[symbol] = value;
+    };
     if (!lin.exact) {
-        std::string missing;
-        for (const auto& p : model.parameters)
-            if (!p.value) missing += (missing.empty() ? "" : ", ") + p.name;
         if (!missing.empty())
             throw ModelError(SourceLocation{model.source, 0, 0},
                              "--linearize of a model this large works at the parameters' default values, and " +
                                  missing + " ha" + (missing.find(',') == std::string::npos ? "s" : "ve") +
                                  " none (give it a value under parameters)");
-        for (const auto& [symbol, value] : model.default_values()) at[symbol] = value;
+        at_defaults();
     }
     auto at_point = [&](const ex& e) {
         const ex v = substitute_shared(e, at);
@@ -356,12 +359,10 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
     // A point that is an equilibrium only at the parameters' default values (a spring
     // that balances gravity's g, the point given in numbers): linearized there, as a
     // large model is, when every parameter has a default.
-    const bool all_defaults = std::all_of(model.parameters.begin(), model.parameters.end(),
-                                          [](const auto& p) { return static_cast<bool>(p.value); });
-    if (!offending.empty() && lin.exact && all_defaults) {
+    if (!offending.empty() && lin.exact && missing.empty()) {
         const GiNaC::exmap exact_at = at;
         lin.exact = false;
-        for (const auto& [symbol, value] : model.default_values()) at[symbol] = value;
+        at_defaults();
         if (offending_entries().empty()) {
             offending.clear();
         } else {

@@ -396,8 +396,9 @@ namespace {
 double largest_number_of(const ex& polynomial) {
     const ex p = polynomial.expand();
     double largest = 0;
-    const size_t k = GiNaC::is_a<GiNaC::add>(p) ? p.nops() : 1;
-    for (size_t i = 0; i < k; ++i) largest = std::max(largest, abs(term_number(k > 1 ? p.op(i) : p)).to_double());
+    const bool sum = GiNaC::is_a<GiNaC::add>(p);
+    for (size_t i = 0; i < (sum ? p.nops() : 1); ++i)
+        largest = std::max(largest, abs(term_number(sum ? p.op(i) : p)).to_double());
     return largest;
 }
 
