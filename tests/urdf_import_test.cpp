@@ -120,6 +120,22 @@ void expect_error(const std::string& path, const UrdfOptions& o, int line, const
     }
 }
 
+// A text cut off inside a UTF-8 sequence (found by urdf_import_fuzz): tinyxml would
+// read past its end; it is refused at the byte, with its line and column.
+TEST(urdf_import, TextThatIsNotUtf8IsRefusedBeforeTheXmlParserReadsIt) {
+    const std::string text = "<robot name=\"r\">\n  <link name=\"a\xe4\xe4\x36\xe4";
+    try {
+        parse_urdf(text, "cut.urdf");
+        FAIL() << "accepted";
+    } catch (const ModelError& e) {
+        EXPECT_EQ(e.where().file, "cut.urdf");
+        EXPECT_EQ(e.where().line, 2);
+        EXPECT_EQ(e.where().column, 16);
+        EXPECT_NE(std::string(e.what()).find("not valid UTF-8 (byte 228 at position 33)"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(parse_urdf("<robot name=\"r\">\x01</robot>", "control.urdf"), ModelError);
+}
+
 TEST(urdf_import, RejectsFloatingPlanarAndMimicJointsNamingThem) {
     expect_error(urdf_path("floating_joint.urdf"), {}, 8, "joint 'free_flyer' is floating");
     expect_error(urdf_path("planar_joint.urdf"), {}, 8, "joint 'table_slide' is planar");

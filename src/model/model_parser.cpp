@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/text_encoding.hpp"
 #include "model/cpp_names.hpp"
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
@@ -31,34 +32,6 @@ namespace eomgen {
 using GiNaC::ex;
 
 namespace {
-
-// Why `s` is not valid UTF-8 text without control characters (tabs and newlines
-// allowed), or "".
-std::string text_problem(const std::string& s) {
-    for (size_t i = 0; i < s.size();) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        if (c < 0x80) {
-            if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
-                return "has a control character (byte " + std::to_string(c) + " at position " + std::to_string(i + 1) + ")";
-            ++i;
-            continue;
-        }
-        const int length = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c <= 0xdf ? 2 : 0;
-        bool ok = length > 0 && i + static_cast<size_t>(length) <= s.size();
-        for (int k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
-        if (ok && length == 3) {  // no overlong forms, no surrogates
-            const unsigned char d = static_cast<unsigned char>(s[i + 1]);
-            ok = !(c == 0xe0 && d < 0xa0) && !(c == 0xed && d >= 0xa0);
-        }
-        if (ok && length == 4) {
-            const unsigned char d = static_cast<unsigned char>(s[i + 1]);
-            ok = !(c == 0xf0 && d < 0x90) && !(c == 0xf4 && d >= 0x90);
-        }
-        if (!ok) return "is not valid UTF-8 (byte " + std::to_string(c) + " at position " + std::to_string(i + 1) + ")";
-        i += static_cast<size_t>(length);
-    }
-    return "";
-}
 
 class Reader {
 public:
@@ -119,7 +92,7 @@ public:
     // the JSON, C++ and LaTeX outputs need.
     std::string text(const YAML::Node& node, const std::string& what) const {
         const std::string s = scalar(node, what);
-        if (const std::string problem = text_problem(s); !problem.empty()) fail(node, what + " " + problem);
+        if (const std::optional<TextProblem> problem = text_problem(s)) fail(node, what + " " + problem->what);
         return s;
     }
 

@@ -1,3 +1,4 @@
+#include "model/text_encoding.hpp"
 #include "model/urdf_import.hpp"
 
 #include <console_bridge/console.h>
@@ -267,6 +268,15 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
             }
         }
     } release_links{urdf};
+    // tinyxml reads past the end of a text cut off inside a UTF-8 sequence.
+    if (const std::optional<TextProblem> problem = text_problem(text)) {
+        int line = 1, column = 1;
+        for (size_t i = 0; i < problem->offset; ++i) {
+            column = text[i] == '\n' ? 1 : column + 1;
+            if (text[i] == '\n') ++line;
+        }
+        throw ModelError(SourceLocation{file, line, column}, "not a valid URDF file: the text " + problem->what);
+    }
     std::string errors;
     {
         CapturedLog log;
