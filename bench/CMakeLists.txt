@@ -6,7 +6,8 @@
 # N times, for instruction counts:
 #   valgrind --tool=callgrind bench/callgrind_driver puma560 tau 1000
 #   valgrind --tool=callgrind bench/callgrind_driver kuka_iiwa7 J_all 1000
-# (callgrind_driver_v3: the same, compiled with -march=x86-64-v3.)
+# (callgrind_driver_sse2: the same with EOMGEN_NO_DISPATCH, the header's SSE2 code alone;
+# callgrind_driver_v3: compiled with -march=x86-64-v3.)
 # bench_scaling: derivation time and peak memory against the number of joints (random CAD
 # chains, numeric and symbolic, and planar n-link arms; derive_scaling.sh), with the growth
 # exponents and an operation count against a numeric Newton-Euler. About 12 minutes;
@@ -40,6 +41,14 @@ add_executable(callgrind_driver ${CMAKE_CURRENT_SOURCE_DIR}/callgrind_driver.cpp
 target_compile_options(callgrind_driver PRIVATE -O2 ${EOMGEN_WARNING_FLAGS})
 target_compile_definitions(callgrind_driver PRIVATE EOMGEN_MODELS="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(callgrind_driver PRIVATE bench_puma560 bench_kuka_iiwa7 eomgen_test_support)
+# The same driver with the header's SSE2 code alone (EOMGEN_NO_DISPATCH): what the
+# double functions run on an x86-64 processor without AVX2 and FMA, where
+# callgrind_driver, compiled for generic x86-64 like it, runs their AVX2 and FMA
+# variant on one that has them.
+add_executable(callgrind_driver_sse2 ${CMAKE_CURRENT_SOURCE_DIR}/callgrind_driver.cpp)
+target_compile_options(callgrind_driver_sse2 PRIVATE -O2 ${EOMGEN_WARNING_FLAGS})
+target_compile_definitions(callgrind_driver_sse2 PRIVATE EOMGEN_MODELS="${PROJECT_SOURCE_DIR}/models" EOMGEN_NO_DISPATCH)
+target_link_libraries(callgrind_driver_sse2 PRIVATE bench_puma560 bench_kuka_iiwa7 eomgen_test_support)
 # The same driver with the generated code compiled for x86-64-v3 (AVX2 and FMA: three-
 # operand instructions, no register copies, fused multiply-adds), the level of every
 # x86-64 processor since about 2015; KDL stays the Debian library. It runs only where

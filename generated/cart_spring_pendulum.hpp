@@ -271,6 +271,36 @@ EOMGEN_INLINED lanes<double> operator*(double c, const lanes<double>& x) {
 #undef EOMGEN_LIKELY
 #undef EOMGEN_SINCOS_SSE2
 
+// The double functions on x86-64 processors with AVX2 and FMA (Intel since 2013, AMD
+// since 2015), where the including code is compiled for generic x86-64 (GCC's
+// default): each double overload below runs its template compiled a second
+// time, for AVX2 and FMA (three-operand instructions, in place of a register copy
+// before most SSE2 operations, and fused multiply-adds), chosen at each call by the
+// processor's features. Measured on the KUKA iiwa 7 with the geometry baked: about a
+// third fewer instructions (inverse_dynamics_derivatives 7,974 -> 5,331). The two
+// differ only in the roundings that fused multiply-adds save (the last bits of a
+// result). EOMGEN_NO_DISPATCH (or EOMGEN_NO_SIMD) keeps the generic code alone;
+// compiled for AVX2 and FMA already (-march=native, -march=x86-64-v3) there is nothing
+// to choose. GCC on ELF platforms (Linux, the BSDs); not Clang, whose flatten (14)
+// inlines only the lambda, so that the template would run as generic code.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && \
+    !(defined(__AVX2__) && defined(__FMA__)) && !defined(EOMGEN_NO_SIMD) && !defined(EOMGEN_NO_DISPATCH)
+/// call() compiled for AVX2 and FMA, with every function it calls inlined (flatten).
+template <class Call>
+__attribute__((target("avx2,fma"), flatten)) inline auto with_avx2(const Call& call) {
+    return call();
+}
+/// Whether this processor (and its operating system) runs AVX2 and FMA instructions.
+inline bool has_avx2() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+/// A call of a double template, run by with_avx2 where has_avx2().
+#define EOMGEN_FASTEST(...) (detail::has_avx2() ? detail::with_avx2([&] { return __VA_ARGS__; }) : __VA_ARGS__)
+/// Whether the double overloads run their AVX2 and FMA variant on this processor.
+inline bool dispatches_to_avx2() { return has_avx2(); }
+#else
+#define EOMGEN_FASTEST(...) (__VA_ARGS__)
+inline bool dispatches_to_avx2() { return false; }
+#endif
+
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
 // rest of the header. -O2 alone does not unroll nested loops: with the geometry baked,
@@ -436,7 +466,9 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     const Scalar cos_theta = cos(theta);
     return detail::mass_matrix<Scalar>(q, p, cos_theta);
 }
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = default_parameters) { return mass_matrix<double>(q, p); }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(mass_matrix<double>(q, p));
+}
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
@@ -452,7 +484,9 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     H[0] = -(theta_dot*theta_dot)*p.m*sin_theta*p.l;
     return H;
 }
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) { return bias<double>(q, qd, p); }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(bias<double>(q, qd, p));
+}
 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
@@ -468,7 +502,9 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     G[1] = p.m*sin_theta*p.g*p.l;
     return G;
 }
-inline Vector gravity(const Vector& q, const Parameters& p = default_parameters) { return gravity<double>(q, p); }
+inline Vector gravity(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(gravity<double>(q, p));
+}
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
@@ -485,7 +521,7 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
-    return coriolis<double>(q, qd, p);
+    return EOMGEN_FASTEST(coriolis<double>(q, qd, p));
 }
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
@@ -510,7 +546,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     return tau;
 }
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = default_parameters) {
-    return inverse_dynamics<double>(q, qd, qdd, p);
+    return EOMGEN_FASTEST(inverse_dynamics<double>(q, qd, qdd, p));
 }
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
@@ -528,7 +564,7 @@ inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<
     return detail::cholesky_solve<Scalar>(L, tau - h);
 }
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = default_parameters) {
-    return forward_dynamics<double>(q, qd, tau, p);
+    return EOMGEN_FASTEST(forward_dynamics<double>(q, qd, tau, p));
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
@@ -547,7 +583,7 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     return x_dot*M(0, 0)*half_x_dot + theta_dot*(M(1, 0)*x_dot + half_theta_dot*M(1, 1));
 }
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
-    return kinetic_energy<double>(q, qd, p);
+    return EOMGEN_FASTEST(kinetic_energy<double>(q, qd, p));
 }
 
 /// Potential energy V(q): gravity and springs.
@@ -560,7 +596,9 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar cos_theta = cos(theta);
     return -cos_theta*p.m*p.g*p.l + 0.5*(x*x)*p.k;
 }
-inline double potential_energy(const Vector& q, const Parameters& p = default_parameters) { return potential_energy<double>(q, p); }
+inline double potential_energy(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(potential_energy<double>(q, p));
+}
 
 /// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
 /// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
@@ -590,7 +628,7 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
                                          Matrix& dtau_dqd, const Parameters& p = default_parameters) {
-    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    EOMGEN_FASTEST(inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p));
 }
 
 /// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
@@ -618,7 +656,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
 }
 inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
                                          Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = default_parameters) {
-    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+    EOMGEN_FASTEST(forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p));
 }
 
 /// Number of links in the model file, fixed links included.
@@ -733,7 +771,7 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& 
     return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
 }
 inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = default_parameters) {
-    return frame_pose<double>(frame, q, p);
+    return EOMGEN_FASTEST(frame_pose<double>(frame, q, p));
 }
 
 /// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
@@ -747,7 +785,7 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Sca
     return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
 }
 inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = default_parameters) {
-    return frame_jacobian<double>(frame, q, p);
+    return EOMGEN_FASTEST(frame_jacobian<double>(frame, q, p));
 }
 
 /// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
@@ -763,7 +801,7 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 }
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = default_parameters) {
-    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+    return EOMGEN_FASTEST(frame_jacobian_dot_qd<double>(frame, q, qd, p));
 }
 
 /// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
@@ -821,7 +859,9 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     X[1](2, 3) = Scalar(0);
     X[1](3, 3) = 1.0;
 }
-inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = default_parameters) { frame_poses<double>(q, X, p); }
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = default_parameters) {
+    EOMGEN_FASTEST(frame_poses<double>(q, X, p));
+}
 
 /// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
 /// all frames (each sine and cosine and each subexpression computed once).
@@ -854,7 +894,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     J[1](5, 1) = 1.0;
 }
 inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = default_parameters) {
-    frame_jacobians<double>(q, J, p);
+    EOMGEN_FASTEST(frame_jacobians<double>(q, J, p));
 }
 
 /// Centre of mass of the whole system, base frame.
@@ -870,7 +910,9 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     c[1] = -cos_theta*p.l;
     return c;
 }
-inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = default_parameters) { return center_of_mass<double>(q, p); }
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(center_of_mass<double>(q, p));
+}
 
 /// Inverse dynamics with external wrenches on the links (see WrenchesT):
 /// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
@@ -885,7 +927,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
 }
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
                                const Parameters& p = default_parameters) {
-    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+    return EOMGEN_FASTEST(inverse_dynamics<double>(q, qd, qdd, f_ext, p));
 }
 
+#undef EOMGEN_FASTEST
 }  // namespace eom::cart_spring_pendulum

@@ -314,6 +314,36 @@ EOMGEN_INLINED lanes<double> operator*(double c, const lanes<double>& x) {
 #undef EOMGEN_LIKELY
 #undef EOMGEN_SINCOS_SSE2
 
+// The double functions on x86-64 processors with AVX2 and FMA (Intel since 2013, AMD
+// since 2015), where the including code is compiled for generic x86-64 (GCC's
+// default): each double overload below runs its template compiled a second
+// time, for AVX2 and FMA (three-operand instructions, in place of a register copy
+// before most SSE2 operations, and fused multiply-adds), chosen at each call by the
+// processor's features. Measured on the KUKA iiwa 7 with the geometry baked: about a
+// third fewer instructions (inverse_dynamics_derivatives 7,974 -> 5,331). The two
+// differ only in the roundings that fused multiply-adds save (the last bits of a
+// result). EOMGEN_NO_DISPATCH (or EOMGEN_NO_SIMD) keeps the generic code alone;
+// compiled for AVX2 and FMA already (-march=native, -march=x86-64-v3) there is nothing
+// to choose. GCC on ELF platforms (Linux, the BSDs); not Clang, whose flatten (14)
+// inlines only the lambda, so that the template would run as generic code.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && \
+    !(defined(__AVX2__) && defined(__FMA__)) && !defined(EOMGEN_NO_SIMD) && !defined(EOMGEN_NO_DISPATCH)
+/// call() compiled for AVX2 and FMA, with every function it calls inlined (flatten).
+template <class Call>
+__attribute__((target("avx2,fma"), flatten)) inline auto with_avx2(const Call& call) {
+    return call();
+}
+/// Whether this processor (and its operating system) runs AVX2 and FMA instructions.
+inline bool has_avx2() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+/// A call of a double template, run by with_avx2 where has_avx2().
+#define EOMGEN_FASTEST(...) (detail::has_avx2() ? detail::with_avx2([&] { return __VA_ARGS__; }) : __VA_ARGS__)
+/// Whether the double overloads run their AVX2 and FMA variant on this processor.
+inline bool dispatches_to_avx2() { return has_avx2(); }
+#else
+#define EOMGEN_FASTEST(...) (__VA_ARGS__)
+inline bool dispatches_to_avx2() { return false; }
+#endif
+
 // The loops over joints below have fixed lengths; unrolled (GCC and Clang: `GCC unroll`;
 // the macro is undefined again after them), they become straight-line code like the
 // rest of the header. -O2 alone does not unroll nested loops: with the geometry baked,
@@ -1074,7 +1104,9 @@ inline MatrixT<Scalar> mass_matrix(const VectorT<Scalar>& q, const ParametersT<S
     detail::sincos<Scalar>(q6, sin_q6, cos_q6);
     return detail::mass_matrix<Scalar>(q, p, sin_q2, cos_q2, sin_q3, cos_q3, sin_q4, cos_q4, sin_q5, cos_q5, sin_q6, cos_q6);
 }
-inline Matrix mass_matrix(const Vector& q, const Parameters& p = default_parameters) { return mass_matrix<double>(q, p); }
+inline Matrix mass_matrix(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(mass_matrix<double>(q, p));
+}
 
 /// H(q, qd) = C(q, qd) qd: centrifugal and Coriolis terms.
 template <class Scalar>
@@ -1412,7 +1444,9 @@ inline VectorT<Scalar> bias(const VectorT<Scalar>& q, const VectorT<Scalar>& qd,
     H[5] = n6_z;
     return H;
 }
-inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) { return bias<double>(q, qd, p); }
+inline Vector bias(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(bias<double>(q, qd, p));
+}
 
 /// G(q) = dV/dq: gravity and springs.
 template <class Scalar>
@@ -1530,7 +1564,9 @@ inline VectorT<Scalar> gravity(const VectorT<Scalar>& q, const ParametersT<Scala
     G[5] = n6_z;
     return G;
 }
-inline Vector gravity(const Vector& q, const Parameters& p = default_parameters) { return gravity<double>(q, p); }
+inline Vector gravity(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(gravity<double>(q, p));
+}
 
 /// C(q, qd) from the Christoffel symbols of M: H = C qd, dM/dt - 2 C skew-symmetric.
 template <class Scalar>
@@ -2131,7 +2167,7 @@ inline MatrixT<Scalar> coriolis(const VectorT<Scalar>& q, const VectorT<Scalar>&
     return C;
 }
 inline Matrix coriolis(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
-    return coriolis<double>(q, qd, p);
+    return EOMGEN_FASTEST(coriolis<double>(q, qd, p));
 }
 
 /// Inverse dynamics: tau = M(q) qdd + H(q, qd) + G(q) + D(qd).
@@ -2501,7 +2537,7 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
     return tau;
 }
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Parameters& p = default_parameters) {
-    return inverse_dynamics<double>(q, qd, qdd, p);
+    return EOMGEN_FASTEST(inverse_dynamics<double>(q, qd, qdd, p));
 }
 
 /// Forward dynamics: qdd solving M(q) qdd = tau - H(q, qd) - G(q) - D(qd)
@@ -2518,7 +2554,7 @@ inline VectorT<Scalar> forward_dynamics(const VectorT<Scalar>& q, const VectorT<
     return detail::cholesky_solve<Scalar>(L, tau - h);
 }
 inline Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau, const Parameters& p = default_parameters) {
-    return forward_dynamics<double>(q, qd, tau, p);
+    return EOMGEN_FASTEST(forward_dynamics<double>(q, qd, tau, p));
 }
 
 /// Kinetic energy T = 1/2 qd' M(q) qd.
@@ -2552,7 +2588,7 @@ inline Scalar kinetic_energy(const VectorT<Scalar>& q, const VectorT<Scalar>& qd
     return q3_dot*(M(2, 2)*half_q3_dot + q2_dot*M(2, 1) + q1_dot*M(2, 0)) + q2_dot*(M(1, 0)*q1_dot + M(1, 1)*half_q2_dot) + half_q1_dot*M(0, 0)*q1_dot + (M(4, 0)*q1_dot + q3_dot*M(4, 2) + q4_dot*M(4, 3) + q2_dot*M(4, 1) + M(4, 4)*half_q5_dot)*q5_dot + (half_q6_dot*M(5, 5) + M(5, 4)*q5_dot + q2_dot*M(5, 1) + q4_dot*M(5, 3) + M(5, 2)*q3_dot + M(5, 0)*q1_dot)*q6_dot + (M(3, 3)*half_q4_dot + q3_dot*M(3, 2) + q2_dot*M(3, 1) + q1_dot*M(3, 0))*q4_dot;
 }
 inline double kinetic_energy(const Vector& q, const Vector& qd, const Parameters& p = default_parameters) {
-    return kinetic_energy<double>(q, qd, p);
+    return EOMGEN_FASTEST(kinetic_energy<double>(q, qd, p));
 }
 
 /// Potential energy V(q): gravity and springs.
@@ -2582,7 +2618,9 @@ inline Scalar potential_energy(const VectorT<Scalar>& q, const ParametersT<Scala
     const Scalar x11 = cos_q5*x3 - sin_q5*x8;
     return -((sin_q6*x9 - x10*cos_q6)*p.rx6 + p.ry6*(x9*cos_q6 + x10*sin_q6) - x11*p.rz6 - x7)*p.m6*p.g + (x10*p.rx5 - p.ry5*x9 + x11*p.rz5 + x7)*p.m5*p.g + p.ry1*p.m1*p.g + (x9*p.rz4 + p.rx4*x8 + p.ry4*x3 + x7)*p.m4*p.g + (sin_q2*p.rx2 + p.ry2*cos_q2 + x0)*p.g*p.m2 + (p.rx3*x2 + x5 + p.rz3*x3)*p.m3*p.g;
 }
-inline double potential_energy(const Vector& q, const Parameters& p = default_parameters) { return potential_energy<double>(q, p); }
+inline double potential_energy(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(potential_energy<double>(q, p));
+}
 
 /// Derivatives of inverse dynamics: dtau_dq = d tau / d q and dtau_dqd = d tau / d qd
 /// at (q, qd, qdd), from the recursion differentiated symbolically (d tau / d qdd is M).
@@ -4083,7 +4121,7 @@ inline void inverse_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
 }
 inline void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& dtau_dq,
                                          Matrix& dtau_dqd, const Parameters& p = default_parameters) {
-    inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p);
+    EOMGEN_FASTEST(inverse_dynamics_derivatives<double>(q, qd, qdd, dtau_dq, dtau_dqd, p));
 }
 
 /// Derivatives of forward dynamics at (q, qd, tau): dqdd_dq = d qdd / d q,
@@ -4111,7 +4149,7 @@ inline void forward_dynamics_derivatives(const VectorT<Scalar>& q, const VectorT
 }
 inline void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dqdd_dq,
                                          Matrix& dqdd_dqd, Matrix& dqdd_dtau, const Parameters& p = default_parameters) {
-    forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p);
+    EOMGEN_FASTEST(forward_dynamics_derivatives<double>(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, p));
 }
 
 /// Number of links in the model file, fixed links included.
@@ -4815,7 +4853,7 @@ inline Eigen::Matrix<Scalar, 4, 4> frame_pose(int frame, const VectorT<Scalar>& 
     return Eigen::Matrix<Scalar, 4, 4>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
 }
 inline Eigen::Matrix4d frame_pose(int frame, const Vector& q, const Parameters& p = default_parameters) {
-    return frame_pose<double>(frame, q, p);
+    return EOMGEN_FASTEST(frame_pose<double>(frame, q, p));
 }
 
 /// Jacobian of frame `frame`: rows 0-2 the linear velocity of its origin, rows 3-5 its
@@ -4833,7 +4871,7 @@ inline Eigen::Matrix<Scalar, 6, dof> frame_jacobian(int frame, const VectorT<Sca
     return Eigen::Matrix<Scalar, 6, dof>::Constant(Scalar(std::numeric_limits<double>::quiet_NaN()));
 }
 inline Eigen::Matrix<double, 6, dof> frame_jacobian(int frame, const Vector& q, const Parameters& p = default_parameters) {
-    return frame_jacobian<double>(frame, q, p);
+    return EOMGEN_FASTEST(frame_jacobian<double>(frame, q, p));
 }
 
 /// Jdot qd of frame `frame` (rows as frame_jacobian): the frame's acceleration when
@@ -4853,7 +4891,7 @@ inline Eigen::Matrix<Scalar, 6, 1> frame_jacobian_dot_qd(int frame, const Vector
 }
 inline Eigen::Matrix<double, 6, 1> frame_jacobian_dot_qd(int frame, const Vector& q, const Vector& qd,
                                                          const Parameters& p = default_parameters) {
-    return frame_jacobian_dot_qd<double>(frame, q, qd, p);
+    return EOMGEN_FASTEST(frame_jacobian_dot_qd<double>(frame, q, qd, p));
 }
 
 /// Every frame's pose and Jacobian at once, frame k (an index into frame_names) at
@@ -5035,7 +5073,9 @@ inline void frame_poses(const VectorT<Scalar>& q, FramePosesT<Scalar>& X, const 
     X[5](2, 3) = x30;
     X[5](3, 3) = 1.0;
 }
-inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = default_parameters) { frame_poses<double>(q, X, p); }
+inline void frame_poses(const Vector& q, FramePoses& X, const Parameters& p = default_parameters) {
+    EOMGEN_FASTEST(frame_poses<double>(q, X, p));
+}
 
 /// The Jacobian of every frame, J[k] = frame_jacobian(k, q, p), from one program for
 /// all frames (each sine and cosine and each subexpression computed once).
@@ -5233,7 +5273,7 @@ inline void frame_jacobians(const VectorT<Scalar>& q, FrameJacobiansT<Scalar>& J
     J[5](5, 5) = x4*cos_q5 - sin_q5*x10*cos_q4;
 }
 inline void frame_jacobians(const Vector& q, FrameJacobians& J, const Parameters& p = default_parameters) {
-    frame_jacobians<double>(q, J, p);
+    EOMGEN_FASTEST(frame_jacobians<double>(q, J, p));
 }
 
 /// Centre of mass of the whole system, base frame.
@@ -5280,7 +5320,9 @@ inline Eigen::Matrix<Scalar, 3, 1> center_of_mass(const VectorT<Scalar>& q, cons
     c[2] = (p.ry1*p.m1 + p.m6*(x23 - (x21*sin_q6 + sin_q4*x2*cos_q6)*p.ry6 + p.rz6*x22 + (x21*cos_q6 - sin_q4*x2*sin_q6)*p.rx6 + x20 + x24) + p.m5*(x23 + x21*p.rx5 + x22*p.rz5 - p.ry5*sin_q4*x2 + x20 + x24) + p.m4*(p.ry4*x4 + x23 + x2*cos_q4*p.rx4 + x20 + sin_q4*x2*p.rz4 + x24) + p.m3*(x23 + p.rz3*x4 + p.rx3*x2 + x20) + (x23 + sin_q2*p.rx2 + p.ry2*cos_q2)*p.m2)*x0;
     return c;
 }
-inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = default_parameters) { return center_of_mass<double>(q, p); }
+inline Eigen::Vector3d center_of_mass(const Vector& q, const Parameters& p = default_parameters) {
+    return EOMGEN_FASTEST(center_of_mass<double>(q, p));
+}
 
 /// Inverse dynamics with external wrenches on the links (see WrenchesT):
 /// tau = M qdd + H + G + D - sum_k J_k' f_ext.col(k), J_k the Jacobian of link k's frame.
@@ -5341,7 +5383,8 @@ inline VectorT<Scalar> inverse_dynamics(const VectorT<Scalar>& q, const VectorT<
 }
 inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Wrenches& f_ext,
                                const Parameters& p = default_parameters) {
-    return inverse_dynamics<double>(q, qd, qdd, f_ext, p);
+    return EOMGEN_FASTEST(inverse_dynamics<double>(q, qd, qdd, f_ext, p));
 }
 
+#undef EOMGEN_FASTEST
 }  // namespace eom::puma560

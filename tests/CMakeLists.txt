@@ -74,11 +74,13 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalar
 # CppEmitterCheck.ScalarTemplatesAgreeWithDouble and check the derivatives against
 # central differences alone.
 set(EOMGEN_SCALAR_CHECKS two_link_planar three_link_planar puma560 gripper kuka_iiwa7 random_chain_1)
-# The shipped models' checkers are compiled at -O1 (the optimiser's warnings, such as
-# -Wmaybe-uninitialized, on the code users build); the random and CAD chains' at -O0:
+# The shipped models' checkers are compiled at -O2, as users build the headers (the
+# optimiser's warnings, such as -Wmaybe-uninitialized; and on x86-64 the double
+# overloads' AVX2 variant with the fused multiply-adds that GCC forms from -O2 on, so
+# that it is what the checks compare with the references); the random and CAD chains' at -O0:
 # GCC 12 takes minutes per chain at -O1 on their large straight-line functions (7 min
 # for a 5-joint random chain's, 6 s at -O0), and what they check is the values.
-set(EOMGEN_CHECK_OPTIMIZE -O1)
+set(EOMGEN_CHECK_OPTIMIZE -O2)
 # The headers are generated with the regressor functions (--regressor --adaptive);
 # EOMGEN_CHECK_REGRESSOR OFF around a model leaves them out.
 set(EOMGEN_CHECK_REGRESSOR ON)

@@ -318,13 +318,6 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
         const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, rt.defaults.empty() ? nullptr : rt.defaults.data());
         const VectorXd d = rt.in_double(s.q, s.qd, s.qdd, tau);
         ASSERT_EQ(d.size(), at.size());
-        // The template at double is the double API.
-        ASSERT_EQ(d.segment(at.tau(), n), tau);
-        MatrixXd wrenches(6, rt.n_links);
-        for (int c = 0; c < rt.n_links; ++c)
-            for (int r = 0; r < 6; ++r) wrenches(r, c) = t::test_wrench(r, c);
-        ASSERT_EQ(d.segment(at.tau_wrenches(), n),
-                  rt.inverse_dynamics_wrenches(s.q, s.qd, s.qdd, wrenches, rt.defaults.empty() ? nullptr : rt.defaults.data()));
         const VectorXd f = rt.in_float(s.q, s.qd, s.qdd, tau);
         const MatrixXd iv = rt.in_interval(s.q, s.qd, s.qdd, tau);
         const MatrixXd ad = rt.in_autodiff(s.q, s.qd, s.qdd, tau);
@@ -369,6 +362,97 @@ TEST(CppEmitterCheck, ScalarTemplatesAgreeWithDouble) {
             ASSERT_LT(rel_err(dad, fd.middleRows(b.first, b.size)), 1e-6) << "AutoDiffScalar derivatives vs central differences";
         }
     }
+}
+
+// Every double function's outputs at one state through the double overloads, in the
+// layout of OutputsLayout (as GeneratedFunctions::in_double gives the templates').
+VectorXd double_api_outputs(const t::GeneratedFunctions& g, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd,
+                            const VectorXd& tau) {
+    const int n = g.dof;
+    const int frames = static_cast<int>(g.frame_names.size());
+    const t::OutputsLayout at{n, frames, g.n_links};
+    const double* p = g.defaults.empty() ? nullptr : g.defaults.data();
+    VectorXd out = VectorXd::Zero(at.size());
+    const auto put = [&](int first, const MatrixXd& A) { out.segment(first, A.size()) = A.reshaped(); };
+    put(at.M(), g.mass_matrix(q, p));
+    put(at.C(), g.coriolis(q, qd, p));
+    out.segment(at.H(), n) = g.bias(q, qd, p);
+    out.segment(at.G(), n) = g.gravity(q, p);
+    out.segment(at.tau(), n) = g.inverse_dynamics(q, qd, qdd, p);
+    out.segment(at.qdd(), n) = g.forward_dynamics(q, qd, tau, p);
+    out[at.T()] = g.kinetic_energy(q, qd, p);
+    out[at.V()] = g.potential_energy(q, p);
+    MatrixXd A, B, D;
+    g.inverse_dynamics_derivatives(q, qd, qdd, p, A, B);
+    put(at.dtau_dq(), A);
+    put(at.dtau_dqd(), B);
+    g.forward_dynamics_derivatives(q, qd, tau, p, A, B, D);
+    put(at.dqdd_dq(), A);
+    put(at.dqdd_dqd(), B);
+    put(at.dqdd_dtau(), D);
+    const std::vector<Eigen::Matrix4d> all_X = g.frame_poses(q, p);
+    const std::vector<MatrixXd> all_J = g.frame_jacobians(q, p);
+    for (int k = 0; k < frames; ++k) {
+        put(at.poses() + 16 * k, g.frame_pose(k, q, p));
+        put(at.jacobians() + 6 * n * k, g.frame_jacobian(k, q, p));
+        out.segment(at.jdot_qd() + 6 * k, 6) = g.frame_jacobian_dot_qd(k, q, qd, p);
+        put(at.all_poses() + 16 * k, all_X[static_cast<size_t>(k)]);
+        put(at.all_jacobians() + 6 * n * k, all_J[static_cast<size_t>(k)]);
+    }
+    out.segment(at.com(), 3) = g.center_of_mass(q, p);
+    MatrixXd wrenches(6, g.n_links);
+    for (int c = 0; c < g.n_links; ++c)
+        for (int r = 0; r < 6; ++r) wrenches(r, c) = t::test_wrench(r, c);
+    out.segment(at.tau_wrenches(), n) = g.inverse_dynamics_wrenches(q, qd, qdd, wrenches, p);
+    return out;
+}
+
+// The double overloads are the templates at double: the same code where they call the
+// template, and where they run its AVX2 and FMA variant (x86-64 code compiled for
+// generic x86-64, on a processor with both), the same up to the roundings that fused
+// multiply-adds save: within a few units in the last place of each function's
+// largest entry, amplified by M's condition where M is solved.
+TEST(CppEmitterCheck, DoubleOverloadsAreTheTemplatesAtDouble) {
+    const eomgen::Model model = eomgen::load_model(t::kModelPath);
+    const t::NumericModel m(model);
+    const t::GeneratedFunctions& rt = t::runtime_header();
+    if (!rt.in_double) GTEST_SKIP() << "the templates are instantiated on the models of EOMGEN_SCALAR_CHECKS (tests/CMakeLists.txt)";
+    const int n = rt.dof;
+    const t::OutputsLayout at{n, static_cast<int>(rt.frame_names.size()), rt.n_links};
+    RecordProperty("dispatches_to_avx2", rt.dispatches_to_avx2 ? "yes" : "no");
+    std::mt19937 e(777u);
+    int differing = 0;
+    for (int k = 0; k < kStates / 20; ++k) {
+        SCOPED_TRACE("state " + std::to_string(k));
+        const State s = random_state(m, e);
+        const VectorXd tau = rt.inverse_dynamics(s.q, s.qd, s.qdd, rt.defaults.empty() ? nullptr : rt.defaults.data());
+        const VectorXd api = double_api_outputs(rt, s.q, s.qd, s.qdd, tau);
+        const VectorXd d = rt.in_double(s.q, s.qd, s.qdd, tau);
+        ASSERT_EQ(api.size(), d.size());
+        if (!rt.dispatches_to_avx2) {
+            for (int i = 0; i < d.size(); ++i) {
+                if (std::isnan(api[i]) && std::isnan(d[i])) continue;
+                ASSERT_EQ(api[i], d[i]) << "entry " << i;
+            }
+            continue;
+        }
+        const bool invertible = well_conditioned(m, s.q);
+        const auto block = [&](const char* name, int first, int size, double tol) {
+            SCOPED_TRACE(name);
+            ASSERT_LE(rel_err(api.segment(first, size), d.segment(first, size)), tol);
+        };
+        block("up to forward dynamics", at.M(), at.qdd(), 1e-13);
+        block("energies and inverse dynamics derivatives", at.T(), at.dqdd_dq() - at.T(), 1e-13);
+        if (invertible) block("forward dynamics", at.qdd(), n, 1e-10);
+        if (invertible) block("forward dynamics derivatives", at.dqdd_dq(), at.poses() - at.dqdd_dq(), 1e-10);
+        // Poses, Jacobians and J̇q̇; the centre of mass is NaN without mass.
+        block("kinematics", at.poses(), at.com() - at.poses(), 1e-13);
+        if (std::isfinite(d[at.com()])) block("centre of mass", at.com(), 3, 1e-13);
+        block("kinematics of every frame at once and tau with wrenches", at.tau_wrenches(), at.size() - at.tau_wrenches(), 1e-13);
+        for (int i = 0; i < d.size(); ++i) differing += api[i] != d[i] && !(std::isnan(api[i]) && std::isnan(d[i]));
+    }
+    // (At -O1 and -O0, GCC forms no fused multiply-adds: the bits may then all agree.)
+    RecordProperty("entries_differing_in_rounding", differing);
 }
 
 // The generated derivatives: ∂tau/∂q, ∂tau/∂qd equal the derivatives that

@@ -17,6 +17,9 @@ struct GeneratedFunctions {
     int dof = 0;
     /// sizeof(Parameters): one double per parameter, model order (1 when none).
     std::size_t parameter_bytes = 0;
+    /// Whether the double overloads run the header's AVX2 and FMA variant of the
+    /// templates here (chosen at run time; see the header's EOMGEN_FASTEST).
+    bool dispatches_to_avx2 = false;
     /// Parameters{} as doubles: the defaults the header was generated with.
     std::vector<double> defaults;
     // `p` points to the parameters as doubles (nullptr: none).

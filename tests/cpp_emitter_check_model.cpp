@@ -62,6 +62,7 @@ std::vector<double> defaults() {
         eomgen::test::GeneratedFunctions f;                                                                 \
         f.dof = NS::dof;                                                                                    \
         f.parameter_bytes = sizeof(P);                                                                      \
+        f.dispatches_to_avx2 = NS::detail::dispatches_to_avx2();                                            \
         f.defaults = defaults<P>();                                                                         \
         f.mass_matrix = [](const V& q, const double* p) -> Eigen::MatrixXd {                                \
             return NS::mass_matrix(q, parameters<P>(p));                                                    \

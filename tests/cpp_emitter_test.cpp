@@ -115,7 +115,7 @@ TEST(exam_cpp_emitter, regressor_functions_with_the_option) {
     const std::string with = emit("--regressor");
     EXPECT_EQ(plain.find("regressor("), std::string::npos);
     EXPECT_EQ(plain.find("n_standard"), std::string::npos);
-    const std::string closing = "}  // namespace eom::two_link_planar\n";
+    const std::string closing = "#undef EOMGEN_FASTEST\n}  // namespace eom::two_link_planar\n";
     ASSERT_GE(plain.size(), closing.size());
     ASSERT_EQ(plain.substr(plain.size() - closing.size()), closing);
     EXPECT_EQ(with.substr(0, plain.size() - closing.size()), plain.substr(0, plain.size() - closing.size()))
