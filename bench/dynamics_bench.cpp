@@ -2,7 +2,9 @@
 // models, in one process: inverse dynamics (KDL ChainIdSolver_RNE), mass matrix,
 // gravity (KDL ChainDynParam), forward dynamics, the derivatives of inverse and
 // forward dynamics, and every link's Jacobian (frame_jacobians at once, frame_jacobian
-// link by link; KDL ChainJntToJacSolver link by link). Run: build/bench/bench
+// link by link; KDL ChainJntToJacSolver link by link). The double functions run the
+// header's AVX2 variant where the processor has AVX2 and FMA; the *_sse2 benchmarks
+// call the templates at double, the SSE2 code. Run: build/bench/bench
 #include <benchmark/benchmark.h>
 
 #include <kdl/chaindynparam.hpp>
@@ -134,6 +136,45 @@ struct Kuka {
             benchmark::DoNotOptimize(dtau);                                                      \
         }                                                                                        \
     }                                                                                            \
+    /* the same through the templates at double: the SSE2 code, which the double  */             \
+    /* overloads run where the processor lacks AVX2 and FMA (generated-api.md)    */             \
+    void NAME##_inverse_dynamics_sse2(benchmark::State& st) {                                    \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::inverse_dynamics<double>(s.q, s.qd, s.qdd, s.p);                        \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_forward_dynamics_sse2(benchmark::State& st) {                                    \
+        State<TAG> s;                                                                            \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            auto r = NS::forward_dynamics<double>(s.q, s.qd, s.tau, s.p);                        \
+            benchmark::DoNotOptimize(r);                                                         \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_inverse_dynamics_derivatives_sse2(benchmark::State& st) {                        \
+        State<TAG> s;                                                                            \
+        NS::Matrix dq, dqd;                                                                      \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            NS::inverse_dynamics_derivatives<double>(s.q, s.qd, s.qdd, dq, dqd, s.p);            \
+            benchmark::DoNotOptimize(dq);                                                        \
+            benchmark::DoNotOptimize(dqd);                                                       \
+        }                                                                                        \
+    }                                                                                            \
+    void NAME##_forward_dynamics_derivatives_sse2(benchmark::State& st) {                        \
+        State<TAG> s;                                                                            \
+        NS::Matrix dq, dqd, dtau;                                                                \
+        for (auto _ : st) {                                                                      \
+            benchmark::DoNotOptimize(s.q);                                                       \
+            NS::forward_dynamics_derivatives<double>(s.q, s.qd, s.tau, dq, dqd, dtau, s.p);      \
+            benchmark::DoNotOptimize(dq);                                                        \
+            benchmark::DoNotOptimize(dqd);                                                       \
+            benchmark::DoNotOptimize(dtau);                                                      \
+        }                                                                                        \
+    }                                                                                            \
     void NAME##_regressor(benchmark::State& st) {                                                \
         State<TAG> s;                                                                            \
         for (auto _ : st) {                                                                      \
@@ -180,7 +221,11 @@ struct Kuka {
     BENCHMARK(NAME##_forward_dynamics_derivatives);                                              \
     BENCHMARK(NAME##_mass_matrix);                                                               \
     BENCHMARK(NAME##_gravity);                                                                   \
-    BENCHMARK(NAME##_forward_dynamics);
+    BENCHMARK(NAME##_forward_dynamics);                                                          \
+    BENCHMARK(NAME##_inverse_dynamics_sse2);                                                     \
+    BENCHMARK(NAME##_inverse_dynamics_derivatives_sse2);                                         \
+    BENCHMARK(NAME##_forward_dynamics_derivatives_sse2);                                         \
+    BENCHMARK(NAME##_forward_dynamics_sse2);
 
 #define KDL_BENCHMARKS(NAME, FILE)                                                               \
     void NAME##_kdl_rne(benchmark::State& st) {                                                  \

@@ -258,7 +258,14 @@ EOMGEN_INLINED lanes<double> operator-(const lanes<double>& x, const lanes<doubl
     return lanes<double>(_mm_sub_pd(x.v, y.v));
 }
 EOMGEN_INLINED lanes<double> operator-(const lanes<double>& x) {
+#if defined(__GNUC__)
+    // As a vector negation (GCC's and Clang's vector extension, as _mm_add_pd is
+    // written in their headers), which the optimiser folds into the sums it enters,
+    // -a + b as b - a; an XOR with the sign bits it would not.
+    return lanes<double>(-x.v);
+#else
     return lanes<double>(_mm_xor_pd(x.v, _mm_set1_pd(-0.0)));
+#endif
 }
 EOMGEN_INLINED lanes<double> operator*(const lanes<double>& x, const lanes<double>& y) {
     return lanes<double>(_mm_mul_pd(x.v, y.v));
