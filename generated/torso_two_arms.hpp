@@ -281,7 +281,7 @@ EOMGEN_INLINED lanes<double> operator*(double c, const lanes<double>& x) {
 // time, for AVX2 and FMA (three-operand instructions, in place of a register copy
 // before most SSE2 operations, and fused multiply-adds), chosen at each call by the
 // processor's features. Measured on the KUKA iiwa 7 with the geometry baked: about a
-// third fewer instructions (inverse_dynamics_derivatives 7,974 -> 5,331). The two
+// third fewer instructions (inverse_dynamics_derivatives 7,879 -> 5,267). The two
 // differ only in the roundings that fused multiply-adds save (the last bits of a
 // result). EOMGEN_NO_DISPATCH (or EOMGEN_NO_SIMD) keeps the generic code alone;
 // compiled for AVX2 and FMA already (-march=native, -march=x86-64-v3) there is nothing
