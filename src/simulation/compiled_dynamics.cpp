@@ -259,7 +259,10 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
         throw std::runtime_error("D and Q of the wrong size for the compiled dynamics");
     const std::string source = wrapper_source(header, header_namespace, parameters, power_terms);
     const std::optional<std::string> compiler = find_compiler();
-    const std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-shared", "-fPIC"};
+    // EOMGEN_NO_DISPATCH: the header's SSE2 code alone, not its AVX2 variant beside it
+    // (docs/generated-api.md, compiler flags): the functions are compiled once, not
+    // twice, and a simulation writes the same numbers on every x86-64 processor.
+    const std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-DEOMGEN_NO_DISPATCH", "-shared", "-fPIC"};
     const std::string eigen = eigen_include_dir();
     std::string key_text = source + "\n--eomgen " EOMGEN_VERSION "\n--abi " + std::to_string(kAbiVersion) + "\n";
     for (const auto& f : flags) key_text += f + " ";
