@@ -297,12 +297,12 @@ template <class Call>
 __attribute__((target("avx2,fma"), flatten)) inline auto with_avx2(const Call& call) {
     return call();
 }
-/// Whether this processor (and its operating system) runs AVX2 and FMA instructions.
-inline bool has_avx2() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
-/// A call of a double template, run by with_avx2 where has_avx2().
-#define EOMGEN_FASTEST(...) (detail::has_avx2() ? detail::with_avx2([&] { return __VA_ARGS__; }) : __VA_ARGS__)
-/// Whether the double overloads run their AVX2 and FMA variant on this processor.
-inline bool dispatches_to_avx2() { return has_avx2(); }
+/// Whether the double overloads run their AVX2 and FMA variant: whether this processor
+/// (and its operating system) runs AVX2 and FMA instructions.
+inline bool dispatches_to_avx2() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+/// A call of a double template, run by with_avx2 where dispatches_to_avx2().
+#define EOMGEN_FASTEST(...) \
+    (detail::dispatches_to_avx2() ? detail::with_avx2([&] { return __VA_ARGS__; }) : __VA_ARGS__)
 #else
 #define EOMGEN_FASTEST(...) (__VA_ARGS__)
 inline bool dispatches_to_avx2() { return false; }
