@@ -228,9 +228,9 @@ add_test(NAME install_package
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_package)
 set_tests_properties(install_package PROPERTIES TIMEOUT 600 LABELS install)
 
-# The C, Python and MATLAB/Octave outputs, executed (target_emitters_test.cpp): the
-# C++ header's compiler and Eigen, gcc for C99, Debian's python3 with NumPy (not a
-# python3 earlier on PATH without it) and GNU Octave.
+# The C, Python and MATLAB/Octave outputs, executed (target_emitters_test.cpp,
+# code_text_test.cpp): the C++ header's compiler and Eigen, gcc for C99, Debian's
+# python3 with NumPy (not a python3 earlier on PATH without it) and GNU Octave.
 find_program(EOMGEN_TEST_CC_PROGRAM NAMES gcc cc REQUIRED)
 find_program(EOMGEN_TEST_PYTHON_PROGRAM NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT EOMGEN_TEST_PYTHON_PROGRAM)
@@ -239,9 +239,12 @@ endif()
 find_program(EOMGEN_TEST_OCTAVE_PROGRAM NAMES octave-cli octave REQUIRED)
 get_target_property(EOMGEN_TEST_EIGEN_DIRS Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET EOMGEN_TEST_EIGEN_DIRS 0 EOMGEN_TEST_EIGEN_DIR)
-target_compile_definitions(target_emitters_test PRIVATE
-  EOMGEN_TEST_CXX="${CMAKE_CXX_COMPILER}"
-  EOMGEN_TEST_EIGEN="${EOMGEN_TEST_EIGEN_DIR}"
-  EOMGEN_TEST_CC="${EOMGEN_TEST_CC_PROGRAM}"
-  EOMGEN_TEST_PYTHON="${EOMGEN_TEST_PYTHON_PROGRAM}"
-  EOMGEN_TEST_OCTAVE="${EOMGEN_TEST_OCTAVE_PROGRAM}")
+# code_text_test.cpp runs the same consumers on hostile text.
+foreach(consumer_test target_emitters_test code_text_test)
+  target_compile_definitions(${consumer_test} PRIVATE
+    EOMGEN_TEST_CXX="${CMAKE_CXX_COMPILER}"
+    EOMGEN_TEST_EIGEN="${EOMGEN_TEST_EIGEN_DIR}"
+    EOMGEN_TEST_CC="${EOMGEN_TEST_CC_PROGRAM}"
+    EOMGEN_TEST_PYTHON="${EOMGEN_TEST_PYTHON_PROGRAM}"
+    EOMGEN_TEST_OCTAVE="${EOMGEN_TEST_OCTAVE_PROGRAM}")
+endforeach()

@@ -159,7 +159,7 @@ TEST(ExpectedResult, TheFileIsReadOrItsAbsenceReported) {
         read_expected_file("/nonexistent/expected.yaml");
         ADD_FAILURE() << "no error for a missing file";
     } catch (const ModelError& e) {
-        EXPECT_EQ(std::string(e.what()), "/nonexistent/expected.yaml: error: cannot read the file");
+        EXPECT_EQ(std::string(e.what()), "/nonexistent/expected.yaml: error: cannot open the expected-result file: No such file or directory");
     }
 }
 

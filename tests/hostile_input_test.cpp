@@ -563,3 +563,40 @@ TEST(hostile_input_expression, NestedPowersParseQuickly) {
     });
     EXPECT_LT(t, 5.0);
 }
+
+// ---------------------------------------------------------------------------
+// Input files are read with a bound (model/input_file.hpp, issue 31): a device is
+// refused before it is read, a pipe that runs on at its size limit, each at the file
+// with exit status 2, quickly.
+
+TEST(hostile_input_files, DevicesAreRefusedAsEveryInput) {
+    const std::string eomgen = eomgen::test::eomgen_binary(), model = eomgen::test::model_path("two_link_planar.yaml");
+    const double t = seconds([&] {
+        auto r = eomgen::test::run_command(eomgen + " derive /dev/zero --json /dev/null");
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find("/dev/zero: error: the model file is a device, not a file"), std::string::npos) << r.output;
+        r = eomgen::test::run_command(eomgen + " check " + model + " /dev/zero");
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find("/dev/zero: error: the expected-result file is a device"), std::string::npos) << r.output;
+        r = eomgen::test::run_command(eomgen + " identify " + model + " /dev/urandom");
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find("/dev/urandom: error: the data file is a device"), std::string::npos) << r.output;
+    });
+    EXPECT_LT(t, 30.0);
+}
+
+TEST(hostile_input_files, PipesAreReadUpToTheirLimit) {
+    const std::string eomgen = eomgen::test::eomgen_binary(), model = eomgen::test::model_path("two_link_planar.yaml");
+    // bash for the process substitution; `head -c` ends the pipe past the limit.
+    auto r = eomgen::test::run_command("bash -c '" + eomgen + " derive <(head -c 70000000 /dev/zero)'");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("error: the model file is larger than 64 MiB, its limit"), std::string::npos) << r.output;
+    r = eomgen::test::run_command("bash -c '" + eomgen + " check " + model + " <(yes M: | head -c 17000000)'");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("error: the expected-result file is larger than 16 MiB, its limit"), std::string::npos)
+        << r.output;
+    // A model through a pipe is read as a file is.
+    r = eomgen::test::run_command("bash -c '" + eomgen + " derive <(cat " + model + ")'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("M22 = m2*L2^2/3"), std::string::npos) << r.output;
+}

@@ -59,7 +59,8 @@ std::string c_field(const std::string& name) { return name == "restrict" ? name 
 std::string matlab_field(const std::string& name) {
     for (const char* keyword : {"end", "function", "if", "for", "while", "switch", "global"})
         if (name == keyword) return name + "_";
-    return name;
+    // (at most 63 characters: the first 48, numbered; one such name in the tests)
+    return name.size() > 63 ? name.substr(0, 48) + "_1" : name;
 }
 
 // The drivers of the four targets for `model`; the states file has one state a
@@ -265,6 +266,21 @@ TEST(target_emitters, cad_chain_symbolic_6_joints) {
 // the lecture-form simplification.
 TEST(target_emitters, random_chain_5_joints) {
     check_written_model(eomgen::test::random_chain_yaml(4, 5), "--simplify never");
+}
+
+// Names as long as CAD exports write them: two 55-character coordinates (their
+// _ddot names are longer than MATLAB's 63 characters) and a 64-character parameter.
+// The MATLAB emitter once appended '_' to such names forever (issue 31).
+TEST(target_emitters, names_longer_than_matlab_allows) {
+    const std::string a(55, 'a'), b = std::string(54, 'b') + "2", length = "link_length_" + std::string(52, 'x');
+    ASSERT_EQ(length.size(), 64u);
+    check_written_model("name: long_names\ngravity: [0, -g, 0]\nparameters:\n  " + length +
+                        ": 0.8123456789\n  m: 1.2345678\n  g: 9.81\nlinks:\n"
+                        "  - name: link1\n    joint: {name: " + a + ", type: revolute, axis: [0, 0, 1]}\n"
+                        "    mass: m\n    com: [" + length + "/2, 0, 0]\n    inertia: {izz: m*" + length + "^2/12}\n"
+                        "  - name: link2\n    origin: {xyz: [" + length + ", 0, 0]}\n"
+                        "    joint: {name: " + b + ", type: revolute, axis: [0, 0, 1]}\n"
+                        "    mass: m\n    com: [0.3, 0, 0]\n    inertia: {izz: 0.02}\n");
 }
 
 // Coordinates and parameters named like keywords and builtins of the targets

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "model/input_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_input.hpp"
 #include "cli/output_file.hpp"
@@ -45,12 +46,7 @@ std::string sci(double v, int digits = 3) {
 }
 
 std::string read_data(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ModelError({path, 0, 0}, "cannot read the data file");
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (in.bad()) throw ModelError({path, 0, 0}, "cannot read the data file");
-    return s.str();
+    return read_input_file(path, kMaxDataFileBytes, "data file");
 }
 
 int run_identify(const IdentifyArgs& args) {

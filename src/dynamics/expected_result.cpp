@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/input_file.hpp"
 #include "model/expression.hpp"
 #include "model/trig_abbreviations.hpp"
 #include "simplification/evaluator.hpp"
@@ -149,11 +150,7 @@ bool free_of_state(const Model& model, const GiNaC::ex& e) {
 }  // namespace
 
 std::string read_expected_file(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw ModelError(SourceLocation{path, 0, 0}, "cannot read the file");
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
+    return read_input_file(path, kMaxExpectedFileBytes, "expected-result file");
 }
 
 std::vector<ExpectedEntry> read_expected_results(const Model& model, const Dynamics& d, const std::string& text,

@@ -45,13 +45,6 @@ CodeStyle c_style(const std::string& prefix) {
     return style;
 }
 
-// Text inside a /* */ comment.
-std::string in_comment(const std::string& s) {
-    std::string out = one_line(s);
-    for (size_t at; (at = out.find("*/")) != std::string::npos;) out.replace(at, 2, "* /");
-    return out;
-}
-
 class CEmitter {
 public:
     explicit CEmitter(const CodePlan& plan)
@@ -91,7 +84,7 @@ private:
             if (field != par.name) doc = "parameter '" + par.name + "'" + (doc.empty() ? "" : ": " + doc);
             if (!par.value) doc += std::string(doc.empty() ? "" : "; ") + "no default in the model";
             s += "    double " + field + ";";
-            if (!doc.empty()) s += " /**< " + in_comment(doc) + " */";
+            if (!doc.empty()) s += " /**< " + comment_text(doc) + " */";
             s += "\n";
             defaults += "    p." + field + " = " + (par.value ? double_literal(*par.value, "C") : std::string("0.0")) + ";\n";
         }
@@ -111,7 +104,7 @@ private:
         if (f.shape == Shape::Vector) doc += ": " + f.result + "[dof]";
         if (f.shape == Shape::Matrix || f.shape == Shape::SymmetricMatrix) doc += ": " + f.result + "[dof*dof], by rows";
         if (fd) doc += ": qdd[dof]. Returns 0, or -1 (qdd unset) when M is not positive definite";
-        std::string s = "/** " + in_comment(doc) + ". */\n";
+        std::string s = "/** " + comment_text(doc) + ". */\n";
         s += "static inline " + std::string(scalar ? "double " : fd ? "int " : "void ") + name_ + "_" + f.plan->function + "(";
         for (const auto& a : f.arguments) s += "const double " + a + "[], ";
         s += "const " + name_ + "_parameters* p" + (scalar ? "" : ", double " + f.result + "[]") + ") {\n";

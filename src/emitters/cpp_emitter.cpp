@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "emitters/code_text.hpp"
 #include "emitters/cpp_expression.hpp"
 #include "simplification/canonical_order.hpp"
 #include "simplification/paired_derivative.hpp"
@@ -40,25 +41,6 @@ const std::set<std::string> kReserved = {
     // the elementary functions, declared in the bodies with `using std::NAME;`
     "sin", "cos", "tan", "sqrt", "exp", "log", "pow", "abs", "tanh", "sinh", "cosh", "asin", "acos", "atan", "atan2"};
 
-// Text for a // comment: one line, and no backslash at its end (with the newline
-// after it, a backslash would continue the comment onto the next line of code).
-std::string one_line(const std::string& s) {
-    std::string out;
-    for (char c : s) out += (c == '\n' || c == '\r') ? ' ' : c;
-    while (!out.empty() && (out.back() == '\\' || std::isspace(static_cast<unsigned char>(out.back())))) out.pop_back();
-    return out;
-}
-
-// `s` inside a C++ string literal: backslashes and quotes escaped.
-std::string cpp_string_literal_body(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '\\' || c == '"') out += '\\';
-        out += c;
-    }
-    return out;
-}
-
 // The function arguments a body may read (p is always an argument).
 enum Arg { ArgQ = 1, ArgQd = 2, ArgQdd = 4, ArgP = 8 };
 
@@ -89,8 +71,8 @@ public:
     CppCode run() {
         std::map<std::string, std::string> v;
         v["version"] = EOMGEN_VERSION;
-        v["model_file"] = plan_.model_file;
-        v["title"] = one_line(model_.title.empty() ? model_.name : model_.title + " (" + model_.name + ")");
+        v["model_file"] = comment_text(plan_.model_file);
+        v["title"] = comment_text(model_.title.empty() ? model_.name : model_.title + " (" + model_.name + ")");
         std::string coords;
         for (int i = 0; i < n_; ++i) coords += (i ? ", " : "") + model_.coordinate(i).name;
         v["coordinates"] = coords.empty() ? "none" : coords;
@@ -125,7 +107,7 @@ private:
         std::string s;
         for (const auto& par : model_.parameters) {
             s += "    Scalar " + par.name + " = Scalar(" + (par.value ? cpp_double(*par.value) : std::string("0.0")) + ");";
-            std::string doc = one_line(par.doc);
+            std::string doc = comment_text(par.doc);
             if (!par.value) doc += std::string(doc.empty() ? "" : "; ") + "no default in the model";
             if (!doc.empty()) s += "  ///< " + doc;
             s += "\n";
@@ -261,7 +243,7 @@ private:
             const TempNote* note = p.note(p.temps[i]);
             const std::string this_section = note ? note->section : "";
             if (this_section != section) {
-                s << "    // " << (this_section.empty() ? "combined" : one_line(this_section)) << "\n";
+                s << "    // " << (this_section.empty() ? "combined" : comment_text(this_section)) << "\n";
                 section = this_section;
             }
             if (partner[i] >= 0 && joined[i] >= 0) {
@@ -370,7 +352,7 @@ private:
         const FunctionPlan& f = plan_.forward_dynamics;
         const Program& p = f.best().program;
         std::string s = "/// M(q) and h = H(q, qd) + G(q) + D(qd), for forward_dynamics and\n"
-                        "/// forward_dynamics_derivatives (" + one_line(f.best().formulation) + ").\n"
+                        "/// forward_dynamics_derivatives (" + comment_text(f.best().formulation) + ").\n"
                         "template <class Scalar>\n"
                         "inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, "
                         "const ParametersT<Scalar>& p,\n"
@@ -660,7 +642,7 @@ private:
         for (size_t k = 0; k < frames.size(); ++k) {
             const std::vector<ex> outputs(program.outputs.begin() + static_cast<long>(k * per_frame),
                                           program.outputs.begin() + static_cast<long>((k + 1) * per_frame));
-            s += "    // " + std::to_string(k) + ": " + one_line(frames[k].name) + "\n";
+            s += "    // " + std::to_string(k) + ": " + comment_text(frames[k].name) + "\n";
             s += every_entry(var + "[" + std::to_string(k) + "]", f.rows, f.cols, f.entries(outputs));
         }
         stats_.push_back({name, all.formulation + ", all " + std::to_string(frames.size()) + " frames in one program",
@@ -745,11 +727,11 @@ private:
     // A braced list of string literals, on lines of at most 120 columns.
     static std::string string_list(const std::vector<std::string>& items) {
         std::string one;
-        for (const auto& i : items) one += (one.empty() ? "\"" : ", \"") + cpp_string_literal_body(i) + "\"";
+        for (const auto& i : items) one += (one.empty() ? "" : ", ") + string_literal(i, CodeLanguage::Cpp);
         if (one.size() < 60) return "{" + one + "}";
         std::string s = "{\n", line = "   ";
         for (const auto& i : items) {
-            const std::string item = " \"" + cpp_string_literal_body(i) + "\",";
+            const std::string item = " " + string_literal(i, CodeLanguage::Cpp) + ",";
             if (line.size() + item.size() > 120 && line.size() > 3) {
                 s += line + "\n";
                 line = "   ";
@@ -789,7 +771,7 @@ private:
         const int n_base = static_cast<int>(r.base_expressions.size());
         if (!r.has_base || n_base == 0) {
             v["base_regressor"] = "// No base parameters: " +
-                                  one_line(r.has_base ? "no parameter has an effect on tau" : r.base_unavailable) +
+                                  comment_text(r.has_base ? "no parameter has an effect on tau" : r.base_unavailable) +
                                   "\n\n";
             return fill_template(regressor_template(), v);
         }
@@ -798,7 +780,7 @@ private:
         std::string note;
         if (!r.assumptions.empty()) {
             note += ", assuming non-zero:";
-            for (const auto& a : r.assumptions) note += " " + one_line(a);
+            for (const auto& a : r.assumptions) note += " " + comment_text(a);
         }
         if (!r.base_exact) note += "\n/// (floating-point coefficients: the model holds floating-point numbers)";
         b["base_note"] = note;

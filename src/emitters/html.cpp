@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <iomanip>
 #include <sstream>
 
@@ -146,6 +147,9 @@ public:
     Notation notation_;
     MathmlNotation mn_;
     std::ostringstream out;
+    // Where the legend of abbreviations goes (known once the whole body is written);
+    // a position, not a marker in the text, which a model's doc could hold too.
+    std::optional<std::streamoff> legend_at;
 };
 
 void model_section(Writer& w) {
@@ -197,7 +201,8 @@ void model_section(Writer& w) {
         out << (i ? "; " : "") << math(w.q(i)) << ", the " << joint_type(link.joint.type) << " joint of <code>"
             << xml_escape(link.name) << "</code>";
     }
-    out << ". Velocities " << math(w.qd(0)) << ", &#x2026;, accelerations " << math(w.qdd(0)) << ", &#x2026;.</p>\n@LEGEND@";
+    out << ". Velocities " << math(w.qd(0)) << ", &#x2026;, accelerations " << math(w.qdd(0)) << ", &#x2026;.</p>\n";
+    w.legend_at = out.tellp();
 }
 
 void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
@@ -436,17 +441,13 @@ void linearize_section(Writer& w, const Linearization& lin) {
     }
 }
 
-std::string replace_once(std::string s, const std::string& from, const std::string& to) {
-    const size_t at = s.find(from);
-    return at == std::string::npos ? s : s.replace(at, from.size(), to);
-}
-
 }  // namespace
 
 std::string emit_html(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
     Writer w(model, d);
     print_sections(w, model, d, plan, lin);
-    const std::string body = replace_once(w.out.str(), "@LEGEND@", w.legend());
+    std::string body = w.out.str();
+    if (w.legend_at) body.insert(static_cast<size_t>(*w.legend_at), w.legend());
     return fill_template(html_document_template(),
                          {{"version", EOMGEN_VERSION},
                           {"name", xml_escape(model.name)},

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <iomanip>
 #include <sstream>
 
@@ -159,6 +160,9 @@ public:
     LatexNotation ln_;
     CanonicalOrder counts_order_;  // structural keys shared by the size tables' counts
     std::ostringstream out;
+    // Where the legend of abbreviations goes (known once the whole body is written);
+    // a position, not a marker in the text, which a model's doc could hold too.
+    std::optional<std::streamoff> legend_at;
 };
 
 std::string joint_type(JointType t) {
@@ -230,7 +234,7 @@ void model_section(Writer& w) {
             << tt(link.name);
     }
     out << ". Velocities $" << w.qd(0) << ", \\dots$, accelerations $" << w.qdd(0) << ", \\dots$.\n\n";
-    out << "@LEGEND@";
+    w.legend_at = out.tellp();
 }
 
 void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
@@ -661,7 +665,8 @@ std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan
     Writer w(model, d);
     print_sections(w, model, d, plan, lin);
     if (regressor && base) regressor_section(w, model, *regressor, *base, adaptive);
-    std::string body = replace_all(w.out.str(), "@LEGEND@", w.legend());
+    std::string body = w.out.str();
+    if (w.legend_at) body.insert(static_cast<size_t>(*w.legend_at), w.legend());
     const std::string doc = fill_template(
         latex_document_template(),
         {{"title", latex_escape_text(model.title.empty() ? model.name : model.title)},

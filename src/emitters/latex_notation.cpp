@@ -1,5 +1,6 @@
 #include "emitters/latex_notation.hpp"
 
+#include "emitters/code_text.hpp"
 #include "emitters/latex_syntax.hpp"
 #include "simplification/inexact_numbers.hpp"
 
@@ -151,7 +152,7 @@ std::string latex_name(const Model& model, const std::string& name) {
 
 std::string latex_escape_text(const std::string& text) {
     std::string out;
-    for (char c : text) {
+    for (char c : escape_unprintable(text, document_escape)) {
         switch (c) {
             case '\\': out += "\\textbackslash{}"; break;
             case '{': out += "\\{"; break;

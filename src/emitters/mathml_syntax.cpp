@@ -1,5 +1,7 @@
 #include "emitters/mathml_syntax.hpp"
 
+#include "emitters/code_text.hpp"
+
 #include <cctype>
 #include <map>
 #include <vector>
@@ -34,7 +36,7 @@ const std::map<std::string, std::string>& greek() {
 
 std::string xml_escape(const std::string& s) {
     std::string out;
-    for (char c : s) {
+    for (char c : escape_unprintable(s, document_escape)) {
         if (c == '&') out += "&amp;";
         else if (c == '<') out += "&lt;";
         else if (c == '>') out += "&gt;";

@@ -35,12 +35,7 @@ bool matlab_identifier(const std::string& name) {
     return !kMatlabKeywords.count(name);
 }
 
-// A MATLAB character vector.
-std::string quoted(const std::string& s) {
-    std::string out = "'";
-    for (char c : one_line(s)) out += c == '\'' ? std::string("''") : std::string(1, c);
-    return out + "'";
-}
+std::string quoted(const std::string& s) { return string_literal(s, CodeLanguage::Matlab); }
 
 CodeStyle matlab_style() {
     CodeStyle style;
@@ -81,7 +76,7 @@ public:
         const Model& m = plan_.model;
         std::string s = "function eom = " + name_ + "()\n";
         s += "%" + name_ + "  Equations of motion of " +
-             one_line(m.title.empty() ? m.name : m.title + " (" + m.name + ")") + ".\n";
+             comment_text(m.title.empty() ? m.name : m.title + " (" + m.name + ")") + ".\n";
         std::vector<std::string> about = {
             "",
             "eom = " + name_ + "() returns a struct of function handles (q, qd, qdd, tau: vectors of",
@@ -104,7 +99,7 @@ public:
         s += "  p = struct();\n";
         for (size_t k = 0; k < m.parameters.size(); ++k) {
             const Parameter& par = m.parameters[k];
-            std::string doc = one_line(par.doc);
+            std::string doc = comment_text(par.doc);
             if (code_.fields()[k] != par.name) doc = "parameter '" + par.name + "'" + (doc.empty() ? "" : ": " + doc);
             if (!par.value) doc += std::string(doc.empty() ? "" : "; ") + "no default in the model";
             s += "  p." + code_.fields()[k] + " = " + (par.value ? double_literal(*par.value, "MATLAB") : "0.0") + ";";

@@ -27,15 +27,7 @@ const std::set<std::string> kPythonNames = {
     "DEFAULT_PARAMETERS", "mass_matrix", "bias", "gravity", "coriolis", "inverse_dynamics", "forward_dynamics",
     "kinetic_energy", "potential_energy", "default_parameters"};
 
-// Python string literal of an identifier or a doc text.
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (char c : one_line(s)) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
+std::string quoted(const std::string& s) { return string_literal(s, CodeLanguage::Python); }
 
 CodeStyle python_style() {
     CodeStyle style;
@@ -85,7 +77,7 @@ public:
         s += "#: The model's runtime parameters and their default values.\nDEFAULT_PARAMETERS = {\n";
         for (const auto& par : plan_.model.parameters) {
             s += "    " + quoted(par.name) + ": " + (par.value ? double_literal(*par.value, "Python") : "0.0") + ",";
-            std::string doc = one_line(par.doc);
+            std::string doc = comment_text(par.doc);
             if (!par.value) doc += std::string(doc.empty() ? "" : "; ") + "no default in the model";
             if (!doc.empty()) s += "  # " + doc;
             s += "\n";

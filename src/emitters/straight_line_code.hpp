@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "emitters/code_text.hpp"
 #include "emitters/expression_printer.hpp"
 #include "model/model.hpp"
 #include "planning/code_plan.hpp"
@@ -41,16 +42,19 @@ struct CodeStyle {
 /// The arguments a program reads.
 enum ReadsArgument { ReadsQ = 1, ReadsQd = 2, ReadsQdd = 4, ReadsP = 8 };
 
-/// Text for a line comment: one line, and no backslash at its end (with the newline
-/// after it, a backslash would continue a C or C++ comment onto the next line).
-std::string one_line(const std::string& s);
+/// A name from `wanted` that `usable` accepts and `taken` does not hold: `wanted`
+/// itself, else with "_" appended (up to four), else numbered (`wanted_1`, shortened
+/// where needed, or `t_1`). Ends by construction; throws std::logic_error only where
+/// `usable` accepts none of these names.
+std::string fresh_name(const std::string& wanted, const std::function<bool(const std::string&)>& usable,
+                       const std::function<bool(const std::string&)>& taken);
 
 /// "12 mul, 5 add, 1 div, 4 calls".
 std::string operations_text(const OperationCount& c);
 
 /// Field names of the model's parameters in a target (model order): each name
 /// itself where `usable` accepts it, else with "p" put before it when it does not
-/// start with a letter and "_" appended until usable and unlike the others.
+/// start with a letter, made usable and unlike the others by fresh_name.
 std::vector<std::string> parameter_fields(const Model& model, const std::function<bool(const std::string&)>& usable);
 
 /// The functions of the generated code (docs/generated-api.md), in its order, as

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/input_file.hpp"
 #include "model/text_encoding.hpp"
 #include "model/cpp_names.hpp"
 #include "model/expression.hpp"
@@ -669,11 +670,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
 }
 
 Model load_model(const std::string& path, const ModelOptions& options) {
-    std::ifstream in(path);
-    if (!in) throw ModelError(SourceLocation{path, 0, 0}, "cannot open the model file");
-    std::stringstream buf;
-    buf << in.rdbuf();
-    return parse_model(buf.str(), path, options);
+    return parse_model(read_input_file(path, kMaxModelFileBytes, "model file"), path, options);
 }
 
 }  // namespace eomgen

@@ -1,4 +1,5 @@
 #include "model/text_encoding.hpp"
+#include "model/input_file.hpp"
 #include "model/urdf_import.hpp"
 
 #include <console_bridge/console.h>
@@ -446,11 +447,7 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
 }
 
 Model load_urdf(const std::string& path, const UrdfOptions& options, const ModelOptions& model) {
-    std::ifstream in(path);
-    if (!in) throw ModelError(SourceLocation{path, 0, 0}, "cannot open the model file");
-    std::stringstream buf;
-    buf << in.rdbuf();
-    return parse_urdf(buf.str(), path, options, model);
+    return parse_urdf(read_input_file(path, kMaxModelFileBytes, "model file"), path, options, model);
 }
 
 }  // namespace eomgen

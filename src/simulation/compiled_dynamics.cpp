@@ -2,9 +2,11 @@
 
 #include "emitters/cpp_expression.hpp"
 #include "simulation/cleanup_on_signal.hpp"
+#include "simulation/private_directory.hpp"
 #include "simulation/subprocess.hpp"
 
 #include <dlfcn.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -30,8 +32,8 @@ constexpr int kAbiVersion = 2;
 // takes a minute or two at -O2 on a slow machine).
 constexpr int kCompileTimeoutSeconds = 900;
 
-// FNV-1a, 128-bit (Fowler, Noll, Vo; IETF draft-eastlake-fnv): a content hash for
-// cache file names, not a cryptographic one.
+}  // namespace
+
 std::string fnv1a_128(const std::string& data) {
     __extension__ typedef unsigned __int128 u128;  // a GCC/Clang extension (-Wpedantic)
     const u128 prime = (u128(1) << 88) + 0x13b;
@@ -46,41 +48,14 @@ std::string fnv1a_128(const std::string& data) {
     return buf;
 }
 
+namespace {
+
 bool is_file(const std::string& p) {
     struct stat st {};
     return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
 bool is_executable(const std::string& p) { return is_file(p) && ::access(p.c_str(), X_OK) == 0; }
-
-// mkdir -p, each directory it creates private (0700).
-void make_directories(const std::string& path) {
-    std::string partial;
-    std::istringstream parts(path);
-    std::string part;
-    if (!path.empty() && path[0] == '/') partial = "/";
-    while (std::getline(parts, part, '/')) {
-        if (part.empty()) continue;
-        partial += part + "/";
-        if (::mkdir(partial.c_str(), 0700) != 0 && errno != EEXIST)
-            throw std::runtime_error(partial + ": cannot create directory: " + std::strerror(errno));
-    }
-}
-
-// The cache holds code that eomgen loads and runs: it must be a directory of the
-// user's own that no one else can write to (or read: 0700).
-void check_private_directory(const std::string& dir) {
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0) throw std::runtime_error(dir + ": " + std::strerror(errno));
-    if (!S_ISDIR(st.st_mode)) throw std::runtime_error(dir + ": the cache is not a directory");
-    if (st.st_uid != ::geteuid() || (st.st_mode & 077) != 0) {
-        char mode[8];
-        std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
-        throw std::runtime_error(dir + ": the cache directory is not private (owner uid " + std::to_string(st.st_uid) +
-                                 ", mode " + mode + "; it must be yours with mode 0700: chmod 700 it, or pass " +
-                                 "--cache-dir)");
-    }
-}
 
 // The first line of `compiler --version` (part of the cache key: a new compiler
 // builds anew), "" when it cannot be run.
@@ -193,12 +168,47 @@ std::string wrapper_source(const std::string& header, const std::string& ns, con
     return s.str();
 }
 
-void write_file(const std::string& path, const std::string& text) {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.close();
-    if (!f) throw std::runtime_error(path + ": cannot write");
+// The bytes of a library, loaded: copied into an anonymous file (memfd) that dlopen
+// reads through /proc/self/fd, so that what runs is what was hashed, whatever
+// happens to the cache's files meanwhile. The descriptor stays open while the library
+// is loaded: its /proc name is then no other library's (glibc would reuse a loaded
+// library of the same name).
+struct LoadedBytes {
+    void* handle = nullptr;
+    int memfd = -1;
+};
+LoadedBytes load_library_bytes(const std::string& bytes, std::string& error) {
+    LoadedBytes out;
+    out.memfd = ::memfd_create("eomgen-dynamics", MFD_CLOEXEC);
+    if (out.memfd < 0) {
+        error = std::string("memfd_create: ") + std::strerror(errno);
+        return out;
+    }
+    size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t put = ::write(out.memfd, bytes.data() + done, bytes.size() - done);
+        if (put < 0 && errno == EINTR) continue;
+        if (put <= 0) {
+            error = std::string("cannot copy the library: ") + std::strerror(errno);
+            ::close(out.memfd);
+            out.memfd = -1;
+            return out;
+        }
+        done += static_cast<size_t>(put);
+    }
+    const std::string name = "/proc/self/fd/" + std::to_string(out.memfd);
+    out.handle = ::dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!out.handle) {
+        const char* why = ::dlerror();
+        error = why ? why : "dlopen failed";
+        ::close(out.memfd);
+        out.memfd = -1;
+    }
+    return out;
 }
+
+// Libraries and logs are small; a cache file larger than this is not one of ours.
+constexpr size_t kMaxLibraryBytes = size_t(1) << 30;
 
 }  // namespace
 
@@ -245,6 +255,7 @@ std::optional<std::string> find_compiler() {
 
 CompiledDynamics::~CompiledDynamics() {
     if (handle_) ::dlclose(handle_);
+    if (memfd_ >= 0) ::close(memfd_);
 }
 
 std::string CompiledDynamics::description() const {
@@ -271,7 +282,7 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
     const std::string key = fnv1a_128(key_text);
     // Without a cache directory: a private temporary one, removed once loaded.
     const bool temporary = cache_dir.empty();
-    const std::string dir_used = temporary ? make_private_temp_dir("eomgen-simulate") : cache_dir;
+    const std::string dir_path = temporary ? make_private_temp_dir("eomgen-simulate") : cache_dir;
     struct RemoveTemporary {
         const std::string* dir = nullptr;
         ~RemoveTemporary() {
@@ -279,21 +290,24 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
             std::error_code ec;
             std::filesystem::remove_all(*dir, ec);
         }
-    } remove_temporary{temporary ? &dir_used : nullptr};
-    const RemoveOnSignal remove_temporary_on_signal(temporary ? dir_used : std::string());
-    if (!temporary) make_directories(cache_dir);
-    check_private_directory(dir_used);
-    const std::string library = dir_used + "/" + key + ".so";
-    const std::string hash_file = library + ".fnv1a128";
-    // The library's bytes as built: a file changed since (a flipped bit, a truncated
-    // copy) is rebuilt rather than loaded.
-    auto intact = [&] { return is_file(hash_file) && fnv1a_128(read_file_text(library)) == read_file_text(hash_file); };
+    } remove_temporary{temporary ? &dir_path : nullptr};
+    const RemoveOnSignal remove_temporary_on_signal(temporary ? dir_path : std::string());
+    // Opened and checked once; every file below is reached through this descriptor.
+    const PrivateDirectory dir = PrivateDirectory::open(dir_path, !temporary);
+    const std::string library_name = key + ".so", hash_name = library_name + ".fnv1a128";
+    const std::string library = dir.path() + "/" + library_name;
 
-    auto open = [&](bool hit) -> std::unique_ptr<CompiledDynamics> {
-        void* h = ::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (!h) return nullptr;
+    // A library whose bytes match the hash written beside it when it was built (a
+    // flipped bit, a truncated copy: rebuilt rather than loaded), loaded from the
+    // very bytes that were hashed.
+    std::string load_error = "not a library of this model";
+    auto open = [&](const std::string& bytes, bool hit) -> std::unique_ptr<CompiledDynamics> {
+        const LoadedBytes loaded = load_library_bytes(bytes, load_error);
+        if (!loaded.handle) return nullptr;
         std::unique_ptr<CompiledDynamics> c(new CompiledDynamics);
-        c->handle_ = h;
+        c->handle_ = loaded.handle;
+        c->memfd_ = loaded.memfd;
+        void* h = loaded.handle;
         auto sym = [&](const char* name) { return ::dlsym(h, name); };
         auto abi = reinterpret_cast<int (*)()>(sym("eomgen_simulation_abi"));
         auto n = reinterpret_cast<int (*)()>(sym("eomgen_simulation_dof"));
@@ -319,19 +333,27 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
         return c;
     };
 
-    if (is_file(library) && intact())
-        if (auto c = open(true)) return c;
+    if (const auto bytes = dir.read(library_name, kMaxLibraryBytes)) {
+        const auto hash = dir.read(hash_name, 64);
+        if (hash && fnv1a_128(*bytes) == *hash)
+            if (auto c = open(*bytes, true)) return c;
+    }
     if (!compiler) throw std::runtime_error("no C++ compiler found ($CXX or c++ on PATH)");
 
-    // Build in a private directory, then rename into place.
+    // Built in a private directory of the cache's own; the compiler is given its path,
+    // but the library is read back through its descriptor (had the path been swapped,
+    // the library would be missing there, and nothing foreign is loaded).
     const auto t0 = std::chrono::steady_clock::now();
-    std::string dir_template = dir_used + "/build-" + key + "-XXXXXX";
-    if (!::mkdtemp(dir_template.data()))
-        throw std::runtime_error(dir_used + ": cannot create a build directory: " + std::strerror(errno));
-    const std::string dir = dir_template;
-    const RemoveOnSignal remove_build_on_signal(dir);
-    const std::string src = dir + "/dynamics.cpp", out = dir + "/dynamics.so", log = dir + "/compile.log";
-    write_file(src, source);
+    const PrivateDirectory build = dir.make_subdirectory("build-" + key + "-");
+    const std::string build_name = build.name();
+    const RemoveOnSignal remove_build_on_signal(build.path());
+    auto remove_build = [&] {
+        for (const char* f : {"dynamics.cpp", "dynamics.so", "compile.log"}) build.remove(f);
+        dir.remove_subdirectory(build_name);
+    };
+    build.write_new("dynamics.cpp", source);
+    const std::string src = build.path() + "/dynamics.cpp", out = build.path() + "/dynamics.so",
+                      log = build.path() + "/compile.log";
     std::vector<std::string> argv = {*compiler};
     argv.insert(argv.end(), flags.begin(), flags.end());
     argv.insert(argv.end(), {"-I" + eigen, src, "-o", out});
@@ -339,32 +361,36 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
     options.timeout_seconds = kCompileTimeoutSeconds;
     const int status = run_program(argv, log, options);
     if (status == kTimedOut) {
-        remove_dir_files(dir, {"dynamics.cpp", "dynamics.so", "compile.log"});
+        remove_build();
         throw std::runtime_error(*compiler + " did not finish within " + std::to_string(kCompileTimeoutSeconds) +
                                  " s and was stopped");
     }
     if (status != 0) {
         // Keep the failed build for inspection, next to the cache.
-        const std::string kept = dir_used + "/failed-" + key + ".log";
-        std::rename(log.c_str(), kept.c_str());
-        std::rename(src.c_str(), (dir_used + "/failed-" + key + ".cpp").c_str());
-        remove_dir_files(dir, {"dynamics.so"});
-        throw std::runtime_error(*compiler + " failed (exit status " + std::to_string(status) + "), see " + kept);
+        const std::string kept = "failed-" + key + ".log";
+        build.rename("compile.log", dir, kept);
+        build.rename("dynamics.cpp", dir, "failed-" + key + ".cpp");
+        remove_build();
+        throw std::runtime_error(*compiler + " failed (exit status " + std::to_string(status) + "), see " +
+                                 dir.path() + "/" + kept);
     }
-    // The hash first, then the library: a library is never in place without its hash.
-    const std::string hash_out = dir + "/dynamics.hash";
-    write_file(hash_out, fnv1a_128(read_file_text(out)));
-    if (std::rename(hash_out.c_str(), hash_file.c_str()) != 0 || std::rename(out.c_str(), library.c_str()) != 0) {
+    const std::optional<std::string> bytes = build.read("dynamics.so", kMaxLibraryBytes);
+    if (!bytes) {
+        remove_build();
+        throw std::runtime_error(out + ": the compiler wrote no library");
+    }
+    // The hash first, then the library, each renamed into place (atomic: concurrent
+    // runs never see half a file): a library is never in place without its hash.
+    build.write_new("dynamics.hash", fnv1a_128(*bytes));
+    if (!build.rename("dynamics.hash", dir, hash_name) || !build.rename("dynamics.so", dir, library_name)) {
         const std::string why = std::strerror(errno);
-        remove_dir_files(dir, {"dynamics.cpp", "dynamics.so", "dynamics.hash", "compile.log"});
+        build.remove("dynamics.hash");
+        remove_build();
         throw std::runtime_error(library + ": cannot install: " + why);
     }
-    remove_dir_files(dir, {"dynamics.cpp", "compile.log"});
-    auto c = open(false);
-    if (!c) {
-        const char* why = ::dlerror();
-        throw std::runtime_error(library + ": cannot load: " + (why ? why : "not a library of this model"));
-    }
+    remove_build();
+    auto c = open(*bytes, false);
+    if (!c) throw std::runtime_error(library + ": cannot load: " + load_error);
     c->info_.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return c;
 }

@@ -13,9 +13,12 @@
 // renamed into place (atomic: concurrent runs never see half a file), with the
 // FNV-1a 128-bit hash of its bytes beside it (KEY.so.fnv1a128): a library that no
 // longer matches its hash is rebuilt, not loaded. The cache directory must belong
-// to the user with mode 0700 (created so; anything else is refused); without one
-// (no XDG_CACHE_HOME or HOME), the library is built in a private temporary
-// directory that is removed once it is loaded.
+// to the user with mode 0700 (created so; anything else is refused), below
+// directories no one else can write to; it is opened once and used through its
+// descriptor (simulation/private_directory.hpp), and a library is loaded from the
+// bytes that were hashed, copied into an anonymous file. Without a cache (no
+// XDG_CACHE_HOME or HOME), the library is built in a private temporary directory
+// that is removed once it is loaded.
 #pragma once
 
 #include <memory>
@@ -41,6 +44,12 @@ struct PowerTermsCode {
 /// From `d`, derived from `model`. Throws std::invalid_argument for a symbol that is
 /// neither a velocity, a coordinate nor a parameter.
 PowerTermsCode power_terms_code(const Model& model, const Dynamics& d);
+
+/// FNV-1a, 128 bits (Fowler, Noll, Vo; IETF draft-eastlake-fnv), as 32 hexadecimal
+/// digits: the cache's file names and the hash written beside each library. A
+/// content hash against stale and damaged files, not a cryptographic one (the cache
+/// is private).
+std::string fnv1a_128(const std::string& data);
 
 /// $XDG_CACHE_HOME/eomgen, else $HOME/.cache/eomgen, else "" (no cache).
 std::string default_cache_dir();
@@ -99,6 +108,7 @@ private:
     using Energy1 = double (*)(const double*, const double*);
     using Force = void (*)(const double*, const double*, double*);
     void* handle_ = nullptr;
+    int memfd_ = -1;  // the library's bytes, while loaded
     int dof_ = 0, np_ = 0;
     Id id_ = nullptr, fd_ = nullptr;
     Energy2 T_ = nullptr;

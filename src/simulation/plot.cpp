@@ -1,5 +1,6 @@
 #include "simulation/plot.hpp"
 
+#include "emitters/code_text.hpp"
 #include "simulation/cleanup_on_signal.hpp"
 #include <fstream>
 #include <sstream>
@@ -11,10 +12,11 @@ namespace eomgen {
 
 namespace {
 
-// A gnuplot single-quoted string.
+// A gnuplot single-quoted string, on one line: a line break in a title (or a path)
+// would end the command, and gnuplot runs what follows it (`!`, system()).
 std::string quoted(const std::string& s) {
     std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+    for (char c : escape_unprintable(s, c_style_escape)) out += c == '\'' ? std::string("''") : std::string(1, c);
     return out + "'";
 }
 
