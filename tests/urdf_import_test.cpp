@@ -6,7 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
+#include <map>
 #include <random>
+
+#include <kdl/jntarray.hpp>
+#include <kdl/tree.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
 
 #include "dynamics/lagrange.hpp"
 #include "dynamics/newton_euler.hpp"
@@ -139,7 +145,9 @@ TEST(urdf_import, TextThatIsNotUtf8IsRefusedBeforeTheXmlParserReadsIt) {
 TEST(urdf_import, RejectsFloatingPlanarAndMimicJointsNamingThem) {
     expect_error(urdf_path("floating_joint.urdf"), {}, 8, "joint 'free_flyer' is floating");
     expect_error(urdf_path("planar_joint.urdf"), {}, 8, "joint 'table_slide' is planar");
-    expect_error(urdf_path("mimic_joint.urdf"), {}, 18, "joint 'finger_right_joint' mimics joint 'finger_left_joint'");
+    expect_error(urdf_path("mimic_joint.urdf"), {}, 18,
+                 "joint 'finger_right_joint' mimics joint 'finger_left_joint': coupled coordinates are not derived "
+                 "yet; to derive the rest of the robot, lock it (--lock finger_right_joint");
     // Off the selected chain, the mimic joint is dropped with its link.
     EXPECT_EQ(load_urdf(urdf_path("mimic_joint.urdf"), UrdfOptions{"palm", "finger_left"}).dof(), 1);
 }
@@ -182,10 +190,19 @@ const char* const kArmInertia =
     "inertia of link 'arm' breaks the triangle inequality: principal moments 0.01, 0.02, 0.05, and 0.01 + 0.02 < 0.05 "
     "(each principal moment must be at most the sum of the other two)";
 
-TEST(urdf_import, InconsistentInertiaIsAnErrorNamingTheInequality) {
+// A published tensor that breaks the triangle inequality is a warning (issue 30);
+// --strict-inertia makes it the error a YAML model gives.
+TEST(urdf_import, InconsistentInertiaIsAWarningOrWithStrictInertiaAnError) {
     const std::string path = urdf_path("inconsistent_inertia.urdf");
+    Model m;
+    ASSERT_NO_THROW(m = load_any_model(path));
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0].text(),
+              path + ":7:3: warning: " + kArmInertia + "; used as given (--strict-inertia refuses it)");
+    ModelOptions strict;
+    strict.strict_inertia = true;
     try {
-        load_urdf(path);
+        load_any_model(path, {}, strict);
         FAIL() << "accepted";
     } catch (const ModelError& e) {
         EXPECT_EQ(std::string(e.what()), path + ":7:3: error: " + kArmInertia +
@@ -214,14 +231,174 @@ TEST(urdf_import, AllowInconsistentInertiaFlagThroughTheProgram) {
     const std::string dir = test::make_temp_dir("eomgen-urdf-inertia");
     const std::string json = dir + "/arm.json", err = dir + "/stderr.txt";
     const std::string derive = test::eomgen_binary() + " derive '" + path + "' -q --json '" + json + "'";
-    EXPECT_EQ(test::run_command(derive + " 2>'" + err + "'", false).status, 2);
+    EXPECT_EQ(test::run_command(derive + " --strict-inertia 2>'" + err + "'", false).status, 2);
     EXPECT_EQ(test::read_file(err).rfind(path + ":7:3: error: " + kArmInertia, 0), 0u) << test::read_file(err);
     EXPECT_FALSE(std::filesystem::exists(json));
-    EXPECT_EQ(test::run_command(derive + " --allow-inconsistent-inertia 2>'" + err + "'", false).status, 0);
+    EXPECT_EQ(test::run_command(derive + " --strict-inertia --allow-inconsistent-inertia 2>'" + err + "'", false).status, 0);
     EXPECT_EQ(test::read_file(err),
               path + ":7:3: warning: " + kArmInertia + "; used as given (inconsistent inertia allowed)\n");
     EXPECT_TRUE(std::filesystem::exists(json));
     std::filesystem::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// Published descriptions (issue 30): the classes that stopped 45 of 71 of them, each
+// in a small file of tests/urdf/.
+
+// tau of `path` read with `options` against KDL's tree solver on the URDF itself
+// (kdl_tree_from_urdf: urdfdom's parse, none of eomgen's), joints matched by their URDF
+// names, the locked joints at `locked` (name -> value; velocity and acceleration 0).
+void expect_tau_matches_kdl_tree(const std::string& path, const ModelOptions& options,
+                                 const std::map<std::string, double>& locked) {
+    SCOPED_TRACE(path);
+    const Model m = load_any_model(path, {}, options);
+    const DynamicsEvaluator e(m, derive_lagrange(m));
+    const auto tree = test::kdl_tree_from_urdf(path);
+    KDL::TreeIdSolver_RNE solver(*tree, KDL::Vector(0, 0, -9.81));
+    std::map<std::string, unsigned> q_nr;
+    for (const auto& [name, element] : tree->getSegments())
+        if (GetTreeElementSegment(element).getJoint().getType() != KDL::Joint::None)
+            q_nr[GetTreeElementSegment(element).getJoint().getName()] = GetTreeElementQNr(element);
+    ASSERT_EQ(q_nr.size(), static_cast<size_t>(m.dof()) + locked.size());
+    std::mt19937 rng(30);
+    for (int k = 0; k < 50; ++k) {
+        const VectorXd q = test::random_vector(rng, m.dof(), M_PI), qd = test::random_vector(rng, m.dof(), 2),
+                       qdd = test::random_vector(rng, m.dof(), 3);
+        KDL::JntArray kq(tree->getNrOfJoints()), kqd(tree->getNrOfJoints()), kqdd(tree->getNrOfJoints()),
+            ktau(tree->getNrOfJoints());
+        for (const auto& [name, value] : locked) kq(q_nr.at(name)) = value;
+        std::vector<unsigned> rows;
+        for (int i = 0; i < m.dof(); ++i) {
+            const Joint& j = m.coordinate(i);
+            rows.push_back(q_nr.at(j.source_name.empty() ? j.name : j.source_name));
+            kq(rows.back()) = q(i);
+            kqd(rows.back()) = qd(i);
+            kqdd(rows.back()) = qdd(i);
+        }
+        ASSERT_GE(solver.CartToJnt(kq, kqd, kqdd, KDL::WrenchMap(), ktau), 0);
+        const VectorXd tau = e(q, qd, qdd).tau;
+        for (int i = 0; i < m.dof(); ++i)
+            ASSERT_NEAR(tau(i), ktau(rows[static_cast<size_t>(i)]), 1e-9 * (1 + std::fabs(tau(i))))
+                << "tau_" << i << ", state " << k;
+    }
+}
+
+// `base` below the root (ROS-Industrial), `__` (a simulator's prefix), two names that
+// map alike: identifiers of their own, the file's names kept and listed; the dynamics
+// are KDL's.
+TEST(urdf_import, NamesOfPublishedDescriptionsNeverRefuseTheFile) {
+    const std::string path = urdf_path("ros_industrial_names.urdf");
+    Model m;
+    ASSERT_NO_THROW(m = load_any_model(path));
+    EXPECT_EQ(m.name, "ur_like");
+    ASSERT_EQ(m.dof(), 3);
+    EXPECT_EQ(m.coordinate(0).name, "arm_shoulder_pan_joint");
+    EXPECT_EQ(m.coordinate(0).source_name, "arm__shoulder_pan_joint");
+    EXPECT_EQ(m.coordinate(1).name, "wrist_1");
+    EXPECT_EQ(m.coordinate(2).name, "wrist_1_");
+    EXPECT_EQ(m.coordinate(2).source_name, "wrist.1");
+    EXPECT_EQ(m.links[0].name, "base_");
+    EXPECT_EQ(m.links[0].source_name, "base");
+    EXPECT_EQ(m.renamed_text(),
+              "link 'base' is base_, joint 'base_link-base_fixed_joint' is base_link_base_fixed_joint, joint "
+              "'arm__shoulder_pan_joint' is arm_shoulder_pan_joint, joint 'wrist-1' is wrist_1, joint 'wrist.1' is "
+              "wrist_1_");
+    expect_tau_matches_kdl_tree(path, {}, {});
+    // The summary and the JSON name them.
+    const auto r = test::run_command(test::eomgen_binary() + " derive '" + path + "' --json -", false);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("\"source_names\""), std::string::npos);
+    EXPECT_NE(r.output.find("\"wrist_1_\": \"wrist.1\""), std::string::npos) << r.output;
+    const auto summary = test::run_command(test::eomgen_binary() + " derive '" + path + "'", false);
+    EXPECT_NE(summary.output.find("names (the file's names made identifiers): link 'base' is base_"), std::string::npos)
+        << summary.output;
+}
+
+// A mimic finger: refused at its joint, naming the lock that derives the rest; a
+// moving link that carries no mass: refused at the link, naming its lock; a <mimic>
+// on a fixed joint: a warning; locked, the hand's dynamics are KDL's with the locked
+// joints at their values.
+TEST(urdf_import, GripperFingersDeriveWithTheirLocks) {
+    const std::string path = urdf_path("gripper_fingers.urdf");
+    expect_error(path, {}, 44, "joint 'finger_right_joint' mimics joint 'finger_left_joint'");
+    ModelOptions lock_mimic;
+    lock_mimic.locks = {"finger_right_joint"};
+    try {
+        load_any_model(path, {}, lock_mimic);
+        FAIL() << "accepted a massless moving link";
+    } catch (const ModelError& e) {
+        EXPECT_EQ(e.where().line, 59) << e.what();
+        EXPECT_NE(std::string(e.what()).find("link 'tip' moves on joint 'tip_joint'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("lock it (--lock tip_joint)"), std::string::npos) << e.what();
+    }
+    ModelOptions locked = lock_mimic;
+    locked.locks.push_back("tip_joint=0.3");
+    Model m;
+    ASSERT_NO_THROW(m = load_any_model(path, {}, locked));
+    ASSERT_EQ(m.dof(), 2);
+    EXPECT_EQ(m.coordinate(0).name, "wrist");
+    EXPECT_EQ(m.coordinate(1).name, "finger_left_joint");
+    std::string warnings;
+    for (const auto& w : m.warnings) warnings += w.text() + "\n";
+    EXPECT_NE(warnings.find(path + ":53:3: warning: fixed joint 'camera_joint' mimics joint 'wrist': a fixed joint "
+                                   "does not move, the <mimic> is ignored"),
+              std::string::npos)
+        << warnings;
+    EXPECT_NE(warnings.find("inertia of link 'finger_right' breaks the triangle inequality"), std::string::npos)
+        << warnings;
+    expect_tau_matches_kdl_tree(path, locked, {{"finger_right_joint", 0.0}, {"tip_joint", 0.3}});
+    // At another value, through the program.
+    const auto r = test::run_command(test::eomgen_binary() + " derive '" + path +
+                                         "' -q --lock finger_right_joint=0.021 --lock tip_joint --json -",
+                                     false);
+    EXPECT_EQ(r.status, 0) << r.output;
+    locked.locks = {"finger_right_joint=0.021", "tip_joint"};
+    expect_tau_matches_kdl_tree(path, locked, {{"finger_right_joint", 0.021}, {"tip_joint", 0.0}});
+    // --lock-subtree: the fingers and the tip go together.
+    ModelOptions subtree;
+    subtree.locked_subtrees = {"finger_left", "finger_right"};
+    ASSERT_NO_THROW(m = load_any_model(path, {}, subtree));
+    ASSERT_EQ(m.dof(), 1);
+    expect_tau_matches_kdl_tree(path, subtree, {{"finger_left_joint", 0.0}, {"finger_right_joint", 0.0}, {"tip_joint", 0.0}});
+    // Names that lock nothing.
+    ModelOptions wrong;
+    wrong.locks = {"finger_right_joint", "tip_joint", "no_such_joint"};
+    try {
+        load_any_model(path, {}, wrong);
+        FAIL();
+    } catch (const ModelError& e) {
+        EXPECT_NE(std::string(e.what()).find("--lock no_such_joint: the model has no moving joint 'no_such_joint'"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+// XML is read by its content: a URDF saved as .xml derives (its visual's near right
+// angle is no warning, its joint's is, at the attribute); xacro source is refused at
+// its first xacro element with the way to expand it.
+TEST(urdf_import, UrdfByContentAndXacroSourceLocated) {
+    const std::string xml = urdf_path("robot_description.xml");
+    Model m;
+    ASSERT_NO_THROW(m = load_any_model(xml));
+    ASSERT_EQ(m.dof(), 1);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0].text(),
+              xml + ":20:27: warning: 1.57079632679 is within 4.9e-12 of pi/2: the rotation keeps entries of that "
+                    "size where the right angle gives exact zeros (results differ from the right angle's by about "
+                    "1e-13, relative); write 1.5707963267948966 (the double nearest pi/2) to make them exact");
+    const std::string xacro = urdf_path("arm_source.urdf.xacro");
+    expect_error(xacro, {}, 4, "a xacro file, not a URDF: expand it first (xacro FILE > robot.urdf");
+    EXPECT_EQ(test::run_command(test::eomgen_binary() + " derive -q '" + xacro + "'").status, 2);
+    // Within 1e-12, a right angle is exact already (the published Atlas writes pi as
+    // 3.14159265359): no warning.
+    EXPECT_TRUE(load_any_model(urdf_path("ros_industrial_names.urdf")).warnings.empty());
+}
+
+// Published descriptions (tests/urdf/published/, unchanged): the iiwa, HyQ and Atlas
+// derive with the default command and agree with KDL's tree solver.
+TEST(urdf_import, PublishedDescriptionsAgreeWithKdlTree) {
+    for (const char* file : {"rbd_iiwa.urdf", "rbd_hyq.urdf", "rbd_atlas.urdf"})
+        expect_tau_matches_kdl_tree(urdf_path(std::string("published/") + file), {}, {});
 }
 
 }  // namespace

@@ -30,6 +30,13 @@ struct Options {
     std::string urdf_tip;
     /// Inertia tensors that are not physically consistent are a warning, not an error.
     bool allow_inconsistent_inertia = false;
+    /// URDF models: a tensor that breaks the triangle inequality is an error (by
+    /// default a published description's is a warning).
+    bool strict_inertia = false;
+    /// Joints made fixed: "JOINT" (at 0) or "JOINT=VALUE" (`--lock`), and links whose
+    /// joint and every joint below are made fixed at 0 (`--lock-subtree`).
+    std::vector<std::string> locks;
+    std::vector<std::string> locked_subtrees;
 };
 
 /// What eomgen::api::cpp_header puts into the generated header (`--bake`, `--namespace`).

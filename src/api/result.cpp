@@ -51,6 +51,9 @@ Result derive(const std::string& model_path, const Options& options) {
         urdf.tip = options.urdf_tip;
         ModelOptions model_options;
         model_options.allow_inconsistent_inertia = options.allow_inconsistent_inertia;
+        model_options.strict_inertia = options.strict_inertia;
+        model_options.locks = options.locks;
+        model_options.locked_subtrees = options.locked_subtrees;
         Model model = model_path.empty() ? builtin_model() : load_any_model(model_path, urdf, model_options);
         DeriveOptions derive_options;
         derive_options.simplify = simplify_mode(options.simplify);

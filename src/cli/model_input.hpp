@@ -1,5 +1,6 @@
-// What the commands that read a model (derive, check, simulate) share: the
-// --allow-inconsistent-inertia option and the printing of the model's warnings.
+// What the commands that read a model (derive, check, simulate, identify) share:
+// the options of how it is read (--allow-inconsistent-inertia, --strict-inertia,
+// --lock, --lock-subtree) and the printing of the model's warnings.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,7 +10,7 @@
 
 namespace eomgen {
 
-/// Registers --allow-inconsistent-inertia on `sub`, setting `options`.
+/// Registers those options on `sub`, setting `options`.
 void add_model_options(CLI::App* sub, ModelOptions& options);
 
 /// Prints each of the model's warnings as `FILE:LINE:COL: warning: MESSAGE`, one a

@@ -202,6 +202,8 @@ void model_section(Writer& w) {
             << xml_escape(link.name) << "</code>";
     }
     out << ". Velocities " << math(w.qd(0)) << ", &#x2026;, accelerations " << math(w.qdd(0)) << ", &#x2026;.</p>\n";
+    if (const std::string renamed = m.renamed_text(); !renamed.empty())
+        out << "<p>The file's names made identifiers: " << xml_escape(renamed) << ".</p>\n";
     w.legend_at = out.tellp();
 }
 

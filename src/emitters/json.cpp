@@ -87,6 +87,13 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     for (int i = 0; i < n; ++i)
         if (!model.coordinate(i).actuated) passive.push_back(coords[static_cast<size_t>(i)]);
     if (!passive.empty()) j["passive"] = passive;
+    // The file's own names where they differ (a URDF's), by the model's names.
+    nlohmann::ordered_json links = nlohmann::ordered_json::object(), joints = nlohmann::ordered_json::object();
+    for (const Link& l : model.links) {
+        if (!l.source_name.empty()) links[l.name] = l.source_name;
+        if (!l.joint.source_name.empty()) joints[l.joint.name] = l.joint.source_name;
+    }
+    if (!links.empty() || !joints.empty()) j["source_names"] = {{"links", links}, {"joints", joints}};
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (const auto& p : model.parameters) {
         if (p.value)

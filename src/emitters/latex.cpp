@@ -234,6 +234,8 @@ void model_section(Writer& w) {
             << tt(link.name);
     }
     out << ". Velocities $" << w.qd(0) << ", \\dots$, accelerations $" << w.qdd(0) << ", \\dots$.\n\n";
+    if (const std::string renamed = m.renamed_text(); !renamed.empty())
+        out << "The file's names made identifiers: " << latex_escape_text(renamed) << ".\n\n";
     w.legend_at = out.tellp();
 }
 

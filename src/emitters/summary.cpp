@@ -98,6 +98,8 @@ std::string emit_summary(const Model& model, const Dynamics& d) {
     if (!model.title.empty()) out << ": " << model.title;
     out << "\n" << n << " coordinate" << (n == 1 ? "" : "s") << ":";
     for (int i = 0; i < n; ++i) out << " " << model.coordinate(i).name;
+    if (const std::string renamed = model.renamed_text(); !renamed.empty())
+        out << "\nnames (the file's names made identifiers): " << renamed;
     {
         std::string passive;
         for (int i = 0; i < n; ++i)

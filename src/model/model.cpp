@@ -15,6 +15,18 @@ std::string located_message(const SourceLocation& where, const std::string& kind
 
 std::string ModelWarning::text() const { return located_message(where, "warning", message); }
 
+std::string Model::renamed_text() const {
+    std::string out;
+    auto add = [&](const char* kind, const std::string& source, const std::string& name) {
+        if (!source.empty()) out += (out.empty() ? "" : ", ") + std::string(kind) + " '" + source + "' is " + name;
+    };
+    for (const Link& l : links) {
+        add("link", l.source_name, l.name);
+        add("joint", l.joint.source_name, l.joint.name);
+    }
+    return out;
+}
+
 int Model::coordinate_index(int link) const {
     for (size_t i = 0; i < coordinate_links.size(); ++i)
         if (coordinate_links[i] == link) return static_cast<int>(i);

@@ -62,6 +62,14 @@ struct ModelOptions {
     /// inequality (at the parameters' defaults) is a warning, not an error. A YAML
     /// model asks for the same with the top-level key `allow_inconsistent_inertia: true`.
     bool allow_inconsistent_inertia = false;
+    /// URDF: a tensor that breaks the triangle inequality is an error, as in a YAML
+    /// model (by default a published description's is a warning).
+    bool strict_inertia = false;
+    /// Joints made fixed (model/joint_locks.hpp): "JOINT" (at 0) or "JOINT=VALUE",
+    /// by the model's or the URDF's name.
+    std::vector<std::string> locks;
+    /// Links whose own joint and every joint below them are made fixed at 0.
+    std::vector<std::string> locked_subtrees;
 };
 
 struct Parameter {
@@ -105,6 +113,7 @@ struct Friction {
 
 struct Joint {
     std::string name;  // the generalized coordinate's name (empty for a fixed joint)
+    std::string source_name;  // the name in the file where it differs from `name` (a URDF's)
     JointType type = JointType::Revolute;
     Vec3 axis;         // unit vector in the joint frame (exact where possible)
     // Generalized coordinate, velocity and acceleration symbols (name, name_dot, name_ddot).
@@ -121,6 +130,7 @@ enum class PlacementKind { Origin, DH, MDH };
 
 struct Link {
     std::string name;
+    std::string source_name;  // the name in the file where it differs from `name` (a URDF's)
     int parent = -1;  // index into Model::links, -1 for the base
     Joint joint;
     PlacementKind placement = PlacementKind::Origin;
@@ -171,6 +181,9 @@ struct Model {
     std::vector<ModelWarning> warnings;
 
     int dof() const { return static_cast<int>(coordinate_links.size()); }
+    /// The names that differ from the file's (a URDF's `base` below the root, `a__b`,
+    /// names that map alike): "link 'base' is base_, joint 'a__b' is a_b"; "" when none.
+    std::string renamed_text() const;
     const Joint& coordinate(int i) const { return links[coordinate_links[i]].joint; }
     /// Index of link `l`'s coordinate in q, or -1 for a fixed joint.
     int coordinate_index(int link) const;

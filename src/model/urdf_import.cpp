@@ -23,6 +23,7 @@
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
 #include "model/physical_checks.hpp"
+#include "model/right_angles.hpp"
 #include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
@@ -51,7 +52,8 @@ class UrdfText {
 public:
     struct Attribute {
         std::string element, name, value;
-        size_t offset;  // of the attribute's name
+        size_t offset;       // of the attribute's name
+        std::string parent;  // the element that holds `element` ("" at the top)
     };
 
     explicit UrdfText(const std::string& text) {
@@ -107,11 +109,17 @@ private:
             const size_t e = t.find(end, from);
             return e == std::string::npos ? n : e + std::strlen(end);
         };
+        std::vector<std::string> open;  // the elements open at i
         for (size_t i = t.find('<'); i < n; i = t.find('<', i)) {
             if (t.compare(i, 4, "<!--") == 0) { i = skip_past(i + 4, "-->"); continue; }
             if (t.compare(i, 9, "<![CDATA[") == 0) { i = skip_past(i + 9, "]]>"); continue; }
             if (t.compare(i, 2, "<?") == 0) { i = skip_past(i + 2, "?>"); continue; }
-            if (t.compare(i, 2, "<!") == 0 || t.compare(i, 2, "</") == 0) { i = skip_past(i + 2, ">"); continue; }
+            if (t.compare(i, 2, "</") == 0) {
+                if (!open.empty()) open.pop_back();
+                i = skip_past(i + 2, ">");
+                continue;
+            }
+            if (t.compare(i, 2, "<!") == 0) { i = skip_past(i + 2, ">"); continue; }
             const size_t start = i++;
             const size_t kind_begin = i;
             while (i < n && name_char(t[i])) ++i;
@@ -132,8 +140,9 @@ private:
                 const std::string value = decoded(t.substr(i, close - i));
                 i = close + 1;
                 if (name == "name") named_.emplace(std::make_pair(kind, value), start);
-                attributes_.push_back(Attribute{kind, name, value, name_begin});
+                attributes_.push_back(Attribute{kind, name, value, name_begin, open.empty() ? "" : open.back()});
             }
+            if (!(i > 0 && i < n && t[i - 1] == '/')) open.push_back(kind);  // <kind ...> (not <kind .../>)
         }
     }
 
@@ -215,10 +224,16 @@ Transform transform_of(const urdf::Pose& pose, const SourceLocation& where, cons
     return Transform{rotation_of(pose.rotation), exact_vector(pose.position, where, what + " xyz")};
 }
 
-// [A-Za-z_][A-Za-z0-9_]* from a URDF name.
+// [A-Za-z_][A-Za-z0-9_]* from a URDF name: other characters become '_', a run of
+// '_' one (C++ reserves "__"), leading ones dropped (and "_Upper"); a name that starts
+// with a digit keeps one '_' before it ("_0", which C++ leaves free).
 std::string identifier_from(const std::string& name) {
     std::string s;
-    for (char c : name) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    for (char c : name) {
+        const char k = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+        if (k == '_' && (s.empty() || s.back() == '_')) continue;
+        s += k;
+    }
     if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) s = "_" + s;
     return s;
 }
@@ -228,6 +243,62 @@ bool reserved(const std::string& s) {
         return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
     };
     return s == "t" || s == "pi" || s == "Pi" || s == "I" || s == "g" || ends_with("_dot") || ends_with("_ddot");
+}
+
+// The model's names for a URDF's links and joints: valid identifiers that C++ can
+// declare, unique, never a reserved name ("base" is the fixed base's, "g" gravity's):
+// the identifier itself, else with "_" appended (base -> base_), else numbered
+// (a_b, a_b_: "a-b" and "a.b" map alike). Every name is found, so no valid file
+// is refused for its names.
+class UrdfNames {
+public:
+    explicit UrdfNames(std::set<std::string> taken) : taken_(std::move(taken)) {}
+    std::string take(const std::string& urdf_name) {
+        const std::string base = identifier_from(urdf_name);
+        auto usable = [&](const std::string& s) { return !taken_.count(s) && !reserved(s) && cpp_name_problem(s).empty(); };
+        std::string name = base;
+        if (!usable(name)) name = base + "_";
+        for (int k = 2; !usable(name); ++k) name = base + "_" + std::to_string(k);
+        taken_.insert(name);
+        return name;
+    }
+
+private:
+    std::set<std::string> taken_;
+};
+
+// A URDF's rpy angles within kNearRightAngle of a multiple of π/2 without being one
+// (1.57079632679): the rotation keeps entries of the distance's size where the
+// multiple gives exact zeros (model/right_angles.hpp). A warning at the attribute,
+// unless the distance is below rotation_of's 1e-12, which makes those entries exact.
+void warn_near_right_angles(const UrdfText& index, const std::string& file, std::vector<ModelWarning>& warnings) {
+    for (const auto& a : index.attributes()) {
+        // (a joint's placement and a link's inertial frame: not a visual's or a collision's)
+        if (a.element != "origin" || a.name != "rpy" || (a.parent != "joint" && a.parent != "inertial")) continue;
+        std::istringstream words(a.value);
+        for (std::string w; words >> w;) {
+            const double v = std::strtod(w.c_str(), nullptr);
+            const double k = std::round(v / (M_PI / 2));
+            if (std::fabs(v - k * (M_PI / 2)) < 1e-12) continue;
+            ex angle;
+            try {
+                angle = parse_expression(w, {}, index.location(file, a.offset));
+            } catch (const ModelError&) {
+                continue;  // not a number: urdfdom has refused the file already
+            }
+            const auto message = near_right_angle(angle, w);
+            if (!message) continue;
+            std::array<char, 32> digits{};
+            const auto end = std::to_chars(digits.data(), digits.data() + digits.size(), k * (M_PI / 2)).ptr;
+            warnings.push_back(ModelWarning{
+                index.location(file, a.offset),
+                message->substr(0, message->find(';')) +
+                    ": the rotation keeps entries of that size where the right angle gives exact zeros (results "
+                    "differ from the right angle's by about 1e-13, relative); write " +
+                    std::string(digits.data(), end) + " (the double nearest " + right_angle_text(static_cast<long>(k)) +
+                    ") to make them exact"});
+        }
+    }
 }
 
 // A unit axis: exact when |axis|² is 1, a perfect square or a small integer.
@@ -358,19 +429,29 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     }
 
     Model m;
+    // The robot's name names the generated namespace: one C++ can declare.
     m.name = identifier_from(urdf->getName());
-    if (const std::string problem = cpp_name_problem(m.name); !problem.empty())
-        throw ModelError(index_of_text.location(file, index_of_text.element("robot", urdf->getName())),
-                         "the robot name '" + urdf->getName() + "' gives the model name '" + m.name + "', which " +
-                             problem + ": the generated C++ cannot use it");
+    if (!cpp_name_problem(m.name).empty()) m.name += "_";
+    if (!cpp_name_problem(m.name).empty()) m.name = "robot" + m.name;
     m.title = "URDF robot '" + urdf->getName() + "'";
     m.source = file;
     const Parameter g = standard_gravity_parameter("acceleration of gravity (a URDF names none)");
     m.parameters.push_back(g);
     m.gravity = Vec3{0, 0, -g.symbol};
 
+    warn_near_right_angles(index_of_text, file, m.warnings);
+    // Joints that --lock or --lock-subtree will fix (model/joint_locks.hpp): a mimic
+    // joint among them is imported as it is, to be locked.
+    std::set<std::string> locked_names, locked_links;
+    for (const std::string& lock : model_options.locks) locked_names.insert(lock.substr(0, lock.find('=')));
+    auto locked = [&](const urdf::LinkConstSharedPtr& l, const urdf::JointConstSharedPtr& j) {
+        bool below = false;
+        for (const std::string& s : model_options.locked_subtrees) below = below || s == l->name || s == identifier_from(l->name);
+        if (below || locked_links.count(l->getParent()->name)) locked_links.insert(l->name);
+        return locked_links.count(l->name) || locked_names.count(j->name) || locked_names.count(identifier_from(j->name));
+    };
     std::map<std::string, int> index;  // URDF link name -> model link
-    std::set<std::string> link_names{"base"}, coordinate_names;
+    UrdfNames link_names({"base"}), coordinate_names({});
     for (const auto& ul : kept) {
         const urdf::JointConstSharedPtr uj = ul->parent_joint;
         const SourceLocation jw = joint_where(uj->name);
@@ -378,15 +459,18 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
             throw ModelError(jw, "joint '" + uj->name + "' is " + type_name(uj->type) +
                                      ": only revolute, continuous, prismatic and fixed joints are supported "
                                      "(eomgen models fixed-base mechanisms; pick a sub-chain with --root/--tip)");
-        if (uj->mimic)
+        if (uj->mimic && uj->type == urdf::Joint::FIXED)
+            m.warnings.push_back(ModelWarning{jw, "fixed joint '" + uj->name + "' mimics joint '" +
+                                                      uj->mimic->joint_name + "': a fixed joint does not move, "
+                                                      "the <mimic> is ignored"});
+        else if (uj->mimic && !locked(ul, uj))
             throw ModelError(jw, "joint '" + uj->name + "' mimics joint '" + uj->mimic->joint_name +
-                                     "': mimic joints (coupled coordinates) are not supported");
+                                     "': coupled coordinates are not derived yet; to derive the rest of the "
+                                     "robot, lock it (--lock " + uj->name + ", or --lock-subtree " + ul->name + ")");
         Link link;
         link.where = link_where(ul->name);
-        link.name = identifier_from(ul->name);
-        if (!link_names.insert(link.name).second)
-            throw ModelError(link.where, "link '" + ul->name + "' becomes the name '" + link.name +
-                                             "', which is taken (the base, or another link)");
+        link.name = link_names.take(ul->name);
+        if (link.name != ul->name) link.source_name = ul->name;
         const auto parent = index.find(ul->getParent()->name);
         link.parent = parent == index.end() ? -1 : parent->second;
 
@@ -396,19 +480,15 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
                                                     : JointType::Revolute;
         j.axis = Vec3{0, 0, 1};
         if (j.type != JointType::Fixed) {
-            j.name = identifier_from(uj->name);
-            if (reserved(j.name) || !coordinate_names.insert(j.name).second)
-                throw ModelError(jw, "joint '" + uj->name + "' gives the coordinate name '" + j.name +
-                                         "', which is reserved or taken");
-            if (const std::string problem = cpp_name_problem(j.name); !problem.empty())
-                throw ModelError(jw, "joint '" + uj->name + "' gives the coordinate name '" + j.name + "', which " +
-                                         problem + ": the generated C++ cannot use it");
+            j.name = coordinate_names.take(uj->name);
+            if (j.name != uj->name) j.source_name = uj->name;
             j.q = GiNaC::symbol(j.name);
             j.qd = GiNaC::symbol(j.name + "_dot");
             j.qdd = GiNaC::symbol(j.name + "_ddot");
             j.axis = unit_axis(exact_vector(uj->axis, jw, "axis"), jw, uj->name);
         } else {
             j.name = identifier_from(uj->name);
+            if (j.name != uj->name) j.source_name = uj->name;
         }
         link.placement = PlacementKind::Origin;
         link.pre = transform_of(uj->parent_to_joint_origin_transform, jw, "joint origin");
@@ -431,9 +511,16 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
                 throw ModelError(lw, "negative mass of link '" + ul->name + "'");
             if (const std::string problem = inertia_problem(link.inertia, {}); !problem.empty()) {
                 const std::string message = "inertia of link '" + ul->name + "' " + problem;
-                if (!model_options.allow_inconsistent_inertia)
+                // A published tensor that breaks the triangle inequality (CAD rounding,
+                // a box estimate) still gives a positive definite M: a warning. One that
+                // is not positive semi-definite is no rigid body's.
+                const bool triangle = problem.rfind("breaks the triangle inequality", 0) == 0;
+                if (model_options.allow_inconsistent_inertia)
+                    m.warnings.push_back(ModelWarning{lw, message + "; used as given (inconsistent inertia allowed)"});
+                else if (triangle && !model_options.strict_inertia)
+                    m.warnings.push_back(ModelWarning{lw, message + "; used as given (--strict-inertia refuses it)"});
+                else
                     throw ModelError(lw, message + "; to use it as given, pass --allow-inconsistent-inertia");
-                m.warnings.push_back(ModelWarning{lw, message + "; used as given (inconsistent inertia allowed)"});
             }
         }
         index[ul->name] = static_cast<int>(m.links.size());
