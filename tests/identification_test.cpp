@@ -4,6 +4,8 @@
 // are the base expressions evaluated at the model's defaults.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -368,3 +370,59 @@ TEST(Identification, exam_bad_csv_is_located) {
 }
 
 }  // namespace
+
+// Numbers are finite or refused (issue 31): weights that differ by more than 1e12 are
+// refused, weights of any common size are the same as 1; velocities whose squares
+// overflow and times so close that the estimated accelerations overflow are refused
+// at their line of the file, exit 2, no JSON.
+TEST(Identification, exam_extreme_numbers_are_refused_or_scaled) {
+    const std::string dir = eomgen::test::make_temp_dir("identify");
+    const std::string csv = simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7");
+    const IdentifyRun plain = identify("two_link_planar", csv);
+    ASSERT_EQ(plain.status, 0) << plain.output;
+    const IdentifyRun big = identify("two_link_planar", csv, "--weights 1e300,1e300");
+    ASSERT_EQ(big.status, 0) << big.output;
+    ASSERT_EQ(big.json["base"].size(), plain.json["base"].size());
+    for (size_t j = 0; j < plain.json["base"].size(); ++j)
+        EXPECT_NEAR(big.json["base"][j]["estimate"].get<double>(), plain.json["base"][j]["estimate"].get<double>(),
+                    1e-9 * (1 + std::abs(plain.json["base"][j]["estimate"].get<double>())));
+    for (const char* w : {"--weights 1e-100,1", "--weights 1,1e-300"}) {
+        const IdentifyRun r = identify("two_link_planar", csv, w);
+        EXPECT_EQ(r.status, 2) << w << "\n" << r.output;
+        EXPECT_NE(r.output.find("the weights differ by a factor of more than 1e12"), std::string::npos) << r.output;
+        EXPECT_TRUE(r.json.is_null());
+    }
+    // Row 5 (line 6): velocities of 1e200.
+    Table t = read_table(csv);
+    Table fast = t;
+    fast.rows[4][column(t, "theta1_dot")] = "1e200";
+    write_table(fast, dir + "/fast.csv");
+    IdentifyRun r = identify("two_link_planar", dir + "/fast.csv");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/fast.csv:6:1: error: the regressor here is not finite"), std::string::npos)
+        << r.output;
+    // Without the acceleration columns, the first three rows at t = 0, 1e-320, 2e-320
+    // (increasing, but the central difference over 2e-320 s overflows at line 3).
+    Table close_times;
+    std::vector<size_t> kept;
+    for (size_t c = 0; c < t.header.size(); ++c)
+        if (t.header[c].find("_ddot") == std::string::npos) {
+            close_times.header.push_back(t.header[c]);
+            kept.push_back(c);
+        }
+    for (const auto& row : t.rows) {
+        std::vector<std::string> r2;
+        for (size_t c : kept) r2.push_back(row[c]);
+        close_times.rows.push_back(r2);
+    }
+    ASSERT_EQ(close_times.header[0], "t");
+    close_times.rows[0][0] = "0";
+    close_times.rows[1][0] = "1e-320";
+    close_times.rows[2][0] = "2e-320";
+    write_table(close_times, dir + "/close.csv");
+    r = identify("two_link_planar", dir + "/close.csv");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(dir + "/close.csv:3:1: error: the acceleration of theta"), std::string::npos) << r.output;
+    EXPECT_TRUE(r.json.is_null());
+    std::filesystem::remove_all(dir);
+}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "model/model.hpp"
 #include "simplification/evaluator.hpp"
 
 namespace eomgen {
@@ -38,12 +39,26 @@ struct Stacked {
     Eigen::VectorXd b;
 };
 
+// Where sample k was read, for a refusal.
+SourceLocation sample_location(const Measurements& d, int k) {
+    return SourceLocation{d.file, k < static_cast<int>(d.lines.size()) ? d.lines[static_cast<size_t>(k)] : 0, 1};
+}
+
 Stacked stack(const BaseRegressorEvaluator& Y, const Measurements& d) {
     const int n = static_cast<int>(d.q.cols()), S = d.samples();
     Stacked s;
     for (int k = 0; k < S; ++k) {
         const Eigen::VectorXd q = d.q.row(k).transpose(), qd = d.qd.row(k).transpose(), qdd = d.qdd.row(k).transpose();
         const Eigen::MatrixXd Yk = Y(q.data(), qd.data(), qdd.data());
+        // Velocities squared beyond the double range (|qd| > 1e154), accelerations
+        // that overflow with a parameter: a regressor entry that is not a number.
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < Yk.cols(); ++j)
+                if (!std::isfinite(Yk(i, j)))
+                    throw ModelError(sample_location(d, k),
+                                     "the regressor here is not finite (equation of joint " + std::to_string(i + 1) +
+                                         ", base parameter pi_base" + std::to_string(j + 1) +
+                                         "): the velocities or accelerations are beyond double arithmetic");
         if (k == 0) {
             s.A.resize(n * S, Yk.cols());
             s.b.resize(n * S);
@@ -60,7 +75,10 @@ Identification solve(const Stacked& s, int n, const Eigen::VectorXd& w) {
     for (int r = 0; r < rows; ++r) rw[r] = w[r % n];
     const Eigen::MatrixXd A = rw.asDiagonal() * s.A;
     const Eigen::VectorXd b = rw.asDiagonal() * s.b;
-    Eigen::VectorXd scale = A.colwise().norm().transpose();
+    // Column norms without overflow (stableNorm scales as it sums): a regressor in
+    // extreme units (g = 1e308) is scaled to unit columns, not squared to infinity.
+    Eigen::VectorXd scale(nb);
+    for (int j = 0; j < nb; ++j) scale[j] = A.col(j).stableNorm();
     for (int j = 0; j < nb; ++j)
         if (!(scale[j] > 0)) scale[j] = 1;
     const Eigen::MatrixXd As = A * scale.cwiseInverse().asDiagonal();
@@ -84,7 +102,10 @@ Identification solve(const Stacked& s, int n, const Eigen::VectorXd& w) {
     const Eigen::MatrixXd VS = svd.matrixV() * sv.cwiseInverse().asDiagonal();
     out.std = (VS.rowwise().norm() * out.sigma).cwiseQuotient(scale);
     out.scaled_condition_number = sv[0] / sv[nb - 1];
-    const Eigen::JacobiSVD<Eigen::MatrixXd> plain(A);
+    // (of A itself; A divided by its largest entry first, which leaves the ratio as
+    // it is and keeps the SVD inside the double range)
+    const double largest = A.cwiseAbs().maxCoeff();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> plain(largest > 0 ? Eigen::MatrixXd(A / largest) : A);
     out.condition_number = plain.singularValues()[0] / plain.singularValues()[nb - 1];
     const Eigen::VectorXd e = s.b - s.A * out.estimate;
     out.residual_rms = std::sqrt(e.squaredNorm() / rows);
@@ -94,6 +115,15 @@ Identification solve(const Stacked& s, int n, const Eigen::VectorXd& w) {
     out.joint_weights = w;
     out.rows = rows;
     out.samples = rows / n;
+    // Numbers are finite or refused: an estimate, its deviation or a residual beyond
+    // the double range is no result.
+    for (int j = 0; j < nb; ++j)
+        if (!std::isfinite(out.estimate[j]) || !std::isfinite(out.std[j]))
+            throw std::invalid_argument("the estimate of pi_base" + std::to_string(j + 1) +
+                                        " is beyond double arithmetic (" + std::to_string(out.estimate[j]) +
+                                        "): the data's magnitudes are too extreme");
+    if (!std::isfinite(out.residual_rms))
+        throw std::invalid_argument("the residual is beyond double arithmetic: the torques' magnitudes are too extreme");
     return out;
 }
 
@@ -115,8 +145,19 @@ Identification identify(const BaseRegressorEvaluator& Y, const Measurements& dat
                                         std::to_string(options.joint_weights.size()));
         for (int i = 0; i < n; ++i) {
             w[i] = options.joint_weights[static_cast<size_t>(i)];
-            if (!(w[i] > 0) || !std::isfinite(w[i])) throw std::invalid_argument("the weights must be positive");
+            if (!(w[i] > 0) || !std::isfinite(w[i]))
+                throw std::invalid_argument("the weights must be positive and finite (weight " + std::to_string(i + 1) +
+                                            " is " + std::to_string(w[i]) + ")");
         }
+        // Only their ratios matter: the largest is made 1 (1e300 for every joint is
+        // the same as 1). Beyond 1e12 the lighter joints' equations would carry less
+        // than the double's precision beside the others', and the estimate would be
+        // noise presented as a result.
+        w /= w.maxCoeff();
+        if (w.minCoeff() < 1e-12)
+            throw std::invalid_argument("the weights differ by a factor of more than 1e12: the equations of the "
+                                        "lighter joints would be below double precision beside the others' (give "
+                                        "weights within 1e12 of each other)");
     }
     Identification first = solve(s, n, w);
     if (!options.reweight) return first;

@@ -135,8 +135,10 @@ Measurements parse_measurements(const std::string& text, const std::string& file
             if (!(rows[k][t_at] > rows[k - 1][t_at]))
                 fail(row_line[k], split(lines[static_cast<size_t>(row_line[k] - 1)])[*ct].column,
                      "the times t must increase strictly (needed to estimate the accelerations)");
+    m.file = file;
     for (int s = 0; s < count; ++s) {
         const auto& r = rows[static_cast<size_t>(s + first)];
+        m.lines.push_back(row_line[static_cast<size_t>(s + first)]);
         for (size_t i = 0; i < n; ++i) {
             const int ii = static_cast<int>(i);
             m.q(s, ii) = r[i];
@@ -148,6 +150,12 @@ Measurements parse_measurements(const std::string& text, const std::string& file
                 const auto& a = rows[static_cast<size_t>(s)];
                 const auto& b = rows[static_cast<size_t>(s + 2)];
                 m.qdd(s, ii) = (b[n + i] - a[n + i]) / (b[t_at] - a[t_at]);
+                // (times so close, or velocities so far apart, that the quotient overflows)
+                if (!std::isfinite(m.qdd(s, ii)))
+                    fail(m.lines.back(), 1,
+                         "the acceleration of " + coordinates[i] + " estimated here by central differences is not "
+                         "finite (the times around this row are too close for the velocities' change); give the " +
+                             coordinates[i] + "_ddot column");
             }
         }
     }

@@ -18,6 +18,8 @@ struct Measurements {
     Eigen::MatrixXd q, qd, qdd, tau;  // samples × dof, column i = coordinate i
     bool qdd_estimated = false;       // qdd from central differences of qd (no NAME_ddot columns)
     int rows_read = 0;                // data rows in the file (before dropping the ends)
+    std::vector<int> lines;           // the file's line of each sample
+    std::string file;                 // the file they were read from
     int samples() const { return static_cast<int>(q.rows()); }
 };
 
