@@ -24,6 +24,7 @@
 #include "model/model.hpp"
 #include "model/physical_checks.hpp"
 #include "model/urdf_import.hpp"
+#include "support/random_chain.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
 
@@ -599,4 +600,38 @@ TEST(hostile_input_files, PipesAreReadUpToTheirLimit) {
     r = eomgen::test::run_command("bash -c '" + eomgen + " derive <(cat " + model + ")'");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("M22 = m2*L2^2/3"), std::string::npos) << r.output;
+}
+
+// ---------------------------------------------------------------------------
+// Limits for batch use (issue 31): --max-seconds and --max-memory stop a derivation
+// with a clear error, exit status 2, and nothing written (a random 9-joint CAD chain
+// takes about 3.5 s and 200 MB here).
+
+TEST(hostile_input_limits, MaxSecondsAndMaxMemoryStopCleanly) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    write(dir + "/chain.yaml", eomgen::test::random_cad_chain_yaml(5, 9));
+    const std::string eomgen = eomgen::test::eomgen_binary();
+    eomgen::test::CommandResult r;
+    double t = seconds([&] {
+        r = eomgen::test::run_command(eomgen + " --max-seconds 0.5 derive -q " + dir + "/chain.yaml --json " + dir +
+                                      "/out.json --cpp " + dir + "/out.hpp");
+    });
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("eomgen: error: stopped after 0.5 s, the limit set by --max-seconds"), std::string::npos)
+        << r.output;
+    EXPECT_LT(t, 5.0);
+    // Given after the command's name as well.
+    r = eomgen::test::run_command(eomgen + " derive -q " + dir + "/chain.yaml --max-memory 40 --json " + dir +
+                                  "/out.json");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("eomgen: error: out of memory (the limit set by --max-memory, 40 MiB)"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/out.json"));
+    EXPECT_FALSE(fs::exists(dir + "/out.hpp"));
+    // Limits that are not reached change nothing.
+    r = eomgen::test::run_command(eomgen + " --max-seconds 600 --max-memory 4000 derive -q " +
+                                  eomgen::test::model_path("two_link_planar.yaml") + " --json " + dir + "/out.json");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(dir + "/out.json"));
+    fs::remove_all(dir);
 }

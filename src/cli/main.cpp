@@ -2,6 +2,11 @@
 // Exit status: 0 success; 1 a check that was asked for failed; 2 bad input or usage.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <exception>
+#include <new>
+
+#include <unistd.h>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "model/model.hpp"
@@ -18,6 +23,17 @@ int main(int argc, char** argv) {
                  ": symbolic equations of motion (M, H, G, tau) of robot arms and mechanisms"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "eomgen " EOMGEN_VERSION);
+    // Limits for batch use (a server deriving users' files): given before or after the
+    // command's name.
+    app.fallthrough();
+    double max_seconds = 0, max_memory = 0;
+    app.add_option("--max-seconds", max_seconds,
+                   "Stop with an error (exit status 2, nothing written) after this many seconds of wall-clock time")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-memory", max_memory,
+                   "Limit eomgen's memory (its address space, and that of the compiler and pdflatex it runs) to this "
+                   "many MiB; beyond it: an error, exit status 2, nothing written")
+        ->check(CLI::PositiveNumber);
     std::vector<eomgen::Command> commands;
     commands.push_back(eomgen::add_derive_command(app));
     commands.push_back(eomgen::add_check_command(app));
@@ -35,9 +51,32 @@ int main(int argc, char** argv) {
         app.exit(e);
         return 2;
     }
+    if (max_memory > 0 && !eomgen::limit_memory(static_cast<std::size_t>(max_memory * 1048576.0))) {
+        std::cerr << "eomgen: error: --max-memory: the limit cannot be set on this system\n";
+        return 2;
+    }
+    if (max_memory > 0)
+        // An allocation that fails where no exception may leave (a destructor, a
+        // noexcept function) ends in std::terminate: the same error, not an abort.
+        std::set_terminate([] {
+            eomgen::clean_up_now();
+            static const char message[] =
+                "eomgen: error: out of memory (the limit set by --max-memory); nothing was written\n";
+            const ssize_t ignored = ::write(2, message, sizeof message - 1);
+            (void)ignored;
+            ::_exit(2);
+        });
+    if (max_seconds > 0) eomgen::stop_after_seconds(max_seconds);
     try {
         for (auto& c : commands)
             if (c.app->parsed()) return c.run();
+    } catch (const std::bad_alloc&) {
+        std::cerr << "eomgen: error: out of memory"
+                  << (max_memory > 0 ? " (the limit set by --max-memory, " + std::to_string(static_cast<long>(max_memory)) +
+                                           " MiB)"
+                                     : std::string())
+                  << "; nothing was written\n";
+        return 2;
     } catch (const eomgen::ModelError& e) {
         std::cerr << e.what() << "\n";
         return 2;

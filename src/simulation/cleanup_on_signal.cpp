@@ -1,11 +1,16 @@
 #include "simulation/cleanup_on_signal.hpp"
 
+#include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 
 namespace eomgen {
@@ -24,7 +29,8 @@ struct PathSlot {
 PathSlot paths[kSlots];
 std::atomic<pid_t> groups[kSlots];
 
-void on_signal(int sig) {
+// Kills the helpers and removes the registered paths (async-signal-safe).
+void clean_up() {
     for (auto& g : groups) {
         const pid_t p = g.load();
         if (p <= 0) continue;
@@ -46,8 +52,23 @@ void on_signal(int sig) {
             }
         }
     }
+}
+
+void on_signal(int sig) {
+    clean_up();
     std::signal(sig, SIG_DFL);
     ::raise(sig);
+}
+
+// --max-seconds: the message is formatted before the timer is set.
+char time_limit_message[256];
+size_t time_limit_length = 0;
+
+void on_time_limit(int) {
+    clean_up();
+    const ssize_t ignored = ::write(STDERR_FILENO, time_limit_message, time_limit_length);
+    (void)ignored;
+    ::_exit(2);
 }
 
 }  // namespace
@@ -64,6 +85,36 @@ void install_cleanup_on_signal() {
         if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
         ::sigaction(sig, &a, nullptr);
     }
+}
+
+void clean_up_now() { clean_up(); }
+
+void stop_after_seconds(double seconds) {
+    const int n = std::snprintf(time_limit_message, sizeof time_limit_message,
+                                "eomgen: error: stopped after %g s, the limit set by --max-seconds (nothing was "
+                                "written)\n",
+                                seconds);
+    time_limit_length = n > 0 ? std::min(static_cast<size_t>(n), sizeof time_limit_message - 1) : 0;
+    struct sigaction a;
+    std::memset(&a, 0, sizeof a);
+    a.sa_handler = on_time_limit;
+    sigemptyset(&a.sa_mask);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&a.sa_mask, sig);
+    ::sigaction(SIGALRM, &a, nullptr);
+    struct itimerval t;
+    std::memset(&t, 0, sizeof t);
+    t.it_value.tv_sec = static_cast<time_t>(seconds);
+    t.it_value.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(t.it_value.tv_sec)) * 1e6);
+    if (t.it_value.tv_sec == 0 && t.it_value.tv_usec == 0) t.it_value.tv_usec = 1;
+    ::setitimer(ITIMER_REAL, &t, nullptr);
+}
+
+bool limit_memory(std::size_t bytes) {
+    struct rlimit r;
+    if (::getrlimit(RLIMIT_AS, &r) != 0) return false;
+    r.rlim_cur = static_cast<rlim_t>(bytes);
+    if (r.rlim_max != RLIM_INFINITY && r.rlim_cur > r.rlim_max) r.rlim_cur = r.rlim_max;
+    return ::setrlimit(RLIMIT_AS, &r) == 0;
 }
 
 RemoveOnSignal::RemoveOnSignal(const std::string& path) : slot_(-1) {

@@ -14,11 +14,28 @@
 
 #include <sys/types.h>
 
+#include <cstddef>
 #include <string>
 
 namespace eomgen {
 
 void install_cleanup_on_signal();
+
+/// --max-seconds: after `seconds` of wall-clock time, the same clean-up, then the
+/// message "eomgen: error: stopped after S s, the limit set by --max-seconds" on
+/// stderr and exit status 2 (outputs are written to temporaries renamed into place
+/// at the end, so nothing half-written is left).
+void stop_after_seconds(double seconds);
+
+/// --max-memory: the address space of eomgen (and of the programs it runs) limited
+/// to `bytes` (RLIMIT_AS); an allocation beyond it fails with std::bad_alloc. False
+/// when the limit cannot be set.
+bool limit_memory(std::size_t bytes);
+
+/// The clean-up of a signal (helpers killed, registered paths removed), now: for
+/// the end of a process that cannot unwind (std::terminate after an allocation
+/// failed where no exception may leave).
+void clean_up_now();
 
 /// While it lives, `path` (a file or a directory tree) is removed if a signal stops
 /// eomgen. At most 32 paths at once (more are not registered; the ordinary removal
