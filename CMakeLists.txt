@@ -70,7 +70,12 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
   COMMENT "Embedding templates/cpp_header.hpp.in")
-target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/cpp_header_template.cpp)
+# The embedded templates as a library of their own, so that the fuzzers' engine
+# (tests/fuzz/CMakeLists.txt) takes the same objects.
+add_library(eomgen_templates OBJECT ${PROJECT_BINARY_DIR}/generated_src/cpp_header_template.cpp)
+target_include_directories(eomgen_templates PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(eomgen_templates PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_sources(eomgen_core PRIVATE $<TARGET_OBJECTS:eomgen_templates>)
 # The symbolic Newton-Euler program, when its implementation is present.
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/dynamics/newton_euler.cpp)
   target_compile_definitions(eomgen_core PUBLIC $<BUILD_INTERFACE:EOMGEN_HAVE_NEWTON_EULER>)
@@ -85,7 +90,7 @@ function(eomgen_embed_template file function)
             -P ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
     DEPENDS ${PROJECT_SOURCE_DIR}/templates/${file} ${PROJECT_SOURCE_DIR}/cmake/embed_template.cmake
     COMMENT "Embedding templates/${file}")
-  target_sources(eomgen_core PRIVATE ${PROJECT_BINARY_DIR}/generated_src/${function}.cpp)
+  target_sources(eomgen_templates PRIVATE ${PROJECT_BINARY_DIR}/generated_src/${function}.cpp)
 endfunction()
 eomgen_embed_template(latex_document.tex latex_document_template)
 eomgen_embed_template(html_document.html html_document_template)

@@ -25,7 +25,7 @@ build=$1
 seconds=$2
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(model_parser_fuzz expression_fuzz urdf_import_fuzz)
+[ ${#targets[@]} -gt 0 ] || targets=(model_parser_fuzz expression_fuzz urdf_import_fuzz measurements_fuzz code_text_fuzz derive_fuzz)
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 fuzz_dir=$source_dir/tests/fuzz
 
