@@ -402,3 +402,36 @@ TEST(urdf_import, PublishedDescriptionsAgreeWithKdlTree) {
 }
 
 }  // namespace
+
+namespace {
+
+// urdfdom's errors are located at the element they name (issue 31): a visual without
+// geometry, a revolute joint without limits, a joint of no known type.
+TEST(urdf_import, UrdfdomErrorsAreLocatedAtTheElementTheyName) {
+    struct Case {
+        std::string text;
+        int line;
+        std::string says;
+    };
+    const std::string head = "<robot name=\"r\">\n  <link name=\"base_link\"/>\n";
+    for (const Case& c :
+         {Case{head + "  <link name=\"bob\">\n    <visual><origin xyz=\"0 0 1\"/></visual>\n  </link>\n</robot>\n", 3,
+               "Could not parse visual element for Link [bob]"},
+          Case{head + "  <link name=\"bob\"/>\n  <joint name=\"j\" type=\"revolute\"><parent link=\"base_link\"/>"
+                      "<child link=\"bob\"/></joint>\n</robot>\n",
+               4, "Joint [j] is of type REVOLUTE but it does not specify limits"},
+          Case{head + "  <link name=\"bob\"/>\n  <joint name=\"j\" type=\"revolte\"><parent link=\"base_link\"/>"
+                      "<child link=\"bob\"/></joint>\n</robot>\n",
+               4, "Joint [j] has no known type [revolte]"}}) {
+        try {
+            parse_urdf(c.text, "bad.urdf");
+            ADD_FAILURE() << "accepted: " << c.text;
+        } catch (const ModelError& e) {
+            EXPECT_EQ(e.where().line, c.line) << e.what();
+            EXPECT_EQ(e.where().column, 3) << e.what();
+            EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+        }
+    }
+}
+
+}  // namespace

@@ -151,6 +151,25 @@ private:
     std::vector<Attribute> attributes_;
 };
 
+// Where urdfdom's first complaint points: it names the element as "Link [NAME]" or
+// "Joint [NAME]" ("Could not parse visual element for Link [bob]", "Joint [j] has no
+// known type [revolte]"); the file without a line when it names none.
+SourceLocation urdfdom_error_location(const UrdfText& index, const std::string& file, const std::string& errors) {
+    size_t best = std::string::npos, found = std::string::npos;
+    for (const auto& [word, kind] : {std::pair<const char*, const char*>{"Link [", "link"}, {"link [", "link"},
+                                     {"Joint [", "joint"}, {"joint [", "joint"}}) {
+        const size_t at = errors.find(word);
+        if (at == std::string::npos || at >= best) continue;
+        const size_t begin = at + std::strlen(word), end = errors.find(']', begin);
+        if (end == std::string::npos) continue;
+        const size_t element = index.element(kind, errors.substr(begin, end - begin));
+        if (element == std::string::npos) continue;
+        best = at;
+        found = element;
+    }
+    return index.location(file, found);
+}
+
 // urdfdom reads "nan", "inf" and "1e999" in a number attribute as such (or logs an
 // error and keeps 0): every number of the attributes the import uses must be finite.
 void check_finite_numbers(const UrdfText& index, const std::string& file) {
@@ -358,7 +377,7 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     const UrdfText index_of_text(text);
     check_finite_numbers(index_of_text, file);
     if (!urdf || !errors.empty())
-        throw ModelError(SourceLocation{file, 0, 0},
+        throw ModelError(urdfdom_error_location(index_of_text, file, errors),
                          "not a valid URDF file (urdfdom: " + (errors.empty() ? std::string("no details") : errors) + ")");
     auto link_where = [&](const std::string& name) {
         return index_of_text.location(file, index_of_text.element("link", name));
