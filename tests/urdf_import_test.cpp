@@ -354,12 +354,22 @@ TEST(urdf_import, GripperFingersDeriveWithTheirLocks) {
     EXPECT_EQ(r.status, 0) << r.output;
     locked.locks = {"finger_right_joint=0.021", "tip_joint"};
     expect_tau_matches_kdl_tree(path, locked, {{"finger_right_joint", 0.021}, {"tip_joint", 0.0}});
-    // --lock-subtree: the fingers and the tip go together.
+    // --lock-subtree: the fingers and the tip go together; the palm's subtree holds
+    // the mimic finger two levels down from the wrist.
     ModelOptions subtree;
     subtree.locked_subtrees = {"finger_left", "finger_right"};
     ASSERT_NO_THROW(m = load_any_model(path, {}, subtree));
     ASSERT_EQ(m.dof(), 1);
     expect_tau_matches_kdl_tree(path, subtree, {{"finger_left_joint", 0.0}, {"finger_right_joint", 0.0}, {"tip_joint", 0.0}});
+    ModelOptions palm;
+    palm.locked_subtrees = {"palm"};
+    palm.locks = {"wrist=0.4"};
+    try {
+        load_any_model(path, {}, palm);
+        FAIL() << "accepted with every joint locked";
+    } catch (const ModelError& e) {
+        EXPECT_NE(std::string(e.what()).find("every moving joint is locked"), std::string::npos) << e.what();
+    }
     // Names that lock nothing.
     ModelOptions wrong;
     wrong.locks = {"finger_right_joint", "tip_joint", "no_such_joint"};

@@ -463,10 +463,11 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     // joint among them is imported as it is, to be locked.
     std::set<std::string> locked_names, locked_links;
     for (const std::string& lock : model_options.locks) locked_names.insert(lock.substr(0, lock.find('=')));
+    // (called for every kept link, parents first, so that a subtree's links are known)
     auto locked = [&](const urdf::LinkConstSharedPtr& l, const urdf::JointConstSharedPtr& j) {
-        bool below = false;
-        for (const std::string& s : model_options.locked_subtrees) below = below || s == l->name || s == identifier_from(l->name);
-        if (below || locked_links.count(l->getParent()->name)) locked_links.insert(l->name);
+        bool top = false;
+        for (const std::string& s : model_options.locked_subtrees) top = top || s == l->name || s == identifier_from(l->name);
+        if (top || locked_links.count(l->getParent()->name)) locked_links.insert(l->name);
         return locked_links.count(l->name) || locked_names.count(j->name) || locked_names.count(identifier_from(j->name));
     };
     std::map<std::string, int> index;  // URDF link name -> model link
@@ -478,11 +479,12 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
             throw ModelError(jw, "joint '" + uj->name + "' is " + type_name(uj->type) +
                                      ": only revolute, continuous, prismatic and fixed joints are supported "
                                      "(eomgen models fixed-base mechanisms; pick a sub-chain with --root/--tip)");
+        const bool will_be_locked = locked(ul, uj);
         if (uj->mimic && uj->type == urdf::Joint::FIXED)
             m.warnings.push_back(ModelWarning{jw, "fixed joint '" + uj->name + "' mimics joint '" +
                                                       uj->mimic->joint_name + "': a fixed joint does not move, "
                                                       "the <mimic> is ignored"});
-        else if (uj->mimic && !locked(ul, uj))
+        else if (uj->mimic && !will_be_locked)
             throw ModelError(jw, "joint '" + uj->name + "' mimics joint '" + uj->mimic->joint_name +
                                      "': coupled coordinates are not derived yet; to derive the rest of the "
                                      "robot, lock it (--lock " + uj->name + ", or --lock-subtree " + ul->name + ")");
