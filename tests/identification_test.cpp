@@ -380,12 +380,16 @@ TEST(Identification, exam_extreme_numbers_are_refused_or_scaled) {
     const std::string csv = simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7");
     const IdentifyRun plain = identify("two_link_planar", csv);
     ASSERT_EQ(plain.status, 0) << plain.output;
-    const IdentifyRun big = identify("two_link_planar", csv, "--weights 1e300,1e300");
-    ASSERT_EQ(big.status, 0) << big.output;
-    ASSERT_EQ(big.json["base"].size(), plain.json["base"].size());
-    for (size_t j = 0; j < plain.json["base"].size(); ++j)
-        EXPECT_NEAR(big.json["base"][j]["estimate"].get<double>(), plain.json["base"][j]["estimate"].get<double>(),
-                    1e-9 * (1 + std::abs(plain.json["base"][j]["estimate"].get<double>())));
+    // (1e-308 is below the smallest normal double: read as the subnormal it is, not 0)
+    for (const char* w : {"--weights 1e300,1e300", "--weights 1e-308,1e-308"}) {
+        const IdentifyRun big = identify("two_link_planar", csv, w);
+        ASSERT_EQ(big.status, 0) << w << "\n" << big.output;
+        ASSERT_EQ(big.json["base"].size(), plain.json["base"].size());
+        for (size_t j = 0; j < plain.json["base"].size(); ++j)
+            EXPECT_NEAR(big.json["base"][j]["estimate"].get<double>(), plain.json["base"][j]["estimate"].get<double>(),
+                        1e-9 * (1 + std::abs(plain.json["base"][j]["estimate"].get<double>())))
+                << w;
+    }
     for (const char* w : {"--weights 1e-100,1", "--weights 1,1e-300"}) {
         const IdentifyRun r = identify("two_link_planar", csv, w);
         EXPECT_EQ(r.status, 2) << w << "\n" << r.output;

@@ -325,7 +325,10 @@ double numeric_value(const GiNaC::ex& e, const SourceLocation& where, const std:
         }() + "'");
     const GiNaC::numeric& num = GiNaC::ex_to<GiNaC::numeric>(v);
     if (!num.is_real()) throw ModelError(where, what + " is not a real number");
-    const double d = num.to_double();
+    double d = num.to_double();
+    // CLN flushes a value below the smallest normal double (2.2e-308) to 0; scaled up
+    // first and back down with ldexp, it keeps the subnormal double nearest to it.
+    if (d == 0 && !num.is_zero()) d = std::ldexp((num * GiNaC::numeric(2).power(600)).to_double(), -600);
     if (!std::isfinite(d)) throw ModelError(where, what + " is not finite");
     return d;
 }
