@@ -10,6 +10,9 @@
 #                 6-8 significant digits, oblique axes, rpy, prismatic joints, fixed links, numeric
 #                 inertias), seed 1, n = 6 7 9 12 15 moving joints
 #   cad-symbolic  the same chains with every inertial parameter a symbol (random_chain_writer ... cad-symbolic)
+#   cad-tree      the same links as humanoid-shaped trees (random_chain_writer ... cad-tree): branches of 6
+#                 joints, a torso on the base, then alternately an arm on the torso and a leg on the base;
+#                 n = 12 18 24 30 (not in the default --series: it takes the better part of an hour)
 #   planar        the planar n-link arm, n = 2 ... 14: revolute joints about z, links along x with
 #                 symbolic lengths L_i and masses m_i, centre of mass [L_i/2, 0, 0], izz = iyy = m_i L_i^2/12,
 #                 gravity [0, -g, 0] (written below, in the format of models/three_link_planar.yaml)
@@ -25,8 +28,8 @@
 #   --quick            a subset: cad n = 6 7 9, cad-symbolic n = 6 7, planar n = 2 ... 6
 #   --reps N           repetitions per model (default 3; the medians are over these)
 #   --timeout S        per-run timeout in seconds (default 600); a run over it is reported as "timeout"
-#   --series LIST      comma-separated subset of cad,cad-symbolic,planar (default all three)
-#   --n-cad LIST, --n-cad-symbolic LIST, --n-planar LIST
+#   --series LIST      comma-separated subset of cad,cad-symbolic,cad-tree,planar (default cad,cad-symbolic,planar)
+#   --n-cad LIST, --n-cad-symbolic LIST, --n-cad-tree LIST, --n-planar LIST
 #                      the numbers of joints of a series, comma-separated (e.g. --n-planar 2,4,8)
 #   --derive-option OPT  an extra option for the timed `eomgen derive` runs (repeatable), e.g.
 #                      --derive-option --simplify=never or --derive-option --method=newton-euler
@@ -48,11 +51,11 @@ skip_after_timeout=1
 ops=1
 workdir=""
 positional=()
-n_cad=""; n_cad_symbolic=""; n_planar=""
+n_cad=""; n_cad_symbolic=""; n_cad_tree=""; n_planar=""
 derive_options=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --reps|--timeout|--series|--n-cad|--n-cad-symbolic|--n-planar|--derive-option|--workdir)
+    --reps|--timeout|--series|--n-cad|--n-cad-symbolic|--n-cad-tree|--n-planar|--derive-option|--workdir)
       [ $# -ge 2 ] || die "$1 needs a value" ;;
   esac
   case "$1" in
@@ -62,6 +65,7 @@ while [ $# -gt 0 ]; do
     --series) series_list="$2"; shift ;;
     --n-cad) n_cad="$2"; shift ;;
     --n-cad-symbolic) n_cad_symbolic="$2"; shift ;;
+    --n-cad-tree) n_cad_tree="$2"; shift ;;
     --n-planar) n_planar="$2"; shift ;;
     --derive-option) derive_options+=("$2"); shift ;;
     --no-skip) skip_after_timeout=0 ;;
@@ -95,15 +99,16 @@ else
 fi
 
 if [ "$quick" -eq 1 ]; then
-  cad_n=(6 7 9); cad_symbolic_n=(6 7); planar_n=(2 3 4 5 6)
+  cad_n=(6 7 9); cad_symbolic_n=(6 7); cad_tree_n=(6 12); planar_n=(2 3 4 5 6)
 else
-  cad_n=(6 7 9 12 15); cad_symbolic_n=(6 7 9 12 15); planar_n=(2 3 4 5 6 7 8 9 10 11 12 13 14)
+  cad_n=(6 7 9 12 15); cad_symbolic_n=(6 7 9 12 15); cad_tree_n=(12 18 24 30); planar_n=(2 3 4 5 6 7 8 9 10 11 12 13 14)
 fi
-for v in n_cad n_cad_symbolic n_planar; do
+for v in n_cad n_cad_symbolic n_cad_tree n_planar; do
   [ -z "${!v}" ] || [[ "${!v}" =~ ^[1-9][0-9]*(,[1-9][0-9]*)*$ ]] || die "--${v//_/-} needs comma-separated positive integers"
 done
 [ -z "$n_cad" ] || IFS=',' read -r -a cad_n <<<"$n_cad"
 [ -z "$n_cad_symbolic" ] || IFS=',' read -r -a cad_symbolic_n <<<"$n_cad_symbolic"
+[ -z "$n_cad_tree" ] || IFS=',' read -r -a cad_tree_n <<<"$n_cad_tree"
 [ -z "$n_planar" ] || IFS=',' read -r -a planar_n <<<"$n_planar"
 seed=1
 
@@ -214,8 +219,9 @@ for s in "${selected[@]}"; do
   case "$s" in
     cad) run_series cad "${cad_n[@]}" ;;
     cad-symbolic) run_series cad-symbolic "${cad_symbolic_n[@]}" ;;
+    cad-tree) run_series cad-tree "${cad_tree_n[@]}" ;;
     planar) run_series planar "${planar_n[@]}" ;;
-    *) die "unknown series '$s' (cad, cad-symbolic, planar)" ;;
+    *) die "unknown series '$s' (cad, cad-symbolic, cad-tree, planar)" ;;
   esac
 done
 

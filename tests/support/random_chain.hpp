@@ -31,5 +31,9 @@ enum class CadInertia { Numeric, Symbolic };
 /// some prismatic joints and fixed links, standard gravity 9.80665. The inertia
 /// tensors are physically consistent (positive definite, triangle inequality).
 std::string random_cad_chain_yaml(unsigned seed, int n_joints, CadInertia inertia = CadInertia::Numeric);
+/// The same links as a humanoid-shaped tree: branches of `branch` moving joints, the
+/// first (a torso) on the base, then alternately one on the torso's last link (an arm,
+/// a head) and one on the base (a leg).
+std::string random_cad_tree_yaml(unsigned seed, int n_joints, int branch);
 
 }  // namespace eomgen::test

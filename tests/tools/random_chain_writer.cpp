@@ -1,5 +1,6 @@
-// random_chain_writer SEED N_JOINTS FILE [short|cad|cad-symbolic]: writes random_chain_yaml(SEED, N_JOINTS)
-// (or random_cad_chain_yaml with numeric or symbolic inertial parameters)
+// random_chain_writer SEED N_JOINTS FILE [short|cad|cad-symbolic|cad-tree]: writes random_chain_yaml(SEED, N_JOINTS)
+// (or random_cad_chain_yaml with numeric or symbolic inertial parameters, or
+// random_cad_tree_yaml with branches of 6 joints, a humanoid's shape)
 // (support/random_chain.hpp) to FILE, for the generated-code checks, which need
 // the model files at build time. Deterministic: the same seed, the same bytes.
 #include <cstdlib>
@@ -11,8 +12,8 @@
 
 int main(int argc, char** argv) {
     const std::string style = argc == 5 ? argv[4] : "short";
-    if ((argc != 4 && argc != 5) || (style != "short" && style != "cad" && style != "cad-symbolic")) {
-        std::cerr << "usage: random_chain_writer SEED N_JOINTS FILE [short|cad|cad-symbolic]\n";
+    if ((argc != 4 && argc != 5) || (style != "short" && style != "cad" && style != "cad-symbolic" && style != "cad-tree")) {
+        std::cerr << "usage: random_chain_writer SEED N_JOINTS FILE [short|cad|cad-symbolic|cad-tree]\n";
         return 2;
     }
     const unsigned seed = static_cast<unsigned>(std::strtoul(argv[1], nullptr, 10));
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
     using eomgen::test::CadInertia;
     if (style == "short")
         out << eomgen::test::random_chain_yaml(seed, n);
+    else if (style == "cad-tree")
+        out << eomgen::test::random_cad_tree_yaml(seed, n, 6);
     else
         out << eomgen::test::random_cad_chain_yaml(seed, n, style == "cad" ? CadInertia::Numeric : CadInertia::Symbolic);
     return out ? 0 : 1;
