@@ -1,6 +1,9 @@
 // eomgen: symbolic equations of motion for robot arms and mechanisms.
 // Exit status: 0 success; 1 a check that was asked for failed; 2 bad input or usage.
 #include <CLI/CLI.hpp>
+#include <cln/malloc.h>
+
+#include <cstdlib>
 #include <iostream>
 #include <exception>
 #include <new>
@@ -55,6 +58,13 @@ int main(int argc, char** argv) {
         std::cerr << "eomgen: error: --max-memory: the limit cannot be set on this system\n";
         return 2;
     }
+    if (max_memory > 0)
+        // CLN's allocations (GiNaC's numbers) fail with an exception of CLN's own,
+        // "Out of virtual memory."; made std::bad_alloc like every other allocation.
+        cln::malloc_hook = [](size_t size) -> void* {
+            if (void* p = std::malloc(size)) return p;
+            throw std::bad_alloc();
+        };
     if (max_memory > 0)
         // An allocation that fails where no exception may leave (a destructor, a
         // noexcept function) ends in std::terminate: the same error, not an abort.
