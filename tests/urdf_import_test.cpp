@@ -445,3 +445,35 @@ TEST(urdf_import, UrdfdomErrorsAreLocatedAtTheElementTheyName) {
 }
 
 }  // namespace
+
+namespace {
+
+// Names that no appended ending makes declarable (urdf_import_fuzz found the import
+// looping forever on one): a prefix of the C library's macros (M_PI, DBL_MAX) gets "n"
+// before it, a trailing '_' goes before a number is added (no "__").
+TEST(urdf_import, NamesWithMacroPrefixesAndTrailingUnderscoresTerminate) {
+    const std::string link = "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" "
+                             "ixz=\"0\" iyz=\"0\"/></inertial>";
+    std::string text = "<robot name=\"M_robot\">\n  <link name=\"base_link\"/>\n";
+    const char* names[] = {"M_PI", "DBL_MAX", "q-", "q_", "EIGEN_x"};
+    std::string parent = "base_link";
+    for (int i = 0; i < 5; ++i) {
+        const std::string l = "l" + std::to_string(i);
+        text += "  <link name=\"" + l + "\">" + link + "</link>\n";
+        text += "  <joint name=\"" + std::string(names[i]) + "\" type=\"continuous\"><parent link=\"" + parent +
+                "\"/><child link=\"" + l + "\"/><axis xyz=\"0 0 1\"/></joint>\n";
+        parent = l;
+    }
+    text += "</robot>\n";
+    Model m;
+    ASSERT_NO_THROW(m = parse_urdf(text, "macros.urdf"));
+    ASSERT_EQ(m.dof(), 5);
+    EXPECT_EQ(m.name, "robotM_robot_");
+    EXPECT_EQ(m.coordinate(0).name, "nM_PI_");
+    EXPECT_EQ(m.coordinate(1).name, "nDBL_MAX_");
+    EXPECT_EQ(m.coordinate(2).name, "q_");   // q-
+    EXPECT_EQ(m.coordinate(3).name, "q_2");  // q_, taken: q then _2, never q__
+    EXPECT_EQ(m.coordinate(4).name, "nEIGEN_x_");
+}
+
+}  // namespace

@@ -273,11 +273,21 @@ class UrdfNames {
 public:
     explicit UrdfNames(std::set<std::string> taken) : taken_(std::move(taken)) {}
     std::string take(const std::string& urdf_name) {
-        const std::string base = identifier_from(urdf_name);
+        const std::string wanted = identifier_from(urdf_name);
         auto usable = [&](const std::string& s) { return !taken_.count(s) && !reserved(s) && cpp_name_problem(s).empty(); };
-        std::string name = base;
-        if (!usable(name)) name = base + "_";
-        for (int k = 2; !usable(name); ++k) name = base + "_" + std::to_string(k);
+        // Else a stem that "_N" always leaves a name C++ can declare: no '_' at its end
+        // (no "__"), and "n" before a prefix of the C library's macros (M_PI, DBL_MAX),
+        // which no ending mends. Then "_", then a number: finitely many names are taken,
+        // so the loop ends.
+        std::string name = wanted;
+        if (!usable(name)) {
+            std::string stem = wanted;
+            while (!stem.empty() && stem.back() == '_') stem.pop_back();
+            if (stem.empty()) stem = "n";
+            if (!cpp_name_problem(stem + "_1").empty()) stem = "n" + stem;
+            name = stem + "_";
+            for (int k = 2; !usable(name); ++k) name = stem + "_" + std::to_string(k);
+        }
         taken_.insert(name);
         return name;
     }
