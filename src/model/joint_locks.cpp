@@ -25,6 +25,8 @@ Transform joint_motion(const Joint& j, const GiNaC::ex& value) {
 
 }  // namespace
 
+std::string locked_joint_name(const std::string& lock) { return lock.substr(0, lock.find('=')); }
+
 void lock_joints(Model& model, const ModelOptions& options) {
     if (options.locks.empty() && options.locked_subtrees.empty()) return;
     const SourceLocation file{model.source, 0, 0};
@@ -34,7 +36,7 @@ void lock_joints(Model& model, const ModelOptions& options) {
     std::map<size_t, GiNaC::ex> locked;  // link -> value
     for (const std::string& lock : options.locks) {
         const size_t eq = lock.find('=');
-        const std::string joint = lock.substr(0, eq);
+        const std::string joint = locked_joint_name(lock);
         GiNaC::ex value = 0;
         if (eq != std::string::npos) {
             value = parse_expression(lock.substr(eq + 1), {}, file);

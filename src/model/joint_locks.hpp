@@ -21,4 +21,8 @@ namespace eomgen {
 /// for a name that names no moving joint or no link, or a value that is not a number.
 void lock_joints(Model& model, const ModelOptions& options);
 
+/// The joint a --lock names: "JOINT" of "JOINT=VALUE" (the URDF importer asks, to
+/// accept a mimic joint that will be locked).
+std::string locked_joint_name(const std::string& lock);
+
 }  // namespace eomgen

@@ -22,6 +22,7 @@
 #include "model/cpp_names.hpp"
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
+#include "model/joint_locks.hpp"
 #include "model/physical_checks.hpp"
 #include "model/right_angles.hpp"
 #include "simplification/inexact_numbers.hpp"
@@ -472,7 +473,7 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     // Joints that --lock or --lock-subtree will fix (model/joint_locks.hpp): a mimic
     // joint among them is imported as it is, to be locked.
     std::set<std::string> locked_names, locked_links;
-    for (const std::string& lock : model_options.locks) locked_names.insert(lock.substr(0, lock.find('=')));
+    for (const std::string& lock : model_options.locks) locked_names.insert(locked_joint_name(lock));
     // (called for every kept link, parents first, so that a subtree's links are known)
     auto locked = [&](const urdf::LinkConstSharedPtr& l, const urdf::JointConstSharedPtr& j) {
         bool top = false;
