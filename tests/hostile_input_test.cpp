@@ -19,6 +19,8 @@
 #include <unistd.h>
 
 #include "dynamics/lagrange.hpp"
+#include "dynamics/newton_euler.hpp"
+#include "simplification/evaluator.hpp"
 #include "emitters/pdf.hpp"
 #include "model/model_loader.hpp"
 #include "model/model.hpp"
@@ -563,6 +565,72 @@ TEST(hostile_input_expression, NestedPowersParseQuickly) {
         EXPECT_TRUE((m.links[0].mass - m.parameters[0].symbol).is_zero());
     });
     EXPECT_LT(t, 5.0);
+}
+
+namespace {
+
+// Two or three links of the same formula in every length (issue 31's "nested
+// binomials": a short formula that stands for millions of terms once multiplied out).
+std::string formula_model(const std::string& formula, int links) {
+    std::string s = "name: blow\ngravity: [0, 0, -g]\nparameters:\n  a: 1.01\n  b: 0.2\n  c: 0.3\n  d: 0.1\n"
+                    "  e: 0.7\n  g: 9.81\n  m1: 1.5\nlinks:\n";
+    for (int i = 1; i <= links; ++i)
+        s += "  - name: link" + std::to_string(i) + "\n    joint: {name: q" + std::to_string(i) +
+             ", type: revolute, axis: [0, " + (i % 2 ? "1, 0" : "0, 1") + "]}\n    origin: {xyz: [" + formula + ", " +
+             formula + ", 0]}\n    mass: m1\n    com: [" + formula + ", 0, " + formula +
+             "]\n    inertia: {ixx: m1, iyy: m1, izz: m1}\n";
+    return s;
+}
+
+}  // namespace
+
+// A formula that multiplies out to two million terms is refused where it is written,
+// before any derivation (it ran until memory ended: 6.8 GB in a minute).
+TEST(hostile_input_expression, FormulaThatMultipliesOutIsRefusedWhereItIsWritten) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    std::string nested = "a";
+    for (const char* b : {"b", "c", "d", "b"}) nested = "((" + nested + ")+" + b + ")^3";
+    for (const char* option : {"--cpp", "--latex", "--json"})
+        expect_refused(dir, "binomials.yaml", formula_model(nested, 2), option,
+                       "14:20: error: a formula that multiplies out to up to 2,024,785 terms (at most 10,000 are "
+                       "allowed; a number or a parameter is one)");
+    fs::remove_all(dir);
+}
+
+// Formulas that are accepted but too large for the lecture's closed form: both
+// derivations give up the closed form within its budget and keep the results
+// shared (it took 4 minutes, and Newton-Euler's did not end), and they agree.
+TEST(hostile_input_expression, SymbolHeavyFormulasKeepTheResultsShared) {
+    const eomgen::Model model = eomgen::parse_model(formula_model("(a+b+c+d+e)^5", 3), "symbol_heavy.yaml");
+    eomgen::Dynamics lagrange, newton_euler;
+    const double t = seconds([&] {
+        lagrange = eomgen::derive_lagrange(model);
+        newton_euler = eomgen::derive_newton_euler(model);
+    });
+    EXPECT_LT(t, 60.0);
+    EXPECT_FALSE(lagrange.simplified);
+    EXPECT_FALSE(newton_euler.simplified);
+    std::vector<GiNaC::ex> l, ne;
+    for (int i = 0; i < model.dof(); ++i) {
+        l.push_back(lagrange.tau[i]);
+        ne.push_back(newton_euler.tau[i]);
+        for (int j = 0; j < model.dof(); ++j) {
+            l.push_back(lagrange.M[i][j]);
+            ne.push_back(newton_euler.M[i][j]);
+        }
+    }
+    std::vector<GiNaC::symbol> inputs;
+    for (const auto& v : {model.q(), model.qd(), model.qdd()}) inputs.insert(inputs.end(), v.begin(), v.end());
+    GiNaC::exmap constants;
+    for (const auto& p : model.parameters) constants[p.symbol] = p.exact_value;
+    const eomgen::Evaluator el(l, inputs, constants), en(ne, inputs, constants);
+    std::vector<double> state;
+    for (size_t k = 0; k < inputs.size(); ++k) state.push_back(0.3 + 0.17 * static_cast<double>(k) - 0.05 * static_cast<double>(k * k % 7));
+    const std::vector<double> a = el(state), b = en(state);
+    double scale = 0;
+    for (double x : a) scale = std::max(scale, std::fabs(x));
+    ASSERT_GT(scale, 1.0);
+    for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-10 * scale) << k;
 }
 
 // ---------------------------------------------------------------------------

@@ -61,52 +61,54 @@ Command add_check_command(CLI::App& app) {
     Command c;
     c.app = sub;
     c.run = [args]() -> int {
-        const Model model = load_any_model(args->model, {}, args->model_options);
-        print_warnings(model, std::cerr);
-        const std::string text = read_expected_file(args->expected);
-        const Dynamics d = derive_lagrange(model);
-        const std::vector<ExpectedEntry> entries = read_expected_results(model, d, text, args->expected);
-        Notation notation(model);
-        CheckOptions options;
-        options.christoffel = args->christoffel;
-        const std::vector<EntryCheck> verdicts = check_expected_entries(model, d, entries, options);
-        int differ = 0;
-        for (size_t k = 0; k < entries.size(); ++k) {
-            const ExpectedEntry& e = entries[k];
-            const EntryCheck& verdict = verdicts[k];
-            if (!verdict.ok()) ++differ;
-            switch (verdict.outcome) {
-                case EntryCheck::Outcome::Equal: std::cout << e.label << ": ok\n"; break;
-                case EntryCheck::Outcome::Differs:
-                    std::cout << e.label << ": differs by " << notation.text(verdict.difference)
-                              << factorization_note(e, verdict) << "\n";
-                    break;
-                case EntryCheck::Outcome::NumericallyEqual:
-                    std::cout << e.label << ": ok (numerically, at 100 random states: too large to compare symbolically)\n";
-                    break;
-                case EntryCheck::Outcome::NumericallyDiffers:
-                    std::cout << e.label << ": differs (numerically, largest relative difference "
-                              << verdict.largest_relative_difference << " at 100 random states; too large to print)"
-                              << factorization_note(e, verdict) << "\n";
-                    break;
-                case EntryCheck::Outcome::EqualUpToConstant:
-                    std::cout << e.label << ": ok (equal up to the constant " << notation.text(verdict.difference)
-                              << ": V is defined up to a constant, here another reference height)\n";
-                    break;
-                case EntryCheck::Outcome::OtherFactorization:
-                    std::cout << e.label << ": ok (another factorization: it differs from the Christoffel C"
-                              << (verdict.difference.is_zero() ? std::string()
-                                                                : " by " + notation.text(verdict.difference))
-                              << ", but row " << e.row + 1
-                              << " gives the same C q_dot = H; --christoffel demands the Christoffel C)\n";
-                    break;
+        return run_located(args->model, [&]() -> int {
+            const Model model = load_any_model(args->model, {}, args->model_options);
+            print_warnings(model, std::cerr);
+            const std::string text = read_expected_file(args->expected);
+            const Dynamics d = derive_lagrange(model);
+            const std::vector<ExpectedEntry> entries = read_expected_results(model, d, text, args->expected);
+            Notation notation(model);
+            CheckOptions options;
+            options.christoffel = args->christoffel;
+            const std::vector<EntryCheck> verdicts = check_expected_entries(model, d, entries, options);
+            int differ = 0;
+            for (size_t k = 0; k < entries.size(); ++k) {
+                const ExpectedEntry& e = entries[k];
+                const EntryCheck& verdict = verdicts[k];
+                if (!verdict.ok()) ++differ;
+                switch (verdict.outcome) {
+                    case EntryCheck::Outcome::Equal: std::cout << e.label << ": ok\n"; break;
+                    case EntryCheck::Outcome::Differs:
+                        std::cout << e.label << ": differs by " << notation.text(verdict.difference)
+                                  << factorization_note(e, verdict) << "\n";
+                        break;
+                    case EntryCheck::Outcome::NumericallyEqual:
+                        std::cout << e.label << ": ok (numerically, at 100 random states: too large to compare symbolically)\n";
+                        break;
+                    case EntryCheck::Outcome::NumericallyDiffers:
+                        std::cout << e.label << ": differs (numerically, largest relative difference "
+                                  << verdict.largest_relative_difference << " at 100 random states; too large to print)"
+                                  << factorization_note(e, verdict) << "\n";
+                        break;
+                    case EntryCheck::Outcome::EqualUpToConstant:
+                        std::cout << e.label << ": ok (equal up to the constant " << notation.text(verdict.difference)
+                                  << ": V is defined up to a constant, here another reference height)\n";
+                        break;
+                    case EntryCheck::Outcome::OtherFactorization:
+                        std::cout << e.label << ": ok (another factorization: it differs from the Christoffel C"
+                                  << (verdict.difference.is_zero() ? std::string()
+                                                                    : " by " + notation.text(verdict.difference))
+                                  << ", but row " << e.row + 1
+                                  << " gives the same C q_dot = H; --christoffel demands the Christoffel C)\n";
+                        break;
+                }
             }
-        }
-        std::cout << entries.size() << " entr" << (entries.size() == 1 ? "y" : "ies") << " checked: "
-                  << entries.size() - differ << " ok, " << differ << " differ"
-                  << (differ ? " (difference = expected - derived)" : "") << "\n";
-        check_stdout();
-        return differ ? 1 : 0;
+            std::cout << entries.size() << " entr" << (entries.size() == 1 ? "y" : "ies") << " checked: "
+                      << entries.size() - differ << " ok, " << differ << " differ"
+                      << (differ ? " (difference = expected - derived)" : "") << "\n";
+            check_stdout();
+            return differ ? 1 : 0;
+        });
     };
     return c;
 }

@@ -219,99 +219,101 @@ Command add_derive_command(CLI::App& app) {
     Command c;
     c.app = sub;
     c.run = [args]() -> int {
-        const auto t0 = std::chrono::steady_clock::now();
-        const Model model = args->model.empty() ? builtin_model() : load_any_model(args->model, args->urdf, args->model_options);
-        print_warnings(model, std::cerr);
-        check_output_targets({args->json, args->cpp, args->c, args->python, args->matlab, args->latex, args->pdf, args->html},
-                             {args->model});
-        const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        DeriveOptions options;
-        options.simplify = args->simplify == "always"  ? SimplifyMode::Always
-                           : args->simplify == "never" ? SimplifyMode::Never
-                                                       : SimplifyMode::Auto;
-        const Dynamics d = args->method == "newton-euler" ? derive_newton_euler(model, options)
-                                                          : derive_lagrange(model, options);
-        std::optional<Agreement> agreement;
-        std::string agreement_text;
-        if (args->method == "both") {
-            const Dynamics ne = derive_newton_euler(model, options);
-            AgreementOptions ao;
-            ao.symbolic = model.dof() <= 3 || small_enough_to_simplify(model);
-            agreement = compare_methods(model, d, ne, ao);
-            agreement_text = describe(*agreement, d, ne);
-        }
-        std::optional<RegressorResult> derived_regressor;
-        const Regressor* regressor = nullptr;
-        const BaseParameters* base = nullptr;
-        const AdaptiveRegressor* adaptive = nullptr;
-        double regressor_seconds = 0, adaptive_seconds = 0;
-        if (args->regressor) {
-            const auto tr = std::chrono::steady_clock::now();
-            Regressor r = standard_regressor(model);
-            BaseParameters b = base_parameters(model, r);
-            derived_regressor = RegressorResult{std::move(r), std::move(b), std::nullopt};
-            regressor = &derived_regressor->regressor;
-            base = &derived_regressor->base;
-            const auto ta = std::chrono::steady_clock::now();
-            regressor_seconds = std::chrono::duration<double>(ta - tr).count();
-            if (args->adaptive) {
-                derived_regressor->adaptive = adaptive_regressor(model, *regressor);
-                adaptive = &*derived_regressor->adaptive;
-                adaptive_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
+        return run_located(args->model, [&]() -> int {
+            const auto t0 = std::chrono::steady_clock::now();
+            const Model model = args->model.empty() ? builtin_model() : load_any_model(args->model, args->urdf, args->model_options);
+            print_warnings(model, std::cerr);
+            check_output_targets({args->json, args->cpp, args->c, args->python, args->matlab, args->latex, args->pdf, args->html},
+                                 {args->model});
+            const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            DeriveOptions options;
+            options.simplify = args->simplify == "always"  ? SimplifyMode::Always
+                               : args->simplify == "never" ? SimplifyMode::Never
+                                                           : SimplifyMode::Auto;
+            const Dynamics d = args->method == "newton-euler" ? derive_newton_euler(model, options)
+                                                              : derive_lagrange(model, options);
+            std::optional<Agreement> agreement;
+            std::string agreement_text;
+            if (args->method == "both") {
+                const Dynamics ne = derive_newton_euler(model, options);
+                AgreementOptions ao;
+                ao.symbolic = model.dof() <= 3 || small_enough_to_simplify(model);
+                agreement = compare_methods(model, d, ne, ao);
+                agreement_text = describe(*agreement, d, ne);
             }
-        }
-        std::vector<PendingOutput> outputs;
-        std::optional<Linearization> lin;
-        if (args->linearize) lin = linearize(model, d, parse_operating_point(model, args->at));
-        if (!args->json.empty()) {
-            JsonOptions json_options;
-            json_options.linearization = lin ? &*lin : nullptr;
-            json_options.regressor = regressor;
-            json_options.base = base;
-            json_options.adaptive = adaptive;
-            outputs.push_back({args->json, emit_json(model, d, json_options)});
-        }
-        std::optional<DocumentPlan> plan;
-        if (!args->latex.empty() || !args->pdf.empty() || !args->html.empty()) plan = plan_document(model, d);
-        if (!args->html.empty()) outputs.push_back({args->html, emit_html(model, d, *plan, lin ? &*lin : nullptr)});
-        if (!args->latex.empty() || !args->pdf.empty()) {
-            const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr, regressor, base,
-                                               adaptive);
-            if (!args->latex.empty()) outputs.push_back({args->latex, tex});
-            if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
-        }
-        std::optional<CppCode> cpp;
-        if (!args->cpp.empty() || !args->c.empty() || !args->python.empty() || !args->matlab.empty() || args->stats) {
-            const auto bake = resolve_bake_names(model, split_names(args->bake));
-            CodeOptions code;
-            code.bake = bake;
-            code.namespace_name = args->cpp_namespace;
-            code.regressor = args->regressor;
-            code.regressor_derived = derived_regressor ? &*derived_regressor : nullptr;
-            code.adaptive = args->adaptive;
-            const CodePlan plan = plan_code(model, d, code);
-            cpp = emit_cpp(plan);
-            if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
-            if (!args->c.empty()) outputs.push_back({args->c, emit_c(plan)});
-            if (!args->python.empty()) outputs.push_back({args->python, emit_python(plan)});
-            if (!args->matlab.empty()) {
-                std::string name = matlab_stem(args->matlab);
-                if (name.empty()) name = matlab_function_name_problem(model.name).empty() ? model.name : "eom_" + model.name;
-                outputs.push_back({args->matlab, emit_matlab(plan, name)});
+            std::optional<RegressorResult> derived_regressor;
+            const Regressor* regressor = nullptr;
+            const BaseParameters* base = nullptr;
+            const AdaptiveRegressor* adaptive = nullptr;
+            double regressor_seconds = 0, adaptive_seconds = 0;
+            if (args->regressor) {
+                const auto tr = std::chrono::steady_clock::now();
+                Regressor r = standard_regressor(model);
+                BaseParameters b = base_parameters(model, r);
+                derived_regressor = RegressorResult{std::move(r), std::move(b), std::nullopt};
+                regressor = &derived_regressor->regressor;
+                base = &derived_regressor->base;
+                const auto ta = std::chrono::steady_clock::now();
+                regressor_seconds = std::chrono::duration<double>(ta - tr).count();
+                if (args->adaptive) {
+                    derived_regressor->adaptive = adaptive_regressor(model, *regressor);
+                    adaptive = &*derived_regressor->adaptive;
+                    adaptive_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
+                }
             }
-        }
-        const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
-        write_outputs(outputs, {args->model});
-        if (!args->quiet && !stdout_taken)
-            std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "")
-                      << (regressor ? regressor_summary(model, *regressor, *base, adaptive) : "");
-        if (args->stats) std::cerr << stats_text(model, d, load_seconds);
-        if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
-        if (args->stats && regressor) std::cerr << regressor_stats_text(model, *regressor, *base, regressor_seconds,
-                                                                  adaptive, adaptive_seconds);
-        if (agreement) (stdout_taken ? std::cerr : std::cout) << agreement_text;
-        check_stdout();
-        return agreement && !agreement->ok() ? 1 : 0;
+            std::vector<PendingOutput> outputs;
+            std::optional<Linearization> lin;
+            if (args->linearize) lin = linearize(model, d, parse_operating_point(model, args->at));
+            if (!args->json.empty()) {
+                JsonOptions json_options;
+                json_options.linearization = lin ? &*lin : nullptr;
+                json_options.regressor = regressor;
+                json_options.base = base;
+                json_options.adaptive = adaptive;
+                outputs.push_back({args->json, emit_json(model, d, json_options)});
+            }
+            std::optional<DocumentPlan> plan;
+            if (!args->latex.empty() || !args->pdf.empty() || !args->html.empty()) plan = plan_document(model, d);
+            if (!args->html.empty()) outputs.push_back({args->html, emit_html(model, d, *plan, lin ? &*lin : nullptr)});
+            if (!args->latex.empty() || !args->pdf.empty()) {
+                const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr, regressor, base,
+                                                   adaptive);
+                if (!args->latex.empty()) outputs.push_back({args->latex, tex});
+                if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
+            }
+            std::optional<CppCode> cpp;
+            if (!args->cpp.empty() || !args->c.empty() || !args->python.empty() || !args->matlab.empty() || args->stats) {
+                const auto bake = resolve_bake_names(model, split_names(args->bake));
+                CodeOptions code;
+                code.bake = bake;
+                code.namespace_name = args->cpp_namespace;
+                code.regressor = args->regressor;
+                code.regressor_derived = derived_regressor ? &*derived_regressor : nullptr;
+                code.adaptive = args->adaptive;
+                const CodePlan plan = plan_code(model, d, code);
+                cpp = emit_cpp(plan);
+                if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
+                if (!args->c.empty()) outputs.push_back({args->c, emit_c(plan)});
+                if (!args->python.empty()) outputs.push_back({args->python, emit_python(plan)});
+                if (!args->matlab.empty()) {
+                    std::string name = matlab_stem(args->matlab);
+                    if (name.empty()) name = matlab_function_name_problem(model.name).empty() ? model.name : "eom_" + model.name;
+                    outputs.push_back({args->matlab, emit_matlab(plan, name)});
+                }
+            }
+            const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
+            write_outputs(outputs, {args->model});
+            if (!args->quiet && !stdout_taken)
+                std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "")
+                          << (regressor ? regressor_summary(model, *regressor, *base, adaptive) : "");
+            if (args->stats) std::cerr << stats_text(model, d, load_seconds);
+            if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
+            if (args->stats && regressor) std::cerr << regressor_stats_text(model, *regressor, *base, regressor_seconds,
+                                                                      adaptive, adaptive_seconds);
+            if (agreement) (stdout_taken ? std::cerr : std::cout) << agreement_text;
+            check_stdout();
+            return agreement && !agreement->ok() ? 1 : 0;
+        });
     };
     return c;
 }

@@ -167,7 +167,7 @@ Command add_identify_command(CLI::App& app) {
     add_model_options(sub, args->model_options);
     Command c;
     c.app = sub;
-    c.run = [args]() -> int { return run_identify(*args); };
+    c.run = [args]() -> int { return run_located(args->model, [args] { return run_identify(*args); }); };
     return c;
 }
 

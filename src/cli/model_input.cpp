@@ -2,6 +2,8 @@
 
 #include <ostream>
 
+#include "simplification/expansion_budget.hpp"
+
 namespace eomgen {
 
 void add_model_options(CLI::App* sub, ModelOptions& options) {
@@ -21,6 +23,17 @@ void add_model_options(CLI::App* sub, ModelOptions& options) {
                     "Make the joint of LINK and every joint below it fixed at 0 (drop a gripper, a hand or an arm). "
                     "Repeatable")
         ->type_name("LINK");
+}
+
+int run_located(const std::string& model_path, const std::function<int()>& run) {
+    try {
+        return run();
+    } catch (const ExpressionTooLarge& e) {
+        throw ModelError({model_path.empty() ? "<built-in>" : model_path, 0, 0},
+                         std::string(e.what()) +
+                             "; the model's formulas multiply out beyond what a derivation can hold (give long "
+                             "formulas as parameters with values)");
+    }
 }
 
 void print_warnings(const Model& model, std::ostream& out) {

@@ -371,7 +371,7 @@ Command add_simulate_command(CLI::App& app) {
     add_model_options(sub, args->model_options);
     Command c;
     c.app = sub;
-    c.run = [args]() -> int { return run_simulate(*args); };
+    c.run = [args]() -> int { return run_located(args->model, [args] { return run_simulate(*args); }); };
     return c;
 }
 

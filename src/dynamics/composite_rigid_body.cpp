@@ -3,6 +3,7 @@
 #include "dynamics/equations.hpp"
 #include "model/geometry.hpp"
 #include "simplification/program_builder.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -135,7 +136,7 @@ private:
             for (int c = r; c < 3; ++c) {
                 ex e = RIRt[r][c] - g[r] * t.p[c] - t.p[r] * g[c] - b.m * t.p[r] * t.p[c];
                 if (r == c) e += 2 * pg + b.m * pp;
-                out.I[r][c] = out.I[c][r] = def(e.expand());
+                out.I[r][c] = out.I[c][r] = def(bounded_expand(e, "the mass matrix (composite-rigid-body recursion)"));
             }
         return out;
     }

@@ -56,10 +56,10 @@ int coriolis_pair_index(int n, int j, int k) {
     return j * n - j * (j + 1) / 2 + (k - j - 1);
 }
 
-void christoffel_terms(const Model& model, Dynamics& d) {
+void christoffel_terms(const Model& model, Dynamics& d, size_t budget) {
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd();
-    auto canon = [&](const GiNaC::ex& e) { return d.simplified ? trig_canonical(e) : e; };
+    auto canon = [&](const GiNaC::ex& e) { return d.simplified ? trig_canonical(e, budget) : e; };
     std::vector<ExMatrix> dM(n, ExMatrix(n, ExVector(n, 0)));  // dM[k][i][j] = ∂M_ij/∂q_k
     if (d.simplified) {
         for (int k = 0; k < n; ++k)

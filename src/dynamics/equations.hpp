@@ -74,8 +74,8 @@ int coriolis_pair_index(int n, int j, int k);
 /// symbols Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i), so that Ṁ − 2C is
 /// skew-symmetric, and lecture 2's coefficients centripetal_coefficients[i][j] = Γ_ijj
 /// and coriolis_coefficients[i][(j,k)] = 2 Γ_ijk (j < k). In trig_canonical form
-/// when d.simplified.
-void christoffel_terms(const Model& model, Dynamics& d);
+/// when d.simplified, within `budget` (trig_terms' max_terms: TrigFormTooLarge).
+void christoffel_terms(const Model& model, Dynamics& d, size_t budget = 0);
 
 /// Actuators and friction (joint keys `rotor`, `friction`, `damping`: docs/model-file.md),
 /// defined here once for both derivations and the programs built from them.

@@ -113,7 +113,7 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
 
     // Christoffel symbols of M: C_ij = Σ_k Γ_ijk q̇_k, H = C q̇.
     t0 = Clock::now();
-    christoffel_terms(model, d);
+    christoffel_terms(model, d, budget);
     d.H.assign(n, 0);
     for (int i = 0; i < n; ++i) {
         ex h = 0;
@@ -194,16 +194,21 @@ Dynamics derive(const Model& model, bool simplify, size_t budget) {
 
 }  // namespace
 
-Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
-    if (options.simplify == SimplifyMode::Always) return derive(model, true, 0);
-    if (options.simplify == SimplifyMode::Auto && small_enough_to_simplify(model)) {
+Dynamics derive_in_form(const Model& model, SimplifyMode mode, const std::function<Dynamics(bool, size_t)>& derive) {
+    if (mode == SimplifyMode::Always) return derive(true, 0);
+    if (mode == SimplifyMode::Auto && small_enough_to_simplify(model)) {
         // Simplify when the canonical forms stay small; otherwise keep the results shared.
         try {
-            return derive(model, true, 400);
+            return derive(true, 400);
         } catch (const TrigFormTooLarge&) {
         }
     }
-    return derive(model, false, 0);
+    return derive(false, 0);
+}
+
+Dynamics derive_lagrange(const Model& model, const DeriveOptions& options) {
+    return derive_in_form(model, options.simplify,
+                          [&](bool simplify, size_t budget) { return derive(model, simplify, budget); });
 }
 
 }  // namespace eomgen

@@ -13,6 +13,8 @@
 // T = Σ ½ m v·v + ½ ωᵀ I ω, and checked against the structured result.
 #pragma once
 
+#include <functional>
+
 #include "dynamics/equations.hpp"
 #include "model/model.hpp"
 
@@ -27,6 +29,12 @@ struct DeriveOptions {
 /// Whether Auto simplifies this model: up to 4 coordinates, or a planar chain
 /// (all joint axes parallel) of up to 7.
 bool small_enough_to_simplify(const Model& model);
+
+/// The form of the results, for both derivations: `derive(simplify, budget)` in the
+/// closed form when asked to (Always, no budget), or for a model small enough when
+/// its canonical forms stay within the budget of 400 terms (Auto; on
+/// TrigFormTooLarge it derives again); otherwise shared.
+Dynamics derive_in_form(const Model& model, SimplifyMode mode, const std::function<Dynamics(bool, size_t)>& derive);
 
 Dynamics derive_lagrange(const Model& model, const DeriveOptions& options = {});
 

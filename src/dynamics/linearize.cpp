@@ -15,6 +15,7 @@
 #include "simplification/program_derivative.hpp"
 #include "simplification/shared_expression.hpp"
 #include "simplification/trig_canonical.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -422,7 +423,7 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
     // frequencies.
     const ex det = GiNaC::normal(pencil.determinant());
     const ex nd = GiNaC::numer_denom(det);
-    const ex P = GiNaC::expand(nd.op(0));
+    const ex P = bounded_expand(nd.op(0), "the linearization");
     std::vector<ex> c(n + 1, 0);
     int degree = -1;
     for (int k = 0; k <= n; ++k) {

@@ -3,6 +3,7 @@
 #include "dynamics/link_motion.hpp"
 
 #include "model/geometry.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -35,7 +36,7 @@ ex Keep::operator()(const ex& e) const {
     if (!builder_ || is_trivial(e)) return e;
     ex best = e;
     if (!GiNaC::is_a<GiNaC::function>(e)) {
-        const ex x = e.expand();
+        const ex x = bounded_expand(e, "the links' motion");
         if (cost(x) < cost(e)) best = x;
     }
     if (has_negative_coefficient(best) && !is_trivial(best)) return -(*this)(-best);

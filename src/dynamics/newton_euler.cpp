@@ -202,15 +202,17 @@ Program newton_euler_tau_program(const Model& model_in, const NewtonEulerOptions
     return live_part(builder.program(), r.tau, options.prefix);
 }
 
-Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
+namespace {
+
+// The derivation proper; `budget` > 0 bounds the canonical forms (TrigFormTooLarge).
+Dynamics derive(const Model& model, bool simplify, size_t budget) {
     const auto t_start = Clock::now();
     const int n = model.dof();
     const auto q = model.q(), qd = model.qd(), qdd = model.qdd();
     Dynamics d;
     d.method = Method::NewtonEuler;
-    d.simplified = options.simplify == SimplifyMode::Always ||
-                   (options.simplify == SimplifyMode::Auto && small_enough_to_simplify(model));
-    auto canon = [&](const ex& e) { return d.simplified ? trig_canonical(e) : e; };
+    d.simplified = simplify;
+    auto canon = [&](const ex& e) { return d.simplified ? trig_canonical(e, budget) : e; };
     const Keep plain(nullptr);
     const ExVector zeros(n, ex(0));
     const ExVector qd_v(qd.begin(), qd.end()), qdd_v(qdd.begin(), qdd.end());
@@ -265,7 +267,7 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     for (int i = 0; i < n; ++i) d.D[i] = joint_dissipation(model.coordinate(i), qd[i]);
 
     t0 = Clock::now();
-    christoffel_terms(model, d);
+    christoffel_terms(model, d, budget);
     d.timings.emplace_back("Christoffel symbols and C", seconds_since(t0));
 
     t0 = Clock::now();
@@ -280,6 +282,13 @@ Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
     d.timings.emplace_back("rounding noise", seconds_since(t0));
     d.timings.emplace_back("total", seconds_since(t_start));
     return d;
+}
+
+}  // namespace
+
+Dynamics derive_newton_euler(const Model& model, const DeriveOptions& options) {
+    return derive_in_form(model, options.simplify,
+                          [&](bool simplify, size_t budget) { return derive(model, simplify, budget); });
 }
 
 }  // namespace eomgen

@@ -15,6 +15,7 @@
 #include "simplification/cse.hpp"
 #include "simplification/shared_expression.hpp"
 #include "simplification/trig_canonical.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -632,7 +633,7 @@ void regressor_section(Writer& w, const Model& model, const Regressor& r, const 
     // Terms in the order of the standard parameters (a fixed order, whatever GiNaC's).
     out << "\\begin{align*}\n";
     for (size_t k = 0; k < b.parameters.size(); ++k) {
-        const ex p = b.parameters[k].expand();
+        const ex p = bounded_expand(b.parameters[k], "the LaTeX document");
         std::string rhs;
         for (const auto& sp : r.standard) {
             const ex c = p.coeff(sp.symbol, 1);

@@ -9,6 +9,7 @@
 #include "simplification/inexact_numbers.hpp"
 #include "simplification/trig_canonical.hpp"
 #include "simplification/trig_products.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -77,7 +78,7 @@ std::string Notation::abbreviation(const ex& trig) const {
     const bool is_sin = GiNaC::is_the_function<GiNaC::sin_SERIAL>(trig);
     const bool is_cos = GiNaC::is_the_function<GiNaC::cos_SERIAL>(trig);
     if (!is_sin && !is_cos) return "";
-    const ex arg = trig.op(0).expand();
+    const ex arg = bounded_expand(trig.op(0), "the notation of the documents");
     std::vector<std::pair<int, std::string>> parts;  // coordinate rank, index digits
     auto take = [&](const ex& t) {
         for (int i = 0; i < model_.dof(); ++i)
@@ -200,7 +201,7 @@ std::vector<NotationTerm> Notation::terms(const ex& e) const {
             const bool has_trig = !trig_factors.empty();
             // Split the coefficient into monomials; group by the non-mass part.
             const ex nd = GiNaC::numer_denom(t.coefficient);
-            const ex num = nd.op(0).expand();
+            const ex num = bounded_expand(nd.op(0), "the notation of the documents");
             const ex den = nd.op(1);
             const bool numeric_den = GiNaC::is_a<numeric>(den);
             struct Group {

@@ -4,6 +4,7 @@
 
 #include "model/geometry.hpp"
 #include "simplification/trig_canonical.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -14,7 +15,7 @@ namespace {
 // Whether x is zero for every value of the parameters: exactly, or, for a number
 // that comes from typed decimals (pi/2 as 1.5707963268), up to that rounding.
 bool vanishes(const ex& x) {
-    const ex e = x.expand();
+    const ex e = bounded_expand(x, "the kinematics");
     if (GiNaC::is_a<GiNaC::numeric>(e)) return std::abs(GiNaC::ex_to<GiNaC::numeric>(e).to_double()) < 1e-9;
     try {
         return trig_is_zero(e);

@@ -1,5 +1,7 @@
 #include "model/expression.hpp"
 
+#include "simplification/expansion_budget.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -275,6 +277,14 @@ GiNaC::ex parse_checked(const std::string& text, const GiNaC::symtab& table, con
         throw ModelError(where, "cannot parse expression '" + text + "'");
     }
     check_powers(e, text, where);
+    // The derivation multiplies and expands what the model gives (simplification/
+    // expansion_budget.hpp); a formula that alone would expand to more terms than
+    // any physical quantity has is refused here, where it can be pointed at.
+    const double terms = expanded_terms_bound(e);
+    if (terms > max_input_terms)
+        refuse(where, text,
+               "a formula that multiplies out to up to " + terms_text(terms) + " terms (at most " +
+                   terms_text(max_input_terms) + " are allowed; a number or a parameter is one)");
     return e;
 }
 

@@ -10,6 +10,7 @@
 #include "simplification/canonical_order.hpp"
 #include "simplification/inexact_numbers.hpp"
 #include "simplification/program_builder.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -358,7 +359,7 @@ Program share_repeated_products(const Program& p, const std::string& prefix) {
         for (const ex& t : terms_of(e)) {
             const ex k = two_factor_product(t);
             auto it = k.is_zero() ? shared.end() : shared.find(k);
-            sum += it == shared.end() ? t.subs(alias, GiNaC::subs_options::no_pattern) : (t / k).expand() * it->second;
+            sum += it == shared.end() ? t.subs(alias, GiNaC::subs_options::no_pattern) : bounded_expand(t / k, "the generated code") * it->second;
         }
         return sum;
     };

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "simplification/canonical_order.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -52,7 +53,7 @@ struct Linear {
 
 Linear decompose(const ex& arg) {
     Linear lin;
-    const ex e = arg.expand();
+    const ex e = bounded_expand(arg, "simplification");
     auto add_term = [&](const ex& t) {
         if (GiNaC::is_a<numeric>(t)) {
             const numeric& n = GiNaC::ex_to<numeric>(t);
@@ -99,6 +100,7 @@ bool is_sin(const ex& e) { return GiNaC::is_the_function<GiNaC::sin_SERIAL>(e); 
 bool is_cos(const ex& e) { return GiNaC::is_the_function<GiNaC::cos_SERIAL>(e); }
 bool is_trig(const ex& e) { return is_sin(e) || is_cos(e) || GiNaC::is_the_function<GiNaC::tan_SERIAL>(e); }
 const GiNaC::basic* node(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
+size_t terms_of(const ex& e) { return GiNaC::is_a<GiNaC::add>(e) ? e.nops() : 1; }
 
 class Converter {
 public:
@@ -116,6 +118,7 @@ public:
 
 private:
     size_t max_terms_;
+    mutable double work_ = 0;  // terms multiplied out so far (product)
     std::vector<ex> atoms_;
     std::map<ex, size_t, GiNaC::ex_is_less> atom_index_;
     // Keyed by node address; the stored ex keeps the node alive.
@@ -147,7 +150,17 @@ private:
                 Freq f(std::max(fa.size(), fb.size()), numeric(0));
                 for (size_t i = 0; i < fa.size(); ++i) f[i] += fa[i];
                 for (size_t i = 0; i < fb.size(); ++i) f[i] += fb[i];
-                const ex c = (ca * cb).expand();
+                // Both are expanded: their product has at most nops · nops terms before
+                // like terms merge. Far beyond the budget, it is not formed at all.
+                if (max_terms_ && terms_of(ca) * terms_of(cb) > 400 * max_terms_) throw TrigFormTooLarge();
+                // And all the products of one conversion together.
+                work_ += static_cast<double>(terms_of(ca) * terms_of(cb));
+                if (max_terms_ && work_ > 2500.0 * static_cast<double>(max_terms_)) throw TrigFormTooLarge();
+                if (work_ > max_canonical_work)
+                    throw ExpressionTooLarge("simplification: the closed form of one expression needs more than " +
+                                             terms_text(max_canonical_work) +
+                                             " products of terms (--simplify auto keeps such results shared)");
+                const ex c = bounded_expand(ca * cb, "simplification");
                 if (max_terms_ && GiNaC::is_a<GiNaC::add>(c) && c.nops() > 20 * max_terms_) throw TrigFormTooLarge();
                 accumulate(r, trimmed(f), c);
             }
@@ -254,7 +267,7 @@ ex drop_round_off(const ex& e0) {
     if (!has_float(e0)) return e0;
     RealPart real_part;
     const ex e = real_part(e0);
-    const ex x = e.expand();
+    const ex x = bounded_expand(e, "simplification");
     auto tiny = [](const ex& t) {
         const numeric n = term_number(t);
         return !n.is_rational() && abs(n).to_double() < 1e-12;
@@ -267,12 +280,12 @@ ex drop_round_off(const ex& e0) {
 }
 
 ex normal_form(const ex& c) {
-    const ex cleaned = drop_round_off(c.expand());
+    const ex cleaned = drop_round_off(bounded_expand(c, "simplification"));
     if (cleaned.is_zero()) return 0;
     ex e = GiNaC::normal(cleaned);
     // normal() returns numerator/denominator; expand the numerator for a stable shape.
     const ex nd = GiNaC::numer_denom(e);
-    return drop_round_off(nd.op(0).expand()) / nd.op(1).expand();
+    return drop_round_off(bounded_expand(nd.op(0), "simplification")) / bounded_expand(nd.op(1), "simplification");
 }
 
 // Canonical representative of ±k: its first non-zero component is positive.
@@ -394,7 +407,7 @@ namespace {
 
 // The largest |numeric coefficient| of a polynomial, expanded in its symbols.
 double largest_number_of(const ex& polynomial) {
-    const ex p = polynomial.expand();
+    const ex p = bounded_expand(polynomial, "simplification");
     double largest = 0;
     const bool sum = GiNaC::is_a<GiNaC::add>(p);
     for (size_t i = 0; i < (sum ? p.nops() : 1); ++i)
@@ -437,7 +450,7 @@ std::vector<MonomialTerms> split_by_monomials(const ex& e, const std::vector<GiN
     };
     for (const auto& t : trig_terms(e)) {
         const ex nd = GiNaC::numer_denom(t.coefficient);
-        const ex num = nd.op(0).expand(), den = nd.op(1);
+        const ex num = bounded_expand(nd.op(0), "simplification"), den = nd.op(1);
         std::map<ex, ex, GiNaC::ex_is_less> by_monomial;
         std::vector<ex> order;
         auto add_part = [&](const ex& term) {

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "simplification/inexact_numbers.hpp"
+#include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
 
@@ -82,11 +83,11 @@ bool tiny_round_off(const ex& term) {
 // A sum of canonical coefficients in the same normal form: rational functions with
 // expanded numerators, round-off of inexact numbers dropped.
 ex normal_sum(const ex& sum) {
-    ex e = sum.expand();
+    ex e = bounded_expand(sum, "simplification");
     const ex nd = GiNaC::numer_denom(e);
     if (!GiNaC::is_a<numeric>(nd.op(1))) e = GiNaC::normal(e);
     const ex parts = GiNaC::numer_denom(e);
-    const ex num = parts.op(0).expand();
+    const ex num = bounded_expand(parts.op(0), "simplification");
     GiNaC::exvector kept;
     if (GiNaC::is_a<GiNaC::add>(num)) {
         for (size_t i = 0; i < num.nops(); ++i)
@@ -195,7 +196,7 @@ std::optional<std::vector<ProductTerm>> trig_products(const std::vector<TrigTerm
         const bool is_cos = GiNaC::is_the_function<GiNaC::cos_SERIAL>(t.basis);
         if (!is_cos && !GiNaC::is_the_function<GiNaC::sin_SERIAL>(t.basis)) return std::nullopt;
         // The frequency over the coordinates.
-        const ex arg = t.basis.op(0).expand();
+        const ex arg = bounded_expand(t.basis.op(0), "simplification");
         std::vector<int> k(n, 0);
         const size_t count = GiNaC::is_a<GiNaC::add>(arg) ? arg.nops() : 1;
         for (size_t i = 0; i < count; ++i) {
