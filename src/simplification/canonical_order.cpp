@@ -136,6 +136,35 @@ const CanonicalOrder::Entry& CanonicalOrder::entry(const ex& e) {
 
 std::uint64_t CanonicalOrder::key(const ex& e) { return full_key(entry(e)); }
 
+std::pair<int, std::uint64_t> CanonicalOrder::product_sign_and_magnitude(const GiNaC::exvector& factors) {
+    if (factors.empty()) {
+        const Entry& one = entry(ex(1));
+        return {one.sign, one.magnitude};
+    }
+    if (factors.size() == 1) {
+        const Entry& f = entry(factors.front());
+        return {f.sign, f.magnitude};
+    }
+    // As entry() does for a product.
+    int sign = 1;
+    std::vector<std::uint64_t> keys;
+    keys.reserve(factors.size());
+    for (const ex& f : factors) {
+        const Entry& x = entry(f);
+        sign *= x.sign;
+        if (!f.is_equal(1) && !f.is_equal(-1)) keys.push_back(x.magnitude);
+    }
+    std::sort(keys.begin(), keys.end());
+    std::uint64_t h;
+    if (keys.size() == 1) {
+        h = keys.front();
+    } else {
+        h = 5;
+        for (auto k : keys) h = mix(h, k);
+    }
+    return {sign, h};
+}
+
 int CanonicalOrder::sign(const ex& e) { return entry(e).sign; }
 
 std::uint64_t CanonicalOrder::magnitude(const ex& e) { return entry(e).magnitude; }

@@ -43,6 +43,11 @@ public:
     /// order of their keys without sign; the operands of others as they are.
     std::vector<GiNaC::ex> operands(const GiNaC::ex& e);
 
+    /// sign() and magnitude() of GiNaC::mul(factors), without forming it: the same
+    /// as the product's for factors that are the non-numeric operands of a product
+    /// (1 for none).
+    std::pair<int, std::uint64_t> product_sign_and_magnitude(const GiNaC::exvector& factors);
+
     /// +1 or -1: the sign s for which s*e is in sign-normal form. For a sum, the sign
     /// of its first term; for a product, of its coefficient times the signs of its
     /// sum factors; for x^n (n an integer), that of x to the n; otherwise +1.

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include <cln/float.h>
 #include <cln/real.h>
 #include <cln/real_ring.h>
 
@@ -41,26 +42,33 @@ private:
     long saved_;
 };
 
-// The numeric coefficient of a term of a sum and the rest (1 for a number).
-numeric split_term(const ex& term, ex& rest) {
-    if (GiNaC::is_a<numeric>(term)) {
-        rest = 1;
-        return GiNaC::ex_to<numeric>(term);
-    }
+// The numeric coefficient of a term of a sum, and its other factors (none for a
+// number, the term itself for anything but a product), without forming their
+// product.
+numeric split_term(const ex& term, GiNaC::exvector& factors) {
+    factors.clear();
+    if (GiNaC::is_a<numeric>(term)) return GiNaC::ex_to<numeric>(term);
     if (!GiNaC::is_a<GiNaC::mul>(term)) {
-        rest = term;
+        factors.push_back(term);
         return 1;
     }
     numeric c = 1;
-    GiNaC::exvector factors;
     for (size_t i = 0; i < term.nops(); ++i) {
         if (GiNaC::is_a<numeric>(term.op(i)))
             c *= GiNaC::ex_to<numeric>(term.op(i));
         else
             factors.push_back(term.op(i));
     }
-    rest = GiNaC::mul(factors);
     return c;
+}
+
+// The same number, digit for digit: CLN compares floating-point numbers of
+// different precisions at the lower one (5.0 at 17 digits equals 5 + 1e-25 at 40),
+// which is no identity for a memo of what each number becomes.
+bool same_number(const numeric& a, const numeric& b) {
+    if (!a.is_equal(b)) return false;
+    if (!a.is_real() || !b.is_real() || a.is_rational() || b.is_rational()) return a.is_rational() == b.is_rational();
+    return cln::float_digits(cln::the<cln::cl_F>(a.to_cl_N())) == cln::float_digits(cln::the<cln::cl_F>(b.to_cl_N()));
 }
 
 double size_of(const numeric& c) { return c.is_real() ? std::fabs(c.to_double()) : std::abs(c.to_double()); }
@@ -136,17 +144,18 @@ double Magnitudes::value(const ex& e) {
     } else if (GiNaC::is_a<GiNaC::power>(e)) {
         v = std::pow(std::fabs(value(e.op(0))), value(e.op(1)));
     } else if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
-        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+        // By serial number: comparing names costs a string per node.
+        const unsigned f = GiNaC::ex_to<GiNaC::function>(e).get_serial();
         const double x = value(e.op(0));
-        if (name == "sin") v = std::sin(x);
-        else if (name == "cos") v = std::cos(x);
-        else if (name == "tan") v = std::tan(x);
-        else if (name == "sqrt") v = std::sqrt(std::fabs(x));
-        else if (name == "exp") v = std::exp(std::min(x, 700.0));
-        else if (name == "log") v = std::log(std::fabs(x));
-        else if (name == "abs") v = std::fabs(x);
-        else if (name == "tanh") v = std::tanh(x);
-        else if (name == "csgn") v = x < 0 ? -1 : 1;
+        if (f == GiNaC::sin_SERIAL::serial) v = std::sin(x);
+        else if (f == GiNaC::cos_SERIAL::serial) v = std::cos(x);
+        else if (f == GiNaC::tan_SERIAL::serial) v = std::tan(x);
+        else if (GiNaC::ex_to<GiNaC::function>(e).get_name() == "sqrt") v = std::sqrt(std::fabs(x));
+        else if (f == GiNaC::exp_SERIAL::serial) v = std::exp(std::min(x, 700.0));
+        else if (f == GiNaC::log_SERIAL::serial) v = std::log(std::fabs(x));
+        else if (f == GiNaC::abs_SERIAL::serial) v = std::fabs(x);
+        else if (f == GiNaC::tanh_SERIAL::serial) v = std::tanh(x);
+        else if (f == GiNaC::csgn_SERIAL::serial) v = x < 0 ? -1 : 1;
     } else if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 2 &&
                GiNaC::ex_to<GiNaC::function>(e).get_name() == "lanes") {
         // A pair of values (paired_derivative.hpp): the larger of the two.
@@ -201,9 +210,9 @@ public:
             double largest = 0;
             std::vector<double> size(ops.size());
             std::vector<numeric> coefficient(ops.size());
-            std::vector<ex> rests(ops.size());
+            std::vector<GiNaC::exvector> factors(ops.size());
             for (size_t i = 0; i < ops.size(); ++i) {
-                coefficient[i] = split_term(ops[i], rests[i]);
+                coefficient[i] = split_term(ops[i], factors[i]);
                 size[i] = magnitudes_->of(ops[i]);
                 largest = std::max(largest, size[i]);
             }
@@ -214,8 +223,9 @@ public:
             // keeps such terms apart, and whether it does depends on the order of
             // its arithmetic; the emitters' keys (CanonicalOrder) see one term.
             struct Group {
-                ex rest;        // sign-normal form of the first term's non-numeric part
-                numeric sum;    // of the coefficients, signs moved in
+                size_t first;   // the first term met; its non-numeric part R = sign · N
+                int sign;       // of R against its sign-normal form N
+                numeric sum;    // of the coefficients of N (each term's sign moved in)
                 double scale;   // sum of |coefficient|
                 bool inexact;
             };
@@ -228,13 +238,12 @@ public:
                     continue;
                 }
                 const numeric& c = coefficient[i];
-                const ex& rest = rests[i];
-                const int s = thorough_ ? keys_.sign(rest) : 1;
-                const std::uint64_t k = thorough_ ? keys_.magnitude(rest) : i;
+                const auto [s, k] = thorough_ ? keys_.product_sign_and_magnitude(factors[i])
+                                              : std::pair<int, std::uint64_t>(1, i);
                 const double scale = size_of(c);
                 auto it = groups.find(k);
                 if (it == groups.end()) {
-                    groups.emplace(k, Group{s < 0 ? ex(-rest) : rest, s < 0 ? numeric(-c) : c, scale, inexact});
+                    groups.emplace(k, Group{i, s, s < 0 ? numeric(-c) : c, scale, inexact});
                     order_met.push_back(k);
                 } else {
                     changed = true;
@@ -252,7 +261,13 @@ public:
                     if (thorough_) c = grid(c);
                 }
                 if (c.is_zero()) continue;
-                kept.push_back(g.rest * c);
+                // The term is R · (sign · c), formed once (always: a term kept as it
+                // came would keep the form GiNaC's hash order gave it, and what the
+                // rest of the pass makes of it would differ from run to run).
+                if (g.sign < 0) c = -c;
+                GiNaC::exvector term = factors[g.first];
+                term.push_back(c);
+                kept.push_back(GiNaC::mul(term));
             }
             ops = std::move(kept);
         }
@@ -269,7 +284,7 @@ private:
     numeric grid(const numeric& x) {
         auto& bucket = grid_[x.gethash()];
         for (const auto& [from, to] : bucket)
-            if (from.is_equal(x)) return to;
+            if (same_number(from, x)) return to;
         bucket.emplace_back(x, on_grid(x));
         return bucket.back().second;
     }
@@ -386,7 +401,7 @@ private:
         if (GiNaC::is_a<numeric>(e)) {
             const numeric& n = GiNaC::ex_to<numeric>(e);
             if (!n.is_real() || !is_inexact(n)) return {e, false};
-            const std::optional<numeric> f = short_fraction(n);
+            const std::optional<numeric> f = fraction_of(n);
             return f ? std::make_pair(ex(*f), true) : std::make_pair(e, false);
         }
         if (e.nops() == 0) return {e, false};
@@ -404,11 +419,21 @@ private:
         memo_.emplace(&GiNaC::ex_to<GiNaC::basic>(e), Entry{e, result});
         return result;
     }
+    // short_fraction, once per distinct number (a large graph holds the same
+    // coefficient many times, each occurrence a new object).
+    std::optional<numeric> fraction_of(const numeric& x) {
+        auto& bucket = fractions_[x.gethash()];
+        for (const auto& [from, to] : bucket)
+            if (same_number(from, x)) return to;
+        bucket.emplace_back(x, short_fraction(x));
+        return bucket.back().second;
+    }
     struct Entry {
         ex keep_alive;  // the node's address stays valid while it is a key
         std::pair<ex, bool> result;
     };
     std::unordered_map<const GiNaC::basic*, Entry> memo_;
+    std::unordered_map<unsigned, std::vector<std::pair<numeric, std::optional<numeric>>>> fractions_;
 };
 
 }  // namespace
