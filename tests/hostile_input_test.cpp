@@ -259,24 +259,50 @@ TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
 // the limit, at once (the derivation would take hours), in YAML and in URDF.
 TEST(hostile_input_limits, TooManyMovingJointsAreRefusedAtTheLink) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    // A tree of short chains (every link on the base): the count of moving joints.
     std::string text = "name: h\nlinks:\n";
     const int n = eomgen::kMaxCoordinates + 1;
     for (int k = 1; k <= n; ++k)
-        text += "  - name: l" + std::to_string(k) + "\n    joint: {name: q" + std::to_string(k) +
+        text += "  - name: l" + std::to_string(k) + "\n    parent: base\n    joint: {name: q" + std::to_string(k) +
                 "}\n    mass: 1\n    com: [1, 0, 0]\n";
-    const int line = 3 + 4 * (n - 1);  // the last link's entry
+    const int line = 3 + 5 * (n - 1);  // the last link's entry
     const double t = seconds([&] {
         expect_refused(dir, "many.yaml", text, "--json",
                        std::to_string(line) + ":5: error: link 'l" + std::to_string(n) +
                            "' moves on the model's moving joint number " + std::to_string(n));
     });
     EXPECT_LT(t, 30.0);
-    write(dir + "/many.urdf", urdf_chain(n));
-    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/many.urdf");
+    fs::remove_all(dir);
+}
+
+// A serial chain longer than the chain limit, in YAML and URDF, at the first link
+// beyond it; one at the limit is accepted (--lock takes one joint out).
+TEST(hostile_input_limits, TooLongAChainIsRefusedAtTheLink) {
+    const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
+    std::string text = "name: h\nlinks:\n";
+    const int n = eomgen::kMaxChainCoordinates + 1;
+    for (int k = 1; k <= n; ++k)
+        text += "  - name: l" + std::to_string(k) + "\n    joint: {name: q" + std::to_string(k) +
+                "}\n    mass: 1\n    com: [1, 0, 0]\n";
+    const int line = 3 + 4 * (n - 1);
+    expect_refused(dir, "chain.yaml", text, "--json",
+                   std::to_string(line) + ":5: error: link 'l" + std::to_string(n) + "' is " + std::to_string(n) +
+                       " moving joints from the base; eomgen derives chains of at most " +
+                       std::to_string(eomgen::kMaxChainCoordinates));
+    write(dir + "/chain.urdf", urdf_chain(n));
+    const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive -q " + dir + "/chain.urdf");
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find("eomgen derives models of at most " + std::to_string(eomgen::kMaxCoordinates)),
+    EXPECT_NE(r.output.find("link 'link" + std::to_string(n) + "' is " + std::to_string(n) + " moving joints from the base"),
               std::string::npos)
         << r.output;
+    // Locked to the limit, the same file is a model (loaded, not derived: that is the
+    // benchmark's business).
+    const eomgen::Model m = eomgen::load_any_model(dir + "/chain.yaml", {}, [] {
+        eomgen::ModelOptions o;
+        o.locks = {"q1"};
+        return o;
+    }());
+    EXPECT_EQ(m.dof(), eomgen::kMaxChainCoordinates);
     fs::remove_all(dir);
 }
 

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
 #include "model/input_file.hpp"
 #include "model/joint_locks.hpp"
 #include "model/physical_checks.hpp"
+#include "model/text_location.hpp"
 
 namespace eomgen {
 
@@ -25,15 +27,6 @@ size_t content_start(const std::string& text) {
     return i;
 }
 
-SourceLocation location_of(const std::string& file, const std::string& text, size_t offset) {
-    int line = 1, column = 1;
-    for (size_t i = 0; i < offset && i < text.size(); ++i) {
-        column = text[i] == '\n' ? 1 : column + 1;
-        if (text[i] == '\n') ++line;
-    }
-    return SourceLocation{file, line, column};
-}
-
 }  // namespace
 
 bool is_urdf_path(const std::string& path) { return ends_with_any_case(path, ".urdf"); }
@@ -48,7 +41,7 @@ Model load_any_model(const std::string& path, const UrdfOptions& urdf, const Mod
         // substitutions mark its source)
         size_t at = std::min(text.find("<xacro:"), text.find("${"));
         if (at != std::string::npos)
-            throw ModelError(location_of(path, text, at),
+            throw ModelError(location_in_text(path, text, at),
                              "a xacro file, not a URDF: expand it first (xacro FILE > robot.urdf, then derive "
                              "robot.urdf; or eomgen derive <(xacro FILE))");
     }
@@ -56,14 +49,25 @@ Model load_any_model(const std::string& path, const UrdfOptions& urdf, const Mod
         throw ModelError(SourceLocation{path, 0, 0}, "--root and --tip select links of a URDF model only");
     Model m = xml || is_urdf_path(path) ? parse_urdf(text, path, urdf, options) : parse_model(text, path, options);
     lock_joints(m, options);
-    // A bound on the work one file can ask for: the derivation grows faster than n³
-    // (12 moving joints take about 20 s), and no arm or humanoid needs more.
+    // A bound on the work one file can ask for (model_loader.hpp).
     if (m.dof() > kMaxCoordinates) {
         const Link& l = m.links[static_cast<size_t>(m.coordinate_links[kMaxCoordinates])];
         throw ModelError(l.where, "link '" + l.name + "' moves on the model's moving joint number " +
                                       std::to_string(kMaxCoordinates + 1) + " (of " + std::to_string(m.dof()) +
                                       "); eomgen derives models of at most " + std::to_string(kMaxCoordinates) +
                                       " moving joints (--lock JOINT or --lock-subtree LINK fix some of them)");
+    }
+    // Links come after their parents: one pass counts the moving joints from the base.
+    std::vector<int> chain(m.links.size(), 0);
+    for (size_t i = 0; i < m.links.size(); ++i) {
+        const Link& l = m.links[i];
+        chain[i] = (l.parent < 0 ? 0 : chain[static_cast<size_t>(l.parent)]) + (l.joint.type == JointType::Fixed ? 0 : 1);
+        if (chain[i] > kMaxChainCoordinates)
+            throw ModelError(l.where, "link '" + l.name + "' is " + std::to_string(chain[i]) +
+                                          " moving joints from the base; eomgen derives chains of at most " +
+                                          std::to_string(kMaxChainCoordinates) +
+                                          " moving joints from the base to a link (the derivation's cost grows with "
+                                          "the length of a chain; --lock JOINT or --lock-subtree LINK fix some of them)");
     }
     // The dynamics of a joint that moves nothing are undetermined.
     if (const int l = massless_moving_link(m, m.default_values()); l >= 0) {

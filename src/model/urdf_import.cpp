@@ -25,6 +25,7 @@
 #include "model/joint_locks.hpp"
 #include "model/physical_checks.hpp"
 #include "model/right_angles.hpp"
+#include "model/text_location.hpp"
 #include "simplification/inexact_numbers.hpp"
 
 namespace eomgen {
@@ -57,12 +58,7 @@ public:
         std::string parent;  // the element that holds `element` ("" at the top)
     };
 
-    explicit UrdfText(const std::string& text) {
-        line_starts_.push_back(0);
-        for (size_t i = 0; i < text.size(); ++i)
-            if (text[i] == '\n') line_starts_.push_back(i + 1);
-        scan(text);
-    }
+    explicit UrdfText(const std::string& text) : lines_(text) { scan(text); }
 
     /// Where the first element <KIND ... name="NAME"> starts (npos if nowhere).
     size_t element(const std::string& kind, const std::string& name) const {
@@ -70,12 +66,7 @@ public:
         return it == named_.end() ? std::string::npos : it->second;
     }
 
-    SourceLocation location(const std::string& file, size_t offset) const {
-        if (offset == std::string::npos) return SourceLocation{file, 0, 0};
-        const auto line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset) - line_starts_.begin();
-        return SourceLocation{file, static_cast<int>(line),
-                              static_cast<int>(offset - line_starts_[static_cast<size_t>(line - 1)] + 1)};
-    }
+    SourceLocation location(const std::string& file, size_t offset) const { return lines_.location(file, offset); }
 
     const std::vector<Attribute>& attributes() const { return attributes_; }
 
@@ -147,7 +138,7 @@ private:
         }
     }
 
-    std::vector<size_t> line_starts_;
+    LineIndex lines_;
     std::map<std::pair<std::string, std::string>, size_t> named_;
     std::vector<Attribute> attributes_;
 };
@@ -372,12 +363,7 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     } release_links{urdf};
     // tinyxml reads past the end of a text cut off inside a UTF-8 sequence.
     if (const std::optional<TextProblem> problem = text_problem(text)) {
-        int line = 1, column = 1;
-        for (size_t i = 0; i < problem->offset; ++i) {
-            column = text[i] == '\n' ? 1 : column + 1;
-            if (text[i] == '\n') ++line;
-        }
-        throw ModelError(SourceLocation{file, line, column}, "not a valid URDF file: the text " + problem->what);
+        throw ModelError(location_in_text(file, text, problem->offset), "not a valid URDF file: the text " + problem->what);
     }
     std::string errors;
     {
