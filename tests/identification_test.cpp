@@ -396,6 +396,24 @@ TEST(Identification, exam_extreme_numbers_are_refused_or_scaled) {
         EXPECT_NE(r.output.find("the weights differ by a factor of more than 1e12"), std::string::npos) << r.output;
         EXPECT_TRUE(r.json.is_null());
     }
+    // A regressor in extreme units: with g = 1e308 the gravity columns (2,000 entries
+    // near 1e308) have norms beyond the double range, and were taken for zero ("does
+    // not excite", exit 1). Scaled without overflow, the fit is the one at g = 1e100:
+    // the columns free of g (the Izz ones) give the same estimates.
+    const IdentifyRun g100 = identify("two_link_planar", csv, "--set g=1e100");
+    const IdentifyRun g308 = identify("two_link_planar", csv, "--set g=1e308");
+    ASSERT_EQ(g100.status, 0) << g100.output;
+    ASSERT_EQ(g308.status, 0) << g308.output;
+    int kinetic = 0;
+    for (size_t j = 0; j < g308.json["base"].size(); ++j) {
+        const double e308 = g308.json["base"][j]["estimate"].get<double>();
+        EXPECT_TRUE(std::isfinite(e308)) << j;
+        if (g308.json["base"][j]["expression"].get<std::string>().find("Izz") == std::string::npos) continue;
+        ++kinetic;
+        const double e100 = g100.json["base"][j]["estimate"].get<double>();
+        EXPECT_NEAR(e308, e100, 1e-9 * std::abs(e100)) << j;
+    }
+    EXPECT_EQ(kinetic, 2);
     // Row 5 (line 6): velocities of 1e200.
     Table t = read_table(csv);
     Table fast = t;

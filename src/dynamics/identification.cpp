@@ -75,13 +75,21 @@ Identification solve(const Stacked& s, int n, const Eigen::VectorXd& w) {
     for (int r = 0; r < rows; ++r) rw[r] = w[r % n];
     const Eigen::MatrixXd A = rw.asDiagonal() * s.A;
     const Eigen::VectorXd b = rw.asDiagonal() * s.b;
-    // Column norms without overflow (stableNorm scales as it sums): a regressor in
-    // extreme units (g = 1e308) is scaled to unit columns, not squared to infinity.
-    Eigen::VectorXd scale(nb);
-    for (int j = 0; j < nb; ++j) scale[j] = A.col(j).stableNorm();
-    for (int j = 0; j < nb; ++j)
-        if (!(scale[j] > 0)) scale[j] = 1;
-    const Eigen::MatrixXd As = A * scale.cwiseInverse().asDiagonal();
+    // Columns scaled to unit norm in two steps, by the largest entry and then by the
+    // norm of what is left, so that nothing overflows: with g = 1e308 a column of
+    // 2000 entries near 1e308 has a norm of 4e309, beyond the double range, and its
+    // scale = largest · norm is never formed (1/scale = (1/largest)(1/norm)).
+    Eigen::VectorXd largest_entry(nb), rest_norm(nb);
+    Eigen::MatrixXd As = A;
+    for (int j = 0; j < nb; ++j) {
+        largest_entry[j] = A.col(j).cwiseAbs().maxCoeff();
+        if (!(largest_entry[j] > 0)) largest_entry[j] = 1;
+        As.col(j) /= largest_entry[j];
+        rest_norm[j] = As.col(j).norm();
+        if (!(rest_norm[j] > 0)) rest_norm[j] = 1;
+        As.col(j) /= rest_norm[j];
+    }
+    auto unscaled = [&](const Eigen::VectorXd& x) { return x.cwiseQuotient(rest_norm).cwiseQuotient(largest_entry); };
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(As, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const Eigen::VectorXd& sv = svd.singularValues();
     const double tol = 1e-9 * sv[0];
@@ -96,11 +104,11 @@ Identification solve(const Stacked& s, int n, const Eigen::VectorXd& w) {
     }
     Identification out;
     const Eigen::VectorXd xs = svd.matrixV() * (sv.cwiseInverse().asDiagonal() * (svd.matrixU().transpose() * b));
-    out.estimate = xs.cwiseQuotient(scale);
+    out.estimate = unscaled(xs);
     const Eigen::VectorXd r = b - A * out.estimate;
     out.sigma = std::sqrt(r.squaredNorm() / (rows - nb));
     const Eigen::MatrixXd VS = svd.matrixV() * sv.cwiseInverse().asDiagonal();
-    out.std = (VS.rowwise().norm() * out.sigma).cwiseQuotient(scale);
+    out.std = unscaled(VS.rowwise().norm() * out.sigma);
     out.scaled_condition_number = sv[0] / sv[nb - 1];
     // (of A itself; A divided by its largest entry first, which leaves the ratio as
     // it is and keeps the SVD inside the double range)
