@@ -14,7 +14,8 @@ file(GLOB EOMGEN_FUZZ_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/
 list(APPEND EOMGEN_FUZZ_MODEL_SOURCES
   ${PROJECT_SOURCE_DIR}/src/simplification/inexact_numbers.cpp
   ${PROJECT_SOURCE_DIR}/src/simplification/canonical_order.cpp
-  ${PROJECT_SOURCE_DIR}/src/simplification/cse.cpp)
+  ${PROJECT_SOURCE_DIR}/src/simplification/cse.cpp
+  ${PROJECT_SOURCE_DIR}/src/simplification/expansion_budget.cpp)
 add_library(eomgen_fuzz_model STATIC ${EOMGEN_FUZZ_MODEL_SOURCES})
 target_include_directories(eomgen_fuzz_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(eomgen_fuzz_model PUBLIC PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt
@@ -40,7 +41,7 @@ file(GLOB_RECURSE EOMGEN_FUZZ_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp)
 list(REMOVE_ITEM EOMGEN_FUZZ_ENGINE_SOURCES ${PROJECT_SOURCE_DIR}/src/simplification/inexact_numbers.cpp
      ${PROJECT_SOURCE_DIR}/src/simplification/canonical_order.cpp ${PROJECT_SOURCE_DIR}/src/simplification/cse.cpp
-     ${PROJECT_SOURCE_DIR}/src/dynamics/measurements.cpp ${PROJECT_SOURCE_DIR}/src/emitters/code_text.cpp)
+     ${PROJECT_SOURCE_DIR}/src/simplification/expansion_budget.cpp ${PROJECT_SOURCE_DIR}/src/dynamics/measurements.cpp ${PROJECT_SOURCE_DIR}/src/emitters/code_text.cpp)
 add_library(eomgen_fuzz_engine STATIC ${EOMGEN_FUZZ_ENGINE_SOURCES} $<TARGET_OBJECTS:eomgen_templates>)
 target_link_libraries(eomgen_fuzz_engine PUBLIC eomgen_fuzz_model)
 target_compile_definitions(eomgen_fuzz_engine PUBLIC $<TARGET_PROPERTY:eomgen_core,COMPILE_DEFINITIONS>)
