@@ -58,7 +58,8 @@ TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector
         keep.section("link '" + link.name + "': velocities (both) and accelerations");
         const JointFrames& fr = m.frames.emplace_back(link, keep);
         const int p = link.parent;
-        const int qi = model.coordinate_index(static_cast<int>(i));
+        const JointDrive drive = model.drive(static_cast<int>(i));
+        const int qi = drive.index;
         const Vec3 w_p = fr.to_child(p >= 0 ? m.w[p] : zero, keep);
         const Vec3 w_hp = fr.to_child(p >= 0 ? m.w_h[p] : zero, keep);
         const Vec3 wd_p = fr.to_child(p >= 0 ? m.wd[p] : zero, keep);
@@ -69,9 +70,9 @@ TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector
         m.wd[i] = wd_p;
         Vec3 dz{0, 0, 0}, dz_h{0, 0, 0}, ddz{0, 0, 0};  // q̇ z, q̇_r z / 2, q̈_r z
         if (qi >= 0) {
-            dz = scale(qd[qi], fr.z);
-            dz_h = scale(qd_h[qi], fr.z);
-            ddz = scale(qdd_r[qi], fr.z);
+            dz = scale(drive.scale * qd[qi], fr.z);
+            dz_h = scale(drive.scale * qd_h[qi], fr.z);
+            ddz = scale(drive.scale * qdd_r[qi], fr.z);
         }
         if (link.joint.type == JointType::Revolute) {
             m.w[i] = keep(add(w_p, dz));
@@ -82,7 +83,7 @@ TwoVelocityMotion outward(const Model& model, const ExVector& qd, const ExVector
         if (link.joint.type == JointType::Prismatic) {
             // U (q z) + 2 ω × q̇ z + q̈ z, polarized: 2 (ω × q̇_h z + ω_h × q̇ z).
             const Vec3 coriolis = scale(2, polarized_cross(m.w[i], m.w_h[i], dz, dz_h));
-            a_origin = keep(add(add(a_origin, m.spin[i].times(scale(link.joint.q, fr.z), keep)), add(coriolis, ddz)));
+            a_origin = keep(add(add(a_origin, m.spin[i].times(scale(link.joint.position(), fr.z), keep)), add(coriolis, ddz)));
         }
         m.a[i] = keep(add(a_origin, m.spin[i].times(fr.r, keep)));
         keep.name(m.w[i], label("w", i));

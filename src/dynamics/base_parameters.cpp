@@ -11,6 +11,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "model/geometry.hpp"
 #include "simplification/cse.hpp"
 #include "simplification/evaluator.hpp"
 #include "simplification/inexact_numbers.hpp"
@@ -76,6 +77,19 @@ std::vector<ExVector> exact_samples(const Model& model, const Regressor& r, int 
             values[q[i]] = small_rational(-9, 9, 7);  // a prismatic coordinate (or a spring's stretch)
             values[qd[i]] = small_rational(-12, 12, 7);
             values[qdd[i]] = small_rational(-15, 15, 7);
+        }
+        // A coupled joint turning by k q (k an integer, |k| > 1): cos k q + i sin k q =
+        // (cos q + i sin q)^k, exactly. (Another multiplier's sin(m q) is taken at q's
+        // value, as a prismatic coordinate is.)
+        for (const Link& l : model.links) {
+            if (!l.joint.mimic || l.joint.type != JointType::Revolute) continue;
+            const ex a = trig_angle(l.joint.position());
+            if (!GiNaC::is_a<GiNaC::mul>(a) || a.nops() != 2 || !GiNaC::is_a<GiNaC::numeric>(a.op(1))) continue;
+            const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(a.op(1));
+            if (!k.is_integer() || !trig.count(GiNaC::sin(a.op(0)))) continue;
+            const ex z = GiNaC::pow(trig[GiNaC::cos(a.op(0))] + GiNaC::I * trig[GiNaC::sin(a.op(0))], k).expand();
+            trig[GiNaC::sin(a)] = GiNaC::imag_part(z);
+            trig[GiNaC::cos(a)] = GiNaC::real_part(z);
         }
         for (size_t k = 0; k < p.temps.size(); ++k) {
             const ex v = p.definitions[k].subs(trig, GiNaC::subs_options::no_pattern)

@@ -43,17 +43,29 @@ public:
             name(composite[l], "", l);
         }
         std::vector<std::vector<ex>> M(n, std::vector<ex>(n, 0));
+        // The entry of the joints of links a and b. With coupled joints the recursion
+        // gives M of every moving joint, and the reduced M_r = Sᵀ M S sums each one
+        // into its coordinates' entry, times the multipliers (defined at the end).
+        const bool coupled = model_.has_couplings();
+        auto put = [&](int a, int b, const ex& v) {
+            const JointDrive da = model_.drive(a), db = model_.drive(b);
+            if (!coupled) {
+                M[da.index][db.index] = M[db.index][da.index] = v;
+                return;
+            }
+            M[da.index][db.index] += da.scale * db.scale * v;
+            if (a != b) M[db.index][da.index] += da.scale * db.scale * v;
+        };
         for (size_t l = L; l-- > 0;) {
             const Link& link = model_.links[l];
             b_.set_section("link '" + link.name + "': composite body");
             name(composite[l], "c", l);
             // The composite body in the moved joint frame.
             const BodyInertia in_joint = move(composite[l], link.post);
-            const int k = model_.coordinate_index(static_cast<int>(l));
-            if (k >= 0) {
+            if (model_.drive(static_cast<int>(l)).index >= 0) {
                 SpatialForce f = unit_acceleration_force(in_joint, link.joint);
                 // The diagonal also holds the reflected rotor inertia (equations.hpp).
-                M[k][k] = b_.define(project(f, link.joint) + reflected_inertia(link.joint));
+                put(static_cast<int>(l), static_cast<int>(l), b_.define(project(f, link.joint) + reflected_inertia(link.joint)));
                 // Towards the base, through every ancestor joint.
                 int child = static_cast<int>(l);
                 for (;;) {
@@ -63,8 +75,7 @@ public:
                     if (parent < 0) break;
                     const Link& pl = model_.links[parent];
                     f = move(f, pl.post);
-                    const int j = model_.coordinate_index(parent);
-                    if (j >= 0) M[k][j] = M[j][k] = b_.define(project(f, pl.joint));
+                    if (model_.drive(parent).index >= 0) put(static_cast<int>(l), parent, b_.define(project(f, pl.joint)));
                     child = parent;
                 }
             }
@@ -74,6 +85,9 @@ public:
             }
         }
         b_.set_section("");
+        if (coupled)
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j <= i; ++j) M[i][j] = M[j][i] = b_.define(M[i][j]);
         Program p = std::move(b_.program());
         for (int i = 0; i < n; ++i)
             for (int j = 0; j <= i; ++j) p.outputs.push_back(M[i][j]);
@@ -174,11 +188,13 @@ private:
     // The joint's motion as a transform, with sin and cos of q as temporaries.
     Transform joint_transform(const Joint& j) {
         if (j.type == JointType::Fixed) return Transform::identity();
-        if (j.type == JointType::Prismatic) return translation(scale(j.q, j.axis));
-        Mat3 R = rot_axis(j.axis, j.q);
+        const ex q = j.position();
+        if (j.type == JointType::Prismatic) return translation(scale(q, j.axis));
+        Mat3 R = rot_axis(j.axis, q);
         GiNaC::exmap trig;
-        trig[GiNaC::sin(j.q)] = b_.define_atom(GiNaC::sin(j.q));
-        trig[GiNaC::cos(j.q)] = b_.define_atom(GiNaC::cos(j.q));
+        const ex a = trig_angle(q);
+        trig[GiNaC::sin(a)] = b_.define_atom(GiNaC::sin(a));
+        trig[GiNaC::cos(a)] = b_.define_atom(GiNaC::cos(a));
         for (auto& row : R)
             for (auto& e : row) e = e.subs(trig);
         return rotation(R);

@@ -22,16 +22,18 @@ ExVector generalized_forces(const Model& model, const Kinematics& kin) {
     const int n = model.dof();
     ExVector Q(n, 0);
     for (const AppliedLoad& a : applied_loads(model, kin)) {
-        const LinkKinematics& lk = kin.links[static_cast<size_t>(a.link)];
-        for (int j = 0; j < n; ++j) {
-            if (!kin.moves[static_cast<size_t>(a.link)][static_cast<size_t>(j)]) continue;
-            const LinkKinematics& joint = kin.links[static_cast<size_t>(model.coordinate_links[j])];
-            if (model.coordinate(j).type == JointType::Revolute) {
+        // Every joint above the link, on the coordinate that drives it (times a coupled
+        // joint's multiplier).
+        for (int at : model.moving_joints_to_base(a.link)) {
+            const JointDrive d = model.drive(at);
+            if (d.index < 0) continue;
+            const LinkKinematics& joint = kin.links[static_cast<size_t>(at)];
+            if (model.links[static_cast<size_t>(at)].joint.type == JointType::Revolute) {
                 // δp = z × (p − o) δq, δφ = z δq.
                 const Vec3 v = cross(joint.joint_axis, sub(a.point, joint.joint_point));
-                Q[j] += dot(a.force, v) + dot(a.torque, lk.Jw[j]);
+                Q[d.index] += d.scale * (dot(a.force, v) + dot(a.torque, joint.joint_axis));
             } else {
-                Q[j] += dot(a.force, joint.joint_axis);
+                Q[d.index] += d.scale * dot(a.force, joint.joint_axis);
             }
         }
     }

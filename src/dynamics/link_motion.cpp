@@ -55,12 +55,12 @@ JointFrames::JointFrames(const Link& link, const Keep& keep) {
     joint_R = mat3_identity();
     slide = {0, 0, 0};
     if (link.joint.type == JointType::Revolute) {
-        const ex q = link.joint.q;
-        const ex c = keep(GiNaC::cos(q)), sn = keep(GiNaC::sin(q));
-        GiNaC::exmap trig{{GiNaC::cos(q), c}, {GiNaC::sin(q), sn}};
+        const ex q = link.joint.position(), angle = trig_angle(q);
+        const ex c = keep(GiNaC::cos(angle)), sn = keep(GiNaC::sin(angle));
+        GiNaC::exmap trig{{GiNaC::cos(angle), c}, {GiNaC::sin(angle), sn}};
         joint_R = keep(subs(rot_axis(link.joint.axis, q), trig));
     } else if (link.joint.type == JointType::Prismatic) {
-        slide = scale(link.joint.q, link.joint.axis);
+        slide = scale(link.joint.position(), link.joint.axis);
     }
     pre_Rt = transpose(pre_R);
     post_Rt = transpose(post_R);
@@ -127,8 +127,9 @@ OutwardMotion outward_pass(const Model& model, const RecursionState& st, const K
         const Vec3& wdp = p >= 0 ? m.wd[p] : zero;
         const Vec3& ap = p >= 0 ? m.a[p] : a_base;
         const Spin& sp = p >= 0 ? m.spin[p] : base_spin;
-        const int qi = model.coordinate_index(static_cast<int>(i));
-        const ex qd = qi >= 0 ? st.qd[qi] : ex(0), qdd = qi >= 0 ? st.qdd[qi] : ex(0);
+        const JointDrive drive = model.drive(static_cast<int>(i));
+        const int qi = drive.index;
+        const ex qd = qi >= 0 ? drive.scale * st.qd[qi] : ex(0), qdd = qi >= 0 ? drive.scale * st.qdd[qi] : ex(0);
 
         const Vec3 aJ = keep(add(ap, sp.times(fr.s, keep)));
         const Vec3 wp_i = fr.to_child(wp, keep);
@@ -143,7 +144,7 @@ OutwardMotion outward_pass(const Model& model, const RecursionState& st, const K
             m.wd[i] = wdp_i;
             m.spin[i] = Spin(m.w[i], m.wd[i], keep);
             if (link.joint.type == JointType::Prismatic) {
-                const ex q = link.joint.q;
+                const ex q = link.joint.position();
                 aM = keep(add(add(aM, m.spin[i].times(scale(q, fr.z), keep)),
                               add(scale(2, cross(m.w[i], scale(qd, fr.z))), scale(qdd, fr.z))));
             }

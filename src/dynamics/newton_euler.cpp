@@ -165,14 +165,20 @@ Result recursion(const Model& model, const RecursionState& st, const Keep& keep)
         res.f[i] = f[i];
         res.n[i] = n[i];
         const Vec3 nM = keep(add(n[i], cross(fr.r, f[i])));
-        const int qi = model.coordinate_index(static_cast<int>(i));
-        if (qi >= 0) {
+        const JointDrive drive = model.drive(static_cast<int>(i));
+        const int qi = drive.index;
+        if (qi >= 0 && !link.joint.mimic) {
             ex t = link.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, f[i]);
             if (st.springs && link.joint.spring_stiffness)
                 t += *link.joint.spring_stiffness * (link.joint.q - link.joint.spring_rest);
             t += reflected_inertia(link.joint) * st.qdd[qi];  // the rotor (equations.hpp)
             if (st.damping) t += joint_dissipation(link.joint, st.qd[qi]);
-            res.tau[qi] = keep(t);
+            res.tau[qi] = keep(res.tau[qi] + t);
+        } else if (qi >= 0) {
+            // A coupled joint's torque reaches its leader through the coupling (Sᵀ τ);
+            // it has no spring, damping, rotor or friction of its own.
+            const ex t = link.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, f[i]);
+            res.tau[qi] = keep(res.tau[qi] + drive.scale * keep(t));
         }
         if (link.parent >= 0) {
             const Vec3 fp = fr.to_parent(f[i], keep);

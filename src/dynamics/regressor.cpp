@@ -70,8 +70,8 @@ Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFra
             const Link& l = model.links[k];
             const JointFrames& fr = frames[k];
             const Vec3 nM = add(w.n, cross(fr.r, w.f));  // about the joint point
-            const int qi = model.coordinate_index(k);
-            if (qi >= 0) r.Y[qi][col] += l.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, w.f);
+            const JointDrive d = model.drive(k);  // (a coupled joint: its multiplier times, on its leader)
+            if (d.index >= 0) r.Y[d.index][col] += d.scale * (l.joint.type == JointType::Revolute ? dot(fr.z, nM) : dot(fr.z, w.f));
             if (l.parent < 0) break;
             const Vec3 fp = keep(fr.to_parent(w.f, keep));
             w = {fp, keep(add(fr.to_parent(keep(nM), keep), cross(fr.arm(keep), fp)))};
@@ -101,17 +101,19 @@ Regressor regressor_from_wrenches(const Model& model, const std::vector<JointFra
                 mine.push_back({p.coordinate, u, v});
             }
         }
-        const int qi = model.coordinate_index(static_cast<int>(link));
-        if (qi >= 0) {
+        const JointDrive d = model.drive(static_cast<int>(link));
+        if (d.index >= 0) {
+            // (a coupled joint's row, its multiplier times, adds to its leader's entry)
+            const Vec3 z = d.scale.is_equal(1) ? fr.z : keep(scale(d.scale, fr.z));
             if (l.joint.type == JointType::Revolute)
-                mine.push_back({qi, fr.z, keep(cross(fr.z, fr.r))});
+                mine.push_back({d.index, z, keep(cross(z, fr.r))});
             else
-                mine.push_back({qi, Vec3{0, 0, 0}, fr.z});
+                mine.push_back({d.index, Vec3{0, 0, 0}, z});
         }
         // Each part kept on its own: parallel axes (the same u) share their moment parts.
         for (const AxisRow& row : mine)
             for (int p = 0; p < 10; ++p)
-                r.Y[row.coordinate][first_col + p] = keep(dot(row.u, wrenches[p].n)) + keep(dot(row.v, wrenches[p].f));
+                r.Y[row.coordinate][first_col + p] += keep(dot(row.u, wrenches[p].n)) + keep(dot(row.v, wrenches[p].f));
     };
 
     for (size_t i = 0; i < model.links.size(); ++i) {

@@ -76,6 +76,8 @@ public:
         std::string coords;
         for (int i = 0; i < n_; ++i) coords += (i ? ", " : "") + model_.coordinate(i).name;
         v["coordinates"] = coords.empty() ? "none" : coords;
+        if (const std::string coupled = model_.couplings_text(); !coupled.empty())
+            v["coordinates"] += " (coupled joints, no coordinates of their own: " + coupled + ")";
         std::string baked;
         for (const auto& b : plan_.baked) baked += (baked.empty() ? "" : ", ") + b;
         v["baked"] = baked.empty() ? "none" : baked;

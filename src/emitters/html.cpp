@@ -204,6 +204,10 @@ void model_section(Writer& w) {
     out << ". Velocities " << math(w.qd(0)) << ", &#x2026;, accelerations " << math(w.qdd(0)) << ", &#x2026;.</p>\n";
     if (const std::string renamed = m.renamed_text(); !renamed.empty())
         out << "<p>The file's names made identifiers: " << xml_escape(renamed) << ".</p>\n";
+    if (const std::string coupled = m.couplings_text(); !coupled.empty())
+        out << "<p>Coupled joints (mimic), with no coordinates of their own: " << xml_escape(coupled)
+            << ". Their motion enters the kinematics through their leaders' coordinates, and each one's joint torque, "
+               "times its multiplier, is in its leader's row of the equations.</p>\n";
     w.legend_at = out.tellp();
 }
 

@@ -87,6 +87,16 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     for (int i = 0; i < n; ++i)
         if (!model.coordinate(i).actuated) passive.push_back(coords[static_cast<size_t>(i)]);
     if (!passive.empty()) j["passive"] = passive;
+    // Coupled joints (mimic), only where a model has them: joint = multiplier * leader + offset.
+    nlohmann::ordered_json coupled = nlohmann::ordered_json::array();
+    for (const Link& l : model.links) {
+        if (!l.joint.mimic) continue;
+        const Coupling& c = *l.joint.mimic;
+        auto number = [](const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); };
+        coupled.push_back({{"joint", l.joint.name}, {"leader", c.leader}, {"multiplier", number(c.multiplier)},
+                           {"offset", number(c.offset)}});
+    }
+    if (!coupled.empty()) j["coupled"] = coupled;
     // The file's own names where they differ (a URDF's), by the model's names.
     nlohmann::ordered_json links = nlohmann::ordered_json::object(), joints = nlohmann::ordered_json::object();
     for (const Link& l : model.links) {

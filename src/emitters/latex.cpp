@@ -237,6 +237,10 @@ void model_section(Writer& w) {
     out << ". Velocities $" << w.qd(0) << ", \\dots$, accelerations $" << w.qdd(0) << ", \\dots$.\n\n";
     if (const std::string renamed = m.renamed_text(); !renamed.empty())
         out << "The file's names made identifiers: " << latex_escape_text(renamed) << ".\n\n";
+    if (const std::string coupled = m.couplings_text(); !coupled.empty())
+        out << "Coupled joints (mimic), with no coordinates of their own: " << latex_escape_text(coupled)
+            << ". Their motion enters the kinematics through their leaders' coordinates, and each one's joint torque, "
+               "times its multiplier, is in its leader's row of the equations.\n\n";
     w.legend_at = out.tellp();
 }
 
@@ -352,8 +356,12 @@ void newton_euler_section(Writer& w, const std::vector<LinkMotion>& motion) {
         const int qi = m.coordinate_index(static_cast<int>(i));
         if (qi >= 0) {
             const bool revolute = m.links[i].joint.type == JointType::Revolute;
+            bool leads = false;  // joints coupled to this one add their projections
+            for (const Link& l : m.links) leads = leads || (l.joint.mimic && l.joint.mimic->leader_link == static_cast<int>(i));
             out << "Projected on the joint axis, $\\tau_{" << qi + 1 << "} = z_{" << k << "}^{\\mathsf T} "
-                << (revolute ? nn : f) << "$:\n";
+                << (revolute ? nn : f) << "$"
+                << (leads ? " plus, for each joint coupled to it, that joint's projection times its multiplier" : "")
+                << ":\n";
             w.equations({{"\\tau_{" + std::to_string(qi + 1) + "}", d.tau[qi]}});
         }
     }

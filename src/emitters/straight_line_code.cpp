@@ -65,6 +65,8 @@ std::vector<std::string> banner_lines(const CodePlan& plan, const std::vector<st
         "  tau = M(q) qdd + H(q, qd) + G(q) + D(qd),   H = C(q, qd) qd.",
         "Coordinates, in the order of q: " + (coordinates.empty() ? std::string("none") : coordinates) + ".",
         "Baked parameters (folded in as constants): " + (baked.empty() ? std::string("none") : baked) + "."};
+    if (const std::string coupled = m.couplings_text(); !coupled.empty())
+        lines.push_back("Coupled joints (no coordinates of their own): " + coupled + ".");
     lines.insert(lines.end(), about.begin(), about.end());
     return lines;
 }

@@ -100,6 +100,9 @@ std::string emit_summary(const Model& model, const Dynamics& d) {
     for (int i = 0; i < n; ++i) out << " " << model.coordinate(i).name;
     if (const std::string renamed = model.renamed_text(); !renamed.empty())
         out << "\nnames (the file's names made identifiers): " << renamed;
+    if (const std::string coupled = model.couplings_text(); !coupled.empty())
+        out << "\ncoupled joints (mimic; no coordinates of their own, their torques are in their leaders' rows): "
+            << coupled;
     {
         std::string passive;
         for (int i = 0; i < n; ++i)

@@ -29,7 +29,7 @@ std::vector<FrameKinematics> frame_kinematics(const Model& model, const Kinemati
         const Motion parent = link.parent >= 0 ? motion[link.parent] : Motion{};
         const Vec3 parent_p = link.parent >= 0 ? k.links[link.parent].p : Vec3{0, 0, 0};
         Motion& m = motion[i];
-        const GiNaC::ex qd = link.joint.type == JointType::Fixed ? GiNaC::ex(0) : GiNaC::ex(link.joint.qd);
+        const GiNaC::ex qd = link.joint.type == JointType::Fixed ? GiNaC::ex(0) : link.joint.velocity();
         const Vec3 z_qd = scale(qd, lk.joint_axis);
         if (link.joint.type == JointType::Revolute) {
             // The joint point o is fixed to the parent; the origin turns about o with ω.
@@ -73,14 +73,16 @@ std::vector<FrameKinematics> frame_kinematics(const Model& model, const Kinemati
     for (FrameKinematics& f : frames) {
         f.Jv.assign(n, Vec3{0, 0, 0});
         f.Jw.assign(n, Vec3{0, 0, 0});
-        for (int j = 0; j < n; ++j) {
-            if (!k.moves[f.link][j]) continue;
-            const LinkKinematics& jl = k.links[model.coordinate_links[j]];
-            if (model.coordinate(j).type == JointType::Revolute) {
-                f.Jv[j] = cross(jl.joint_axis, sub(f.p, jl.joint_point));
-                f.Jw[j] = jl.joint_axis;
+        for (int a : model.moving_joints_to_base(f.link)) {
+            const JointDrive d = model.drive(a);
+            if (d.index < 0) continue;
+            const LinkKinematics& jl = k.links[static_cast<size_t>(a)];
+            const size_t j = static_cast<size_t>(d.index);
+            if (model.links[static_cast<size_t>(a)].joint.type == JointType::Revolute) {
+                f.Jv[j] = add(f.Jv[j], scale(d.scale, cross(jl.joint_axis, sub(f.p, jl.joint_point))));
+                f.Jw[j] = add(f.Jw[j], scale(d.scale, jl.joint_axis));
             } else {
-                f.Jv[j] = jl.joint_axis;
+                f.Jv[j] = add(f.Jv[j], scale(d.scale, jl.joint_axis));
             }
         }
     }

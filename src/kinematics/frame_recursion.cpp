@@ -48,7 +48,7 @@ FrameRecursionPrograms frame_recursion_programs(const Model& model, const std::s
         z[i] = times(R_joint, link.joint.axis, keep);
         const Mat3 R_moved = times(R_joint, jf.joint_R, keep);
         Vec3 slide{0, 0, 0};
-        if (link.joint.type == JointType::Prismatic) slide = keep(scale(link.joint.q, z[i]));
+        if (link.joint.type == JointType::Prismatic) slide = keep(scale(link.joint.position(), z[i]));
         from_joint[i] = plus(slide, times(R_moved, link.post.p, keep), keep);
         p[i] = plus(joint_point, from_joint[i], keep);
         R[i] = times(R_moved, jf.post_R, keep);
@@ -81,12 +81,16 @@ FrameRecursionPrograms frame_recursion_programs(const Model& model, const std::s
         Vec3 d = f.offset;  // p_f − p_i for the link i reached
         for (int i = f.link; i >= 0; i = model.links[i].parent) {
             d = plus(d, from_joint[i], keep);  // p_f − o_i
-            const int j = model.coordinate_index(i);
+            // (a coupled joint adds its multiplier times its column to its leader's)
+            const JointDrive drive = model.drive(i);
+            const int j = drive.index;
+            auto column = [&](const Vec3& c) { return drive.scale.is_equal(1) ? c : keep(scale(drive.scale, c)); };
+            auto into = [&](Vec3& sum, const Vec3& c) { sum = is_zero(sum) ? column(c) : keep(add(sum, column(c))); };
             if (j >= 0 && model.links[i].joint.type == JointType::Revolute) {
-                v[j] = keep(cross(z[i], d));
-                w[j] = z[i];
+                into(v[j], keep(cross(z[i], d)));
+                into(w[j], z[i]);
             } else if (j >= 0) {
-                v[j] = z[i];
+                into(v[j], z[i]);
             }
             d = plus(d, to_joint[i], keep);  // p_f − p_parent
         }

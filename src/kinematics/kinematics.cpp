@@ -53,11 +53,11 @@ Kinematics forward_kinematics(const Model& model) {
         lk.joint_axis = mul(R_joint, link.joint.axis);
         lk.joint_point = p_joint;
         Vec3 p_moved = p_joint;
-        const int qi = model.coordinate_index(static_cast<int>(i));
+        const int qi = model.drive(static_cast<int>(i)).index;
         if (link.joint.type == JointType::Revolute) {
-            o.rotate(link.joint.axis, link.joint.q);
+            o.rotate(link.joint.axis, link.joint.position());
         } else if (link.joint.type == JointType::Prismatic) {
-            p_moved = add(p_joint, scale(link.joint.q, lk.joint_axis));
+            p_moved = add(p_joint, scale(link.joint.position(), lk.joint_axis));
         }
         if (qi >= 0) k.moves[i][qi] = true;
         const Mat3 R_moved = o.matrix();
@@ -74,15 +74,18 @@ Kinematics forward_kinematics(const Model& model) {
         lk.Jw.assign(n, Vec3{0, 0, 0});
         lk.Jw_body.assign(n, Vec3{0, 0, 0});
         const Mat3 Rt = transpose(lk.R);
-        for (int j = 0; j < n; ++j) {
-            if (!k.moves[i][j]) continue;
-            const LinkKinematics& jl = k.links[model.coordinate_links[j]];
-            if (model.coordinate(j).type == JointType::Revolute) {
-                lk.Jv[j] = cross(jl.joint_axis, sub(lk.com, jl.joint_point));
-                lk.Jw[j] = jl.joint_axis;
-                lk.Jw_body[j] = mul(Rt, jl.joint_axis);
+        // Column j sums the joints q_j drives (its own; a coupled one's, times its multiplier).
+        for (int a : model.moving_joints_to_base(static_cast<int>(i))) {
+            const JointDrive d = model.drive(a);
+            if (d.index < 0) continue;
+            const LinkKinematics& jl = k.links[static_cast<size_t>(a)];
+            const size_t j = static_cast<size_t>(d.index);
+            if (model.links[static_cast<size_t>(a)].joint.type == JointType::Revolute) {
+                lk.Jv[j] = add(lk.Jv[j], scale(d.scale, cross(jl.joint_axis, sub(lk.com, jl.joint_point))));
+                lk.Jw[j] = add(lk.Jw[j], scale(d.scale, jl.joint_axis));
+                lk.Jw_body[j] = add(lk.Jw_body[j], scale(d.scale, mul(Rt, jl.joint_axis)));
             } else {
-                lk.Jv[j] = jl.joint_axis;
+                lk.Jv[j] = add(lk.Jv[j], scale(d.scale, jl.joint_axis));
             }
         }
     }

@@ -89,6 +89,8 @@ Mat3 rot_z(const ex& a) {
     return Mat3{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
 }
 
+ex trig_angle(const ex& a) { return GiNaC::is_a<GiNaC::function>(GiNaC::sin(a)) ? a : ex(-a); }
+
 Mat3 rot_axis(const Vec3& u, const ex& a) {
     if (u[0].is_zero() && u[1].is_zero()) {
         if (u[2].is_equal(1)) return rot_z(a);

@@ -23,6 +23,10 @@ Mat3 add(const Mat3& A, const Mat3& B);
 Mat3 rot_x(const GiNaC::ex& angle);
 Mat3 rot_y(const GiNaC::ex& angle);
 Mat3 rot_z(const GiNaC::ex& angle);
+/// The angle whose sin and cos stay functions in rot_axis(u, a): a, or −a where
+/// GiNaC writes sin(a) as −sin(−a) (a coupled joint's −q), so that sin and cos of it
+/// can be replaced by temporaries.
+GiNaC::ex trig_angle(const GiNaC::ex& a);
 Mat3 rot_axis(const Vec3& axis, const GiNaC::ex& angle);
 /// URDF's R(rpy) = Rz(yaw) · Ry(pitch) · Rx(roll).
 Mat3 rot_rpy(const Vec3& rpy);

@@ -1,6 +1,7 @@
 #include "model/joint_locks.hpp"
 
 #include <map>
+#include <set>
 
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
@@ -8,10 +9,7 @@
 
 namespace eomgen {
 
-namespace {
-
-// The joint's motion at `value`: exact where the rotation's entries are numbers
-// (0, pi/2, ...), in floating point otherwise (cos(3/10) is no entry to carry).
+// (cos(3/10) is no entry to carry: floating point)
 Transform joint_motion(const Joint& j, const GiNaC::ex& value) {
     if (j.type == JointType::Prismatic) return translation(scale(value, j.axis));
     Mat3 R = rot_axis(j.axis, value);
@@ -23,8 +21,6 @@ Transform joint_motion(const Joint& j, const GiNaC::ex& value) {
     return rotation(R);
 }
 
-}  // namespace
-
 std::string locked_joint_name(const std::string& lock) { return lock.substr(0, lock.find('=')); }
 
 void lock_joints(Model& model, const ModelOptions& options) {
@@ -34,6 +30,7 @@ void lock_joints(Model& model, const ModelOptions& options) {
         return name == wanted || (!source.empty() && source == wanted);
     };
     std::map<size_t, GiNaC::ex> locked;  // link -> value
+    std::set<size_t> named_locks;        // the links --lock names
     for (const std::string& lock : options.locks) {
         const size_t eq = lock.find('=');
         const std::string joint = locked_joint_name(lock);
@@ -48,6 +45,7 @@ void lock_joints(Model& model, const ModelOptions& options) {
             const Joint& j = model.links[i].joint;
             if (j.type == JointType::Fixed || !named(j.name, j.source_name, joint)) continue;
             locked[i] = value;
+            named_locks.insert(i);
             found = true;
         }
         if (!found) throw ModelError(file, "--lock " + lock + ": the model has no moving joint '" + joint + "'");
@@ -66,8 +64,27 @@ void lock_joints(Model& model, const ModelOptions& options) {
             if (below[i] && model.links[i].joint.type != JointType::Fixed) locked.emplace(i, 0);
         }
     }
-    GiNaC::exmap at_value;
+    // Coupled joints (model/joint_coupling.hpp; their offset is in `pre` already): one
+    // that follows a locked leader is fixed where the coupling puts it, unless --lock
+    // names it; a locked one stops following.
+    std::map<size_t, GiNaC::ex> motion;  // link -> the displacement still to fold in
     for (const auto& [i, value] : locked) {
+        const auto& c = model.links[i].joint.mimic;
+        if (!c) {
+            motion[i] = value;
+            continue;
+        }
+        const auto lead = locked.find(static_cast<size_t>(c->leader_link));
+        motion[i] = lead != locked.end() && !named_locks.count(i) ? c->multiplier * lead->second : value - c->offset;
+    }
+    for (size_t i = 0; i < model.links.size(); ++i) {
+        const auto& c = model.links[i].joint.mimic;
+        if (!c || locked.count(i)) continue;
+        const auto lead = locked.find(static_cast<size_t>(c->leader_link));
+        if (lead != locked.end()) motion[i] = c->multiplier * lead->second;
+    }
+    GiNaC::exmap at_value;
+    for (const auto& [i, value] : motion) {
         Link& link = model.links[i];
         Joint& j = link.joint;
         at_value[j.q] = value;
@@ -80,15 +97,14 @@ void lock_joints(Model& model, const ModelOptions& options) {
         j.damping.reset();
         j.rotor.reset();
         j.friction.reset();
+        j.mimic.reset();
     }
     for (Load& l : model.loads) {
         l.force = subs(l.force, at_value);
         l.point = subs(l.point, at_value);
         l.torque = subs(l.torque, at_value);
     }
-    model.coordinate_links.clear();
-    for (size_t i = 0; i < model.links.size(); ++i)
-        if (model.links[i].joint.type != JointType::Fixed) model.coordinate_links.push_back(static_cast<int>(i));
+    model.index_coordinates();
     if (model.coordinate_links.empty()) throw ModelError(file, "every moving joint is locked: nothing is left to derive");
 }
 

@@ -21,6 +21,11 @@ namespace eomgen {
 /// for a name that names no moving joint or no link, or a value that is not a number.
 void lock_joints(Model& model, const ModelOptions& options);
 
+/// A joint's motion at `value` as a constant transform (Joint(value) of model.hpp):
+/// exact where the rotation's entries are numbers (0, pi/2, ...), in floating point
+/// otherwise.
+Transform joint_motion(const Joint& j, const GiNaC::ex& value);
+
 /// The joint a --lock names: "JOINT" of "JOINT=VALUE" (the URDF importer asks, to
 /// accept a mimic joint that will be locked).
 std::string locked_joint_name(const std::string& lock);

@@ -1,9 +1,13 @@
 #include "model/model.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <sstream>
 
 namespace eomgen {
+
+using GiNaC::ex;
 
 std::string located_message(const SourceLocation& where, const std::string& kind, const std::string& message) {
     std::ostringstream s;
@@ -27,10 +31,62 @@ std::string Model::renamed_text() const {
     return out;
 }
 
+std::string Model::couplings_text() const {
+    std::string out;
+    for (const Link& l : links) {
+        if (!l.joint.mimic) continue;
+        const Coupling& c = *l.joint.mimic;
+        // Numbers as the file writes them: an integer, else the shortest decimal.
+        auto number = [](const GiNaC::ex& e) {
+            const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e));
+            if (GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_integer())
+                return GiNaC::ex_to<GiNaC::numeric>(e).to_long() == 0 ? std::string("0") : std::to_string(GiNaC::ex_to<GiNaC::numeric>(e).to_long());
+            std::array<char, 64> buf{};
+            const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v.to_double());
+            return std::string(buf.data(), r.ptr);
+        };
+        std::string rhs = c.multiplier.is_equal(1) ? "" : c.multiplier.is_equal(-1) ? "-" : number(c.multiplier) + "*";
+        rhs += c.leader;
+        if (!c.offset.is_zero()) {
+            const bool negative = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(c.offset)).is_negative();
+            rhs += (negative ? " - " : " + ") + number(negative ? ex(-c.offset) : c.offset);
+        }
+        out += (out.empty() ? "" : ", ") + l.joint.name + " = " + rhs;
+    }
+    return out;
+}
+
 int Model::coordinate_index(int link) const {
     for (size_t i = 0; i < coordinate_links.size(); ++i)
         if (coordinate_links[i] == link) return static_cast<int>(i);
     return -1;
+}
+
+JointDrive Model::drive(int link) const {
+    const Joint& j = links[static_cast<size_t>(link)].joint;
+    if (j.type == JointType::Fixed) return {};
+    if (j.mimic) return {coordinate_index(j.mimic->leader_link), j.mimic->multiplier};
+    return {coordinate_index(link), 1};
+}
+
+std::vector<int> Model::moving_joints_to_base(int link) const {
+    std::vector<int> out;
+    for (int i = link; i >= 0; i = links[static_cast<size_t>(i)].parent)
+        if (links[static_cast<size_t>(i)].joint.type != JointType::Fixed) out.push_back(i);
+    return out;
+}
+
+void Model::index_coordinates() {
+    coordinate_links.clear();
+    for (size_t i = 0; i < links.size(); ++i)
+        if (links[i].joint.type != JointType::Fixed && !links[i].joint.mimic)
+            coordinate_links.push_back(static_cast<int>(i));
+}
+
+bool Model::has_couplings() const {
+    for (const Link& l : links)
+        if (l.joint.mimic) return true;
+    return false;
 }
 
 const Parameter* Model::find_parameter(const std::string& n) const {

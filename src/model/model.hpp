@@ -111,6 +111,21 @@ struct Friction {
     GiNaC::ex smoothing = GiNaC::numeric(1, 1000);  // ε of the smooth model
 };
 
+/// A coupled joint (a URDF `<mimic>`, the model file's `mimic:`): it moves as
+/// multiplier · q_leader + offset and has no coordinate of its own. Its motion enters
+/// the kinematics through the leader's coordinate, so every equation is the reduced
+/// one (M_r = Sᵀ M S with S = ∂q_all/∂q, the follower's torque carried to its leader
+/// as multiplier · τ). model/joint_coupling.hpp resolves it.
+struct Coupling {
+    std::string leader;        // the leading joint, by the model's or the file's name
+    GiNaC::ex multiplier = 1;  // an exact number, not zero
+    GiNaC::ex offset = 0;      // an exact number; folded into the link's `pre` once resolved
+    SourceLocation where;
+    // Resolved (a follower of a follower leads from the end of the chain):
+    int leader_link = -1;      // the link whose joint is the leading coordinate
+    GiNaC::symbol q, qd, qdd;  // the leader's symbols
+};
+
 struct Joint {
     std::string name;  // the generalized coordinate's name (empty for a fixed joint)
     std::string source_name;  // the name in the file where it differs from `name` (a URDF's)
@@ -124,6 +139,20 @@ struct Joint {
     std::optional<Rotor> rotor;        // reflected rotor inertia (equations.hpp: reflected_inertia)
     std::optional<Friction> friction;  // viscous and Coulomb friction (equations.hpp: joint_friction)
     bool actuated = true;  // `actuated: false`: a passive joint (no torque in `simulate`)
+    std::optional<Coupling> mimic;  // a coupled joint (no coordinate of its own)
+
+    /// The joint's displacement (angle or slide) and its rates: q, q̇, q̈, or for a
+    /// resolved coupled joint multiplier times the leader's (its offset is in `pre`).
+    GiNaC::ex position() const { return mimic ? mimic->multiplier * mimic->q : GiNaC::ex(q); }
+    GiNaC::ex velocity() const { return mimic ? mimic->multiplier * mimic->qd : GiNaC::ex(qd); }
+    GiNaC::ex acceleration() const { return mimic ? mimic->multiplier * mimic->qdd : GiNaC::ex(qdd); }
+};
+
+/// How a link's joint moves with q: its displacement is `scale` · q[index] (plus a
+/// constant in its placement). index -1 for a fixed joint.
+struct JointDrive {
+    int index = -1;
+    GiNaC::ex scale = 0;
 };
 
 enum class PlacementKind { Origin, DH, MDH };
@@ -184,9 +213,22 @@ struct Model {
     /// The names that differ from the file's (a URDF's `base` below the root, `a__b`,
     /// names that map alike): "link 'base' is base_, joint 'a__b' is a_b"; "" when none.
     std::string renamed_text() const;
+    /// The coupled joints, each as its equation in the model's names:
+    /// "finger_right = finger_left, j5 = -2*j4 + 3/10"; "" when none.
+    std::string couplings_text() const;
     const Joint& coordinate(int i) const { return links[coordinate_links[i]].joint; }
-    /// Index of link `l`'s coordinate in q, or -1 for a fixed joint.
+    /// Index of link `l`'s coordinate in q, or -1 for a fixed or a coupled joint.
     int coordinate_index(int link) const;
+    /// Which coordinate moves link `l`'s joint, and by how much: (its own, 1), (its
+    /// leader's, the multiplier) for a coupled joint, (-1, 0) for a fixed one.
+    JointDrive drive(int link) const;
+    /// The links whose joint moves (fixed joints left out), from `link` towards the
+    /// base, `link` itself first when its joint moves.
+    std::vector<int> moving_joints_to_base(int link) const;
+    /// Rebuilds `coordinate_links`: the links whose joint is neither fixed nor coupled.
+    void index_coordinates();
+    /// Whether any joint is coupled to another.
+    bool has_couplings() const;
     const Parameter* find_parameter(const std::string& name) const;
     /// Substitutions parameter symbol -> default value (exact numbers), for every
     /// parameter that has one (or only those in `names`, when given).

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/joint_coupling.hpp"
 #include "model/input_file.hpp"
 #include "model/text_encoding.hpp"
 #include "model/cpp_names.hpp"
@@ -370,7 +371,7 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
         if (!ln["joint"]) r.fail(ln, "link '" + link.name + "' has no 'joint'");
         const YAML::Node jn = ln["joint"];
         r.require_map(jn, "joint");
-        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping", "rotor", "friction", "actuated"}, "a joint");
+        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping", "rotor", "friction", "actuated", "mimic"}, "a joint");
         std::string type = "revolute";
         if (jn["type"]) type = r.scalar(jn["type"], "joint type");
         if (type == "revolute" || type == "continuous")
@@ -408,6 +409,20 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             if (link.joint.type == JointType::Fixed)
                 r.fail(jn["actuated"], "a fixed joint has no actuator ('actuated' is for moving joints)");
             link.joint.actuated = r.boolean(jn["actuated"], "actuated");
+        }
+        if (const YAML::Node mn = jn["mimic"]) {
+            // Resolved with the whole model (model/joint_coupling.hpp).
+            if (link.joint.type == JointType::Fixed)
+                r.fail(mn, "a fixed joint does not move: it cannot mimic another ('mimic' is for moving joints)");
+            r.require_map(mn, "mimic");
+            r.allow_keys(mn, {"joint", "multiplier", "offset"}, "a mimic");
+            if (!mn["joint"]) r.fail(mn, "mimic has no 'joint' (the name of the joint it follows)");
+            Coupling c;
+            c.leader = r.scalar(mn["joint"], "mimic joint");
+            c.where = r.at(mn["joint"]);
+            if (mn["multiplier"]) c.multiplier = r.expression(mn["multiplier"], {}, "mimic multiplier");
+            if (mn["offset"]) c.offset = r.expression(mn["offset"], {}, "mimic offset");
+            link.joint.mimic = c;
         }
         m.links.push_back(std::move(link));
     }
@@ -663,8 +678,8 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
     std::stable_sort(m.warnings.begin(), m.warnings.end(), [](const ModelWarning& a, const ModelWarning& b) {
         return std::make_pair(a.where.line, a.where.column) < std::make_pair(b.where.line, b.where.column);
     });
-    for (size_t i = 0; i < m.links.size(); ++i)
-        if (m.links[i].joint.type != JointType::Fixed) m.coordinate_links.push_back(static_cast<int>(i));
+    resolve_couplings(m);
+    m.index_coordinates();
     if (m.coordinate_links.empty()) r.fail(links, "the model has no moving joint");
     return m;
 }

@@ -122,12 +122,15 @@ int massless_moving_link(const Model& model, const GiNaC::exmap& defaults) {
         carries[i] = carries[i] || own;
         if (l.parent >= 0 && carries[i]) carries[static_cast<size_t>(l.parent)] = true;
     }
+    // A coordinate moves mass when any joint it drives (its own, its followers') does.
+    std::vector<bool> moves_mass(model.coordinate_links.size(), false);
     for (size_t i = 0; i < n; ++i) {
         const Joint& j = model.links[i].joint;
-        if (j.type == JointType::Fixed || carries[i]) continue;
-        if (j.rotor && nonzero(j.rotor->inertia)) continue;
-        return static_cast<int>(i);
+        const int q = model.drive(static_cast<int>(i)).index;
+        if (q >= 0 && (carries[i] || (j.rotor && nonzero(j.rotor->inertia)))) moves_mass[static_cast<size_t>(q)] = true;
     }
+    for (size_t q = 0; q < moves_mass.size(); ++q)
+        if (!moves_mass[q]) return model.coordinate_links[q];
     return -1;
 }
 

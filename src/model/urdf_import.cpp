@@ -22,7 +22,7 @@
 #include "model/cpp_names.hpp"
 #include "model/expression.hpp"
 #include "model/geometry.hpp"
-#include "model/joint_locks.hpp"
+#include "model/joint_coupling.hpp"
 #include "model/physical_checks.hpp"
 #include "model/right_angles.hpp"
 #include "model/text_location.hpp"
@@ -456,17 +456,6 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     m.gravity = Vec3{0, 0, -g.symbol};
 
     warn_near_right_angles(index_of_text, file, m.warnings);
-    // Joints that --lock or --lock-subtree will fix (model/joint_locks.hpp): a mimic
-    // joint among them is imported as it is, to be locked.
-    std::set<std::string> locked_names, locked_links;
-    for (const std::string& lock : model_options.locks) locked_names.insert(locked_joint_name(lock));
-    // (called for every kept link, parents first, so that a subtree's links are known)
-    auto locked = [&](const urdf::LinkConstSharedPtr& l, const urdf::JointConstSharedPtr& j) {
-        bool top = false;
-        for (const std::string& s : model_options.locked_subtrees) top = top || s == l->name || s == identifier_from(l->name);
-        if (top || locked_links.count(l->getParent()->name)) locked_links.insert(l->name);
-        return locked_links.count(l->name) || locked_names.count(j->name) || locked_names.count(identifier_from(j->name));
-    };
     std::map<std::string, int> index;  // URDF link name -> model link
     UrdfNames link_names({"base"}), coordinate_names({});
     for (const auto& ul : kept) {
@@ -476,15 +465,10 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
             throw ModelError(jw, "joint '" + uj->name + "' is " + type_name(uj->type) +
                                      ": only revolute, continuous, prismatic and fixed joints are supported "
                                      "(eomgen models fixed-base mechanisms; pick a sub-chain with --root/--tip)");
-        const bool will_be_locked = locked(ul, uj);
         if (uj->mimic && uj->type == urdf::Joint::FIXED)
             m.warnings.push_back(ModelWarning{jw, "fixed joint '" + uj->name + "' mimics joint '" +
                                                       uj->mimic->joint_name + "': a fixed joint does not move, "
                                                       "the <mimic> is ignored"});
-        else if (uj->mimic && !will_be_locked)
-            throw ModelError(jw, "joint '" + uj->name + "' mimics joint '" + uj->mimic->joint_name +
-                                     "': coupled coordinates are not derived yet; to derive the rest of the "
-                                     "robot, lock it (--lock " + uj->name + ", or --lock-subtree " + ul->name + ")");
         Link link;
         link.where = link_where(ul->name);
         link.name = link_names.take(ul->name);
@@ -504,6 +488,14 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
             j.qd = GiNaC::symbol(j.name + "_dot");
             j.qdd = GiNaC::symbol(j.name + "_ddot");
             j.axis = unit_axis(exact_vector(uj->axis, jw, "axis"), jw, uj->name);
+            if (uj->mimic) {  // resolved with the whole model (model/joint_coupling.hpp)
+                Coupling c;
+                c.leader = uj->mimic->joint_name;
+                c.multiplier = exact_number(uj->mimic->multiplier, jw, "mimic multiplier");
+                c.offset = exact_number(uj->mimic->offset, jw, "mimic offset");
+                c.where = jw;
+                j.mimic = c;
+            }
         } else {
             j.name = identifier_from(uj->name);
             if (j.name != uj->name) j.source_name = uj->name;
@@ -544,8 +536,8 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
         index[ul->name] = static_cast<int>(m.links.size());
         m.links.push_back(std::move(link));
     }
-    for (size_t i = 0; i < m.links.size(); ++i)
-        if (m.links[i].joint.type != JointType::Fixed) m.coordinate_links.push_back(static_cast<int>(i));
+    resolve_couplings(m);
+    m.index_coordinates();
     if (m.coordinate_links.empty())
         throw ModelError(link_where(root->name), "the URDF (below link '" + root->name + "') has no moving joint");
     return m;

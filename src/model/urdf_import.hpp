@@ -6,7 +6,9 @@
 //   joint <axis>                -> axis, normalised
 //   revolute, continuous        -> revolute (limits are ignored)
 //   prismatic, fixed            -> prismatic, fixed
-//   floating, planar, mimic     -> rejected (ModelError naming the joint, at its line)
+//   <mimic joint multiplier offset> -> a coupled joint (model/joint_coupling.hpp); on a
+//                                  fixed joint it is ignored with a warning
+//   floating, planar            -> rejected (ModelError naming the joint, at its line)
 //   link <inertial>             -> mass; com = inertial origin xyz; the inertia tensor,
 //                                  given in the inertial frame, turned into link-frame
 //                                  axes: I_link = R I_inertial Rᵀ, R = R(inertial rpy)

@@ -62,6 +62,11 @@ Eigen::Isometry3d iso(const Transform& t, const GiNaC::exmap& values, const std:
 }  // namespace
 
 NumericModel::NumericModel(const Model& model, const std::map<std::string, double>& overrides) {
+    // A reference for coupled joints is the full model reduced by the coupling
+    // (joint_coupling_test.cpp), not one that reads eomgen's resolution of it.
+    if (model.has_couplings())
+        throw std::invalid_argument("model '" + model.name + "' has coupled joints: compare it with the full model, "
+                                    "reduced by the coupling's Jacobian");
     const GiNaC::exmap values = parameter_values(model, overrides);
     name = model.name;
     for (const auto& [sym, val] : values)
