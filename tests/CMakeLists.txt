@@ -138,6 +138,19 @@ endforeach()
 foreach(model dh4_datasheet mdh4_datasheet)
   eomgen_cpp_check(${CMAKE_CURRENT_SOURCE_DIR}/datasheet/${model}.yaml)
 endforeach()
+# Coupled joints in the generated C++ (joint_coupling_header_check.cpp): the coupled
+# hand's header against the full hand's, reduced by the coupling.
+eomgen_generate(coupling_coupled_header ${CMAKE_CURRENT_SOURCE_DIR}/coupling/coupled_hand.yaml
+                NAMESPACE eom::coupled HEADER coupled.hpp)
+eomgen_generate(coupling_full_header ${CMAKE_CURRENT_SOURCE_DIR}/coupling/full_hand.yaml
+                NAMESPACE eom::full HEADER full.hpp)
+add_executable(joint_coupling_header_check ${CMAKE_CURRENT_SOURCE_DIR}/joint_coupling_header_check.cpp)
+target_include_directories(joint_coupling_header_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(joint_coupling_header_check PRIVATE -O1 -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(joint_coupling_header_check PRIVATE coupling_coupled_header coupling_full_header
+                                                          GTest::gtest_main)
+gtest_discover_tests(joint_coupling_header_check TEST_PREFIX "joint_coupling_header_check."
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The header's detail::sincos (cpp_header_sincos_test.cpp), from one generated header.
 target_link_libraries(cpp_header_sincos_test PRIVATE cpp_check_two_link_planar_runtime)
 # The same tests of the portable code, one angle at a time (what processors without

@@ -1,5 +1,6 @@
-// Coupled joints (src/model/joint_coupling.cpp): a model with `mimic:` joints is
-// checked against the same model with every joint free (the full tree), evaluated by
+// Coupled joints (src/model/joint_coupling.cpp): a model with `mimic:` joints
+// (tests/coupling/coupled_hand.yaml) is checked against the same model with every
+// joint free (full_hand.yaml, the full tree), evaluated by
 // the independent numeric Newton–Euler (support/numeric_rne) at q_all = S q + c and
 // reduced by the coupling's Jacobian S, written out here by hand:
 //   M_r = Sᵀ M S,  H_r = Sᵀ H,  G_r = Sᵀ G,  τ_r = Sᵀ τ,  J_r = J S.
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <string>
 
 #include "dynamics/composite_rigid_body.hpp"
@@ -26,6 +28,7 @@
 #include "support/program_values.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
+#include "coupling/coupled_hand.hpp"
 
 namespace {
 
@@ -33,107 +36,20 @@ using namespace eomgen;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-// An arm with CAD decimals whose forearm joint follows the elbow backwards (a
-// parallelogram), a palm with two fingers, the right one following the left, and on
-// it a tip that follows the wrist twice as fast and a second tip that follows the
-// first (a follower of a follower: -1/2 (2 wrist) + 0.1).
-const char* const kModel = R"(name: coupled_hand
-gravity: [0, 0, -g]
-parameters:
-  g: {value: 9.80665}
-links:
-  - name: shoulder
-    joint: {name: j1, axis: [0.0871557, 0, 0.9961947]}
-    origin: {xyz: [0.0123, -0.0047, 0.3345], rpy: [0.0123, -0.0211, 0.4037]}
-    mass: 3.8462
-    com: [0.0113, -0.0231, 0.1127]
-    inertia: {ixx: 0.0412, iyy: 0.0398, izz: 0.0157, ixy: 0.00021, ixz: -0.00113, iyz: 0.00087}
-  - name: upper
-    joint: {name: j2, axis: [0, 1, 0]}
-    origin: {xyz: [0.0211, 0.0352, 0.1603], rpy: [0.0412, 0, -0.0127]}
-    mass: 2.1173
-    com: [0.2103, 0.0041, -0.0127]
-    inertia: {ixx: 0.0031, iyy: 0.0287, izz: 0.0279, ixy: -0.00012, ixz: 0.00031, iyz: 0.00004}
-  - name: fore
-    joint: {name: j3, axis: [0, 1, 0]MIMIC_J3}
-    origin: {xyz: [0.4012, 0.0031, 0.0113]}
-    mass: 1.3127
-    com: [0.1874, -0.0023, 0.0061]
-    inertia: {ixx: 0.0017, iyy: 0.0163, izz: 0.0158, ixy: 0.00007, ixz: -0.00011, iyz: 0.00002}
-  - name: palm
-    joint: {name: wrist, axis: [0.0312, -0.0124, 0.9994]}
-    origin: {xyz: [0.3817, -0.0012, 0.0043], rpy: [0, 1.5707963267948966, 0]}
-    mass: 0.7314
-    com: [0.0021, 0.0007, 0.0412]
-    inertia: {ixx: 0.00121, iyy: 0.00127, izz: 0.00058, ixy: 0.000011, ixz: 0, iyz: -0.000007}
-  - name: finger_left
-    parent: palm
-    joint: {name: left, type: prismatic, axis: [0, 1, 0]}
-    origin: {xyz: [0, 0.0103, 0.0584]}
-    mass: 0.0152
-    com: [0, 0.0152, 0.0218]
-    inertia: {ixx: 2.375e-6, iyy: 2.375e-6, izz: 7.5e-7}
-  - name: finger_right
-    parent: palm
-    joint: {name: right, type: prismatic, axis: [0, 1, 0]MIMIC_RIGHT}
-    origin: {xyz: [0, -0.0103, 0.0584], rpy: [0, 0, 3.141592653589793]}
-    mass: 0.0149
-    com: [0, 0.0148, 0.0221]
-    inertia: {ixx: 2.31e-6, iyy: 2.29e-6, izz: 7.3e-7}
-  - name: tip_a
-    parent: finger_right
-    joint: {name: ta, axis: [1, 0, 0]MIMIC_TA}
-    origin: {xyz: [0, 0.0197, 0.0412]}
-    mass: 0.0043
-    com: [0.0011, 0.0023, 0.0087]
-    inertia: {ixx: 3.1e-7, iyy: 2.9e-7, izz: 1.2e-7}
-  - name: tip_b
-    parent: tip_a
-    joint: {name: tb, axis: [0.6, 0.8, 0]MIMIC_TB}
-    origin: {xyz: [0.0013, 0.0041, 0.0183]}
-    mass: 0.0021
-    com: [0.0004, 0.0011, 0.0052]
-    inertia: {ixx: 1.1e-7, iyy: 1.3e-7, izz: 0.6e-7}
-)";
-
-std::string model_text(bool coupled) {
-    std::string s = kModel;
-    auto put = [&](const std::string& mark, const std::string& mimic) {
-        s.replace(s.find(mark), mark.size(), coupled ? ", mimic: " + mimic : "");
-    };
-    put("MIMIC_J3", "{joint: j2, multiplier: -1, offset: 0.3127}");
-    put("MIMIC_RIGHT", "{joint: left, offset: 0.0021}");
-    put("MIMIC_TA", "{joint: wrist, multiplier: 2}");
-    put("MIMIC_TB", "{joint: ta, multiplier: -0.5, offset: 0.1}");
-    return s;
+std::string model_path(bool coupled) {
+    return test::source_dir() + "/tests/coupling/" + (coupled ? "coupled_hand.yaml" : "full_hand.yaml");
 }
-
-// The coupling, by hand: full coordinates j1 j2 j3 wrist left right ta tb, reduced j1
-// j2 wrist left; q_all = S q + c.
-struct Coupling {
-    MatrixXd S = MatrixXd::Zero(8, 4);
-    VectorXd c = VectorXd::Zero(8);
-    Coupling() {
-        S(0, 0) = 1;                  // j1
-        S(1, 1) = 1;                  // j2
-        S(2, 1) = -1, c(2) = 0.3127;  // j3 = -j2 + 0.3127
-        S(3, 2) = 1;                  // wrist
-        S(4, 3) = 1;                  // left
-        S(5, 3) = 1, c(5) = 0.0021;   // right = left + 0.0021
-        S(6, 2) = 2;                  // ta = 2 wrist
-        S(7, 2) = -1, c(7) = 0.1;     // tb = -ta/2 + 0.1 = -wrist + 0.1
-    }
-};
+std::string model_text(bool coupled) { return test::read_file(model_path(coupled)); }
 
 double rel(const MatrixXd& a, const MatrixXd& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
 
 constexpr double kTol = 1e-10;
 
 struct Fixture : ::testing::Test {
-    Model coupled = parse_model(model_text(true), "coupled_hand.yaml");
-    Model full = parse_model(model_text(false), "coupled_hand_full.yaml");
+    Model coupled = parse_model(model_text(true), model_path(true));
+    Model full = parse_model(model_text(false), model_path(false));
     test::NumericModel reference{full};
-    Coupling k;
+    const test::CoupledHand k;
     std::mt19937 rng{2026};
 
     struct State {
@@ -154,6 +70,13 @@ struct Fixture : ::testing::Test {
         return p;
     }
 };
+
+// full_hand.yaml is coupled_hand.yaml without its mimics (and its comment, its name).
+TEST(joint_coupling, TheFullModelIsTheCoupledOneWithEveryJointFree) {
+    auto body = [](std::string s) { return s.substr(s.find("links:")); };
+    const std::string stripped = std::regex_replace(body(model_text(true)), std::regex(", mimic: \\{[^}]*\\}"), "");
+    EXPECT_EQ(stripped, body(model_text(false)));
+}
 
 TEST_F(Fixture, ResolvesTheCouplingsToTheLeadingCoordinates) {
     ASSERT_EQ(coupled.dof(), 4);
@@ -294,14 +217,7 @@ TEST(joint_coupling, BadCouplingsAreRefusedWhereTheyAreWritten) {
 TEST_F(Fixture, LockingALeaderFixesItsFollowers) {
     ModelOptions lock;
     lock.locks = {"wrist=0.4"};
-    std::filesystem::path dir = std::filesystem::temp_directory_path() / "eomgen_joint_coupling_test";
-    std::filesystem::create_directories(dir);
-    const std::string path = (dir / "coupled_hand.yaml").string();
-    {
-        std::ofstream(path) << model_text(true);
-    }
-    const Model locked = load_any_model(path, {}, lock);
-    std::filesystem::remove_all(dir);
+    const Model locked = load_any_model(model_path(true), {}, lock);
     ASSERT_EQ(locked.dof(), 3);  // j1 j2 left
     EXPECT_EQ(locked.couplings_text(), "j3 = -j2 + 0.3127, right = left + 0.0021");
     const test::DynamicsEvaluator e(locked, derive_lagrange(locked));
@@ -323,10 +239,7 @@ TEST_F(Fixture, LockingALeaderFixesItsFollowers) {
 TEST(joint_coupling, SummaryAndJsonReportTheIndependentCoordinates) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "eomgen_joint_coupling_json";
     std::filesystem::create_directories(dir);
-    const std::string path = (dir / "coupled_hand.yaml").string(), json = (dir / "out.json").string();
-    {
-        std::ofstream(path) << model_text(true);
-    }
+    const std::string path = model_path(true), json = (dir / "out.json").string();
     const auto r = test::run_command(test::eomgen_binary() + " derive '" + path + "' --json '" + json + "'");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("4 coordinates: j1 j2 wrist left"), std::string::npos) << r.output;

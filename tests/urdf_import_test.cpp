@@ -23,6 +23,8 @@
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
 
+#include <urdf_parser/urdf_parser.h>
+
 namespace {
 
 using namespace eomgen;
@@ -142,14 +144,9 @@ TEST(urdf_import, TextThatIsNotUtf8IsRefusedBeforeTheXmlParserReadsIt) {
     EXPECT_THROW(parse_urdf("<robot name=\"r\">\x01</robot>", "control.urdf"), ModelError);
 }
 
-TEST(urdf_import, RejectsFloatingPlanarAndMimicJointsNamingThem) {
+TEST(urdf_import, RejectsFloatingAndPlanarJointsNamingThem) {
     expect_error(urdf_path("floating_joint.urdf"), {}, 8, "joint 'free_flyer' is floating");
     expect_error(urdf_path("planar_joint.urdf"), {}, 8, "joint 'table_slide' is planar");
-    expect_error(urdf_path("mimic_joint.urdf"), {}, 18,
-                 "joint 'finger_right_joint' mimics joint 'finger_left_joint': coupled coordinates are not derived "
-                 "yet; to derive the rest of the robot, lock it (--lock finger_right_joint");
-    // Off the selected chain, the mimic joint is dropped with its link.
-    EXPECT_EQ(load_urdf(urdf_path("mimic_joint.urdf"), UrdfOptions{"palm", "finger_left"}).dof(), 1);
 }
 
 TEST(urdf_import, RejectsBadSelections) {
@@ -245,41 +242,84 @@ TEST(urdf_import, AllowInconsistentInertiaFlagThroughTheProgram) {
 // Published descriptions (issue 30): the classes that stopped 45 of 71 of them, each
 // in a small file of tests/urdf/.
 
-// tau of `path` read with `options` against KDL's tree solver on the URDF itself
+// tau and M of `path` read with `options` against KDL's tree solver on the URDF itself
 // (kdl_tree_from_urdf: urdfdom's parse, none of eomgen's), joints matched by their URDF
 // names, the locked joints at `locked` (name -> value; velocity and acceleration 0).
+// A <mimic> joint that is not locked follows its leader as urdfdom reads the mimic
+// (q = m q_leader + c, through followers of followers): KDL's full tree at q_all = S q + c,
+// reduced by the coupling's Jacobian (tau_r = Sᵀ tau, M_r = Sᵀ M S by unit accelerations).
 void expect_tau_matches_kdl_tree(const std::string& path, const ModelOptions& options,
                                  const std::map<std::string, double>& locked) {
     SCOPED_TRACE(path);
     const Model m = load_any_model(path, {}, options);
     const DynamicsEvaluator e(m, derive_lagrange(m));
     const auto tree = test::kdl_tree_from_urdf(path);
-    KDL::TreeIdSolver_RNE solver(*tree, KDL::Vector(0, 0, -9.81));
+    KDL::TreeIdSolver_RNE solver(*tree, KDL::Vector(0, 0, -9.81)), no_gravity(*tree, KDL::Vector::Zero());
     std::map<std::string, unsigned> q_nr;
     for (const auto& [name, element] : tree->getSegments())
         if (GetTreeElementSegment(element).getJoint().getType() != KDL::Joint::None)
             q_nr[GetTreeElementSegment(element).getJoint().getName()] = GetTreeElementQNr(element);
-    ASSERT_EQ(q_nr.size(), static_cast<size_t>(m.dof()) + locked.size());
-    std::mt19937 rng(30);
-    for (int k = 0; k < 50; ++k) {
-        const VectorXd q = test::random_vector(rng, m.dof(), M_PI), qd = test::random_vector(rng, m.dof(), 2),
-                       qdd = test::random_vector(rng, m.dof(), 3);
-        KDL::JntArray kq(tree->getNrOfJoints()), kqd(tree->getNrOfJoints()), kqdd(tree->getNrOfJoints()),
-            ktau(tree->getNrOfJoints());
-        for (const auto& [name, value] : locked) kq(q_nr.at(name)) = value;
-        std::vector<unsigned> rows;
-        for (int i = 0; i < m.dof(); ++i) {
-            const Joint& j = m.coordinate(i);
-            rows.push_back(q_nr.at(j.source_name.empty() ? j.name : j.source_name));
-            kq(rows.back()) = q(i);
-            kqd(rows.back()) = qd(i);
-            kqdd(rows.back()) = qdd(i);
+    const unsigned nj = tree->getNrOfJoints();
+    // Each KDL joint as (coordinate, factor, offset): q_k = factor q_coordinate + offset.
+    struct Drive {
+        int coordinate = -1;
+        double factor = 0, offset = 0;
+    };
+    std::map<std::string, Drive> by_name;
+    for (int i = 0; i < m.dof(); ++i) {
+        const Joint& j = m.coordinate(i);
+        by_name[j.source_name.empty() ? j.name : j.source_name] = {i, 1, 0};
+    }
+    for (const auto& [name, value] : locked) by_name[name] = {-1, 0, value};
+    const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(path);
+    ASSERT_TRUE(urdf);
+    for (bool changed = true; changed;) {  // followers of followers, until nothing changes
+        changed = false;
+        for (const auto& [name, joint] : urdf->joints_) {
+            if (!joint->mimic || joint->type == urdf::Joint::FIXED || by_name.count(name)) continue;
+            const auto lead = by_name.find(joint->mimic->joint_name);
+            if (lead == by_name.end()) continue;
+            const Drive& d = lead->second;
+            by_name[name] = {d.coordinate, joint->mimic->multiplier * d.factor,
+                             joint->mimic->multiplier * d.offset + joint->mimic->offset};
+            changed = true;
         }
-        ASSERT_GE(solver.CartToJnt(kq, kqd, kqdd, KDL::WrenchMap(), ktau), 0);
-        const VectorXd tau = e(q, qd, qdd).tau;
-        for (int i = 0; i < m.dof(); ++i)
-            ASSERT_NEAR(tau(i), ktau(rows[static_cast<size_t>(i)]), 1e-9 * (1 + std::fabs(tau(i))))
-                << "tau_" << i << ", state " << k;
+    }
+    ASSERT_EQ(q_nr.size(), by_name.size()) << "a KDL joint that is neither a coordinate, locked nor coupled";
+    std::vector<Drive> drive(nj);
+    for (const auto& [name, nr] : q_nr) drive[nr] = by_name.at(name);
+    auto reduced_tau = [&](KDL::TreeIdSolver_RNE& s, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd) {
+        KDL::JntArray kq(nj), kqd(nj), kqdd(nj), ktau(nj);
+        for (unsigned k = 0; k < nj; ++k) {
+            const Drive& d = drive[k];
+            kq(k) = d.offset + (d.coordinate >= 0 ? d.factor * q(d.coordinate) : 0.0);
+            if (d.coordinate >= 0) {
+                kqd(k) = d.factor * qd(d.coordinate);
+                kqdd(k) = d.factor * qdd(d.coordinate);
+            }
+        }
+        EXPECT_GE(s.CartToJnt(kq, kqd, kqdd, KDL::WrenchMap(), ktau), 0);
+        VectorXd tau = VectorXd::Zero(m.dof());
+        for (unsigned k = 0; k < nj; ++k)
+            if (drive[k].coordinate >= 0) tau(drive[k].coordinate) += drive[k].factor * ktau(k);
+        return tau;
+    };
+    std::mt19937 rng(30);
+    const int n = m.dof();
+    for (int k = 0; k < 50; ++k) {
+        const VectorXd q = test::random_vector(rng, n, M_PI), qd = test::random_vector(rng, n, 2),
+                       qdd = test::random_vector(rng, n, 3);
+        const auto v = e(q, qd, qdd);
+        const VectorXd tau = reduced_tau(solver, q, qd, qdd);
+        for (int i = 0; i < n; ++i)
+            ASSERT_NEAR(v.tau(i), tau(i), 1e-9 * (1 + std::fabs(tau(i)))) << "tau_" << i << ", state " << k;
+        if (k % 5) continue;
+        const VectorXd zero = VectorXd::Zero(n);
+        for (int j = 0; j < n; ++j) {
+            const VectorXd column = reduced_tau(no_gravity, q, zero, VectorXd::Unit(n, j));
+            for (int i = 0; i < n; ++i)
+                ASSERT_NEAR(v.M(i, j), column(i), 1e-9 * (1 + column.norm())) << "M_" << i << j << ", state " << k;
+        }
     }
 }
 
@@ -314,13 +354,22 @@ TEST(urdf_import, NamesOfPublishedDescriptionsNeverRefuseTheFile) {
         << summary.output;
 }
 
-// A mimic finger: refused at its joint, naming the lock that derives the rest; a
-// moving link that carries no mass: refused at the link, naming its lock; a <mimic>
-// on a fixed joint: a warning; locked, the hand's dynamics are KDL's with the locked
-// joints at their values.
+// A mimic finger: coupled to its leader; a moving link that carries no mass: refused
+// at the link, naming its lock; a <mimic> on a fixed joint: a warning; locked, the
+// hand's dynamics are KDL's with the locked joints at their values.
 TEST(urdf_import, GripperFingersDeriveWithTheirLocks) {
     const std::string path = urdf_path("gripper_fingers.urdf");
-    expect_error(path, {}, 44, "joint 'finger_right_joint' mimics joint 'finger_left_joint'");
+    expect_error(path, {}, 59, "link 'tip' moves on joint 'tip_joint'");
+    {
+        ModelOptions tip;
+        tip.locks = {"tip_joint=0.3"};
+        ASSERT_EQ(load_any_model(path, {}, tip).dof(), 2);
+        expect_tau_matches_kdl_tree(path, tip, {{"tip_joint", 0.3}});
+        // The leader locked: its follower is fixed where the coupling puts it.
+        tip.locks.push_back("finger_left_joint=0.013");
+        ASSERT_EQ(load_any_model(path, {}, tip).dof(), 1);
+        expect_tau_matches_kdl_tree(path, tip, {{"tip_joint", 0.3}, {"finger_left_joint", 0.013}, {"finger_right_joint", 0.013}});
+    }
     ModelOptions lock_mimic;
     lock_mimic.locks = {"finger_right_joint"};
     try {
@@ -381,6 +430,21 @@ TEST(urdf_import, GripperFingersDeriveWithTheirLocks) {
                   std::string::npos)
             << e.what();
     }
+}
+
+// A <mimic> finger is a coupled joint: one coordinate for both fingers, the dynamics
+// KDL's full tree reduced by the coupling; on a selected chain without its leader it
+// is an error at the joint; off the chain it is dropped with its link.
+TEST(urdf_import, MimicJointsAreCoupledToTheirLeaders) {
+    const std::string path = urdf_path("mimic_joint.urdf");
+    const Model m = load_any_model(path);
+    ASSERT_EQ(m.dof(), 1);
+    EXPECT_EQ(m.coordinate(0).name, "finger_left_joint");
+    EXPECT_EQ(m.couplings_text(), "finger_right_joint = finger_left_joint");
+    expect_tau_matches_kdl_tree(path, {}, {});
+    EXPECT_EQ(load_urdf(path, UrdfOptions{"palm", "finger_left"}).dof(), 1);
+    expect_error(path, UrdfOptions{"palm", "finger_right"}, 18,
+                 "joint 'finger_right_joint' mimics 'finger_left_joint', which is no moving joint of the model");
 }
 
 // XML is read by its content: a URDF saved as .xml derives (its visual's near right

@@ -175,6 +175,8 @@ void model_section(Writer& w) {
                 out << " (" << (link.placement == PlacementKind::DH ? "DH" : "modified DH") << ")";
             if (link.joint.spring_stiffness) out << "; spring " << w.m(*link.joint.spring_stiffness);
             if (link.joint.damping) out << "; damping " << w.m(*link.joint.damping);
+            if (const auto& c = link.joint.mimic)
+                out << "; coupled: " << w.m(c->multiplier * GiNaC::ex(c->q) + c->offset) << " (offset in its placement)";
         }
         out << "</td><td>" << w.m(link.mass) << "</td><td>" << w.tuple(link.com) << "</td><td>";
         if (!link.has_inertia) {

@@ -198,6 +198,8 @@ void model_section(Writer& w) {
                 out << " (" << (link.placement == PlacementKind::DH ? "DH" : "modified DH") << ")";
             if (link.joint.spring_stiffness) out << "; spring $" << w.math(*link.joint.spring_stiffness) << "$";
             if (link.joint.damping) out << "; damping $" << w.math(*link.joint.damping) << "$";
+            if (const auto& c = link.joint.mimic)
+                out << "; coupled: $" << w.math(c->multiplier * GiNaC::ex(c->q) + c->offset) << "$ (offset in its placement)";
         }
         out << " & $" << w.math(link.mass) << "$ & $(" << w.math(link.com[0]) << ",\\allowbreak\\ "
             << w.math(link.com[1]) << ",\\allowbreak\\ " << w.math(link.com[2]) << ")$ & ";

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A hand as published descriptions write one (tests/urdf_import_test.cpp): a palm on a
-     wrist joint, a left finger, a right finger that mimics it (coupled: --lock it), a
+     wrist joint, a left finger, a right finger that mimics it (a coupled joint), a
      fixed joint that carries a <mimic> (Talos' reduced models: ignored with a warning),
      a moving finger tip without <inertial> (nothing moves with it: --lock it), and a
      finger inertia that breaks the triangle inequality as CAD exports' do (a warning). -->

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- A gripper whose second finger mimics the first: rejected (coupled coordinates). -->
+<!-- A gripper whose second finger mimics the first: one coordinate for both (a coupled joint). -->
 <robot name="mimic">
   <link name="palm"/>
   <link name="finger_left">
