@@ -40,6 +40,7 @@ file(GLOB_RECURSE EOMGEN_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/planning/*.cpp
   ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp
   ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/system/*.cpp
   ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
 # The engine and the public API (include/eomgen/, docs/library-api.md); installed and
 # exported as eomgen::eomgen, whose users see include/ only.

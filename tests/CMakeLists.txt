@@ -261,3 +261,7 @@ foreach(consumer_test target_emitters_test code_text_test)
     EOMGEN_TEST_PYTHON="${EOMGEN_TEST_PYTHON_PROGRAM}"
     EOMGEN_TEST_OCTAVE="${EOMGEN_TEST_OCTAVE_PROGRAM}")
 endforeach()
+
+# The layer rule of src/ (docs/design.md): each folder includes only the folders below it.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layer_rule COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layer_rule_test.py ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // The cache of compiled dynamics is opened once and used through its descriptor
-// (simulation/private_directory.hpp, issue 31): what is refused and why, and a race
+// (system/private_directory.hpp, issue 31): what is refused and why, and a race
 // in which another thread swaps the cache for a planted directory, again and again,
 // while the dynamics are loaded from it: the planted library never runs.
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@
 #include "model/model_loader.hpp"
 #include "planning/code_plan.hpp"
 #include "simulation/compiled_dynamics.hpp"
-#include "simulation/private_directory.hpp"
+#include "system/private_directory.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
 

@@ -13,7 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "model/model.hpp"
-#include "simulation/cleanup_on_signal.hpp"
+#include "system/cleanup_on_signal.hpp"
 #include "simplification/inexact_numbers.hpp"
 
 int main(int argc, char** argv) {

@@ -1,6 +1,6 @@
 #include "cli/output_file.hpp"
 
-#include "simulation/cleanup_on_signal.hpp"
+#include "system/cleanup_on_signal.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

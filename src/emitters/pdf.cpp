@@ -1,6 +1,6 @@
 #include "emitters/pdf.hpp"
 
-#include "simulation/cleanup_on_signal.hpp"
+#include "system/cleanup_on_signal.hpp"
 #include <memory>
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "simulation/subprocess.hpp"
+#include "system/subprocess.hpp"
 
 namespace eomgen {
 

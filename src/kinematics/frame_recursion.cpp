@@ -1,6 +1,6 @@
 #include "kinematics/frame_recursion.hpp"
 
-#include "dynamics/link_motion.hpp"
+#include "kinematics/joint_frames.hpp"
 #include "model/geometry.hpp"
 #include "simplification/program_builder.hpp"
 

@@ -1,9 +1,9 @@
 #include "simulation/compiled_dynamics.hpp"
 
 #include "emitters/cpp_expression.hpp"
-#include "simulation/cleanup_on_signal.hpp"
-#include "simulation/private_directory.hpp"
-#include "simulation/subprocess.hpp"
+#include "system/cleanup_on_signal.hpp"
+#include "system/private_directory.hpp"
+#include "system/subprocess.hpp"
 
 #include <dlfcn.h>
 #include <sys/mman.h>

@@ -15,7 +15,7 @@
 // longer matches its hash is rebuilt, not loaded. The cache directory must belong
 // to the user with mode 0700 (created so; anything else is refused), below
 // directories no one else can write to; it is opened once and used through its
-// descriptor (simulation/private_directory.hpp), and a library is loaded from the
+// descriptor (system/private_directory.hpp), and a library is loaded from the
 // bytes that were hashed, copied into an anonymous file. Without a cache (no
 // XDG_CACHE_HOME or HOME), the library is built in a private temporary directory
 // that is removed once it is loaded.

@@ -1,12 +1,12 @@
 #include "simulation/plot.hpp"
 
 #include "emitters/code_text.hpp"
-#include "simulation/cleanup_on_signal.hpp"
+#include "system/cleanup_on_signal.hpp"
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "simulation/subprocess.hpp"
+#include "system/subprocess.hpp"
 
 namespace eomgen {
 

@@ -38,7 +38,8 @@ endforeach()
 file(GLOB_RECURSE EOMGEN_FUZZ_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/kinematics/*.cpp ${PROJECT_SOURCE_DIR}/src/dynamics/*.cpp
   ${PROJECT_SOURCE_DIR}/src/simplification/*.cpp ${PROJECT_SOURCE_DIR}/src/planning/*.cpp
-  ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp)
+  ${PROJECT_SOURCE_DIR}/src/emitters/*.cpp ${PROJECT_SOURCE_DIR}/src/simulation/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/system/*.cpp)
 list(REMOVE_ITEM EOMGEN_FUZZ_ENGINE_SOURCES ${PROJECT_SOURCE_DIR}/src/simplification/inexact_numbers.cpp
      ${PROJECT_SOURCE_DIR}/src/simplification/canonical_order.cpp ${PROJECT_SOURCE_DIR}/src/simplification/cse.cpp
      ${PROJECT_SOURCE_DIR}/src/simplification/expansion_budget.cpp ${PROJECT_SOURCE_DIR}/src/dynamics/measurements.cpp ${PROJECT_SOURCE_DIR}/src/emitters/code_text.cpp)

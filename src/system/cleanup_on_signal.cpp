@@ -1,4 +1,4 @@
-#include "simulation/cleanup_on_signal.hpp"
+#include "system/cleanup_on_signal.hpp"
 
 #include <sys/resource.h>
 #include <sys/time.h>

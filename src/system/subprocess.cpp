@@ -1,6 +1,6 @@
-#include "simulation/subprocess.hpp"
+#include "system/subprocess.hpp"
 
-#include "simulation/cleanup_on_signal.hpp"
+#include "system/cleanup_on_signal.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

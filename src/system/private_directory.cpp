@@ -1,4 +1,4 @@
-#include "simulation/private_directory.hpp"
+#include "system/private_directory.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
