@@ -20,6 +20,7 @@ target_compile_definitions(eomgen_test_support PUBLIC
 # the libraries they all include: most of the suite's build time is compiling them.
 file(GLOB EOMGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 set(EOMGEN_TEST_PCH_FROM "")
+set(EOMGEN_SLOW_TESTS cad_models_test target_emitters_test private_directory_test)
 foreach(test_source ${EOMGEN_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
@@ -34,12 +35,21 @@ foreach(test_source ${EOMGEN_TESTS})
     target_precompile_headers(${test_name} REUSE_FROM ${EOMGEN_TEST_PCH_FROM})
   endif()
   add_dependencies(${test_name} eomgen)
-  # The runs of users' own robots must fail, not stall, when a derivation hangs.
+  # The runs of users' own robots must fail, not stall, when a derivation hangs; the
+  # limits are several times a run on a loaded 2-core machine, so that no test
+  # depends on the machine being idle.
   set(test_timeout 900)
   if(test_name STREQUAL "cad_models_test")
-    set(test_timeout 300)
+    set(test_timeout 1200)
   endif()
-  gtest_discover_tests(${test_name} TEST_PREFIX "${test_name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${test_timeout})
+  # The fast tier (ctest -L unit): every test but the ones that derive whole CAD chains
+  # or run the generated code in other languages.
+  set(test_labels unit)
+  if(test_name IN_LIST EOMGEN_SLOW_TESTS)
+    set(test_labels slow)
+  endif()
+  gtest_discover_tests(${test_name} TEST_PREFIX "${test_name}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT ${test_timeout} LABELS ${test_labels})
 endforeach()
 # The HTML test decodes Chromium's screenshot (PNG) with zlib.
 find_package(ZLIB REQUIRED)
@@ -114,7 +124,7 @@ function(eomgen_cpp_check model)
   target_link_libraries(cpp_emitter_check_${stem} PRIVATE cpp_check_${stem}_runtime cpp_check_${stem}_baked
                         eomgen_test_support GTest::gtest_main)
   add_test(NAME cpp_emitter_check.${stem} COMMAND cpp_emitter_check_${stem})
-  set_tests_properties(cpp_emitter_check.${stem} PROPERTIES TIMEOUT 300)
+  set_tests_properties(cpp_emitter_check.${stem} PROPERTIES TIMEOUT 900 LABELS unit)
 endfunction()
 
 # A model written at build time is written by one target that both generated
@@ -150,7 +160,7 @@ target_compile_options(joint_coupling_header_check PRIVATE -O1 -Wall -Wextra -Wp
 target_link_libraries(joint_coupling_header_check PRIVATE coupling_coupled_header coupling_full_header
                                                           GTest::gtest_main)
 gtest_discover_tests(joint_coupling_header_check TEST_PREFIX "joint_coupling_header_check."
-                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS unit)
 # The header's detail::sincos (cpp_header_sincos_test.cpp), from one generated header.
 target_link_libraries(cpp_header_sincos_test PRIVATE cpp_check_two_link_planar_runtime)
 # The same tests of the portable code, one angle at a time (what processors without
@@ -161,7 +171,7 @@ target_compile_options(cpp_header_sincos_portable_test PRIVATE $<$<NOT:$<CONFIG:
 target_link_libraries(cpp_header_sincos_portable_test PRIVATE eomgen_test_support GTest::gtest_main
                                                               cpp_check_two_link_planar_runtime)
 gtest_discover_tests(cpp_header_sincos_portable_test TEST_PREFIX "cpp_header_sincos_portable_test."
-                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS unit)
 set(EOMGEN_CHECK_OPTIMIZE -O0)
 foreach(seed RANGE 1 20)
   math(EXPR joints "1 + ${seed} % 5")  # 1 to 5 moving joints
@@ -197,6 +207,7 @@ endforeach()
 add_test(NAME generated_files_up_to_date
   COMMAND ${CMAKE_COMMAND} -DEOMGEN=$<TARGET_FILE:eomgen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DMODE=check
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_check -P ${PROJECT_SOURCE_DIR}/cmake/check_generated.cmake)
+set_tests_properties(generated_files_up_to_date PROPERTIES LABELS unit)
 
 # Same input, same bytes: each output alone and in every combination and order,
 # with address randomisation on and off and with a preloaded library.
@@ -221,7 +232,7 @@ set(determinism_models
 add_test(NAME cleanup_on_signal
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cleanup_on_signal_test.sh $<TARGET_FILE:eomgen>
           ${PROJECT_SOURCE_DIR}/models/two_link_general.yaml ${CMAKE_CURRENT_BINARY_DIR}/cleanup_on_signal)
-set_tests_properties(cleanup_on_signal PROPERTIES TIMEOUT 300)
+set_tests_properties(cleanup_on_signal PROPERTIES TIMEOUT 300 LABELS slow)
 
 # One test per model, so that CTest spreads them over the cores.
 foreach(model ${determinism_models})
@@ -229,7 +240,7 @@ foreach(model ${determinism_models})
   add_test(NAME determinism.${stem}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:eomgen>
             ${CMAKE_CURRENT_BINARY_DIR}/determinism ${model})
-  set_tests_properties(determinism.${stem} PROPERTIES TIMEOUT 600)
+  set_tests_properties(determinism.${stem} PROPERTIES TIMEOUT 1800 LABELS slow)
 endforeach()
 
 # The installed package (cmake --install, find_package(eomgen), the library API and
@@ -265,3 +276,4 @@ endforeach()
 # The layer rule of src/ (docs/design.md): each folder includes only the folders below it.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layer_rule COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layer_rule_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layer_rule PROPERTIES LABELS unit)

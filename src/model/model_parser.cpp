@@ -258,42 +258,82 @@ ModelError::ModelError(SourceLocation where, const std::string& message)
       where_(std::move(where)),
       message_(message) {}
 
-Model parse_model(const std::string& text, const std::string& filename, const ModelOptions& options) {
-    Reader r(filename);
-    YAML::Node root;
-    try {
-        // Cycles and alias bombs are refused on the parser's events, before any walk.
-        check_yaml_limits(text, filename);
-        root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-        throw ModelError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
-    }
-    if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
-    r.require_map(root, "the model");
-    r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "frames", "loads", "allow_inconsistent_inertia"},
-                 "the model");
-    r.index_empty_values(root);
+namespace {
 
-    Model m;
-    m.source = filename;
-    if (!root["name"]) throw ModelError(r.at(root), "missing key 'name'");
-    m.name = r.cpp_name(root["name"], "the model name");
-    if (root["title"]) {
-        m.title = r.text(root["title"], "title");
-        m.title_where = r.at(root["title"]);
+// The model file, one section at a time (docs/model-file.md): the header keys, the
+// parameters, the links (their names and coordinates first, so that any expression
+// may use them; then each link's parent, joint, placement and inertia), the extra
+// frames, gravity, the loads; then the checks that need the whole model.
+class ModelFileParser {
+public:
+    ModelFileParser(const std::string& text, const std::string& filename, const ModelOptions& options)
+        : r(filename), options(options) {
+        m.source = filename;
+        load(text, filename);
     }
-    // The model's own permission, or the caller's (--allow-inconsistent-inertia).
-    bool allow_inconsistent_inertia = options.allow_inconsistent_inertia;
-    if (root["allow_inconsistent_inertia"] &&
-        r.boolean(root["allow_inconsistent_inertia"], "allow_inconsistent_inertia"))
-        allow_inconsistent_inertia = true;
+
+    Model run() {
+        read_header();
+        read_parameters();
+        r.evaluate_at(m.default_values());
+        read_link_names();
+        index_links();
+        for (size_t i = 0; i < links.size(); ++i) {
+            const YAML::Node ln = links[i];
+            Link& link = m.links[i];
+            read_parent(ln, link, i);
+            read_joint(ln, link);
+            read_placement(ln, link);
+            read_inertial(ln, link);
+        }
+        read_frames();
+        read_gravity();
+        read_loads();
+        warn_unused_parameters();
+        check_physics();
+        finish();
+        return std::move(m);
+    }
+
+private:
+    // The YAML document, within the limits of yaml_limits.hpp.
+    void load(const std::string& text, const std::string& filename) {
+        try {
+            // Cycles and alias bombs are refused on the parser's events, before any walk.
+            check_yaml_limits(text, filename);
+            root = YAML::Load(text);
+        } catch (const YAML::ParserException& e) {
+            throw ModelError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+        }
+        if (!root || root.IsNull()) throw ModelError(SourceLocation{filename, 1, 1}, "the model file is empty");
+        r.require_map(root, "the model");
+        r.allow_keys(root, {"name", "title", "gravity", "parameters", "links", "frames", "loads", "allow_inconsistent_inertia"},
+                     "the model");
+        r.index_empty_values(root);
+    }
+
+    // name, title, allow_inconsistent_inertia (the model's own permission, or the
+    // caller's: --allow-inconsistent-inertia).
+    void read_header() {
+        if (!root["name"]) throw ModelError(r.at(root), "missing key 'name'");
+        m.name = r.cpp_name(root["name"], "the model name");
+        if (root["title"]) {
+            m.title = r.text(root["title"], "title");
+            m.title_where = r.at(root["title"]);
+        }
+        allow_inconsistent_inertia = options.allow_inconsistent_inertia;
+        if (root["allow_inconsistent_inertia"] &&
+            r.boolean(root["allow_inconsistent_inertia"], "allow_inconsistent_inertia"))
+            allow_inconsistent_inertia = true;
+    }
+
     // A placement angle written as a decimal just off a multiple of pi/2 is kept, with a warning.
-    auto check_angle = [&](const YAML::Node& node, const ex& angle) {
+    void check_angle(const YAML::Node& node, const ex& angle) {
         if (auto w = near_right_angle(angle, node.Scalar())) m.warnings.push_back(ModelWarning{r.at(node), *w});
-    };
+    }
 
     // `origin: {xyz, rpy}` (a link's or a frame's placement).
-    auto read_origin = [&](const YAML::Node& on, const GiNaC::symtab& symbols) {
+    Transform read_origin(const YAML::Node& on, const GiNaC::symtab& symbols) {
         r.require_map(on, "origin");
         r.allow_keys(on, {"xyz", "rpy"}, "origin");
         Vec3 xyz{0, 0, 0}, rpy{0, 0, 0};
@@ -303,140 +343,136 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             for (size_t k = 0; k < 3; ++k) check_angle(on["rpy"][k], rpy[k]);
         }
         return Transform{rot_rpy(rpy), xyz};
-    };
+    }
 
-    // Parameters.
-    GiNaC::symtab table;
-    std::map<std::string, YAML::Node> parameter_nodes;
-    if (root["parameters"] && !root["parameters"].IsNull()) {
-        const YAML::Node params = root["parameters"];
-        r.require_map(params, "parameters");
-        // Values are numbers; the names are known only so that a value using another
-        // parameter is reported as "must be a number" rather than as an unknown name.
-        GiNaC::symtab names_only;
-        for (auto it = params.begin(); it != params.end(); ++it)
-            if (it->first.IsScalar() && is_identifier(it->first.Scalar()))
-                names_only[it->first.Scalar()] = GiNaC::symbol(it->first.Scalar());
-        for (auto it = params.begin(); it != params.end(); ++it) {
-            const std::string name = r.cpp_name(it->first, "parameter name");
-            if (reserved_name(name)) r.fail(it->first, "parameter name '" + name + "' is reserved");
-            if (table.count(name)) r.fail(it->first, "duplicate parameter '" + name + "'");
-            Parameter p;
-            p.name = name;
-            p.symbol = GiNaC::symbol(name);
-            // (A yaml-cpp Node is not re-seated by `=`: that would overwrite the document.)
-            const YAML::Node entry = it->second;
-            if (entry.IsMap()) {
-                r.allow_keys(entry, {"value", "latex", "doc"}, "parameter '" + name + "'");
-                if (entry["latex"]) {
-                    p.latex = r.scalar(entry["latex"], "latex");
-                    if (const std::string problem = latex_name_problem(p.latex); !problem.empty())
-                        r.fail(entry["latex"], "the latex name '" + p.latex + "' of parameter '" + name + "' " + problem);
+    void read_parameters() {
+        // Parameters.
+        if (root["parameters"] && !root["parameters"].IsNull()) {
+            const YAML::Node params = root["parameters"];
+            r.require_map(params, "parameters");
+            // Values are numbers; the names are known only so that a value using another
+            // parameter is reported as "must be a number" rather than as an unknown name.
+            GiNaC::symtab names_only;
+            for (auto it = params.begin(); it != params.end(); ++it)
+                if (it->first.IsScalar() && is_identifier(it->first.Scalar()))
+                    names_only[it->first.Scalar()] = GiNaC::symbol(it->first.Scalar());
+            for (auto it = params.begin(); it != params.end(); ++it) {
+                const std::string name = r.cpp_name(it->first, "parameter name");
+                if (reserved_name(name)) r.fail(it->first, "parameter name '" + name + "' is reserved");
+                if (table.count(name)) r.fail(it->first, "duplicate parameter '" + name + "'");
+                Parameter p;
+                p.name = name;
+                p.symbol = GiNaC::symbol(name);
+                // (A yaml-cpp Node is not re-seated by `=`: that would overwrite the document.)
+                const YAML::Node entry = it->second;
+                if (entry.IsMap()) {
+                    r.allow_keys(entry, {"value", "latex", "doc"}, "parameter '" + name + "'");
+                    if (entry["latex"]) {
+                        p.latex = r.scalar(entry["latex"], "latex");
+                        if (const std::string problem = latex_name_problem(p.latex); !problem.empty())
+                            r.fail(entry["latex"], "the latex name '" + p.latex + "' of parameter '" + name + "' " + problem);
+                    }
+                    if (entry["doc"]) {
+                        p.doc = r.text(entry["doc"], "doc");
+                        p.doc_where = r.at(entry["doc"]);
+                    }
                 }
-                if (entry["doc"]) {
-                    p.doc = r.text(entry["doc"], "doc");
-                    p.doc_where = r.at(entry["doc"]);
+                const YAML::Node value = entry.IsMap() ? entry["value"] : entry;
+                if (value && !value.IsNull()) {
+                    const ex e = r.expression(value, names_only, "the value of parameter '" + name + "'");
+                    p.value = numeric_value(e, r.at(value), "the value of parameter '" + name + "'");
+                    p.exact_value = e;
                 }
+                table[name] = p.symbol;
+                parameter_nodes[name] = it->first;
+                m.parameters.push_back(std::move(p));
             }
-            const YAML::Node value = entry.IsMap() ? entry["value"] : entry;
-            if (value && !value.IsNull()) {
-                const ex e = r.expression(value, names_only, "the value of parameter '" + name + "'");
-                p.value = numeric_value(e, r.at(value), "the value of parameter '" + name + "'");
-                p.exact_value = e;
-            }
-            table[name] = p.symbol;
-            parameter_nodes[name] = it->first;
-            m.parameters.push_back(std::move(p));
         }
     }
 
-    r.evaluate_at(m.default_values());
-
-    // Links: first names and coordinates (so that any expression may use them), then the rest.
-    if (!root["links"]) throw ModelError(r.at(root), "missing key 'links'");
-    const YAML::Node links = root["links"];
-    if (!links.IsSequence() || links.size() == 0) r.fail(links, "links must be a non-empty list");
-    std::set<std::string> link_names{"base"};
-    std::set<std::string> coordinate_names;
-    std::set<std::string> izz_only;  // links whose inertia gives izz alone
-    for (size_t i = 0; i < links.size(); ++i) {
-        const YAML::Node ln = links[i];
-        r.require_map(ln, "a link");
-        r.allow_keys(ln, {"name", "parent", "joint", "origin", "dh", "mdh", "mass", "com", "inertia"}, "a link");
-        Link link;
-        link.where = r.at(ln);
-        if (!ln["name"]) r.fail(ln, "link " + std::to_string(i + 1) + " has no 'name'");
-        link.name = r.identifier(ln["name"], "link name");
-        if (!link_names.insert(link.name).second) r.fail(ln["name"], "duplicate link name '" + link.name + "'");
-        if (!ln["joint"]) r.fail(ln, "link '" + link.name + "' has no 'joint'");
-        const YAML::Node jn = ln["joint"];
-        r.require_map(jn, "joint");
-        r.allow_keys(jn, {"name", "type", "axis", "spring", "damping", "rotor", "friction", "actuated", "mimic"}, "a joint");
-        std::string type = "revolute";
-        if (jn["type"]) type = r.scalar(jn["type"], "joint type");
-        if (type == "revolute" || type == "continuous")
-            link.joint.type = JointType::Revolute;
-        else if (type == "prismatic")
-            link.joint.type = JointType::Prismatic;
-        else if (type == "fixed")
-            link.joint.type = JointType::Fixed;
-        else
-            r.fail(jn["type"], "unknown joint type '" + type + "' (expected revolute, prismatic or fixed)");
-        if (link.joint.type != JointType::Fixed) {
-            if (!jn["name"]) r.fail(jn, "joint of link '" + link.name + "' has no 'name' (the coordinate's name)");
-            const std::string q = r.cpp_name(jn["name"], "coordinate name");
-            if (reserved_name(q)) r.fail(jn["name"], "coordinate name '" + q + "' is reserved");
-            if (table.count(q)) {
-                if (coordinate_names.count(q)) r.fail(jn["name"], "duplicate coordinate name '" + q + "'");
-                r.fail(jn["name"], "coordinate name '" + q + "' is already a parameter");
+    void read_link_names() {
+        // Links: first names and coordinates (so that any expression may use them), then the rest.
+        if (!root["links"]) throw ModelError(r.at(root), "missing key 'links'");
+        links = root["links"];
+        if (!links.IsSequence() || links.size() == 0) r.fail(links, "links must be a non-empty list");
+        for (size_t i = 0; i < links.size(); ++i) {
+            const YAML::Node ln = links[i];
+            r.require_map(ln, "a link");
+            r.allow_keys(ln, {"name", "parent", "joint", "origin", "dh", "mdh", "mass", "com", "inertia"}, "a link");
+            Link link;
+            link.where = r.at(ln);
+            if (!ln["name"]) r.fail(ln, "link " + std::to_string(i + 1) + " has no 'name'");
+            link.name = r.identifier(ln["name"], "link name");
+            if (!link_names.insert(link.name).second) r.fail(ln["name"], "duplicate link name '" + link.name + "'");
+            if (!ln["joint"]) r.fail(ln, "link '" + link.name + "' has no 'joint'");
+            const YAML::Node jn = ln["joint"];
+            r.require_map(jn, "joint");
+            r.allow_keys(jn, {"name", "type", "axis", "spring", "damping", "rotor", "friction", "actuated", "mimic"}, "a joint");
+            std::string type = "revolute";
+            if (jn["type"]) type = r.scalar(jn["type"], "joint type");
+            if (type == "revolute" || type == "continuous")
+                link.joint.type = JointType::Revolute;
+            else if (type == "prismatic")
+                link.joint.type = JointType::Prismatic;
+            else if (type == "fixed")
+                link.joint.type = JointType::Fixed;
+            else
+                r.fail(jn["type"], "unknown joint type '" + type + "' (expected revolute, prismatic or fixed)");
+            if (link.joint.type != JointType::Fixed) {
+                if (!jn["name"]) r.fail(jn, "joint of link '" + link.name + "' has no 'name' (the coordinate's name)");
+                const std::string q = r.cpp_name(jn["name"], "coordinate name");
+                if (reserved_name(q)) r.fail(jn["name"], "coordinate name '" + q + "' is reserved");
+                if (table.count(q)) {
+                    if (coordinate_names.count(q)) r.fail(jn["name"], "duplicate coordinate name '" + q + "'");
+                    r.fail(jn["name"], "coordinate name '" + q + "' is already a parameter");
+                }
+                link.joint.name = q;
+                link.joint.q = GiNaC::symbol(q);
+                link.joint.qd = GiNaC::symbol(q + "_dot");
+                link.joint.qdd = GiNaC::symbol(q + "_ddot");
+                table[q] = link.joint.q;
+                table[q + "_dot"] = link.joint.qd;
+                table[q + "_ddot"] = link.joint.qdd;
+                coordinate_names.insert(q);
+            } else if (jn["name"]) {
+                link.joint.name = r.identifier(jn["name"], "joint name");
+            } else if (jn["spring"] || jn["damping"]) {
+                r.fail(jn, "a fixed joint cannot have a spring or damping");
+            } else if (jn["rotor"] || jn["friction"]) {
+                r.fail(jn, "a fixed joint cannot have a rotor or friction");
             }
-            link.joint.name = q;
-            link.joint.q = GiNaC::symbol(q);
-            link.joint.qd = GiNaC::symbol(q + "_dot");
-            link.joint.qdd = GiNaC::symbol(q + "_ddot");
-            table[q] = link.joint.q;
-            table[q + "_dot"] = link.joint.qd;
-            table[q + "_ddot"] = link.joint.qdd;
-            coordinate_names.insert(q);
-        } else if (jn["name"]) {
-            link.joint.name = r.identifier(jn["name"], "joint name");
-        } else if (jn["spring"] || jn["damping"]) {
-            r.fail(jn, "a fixed joint cannot have a spring or damping");
-        } else if (jn["rotor"] || jn["friction"]) {
-            r.fail(jn, "a fixed joint cannot have a rotor or friction");
+            if (jn["actuated"]) {
+                if (link.joint.type == JointType::Fixed)
+                    r.fail(jn["actuated"], "a fixed joint has no actuator ('actuated' is for moving joints)");
+                link.joint.actuated = r.boolean(jn["actuated"], "actuated");
+            }
+            if (const YAML::Node mn = jn["mimic"]) {
+                // Resolved with the whole model (model/joint_coupling.hpp).
+                if (link.joint.type == JointType::Fixed)
+                    r.fail(mn, "a fixed joint does not move: it cannot mimic another ('mimic' is for moving joints)");
+                r.require_map(mn, "mimic");
+                r.allow_keys(mn, {"joint", "multiplier", "offset"}, "a mimic");
+                if (!mn["joint"]) r.fail(mn, "mimic has no 'joint' (the name of the joint it follows)");
+                Coupling c;
+                c.leader = r.scalar(mn["joint"], "mimic joint");
+                c.where = r.at(mn["joint"]);
+                if (mn["multiplier"]) c.multiplier = r.expression(mn["multiplier"], {}, "mimic multiplier");
+                if (mn["offset"]) c.offset = r.expression(mn["offset"], {}, "mimic offset");
+                link.joint.mimic = c;
+            }
+            m.links.push_back(std::move(link));
         }
-        if (jn["actuated"]) {
-            if (link.joint.type == JointType::Fixed)
-                r.fail(jn["actuated"], "a fixed joint has no actuator ('actuated' is for moving joints)");
-            link.joint.actuated = r.boolean(jn["actuated"], "actuated");
-        }
-        if (const YAML::Node mn = jn["mimic"]) {
-            // Resolved with the whole model (model/joint_coupling.hpp).
-            if (link.joint.type == JointType::Fixed)
-                r.fail(mn, "a fixed joint does not move: it cannot mimic another ('mimic' is for moving joints)");
-            r.require_map(mn, "mimic");
-            r.allow_keys(mn, {"joint", "multiplier", "offset"}, "a mimic");
-            if (!mn["joint"]) r.fail(mn, "mimic has no 'joint' (the name of the joint it follows)");
-            Coupling c;
-            c.leader = r.scalar(mn["joint"], "mimic joint");
-            c.where = r.at(mn["joint"]);
-            if (mn["multiplier"]) c.multiplier = r.expression(mn["multiplier"], {}, "mimic multiplier");
-            if (mn["offset"]) c.offset = r.expression(mn["offset"], {}, "mimic offset");
-            link.joint.mimic = c;
-        }
-        m.links.push_back(std::move(link));
     }
-    // Coordinates may appear in spring rest values only as constants; geometry and inertia
-    // must not depend on them, so those use the parameter table alone.
-    GiNaC::symtab parameter_table;
-    for (const auto& p : m.parameters) parameter_table[p.name] = p.symbol;
 
-    std::map<std::string, int> link_index;
-    for (size_t i = 0; i < m.links.size(); ++i) link_index[m.links[i].name] = static_cast<int>(i);
+    void index_links() {
+        // Coordinates may appear in spring rest values only as constants; geometry and inertia
+        // must not depend on them, so those use the parameter table alone.
+        for (const auto& p : m.parameters) parameter_table[p.name] = p.symbol;
 
-    for (size_t i = 0; i < links.size(); ++i) {
-        const YAML::Node ln = links[i];
-        Link& link = m.links[i];
+        for (size_t i = 0; i < m.links.size(); ++i) link_index[m.links[i].name] = static_cast<int>(i);
+    }
+
+    void read_parent(const YAML::Node& ln, Link& link, size_t i) {
         // Parent.
         if (ln["parent"]) {
             const std::string parent = r.scalar(ln["parent"], "parent");
@@ -454,7 +490,9 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
         } else {
             link.parent = static_cast<int>(i) - 1;
         }
+    }
 
+    void read_joint(const YAML::Node& ln, Link& link) {
         // Joint axis, spring, damping.
         const YAML::Node jn = ln["joint"];
         const int placements = (ln["origin"] ? 1 : 0) + (ln["dh"] ? 1 : 0) + (ln["mdh"] ? 1 : 0);
@@ -503,9 +541,12 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
         }
 
         read_actuator(r, jn, parameter_table, m.default_values(), link.joint);
+    }
 
+    void read_placement(const YAML::Node& ln, Link& link) {
         // Placement.
         const bool prismatic = link.joint.type == JointType::Prismatic;
+        const bool denavit = ln["dh"] || ln["mdh"];
         if (ln["origin"]) {
             link.placement = PlacementKind::Origin;
             link.pre = read_origin(ln["origin"], parameter_table);
@@ -541,7 +582,9 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
             link.pre = Transform::identity();
             link.post = Transform::identity();
         }
+    }
 
+    void read_inertial(const YAML::Node& ln, Link& link) {
         // Inertial properties.
         if (ln["mass"]) link.mass = r.expression(ln["mass"], parameter_table, "mass");
         if (ln["com"]) link.com = r.vector3(ln["com"], parameter_table, "com");
@@ -561,127 +604,158 @@ Model parse_model(const std::string& text, const std::string& filename, const Mo
         }
     }
 
-    // Extra frames, each fixed to a link: names distinct from the links' and each other's.
-    if (root["frames"] && !root["frames"].IsNull()) {
-        const YAML::Node frames = root["frames"];
-        if (!frames.IsSequence()) r.fail(frames, "frames must be a list");
-        std::set<std::string> frame_names = link_names;
-        for (size_t i = 0; i < frames.size(); ++i) {
-            const YAML::Node fn = frames[i];
-            r.require_map(fn, "a frame");
-            r.allow_keys(fn, {"name", "parent", "origin"}, "a frame");
-            Frame frame;
-            frame.where = r.at(fn);
-            if (!fn["name"]) r.fail(fn, "frame " + std::to_string(m.frames.size() + 1) + " has no 'name'");
-            frame.name = r.identifier(fn["name"], "frame name");
-            if (frame.name == "base" || link_index.count(frame.name))
-                r.fail(fn["name"], "frame name '" + frame.name + "' is already the name of a link");
-            if (!frame_names.insert(frame.name).second) r.fail(fn["name"], "duplicate frame name '" + frame.name + "'");
-            if (!fn["parent"]) r.fail(fn, "frame '" + frame.name + "' has no 'parent' (the link it is fixed to)");
-            const std::string parent = r.scalar(fn["parent"], "parent");
-            auto it = link_index.find(parent);
-            if (it == link_index.end())
-                r.fail(fn["parent"], "parent '" + parent + "' of frame '" + frame.name + "' is not a link" +
-                                         (parent == "base" ? " (a frame is fixed to a link; the base frame is the identity)" : ""));
-            frame.parent = it->second;
-            frame.origin = fn["origin"] ? read_origin(fn["origin"], parameter_table) : Transform::identity();
-            m.frames.push_back(std::move(frame));
-        }
-    }
-
-    // Gravity.
-    if (root["gravity"]) {
-        m.gravity = r.vector3(root["gravity"], parameter_table, "gravity");
-    } else {
-        const bool added = !parameter_table.count("g");
-        if (added) {
-            const Parameter p = standard_gravity_parameter("acceleration of gravity (added: the model names no gravity)");
-            parameter_table["g"] = p.symbol;
-            m.parameters.push_back(p);
-        }
-        m.gravity = Vec3{0, 0, -GiNaC::ex_to<GiNaC::symbol>(parameter_table["g"])};
-        if (added)
-            m.warnings.push_back(ModelWarning{r.at(root),
-                                              "the model gives no 'gravity' and no parameter g: gravity is [0, 0, -g] "
-                                              "with a parameter g = 9.81 added (write 'gravity: [0, 0, 0]' for none)"});
-    }
-
-    // Loads: forces through points of links and torques on them.
-    if (root["loads"]) {
-        const YAML::Node loads = root["loads"];
-        if (!loads.IsSequence()) r.fail(loads, "loads must be a list");
-        std::map<std::string, int> index;
-        for (size_t i = 0; i < m.links.size(); ++i) index[m.links[i].name] = static_cast<int>(i);
-        for (size_t k = 0; k < loads.size(); ++k) {
-            const YAML::Node ld = loads[k];
-            r.require_map(ld, "a load");
-            r.allow_keys(ld, {"link", "force", "at", "torque", "axes"}, "a load");
-            Load load;
-            load.where = r.at(ld);
-            if (!ld["link"]) r.fail(ld, "load " + std::to_string(k + 1) + " has no 'link'");
-            const std::string name = r.identifier(ld["link"], "link name");
-            const auto it = index.find(name);
-            if (it == index.end())
-                r.fail(ld["link"], "load on link '" + name + "', which does not exist" +
-                                       (name == "base" ? std::string(" (a load on the base does no work)") : ""));
-            load.link = it->second;
-            if (!ld["force"] && !ld["torque"]) r.fail(ld, "a load needs a 'force', a 'torque' or both");
-            if (ld["at"] && !ld["force"]) r.fail(ld["at"], "'at' is the point of a force: this load has no 'force'");
-            if (ld["force"]) load.force = r.vector3(ld["force"], parameter_table, "force");
-            if (ld["at"]) load.point = r.vector3(ld["at"], parameter_table, "load point");
-            if (ld["torque"]) load.torque = r.vector3(ld["torque"], parameter_table, "torque");
-            if (ld["axes"]) {
-                const std::string axes = ld["axes"].IsScalar() ? ld["axes"].Scalar() : "";
-                if (axes != "base" && axes != "link") r.fail(ld["axes"], "axes must be 'base' or 'link'");
-                load.link_axes = axes == "link";
+    void read_frames() {
+        // Extra frames, each fixed to a link: names distinct from the links' and each other's.
+        if (root["frames"] && !root["frames"].IsNull()) {
+            const YAML::Node frames = root["frames"];
+            if (!frames.IsSequence()) r.fail(frames, "frames must be a list");
+            std::set<std::string> frame_names = link_names;
+            for (size_t i = 0; i < frames.size(); ++i) {
+                const YAML::Node fn = frames[i];
+                r.require_map(fn, "a frame");
+                r.allow_keys(fn, {"name", "parent", "origin"}, "a frame");
+                Frame frame;
+                frame.where = r.at(fn);
+                if (!fn["name"]) r.fail(fn, "frame " + std::to_string(m.frames.size() + 1) + " has no 'name'");
+                frame.name = r.identifier(fn["name"], "frame name");
+                if (frame.name == "base" || link_index.count(frame.name))
+                    r.fail(fn["name"], "frame name '" + frame.name + "' is already the name of a link");
+                if (!frame_names.insert(frame.name).second) r.fail(fn["name"], "duplicate frame name '" + frame.name + "'");
+                if (!fn["parent"]) r.fail(fn, "frame '" + frame.name + "' has no 'parent' (the link it is fixed to)");
+                const std::string parent = r.scalar(fn["parent"], "parent");
+                auto it = link_index.find(parent);
+                if (it == link_index.end())
+                    r.fail(fn["parent"], "parent '" + parent + "' of frame '" + frame.name + "' is not a link" +
+                                             (parent == "base" ? " (a frame is fixed to a link; the base frame is the identity)" : ""));
+                frame.parent = it->second;
+                frame.origin = fn["origin"] ? read_origin(fn["origin"], parameter_table) : Transform::identity();
+                m.frames.push_back(std::move(frame));
             }
-            m.loads.push_back(std::move(load));
         }
     }
 
-    // Parameters that nothing uses (a typo in a name, a leftover): a warning at each.
-    {
-        const std::vector<ex> used = m.expressions();
-        for (const Parameter& p : m.parameters) {
-            auto uses = [&](const ex& e) { return e.has(p.symbol); };
-            const bool is_used = std::any_of(used.begin(), used.end(), uses);
-            if (!is_used && parameter_nodes.count(p.name))
-                m.warnings.push_back(ModelWarning{r.at(parameter_nodes.at(p.name)),
-                                                  "parameter '" + p.name + "' is not used by the model: it does not enter the dynamics"});
+    void read_gravity() {
+        // Gravity.
+        if (root["gravity"]) {
+            m.gravity = r.vector3(root["gravity"], parameter_table, "gravity");
+        } else {
+            const bool added = !parameter_table.count("g");
+            if (added) {
+                const Parameter p = standard_gravity_parameter("acceleration of gravity (added: the model names no gravity)");
+                parameter_table["g"] = p.symbol;
+                m.parameters.push_back(p);
+            }
+            m.gravity = Vec3{0, 0, -GiNaC::ex_to<GiNaC::symbol>(parameter_table["g"])};
+            if (added)
+                m.warnings.push_back(ModelWarning{r.at(root),
+                                                  "the model gives no 'gravity' and no parameter g: gravity is [0, 0, -g] "
+                                                  "with a parameter g = 9.81 added (write 'gravity: [0, 0, 0]' for none)"});
         }
     }
 
-    // Physical checks on the defaults.
-    const GiNaC::exmap defaults = m.default_values();
-    for (size_t i = 0; i < m.links.size(); ++i) {
-        const YAML::Node ln = links[i];
-        const Link& link = m.links[i];
-        if (auto mass = at_defaults(link.mass, defaults); mass && *mass < 0)
-            r.fail(ln["mass"], "negative mass of link '" + link.name + "' (" + std::to_string(*mass) + ")");
-        if (!link.has_inertia) continue;
-        // izz alone is the whole tensor for a link that only turns about its z axis
-        // (a planar model's links): nothing else of it enters the dynamics.
-        const bool only_izz = izz_only.count(link.name) > 0;
-        if (only_izz && turns_about_own_z(m, i, defaults)) continue;
-        const std::string problem = inertia_problem(link.inertia, defaults);
-        if (problem.empty()) continue;
-        std::string message = "inertia of link '" + link.name + "' " + problem;
-        if (only_izz)
-            message += "; only izz is given, which is enough only for a link that turns about its own z axis alone "
-                       "(every revolute joint between it and the base parallel to that axis, as in a planar model): "
-                       "give ixx and iyy too";
-        if (!allow_inconsistent_inertia)
-            r.fail(ln["inertia"], message + "; to use it as given, set 'allow_inconsistent_inertia: true' in the model "
-                                            "or pass --allow-inconsistent-inertia");
-        m.warnings.push_back(ModelWarning{r.at(ln["inertia"]), message + "; used as given (inconsistent inertia allowed)"});
+    void read_loads() {
+        // Loads: forces through points of links and torques on them.
+        if (root["loads"]) {
+            const YAML::Node loads = root["loads"];
+            if (!loads.IsSequence()) r.fail(loads, "loads must be a list");
+            std::map<std::string, int> index;
+            for (size_t i = 0; i < m.links.size(); ++i) index[m.links[i].name] = static_cast<int>(i);
+            for (size_t k = 0; k < loads.size(); ++k) {
+                const YAML::Node ld = loads[k];
+                r.require_map(ld, "a load");
+                r.allow_keys(ld, {"link", "force", "at", "torque", "axes"}, "a load");
+                Load load;
+                load.where = r.at(ld);
+                if (!ld["link"]) r.fail(ld, "load " + std::to_string(k + 1) + " has no 'link'");
+                const std::string name = r.identifier(ld["link"], "link name");
+                const auto it = index.find(name);
+                if (it == index.end())
+                    r.fail(ld["link"], "load on link '" + name + "', which does not exist" +
+                                           (name == "base" ? std::string(" (a load on the base does no work)") : ""));
+                load.link = it->second;
+                if (!ld["force"] && !ld["torque"]) r.fail(ld, "a load needs a 'force', a 'torque' or both");
+                if (ld["at"] && !ld["force"]) r.fail(ld["at"], "'at' is the point of a force: this load has no 'force'");
+                if (ld["force"]) load.force = r.vector3(ld["force"], parameter_table, "force");
+                if (ld["at"]) load.point = r.vector3(ld["at"], parameter_table, "load point");
+                if (ld["torque"]) load.torque = r.vector3(ld["torque"], parameter_table, "torque");
+                if (ld["axes"]) {
+                    const std::string axes = ld["axes"].IsScalar() ? ld["axes"].Scalar() : "";
+                    if (axes != "base" && axes != "link") r.fail(ld["axes"], "axes must be 'base' or 'link'");
+                    load.link_axes = axes == "link";
+                }
+                m.loads.push_back(std::move(load));
+            }
+        }
     }
-    std::stable_sort(m.warnings.begin(), m.warnings.end(), [](const ModelWarning& a, const ModelWarning& b) {
-        return std::make_pair(a.where.line, a.where.column) < std::make_pair(b.where.line, b.where.column);
-    });
-    resolve_couplings(m);
-    m.index_coordinates();
-    if (m.coordinate_links.empty()) r.fail(links, "the model has no moving joint");
-    return m;
+
+    void warn_unused_parameters() {
+        // Parameters that nothing uses (a typo in a name, a leftover): a warning at each.
+        {
+            const std::vector<ex> used = m.expressions();
+            for (const Parameter& p : m.parameters) {
+                auto uses = [&](const ex& e) { return e.has(p.symbol); };
+                const bool is_used = std::any_of(used.begin(), used.end(), uses);
+                if (!is_used && parameter_nodes.count(p.name))
+                    m.warnings.push_back(ModelWarning{r.at(parameter_nodes.at(p.name)),
+                                                      "parameter '" + p.name + "' is not used by the model: it does not enter the dynamics"});
+            }
+        }
+    }
+
+    void check_physics() {
+        // Physical checks on the defaults.
+        const GiNaC::exmap defaults = m.default_values();
+        for (size_t i = 0; i < m.links.size(); ++i) {
+            const YAML::Node ln = links[i];
+            const Link& link = m.links[i];
+            if (auto mass = at_defaults(link.mass, defaults); mass && *mass < 0)
+                r.fail(ln["mass"], "negative mass of link '" + link.name + "' (" + std::to_string(*mass) + ")");
+            if (!link.has_inertia) continue;
+            // izz alone is the whole tensor for a link that only turns about its z axis
+            // (a planar model's links): nothing else of it enters the dynamics.
+            const bool only_izz = izz_only.count(link.name) > 0;
+            if (only_izz && turns_about_own_z(m, i, defaults)) continue;
+            const std::string problem = inertia_problem(link.inertia, defaults);
+            if (problem.empty()) continue;
+            std::string message = "inertia of link '" + link.name + "' " + problem;
+            if (only_izz)
+                message += "; only izz is given, which is enough only for a link that turns about its own z axis alone "
+                           "(every revolute joint between it and the base parallel to that axis, as in a planar model): "
+                           "give ixx and iyy too";
+            if (!allow_inconsistent_inertia)
+                r.fail(ln["inertia"], message + "; to use it as given, set 'allow_inconsistent_inertia: true' in the model "
+                                                "or pass --allow-inconsistent-inertia");
+            m.warnings.push_back(ModelWarning{r.at(ln["inertia"]), message + "; used as given (inconsistent inertia allowed)"});
+        }
+    }
+
+    void finish() {
+        std::stable_sort(m.warnings.begin(), m.warnings.end(), [](const ModelWarning& a, const ModelWarning& b) {
+            return std::make_pair(a.where.line, a.where.column) < std::make_pair(b.where.line, b.where.column);
+        });
+        resolve_couplings(m);
+        m.index_coordinates();
+        if (m.coordinate_links.empty()) r.fail(links, "the model has no moving joint");
+    }
+
+    Reader r;
+    const ModelOptions& options;
+    YAML::Node root, links;
+    Model m;
+    bool allow_inconsistent_inertia = false;
+    GiNaC::symtab table;            // the parameters and the coordinates (and their rates), by name
+    GiNaC::symtab parameter_table;  // the parameters alone (geometry and inertia do not depend on q)
+    std::map<std::string, YAML::Node> parameter_nodes;
+    std::set<std::string> link_names{"base"};
+    std::set<std::string> coordinate_names;
+    std::set<std::string> izz_only;  // links whose inertia gives izz alone
+    std::map<std::string, int> link_index;
+};
+
+}  // namespace
+
+Model parse_model(const std::string& text, const std::string& filename, const ModelOptions& options) {
+    return ModelFileParser(text, filename, options).run();
 }
 
 Model load_model(const std::string& path, const ModelOptions& options) {
