@@ -344,6 +344,169 @@ const char* type_name(int type) {
     }
 }
 
+
+// Where an element of the file is, for messages.
+struct Where {
+    const UrdfText& text;
+    const std::string& file;
+    SourceLocation link(const std::string& name) const { return text.location(file, text.element("link", name)); }
+    SourceLocation joint(const std::string& name) const { return text.location(file, text.element("joint", name)); }
+};
+
+// urdfdom accepts joints that close a loop (a link its own parent, a link that is the
+// child of two joints, or a chain back to an ancestor), on which the walks of
+// parse_urdf would never end: an error at the joint that closes it.
+void check_tree(const urdf::ModelInterface& urdf, const UrdfText& index_of_text, const Where& where) {
+    std::map<std::string, std::string> parent_joint_of;  // link -> the first joint (in the file) naming it child
+    std::vector<urdf::JointSharedPtr> joints;
+    for (const auto& [name, joint] : urdf.joints_) joints.push_back(joint);
+    std::stable_sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) {
+        return index_of_text.element("joint", a->name) < index_of_text.element("joint", b->name);
+    });
+    for (const auto& joint : joints) {
+        if (joint->parent_link_name == joint->child_link_name)
+            throw ModelError(where.joint(joint->name), "joint '" + joint->name + "' closes a loop through link '" +
+                                                           joint->child_link_name + "' (a URDF describes a tree)");
+        const auto [first, fresh] = parent_joint_of.emplace(joint->child_link_name, joint->name);
+        if (!fresh)
+            throw ModelError(where.joint(joint->name), "link '" + joint->child_link_name + "' is the child of joint '" +
+                                                           first->second + "' and of joint '" + joint->name +
+                                                           "' (a URDF describes a tree)");
+    }
+    for (const auto& [name, link] : urdf.links_) {
+        size_t steps = 0;
+        for (urdf::LinkConstSharedPtr l = link->getParent(); l; l = l->getParent())
+            if (++steps > urdf.links_.size())
+                throw ModelError(where.joint(link->parent_joint->name),
+                                 "joint '" + link->parent_joint->name + "' closes a loop through link '" + name +
+                                     "' (a URDF describes a tree)");
+    }
+
+}
+
+// The links kept, parents before children: the chain from the root to --tip, or
+// every link below the root (--root, or the URDF's), depth first, children in the
+// order of their joints in the file.
+std::vector<urdf::LinkConstSharedPtr> kept_links(const urdf::ModelInterface& urdf, const UrdfOptions& options,
+                                                 const UrdfText& index_of_text, const Where& where) {
+    const std::string& file = where.file;
+    urdf::LinkConstSharedPtr root = urdf.getRoot();
+    if (!options.root.empty()) {
+        root = urdf.getLink(options.root);
+        if (!root) throw ModelError(SourceLocation{file, 0, 0}, "--root: the URDF has no link '" + options.root + "'");
+    }
+    if (!root) throw ModelError(SourceLocation{file, 0, 0}, "the URDF has no root link");
+    std::vector<urdf::LinkConstSharedPtr> kept;
+    if (!options.tip.empty()) {
+        urdf::LinkConstSharedPtr tip = urdf.getLink(options.tip);
+        if (!tip) throw ModelError(SourceLocation{file, 0, 0}, "--tip: the URDF has no link '" + options.tip + "'");
+        for (urdf::LinkConstSharedPtr l = tip; l != root; l = l->getParent()) {
+            if (!l->getParent())
+                throw ModelError(where.link(options.tip), "--tip: link '" + options.tip + "' is not below the root link '" +
+                                                              root->name + "'");
+            kept.insert(kept.begin(), l);
+        }
+        if (kept.empty()) throw ModelError(where.link(options.tip), "--tip: link '" + options.tip + "' is the root link");
+    } else {
+        std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& l) {
+            std::vector<urdf::LinkSharedPtr> children = l->child_links;
+            std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
+                return index_of_text.element("joint", a->parent_joint->name) <
+                       index_of_text.element("joint", b->parent_joint->name);
+            });
+            for (const auto& c : children) {
+                kept.push_back(c);
+                visit(c);
+            }
+        };
+        visit(root);
+    }
+
+    return kept;
+}
+
+// One kept URDF link with its parent joint, as a model link: the joint (its type,
+// name, axis, mimic), the placement, and the inertial (its tensor checked).
+Link read_link(const urdf::LinkConstSharedPtr& ul, const Where& where, const ModelOptions& model_options,
+               UrdfNames& link_names, UrdfNames& coordinate_names, const std::map<std::string, int>& index,
+               std::vector<ModelWarning>& warnings) {
+    const urdf::JointConstSharedPtr uj = ul->parent_joint;
+    const SourceLocation jw = where.joint(uj->name);
+    if (uj->type == urdf::Joint::FLOATING || uj->type == urdf::Joint::PLANAR || uj->type == urdf::Joint::UNKNOWN)
+        throw ModelError(jw, "joint '" + uj->name + "' is " + type_name(uj->type) +
+                                 ": only revolute, continuous, prismatic and fixed joints are supported "
+                                 "(eomgen models fixed-base mechanisms; pick a sub-chain with --root/--tip)");
+    if (uj->mimic && uj->type == urdf::Joint::FIXED)
+        warnings.push_back(ModelWarning{jw, "fixed joint '" + uj->name + "' mimics joint '" +
+                                                  uj->mimic->joint_name + "': a fixed joint does not move, "
+                                                  "the <mimic> is ignored"});
+    Link link;
+    link.where = where.link(ul->name);
+    link.name = link_names.take(ul->name);
+    if (link.name != ul->name) link.source_name = ul->name;
+    const auto parent = index.find(ul->getParent()->name);
+    link.parent = parent == index.end() ? -1 : parent->second;
+
+    Joint& j = link.joint;
+    j.type = uj->type == urdf::Joint::PRISMATIC ? JointType::Prismatic
+             : uj->type == urdf::Joint::FIXED   ? JointType::Fixed
+                                                : JointType::Revolute;
+    j.axis = Vec3{0, 0, 1};
+    if (j.type != JointType::Fixed) {
+        j.name = coordinate_names.take(uj->name);
+        if (j.name != uj->name) j.source_name = uj->name;
+        j.q = GiNaC::symbol(j.name);
+        j.qd = GiNaC::symbol(j.name + "_dot");
+        j.qdd = GiNaC::symbol(j.name + "_ddot");
+        j.axis = unit_axis(exact_vector(uj->axis, jw, "axis"), jw, uj->name);
+        if (uj->mimic) {  // resolved with the whole model (model/joint_coupling.hpp)
+            Coupling c;
+            c.leader = uj->mimic->joint_name;
+            c.multiplier = exact_number(uj->mimic->multiplier, jw, "mimic multiplier");
+            c.offset = exact_number(uj->mimic->offset, jw, "mimic offset");
+            c.where = jw;
+            j.mimic = c;
+        }
+    } else {
+        j.name = identifier_from(uj->name);
+        if (j.name != uj->name) j.source_name = uj->name;
+    }
+    link.placement = PlacementKind::Origin;
+    link.pre = transform_of(uj->parent_to_joint_origin_transform, jw, "joint origin");
+    link.post = Transform::identity();
+
+    link.inertia = mat3_zero();
+    if (const auto& in = ul->inertial) {
+        const SourceLocation& lw = link.where;
+        link.mass = exact_number(in->mass, lw, "mass");
+        link.com = exact_vector(in->origin.position, lw, "inertial origin xyz");
+        const Mat3 I{{{exact_number(in->ixx, lw, "ixx"), exact_number(in->ixy, lw, "ixy"), exact_number(in->ixz, lw, "ixz")},
+                      {exact_number(in->ixy, lw, "ixy"), exact_number(in->iyy, lw, "iyy"), exact_number(in->iyz, lw, "iyz")},
+                      {exact_number(in->ixz, lw, "ixz"), exact_number(in->iyz, lw, "iyz"), exact_number(in->izz, lw, "izz")}}};
+        const Mat3 R = rotation_of(in->origin.rotation);
+        link.inertia = is_identity(R) ? I : mul(mul(R, I), transpose(R));
+        for (auto& row : link.inertia)
+            for (auto& e : row) e = e.expand();
+        link.has_inertia = true;
+        if (GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(link.mass)).is_negative())
+            throw ModelError(lw, "negative mass of link '" + ul->name + "'");
+        if (const std::string problem = inertia_problem(link.inertia, {}); !problem.empty()) {
+            const std::string message = "inertia of link '" + ul->name + "' " + problem;
+            // A published tensor that breaks the triangle inequality (CAD rounding,
+            // a box estimate) still gives a positive definite M: a warning. One that
+            // is not positive semi-definite is no rigid body's.
+            const bool triangle = problem.rfind("breaks the triangle inequality", 0) == 0;
+            if (model_options.allow_inconsistent_inertia)
+                warnings.push_back(ModelWarning{lw, message + "; used as given (inconsistent inertia allowed)"});
+            else if (triangle && !model_options.strict_inertia)
+                warnings.push_back(ModelWarning{lw, message + "; used as given (--strict-inertia refuses it)"});
+            else
+                throw ModelError(lw, message + "; to use it as given, pass --allow-inconsistent-inertia");
+        }
+    }
+    return link;
+}
+
 }  // namespace
 
 Model parse_urdf(const std::string& text, const std::string& file, const UrdfOptions& options,
@@ -376,73 +539,9 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     if (!urdf || !errors.empty())
         throw ModelError(urdfdom_error_location(index_of_text, file, errors),
                          "not a valid URDF file (urdfdom: " + (errors.empty() ? std::string("no details") : errors) + ")");
-    auto link_where = [&](const std::string& name) {
-        return index_of_text.location(file, index_of_text.element("link", name));
-    };
-    auto joint_where = [&](const std::string& name) {
-        return index_of_text.location(file, index_of_text.element("joint", name));
-    };
-
-    // urdfdom accepts joints that close a loop (a link its own parent, a link that
-    // is the child of two joints, or a chain back to an ancestor), on which the
-    // walks below would never end.
-    std::map<std::string, std::string> parent_joint_of;  // link -> the first joint (in the file) naming it child
-    std::vector<urdf::JointSharedPtr> joints;
-    for (const auto& [name, joint] : urdf->joints_) joints.push_back(joint);
-    std::stable_sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) {
-        return index_of_text.element("joint", a->name) < index_of_text.element("joint", b->name);
-    });
-    for (const auto& joint : joints) {
-        if (joint->parent_link_name == joint->child_link_name)
-            throw ModelError(joint_where(joint->name), "joint '" + joint->name + "' closes a loop through link '" +
-                                                           joint->child_link_name + "' (a URDF describes a tree)");
-        const auto [first, fresh] = parent_joint_of.emplace(joint->child_link_name, joint->name);
-        if (!fresh)
-            throw ModelError(joint_where(joint->name), "link '" + joint->child_link_name + "' is the child of joint '" +
-                                                           first->second + "' and of joint '" + joint->name +
-                                                           "' (a URDF describes a tree)");
-    }
-    for (const auto& [name, link] : urdf->links_) {
-        size_t steps = 0;
-        for (urdf::LinkConstSharedPtr l = link->getParent(); l; l = l->getParent())
-            if (++steps > urdf->links_.size())
-                throw ModelError(joint_where(link->parent_joint->name),
-                                 "joint '" + link->parent_joint->name + "' closes a loop through link '" + name +
-                                     "' (a URDF describes a tree)");
-    }
-
-    // The base link and the links kept (parents before children).
-    urdf::LinkConstSharedPtr root = urdf->getRoot();
-    if (!options.root.empty()) {
-        root = urdf->getLink(options.root);
-        if (!root) throw ModelError(SourceLocation{file, 0, 0}, "--root: the URDF has no link '" + options.root + "'");
-    }
-    if (!root) throw ModelError(SourceLocation{file, 0, 0}, "the URDF has no root link");
-    std::vector<urdf::LinkConstSharedPtr> kept;
-    if (!options.tip.empty()) {
-        urdf::LinkConstSharedPtr tip = urdf->getLink(options.tip);
-        if (!tip) throw ModelError(SourceLocation{file, 0, 0}, "--tip: the URDF has no link '" + options.tip + "'");
-        for (urdf::LinkConstSharedPtr l = tip; l != root; l = l->getParent()) {
-            if (!l->getParent())
-                throw ModelError(link_where(options.tip), "--tip: link '" + options.tip + "' is not below the root link '" +
-                                                              root->name + "'");
-            kept.insert(kept.begin(), l);
-        }
-        if (kept.empty()) throw ModelError(link_where(options.tip), "--tip: link '" + options.tip + "' is the root link");
-    } else {
-        std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& l) {
-            std::vector<urdf::LinkSharedPtr> children = l->child_links;
-            std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
-                return index_of_text.element("joint", a->parent_joint->name) <
-                       index_of_text.element("joint", b->parent_joint->name);
-            });
-            for (const auto& c : children) {
-                kept.push_back(c);
-                visit(c);
-            }
-        };
-        visit(root);
-    }
+    const Where where{index_of_text, file};
+    check_tree(*urdf, index_of_text, where);
+    const std::vector<urdf::LinkConstSharedPtr> kept = kept_links(*urdf, options, index_of_text, where);
 
     Model m;
     // The robot's name names the generated namespace: one C++ can declare.
@@ -459,87 +558,16 @@ Model parse_urdf(const std::string& text, const std::string& file, const UrdfOpt
     std::map<std::string, int> index;  // URDF link name -> model link
     UrdfNames link_names({"base"}), coordinate_names({});
     for (const auto& ul : kept) {
-        const urdf::JointConstSharedPtr uj = ul->parent_joint;
-        const SourceLocation jw = joint_where(uj->name);
-        if (uj->type == urdf::Joint::FLOATING || uj->type == urdf::Joint::PLANAR || uj->type == urdf::Joint::UNKNOWN)
-            throw ModelError(jw, "joint '" + uj->name + "' is " + type_name(uj->type) +
-                                     ": only revolute, continuous, prismatic and fixed joints are supported "
-                                     "(eomgen models fixed-base mechanisms; pick a sub-chain with --root/--tip)");
-        if (uj->mimic && uj->type == urdf::Joint::FIXED)
-            m.warnings.push_back(ModelWarning{jw, "fixed joint '" + uj->name + "' mimics joint '" +
-                                                      uj->mimic->joint_name + "': a fixed joint does not move, "
-                                                      "the <mimic> is ignored"});
-        Link link;
-        link.where = link_where(ul->name);
-        link.name = link_names.take(ul->name);
-        if (link.name != ul->name) link.source_name = ul->name;
-        const auto parent = index.find(ul->getParent()->name);
-        link.parent = parent == index.end() ? -1 : parent->second;
-
-        Joint& j = link.joint;
-        j.type = uj->type == urdf::Joint::PRISMATIC ? JointType::Prismatic
-                 : uj->type == urdf::Joint::FIXED   ? JointType::Fixed
-                                                    : JointType::Revolute;
-        j.axis = Vec3{0, 0, 1};
-        if (j.type != JointType::Fixed) {
-            j.name = coordinate_names.take(uj->name);
-            if (j.name != uj->name) j.source_name = uj->name;
-            j.q = GiNaC::symbol(j.name);
-            j.qd = GiNaC::symbol(j.name + "_dot");
-            j.qdd = GiNaC::symbol(j.name + "_ddot");
-            j.axis = unit_axis(exact_vector(uj->axis, jw, "axis"), jw, uj->name);
-            if (uj->mimic) {  // resolved with the whole model (model/joint_coupling.hpp)
-                Coupling c;
-                c.leader = uj->mimic->joint_name;
-                c.multiplier = exact_number(uj->mimic->multiplier, jw, "mimic multiplier");
-                c.offset = exact_number(uj->mimic->offset, jw, "mimic offset");
-                c.where = jw;
-                j.mimic = c;
-            }
-        } else {
-            j.name = identifier_from(uj->name);
-            if (j.name != uj->name) j.source_name = uj->name;
-        }
-        link.placement = PlacementKind::Origin;
-        link.pre = transform_of(uj->parent_to_joint_origin_transform, jw, "joint origin");
-        link.post = Transform::identity();
-
-        link.inertia = mat3_zero();
-        if (const auto& in = ul->inertial) {
-            const SourceLocation& lw = link.where;
-            link.mass = exact_number(in->mass, lw, "mass");
-            link.com = exact_vector(in->origin.position, lw, "inertial origin xyz");
-            const Mat3 I{{{exact_number(in->ixx, lw, "ixx"), exact_number(in->ixy, lw, "ixy"), exact_number(in->ixz, lw, "ixz")},
-                          {exact_number(in->ixy, lw, "ixy"), exact_number(in->iyy, lw, "iyy"), exact_number(in->iyz, lw, "iyz")},
-                          {exact_number(in->ixz, lw, "ixz"), exact_number(in->iyz, lw, "iyz"), exact_number(in->izz, lw, "izz")}}};
-            const Mat3 R = rotation_of(in->origin.rotation);
-            link.inertia = is_identity(R) ? I : mul(mul(R, I), transpose(R));
-            for (auto& row : link.inertia)
-                for (auto& e : row) e = e.expand();
-            link.has_inertia = true;
-            if (GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(link.mass)).is_negative())
-                throw ModelError(lw, "negative mass of link '" + ul->name + "'");
-            if (const std::string problem = inertia_problem(link.inertia, {}); !problem.empty()) {
-                const std::string message = "inertia of link '" + ul->name + "' " + problem;
-                // A published tensor that breaks the triangle inequality (CAD rounding,
-                // a box estimate) still gives a positive definite M: a warning. One that
-                // is not positive semi-definite is no rigid body's.
-                const bool triangle = problem.rfind("breaks the triangle inequality", 0) == 0;
-                if (model_options.allow_inconsistent_inertia)
-                    m.warnings.push_back(ModelWarning{lw, message + "; used as given (inconsistent inertia allowed)"});
-                else if (triangle && !model_options.strict_inertia)
-                    m.warnings.push_back(ModelWarning{lw, message + "; used as given (--strict-inertia refuses it)"});
-                else
-                    throw ModelError(lw, message + "; to use it as given, pass --allow-inconsistent-inertia");
-            }
-        }
+        Link link = read_link(ul, where, model_options, link_names, coordinate_names, index, m.warnings);
         index[ul->name] = static_cast<int>(m.links.size());
         m.links.push_back(std::move(link));
     }
     resolve_couplings(m);
     m.index_coordinates();
-    if (m.coordinate_links.empty())
-        throw ModelError(link_where(root->name), "the URDF (below link '" + root->name + "') has no moving joint");
+    if (m.coordinate_links.empty()) {
+        const std::string root = options.root.empty() ? urdf->getRoot()->name : options.root;  // (kept_links checked it)
+        throw ModelError(where.link(root), "the URDF (below link '" + root + "') has no moving joint");
+    }
     return m;
 }
 
