@@ -68,17 +68,14 @@ nlohmann::ordered_json regressor_json(const Model& model, const Regressor& r, co
     return out;
 }
 
-}  // namespace
-
-std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options) {
+// The model's part: name, title, method, coordinates (passive, coupled), the file's
+// names, the parameters and gravity.
+nlohmann::ordered_json model_json(const Model& model, Method method, GinacSyntax& str) {
     const int n = model.dof();
-    // Operands in structural order: the same result, the same text (ginac_syntax.hpp).
-    CanonicalOrder order;
-    GinacSyntax str(order);
     nlohmann::ordered_json j;
     j["name"] = model.name;
     if (!model.title.empty()) j["title"] = model.title;
-    j["method"] = method_name(d.method);
+    j["method"] = method_name(method);
     std::vector<std::string> coords;
     for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
     j["coordinates"] = coords;
@@ -114,6 +111,16 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
     j["parameters"] = params;
     j["gravity"] = {str(model.gravity[0]), str(model.gravity[1]), str(model.gravity[2])};
 
+    return j;
+}
+
+// The results: T, V, M, H, G, D, Q, C, tau (shared subexpressions when the result is
+// not small), the Newton–Euler reactions and lecture 2's coefficients of H, into `j`.
+void dynamics_json(nlohmann::ordered_json& j, const Model& model, const Dynamics& d, const JsonOptions& options,
+                   GinacSyntax& str) {
+    const int n = model.dof();
+    std::vector<std::string> coords;
+    for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
     // Collect every output, share subexpressions when the result is not small.
     std::vector<ex> all;
     all.push_back(d.T);
@@ -199,6 +206,16 @@ std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& 
             j["coriolis_pairs"] = pairs;
         }
     }
+}
+
+}  // namespace
+
+std::string emit_json(const Model& model, const Dynamics& d, const JsonOptions& options) {
+    // Operands in structural order: the same result, the same text (ginac_syntax.hpp).
+    CanonicalOrder order;
+    GinacSyntax str(order);
+    nlohmann::ordered_json j = model_json(model, d.method, str);
+    dynamics_json(j, model, d, options, str);
     if (options.linearization) j["linearization"] = linearization_json(*options.linearization, str);
     if (options.regressor && options.base) j["regressor"] = regressor_json(model, *options.regressor, *options.base, options.adaptive, str);
     return j.dump(2) + "\n";
