@@ -1,4 +1,4 @@
-// Derivation time and result sizes (issue 2, issue 5): the planar n-link arm,
+// Derivation time and result sizes: the planar n-link arm,
 // n = 2 ... 10, and PUMA 560 with every length and inertial parameter symbolic,
 // by Lagrange–Euler and by Newton–Euler (planar n <= 7 there: its simplified form
 // grows about fourfold per link, 21 s at n = 8). Counters: operation counts of M (lower

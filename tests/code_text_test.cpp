@@ -1,6 +1,6 @@
 // Input text inside generated code and documents (emitters/code_text.hpp): no title,
 // doc string or file name can end a comment or a literal, start a line of code or
-// markup, or make a file unreadable, in any emitter (issue 31). Unit tests of the
+// markup, or make a file unreadable, in any emitter. Unit tests of the
 // escapes, then every output of `eomgen derive` for a model whose file name, title
 // and doc strings hold newlines, comment terminators, quotes, backslashes, trigraphs,
 // markup and bidirectional overrides: each compiled, imported, run or typeset by its

@@ -29,7 +29,7 @@ TEST(compare, CloseAcceptsWhatIsClose) {
     EXPECT_FALSE(close(v2(1, 1), MatrixXd::Ones(2, 2), 1e-9)) << "shapes differ";
 }
 
-// Issue 11: [1, NaN] used to pass against [1, 1] (maxCoeff drops the NaN).
+// A regression: [1, NaN] used to pass against [1, 1] (maxCoeff drops the NaN).
 TEST(compare, CloseRejectsNaNAndInfOnEitherSide) {
     for (const double bad : {kNaN, kInf, -kInf}) {
         SCOPED_TRACE(bad);
@@ -59,7 +59,7 @@ TEST(compare, RelErrIsInfiniteForNaNAndInf) {
     EXPECT_DOUBLE_EQ(rel_err(0.5, 0.25), 0.25);  // scale max(1, |ref|)
 }
 
-// Issue 11: `worst = std::max(worst, e)` stays 0 when every e is NaN.
+// A regression: `worst = std::max(worst, e)` stays 0 when every e is NaN.
 TEST(compare, WorstOfKeepsNaN) {
     double plain = 0, safe = 0;
     for (int k = 0; k < 3; ++k) {

@@ -1,4 +1,4 @@
-// Hostile input (issue 15): files written to crash, hang or mislead eomgen are
+// Hostile input: files written to crash, hang or mislead eomgen are
 // refused with `FILE:LINE:COL: error: ...` and exit status 2, quickly, and no
 // output is written. Malformed models with one located error each are in
 // tests/malformed/ (model_parser_test); this file has what needs more than a
@@ -595,7 +595,7 @@ TEST(hostile_input_expression, NestedPowersParseQuickly) {
 
 namespace {
 
-// Two or three links of the same formula in every length (issue 31's "nested
+// Two or three links of the same formula in every length (the "nested
 // binomials": a short formula that stands for millions of terms once multiplied out).
 std::string formula_model(const std::string& formula, int links) {
     std::string s = "name: blow\ngravity: [0, 0, -g]\nparameters:\n  a: 1.01\n  b: 0.2\n  c: 0.3\n  d: 0.1\n"
@@ -660,7 +660,7 @@ TEST(hostile_input_expression, SymbolHeavyFormulasKeepTheResultsShared) {
 }
 
 // ---------------------------------------------------------------------------
-// Input files are read with a bound (model/input_file.hpp, issue 31): a device is
+// Input files are read with a bound (model/input_file.hpp): a device is
 // refused before it is read, a pipe that runs on at its size limit, each at the file
 // with exit status 2, quickly.
 
@@ -697,7 +697,7 @@ TEST(hostile_input_files, PipesAreReadUpToTheirLimit) {
 }
 
 // ---------------------------------------------------------------------------
-// Limits for batch use (issue 31): --max-seconds and --max-memory stop a derivation
+// Limits for batch use: --max-seconds and --max-memory stop a derivation
 // with a clear error, exit status 2, and nothing written (a random 9-joint CAD chain
 // takes about 3.5 s and 200 MB here).
 

@@ -371,7 +371,7 @@ TEST(Identification, exam_bad_csv_is_located) {
 
 }  // namespace
 
-// Numbers are finite or refused (issue 31): weights that differ by more than 1e12 are
+// Numbers are finite or refused: weights that differ by more than 1e12 are
 // refused, weights of any common size are the same as 1; velocities whose squares
 // overflow and times so close that the estimated accelerations overflow are refused
 // at their line of the file, exit 2, no JSON.

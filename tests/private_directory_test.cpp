@@ -1,5 +1,5 @@
 // The cache of compiled dynamics is opened once and used through its descriptor
-// (system/private_directory.hpp, issue 31): what is refused and why, and a race
+// (system/private_directory.hpp): what is refused and why, and a race
 // in which another thread swaps the cache for a planted directory, again and again,
 // while the dynamics are loaded from it: the planted library never runs.
 #include <gtest/gtest.h>
@@ -99,7 +99,7 @@ TEST(private_directory, RefusesWhatOthersCouldChange) {
     fs::remove_all(dir);
 }
 
-// The race of issue 31: checked by its path, then loaded by its path again, the cache
+// The race: checked by its path, then loaded by its path again, the cache
 // could be swapped in between for a directory holding a planted library (with its
 // hash), whose constructor ran (once in 260 tries). Here a thread swaps the cache
 // with such a directory (not private: mode 0755, so refused whenever it is the one

@@ -1,8 +1,8 @@
-// eomgen simulate (issue 6): trajectory profiles, open-loop replay of
+// eomgen simulate: trajectory profiles, open-loop replay of
 // inverse-dynamics torques (lecture 2's demo), drift under noise and parameter
 // mismatch against PD and computed-torque control, energy of free motion, the
 // energy balance net of the work of torques and loads and of what damping and
-// friction dissipated (issue 13), the CSV and PNG outputs, the summary table and
+// friction dissipated, the CSV and PNG outputs, the summary table and
 // usage errors.
 //
 // Every run shares one cache of compiled model dynamics under the build tree, so

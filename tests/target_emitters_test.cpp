@@ -270,7 +270,7 @@ TEST(target_emitters, random_chain_5_joints) {
 
 // Names as long as CAD exports write them: two 55-character coordinates (their
 // _ddot names are longer than MATLAB's 63 characters) and a 64-character parameter.
-// The MATLAB emitter once appended '_' to such names forever (issue 31).
+// The MATLAB emitter once appended '_' to such names forever.
 TEST(target_emitters, names_longer_than_matlab_allows) {
     const std::string a(55, 'a'), b = std::string(54, 'b') + "2", length = "link_length_" + std::string(52, 'x');
     ASSERT_EQ(length.size(), 64u);

@@ -187,7 +187,7 @@ const char* const kArmInertia =
     "inertia of link 'arm' breaks the triangle inequality: principal moments 0.01, 0.02, 0.05, and 0.01 + 0.02 < 0.05 "
     "(each principal moment must be at most the sum of the other two)";
 
-// A published tensor that breaks the triangle inequality is a warning (issue 30);
+// A published tensor that breaks the triangle inequality is a warning;
 // --strict-inertia makes it the error a YAML model gives.
 TEST(urdf_import, InconsistentInertiaIsAWarningOrWithStrictInertiaAnError) {
     const std::string path = urdf_path("inconsistent_inertia.urdf");
@@ -239,7 +239,7 @@ TEST(urdf_import, AllowInconsistentInertiaFlagThroughTheProgram) {
 }
 
 // ---------------------------------------------------------------------------
-// Published descriptions (issue 30): the classes that stopped 45 of 71 of them, each
+// Published descriptions: the classes that stopped 45 of 71 of them, each
 // in a small file of tests/urdf/.
 
 // tau and M of `path` read with `options` against KDL's tree solver on the URDF itself
@@ -479,7 +479,7 @@ TEST(urdf_import, PublishedDescriptionsAgreeWithKdlTree) {
 
 namespace {
 
-// urdfdom's errors are located at the element they name (issue 31): a visual without
+// urdfdom's errors are located at the element they name: a visual without
 // geometry, a revolute joint without limits, a joint of no known type.
 TEST(urdf_import, UrdfdomErrorsAreLocatedAtTheElementTheyName) {
     struct Case {

@@ -1,4 +1,4 @@
-// Names that the generated C++ header cannot use (issue 15): a model's name becomes
+// Names that the generated C++ header cannot use: a model's name becomes
 // a namespace, its parameters members of Parameters, its coordinates local
 // variables. A C++ keyword, a macro of the C or C++ library or of the compiler
 // (errno, EOF, M_PI, linux), a name reserved to the implementation or to eomgen

@@ -1,4 +1,4 @@
-// What a parameter's `latex:` name may contain (issue 15): it is pasted into the
+// What a parameter's `latex:` name may contain: it is pasted into the
 // LaTeX document, so a name such as \input{/etc/passwd} or \def\x{\x}\x would be
 // run by pdflatex. Only math names are accepted: ASCII letters, digits, spaces,
 // _ ^ { } ' , . ( ) [ ] + - * / | = with balanced braces, the spacing commands

@@ -1,5 +1,5 @@
 // Bounds on a YAML model file, checked on the parser's events before any node tree
-// is built or walked (issue 15): a hostile file must not crash eomgen or make it
+// is built or walked: a hostile file must not crash eomgen or make it
 // walk a graph exponentially larger than the text ("billion laughs").
 #pragma once
 

@@ -1,4 +1,4 @@
-# libFuzzer harnesses (issue 15), built with -DEOMGEN_FUZZ=ON and clang; run them
+# libFuzzer harnesses, built with -DEOMGEN_FUZZ=ON and clang; run them
 # with tests/fuzz/run_fuzzers.sh. They link eomgen_fuzz_model, the model sources
 # (and the few simplification sources they use) compiled again with the sanitizers;
 # eomgen_core is left as it is.

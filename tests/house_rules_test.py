@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""House rules that a reader of the source relies on (docs/design.md, "House rules"):
+no text of the project cites an issue number or a file that users do not have (the
+tracker and the maintainers' notes are not shipped). Fails naming the file and the
+line.
+
+usage: house_rules_test.py SOURCE_DIR
+"""
+import pathlib
+import re
+import sys
+
+CHECKED = ["src", "include", "tests", "templates", "docs", "scripts", "bench", "cmake", ".ci"]
+TOP_FILES = ["README.md", "CMakeLists.txt"]
+# Third-party text kept unchanged (published robot descriptions, fuzz inputs).
+SKIPPED = ["tests/urdf/published", "tests/fuzz/corpus"]
+SUFFIXES = {".cpp", ".hpp", ".h", ".in", ".md", ".txt", ".cmake", ".sh", ".py", ".yaml", ".urdf", ".xml", ""}
+RULES = [
+    (re.compile(r"\b[Ii]ssues? #?\d+\b"), "cites an issue number (say what the code does and why instead)"),
+    (re.compile(r"\.\./shared\b|\bcontract\.md\b"), "points to a file users do not have"),
+]
+
+
+def problems_of(source_dir: str) -> list:
+    root = pathlib.Path(source_dir)
+    paths = [root / f for f in TOP_FILES if (root / f).is_file()]
+    for d in CHECKED:
+        if (root / d).is_dir():
+            paths += [p for p in sorted((root / d).rglob("*")) if p.is_file()]
+    problems = []
+    for path in paths:
+        rel = path.relative_to(root).as_posix()
+        if any(rel.startswith(s) for s in SKIPPED) or path.suffix not in SUFFIXES or rel == "tests/house_rules_test.py":
+            continue
+        try:
+            lines = path.read_text(encoding="utf-8").splitlines()
+        except UnicodeDecodeError:
+            continue
+        for number, line in enumerate(lines, 1):
+            for pattern, what in RULES:
+                if pattern.search(line):
+                    problems.append(f"{rel}:{number}: {what}: {line.strip()[:100]}")
+    return problems
+
+
+def self_test() -> None:
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        (pathlib.Path(d) / "src").mkdir()
+        (pathlib.Path(d) / "src" / "a.cpp").write_text("// fine\n// the race of issue 31\n// see ../shared/x\n")
+        found = problems_of(d)
+        assert len(found) == 2 and found[0].startswith("src/a.cpp:2:") and found[1].startswith("src/a.cpp:3:"), found
+
+
+def main(source_dir: str) -> int:
+    self_test()
+    problems = problems_of(source_dir)
+    for p in problems:
+        print(p, file=sys.stderr)
+    if problems:
+        print(f"house rules: {len(problems)} line(s) against them", file=sys.stderr)
+        return 1
+    print("house rules: kept")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1]))
