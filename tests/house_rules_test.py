@@ -52,17 +52,7 @@ def self_test() -> None:
         assert len(found) == 2 and found[0].startswith("src/a.cpp:2:") and found[1].startswith("src/a.cpp:3:"), found
 
 
-def main(source_dir: str) -> int:
-    self_test()
-    problems = problems_of(source_dir)
-    for p in problems:
-        print(p, file=sys.stderr)
-    if problems:
-        print(f"house rules: {len(problems)} line(s) against them", file=sys.stderr)
-        return 1
-    print("house rules: kept")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1]))
+    sys.path.insert(0, str(pathlib.Path(__file__).parent))
+    from rule_check import run
+    sys.exit(run(self_test, problems_of, sys.argv[1], "house rules: {count} line(s) against them", "house rules: kept"))

@@ -64,17 +64,7 @@ def self_test() -> None:
         assert "src/widgets/" in found[1], found
 
 
-def main(source_dir: str) -> int:
-    self_test()
-    problems = problems_of(source_dir)
-    for p in problems:
-        print(p, file=sys.stderr)
-    if problems:
-        print(f"layer rule: {len(problems)} include(s) against docs/design.md", file=sys.stderr)
-        return 1
-    print("layer rule: every include of src/ follows docs/design.md")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1]))
+    sys.path.insert(0, str(pathlib.Path(__file__).parent))
+    from rule_check import run
+    sys.exit(run(self_test, problems_of, sys.argv[1], "layer rule: {count} include(s) against docs/design.md", "layer rule: every include of src/ follows docs/design.md"))
