@@ -16,6 +16,7 @@
 #include <regex>
 #include <string>
 
+#include "dynamics/base_parameters.hpp"
 #include "dynamics/composite_rigid_body.hpp"
 #include "dynamics/lagrange.hpp"
 #include "dynamics/newton_euler.hpp"
@@ -170,6 +171,45 @@ TEST_F(Fixture, ProgramsOfTheGeneratedCodeAgreeWithTheFullTree) {
                     ASSERT_NEAR(jac[24 * l + 6 * j + 3 + r], w(r), 1e-7) << "Jw, link " << l << ", column " << j;
                 }
             }
+        }
+    }
+}
+
+// The base parameters of the coupled hand: as many as the rank of its regressor
+// stacked over random states (the coupling makes fewer parameters identifiable than
+// the full tree has), and Y_base π_base reproduces τ of the full tree reduced.
+TEST_F(Fixture, BaseParametersAreTheRankOfTheReducedRegressor) {
+    const Regressor r = standard_regressor(coupled);
+    const BaseParameters b = base_parameters(coupled, r);
+    const Program Y_program = standard_regressor_program(coupled);
+    const size_t cols = r.standard.size();
+    constexpr int states = 24;
+    MatrixXd W(4 * states, cols);
+    for (int n = 0; n < states; ++n) {
+        const std::vector<double> Y = test::program_values(Y_program, point(random_state()));
+        for (int i = 0; i < 4; ++i)
+            for (size_t c = 0; c < cols; ++c) W(4 * n + i, static_cast<Eigen::Index>(c)) = Y[i * cols + c];
+    }
+    Eigen::JacobiSVD<MatrixXd> svd(W);
+    const VectorXd sv = svd.singularValues();
+    int rank = 0;
+    for (Eigen::Index k = 0; k < sv.size(); ++k) rank += sv(k) > 1e-9 * sv(0);
+    EXPECT_EQ(static_cast<int>(b.parameters.size()), rank);
+    // Y_base is the columns `independent` of Y; π_base a combination of the standard
+    // parameters, here at their values.
+    GiNaC::exmap values;
+    for (const auto& sp : r.standard) values[sp.symbol] = test::evaluate(sp.value, coupled.default_values());
+    std::vector<double> pi_base;
+    for (const auto& e : b.parameters) pi_base.push_back(test::evaluate(e, values));
+    for (int n = 0; n < 5; ++n) {
+        const State s = random_state();
+        const std::vector<double> Y = test::program_values(Y_program, point(s));
+        const VectorXd tau = k.S.transpose() * test::rne(reference, k.S * s.q + k.c, k.S * s.qd, k.S * s.qdd);
+        for (int i = 0; i < 4; ++i) {
+            double y = 0;
+            for (size_t c = 0; c < pi_base.size(); ++c)
+                y += Y[i * cols + static_cast<size_t>(b.independent[c])] * pi_base[c];
+            ASSERT_NEAR(y, tau(i), 1e-8 * (1 + tau.norm())) << "row " << i << ", state " << n;
         }
     }
 }
