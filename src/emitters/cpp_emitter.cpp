@@ -1,5 +1,7 @@
 #include "emitters/cpp_emitter.hpp"
 
+#include "emitters/cpp_declared_names.hpp"
+
 #include <array>
 #include <functional>
 #include <cctype>
@@ -21,25 +23,35 @@ namespace {
 
 // Names the generated code declares itself; a coordinate with one of these names
 // is read as q[i] instead of getting a local variable of its own name.
-const std::set<std::string> kReserved = {
-    "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "L", "dof", "Vector", "Matrix",
-    "Parameters", "Scalar", "VectorT", "MatrixT", "ParametersT", "Eigen", "std", "detail", "mass_matrix", "bias",
-    "gravity", "coriolis", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy",
-    "inverse_dynamics_derivatives", "forward_dynamics_derivatives", "forward_dynamics_terms", "dtau_dq", "dtau_dqd",
-    "dtau_pair", "lanes",
-    "dqdd_dq", "dqdd_dqd", "dqdd_dtau", "X", "c", "Q", "f_ext", "frame", "n_links", "n_frames", "frame_names",
-    "Wrenches", "WrenchesT", "frame_pose", "frame_jacobian", "frame_jacobian_dot_qd", "center_of_mass", "J",
-    "frame_poses", "frame_jacobians", "FramePoses", "FramePosesT", "FrameJacobians", "FrameJacobiansT", "n_standard",
-    "n_base", "standard_parameter_names", "base_parameter_expressions", "standard_parameters", "base_parameters",
-    "regressor", "base_regressor", "adaptive_regressor", "adaptive_base_regressor", "qd_r", "qdd_r", "auto",
+// The names a body of the header may meet besides the templates' own declarations
+// (read from the templates, cpp_declared_names.hpp): the arguments, results and
+// locals this emitter writes, the namespaces the bodies name, the C++ keywords, and
+// the elementary functions (declared in the bodies with `using std::NAME;`).
+const std::set<std::string> kBodyNames = {
+    "q", "qd", "qdd", "tau", "p", "M", "H", "G", "C", "h", "T", "V", "L", "X", "c", "Q", "J", "f_ext", "frame",
+    "dtau_dq", "dtau_dqd", "dtau_pair", "lanes", "dqdd_dq", "dqdd_dqd", "dqdd_dtau", "forward_dynamics_terms",
+    "qd_r", "qdd_r", "Eigen", "std", "auto",
     "break", "case", "char", "const",
     "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline",
     "int", "long", "register", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
     "union", "unsigned", "void", "volatile", "while", "class", "delete", "new", "this", "template", "typename",
     "namespace", "using", "operator", "private", "public", "protected", "virtual", "friend", "true", "false",
     "try", "catch", "throw", "bool", "and", "or", "not", "xor",
-    // the elementary functions, declared in the bodies with `using std::NAME;`
     "sin", "cos", "tan", "sqrt", "exp", "log", "pow", "abs", "tanh", "sinh", "cosh", "asin", "acos", "atan", "atan2"};
+
+// Names a coordinate's local may not take: kBodyNames and every name the templates declare.
+const std::set<std::string>& reserved_names() {
+    static const std::set<std::string> names = [] {
+        std::set<std::string> all = kBodyNames;
+        for (const char* t : {cpp_header_template(), regressor_template(), base_regressor_template(),
+                              adaptive_regressor_template()}) {
+            const std::set<std::string> declared = cpp_declared_names(t);
+            all.insert(declared.begin(), declared.end());
+        }
+        return all;
+    }();
+    return names;
+}
 
 // The function arguments a body may read (p is always an argument).
 enum Arg { ArgQ = 1, ArgQd = 2, ArgQdd = 4, ArgP = 8 };
@@ -57,7 +69,7 @@ public:
     explicit Emitter(const CodePlan& plan) : plan_(plan), model_(plan.model), n_(plan.model.dof()) {
         for (int i = 0; i < n_; ++i) {
             const Joint& j = model_.coordinate(i);
-            const bool local = !kReserved.count(j.name);
+            const bool local = !reserved_names().count(j.name);
             const std::string idx = "[" + std::to_string(i) + "]";
             coordinate_names_.push_back({local ? j.name : "q" + idx, local ? j.name + "_dot" : "qd" + idx,
                                          local ? j.name + "_ddot" : "qdd" + idx});
