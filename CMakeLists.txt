@@ -10,7 +10,10 @@ endif()
 
 option(EOMGEN_BUILD_TESTS "Build the test suite" ON)
 option(EOMGEN_BUILD_BENCH "Build the benchmarks" ON)
-option(EOMGEN_WERROR "Treat warnings in the project's own code (src/, tests/, bench/, generated headers) as errors" ON)
+# Off for users who build the package (a newer compiler's new warning must not stop
+# their build); on in the project's own builds and CI (scripts/test.sh). The header
+# checkers (tests/) compile the generated headers with -Werror either way.
+option(EOMGEN_WERROR "Treat warnings in the project's own code (src/, tests/, bench/) as errors" OFF)
 
 # Warnings of the project's own targets (third-party headers come in as SYSTEM
 # includes: the imported GiNaC, Eigen and yaml-cpp targets, KDL in tests/).
@@ -19,9 +22,25 @@ if(EOMGEN_WERROR)
   list(APPEND EOMGEN_WARNING_FLAGS -Werror)
 endif()
 option(EOMGEN_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+option(EOMGEN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EOMGEN_BUILD_EXAMPLES "Build the examples (examples/)" ON)
 
 include(GNUInstallDirs)
+
+# The sanitizer build (tests/sanitize/, tests/fuzz/): one instrumented library for the
+# sanitized tests and the fuzzers alike. With EOMGEN_FUZZ every unit also carries
+# libFuzzer's coverage counters (-fsanitize=fuzzer-no-link); the fuzz targets add
+# libFuzzer itself at their link.
+if(EOMGEN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "EOMGEN_FUZZ needs clang (libFuzzer): CC=clang-14 CXX=clang++-14 cmake ... -DEOMGEN_FUZZ=ON")
+endif()
+if(EOMGEN_SANITIZE OR EOMGEN_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(EOMGEN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
@@ -58,6 +77,13 @@ target_compile_definitions(eomgen_core PUBLIC
   $<BUILD_INTERFACE:EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates">)
 target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(eomgen_core PRIVATE ${EOMGEN_WARNING_FLAGS})
+# GiNaC's headers are about 90,000 lines, and nearly every source includes them
+# (directly or through model/model.hpp): parsed once, into a precompiled header.
+# The sanitizer build (tests/sanitize/configure_sanitized_build.sh) compiles the same
+# sources without it (CMAKE_DISABLE_PRECOMPILE_HEADERS), so that a source that
+# forgets an include still fails there.
+target_precompile_headers(eomgen_core PRIVATE <ginac/ginac.h> <string> <vector> <map> <set> <sstream> <algorithm>
+                                              <functional> <optional> <stdexcept>)
 # The simulator loads compiled model dynamics (src/simulation/compiled_dynamics.cpp).
 target_link_libraries(eomgen_core PUBLIC ${CMAKE_DL_LIBS})
 # The frames of the generated files, embedded into the binary (no files needed at run time).

@@ -8,7 +8,8 @@ packages=(
   liburdfdom-dev libboost-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev valgrind time
   util-linux zlib1g  # setarch and a library to preload (tests/determinism_test.sh)
-  clang clang-14 libclang-rt-14-dev llvm-14  # libFuzzer, sanitizers and llvm-symbolizer (tests/fuzz/run_fuzzers.sh)
+  clang clang-14 libclang-rt-14-dev llvm-14  # libFuzzer, sanitizers and llvm-symbolizer (tests/sanitize, tests/fuzz)
+  clang-format  # the house style (.clang-format; git clang-format)
   procps  # pgrep and pkill (tests/cleanup_on_signal_test.sh)
   texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
   poppler-utils gnuplot-nox

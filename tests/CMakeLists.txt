@@ -79,11 +79,12 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp_emitter_check_scalar
 # simplification, which is slow for them and irrelevant to the generated code).
 # The scalar types (float, Boost.Interval, AutoDiffScalar) are instantiated for the
 # models of EOMGEN_SCALAR_CHECKS only: the instantiations are the same code paths on
-# every model, and compiling them takes minutes per model (a tree, friction, DH, the
-# 7-joint arm, extra frames and random chains cover them). The other checkers skip
+# every model, and compiling them takes minutes per model (a tree, friction, the
+# 7-joint arm, extra frames and a random chain cover
+# them; PUMA 560's instantiations, 70 s of compiling, repeated the 7-joint arm's). The other checkers skip
 # CppEmitterCheck.ScalarTemplatesAgreeWithDouble and check the derivatives against
 # central differences alone.
-set(EOMGEN_SCALAR_CHECKS two_link_planar three_link_planar puma560 gripper kuka_iiwa7 random_chain_1)
+set(EOMGEN_SCALAR_CHECKS two_link_planar three_link_planar gripper kuka_iiwa7 random_chain_1)
 # The shipped models' checkers are compiled at -O2, as users build the headers (the
 # optimiser's warnings, such as -Wmaybe-uninitialized; and on x86-64 the double
 # overloads' AVX2 variant with the fused multiply-adds that GCC forms from -O2 on, so

@@ -159,7 +159,7 @@ TEST(AdaptiveRegressor, check_is_the_standard_regressor_at_qd_r_qd_and_qdd_r_qdd
             const std::vector<double> yr = Yr(s.x), y = Y(s.x);
             for (size_t e = 0; e < y.size(); ++e) {
                 worst = eomgen::test::worst_of(worst, eomgen::test::rel_err(yr[e], y[e]));
-                differs = std::max(differs, std::abs(general[e] - y[e]));
+                differs = eomgen::test::worst_of(differs, std::abs(general[e] - y[e]));
             }
         }
         EXPECT_LE(worst, 1e-12);
@@ -193,7 +193,7 @@ TEST(AdaptiveRegressor, check_projected_axes_and_programs_equal_carried_wrenches
             ASSERT_EQ(ypc.size(), y.size());
             ASSERT_EQ(ypp.size(), y.size());
             for (size_t e = 0; e < y.size(); ++e) {
-                largest = std::max(largest, std::abs(y[e]));
+                largest = eomgen::test::worst_of(largest, std::abs(y[e]));
                 for (double v : {yp[e], ypc[e], ypp[e]})
                     worst = eomgen::test::worst_of(worst, eomgen::test::rel_err(v, y[e]));
             }
@@ -258,7 +258,7 @@ TEST(AdaptiveRegressor, check_implied_C_makes_Mdot_minus_2C_skew_symmetric) {
             const MatrixXd Mdot = (implied(xp, false) - implied(xm, false)) / (2 * h);
             const MatrixXd N = Mdot - 2 * implied(s.x, true);
             worst = eomgen::test::worst_of(worst, (N + N.transpose()).norm() / std::max(1.0, Mdot.norm()));
-            largest = std::max(largest, N.norm());
+            largest = eomgen::test::worst_of(largest, N.norm());
         }
         EXPECT_LE(worst, 1e-6);
         if (largest > 1e-3) ++nontrivial;

@@ -640,7 +640,7 @@ TEST(CppEmitterCheck, RegressorReproducesInverseDynamics) {
     // below 1e-10 of the largest is zero, as the base-parameter step takes it (a
     // product with cos(1.5707963268) = -5.1e-12 has no effect worth identifying).
     double largest = 0;
-    for (int c = 0; c < n_standard; ++c) largest = std::max(largest, stacked.col(c).norm());
+    for (int c = 0; c < n_standard; ++c) largest = eomgen::test::worst_of(largest, stacked.col(c).norm());
     for (int c = 0; c < n_standard; ++c) {
         const double norm = stacked.col(c).norm();
         if (norm > 1e-10 * largest) stacked.col(c) /= norm;

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include "support/compare.hpp"
 
 #include "runtime.hpp"  // the generated header of the two-link planar arm (any model has the same detail::sincos)
 
@@ -121,7 +122,7 @@ TEST(CppHeaderSincos, PairsAgreeWithSingleAnglesLaneByLane) {
 #endif
         for (double e : {ulps(s0, sinl(static_cast<long double>(x0))), ulps(c0, cosl(static_cast<long double>(x0))),
                          ulps(s1, sinl(static_cast<long double>(x1))), ulps(c1, cosl(static_cast<long double>(x1)))})
-            worst = std::max(worst, e);
+            worst = eomgen::test::worst_of(worst, e);
     }
     EXPECT_LE(worst, 3.0);
     // One angle out of the range (or not a number): each is its own function's.

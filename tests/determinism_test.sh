@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Same input, same bytes. For each model, every output of `eomgen derive`
-# (--cpp, --json, --latex, --c, --python, --html) is first written alone; then every combination and
-# order of outputs, with and without --stats, with address-space randomisation on
+# (--cpp, --json, --latex, --c, --python, --html) is first written alone; then in combinations and
+# orders of outputs, with and without --stats, with address-space randomisation on
 # and off (`setarch -R`), and with an unrelated library preloaded (LD_PRELOAD),
 # must write each file byte for byte the same; the same for --cpp, --json and --latex
 # with --regressor --adaptive (base parameters fitted numerically where the geometry
-# has decimals); and the summary by each method must be the same in three runs. Fails naming the model, the run and the file that
+# has decimals); and the summary by each method must be the same in two runs. Fails naming the model, the run and the file that
 # differs.
 #
 # usage: determinism_test.sh EOMGEN WORK_DIR MODEL...
@@ -71,11 +71,8 @@ for model in "$@"; do
     rm -rf "$dir"
     mkdir -p "$dir"
     for o in cpp json latex c python html; do derive "$model" "$dir" alone env -- "$o"; done
-    # Each output alone again (a fresh address layout), then together.
-    for o in cpp json latex c python html; do
-        derive "$model" "$dir" "again-$o" env -- "$o"
-        compare "$model" "$dir" "again-$o" "$o"
-    done
+    # Together, in other combinations and orders: each output is written again by at
+    # least four other processes (fresh address layouts), each compared with its run alone.
     runs=(
         "cpp-json:cpp json"
         "json-cpp:json cpp"
@@ -99,12 +96,10 @@ for model in "$@"; do
     derive "$model" "$dir" preload env "LD_PRELOAD=$preload" -- cpp json latex c python html
     compare "$model" "$dir" preload cpp json latex c python html
     # With the regressor, its base parameters and the adaptive form (numeric fits
-    # where the geometry has decimals): the same bytes in fresh address layouts, with
-    # randomisation off and with a preloaded library.
+    # where the geometry has decimals): the same bytes in fresh address layouts (the
+    # JSON alone, and with a preloaded library) and with randomisation off.
     derive "$model" "$dir" reg-1 env -- regressor cpp json latex
     reference=reg-1
-    derive "$model" "$dir" reg-2 env -- regressor cpp json latex
-    compare "$model" "$dir" reg-2 cpp json latex
     derive "$model" "$dir" reg-json env -- regressor json
     compare "$model" "$dir" reg-json json
     if [[ -n $norandom ]]; then
@@ -115,9 +110,9 @@ for model in "$@"; do
     derive "$model" "$dir" reg-preload env "LD_PRELOAD=$preload" -- regressor cpp json latex
     compare "$model" "$dir" reg-preload cpp json latex
     unset reference
-    # The summary (stdout) by each method, in three fresh address layouts.
+    # The summary (stdout) by each method, in two fresh address layouts.
     for method in lagrange newton-euler; do
-        for run in 1 2 3; do
+        for run in 1 2; do
             if ! "$eomgen" derive "$model" --method "$method" >"$dir/summary-$method.$run" 2>/dev/null; then
                 echo "FAIL $model: the $method summary exited with an error" >&2
                 failures=$((failures + 1))

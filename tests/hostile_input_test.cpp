@@ -29,6 +29,7 @@
 #include "support/random_chain.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
+#include "support/compare.hpp"
 
 namespace fs = std::filesystem;
 using eomgen::ModelError;
@@ -654,7 +655,7 @@ TEST(hostile_input_expression, SymbolHeavyFormulasKeepTheResultsShared) {
     for (size_t k = 0; k < inputs.size(); ++k) state.push_back(0.3 + 0.17 * static_cast<double>(k) - 0.05 * static_cast<double>(k * k % 7));
     const std::vector<double> a = el(state), b = en(state);
     double scale = 0;
-    for (double x : a) scale = std::max(scale, std::fabs(x));
+    for (double x : a) scale = eomgen::test::worst_of(scale, std::fabs(x));
     ASSERT_GT(scale, 1.0);
     for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-10 * scale) << k;
 }
@@ -701,6 +702,15 @@ TEST(hostile_input_files, PipesAreReadUpToTheirLimit) {
 // with a clear error, exit status 2, and nothing written (a random 9-joint CAD chain
 // takes about 3.5 s and 200 MB here).
 
+// Whether this test is built with AddressSanitizer (gcc's macro, clang's feature test).
+#if defined(__SANITIZE_ADDRESS__)
+#define EOMGEN_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EOMGEN_TEST_ASAN 1
+#endif
+#endif
+
 TEST(hostile_input_limits, MaxSecondsAndMaxMemoryStopCleanly) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     write(dir + "/chain.yaml", eomgen::test::random_cad_chain_yaml(5, 9));
@@ -717,7 +727,7 @@ TEST(hostile_input_limits, MaxSecondsAndMaxMemoryStopCleanly) {
     // Given after the command's name as well. (Not where eomgen is built with
     // AddressSanitizer, tests/sanitize/: its shadow memory takes terabytes of address
     // space, so any limit of it stops the sanitizer itself.)
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(EOMGEN_TEST_ASAN)
     r = eomgen::test::run_command(eomgen + " derive -q " + dir + "/chain.yaml --max-memory 40 --json " + dir +
                                   "/out.json");
     EXPECT_EQ(r.status, 2) << r.output;

@@ -19,6 +19,20 @@ RULES = [
     (re.compile(r"\b[Ii]ssues? #?\d+\b"), "cites an issue number (say what the code does and why instead)"),
     (re.compile(r"\.\./shared\b|\bcontract\.md\b"), "points to a file users do not have"),
 ]
+# Rules for the tests' and benchmarks' C++ only: a tolerance check must fail on a NaN.
+# std::max(worst, e) keeps `worst` when e is NaN (every comparison with NaN is false)
+# and Eigen's maxCoeff() of an error drops a NaN likewise, so an all-NaN result would
+# pass: accumulate with test::worst_of and compare with test::rel_err or test::close
+# (tests/support/compare.hpp), which map a NaN to +inf.
+TEST_RULES = [
+    (re.compile(r"\b(\w+) = std::max\(\1,"), "accumulates with std::max, which drops a NaN (use test::worst_of)"),
+    (re.compile(r"\([^()]*-[^()]*\)(\.cwiseAbs\(\))?\.maxCoeff\(\)"),
+     "an error's maxCoeff() drops a NaN (use test::rel_err or test::close)"),
+]
+TEST_RULE_DIRS = ["tests/", "bench/"]
+TEST_RULE_SUFFIXES = {".cpp", ".hpp"}
+# Where std::max's NaN behaviour is itself the subject (the NaN-safe helpers and their test).
+TEST_RULE_EXEMPT = ["tests/support/compare.cpp", "tests/compare_test.cpp"]
 
 
 def problems_of(source_dir: str) -> list:
@@ -36,8 +50,12 @@ def problems_of(source_dir: str) -> list:
             lines = path.read_text(encoding="utf-8").splitlines()
         except UnicodeDecodeError:
             continue
+        rules = RULES
+        if (any(rel.startswith(d) for d in TEST_RULE_DIRS) and path.suffix in TEST_RULE_SUFFIXES
+                and rel not in TEST_RULE_EXEMPT):
+            rules = RULES + TEST_RULES
         for number, line in enumerate(lines, 1):
-            for pattern, what in RULES:
+            for pattern, what in rules:
                 if pattern.search(line):
                     problems.append(f"{rel}:{number}: {what}: {line.strip()[:100]}")
     return problems
@@ -50,6 +68,13 @@ def self_test() -> None:
         (pathlib.Path(d) / "src" / "a.cpp").write_text("// fine\n// the race of issue 31\n// see ../shared/x\n")
         found = problems_of(d)
         assert len(found) == 2 and found[0].startswith("src/a.cpp:2:") and found[1].startswith("src/a.cpp:3:"), found
+        (pathlib.Path(d) / "src" / "a.cpp").write_text("worst = std::max(worst, e);\n")
+        (pathlib.Path(d) / "tests").mkdir()
+        (pathlib.Path(d) / "tests" / "t.cpp").write_text(
+            "worst = std::max(worst, e);\nworst = test::worst_of(worst, e);\n"
+            "const double s = std::max(1.0, b.norm());\nerr = (a - b).cwiseAbs().maxCoeff();\n")
+        found = problems_of(d)
+        assert [f.split(":")[:2] for f in found] == [["tests/t.cpp", "1"], ["tests/t.cpp", "4"]], found
 
 
 if __name__ == "__main__":

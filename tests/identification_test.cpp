@@ -20,6 +20,7 @@
 #include "model/model.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
+#include "support/compare.hpp"
 
 namespace {
 
@@ -114,7 +115,7 @@ IdentifyRun identify(const std::string& model, const std::string& csv, const std
 
 double max_abs(const std::vector<double>& v) {
     double m = 0;
-    for (double x : v) m = std::max(m, std::abs(x));
+    for (double x : v) m = eomgen::test::worst_of(m, std::abs(x));
     return m;
 }
 
@@ -212,7 +213,7 @@ TEST(Identification, check_accelerations_by_central_differences) {
     EXPECT_EQ(r.json["samples"].get<int>(), 399);
     double worst = 0;
     for (size_t k = 0; k < truth.size(); ++k)
-        worst = std::max(worst, std::abs(r.json["base"][k]["estimate"].get<double>() - truth[k]));
+        worst = eomgen::test::worst_of(worst, std::abs(r.json["base"][k]["estimate"].get<double>() - truth[k]));
     EXPECT_LT(worst, 1e-2 * max_abs(truth));
     EXPECT_GT(worst, 1e-6 * max_abs(truth));  // the differences are not the file's accelerations
 }

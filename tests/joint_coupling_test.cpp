@@ -277,8 +277,7 @@ TEST_F(Fixture, LockingALeaderFixesItsFollowers) {
 // The program: the summary lists the couplings, the JSON's coordinates are the
 // independent ones and "coupled" gives each joint's leader, multiplier and offset.
 TEST(joint_coupling, SummaryAndJsonReportTheIndependentCoordinates) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "eomgen_joint_coupling_json";
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = test::make_temp_dir("eomgen_joint_coupling_json");
     const std::string path = model_path(true), json = (dir / "out.json").string();
     const auto r = test::run_command(test::eomgen_binary() + " derive '" + path + "' --json '" + json + "'");
     ASSERT_EQ(r.status, 0) << r.output;

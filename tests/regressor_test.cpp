@@ -77,7 +77,7 @@ double worst_against_numeric_rne(const Model& m, const eomgen::ExMatrix& Y_ex, c
         const VectorXd qd = Eigen::Map<VectorXd>(in.values.data() + n, n);
         const VectorXd qdd = Eigen::Map<VectorXd>(in.values.data() + 2 * n, n);
         const VectorXd ref = eomgen::test::inverse_dynamics_full(num, q, qd, qdd);
-        worst = std::max(worst, relative_difference(times(Y(in.values), pi(in.values), n), ref));
+        worst = eomgen::test::worst_of(worst, relative_difference(times(Y(in.values), pi(in.values), n), ref));
     }
     return worst;
 }
@@ -123,7 +123,7 @@ TEST(Regressor, check_projected_axes_equal_carried_wrenches_entry_by_entry) {
             ASSERT_EQ(ypb.size(), ya.size());
             for (size_t e = 0; e < ya.size(); ++e) {
                 const double scale = std::max(1.0, std::abs(ya[e]));
-                largest = std::max(largest, std::abs(ya[e]));
+                largest = eomgen::test::worst_of(largest, std::abs(ya[e]));
                 worst = std::max({worst, std::abs(yb[e] - ya[e]) / scale, std::abs(ypa[e] - ya[e]) / scale,
                                   std::abs(ypb[e] - ya[e]) / scale});
             }

@@ -20,6 +20,7 @@
 #include "support/random_chain.hpp"
 #include "support/run_command.hpp"
 #include "support/test_paths.hpp"
+#include "support/compare.hpp"
 
 namespace {
 
@@ -173,7 +174,7 @@ void expect_close(const std::vector<std::vector<double>>& reference, const std::
         const std::string where = target + " " + kFunctions[l % 8] + " at state " + std::to_string(l / 8);
         ASSERT_EQ(got[l].size(), reference[l].size()) << where;
         double scale = 0;
-        for (double x : reference[l]) scale = std::max(scale, std::fabs(x));
+        for (double x : reference[l]) scale = eomgen::test::worst_of(scale, std::fabs(x));
         for (size_t i = 0; i < reference[l].size(); ++i)
             EXPECT_LE(std::fabs(got[l][i] - reference[l][i]), scale > 0 ? 1e-9 * scale : 1e-12)
                 << where << " entry " << i << ": " << got[l][i] << " vs C++ " << reference[l][i];

@@ -23,6 +23,7 @@
 #include "support/run_command.hpp"
 #include "support/run_csv.hpp"
 #include "support/test_paths.hpp"
+#include "support/compare.hpp"
 
 using namespace eomgen;
 
@@ -70,8 +71,8 @@ void check_run(const Model& model, const Table& t, const std::vector<bool>& actu
             }
         }
         const Eigen::VectorXd id = test::inverse_dynamics_full(nm, q, qd, qdd);
-        scale = std::max(scale, id.cwiseAbs().maxCoeff());
-        worst_row = std::max(worst_row, (id - tau).cwiseAbs().maxCoeff());
+        scale = eomgen::test::worst_of(scale, id.cwiseAbs().maxCoeff());
+        worst_row = eomgen::test::worst_of(worst_row, eomgen::test::max_abs_err(id, tau));
     }
     EXPECT_LT(worst_row, 1e-7 * scale);
     // E(t) − E(0) = ∫ τ·q̇ dt (no damping in these models), by the trapezoidal rule
@@ -89,7 +90,7 @@ void check_run(const Model& model, const Table& t, const std::vector<bool>& actu
         work += 0.5 * (power(t.rows[k - 1]) + power(t.rows[k])) * (t.rows[k][0] - t.rows[k - 1][0]);
         const double E = t.rows[k][T] + t.rows[k][V];
         energy_scale = std::max({energy_scale, std::abs(E), std::abs(work)});
-        worst_energy = std::max(worst_energy, std::abs(E - E0 - work));
+        worst_energy = eomgen::test::worst_of(worst_energy, std::abs(E - E0 - work));
     }
     EXPECT_LT(worst_energy, 1e-4 * energy_scale);
     // The run's own balance (its W_tau integrated with the state) closes to the
@@ -97,7 +98,7 @@ void check_run(const Model& model, const Table& t, const std::vector<bool>& actu
     // no work in, and these models neither dissipate nor carry loads.
     double worst_balance = 0;
     for (const auto& row : t.rows) {
-        worst_balance = std::max(worst_balance, std::abs(row[T] + row[V] - E0 - row[t.column("W_tau")]));
+        worst_balance = eomgen::test::worst_of(worst_balance, std::abs(row[T] + row[V] - E0 - row[t.column("W_tau")]));
         EXPECT_EQ(row[t.column("W_loads")], 0.0);
         EXPECT_EQ(row[t.column("E_dissipated")], 0.0);
     }
@@ -122,8 +123,8 @@ TEST(Underactuated, CartPoleComputedTorqueCartFollowsPlanPoleSwingsFreely) {
     // The cart on its plan (quintic from 0 to 0.5), the pole swinging.
     double worst = 0, swing = 0;
     for (const auto& row : t.rows) {
-        worst = std::max(worst, std::abs(row[t.column("x")] - row[t.column("x_ref")]));
-        swing = std::max(swing, std::abs(row[t.column("theta")] - M_PI));
+        worst = eomgen::test::worst_of(worst, std::abs(row[t.column("x")] - row[t.column("x_ref")]));
+        swing = eomgen::test::worst_of(swing, std::abs(row[t.column("theta")] - M_PI));
     }
     EXPECT_LT(worst, 1e-6);
     EXPECT_NEAR(t.rows.back()[t.column("x")], 0.5, 1e-6);
@@ -143,7 +144,7 @@ TEST(Underactuated, CartPolePdAndOpenLoopKeepThePassiveTorqueZero) {
         EXPECT_EQ(t.rows.front()[t.column("theta")], 3.0);
         // With an exact model the actuated acceleration is the planned one: on the plan.
         double worst = 0;
-        for (const auto& row : t.rows) worst = std::max(worst, std::abs(row[t.column("x")] - row[t.column("x_ref")]));
+        for (const auto& row : t.rows) worst = eomgen::test::worst_of(worst, std::abs(row[t.column("x")] - row[t.column("x_ref")]));
         EXPECT_LT(worst, 1e-5) << controller;
     }
 }

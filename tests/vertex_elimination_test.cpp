@@ -21,6 +21,7 @@
 #include "support/program_values.hpp"
 #include "support/random_chain.hpp"
 #include "support/test_paths.hpp"
+#include "support/compare.hpp"
 
 namespace eomgen {
 namespace {
@@ -86,7 +87,7 @@ std::vector<symbol> coordinates_and_velocities(const Model& model) {
 
 double largest(const std::vector<double>& v) {
     double m = 0;
-    for (double x : v) m = std::max(m, std::abs(x));
+    for (double x : v) m = eomgen::test::worst_of(m, std::abs(x));
     return m;
 }
 

@@ -1,6 +1,7 @@
 // How eomgen::api::derive reads a model and derives its equations of motion
 // (docs/library-api.md). The same choices as `eomgen derive MODEL` and its options
-// --method, --simplify, --root, --tip and --allow-inconsistent-inertia.
+// --method, --simplify, --regressor, --adaptive, --linearize, --at, --root, --tip,
+// --allow-inconsistent-inertia, --strict-inertia, --lock and --lock-subtree.
 #pragma once
 
 #include <string>
@@ -12,6 +13,9 @@ namespace eomgen::api {
 enum class Method {
     Lagrange,     ///< Lagrange–Euler (the default)
     NewtonEuler,  ///< recursive Newton–Euler; the JSON also gets the joint reactions
+    /// both: the Lagrange results, and whether the two derivations agree (symbolically
+    /// for small models, numerically for all): api::agreement, Result::methods_agree
+    Both,
 };
 
 /// Whether the result is brought to the lecture's compact form (`--simplify`).
@@ -37,6 +41,16 @@ struct Options {
     /// joint and every joint below are made fixed at 0 (`--lock-subtree`).
     std::vector<std::string> locks;
     std::vector<std::string> locked_subtrees;
+    /// The inertial-parameter regressor tau = Y pi and the base parameters
+    /// (`--regressor`), in the summary, the JSON, the LaTeX document and the C++
+    /// header; with `adaptive` also its adaptive-control form (`--adaptive`).
+    bool regressor = false;
+    bool adaptive = false;
+    /// Small oscillations about the equilibrium `linearize_at` (`--linearize --at`:
+    /// NAME=VALUE,...; coordinates not named are 0), in the summary, the JSON and the
+    /// documents.
+    bool linearize = false;
+    std::string linearize_at;
 };
 
 /// What eomgen::api::cpp_header puts into the generated header (`--bake`, `--namespace`).

@@ -1,37 +1,15 @@
 // eomgen derive [MODEL] [--json FILE] [--stats] ...
-#include <chrono>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/model_input.hpp"
 #include "cli/output_file.hpp"
-#include "dynamics/lagrange.hpp"
-#include "dynamics/method_agreement.hpp"
-#include "dynamics/newton_euler.hpp"
-#include "emitters/c_emitter.hpp"
-#include "emitters/cpp_emitter.hpp"
-#include "emitters/json.hpp"
-#include "emitters/html.hpp"
-#include "emitters/latex.hpp"
-#include "emitters/linearize_summary.hpp"
 #include "emitters/matlab_emitter.hpp"
-#include "emitters/pdf.hpp"
-#include "emitters/python_emitter.hpp"
-#include "dynamics/link_energy.hpp"
-#include "dynamics/linearize.hpp"
-#include "dynamics/adaptive_regressor.hpp"
-#include "dynamics/base_parameters.hpp"
-#include "dynamics/regressor.hpp"
-#include "emitters/regressor_summary.hpp"
-#include "emitters/summary.hpp"
-#include "model/bake.hpp"
+#include "eomgen/eomgen.hpp"
 #include "model/cpp_names.hpp"
-#include "model/expression.hpp"
 #include "model/model_loader.hpp"
-#include "simplification/cse.hpp"
 
 namespace eomgen {
 
@@ -61,17 +39,6 @@ struct DeriveArgs {
     ModelOptions model_options;  // --allow-inconsistent-inertia
 };
 
-// Operation counts of the generated C++ functions (--stats with or without --cpp).
-std::string cpp_stats_text(const CppCode& code) {
-    std::ostringstream s;
-    s << "  generated C++ (per function):\n";
-    for (const auto& f : code.functions)
-        s << "    " << f.function << ": " << f.operations.multiplications << " mul, " << f.operations.additions
-          << " add, " << f.operations.divisions << " div, " << f.operations.calls << " calls, " << f.temporaries
-          << " temporaries (" << f.formulation << ")\n";
-    return s.str();
-}
-
 // The name of the MATLAB file's main function: the file's name without its directory
 // and .m ("" for stdout).
 std::string matlab_stem(const std::string& path) {
@@ -93,52 +60,56 @@ std::vector<std::string> split_names(const std::string& list) {
     return out;
 }
 
-std::string stats_text(const Model& model, const Dynamics& d, double load_seconds) {
-    std::ostringstream s;
-    s << "stats for " << model.name << " (" << model.dof() << " dof, " << method_name(d.method)
-      << (d.simplified ? ", simplified" : ", shared subexpressions") << ")\n";
-    s << "  time: model " << load_seconds * 1e3 << " ms";
-    for (const auto& [phase, t] : d.timings) s << "; " << phase << " " << t * 1e3 << " ms";
-    s << "\n";
-    const int n = model.dof();
-    auto report = [&](const std::string& name, const std::vector<GiNaC::ex>& es) {
-        const Program p = eliminate_common_subexpressions(es);
-        const OperationCount c = count_operations(p);
-        s << "  " << name << ": " << c.multiplications << " mul, " << c.additions << " add, " << c.divisions
-          << " div, " << c.calls << " calls (" << p.temps.size() << " shared subexpressions)\n";
-    };
-    std::vector<GiNaC::ex> M, H(d.H), G(d.G), tau(d.tau);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j <= i; ++j) M.push_back(d.M[i][j]);
-    report("M (lower triangle)", M);
-    report("H", H);
-    report("G", G);
-    report("tau", tau);
-    report("T", {d.T});
-    report("V", {d.V});
-    return s.str();
+// The library's options for what `args` asks.
+api::Options api_options(const DeriveArgs& args) {
+    api::Options o;
+    o.method = args.method == "newton-euler" ? api::Method::NewtonEuler
+               : args.method == "both"       ? api::Method::Both
+                                             : api::Method::Lagrange;
+    o.simplify = args.simplify == "always"  ? api::Simplify::Always
+                 : args.simplify == "never" ? api::Simplify::Never
+                                            : api::Simplify::Auto;
+    o.urdf_root = args.urdf.root;
+    o.urdf_tip = args.urdf.tip;
+    o.allow_inconsistent_inertia = args.model_options.allow_inconsistent_inertia;
+    o.strict_inertia = args.model_options.strict_inertia;
+    o.locks = args.model_options.locks;
+    o.locked_subtrees = args.model_options.locked_subtrees;
+    o.regressor = args.regressor;
+    o.adaptive = args.adaptive;
+    o.linearize = args.linearize;
+    o.linearize_at = args.at;
+    return o;
 }
 
-// The PDF of `tex`. pdflatex typesets Latin text but not every Unicode character: a
-// title or doc string with one it cannot typeset is an error at that text.
-std::string pdf_of(const Model& model, const std::string& tex) {
-    try {
-        return render_pdf(tex);
-    } catch (const PdfError& e) {
-        const std::string what = e.what(), key = "Unicode character ";
-        const size_t at = what.find(key), end = what.find(" (U+", at);
-        if (at == std::string::npos || end == std::string::npos) throw;
-        const std::string character = what.substr(at + key.size(), end - at - key.size());
-        const std::string code = what.substr(end + 2, what.find(')', end) - end - 2);
-        const std::string why = " has the character " + character + " (" + code +
-                                "), which pdflatex cannot typeset (--pdf); --latex writes the document for "
-                                "another TeX engine";
-        if (model.title.find(character) != std::string::npos) throw ModelError(model.title_where, "the title" + why);
-        for (const auto& p : model.parameters)
-            if (p.doc.find(character) != std::string::npos)
-                throw ModelError(p.doc_where, "the doc of parameter '" + p.name + "'" + why);
-        throw;
-    }
+// Loads, derives and writes what `args` asks, through the library's API; the exit status.
+int run_derive(const DeriveArgs& args) {
+    const api::Options options = api_options(args);
+    const api::LoadedModel model = api::load(args.model, options);
+    for (const std::string& w : model.warnings()) std::cerr << w << "\n";
+    check_output_targets({args.json, args.cpp, args.c, args.python, args.matlab, args.latex, args.pdf, args.html},
+                         {args.model});
+    const api::Result r = api::derive(model, options);
+    api::CppOptions code;
+    code.bake = split_names(args.bake);
+    code.namespace_name = args.cpp_namespace;
+    std::vector<PendingOutput> outputs;
+    if (!args.json.empty()) outputs.push_back({args.json, api::json(r)});
+    if (!args.html.empty()) outputs.push_back({args.html, api::html(r)});
+    if (!args.latex.empty()) outputs.push_back({args.latex, api::latex(r)});
+    if (!args.pdf.empty()) outputs.push_back({args.pdf, api::pdf(r)});
+    if (!args.cpp.empty()) outputs.push_back({args.cpp, api::cpp_header(r, code)});
+    if (!args.c.empty()) outputs.push_back({args.c, api::c_header(r, code)});
+    if (!args.python.empty()) outputs.push_back({args.python, api::python_module(r, code)});
+    if (!args.matlab.empty()) outputs.push_back({args.matlab, api::matlab_file(r, matlab_stem(args.matlab), code)});
+    const std::string stats = args.stats ? api::stats(r, code) : "";  // before anything is written: it can fail
+    const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
+    write_outputs(outputs, {args.model});
+    if (!args.quiet && !stdout_taken) std::cout << api::summary(r);
+    std::cerr << stats;
+    if (args.method == "both") (stdout_taken ? std::cerr : std::cout) << api::agreement(r);
+    check_stdout();
+    return r.methods_agree() ? 0 : 1;
 }
 
 }  // namespace
@@ -218,103 +189,7 @@ Command add_derive_command(CLI::App& app) {
     add_model_options(sub, args->model_options);
     Command c;
     c.app = sub;
-    c.run = [args]() -> int {
-        return run_located(args->model, [&]() -> int {
-            const auto t0 = std::chrono::steady_clock::now();
-            const Model model = args->model.empty() ? builtin_model() : load_any_model(args->model, args->urdf, args->model_options);
-            print_warnings(model, std::cerr);
-            check_output_targets({args->json, args->cpp, args->c, args->python, args->matlab, args->latex, args->pdf, args->html},
-                                 {args->model});
-            const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            DeriveOptions options;
-            options.simplify = args->simplify == "always"  ? SimplifyMode::Always
-                               : args->simplify == "never" ? SimplifyMode::Never
-                                                           : SimplifyMode::Auto;
-            const Dynamics d = args->method == "newton-euler" ? derive_newton_euler(model, options)
-                                                              : derive_lagrange(model, options);
-            std::optional<Agreement> agreement;
-            std::string agreement_text;
-            if (args->method == "both") {
-                const Dynamics ne = derive_newton_euler(model, options);
-                AgreementOptions ao;
-                ao.symbolic = model.dof() <= 3 || small_enough_to_simplify(model);
-                agreement = compare_methods(model, d, ne, ao);
-                agreement_text = describe(*agreement, d, ne);
-            }
-            std::optional<RegressorResult> derived_regressor;
-            const Regressor* regressor = nullptr;
-            const BaseParameters* base = nullptr;
-            const AdaptiveRegressor* adaptive = nullptr;
-            double regressor_seconds = 0, adaptive_seconds = 0;
-            if (args->regressor) {
-                const auto tr = std::chrono::steady_clock::now();
-                Regressor r = standard_regressor(model);
-                BaseParameters b = base_parameters(model, r);
-                derived_regressor = RegressorResult{std::move(r), std::move(b), std::nullopt};
-                regressor = &derived_regressor->regressor;
-                base = &derived_regressor->base;
-                const auto ta = std::chrono::steady_clock::now();
-                regressor_seconds = std::chrono::duration<double>(ta - tr).count();
-                if (args->adaptive) {
-                    derived_regressor->adaptive = adaptive_regressor(model, *regressor);
-                    adaptive = &*derived_regressor->adaptive;
-                    adaptive_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
-                }
-            }
-            std::vector<PendingOutput> outputs;
-            std::optional<Linearization> lin;
-            if (args->linearize) lin = linearize(model, d, parse_operating_point(model, args->at));
-            if (!args->json.empty()) {
-                JsonOptions json_options;
-                json_options.linearization = lin ? &*lin : nullptr;
-                json_options.regressor = regressor;
-                json_options.base = base;
-                json_options.adaptive = adaptive;
-                outputs.push_back({args->json, emit_json(model, d, json_options)});
-            }
-            std::optional<DocumentPlan> plan;
-            if (!args->latex.empty() || !args->pdf.empty() || !args->html.empty()) plan = plan_document(model, d);
-            if (!args->html.empty()) outputs.push_back({args->html, emit_html(model, d, *plan, lin ? &*lin : nullptr)});
-            if (!args->latex.empty() || !args->pdf.empty()) {
-                const std::string tex = emit_latex(model, d, *plan, lin ? &*lin : nullptr, regressor, base,
-                                                   adaptive);
-                if (!args->latex.empty()) outputs.push_back({args->latex, tex});
-                if (!args->pdf.empty()) outputs.push_back({args->pdf, pdf_of(model, tex)});
-            }
-            std::optional<CppCode> cpp;
-            if (!args->cpp.empty() || !args->c.empty() || !args->python.empty() || !args->matlab.empty() || args->stats) {
-                const auto bake = resolve_bake_names(model, split_names(args->bake));
-                CodeOptions code;
-                code.bake = bake;
-                code.namespace_name = args->cpp_namespace;
-                code.regressor = args->regressor;
-                code.regressor_derived = derived_regressor ? &*derived_regressor : nullptr;
-                code.adaptive = args->adaptive;
-                const CodePlan plan = plan_code(model, d, code);
-                cpp = emit_cpp(plan);
-                if (!args->cpp.empty()) outputs.push_back({args->cpp, cpp->text});
-                if (!args->c.empty()) outputs.push_back({args->c, emit_c(plan)});
-                if (!args->python.empty()) outputs.push_back({args->python, emit_python(plan)});
-                if (!args->matlab.empty()) {
-                    std::string name = matlab_stem(args->matlab);
-                    if (name.empty()) name = matlab_function_name_problem(model.name).empty() ? model.name : "eom_" + model.name;
-                    outputs.push_back({args->matlab, emit_matlab(plan, name)});
-                }
-            }
-            const bool stdout_taken = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.path == "-"; });
-            write_outputs(outputs, {args->model});
-            if (!args->quiet && !stdout_taken)
-                std::cout << emit_summary(model, d) << (lin ? emit_linearize_summary(model, *lin) : "")
-                          << (regressor ? regressor_summary(model, *regressor, *base, adaptive) : "");
-            if (args->stats) std::cerr << stats_text(model, d, load_seconds);
-            if (args->stats && cpp) std::cerr << cpp_stats_text(*cpp);
-            if (args->stats && regressor) std::cerr << regressor_stats_text(model, *regressor, *base, regressor_seconds,
-                                                                      adaptive, adaptive_seconds);
-            if (agreement) (stdout_taken ? std::cerr : std::cout) << agreement_text;
-            check_stdout();
-            return agreement && !agreement->ok() ? 1 : 0;
-        });
-    };
+    c.run = [args]() -> int { return run_located(args->model, [&] { return run_derive(*args); }); };
     return c;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "eomgen/result.hpp"
 #include "model/model.hpp"
 #include "system/cleanup_on_signal.hpp"
 #include "simplification/inexact_numbers.hpp"
@@ -89,6 +90,9 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const eomgen::ModelError& e) {
         std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const eomgen::api::Error& e) {
+        std::cerr << (e.located() ? "" : "eomgen: error: ") << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "eomgen: error: " << e.what() << "\n";

@@ -23,6 +23,7 @@
 #include "simulation/compiled_dynamics.hpp"
 #include "simulation/plot.hpp"
 #include "simulation/progress_bar.hpp"
+#include "simulation/run_plan.hpp"
 #include "simulation/run_table.hpp"
 #include "simulation/simulation.hpp"
 #include "simulation/summary_table.hpp"
@@ -35,19 +36,8 @@ namespace {
 
 struct SimulateArgs {
     std::string model;
-    std::string from, to, via, via_times, qd0;
-    double duration = 10;
-    std::string profile = "cubic";
-    double cruise = 1.5;
-    std::string controller = "none";
-    std::string gains;
-    double noise = 0;
-    unsigned long seed = 1;
-    std::string mismatch, set;
-    bool damping_free = false, free = false;
-    double rtol = 1e-8, atol = 1e-10;
-    std::string stepper = "dopri5";
-    double rate = 100;
+    RunRequest run;  // the plan, the controller, the integrator (simulation/run_plan.hpp)
+    bool damping_free = false;
     std::string out, plot;
     std::string cache_dir;
     std::string evaluator = "compiled";
@@ -114,186 +104,123 @@ std::string underactuated_method(ControlLaw law) {
     return "free motion";
 }
 
-int run_simulate(const SimulateArgs& args) {
+// The model, as `simulate` runs it.
+Model simulated_model(const SimulateArgs& args) {
     Model model = args.model.empty() ? builtin_model() : load_any_model(args.model, {}, args.model_options);
     check_output_targets({args.out, args.plot}, {args.model});
     print_warnings(model, std::cerr);
     if (args.damping_free)
         for (auto& l : model.links) l.joint.damping.reset();
-    const int n = model.dof();
-    if (n == 0) throw std::invalid_argument(model.name + " has no moving joints to simulate");
+    if (model.dof() == 0) throw std::invalid_argument(model.name + " has no moving joints to simulate");
+    return model;
+}
 
-    // Parameter values: defaults, --set, then the plant's --mismatch factors.
-    const std::vector<double> values = run_parameter_values(model, args.set);
-    const std::vector<double> plant = plant_parameter_values(model, values, args.mismatch);
-    const ValueParser parse(model, values);
-
-    // The plan.
-    SimulationSetup setup;
-    setup.duration = args.duration;
-    if (!(args.duration > 0) || !std::isfinite(args.duration))
-        throw std::invalid_argument("--duration must be positive");
-    if (!(args.rate > 0) || !std::isfinite(args.rate) || args.duration * args.rate > 1e7)
-        throw std::invalid_argument("--rate must be positive (and duration x rate at most 1e7 samples)");
-    if (!(args.noise >= 0) || !std::isfinite(args.noise)) throw std::invalid_argument("--noise must be >= 0");
-    const std::vector<double> from = args.from.empty() ? std::vector<double>(static_cast<size_t>(n), 0.0)
-                                                       : parse.joints("--from", args.from, model);
-    const Profile profile = parse_profile(args.profile);
-    std::vector<bool> actuated;
-    std::string passive_names;
-    for (int i = 0; i < n; ++i) {
-        actuated.push_back(model.coordinate(i).actuated);
-        if (!actuated.back()) passive_names += (passive_names.empty() ? "" : ", ") + model.coordinate(i).name;
-    }
-    const bool underactuated = !passive_names.empty();
-    if (underactuated && std::find(actuated.begin(), actuated.end(), true) == actuated.end() && !args.free)
-        throw std::invalid_argument("every joint of " + model.name + " is passive (actuated: false): there is nothing to "
-                                    "plan; simulate its free motion with --free");
-    setup.actuated = actuated;
-    ControlLaw law = parse_control_law(args.controller);
-    if (args.free) {
-        if (!args.to.empty() || !args.via.empty()) throw std::invalid_argument("--free simulates no plan: drop --to and --via");
-        if (law != ControlLaw::None) throw std::invalid_argument("--free applies no control: drop --controller");
-        law = ControlLaw::Free;
-    } else {
-        if (args.to.empty())
-            throw std::invalid_argument(std::string("--to is required (the goal, one value per ") +
-                                        (underactuated ? "actuated " : "") + "joint), or --free");
-        // The plan lists the actuated joints only; a passive joint's entries stay at
-        // its --from value (the controller never reads them).
-        auto full_point = [&](const std::vector<double>& actuated_values) {
-            std::vector<double> p = from;
-            size_t k = 0;
-            for (int i = 0; i < n; ++i)
-                if (actuated[static_cast<size_t>(i)]) p[static_cast<size_t>(i)] = actuated_values[k++];
-            return p;
-        };
-        std::vector<std::vector<double>> points = {from};
-        if (!args.via.empty())
-            for (auto& p : parse.points("--via", args.via, model, true)) points.push_back(full_point(p));
-        points.push_back(full_point(parse.joints("--to", args.to, model, true)));
-        std::vector<double> times = {0.0};
-        const size_t vias = points.size() - 2;
-        if (!args.via_times.empty()) {
-            const std::vector<double> vt = parse.list("--via-times", args.via_times);
-            if (vt.size() != vias)
-                throw std::invalid_argument("--via-times: expected " + std::to_string(vias) + " times (one per via point), got " +
-                                            std::to_string(vt.size()));
-            for (double t : vt) {
-                if (!(t > times.back()) || !(t < args.duration))
-                    throw std::invalid_argument("--via-times must increase strictly within (0, duration)");
-                times.push_back(t);
-            }
-        } else {
-            for (size_t k = 1; k <= vias; ++k)
-                times.push_back(args.duration * static_cast<double>(k) / static_cast<double>(vias + 1));
-        }
-        times.push_back(args.duration);
-        if (profile == Profile::Trapezoid && !(args.cruise > 1 && args.cruise <= 2))
-            throw std::invalid_argument("--cruise must lie in (1, 2]");
-        setup.plan.emplace(profile, points, times, args.cruise);
-    }
-    if (args.via_times.size() && args.via.empty()) throw std::invalid_argument("--via-times needs --via");
-    if (!args.gains.empty()) {
-        if (law != ControlLaw::PD && law != ControlLaw::ComputedTorque)
-            throw std::invalid_argument("--gains needs --controller pd or computed-torque");
-        const std::vector<double> g = parse.list("--gains", args.gains);
-        if (g.size() != 1 && g.size() != 2) throw std::invalid_argument("--gains: expected kp,kd (or kp alone)");
-        setup.gains.kp = g[0];
-        setup.gains.kd = g.size() == 2 ? g[1] : 2 * std::sqrt(std::max(0.0, g[0]));
-        if (!(setup.gains.kp >= 0) || !(setup.gains.kd >= 0)) throw std::invalid_argument("--gains must be >= 0");
-    }
-    setup.q0 = from;
-    setup.qd0 = args.qd0.empty() ? std::vector<double>(static_cast<size_t>(n), 0.0) : parse.joints("--qd0", args.qd0, model);
-    setup.law = law;
-    setup.rate = args.rate;
-    setup.noise_sigma = args.noise;
-    setup.seed = args.seed;
-    setup.integrator.stepper = parse_stepper(args.stepper);
-    setup.integrator.rtol = args.rtol;
-    setup.integrator.atol = args.atol;
-    if (!(args.rtol > 0) || !(args.atol > 0)) throw std::invalid_argument("--rtol and --atol must be positive");
-    setup.model_parameters = values;
-    setup.plant_parameters = plant;
-
-    // Dynamics: derived once, compiled (or taped), then run.
-    CodeOptions code;
-    code.namespace_name = kNamespace;
-    const CodePlan inputs = plan_code(model, derive_lagrange(model), code);
-    const std::unique_ptr<NumericDynamics> dynamics = make_dynamics(args, inputs);
-    setup.dynamics = dynamics.get();
-    ProgressBar bar("simulating " + model.name);
-    setup.progress = [&](double f) { bar.update(f); };
-    const SimulationResult result = simulate(setup);
-    bar.finish();
-
+// The CSV (--out) and the plot (--plot) of the run.
+std::vector<PendingOutput> run_outputs(const SimulateArgs& args, const Model& model, const SimulationResult& result,
+                                       const std::string& what) {
     std::vector<std::string> names;
     std::vector<bool> prismatic;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < model.dof(); ++i) {
         names.push_back(model.coordinate(i).name);
         prismatic.push_back(model.coordinate(i).type == JointType::Prismatic);
     }
     std::vector<PendingOutput> outputs;
     const std::string csv = run_table_csv(names, result);
     if (!args.out.empty()) outputs.push_back({args.out, csv});
-    const std::string what = args.free ? std::string("free motion")
-                                       : std::string(profile_name(profile)) + " profile, " + control_law_name(law);
     if (!args.plot.empty()) {
+        const RunRequest& r = args.run;
         PlotSpec spec;
         spec.title = "eomgen simulate: " + (model.title.empty() ? model.name : model.title) + " — " + what +
-                     (args.noise > 0 ? ", torque noise " + sci(args.noise) : "") +
-                     (args.mismatch.empty() ? "" : ", mismatch " + args.mismatch);
+                     (r.noise > 0 ? ", torque noise " + sci(r.noise) : "") +
+                     (r.mismatch.empty() ? "" : ", mismatch " + r.mismatch);
         spec.coordinates = names;
         spec.prismatic = prismatic;
-        spec.reference = !args.free;
-        spec.torques = !args.free || args.noise > 0;  // a free run applies no torque but the noise
+        spec.reference = !r.free;
+        spec.torques = !r.free || r.noise > 0;  // a free run applies no torque but the noise
         spec.csv = csv;
         outputs.push_back({args.plot, render_plot(spec)});
     }
-    write_outputs(outputs, {args.model});
-    if (args.quiet) return 0;
+    return outputs;
+}
 
-    std::ostream& out = args.out == "-" ? std::cerr : std::cout;
-    out << "simulated " << model.name << ": " << what << " over " << args.duration << " s, " << result.samples.size()
-        << " samples at " << args.rate << " Hz\n";
-    out << "dynamics: " << dynamics->description() << "\n";
-    if (underactuated && !args.free)
-        out << "underactuated: " << passive_names << " passive (actuated: false): no torque there, no plan for "
-            << (passive_names.find(',') == std::string::npos ? "it" : "them") << "; " << underactuated_method(law) << "\n";
-    out << "integration: " << args.stepper << ", rtol " << sci(args.rtol) << ", atol " << sci(args.atol) << ": "
-        << result.stats.accepted << " steps (" << result.stats.rejected << " rejected), " << result.stats.evaluations
-        << " evaluations, " << fixed(result.wall_seconds, 3) << " s\n";
-    // The per-joint table (no tracking error in free runs).
+// The per-joint table (no tracking error in free runs) and the largest tracking error.
+void print_joint_table(std::ostream& out, const Model& model, const RunPlan& plan, const SimulationResult& result,
+                       bool free) {
+    std::vector<std::string> names;
+    std::vector<bool> prismatic;
+    for (int i = 0; i < model.dof(); ++i) {
+        names.push_back(model.coordinate(i).name);
+        prismatic.push_back(model.coordinate(i).type == JointType::Prismatic);
+    }
     std::vector<std::string> headers = {"joint"};
-    if (!args.free) headers.push_back("max error");
+    if (!free) headers.push_back("max error");
     headers.insert(headers.end(), {"peak torque", "peak power"});
     std::vector<std::vector<SummaryCell>> rows;
     size_t worst = 0;
     for (size_t i = 0; i < names.size(); ++i) {
         if (result.max_error[i] > result.max_error[worst]) worst = i;
         std::vector<SummaryCell> row;
-        if (!args.free)
-            row.push_back(actuated[i] ? SummaryCell{sci(result.max_error[i]), prismatic[i] ? "m" : "rad"}
-                                      : SummaryCell{"passive", ""});
+        if (!free)
+            row.push_back(plan.setup.actuated[i] ? SummaryCell{sci(result.max_error[i]), prismatic[i] ? "m" : "rad"}
+                                                 : SummaryCell{"passive", ""});
         row.push_back({general(result.peak_torque[i]), prismatic[i] ? "N" : "N·m"});
         row.push_back({general(result.peak_power[i]), "W"});
         rows.push_back(std::move(row));
     }
     out << summary_table(headers, names, rows);
-    if (!args.free)
+    if (!free)
         out << "max tracking error: " << sci(result.max_error[worst]) << " " << (prismatic[worst] ? "m" : "rad") << " ("
             << names[worst] << ")\n";
+}
+
+// The energy E = T + V, where it went, and the drift net of it (simulation.hpp).
+void print_energy(std::ostream& out, const SimulationResult& result, bool loads) {
     const Sample& end = result.samples.back();
     out << "energy: E(0) = " << fixed(result.initial_energy, 6) << " J, E(end) = " << fixed(end.T + end.V, 6)
         << " J, max |E - E(0)| = " << sci(result.max_energy_change) << " J\n";
-    // What flowed in and out (simulation.hpp), then the drift net of it.
     out << "energy in and out: work of the torques W_tau = " << fixed(end.work_torque, 6) << " J";
-    if (dynamics->has_loads()) out << ", of the loads W_loads = " << fixed(end.work_loads, 6) << " J";
+    if (loads) out << ", of the loads W_loads = " << fixed(end.work_loads, 6) << " J";
     out << ", dissipated by damping and friction E_dissipated = " << fixed(end.dissipated, 6) << " J\n";
-    out << "energy drift: max |E - E(0) - W_tau" << (dynamics->has_loads() ? " - W_loads" : "")
+    out << "energy drift: max |E - E(0) - W_tau" << (loads ? " - W_loads" : "")
         << " + E_dissipated| = " << sci(result.max_energy_drift) << " J";
     if (result.energy_scale > 0) out << " (relative " << sci(result.max_energy_drift / result.energy_scale) << ")";
     out << "\n";
+}
+
+int run_simulate(const SimulateArgs& args) {
+    const Model model = simulated_model(args);
+    RunPlan plan = plan_run(model, args.run);
+    const RunRequest& r = args.run;
+
+    // Dynamics: derived once, compiled (or taped), then run.
+    CodeOptions code;
+    code.namespace_name = kNamespace;
+    const CodePlan inputs = plan_code(model, derive_lagrange(model), code);
+    const std::unique_ptr<NumericDynamics> dynamics = make_dynamics(args, inputs);
+    plan.setup.dynamics = dynamics.get();
+    ProgressBar bar("simulating " + model.name);
+    plan.setup.progress = [&](double f) { bar.update(f); };
+    const SimulationResult result = simulate(plan.setup);
+    bar.finish();
+
+    const std::string what = r.free ? std::string("free motion")
+                                    : std::string(profile_name(plan.profile)) + " profile, " + control_law_name(plan.law);
+    write_outputs(run_outputs(args, model, result, what), {args.model});
+    if (args.quiet) return 0;
+
+    std::ostream& out = args.out == "-" ? std::cerr : std::cout;
+    out << "simulated " << model.name << ": " << what << " over " << r.duration << " s, " << result.samples.size()
+        << " samples at " << r.rate << " Hz\n";
+    out << "dynamics: " << dynamics->description() << "\n";
+    if (plan.underactuated() && !r.free)
+        out << "underactuated: " << plan.passive_names << " passive (actuated: false): no torque there, no plan for "
+            << (plan.passive_names.find(',') == std::string::npos ? "it" : "them") << "; "
+            << underactuated_method(plan.law) << "\n";
+    out << "integration: " << r.stepper << ", rtol " << sci(r.rtol) << ", atol " << sci(r.atol) << ": "
+        << result.stats.accepted << " steps (" << result.stats.rejected << " rejected), " << result.stats.evaluations
+        << " evaluations, " << fixed(result.wall_seconds, 3) << " s\n";
+    print_joint_table(out, model, plan, result, r.free);
+    print_energy(out, result, dynamics->has_loads());
     check_stdout();
     return 0;
 }
@@ -314,46 +241,46 @@ Command add_simulate_command(CLI::App& app) {
     sub->add_option("MODEL", args->model,
                     "Model file (YAML, docs/model-file.md, or URDF by its .urdf extension); default: the built-in "
                     "lecture arm");
-    sub->add_option("--from", args->from,
+    sub->add_option("--from", args->run.from,
                     "Start position, one value per joint, passive joints included (default all 0)");
-    sub->add_option("--to", args->to,
+    sub->add_option("--to", args->run.to,
                     "Goal position, one value per joint (required unless --free); with passive joints "
                     "(actuated: false) one value per actuated joint");
-    sub->add_option("--via", args->via,
+    sub->add_option("--via", args->run.via,
                     "Via points between start and goal: \"q1, q2; q1, q2; ...\" (actuated joints only, like --to)");
-    sub->add_option("--via-times", args->via_times,
+    sub->add_option("--via-times", args->run.via_times,
                     "Times of the via points in s, increasing within (0, duration) (default: evenly spaced)");
-    sub->add_option("--duration", args->duration, "Duration of the motion and of the simulation, s (default 10)");
-    sub->add_option("--profile", args->profile,
+    sub->add_option("--duration", args->run.duration, "Duration of the motion and of the simulation, s (default 10)");
+    sub->add_option("--profile", args->run.profile,
                     "Trajectory profile: cubic (zero velocity at start and goal), quintic (also zero acceleration), "
                     "trapezoid (linear segments with parabolic blends, at rest at each point) (default cubic)")
         ->check(CLI::IsMember({"cubic", "quintic", "trapezoid"}));
-    sub->add_option("--cruise", args->cruise,
+    sub->add_option("--cruise", args->run.cruise,
                     "trapezoid: cruise speed over mean speed, in (1, 2] (default 1.5: blends of a third of a segment)");
-    sub->add_option("--controller", args->controller,
+    sub->add_option("--controller", args->run.controller,
                     "none: open loop, tau = inverse dynamics of the plan; pd: that feedforward plus Kp e + Kd e'; "
                     "computed-torque: tau = ID(q, qd, qdd_ref + Kd e' + Kp e) (default none)")
         ->check(CLI::IsMember({"none", "pd", "computed-torque"}));
-    sub->add_option("--gains", args->gains,
+    sub->add_option("--gains", args->run.gains,
                     "kp,kd for pd (N m/rad, N m s/rad) or computed-torque (1/s^2, 1/s); kp alone means kd = 2 sqrt(kp) "
                     "(default 100,20)");
-    sub->add_option("--noise", args->noise,
+    sub->add_option("--noise", args->run.noise,
                     "Standard deviation of Gaussian torque noise added to every joint, N m or N, one value held per "
                     "output interval (default 0)");
-    sub->add_option("--seed", args->seed, "Seed of the torque noise (default 1)");
-    sub->add_option("--mismatch", args->mismatch,
+    sub->add_option("--seed", args->run.seed, "Seed of the torque noise (default 1)");
+    sub->add_option("--mismatch", args->run.mismatch,
                     "NAME=FACTOR,...: the simulated plant's parameters are the model's times FACTOR (the torques "
                     "still use the model's)");
-    sub->add_option("--set", args->set, "NAME=VALUE,...: parameter values for this run (model and plant)");
+    sub->add_option("--set", args->run.set, "NAME=VALUE,...: parameter values for this run (model and plant)");
     sub->add_flag("--damping-free", args->damping_free, "Ignore the model's joint damping (D = 0)");
-    sub->add_flag("--free", args->free, "Free motion: tau = 0 from --from with velocity --qd0, no plan");
-    sub->add_option("--qd0", args->qd0, "Initial joint velocities, one value per joint (default all 0)");
-    sub->add_option("--rtol", args->rtol, "Relative error tolerance of the integrator (default 1e-8)");
-    sub->add_option("--atol", args->atol, "Absolute error tolerance of the integrator (default 1e-10)");
-    sub->add_option("--stepper", args->stepper,
+    sub->add_flag("--free", args->run.free, "Free motion: tau = 0 from --from with velocity --qd0, no plan");
+    sub->add_option("--qd0", args->run.qd0, "Initial joint velocities, one value per joint (default all 0)");
+    sub->add_option("--rtol", args->run.rtol, "Relative error tolerance of the integrator (default 1e-8)");
+    sub->add_option("--atol", args->run.atol, "Absolute error tolerance of the integrator (default 1e-10)");
+    sub->add_option("--stepper", args->run.stepper,
                     "Adaptive Runge-Kutta method: dopri5 (Dormand-Prince 5(4)) or cash-karp54 (default dopri5)")
         ->check(CLI::IsMember({"dopri5", "cash-karp54"}));
-    sub->add_option("--rate", args->rate, "Output samples per second in the CSV (default 100)");
+    sub->add_option("--rate", args->run.rate, "Output samples per second in the CSV (default 100)");
     sub->add_option("--out", args->out,
                     "Write the run as CSV to FILE ('-' for stdout): t, q, qd, qdd, tau, q_ref per joint, T, V, "
                     "W_tau, W_loads, E_dissipated (the work of the torques and loads and the dissipated energy since t = 0)");

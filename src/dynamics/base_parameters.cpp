@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <set>
 #include <unordered_set>
@@ -106,91 +107,113 @@ std::vector<ExVector> exact_samples(const Model& model, const Regressor& r, int 
     return out;
 }
 
-}  // namespace
+// The steps of base_parameters (base_parameters.hpp) on one model's regressor: the
+// numeric rank (step 1), each dependent column's coefficients solved exactly or
+// fitted (step 2), and verified (step 3), then the base parameters assembled.
+class BaseParameterSearch {
+public:
+    BaseParameterSearch(const Model& model, const Regressor& r)
+        : model_(model), r_(r), n_(model.dof()), cols_(static_cast<int>(r.standard.size())) {}
 
-BaseParameters base_parameters(const Model& model, const Regressor& r) {
-    BaseParameters b;
-    const int n = model.dof();
-    const int cols = static_cast<int>(r.standard.size());
-    if (n == 0 || cols == 0) return b;
-    std::mt19937 rng(20140101u);
-
-    // 1. Y stacked over random states, random generic parameter values.
-    std::vector<GiNaC::symbol> inputs;
-    for (const auto& v : {model.q(), model.qd(), model.qdd()}) inputs.insert(inputs.end(), v.begin(), v.end());
-    GiNaC::exmap generic;
-    std::vector<double> x(inputs.size(), 0.0);
-    for (const auto& p : model.parameters) {
-        const double d = p.value ? *p.value : 0.0;
-        const double v = d != 0.0 ? d * uniform(rng, 0.8, 1.25) : uniform(rng, 0.5, 1.5);
-        inputs.push_back(p.symbol);
-        x.push_back(v);
-        generic[p.symbol] = GiNaC::numeric(v);
+    BaseParameters run() {
+        if (n_ == 0 || cols_ == 0) return b_;
+        find_independent_columns();
+        collect_geometry();
+        sample_exactly();
+        coefficient_.assign(static_cast<size_t>(nb_), GiNaC::exmap{});
+        b_.exact = true;
+        for (int d = 0; d < cols_; ++d)
+            if (!independent_[d]) relate_dependent_column(d);
+        assemble();
+        return b_;
     }
-    ExVector all;
-    for (const auto& row : r.Y) all.insert(all.end(), row.begin(), row.end());
-    const Evaluator Y(all, inputs);
-    const int states = std::max(12, 2 * cols / n + 6);
-    // Y stacked over `states` random states drawn from `e`, the parameters as `values`
+
+private:
+    struct GeometrySample {
+        std::vector<double> values;  // of `geometry_`
+        Eigen::MatrixXd W;           // Y stacked over states there
+    };
+
+    // Y stacked over `states_` random states drawn from `e`, the parameters as `values`
     // holds them (its first 3n entries, the state, overwritten).
-    auto stacked = [&](std::mt19937& e, std::vector<double>& values) {
-        Eigen::MatrixXd out(states * n, cols);
-        for (int s = 0; s < states; ++s) {
+    Eigen::MatrixXd stacked(std::mt19937& e, std::vector<double>& values) const {
+        const int n = n_;
+        Eigen::MatrixXd out(states_ * n, cols_);
+        for (int s = 0; s < states_; ++s) {
             for (int i = 0; i < n; ++i) {
-                const bool prismatic = model.coordinate(i).type == JointType::Prismatic;
+                const bool prismatic = model_.coordinate(i).type == JointType::Prismatic;
                 values[i] = prismatic ? uniform(e, -1.0, 1.0) : uniform(e, -M_PI, M_PI);
                 values[n + i] = uniform(e, -2.0, 2.0);
                 values[2 * n + i] = uniform(e, -3.0, 3.0);
             }
-            const std::vector<double> y = Y(values);
+            const std::vector<double> y = (*Y_)(values);
             for (int i = 0; i < n; ++i)
-                for (int c = 0; c < cols; ++c) out(s * n + i, c) = y[i * cols + c];
+                for (int c = 0; c < cols_; ++c) out(s * n + i, c) = y[i * cols_ + c];
         }
         return out;
-    };
-    const Eigen::MatrixXd W = stacked(rng, x);
-    double largest = 0;
-    for (int c = 0; c < cols; ++c) largest = std::max(largest, W.col(c).norm());
+    }
+
     // The scan's order: link by link; within a link the inertia tensor, then the first
     // moments, then the mass, so that (as in Khalil & Dombre's grouping) a mass or a
     // first moment is what gets grouped into inertias (Izz2 + a2^2 m2), not the reverse
     // (which would divide by the lengths); the joints' own parameters last.
-    std::vector<int> scan;
-    for (int c = 0; c < cols; ++c) {
-        const bool starts_link = r.standard[c].name.rfind("m", 0) == 0 && c + 10 <= cols &&
-                                 r.standard[c].name == "m" + std::to_string(r.standard[c].link + 1);
-        if (!starts_link) {
-            scan.push_back(c);
-            continue;
+    std::vector<int> scan_order() const {
+        std::vector<int> scan;
+        for (int c = 0; c < cols_; ++c) {
+            const bool starts_link = r_.standard[c].name.rfind("m", 0) == 0 && c + 10 <= cols_ &&
+                                     r_.standard[c].name == "m" + std::to_string(r_.standard[c].link + 1);
+            if (!starts_link) {
+                scan.push_back(c);
+                continue;
+            }
+            for (int k : {4, 5, 6, 7, 8, 9, 1, 2, 3, 0}) scan.push_back(c + k);
+            c += 9;
         }
-        for (int k : {4, 5, 6, 7, 8, 9, 1, 2, 3, 0}) scan.push_back(c + k);
-        c += 9;
+        return scan;
     }
-    std::vector<Eigen::VectorXd> basis;
-    std::vector<bool> independent(cols, false);
-    for (int c : scan) {
-        Eigen::VectorXd v = W.col(c);
-        const double norm = v.norm();
-        if (norm <= kZero * largest) continue;
-        for (int pass = 0; pass < 2; ++pass)
-            for (const auto& u : basis) v -= u.dot(v) * u;
-        if (v.norm() <= kIndependent * norm) continue;
-        basis.push_back(v / v.norm());
-        independent[c] = true;
+
+    // 1. Y stacked over random states, random generic parameter values; the
+    // independent columns by Gram–Schmidt in scan order.
+    void find_independent_columns() {
+        for (const auto& v : {model_.q(), model_.qd(), model_.qdd()}) inputs_.insert(inputs_.end(), v.begin(), v.end());
+        x_.assign(inputs_.size(), 0.0);
+        for (const auto& p : model_.parameters) {
+            const double d = p.value ? *p.value : 0.0;
+            const double v = d != 0.0 ? d * uniform(rng_, 0.8, 1.25) : uniform(rng_, 0.5, 1.5);
+            inputs_.push_back(p.symbol);
+            x_.push_back(v);
+            generic_[p.symbol] = GiNaC::numeric(v);
+        }
+        for (const auto& row : r_.Y) all_.insert(all_.end(), row.begin(), row.end());
+        Y_.emplace(all_, inputs_);
+        states_ = std::max(12, 2 * cols_ / n_ + 6);
+        W_ = stacked(rng_, x_);
+        for (int c = 0; c < cols_; ++c) largest_ = std::max(largest_, W_.col(c).norm());
+        std::vector<Eigen::VectorXd> basis;
+        independent_.assign(static_cast<size_t>(cols_), false);
+        for (int c : scan_order()) {
+            Eigen::VectorXd v = W_.col(c);
+            const double norm = v.norm();
+            if (norm <= kZero * largest_) continue;
+            for (int pass = 0; pass < 2; ++pass)
+                for (const auto& u : basis) v -= u.dot(v) * u;
+            if (v.norm() <= kIndependent * norm) continue;
+            basis.push_back(v / v.norm());
+            independent_[c] = true;
+        }
+        for (int c = 0; c < cols_; ++c)
+            if (independent_[c]) b_.independent.push_back(c);
+        nb_ = static_cast<int>(b_.independent.size());
+        WI_.resize(W_.rows(), nb_);
+        for (int k = 0; k < nb_; ++k) WI_.col(k) = W_.col(b_.independent[k]);
+        qr_.compute(WI_);
     }
-    for (int c = 0; c < cols; ++c)
-        if (independent[c]) b.independent.push_back(c);
-    const int nb = static_cast<int>(b.independent.size());
-    Eigen::MatrixXd WI(W.rows(), nb);
-    for (int k = 0; k < nb; ++k) WI.col(k) = W.col(b.independent[k]);
-    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(WI);
 
     // For floating-point numbers next to symbols in the geometry: the coefficients as
     // polynomials of degree <= 2 in the symbols that Y holds (the geometry, as the
     // parallel-axis terms m a^2 and m a b are), fitted to the numeric coefficients at
     // random values of those symbols and verified at others (fit_coefficients).
-    std::vector<GiNaC::symbol> geometry;  // model order
-    {
+    void collect_geometry() {
         // Y's symbols, each shared node of its DAG visited once (the nodes kept alive:
         // op() of a sum or product can make a new object, whose address would be reused).
         std::set<ex, GiNaC::ex_is_less> in_Y;
@@ -202,64 +225,63 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             if (GiNaC::is_a<GiNaC::symbol>(e)) in_Y.insert(e);
             for (size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
         };
-        for (const auto& e : all) walk(e);
-        for (const auto& p : model.parameters)
-            if (in_Y.count(p.symbol)) geometry.push_back(p.symbol);
+        for (const auto& e : all_) walk(e);
+        for (const auto& p : model_.parameters)
+            if (in_Y.count(p.symbol)) geometry_.push_back(p.symbol);
+        monomials_ = {1};
+        for (size_t a = 0; a < geometry_.size(); ++a) monomials_.push_back(geometry_[a]);
+        for (size_t a = 0; a < geometry_.size(); ++a)
+            for (size_t c = a; c < geometry_.size(); ++c) monomials_.push_back(geometry_[a] * geometry_[c]);
+        fit_points_ = static_cast<int>(2 * monomials_.size() + 8);
     }
-    std::vector<ex> monomials{1};
-    for (size_t a = 0; a < geometry.size(); ++a) monomials.push_back(geometry[a]);
-    for (size_t a = 0; a < geometry.size(); ++a)
-        for (size_t c = a; c < geometry.size(); ++c) monomials.push_back(geometry[a] * geometry[c]);
-    struct GeometrySample {
-        std::vector<double> values;      // of `geometry`
-        Eigen::MatrixXd W;               // Y stacked over states there
-    };
-    std::vector<GeometrySample> samples;  // made on first need: fit points, then check points
-    const int fit_points = static_cast<int>(2 * monomials.size() + 8), check_points = 8;
-    auto geometry_samples = [&]() -> const std::vector<GeometrySample>& {
-        if (!samples.empty()) return samples;
+
+    // The geometry's samples, made on first need: fit points, then check points.
+    const std::vector<GeometrySample>& geometry_samples() {
+        if (!samples_.empty()) return samples_;
         std::mt19937 grng(19700101u);
-        std::vector<double> xs = x;
-        for (int j = 0; j < fit_points + check_points; ++j) {
+        std::vector<double> xs = x_;
+        for (int j = 0; j < fit_points_ + kCheckPoints; ++j) {
             GeometrySample g;
-            for (const auto& sym : geometry) {
-                size_t at = 3 * static_cast<size_t>(n);
-                while (!inputs[at].is_equal(sym)) ++at;
-                const double d = x[at] != 0.0 ? x[at] : 1.0;
+            for (const auto& sym : geometry_) {
+                size_t at = 3 * static_cast<size_t>(n_);
+                while (!inputs_[at].is_equal(sym)) ++at;
+                const double d = x_[at] != 0.0 ? x_[at] : 1.0;
                 xs[at] = d * uniform(grng, 0.5, 1.5);
                 g.values.push_back(xs[at]);
             }
             g.W = stacked(grng, xs);
-            samples.push_back(std::move(g));
+            samples_.push_back(std::move(g));
         }
-        return samples;
-    };
+        return samples_;
+    }
+
+    Eigen::VectorXd monomial_values(const GeometrySample& g) const {
+        Eigen::VectorXd v(static_cast<int>(monomials_.size()));
+        v[0] = 1;
+        size_t m = 1;
+        for (size_t a = 0; a < geometry_.size(); ++a) v[static_cast<int>(m++)] = g.values[a];
+        for (size_t a = 0; a < geometry_.size(); ++a)
+            for (size_t c = a; c < geometry_.size(); ++c) v[static_cast<int>(m++)] = g.values[a] * g.values[c];
+        return v;
+    }
+
     // The coefficients of dependent column d on the independent columns S (positions
-    // in b.independent), as polynomials in `geometry`; empty when they are not such.
-    auto fit_coefficients = [&](int d, const std::vector<int>& S) -> ExVector {
+    // in b_.independent), as polynomials in `geometry_`; empty when they are not such.
+    ExVector fit_coefficients(int d, const std::vector<int>& S) {
         const std::vector<GeometrySample>& gs = geometry_samples();
         const int s = static_cast<int>(S.size());
         auto numeric_beta = [&](const GeometrySample& g) {
             Eigen::MatrixXd A(g.W.rows(), s);
-            for (int k = 0; k < s; ++k) A.col(k) = g.W.col(b.independent[S[k]]);
+            for (int k = 0; k < s; ++k) A.col(k) = g.W.col(b_.independent[S[k]]);
             return Eigen::VectorXd(A.colPivHouseholderQr().solve(Eigen::VectorXd(g.W.col(d))));
         };
-        auto monomial_values = [&](const GeometrySample& g) {
-            Eigen::VectorXd v(static_cast<int>(monomials.size()));
-            v[0] = 1;
-            size_t m = 1;
-            for (size_t a = 0; a < geometry.size(); ++a) v[static_cast<int>(m++)] = g.values[a];
-            for (size_t a = 0; a < geometry.size(); ++a)
-                for (size_t c = a; c < geometry.size(); ++c) v[static_cast<int>(m++)] = g.values[a] * g.values[c];
-            return v;
-        };
-        Eigen::MatrixXd V(fit_points, static_cast<int>(monomials.size())), B(fit_points, s);
-        for (int j = 0; j < fit_points; ++j) {
+        Eigen::MatrixXd V(fit_points_, static_cast<int>(monomials_.size())), B(fit_points_, s);
+        for (int j = 0; j < fit_points_; ++j) {
             V.row(j) = monomial_values(gs[j]).transpose();
             B.row(j) = numeric_beta(gs[j]).transpose();
         }
         const Eigen::MatrixXd C = V.colPivHouseholderQr().solve(B);  // monomials × s
-        for (int j = fit_points; j < fit_points + check_points; ++j) {
+        for (int j = fit_points_; j < fit_points_ + kCheckPoints; ++j) {
             const Eigen::VectorXd fitted = C.transpose() * monomial_values(gs[j]), actual = numeric_beta(gs[j]);
             if ((fitted - actual).norm() > 1e-7 * std::max(1.0, actual.norm())) return {};
         }
@@ -268,48 +290,41 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             const double scale = C.col(k).cwiseAbs().maxCoeff();
             ex e = 0;
             for (int m = 0; m < C.rows(); ++m)
-                if (std::abs(C(m, k)) > 1e-10 * scale) e += snapped(C(m, k)) * monomials[static_cast<size_t>(m)];
+                if (std::abs(C(m, k)) > 1e-10 * scale) e += snapped(C(m, k)) * monomials_[static_cast<size_t>(m)];
             beta[k] = e;
         }
         return beta;
-    };
-
-    // 2. The dependent columns' coefficients, exactly.
-    const int exact_states = (nb + n - 1) / n + 3, check_states = 2;
-    const std::vector<ExVector> E = exact_samples(model, r, exact_states + check_states, rng);
-    auto entry = [&](int state, int row, int col) -> const ex& { return E[state][row * cols + col]; };
-    // The numeric values of the exact samples at the generic parameter values.
-    std::vector<std::vector<double>> E_num(E.size());
-    for (size_t s = 0; s < E.size(); ++s)
-        for (const auto& e : E[s]) E_num[s].push_back(to_double(e.subs(generic, GiNaC::subs_options::no_pattern)));
-
-    // The largest column norm over the exact samples: the scale below which a residual
-    // is a column judged zero (step 1: 1e-11 of the largest) at these states.
-    double largest_exact = 0;
-    for (int c = 0; c < cols; ++c) {
-        double norm2 = 0;
-        for (const auto& row : E_num)
-            for (int i = 0; i < n; ++i) norm2 += row[i * cols + c] * row[i * cols + c];
-        largest_exact = std::max(largest_exact, std::sqrt(norm2));
     }
-    std::vector<GiNaC::exmap> coefficient(nb);  // independent k -> (dependent symbol -> β)
-    b.exact = true;
-    for (int d = 0; d < cols; ++d) {
-        if (independent[d]) continue;
-        const Eigen::VectorXd beta_num = qr.solve(Eigen::VectorXd(W.col(d)));
-        const double dnorm = W.col(d).norm();
-        std::vector<int> S;  // positions in b.independent
-        for (int k = 0; k < nb; ++k)
-            if (std::abs(beta_num[k]) * WI.col(k).norm() > 1e-8 * std::max(dnorm, 1e-300)) S.push_back(k);
-        if (dnorm <= kZero * largest) S.clear();
+
+    // 2. Y at exact states (and their values at the generic parameters), for the
+    // dependent columns' coefficients.
+    void sample_exactly() {
+        exact_states_ = (nb_ + n_ - 1) / n_ + 3;
+        E_ = exact_samples(model_, r_, exact_states_ + kCheckStates, rng_);
+        E_num_.assign(E_.size(), {});
+        for (size_t s = 0; s < E_.size(); ++s)
+            for (const auto& e : E_[s]) E_num_[s].push_back(to_double(e.subs(generic_, GiNaC::subs_options::no_pattern)));
+        // The largest column norm over the exact samples: the scale below which a residual
+        // is a column judged zero (step 1: 1e-11 of the largest) at these states.
+        for (int c = 0; c < cols_; ++c) {
+            double norm2 = 0;
+            for (const auto& row : E_num_)
+                for (int i = 0; i < n_; ++i) norm2 += row[i * cols_ + c] * row[i * cols_ + c];
+            largest_exact_ = std::max(largest_exact_, std::sqrt(norm2));
+        }
+    }
+
+    const ex& entry(int state, int row, int col) const { return E_[state][row * cols_ + col]; }
+
+    // Rows of the exact samples whose block on S is non-singular, picked numerically.
+    std::vector<std::pair<int, int>> exact_rows(int d, const std::vector<int>& S) const {
         const int s = static_cast<int>(S.size());
-        // Rows of the exact samples whose block on S is non-singular, picked numerically.
         std::vector<std::pair<int, int>> rows;  // (state, row)
         std::vector<Eigen::VectorXd> row_basis;
-        for (int st = 0; st < exact_states && static_cast<int>(rows.size()) < s; ++st)
-            for (int i = 0; i < n && static_cast<int>(rows.size()) < s; ++i) {
+        for (int st = 0; st < exact_states_ && static_cast<int>(rows.size()) < s; ++st)
+            for (int i = 0; i < n_ && static_cast<int>(rows.size()) < s; ++i) {
                 Eigen::VectorXd v(s);
-                for (int k = 0; k < s; ++k) v[k] = E_num[st][i * cols + b.independent[S[k]]];
+                for (int k = 0; k < s; ++k) v[k] = E_num_[st][i * cols_ + b_.independent[S[k]]];
                 const double norm = v.norm();
                 for (int pass = 0; pass < 2; ++pass)
                     for (const auto& u : row_basis) v -= u.dot(v) * u;
@@ -318,12 +333,20 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
                 rows.emplace_back(st, i);
             }
         if (static_cast<int>(rows.size()) < s)
-            throw BaseParameterError("base parameters: no non-singular exact block for column " + r.standard[d].name);
+            throw BaseParameterError("base parameters: no non-singular exact block for column " + r_.standard[d].name);
+        return rows;
+    }
+
+    // Column d's coefficients on S: exact (GiNaC's solve), fitted, or numeric; `inexact`
+    // tells whether floating-point numbers entered.
+    ExVector coefficients(int d, const std::vector<int>& S, const Eigen::VectorXd& beta_num, bool& inexact) {
+        const int s = static_cast<int>(S.size());
+        const std::vector<std::pair<int, int>> rows = exact_rows(d, S);
         GiNaC::matrix A(s, s), rhs(s, 1), vars(s, 1);
         for (int k = 0; k < s; ++k) {
             vars(k, 0) = GiNaC::symbol("beta" + std::to_string(k));
             rhs(k, 0) = entry(rows[k].first, rows[k].second, d);
-            for (int l = 0; l < s; ++l) A(k, l) = entry(rows[k].first, rows[k].second, b.independent[S[l]]);
+            for (int l = 0; l < s; ++l) A(k, l) = entry(rows[k].first, rows[k].second, b_.independent[S[l]]);
         }
         // Floating-point numbers in the model (URDF, CAD exports) make the system
         // floating-point too; without symbols the numeric coefficients are the answer.
@@ -331,7 +354,8 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
         // exact elimination needs rationals (its gcd refuses floats) and with the floats
         // made rationals it is far too slow (minutes for a 4-joint chain), so the
         // coefficients are fitted as polynomials in the geometry's symbols instead.
-        bool inexact = false, symbolic = false;
+        inexact = false;
+        bool symbolic = false;
         for (int k = 0; k < s; ++k)
             for (int l = 0; l <= s; ++l) {
                 const ex& e = l < s ? A(k, l) : rhs(k, 0);
@@ -344,7 +368,7 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             if (static_cast<int>(beta.size()) != s)
                 throw BaseParameterError(
                     "base parameters: the model has floating-point numbers in the geometry next to symbols, and the "
-                    "coefficients of column " + r.standard[d].name +
+                    "coefficients of column " + r_.standard[d].name +
                     " are no polynomials of degree 2 or less in them; write its decimals as fractions (1107/1000) "
                     "or the symbols as numbers");
         } else if (inexact) {
@@ -353,14 +377,14 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
             const GiNaC::matrix sol = A.solve(vars, rhs);
             for (int k = 0; k < s; ++k) beta[k] = sol(k, 0).normal();
         }
-        // 3. Verified: against the numeric coefficients, and Y_d − Y_S β at every exact sample.
-        std::vector<double> beta_value(s);  // β at the generic parameter values
-        for (int k = 0; k < s; ++k) {
-            const double v = beta_value[k] = to_double(beta[k].subs(generic, GiNaC::subs_options::no_pattern));
-            if (std::abs(v - beta_num[S[k]]) > 1e-6 * std::max(1.0, std::abs(v)))
-                throw BaseParameterError("base parameters: exact and numeric coefficients differ for " + r.standard[d].name);
-            if (inexact) b.exact = false;
-        }
+        return beta;
+    }
+
+    // 3. Y_d − Y_S β vanishes at every exact sample: identically, or (floating-point
+    // numbers in the residual) numerically.
+    void verify_relation(int d, const std::vector<int>& S, const ExVector& beta, const std::vector<double>& beta_value,
+                         bool inexact) {
+        const int s = static_cast<int>(S.size());
         // Floating-point numbers in the residual (a column with entries such as
         // cos(1.5707963268) = -5.1e-12, judged zero or dependent numerically, as its
         // support S may be empty) are tested numerically, over the column: its norm
@@ -371,35 +395,56 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
         // apart); BaseParameters::relation_error reports the largest such error.
         double residual_norm2 = 0, size_norm2 = 0;
         bool numeric = false;
-        for (int st = 0; st < exact_states + check_states; ++st)
-            for (int i = 0; i < n; ++i) {
+        for (int st = 0; st < exact_states_ + kCheckStates; ++st)
+            for (int i = 0; i < n_; ++i) {
                 ex residual = entry(st, i, d);
-                for (int k = 0; k < s; ++k) residual -= beta[k] * entry(st, i, b.independent[S[k]]);
+                for (int k = 0; k < s; ++k) residual -= beta[k] * entry(st, i, b_.independent[S[k]]);
                 if (!(inexact || has_inexact(residual))) {
                     if (!residual.normal().is_zero())
-                        throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
+                        throw BaseParameterError("base parameters: the relation of column " + r_.standard[d].name +
                                                  " does not hold identically");
                     continue;
                 }
                 numeric = true;
-                const double value = to_double(residual.subs(generic, GiNaC::subs_options::no_pattern));
-                double size = std::abs(E_num[st][i * cols + d]);
-                for (int k = 0; k < s; ++k) size += std::abs(beta_value[k] * E_num[st][i * cols + b.independent[S[k]]]);
+                const double value = to_double(residual.subs(generic_, GiNaC::subs_options::no_pattern));
+                double size = std::abs(E_num_[st][i * cols_ + d]);
+                for (int k = 0; k < s; ++k) size += std::abs(beta_value[k] * E_num_[st][i * cols_ + b_.independent[S[k]]]);
                 residual_norm2 += value * value;
                 size_norm2 += size * size;
             }
-        if (numeric) {
-            const double residual_norm = std::sqrt(residual_norm2), size_norm = std::sqrt(size_norm2);
-            if (residual_norm > 1e-9 * largest_exact) {  // not negligible beside τ
-                if (residual_norm > 1e-6 * size_norm)
-                    throw BaseParameterError("base parameters: the relation of column " + r.standard[d].name +
-                                             " does not hold identically (to " + std::to_string(residual_norm / size_norm) +
-                                             " of its terms)");
-                b.relation_error = std::max(b.relation_error, residual_norm / size_norm);
-            }
-        }
+        if (!numeric) return;
+        const double residual_norm = std::sqrt(residual_norm2), size_norm = std::sqrt(size_norm2);
+        if (residual_norm <= 1e-9 * largest_exact_) return;  // negligible beside τ
+        if (residual_norm > 1e-6 * size_norm)
+            throw BaseParameterError("base parameters: the relation of column " + r_.standard[d].name +
+                                     " does not hold identically (to " + std::to_string(residual_norm / size_norm) +
+                                     " of its terms)");
+        b_.relation_error = std::max(b_.relation_error, residual_norm / size_norm);
+    }
+
+    // Steps 2 and 3 for dependent column d: its support, coefficients and check; the
+    // coefficients recorded, with their denominators as assumptions.
+    void relate_dependent_column(int d) {
+        const Eigen::VectorXd beta_num = qr_.solve(Eigen::VectorXd(W_.col(d)));
+        const double dnorm = W_.col(d).norm();
+        std::vector<int> S;  // positions in b_.independent
+        for (int k = 0; k < nb_; ++k)
+            if (std::abs(beta_num[k]) * WI_.col(k).norm() > 1e-8 * std::max(dnorm, 1e-300)) S.push_back(k);
+        if (dnorm <= kZero * largest_) S.clear();
+        const int s = static_cast<int>(S.size());
+        bool inexact = false;
+        const ExVector beta = coefficients(d, S, beta_num, inexact);
+        // Checked against the numeric coefficients first.
+        std::vector<double> beta_value(s);  // β at the generic parameter values
         for (int k = 0; k < s; ++k) {
-            coefficient[S[k]][r.standard[d].symbol] = beta[k];
+            const double v = beta_value[k] = to_double(beta[k].subs(generic_, GiNaC::subs_options::no_pattern));
+            if (std::abs(v - beta_num[S[k]]) > 1e-6 * std::max(1.0, std::abs(v)))
+                throw BaseParameterError("base parameters: exact and numeric coefficients differ for " + r_.standard[d].name);
+            if (inexact) b_.exact = false;
+        }
+        verify_relation(d, S, beta, beta_value, inexact);
+        for (int k = 0; k < s; ++k) {
+            coefficient_[S[k]][r_.standard[d].symbol] = beta[k];
             // The denominator's irreducible factors, each once (a2 for a2^2 and a2*a3).
             if (inexact) continue;  // a floating-point coefficient has no symbolic denominator
             const ex den = GiNaC::factor(beta[k].denom());
@@ -408,25 +453,63 @@ BaseParameters base_parameters(const Model& model, const Regressor& r) {
                 ex base = factors.op(f);
                 if (GiNaC::is_a<GiNaC::power>(base)) base = base.op(0);
                 if (GiNaC::is_a<GiNaC::numeric>(base)) continue;
-                if (std::none_of(b.assumptions.begin(), b.assumptions.end(), [&](const ex& a) { return a.is_equal(base); }))
-                    b.assumptions.push_back(base);
+                if (std::none_of(b_.assumptions.begin(), b_.assumptions.end(), [&](const ex& a) { return a.is_equal(base); }))
+                    b_.assumptions.push_back(base);
             }
         }
     }
 
-    for (int k = 0; k < nb; ++k) {
-        ex p = r.standard[b.independent[k]].symbol;
-        for (int d = 0; d < cols; ++d) {
-            auto it = coefficient[k].find(r.standard[d].symbol);
-            if (it != coefficient[k].end()) p += it->second * it->first;
+    // π_base[k] = π_I[k] + Σ_d β π_d, and the independent columns of Y.
+    void assemble() {
+        for (int k = 0; k < nb_; ++k) {
+            ex p = r_.standard[b_.independent[k]].symbol;
+            for (int d = 0; d < cols_; ++d) {
+                auto it = coefficient_[k].find(r_.standard[d].symbol);
+                if (it != coefficient_[k].end()) p += it->second * it->first;
+            }
+            b_.parameters.push_back(p);
         }
-        b.parameters.push_back(p);
+        b_.Y_base.assign(n_, ExVector{});
+        for (int i = 0; i < n_; ++i)
+            for (int c : b_.independent) b_.Y_base[i].push_back(r_.Y[i][c]);
     }
-    b.Y_base.assign(n, ExVector{});
-    for (int i = 0; i < n; ++i)
-        for (int c : b.independent) b.Y_base[i].push_back(r.Y[i][c]);
-    return b;
-}
+
+    static constexpr int kCheckPoints = 8;  // geometry samples that check a fit
+    static constexpr int kCheckStates = 2;  // exact states that check a relation only
+
+    const Model& model_;
+    const Regressor& r_;
+    const int n_, cols_;
+    std::mt19937 rng_{20140101u};
+    BaseParameters b_;
+    // Step 1: the inputs (state, then parameters), generic values, Y as a tape.
+    std::vector<GiNaC::symbol> inputs_;
+    std::vector<double> x_;
+    GiNaC::exmap generic_;
+    ExVector all_;
+    std::optional<Evaluator> Y_;
+    int states_ = 0;
+    Eigen::MatrixXd W_, WI_;
+    double largest_ = 0;
+    std::vector<bool> independent_;
+    int nb_ = 0;
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
+    // The fit of floating-point coefficients in the geometry's symbols.
+    std::vector<GiNaC::symbol> geometry_;
+    std::vector<ex> monomials_;
+    std::vector<GeometrySample> samples_;
+    int fit_points_ = 0;
+    // Step 2: the exact samples.
+    int exact_states_ = 0;
+    std::vector<ExVector> E_;
+    std::vector<std::vector<double>> E_num_;
+    double largest_exact_ = 0;
+    std::vector<GiNaC::exmap> coefficient_;  // independent k -> (dependent symbol -> β)
+};
+
+}  // namespace
+
+BaseParameters base_parameters(const Model& model, const Regressor& r) { return BaseParameterSearch(model, r).run(); }
 
 ExVector base_values(const Regressor& r, const BaseParameters& b) {
     GiNaC::exmap values;

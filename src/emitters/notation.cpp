@@ -124,19 +124,163 @@ AbbreviationMeaning abbreviation_meaning(const std::string& meaning) {
     }
 }
 
-std::vector<NotationTerm> Notation::terms(const ex& e) const {
-    std::vector<NotationTerm> out;
-    auto factor_order = [&](const Factor& a, const Factor& b) {
-        // mass parameters, other parameters, trig abbreviations, velocities.
-        auto key = [&](const Factor& f) {
-            if (f.is_trig) return std::make_pair(2, 0);
-            const int r = rank(f.base);
-            const bool vel = r >= static_cast<int>(model_.parameters.size()) + model_.dof();
-            if (vel) return std::make_pair(3, r);
-            return std::make_pair(is_mass_symbol(f.base) ? 0 : 1, r);
-        };
-        return key(a) < key(b);
+bool Notation::factor_less(const Factor& a, const Factor& b) const {
+    // mass parameters, other parameters, trig abbreviations, velocities.
+    auto key = [&](const Factor& f) {
+        if (f.is_trig) return std::make_pair(2, 0);
+        const int r = rank(f.base);
+        const bool vel = r >= static_cast<int>(model_.parameters.size()) + model_.dof();
+        if (vel) return std::make_pair(3, r);
+        return std::make_pair(is_mass_symbol(f.base) ? 0 : 1, r);
     };
+    return key(a) < key(b);
+}
+
+std::vector<Factor> Notation::monomial_factors(const ex& m) const {
+    std::vector<Factor> factors;
+    const ex mf = GiNaC::is_a<GiNaC::mul>(m) ? m : ex(GiNaC::lst{m});
+    for (size_t i = 0; i < mf.nops(); ++i) {
+        const ex f = mf.op(i);
+        if (f.is_equal(1)) continue;
+        Factor x;
+        if (GiNaC::is_a<GiNaC::power>(f)) {
+            x.base = f.op(0);
+            x.power = GiNaC::ex_to<numeric>(f.op(1)).to_long();
+        } else {
+            x.base = f;
+        }
+        x.name = str(x.base);
+        factors.push_back(x);
+    }
+    std::sort(factors.begin(), factors.end(), [&](const Factor& a, const Factor& b) { return factor_less(a, b); });
+    return factors;
+}
+
+std::vector<Factor> Notation::trig_factors(const ProductTerm& t) const {
+    std::vector<Factor> factors;
+    for (const auto& [basis, power] : t.factors) {
+        Factor trig;
+        trig.is_trig = true;
+        trig.base = basis;
+        trig.power = power;
+        trig.name = abbreviation(basis);
+        if (trig.name.empty()) trig.name = str(basis);
+        factors.push_back(trig);
+    }
+    return factors;
+}
+
+namespace {
+
+// A coefficient's monomials with the same non-mass factors: c1 m1 L1^2 + c2 m2 L1^2
+// is one group, printed (c1 m1 + c2 m2) L1^2.
+struct CoefficientGroup {
+    std::vector<Factor> other;
+    std::vector<std::pair<numeric, std::vector<Factor>>> mass_terms;
+};
+
+bool same_factors(const std::vector<Factor>& a, const std::vector<Factor>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (!a[i].base.is_equal(b[i].base) || a[i].power != b[i].power) return false;
+    return true;
+}
+
+}  // namespace
+
+void Notation::add_coefficient_terms(const ProductTerm& t, const std::vector<Factor>& trig,
+                                     const std::vector<Factor>& monomial, std::vector<NotationTerm>& out) const {
+    auto less = [&](const Factor& a, const Factor& b) { return factor_less(a, b); };
+    // Split the coefficient into monomials; group by the non-mass part.
+    const ex nd = GiNaC::numer_denom(t.coefficient);
+    const ex num = bounded_expand(nd.op(0), "the notation of the documents");
+    const ex den = nd.op(1);
+    if (!GiNaC::is_a<numeric>(den)) {
+        // A rational function of the parameters: print it whole.
+        NotationTerm nt;
+        Factor raw;
+        raw.base = t.coefficient;
+        raw.name = "(" + str(t.coefficient) + ")";
+        nt.factors.push_back(raw);
+        nt.factors.insert(nt.factors.end(), trig.begin(), trig.end());
+        for (const auto& f : monomial) nt.factors.push_back(f);
+        out.push_back(nt);
+        return;
+    }
+    std::vector<CoefficientGroup> groups;
+    auto add_monomial = [&](const ex& term) {
+        numeric c = 1;
+        std::vector<Factor> mass, other;
+        const ex tf = GiNaC::is_a<GiNaC::mul>(term) ? term : ex(GiNaC::lst{term});
+        for (size_t i = 0; i < tf.nops(); ++i) {
+            const ex f = tf.op(i);
+            if (GiNaC::is_a<numeric>(f)) {
+                c *= GiNaC::ex_to<numeric>(f);
+                continue;
+            }
+            Factor x;
+            if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::symbol>(f.op(0)) && GiNaC::is_a<numeric>(f.op(1)) &&
+                GiNaC::ex_to<numeric>(f.op(1)).is_integer()) {
+                x.base = f.op(0);
+                x.power = GiNaC::ex_to<numeric>(f.op(1)).to_long();
+                x.name = str(x.base);
+            } else {
+                x.base = f;
+                x.name = GiNaC::is_a<GiNaC::symbol>(f) ? str(f) : "(" + str(f) + ")";
+            }
+            (GiNaC::is_a<GiNaC::symbol>(x.base) && is_mass_symbol(x.base) ? mass : other).push_back(x);
+        }
+        c /= GiNaC::ex_to<numeric>(den);
+        std::sort(mass.begin(), mass.end(), less);
+        std::sort(other.begin(), other.end(), less);
+        for (auto& g : groups)
+            if (same_factors(g.other, other)) {
+                g.mass_terms.emplace_back(c, mass);
+                return;
+            }
+        groups.push_back(CoefficientGroup{other, {{c, mass}}});
+    };
+    if (GiNaC::is_a<GiNaC::add>(num))
+        for (size_t i = 0; i < num.nops(); ++i) add_monomial(num.op(i));
+    else
+        add_monomial(num);
+    // Groups in parameter order: L1^2 before L1*L2 before L2^2.
+    auto key_of = [&](const std::vector<Factor>& fs) {
+        std::vector<std::pair<int, long>> k;
+        for (const auto& f : fs) k.emplace_back(rank(f.base), -f.power);
+        return k;
+    };
+    std::stable_sort(groups.begin(), groups.end(),
+                     [&](const CoefficientGroup& a, const CoefficientGroup& b) { return key_of(a.other) < key_of(b.other); });
+    for (auto& g : groups) {
+        std::stable_sort(g.mass_terms.begin(), g.mass_terms.end(),
+                         [&](const auto& a, const auto& b) { return key_of(a.second) < key_of(b.second); });
+        NotationTerm nt;
+        if (g.mass_terms.size() == 1) {
+            nt.number = g.mass_terms[0].first;
+            nt.factors = g.mass_terms[0].second;
+        } else {
+            // Pull out a common sign so that the bracket starts positive, and a
+            // common integer factor: 2*(m3 + m4), not (2*m3 + 2*m4).
+            nt.number = g.mass_terms[0].first.is_negative() ? -1 : 1;
+            bool integers = true;
+            numeric common = 0;
+            for (const auto& mt : g.mass_terms) {
+                integers = integers && mt.first.is_integer();
+                if (integers) common = GiNaC::gcd(common, mt.first);
+            }
+            if (integers && common > 1) nt.number *= common;
+            for (auto& mt : g.mass_terms) nt.grouped.emplace_back(mt.first / nt.number, mt.second);
+        }
+        for (const auto& f : g.other) nt.factors.push_back(f);
+        nt.factors.insert(nt.factors.end(), trig.begin(), trig.end());
+        for (const auto& f : monomial) nt.factors.push_back(f);
+        out.push_back(nt);
+    }
+}
+
+std::vector<NotationTerm> Notation::terms(const ex& e) const {
+    // The monomials in the velocities and accelerations, in printing order.
     auto monomials = split_by_monomials(e, split_symbols_);
     auto mono_key = [&](const MonomialTerms& m) {
         std::vector<std::pair<int, long>> k;
@@ -154,8 +298,8 @@ std::vector<NotationTerm> Notation::terms(const ex& e) const {
     };
     std::stable_sort(monomials.begin(), monomials.end(),
                      [&](const MonomialTerms& a, const MonomialTerms& b) { return mono_key(a) < mono_key(b); });
-    // Products of sines and cosines where that is the textbook's form
-    // (trig_products.hpp), else the canonical Fourier terms.
+    // Each monomial's coefficient as products of sines and cosines where that is the
+    // textbook's form (trig_products.hpp), else the canonical Fourier terms.
     std::vector<std::vector<ProductTerm>> presented;
     for (const auto& mono : monomials) {
         if (auto products = trig_products(mono.terms, angles_, spatial_)) {
@@ -168,139 +312,10 @@ std::vector<NotationTerm> Notation::terms(const ex& e) const {
                                                                       ? std::vector<std::pair<ex, int>>{}
                                                                       : std::vector<std::pair<ex, int>>{{t.basis, 1}}});
     }
+    std::vector<NotationTerm> out;
     for (size_t mi = 0; mi < monomials.size(); ++mi) {
-        const MonomialTerms& mono = monomials[mi];
-        std::vector<Factor> mono_factors;
-        const ex m = mono.monomial;
-        const ex mf = GiNaC::is_a<GiNaC::mul>(m) ? m : ex(GiNaC::lst{m});
-        for (size_t i = 0; i < mf.nops(); ++i) {
-            const ex f = mf.op(i);
-            if (f.is_equal(1)) continue;
-            Factor x;
-            if (GiNaC::is_a<GiNaC::power>(f)) {
-                x.base = f.op(0);
-                x.power = GiNaC::ex_to<numeric>(f.op(1)).to_long();
-            } else {
-                x.base = f;
-            }
-            x.name = str(x.base);
-            mono_factors.push_back(x);
-        }
-        std::sort(mono_factors.begin(), mono_factors.end(), factor_order);
-        for (const auto& t : presented[mi]) {
-            std::vector<Factor> trig_factors;
-            for (const auto& [basis, power] : t.factors) {
-                Factor trig;
-                trig.is_trig = true;
-                trig.base = basis;
-                trig.power = power;
-                trig.name = abbreviation(basis);
-                if (trig.name.empty()) trig.name = str(basis);
-                trig_factors.push_back(trig);
-            }
-            const bool has_trig = !trig_factors.empty();
-            // Split the coefficient into monomials; group by the non-mass part.
-            const ex nd = GiNaC::numer_denom(t.coefficient);
-            const ex num = bounded_expand(nd.op(0), "the notation of the documents");
-            const ex den = nd.op(1);
-            const bool numeric_den = GiNaC::is_a<numeric>(den);
-            struct Group {
-                std::vector<Factor> other;
-                std::vector<std::pair<numeric, std::vector<Factor>>> mass_terms;
-            };
-            std::vector<Group> groups;
-            auto same = [](const std::vector<Factor>& a, const std::vector<Factor>& b) {
-                if (a.size() != b.size()) return false;
-                for (size_t i = 0; i < a.size(); ++i)
-                    if (!a[i].base.is_equal(b[i].base) || a[i].power != b[i].power) return false;
-                return true;
-            };
-            auto add_monomial = [&](const ex& term) {
-                numeric c = 1;
-                std::vector<Factor> mass, other;
-                const ex tf = GiNaC::is_a<GiNaC::mul>(term) ? term : ex(GiNaC::lst{term});
-                for (size_t i = 0; i < tf.nops(); ++i) {
-                    const ex f = tf.op(i);
-                    if (GiNaC::is_a<numeric>(f)) {
-                        c *= GiNaC::ex_to<numeric>(f);
-                        continue;
-                    }
-                    Factor x;
-                    if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::symbol>(f.op(0)) &&
-                        GiNaC::is_a<numeric>(f.op(1)) && GiNaC::ex_to<numeric>(f.op(1)).is_integer()) {
-                        x.base = f.op(0);
-                        x.power = GiNaC::ex_to<numeric>(f.op(1)).to_long();
-                        x.name = str(x.base);
-                    } else {
-                        x.base = f;
-                        x.name = GiNaC::is_a<GiNaC::symbol>(f) ? str(f) : "(" + str(f) + ")";
-                    }
-                    (GiNaC::is_a<GiNaC::symbol>(x.base) && is_mass_symbol(x.base) ? mass : other).push_back(x);
-                }
-                if (numeric_den) c /= GiNaC::ex_to<numeric>(den);
-                std::sort(mass.begin(), mass.end(), factor_order);
-                std::sort(other.begin(), other.end(), factor_order);
-                for (auto& g : groups)
-                    if (same(g.other, other)) {
-                        g.mass_terms.emplace_back(c, mass);
-                        return;
-                    }
-                groups.push_back(Group{other, {{c, mass}}});
-            };
-            if (!numeric_den) {
-                // A rational function of the parameters: print it whole.
-                NotationTerm nt;
-                Factor raw;
-                raw.base = t.coefficient;
-                raw.name = "(" + str(t.coefficient) + ")";
-                nt.factors.push_back(raw);
-                if (has_trig) nt.factors.insert(nt.factors.end(), trig_factors.begin(), trig_factors.end());
-                for (const auto& f : mono_factors) nt.factors.push_back(f);
-                out.push_back(nt);
-                continue;
-            }
-            if (GiNaC::is_a<GiNaC::add>(num))
-                for (size_t i = 0; i < num.nops(); ++i) add_monomial(num.op(i));
-            else
-                add_monomial(num);
-            // Groups in parameter order: L1^2 before L1*L2 before L2^2.
-            auto group_key = [&](const Group& g) {
-                std::vector<std::pair<int, long>> k;
-                for (const auto& f : g.other) k.emplace_back(rank(f.base), -f.power);
-                return k;
-            };
-            std::stable_sort(groups.begin(), groups.end(),
-                             [&](const Group& a, const Group& b) { return group_key(a) < group_key(b); });
-            for (auto& g : groups) {
-                std::stable_sort(g.mass_terms.begin(), g.mass_terms.end(), [&](const auto& a, const auto& b) {
-                    std::vector<std::pair<int, long>> ka, kb;
-                    for (const auto& f : a.second) ka.emplace_back(rank(f.base), -f.power);
-                    for (const auto& f : b.second) kb.emplace_back(rank(f.base), -f.power);
-                    return ka < kb;
-                });
-                NotationTerm nt;
-                if (g.mass_terms.size() == 1) {
-                    nt.number = g.mass_terms[0].first;
-                    nt.factors = g.mass_terms[0].second;
-                } else {
-                    // Pull out a common sign so that the bracket starts positive, and a
-                    // common integer factor: 2*(m3 + m4), not (2*m3 + 2*m4).
-                    nt.number = g.mass_terms[0].first.is_negative() ? -1 : 1;
-                    bool integers = true;
-                    numeric common = 0;
-                    for (const auto& mt : g.mass_terms) {
-                        integers = integers && mt.first.is_integer();
-                        if (integers) common = GiNaC::gcd(common, mt.first);
-                    }
-                    if (integers && common > 1) nt.number *= common;
-                    for (auto& mt : g.mass_terms) nt.grouped.emplace_back(mt.first / nt.number, mt.second);
-                }
-                for (const auto& f : g.other) nt.factors.push_back(f);
-                if (has_trig) nt.factors.insert(nt.factors.end(), trig_factors.begin(), trig_factors.end());
-                for (const auto& f : mono_factors) nt.factors.push_back(f);
-                out.push_back(nt);
-            }
-        }
+        const std::vector<Factor> monomial = monomial_factors(monomials[mi].monomial);
+        for (const auto& t : presented[mi]) add_coefficient_terms(t, trig_factors(t), monomial, out);
     }
     return out;
 }

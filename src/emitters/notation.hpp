@@ -52,6 +52,16 @@ public:
     const Model& model() const { return model_; }
 
 private:
+    /// The steps of terms(): the printing order of factors (mass parameters, other
+    /// parameters, trig abbreviations, velocities); a monomial in the velocities as
+    /// sorted factors; a product of sines and cosines as abbreviated factors; and one
+    /// coefficient's terms, grouped by their non-mass part.
+    bool factor_less(const Factor& a, const Factor& b) const;
+    std::vector<Factor> monomial_factors(const GiNaC::ex& monomial) const;
+    std::vector<Factor> trig_factors(const ProductTerm& t) const;
+    void add_coefficient_terms(const ProductTerm& t, const std::vector<Factor>& trig,
+                               const std::vector<Factor>& monomial, std::vector<NotationTerm>& out) const;
+
     const Model& model_;
     std::map<std::string, int> rank_;
     std::vector<GiNaC::ex> mass_symbols_;

@@ -70,6 +70,8 @@ std::string render_pdf(const std::string& latex, std::string* log_out, int timeo
         RunOptions options;
         options.working_dir = dir.path.string();
         options.timeout_seconds = timeout_seconds;
+        // Same document, same bytes: the PDF's dates and its /ID from a fixed time, not the clock.
+        options.environment = {"SOURCE_DATE_EPOCH=0", "FORCE_SOURCE_DATE=1"};
         const int status = run_program({"pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
                                         "eomgen.tex"},
                                        "/dev/null", options);
@@ -86,6 +88,26 @@ std::string render_pdf(const std::string& latex, std::string* log_out, int timeo
     }
     if (log_out) *log_out = log;
     return read_file(dir.path / "eomgen.pdf");
+}
+
+std::string model_pdf(const Model& model, const std::string& latex) {
+    try {
+        return render_pdf(latex);
+    } catch (const PdfError& e) {
+        const std::string what = e.what(), key = "Unicode character ";
+        const size_t at = what.find(key), end = what.find(" (U+", at);
+        if (at == std::string::npos || end == std::string::npos) throw;
+        const std::string character = what.substr(at + key.size(), end - at - key.size());
+        const std::string code = what.substr(end + 2, what.find(')', end) - end - 2);
+        const std::string why = " has the character " + character + " (" + code +
+                                "), which pdflatex cannot typeset (--pdf); --latex writes the document for "
+                                "another TeX engine";
+        if (model.title.find(character) != std::string::npos) throw ModelError(model.title_where, "the title" + why);
+        for (const auto& p : model.parameters)
+            if (p.doc.find(character) != std::string::npos)
+                throw ModelError(p.doc_where, "the doc of parameter '" + p.name + "'" + why);
+        throw;
+    }
 }
 
 }  // namespace eomgen

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/model.hpp"
+
 namespace eomgen {
 
 /// pdflatex failed (missing, a TeX error, no PDF): the message quotes the log.
@@ -20,5 +22,10 @@ public:
 /// without a shell in a private temporary directory (removed on every path out) and
 /// is stopped after `timeout_seconds` (a PdfError).
 std::string render_pdf(const std::string& latex, std::string* log = nullptr, int timeout_seconds = 120);
+
+/// render_pdf of `model`'s document `latex`. pdflatex typesets Latin text but not
+/// every Unicode character: a title or doc string with one it cannot typeset is a
+/// ModelError at that text (other failures stay PdfErrors).
+std::string model_pdf(const Model& model, const std::string& latex);
 
 }  // namespace eomgen

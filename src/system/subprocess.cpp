@@ -39,7 +39,20 @@ int run_program(const std::vector<std::string>& argv, const std::string& log, co
     posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
     posix_spawnattr_setpgroup(&attributes, 0);
     pid_t pid = 0;
-    const int rc = ::posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
+    // The environment: eomgen's, with options.environment's entries set or replaced.
+    std::vector<std::string> env_entries;
+    for (char** e = environ; *e; ++e) {
+        const std::string entry = *e;
+        const std::string name = entry.substr(0, entry.find('=') + 1);
+        bool replaced = false;
+        for (const auto& o : options.environment) replaced = replaced || o.compare(0, name.size(), name) == 0;
+        if (!replaced) env_entries.push_back(entry);
+    }
+    env_entries.insert(env_entries.end(), options.environment.begin(), options.environment.end());
+    std::vector<char*> env;
+    for (auto& e : env_entries) env.push_back(e.data());
+    env.push_back(nullptr);
+    const int rc = ::posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), env.data());
     posix_spawn_file_actions_destroy(&actions);
     posix_spawnattr_destroy(&attributes);
     if (rc != 0) return -1;

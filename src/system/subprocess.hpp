@@ -10,6 +10,9 @@ namespace eomgen {
 struct RunOptions {
     std::string working_dir;  ///< "" = the current directory
     int timeout_seconds = 0;  ///< 0 = none; else the program (its process group) is killed then
+    /// "NAME=VALUE" entries set (or replaced) in the program's environment, which is
+    /// otherwise eomgen's own.
+    std::vector<std::string> environment;
 };
 
 /// run_program's result when the program was killed at RunOptions::timeout_seconds.

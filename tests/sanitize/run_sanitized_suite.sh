@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds a subset of the unit tests with AddressSanitizer and UndefinedBehaviorSanitizer
-# (gcc, Debug) in BUILD_DIR and runs them through CTest. Any ASan, LSan or UBSan
-# report fails its test, and so this script (non-zero exit).
+# in BUILD_DIR (configure_sanitized_build.sh: clang, -O1, the build the fuzzers use
+# too) and runs them through CTest. Any ASan, LSan or UBSan report fails its test,
+# and so this script (non-zero exit).
 #
 #   tests/sanitize/run_sanitized_suite.sh [BUILD_DIR] [TEST...]
 #
@@ -13,10 +14,10 @@
 # be named, e.g. lagrange_test newton_euler_test json_test; the ~30
 # cpp_emitter_check executables are left out (each compiles generated code).
 # LeakSanitizer uses tests/fuzz/lsan.supp (allocations inside GiNaC, CLN, urdfdom).
-# The stack is raised to 64 MiB: ASan's red zones make the Debug frames of the
-# recursive expression walks several times larger than in a Release build.
+# The stack is raised to 64 MiB: ASan's red zones make the frames of the recursive
+# expression walks several times larger than in a Release build.
 #
-# Environment: CC/CXX (default gcc/g++), JOBS (build and ctest, default 2).
+# Environment: CC/CXX (default clang-14/clang++-14), JOBS (build and ctest, default 2).
 set -euo pipefail
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$source_dir/build-sanitize}
@@ -31,10 +32,7 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$source_dir/tests/fuzz/lsan.sup
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 
 start=$(date +%s)
-CC=${CC:-gcc} CXX=${CXX:-g++} cmake -S "$source_dir" -B "$build" -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DEOMGEN_BUILD_BENCH=OFF >"$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log" >&2; exit 1; }
+bash "$source_dir/tests/sanitize/configure_sanitized_build.sh" "$build"
 cmake --build "$build" -j"$jobs" --target eomgen "${tests[@]}"
 built=$(date +%s)
 

@@ -29,6 +29,12 @@ double worst_of(double worst, double e) {
     return std::max(worst, e);
 }
 
+double max_abs_err(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    if (a.rows() != b.rows() || a.cols() != b.cols() || !a.allFinite() || !b.allFinite())
+        return std::numeric_limits<double>::infinity();
+    return (a - b).cwiseAbs().maxCoeff();
+}
+
 ::testing::AssertionResult close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {
     if (a.rows() != b.rows() || a.cols() != b.cols()) return ::testing::AssertionFailure() << "shape differs";
     // maxCoeff skips NaN: a NaN anywhere must fail, so finiteness is checked first.

@@ -15,6 +15,10 @@ double rel_err(const Eigen::MatrixXd& a, const Eigen::MatrixXd& ref);
 /// |a − ref| / max(1, |ref|); +inf when either is not finite.
 double rel_err(double a, double ref);
 
+/// max |a − b| over the entries; +inf when either holds a NaN or an infinity, or
+/// their shapes differ.
+double max_abs_err(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
 /// max(worst, e) that keeps a NaN: +inf when either is NaN (use it in place of
 /// std::max to accumulate the worst error over states).
 double worst_of(double worst, double e);

@@ -14,7 +14,8 @@ struct CommandResult {
 /// Runs `command` with /bin/sh; `merge_stderr` appends 2>&1.
 CommandResult run_command(const std::string& command, bool merge_stderr = true);
 
-/// A fresh empty directory under the system's temporary directory.
+/// A fresh empty directory under the system's temporary directory, removed with its
+/// contents when the test process exits (kept when EOMGEN_KEEP_TEST_DIRS is set).
 std::string make_temp_dir(const std::string& prefix);
 
 }  // namespace eomgen::test
