@@ -66,17 +66,28 @@ file(GLOB_RECURSE EOMGEN_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(eomgen_core STATIC ${EOMGEN_CORE_SOURCES})
 add_library(eomgen::eomgen ALIAS eomgen_core)
 set_target_properties(eomgen_core PROPERTIES EXPORT_NAME eomgen)
+# The public API's headers (include/eomgen/) need only the standard library: its
+# users get that include directory and nothing else; the libraries the engine is
+# built on are link dependencies only (a static library's users link them too).
 target_include_directories(eomgen_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# The engine's macros are for the code in this tree; the installed library's users
-# get none (eomgen::api::version() tells the version).
-target_compile_definitions(eomgen_core PUBLIC
-  $<BUILD_INTERFACE:EOMGEN_VERSION="${PROJECT_VERSION}">
-  $<BUILD_INTERFACE:EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates">)
-target_link_libraries(eomgen_core PUBLIC PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_include_directories(eomgen_core PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set(EOMGEN_ENGINE_DEFINITIONS EOMGEN_VERSION="${PROJECT_VERSION}" EOMGEN_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
+# The symbolic Newton-Euler program, when its implementation is present.
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/dynamics/newton_euler.cpp)
+  list(APPEND EOMGEN_ENGINE_DEFINITIONS EOMGEN_HAVE_NEWTON_EULER)
+endif()
+target_compile_definitions(eomgen_core PRIVATE ${EOMGEN_ENGINE_DEFINITIONS})
+set(EOMGEN_ENGINE_LIBRARIES PkgConfig::GINAC PkgConfig::URDFDOM Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(eomgen_core PRIVATE ${EOMGEN_ENGINE_LIBRARIES})
 target_compile_options(eomgen_core PRIVATE ${EOMGEN_WARNING_FLAGS})
+# The engine's own headers (src/), for the code in this tree that uses them besides
+# the API: the command line, the tests, the benchmarks and the fuzzers.
+add_library(eomgen_engine INTERFACE)
+target_include_directories(eomgen_engine INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(eomgen_engine INTERFACE ${EOMGEN_ENGINE_DEFINITIONS})
+target_link_libraries(eomgen_engine INTERFACE eomgen_core ${EOMGEN_ENGINE_LIBRARIES})
 # GiNaC's headers are about 90,000 lines, and nearly every source includes them
 # (directly or through model/model.hpp): parsed once, into a precompiled header.
 # The sanitizer build (tests/sanitize/configure_sanitized_build.sh) compiles the same
@@ -85,7 +96,7 @@ target_compile_options(eomgen_core PRIVATE ${EOMGEN_WARNING_FLAGS})
 target_precompile_headers(eomgen_core PRIVATE <ginac/ginac.h> <string> <vector> <map> <set> <sstream> <algorithm>
                                               <functional> <optional> <stdexcept>)
 # The simulator loads compiled model dynamics (src/simulation/compiled_dynamics.cpp).
-target_link_libraries(eomgen_core PUBLIC ${CMAKE_DL_LIBS})
+target_link_libraries(eomgen_core PRIVATE ${CMAKE_DL_LIBS})
 # The frames of the generated files, embedded into the binary (no files needed at run time).
 set(EOMGEN_TEMPLATES ${PROJECT_SOURCE_DIR}/templates/cpp_header.hpp.in ${PROJECT_SOURCE_DIR}/templates/regressor.hpp.in
                      ${PROJECT_SOURCE_DIR}/templates/base_regressor.hpp.in
@@ -103,10 +114,6 @@ add_library(eomgen_templates OBJECT ${PROJECT_BINARY_DIR}/generated_src/cpp_head
 target_include_directories(eomgen_templates PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(eomgen_templates PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_sources(eomgen_core PRIVATE $<TARGET_OBJECTS:eomgen_templates>)
-# The symbolic Newton-Euler program, when its implementation is present.
-if(EXISTS ${PROJECT_SOURCE_DIR}/src/dynamics/newton_euler.cpp)
-  target_compile_definitions(eomgen_core PUBLIC $<BUILD_INTERFACE:EOMGEN_HAVE_NEWTON_EULER>)
-endif()
 
 # The frames of the derivation documents (src/emitters/latex.cpp, html.cpp), embedded the same way.
 function(eomgen_embed_template file function)
@@ -127,7 +134,7 @@ eomgen_embed_template(adaptive_regressor.hpp.in adaptive_regressor_template)
 
 file(GLOB EOMGEN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(eomgen ${EOMGEN_CLI_SOURCES})
-target_link_libraries(eomgen PRIVATE eomgen_core)
+target_link_libraries(eomgen PRIVATE eomgen_engine)
 if(TARGET CLI11::CLI11)
   target_link_libraries(eomgen PRIVATE CLI11::CLI11)
 endif()

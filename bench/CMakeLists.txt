@@ -41,6 +41,13 @@ add_executable(callgrind_driver ${CMAKE_CURRENT_SOURCE_DIR}/callgrind_driver.cpp
 target_compile_options(callgrind_driver PRIVATE -O2 ${EOMGEN_WARNING_FLAGS})
 target_compile_definitions(callgrind_driver PRIVATE EOMGEN_MODELS="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(callgrind_driver PRIVATE bench_puma560 bench_kuka_iiwa7 eomgen_test_support)
+# The two variants below compile the same driver again at -O2 with other flags; CI
+# (scripts/test.sh) leaves them out: the driver itself and the generated headers'
+# -O2 compile are checked by callgrind_driver and the header checkers (tests/).
+option(EOMGEN_BENCH_VARIANTS "Build callgrind_driver_sse2 and callgrind_driver_v3" ON)
+if(NOT EOMGEN_BENCH_VARIANTS)
+  return()
+endif()
 # The same driver with the header's SSE2 code alone (EOMGEN_NO_DISPATCH): what the
 # double functions run on an x86-64 processor without AVX2 and FMA, where
 # callgrind_driver, compiled for generic x86-64 like it, runs their AVX2 and FMA

@@ -9,7 +9,7 @@ add_library(eomgen_test_support STATIC ${EOMGEN_TEST_SUPPORT})
 target_include_directories(eomgen_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(eomgen_test_support SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_compile_options(eomgen_test_support PRIVATE ${EOMGEN_WARNING_FLAGS})
-target_link_libraries(eomgen_test_support PUBLIC eomgen_core ${orocos_kdl_LIBRARIES} GTest::gtest)
+target_link_libraries(eomgen_test_support PUBLIC eomgen_engine ${orocos_kdl_LIBRARIES} GTest::gtest)
 target_compile_definitions(eomgen_test_support PUBLIC
   EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMGEN_BINARY="$<TARGET_FILE:eomgen>")

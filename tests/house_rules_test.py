@@ -35,6 +35,39 @@ TEST_RULE_SUFFIXES = {".cpp", ".hpp"}
 TEST_RULE_EXEMPT = ["tests/support/compare.cpp", "tests/compare_test.cpp"]
 
 
+# No function in src/ longer than about 120 lines: one function per step of an
+# algorithm, named for it. A function is found by its head (a line ending in ") {",
+# "const {", an initializer list's "{", at the indentation of a namespace's or a
+# class's members: 0 or 4 spaces) and ends at the next "}" at the head's
+# indentation; control statements and lambdas assigned to a variable are not heads.
+FUNCTION_LINES = 120
+HEAD_END = re.compile(r"\)\s*(const)?\s*(noexcept)?\s*(override)?\s*(->\s*[\w:<>&*, ()]+)?\s*\{\s*$|^\s*:\s.*\{\s*$")
+STATEMENT_END = re.compile(r"[;{}]\s*$|^\s*$|^\s*//|^\s*#|^\s*(public|private|protected):")
+NOT_A_HEAD = re.compile(r"^\s*(if|for|while|switch|else|do|namespace|struct|class|enum|return|case)\b")
+
+
+def long_functions(rel: str, lines: list) -> list:
+    problems = []
+    i = 0
+    while i < len(lines):
+        if HEAD_END.search(lines[i]):
+            start = i
+            while start > 0 and not STATEMENT_END.search(lines[start - 1]):
+                start -= 1
+            head = re.match(r"^( {0,4})[A-Za-z_~]", lines[start])
+            if head and not NOT_A_HEAD.match(lines[start]) and not re.search(r"=\s*\[", " ".join(lines[start:i + 1])):
+                end = i + 1
+                while end < len(lines) and not re.match("^" + head.group(1) + r"\}", lines[end]):
+                    end += 1
+                length = end - start + 1
+                if length > FUNCTION_LINES:
+                    problems.append(f"{rel}:{start + 1}: a function of {length} lines (at most {FUNCTION_LINES}: "
+                                    f"split it into named steps): {lines[start].strip()[:80]}")
+                i = end
+        i += 1
+    return problems
+
+
 def problems_of(source_dir: str) -> list:
     root = pathlib.Path(source_dir)
     paths = [root / f for f in TOP_FILES if (root / f).is_file()]
@@ -50,6 +83,8 @@ def problems_of(source_dir: str) -> list:
             lines = path.read_text(encoding="utf-8").splitlines()
         except UnicodeDecodeError:
             continue
+        if rel.startswith("src/") and path.suffix in {".cpp", ".hpp"}:
+            problems += long_functions(rel, lines)
         rules = RULES
         if (any(rel.startswith(d) for d in TEST_RULE_DIRS) and path.suffix in TEST_RULE_SUFFIXES
                 and rel not in TEST_RULE_EXEMPT):
@@ -75,6 +110,14 @@ def self_test() -> None:
             "const double s = std::max(1.0, b.norm());\nerr = (a - b).cwiseAbs().maxCoeff();\n")
         found = problems_of(d)
         assert [f.split(":")[:2] for f in found] == [["tests/t.cpp", "1"], ["tests/t.cpp", "4"]], found
+        body = "".join(f"    x += {k};\n" for k in range(125))
+        (pathlib.Path(d) / "tests" / "t.cpp").write_text("")
+        (pathlib.Path(d) / "src" / "a.cpp").write_text(
+            "namespace a {\n\nint long_one(int x,\n             int y) {\n" + body + "    return x;\n}\n\n"
+            "struct S {\n    S() : x_(0) {}\n    int short_one() const {\n        if (x_) {\n            return 1;\n"
+            "        }\n        return 0;\n    }\n    int x_;\n};\n\n}  // namespace a\n")
+        found = problems_of(d)
+        assert len(found) == 1 and found[0].startswith("src/a.cpp:3: a function of 129 lines"), found
 
 
 if __name__ == "__main__":

@@ -4,9 +4,10 @@
 // the program's bytes, for models and options that reach every part of it (the
 // regressor and its adaptive form, a linearization, both methods, baked parameters
 // and a namespace, URDF with a lock, a model with warnings, lecture-form simplification). And the API's errors:
-// located ones where the program prints FILE:LINE:COL.
+// located ones where the program prints FILE:LINE:COL. And `eomgen check` as api::check.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -118,6 +119,34 @@ TEST_P(LibraryApi, every_output_is_the_programs_bytes) {
 
 INSTANTIATE_TEST_SUITE_P(Models, LibraryApi, testing::ValuesIn(cases()),
                          [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// `eomgen check` is api::check: the same report and verdict, for a passing and a
+// failing expected file (a factor 2 slipped into M11).
+TEST(LibraryApiCheck, the_report_is_the_programs) {
+    const std::string model = test::model_path("two_link_general.yaml");
+    const std::string good = test::model_path("two_link_general.expected.yaml");
+    const std::string dir = test::make_temp_dir("library_api_check");
+    std::string wrong = test::read_file(good);
+    const size_t at = wrong.find("\"m1*lc1^2 + I1");
+    ASSERT_NE(at, std::string::npos);
+    wrong.insert(at + 1, "2*");  // M11 with 2 m1 lc1^2
+    {
+        std::ofstream out(dir + "/wrong.yaml");
+        out << wrong;
+    }
+    for (const std::string& expected : {good, dir + "/wrong.yaml"}) {
+        const auto program = test::run_command(test::eomgen_binary() + " check " + quoted(model) + " " + quoted(expected),
+                                               false);
+        const api::CheckReport report = api::check(api::load(model), expected);
+        EXPECT_EQ(report.text, program.output) << expected;
+        EXPECT_EQ(report.ok() ? 0 : 1, program.status) << expected;
+        EXPECT_GT(report.entries, 0);
+    }
+    EXPECT_TRUE(api::check(api::load(model), good).ok());
+    const api::CheckReport slip = api::check(api::load(model), dir + "/wrong.yaml");
+    EXPECT_EQ(slip.differ, 1) << slip.text;
+    EXPECT_NE(slip.text.find("M[1][1]: differs by"), std::string::npos) << slip.text;
+}
 
 TEST(LibraryApiErrors, a_model_error_is_located_as_the_program_prints_it) {
     const std::string model = test::source_dir() + "/tests/malformed/cycle.yaml";

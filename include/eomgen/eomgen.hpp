@@ -11,6 +11,7 @@
 // CMake: find_package(eomgen REQUIRED) and target_link_libraries(app PRIVATE eomgen::eomgen).
 #pragma once
 
+#include "eomgen/check.hpp"
 #include "eomgen/options.hpp"
 #include "eomgen/outputs.hpp"
 #include "eomgen/result.hpp"

@@ -13,12 +13,10 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/output_file.hpp"
 #include "cli/model_input.hpp"
+#include "cli/output_file.hpp"
+#include "eomgen/check.hpp"
 #include "model/model_loader.hpp"
-#include "dynamics/expected_result.hpp"
-#include "dynamics/lagrange.hpp"
-#include "emitters/notation.hpp"
 
 namespace eomgen {
 
@@ -31,13 +29,21 @@ struct CheckArgs {
     ModelOptions model_options;  // --allow-inconsistent-inertia
 };
 
-// What an entry of C that differs from the Christoffel C adds about its row.
-std::string factorization_note(const ExpectedEntry& e, const EntryCheck& v) {
-    if (e.key != "C") return "";
-    const std::string row = std::to_string(e.row + 1);
-    if (v.row_gives_H)
-        return " (but row " + row + " gives C q_dot = H: a valid factorization, not the Christoffel one)";
-    return " (C is not unique: give the whole row " + row + " to check C q_dot = H instead)";
+// Loads, checks and prints through the library's API; the exit status.
+int run_check(const CheckArgs& args) {
+    api::Options options;
+    options.allow_inconsistent_inertia = args.model_options.allow_inconsistent_inertia;
+    options.strict_inertia = args.model_options.strict_inertia;
+    options.locks = args.model_options.locks;
+    options.locked_subtrees = args.model_options.locked_subtrees;
+    const api::LoadedModel model = api::load(args.model, options);
+    for (const std::string& w : model.warnings()) std::cerr << w << "\n";
+    api::CheckOptions check_options;
+    check_options.christoffel = args.christoffel;
+    const api::CheckReport report = api::check(model, args.expected, check_options);
+    std::cout << report.text;
+    check_stdout();
+    return report.ok() ? 0 : 1;
 }
 
 }  // namespace
@@ -60,56 +66,7 @@ Command add_check_command(CLI::App& app) {
     add_model_options(sub, args->model_options);
     Command c;
     c.app = sub;
-    c.run = [args]() -> int {
-        return run_located(args->model, [&]() -> int {
-            const Model model = load_any_model(args->model, {}, args->model_options);
-            print_warnings(model, std::cerr);
-            const std::string text = read_expected_file(args->expected);
-            const Dynamics d = derive_lagrange(model);
-            const std::vector<ExpectedEntry> entries = read_expected_results(model, d, text, args->expected);
-            Notation notation(model);
-            CheckOptions options;
-            options.christoffel = args->christoffel;
-            const std::vector<EntryCheck> verdicts = check_expected_entries(model, d, entries, options);
-            int differ = 0;
-            for (size_t k = 0; k < entries.size(); ++k) {
-                const ExpectedEntry& e = entries[k];
-                const EntryCheck& verdict = verdicts[k];
-                if (!verdict.ok()) ++differ;
-                switch (verdict.outcome) {
-                    case EntryCheck::Outcome::Equal: std::cout << e.label << ": ok\n"; break;
-                    case EntryCheck::Outcome::Differs:
-                        std::cout << e.label << ": differs by " << notation.text(verdict.difference)
-                                  << factorization_note(e, verdict) << "\n";
-                        break;
-                    case EntryCheck::Outcome::NumericallyEqual:
-                        std::cout << e.label << ": ok (numerically, at 100 random states: too large to compare symbolically)\n";
-                        break;
-                    case EntryCheck::Outcome::NumericallyDiffers:
-                        std::cout << e.label << ": differs (numerically, largest relative difference "
-                                  << verdict.largest_relative_difference << " at 100 random states; too large to print)"
-                                  << factorization_note(e, verdict) << "\n";
-                        break;
-                    case EntryCheck::Outcome::EqualUpToConstant:
-                        std::cout << e.label << ": ok (equal up to the constant " << notation.text(verdict.difference)
-                                  << ": V is defined up to a constant, here another reference height)\n";
-                        break;
-                    case EntryCheck::Outcome::OtherFactorization:
-                        std::cout << e.label << ": ok (another factorization: it differs from the Christoffel C"
-                                  << (verdict.difference.is_zero() ? std::string()
-                                                                    : " by " + notation.text(verdict.difference))
-                                  << ", but row " << e.row + 1
-                                  << " gives the same C q_dot = H; --christoffel demands the Christoffel C)\n";
-                        break;
-                }
-            }
-            std::cout << entries.size() << " entr" << (entries.size() == 1 ? "y" : "ies") << " checked: "
-                      << entries.size() - differ << " ok, " << differ << " differ"
-                      << (differ ? " (difference = expected - derived)" : "") << "\n";
-            check_stdout();
-            return differ ? 1 : 0;
-        });
-    };
+    c.run = [args]() -> int { return run_located(args->model, [&] { return run_check(*args); }); };
     return c;
 }
 

@@ -12,7 +12,6 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "model/input_file.hpp"
@@ -23,6 +22,7 @@
 #include "dynamics/identification.hpp"
 #include "dynamics/measurements.hpp"
 #include "dynamics/regressor.hpp"
+#include "emitters/identification_json.hpp"
 #include "model/model_loader.hpp"
 #include "simplification/canonical_order.hpp"
 #include "simplification/ginac_syntax.hpp"
@@ -83,31 +83,7 @@ int run_identify(const IdentifyArgs& args) {
     }
 
     std::vector<PendingOutput> outputs;
-    if (!args.json.empty()) {
-        nlohmann::ordered_json j, base = nlohmann::ordered_json::array();
-        for (size_t k = 0; k < b.parameters.size(); ++k) {
-            const int kk = static_cast<int>(k);
-            base.push_back({{"expression", str(b.parameters[k])},
-                            {"estimate", id.estimate[kk]},
-                            {"std", id.std[kk]},
-                            {"relative_std", id.std[kk] / std::abs(id.estimate[kk])}});
-        }
-        j["base"] = base;
-        j["condition_number"] = id.condition_number;
-        j["residual_rms"] = id.residual_rms;
-        j["scaled_condition_number"] = id.scaled_condition_number;
-        j["samples"] = id.samples;
-        j["equations"] = id.rows;
-        j["accelerations"] = data.qdd_estimated ? "central differences of the velocities" : "from the data";
-        nlohmann::ordered_json joints = nlohmann::ordered_json::array();
-        for (int i = 0; i < n; ++i)
-            joints.push_back({{"name", names[static_cast<size_t>(i)]},
-                              {"weight", id.joint_weights[i]},
-                              {"residual_rms", id.joint_residual_rms[i]}});
-        j["joints"] = joints;
-        j["sigma"] = id.sigma;
-        outputs.push_back({args.json, j.dump(2) + "\n"});
-    }
+    if (!args.json.empty()) outputs.push_back({args.json, identification_json(b, id, data, names)});
     write_outputs(outputs, {args.model, args.data});
     if (args.quiet) return 0;
     std::ostream& out = args.json == "-" ? std::cerr : std::cout;

@@ -293,57 +293,65 @@ void numeric_analysis(Linearization& lin, const Numbers& Mv, const Numbers& Kv, 
     }
 }
 
-}  // namespace
-
-double damping_ratio(std::complex<double> lambda) {
-    const double r = std::abs(lambda);
-    return r == 0 ? std::numeric_limits<double>::quiet_NaN() : -lambda.real() / r;
-}
-
-Linearization linearize(const Model& model, const Dynamics& d, const std::vector<std::pair<std::string, ex>>& point) {
-    const int n = model.dof();
-    const auto q = model.q();
-    Linearization lin;
-    lin.point = point;
-    GiNaC::exmap at;
-    for (int i = 0; i < n; ++i) at[q[i]] = point[i].second;
-    // Results kept as shared graphs (large models) are evaluated at the parameters'
-    // defaults: every walk below is then proportional to the graph, and M0, K are
-    // numbers. Small (simplified) results stay exact and symbolic.
-    lin.exact = d.simplified;
-    std::string missing;  // the parameters without a default value
-    for (const auto& p : model.parameters)
-        if (!p.value) missing += (missing.empty() ? "" : ", ") + p.name;
-    const auto at_defaults = [&] {
-        for (const auto& [symbol, value] : model.default_values()) at[symbol] = value;
-    };
-    if (!lin.exact) {
-        if (!missing.empty())
-            throw ModelError(SourceLocation{model.source, 0, 0},
-                             "--linearize of a model this large works at the parameters' default values, and " +
-                                 missing + " ha" + (missing.find(',') == std::string::npos ? "s" : "ve") +
-                                 " none (give it a value under parameters)");
-        at_defaults();
+// The steps of linearize (linearize.hpp): the values the point is taken at, the
+// equilibrium check, M0, D0 and K there, then the frequencies and modes, numerically
+// or (small simplified models) exactly.
+class Linearizer {
+public:
+    Linearizer(const Model& model, const Dynamics& d, const std::vector<std::pair<std::string, ex>>& point)
+        : model_(model), d_(d), n_(model.dof()), q_(model.q()) {
+        lin_.point = point;
+        for (int i = 0; i < n_; ++i) at_[q_[i]] = point[i].second;
+        for (const auto& p : model.parameters)
+            if (!p.value) missing_ += (missing_.empty() ? "" : ", ") + p.name;
     }
-    auto at_point = [&](const ex& e) {
-        const ex v = substitute_shared(e, at);
-        if (lin.exact) return trig_canonical(v);
+
+    Linearization run() {
+        // Results kept as shared graphs (large models) are evaluated at the parameters'
+        // defaults: every walk below is then proportional to the graph, and M0, K are
+        // numbers. Small (simplified) results stay exact and symbolic.
+        lin_.exact = d_.simplified;
+        if (!lin_.exact) {
+            if (!missing_.empty())
+                throw ModelError(SourceLocation{model_.source, 0, 0},
+                                 "--linearize of a model this large works at the parameters' default values, and " +
+                                     missing_ + " ha" + (missing_.find(',') == std::string::npos ? "s" : "ve") +
+                                     " none (give it a value under parameters)");
+            use_defaults();
+        }
+        require_equilibrium();
+        const GiNaC::matrix pencil = matrices_at_point();
+        if (!lin_.exact) {
+            numeric_result();
+            return lin_;
+        }
+        exact_result(pencil);
+        return lin_;
+    }
+
+private:
+    void use_defaults() {
+        for (const auto& [symbol, value] : model_.default_values()) at_[symbol] = value;
+    }
+
+    ex at_point(const ex& e) const {
+        const ex v = substitute_shared(e, at_);
+        if (lin_.exact) return trig_canonical(v);
         // evalf walks a tree: only for what substitution already made a number.
         return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::evalf(v) : v;
-    };
+    }
 
-    // The point must be an equilibrium: G(q0) = 0 (with q̇ = 0, H and D vanish too);
-    // exactly for exact data, up to round-off (relative to the size of G) otherwise.
-    const double g_scale = gravity_scale(model, d);
-    const auto offending_entries = [&] {
-        std::vector<ex> G0(n);
-        for (int i = 0; i < n; ++i) G0[i] = at_point(d.G[i]);
+    // The entries of G(q0) that do not vanish, as text ("" at an equilibrium): exactly
+    // for exact data, up to round-off (relative to the size of G) otherwise.
+    std::string offending_entries(double g_scale) const {
+        std::vector<ex> G0(n_);
+        for (int i = 0; i < n_; ++i) G0[i] = at_point(d_.G[i]);
         std::string offending;
-        for (int i = 0; i < n; ++i) {
+        for (int i = 0; i < n_; ++i) {
             // (Shared results are numbers here; evalf of anything else would walk a tree.)
-            const ex v = lin.exact || GiNaC::is_a<GiNaC::numeric>(G0[i]) ? GiNaC::evalf(G0[i]) : G0[i];
+            const ex v = lin_.exact || GiNaC::is_a<GiNaC::numeric>(G0[i]) ? GiNaC::evalf(G0[i]) : G0[i];
             const bool numeric_value = GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real();
-            const bool zero = numeric_value && !(lin.exact && GiNaC::is_a<GiNaC::numeric>(G0[i]) &&
+            const bool zero = numeric_value && !(lin_.exact && GiNaC::is_a<GiNaC::numeric>(G0[i]) &&
                                                   GiNaC::ex_to<GiNaC::numeric>(G0[i]).is_rational())
                                   ? std::abs(GiNaC::ex_to<GiNaC::numeric>(v).to_double()) <= 1e-9 * g_scale
                                   : trig_is_zero(G0[i]);
@@ -355,111 +363,140 @@ Linearization linearize(const Model& model, const Dynamics& d, const std::vector
             }
         }
         return offending;
-    };
-    std::string offending = offending_entries();
-    // A point that is an equilibrium only at the parameters' default values (a spring
-    // that balances gravity's g, the point given in numbers): linearized there, as a
-    // large model is, when every parameter has a default.
-    if (!offending.empty() && lin.exact && missing.empty()) {
-        const GiNaC::exmap exact_at = at;
-        lin.exact = false;
-        at_defaults();
-        if (offending_entries().empty()) {
-            offending.clear();
-        } else {
-            lin.exact = true;
-            at = exact_at;
-        }
-    }
-    if (!offending.empty()) {
-        std::ostringstream s;
-        s << "the point (";
-        for (int i = 0; i < n; ++i) s << (i ? ", " : "") << point[i].first << " = " << ginac_syntax(point[i].second);
-        s << ") is not an equilibrium: " << offending << " (G(q0) must vanish; choose the point with --at)";
-        throw ModelError(SourceLocation{model.source, 0, 0}, s.str());
     }
 
-    lin.M0.assign(n, ExVector(n, 0));
-    lin.K.assign(n, ExVector(n, 0));
-    lin.D0 = damping_matrix(model, lin.coulomb_left_out);
-    for (auto& row : lin.D0)
-        for (auto& e : row) e = at_point(e);
-    const auto dG = differentiate_shared(d.G, q);  // dG[j][i] = ∂G_i/∂q_j, shared
-    GiNaC::matrix pencil(n, n);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            lin.M0[i][j] = at_point(d.M[i][j]);
-            lin.K[i][j] = at_point(dG[j][i]);
-            pencil(i, j) = lin.K[i][j] - lin.lambda * lin.M0[i][j];
-        }
-    if (!lin.exact) {
-        // Numbers only: the frequencies from the generalized eigenproblem.
-        bool ok = true;
-        const auto Kn = numeric_matrix(lin.K, {}, ok);
-        const auto Mn = numeric_matrix(lin.M0, {}, ok);
-        const auto Dn = numeric_matrix(lin.D0, {}, ok);
-        if (ok) {
-            lin.omega2_numeric = generalized_frequencies_squared(Kn, Mn);
-            lin.infinite = static_cast<int>(std::count(lin.omega2_numeric.begin(), lin.omega2_numeric.end(),
-                                                       std::numeric_limits<double>::infinity()));
-            numeric_analysis(lin, Mn, Kn, Dn);
-            // The numbers are the state-space matrices themselves.
-            if (!lin.A_numeric.empty()) {
-                auto as_ex = [](const Numbers& v) {
-                    ExMatrix m(v.size(), ExVector(v.empty() ? 0 : v[0].size()));
-                    for (size_t i = 0; i < v.size(); ++i)
-                        for (size_t j = 0; j < v[i].size(); ++j) m[i][j] = v[i][j];
-                    return m;
-                };
-                lin.A = as_ex(lin.A_numeric);
-                lin.B = as_ex(lin.B_numeric);
+    // The point must be an equilibrium: G(q0) = 0 (with q̇ = 0, H and D vanish too).
+    void require_equilibrium() {
+        const double g_scale = gravity_scale(model_, d_);
+        std::string offending = offending_entries(g_scale);
+        // A point that is an equilibrium only at the parameters' default values (a spring
+        // that balances gravity's g, the point given in numbers): linearized there, as a
+        // large model is, when every parameter has a default.
+        if (!offending.empty() && lin_.exact && missing_.empty()) {
+            const GiNaC::exmap exact_at = at_;
+            lin_.exact = false;
+            use_defaults();
+            if (offending_entries(g_scale).empty()) {
+                offending.clear();
+            } else {
+                lin_.exact = true;
+                at_ = exact_at;
             }
         }
-        return lin;
+        if (offending.empty()) return;
+        std::ostringstream s;
+        s << "the point (";
+        for (int i = 0; i < n_; ++i)
+            s << (i ? ", " : "") << lin_.point[i].first << " = " << ginac_syntax(lin_.point[i].second);
+        s << ") is not an equilibrium: " << offending << " (G(q0) must vanish; choose the point with --at)";
+        throw ModelError(SourceLocation{model_.source, 0, 0}, s.str());
+    }
+
+    // M0, D0 and K = ∂G/∂q at the point; the pencil K − λ M0.
+    GiNaC::matrix matrices_at_point() {
+        lin_.M0.assign(n_, ExVector(n_, 0));
+        lin_.K.assign(n_, ExVector(n_, 0));
+        lin_.D0 = damping_matrix(model_, lin_.coulomb_left_out);
+        for (auto& row : lin_.D0)
+            for (auto& e : row) e = at_point(e);
+        const auto dG = differentiate_shared(d_.G, q_);  // dG[j][i] = ∂G_i/∂q_j, shared
+        GiNaC::matrix pencil(n_, n_);
+        for (int i = 0; i < n_; ++i)
+            for (int j = 0; j < n_; ++j) {
+                lin_.M0[i][j] = at_point(d_.M[i][j]);
+                lin_.K[i][j] = at_point(dG[j][i]);
+                pencil(i, j) = lin_.K[i][j] - lin_.lambda * lin_.M0[i][j];
+            }
+        return pencil;
+    }
+
+    // Numbers only: the frequencies from the generalized eigenproblem, and the
+    // state-space matrices as the numbers themselves.
+    void numeric_result() {
+        bool ok = true;
+        const auto Kn = numeric_matrix(lin_.K, {}, ok);
+        const auto Mn = numeric_matrix(lin_.M0, {}, ok);
+        const auto Dn = numeric_matrix(lin_.D0, {}, ok);
+        if (!ok) return;
+        lin_.omega2_numeric = generalized_frequencies_squared(Kn, Mn);
+        lin_.infinite = static_cast<int>(std::count(lin_.omega2_numeric.begin(), lin_.omega2_numeric.end(),
+                                                    std::numeric_limits<double>::infinity()));
+        numeric_analysis(lin_, Mn, Kn, Dn);
+        if (lin_.A_numeric.empty()) return;
+        auto as_ex = [](const Numbers& v) {
+            ExMatrix m(v.size(), ExVector(v.empty() ? 0 : v[0].size()));
+            for (size_t i = 0; i < v.size(); ++i)
+                for (size_t j = 0; j < v[i].size(); ++j) m[i][j] = v[i][j];
+            return m;
+        };
+        lin_.A = as_ex(lin_.A_numeric);
+        lin_.B = as_ex(lin_.B_numeric);
     }
 
     // det(K − λ M0) as a polynomial in λ (itself, not the numerator of its normal
     // form, which is a multiple of it); the degree drop is the number of infinite
-    // frequencies.
-    const ex det = GiNaC::normal(pencil.determinant());
-    const ex nd = GiNaC::numer_denom(det);
-    const ex P = bounded_expand(nd.op(0), "the linearization");
-    std::vector<ex> c(n + 1, 0);
-    int degree = -1;
-    for (int k = 0; k <= n; ++k) {
-        c[k] = trig_canonical(GiNaC::normal(P.coeff(lin.lambda, k) / nd.op(1)));
-        if (!trig_is_zero(c[k])) degree = k;
-    }
-    lin.characteristic = 0;
-    for (int k = 0; k <= n; ++k) lin.characteristic += c[k] * GiNaC::pow(lin.lambda, k);
-    if (degree >= 0) {
-        lin.infinite = n - degree;
+    // frequencies. Returns the degree (-1: none).
+    int characteristic(const GiNaC::matrix& pencil) {
+        const ex det = GiNaC::normal(pencil.determinant());
+        const ex nd = GiNaC::numer_denom(det);
+        const ex P = bounded_expand(nd.op(0), "the linearization");
+        std::vector<ex> c(n_ + 1, 0);
+        int degree = -1;
+        for (int k = 0; k <= n_; ++k) {
+            c[k] = trig_canonical(GiNaC::normal(P.coeff(lin_.lambda, k) / nd.op(1)));
+            if (!trig_is_zero(c[k])) degree = k;
+        }
+        lin_.characteristic = 0;
+        for (int k = 0; k <= n_; ++k) lin_.characteristic += c[k] * GiNaC::pow(lin_.lambda, k);
+        if (degree < 0) return degree;
+        lin_.infinite = n_ - degree;
         if (degree == 1) {
-            lin.omega2.push_back(GiNaC::normal(-c[0] / c[1]));
+            lin_.omega2.push_back(GiNaC::normal(-c[0] / c[1]));
         } else if (degree == 2) {
             const ex root = square_root(GiNaC::normal(c[1] * c[1] - 4 * c[2] * c[0]));
-            for (int sign : {-1, 1})
-                lin.omega2.push_back(GiNaC::normal((-c[1] + sign * root) / (2 * c[2])));
+            for (int sign : {-1, 1}) lin_.omega2.push_back(GiNaC::normal((-c[1] + sign * root) / (2 * c[2])));
         }
-        lin.symbolic = degree <= 2;
+        lin_.symbolic = degree <= 2;
+        return degree;
     }
 
-    exact_state_space(lin, n);
-    exact_decoupled_modes(lin, n);
-
-    bool ok = true;
-    const GiNaC::exmap defaults = model.default_values();
-    const auto Kn = numeric_matrix(lin.K, defaults, ok);
-    const auto Mn = numeric_matrix(lin.M0, defaults, ok);
-    const auto Dn = numeric_matrix(lin.D0, defaults, ok);
-    if (ok) {
-        lin.omega2_numeric = generalized_frequencies_squared(Kn, Mn);
+    // Exact data: the characteristic polynomial and its roots, the exact state space
+    // and decoupled modes, then the numbers at the parameters' defaults.
+    void exact_result(const GiNaC::matrix& pencil) {
+        const int degree = characteristic(pencil);
+        exact_state_space(lin_, n_);
+        exact_decoupled_modes(lin_, n_);
+        bool ok = true;
+        const GiNaC::exmap defaults = model_.default_values();
+        const auto Kn = numeric_matrix(lin_.K, defaults, ok);
+        const auto Mn = numeric_matrix(lin_.M0, defaults, ok);
+        const auto Dn = numeric_matrix(lin_.D0, defaults, ok);
+        if (!ok) return;
+        lin_.omega2_numeric = generalized_frequencies_squared(Kn, Mn);
         if (degree < 0)
-            lin.infinite = static_cast<int>(std::count(lin.omega2_numeric.begin(), lin.omega2_numeric.end(),
-                                                       std::numeric_limits<double>::infinity()));
-        numeric_analysis(lin, Mn, Kn, Dn);
+            lin_.infinite = static_cast<int>(std::count(lin_.omega2_numeric.begin(), lin_.omega2_numeric.end(),
+                                                        std::numeric_limits<double>::infinity()));
+        numeric_analysis(lin_, Mn, Kn, Dn);
     }
-    return lin;
+
+    const Model& model_;
+    const Dynamics& d_;
+    const int n_;
+    const std::vector<GiNaC::symbol> q_;
+    Linearization lin_;
+    GiNaC::exmap at_;       // the coordinates at the point (and the parameters at their defaults)
+    std::string missing_;  // the parameters without a default value
+};
+
+}  // namespace
+
+double damping_ratio(std::complex<double> lambda) {
+    const double r = std::abs(lambda);
+    return r == 0 ? std::numeric_limits<double>::quiet_NaN() : -lambda.real() / r;
+}
+
+Linearization linearize(const Model& model, const Dynamics& d, const std::vector<std::pair<std::string, ex>>& point) {
+    return Linearizer(model, d, point).run();
 }
 
 GiNaC::ex factored_characteristic(const Linearization& lin) {

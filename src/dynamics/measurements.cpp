@@ -36,28 +36,37 @@ std::vector<Field> split(const std::string& line) {
     return out;
 }
 
-}  // namespace
+[[noreturn]] void fail_at(const std::string& file, int line, int column, const std::string& message) {
+    throw ModelError({file, line, column}, message);
+}
 
-Measurements parse_measurements(const std::string& text, const std::string& file,
-                                const std::vector<std::string>& coordinates) {
-    auto fail = [&](int line, int column, const std::string& message) -> void {
-        throw ModelError({file, line, column}, message);
-    };
+std::vector<std::string> text_lines(const std::string& text) {
     std::vector<std::string> lines;
     for (size_t start = 0; start < text.size();) {
         const size_t nl = text.find('\n', start);
         lines.push_back(text.substr(start, nl == std::string::npos ? std::string::npos : nl - start));
         start = nl == std::string::npos ? text.size() : nl + 1;
     }
-    if (lines.empty() || trim(lines[0]).empty()) fail(1, 1, "expected a header line of column names (t, q, q_dot, ...)");
+    return lines;
+}
 
-    // Header: the columns by name.
-    const std::vector<Field> header = split(lines[0]);
+// The header's columns: per coordinate q, q_dot, q_ddot (when every coordinate has
+// one), tau; and t.
+struct Columns {
+    std::vector<Field> header;
+    std::vector<size_t> q, qd, qdd, tau;
+    std::optional<size_t> t;
+    bool have_qdd = true;
+};
+
+Columns read_header(const std::string& line, const std::string& file, const std::vector<std::string>& coordinates) {
+    Columns c;
+    c.header = split(line);
     std::map<std::string, size_t> index;
-    for (size_t k = 0; k < header.size(); ++k) {
-        if (header[k].text.empty()) fail(1, header[k].column, "empty column name");
-        if (!index.emplace(header[k].text, k).second)
-            fail(1, header[k].column, "column '" + header[k].text + "' appears twice");
+    for (size_t k = 0; k < c.header.size(); ++k) {
+        if (c.header[k].text.empty()) fail_at(file, 1, c.header[k].column, "empty column name");
+        if (!index.emplace(c.header[k].text, k).second)
+            fail_at(file, 1, c.header[k].column, "column '" + c.header[k].text + "' appears twice");
     }
     auto find = [&](const std::string& name) -> std::optional<size_t> {
         const auto it = index.find(name);
@@ -65,65 +74,91 @@ Measurements parse_measurements(const std::string& text, const std::string& file
         return it->second;
     };
     const size_t n = coordinates.size();
-    bool have_qdd = true;
-    for (const auto& c : coordinates) have_qdd = have_qdd && find(c + "_ddot");
+    for (const auto& q : coordinates) c.have_qdd = c.have_qdd && find(q + "_ddot");
     std::vector<std::string> missing;
-    std::vector<size_t> cq(n), cqd(n), cqdd(n), ctau(n);
+    c.q.resize(n);
+    c.qd.resize(n);
+    c.qdd.resize(n);
+    c.tau.resize(n);
     for (size_t i = 0; i < n; ++i) {
-        const std::string& c = coordinates[i];
-        for (const auto& [name, slot] : {std::pair<std::string, size_t*>{c, &cq[i]}, {c + "_dot", &cqd[i]},
-                                         {"tau_" + c, &ctau[i]}}) {
+        const std::string& q = coordinates[i];
+        for (const auto& [name, slot] :
+             {std::pair<std::string, size_t*>{q, &c.q[i]}, {q + "_dot", &c.qd[i]}, {"tau_" + q, &c.tau[i]}}) {
             if (auto k = find(name))
                 *slot = *k;
             else
                 missing.push_back(name);
         }
-        if (have_qdd) cqdd[i] = *find(c + "_ddot");
+        if (c.have_qdd) c.qdd[i] = *find(q + "_ddot");
     }
-    std::optional<size_t> ct = find("t");
-    if (!have_qdd && !ct) missing.push_back("t (or the accelerations " + coordinates[0] + "_ddot, ...)");
+    c.t = find("t");
+    if (!c.have_qdd && !c.t) missing.push_back("t (or the accelerations " + coordinates[0] + "_ddot, ...)");
     if (!missing.empty()) {
         std::string list;
         for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
-        fail(1, 1, "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list);
+        fail_at(file, 1, 1, "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list);
     }
+    return c;
+}
 
-    // Data rows.
-    std::vector<std::vector<double>> rows;  // the needed columns: q, qd, qdd (if read), tau, t (if needed)
+// The data rows' needed columns (q, qd, qdd if read, tau, t if needed) and their lines.
+struct Rows {
+    std::vector<std::vector<double>> values;
+    std::vector<int> line;
+};
+
+Rows read_rows(const std::vector<std::string>& lines, const std::string& file, const Columns& c) {
     std::vector<size_t> needed;
-    for (const auto* cols : {&cq, &cqd, &cqdd, &ctau})
-        if (cols != &cqdd || have_qdd) needed.insert(needed.end(), cols->begin(), cols->end());
-    if (!have_qdd) needed.push_back(*ct);
-    std::vector<int> row_line;
+    for (const auto* cols : {&c.q, &c.qd, &c.qdd, &c.tau})
+        if (cols != &c.qdd || c.have_qdd) needed.insert(needed.end(), cols->begin(), cols->end());
+    if (!c.have_qdd) needed.push_back(*c.t);
+    Rows rows;
     for (size_t l = 1; l < lines.size(); ++l) {
         const int line = static_cast<int>(l) + 1;
         if (trim(lines[l]).empty()) continue;
         const std::vector<Field> f = split(lines[l]);
-        if (f.size() != header.size())
-            fail(line, static_cast<int>(lines[l].size()) + 1,
-                 "expected " + std::to_string(header.size()) + " fields as in the header, found " +
-                     std::to_string(f.size()));
+        if (f.size() != c.header.size())
+            fail_at(file, line, static_cast<int>(lines[l].size()) + 1,
+                    "expected " + std::to_string(c.header.size()) + " fields as in the header, found " +
+                        std::to_string(f.size()));
         std::vector<double> row;
         for (size_t k : needed) {
             const std::string& s = f[k].text;
             char* end = nullptr;
             const double v = s.empty() ? 0 : std::strtod(s.c_str(), &end);
             if (s.empty() || end != s.c_str() + s.size())
-                fail(line, f[k].column, "column '" + header[k].text + "': expected a number, found '" + s + "'");
-            if (!std::isfinite(v)) fail(line, f[k].column, "column '" + header[k].text + "': not a finite number");
+                fail_at(file, line, f[k].column, "column '" + c.header[k].text + "': expected a number, found '" + s + "'");
+            if (!std::isfinite(v)) fail_at(file, line, f[k].column, "column '" + c.header[k].text + "': not a finite number");
             row.push_back(v);
         }
-        rows.push_back(std::move(row));
-        row_line.push_back(line);
+        rows.values.push_back(std::move(row));
+        rows.line.push_back(line);
     }
-    if (rows.empty()) fail(static_cast<int>(lines.size()) + 1, 1, "no data rows after the header");
+    if (rows.values.empty()) fail_at(file, static_cast<int>(lines.size()) + 1, 1, "no data rows after the header");
+    return rows;
+}
+
+}  // namespace
+
+Measurements parse_measurements(const std::string& text, const std::string& file,
+                                const std::vector<std::string>& coordinates) {
+    const std::vector<std::string> lines = text_lines(text);
+    if (lines.empty() || trim(lines[0]).empty())
+        fail_at(file, 1, 1, "expected a header line of column names (t, q, q_dot, ...)");
+    const Columns c = read_header(lines[0], file, coordinates);
+    const Rows read = read_rows(lines, file, c);
+    const std::vector<std::vector<double>>& rows = read.values;
+    const std::vector<int>& row_line = read.line;
+    const size_t n = coordinates.size();
+    const bool have_qdd = c.have_qdd;
 
     Measurements m;
     m.rows_read = static_cast<int>(rows.size());
     m.qdd_estimated = !have_qdd;
     const int first = have_qdd ? 0 : 1;
     const int count = static_cast<int>(rows.size()) - 2 * first;
-    if (count < 1) fail(row_line.back(), 1, "estimating the accelerations by central differences needs at least 3 rows");
+    if (count < 1)
+        fail_at(file, row_line.back(), 1, "estimating the accelerations by central differences needs at least 3 rows");
     const int un = static_cast<int>(n);
     m.q.resize(count, un);
     m.qd.resize(count, un);
@@ -133,8 +168,8 @@ Measurements parse_measurements(const std::string& text, const std::string& file
     if (!have_qdd)
         for (size_t k = 1; k < rows.size(); ++k)
             if (!(rows[k][t_at] > rows[k - 1][t_at]))
-                fail(row_line[k], split(lines[static_cast<size_t>(row_line[k] - 1)])[*ct].column,
-                     "the times t must increase strictly (needed to estimate the accelerations)");
+                fail_at(file, row_line[k], split(lines[static_cast<size_t>(row_line[k] - 1)])[*c.t].column,
+                        "the times t must increase strictly (needed to estimate the accelerations)");
     m.file = file;
     for (int s = 0; s < count; ++s) {
         const auto& r = rows[static_cast<size_t>(s + first)];
@@ -146,17 +181,17 @@ Measurements parse_measurements(const std::string& text, const std::string& file
             m.tau(s, ii) = r[tau_at + i];
             if (have_qdd) {
                 m.qdd(s, ii) = r[2 * n + i];
-            } else {
-                const auto& a = rows[static_cast<size_t>(s)];
-                const auto& b = rows[static_cast<size_t>(s + 2)];
-                m.qdd(s, ii) = (b[n + i] - a[n + i]) / (b[t_at] - a[t_at]);
-                // (times so close, or velocities so far apart, that the quotient overflows)
-                if (!std::isfinite(m.qdd(s, ii)))
-                    fail(m.lines.back(), 1,
-                         "the acceleration of " + coordinates[i] + " estimated here by central differences is not "
-                         "finite (the times around this row are too close for the velocities' change); give the " +
-                             coordinates[i] + "_ddot column");
+                continue;
             }
+            const auto& a = rows[static_cast<size_t>(s)];
+            const auto& b = rows[static_cast<size_t>(s + 2)];
+            m.qdd(s, ii) = (b[n + i] - a[n + i]) / (b[t_at] - a[t_at]);
+            // (times so close, or velocities so far apart, that the quotient overflows)
+            if (!std::isfinite(m.qdd(s, ii)))
+                fail_at(file, m.lines.back(), 1,
+                        "the acceleration of " + coordinates[i] + " estimated here by central differences is not "
+                        "finite (the times around this row are too close for the velocities' change); give the " +
+                            coordinates[i] + "_ddot column");
         }
     }
     return m;

@@ -154,11 +154,9 @@ private:
         return t;
     }
 
-    // The local copies of the coordinates `p` reads, (void) for the arguments in
-    // `args` that neither it nor a call (`passed`) reads, and the temporaries.
-    std::string statements(const Program& p, int args, int passed) {
-        std::ostringstream s;
-
+    // (void) for the arguments in `args` that neither `p` nor a call (`passed`)
+    // reads, then the local copies of the coordinates `p` reads.
+    std::string argument_preamble(const Program& p, int args, int passed) const {
         std::set<ex, GiNaC::ex_is_less> used;
         std::function<void(const ex&)> collect = [&](const ex& e) {
             if (GiNaC::is_a<GiNaC::symbol>(e)) {
@@ -170,121 +168,118 @@ private:
         for (const auto& e : p.definitions) collect(e);
         for (const auto& e : p.outputs) collect(e);
         bool q_used = passed & ArgQ, qd_used = passed & ArgQd, qdd_used = passed & ArgQdd, p_used = passed & ArgP;
-        const auto q = model_.q(), qd = model_.qd(), qdd = model_.qdd();
+        const std::vector<GiNaC::symbol> coordinates[3] = {model_.q(), model_.qd(), model_.qdd()};
+        const char* const arrays[3] = {"q", "qd", "qdd"};
+        bool* const uses[3] = {&q_used, &qd_used, &qdd_used};
         std::string locals;
-        for (int i = 0; i < n_; ++i) {
-            const std::string idx = "[" + std::to_string(i) + "]";
-            if (used.count(q[i])) {
-                q_used = true;
-                if (coordinate_names_[i][0] != "q" + idx)
-                    locals += "    const Scalar " + coordinate_names_[i][0] + " = q" + idx + ";\n";
+        for (int kind = 0; kind < 3; ++kind)
+            for (int i = 0; i < n_; ++i) {
+                const std::string element = arrays[kind] + ("[" + std::to_string(i) + "]");
+                if (!used.count(coordinates[kind][i])) continue;
+                *uses[kind] = true;
+                if (coordinate_names_[i][kind] != element)
+                    locals += "    const Scalar " + coordinate_names_[i][kind] + " = " + element + ";\n";
             }
-        }
-        for (int i = 0; i < n_; ++i) {
-            const std::string idx = "[" + std::to_string(i) + "]";
-            if (used.count(qd[i])) {
-                qd_used = true;
-                if (coordinate_names_[i][1] != "qd" + idx)
-                    locals += "    const Scalar " + coordinate_names_[i][1] + " = qd" + idx + ";\n";
-            }
-        }
-        for (int i = 0; i < n_; ++i) {
-            const std::string idx = "[" + std::to_string(i) + "]";
-            if (used.count(qdd[i])) {
-                qdd_used = true;
-                if (coordinate_names_[i][2] != "qdd" + idx)
-                    locals += "    const Scalar " + coordinate_names_[i][2] + " = qdd" + idx + ";\n";
-            }
-        }
         for (const auto& par : model_.parameters)
             if (used.count(par.symbol)) p_used = true;
-        if ((args & ArgQ) && !q_used) s << "    (void)q;\n";
-        if ((args & ArgQd) && !qd_used) s << "    (void)qd;\n";
-        if ((args & ArgQdd) && !qdd_used) s << "    (void)qdd;\n";
-        if (!p_used) s << "    (void)p;\n";
-        s << locals;
-        SymbolNames names = names_;
-        for (size_t i = 0; i < p.temps.size(); ++i) names[p.temps[i]] = p.temps[i].get_name();
-        // A sine and a cosine of the same argument are computed together, where the
-        // first of the two is defined (detail::sincos).
-        const auto call_of = [&](size_t i, const char* fn) {
-            const ex& d = p.definitions[i];
-            return GiNaC::is_a<GiNaC::function>(d) && d.nops() == 1 && GiNaC::ex_to<GiNaC::function>(d).get_name() == fn;
-        };
+        std::string s;
+        if ((args & ArgQ) && !q_used) s += "    (void)q;\n";
+        if ((args & ArgQd) && !qd_used) s += "    (void)qd;\n";
+        if ((args & ArgQdd) && !qdd_used) s += "    (void)qdd;\n";
+        if (!p_used) s += "    (void)p;\n";
+        return s + locals;
+    }
+
+    // Which temporaries are computed together: a sine and a cosine of the same
+    // argument (detail::sincos) where the first of the two is defined, and two such
+    // pairs (detail::sincos_pair) where the first is defined, when the second's
+    // argument is known there (the joints' own angles always are); in order of
+    // definition, each with the next that can.
+    struct SinCosPlan {
+        std::vector<long> partner;   // the other of a pair, or -1
+        std::vector<long> joined;    // first of a pair -> first of the pair computed with it
+        std::vector<bool> deferred;  // first of a pair computed with an earlier one
+    };
+    static bool is_call(const ex& d, const char* fn) {
+        return GiNaC::is_a<GiNaC::function>(d) && d.nops() == 1 && GiNaC::ex_to<GiNaC::function>(d).get_name() == fn;
+    }
+    static SinCosPlan sincos_plan(const Program& p) {
+        const size_t count = p.temps.size();
+        SinCosPlan plan{std::vector<long>(count, -1), std::vector<long>(count, -1), std::vector<bool>(count, false)};
         std::map<ex, size_t, GiNaC::ex_is_less> sine_of, cosine_of;  // argument -> temporary
-        for (size_t i = 0; i < p.temps.size(); ++i) {
-            if (call_of(i, "sin")) sine_of.emplace(p.definitions[i].op(0), i);
-            if (call_of(i, "cos")) cosine_of.emplace(p.definitions[i].op(0), i);
+        for (size_t i = 0; i < count; ++i) {
+            if (is_call(p.definitions[i], "sin")) sine_of.emplace(p.definitions[i].op(0), i);
+            if (is_call(p.definitions[i], "cos")) cosine_of.emplace(p.definitions[i].op(0), i);
         }
-        std::vector<long> partner(p.temps.size(), -1);  // the other of a pair
         for (const auto& [argument, i] : sine_of)
             if (auto it = cosine_of.find(argument); it != cosine_of.end()) {
-                partner[i] = static_cast<long>(it->second);
-                partner[it->second] = static_cast<long>(i);
+                plan.partner[i] = static_cast<long>(it->second);
+                plan.partner[it->second] = static_cast<long>(i);
             }
-        // Two such pairs are computed together (detail::sincos_pair), where the first is
-        // defined, when the second's argument is known there (the joints' own angles
-        // always are); in order of definition, each with the next that can.
         std::map<ex, size_t, GiNaC::ex_is_less> index_of;  // temporary -> its index
-        for (size_t i = 0; i < p.temps.size(); ++i) index_of.emplace(p.temps[i], i);
+        for (size_t i = 0; i < count; ++i) index_of.emplace(p.temps[i], i);
         const auto known_before = [&](const ex& e, size_t position) {
             for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
                 if (auto found = index_of.find(*it); found != index_of.end() && found->second >= position) return false;
             return true;
         };
-        std::vector<long> joined(p.temps.size(), -1);  // first of a pair -> first of the pair computed with it
-        std::vector<bool> deferred(p.temps.size(), false);  // first of a pair computed with an earlier one
-        for (size_t i = 0; i < p.temps.size(); ++i) {
-            if (partner[i] < static_cast<long>(i) || deferred[i]) continue;  // not the first of a pair, or taken
-            for (size_t j = i + 1; j < p.temps.size(); ++j)
-                if (partner[j] > static_cast<long>(j) && !deferred[j] && known_before(p.definitions[j].op(0), i)) {
-                    joined[i] = static_cast<long>(j);
-                    deferred[j] = true;
+        for (size_t i = 0; i < count; ++i) {
+            if (plan.partner[i] < static_cast<long>(i) || plan.deferred[i]) continue;  // not the first of a pair, or taken
+            for (size_t j = i + 1; j < count; ++j)
+                if (plan.partner[j] > static_cast<long>(j) && !plan.deferred[j] &&
+                    known_before(p.definitions[j].op(0), i)) {
+                    plan.joined[i] = static_cast<long>(j);
+                    plan.deferred[j] = true;
                     break;
                 }
         }
+        return plan;
+    }
+
+    // The local copies of the coordinates `p` reads, (void) for the arguments in
+    // `args` that neither it nor a call (`passed`) reads, and the temporaries.
+    std::string statements(const Program& p, int args, int passed) {
+        std::ostringstream s;
+        s << argument_preamble(p, args, passed);
+        SymbolNames names = names_;
+        for (size_t i = 0; i < p.temps.size(); ++i) names[p.temps[i]] = p.temps[i].get_name();
+        const SinCosPlan plan = sincos_plan(p);
         const auto sine_first = [&](size_t i) {
-            const size_t si = call_of(i, "sin") ? i : static_cast<size_t>(partner[i]);
-            return std::pair<size_t, size_t>(si, si == i ? static_cast<size_t>(partner[i]) : i);
+            const size_t si = is_call(p.definitions[i], "sin") ? i : static_cast<size_t>(plan.partner[i]);
+            return std::pair<size_t, size_t>(si, si == i ? static_cast<size_t>(plan.partner[i]) : i);
         };
+        const auto name = [&](size_t i) { return p.temps[i].get_name(); };
+        const auto argument = [&](size_t i) { return cpp_expression(p.definitions[i].op(0), names, &functions_); };
         // The temporaries that hold two directions of a derivative (paired_derivative.hpp).
         GiNaC::exset pairs = paired_temporaries(p);
         // The recursion's stages (TempNote), each under a comment of its own.
         std::string section;
         for (size_t i = 0; i < p.temps.size(); ++i) {
-            if (partner[i] >= 0 && static_cast<size_t>(partner[i]) < i) continue;  // computed with its partner
-            if (deferred[i]) continue;  // computed with an earlier pair
+            if (plan.partner[i] >= 0 && static_cast<size_t>(plan.partner[i]) < i) continue;  // computed with its partner
+            if (plan.deferred[i]) continue;  // computed with an earlier pair
             const TempNote* note = p.note(p.temps[i]);
             const std::string this_section = note ? note->section : "";
             if (this_section != section) {
                 s << "    // " << (this_section.empty() ? "combined" : comment_text(this_section)) << "\n";
                 section = this_section;
             }
-            if (partner[i] >= 0 && joined[i] >= 0) {
+            if (plan.partner[i] >= 0 && plan.joined[i] >= 0) {
                 const auto [si, ci] = sine_first(i);
-                const auto [sj, cj] = sine_first(static_cast<size_t>(joined[i]));
-                s << "    Scalar " << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ", "
-                  << p.temps[sj].get_name() << ", " << p.temps[cj].get_name() << ";\n"
-                  << "    detail::sincos_pair<Scalar>(" << cpp_expression(p.definitions[si].op(0), names, &functions_)
-                  << ", " << cpp_expression(p.definitions[sj].op(0), names, &functions_) << ", "
-                  << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ", " << p.temps[sj].get_name()
-                  << ", " << p.temps[cj].get_name() << ");\n";
-                continue;
-            }
-            if (partner[i] >= 0) {
+                const auto [sj, cj] = sine_first(static_cast<size_t>(plan.joined[i]));
+                s << "    Scalar " << name(si) << ", " << name(ci) << ", " << name(sj) << ", " << name(cj) << ";\n"
+                  << "    detail::sincos_pair<Scalar>(" << argument(si) << ", " << argument(sj) << ", " << name(si) << ", "
+                  << name(ci) << ", " << name(sj) << ", " << name(cj) << ");\n";
+            } else if (plan.partner[i] >= 0) {
                 const auto [si, ci] = sine_first(i);
-                s << "    Scalar " << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ";\n"
-                  << "    detail::sincos<Scalar>(" << cpp_expression(p.definitions[si].op(0), names, &functions_) << ", "
-                  << p.temps[si].get_name() << ", " << p.temps[ci].get_name() << ");\n";
-                continue;
+                s << "    Scalar " << name(si) << ", " << name(ci) << ";\n"
+                  << "    detail::sincos<Scalar>(" << argument(si) << ", " << name(si) << ", " << name(ci) << ");\n";
+            } else if (pairs.count(p.temps[i])) {
+                s << "    const detail::lanes<Scalar> " << name(i) << " = " << pair_expression(p.definitions[i], names, pairs)
+                  << ";\n";
+            } else {
+                s << "    const Scalar " << name(i) << " = " << cpp_expression(p.definitions[i], names, &functions_)
+                  << ";\n";
             }
-            if (pairs.count(p.temps[i])) {
-                s << "    const detail::lanes<Scalar> " << p.temps[i].get_name() << " = "
-                  << pair_expression(p.definitions[i], names, pairs) << ";\n";
-                continue;
-            }
-            s << "    const Scalar " << p.temps[i].get_name() << " = " << cpp_expression(p.definitions[i], names, &functions_)
-              << ";\n";
         }
         names_with_temps_ = std::move(names);
         pairs_ = std::move(pairs);

@@ -189,16 +189,53 @@ public:
     void run(const std::optional<Program>& crb_M, const std::optional<Program>& ne_tau,
              const std::optional<Program>& ne_tau_without_gravity, const std::optional<Program>& ne_gravity,
              bool with_regressor, bool adaptive, const RegressorResult* regressor_derived) {
-        const Dynamics& d = plan_.lagrange;
-        closed_form_ = d.simplified;
-        std::vector<ex> M_lower, h, C_all;
+        closed_form_ = plan_.lagrange.simplified;
+        plan_dynamics(crb_M, ne_tau, ne_tau_without_gravity, ne_gravity);
+        ArgumentNames names(model_);
+        SharedMassMatrix shared = shared_mass_matrix(names);
+        const std::string shared_name = plan_.mass_matrix.best().formulation + " (detail::mass_matrix)";
+        plan_forward_dynamics(shared, shared_name, names, ne_tau.has_value() && crb_M.has_value(), ne_tau);
+        plan_kinetic_energy(shared, shared_name, names);
+        // mass_matrix runs the shared M when another function does.
+        if (n_ > 0 && (plan_.forward_dynamics.best().calls_mass_matrix || plan_.kinetic_energy.best().calls_mass_matrix)) {
+            Candidate& m = plan_.mass_matrix.candidates[plan_.mass_matrix.chosen];
+            m.formulation = shared_name;
+            m.program = with_calls(shared.arguments, shared.calls, {});
+            m.calls_mass_matrix = true;
+        }
+        if (n_ > 0) plan_.shared_mass_matrix = std::move(shared);
+        FunctionPlan& V = start(plan_.potential_energy, "potential_energy", {plan_.lagrange.V}, false);
+        choose(V);
+        plan_inverse_dynamics_derivatives();
+        plan_.kinematics = plan_kinematics(model_, prefix_, taken_);
+        if (with_regressor) plan_.regressor = plan_regressor(model_, prefix_, taken_, regressor_derived, adaptive);
+    }
+
+private:
+    std::vector<ex> lower_M() const {
+        std::vector<ex> M_lower;
         for (int i = 0; i < n_; ++i)
-            for (int j = 0; j <= i; ++j) M_lower.push_back(d.M[i][j]);
+            for (int j = 0; j <= i; ++j) M_lower.push_back(plan_.lagrange.M[i][j]);
+        return M_lower;
+    }
+
+    // h = H + G + D − Q, what forward dynamics subtracts from tau.
+    std::vector<ex> h_vector() const {
+        const Dynamics& d = plan_.lagrange;
+        std::vector<ex> h;
         for (int i = 0; i < n_; ++i) h.push_back(d.H[i] + d.G[i] + d.D[i] - (d.Q.empty() ? ex(0) : d.Q[i]));
+        return h;
+    }
+
+    // M, H, G, C and tau: Lagrange's closed forms against the recursions.
+    void plan_dynamics(const std::optional<Program>& crb_M, const std::optional<Program>& ne_tau,
+                       const std::optional<Program>& ne_tau_without_gravity, const std::optional<Program>& ne_gravity) {
+        const Dynamics& d = plan_.lagrange;
+        std::vector<ex> C_all;
         for (int i = 0; i < n_; ++i)
             for (int j = 0; j < n_; ++j) C_all.push_back(d.C[i][j]);
 
-        FunctionPlan& M = start(plan_.mass_matrix, "mass_matrix", M_lower, crb_M.has_value());
+        FunctionPlan& M = start(plan_.mass_matrix, "mass_matrix", lower_M(), crb_M.has_value());
         if (crb_M) M.candidates.push_back(candidate("composite-rigid-body recursion", *crb_M));
         choose(M);
 
@@ -223,10 +260,12 @@ public:
         FunctionPlan& tau = start(plan_.inverse_dynamics, "inverse_dynamics", d.tau, ne_tau.has_value());
         if (ne_tau) tau.candidates.push_back(candidate("recursive Newton-Euler", *ne_tau));
         choose(tau);
+    }
 
-        // The chosen M as a function of its sines and cosines, for the functions that
-        // run it besides mass_matrix.
-        ArgumentNames names(model_);
+    // The chosen M as a function of its sines and cosines, for the functions that
+    // run it besides mass_matrix.
+    SharedMassMatrix shared_mass_matrix(ArgumentNames& names) const {
+        const FunctionPlan& M = plan_.mass_matrix;
         SplitProgram M_split = split_calls(M.best().program, names);
         sort_by_coordinate(M_split, model_);
         SharedMassMatrix shared{M.best().formulation, M_split.arguments, M_split.calls, M_split.rest, {}};
@@ -235,71 +274,61 @@ public:
                 shared.entries.push_back(shared.body.outputs[static_cast<size_t>(k)].is_zero()
                                              ? ex(0)
                                              : ex(GiNaC::symbol("M" + std::to_string(i) + "_" + std::to_string(j))));
-        const OperationCount body_ops = count_operations(shared.body);
-        auto with_body = [&](OperationCount c) {
-            c += body_ops;
-            return c;
-        };
-        const std::string shared_name = M.best().formulation + " (detail::mass_matrix)";
+        return shared;
+    }
 
-        // forward_dynamics: M and h = H + G + D (a Cholesky solve follows): Lagrange's
-        // together, or the shared M with the cheapest h when either is not Lagrange's.
-        std::vector<ex> Mh = M_lower;
+    // A candidate that calls the shared M: its operations include the M body's.
+    Candidate calling_shared(const std::string& formulation, const SharedMassMatrix& shared, Program program) const {
+        Candidate c{formulation, std::move(program), {}, true};
+        c.operations = count_operations(c.program);
+        c.operations += count_operations(shared.body);
+        return c;
+    }
+
+    // forward_dynamics: M and h = H + G + D (a Cholesky solve follows): Lagrange's
+    // together, or the shared M with the cheapest h when either is not Lagrange's.
+    void plan_forward_dynamics(const SharedMassMatrix& shared, const std::string& shared_name, ArgumentNames& names,
+                               bool recursions, const std::optional<Program>& ne_tau) {
+        const std::vector<ex> h = h_vector();
+        std::vector<ex> Mh = lower_M();
         Mh.insert(Mh.end(), h.begin(), h.end());
-        FunctionPlan& F = start(plan_.forward_dynamics, "forward_dynamics", Mh, ne_tau.has_value() && crb_M.has_value());
-        {
-            FunctionPlan h_plan = start_detached(h, ne_tau.has_value());
-            if (ne_tau)
-                h_plan.candidates.push_back(
-                    candidate("Newton-Euler recursion at qdd = 0", specialise(*ne_tau, zero_qdd_)));
-            choose(h_plan);
-            const Candidate& h_best = h_plan.best();
-            if (M.best().formulation != kClosedForm || h_best.formulation != kClosedForm) {
-                const SplitProgram h_split = split_calls(h_best.program, names, &shared);
-                std::vector<GiNaC::symbol> arguments = shared.arguments;
-                std::vector<ex> calls = shared.calls;
-                arguments.insert(arguments.end(), h_split.arguments.begin(), h_split.arguments.end());
-                calls.insert(calls.end(), h_split.calls.begin(), h_split.calls.end());
-                Candidate c{"M by " + shared_name + ", H + G + D by " + h_best.formulation,
-                            with_calls(arguments, calls, h_split.rest), {}, true};
-                c.operations = with_body(count_operations(c.program));
-                F.candidates.push_back(std::move(c));
-            }
+        FunctionPlan& F = start(plan_.forward_dynamics, "forward_dynamics", Mh, recursions);
+        FunctionPlan h_plan = start_detached(h, ne_tau.has_value());
+        if (ne_tau)
+            h_plan.candidates.push_back(candidate("Newton-Euler recursion at qdd = 0", specialise(*ne_tau, zero_qdd_)));
+        choose(h_plan);
+        const Candidate& h_best = h_plan.best();
+        if (plan_.mass_matrix.best().formulation != kClosedForm || h_best.formulation != kClosedForm) {
+            const SplitProgram h_split = split_calls(h_best.program, names, &shared);
+            std::vector<GiNaC::symbol> arguments = shared.arguments;
+            std::vector<ex> calls = shared.calls;
+            arguments.insert(arguments.end(), h_split.arguments.begin(), h_split.arguments.end());
+            calls.insert(calls.end(), h_split.calls.begin(), h_split.calls.end());
+            F.candidates.push_back(calling_shared("M by " + shared_name + ", H + G + D by " + h_best.formulation, shared,
+                                                  with_calls(arguments, calls, h_split.rest)));
         }
         choose(F);
+    }
 
-        // kinetic_energy: Lagrange's T, or 1/2 qd' M qd over the shared M.
-        FunctionPlan& T = start(plan_.kinetic_energy, "kinetic_energy", {d.T}, true);
-        {
-            const Program quadratic = quadratic_form(shared.entries, model_.qd(), names);
-            Candidate c{"1/2 qd' M qd, M by " + shared_name, with_calls(shared.arguments, shared.calls, quadratic), {},
-                        true};
-            c.operations = with_body(count_operations(c.program));
-            T.candidates.push_back(std::move(c));
-        }
+    // kinetic_energy: Lagrange's T, or 1/2 qd' M qd over the shared M.
+    void plan_kinetic_energy(const SharedMassMatrix& shared, const std::string& shared_name, ArgumentNames& names) {
+        FunctionPlan& T = start(plan_.kinetic_energy, "kinetic_energy", {plan_.lagrange.T}, true);
+        const Program quadratic = quadratic_form(shared.entries, model_.qd(), names);
+        T.candidates.push_back(calling_shared("1/2 qd' M qd, M by " + shared_name, shared,
+                                              with_calls(shared.arguments, shared.calls, quadratic)));
         choose(T);
+    }
 
-        // mass_matrix runs the shared M when another function does.
-        if (n_ > 0 && (F.best().calls_mass_matrix || T.best().calls_mass_matrix)) {
-            Candidate& m = M.candidates[M.chosen];
-            m.formulation = shared_name;
-            m.program = with_calls(shared.arguments, shared.calls, {});
-            m.calls_mass_matrix = true;
-        }
-        if (n_ > 0) plan_.shared_mass_matrix = std::move(shared);
-
-        FunctionPlan& V = start(plan_.potential_energy, "potential_energy", {d.V}, false);
-        choose(V);
-
-        // ∂tau/∂q and ∂tau/∂qd: each inverse_dynamics program differentiated as a
-        // program, its sharing kept (forward mode, temporary by temporary).
+    // ∂tau/∂q and ∂tau/∂qd: each inverse_dynamics program differentiated as a
+    // program, its sharing kept (forward mode, temporary by temporary).
+    void plan_inverse_dynamics_derivatives() {
         std::vector<GiNaC::symbol> q_qd = model_.q();
         for (const auto& v : model_.qd()) q_qd.push_back(v);
         FunctionPlan& dtau = plan_.inverse_dynamics_derivatives;
         dtau = FunctionPlan{};
         dtau.function = "inverse_dynamics_derivatives";
         std::vector<CodePlan::PairedDerivatives> in_pairs;
-        for (const Candidate& c : tau.candidates) {
+        for (const Candidate& c : plan_.inverse_dynamics.candidates) {
             const ForwardTangents tangents = forward_tangents(c.program, q_qd, "_dt");
             dtau.candidates.push_back(candidate(c.formulation + ", differentiated",
                                                 differentiate_program(c.program, q_qd, tangents),
@@ -325,11 +354,8 @@ public:
                  ops < total_operations(plan_.inverse_dynamics_derivatives_in_pairs->candidate.operations)))
                 plan_.inverse_dynamics_derivatives_in_pairs = std::move(c);
         }
-        plan_.kinematics = plan_kinematics(model_, prefix_, taken_);
-        if (with_regressor) plan_.regressor = plan_regressor(model_, prefix_, taken_, regressor_derived, adaptive);
     }
 
-private:
     // `raw` ready for code, with `sharing` its shared partial sums and products
     // computed once (common_operands.hpp) where that takes fewer operations.
     Candidate candidate(const std::string& formulation, const Program& raw, Sharing sharing = Sharing::Share) const {

@@ -262,6 +262,110 @@ std::string CompiledDynamics::description() const {
     return "compiled " + info_.library + (info_.cache_hit ? " (cached)" : "");
 }
 
+std::unique_ptr<CompiledDynamics> CompiledDynamics::bind(void* handle, int memfd, int dof, size_t parameter_count) {
+    std::unique_ptr<CompiledDynamics> c(new CompiledDynamics);
+    c->handle_ = handle;
+    c->memfd_ = memfd;
+    auto sym = [&](const char* name) { return ::dlsym(handle, name); };
+    auto abi = reinterpret_cast<int (*)()>(sym("eomgen_simulation_abi"));
+    auto n = reinterpret_cast<int (*)()>(sym("eomgen_simulation_dof"));
+    auto np = reinterpret_cast<int (*)()>(sym("eomgen_simulation_parameter_count"));
+    c->id_ = reinterpret_cast<Id>(sym("eomgen_simulation_inverse_dynamics"));
+    c->fd_ = reinterpret_cast<Id>(sym("eomgen_simulation_forward_dynamics"));
+    c->T_ = reinterpret_cast<Energy2>(sym("eomgen_simulation_kinetic_energy"));
+    c->V_ = reinterpret_cast<Energy1>(sym("eomgen_simulation_potential_energy"));
+    c->D_ = reinterpret_cast<Force>(sym("eomgen_simulation_dissipation"));
+    c->Q_ = reinterpret_cast<Force>(sym("eomgen_simulation_loads"));
+    auto has_d = reinterpret_cast<int (*)()>(sym("eomgen_simulation_has_dissipation"));
+    auto has_q = reinterpret_cast<int (*)()>(sym("eomgen_simulation_has_loads"));
+    if (!abi || !n || !np || !c->id_ || !c->fd_ || !c->T_ || !c->V_ || !c->D_ || !c->Q_ || !has_d || !has_q ||
+        abi() != kAbiVersion || n() != dof || np() != static_cast<int>(parameter_count))
+        return nullptr;  // the destructor closes the handle
+    c->has_dissipation_ = has_d() != 0;
+    c->has_loads_ = has_q() != 0;
+    c->dof_ = dof;
+    c->np_ = np();
+    return c;
+}
+
+namespace {
+
+// The compile flags. EOMGEN_NO_DISPATCH: the header's SSE2 code alone, not its AVX2
+// variant beside it (docs/generated-api.md, compiler flags): the functions are
+// compiled once, not twice, and a simulation writes the same numbers on every x86-64
+// processor.
+const std::vector<std::string> kCompileFlags = {"-std=c++17", "-O2", "-DNDEBUG", "-DEOMGEN_NO_DISPATCH", "-shared",
+                                                "-fPIC"};
+
+// The cache key of a library: the source, eomgen's version and ABI, the flags, the
+// compiler (path and identification) and Eigen's version.
+std::string library_key(const std::string& source, const std::optional<std::string>& compiler, const std::string& eigen) {
+    std::string key_text = source + "\n--eomgen " EOMGEN_VERSION "\n--abi " + std::to_string(kAbiVersion) + "\n";
+    for (const auto& f : kCompileFlags) key_text += f + " ";
+    key_text += "\n--compiler " + compiler.value_or("") + "\n" + (compiler ? compiler_identification(*compiler) : "") +
+                "\n--eigen " + eigen + " " + eigen_version(eigen) + "\n";
+    return fnv1a_128(key_text);
+}
+
+// Compiles `source` in a private directory of `dir`'s own and installs the library
+// as `library_name` with its hash beside it; returns the library's bytes. The
+// compiler is given its path, but the library is read back through its descriptor
+// (had the path been swapped, the library would be missing there, and nothing
+// foreign is loaded).
+std::string build_library(const PrivateDirectory& dir, const std::string& key, const std::string& source,
+                          const std::string& compiler, const std::string& eigen, const std::string& library_name,
+                          const std::string& hash_name) {
+    const std::string library = dir.path() + "/" + library_name;
+    const PrivateDirectory build = dir.make_subdirectory("build-" + key + "-");
+    const std::string build_name = build.name();
+    const RemoveOnSignal remove_build_on_signal(build.path());
+    auto remove_build = [&] {
+        for (const char* f : {"dynamics.cpp", "dynamics.so", "compile.log"}) build.remove(f);
+        dir.remove_subdirectory(build_name);
+    };
+    build.write_new("dynamics.cpp", source);
+    const std::string src = build.path() + "/dynamics.cpp", out = build.path() + "/dynamics.so",
+                      log = build.path() + "/compile.log";
+    std::vector<std::string> argv = {compiler};
+    argv.insert(argv.end(), kCompileFlags.begin(), kCompileFlags.end());
+    argv.insert(argv.end(), {"-I" + eigen, src, "-o", out});
+    RunOptions options;
+    options.timeout_seconds = kCompileTimeoutSeconds;
+    const int status = run_program(argv, log, options);
+    if (status == kTimedOut) {
+        remove_build();
+        throw std::runtime_error(compiler + " did not finish within " + std::to_string(kCompileTimeoutSeconds) +
+                                 " s and was stopped");
+    }
+    if (status != 0) {
+        // Keep the failed build for inspection, next to the cache.
+        const std::string kept = "failed-" + key + ".log";
+        build.rename("compile.log", dir, kept);
+        build.rename("dynamics.cpp", dir, "failed-" + key + ".cpp");
+        remove_build();
+        throw std::runtime_error(compiler + " failed (exit status " + std::to_string(status) + "), see " + dir.path() +
+                                 "/" + kept);
+    }
+    const std::optional<std::string> bytes = build.read("dynamics.so", kMaxLibraryBytes);
+    if (!bytes) {
+        remove_build();
+        throw std::runtime_error(out + ": the compiler wrote no library");
+    }
+    // The hash first, then the library, each renamed into place (atomic: concurrent
+    // runs never see half a file): a library is never in place without its hash.
+    build.write_new("dynamics.hash", fnv1a_128(*bytes));
+    if (!build.rename("dynamics.hash", dir, hash_name) || !build.rename("dynamics.so", dir, library_name)) {
+        const std::string why = std::strerror(errno);
+        build.remove("dynamics.hash");
+        remove_build();
+        throw std::runtime_error(library + ": cannot install: " + why);
+    }
+    remove_build();
+    return *bytes;
+}
+
+}  // namespace
+
 std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& header, const std::string& header_namespace,
                                                          int dof, const std::vector<std::string>& parameters,
                                                          const PowerTermsCode& power_terms,
@@ -270,16 +374,8 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
         throw std::runtime_error("D and Q of the wrong size for the compiled dynamics");
     const std::string source = wrapper_source(header, header_namespace, parameters, power_terms);
     const std::optional<std::string> compiler = find_compiler();
-    // EOMGEN_NO_DISPATCH: the header's SSE2 code alone, not its AVX2 variant beside it
-    // (docs/generated-api.md, compiler flags): the functions are compiled once, not
-    // twice, and a simulation writes the same numbers on every x86-64 processor.
-    const std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-DEOMGEN_NO_DISPATCH", "-shared", "-fPIC"};
     const std::string eigen = eigen_include_dir();
-    std::string key_text = source + "\n--eomgen " EOMGEN_VERSION "\n--abi " + std::to_string(kAbiVersion) + "\n";
-    for (const auto& f : flags) key_text += f + " ";
-    key_text += "\n--compiler " + compiler.value_or("") + "\n" + (compiler ? compiler_identification(*compiler) : "") +
-                "\n--eigen " + eigen + " " + eigen_version(eigen) + "\n";
-    const std::string key = fnv1a_128(key_text);
+    const std::string key = library_key(source, compiler, eigen);
     // Without a cache directory: a private temporary one, removed once loaded.
     const bool temporary = cache_dir.empty();
     const std::string dir_path = temporary ? make_private_temp_dir("eomgen-simulate") : cache_dir;
@@ -304,92 +400,22 @@ std::unique_ptr<CompiledDynamics> load_compiled_dynamics(const std::string& head
     auto open = [&](const std::string& bytes, bool hit) -> std::unique_ptr<CompiledDynamics> {
         const LoadedBytes loaded = load_library_bytes(bytes, load_error);
         if (!loaded.handle) return nullptr;
-        std::unique_ptr<CompiledDynamics> c(new CompiledDynamics);
-        c->handle_ = loaded.handle;
-        c->memfd_ = loaded.memfd;
-        void* h = loaded.handle;
-        auto sym = [&](const char* name) { return ::dlsym(h, name); };
-        auto abi = reinterpret_cast<int (*)()>(sym("eomgen_simulation_abi"));
-        auto n = reinterpret_cast<int (*)()>(sym("eomgen_simulation_dof"));
-        auto np = reinterpret_cast<int (*)()>(sym("eomgen_simulation_parameter_count"));
-        c->id_ = reinterpret_cast<CompiledDynamics::Id>(sym("eomgen_simulation_inverse_dynamics"));
-        c->fd_ = reinterpret_cast<CompiledDynamics::Id>(sym("eomgen_simulation_forward_dynamics"));
-        c->T_ = reinterpret_cast<CompiledDynamics::Energy2>(sym("eomgen_simulation_kinetic_energy"));
-        c->V_ = reinterpret_cast<CompiledDynamics::Energy1>(sym("eomgen_simulation_potential_energy"));
-        c->D_ = reinterpret_cast<CompiledDynamics::Force>(sym("eomgen_simulation_dissipation"));
-        c->Q_ = reinterpret_cast<CompiledDynamics::Force>(sym("eomgen_simulation_loads"));
-        auto has_d = reinterpret_cast<int (*)()>(sym("eomgen_simulation_has_dissipation"));
-        auto has_q = reinterpret_cast<int (*)()>(sym("eomgen_simulation_has_loads"));
-        if (!abi || !n || !np || !c->id_ || !c->fd_ || !c->T_ || !c->V_ || !c->D_ || !c->Q_ || !has_d || !has_q ||
-            abi() != kAbiVersion || n() != dof || np() != static_cast<int>(parameters.size()))
-            return nullptr;  // the destructor closes the handle
-        c->has_dissipation_ = has_d() != 0;
-        c->has_loads_ = has_q() != 0;
-        c->dof_ = dof;
-        c->np_ = np();
+        std::unique_ptr<CompiledDynamics> c = CompiledDynamics::bind(loaded.handle, loaded.memfd, dof, parameters.size());
+        if (!c) return nullptr;
         c->info_.library = library;
         c->info_.cache_hit = hit;
         c->info_.cached = !temporary;
         return c;
     };
-
     if (const auto bytes = dir.read(library_name, kMaxLibraryBytes)) {
         const auto hash = dir.read(hash_name, 64);
         if (hash && fnv1a_128(*bytes) == *hash)
             if (auto c = open(*bytes, true)) return c;
     }
     if (!compiler) throw std::runtime_error("no C++ compiler found ($CXX or c++ on PATH)");
-
-    // Built in a private directory of the cache's own; the compiler is given its path,
-    // but the library is read back through its descriptor (had the path been swapped,
-    // the library would be missing there, and nothing foreign is loaded).
     const auto t0 = std::chrono::steady_clock::now();
-    const PrivateDirectory build = dir.make_subdirectory("build-" + key + "-");
-    const std::string build_name = build.name();
-    const RemoveOnSignal remove_build_on_signal(build.path());
-    auto remove_build = [&] {
-        for (const char* f : {"dynamics.cpp", "dynamics.so", "compile.log"}) build.remove(f);
-        dir.remove_subdirectory(build_name);
-    };
-    build.write_new("dynamics.cpp", source);
-    const std::string src = build.path() + "/dynamics.cpp", out = build.path() + "/dynamics.so",
-                      log = build.path() + "/compile.log";
-    std::vector<std::string> argv = {*compiler};
-    argv.insert(argv.end(), flags.begin(), flags.end());
-    argv.insert(argv.end(), {"-I" + eigen, src, "-o", out});
-    RunOptions options;
-    options.timeout_seconds = kCompileTimeoutSeconds;
-    const int status = run_program(argv, log, options);
-    if (status == kTimedOut) {
-        remove_build();
-        throw std::runtime_error(*compiler + " did not finish within " + std::to_string(kCompileTimeoutSeconds) +
-                                 " s and was stopped");
-    }
-    if (status != 0) {
-        // Keep the failed build for inspection, next to the cache.
-        const std::string kept = "failed-" + key + ".log";
-        build.rename("compile.log", dir, kept);
-        build.rename("dynamics.cpp", dir, "failed-" + key + ".cpp");
-        remove_build();
-        throw std::runtime_error(*compiler + " failed (exit status " + std::to_string(status) + "), see " +
-                                 dir.path() + "/" + kept);
-    }
-    const std::optional<std::string> bytes = build.read("dynamics.so", kMaxLibraryBytes);
-    if (!bytes) {
-        remove_build();
-        throw std::runtime_error(out + ": the compiler wrote no library");
-    }
-    // The hash first, then the library, each renamed into place (atomic: concurrent
-    // runs never see half a file): a library is never in place without its hash.
-    build.write_new("dynamics.hash", fnv1a_128(*bytes));
-    if (!build.rename("dynamics.hash", dir, hash_name) || !build.rename("dynamics.so", dir, library_name)) {
-        const std::string why = std::strerror(errno);
-        build.remove("dynamics.hash");
-        remove_build();
-        throw std::runtime_error(library + ": cannot install: " + why);
-    }
-    remove_build();
-    auto c = open(*bytes, false);
+    const std::string bytes = build_library(dir, key, source, *compiler, eigen, library_name, hash_name);
+    auto c = open(bytes, false);
     if (!c) throw std::runtime_error(library + ": cannot load: " + load_error);
     c->info_.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return c;

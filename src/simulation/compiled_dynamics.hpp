@@ -103,6 +103,10 @@ private:
                                                                     const std::vector<std::string>&,
                                                                     const PowerTermsCode&, const std::string&);
     CompiledDynamics() = default;
+    /// The model's functions in the library loaded as `handle` (whose bytes `memfd`
+    /// holds), checked against the ABI, `dof` and the parameter count; nullptr (the
+    /// handle closed) when it is not a library of this model.
+    static std::unique_ptr<CompiledDynamics> bind(void* handle, int memfd, int dof, size_t parameter_count);
     using Id = void (*)(const double*, const double*, const double*, const double*, double*);
     using Energy2 = double (*)(const double*, const double*, const double*);
     using Energy1 = double (*)(const double*, const double*);

@@ -23,163 +23,197 @@ std::vector<double> gaussian_samples(unsigned long seed, size_t count, double si
     return out;
 }
 
-SimulationResult simulate(const SimulationSetup& s) {
-    const auto wall0 = std::chrono::steady_clock::now();
+namespace {
+
+void check_setup(const SimulationSetup& s) {
     if (!s.dynamics) throw std::invalid_argument("no dynamics");
     const NumericDynamics& dyn = *s.dynamics;
-    const int n = dyn.dof();
-    const auto un = static_cast<size_t>(n);
+    const auto un = static_cast<size_t>(dyn.dof());
     if (s.q0.size() != un || s.qd0.size() != un) throw std::invalid_argument("initial state of the wrong size");
     if (s.model_parameters.size() != static_cast<size_t>(dyn.parameter_count()) ||
         s.plant_parameters.size() != s.model_parameters.size())
         throw std::invalid_argument("parameter values of the wrong size");
     if (!(s.duration > 0) || !std::isfinite(s.duration)) throw std::invalid_argument("the duration must be positive");
     if (!(s.rate > 0) || !std::isfinite(s.rate)) throw std::invalid_argument("the output rate must be positive");
-    if (s.plan && s.plan->dof() != n) throw std::invalid_argument("the plan has the wrong number of joints");
+    if (s.plan && s.plan->dof() != dyn.dof()) throw std::invalid_argument("the plan has the wrong number of joints");
+}
 
-    const ControlLaw law = s.plan ? s.law : ControlLaw::Free;
-    const Controller controller(law, s.gains, dyn, s.model_parameters, s.actuated);
-    auto passive = [&](size_t i) { return !s.actuated.empty() && !s.actuated[i]; };
+// One run of simulate (simulation.hpp): the closed loop (plan, controller, plant),
+// its state with the energy flows, and what is recorded along it.
+class ClosedLoopRun {
+public:
+    explicit ClosedLoopRun(const SimulationSetup& s)
+        : s_(s),
+          dyn_(*s.dynamics),
+          n_(dyn_.dof()),
+          un_(static_cast<size_t>(n_)),
+          controller_(s.plan ? s.law : ControlLaw::Free, s.gains, dyn_, s.model_parameters, s.actuated),
+          intervals_(std::max(1L, static_cast<long>(std::ceil(s.duration * s.rate - 1e-9)))),
+          q_ref_(un_), qd_ref_(un_), qdd_ref_(un_), tau_(un_), qdd_(un_), dissipative_(un_, 0.0), loads_(un_, 0.0) {
+        // Output times t_k, the last one the end of the run.
+        for (long k = 0; k < intervals_; ++k) times_.push_back(static_cast<double>(k) / s.rate);
+        times_.push_back(s.duration);
+        const auto count = static_cast<size_t>(intervals_) * un_;
+        noise_ = s.noise_sigma > 0 ? gaussian_samples(s.seed, count, s.noise_sigma) : std::vector<double>(count, 0.0);
+        breaks_ = s.plan ? s.plan->breakpoints() : std::vector<double>{};
+        r_.max_error.assign(un_, 0.0);
+        r_.peak_torque.assign(un_, 0.0);
+        r_.peak_power.assign(un_, 0.0);
+    }
 
-    // Output times t_k, the last one the end of the run.
-    std::vector<double> times;
-    const long intervals = std::max(1L, static_cast<long>(std::ceil(s.duration * s.rate - 1e-9)));
-    for (long k = 0; k < intervals; ++k) times.push_back(static_cast<double>(k) / s.rate);
-    times.push_back(s.duration);
-    const std::vector<double> noise =
-        s.noise_sigma > 0 ? gaussian_samples(s.seed, static_cast<size_t>(intervals) * un, s.noise_sigma)
-                          : std::vector<double>(static_cast<size_t>(intervals) * un, 0.0);
-    const std::vector<double> breaks = s.plan ? s.plan->breakpoints() : std::vector<double>{};
+    SimulationResult run() {
+        State x(2 * un_ + 3, 0.0);
+        std::copy(s_.q0.begin(), s_.q0.end(), x.begin());
+        std::copy(s_.qd0.begin(), s_.qd0.end(), x.begin() + n_);
+        evaluate(x, 0.0);
+        {
+            const auto [T, V] = record(x, true);
+            sample(x, 0.0, T, V);
+        }
+        IntegratorOptions options = s_.integrator;
+        options.controlled = 2 * un_;  // the energy flows follow the motion's steps
+        AdaptiveIntegrator integrator(options);
+        const OdeSystem system = [this](const State& xs, State& dxdt, double t) { derivative(xs, dxdt, t); };
+        const auto on_step = [this](double t, const State& xs) {
+            evaluate(xs, t);
+            record(xs, false);
+        };
+        for (long k = 0; k < intervals_; ++k) {
+            interval_ = k;
+            const double t0 = times_[static_cast<size_t>(k)], t1 = times_[static_cast<size_t>(k) + 1];
+            // Restart at the plan's breakpoints inside the interval too.
+            double a = t0;
+            for (double b : breaks_)
+                if (b > t0 && b < t1) {
+                    integrator.advance(system, x, a, b, on_step);
+                    a = b;
+                }
+            integrator.advance(system, x, a, t1, on_step);
+            for (double v : x)
+                if (!std::isfinite(v)) throw std::runtime_error("the state diverged at t = " + std::to_string(t1) + " s");
+            evaluate(x, t1);  // the values at the sample (still interval k's noise)
+            const auto [T, V] = energy(x);
+            sample(x, t1, T, V);
+            if (s_.progress) s_.progress(static_cast<double>(k + 1) / static_cast<double>(intervals_));
+        }
+        r_.stats = integrator.stats();
+        return std::move(r_);
+    }
 
-    // The closed loop at time t in output interval k: reference, torque, acceleration.
-    std::vector<double> q_ref(un), qd_ref(un), qdd_ref(un), tau(un), qdd(un);
-    long interval = 0;
-    auto evaluate = [&](const State& x, double t) {
+private:
+    bool passive(size_t i) const { return !s_.actuated.empty() && !s_.actuated[i]; }
+
+    // The closed loop at time t in output interval interval_: reference, torque, acceleration.
+    void evaluate(const State& x, double t) {
         const double* q = x.data();
-        const double* qd = x.data() + n;
-        if (s.plan)
-            s.plan->evaluate(t, q_ref.data(), qd_ref.data(), qdd_ref.data());
+        const double* qd = x.data() + n_;
+        if (s_.plan)
+            s_.plan->evaluate(t, q_ref_.data(), qd_ref_.data(), qdd_ref_.data());
         else
-            std::copy(s.q0.begin(), s.q0.end(), q_ref.begin());
-        controller.torque(q_ref.data(), qd_ref.data(), qdd_ref.data(), q, qd, tau.data());
-        for (size_t i = 0; i < un; ++i) {
+            std::copy(s_.q0.begin(), s_.q0.end(), q_ref_.begin());
+        controller_.torque(q_ref_.data(), qd_ref_.data(), qdd_ref_.data(), q, qd, tau_.data());
+        for (size_t i = 0; i < un_; ++i) {
             if (passive(i)) {  // no plan, no actuator: the reference is the joint itself
-                q_ref[i] = q[i];
-                tau[i] = 0;
+                q_ref_[i] = q[i];
+                tau_[i] = 0;
                 continue;
             }
-            tau[i] += noise[static_cast<size_t>(interval) * un + i];
+            tau_[i] += noise_[static_cast<size_t>(interval_) * un_ + i];
         }
-        dyn.forward_dynamics(q, qd, tau.data(), s.plant_parameters.data(), qdd.data());
-        for (size_t i = 0; i < un; ++i)
-            if (!std::isfinite(qdd[i]))
+        dyn_.forward_dynamics(q, qd, tau_.data(), s_.plant_parameters.data(), qdd_.data());
+        for (size_t i = 0; i < un_; ++i)
+            if (!std::isfinite(qdd_[i]))
                 throw std::runtime_error("forward dynamics failed at t = " + std::to_string(t) +
                                          " s: the mass matrix is singular there (a massless link or point masses on "
                                          "the axis leave a coordinate without inertia), so M qdd = tau - H - G - D "
                                          "has no unique solution");
-    };
-    // The state: q, qd, then the energy flows W_τ, W_Q, E_D (simulation.hpp).
-    const size_t kWorkTorque = 2 * un, kWorkLoads = 2 * un + 1, kDissipated = 2 * un + 2;
-    std::vector<double> dissipative(un, 0.0), loads(un, 0.0);
-    const OdeSystem system = [&](const State& x, State& dxdt, double t) {
-        evaluate(x, t);
-        const double* qd = x.data() + n;
-        if (dyn.has_dissipation()) dyn.dissipative_forces(qd, s.plant_parameters.data(), dissipative.data());
-        if (dyn.has_loads()) dyn.load_forces(x.data(), s.plant_parameters.data(), loads.data());
-        double p_tau = 0, p_loads = 0, p_dissipated = 0;
-        for (size_t i = 0; i < un; ++i) {
-            dxdt[i] = x[un + i];
-            dxdt[un + i] = qdd[i];
-            p_tau += tau[i] * qd[i];
-            p_loads += loads[i] * qd[i];
-            p_dissipated += dissipative[i] * qd[i];
-        }
-        dxdt[kWorkTorque] = p_tau;
-        dxdt[kWorkLoads] = p_loads;
-        dxdt[kDissipated] = p_dissipated;
-    };
+    }
 
-    SimulationResult r;
-    r.max_error.assign(un, 0.0);
-    r.peak_torque.assign(un, 0.0);
-    r.peak_power.assign(un, 0.0);
-    double last_energy = 0;
-    auto energy = [&](const State& x) {
-        const double T = dyn.kinetic_energy(x.data(), x.data() + n, s.plant_parameters.data());
-        const double V = dyn.potential_energy(x.data(), s.plant_parameters.data());
-        return std::pair<double, double>(T, V);
-    };
+    // dx/dt of the state: q, qd, then the energy flows W_τ, W_Q, E_D (simulation.hpp).
+    void derivative(const State& x, State& dxdt, double t) {
+        evaluate(x, t);
+        const double* qd = x.data() + n_;
+        if (dyn_.has_dissipation()) dyn_.dissipative_forces(qd, s_.plant_parameters.data(), dissipative_.data());
+        if (dyn_.has_loads()) dyn_.load_forces(x.data(), s_.plant_parameters.data(), loads_.data());
+        double p_tau = 0, p_loads = 0, p_dissipated = 0;
+        for (size_t i = 0; i < un_; ++i) {
+            dxdt[i] = x[un_ + i];
+            dxdt[un_ + i] = qdd_[i];
+            p_tau += tau_[i] * qd[i];
+            p_loads += loads_[i] * qd[i];
+            p_dissipated += dissipative_[i] * qd[i];
+        }
+        dxdt[work_torque()] = p_tau;
+        dxdt[work_loads()] = p_loads;
+        dxdt[dissipated()] = p_dissipated;
+    }
+
+    size_t work_torque() const { return 2 * un_; }
+    size_t work_loads() const { return 2 * un_ + 1; }
+    size_t dissipated() const { return 2 * un_ + 2; }
+
+    std::pair<double, double> energy(const State& x) const {
+        const double T = dyn_.kinetic_energy(x.data(), x.data() + n_, s_.plant_parameters.data());
+        const double V = dyn_.potential_energy(x.data(), s_.plant_parameters.data());
+        return {T, V};
+    }
+
     // Figures at a state just evaluated.
-    auto record = [&](const State& x, bool first) {
+    std::pair<double, double> record(const State& x, bool first) {
         const auto [T, V] = energy(x);
         const double E = T + V;
-        if (first) r.initial_energy = last_energy = E;
-        const double w_tau = x[kWorkTorque], w_loads = x[kWorkLoads], dissipated = x[kDissipated];
-        r.max_energy_change = std::max(r.max_energy_change, std::abs(E - r.initial_energy));
-        r.max_energy_drift =
-            std::max(r.max_energy_drift, std::abs(E - r.initial_energy - (w_tau + w_loads) + dissipated));
-        r.energy_scale = std::max({r.energy_scale, std::abs(r.initial_energy), T, std::abs(w_tau), std::abs(w_loads),
-                                   std::abs(dissipated)});
-        r.max_energy_step = std::max(r.max_energy_step, E - last_energy);
-        r.max_kinetic_energy = std::max(r.max_kinetic_energy, T);
-        last_energy = E;
-        for (size_t i = 0; i < un; ++i) {
-            if (s.plan) r.max_error[i] = std::max(r.max_error[i], std::abs(x[i] - q_ref[i]));
-            r.peak_torque[i] = std::max(r.peak_torque[i], std::abs(tau[i]));
-            r.peak_power[i] = std::max(r.peak_power[i], std::abs(tau[i] * x[un + i]));
+        if (first) r_.initial_energy = last_energy_ = E;
+        const double w_tau = x[work_torque()], w_loads = x[work_loads()], lost = x[dissipated()];
+        r_.max_energy_change = std::max(r_.max_energy_change, std::abs(E - r_.initial_energy));
+        r_.max_energy_drift = std::max(r_.max_energy_drift, std::abs(E - r_.initial_energy - (w_tau + w_loads) + lost));
+        r_.energy_scale = std::max({r_.energy_scale, std::abs(r_.initial_energy), T, std::abs(w_tau), std::abs(w_loads),
+                                    std::abs(lost)});
+        r_.max_energy_step = std::max(r_.max_energy_step, E - last_energy_);
+        r_.max_kinetic_energy = std::max(r_.max_kinetic_energy, T);
+        last_energy_ = E;
+        for (size_t i = 0; i < un_; ++i) {
+            if (s_.plan) r_.max_error[i] = std::max(r_.max_error[i], std::abs(x[i] - q_ref_[i]));
+            r_.peak_torque[i] = std::max(r_.peak_torque[i], std::abs(tau_[i]));
+            r_.peak_power[i] = std::max(r_.peak_power[i], std::abs(tau_[i] * x[un_ + i]));
         }
-        return std::pair<double, double>(T, V);
-    };
-    auto sample = [&](const State& x, double t, double T, double V) {
+        return {T, V};
+    }
+
+    void sample(const State& x, double t, double T, double V) {
         Sample smp;
         smp.t = t;
-        smp.q.assign(x.begin(), x.begin() + n);
-        smp.qd.assign(x.begin() + n, x.begin() + 2 * n);
-        smp.qdd = qdd;
-        smp.tau = tau;
-        smp.q_ref = q_ref;
+        smp.q.assign(x.begin(), x.begin() + n_);
+        smp.qd.assign(x.begin() + n_, x.begin() + 2 * n_);
+        smp.qdd = qdd_;
+        smp.tau = tau_;
+        smp.q_ref = q_ref_;
         smp.T = T;
         smp.V = V;
-        smp.work_torque = x[kWorkTorque];
-        smp.work_loads = x[kWorkLoads];
-        smp.dissipated = x[kDissipated];
-        r.samples.push_back(std::move(smp));
-    };
+        smp.work_torque = x[work_torque()];
+        smp.work_loads = x[work_loads()];
+        smp.dissipated = x[dissipated()];
+        r_.samples.push_back(std::move(smp));
+    }
 
-    State x(2 * un + 3, 0.0);
-    std::copy(s.q0.begin(), s.q0.end(), x.begin());
-    std::copy(s.qd0.begin(), s.qd0.end(), x.begin() + n);
-    evaluate(x, 0.0);
-    {
-        const auto [T, V] = record(x, true);
-        sample(x, 0.0, T, V);
-    }
-    IntegratorOptions options = s.integrator;
-    options.controlled = 2 * un;  // the energy flows follow the motion's steps
-    AdaptiveIntegrator integrator(options);
-    const auto on_step = [&](double t, const State& xs) {
-        evaluate(xs, t);
-        record(xs, false);
-    };
-    for (long k = 0; k < intervals; ++k) {
-        interval = k;
-        const double t0 = times[static_cast<size_t>(k)], t1 = times[static_cast<size_t>(k) + 1];
-        // Restart at the plan's breakpoints inside the interval too.
-        double a = t0;
-        for (double b : breaks)
-            if (b > t0 && b < t1) {
-                integrator.advance(system, x, a, b, on_step);
-                a = b;
-            }
-        integrator.advance(system, x, a, t1, on_step);
-        for (double v : x)
-            if (!std::isfinite(v)) throw std::runtime_error("the state diverged at t = " + std::to_string(t1) + " s");
-        evaluate(x, t1);  // the values at the sample (still interval k's noise)
-        const auto [T, V] = energy(x);
-        sample(x, t1, T, V);
-        if (s.progress) s.progress(static_cast<double>(k + 1) / static_cast<double>(intervals));
-    }
-    r.stats = integrator.stats();
+    const SimulationSetup& s_;
+    const NumericDynamics& dyn_;
+    const int n_;
+    const size_t un_;
+    const Controller controller_;
+    const long intervals_;
+    std::vector<double> times_, noise_, breaks_;
+    std::vector<double> q_ref_, qd_ref_, qdd_ref_, tau_, qdd_, dissipative_, loads_;
+    long interval_ = 0;
+    double last_energy_ = 0;
+    SimulationResult r_;
+};
+
+}  // namespace
+
+SimulationResult simulate(const SimulationSetup& s) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    check_setup(s);
+    SimulationResult r = ClosedLoopRun(s).run();
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;
 }
