@@ -228,7 +228,10 @@ set(determinism_models
   ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_mdh7.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_oblique3.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_features5.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_fixed_rotations6.yaml)
+  ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cad_fixed_rotations6.yaml
+  # The elbow arm's centres of mass lc - a: the Newton-Euler program once kept a
+  # product with such a sum under the sign GiNaC gave the sum in that run.
+  ${CMAKE_CURRENT_SOURCE_DIR}/textbook/elbow_arm.yaml)
 # A signal that stops eomgen removes its temporaries and stops its helpers.
 add_test(NAME cleanup_on_signal
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cleanup_on_signal_test.sh $<TARGET_FILE:eomgen>

@@ -2,6 +2,7 @@
 // parent (joint_frames.hpp).
 #include "kinematics/joint_frames.hpp"
 
+#include "simplification/canonical_order.hpp"
 #include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
@@ -15,10 +16,15 @@ long cost(const ex& e) {
     return c.multiplications + c.additions + c.divisions + 10 * c.calls;
 }
 
-bool has_negative_coefficient(const ex& e) {
+// Whether e is negative in its structural sign (canonical_order.hpp), which does not
+// depend on GiNaC's order: a product with a sum in it, a (lc - a), is kept with the
+// sum's sign-normal form whichever sign GiNaC gave the sum in this run (GiNaC makes a
+// sum inside a product start with a positive term in its hash order, which varies
+// from run to run with the libraries' addresses).
+bool is_negative(const ex& e) {
     if (!GiNaC::is_a<GiNaC::mul>(e)) return false;
-    const ex c = e.op(e.nops() - 1);  // a mul's numeric coefficient comes last
-    return GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative();
+    CanonicalOrder order;
+    return order.sign(e) < 0;
 }
 
 bool is_trivial(const ex& e) {
@@ -38,7 +44,7 @@ ex Keep::operator()(const ex& e) const {
         const ex x = bounded_expand(e, "the links' motion");
         if (cost(x) < cost(e)) best = x;
     }
-    if (has_negative_coefficient(best) && !is_trivial(best)) return -(*this)(-best);
+    if (is_negative(best) && !is_trivial(best)) return -(*this)(-best);
     return builder_->define(best);
 }
 
