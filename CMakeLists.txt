@@ -90,11 +90,13 @@ target_compile_definitions(eomgen_engine INTERFACE ${EOMGEN_ENGINE_DEFINITIONS})
 target_link_libraries(eomgen_engine INTERFACE eomgen_core ${EOMGEN_ENGINE_LIBRARIES})
 # GiNaC's headers are about 90,000 lines, and nearly every source includes them
 # (directly or through model/model.hpp): parsed once, into a precompiled header.
-# The sanitizer build (tests/sanitize/configure_sanitized_build.sh) compiles the same
-# sources without it (CMAKE_DISABLE_PRECOMPILE_HEADERS), so that a source that
-# forgets an include still fails there.
-target_precompile_headers(eomgen_core PRIVATE <ginac/ginac.h> <string> <vector> <map> <set> <sstream> <algorithm>
-                                              <functional> <optional> <stdexcept>)
+# CI's Release build (scripts/test.sh) compiles the library without it, so that a
+# source that forgets an include still fails there.
+option(EOMGEN_LIBRARY_PCH "Precompile GiNaC's and the standard library's headers for the library's sources" ON)
+if(EOMGEN_LIBRARY_PCH)
+  target_precompile_headers(eomgen_core PRIVATE <ginac/ginac.h> <string> <vector> <map> <set> <sstream> <algorithm>
+                                                <functional> <optional> <stdexcept>)
+endif()
 # The simulator loads compiled model dynamics (src/simulation/compiled_dynamics.cpp).
 target_link_libraries(eomgen_core PRIVATE ${CMAKE_DL_LIBS})
 # The frames of the generated files, embedded into the binary (no files needed at run time).

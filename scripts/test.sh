@@ -19,7 +19,7 @@ trap report EXIT
 
 bash scripts/install-deps.sh
 phase_done install
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEOMGEN_WERROR=ON -DEOMGEN_BENCH_VARIANTS=OFF
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEOMGEN_WERROR=ON -DEOMGEN_BENCH_VARIANTS=OFF -DEOMGEN_LIBRARY_PCH=OFF
 cmake --build build -j2
 phase_done build
 (cd build && ctest -j2 --output-on-failure "$@")

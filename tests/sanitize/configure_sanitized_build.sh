@@ -5,8 +5,7 @@
 # coverage counters (-DEOMGEN_FUZZ=ON), at -O1 with Eigen's assertions on (Debug
 # without -O0). Either script then builds only what it runs, so that the engine is
 # compiled once for both. Warnings are not errors here (the Release build is where
-# the project's warnings are checked; clang's set differs from gcc's). No
-# precompiled headers: each source must include what it uses.
+# the project's warnings are checked; clang's set differs from gcc's).
 #
 #   tests/sanitize/configure_sanitized_build.sh BUILD_DIR
 #
@@ -16,5 +15,4 @@ build=$1
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 CC=${CC:-clang-14} CXX=${CXX:-clang++-14} cmake -S "$source_dir" -B "$build" -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS=-O1 -DEOMGEN_FUZZ=ON -DEOMGEN_WERROR=OFF -DEOMGEN_BUILD_BENCH=OFF -DEOMGEN_BUILD_EXAMPLES=OFF \
-  -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON \
   >"$build.configure.log" 2>&1 || { cat "$build.configure.log" >&2; exit 1; }
