@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Byte for byte, what two eomgen programs write: for a refactoring, the program
+# before it (OLD) and after it (NEW) must agree on every output of every model.
+#
+#   scripts/compare_outputs.sh OLD_EOMGEN NEW_EOMGEN [MODEL...]
+#
+# Without MODELs: the shipped models, the datasheets, the determinism and textbook
+# models and the coupled hand. For each model: the summary, --cpp, --json, --latex,
+# --c, --python, --html and --matlab with --regressor --adaptive, and --stats without
+# its times; then derive with other options (methods, linearization, baking,
+# namespaces, URDF locks, errors) and simulate runs (CSV and report without the wall
+# time). --pdf is compared as well (its dates are fixed: the same bytes every run).
+# Prints "same" or "DIFF" per case (with the files that differ); exit status 1 on any DIFF.
+set -uo pipefail
+if [ $# -lt 2 ]; then
+  echo "usage: $0 OLD_EOMGEN NEW_EOMGEN [MODEL...]" >&2
+  exit 2
+fi
+old=$(realpath "$1")
+new=$(realpath "$2")
+shift 2
+src=$(cd "$(dirname "$0")/.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+models=("$@")
+if [ ${#models[@]} -eq 0 ]; then
+  for m in "$src"/models/*.yaml "$src"/models/*.urdf "$src"/tests/datasheet/*.yaml "$src"/tests/determinism/*.yaml \
+           "$src"/tests/textbook/*.yaml "$src"/tests/coupling/*.yaml; do
+    [[ $m == *.expected.yaml ]] || models+=("$m")
+  done
+fi
+failed=0
+
+# same LABEL: compares work/old/LABEL with work/new/LABEL.
+same() {
+  if diff -r -q "$work/old/$1" "$work/new/$1" >/dev/null; then
+    echo "same $1"
+  else
+    echo "DIFF $1"
+    diff -r -q "$work/old/$1" "$work/new/$1" | head -5
+    failed=1
+  fi
+}
+
+# run LABEL COMMAND ARGS...: eomgen COMMAND in a fresh directory per program; stdout,
+# stderr (times and wall seconds masked) and the exit status kept with the files.
+run() {
+  local label=$1
+  shift
+  for side in old new; do
+    local d="$work/$side/$label"
+    mkdir -p "$d"
+    (cd "$d" && "${!side}" "$@" >stdout.txt 2>stderr.txt; echo "exit $?" >>stdout.txt)
+    sed -i -E 's/[0-9.e+-]+ ms/T ms/g; s/(evaluations|parameters|adaptive\)), [0-9.e+-]+ s/\1, T s/g; s/[0-9.]+ s$/T s/' \
+      "$d/stdout.txt" "$d/stderr.txt"
+    rm -f "$d"/*.png
+  done
+  same "$label"
+}
+
+for m in "${models[@]}"; do
+  label=$(basename "$m")
+  run "$label" derive "$m" --regressor --adaptive --cpp m.hpp --json m.json --latex m.tex --c m.h --python m.py \
+    --html m.html --matlab mdyn.m
+  run "$label-stats" derive "$m" --stats -q
+done
+m=$src/models
+run both derive "$m/two_link_general.yaml" --method both
+run newton-euler derive "$m/scara.yaml" --method newton-euler --json ne.json --cpp ne.hpp
+run linearize derive "$m/cart_pole.yaml" --linearize --at "x=0,theta=pi" --json lin.json --latex lin.tex --html lin.html
+run bake derive "$m/puma560.yaml" --bake non-inertial --namespace robots::puma --cpp p.hpp --c p.h --python p.py \
+  --matlab pumadyn.m
+run bake-all derive "$m/ur5.urdf" --bake all --cpp u.hpp --matlab -
+run bad-bake derive "$m/puma560.yaml" --bake nosuch --stats --json j.json
+run bad-namespace derive "$m/puma560.yaml" --namespace 1abc --cpp p.hpp
+run urdf-lock derive "$m/panda.urdf" --lock joint7=0.5 --tip link7 -q --cpp p.hpp --json p.json
+run simplify-always derive "$m/scara.yaml" --simplify always
+run built-in derive --pdf b.pdf --latex b.tex
+run json-stdout derive "$m/two_link_general.yaml" --json -
+run check-expected check "$m/two_link_general.yaml" "$m/two_link_general.expected.yaml"
+run simulate simulate "$m/two_link_general.yaml" --to "pi/2, pi/2" --via "0.3,0.2; 0.5,0.9" --via-times "0.5,1.2" \
+  --duration 2 --profile quintic --controller pd --gains 50 --out run.csv --evaluator tape
+run simulate-trapezoid simulate "$m/three_link_planar.yaml" --to "1,1,1" --duration 1 --profile trapezoid \
+  --cruise 1.8 --controller computed-torque --noise 0.01 --mismatch m1=1.1 --out run.csv --evaluator tape
+run simulate-free simulate "$src/tests/simulate/pendulum_damped.yaml" --free --from 0.3 --duration 1 --out - \
+  --evaluator tape
+run simulate-underactuated simulate "$m/cart_pole.yaml" --to 0.5 --from "0, 0.1" --duration 1 --out run.csv \
+  --evaluator tape
+run simulate-bad simulate "$m/two_link_general.yaml" --to "1,1" --via-times 0.5
+exit $failed
