@@ -43,17 +43,19 @@ void derive_regressor(Result::State& s, bool adaptive) {
     s.adaptive_seconds = seconds_since(ta);
 }
 
+std::vector<std::string> warning_texts(const Model& model) {
+    std::vector<std::string> texts;
+    for (const auto& w : model.warnings) texts.push_back(w.text());
+    return texts;
+}
+
 }  // namespace
 
 LoadedModel::LoadedModel(std::shared_ptr<const State> state) : state_(std::move(state)) {}
 
 const std::string& LoadedModel::name() const { return state_->model.name; }
 
-std::vector<std::string> LoadedModel::warnings() const {
-    std::vector<std::string> texts;
-    for (const auto& w : state_->model.warnings) texts.push_back(w.text());
-    return texts;
-}
+std::vector<std::string> LoadedModel::warnings() const { return warning_texts(state_->model); }
 
 Result::Result(std::shared_ptr<const State> state) : state_(std::move(state)) {}
 
@@ -69,11 +71,7 @@ std::vector<std::string> Result::coordinates() const {
     return names;
 }
 
-std::vector<std::string> Result::warnings() const {
-    std::vector<std::string> texts;
-    for (const auto& w : state_->model.warnings) texts.push_back(w.text());
-    return texts;
-}
+std::vector<std::string> Result::warnings() const { return warning_texts(state_->model); }
 
 LoadedModel load(const std::string& model_path, const Options& options) {
     return rethrow_as_api_error(model_path, [&] {

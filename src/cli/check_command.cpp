@@ -31,12 +31,7 @@ struct CheckArgs {
 
 // Loads, checks and prints through the library's API; the exit status.
 int run_check(const CheckArgs& args) {
-    api::Options options;
-    options.allow_inconsistent_inertia = args.model_options.allow_inconsistent_inertia;
-    options.strict_inertia = args.model_options.strict_inertia;
-    options.locks = args.model_options.locks;
-    options.locked_subtrees = args.model_options.locked_subtrees;
-    const api::LoadedModel model = api::load(args.model, options);
+    const api::LoadedModel model = api::load(args.model, api_model_options(args.model_options));
     for (const std::string& w : model.warnings()) std::cerr << w << "\n";
     api::CheckOptions check_options;
     check_options.christoffel = args.christoffel;

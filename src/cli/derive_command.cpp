@@ -62,7 +62,7 @@ std::vector<std::string> split_names(const std::string& list) {
 
 // The library's options for what `args` asks.
 api::Options api_options(const DeriveArgs& args) {
-    api::Options o;
+    api::Options o = api_model_options(args.model_options);
     o.method = args.method == "newton-euler" ? api::Method::NewtonEuler
                : args.method == "both"       ? api::Method::Both
                                              : api::Method::Lagrange;
@@ -71,10 +71,6 @@ api::Options api_options(const DeriveArgs& args) {
                                             : api::Simplify::Auto;
     o.urdf_root = args.urdf.root;
     o.urdf_tip = args.urdf.tip;
-    o.allow_inconsistent_inertia = args.model_options.allow_inconsistent_inertia;
-    o.strict_inertia = args.model_options.strict_inertia;
-    o.locks = args.model_options.locks;
-    o.locked_subtrees = args.model_options.locked_subtrees;
     o.regressor = args.regressor;
     o.adaptive = args.adaptive;
     o.linearize = args.linearize;

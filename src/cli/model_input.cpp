@@ -25,6 +25,15 @@ void add_model_options(CLI::App* sub, ModelOptions& options) {
         ->type_name("LINK");
 }
 
+api::Options api_model_options(const ModelOptions& options) {
+    api::Options o;
+    o.allow_inconsistent_inertia = options.allow_inconsistent_inertia;
+    o.strict_inertia = options.strict_inertia;
+    o.locks = options.locks;
+    o.locked_subtrees = options.locked_subtrees;
+    return o;
+}
+
 int run_located(const std::string& model_path, const std::function<int()>& run) {
     try {
         return run();

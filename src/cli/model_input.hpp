@@ -9,12 +9,16 @@
 #include <iosfwd>
 #include <string>
 
+#include "eomgen/options.hpp"
 #include "model/model.hpp"
 
 namespace eomgen {
 
 /// Registers those options on `sub`, setting `options`.
 void add_model_options(CLI::App* sub, ModelOptions& options);
+
+/// The library's options (include/eomgen/options.hpp) with those model choices set.
+api::Options api_model_options(const ModelOptions& options);
 
 /// run(), with an expansion past the limit (simplification/expansion_budget.hpp)
 /// reported as an error at the model file `model_path` ("" for the built-in model):

@@ -115,15 +115,23 @@ Model simulated_model(const SimulateArgs& args) {
     return model;
 }
 
+std::vector<std::string> coordinate_names(const Model& model) {
+    std::vector<std::string> names;
+    for (int i = 0; i < model.dof(); ++i) names.push_back(model.coordinate(i).name);
+    return names;
+}
+
+std::vector<bool> prismatic_coordinates(const Model& model) {
+    std::vector<bool> prismatic;
+    for (int i = 0; i < model.dof(); ++i) prismatic.push_back(model.coordinate(i).type == JointType::Prismatic);
+    return prismatic;
+}
+
 // The CSV (--out) and the plot (--plot) of the run.
 std::vector<PendingOutput> run_outputs(const SimulateArgs& args, const Model& model, const SimulationResult& result,
                                        const std::string& what) {
-    std::vector<std::string> names;
-    std::vector<bool> prismatic;
-    for (int i = 0; i < model.dof(); ++i) {
-        names.push_back(model.coordinate(i).name);
-        prismatic.push_back(model.coordinate(i).type == JointType::Prismatic);
-    }
+    const std::vector<std::string> names = coordinate_names(model);
+    const std::vector<bool> prismatic = prismatic_coordinates(model);
     std::vector<PendingOutput> outputs;
     const std::string csv = run_table_csv(names, result);
     if (!args.out.empty()) outputs.push_back({args.out, csv});
@@ -146,12 +154,8 @@ std::vector<PendingOutput> run_outputs(const SimulateArgs& args, const Model& mo
 // The per-joint table (no tracking error in free runs) and the largest tracking error.
 void print_joint_table(std::ostream& out, const Model& model, const RunPlan& plan, const SimulationResult& result,
                        bool free) {
-    std::vector<std::string> names;
-    std::vector<bool> prismatic;
-    for (int i = 0; i < model.dof(); ++i) {
-        names.push_back(model.coordinate(i).name);
-        prismatic.push_back(model.coordinate(i).type == JointType::Prismatic);
-    }
+    const std::vector<std::string> names = coordinate_names(model);
+    const std::vector<bool> prismatic = prismatic_coordinates(model);
     std::vector<std::string> headers = {"joint"};
     if (!free) headers.push_back("max error");
     headers.insert(headers.end(), {"peak torque", "peak power"});
