@@ -19,6 +19,7 @@
 #include "eomgen/options.hpp"
 #include "eomgen/result.hpp"
 #include "model/model.hpp"
+#include "model/model_loader.hpp"
 #include "planning/code_plan.hpp"
 #include "planning/document_plan.hpp"
 #include "planning/regressor_plan.hpp"
@@ -74,12 +75,7 @@ auto rethrow_as_api_error(const std::string& path, F&& f) -> decltype(f()) {
     } catch (const std::bad_alloc&) {
         throw;
     } catch (const ExpressionTooLarge& e) {
-        throw Error(ModelError({path.empty() ? "<built-in>" : path, 0, 0},
-                               std::string(e.what()) +
-                                   "; the model's formulas multiply out beyond what a derivation can hold (give long "
-                                   "formulas as parameters with values)")
-                        .what(),
-                    true);
+        throw Error(expansion_error_at(path, e).what(), true);
     } catch (const ModelError& e) {
         throw Error(e.what(), true);
     } catch (const std::exception& e) {

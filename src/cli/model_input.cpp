@@ -2,6 +2,7 @@
 
 #include <ostream>
 
+#include "model/model_loader.hpp"
 #include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
@@ -38,10 +39,7 @@ int run_located(const std::string& model_path, const std::function<int()>& run) 
     try {
         return run();
     } catch (const ExpressionTooLarge& e) {
-        throw ModelError({model_path.empty() ? "<built-in>" : model_path, 0, 0},
-                         std::string(e.what()) +
-                             "; the model's formulas multiply out beyond what a derivation can hold (give long "
-                             "formulas as parameters with values)");
+        throw expansion_error_at(model_path, e);
     }
 }
 

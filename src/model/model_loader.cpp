@@ -79,4 +79,11 @@ Model load_any_model(const std::string& path, const UrdfOptions& urdf, const Mod
     return m;
 }
 
+ModelError expansion_error_at(const std::string& model_path, const std::exception& too_large) {
+    return ModelError({model_path.empty() ? "<built-in>" : model_path, 0, 0},
+                      std::string(too_large.what()) +
+                          "; the model's formulas multiply out beyond what a derivation can hold (give long "
+                          "formulas as parameters with values)");
+}
+
 }  // namespace eomgen

@@ -31,4 +31,9 @@ inline constexpr int kMaxChainCoordinates = 24;
 /// warnings are in Model::warnings.
 Model load_any_model(const std::string& path, const UrdfOptions& urdf = {}, const ModelOptions& options = {});
 
+/// An expansion past the limit (simplification/expansion_budget.hpp) during the work on
+/// the model at `model_path` ("" for the built-in model), as an error at that file:
+/// `FILE: error: STAGE: expanding one expression would give up to N terms ...`.
+ModelError expansion_error_at(const std::string& model_path, const std::exception& too_large);
+
 }  // namespace eomgen
