@@ -21,7 +21,7 @@ new=$(realpath "$2")
 shift 2
 src=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+[ -n "${EOMGEN_KEEP_COMPARE:-}" ] || trap 'rm -rf "$work"' EXIT
 models=("$@")
 if [ ${#models[@]} -eq 0 ]; then
   for m in "$src"/models/*.yaml "$src"/models/*.urdf "$src"/tests/datasheet/*.yaml "$src"/tests/determinism/*.yaml \
@@ -53,6 +53,7 @@ run() {
     (cd "$d" && "${!side}" "$@" >stdout.txt 2>stderr.txt; echo "exit $?" >>stdout.txt)
     sed -i -E 's/[0-9.e+-]+ ms/T ms/g; s/(evaluations|parameters|adaptive\)), [0-9.e+-]+ s/\1, T s/g; s/[0-9.]+ s$/T s/' \
       "$d/stdout.txt" "$d/stderr.txt"
+    for png in "$d"/*.png; do [ -e "$png" ] && echo "png $(head -c 8 "$png" | od -An -tx1)" >>"$d/stdout.txt"; done
     rm -f "$d"/*.png
   done
   same "$label"
@@ -87,4 +88,18 @@ run simulate-free simulate "$src/tests/simulate/pendulum_damped.yaml" --free --f
 run simulate-underactuated simulate "$m/cart_pole.yaml" --to 0.5 --from "0, 0.1" --duration 1 --out run.csv \
   --evaluator tape
 run simulate-bad simulate "$m/two_link_general.yaml" --to "1,1" --via-times 0.5
+run simulate-plot simulate "$m/two_link_planar.yaml" --to "1, -1" --duration 1 --out run.csv --plot run.png
+run simulate-quiet simulate "$m/two_link_planar.yaml" --to "1, -1" --duration 1 --out - -q --evaluator tape
+# identify: on the data of one simulate run, with the options that change the fit.
+(cd "$work" && "$new" simulate "$m/two_link_planar.yaml" --via "1, -1; -0.5, 2" --to "0.3, -0.7" --duration 3 \
+  --noise 0.01 --out "$work/id.csv" -q --evaluator tape)
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i !~ /_ddot$/) keep[i] = 1 }
+  { s = ""; for (i = 1; i <= NF; ++i) if (keep[i]) s = s (s == "" ? "" : ",") $i; print s }' "$work/id.csv" \
+  >"$work/id_no_ddot.csv"
+awk -F, -v OFS=, 'NR > 1 { for (i = 2; i <= NF; ++i) $i = 0 } { print }' "$work/id.csv" >"$work/still.csv"
+run identify identify "$m/two_link_planar.yaml" "$work/id.csv" --json id.json
+run identify-weights identify "$m/two_link_planar.yaml" "$work/id.csv" --weights "1, 2" --json -
+run identify-reweight identify "$m/two_link_planar.yaml" "$work/id_no_ddot.csv" --reweight --set g=9.81
+run identify-still identify "$m/two_link_planar.yaml" "$work/still.csv"
+run identify-bad identify "$m/two_link_planar.yaml" "$m/two_link_planar.yaml"
 exit $failed

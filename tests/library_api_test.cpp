@@ -4,9 +4,11 @@
 // the program's bytes, for models and options that reach every part of it (the
 // regressor and its adaptive form, a linearization, both methods, baked parameters
 // and a namespace, URDF with a lock, a model with warnings, lecture-form simplification). And the API's errors:
-// located ones where the program prints FILE:LINE:COL. And `eomgen check` as api::check.
+// located ones where the program prints FILE:LINE:COL. And `eomgen check`, `eomgen
+// simulate` and `eomgen identify` as api::check, api::simulate and api::identify.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -146,6 +148,120 @@ TEST(LibraryApiCheck, the_report_is_the_programs) {
     const api::CheckReport slip = api::check(api::load(model), dir + "/wrong.yaml");
     EXPECT_EQ(slip.differ, 1) << slip.text;
     EXPECT_NE(slip.text.find("M[1][1]: differs by"), std::string::npos) << slip.text;
+}
+
+// The integration's wall time, which differs from run to run.
+std::string without_wall_time(const std::string& report) {
+    return std::regex_replace(report, std::regex("evaluations, [0-9.]+ s"), "evaluations, T s");
+}
+
+// `eomgen simulate` is api::simulate: the same CSV and report, for a planned run with
+// feedback, via points and torque noise and for a free run; the same error for an
+// option that does not fit.
+TEST(LibraryApiSimulate, the_run_is_the_programs) {
+    const std::string model = test::model_path("two_link_general.yaml");
+    const std::string dir = test::make_temp_dir("library_api_simulate");
+    struct Run {
+        std::string flags;
+        api::SimulateOptions options;
+    };
+    api::SimulateOptions planned;
+    planned.to = "pi/2, pi/2";
+    planned.via = "0.3,0.2; 0.5,0.9";
+    planned.via_times = "0.5,1.2";
+    planned.duration = 2;
+    planned.profile = "quintic";
+    planned.controller = "pd";
+    planned.gains = "50";
+    planned.noise = 0.01;
+    planned.evaluator = api::SimulateOptions::Evaluator::Tape;
+    api::SimulateOptions free;
+    free.free = true;
+    free.from = "0.3, -0.2";
+    free.qd0 = "0, 1";
+    free.duration = 1;
+    free.damping_free = true;
+    free.evaluator = api::SimulateOptions::Evaluator::Tape;
+    const std::vector<Run> runs = {
+        {"--to 'pi/2, pi/2' --via '0.3,0.2; 0.5,0.9' --via-times 0.5,1.2 --duration 2 --profile quintic "
+         "--controller pd --gains 50 --noise 0.01 --evaluator tape",
+         planned},
+        {"--free --from '0.3, -0.2' --qd0 '0, 1' --duration 1 --damping-free --evaluator tape", free}};
+    for (const Run& run : runs) {
+        const std::string csv = dir + "/run.csv";
+        const auto program = test::run_command(
+            test::eomgen_binary() + " simulate " + quoted(model) + " " + run.flags + " --out " + quoted(csv), false);
+        ASSERT_EQ(program.status, 0) << run.flags;
+        const api::SimulationReport report = api::simulate(api::load(model), run.options);
+        EXPECT_EQ(without_wall_time(report.text), without_wall_time(program.output)) << run.flags;
+        EXPECT_EQ(report.csv, test::read_file(csv)) << run.flags;
+        EXPECT_TRUE(report.png.empty());
+        EXPECT_GT(report.samples, 100);
+        EXPECT_LT(report.max_energy_drift, 1e-6) << run.flags;
+    }
+    const auto program = test::run_command(test::eomgen_binary() + " simulate " + quoted(model) +
+                                               " --to 1,1 --via 0.3,0.2 --via-times 0.5,1.2 2>&1 >/dev/null",
+                                           false);
+    api::SimulateOptions bad = planned;  // two times for one via point
+    bad.via = "0.3,0.2";
+    try {
+        api::simulate(api::load(model), bad);
+        FAIL() << "no error";
+    } catch (const api::Error& e) {
+        EXPECT_FALSE(e.located());
+        EXPECT_EQ("eomgen: error: " + std::string(e.what()) + "\n", program.output);
+    }
+}
+
+// `eomgen identify` is api::identify: the same summary and JSON for data the program
+// simulated (with and without weights), and the same "not identifiable" message and
+// exit status for data in which nothing moves.
+TEST(LibraryApiIdentify, the_estimate_is_the_programs) {
+    const std::string model = test::model_path("two_link_planar.yaml");
+    const std::string dir = test::make_temp_dir("library_api_identify");
+    const std::string data = dir + "/run.csv", still = dir + "/still.csv";
+    ASSERT_EQ(test::run_command(test::eomgen_binary() + " simulate " + quoted(model) +
+                                " --via '1, -1; -0.5, 2' --to '0.3, -0.7' --duration 3 --noise 0.01 -q --evaluator tape "
+                                "--out " + quoted(data))
+                  .status,
+              0);
+    {
+        // The same header, nothing moving and no torque.
+        const std::string run = test::read_file(data);
+        std::ofstream out(still);
+        out << run.substr(0, run.find('\n') + 1);
+        const size_t columns = static_cast<size_t>(std::count(run.begin(), run.begin() + run.find('\n'), ',')) + 1;
+        for (int k = 0; k < 50; ++k) {
+            out << 0.01 * k;
+            for (size_t c = 1; c < columns; ++c) out << ",0";
+            out << "\n";
+        }
+    }
+    api::IdentifyOptions weighted;
+    weighted.weights = "1, 2";
+    for (const auto& [flags, options] : std::vector<std::pair<std::string, api::IdentifyOptions>>{
+             {"", {}}, {"--weights '1, 2'", weighted}}) {
+        const std::string json = dir + "/id.json";
+        const auto program = test::run_command(test::eomgen_binary() + " identify " + quoted(model) + " " +
+                                                   quoted(data) + " " + flags + " --json " + quoted(json),
+                                               false);
+        ASSERT_EQ(program.status, 0) << flags;
+        const api::IdentifyReport report = api::identify(api::load(model), data, options);
+        EXPECT_TRUE(report.identified);
+        EXPECT_EQ(report.text, program.output) << flags;
+        EXPECT_EQ(report.json, test::read_file(json)) << flags;
+        ASSERT_EQ(report.base_parameters.size(), 6u);
+        EXPECT_EQ(report.base_parameters[5], "Izz2");
+        EXPECT_NEAR(report.estimate[5], 1.0 / 3.0, 1e-3);  // the model's Izz2, through torque noise of 0.01
+        EXPECT_EQ(report.samples, 301);
+    }
+    const auto program = test::run_command(
+        test::eomgen_binary() + " identify " + quoted(model) + " " + quoted(still) + " 2>&1 >/dev/null", false);
+    EXPECT_EQ(program.status, 1);
+    const api::IdentifyReport none = api::identify(api::load(model), still);
+    EXPECT_FALSE(none.identified);
+    EXPECT_EQ(none.text, program.output);
+    EXPECT_TRUE(none.json.empty());
 }
 
 TEST(LibraryApiErrors, a_model_error_is_located_as_the_program_prints_it) {

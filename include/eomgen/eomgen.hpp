@@ -12,6 +12,8 @@
 #pragma once
 
 #include "eomgen/check.hpp"
+#include "eomgen/identify.hpp"
 #include "eomgen/options.hpp"
 #include "eomgen/outputs.hpp"
 #include "eomgen/result.hpp"
+#include "eomgen/simulate.hpp"

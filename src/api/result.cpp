@@ -65,11 +65,7 @@ int Result::dof() const { return state_->model.dof(); }
 const std::string& Result::method() const { return method_name(state_->dynamics.method); }
 bool Result::methods_agree() const { return !state_->agreement || state_->agreement->ok(); }
 
-std::vector<std::string> Result::coordinates() const {
-    std::vector<std::string> names;
-    for (int i = 0; i < dof(); ++i) names.push_back(state_->model.coordinate(i).name);
-    return names;
-}
+std::vector<std::string> Result::coordinates() const { return state_->model.coordinate_names(); }
 
 std::vector<std::string> Result::warnings() const { return warning_texts(state_->model); }
 

@@ -76,13 +76,11 @@ nlohmann::ordered_json model_json(const Model& model, Method method, GinacSyntax
     j["name"] = model.name;
     if (!model.title.empty()) j["title"] = model.title;
     j["method"] = method_name(method);
-    std::vector<std::string> coords;
-    for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
-    j["coordinates"] = coords;
+    j["coordinates"] = model.coordinate_names();
     // Passive joints (actuated: false), only where a model has them: tau is 0 there.
     std::vector<std::string> passive;
     for (int i = 0; i < n; ++i)
-        if (!model.coordinate(i).actuated) passive.push_back(coords[static_cast<size_t>(i)]);
+        if (!model.coordinate(i).actuated) passive.push_back(model.coordinate(i).name);
     if (!passive.empty()) j["passive"] = passive;
     // Coupled joints (mimic), only where a model has them: joint = multiplier * leader + offset.
     nlohmann::ordered_json coupled = nlohmann::ordered_json::array();
@@ -119,8 +117,7 @@ nlohmann::ordered_json model_json(const Model& model, Method method, GinacSyntax
 void dynamics_json(nlohmann::ordered_json& j, const Model& model, const Dynamics& d, const JsonOptions& options,
                    GinacSyntax& str) {
     const int n = model.dof();
-    std::vector<std::string> coords;
-    for (int i = 0; i < n; ++i) coords.push_back(model.coordinate(i).name);
+    const std::vector<std::string> coords = model.coordinate_names();
     // Collect every output, share subexpressions when the result is not small.
     std::vector<ex> all;
     all.push_back(d.T);

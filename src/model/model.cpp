@@ -56,6 +56,12 @@ std::string Model::couplings_text() const {
     return out;
 }
 
+std::vector<std::string> Model::coordinate_names() const {
+    std::vector<std::string> names;
+    for (int i = 0; i < dof(); ++i) names.push_back(coordinate(i).name);
+    return names;
+}
+
 int Model::coordinate_index(int link) const {
     for (size_t i = 0; i < coordinate_links.size(); ++i)
         if (coordinate_links[i] == link) return static_cast<int>(i);

@@ -217,6 +217,8 @@ struct Model {
     /// "finger_right = finger_left, j5 = -2*j4 + 3/10"; "" when none.
     std::string couplings_text() const;
     const Joint& coordinate(int i) const { return links[coordinate_links[i]].joint; }
+    /// The coordinates' names, in the order of q.
+    std::vector<std::string> coordinate_names() const;
     /// Index of link `l`'s coordinate in q, or -1 for a fixed or a coupled joint.
     int coordinate_index(int link) const;
     /// Which coordinate moves link `l`'s joint, and by how much: (its own, 1), (its
