@@ -15,8 +15,10 @@
 #include <random>
 #include <set>
 
+#include "dynamics/base_parameters.hpp"
 #include "dynamics/lagrange.hpp"
 #include "dynamics/linearize.hpp"
+#include "dynamics/regressor.hpp"
 #include "emitters/mathml_syntax.hpp"
 #include "model/model_loader.hpp"
 #include "support/mathml_evaluator.hpp"
@@ -65,9 +67,10 @@ struct Point {
     GiNaC::exmap subs;
 };
 
-// Random values of every parameter, coordinate, velocity and acceleration, and the
-// page's abbreviations evaluated from its legend.
-Point random_point(const Model& model, const std::string& html, unsigned seed) {
+// Random values of every parameter, coordinate, velocity and acceleration (and of
+// the `extra` symbols), and the page's abbreviations evaluated from its legend.
+Point random_point(const Model& model, const std::string& html, unsigned seed,
+                   const std::vector<GiNaC::symbol>& extra = {}) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.3, 1.7);
     Point p;
@@ -78,6 +81,7 @@ Point random_point(const Model& model, const std::string& html, unsigned seed) {
         p.subs[s] = v;
     };
     for (const auto& par : model.parameters) add(par.symbol);
+    for (const auto& e : extra) add(e);
     for (const auto& v : {model.q(), model.qd(), model.qdd()})
         for (const auto& s : v) add(s);
     for (size_t at = html.find("id=\"legend-"); at != std::string::npos; at = html.find("id=\"legend-", at + 1)) {
@@ -100,9 +104,9 @@ std::string id(const std::string& k, int i) { return k + std::to_string(i + 1); 
 
 // These equations on the page (by id): their values at two random points and their symbols.
 void expect_equations_match(const Model& model, const std::vector<std::pair<std::string, GiNaC::ex>>& expected,
-                            const std::string& html) {
+                            const std::string& html, const std::vector<GiNaC::symbol>& extra = {}) {
     for (unsigned seed : {1u, 2u}) {
-        const Point p = random_point(model, html, seed);
+        const Point p = random_point(model, html, seed, extra);
         for (const auto& [name, e] : expected) {
             SCOPED_TRACE(name);
             const std::string markup = equation(html, name);
@@ -207,6 +211,37 @@ TEST(HtmlDocument, NewtonEulerAndSmallOscillations) {
         }
     expect_equations_match(model, expected, lin);
     EXPECT_EQ(write_html("cart_spring_pendulum.yaml").find("Small oscillations"), std::string::npos);
+}
+
+// With --regressor the page has the LaTeX document's section on the inertial
+// parameters: each base parameter (box pib1, pib2, ...) reads back to the derived
+// one, in the standard parameters' names, and --adaptive adds its adaptive form.
+TEST(HtmlDocument, BaseParametersReadBackAsTheLatexDocumentShowsThem) {
+    for (const std::string name : {"two_link_general.yaml", "scara.yaml", "puma560.yaml"}) {
+        SCOPED_TRACE(name);
+        const Model model = load_model(test::model_path(name));
+        const Regressor r = standard_regressor(model);
+        const BaseParameters b = base_parameters(model, r);
+        const std::string html = write_html(name, "--regressor --adaptive");
+        EXPECT_NE(html.find("<h2>Inertial parameters</h2>"), std::string::npos);
+        EXPECT_NE(html.find("<h3>Adaptive-control form</h3>"), std::string::npos);
+        std::vector<GiNaC::symbol> standard;
+        for (const auto& sp : r.standard) standard.push_back(GiNaC::ex_to<GiNaC::symbol>(sp.symbol));
+        std::vector<std::pair<std::string, GiNaC::ex>> expected;
+        for (size_t k = 0; k < b.parameters.size(); ++k) expected.push_back({id("pib", static_cast<int>(k)), b.parameters[k]});
+        expect_equations_match(model, expected, html, standard);
+        EXPECT_EQ(equation(html, id("pib", static_cast<int>(b.parameters.size()))), "");  // no more than those
+        // The LaTeX document shows the same number.
+        const std::string dir = test::make_temp_dir("eomgen-html-test");
+        ASSERT_EQ(run_command(test::eomgen_binary() + " derive " + test::model_path(name) + " -q --regressor --latex " +
+                              dir + "/doc.tex")
+                      .status,
+                  0);
+        const std::string tex = test::read_file(dir + "/doc.tex");
+        EXPECT_NE(tex.find("\\pi_{b," + std::to_string(b.parameters.size()) + "} &="), std::string::npos);
+        EXPECT_EQ(tex.find("\\pi_{b," + std::to_string(b.parameters.size() + 1) + "} &="), std::string::npos);
+    }
+    EXPECT_EQ(write_html("scara.yaml").find("Inertial parameters"), std::string::npos);
 }
 
 TEST(HtmlDocument, SameBytesEveryRunAndStdout) {

@@ -38,17 +38,12 @@ const Result::State::Code& Result::State::code(const CppOptions& options) const 
 }
 
 const DocumentPlan& Result::State::document() const {
-    if (!document_) document_ = plan_document(model, dynamics);
+    if (!document_) document_ = plan_document(model, dynamics, regressor ? &*regressor : nullptr);
     return *document_;
 }
 
 const std::string& Result::State::latex() const {
-    if (!latex_) {
-        const Regressor* r = regressor ? &regressor->regressor : nullptr;
-        const BaseParameters* b = regressor ? &regressor->base : nullptr;
-        const AdaptiveRegressor* a = regressor && regressor->adaptive ? &*regressor->adaptive : nullptr;
-        latex_ = emit_latex(model, dynamics, document(), linearization ? &*linearization : nullptr, r, b, a);
-    }
+    if (!latex_) latex_ = emit_latex(model, dynamics, document(), linearization ? &*linearization : nullptr);
     return *latex_;
 }
 

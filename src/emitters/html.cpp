@@ -449,6 +449,95 @@ void linearize_section(Writer& w, const Linearization& lin) {
     }
 }
 
+// The adaptive-control form of the regressor (dynamics/adaptive_regressor.hpp).
+void adaptive_regressor_section(Writer& w, bool damped) {
+    auto& out = w.out;
+    const std::string q = mi("q"), qd = dotted(mi("q")), qdd = "<mover accent=\"true\">" + mi("q") + "<mo>&#xA8;</mo></mover>";
+    const std::string qd_r = sub(qd, "r"), qdd_r = sub(qdd, "r"), pi = "<mi>&#x3C0;</mi>", Gamma = "<mi>&#x393;</mi>";
+    auto of = [](const std::string& f, const std::string& args) { return f + "<mrow><mo>(</mo>" + args + "<mo>)</mo></mrow>"; };
+    out << "<h3>Adaptive-control form</h3>\n";
+    out << "<p>For Slotine and Li's adaptive controller, with reference velocities " << math(qd_r)
+        << " and accelerations " << math(qdd_r) << " (e.g. "
+        << math(qd_r + mo("=") + sub(qd, "d") + mo("&#x2212;") + "<mi>&#x39B;</mi>" + mo("(") + q + mo("&#x2212;") +
+                sub(q, "d") + mo(")"))
+        << "), the same parameters enter linearly in</p>\n";
+    w.display(of(sub(mi("Y"), "r"), q + mo(",") + qd + mo(",") + qd_r + mo(",") + qdd_r) + pi + mo("=") +
+              sub(mi("Y"), "r,b") + sub(pi, "b") + mo("=") + of(mi("M"), q) + qdd_r + mo("+") +
+              of(mi("C"), q + mo(",") + qd) + qd_r + mo("+") + of(mi("G"), q) +
+              (damped ? mo("+") + of(mi("D"), qd) : ""));
+    out << "<p>with C of the Christoffel symbols of M,</p>\n";
+    // Indices of single letters, each in italics: C_ij, Γ_ijk.
+    auto indexed = [](const std::string& base, const std::string& letters) {
+        std::string s;
+        for (char c : letters) s += mi(std::string(1, c));
+        return "<msub>" + base + mrow(s) + "</msub>";
+    };
+    auto dM = [&](const std::string& ij, const std::string& k) {
+        return partial(indexed(mi("M"), ij), indexed(q, k));
+    };
+    w.display(indexed(mi("C"), "ij") + mo("=") + "<munder><mo>&#x2211;</mo><mi>k</mi></munder>" +
+              indexed(Gamma, "ijk") + indexed(qd, "k") + mo(",") + "<mspace width=\"1em\"/>" +
+              indexed(Gamma, "ijk") + mo("=") +
+              "<mfrac><mn>1</mn><mn>2</mn></mfrac>" + mo("(") + dM("ij", "k") + mo("+") + dM("ik", "j") +
+              mo("&#x2212;") + dM("jk", "i") + mo(")"));
+    out << "<p>so that " << math(dotted(mi("M")) + mo("&#x2212;") + "<mn>2</mn>" + mi("C")) << " is skew-symmetric"
+        << (damped ? "; the friction D acts on the measured " + math(qd) : "") << ". "
+        << math(sub(mi("Y"), "r")) << " has the columns of Y and equals it at " << math(qd_r + mo("=") + qd) << ", "
+        << math(qdd_r + mo("=") + qdd)
+        << ". It comes from the same recursion run with two angular velocities, " << math(kOmega) << " from "
+        << math(qd) << " and " << math(sub(kOmega, "r")) << " from " << math(qd_r) << ", each product "
+        << math(mi("x") + mi("y")) << " of two velocity terms replaced by "
+        << math("<mfrac><mn>1</mn><mn>2</mn></mfrac>" + mo("(") + mi("x") + sub(mi("y"), "r") + mo("+") +
+                sub(mi("x"), "r") + mi("y") + mo(")"))
+        << ".</p>\n";
+}
+
+// The standard and the base inertial parameters (docs/identification.md); each base
+// parameter's box has the id pib1, pib2, ...
+void regressor_section(Writer& w, const RegressorDocument& r) {
+    auto& out = w.out;
+    const std::string pi = "<mi>&#x3C0;</mi>";
+    out << "<h2>Inertial parameters</h2>\n";
+    out << "<p>The equations of motion are linear in the " << r.standard_parameters << " standard parameters "
+        << math(pi)
+        << ": per link k its mass m<sub>k</sub>, first moments m<sub>k</sub> c<sub>k</sub> and the inertia tensor "
+           "I<sub>k</sub> about the link frame's origin (tensor elements, link axes), then the joints' rotor "
+           "inertias, friction coefficients and spring constants: "
+        << math(kTau + mo("=") + mi("Y") + mo("(") + mi("q") + mo(",") + dotted(mi("q")) + mo(",") +
+                "<mover accent=\"true\">" + mi("q") + "<mo>&#xA8;</mo></mover>" + mo(")") + pi)
+        << ", with Y from the Newton&#x2013;Euler recursion in its linear form. Only " << r.base.size()
+        << " combinations of them are identifiable from joint torques, the base parameters of "
+        << math(kTau + mo("=") + sub(mi("Y"), "b") + sub(pi, "b")) << ":</p>\n";
+    for (size_t k = 0; k < r.base.size(); ++k) {
+        std::string rhs;
+        for (const ParameterTerm& t : r.base[k]) {
+            const ex& c = t.coefficient;
+            const std::string name = mathml_identifier(t.name);
+            // A sign of its own unless the coefficient is a sum, as the LaTeX document writes it.
+            const std::string minus = "<mo>&#x2212;</mo>";
+            bool negative = c.is_equal(-1);
+            std::string term = name;
+            if (GiNaC::is_a<GiNaC::add>(c)) {
+                term = "<mrow><mo>(</mo><mrow>" + w.mn_.terms(c) + "</mrow><mo>)</mo></mrow><mo>&#x2062;</mo>" + name;
+            } else if (!c.is_equal(1) && !negative) {
+                std::string coefficient = w.mn_.terms(c);
+                negative = coefficient.rfind(minus, 0) == 0;
+                if (negative) coefficient = coefficient.substr(minus.size());
+                term = coefficient + "<mo>&#x2062;</mo>" + name;
+            }
+            rhs += (negative ? minus : rhs.empty() ? "" : mo("+")) + term;
+        }
+        w.display(sub(pi, "b," + std::to_string(k + 1)) + mo("=") + mrow(rhs), "pib" + std::to_string(k + 1));
+    }
+    if (!r.assumptions.empty()) {
+        out << "<p>These hold where ";
+        for (size_t k = 0; k < r.assumptions.size(); ++k)
+            out << (k ? ", " : "") << math(mrow(w.mn_.terms(r.assumptions[k])) + mo("&#x2260;") + "<mn>0</mn>");
+        out << ".</p>\n";
+    }
+    if (r.adaptive) adaptive_regressor_section(w, r.damped);
+}
+
 }  // namespace
 
 std::string emit_html(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {

@@ -605,8 +605,7 @@ void linearize_section(Writer& w, const Linearization& lin) {
 }
 
 // The adaptive-control form of the regressor (dynamics/adaptive_regressor.hpp).
-void adaptive_regressor_section(Writer& w, const Model& model) {
-    const bool damped = has_joint_dissipation(model);
+void adaptive_regressor_section(Writer& w, bool damped) {
     auto& out = w.out;
     out << "\\subsection{Adaptive-control form}\n";
     out << "For Slotine and Li's adaptive controller, with reference velocities $\\dot q_r$ and accelerations "
@@ -628,27 +627,23 @@ void adaptive_regressor_section(Writer& w, const Model& model) {
 }
 
 // The standard and the base inertial parameters (docs/identification.md).
-void regressor_section(Writer& w, const Model& model, const Regressor& r, const BaseParameters& b,
-                       const AdaptiveRegressor* adaptive) {
+void regressor_section(Writer& w, const RegressorDocument& r) {
     auto& out = w.out;
     out << "\\section{Inertial parameters}\n";
-    out << "The equations of motion are linear in the " << r.standard.size()
+    out << "The equations of motion are linear in the " << r.standard_parameters
         << " standard parameters $\\pi$: per link $k$ its mass $m_k$, first moments $m_k c_{k}$ and the inertia "
            "tensor $I_k$ about the link frame's origin (tensor elements, link axes), then the joints' rotor "
            "inertias, friction coefficients and spring constants: $\\tau = Y(q, \\dot q, \\ddot q)\\,\\pi$, with "
            "$Y$ from the Newton--Euler recursion in its linear form. Only "
-        << b.parameters.size()
+        << r.base.size()
         << " combinations of them are identifiable from joint torques, the base parameters of "
            "$\\tau = Y_b\\,\\pi_b$:\n";
-    // Terms in the order of the standard parameters (a fixed order, whatever GiNaC's).
     out << "\\begin{align*}\n";
-    for (size_t k = 0; k < b.parameters.size(); ++k) {
-        const ex p = bounded_expand(b.parameters[k], "the LaTeX document");
+    for (size_t k = 0; k < r.base.size(); ++k) {
         std::string rhs;
-        for (const auto& sp : r.standard) {
-            const ex c = p.coeff(sp.symbol, 1);
-            if (c.is_zero()) continue;
-            const std::string name = w.name(sp.name);
+        for (const ParameterTerm& t : r.base[k]) {
+            const ex& c = t.coefficient;
+            const std::string name = w.name(t.name);
             std::string term = c.is_equal(1)    ? name
                                : c.is_equal(-1) ? "-" + name
                                : GiNaC::is_a<GiNaC::add>(c) ? "\\left(" + w.ln_.expression_latex(c) + "\\right) " + name
@@ -658,26 +653,24 @@ void regressor_section(Writer& w, const Model& model, const Regressor& r, const 
             else
                 rhs += term[0] == '-' ? " - " + term.substr(1) : " + " + term;
         }
-        out << "\\pi_{b," << k + 1 << "} &= " << rhs << (k + 1 < b.parameters.size() ? " \\\\\n" : "\n");
+        out << "\\pi_{b," << k + 1 << "} &= " << rhs << (k + 1 < r.base.size() ? " \\\\\n" : "\n");
     }
     out << "\\end{align*}\n";
-    if (!b.assumptions.empty()) {
+    if (!r.assumptions.empty()) {
         out << "These hold where ";
-        for (size_t k = 0; k < b.assumptions.size(); ++k)
-            out << (k ? ", " : "") << "$" << w.ln_.expression_latex(b.assumptions[k]) << " \\neq 0$";
+        for (size_t k = 0; k < r.assumptions.size(); ++k)
+            out << (k ? ", " : "") << "$" << w.ln_.expression_latex(r.assumptions[k]) << " \\neq 0$";
         out << ".\n";
     }
     out << "\n";
-    if (adaptive) adaptive_regressor_section(w, model);
+    if (r.adaptive) adaptive_regressor_section(w, r.damped);
 }
 
 }  // namespace
 
-std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin,
-                       const Regressor* regressor, const BaseParameters* base, const AdaptiveRegressor* adaptive) {
+std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
     Writer w(model, d);
     print_sections(w, model, d, plan, lin);
-    if (regressor && base) regressor_section(w, model, *regressor, *base, adaptive);
     std::string body = w.out.str();
     if (w.legend_at) body.insert(static_cast<size_t>(*w.legend_at), w.legend());
     const std::string doc = fill_template(

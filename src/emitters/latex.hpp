@@ -6,7 +6,9 @@
 //   4. M, H, G in matrix form in the lecture's abbreviations (S_1, C_{12});
 //   5. lecture 2's form: generalized inertia matrix, centripetal and Coriolis
 //      matrices, gravity vector;
-//   6. with --linearize, the small oscillations.
+//   6. with --linearize, the small oscillations;
+//   7. with --regressor, the inertial parameters: the base parameters and (with
+//      --adaptive) the adaptive-control form.
 // Sections 2–3 print the per-link quantities of the document plan
 // (planning/document_plan.hpp) and Dynamics::steps; they are shown for simplified
 // models of at most 3 coordinates, otherwise the document says that the
@@ -19,8 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/adaptive_regressor.hpp"
-#include "dynamics/base_parameters.hpp"
 #include "dynamics/equations.hpp"
 #include "dynamics/linearize.hpp"
 #include "model/model.hpp"
@@ -29,11 +29,10 @@
 namespace eomgen {
 
 /// The complete LaTeX document of `d`, derived from `model`; `plan` is
-/// plan_document(model, d). `lin` adds the small-oscillation section when not null;
-/// `regressor` and `base` (both or neither) the section on the base parameters,
-/// `adaptive` (with them) its subsection on the adaptive-control form.
+/// plan_document(model, d[, regressor]), whose inertial parameters (when it has them)
+/// make the section on the base parameters and its subsection on the adaptive-control
+/// form. `lin` adds the small-oscillation section when not null.
 std::string emit_latex(const Model& model, const Dynamics& d, const DocumentPlan& plan,
-                       const Linearization* lin = nullptr, const Regressor* regressor = nullptr,
-                       const BaseParameters* base = nullptr, const AdaptiveRegressor* adaptive = nullptr);
+                       const Linearization* lin = nullptr);
 
 }  // namespace eomgen

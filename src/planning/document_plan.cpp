@@ -3,6 +3,7 @@
 #include "dynamics/lagrange.hpp"
 #include "kinematics/kinematics.hpp"
 #include "model/geometry.hpp"
+#include "simplification/expansion_budget.hpp"
 #include "simplification/inexact_numbers.hpp"
 #include "simplification/trig_canonical.hpp"
 
@@ -53,8 +54,27 @@ std::vector<LinkMotion> link_motion(const Model& m) {
 
 }  // namespace
 
-DocumentPlan plan_document(const Model& model, const Dynamics& d) {
+RegressorDocument plan_regressor_document(const Model& model, const RegressorResult& regressor) {
+    RegressorDocument doc;
+    doc.standard_parameters = regressor.regressor.standard.size();
+    for (const GiNaC::ex& parameter : regressor.base.parameters) {
+        const GiNaC::ex p = bounded_expand(parameter, "the document's inertial parameters");
+        std::vector<ParameterTerm> terms;
+        for (const auto& sp : regressor.regressor.standard) {
+            const GiNaC::ex c = p.coeff(sp.symbol, 1);
+            if (!c.is_zero()) terms.push_back({c, sp.name});
+        }
+        doc.base.push_back(std::move(terms));
+    }
+    doc.assumptions = regressor.base.assumptions;
+    doc.adaptive = regressor.adaptive.has_value();
+    doc.damped = has_joint_dissipation(model);
+    return doc;
+}
+
+DocumentPlan plan_document(const Model& model, const Dynamics& d, const RegressorResult* regressor) {
     DocumentPlan plan;
+    if (regressor) plan.regressor = plan_regressor_document(model, *regressor);
     if (d.method == Method::NewtonEuler) {
         if (d.simplified && model.dof() <= kMaxStepsDof && d.reactions.size() == model.links.size())
             plan.motion = link_motion(model);

@@ -7,6 +7,7 @@
 // only (at most kMaxStepsDof coordinates); otherwise the document gives the results.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "dynamics/linearize.hpp"
 #include "dynamics/link_energy.hpp"
 #include "model/model.hpp"
+#include "planning/regressor_plan.hpp"
 
 namespace eomgen {
 
@@ -30,6 +32,25 @@ struct LinkMotion {
     Vec3 acceleration;  // acceleration of the centre of mass v̇_ci
 };
 
+/// One term of a base parameter: `coefficient` times the standard parameter `name`
+/// (m1, mcx1, ..., Regressor::standard).
+struct ParameterTerm {
+    GiNaC::ex coefficient;
+    std::string name;
+};
+
+/// The document's section on the inertial parameters (`--regressor`).
+struct RegressorDocument {
+    size_t standard_parameters = 0;  // how many
+    /// Each base parameter as its terms, in the order of the standard parameters
+    /// (a fixed order, whatever GiNaC's).
+    std::vector<std::vector<ParameterTerm>> base;
+    /// Expressions in the model's parameters that the base parameters assume non-zero.
+    ExVector assumptions;
+    bool adaptive = false;  // the adaptive-control form is shown (`--adaptive`)
+    bool damped = false;    // the model has joint damping or friction (D in that form)
+};
+
 struct DocumentPlan {
     /// Lagrange steps: one entry per link, model order; empty when not shown.
     std::vector<LinkEnergy> energies;
@@ -38,6 +59,8 @@ struct DocumentPlan {
     /// The model's loads in base axes (trig-canonical when d is simplified), for the
     /// virtual-work step; empty without loads.
     std::vector<AppliedLoad> loads;
+    /// The inertial parameters, when the regressor was derived.
+    std::optional<RegressorDocument> regressor;
     bool shows_lagrange_steps() const { return !energies.empty(); }
     bool shows_newton_euler_steps() const { return !motion.empty(); }
 };
@@ -46,8 +69,12 @@ struct DocumentPlan {
 /// most kMaxStepsDof coordinates with its literal steps kept.
 bool latex_shows_steps(const Model& model, const Dynamics& d);
 
-/// What the document of `d` (derived from `model`) shows beyond the results.
-DocumentPlan plan_document(const Model& model, const Dynamics& d);
+/// What the document of `d` (derived from `model`) shows beyond the results; with
+/// `regressor`, the section on the inertial parameters too.
+DocumentPlan plan_document(const Model& model, const Dynamics& d, const RegressorResult* regressor = nullptr);
+
+/// That section alone.
+RegressorDocument plan_regressor_document(const Model& model, const RegressorResult& regressor);
 
 /// The derivation document's sections in their order, which each of its emitters
 /// (LaTeX, HTML) prints with its own section functions, found by argument-dependent
@@ -56,7 +83,8 @@ DocumentPlan plan_document(const Model& model, const Dynamics& d);
 /// else links_section(w, plan.energies) when the plan has every link's energies and
 /// lagrange_section(w, steps), each preceded by loads_section(w, plan.loads) for a model
 /// with loads; results_section(w) (M, H, G, D and the centripetal and
-/// Coriolis coefficients); linearize_section(w, *lin) when `lin` is not null.
+/// Coriolis coefficients); linearize_section(w, *lin) when `lin` is not null;
+/// regressor_section(w, *plan.regressor) when the plan has the inertial parameters.
 template <class Writer>
 void print_sections(Writer& w, const Model& model, const Dynamics& d, const DocumentPlan& plan, const Linearization* lin) {
     model_section(w);
@@ -71,6 +99,7 @@ void print_sections(Writer& w, const Model& model, const Dynamics& d, const Docu
     }
     results_section(w);
     if (lin) linearize_section(w, *lin);
+    if (plan.regressor) regressor_section(w, *plan.regressor);
 }
 
 /// The name of a quantity on the left of a document equation, for each emitter to
