@@ -210,7 +210,7 @@ add_test(NAME generated_files_up_to_date
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_check -P ${PROJECT_SOURCE_DIR}/cmake/check_generated.cmake)
 set_tests_properties(generated_files_up_to_date PROPERTIES LABELS unit)
 
-# Same input, same bytes: each output alone and in every combination and order,
+# Same input, same bytes: each output alone and all of them together in two orders,
 # with address randomisation on and off and with a preloaded library.
 set(determinism_models
   ${PROJECT_SOURCE_DIR}/models/two_link_planar.yaml
@@ -244,7 +244,9 @@ foreach(model ${determinism_models})
   add_test(NAME determinism.${stem}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:eomgen>
             ${CMAKE_CURRENT_BINARY_DIR}/determinism ${model})
-  set_tests_properties(determinism.${stem} PROPERTIES TIMEOUT 1800 LABELS slow)
+  # COST: CTest starts the longest first on a tree that has not run them yet (a fresh
+  # clone), so that they do not finish alone at the end.
+  set_tests_properties(determinism.${stem} PROPERTIES TIMEOUT 1800 LABELS slow COST 60)
 endforeach()
 
 # The installed package (cmake --install, find_package(eomgen), the library API and

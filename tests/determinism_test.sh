@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Same input, same bytes. For each model, every output of `eomgen derive`
-# (--cpp, --json, --latex, --c, --python, --html) is first written alone; then in combinations and
-# orders of outputs, with and without --stats, with address-space randomisation on
+# (--cpp, --json, --latex, --c, --python, --html) is first written alone; then all
+# together in two orders, with and without --stats, with address-space randomisation on
 # and off (`setarch -R`), and with an unrelated library preloaded (LD_PRELOAD),
 # must write each file byte for byte the same; the same for --cpp, --json and --latex
 # with --regressor --adaptive (base parameters fitted numerically where the geometry
@@ -71,14 +71,12 @@ for model in "$@"; do
     rm -rf "$dir"
     mkdir -p "$dir"
     for o in cpp json latex c python html; do derive "$model" "$dir" alone env -- "$o"; done
-    # Together, in other combinations and orders: each output is written again by at
-    # least four other processes (fresh address layouts), each compared with its run alone.
+    # Together, in other orders: each output is written again by at least four other
+    # processes (fresh address layouts: these two, then without randomisation and with
+    # a preloaded library), each compared with its run alone. A pair of outputs
+    # shares nothing that all of them together do not (the code plan, the document
+    # plan), so all of them in two orders stand for every combination.
     runs=(
-        "cpp-json:cpp json"
-        "json-cpp:json cpp"
-        "latex-cpp:latex cpp"
-        "json-latex:json latex"
-        "c-python:c python"
         "all-stats:cpp json latex c python html stats"
         "reversed:html python c latex json cpp"
     )

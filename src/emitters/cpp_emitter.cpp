@@ -11,6 +11,7 @@
 
 #include "emitters/code_text.hpp"
 #include "emitters/cpp_expression.hpp"
+#include "emitters/straight_line_code.hpp"
 #include "simplification/canonical_order.hpp"
 #include "simplification/paired_derivative.hpp"
 #include "emitters/templates.hpp"
@@ -53,32 +54,29 @@ const std::set<std::string>& reserved_names() {
     return names;
 }
 
-// The function arguments a body may read (p is always an argument).
-enum Arg { ArgQ = 1, ArgQd = 2, ArgQdd = 4, ArgP = 8 };
 
-std::string ops_text(const OperationCount& c) {
-    std::ostringstream s;
-    s << c.multiplications << " mul, " << c.additions << " add";
-    if (c.divisions) s << ", " << c.divisions << " div";
-    s << ", " << c.calls << " calls";
-    return s.str();
+// How the header's bodies write a straight-line program (straight_line_code.hpp):
+// locals `const Scalar x = ...;`, parameters `p.NAME`, calls collected in `functions`.
+CodeStyle cpp_style(std::set<std::string>* functions) {
+    CodeStyle style;
+    style.expression = cpp_syntax(functions);
+    style.indent = "    ";
+    style.comment = "//";
+    style.reserved = reserved_names();
+    style.element = [](const std::string& array, int i) { return array + "[" + std::to_string(i) + "]"; };
+    style.parameter = [](const std::string& field) { return "p." + field; };
+    style.define = [](const std::string& name, const std::string& value) {
+        return "const Scalar " + name + " = " + value + ";";
+    };
+    style.end_of_statement = ";";
+    return style;
 }
 
 class Emitter {
 public:
-    explicit Emitter(const CodePlan& plan) : plan_(plan), model_(plan.model), n_(plan.model.dof()) {
-        for (int i = 0; i < n_; ++i) {
-            const Joint& j = model_.coordinate(i);
-            const bool local = !reserved_names().count(j.name);
-            const std::string idx = "[" + std::to_string(i) + "]";
-            coordinate_names_.push_back({local ? j.name : "q" + idx, local ? j.name + "_dot" : "qd" + idx,
-                                         local ? j.name + "_ddot" : "qdd" + idx});
-            names_[j.q] = coordinate_names_.back()[0];
-            names_[j.qd] = coordinate_names_.back()[1];
-            names_[j.qdd] = coordinate_names_.back()[2];
-        }
-        for (const auto& par : model_.parameters) names_[par.symbol] = "p." + par.name;
-    }
+    explicit Emitter(const CodePlan& plan)
+        : plan_(plan), model_(plan.model), n_(plan.model.dof()), code_(plan.model, cpp_style(&functions_)),
+          names_(code_.names()) {}
 
     CppCode run() {
         std::map<std::string, std::string> v;
@@ -97,14 +95,14 @@ public:
         v["dof"] = std::to_string(n_);
         v["parameters"] = parameters_text();
         v["detail"] = detail_text();
-        v["mass_matrix"] = with_usings(matrix_body(plan_.mass_matrix, "M", true, ArgQ));
-        v["bias"] = with_usings(vector_body(plan_.bias, "H", ArgQ | ArgQd));
-        v["gravity"] = with_usings(vector_body(plan_.gravity, "G", ArgQ));
-        v["coriolis"] = with_usings(matrix_body(plan_.coriolis, "C", false, ArgQ | ArgQd));
-        v["inverse_dynamics"] = with_usings(vector_body(plan_.inverse_dynamics, "tau", ArgQ | ArgQd | ArgQdd));
+        v["mass_matrix"] = with_usings(matrix_body(plan_.mass_matrix, "M", true, ReadsQ));
+        v["bias"] = with_usings(vector_body(plan_.bias, "H", ReadsQ | ReadsQd));
+        v["gravity"] = with_usings(vector_body(plan_.gravity, "G", ReadsQ));
+        v["coriolis"] = with_usings(matrix_body(plan_.coriolis, "C", false, ReadsQ | ReadsQd));
+        v["inverse_dynamics"] = with_usings(vector_body(plan_.inverse_dynamics, "tau", ReadsQ | ReadsQd | ReadsQdd));
         v["forward_dynamics"] = with_usings(forward_body(plan_.forward_dynamics));
-        v["kinetic_energy"] = with_usings(scalar_body(plan_.kinetic_energy, ArgQ | ArgQd));
-        v["potential_energy"] = with_usings(scalar_body(plan_.potential_energy, ArgQ));
+        v["kinetic_energy"] = with_usings(scalar_body(plan_.kinetic_energy, ReadsQ | ReadsQd));
+        v["potential_energy"] = with_usings(scalar_body(plan_.potential_energy, ReadsQ));
         v["inverse_dynamics_derivatives"] = with_usings(derivatives_body(plan_.inverse_dynamics_derivatives));
         v["forward_dynamics_derivatives"] = forward_derivatives_body();
         kinematics(v);
@@ -130,64 +128,22 @@ private:
     }
 
     // The comment on the derivation used and the statements of its program.
-    std::string prologue(const FunctionPlan& f, int args, int passed = ArgQ | ArgP) {
+    std::string prologue(const FunctionPlan& f, int args, int passed = ReadsQ | ReadsP) {
         const Candidate& c = f.best();
         return comment(f) + statements(c.program, args, c.calls_mass_matrix ? passed : 0);
     }
 
     // The comment on the derivation used (and the function's --stats line).
     std::string comment(const FunctionPlan& f) {
-        std::ostringstream s;
         const Candidate& c = f.best();
-        s << "    // " << c.formulation << ": " << ops_text(c.operations) << ".\n";
-        for (size_t i = 0; i < f.candidates.size(); ++i)
-            if (i != f.chosen)
-                s << "    // (" << f.candidates[i].formulation << " would take " << ops_text(f.candidates[i].operations)
-                  << ".)\n";
         stats_.push_back({f.function, c.formulation, c.operations, temporaries(c)});
-        return s.str();
+        return code_.derivation_comment(f);
     }
 
     long temporaries(const Candidate& c) const {
         long t = static_cast<long>(c.program.temps.size());
         if (c.calls_mass_matrix) t += static_cast<long>(plan_.shared_mass_matrix->body.temps.size());
         return t;
-    }
-
-    // (void) for the arguments in `args` that neither `p` nor a call (`passed`)
-    // reads, then the local copies of the coordinates `p` reads.
-    std::string argument_preamble(const Program& p, int args, int passed) const {
-        std::set<ex, GiNaC::ex_is_less> used;
-        std::function<void(const ex&)> collect = [&](const ex& e) {
-            if (GiNaC::is_a<GiNaC::symbol>(e)) {
-                used.insert(e);
-                return;
-            }
-            for (size_t i = 0; i < e.nops(); ++i) collect(e.op(i));
-        };
-        for (const auto& e : p.definitions) collect(e);
-        for (const auto& e : p.outputs) collect(e);
-        bool q_used = passed & ArgQ, qd_used = passed & ArgQd, qdd_used = passed & ArgQdd, p_used = passed & ArgP;
-        const std::vector<GiNaC::symbol> coordinates[3] = {model_.q(), model_.qd(), model_.qdd()};
-        const char* const arrays[3] = {"q", "qd", "qdd"};
-        bool* const uses[3] = {&q_used, &qd_used, &qdd_used};
-        std::string locals;
-        for (int kind = 0; kind < 3; ++kind)
-            for (int i = 0; i < n_; ++i) {
-                const std::string element = arrays[kind] + ("[" + std::to_string(i) + "]");
-                if (!used.count(coordinates[kind][i])) continue;
-                *uses[kind] = true;
-                if (coordinate_names_[i][kind] != element)
-                    locals += "    const Scalar " + coordinate_names_[i][kind] + " = " + element + ";\n";
-            }
-        for (const auto& par : model_.parameters)
-            if (used.count(par.symbol)) p_used = true;
-        std::string s;
-        if ((args & ArgQ) && !q_used) s += "    (void)q;\n";
-        if ((args & ArgQd) && !qd_used) s += "    (void)qd;\n";
-        if ((args & ArgQdd) && !qdd_used) s += "    (void)qdd;\n";
-        if (!p_used) s += "    (void)p;\n";
-        return s + locals;
     }
 
     // Which temporaries are computed together: a sine and a cosine of the same
@@ -236,33 +192,25 @@ private:
         return plan;
     }
 
-    // The local copies of the coordinates `p` reads, (void) for the arguments in
-    // `args` that neither it nor a call (`passed`) reads, and the temporaries.
+    // (void) for the arguments in `args` that neither `p` nor a call (`passed`)
+    // reads, the local copies of the coordinates `p` reads, and the temporaries: a
+    // sine and a cosine of one argument computed together (sincos_plan), a temporary
+    // of two directions of a derivative as detail::lanes (paired_derivative.hpp).
     std::string statements(const Program& p, int args, int passed) {
-        std::ostringstream s;
-        s << argument_preamble(p, args, passed);
-        SymbolNames names = names_;
-        for (size_t i = 0; i < p.temps.size(); ++i) names[p.temps[i]] = p.temps[i].get_name();
         const SinCosPlan plan = sincos_plan(p);
+        GiNaC::exset pairs = paired_temporaries(p);
         const auto sine_first = [&](size_t i) {
             const size_t si = is_call(p.definitions[i], "sin") ? i : static_cast<size_t>(plan.partner[i]);
             return std::pair<size_t, size_t>(si, si == i ? static_cast<size_t>(plan.partner[i]) : i);
         };
-        const auto name = [&](size_t i) { return p.temps[i].get_name(); };
-        const auto argument = [&](size_t i) { return cpp_expression(p.definitions[i].op(0), names, &functions_); };
-        // The temporaries that hold two directions of a derivative (paired_derivative.hpp).
-        GiNaC::exset pairs = paired_temporaries(p);
-        // The recursion's stages (TempNote), each under a comment of its own.
-        std::string section;
-        for (size_t i = 0; i < p.temps.size(); ++i) {
-            if (plan.partner[i] >= 0 && static_cast<size_t>(plan.partner[i]) < i) continue;  // computed with its partner
-            if (plan.deferred[i]) continue;  // computed with an earlier pair
-            const TempNote* note = p.note(p.temps[i]);
-            const std::string this_section = note ? note->section : "";
-            if (this_section != section) {
-                s << "    // " << (this_section.empty() ? "combined" : comment_text(this_section)) << "\n";
-                section = this_section;
-            }
+        StraightLineCode::TemporaryWriter writer;
+        writer.skip = [&](size_t i) {
+            return (plan.partner[i] >= 0 && static_cast<size_t>(plan.partner[i]) < i) || plan.deferred[i];
+        };
+        writer.write = [&](size_t i, const SymbolNames& names) {
+            const auto name = [&](size_t k) { return names.at(p.temps[k]); };
+            const auto argument = [&](size_t k) { return cpp_expression(p.definitions[k].op(0), names, &functions_); };
+            std::ostringstream s;
             if (plan.partner[i] >= 0 && plan.joined[i] >= 0) {
                 const auto [si, ci] = sine_first(i);
                 const auto [sj, cj] = sine_first(static_cast<size_t>(plan.joined[i]));
@@ -280,10 +228,17 @@ private:
                 s << "    const Scalar " << name(i) << " = " << cpp_expression(p.definitions[i], names, &functions_)
                   << ";\n";
             }
-        }
-        names_with_temps_ = std::move(names);
+            return s.str();
+        };
+        StraightLineCode::Statements st = code_.statements(p, passed, &writer);
+        std::string s;
+        if ((args & ReadsQ) && !(st.reads & ReadsQ)) s += "    (void)q;\n";
+        if ((args & ReadsQd) && !(st.reads & ReadsQd)) s += "    (void)qd;\n";
+        if ((args & ReadsQdd) && !(st.reads & ReadsQdd)) s += "    (void)qdd;\n";
+        if (!(st.reads & ReadsP)) s += "    (void)p;\n";
+        names_with_temps_ = std::move(st.names);
         pairs_ = std::move(pairs);
-        return s.str();
+        return s + st.locals + st.temporaries;
     }
 
     // A pair's expression (paired_derivative.hpp): a sum of terms c*t, c a scalar
@@ -366,7 +321,7 @@ private:
                         "inline void forward_dynamics_terms(const VectorT<Scalar>& q, const VectorT<Scalar>& qd, "
                         "const ParametersT<Scalar>& p,\n"
                         "                                   MatrixT<Scalar>& M, VectorT<Scalar>& h) {\n";
-        std::string body = statements(p, ArgQ | ArgQd, f.best().calls_mass_matrix ? ArgQ | ArgP : 0);
+        std::string body = statements(p, ReadsQ | ReadsQd, f.best().calls_mass_matrix ? ReadsQ | ReadsP : 0);
         if (f.best().calls_mass_matrix) {
             body += "    M = " + mass_matrix_call() + ";\n";
             body += fill_vector("h", p.outputs, 0, false);
@@ -397,9 +352,9 @@ private:
                 signature += arg;
         }
         s += "template <class Scalar>\n" + signature + ") {\n";
-        s += "    // " + shared.formulation + ": " + ops_text(count_operations(shared.body)) + ".\n";
+        s += "    // " + shared.formulation + ": " + operations_text(count_operations(shared.body)) + ".\n";
         for (const auto& a : shared.arguments) names_[a] = a.get_name();
-        std::string body = statements(shared.body, ArgQ, 0);
+        std::string body = statements(shared.body, ReadsQ, 0);
         body += fill_matrix("M", shared.body.outputs, 0, true);
         s += with_usings(body) + "    return M;\n}\n\n";
         return s;
@@ -474,7 +429,7 @@ private:
     std::string derivatives_body(const FunctionPlan& f) {
         if (plan_.inverse_dynamics_derivatives_in_pairs) return paired_derivatives_body(f);
         const std::vector<ex>& outs = f.best().program.outputs;
-        std::string s = prologue(f, ArgQ | ArgQd | ArgQdd);
+        std::string s = prologue(f, ReadsQ | ReadsQd | ReadsQdd);
         const char* names[2] = {"dtau_dq", "dtau_dqd"};
         for (int m = 0; m < 2; ++m) {
             const size_t first = static_cast<size_t>(m * n_ * n_);
@@ -497,12 +452,12 @@ private:
         const CodePlan::PairedDerivatives& paired = *plan_.inverse_dynamics_derivatives_in_pairs;
         const Candidate& c = paired.candidate;
         std::ostringstream head;
-        head << "    // " << paired.formulation << ": " << ops_text(c.operations)
+        head << "    // " << paired.formulation << ": " << operations_text(c.operations)
              << ", each on a pair of values (detail::lanes).\n";
         for (const Candidate& other : f.candidates)
-            head << "    // (" << other.formulation << " would take " << ops_text(other.operations) << ".)\n";
+            head << "    // (" << other.formulation << " would take " << operations_text(other.operations) << ".)\n";
         stats_.push_back({f.function, paired.formulation, c.operations, temporaries(c)});
-        std::string s = head.str() + statements(c.program, ArgQ | ArgQd | ArgQdd, 0);
+        std::string s = head.str() + statements(c.program, ReadsQ | ReadsQd | ReadsQdd, 0);
         const std::vector<ex>& outs = c.program.outputs;
         size_t columns = 0;  // every entry written?
         for (const auto& [k1, k2] : paired.directions) columns += k2 >= 0 ? 2 : 1;
@@ -543,7 +498,7 @@ private:
                                         "inverse_dynamics_derivatives at the solved qdd";
         stats_.push_back({"forward_dynamics_derivatives", formulation, ops, temporaries(fd) + temporaries(dtau)});
         std::string s = "    // M and H + G + D as forward_dynamics (detail::forward_dynamics_terms), one Cholesky\n"
-                        "    // factorisation, inverse_dynamics_derivatives at the solved qdd: " + ops_text(ops) + "\n"
+                        "    // factorisation, inverse_dynamics_derivatives at the solved qdd: " + operations_text(ops) + "\n"
                         "    // (the factorisation and its solves not counted).\n";
         s += factorised_terms();
         s += "    const VectorT<Scalar> qdd = detail::cholesky_solve<Scalar>(L, tau - h);\n";
@@ -557,7 +512,7 @@ private:
     }
 
     std::string scalar_body(const FunctionPlan& f, int args) {
-        std::string s = prologue(f, args, ArgQ | ArgQd | ArgP);
+        std::string s = prologue(f, args, ReadsQ | ReadsQd | ReadsP);
         if (f.best().calls_mass_matrix) {  // kinetic_energy: 1/2 qd' M qd over M's entries
             s += "    const MatrixT<Scalar> M = " + mass_matrix_call() + ";\n";
             const SharedMassMatrix& shared = *plan_.shared_mass_matrix;
@@ -626,7 +581,7 @@ private:
             const std::string name = f.name + "_" + std::to_string(k);
             detail += "/// " + f.name + " of frame " + std::to_string(k) + ", '" + frames[k].name + "'.\n";
             detail += "template <class Scalar>\ninline " + f.type + " " + name + "(" + f.signature + ") {\n";
-            std::string body = "    // " + ops_text(count_operations(program)) + ".\n";
+            std::string body = "    // " + operations_text(count_operations(program)) + ".\n";
             body += statements(program, f.args, 0);
             body += fill_entries(f.type, "X", f.rows, f.cols, f.entries(program.outputs));
             detail += with_usings(body) + "    return X;\n}\n\n";
@@ -645,8 +600,8 @@ private:
                                 const std::string& var, size_t per_frame) {
         const auto& frames = plan_.kinematics.frames;
         const Program& program = all.program;
-        std::string s = "    // " + all.formulation + ": " + ops_text(count_operations(program)) + ".\n";
-        s += "    // (" + all.other_formulation + " would take " + ops_text(all.other_operations) + ".)\n";
+        std::string s = "    // " + all.formulation + ": " + operations_text(count_operations(program)) + ".\n";
+        s += "    // (" + all.other_formulation + " would take " + operations_text(all.other_operations) + ".)\n";
         s += statements(program, f.args, 0);
         for (size_t k = 0; k < frames.size(); ++k) {
             const std::vector<ex> outputs(program.outputs.begin() + static_cast<long>(k * per_frame),
@@ -668,7 +623,7 @@ private:
         v["frame_names"] = "{" + names + "}";
         std::string detail = "namespace detail {\n\n";
         const std::string q_p = "const VectorT<Scalar>& q, const ParametersT<Scalar>& p";
-        const FrameFunction pose{"frame_pose", "Eigen::Matrix<Scalar, 4, 4>", q_p, "q, p", ArgQ,
+        const FrameFunction pose{"frame_pose", "Eigen::Matrix<Scalar, 4, 4>", q_p, "q, p", ReadsQ,
                                  &FramePrograms::pose,
                                  [](const std::vector<ex>& out) {
                                      std::vector<ex> e;
@@ -681,7 +636,7 @@ private:
                                  },
                                  4, 4};
         const int n = n_;
-        const FrameFunction jacobian{"frame_jacobian", "Eigen::Matrix<Scalar, 6, dof>", q_p, "q, p", ArgQ,
+        const FrameFunction jacobian{"frame_jacobian", "Eigen::Matrix<Scalar, 6, dof>", q_p, "q, p", ReadsQ,
                                      &FramePrograms::jacobian,
                                      [n](const std::vector<ex>& out) {
                                          std::vector<ex> e;  // the program gives columns
@@ -692,7 +647,7 @@ private:
                                      6, n_};
         const FrameFunction jdot{"frame_jacobian_dot_qd", "Eigen::Matrix<Scalar, 6, 1>",
                                  "const VectorT<Scalar>& q, const VectorT<Scalar>& qd, const ParametersT<Scalar>& p",
-                                 "q, qd, p", ArgQ | ArgQd,
+                                 "q, qd, p", ReadsQ | ReadsQd,
                                  &FramePrograms::jacobian_dot_qd, [](const std::vector<ex>& out) { return out; }, 6, 1};
         std::string pose_cases, jacobian_cases, jdot_cases;
         frame_function(pose, detail, pose_cases);
@@ -706,7 +661,7 @@ private:
         v["frame_jacobians"] = all_frames_body(jacobian, "frame_jacobians", kin.all_jacobians, "J", static_cast<size_t>(6 * n_));
 
         if (kin.center_of_mass) {
-            std::string s = statements(*kin.center_of_mass, ArgQ, 0);
+            std::string s = statements(*kin.center_of_mass, ReadsQ, 0);
             s += fill_entries("Eigen::Matrix<Scalar, 3, 1>", "c", 3, 1, kin.center_of_mass->outputs);
             v["center_of_mass"] = with_usings(s) + "    return c;\n";
             stats_.push_back({"center_of_mass", "sum of m_i c_i / sum of m_i", count_operations(*kin.center_of_mass),
@@ -719,14 +674,14 @@ private:
         for (size_t i = 0; i < kin.wrench_inputs.size(); ++i)
             names_[kin.wrench_inputs[i]] = "f_ext(" + std::to_string(i % 6) + ", " + std::to_string(i / 6) + ")";
         const Program& w = kin.wrench_forces;
-        std::string s = statements(w, ArgQ | ArgQd | ArgQdd, ArgQ | ArgQd | ArgQdd | ArgP);
+        std::string s = statements(w, ReadsQ | ReadsQd | ReadsQdd, ReadsQ | ReadsQd | ReadsQdd | ReadsP);
         bool reads_wrenches = false;
         for (const auto& in : kin.wrench_inputs) {
             for (const auto& e : w.definitions) reads_wrenches = reads_wrenches || e.has(in);
             for (const auto& e : w.outputs) reads_wrenches = reads_wrenches || e.has(in);
         }
         if (!reads_wrenches) s += "    (void)f_ext;\n";
-        s += "    // sum_k J_k' f_k: " + ops_text(count_operations(w)) + ".\n";
+        s += "    // sum_k J_k' f_k: " + operations_text(count_operations(w)) + ".\n";
         s += fill_entries("VectorT<Scalar>", "Q", n_, 1, w.outputs);
         v["inverse_dynamics_wrenches"] = with_usings(s) + "    return inverse_dynamics<Scalar>(q, qd, qdd, p) - Q;\n";
         stats_.push_back({"inverse_dynamics (wrenches)", "sum_k J_k' f_k after inverse_dynamics", count_operations(w),
@@ -753,7 +708,7 @@ private:
     // The body of a function returning one program's outputs as a rows × cols `type`.
     std::string program_body(const std::string& name, const std::string& formulation, const Program& program,
                              const std::string& type, int rows, int cols, int args) {
-        std::string body = "    // " + formulation + ": " + ops_text(count_operations(program)) + ".\n";
+        std::string body = "    // " + formulation + ": " + operations_text(count_operations(program)) + ".\n";
         body += statements(program, args, 0);
         body += fill_entries(type, "X", rows, cols, program.outputs);
         stats_.push_back({name, formulation, count_operations(program), static_cast<long>(program.temps.size())});
@@ -776,7 +731,7 @@ private:
                                                 "Eigen::Matrix<Scalar, n_standard, 1>", n_standard, 1, 0);
         v["regressor_body"] = program_body("regressor", r.Y_formulation, r.Y,
                                            "Eigen::Matrix<Scalar, dof, n_standard>", n_, n_standard,
-                                           ArgQ | ArgQd | ArgQdd);
+                                           ReadsQ | ReadsQd | ReadsQdd);
         const int n_base = static_cast<int>(r.base_expressions.size());
         if (!r.has_base || n_base == 0) {
             v["base_regressor"] = "// No base parameters: " +
@@ -798,7 +753,7 @@ private:
         b["base_parameters"] = program_body("base_parameters", "pi_base from the parameters", r.base_values,
                                             "Eigen::Matrix<Scalar, n_base, 1>", n_base, 1, 0);
         b["base_regressor"] = program_body("base_regressor", "the base parameters' columns of the regressor: " + r.Y_base_formulation, r.Y_base,
-                                           "Eigen::Matrix<Scalar, dof, n_base>", n_, n_base, ArgQ | ArgQd | ArgQdd);
+                                           "Eigen::Matrix<Scalar, dof, n_base>", n_, n_base, ReadsQ | ReadsQd | ReadsQdd);
         v["base_regressor"] = fill_template(base_regressor_template(), b) + adaptive_regressor();
         return fill_template(regressor_template(), v);
     }
@@ -817,24 +772,25 @@ private:
         const std::string reads = "    (void)qd_r;\n    (void)qdd_r;\n";
         v["adaptive_regressor"] = reads + program_body("adaptive_regressor", r.Y_adaptive_formulation, r.Y_adaptive,
                                                        "Eigen::Matrix<Scalar, dof, n_standard>", n_, n_standard,
-                                                       ArgQ | ArgQd);
+                                                       ReadsQ | ReadsQd);
         v["adaptive_base_regressor"] = reads + program_body("adaptive_base_regressor",
                                                             "the base parameters' columns of adaptive_regressor: " +
                                                                 r.Y_base_adaptive_formulation,
                                                             r.Y_base_adaptive, "Eigen::Matrix<Scalar, dof, n_base>", n_,
-                                                            n_base, ArgQ | ArgQd);
+                                                            n_base, ReadsQ | ReadsQd);
         return fill_template(adaptive_regressor_template(), v);
     }
 
     const CodePlan& plan_;
     const Model& model_;
     const int n_;
-    std::vector<std::array<std::string, 3>> coordinate_names_;
-    SymbolNames names_, names_with_temps_;
-    GiNaC::exset pairs_;  // the temporaries of the last statements() that hold pairs
+    std::set<std::string> functions_;  // the elementary functions called since the last with_usings
+    StraightLineCode code_;            // the statements, in cpp_style (before: functions_)
+    SymbolNames& names_;               // code_'s: the coordinates, parameters and the names added here
+    SymbolNames names_with_temps_;     // and the temporaries of the last statements()
+    GiNaC::exset pairs_;               // the temporaries of the last statements() that hold pairs
     CanonicalOrder order_;
     std::vector<CppFunctionStats> stats_;
-    std::set<std::string> functions_;  // the elementary functions called since the last with_usings
 };
 
 }  // namespace

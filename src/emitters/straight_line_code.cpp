@@ -180,7 +180,8 @@ std::string StraightLineCode::derivation_comment(const FunctionPlan& f, bool inl
     return s;
 }
 
-StraightLineCode::Statements StraightLineCode::statements(const Program& p, int passed) const {
+StraightLineCode::Statements StraightLineCode::statements(const Program& p, int passed,
+                                                        const TemporaryWriter* writer) const {
     Statements out;
     out.reads = passed;
     std::set<ex, GiNaC::ex_is_less> used;
@@ -218,22 +219,29 @@ StraightLineCode::Statements StraightLineCode::statements(const Program& p, int 
     for (const Coordinate& c : coordinates_)
         if (c.local) emitted.insert({c.q, c.qd, c.qdd});
     for (const auto& t : p.temps) originals.insert(t.get_name());
-    std::string section;
-    for (size_t i = 0; i < p.temps.size(); ++i) {
-        std::string name = p.temps[i].get_name();
+    std::vector<std::string> temporaries;
+    for (const auto& t : p.temps) {
+        std::string name = t.get_name();
         if (!style_.valid(name) || style_.reserved.count(name) || emitted.count(name))
             name = fresh_name(style_.valid(name) ? name : "t" + name,
                               [&](const std::string& s) { return style_.valid(s) && !style_.reserved.count(s); },
                               [&](const std::string& s) { return emitted.count(s) || originals.count(s); });
         emitted.insert(name);
+        out.names[t] = name;
+        temporaries.push_back(name);
+    }
+    std::string section;
+    for (size_t i = 0; i < p.temps.size(); ++i) {
+        if (writer && writer->skip(i)) continue;
         const TempNote* note = p.note(p.temps[i]);
         const std::string this_section = note ? note->section : "";
         if (this_section != section) {
             out.temporaries += comment(this_section.empty() ? "combined" : this_section);
             section = this_section;
         }
-        out.temporaries += style_.indent + style_.define(name, expression(p.definitions[i], out.names)) + "\n";
-        out.names[p.temps[i]] = name;
+        out.temporaries += writer ? writer->write(i, out.names)
+                                  : style_.indent + style_.define(temporaries[i], expression(p.definitions[i], out.names)) +
+                                        "\n";
     }
     return out;
 }

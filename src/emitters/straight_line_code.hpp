@@ -115,8 +115,17 @@ public:
         int reads = 0;            // ReadsArgument bits: what the program reads (or `passed`)
         SymbolNames names;        // names() and the temporaries' names
     };
-    /// The statements of `p`; `passed`: arguments the caller reads besides (ReadsArgument).
-    Statements statements(const Program& p, int passed = 0) const;
+    /// How a target writes temporaries that are not one definition each (C++: a sine
+    /// and a cosine computed together, two directions of a derivative in one value):
+    /// `skip(i)` for a temporary written with an earlier one, `write(i, names)` the
+    /// indented lines of temporary i, with every temporary's name in `names`.
+    struct TemporaryWriter {
+        std::function<bool(size_t i)> skip;
+        std::function<std::string(size_t i, const SymbolNames& names)> write;
+    };
+    /// The statements of `p`; `passed`: arguments the caller reads besides
+    /// (ReadsArgument). Each temporary is a CodeStyle::define, or what `writer` writes.
+    Statements statements(const Program& p, int passed = 0, const TemporaryWriter* writer = nullptr) const;
 
     /// Comment lines (indented) on the derivation `f` uses and what the others would
     /// cost; `inlined`: where the shared M is inlined (complete_program).
