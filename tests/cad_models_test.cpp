@@ -96,16 +96,21 @@ std::string write_model(const std::string& dir, const std::string& name, const s
     return file;
 }
 
-}  // namespace
-
-TEST(check_cad_models, random_chains_6_and_7_joints_numeric) {
+// Random CAD chains of 6 and 7 joints from `seed` (one test per seed, so that CTest
+// runs them side by side).
+void check_random_cad_chains(unsigned seed) {
     const std::string dir = test::make_temp_dir("eomgen-cad-models");
-    for (unsigned seed : {1u, 2u})
-        for (int n : {6, 7})
-            check_user_model(write_model(dir, "cad" + std::to_string(seed) + "_" + std::to_string(n),
-                                         test::random_cad_chain_yaml(seed, n)));
+    for (int n : {6, 7})
+        check_user_model(write_model(dir, "cad" + std::to_string(seed) + "_" + std::to_string(n),
+                                     test::random_cad_chain_yaml(seed, n)));
     fs::remove_all(dir);
 }
+
+}  // namespace
+
+TEST(check_cad_models, random_chains_6_and_7_joints_numeric_seed_1) { check_random_cad_chains(1); }
+
+TEST(check_cad_models, random_chains_6_and_7_joints_numeric_seed_2) { check_random_cad_chains(2); }
 
 TEST(check_cad_models, random_chain_6_joints_symbolic_inertial_parameters) {
     const std::string dir = test::make_temp_dir("eomgen-cad-models");
