@@ -66,6 +66,13 @@ for m in "${models[@]}"; do
   run "$label-stats" derive "$m" --stats -q
 done
 m=$src/models
+# The documents without the regressor (whose sections would hide theirs), by both
+# methods, for models small enough to show every step.
+for small in two_link_planar cart_spring_pendulum three_link_planar scara cart_pole; do
+  for method in lagrange newton-euler; do
+    run "documents-$small-$method" derive "$m/$small.yaml" --method "$method" -q --latex d.tex --html d.html
+  done
+done
 run both derive "$m/two_link_general.yaml" --method both
 run newton-euler derive "$m/scara.yaml" --method newton-euler --json ne.json --cpp ne.hpp
 run linearize derive "$m/cart_pole.yaml" --linearize --at "x=0,theta=pi" --json lin.json --latex lin.tex --html lin.html

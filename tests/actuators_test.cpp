@@ -50,7 +50,7 @@ links:
     mass: 0.5
 )";
 
-TEST(actuators, BothDerivationsMatchTheNumericReference) {
+TEST(Actuators, BothDerivationsMatchTheNumericReference) {
     const Model m = parse_model(kGeared, "geared_arm.yaml");
     const Dynamics lag = derive_lagrange(m), ne = derive_newton_euler(m);
     const test::NumericModel nm(m);
@@ -71,7 +71,7 @@ TEST(actuators, BothDerivationsMatchTheNumericReference) {
     }
 }
 
-TEST(actuators, TauProgramAndCompositeRigidBodyIncludeRotorsAndFriction) {
+TEST(Actuators, TauProgramAndCompositeRigidBodyIncludeRotorsAndFriction) {
     const Model m = parse_model(kGeared, "geared_arm.yaml");
     const test::NumericModel nm(m);
     const Program tau = newton_euler_tau_program(m);
@@ -99,7 +99,7 @@ TEST(actuators, TauProgramAndCompositeRigidBodyIncludeRotorsAndFriction) {
     }
 }
 
-TEST(actuators, ExactFormsAndTheCoulombModels) {
+TEST(Actuators, ExactFormsAndTheCoulombModels) {
     const Model m = parse_model(kGeared, "geared_arm.yaml");
     const Dynamics d = derive_lagrange(m, DeriveOptions{SimplifyMode::Always});
     const GiNaC::symtab s = m.symbols();

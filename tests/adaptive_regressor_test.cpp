@@ -98,7 +98,7 @@ MatrixXd square(const eomgen::Evaluator& e, const std::vector<double>& x, int n)
     return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v.data(), n, n);
 }
 
-TEST(AdaptiveRegressor, check_Y_r_pi_is_M_qdd_r_plus_C_qd_r_plus_G_plus_D_of_lagrange) {
+TEST(AdaptiveRegressor, YrTimesPiIsMTimesQddrPlusCTimesQdrPlusGPlusDOfLagrange) {
     for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
         const Model& m = c.model;
@@ -143,7 +143,7 @@ TEST(AdaptiveRegressor, check_Y_r_pi_is_M_qdd_r_plus_C_qd_r_plus_G_plus_D_of_lag
     }
 }
 
-TEST(AdaptiveRegressor, check_is_the_standard_regressor_at_qd_r_qd_and_qdd_r_qdd) {
+TEST(AdaptiveRegressor, IsTheStandardRegressorWhereTheReferenceIsTheMotion) {
     for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
         AdaptiveCase s(c.model);
@@ -169,7 +169,7 @@ TEST(AdaptiveRegressor, check_is_the_standard_regressor_at_qd_r_qd_and_qdd_r_qdd
 
 // The two orders of projection (RegressorForm) give the same Y_r entry by entry, as
 // plain expressions and as the straight-line programs the code is made from.
-TEST(AdaptiveRegressor, check_projected_axes_and_programs_equal_carried_wrenches_entry_by_entry) {
+TEST(AdaptiveRegressor, CheckProjectedAxesAndProgramsEqualCarriedWrenchesEntryByEntry) {
     using eomgen::RegressorForm;
     for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
@@ -203,7 +203,7 @@ TEST(AdaptiveRegressor, check_projected_axes_and_programs_equal_carried_wrenches
     }
 }
 
-TEST(AdaptiveRegressor, exam_equals_standard_regressor_exactly_on_small_models) {
+TEST(AdaptiveRegressor, ExamEqualsStandardRegressorExactlyOnSmallModels) {
     for (const std::string file : {"two_link_planar.yaml", "cart_spring_pendulum.yaml", "three_link_planar.yaml", "gripper.yaml"}) {
         SCOPED_TRACE(file);
         const Model m = eomgen::load_model(eomgen::test::model_path(file));
@@ -222,7 +222,7 @@ TEST(AdaptiveRegressor, exam_equals_standard_regressor_exactly_on_small_models) 
     }
 }
 
-TEST(AdaptiveRegressor, check_implied_C_makes_Mdot_minus_2C_skew_symmetric) {
+TEST(AdaptiveRegressor, CheckImpliedCMakesMdotMinus2CSkewSymmetric) {
     int nontrivial = 0;
     for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
@@ -275,7 +275,7 @@ int column_scaled_rank(MatrixXd W) {
     return static_cast<int>(qr.rank());
 }
 
-TEST(AdaptiveRegressor, check_base_form_for_any_parameters_and_rank) {
+TEST(AdaptiveRegressor, CheckBaseFormForAnyParametersAndRank) {
     int derived = 0;
     for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
@@ -317,7 +317,7 @@ TEST(AdaptiveRegressor, check_base_form_for_any_parameters_and_rank) {
     EXPECT_GE(derived, 13);
 }
 
-TEST(AdaptiveRegressor, exam_planar_two_link_is_slotine_li_textbook_form) {
+TEST(AdaptiveRegressor, ExamPlanarTwoLinkIsSlotineLiTextbookForm) {
     // Slotine & Li's two-link arm: C = h [[-qd2, -(qd1 + qd2)], [qd1, 0]], h = L1 mcx2 sin q2
     // for the first moment of link 2 along it, so the velocity part of mcx2's column is
     // -L1 sin q2 (qd2 qd_r1 + (qd1 + qd2) qd_r2) in tau1 and L1 sin q2 qd1 qd_r1 in tau2;
@@ -353,7 +353,7 @@ TEST(AdaptiveRegressor, exam_planar_two_link_is_slotine_li_textbook_form) {
     }
 }
 
-TEST(AdaptiveRegressor, exam_reference_names_avoid_the_models_names) {
+TEST(AdaptiveRegressor, ExamReferenceNamesAvoidTheModelsNames) {
     // A parameter already called theta1_dot_r: the reference velocity gets another name.
     const Model m = eomgen::parse_model(R"(name: taken
 gravity: [0, -9.81, 0]
@@ -372,7 +372,7 @@ links:
     EXPECT_EQ(a.qdd_r[0].get_name(), "theta1_ddot_r");
 }
 
-TEST(AdaptiveRegressorCli, exam_derive_regressor_adaptive_json_summary_and_latex) {
+TEST(AdaptiveRegressorCli, ExamDeriveRegressorAdaptiveJsonSummaryAndLatex) {
     const std::string dir = eomgen::test::make_temp_dir("adaptive_regressor_cli");
     const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive --regressor --adaptive --json " +
                                              dir + "/two.json --latex " + dir + "/two.tex");

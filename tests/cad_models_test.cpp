@@ -108,11 +108,11 @@ void check_random_cad_chains(unsigned seed) {
 
 }  // namespace
 
-TEST(check_cad_models, random_chains_6_and_7_joints_numeric_seed_1) { check_random_cad_chains(1); }
+TEST(CheckCadModels, RandomChains6And7JointsNumericSeed1) { check_random_cad_chains(1); }
 
-TEST(check_cad_models, random_chains_6_and_7_joints_numeric_seed_2) { check_random_cad_chains(2); }
+TEST(CheckCadModels, RandomChains6And7JointsNumericSeed2) { check_random_cad_chains(2); }
 
-TEST(check_cad_models, random_chain_6_joints_symbolic_inertial_parameters) {
+TEST(CheckCadModels, RandomChain6JointsSymbolicInertialParameters) {
     const std::string dir = test::make_temp_dir("eomgen-cad-models");
     check_user_model(write_model(dir, "cad_symbolic", test::random_cad_chain_yaml(3, 6, test::CadInertia::Symbolic)));
     fs::remove_all(dir);
@@ -120,7 +120,7 @@ TEST(check_cad_models, random_chain_6_joints_symbolic_inertial_parameters) {
 
 // Small enough for the closed form (4 joints), too generic for it to stay small:
 // the derivation must fall back to shared results, not fail.
-TEST(check_cad_models, random_chain_4_joints) {
+TEST(CheckCadModels, RandomChain4Joints) {
     const std::string dir = test::make_temp_dir("eomgen-cad-models");
     check_user_model(write_model(dir, "cad4", test::random_cad_chain_yaml(4, 4)));
     fs::remove_all(dir);
@@ -128,7 +128,7 @@ TEST(check_cad_models, random_chain_4_joints) {
 
 // Datasheet decimals for pi/2: a warning at the value, then the derivation goes on;
 // the literal Lagrange steps agree with the structured result up to round-off.
-TEST(check_cad_models, datasheet_right_angles_through_every_method) {
+TEST(CheckCadModels, DatasheetRightAnglesThroughEveryMethod) {
     for (const std::string f : {"mdh4_datasheet.yaml", "dh4_datasheet.yaml", "puma_datasheet.yaml"}) {
         const std::string file = test::source_dir() + "/tests/datasheet/" + f;
         const auto run = run_eomgen("derive '" + file + "' -q");
@@ -142,7 +142,7 @@ TEST(check_cad_models, datasheet_right_angles_through_every_method) {
 }
 
 // The exact data of the same arm (pi/2 written as such) still compare exactly.
-TEST(check_cad_models, datasheet_arm_written_exactly_has_no_warning) {
+TEST(CheckCadModels, DatasheetArmWrittenExactlyHasNoWarning) {
     const std::string dir = test::make_temp_dir("eomgen-cad-models");
     std::string yaml = test::read_file(test::source_dir() + "/tests/datasheet/mdh4_datasheet.yaml");
     for (size_t at = yaml.find("1.5707963268"); at != std::string::npos; at = yaml.find("1.5707963268"))
@@ -159,7 +159,7 @@ TEST(check_cad_models, datasheet_arm_written_exactly_has_no_warning) {
 // determinant, within the limit. Without gravity and with a spring on every joint,
 // q = 0 is an equilibrium with K = diag(k) and M0 positive definite: seven finite
 // positive frequencies.
-TEST(check_cad_models, linearize_a_7_joint_chain) {
+TEST(CheckCadModels, LinearizeA7JointChain) {
     const std::string dir = test::make_temp_dir("eomgen-cad-models");
     std::string yaml = test::random_cad_chain_yaml(5, 7);
     const size_t g = yaml.find("gravity: [0, 0, -9.80665]");

@@ -48,7 +48,7 @@ std::string program_text(const Program& p) {
 
 }  // namespace
 
-TEST(check_canonical_order, sign_variants_of_a_product_are_one_expression) {
+TEST(CheckCanonicalOrder, SignVariantsOfAProductAreOneExpression) {
     const GiNaC::symbol x("x"), y("y"), z("z"), a("a");
     const ex one = held_product(3, x - y, z), other = held_product(-3, y - x, z);
     ASSERT_FALSE(one.is_equal(other)) << "the two forms must differ for GiNaC, or this tests nothing";
@@ -71,7 +71,7 @@ TEST(check_canonical_order, sign_variants_of_a_product_are_one_expression) {
     EXPECT_EQ(ginac_syntax(other).find("(-"), std::string::npos) << ginac_syntax(other);
 }
 
-TEST(check_canonical_order, subexpressions_are_shared_up_to_sign) {
+TEST(CheckCanonicalOrder, SubexpressionsAreSharedUpToSign) {
     const GiNaC::symbol x("x"), y("y"), a("a"), b("b");
     const std::vector<ex> outputs{a + x * y * GiNaC::sin(a), b - x * y * GiNaC::sin(a)};
     const Program p = eliminate_common_subexpressions(outputs, "t");
@@ -81,7 +81,7 @@ TEST(check_canonical_order, subexpressions_are_shared_up_to_sign) {
     for (size_t i = 0; i < outputs.size(); ++i) EXPECT_TRUE((back[i] - outputs[i]).expand().is_zero());
 }
 
-TEST(check_canonical_order, the_creation_order_of_symbols_does_not_reach_the_output) {
+TEST(CheckCanonicalOrder, TheCreationOrderOfSymbolsDoesNotReachTheOutput) {
     // GiNaC hashes symbols by serial number, i.e. by the order of their creation:
     // the same expression over symbols made in the other order is ordered (and
     // signed) differently inside GiNaC, and must be written the same.
@@ -104,7 +104,7 @@ TEST(check_canonical_order, the_creation_order_of_symbols_does_not_reach_the_out
     EXPECT_EQ(build(false), build(true));
 }
 
-TEST(check_inexact_numbers, rounding_beyond_the_double_is_removed) {
+TEST(CheckInexactNumbers, RoundingBeyondTheDoubleIsRemoved) {
     const GiNaC::symbol x("x"), y("y");
     const ex third = to_working_precision(ex(GiNaC::numeric(1, 3)));
     const ex nearly = third + to_working_precision(ex(GiNaC::numeric(1, 1000000)) * GiNaC::pow(10, -33));
@@ -123,7 +123,7 @@ TEST(check_inexact_numbers, rounding_beyond_the_double_is_removed) {
     EXPECT_EQ(shortest_double_text(2), "2.0");
 }
 
-TEST(check_canonical_order, elimination_keeps_the_value_of_random_expressions) {
+TEST(CheckCanonicalOrder, EliminationKeepsTheValueOfRandomExpressions) {
     // Random expressions full of sums inside products (in both of GiNaC's forms,
     // held), shared subexpressions and repeated ones up to sign: the program of the
     // elimination, substituted back, is the same expression.

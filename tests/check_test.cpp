@@ -40,7 +40,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST(Check, exam_ShippedLectureResultsPass) {
+TEST(Check, ExamShippedLectureResultsPass) {
     for (const std::string model : {"two_link_planar", "two_link_general", "cart_spring_pendulum"}) {
         SCOPED_TRACE(model);
         const auto r = check(model + ".yaml", test::model_path(model + ".expected.yaml"));
@@ -97,7 +97,7 @@ TEST(Check, TheSlidesCentripetalClaimWouldFail) {
     EXPECT_NE(r.output.find("H[1]: differs by m2*l1*lc2*S2*theta1_dot^2"), std::string::npos) << r.output;
 }
 
-TEST(Check, exam_Lecture2CentripetalDiagonalVanishes) {
+TEST(Check, ExamLecture2CentripetalDiagonalVanishes) {
     const Model model = load_model(test::model_path("two_link_general.yaml"));
     const Dynamics d = derive_lagrange(model);
     EXPECT_TRUE(trig_is_zero(d.centripetal_coefficients[0][0]));

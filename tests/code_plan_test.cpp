@@ -337,7 +337,7 @@ void check_plan(const CodePlan& plan, unsigned seed) {
     }
 }
 
-TEST(code_plan, EveryCandidateOfTheTwoLinkArmComputesItsFunction) {
+TEST(CodePlan, EveryCandidateOfTheTwoLinkArmComputesItsFunction) {
     const Model m = load_model(test::model_path("two_link_planar.yaml"));
     const CodePlan plan = plan_code(m, derive_lagrange(m));
     ASSERT_TRUE(plan.lagrange.simplified);
@@ -349,7 +349,7 @@ TEST(code_plan, EveryCandidateOfTheTwoLinkArmComputesItsFunction) {
     check_plan(plan, 1);
 }
 
-TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
+TEST(CodePlan, LargeModelsUseTheRecursionsOnly) {
     const Model m = load_model(test::model_path("puma560.yaml"));
     const CodePlan plan = plan_code(m, derive_lagrange(m));
     ASSERT_FALSE(plan.lagrange.simplified);
@@ -410,7 +410,7 @@ TEST(code_plan, LargeModelsUseTheRecursionsOnly) {
     EXPECT_GE(check_named_temporaries(m, plan.coriolis.best().program, 7), 20 * nl);
 }
 
-TEST(code_plan, NamedTemporariesOfTreesAndCadChains) {
+TEST(CodePlan, NamedTemporariesOfTreesAndCadChains) {
     struct Case {
         std::string name;
         Model model;
@@ -442,7 +442,7 @@ TEST(code_plan, NamedTemporariesOfTreesAndCadChains) {
     }
 }
 
-TEST(code_plan, CadPrecisionChainWithBakedParameters) {
+TEST(CodePlan, CadPrecisionChainWithBakedParameters) {
     const Model m =
         parse_model(test::random_cad_chain_yaml(7, 4, test::CadInertia::Symbolic), "cad_symbolic_chain_7_4.yaml");
     std::vector<std::string> all;
@@ -460,7 +460,7 @@ TEST(code_plan, CadPrecisionChainWithBakedParameters) {
     check_plan(plan, 3);
 }
 
-TEST(code_plan, TheDerivationTheCallerHoldsDoesNotChangeTheCode) {
+TEST(CodePlan, TheDerivationTheCallerHoldsDoesNotChangeTheCode) {
     for (const char* file : {"two_link_planar.yaml", "scara.yaml"}) {
         SCOPED_TRACE(file);
         const Model m = load_model(test::model_path(file));
@@ -473,7 +473,7 @@ TEST(code_plan, TheDerivationTheCallerHoldsDoesNotChangeTheCode) {
     }
 }
 
-TEST(christoffel, ProgramFormAgreesWithTheClosedForm) {
+TEST(Christoffel, ProgramFormAgreesWithTheClosedForm) {
     const Model m = load_model(test::model_path("three_link_planar.yaml"));
     const int n = m.dof();
     const Dynamics d = derive_lagrange(m, DeriveOptions{SimplifyMode::Always});

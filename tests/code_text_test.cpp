@@ -34,7 +34,7 @@ size_t count(const std::string& text, const std::string& what) {
 
 }  // namespace
 
-TEST(code_text, CommentTextIsOneLineWithEscapes) {
+TEST(CodeText, CommentTextIsOneLineWithEscapes) {
     EXPECT_EQ(comment_text("plain text, π"), "plain text, π");
     EXPECT_EQ(comment_text("a\nb\rc\td"), "a\\nb\\rc\\td");
     EXPECT_EQ(comment_text("  a folded doc\n"), "a folded doc");
@@ -47,7 +47,7 @@ TEST(code_text, CommentTextIsOneLineWithEscapes) {
     EXPECT_EQ(comment_text("nel\xc2\x85"), "nel\\u0085");
 }
 
-TEST(code_text, CommentTextEndsNoCommentAndContinuesNone) {
+TEST(CodeText, CommentTextEndsNoCommentAndContinuesNone) {
     EXPECT_EQ(comment_text("a */ b"), "a * / b");
     EXPECT_EQ(comment_text("**/"), "** /");
     EXPECT_EQ(comment_text("ends in a backslash\\"), "ends in a backslash");
@@ -63,7 +63,7 @@ TEST(code_text, CommentTextEndsNoCommentAndContinuesNone) {
     }
 }
 
-TEST(code_text, StringLiteralsOfCAndCpp) {
+TEST(CodeText, StringLiteralsOfCAndCpp) {
     for (CodeLanguage l : {CodeLanguage::C, CodeLanguage::Cpp}) {
         EXPECT_EQ(string_literal("link1", l), "\"link1\"");
         EXPECT_EQ(string_literal("a\"b\\c", l), "\"a\\\"b\\\\c\"");
@@ -77,7 +77,7 @@ TEST(code_text, StringLiteralsOfCAndCpp) {
     }
 }
 
-TEST(code_text, StringLiteralsOfPythonAndMatlab) {
+TEST(CodeText, StringLiteralsOfPythonAndMatlab) {
     EXPECT_EQ(string_literal("m1", CodeLanguage::Python), "\"m1\"");
     EXPECT_EQ(string_literal("a\"b\\c\n", CodeLanguage::Python), "\"a\\\"b\\\\c\\n\"");
     EXPECT_EQ(string_literal("?\?/", CodeLanguage::Python), "\"?\?/\"");
@@ -94,7 +94,7 @@ TEST(code_text, StringLiteralsOfPythonAndMatlab) {
 // What each escape means to the language's own reader: the literals compiled and
 // printed by gcc (C99, trigraphs on) and g++, and read by Python and Octave, give the
 // text back.
-TEST(code_text, StringLiteralsReadBackByTheirLanguages) {
+TEST(CodeText, StringLiteralsReadBackByTheirLanguages) {
     const std::string text = "q\"uo\\te ?\?/ ?\?' */ \x01" "7 tab\there \xe2\x80\xae end";
     const std::string dir = eomgen::test::make_temp_dir("eomgen_code_text");
     write(dir + "/expected", text);
@@ -131,7 +131,7 @@ TEST(code_text, StringLiteralsReadBackByTheirLanguages) {
 // template placeholder. Every output is written, then compiled with -Werror, imported,
 // run or typeset; each payload would stop that (or show in the text) had it got out
 // of its comment, literal or text.
-TEST(code_text, EveryEmitterKeepsHostileTextInItsPlace) {
+TEST(CodeText, EveryEmitterKeepsHostileTextInItsPlace) {
     const std::string payload =
         "x \\ \" ' */ ?\?/\n#error injected into C or C++\nraise SystemExit(7)\nerror('injected into MATLAB')\n"
         "\\end{document} </code><script>alert(1)</script> @LEGEND@ {{title}} \xe2\x80\xae \\";

@@ -51,7 +51,7 @@ bool defines(const Program& p, const ex& value) {
     return false;
 }
 
-TEST(common_operands, SharesAPartialProductOfSeveralProducts) {
+TEST(CommonOperands, SharesAPartialProductOfSeveralProducts) {
     const symbol a("a"), b("b"), c("c"), d("d"), e("e");
     const Program in = eliminate_common_subexpressions({a * b * c, a * b * d, 2 * a * b * e});
     ASSERT_EQ(count_operations(in).multiplications, 7);
@@ -64,7 +64,7 @@ TEST(common_operands, SharesAPartialProductOfSeveralProducts) {
     for (size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], y[i], 1e-14);
 }
 
-TEST(common_operands, SharesAPartialSumWhateverItsSign) {
+TEST(CommonOperands, SharesAPartialSumWhateverItsSign) {
     const symbol x("x"), y("y"), z("z"), w("w"), v("v");
     // x + y in the first two, -(x + y) in the third.
     const Program in = eliminate_common_subexpressions({x + y + z, w + x + y, v - x - y});
@@ -78,7 +78,7 @@ TEST(common_operands, SharesAPartialSumWhateverItsSign) {
     for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-14);
 }
 
-TEST(common_operands, SharesTermsWithTheSameCoefficientsOnly) {
+TEST(CommonOperands, SharesTermsWithTheSameCoefficientsOnly) {
     const symbol x("x"), y("y"), z("z"), w("w");
     const ex cx = GiNaC::numeric(4318, 10000), cy = GiNaC::numeric(203, 10000);
     Program in;  // outputs only, as they are
@@ -94,7 +94,7 @@ TEST(common_operands, SharesTermsWithTheSameCoefficientsOnly) {
     for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-14);
 }
 
-TEST(common_operands, NothingSharedLeavesTheProgramAsItIs) {
+TEST(CommonOperands, NothingSharedLeavesTheProgramAsItIs) {
     const symbol x("x"), y("y"), z("z");
     const Program in = eliminate_common_subexpressions({x * y + z, x - y * z});
     const Program out = share_common_operands(in);
@@ -142,7 +142,7 @@ private:
     std::vector<symbol> symbols_;
 };
 
-TEST(common_operands, RandomProgramsKeepTheirValuesAndNeverGetMoreOperations) {
+TEST(CommonOperands, RandomProgramsKeepTheirValuesAndNeverGetMoreOperations) {
     long before = 0, after = 0;
     for (unsigned seed = 1; seed <= 40; ++seed) {
         RandomExpressions r(seed);
@@ -192,7 +192,7 @@ std::vector<std::uint64_t> structure(const Program& p) {
     return keys;
 }
 
-TEST(common_operands, SameProgramSameResult) {
+TEST(CommonOperands, SameProgramSameResult) {
     RandomExpressions r(7);
     std::vector<ex> outputs;
     for (int i = 0; i < 8; ++i) outputs.push_back(r.make(4));
@@ -203,7 +203,7 @@ TEST(common_operands, SameProgramSameResult) {
     EXPECT_EQ(structure(first), structure(second));
 }
 
-TEST(common_operands, NodesBeyondTheLimitsAreLeftAlone) {
+TEST(CommonOperands, NodesBeyondTheLimitsAreLeftAlone) {
     const symbol a("a"), b("b"), c("c"), d("d");
     const Program in = eliminate_common_subexpressions({a * b * c, a * b * d});
     CommonOperandLimits none;

@@ -23,14 +23,14 @@ const double kInf = std::numeric_limits<double>::infinity();
 
 VectorXd v2(double a, double b) { return (VectorXd(2) << a, b).finished(); }
 
-TEST(compare, CloseAcceptsWhatIsClose) {
+TEST(Compare, CloseAcceptsWhatIsClose) {
     EXPECT_TRUE(close(v2(1, 1), v2(1, 1 + 1e-12), 1e-9));
     EXPECT_FALSE(close(v2(1, 1), v2(1, 1.1), 1e-9));
     EXPECT_FALSE(close(v2(1, 1), MatrixXd::Ones(2, 2), 1e-9)) << "shapes differ";
 }
 
 // A regression: [1, NaN] used to pass against [1, 1] (maxCoeff drops the NaN).
-TEST(compare, CloseRejectsNaNAndInfOnEitherSide) {
+TEST(Compare, CloseRejectsNaNAndInfOnEitherSide) {
     for (const double bad : {kNaN, kInf, -kInf}) {
         SCOPED_TRACE(bad);
         EXPECT_FALSE(close(v2(1, bad), v2(1, 1), 1e-9));
@@ -40,7 +40,7 @@ TEST(compare, CloseRejectsNaNAndInfOnEitherSide) {
     }
 }
 
-TEST(compare, RelErrIsInfiniteForNaNAndInf) {
+TEST(Compare, RelErrIsInfiniteForNaNAndInf) {
     EXPECT_DOUBLE_EQ(rel_err(v2(1, 2), v2(1, 2)), 0.0);
     EXPECT_NEAR(rel_err(v2(1, 2), v2(1, 2.5)), 0.5 / std::sqrt(1 + 6.25), 1e-15);
     EXPECT_EQ(rel_err(v2(1, 1), MatrixXd::Ones(2, 2)), kInf) << "shapes differ";
@@ -60,7 +60,7 @@ TEST(compare, RelErrIsInfiniteForNaNAndInf) {
 }
 
 // A regression: `worst = std::max(worst, e)` stays 0 when every e is NaN.
-TEST(compare, WorstOfKeepsNaN) {
+TEST(Compare, WorstOfKeepsNaN) {
     double plain = 0, safe = 0;
     for (int k = 0; k < 3; ++k) {
         plain = std::max(plain, kNaN);
@@ -79,7 +79,7 @@ TEST(compare, WorstOfKeepsNaN) {
 }
 
 // The assertions built on the helpers fail (not pass) on NaN results.
-TEST(compare, AssertionsOnNaNFail) {
+TEST(Compare, AssertionsOnNaNFail) {
     const VectorXd nan = v2(kNaN, kNaN), one = v2(1, 1);
     EXPECT_NONFATAL_FAILURE(EXPECT_TRUE(close(nan, one, 1e-9)), "not finite");
     EXPECT_NONFATAL_FAILURE(EXPECT_LT(rel_err(nan, one), 1e-9), "rel_err");

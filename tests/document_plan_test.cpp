@@ -29,7 +29,7 @@ Vector3d value(const Vec3& v, const GiNaC::exmap& at) {
 
 Vector3d unskew(const Matrix3d& S) { return {S(2, 1), S(0, 2), S(1, 0)}; }
 
-TEST(document_plan, LagrangeDocumentsShowTheLinkEnergiesOfSmallModelsOnly) {
+TEST(DocumentPlan, LagrangeDocumentsShowTheLinkEnergiesOfSmallModelsOnly) {
     const Model two = load_model(test::model_path("two_link_planar.yaml"));
     const Dynamics d = derive_lagrange(two);
     const DocumentPlan plan = plan_document(two, d);
@@ -53,7 +53,7 @@ TEST(document_plan, LagrangeDocumentsShowTheLinkEnergiesOfSmallModelsOnly) {
     EXPECT_FALSE(plan_document(scara, derive_newton_euler(scara)).shows_newton_euler_steps());
 }
 
-TEST(document_plan, NewtonEulerLinkMotionAgreesWithNumericKinematics) {
+TEST(DocumentPlan, NewtonEulerLinkMotionAgreesWithNumericKinematics) {
     for (const char* file : {"two_link_planar.yaml", "three_link_planar.yaml", "cart_spring_pendulum.yaml"}) {
         SCOPED_TRACE(file);
         const Model m = load_model(test::model_path(file));

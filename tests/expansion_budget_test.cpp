@@ -24,7 +24,7 @@ ex sum_of(const std::vector<symbol>& s, size_t n) {
 
 }  // namespace
 
-TEST(expansion_budget, BoundIsExactForDistinctSymbols) {
+TEST(ExpansionBudget, BoundIsExactForDistinctSymbols) {
     const symbol a("a"), b("b"), c("c"), d("d");
     EXPECT_EQ(eomgen::expanded_terms_bound(a), 1);
     EXPECT_EQ(eomgen::expanded_terms_bound((a + b) * (c + d)), 4);
@@ -36,7 +36,7 @@ TEST(expansion_budget, BoundIsExactForDistinctSymbols) {
 
 // Never below what expand() gives, on sums and products that merge and on
 // nested powers, where the bound is far above.
-TEST(expansion_budget, BoundIsNeverBelowTheExpansion) {
+TEST(ExpansionBudget, BoundIsNeverBelowTheExpansion) {
     const symbol a("a"), b("b"), c("c"), d("d");
     const std::vector<ex> cases = {
         (a + b) * (a - b),
@@ -53,13 +53,13 @@ TEST(expansion_budget, BoundIsNeverBelowTheExpansion) {
 
 // The nested cubes of the hostile-input report: the multinomial count alone is
 // 1.2e11, the monomials of degree 81 in 4 symbols C(85, 4) = 2,024,785.
-TEST(expansion_budget, NestedPowersAreBoundByTheirMonomials) {
+TEST(ExpansionBudget, NestedPowersAreBoundByTheirMonomials) {
     const symbol a("a"), b0("b0"), b1("b1"), b2("b2");
     const ex e = GiNaC::pow(GiNaC::pow(GiNaC::pow(GiNaC::pow(a + b0, 3) + b1, 3) + b2, 3) + b0, 3);
     EXPECT_DOUBLE_EQ(std::round(eomgen::expanded_terms_bound(e)), 2024785.0);
 }
 
-TEST(expansion_budget, TooLargeIsRefusedBeforeExpanding) {
+TEST(ExpansionBudget, TooLargeIsRefusedBeforeExpanding) {
     std::vector<symbol> s;
     for (int i = 0; i < 20; ++i) s.emplace_back("s" + std::to_string(i));
     const ex big = GiNaC::pow(sum_of(s, 20), 12);  // C(31, 12) = 1.4e8 terms
@@ -80,7 +80,7 @@ TEST(expansion_budget, TooLargeIsRefusedBeforeExpanding) {
     EXPECT_TRUE((eomgen::bounded_expand(small, "x") - small.expand()).is_zero());
 }
 
-TEST(expansion_budget, TermsAreWrittenReadably) {
+TEST(ExpansionBudget, TermsAreWrittenReadably) {
     EXPECT_EQ(eomgen::terms_text(5e6), "5,000,000");
     EXPECT_EQ(eomgen::terms_text(999), "999");
     EXPECT_EQ(eomgen::terms_text(1234567), "1,234,567");

@@ -61,14 +61,14 @@ void check_against_kdl(const Model& model, unsigned seed) {
     }
 }
 
-TEST(frame_recursion, ShippedModelsAgreeWithKdl) {
+TEST(FrameRecursion, ShippedModelsAgreeWithKdl) {
     for (const char* file : {"two_link_planar.yaml", "three_link_planar.yaml", "cart_spring_pendulum.yaml", "scara.yaml",
                              "puma560.yaml", "gripper.yaml", "torso_two_arms.yaml", "panda.yaml", "kuka_iiwa7.yaml",
                              "ur5.urdf"})
         check_against_kdl(load_any_model(test::model_path(file)), 11u);
 }
 
-TEST(frame_recursion, RandomChainsTreesAndCadChainsAgreeWithKdl) {
+TEST(FrameRecursion, RandomChainsTreesAndCadChainsAgreeWithKdl) {
     for (unsigned seed = 1; seed <= 6; ++seed) {
         check_against_kdl(parse_model(test::random_chain_yaml(seed, 2 + static_cast<int>(seed) % 5), "chain.yaml"), seed);
         check_against_kdl(parse_model(test::random_tree_yaml(seed, 3 + static_cast<int>(seed) % 4), "tree.yaml"), seed);
@@ -80,7 +80,7 @@ TEST(frame_recursion, RandomChainsTreesAndCadChainsAgreeWithKdl) {
 // All frames at once: the sines and cosines of q1 ... q6 once each (q7 moves no
 // frame's origin or axis), and well under the operations of the frames one by one
 // (at most 3/5 of them; with the geometry symbolic, as here, about 1/2).
-TEST(frame_recursion, KukaPlanSharesAcrossFrames) {
+TEST(FrameRecursion, KukaPlanSharesAcrossFrames) {
     const Model m = load_any_model(test::model_path("kuka_iiwa7.yaml"));
     const KinematicsPlan plan = plan_kinematics(m, "x", {});
     ASSERT_EQ(plan.frames.size(), 7u);

@@ -93,7 +93,7 @@ VectorXd numeric_generalized_forces(const Model& model, const test::NumericModel
     return Q;
 }
 
-TEST(GeneralizedForces, exam_TipForceTorqueAndFollowerForceTypedByHand) {
+TEST(GeneralizedForces, ExamTipForceTorqueAndFollowerForceTypedByHand) {
     const auto r = test::run_command(test::eomgen_binary() + " check '" + loads_file("two_link_tip_force.yaml") + "' '" +
                                      loads_file("two_link_tip_force.expected.yaml") + "'");
     EXPECT_EQ(r.status, 0) << r.output;

@@ -17,7 +17,7 @@ ex read_back(const std::string& text, const GiNaC::symtab& table) {
 
 }  // namespace
 
-TEST(exam_ginac_syntax, small_expressions) {
+TEST(ExamGinacSyntax, SmallExpressions) {
     const GiNaC::symbol a("a"), b("b");
     EXPECT_EQ(ginac_syntax(a), "a");
     EXPECT_EQ(ginac_syntax(ex(GiNaC::numeric(3, 20))), "3/20");
@@ -35,7 +35,7 @@ TEST(exam_ginac_syntax, small_expressions) {
     EXPECT_EQ(ginac_syntax(GiNaC::pow(a + b, -1)), sum);
 }
 
-TEST(check_ginac_syntax, reads_back_as_the_same_expression) {
+TEST(CheckGinacSyntax, ReadsBackAsTheSameExpression) {
     const GiNaC::symbol a("a"), b("b"), theta1("theta1"), theta1_dot("theta1_dot");
     const GiNaC::symtab table{{"a", a}, {"b", b}, {"theta1", theta1}, {"theta1_dot", theta1_dot}};
     const std::vector<ex> cases = {
@@ -65,7 +65,7 @@ TEST(check_ginac_syntax, reads_back_as_the_same_expression) {
 
 // The order of the operands follows names and shape only: two expressions built in
 // different orders print the same.
-TEST(check_ginac_syntax, order_depends_on_structure_only) {
+TEST(CheckGinacSyntax, OrderDependsOnStructureOnly) {
     const GiNaC::symbol x("x"), y("y"), z("z");
     const ex one = x * y + z * GiNaC::sin(x) - 2 * y;
     const ex two = -2 * y + GiNaC::sin(x) * z + y * x;

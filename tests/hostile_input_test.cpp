@@ -68,7 +68,7 @@ void expect_refused(const std::string& dir, const std::string& file, const std::
 
 // Ten levels of ten aliases each stand for 10^10 nodes in 600 bytes: refused on the
 // parser's events before any walk, in well under a second.
-TEST(hostile_input_yaml, AliasBombIsRefusedQuickly) {
+TEST(HostileInputYaml, AliasBombIsRefusedQuickly) {
     std::string text = "name: h\na0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
     for (int i = 1; i <= 10; ++i) {
         text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
@@ -89,7 +89,7 @@ TEST(hostile_input_yaml, AliasBombIsRefusedQuickly) {
 }
 
 // Aliases within the limits still work (a shared inertia, say).
-TEST(hostile_input_yaml, OrdinaryAliasesStillWork) {
+TEST(HostileInputYaml, OrdinaryAliasesStillWork) {
     const eomgen::Model m = eomgen::parse_model(
         "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
         "    inertia: &i {ixx: 1, iyy: 1, izz: 1}\n  - name: l2\n    joint: {name: q2}\n    mass: 1\n"
@@ -101,7 +101,7 @@ TEST(hostile_input_yaml, OrdinaryAliasesStillWork) {
 }
 
 // The program itself: a self-referencing alias (which crashed it) is exit status 2.
-TEST(hostile_input_yaml, SelfReferencingAliasIsExitStatus2) {
+TEST(HostileInputYaml, SelfReferencingAliasIsExitStatus2) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     expect_refused(dir, "cycle.yaml", "name: h\nx: &x [*x]\nlinks: []\n", "--json",
                    "2:8: error: a YAML alias refers to a node that contains it");
@@ -112,7 +112,7 @@ TEST(hostile_input_yaml, SelfReferencingAliasIsExitStatus2) {
 // Expressions.
 
 // Names that GiNaC's parser reads as its constants are ordinary parameters.
-TEST(hostile_input_expression, GinacConstantNamesAreTheUsersParameters) {
+TEST(HostileInputExpression, GinacConstantNamesAreTheUsersParameters) {
     const eomgen::Model m = eomgen::parse_model(
         "name: h\nparameters:\n  Catalan: 2\n  Euler: 3\nlinks:\n  - name: l1\n    joint: {name: q1}\n"
         "    mass: Catalan\n    com: [Euler, 0, 0]\n",
@@ -124,7 +124,7 @@ TEST(hostile_input_expression, GinacConstantNamesAreTheUsersParameters) {
 }
 
 // The limits leave ordinary expressions alone.
-TEST(hostile_input_expression, OrdinaryPowersAndNestingAreAccepted) {
+TEST(HostileInputExpression, OrdinaryPowersAndNestingAreAccepted) {
     const eomgen::Model m = eomgen::parse_model(
         "name: h\nparameters:\n  a: 2\nlinks:\n  - name: l1\n    joint: {name: q1}\n"
         "    mass: ((((a))))^(-2) + 2^a + sqrt(a)^3 - (-a) + 10^3 + (1+a)^1000 - (1+a)^1000 + 2^-1+3\n",
@@ -136,7 +136,7 @@ TEST(hostile_input_expression, OrdinaryPowersAndNestingAreAccepted) {
 
 // A function called with no argument crashed GiNaC's evaluation (found by
 // tests/fuzz/expression_fuzz): refused, at the value, before GiNaC sees it.
-TEST(hostile_input_expression, CallWithoutArgumentIsRefused) {
+TEST(HostileInputExpression, CallWithoutArgumentIsRefused) {
     for (const std::string call : {"sin()", "cos( )", "tan()", "sqrt()", "exp()", "sin(cos(tan()))"}) {
         try {
             eomgen::parse_model("name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: " + call + "\n",
@@ -175,7 +175,7 @@ std::string urdf_chain(int n, const std::string& first_mass = "1.5", const std::
 
 // Finding the elements of 400 links and joints in the text was quadratic (a regular
 // expression searched from the start for each): 60 s, now well under a second.
-TEST(hostile_input_urdf, FourHundredLinkChainImportsQuickly) {
+TEST(HostileInputUrdf, FourHundredLinkChainImportsQuickly) {
     const std::string text = urdf_chain(400);
     eomgen::Model m;
     const double t = seconds([&] { m = eomgen::parse_urdf(text, "chain.urdf"); });
@@ -200,7 +200,7 @@ std::string urdf_error(const std::string& text) {
 
 // urdfdom accepts joints that close a loop; the walk of the tree never ended (a
 // stack overflow, found by tests/fuzz/urdf_import_fuzz). Refused at the joint.
-TEST(hostile_input_urdf, JointClosingALoopIsRefused) {
+TEST(HostileInputUrdf, JointClosingALoopIsRefused) {
     const std::string link = "<inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" "
                              "ixz=\"0\" iyz=\"0\"/></inertial>";
     auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
@@ -225,7 +225,7 @@ TEST(hostile_input_urdf, JointClosingALoopIsRefused) {
 }
 
 // urdfdom logs an error for these and goes on with a massless link or a zero inertia.
-TEST(hostile_input_urdf, NonFiniteNumbersAreRefusedAtTheirAttribute) {
+TEST(HostileInputUrdf, NonFiniteNumbersAreRefusedAtTheirAttribute) {
     EXPECT_EQ(urdf_error(urdf_chain(2, "nan")), "robot.urdf:7:13: error: <mass value=\"nan\">: 'nan' is not a finite number");
     EXPECT_EQ(urdf_error(urdf_chain(2, "inf")), "robot.urdf:7:13: error: <mass value=\"inf\">: 'inf' is not a finite number");
     EXPECT_EQ(urdf_error(urdf_chain(2, "1e999")),
@@ -236,12 +236,12 @@ TEST(hostile_input_urdf, NonFiniteNumbersAreRefusedAtTheirAttribute) {
 }
 
 // A value urdfdom cannot read at all is an error too, not a silent zero.
-TEST(hostile_input_urdf, UnreadableNumberIsAnError) {
+TEST(HostileInputUrdf, UnreadableNumberIsAnError) {
     EXPECT_EQ(urdf_error(urdf_chain(2, "heavy")), "robot.urdf:7:13: error: <mass value=\"heavy\">: 'heavy' is not a number");
 }
 
 // A 40 KB attribute before a joint's name overflowed std::regex's recursion.
-TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
+TEST(HostileInputUrdf, LongAttributeIsScannedWithoutRecursion) {
     std::string text = urdf_chain(2);
     const std::string joint = "<joint name=\"j2\"";
     text.replace(text.find(joint), joint.size(), "<joint note=\"" + std::string(40000, 'x') + "\" name=\"j2\"");
@@ -258,7 +258,7 @@ TEST(hostile_input_urdf, LongAttributeIsScannedWithoutRecursion) {
 
 // More moving joints than any arm or humanoid has: refused at the first link beyond
 // the limit, at once (the derivation would take hours), in YAML and in URDF.
-TEST(hostile_input_limits, TooManyMovingJointsAreRefusedAtTheLink) {
+TEST(HostileInputLimits, TooManyMovingJointsAreRefusedAtTheLink) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     // A tree of short chains (every link on the base): the count of moving joints.
     std::string text = "name: h\nlinks:\n";
@@ -278,7 +278,7 @@ TEST(hostile_input_limits, TooManyMovingJointsAreRefusedAtTheLink) {
 
 // A serial chain longer than the chain limit, in YAML and URDF, at the first link
 // beyond it; one at the limit is accepted (--lock takes one joint out).
-TEST(hostile_input_limits, TooLongAChainIsRefusedAtTheLink) {
+TEST(HostileInputLimits, TooLongAChainIsRefusedAtTheLink) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     std::string text = "name: h\nlinks:\n";
     const int n = eomgen::kMaxChainCoordinates + 1;
@@ -308,7 +308,7 @@ TEST(hostile_input_limits, TooLongAChainIsRefusedAtTheLink) {
 }
 
 // A leaf link without mass or inertia on a revolute joint: M has a zero row.
-TEST(hostile_input_physics, MasslessMovingLeafIsRefusedAtTheLink) {
+TEST(HostileInputPhysics, MasslessMovingLeafIsRefusedAtTheLink) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     expect_refused(dir, "massless.yaml",
                    "name: h\nlinks:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n"
@@ -336,7 +336,7 @@ std::string model_cmd() { return eomgen::test::model_path("two_link_planar.yaml"
 
 // Output lost on stdout (a full device, a closed stdout) is an error, not exit 0
 // (stderr goes to the captured pipe, stdout to the lost place).
-TEST(hostile_input_output, LostStdoutIsAnError) {
+TEST(HostileInputOutput, LostStdoutIsAnError) {
     for (const std::string& options : {std::string("--json - -q"), std::string("")}) {
         const auto full = eomgen::test::run_command(eomgen_cmd() + " derive " + model_cmd() + " " + options + " 2>&1 > /dev/full", false);
         EXPECT_NE(full.status, 0) << options << ": " << full.output;
@@ -349,7 +349,7 @@ TEST(hostile_input_output, LostStdoutIsAnError) {
 
 // The temporary was OUT.tmp-eomgen-PID, opened without O_EXCL: a link planted at
 // that name (exec keeps the shell's PID) made eomgen write through it.
-TEST(hostile_input_output, PlantedTemporaryLinkIsNotFollowed) {
+TEST(HostileInputOutput, PlantedTemporaryLinkIsNotFollowed) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     write(dir + "/victim", "precious\n");
     const auto r = eomgen::test::run_command("cd " + dir + " && sh -c 'ln -s victim out.json.tmp-eomgen-$$; exec " +
@@ -365,7 +365,7 @@ TEST(hostile_input_output, PlantedTemporaryLinkIsNotFollowed) {
 }
 
 // A FIFO (or /dev/null) is written to, not replaced by a regular file.
-TEST(hostile_input_output, NonRegularTargetIsWrittenInPlace) {
+TEST(HostileInputOutput, NonRegularTargetIsWrittenInPlace) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     const auto r = eomgen::test::run_command("cd " + dir + " && mkfifo out.fifo && (cat out.fifo > got &) && " +
                                              eomgen_cmd() + " derive -q " + model_cmd() + " --json out.fifo; s=$?; sleep 0.5; exit $s");
@@ -382,7 +382,7 @@ TEST(hostile_input_output, NonRegularTargetIsWrittenInPlace) {
 }
 
 // One file for two outputs, or the input model as an output: nothing is written.
-TEST(hostile_input_output, SameFileTwiceOrTheInputIsRefused) {
+TEST(HostileInputOutput, SameFileTwiceOrTheInputIsRefused) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     write(dir + "/same", "old\n");
     auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/same --cpp " +
@@ -405,7 +405,7 @@ TEST(hostile_input_output, SameFileTwiceOrTheInputIsRefused) {
 // An output that cannot be written (a missing directory, a directory as the file) is
 // refused before the work that makes the outputs, and nothing is written: `simulate`
 // does not even compile the dynamics into its cache.
-TEST(hostile_input_output, UnwritableTargetIsRefusedBeforeAnyWork) {
+TEST(HostileInputOutput, UnwritableTargetIsRefusedBeforeAnyWork) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --json " + dir + "/ok.json --cpp " +
                                        dir + "/missing/x.hpp");
@@ -429,7 +429,7 @@ TEST(hostile_input_output, UnwritableTargetIsRefusedBeforeAnyWork) {
 
 // A TeX loop (which a latex: name can no longer smuggle in) is stopped after the
 // timeout, and the temporary directory is removed.
-TEST(hostile_input_pdf, TexLoopIsStoppedAndTheTemporaryDirectoryRemoved) {
+TEST(HostileInputPdf, TexLoopIsStoppedAndTheTemporaryDirectoryRemoved) {
     const std::string tmp = eomgen::test::make_temp_dir("eomgen_hostile_tmp");
     const char* old = std::getenv("TMPDIR");
     const std::string saved = old ? old : "";
@@ -449,7 +449,7 @@ TEST(hostile_input_pdf, TexLoopIsStoppedAndTheTemporaryDirectoryRemoved) {
 }
 
 // TMPDIR was pasted into a shell command between single quotes.
-TEST(hostile_input_pdf, TmpdirWithAQuoteWorks) {
+TEST(HostileInputPdf, TmpdirWithAQuoteWorks) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     const std::string quoted = dir + "/it's; touch pwned";
     fs::create_directories(quoted);
@@ -487,7 +487,7 @@ std::vector<std::string> libraries_in(const std::string& dir) {
 
 // Created 0700; a library with flipped bytes is rebuilt (not loaded), a cache that
 // others may write to is refused.
-TEST(hostile_input_cache, PrivateVerifiedCache) {
+TEST(HostileInputCache, PrivateVerifiedCache) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     const std::string cache = dir + "/xdg/eomgen";
     auto r = eomgen::test::run_command(simulate_cmd("XDG_CACHE_HOME=" + dir + "/xdg", ""));
@@ -521,7 +521,7 @@ TEST(hostile_input_cache, PrivateVerifiedCache) {
 
 // Without XDG_CACHE_HOME and HOME: no shared /tmp/eomgen-cache-UID; the library is
 // built in a private temporary directory that is removed.
-TEST(hostile_input_cache, NoHomeMeansNoCache) {
+TEST(HostileInputCache, NoHomeMeansNoCache) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     const std::string shared = "/tmp/eomgen-cache-" + std::to_string(::getuid());
     const bool existed = fs::exists(shared);
@@ -540,7 +540,7 @@ TEST(hostile_input_cache, NoHomeMeansNoCache) {
 
 // pdflatex typesets Latin text (à, —) but not every character: the title that has
 // one is the error's location.
-TEST(hostile_input_text, TitlePdflatexCannotTypesetIsLocated) {
+TEST(HostileInputText, TitlePdflatexCannotTypesetIsLocated) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     const std::string body = "links:\n  - name: l1\n    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n";
     expect_refused(dir, "cjk.yaml", "name: h\ntitle: \"Bras \xe4\xba\x8c\"\n" + body, "--pdf",
@@ -552,7 +552,7 @@ TEST(hostile_input_text, TitlePdflatexCannotTypesetIsLocated) {
 }
 
 // --namespace must be a C++ namespace name.
-TEST(hostile_input_names, NamespaceMustBeACppName) {
+TEST(HostileInputNames, NamespaceMustBeACppName) {
     for (const std::string& ns : {std::string("a-b"), std::string("eom::int"), std::string("::x"), std::string("x::"),
                                   std::string("std"), std::string("a::EOF")}) {
         const auto r = eomgen::test::run_command(eomgen_cmd() + " derive -q " + model_cmd() + " --cpp - --namespace '" +
@@ -567,7 +567,7 @@ TEST(hostile_input_names, NamespaceMustBeACppName) {
 
 // A doc string that ends in a backslash continued the /// comment onto the next
 // member, which then did not exist: the header compiles.
-TEST(hostile_input_names, DocEndingInABackslashKeepsTheHeaderValid) {
+TEST(HostileInputNames, DocEndingInABackslashKeepsTheHeaderValid) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     write(dir + "/doc.yaml",
           "name: h\nparameters:\n  m: {value: 1, doc: 'mass \\'}\n  r: {value: 2, doc: \"two\\nlines \\\\ \"}\n"
@@ -582,7 +582,7 @@ TEST(hostile_input_names, DocEndingInABackslashKeepsTheHeaderValid) {
 
 // Each power's operands are parsed before GiNaC sees the power: nested powers must
 // not be parsed again for every enclosing one (2^depth parses).
-TEST(hostile_input_expression, NestedPowersParseQuickly) {
+TEST(HostileInputExpression, NestedPowersParseQuickly) {
     std::string e = "a";
     for (int i = 0; i < 90; ++i) e = "(" + e + ")^1";
     const double t = seconds([&] {
@@ -613,7 +613,7 @@ std::string formula_model(const std::string& formula, int links) {
 
 // A formula that multiplies out to two million terms is refused where it is written,
 // before any derivation (it ran until memory ended: 6.8 GB in a minute).
-TEST(hostile_input_expression, FormulaThatMultipliesOutIsRefusedWhereItIsWritten) {
+TEST(HostileInputExpression, FormulaThatMultipliesOutIsRefusedWhereItIsWritten) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     std::string nested = "a";
     for (const char* b : {"b", "c", "d", "b"}) nested = "((" + nested + ")+" + b + ")^3";
@@ -627,7 +627,7 @@ TEST(hostile_input_expression, FormulaThatMultipliesOutIsRefusedWhereItIsWritten
 // Formulas that are accepted but too large for the lecture's closed form: both
 // derivations give up the closed form within its budget and keep the results
 // shared (it took 4 minutes, and Newton-Euler's did not end), and they agree.
-TEST(hostile_input_expression, SymbolHeavyFormulasKeepTheResultsShared) {
+TEST(HostileInputExpression, SymbolHeavyFormulasKeepTheResultsShared) {
     const eomgen::Model model = eomgen::parse_model(formula_model("(a+b+c+d+e)^5", 3), "symbol_heavy.yaml");
     eomgen::Dynamics lagrange, newton_euler;
     const double t = seconds([&] {
@@ -665,7 +665,7 @@ TEST(hostile_input_expression, SymbolHeavyFormulasKeepTheResultsShared) {
 // refused before it is read, a pipe that runs on at its size limit, each at the file
 // with exit status 2, quickly.
 
-TEST(hostile_input_files, DevicesAreRefusedAsEveryInput) {
+TEST(HostileInputFiles, DevicesAreRefusedAsEveryInput) {
     const std::string eomgen = eomgen::test::eomgen_binary(), model = eomgen::test::model_path("two_link_planar.yaml");
     const double t = seconds([&] {
         auto r = eomgen::test::run_command(eomgen + " derive /dev/zero --json /dev/null");
@@ -681,7 +681,7 @@ TEST(hostile_input_files, DevicesAreRefusedAsEveryInput) {
     EXPECT_LT(t, 30.0);
 }
 
-TEST(hostile_input_files, PipesAreReadUpToTheirLimit) {
+TEST(HostileInputFiles, PipesAreReadUpToTheirLimit) {
     const std::string eomgen = eomgen::test::eomgen_binary(), model = eomgen::test::model_path("two_link_planar.yaml");
     // bash for the process substitution; `head -c` ends the pipe past the limit.
     auto r = eomgen::test::run_command("bash -c '" + eomgen + " derive <(head -c 70000000 /dev/zero)'");
@@ -711,7 +711,7 @@ TEST(hostile_input_files, PipesAreReadUpToTheirLimit) {
 #endif
 #endif
 
-TEST(hostile_input_limits, MaxSecondsAndMaxMemoryStopCleanly) {
+TEST(HostileInputLimits, MaxSecondsAndMaxMemoryStopCleanly) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_hostile");
     write(dir + "/chain.yaml", eomgen::test::random_cad_chain_yaml(5, 9));
     const std::string eomgen = eomgen::test::eomgen_binary();

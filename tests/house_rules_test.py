@@ -29,6 +29,13 @@ TEST_RULES = [
     (re.compile(r"\([^()]*-[^()]*\)(\.cwiseAbs\(\))?\.maxCoeff\(\)"),
      "an error's maxCoeff() drops a NaN (use test::rel_err or test::close)"),
 ]
+# One naming style for tests: Google Test's suites and tests in CamelCase, without
+# underscores (which Google Test reserves: a name with one can collide with another
+# once the suite's and the test's are joined), named for what they establish.
+TEST_RULES.append((re.compile(r"\b(?:TEST|TEST_P|TEST_F|TYPED_TEST)\(\s*(?:\w*_\w*|[a-z]\w*)\s*,"
+                              r"|\b(?:TEST|TEST_P|TEST_F|TYPED_TEST)\(\s*\w+\s*,\s*(?:\w*_\w*|[a-z]\w*)\s*\)"
+                              r"|\bINSTANTIATE_TEST_SUITE_P\(\s*(?:\w*_\w*|[a-z]\w*)\s*,"),
+                   "a test or suite name not in CamelCase (no underscores)"))
 TEST_RULE_DIRS = ["tests/", "bench/"]
 TEST_RULE_SUFFIXES = {".cpp", ".hpp"}
 # Where std::max's NaN behaviour is itself the subject (the NaN-safe helpers and their test).
@@ -107,9 +114,11 @@ def self_test() -> None:
         (pathlib.Path(d) / "tests").mkdir()
         (pathlib.Path(d) / "tests" / "t.cpp").write_text(
             "worst = std::max(worst, e);\nworst = test::worst_of(worst, e);\n"
-            "const double s = std::max(1.0, b.norm());\nerr = (a - b).cwiseAbs().maxCoeff();\n")
+            "const double s = std::max(1.0, b.norm());\nerr = (a - b).cwiseAbs().maxCoeff();\n"
+            "TEST(Suite, NamedForWhatItShows) {\nTEST(snake_suite, Name) {\nTEST_P(Suite, snake_name) {\n"
+            "INSTANTIATE_TEST_SUITE_P(lower, Suite, x);\n")
         found = problems_of(d)
-        assert [f.split(":")[:2] for f in found] == [["tests/t.cpp", "1"], ["tests/t.cpp", "4"]], found
+        assert [f.split(":")[:2] for f in found] == [["tests/t.cpp", n] for n in ["1", "4", "6", "7", "8"]], found
         body = "".join(f"    x += {k};\n" for k in range(125))
         (pathlib.Path(d) / "tests" / "t.cpp").write_text("")
         (pathlib.Path(d) / "src" / "a.cpp").write_text(

@@ -120,7 +120,7 @@ double max_abs(const std::vector<double>& v) {
 }
 
 // Noise-free data: the least-squares fit is exact, the estimates are the true values.
-TEST(Identification, exam_noise_free_simulate_runs_give_the_true_base_parameters) {
+TEST(Identification, ExamNoiseFreeSimulateRunsGiveTheTrueBaseParameters) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     struct Case {
         std::string model, via, to;
@@ -165,7 +165,7 @@ TEST(Identification, exam_noise_free_simulate_runs_give_the_true_base_parameters
 // Columns are found by name: reordered columns, extra columns and CRLF line ends give
 // the same estimates (to rounding: the evaluation order of the regressor's terms
 // follows GiNaC's internal order, which varies from run to run).
-TEST(Identification, check_columns_by_name_in_any_order) {
+TEST(Identification, CheckColumnsByNameInAnyOrder) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     const std::string csv = simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7");
     const IdentifyRun plain = identify("two_link_planar", csv);
@@ -193,7 +193,7 @@ TEST(Identification, check_columns_by_name_in_any_order) {
 
 // Without the _ddot columns the accelerations come from central differences of
 // the velocities (O(h^2): about 3e-3 of the parameters at 100 Hz here).
-TEST(Identification, check_accelerations_by_central_differences) {
+TEST(Identification, CheckAccelerationsByCentralDifferences) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     const std::vector<double> truth = true_base_values("two_link_planar.yaml");
     Table t = read_table(simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7"));
@@ -220,7 +220,7 @@ TEST(Identification, check_accelerations_by_central_differences) {
 
 // Gaussian torque noise: the truth within 3 sigma, the residual RMS the noise level;
 // with unequal noise per joint, --reweight finds the ratio of the levels.
-TEST(Identification, check_noisy_torques_within_three_sigma) {
+TEST(Identification, CheckNoisyTorquesWithinThreeSigma) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     struct Case {
         std::string model, via, to;
@@ -272,7 +272,7 @@ TEST(Identification, check_noisy_torques_within_three_sigma) {
 
 // The reported standard deviations are the estimates' spread: over 24 noise seeds the
 // empirical standard deviation of each estimate matches the mean reported one.
-TEST(Identification, check_standard_deviations_match_the_spread_over_noise_seeds) {
+TEST(Identification, CheckStandardDeviationsMatchTheSpreadOverNoiseSeeds) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     const Table clean = read_table(simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7"));
     const size_t t1 = column(clean, "tau_theta1"), t2 = column(clean, "tau_theta2");
@@ -307,7 +307,7 @@ TEST(Identification, check_standard_deviations_match_the_spread_over_noise_seeds
 }
 
 // A joint held still: its inertia and its first moment across the arm never act.
-TEST(Identification, exam_joint_held_still_is_not_identifiable) {
+TEST(Identification, ExamJointHeldStillIsNotIdentifiable) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     Table t = read_table(simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7"));
     for (const char* c : {"theta1", "theta1_dot", "theta1_ddot"})
@@ -324,7 +324,7 @@ TEST(Identification, exam_joint_held_still_is_not_identifiable) {
 }
 
 // Malformed data: FILE:LINE:COL, exit 2, nothing written.
-TEST(Identification, exam_bad_csv_is_located) {
+TEST(Identification, ExamBadCsvIsLocated) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     Table t = read_table(simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7"));
     const std::string good = eomgen::test::read_file(dir + "/two_link_planar.csv");
@@ -376,7 +376,7 @@ TEST(Identification, exam_bad_csv_is_located) {
 // refused, weights of any common size are the same as 1; velocities whose squares
 // overflow and times so close that the estimated accelerations overflow are refused
 // at their line of the file, exit 2, no JSON.
-TEST(Identification, exam_extreme_numbers_are_refused_or_scaled) {
+TEST(Identification, ExamExtremeNumbersAreRefusedOrScaled) {
     const std::string dir = eomgen::test::make_temp_dir("identify");
     const std::string csv = simulate(dir, "two_link_planar", "1, -1; -0.5, 2; 2, 0.5", "0.3, -0.7");
     const IdentifyRun plain = identify("two_link_planar", csv);

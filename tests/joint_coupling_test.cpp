@@ -73,7 +73,7 @@ struct Fixture : ::testing::Test {
 };
 
 // full_hand.yaml is coupled_hand.yaml without its mimics (and its comment, its name).
-TEST(joint_coupling, TheFullModelIsTheCoupledOneWithEveryJointFree) {
+TEST(JointCoupling, TheFullModelIsTheCoupledOneWithEveryJointFree) {
     auto body = [](std::string s) { return s.substr(s.find("links:")); };
     const std::string stripped = std::regex_replace(body(model_text(true)), std::regex(", mimic: \\{[^}]*\\}"), "");
     EXPECT_EQ(stripped, body(model_text(false)));
@@ -215,7 +215,7 @@ TEST_F(Fixture, BaseParametersAreTheRankOfTheReducedRegressor) {
 }
 
 // The errors, each at the mimic's line and column.
-TEST(joint_coupling, BadCouplingsAreRefusedWhereTheyAreWritten) {
+TEST(JointCoupling, BadCouplingsAreRefusedWhereTheyAreWritten) {
     auto expect_error = [](const std::string& mimic, const std::string& extra, int line, const std::string& text) {
         SCOPED_TRACE(mimic + extra);
         const std::string yaml = "name: m\nlinks:\n"
@@ -276,7 +276,7 @@ TEST_F(Fixture, LockingALeaderFixesItsFollowers) {
 
 // The program: the summary lists the couplings, the JSON's coordinates are the
 // independent ones and "coupled" gives each joint's leader, multiplier and offset.
-TEST(joint_coupling, SummaryAndJsonReportTheIndependentCoordinates) {
+TEST(JointCoupling, SummaryAndJsonReportTheIndependentCoordinates) {
     const std::filesystem::path dir = test::make_temp_dir("eomgen_joint_coupling_json");
     const std::string path = model_path(true), json = (dir / "out.json").string();
     const auto r = test::run_command(test::eomgen_binary() + " derive '" + path + "' --json '" + json + "'");

@@ -78,14 +78,14 @@ std::vector<std::string> shipped_yaml_models() {
 
 }  // namespace
 
-TEST(check_json, shipped_models_read_back_agree_with_rne) {
+TEST(CheckJson, ShippedModelsReadBackAgreeWithRne) {
     for (const auto& f : shipped_yaml_models()) {
         SCOPED_TRACE(f);
         check_against_rne(f, "", 100);
     }
 }
 
-TEST(check_json, newton_euler_json_agrees_and_lists_reactions) {
+TEST(CheckJson, NewtonEulerJsonAgreesAndListsReactions) {
     for (const std::string f : {"two_link_general.yaml", "puma560.yaml"}) {
         SCOPED_TRACE(f);
         check_against_rne(test::model_path(f), "--method newton-euler", 50);
@@ -106,7 +106,7 @@ TEST(check_json, newton_euler_json_agrees_and_lists_reactions) {
     }
 }
 
-TEST(check_json, random_chains_read_back_agree_with_rne) {
+TEST(CheckJson, RandomChainsReadBackAgreeWithRne) {
     const std::string dir = test::make_temp_dir("eomgen-json-chains");
     for (unsigned seed = 31; seed <= 36; ++seed) {
         const std::string file = dir + "/chain" + std::to_string(seed) + ".yaml";
@@ -118,7 +118,7 @@ TEST(check_json, random_chains_read_back_agree_with_rne) {
 }
 
 // Same input, same bytes.
-TEST(exam_json, deterministic_output) {
+TEST(ExamJson, DeterministicOutput) {
     const std::string dir = test::make_temp_dir("eomgen-json-determinism");
     for (const std::string f : {"puma560.yaml", "two_link_planar.yaml"}) {
         std::string first;

@@ -54,7 +54,7 @@ eomgen::DeriveOptions never_simplify() {
 }
 
 // Which files are compared: every DH/MDH model, so that none silently drops out.
-TEST(kdl_denavit, FindsTheDhAndMdhModels) {
+TEST(KdlDenavit, FindsTheDhAndMdhModels) {
     std::vector<std::string> names;
     for (const auto& p : denavit_models()) names.push_back(fs::path(p).stem().string());
     for (const char* expected : {"puma560", "kuka_iiwa7", "ur5", "panda", "dh4_datasheet", "mdh4_datasheet",
@@ -62,7 +62,7 @@ TEST(kdl_denavit, FindsTheDhAndMdhModels) {
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
 }
 
-TEST(kdl_denavit, DerivedDynamicsAgreeWithKdlOnTheRawRows) {
+TEST(KdlDenavit, DerivedDynamicsAgreeWithKdlOnTheRawRows) {
     const auto files = denavit_models();
     ASSERT_FALSE(files.empty());
     for (const auto& path : files) {
@@ -99,7 +99,7 @@ TEST(kdl_denavit, DerivedDynamicsAgreeWithKdlOnTheRawRows) {
 
 // The comparison can fail: the same rows read in the other convention give a
 // different arm, which KDL's dynamics tell apart far beyond the tolerance.
-TEST(kdl_denavit, SwappedConventionsAreDetected) {
+TEST(KdlDenavit, SwappedConventionsAreDetected) {
     for (const auto& path : denavit_models()) {
         SCOPED_TRACE(path);
         const eomgen::Model model = eomgen::load_model(path);

@@ -67,7 +67,7 @@ void check_tree(const std::string& file, int expected_zeros) {
     }
 }
 
-TEST(kinematic_tree, TorsoWithTwoArms) { check_tree("torso_two_arms.yaml", 4); }
-TEST(kinematic_tree, GripperWithTwoFingers) { check_tree("gripper.yaml", 1); }
+TEST(KinematicTree, TorsoWithTwoArms) { check_tree("torso_two_arms.yaml", 4); }
+TEST(KinematicTree, GripperWithTwoFingers) { check_tree("gripper.yaml", 1); }
 
 }  // namespace

@@ -47,7 +47,7 @@ std::vector<std::string> shipped_models() {
 }  // namespace
 
 // Lecture 1 (ME G511, Lecture 24): the planar 2R arm with slender uniform links.
-TEST(exam_lagrange, lecture1_two_link_planar) {
+TEST(ExamLagrange, Lecture1TwoLinkPlanar) {
     const Model m = builtin_model();
     const Dynamics d = derive_lagrange(m);
     ASSERT_TRUE(d.simplified);
@@ -78,7 +78,7 @@ TEST(exam_lagrange, lecture1_two_link_planar) {
 }
 
 // Lecture 2 (NPTEL Cobots, week 6 lecture 27): the general 2R arm with l_c1, l_c2, I1, I2.
-TEST(exam_lagrange, lecture2_two_link_general) {
+TEST(ExamLagrange, Lecture2TwoLinkGeneral) {
     const Model m = load_model(eomgen::test::model_path("two_link_general.yaml"));
     const Dynamics d = derive_lagrange(m);
     ASSERT_TRUE(d.simplified);
@@ -102,7 +102,7 @@ TEST(exam_lagrange, lecture2_two_link_general) {
 }
 
 // Lecture 1's first example: massless block on a spring carrying a pendulum.
-TEST(exam_lagrange, lecture1_cart_spring_pendulum) {
+TEST(ExamLagrange, Lecture1CartSpringPendulum) {
     const Model m = load_model(eomgen::test::model_path("cart_spring_pendulum.yaml"));
     const Dynamics d = derive_lagrange(m);
     // The exact nonlinear equations.
@@ -128,7 +128,7 @@ TEST(exam_lagrange, lecture1_cart_spring_pendulum) {
 
 // The structured derivation (M from Jacobians, Christoffel symbols) and the literal
 // d/dt ∂L/∂q̇ − ∂L/∂q agree; both are formed for every simplified model.
-TEST(exam_lagrange, literal_steps_agree_with_structured_result) {
+TEST(ExamLagrange, LiteralStepsAgreeWithStructuredResult) {
     for (const auto& file : shipped_models()) {
         const Model m = load_model(file);
         if (!small_enough_to_simplify(m)) continue;
@@ -141,7 +141,7 @@ TEST(exam_lagrange, literal_steps_agree_with_structured_result) {
 
 // Symbolic properties on the simplified models: M symmetric, Ṁ − 2C skew-symmetric,
 // ½ q̇ᵀ M q̇ = T (T formed independently from the link velocities), H = C q̇.
-TEST(exam_lagrange, symbolic_properties) {
+TEST(ExamLagrange, SymbolicProperties) {
     for (const auto& file : shipped_models()) {
         const Model m = load_model(file);
         if (!small_enough_to_simplify(m) || m.dof() > 4) continue;
@@ -234,21 +234,21 @@ void check_against_references(const Model& m, const std::string& label, int stat
 
 }  // namespace
 
-TEST(check_lagrange, shipped_models_against_rne_and_kdl) {
+TEST(CheckLagrange, ShippedModelsAgainstRneAndKdl) {
     for (const auto& file : shipped_models()) {
         SCOPED_TRACE(file);
         check_against_references(load_model(file), file, 1000, SimplifyMode::Auto);
     }
 }
 
-TEST(check_lagrange, shipped_models_unsimplified) {
+TEST(CheckLagrange, ShippedModelsUnsimplified) {
     for (const auto& file : shipped_models()) {
         SCOPED_TRACE(file);
         check_against_references(load_model(file), file, 100, SimplifyMode::Never);
     }
 }
 
-TEST(check_lagrange, random_chains_against_rne_and_kdl) {
+TEST(CheckLagrange, RandomChainsAgainstRneAndKdl) {
     for (unsigned seed = 1; seed <= 20; ++seed) {
         const int joints = 2 + static_cast<int>(seed % 6);
         const std::string label = "random chain seed " + std::to_string(seed);
@@ -260,7 +260,7 @@ TEST(check_lagrange, random_chains_against_rne_and_kdl) {
 
 // The automatic choice: small random chains are brought to the canonical form
 // (floating-point placements included) or fall back to shared expressions.
-TEST(check_lagrange, random_chains_auto_simplified) {
+TEST(CheckLagrange, RandomChainsAutoSimplified) {
     int simplified = 0;
     for (unsigned seed = 41; seed <= 60; ++seed) {
         const int joints = 1 + static_cast<int>(seed % 4);
@@ -273,7 +273,7 @@ TEST(check_lagrange, random_chains_auto_simplified) {
     EXPECT_GT(simplified, 0);  // the canonical path is exercised
 }
 
-TEST(check_lagrange, random_trees_against_rne) {
+TEST(CheckLagrange, RandomTreesAgainstRne) {
     for (unsigned seed = 1; seed <= 5; ++seed) {
         const std::string label = "random tree seed " + std::to_string(seed);
         SCOPED_TRACE(label);
@@ -284,7 +284,7 @@ TEST(check_lagrange, random_trees_against_rne) {
 
 // Size is part of correctness: the lecture arm's M must come out in the lecture's
 // compact form, not expanded, and the 6-DOF symbolic PUMA must stay a DAG.
-TEST(exam_lagrange, compact_results) {
+TEST(ExamLagrange, CompactResults) {
     const Model m = builtin_model();
     const Dynamics d = derive_lagrange(m);
     EXPECT_EQ(trig_terms(d.M[0][0]).size(), 2u);  // constant + cos(theta2)

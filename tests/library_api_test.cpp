@@ -84,7 +84,7 @@ std::vector<Case> cases() {
 
 class LibraryApi : public testing::TestWithParam<Case> {};
 
-TEST_P(LibraryApi, every_output_is_the_programs_bytes) {
+TEST_P(LibraryApi, EveryOutputIsTheProgramsBytes) {
     const Case& c = GetParam();
     const std::string dir = test::make_temp_dir("library_api_" + c.name);
     std::string command = test::eomgen_binary() + " derive";
@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Models, LibraryApi, testing::ValuesIn(cases()),
 
 // `eomgen check` is api::check: the same report and verdict, for a passing and a
 // failing expected file (a factor 2 slipped into M11).
-TEST(LibraryApiCheck, the_report_is_the_programs) {
+TEST(LibraryApiCheck, TheReportIsThePrograms) {
     const std::string model = test::model_path("two_link_general.yaml");
     const std::string good = test::model_path("two_link_general.expected.yaml");
     const std::string dir = test::make_temp_dir("library_api_check");
@@ -158,7 +158,7 @@ std::string without_wall_time(const std::string& report) {
 // `eomgen simulate` is api::simulate: the same CSV and report, for a planned run with
 // feedback, via points and torque noise and for a free run; the same error for an
 // option that does not fit.
-TEST(LibraryApiSimulate, the_run_is_the_programs) {
+TEST(LibraryApiSimulate, TheRunIsThePrograms) {
     const std::string model = test::model_path("two_link_general.yaml");
     const std::string dir = test::make_temp_dir("library_api_simulate");
     struct Run {
@@ -216,7 +216,7 @@ TEST(LibraryApiSimulate, the_run_is_the_programs) {
 // `eomgen identify` is api::identify: the same summary and JSON for data the program
 // simulated (with and without weights), and the same "not identifiable" message and
 // exit status for data in which nothing moves.
-TEST(LibraryApiIdentify, the_estimate_is_the_programs) {
+TEST(LibraryApiIdentify, TheEstimateIsThePrograms) {
     const std::string model = test::model_path("two_link_planar.yaml");
     const std::string dir = test::make_temp_dir("library_api_identify");
     const std::string data = dir + "/run.csv", still = dir + "/still.csv";
@@ -264,7 +264,7 @@ TEST(LibraryApiIdentify, the_estimate_is_the_programs) {
     EXPECT_TRUE(none.json.empty());
 }
 
-TEST(LibraryApiErrors, a_model_error_is_located_as_the_program_prints_it) {
+TEST(LibraryApiErrors, AModelErrorIsLocatedAsTheProgramPrintsIt) {
     const std::string model = test::source_dir() + "/tests/malformed/cycle.yaml";
     const auto program = test::run_command(test::eomgen_binary() + " derive " + quoted(model) + " 2>&1 >/dev/null", false);
     ASSERT_EQ(program.status, 2);
@@ -277,7 +277,7 @@ TEST(LibraryApiErrors, a_model_error_is_located_as_the_program_prints_it) {
     }
 }
 
-TEST(LibraryApiErrors, an_unknown_baked_parameter_is_an_error_of_the_output_not_located) {
+TEST(LibraryApiErrors, AnUnknownBakedParameterIsAnErrorOfTheOutputNotLocated) {
     const api::Result r = api::derive("");
     api::CppOptions bad;
     bad.bake = {"no_such_parameter"};

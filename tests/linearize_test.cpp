@@ -29,7 +29,7 @@ GiNaC::ex param(const Model& m, const std::string& name) { return m.find_paramet
 
 }  // namespace
 
-TEST(Linearize, exam_CartSpringPendulumLectureFrequency) {
+TEST(Linearize, ExamCartSpringPendulumLectureFrequency) {
     const Model model = load_model(test::model_path("cart_spring_pendulum.yaml"));
     const Dynamics d = derive_lagrange(model);
     const Linearization lin = linearize(model, d, parse_operating_point(model, ""));
@@ -43,7 +43,7 @@ TEST(Linearize, exam_CartSpringPendulumLectureFrequency) {
     EXPECT_TRUE(std::isinf(lin.omega2_numeric[1]));
 }
 
-TEST(Linearize, check_TwoLinkHangingDownAgreesWithNumericEigenSolve) {
+TEST(Linearize, CheckTwoLinkHangingDownAgreesWithNumericEigenSolve) {
     const Model model = load_model(test::model_path("two_link_planar.yaml"));
     const Dynamics d = derive_lagrange(model);
     const Linearization lin = linearize(model, d, parse_operating_point(model, "theta1=-pi/2"));
@@ -152,7 +152,7 @@ std::string write_model(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST(Linearize, exam_ElasticPendulumRootsReadAsTheTextbookGivesThem) {
+TEST(Linearize, ExamElasticPendulumRootsReadAsTheTextbookGivesThem) {
     const Model model = parse_model(kElasticPendulum, "elastic_pendulum.yaml");
     const Dynamics d = derive_lagrange(model);
     const Linearization lin = linearize(model, d, parse_operating_point(model, "r=r0+m*g/k"));
@@ -280,7 +280,7 @@ links:
 
 }  // namespace
 
-TEST(Linearize, exam_SimplePendulumOmegaSquaredIsGOverL) {
+TEST(Linearize, ExamSimplePendulumOmegaSquaredIsGOverL) {
     const Model model = parse_model(kPendulum, "simple_pendulum.yaml");
     const Linearization lin = linearize(model, derive_lagrange(model), parse_operating_point(model, ""));
     ASSERT_EQ(lin.omega2.size(), 1u);
@@ -294,7 +294,7 @@ TEST(Linearize, exam_SimplePendulumOmegaSquaredIsGOverL) {
     EXPECT_TRUE(GiNaC::normal(lin.B[1][0] - 1 / ml2).is_zero()) << lin.B[1][0];
 }
 
-TEST(Linearize, exam_DampedSpringMassZetaIsBOverTwoRootKM) {
+TEST(Linearize, ExamDampedSpringMassZetaIsBOverTwoRootKM) {
     const Model model = parse_model(kSpringMass, "spring_mass.yaml");
     const Linearization lin = linearize(model, derive_lagrange(model), parse_operating_point(model, ""));
     const GiNaC::ex m = param(model, "m"), k = param(model, "k"), b = param(model, "b");
@@ -322,7 +322,7 @@ TEST(Linearize, exam_DampedSpringMassZetaIsBOverTwoRootKM) {
     EXPECT_NE(r.output.find("D0_11 = b"), std::string::npos) << r.output;
 }
 
-TEST(Linearize, exam_CartPoleAMatrixAsInTheTextbook) {
+TEST(Linearize, ExamCartPoleAMatrixAsInTheTextbook) {
     // Åström & Murray (Feedback Systems, example 2.1 / Ogata), a point mass m at the
     // tip of a pole of length l on a cart of mass M, upright: with θ counter-clockwise
     // (the bob at x − l sin θ; the textbooks' θ with the opposite sign, which flips the
@@ -370,7 +370,7 @@ TEST(Linearize, UndampedAEigenvaluesArePlusMinusIOmega) {
     }
 }
 
-TEST(Linearize, check_NumericAMatchesCentralDifferencesOfForwardDynamics) {
+TEST(Linearize, CheckNumericAMatchesCentralDifferencesOfForwardDynamics) {
     const Model model = parse_model(kDampedDoublePendulum, "damped_double_pendulum.yaml");
     const Linearization lin = linearize(model, derive_lagrange(model), parse_operating_point(model, ""));
     ASSERT_EQ(lin.A_numeric.size(), 4u);

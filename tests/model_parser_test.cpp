@@ -131,12 +131,12 @@ TEST_P(MalformedModel, IsRejectedWithLocationAndMessage) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(model_parser, MalformedModel, ::testing::ValuesIn(files_in(malformed_dir(), ".yaml")),
+INSTANTIATE_TEST_SUITE_P(ModelParser, MalformedModel, ::testing::ValuesIn(files_in(malformed_dir(), ".yaml")),
                          [](const ::testing::TestParamInfo<std::string>& info) { return test_name(info.param); });
 
-TEST(model_parser_corpus, HasAtLeast35Files) { EXPECT_GE(files_in(malformed_dir(), ".yaml").size(), 35u); }
+TEST(ModelParserCorpus, HasAtLeast35Files) { EXPECT_GE(files_in(malformed_dir(), ".yaml").size(), 35u); }
 
-TEST(model_parser_values, MissingFileIsAModelError) {
+TEST(ModelParserValues, MissingFileIsAModelError) {
     const std::string path = malformed_dir() + "/does_not_exist.yaml";
     try {
         eomgen::load_model(path);
@@ -146,7 +146,7 @@ TEST(model_parser_values, MissingFileIsAModelError) {
     }
 }
 
-TEST(model_parser_values, ParseModelNamesTheFileInMessages) {
+TEST(ModelParserValues, ParseModelNamesTheFileInMessages) {
     try {
         eomgen::parse_model("name: x\nlinks: []\n", "some/file.yaml");
         FAIL() << "accepted";
@@ -177,16 +177,16 @@ TEST_P(ExampleModel, Parses) {
         for (const auto& w : warnings_of(m)) ADD_FAILURE() << w.text();
 }
 
-INSTANTIATE_TEST_SUITE_P(model_parser, ExampleModel, ::testing::ValuesIn(files_in(models_dir(), ".yaml")),
+INSTANTIATE_TEST_SUITE_P(ModelParser, ExampleModel, ::testing::ValuesIn(files_in(models_dir(), ".yaml")),
                          [](const ::testing::TestParamInfo<std::string>& info) { return test_name(info.param); });
 
-TEST(model_parser_models, AllExpectedFilesExist) {
+TEST(ModelParserModels, AllExpectedFilesExist) {
     for (const char* f : {"two_link_planar", "two_link_general", "cart_spring_pendulum", "three_link_planar",
                           "scara", "puma560"})
         EXPECT_TRUE(fs::exists(eomgen::test::model_path(std::string(f) + ".yaml"))) << f;
 }
 
-TEST(model_parser_models, BuiltinEqualsTwoLinkPlanarFile) {
+TEST(ModelParserModels, BuiltinEqualsTwoLinkPlanarFile) {
     EXPECT_EQ(eomgen::builtin_model_yaml(), eomgen::test::read_file(eomgen::test::model_path("two_link_planar.yaml")));
     const Model m = eomgen::builtin_model();
     EXPECT_EQ(m.name, "two_link_planar");
@@ -195,7 +195,7 @@ TEST(model_parser_models, BuiltinEqualsTwoLinkPlanarFile) {
     EXPECT_TRUE(warnings_of(m).empty());
 }
 
-TEST(model_parser_models, TwoLinkPlanar) {
+TEST(ModelParserModels, TwoLinkPlanar) {
     const Model m = eomgen::load_model(eomgen::test::model_path("two_link_planar.yaml"));
     ASSERT_EQ(m.dof(), 2);
     EXPECT_EQ(coordinate_names(m), (std::vector<std::string>{"theta1", "theta2"}));
@@ -220,7 +220,7 @@ TEST(model_parser_models, TwoLinkPlanar) {
     EXPECT_TRUE(m.links[0].has_inertia);
 }
 
-TEST(model_parser_models, TwoLinkGeneral) {
+TEST(ModelParserModels, TwoLinkGeneral) {
     const Model m = eomgen::load_model(eomgen::test::model_path("two_link_general.yaml"));
     ASSERT_EQ(m.dof(), 2);
     EXPECT_EQ(coordinate_names(m), (std::vector<std::string>{"theta1", "theta2"}));
@@ -234,7 +234,7 @@ TEST(model_parser_models, TwoLinkGeneral) {
     EXPECT_TRUE(same(m.links[1].com[0], m.find_parameter("lc2")->symbol));
 }
 
-TEST(model_parser_models, CartSpringPendulum) {
+TEST(ModelParserModels, CartSpringPendulum) {
     const Model m = eomgen::load_model(eomgen::test::model_path("cart_spring_pendulum.yaml"));
     ASSERT_EQ(m.dof(), 2);
     EXPECT_EQ(coordinate_names(m), (std::vector<std::string>{"x", "theta"}));
@@ -250,7 +250,7 @@ TEST(model_parser_models, CartSpringPendulum) {
     for (const char* p : {"m", "l", "k", "g"}) EXPECT_NE(m.find_parameter(p), nullptr) << p;
 }
 
-TEST(model_parser_models, ThreeLinkPlanar) {
+TEST(ModelParserModels, ThreeLinkPlanar) {
     const Model m = eomgen::load_model(eomgen::test::model_path("three_link_planar.yaml"));
     ASSERT_EQ(m.dof(), 3);
     EXPECT_EQ(coordinate_names(m), (std::vector<std::string>{"theta1", "theta2", "theta3"}));
@@ -259,7 +259,7 @@ TEST(model_parser_models, ThreeLinkPlanar) {
     EXPECT_EQ(m.links[2].parent, 1);
 }
 
-TEST(model_parser_models, Scara) {
+TEST(ModelParserModels, Scara) {
     const Model m = eomgen::load_model(eomgen::test::model_path("scara.yaml"));
     ASSERT_EQ(m.dof(), 4);
     using eomgen::JointType;
@@ -278,7 +278,7 @@ TEST(model_parser_models, Scara) {
     EXPECT_TRUE(same(m.gravity[2], -g));
 }
 
-TEST(model_parser_models, Puma560IsDenavitHartenbergWithSymbolicParameters) {
+TEST(ModelParserModels, Puma560IsDenavitHartenbergWithSymbolicParameters) {
     const Model m = eomgen::load_model(eomgen::test::model_path("puma560.yaml"));
     ASSERT_EQ(m.dof(), 6);
     EXPECT_EQ(coordinate_names(m), (std::vector<std::string>{"q1", "q2", "q3", "q4", "q5", "q6"}));
@@ -315,7 +315,7 @@ TEST(model_parser_models, Puma560IsDenavitHartenbergWithSymbolicParameters) {
     EXPECT_TRUE(same(m.gravity[2], -g));
 }
 
-TEST(model_parser_models, Puma560WarnsAboutThePublishedInertiasOfLinks1And3) {
+TEST(ModelParserModels, Puma560WarnsAboutThePublishedInertiasOfLinks1And3) {
     const std::string path = eomgen::test::model_path("puma560.yaml");
     const Model m = eomgen::load_model(path);
     ASSERT_EQ(warnings_of(m).size(), 2u);
@@ -342,7 +342,7 @@ namespace {
 const char* const one_link_head = "name: one\nlinks:\n  - name: link1\n";
 }
 
-TEST(model_parser_values, DecimalLiteralsAreExactRationals) {
+TEST(ModelParserValues, DecimalLiteralsAreExactRationals) {
     const Model m = parse(std::string("name: one\nparameters:\n  a: 0.15\n  b: 1.5e-3\n  c: 2E2\n") +
                           "links:\n  - name: link1\n    joint: {name: q1}\n    mass: 0.15\n"
                           "    com: [0.1 + 0.2, .5, 3.]\n");
@@ -359,7 +359,7 @@ TEST(model_parser_values, DecimalLiteralsAreExactRationals) {
     EXPECT_TRUE(m.links[0].com[2].is_equal(GiNaC::numeric(3)));
 }
 
-TEST(model_parser_values, PiAndFunctions) {
+TEST(ModelParserValues, PiAndFunctions) {
     const Model m = parse(std::string(one_link_head) +
                           "    joint: {name: q1}\n    origin: {rpy: [pi/2, 0, 0], xyz: [sqrt(4), cos(0), exp(0)]}\n");
     EXPECT_TRUE(same(m.links[0].pre.p[0], 2));
@@ -369,7 +369,7 @@ TEST(model_parser_values, PiAndFunctions) {
     EXPECT_TRUE(same(m.links[0].pre.R[2][1], 1));
 }
 
-TEST(model_parser_values, NonUnitAxisIsNormalised) {
+TEST(ModelParserValues, NonUnitAxisIsNormalised) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1, axis: [0, 2, 0]}\n");
     const auto& a = m.coordinate(0).axis;
     EXPECT_TRUE(a[0].is_equal(0));
@@ -385,7 +385,7 @@ TEST(model_parser_values, NonUnitAxisIsNormalised) {
     EXPECT_NEAR(n, 1 / std::sqrt(2.0), 1e-15);
 }
 
-TEST(model_parser_values, DefaultAxisIsZ) {
+TEST(ModelParserValues, DefaultAxisIsZ) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1}\n");
     const auto& a = m.coordinate(0).axis;
     EXPECT_TRUE(a[0].is_zero() && a[1].is_zero() && a[2].is_equal(1));
@@ -394,7 +394,7 @@ TEST(model_parser_values, DefaultAxisIsZ) {
     EXPECT_FALSE(m.links[0].has_inertia);
 }
 
-TEST(model_parser_values, GravityDefaultsToMinusZWithGAdded) {
+TEST(ModelParserValues, GravityDefaultsToMinusZWithGAdded) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1}\n");
     // Said so: a planar model in the xy-plane would otherwise move without gravity unawares.
     ASSERT_EQ(m.warnings.size(), 1u);
@@ -411,7 +411,7 @@ TEST(model_parser_values, GravityDefaultsToMinusZWithGAdded) {
     EXPECT_TRUE(same(m.gravity[2], -g->symbol));
 }
 
-TEST(model_parser_values, GravityDefaultUsesADeclaredG) {
+TEST(ModelParserValues, GravityDefaultUsesADeclaredG) {
     const Model m = parse("name: one\nparameters:\n  g: 9.80665\nlinks:\n  - name: link1\n    joint: {name: q1}\n");
     ASSERT_EQ(m.parameters.size(), 1u);
     const eomgen::Parameter* g = m.find_parameter("g");
@@ -419,14 +419,14 @@ TEST(model_parser_values, GravityDefaultUsesADeclaredG) {
     EXPECT_TRUE(same(m.gravity[2], -g->symbol));
 }
 
-TEST(model_parser_values, GivenGravityAddsNoG) {
+TEST(ModelParserValues, GivenGravityAddsNoG) {
     const Model m = parse(std::string("name: one\ngravity: [0, -9.81, 0]\n") +
                           "links:\n  - name: link1\n    joint: {name: q1}\n");
     EXPECT_EQ(m.find_parameter("g"), nullptr);
     EXPECT_TRUE(m.gravity[1].is_equal(GiNaC::numeric(-981, 100)));
 }
 
-TEST(model_parser_values, ParameterWithoutValue) {
+TEST(ModelParserValues, ParameterWithoutValue) {
     const Model m = parse(std::string("name: one\nparameters:\n  k:\n  m: {latex: 'm'}\n") +
                           "links:\n  - name: link1\n    joint: {name: q1, spring: k}\n    mass: m\n");
     EXPECT_FALSE(m.find_parameter("k")->value.has_value());
@@ -435,7 +435,7 @@ TEST(model_parser_values, ParameterWithoutValue) {
     EXPECT_EQ(m.default_values().size(), 1u);  // only the added g
 }
 
-TEST(model_parser_values, FixedJointsHaveNoCoordinate) {
+TEST(ModelParserValues, FixedJointsHaveNoCoordinate) {
     const Model m = parse(
         "name: tree\nlinks:\n"
         "  - name: a\n    joint: {name: q1}\n"
@@ -449,7 +449,7 @@ TEST(model_parser_values, FixedJointsHaveNoCoordinate) {
     EXPECT_EQ(m.links[2].parent, 0);
 }
 
-TEST(model_parser_values, EmptyValueIsReportedAtItsKey) {
+TEST(ModelParserValues, EmptyValueIsReportedAtItsKey) {
     // yaml-cpp places an empty value at the next token; the parser reports its key.
     try {
         parse("name: one\nlinks:\n  - name: link1\n    joint: {name: q1}\n    mass:\n");
@@ -491,14 +491,14 @@ std::string error_of(const std::string& text, const eomgen::ModelOptions& option
 
 }  // namespace
 
-TEST(model_parser_inertia, TriangleInequalityErrorNamesTheInequalityAndTheMoments) {
+TEST(ModelParserInertia, TriangleInequalityErrorNamesTheInequalityAndTheMoments) {
     EXPECT_EQ(error_of(triangle_model),
               "test.yaml:7:14: error: " + triangle_message +
                   "; to use it as given, set 'allow_inconsistent_inertia: true' in the model or pass "
                   "--allow-inconsistent-inertia");
 }
 
-TEST(model_parser_inertia, NotPositiveSemiDefiniteErrorNamesTheNegativeMoment) {
+TEST(ModelParserInertia, NotPositiveSemiDefiniteErrorNamesTheNegativeMoment) {
     const std::string e = error_of(std::string(one_link_head) + "    joint: {name: q1}\n" +
                                    "    inertia: {ixx: 1, iyy: 2, izz: 3, ixy: 2}\n");
     // Eigenvalues of [[1, 2], [2, 2]]: (3 -+ sqrt(17))/2 = -0.561553, 3.56155; and 3.
@@ -510,13 +510,13 @@ TEST(model_parser_inertia, NotPositiveSemiDefiniteErrorNamesTheNegativeMoment) {
         << e;
 }
 
-TEST(model_parser_inertia, MomentsGetMoreDigitsWhenSixWouldHideTheInequality) {
+TEST(ModelParserInertia, MomentsGetMoreDigitsWhenSixWouldHideTheInequality) {
     const std::string e = error_of(std::string(one_link_head) + "    joint: {name: q1}\n" +
                                    "    inertia: {ixx: 0.5, iyy: 0.5, izz: 1.0000001}\n");
     EXPECT_NE(e.find("principal moments 0.5, 0.5, 1.0000001, and 0.5 + 0.5 < 1.0000001 "), std::string::npos) << e;
 }
 
-TEST(model_parser_inertia, ModelKeyMakesItAWarningAtTheSameLocation) {
+TEST(ModelParserInertia, ModelKeyMakesItAWarningAtTheSameLocation) {
     const std::string text = std::string(triangle_model).insert(std::string("name: arm\n").size(),
                                                                  "allow_inconsistent_inertia: true\n");
     Model m;
@@ -533,7 +533,7 @@ TEST(model_parser_inertia, ModelKeyMakesItAWarningAtTheSameLocation) {
     EXPECT_TRUE(m.links[0].inertia[2][2].is_equal(GiNaC::numeric(125, 10000)));
 }
 
-TEST(model_parser_inertia, ModelKeyFalseKeepsTheErrorAndOptionsAllowIt) {
+TEST(ModelParserInertia, ModelKeyFalseKeepsTheErrorAndOptionsAllowIt) {
     const std::string with_false = std::string(triangle_model).insert(std::string("name: arm\n").size(),
                                                                        "allow_inconsistent_inertia: false\n");
     EXPECT_EQ(error_of(with_false).rfind("test.yaml:8:14: error: " + triangle_message, 0), 0u) << error_of(with_false);
@@ -548,7 +548,7 @@ TEST(model_parser_inertia, ModelKeyFalseKeepsTheErrorAndOptionsAllowIt) {
     }
 }
 
-TEST(model_parser_inertia, ModelKeyMustBeABoolean) {
+TEST(ModelParserInertia, ModelKeyMustBeABoolean) {
     for (const char* value : {"yes", "1", "[true]"}) {
         const std::string text = std::string(triangle_model).insert(std::string("name: arm\n").size(),
                                                                      std::string("allow_inconsistent_inertia: ") + value + "\n");
@@ -566,7 +566,7 @@ TEST(model_parser_inertia, ModelKeyMustBeABoolean) {
     }
 }
 
-TEST(model_parser_inertia, ConsistentModelsHaveNoWarnings) {
+TEST(ModelParserInertia, ConsistentModelsHaveNoWarnings) {
     EXPECT_TRUE(
         warnings_of(parse(std::string(one_link_head) + "    joint: {name: q1}\n    inertia: {ixx: 1, iyy: 1, izz: 2}\n"))
             .empty());
@@ -575,7 +575,7 @@ TEST(model_parser_inertia, ConsistentModelsHaveNoWarnings) {
 // ---------------------------------------------------------------------------
 // Placement angles written as decimals just off a multiple of pi/2.
 
-TEST(model_parser_angles, RightAngleTextIsWhatTheParserReads) {
+TEST(ModelParserAngles, RightAngleTextIsWhatTheParserReads) {
     EXPECT_EQ(eomgen::right_angle_text(0), "0");
     EXPECT_EQ(eomgen::right_angle_text(1), "pi/2");
     EXPECT_EQ(eomgen::right_angle_text(-1), "-pi/2");
@@ -587,7 +587,7 @@ TEST(model_parser_angles, RightAngleTextIsWhatTheParserReads) {
     EXPECT_EQ(eomgen::right_angle_text(-6), "-3*pi");
 }
 
-TEST(model_parser_angles, OriginRpyNearPiOver2WarnsAtTheValueAndKeepsIt) {
+TEST(ModelParserAngles, OriginRpyNearPiOver2WarnsAtTheValueAndKeepsIt) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1}\n" +
                           "    origin: {rpy: [1.5707963268, 0, -3.1415926536], xyz: [0, 0, 1]}\n");
     ASSERT_EQ(warnings_of(m).size(), 2u);
@@ -603,7 +603,7 @@ TEST(model_parser_angles, OriginRpyNearPiOver2WarnsAtTheValueAndKeepsIt) {
     EXPECT_TRUE(same(m.links[0].pre.p[2], 1));
 }
 
-TEST(model_parser_angles, DhAndMdhAlphaAndThetaAreChecked) {
+TEST(ModelParserAngles, DhAndMdhAlphaAndThetaAreChecked) {
     const Model m = parse(
         "name: arm\nlinks:\n"
         "  - name: a\n    joint: {name: q1}\n    dh: {a: 1, alpha: -1.5707963268, d: 0, theta: 3.1415926536/2}\n"
@@ -623,7 +623,7 @@ TEST(model_parser_angles, DhAndMdhAlphaAndThetaAreChecked) {
     EXPECT_EQ(m.links[1].placement, eomgen::PlacementKind::MDH);
 }
 
-TEST(model_parser_angles, ExactFarAndParameterAnglesGiveNoWarning) {
+TEST(ModelParserAngles, ExactFarAndParameterAnglesGiveNoWarning) {
     const Model m = parse(
         "name: arm\nparameters:\n  al: 1.5707963268\nlinks:\n"
         "  - name: a\n    joint: {name: q1}\n    dh: {alpha: pi/2, theta: 2*pi/4}\n"
@@ -633,7 +633,7 @@ TEST(model_parser_angles, ExactFarAndParameterAnglesGiveNoWarning) {
     for (const auto& w : warnings_of(m)) ADD_FAILURE() << w.text();
 }
 
-TEST(model_parser_angles, TinyNonZeroAngleSuggestsZero) {
+TEST(ModelParserAngles, TinyNonZeroAngleSuggestsZero) {
     const Model m = parse(std::string(one_link_head) + "    joint: {name: q1}\n    dh: {theta: 2e-10}\n");
     ASSERT_EQ(warnings_of(m).size(), 1u);
     EXPECT_EQ(warnings_of(m)[0].message, "2e-10 is within 2e-10 of 0; write '0' to make the zeros exact");
@@ -660,7 +660,7 @@ void write_file(const std::string& path, const std::string& text) { std::ofstrea
 
 }  // namespace
 
-TEST(model_parser_cli, InconsistentInertiaIsExit2WithoutTheFlagAndAWarningWithIt) {
+TEST(ModelParserCli, InconsistentInertiaIsExit2WithoutTheFlagAndAWarningWithIt) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen-inertia-cli");
     const std::string model = dir + "/arm.yaml", json = dir + "/arm.json";
     write_file(model, triangle_model);
@@ -695,7 +695,7 @@ TEST(model_parser_cli, InconsistentInertiaIsExit2WithoutTheFlagAndAWarningWithIt
     fs::remove_all(dir);
 }
 
-TEST(model_parser_cli, ModelKeyWarnsThroughTheProgram) {
+TEST(ModelParserCli, ModelKeyWarnsThroughTheProgram) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen-inertia-key");
     const std::string model = dir + "/arm.yaml";
     write_file(model, std::string("name: arm\nallow_inconsistent_inertia: true\n") + (triangle_model + 10));
@@ -705,7 +705,7 @@ TEST(model_parser_cli, ModelKeyWarnsThroughTheProgram) {
     fs::remove_all(dir);
 }
 
-TEST(model_parser_cli, NearRightAngleWarnsAndTheDerivationGoesOn) {
+TEST(ModelParserCli, NearRightAngleWarnsAndTheDerivationGoesOn) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen-angle-cli");
     const std::string model = dir + "/arm.yaml";
     write_file(model, std::string(one_link_head) + "    joint: {name: q1}\n    mass: 1\n    com: [1, 0, 0]\n" +
@@ -718,7 +718,7 @@ TEST(model_parser_cli, NearRightAngleWarnsAndTheDerivationGoesOn) {
     fs::remove_all(dir);
 }
 
-TEST(model_parser_cli, BuiltinModelHasNoWarnings) {
+TEST(ModelParserCli, BuiltinModelHasNoWarnings) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen-builtin-cli");
     const ProgramRun r = eomgen_run(dir, "derive -q");
     EXPECT_EQ(r.status, 0) << r.err;
@@ -726,7 +726,7 @@ TEST(model_parser_cli, BuiltinModelHasNoWarnings) {
     fs::remove_all(dir);
 }
 
-TEST(model_parser_cli, HelpDocumentsTheFlag) {
+TEST(ModelParserCli, HelpDocumentsTheFlag) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen-help-cli");
     for (const char* command : {"derive", "check", "simulate", "identify"}) {
         const ProgramRun r = eomgen_run(dir, std::string(command) + " --help");
@@ -738,7 +738,7 @@ TEST(model_parser_cli, HelpDocumentsTheFlag) {
 // ---------------------------------------------------------------------------
 // What a textbook model leaves out.
 
-TEST(model_parser_textbook, PlanarLinksMayGiveIzzAlone) {
+TEST(ModelParserTextbook, PlanarLinksMayGiveIzzAlone) {
     // Every joint about z: ω of each link is along its z axis, and izz is all that enters.
     const Model m = parse(
         "name: planar\ngravity: [0, -9.81, 0]\nparameters:\n  I1: 0.5\n  I2: 0.25\nlinks:\n"
@@ -751,7 +751,7 @@ TEST(model_parser_textbook, PlanarLinksMayGiveIzzAlone) {
     EXPECT_TRUE(m.links[1].inertia[0][0].is_zero());
 }
 
-TEST(model_parser_textbook, IzzAloneBehindATiltedJointIsAnErrorThatSaysWhy) {
+TEST(ModelParserTextbook, IzzAloneBehindATiltedJointIsAnErrorThatSaysWhy) {
     const std::string e = error_of(
         "name: spatial\ngravity: [0, 0, -9.81]\nlinks:\n"
         "  - name: a\n    joint: {name: q1, axis: [0, 0, 1]}\n    mass: 1\n"
@@ -769,7 +769,7 @@ TEST(model_parser_textbook, IzzAloneBehindATiltedJointIsAnErrorThatSaysWhy) {
     EXPECT_EQ(full.find("only izz"), std::string::npos) << full;
 }
 
-TEST(model_parser_textbook, AnUnusedParameterIsAWarningAtIt) {
+TEST(ModelParserTextbook, AnUnusedParameterIsAWarningAtIt) {
     const Model m = parse("name: one\ngravity: [0, 0, -g]\nparameters:\n  g: 9.81\n  m1: 2\n  l2: 1\n"
                           "  k: {value: 3, doc: 'spring'}\n"
                           "links:\n  - name: link1\n    joint: {name: q1}\n    mass: m1\n");

@@ -93,7 +93,7 @@ eomgen::DeriveOptions never_simplify() {
 // ---------------------------------------------------------------------------
 // (a) exact agreement with the Lagrange derivation on the small shipped models.
 
-TEST(NewtonEuler, exam_agrees_symbolically_with_lagrange_up_to_3_dof) {
+TEST(NewtonEuler, ExamAgreesSymbolicallyWithLagrangeUpTo3Dof) {
     int compared = 0;
     for (const auto& path : shipped_models()) {
         const Model m = eomgen::load_model(path);
@@ -125,7 +125,7 @@ TEST(NewtonEuler, exam_agrees_symbolically_with_lagrange_up_to_3_dof) {
 // ---------------------------------------------------------------------------
 // (b) the τ program against the Lagrange τ, numerically.
 
-TEST(NewtonEuler, check_tau_program_matches_lagrange_on_all_models_and_random_chains) {
+TEST(NewtonEuler, CheckTauProgramMatchesLagrangeOnAllModelsAndRandomChains) {
     for (const auto& c : all_cases()) {
         SCOPED_TRACE(c.name);
         const Model& m = c.model;
@@ -146,7 +146,7 @@ TEST(NewtonEuler, check_tau_program_matches_lagrange_on_all_models_and_random_ch
     }
 }
 
-TEST(NewtonEuler, check_baked_program_matches_and_without_gravity_is_M_qdd_plus_H) {
+TEST(NewtonEuler, CheckBakedProgramMatchesAndWithoutGravityIsMQddPlusH) {
     const Model m = eomgen::load_model(eomgen::test::model_path("puma560.yaml"));
     const Dynamics L = eomgen::derive_lagrange(m, never_simplify());
     eomgen::NewtonEulerOptions baked;
@@ -235,7 +235,7 @@ NumericReactions numeric_reactions(const NumericModel& m, const VectorXd& q, con
     return r;
 }
 
-TEST(NewtonEuler, check_reactions_match_a_numeric_world_frame_newton_euler) {
+TEST(NewtonEuler, CheckReactionsMatchANumericWorldFrameNewtonEuler) {
     for (const auto& c : all_cases()) {
         if (c.model.dof() > 6) continue;
         SCOPED_TRACE(c.name);
@@ -263,7 +263,7 @@ TEST(NewtonEuler, check_reactions_match_a_numeric_world_frame_newton_euler) {
     }
 }
 
-TEST(NewtonEuler, check_at_rest_the_base_reaction_balances_the_total_weight) {
+TEST(NewtonEuler, CheckAtRestTheBaseReactionBalancesTheTotalWeight) {
     for (const auto& c : all_cases()) {
         SCOPED_TRACE(c.name);
         const Model& m = c.model;
@@ -287,7 +287,7 @@ TEST(NewtonEuler, check_at_rest_the_base_reaction_balances_the_total_weight) {
     }
 }
 
-TEST(NewtonEuler, exam_two_link_force_on_link2_is_m2_times_com_acceleration_minus_g) {
+TEST(NewtonEuler, ExamTwoLinkForceOnLink2IsM2TimesComAccelerationMinusG) {
     // Lecture 2: f_12 + m2 g − m2 v̇_c2 = 0. v̇_c2 by differentiating the centre of
     // mass position twice (chain rule), independent of the recursion.
     const Model m = eomgen::load_model(eomgen::test::model_path("two_link_general.yaml"));
@@ -314,7 +314,7 @@ TEST(NewtonEuler, exam_two_link_force_on_link2_is_m2_times_com_acceleration_minu
 // ---------------------------------------------------------------------------
 // (d) size is correctness: PUMA 560, geometry baked, inertial parameters symbolic.
 
-TEST(NewtonEuler, exam_puma560_tau_with_baked_geometry_fits_in_300_multiplications) {
+TEST(NewtonEuler, ExamPuma560TauWithBakedGeometryFitsIn300Multiplications) {
     const Model m = eomgen::load_model(eomgen::test::model_path("puma560.yaml"));
     const auto inertial = eomgen::inertial_parameters(m);
     const std::set<std::string> keep(inertial.begin(), inertial.end());

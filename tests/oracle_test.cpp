@@ -119,7 +119,7 @@ const std::vector<std::string> kModels = {"two_link_planar", "two_link_general",
                                           "three_link_planar", "scara", "puma560"};
 
 // A missing model file is a failure naming it, not a skipped model.
-TEST(oracle, ShippedModels) {
+TEST(Oracle, ShippedModels) {
     for (const auto& name : kModels) {
         const std::string path = eomgen::test::model_path(name + ".yaml");
         if (!std::filesystem::exists(path)) {
@@ -134,12 +134,12 @@ TEST(oracle, ShippedModels) {
     }
 }
 
-TEST(oracle, BuiltinModel) {
+TEST(Oracle, BuiltinModel) {
     const NumericModel m(eomgen::builtin_model());
     cross_validate(m, 99, true);
 }
 
-TEST(oracle, RandomChains) {
+TEST(Oracle, RandomChains) {
     for (unsigned seed = 1; seed <= 20; ++seed) {
         const int n = 2 + static_cast<int>(seed % 6);  // 2..7 joints
         const std::string yaml = eomgen::test::random_chain_yaml(seed, n);
@@ -153,7 +153,7 @@ TEST(oracle, RandomChains) {
     }
 }
 
-TEST(oracle, RandomTrees) {
+TEST(Oracle, RandomTrees) {
     for (unsigned seed = 1; seed <= 10; ++seed) {
         const int n = 3 + static_cast<int>(seed % 5);
         const std::string yaml = eomgen::test::random_tree_yaml(seed, n);
@@ -166,7 +166,7 @@ TEST(oracle, RandomTrees) {
     }
 }
 
-TEST(oracle, RandomChainsAreDeterministicAndUseEveryFeature) {
+TEST(Oracle, RandomChainsAreDeterministicAndUseEveryFeature) {
     EXPECT_EQ(eomgen::test::random_chain_yaml(7, 5), eomgen::test::random_chain_yaml(7, 5));
     EXPECT_NE(eomgen::test::random_chain_yaml(7, 5), eomgen::test::random_chain_yaml(8, 5));
     std::string all;
@@ -177,7 +177,7 @@ TEST(oracle, RandomChainsAreDeterministicAndUseEveryFeature) {
 }
 
 // Parameter overrides reach the numeric model; a missing value is an error.
-TEST(oracle, ParameterOverrides) {
+TEST(Oracle, ParameterOverrides) {
     const eomgen::Model model = eomgen::builtin_model();
     const NumericModel m(model, {{"m2", 2.5}, {"L1", 0.7}});
     EXPECT_DOUBLE_EQ(m.links[1].mass, 2.5);
@@ -195,7 +195,7 @@ links:
 }
 
 // Lecture 1's closed form for the planar 2R arm with slender uniform links.
-TEST(oracle, TwoLinkPlanarClosedForm) {
+TEST(Oracle, TwoLinkPlanarClosedForm) {
     const std::string path = eomgen::test::model_path("two_link_planar.yaml");
     if (!std::filesystem::exists(path)) FAIL() << "missing model file " << path;
     const eomgen::Model model = eomgen::load_model(path);

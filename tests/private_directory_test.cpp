@@ -46,7 +46,7 @@ std::string refusal(const std::string& path, bool create = false) {
 
 }  // namespace
 
-TEST(private_directory, CreatesWhatIsMissingPrivate) {
+TEST(PrivateDirectory, CreatesWhatIsMissingPrivate) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_private");
     const std::string cache = dir + "/a/b/cache";
     const PrivateDirectory d = PrivateDirectory::open(cache, true);
@@ -67,7 +67,7 @@ TEST(private_directory, CreatesWhatIsMissingPrivate) {
     fs::remove_all(dir);
 }
 
-TEST(private_directory, RefusesWhatOthersCouldChange) {
+TEST(PrivateDirectory, RefusesWhatOthersCouldChange) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_private");
     fs::create_directories(dir + "/open/cache");
     set_mode(dir + "/open/cache", 0700);
@@ -105,7 +105,7 @@ TEST(private_directory, RefusesWhatOthersCouldChange) {
 // with such a directory (not private: mode 0755, so refused whenever it is the one
 // opened) as fast as it can while the dynamics are loaded 300 times: each load either
 // runs the real library or is refused, and the planted constructor never runs.
-TEST(private_directory, SwappingTheCacheNeverLoadsAPlantedLibrary) {
+TEST(PrivateDirectory, SwappingTheCacheNeverLoadsAPlantedLibrary) {
     const std::string dir = eomgen::test::make_temp_dir("eomgen_private");
     const std::string parent = dir + "/parent", cache = parent + "/cache", planted = parent + "/planted",
                       marker = dir + "/planted_constructor_ran";

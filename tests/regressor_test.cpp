@@ -82,7 +82,7 @@ double worst_against_numeric_rne(const Model& m, const eomgen::ExMatrix& Y_ex, c
     return worst;
 }
 
-TEST(Regressor, check_Y_pi_equals_numeric_newton_euler_tau) {
+TEST(Regressor, CheckYPiEqualsNumericNewtonEulerTau) {
     for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
         const Model& m = c.model;
@@ -97,7 +97,7 @@ TEST(Regressor, check_Y_pi_equals_numeric_newton_euler_tau) {
 // The two orders of projection (RegressorForm) give the same Y entry by entry, as
 // plain expressions and as the straight-line programs the code is made from, and
 // the projected order's Y π is the numeric Newton–Euler τ on its own.
-TEST(Regressor, check_projected_axes_equal_carried_wrenches_entry_by_entry) {
+TEST(Regressor, CheckProjectedAxesEqualCarriedWrenchesEntryByEntry) {
     using eomgen::RegressorForm;
     for (const auto& c : eomgen::test::regressor_cases()) {
         SCOPED_TRACE(c.name);
@@ -133,7 +133,7 @@ TEST(Regressor, check_projected_axes_equal_carried_wrenches_entry_by_entry) {
     }
 }
 
-TEST(Regressor, exam_planar_two_link_columns) {
+TEST(Regressor, ExamPlanarTwoLinkColumns) {
     // Lecture 1's arm: τ1 from Izz1 is q̈1 alone, from Izz2 q̈1 + q̈2; m1's column is zero
     // (its frame's origin sits on joint 1's axis).
     const Model m = eomgen::builtin_model();
@@ -175,7 +175,7 @@ int numeric_rank(const Model& m, const eomgen::Regressor& r) {
     return static_cast<int>(qr.rank());
 }
 
-TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
+TEST(BaseParameters, CheckCountIsNumericRankAndYBasePiBaseIsTau) {
     int derived = 0, refused = 0;
     const auto cases = eomgen::test::regressor_cases();
     for (const auto& c : cases) {
@@ -209,7 +209,7 @@ TEST(BaseParameters, check_count_is_numeric_rank_and_Y_base_pi_base_is_tau) {
     EXPECT_EQ(derived, static_cast<int>(cases.size()));
 }
 
-TEST(BaseParameters, check_geometry_typed_to_nine_digits_gives_approximate_dependencies) {
+TEST(BaseParameters, CheckGeometryTypedToNineDigitsGivesApproximateDependencies) {
     // 3.14159265 for pi (3.6e-9 short) makes columns that exact geometry makes dependent
     // dependent only to about 1e-9 of their terms. Step 1 (1e-7) judges them dependent;
     // the relation must then pass its check, be reported, and reproduce τ to that order.
@@ -227,7 +227,7 @@ TEST(BaseParameters, check_geometry_typed_to_nine_digits_gives_approximate_depen
     }
 }
 
-TEST(BaseParameters, exam_planar_two_link_is_the_textbook_grouping) {
+TEST(BaseParameters, ExamPlanarTwoLinkIsTheTextbookGrouping) {
     // Lecture 1's arm (gravity in the plane): the classic base parameters are
     // mcx1 + L1 m2, mcy1, Izz1 + L1² m2, mcx2, mcy2, Izz2 (Gautier & Khalil).
     const Model m = eomgen::builtin_model();
@@ -244,7 +244,7 @@ TEST(BaseParameters, exam_planar_two_link_is_the_textbook_grouping) {
         EXPECT_TRUE((b.parameters[k] - expected[k]).expand().is_zero()) << b.parameters[k];
 }
 
-TEST(RegressorCli, exam_derive_regressor_json_summary_and_latex) {
+TEST(RegressorCli, ExamDeriveRegressorJsonSummaryAndLatex) {
     const std::string dir = eomgen::test::make_temp_dir("regressor_cli");
     const auto r = eomgen::test::run_command(eomgen::test::eomgen_binary() + " derive --regressor --json " + dir +
                                              "/two.json --latex " + dir + "/two.tex");

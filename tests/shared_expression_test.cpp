@@ -27,7 +27,7 @@ ex deep(const GiNaC::symbol& x, const GiNaC::symbol& a, const GiNaC::symbol& b, 
 
 }  // namespace
 
-TEST(exam_shared_expression, tree_size_counts_small_trees) {
+TEST(ExamSharedExpression, TreeSizeCountsSmallTrees) {
     const GiNaC::symbol x("x"), y("y");
     EXPECT_EQ(tree_size(x, 100), 1u);
     EXPECT_EQ(tree_size(x + y, 100), 3u);             // add(x, y)
@@ -35,7 +35,7 @@ TEST(exam_shared_expression, tree_size_counts_small_trees) {
     EXPECT_EQ(tree_size(x + y, 1), 2u);                // past the limit: limit + 1
 }
 
-TEST(check_shared_expression, tree_size_of_an_exponential_tree_is_cheap) {
+TEST(CheckSharedExpression, TreeSizeOfAnExponentialTreeIsCheap) {
     // Symbols made first shift the serial numbers (and so GiNaC's hash order) of
     // x, a, b: the walk must be cheap in whatever order GiNaC keeps the terms.
     for (int shift = 0; shift < 6; ++shift) {
@@ -56,7 +56,7 @@ TEST(check_shared_expression, tree_size_of_an_exponential_tree_is_cheap) {
     }
 }
 
-TEST(exam_shared_expression, graph_operation_count_matches_count_operations_on_trees) {
+TEST(ExamSharedExpression, GraphOperationCountMatchesCountOperationsOnTrees) {
     const GiNaC::symbol x("x"), y("y"), z("z");
     for (const ex& e : {ex(x * y * z + 2 * x), ex(-x * y), ex(x / (y * z)), ex(GiNaC::pow(x, 3) + GiNaC::sin(y)),
                         ex(GiNaC::sqrt(x + y) * z)}) {
@@ -69,7 +69,7 @@ TEST(exam_shared_expression, graph_operation_count_matches_count_operations_on_t
     }
 }
 
-TEST(check_shared_expression, substitute_shared_keeps_the_sharing_and_evaluates) {
+TEST(CheckSharedExpression, SubstituteSharedKeepsTheSharingAndEvaluates) {
     // 24 levels (a tree of 2^24 nodes): GiNaC's own product constructor asks its
     // factors' return_type, which walks a tree, so the rebuilt graph is kept to a
     // depth where that stays cheap.
@@ -91,14 +91,14 @@ TEST(check_shared_expression, substitute_shared_keeps_the_sharing_and_evaluates)
     EXPECT_TRUE(substitute_shared(GiNaC::cos(x) + a * GiNaC::sin(x), {{x, 0}}).is_equal(1));
 }
 
-TEST(exam_trig_equal, exact_data_compare_exactly) {
+TEST(ExamTrigEqual, ExactDataCompareExactly) {
     const GiNaC::symbol t("t"), m("m");
     EXPECT_TRUE(trig_equal(GiNaC::pow(GiNaC::sin(t), 2) * m, m - m * GiNaC::pow(GiNaC::cos(t), 2)));
     // A difference of 1e-30 is a difference when the data are exact.
     EXPECT_FALSE(trig_equal(m * GiNaC::cos(t), m * GiNaC::cos(t) + GiNaC::numeric(1, 1) / GiNaC::pow(10, 30)));
 }
 
-TEST(exam_trig_equal, floating_point_data_compare_up_to_round_off) {
+TEST(ExamTrigEqual, FloatingPointDataCompareUpToRoundOff) {
     const GiNaC::symbol t("t"), m("m");
     const ex a = GiNaC::numeric(0.3) * m * GiNaC::cos(t) + GiNaC::numeric(2.5);
     // Round-off at 1e-15 relative: equal.

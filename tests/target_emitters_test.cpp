@@ -239,12 +239,12 @@ void check_targets(const std::string& path, const std::string& options = "") {
     if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);  // kept for a look when it failed
 }
 
-TEST(target_emitters, two_link_planar) { check_targets(model_path("two_link_planar.yaml")); }
-TEST(target_emitters, cart_spring_pendulum) { check_targets(model_path("cart_spring_pendulum.yaml")); }
-TEST(target_emitters, puma560) { check_targets(model_path("puma560.yaml")); }
-TEST(target_emitters, kuka_iiwa7) { check_targets(model_path("kuka_iiwa7.yaml")); }
-TEST(target_emitters, torso_two_arms_tree) { check_targets(model_path("torso_two_arms.yaml")); }
-TEST(target_emitters, gripper_friction) { check_targets(model_path("gripper.yaml")); }
+TEST(TargetEmitters, TwoLinkPlanar) { check_targets(model_path("two_link_planar.yaml")); }
+TEST(TargetEmitters, CartSpringPendulum) { check_targets(model_path("cart_spring_pendulum.yaml")); }
+TEST(TargetEmitters, Puma560) { check_targets(model_path("puma560.yaml")); }
+TEST(TargetEmitters, KukaIiwa7) { check_targets(model_path("kuka_iiwa7.yaml")); }
+TEST(TargetEmitters, TorsoTwoArmsTree) { check_targets(model_path("torso_two_arms.yaml")); }
+TEST(TargetEmitters, GripperFriction) { check_targets(model_path("gripper.yaml")); }
 
 // A model written by the test into a directory of its own, removed after.
 void check_written_model(const std::string& yaml, const std::string& options = "") {
@@ -256,23 +256,23 @@ void check_written_model(const std::string& yaml, const std::string& options = "
 
 // Random chains as CAD exports write them: numeric inertias (7 joints) and symbolic
 // inertial parameters (6 joints).
-TEST(target_emitters, cad_chain_numeric_7_joints) {
+TEST(TargetEmitters, CadChainNumeric7Joints) {
     check_written_model(eomgen::test::random_cad_chain_yaml(2, 7));
 }
-TEST(target_emitters, cad_chain_symbolic_6_joints) {
+TEST(TargetEmitters, CadChainSymbolic6Joints) {
     check_written_model(eomgen::test::random_cad_chain_yaml(3, 6, eomgen::test::CadInertia::Symbolic));
 }
 
 // A seeded random chain (oblique axes, prismatic joints, springs, dampers) without
 // the lecture-form simplification.
-TEST(target_emitters, random_chain_5_joints) {
+TEST(TargetEmitters, RandomChain5Joints) {
     check_written_model(eomgen::test::random_chain_yaml(4, 5), "--simplify never");
 }
 
 // Names as long as CAD exports write them: two 55-character coordinates (their
 // _ddot names are longer than MATLAB's 63 characters) and a 64-character parameter.
 // The MATLAB emitter once appended '_' to such names forever.
-TEST(target_emitters, names_longer_than_matlab_allows) {
+TEST(TargetEmitters, NamesLongerThanMatlabAllows) {
     const std::string a(55, 'a'), b = std::string(54, 'b') + "2", length = "link_length_" + std::string(52, 'x');
     ASSERT_EQ(length.size(), 64u);
     check_written_model("name: long_names\ngravity: [0, -g, 0]\nparameters:\n  " + length +
@@ -286,7 +286,7 @@ TEST(target_emitters, names_longer_than_matlab_allows) {
 
 // Coordinates and parameters named like keywords and builtins of the targets
 // (lambda, sin, end, restrict, i, np, function, h) and like temporaries (x0).
-TEST(target_emitters, names_that_are_keywords_of_the_targets) {
+TEST(TargetEmitters, NamesThatAreKeywordsOfTheTargets) {
     check_written_model(R"(name: clash
 gravity: [0, -g, 0]
 parameters:
@@ -319,7 +319,7 @@ links:
 }
 
 // Same bytes on every run, and whatever other outputs are asked for.
-TEST(target_emitters, deterministic_and_independent_of_other_outputs) {
+TEST(TargetEmitters, DeterministicAndIndependentOfOtherOutputs) {
     for (const std::string model : {"two_link_planar.yaml", "torso_two_arms.yaml"}) {
         const std::string path = model_path(model);
         const std::string a = make_temp_dir("eomgen_det"), b = make_temp_dir("eomgen_det");
@@ -346,7 +346,7 @@ TEST(target_emitters, deterministic_and_independent_of_other_outputs) {
 }
 
 // Bad input (a malformed model, a file name MATLAB cannot call): status 2, nothing written.
-TEST(target_emitters, nothing_written_on_bad_input) {
+TEST(TargetEmitters, NothingWrittenOnBadInput) {
     const std::string dir = make_temp_dir("eomgen_bad");
     const std::string outputs = " --c " + dir + "/m.h --python " + dir + "/m.py --matlab " + dir + "/arm.m";
     auto r = run_command(derive(eomgen::test::source_dir() + "/tests/malformed/bad_identifier.yaml" + outputs));

@@ -128,7 +128,7 @@ TEST(TrigProducts, PlanarFormKeptUnlessProductsAreShorter) {
     EXPECT_FALSE(trig_products({{m, GiNaC::cos(q2 / 2)}}, atoms, true));
 }
 
-TEST(TrigProducts, exam_FurutaPendulumPrintsItsTextbookForm) {
+TEST(TrigProducts, ExamFurutaPendulumPrintsItsTextbookForm) {
     const std::string s = summary_of(textbook("furuta_pendulum.yaml"));
     EXPECT_EQ(summary_line(s, "M11 = "), "(m1/4 + m2)*L1^2 + J1 + m2*L2^2*S2^2/3");
     EXPECT_EQ(summary_line(s, "M12 = M21 = "), "-m2*L1*L2*C2/2");
@@ -139,7 +139,7 @@ TEST(TrigProducts, exam_FurutaPendulumPrintsItsTextbookForm) {
     EXPECT_EQ(s.find("sin(2"), std::string::npos) << s;
 }
 
-TEST(TrigProducts, exam_ElbowArmPrintsItsTextbookForm) {
+TEST(TrigProducts, ExamElbowArmPrintsItsTextbookForm) {
     const std::string s = summary_of(textbook("elbow_arm.yaml"));
     EXPECT_EQ(summary_line(s, "M11 = "), "I1 + m3*a2^2*C2^2 + m2*lc2^2*C2^2 + 2*m3*a2*lc3*C2*C23 + m3*lc3^2*C23^2");
     EXPECT_EQ(summary_line(s, "M22 = "), "m3*a2^2 + m2*lc2^2 + m3*lc3^2 + 2*m3*a2*lc3*C3");
@@ -152,7 +152,7 @@ TEST(TrigProducts, exam_ElbowArmPrintsItsTextbookForm) {
     EXPECT_EQ(s.find("(2*theta"), std::string::npos) << s;
 }
 
-TEST(TrigProducts, exam_StanfordArmPrintsItsTextbookForm) {
+TEST(TrigProducts, ExamStanfordArmPrintsItsTextbookForm) {
     const std::string s = summary_of(textbook("stanford_rrp.yaml"));
     EXPECT_EQ(summary_line(s, "M11 = "), "I1 + I2 + m3*d3^2*S2^2");
     EXPECT_EQ(summary_line(s, "H1 = "), "2*m3*d3^2*S2*C2*theta1_dot*theta2_dot + 2*m3*d3*S2^2*theta1_dot*d3_dot");
@@ -160,7 +160,7 @@ TEST(TrigProducts, exam_StanfordArmPrintsItsTextbookForm) {
     EXPECT_EQ(summary_line(s, "G2 = "), "-m3*g*d3*S2");
 }
 
-TEST(TrigProducts, exam_TypedTextbookFormsCheckByValue) {
+TEST(TrigProducts, ExamTypedTextbookFormsCheckByValue) {
     for (const std::string m : {"furuta_pendulum", "elbow_arm", "stanford_rrp"}) {
         SCOPED_TRACE(m);
         const auto r = test::run_command(test::eomgen_binary() + " check '" + textbook(m + ".yaml") + "' '" +
@@ -170,7 +170,7 @@ TEST(TrigProducts, exam_TypedTextbookFormsCheckByValue) {
     }
 }
 
-TEST(TrigProducts, exam_PlanarLectureFormUnchanged) {
+TEST(TrigProducts, ExamPlanarLectureFormUnchanged) {
     const std::string s = summary_of(test::model_path("two_link_planar.yaml"));
     EXPECT_EQ(summary_line(s, "M11 = "), "(m1/3 + m2)*L1^2 + m2*L2^2/3 + m2*L1*L2*C2");
     EXPECT_EQ(summary_line(s, "G1 = ").find("C12") != std::string::npos, true) << s;

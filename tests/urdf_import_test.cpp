@@ -73,11 +73,11 @@ void compare_arm(const std::string& stem, const std::string& yaml, int dof) {
     }
 }
 
-TEST(urdf_import, Ur5UrdfYamlAndKdlAgree) { compare_arm("ur5", "ur5.yaml", 6); }
-TEST(urdf_import, PandaUrdfYamlAndKdlAgree) { compare_arm("panda", "panda.yaml", 7); }
-TEST(urdf_import, IiwaUrdfYamlAndKdlAgree) { compare_arm("kuka_iiwa7", "kuka_iiwa7.yaml", 7); }
+TEST(UrdfImport, Ur5UrdfYamlAndKdlAgree) { compare_arm("ur5", "ur5.yaml", 6); }
+TEST(UrdfImport, PandaUrdfYamlAndKdlAgree) { compare_arm("panda", "panda.yaml", 7); }
+TEST(UrdfImport, IiwaUrdfYamlAndKdlAgree) { compare_arm("kuka_iiwa7", "kuka_iiwa7.yaml", 7); }
 
-TEST(urdf_import, NewtonEulerOfUrdfAgreesWithKdl) {
+TEST(UrdfImport, NewtonEulerOfUrdfAgreesWithKdl) {
     const std::string urdf = test::model_path("panda.urdf");
     const Model m = load_urdf(urdf);
     const Dynamics d = derive_newton_euler(m);
@@ -91,7 +91,7 @@ TEST(urdf_import, NewtonEulerOfUrdfAgreesWithKdl) {
     }
 }
 
-TEST(urdf_import, RootAndTipSelectAChain) {
+TEST(UrdfImport, RootAndTipSelectAChain) {
     const std::string urdf = test::model_path("panda.urdf");
     const Model m = load_any_model(urdf, UrdfOptions{"link2", "link5"});
     ASSERT_EQ(m.dof(), 3);
@@ -130,7 +130,7 @@ void expect_error(const std::string& path, const UrdfOptions& o, int line, const
 
 // A text cut off inside a UTF-8 sequence (found by urdf_import_fuzz): tinyxml would
 // read past its end; it is refused at the byte, with its line and column.
-TEST(urdf_import, TextThatIsNotUtf8IsRefusedBeforeTheXmlParserReadsIt) {
+TEST(UrdfImport, TextThatIsNotUtf8IsRefusedBeforeTheXmlParserReadsIt) {
     const std::string text = "<robot name=\"r\">\n  <link name=\"a\xe4\xe4\x36\xe4";
     try {
         parse_urdf(text, "cut.urdf");
@@ -144,19 +144,19 @@ TEST(urdf_import, TextThatIsNotUtf8IsRefusedBeforeTheXmlParserReadsIt) {
     EXPECT_THROW(parse_urdf("<robot name=\"r\">\x01</robot>", "control.urdf"), ModelError);
 }
 
-TEST(urdf_import, RejectsFloatingAndPlanarJointsNamingThem) {
+TEST(UrdfImport, RejectsFloatingAndPlanarJointsNamingThem) {
     expect_error(urdf_path("floating_joint.urdf"), {}, 8, "joint 'free_flyer' is floating");
     expect_error(urdf_path("planar_joint.urdf"), {}, 8, "joint 'table_slide' is planar");
 }
 
-TEST(urdf_import, RejectsBadSelections) {
+TEST(UrdfImport, RejectsBadSelections) {
     const std::string urdf = test::model_path("panda.urdf");
     expect_error(urdf, UrdfOptions{"nowhere", ""}, 0, "--root: the URDF has no link 'nowhere'");
     expect_error(urdf, UrdfOptions{"link5", "link2"}, -1, "is not below the root link 'link5'");
     expect_error(test::model_path("ur5.yaml"), UrdfOptions{"", "link3"}, 0, "URDF model only");
 }
 
-TEST(urdf_import, RotatedInertialFrameEqualsPreRotatedTensor) {
+TEST(UrdfImport, RotatedInertialFrameEqualsPreRotatedTensor) {
     const Model a = load_urdf(urdf_path("rotated_inertia.urdf"));
     const Model b = load_urdf(urdf_path("rotated_inertia_prerotated.urdf"));
     const Dynamics da = derive_lagrange(a), db = derive_lagrange(b);
@@ -170,7 +170,7 @@ TEST(urdf_import, RotatedInertialFrameEqualsPreRotatedTensor) {
     }
 }
 
-TEST(urdf_import, KeepsDecimalsAndRightAnglesExact) {
+TEST(UrdfImport, KeepsDecimalsAndRightAnglesExact) {
     const Model m = load_urdf(test::model_path("panda.urdf"));
     EXPECT_TRUE(m.links[0].mass.is_equal(GiNaC::numeric(4970684, 1000000)));
     EXPECT_TRUE(m.links[0].pre.p[2].is_equal(GiNaC::numeric(333, 1000)));
@@ -189,7 +189,7 @@ const char* const kArmInertia =
 
 // A published tensor that breaks the triangle inequality is a warning;
 // --strict-inertia makes it the error a YAML model gives.
-TEST(urdf_import, InconsistentInertiaIsAWarningOrWithStrictInertiaAnError) {
+TEST(UrdfImport, InconsistentInertiaIsAWarningOrWithStrictInertiaAnError) {
     const std::string path = urdf_path("inconsistent_inertia.urdf");
     Model m;
     ASSERT_NO_THROW(m = load_any_model(path));
@@ -207,7 +207,7 @@ TEST(urdf_import, InconsistentInertiaIsAWarningOrWithStrictInertiaAnError) {
     }
 }
 
-TEST(urdf_import, AllowInconsistentInertiaMakesItAWarning) {
+TEST(UrdfImport, AllowInconsistentInertiaMakesItAWarning) {
     const std::string path = urdf_path("inconsistent_inertia.urdf");
     ModelOptions allow;
     allow.allow_inconsistent_inertia = true;
@@ -223,7 +223,7 @@ TEST(urdf_import, AllowInconsistentInertiaMakesItAWarning) {
         EXPECT_TRUE(load_urdf(test::model_path(arm)).warnings.empty()) << arm;
 }
 
-TEST(urdf_import, AllowInconsistentInertiaFlagThroughTheProgram) {
+TEST(UrdfImport, AllowInconsistentInertiaFlagThroughTheProgram) {
     const std::string path = urdf_path("inconsistent_inertia.urdf");
     const std::string dir = test::make_temp_dir("eomgen-urdf-inertia");
     const std::string json = dir + "/arm.json", err = dir + "/stderr.txt";
@@ -326,7 +326,7 @@ void expect_tau_matches_kdl_tree(const std::string& path, const ModelOptions& op
 // `base` below the root (ROS-Industrial), `__` (a simulator's prefix), two names that
 // map alike: identifiers of their own, the file's names kept and listed; the dynamics
 // are KDL's.
-TEST(urdf_import, NamesOfPublishedDescriptionsNeverRefuseTheFile) {
+TEST(UrdfImport, NamesOfPublishedDescriptionsNeverRefuseTheFile) {
     const std::string path = urdf_path("ros_industrial_names.urdf");
     Model m;
     ASSERT_NO_THROW(m = load_any_model(path));
@@ -357,7 +357,7 @@ TEST(urdf_import, NamesOfPublishedDescriptionsNeverRefuseTheFile) {
 // A mimic finger: coupled to its leader; a moving link that carries no mass: refused
 // at the link, naming its lock; a <mimic> on a fixed joint: a warning; locked, the
 // hand's dynamics are KDL's with the locked joints at their values.
-TEST(urdf_import, GripperFingersDeriveWithTheirLocks) {
+TEST(UrdfImport, GripperFingersDeriveWithTheirLocks) {
     const std::string path = urdf_path("gripper_fingers.urdf");
     expect_error(path, {}, 59, "link 'tip' moves on joint 'tip_joint'");
     {
@@ -435,7 +435,7 @@ TEST(urdf_import, GripperFingersDeriveWithTheirLocks) {
 // A <mimic> finger is a coupled joint: one coordinate for both fingers, the dynamics
 // KDL's full tree reduced by the coupling; on a selected chain without its leader it
 // is an error at the joint; off the chain it is dropped with its link.
-TEST(urdf_import, MimicJointsAreCoupledToTheirLeaders) {
+TEST(UrdfImport, MimicJointsAreCoupledToTheirLeaders) {
     const std::string path = urdf_path("mimic_joint.urdf");
     const Model m = load_any_model(path);
     ASSERT_EQ(m.dof(), 1);
@@ -450,7 +450,7 @@ TEST(urdf_import, MimicJointsAreCoupledToTheirLeaders) {
 // XML is read by its content: a URDF saved as .xml derives (its visual's near right
 // angle is no warning, its joint's is, at the attribute); xacro source is refused at
 // its first xacro element with the way to expand it.
-TEST(urdf_import, UrdfByContentAndXacroSourceLocated) {
+TEST(UrdfImport, UrdfByContentAndXacroSourceLocated) {
     const std::string xml = urdf_path("robot_description.xml");
     Model m;
     ASSERT_NO_THROW(m = load_any_model(xml));
@@ -470,7 +470,7 @@ TEST(urdf_import, UrdfByContentAndXacroSourceLocated) {
 
 // Published descriptions (tests/urdf/published/, unchanged): the iiwa, HyQ and Atlas
 // derive with the default command and agree with KDL's tree solver.
-TEST(urdf_import, PublishedDescriptionsAgreeWithKdlTree) {
+TEST(UrdfImport, PublishedDescriptionsAgreeWithKdlTree) {
     for (const char* file : {"rbd_iiwa.urdf", "rbd_hyq.urdf", "rbd_atlas.urdf"})
         expect_tau_matches_kdl_tree(urdf_path(std::string("published/") + file), {}, {});
 }
@@ -481,7 +481,7 @@ namespace {
 
 // urdfdom's errors are located at the element they name: a visual without
 // geometry, a revolute joint without limits, a joint of no known type.
-TEST(urdf_import, UrdfdomErrorsAreLocatedAtTheElementTheyName) {
+TEST(UrdfImport, UrdfdomErrorsAreLocatedAtTheElementTheyName) {
     struct Case {
         std::string text;
         int line;
@@ -515,7 +515,7 @@ namespace {
 // Names that no appended ending makes declarable (urdf_import_fuzz found the import
 // looping forever on one): a prefix of the C library's macros (M_PI, DBL_MAX) gets "n"
 // before it, a trailing '_' goes before a number is added (no "__").
-TEST(urdf_import, NamesWithMacroPrefixesAndTrailingUnderscoresTerminate) {
+TEST(UrdfImport, NamesWithMacroPrefixesAndTrailingUnderscoresTerminate) {
     const std::string link = "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" "
                              "ixz=\"0\" iyz=\"0\"/></inertial>";
     std::string text = "<robot name=\"M_robot\">\n  <link name=\"base_link\"/>\n";

@@ -11,7 +11,6 @@
 #include "emitters/notation.hpp"
 #include "emitters/templates.hpp"
 #include "model/geometry.hpp"
-#include "simplification/trig_canonical.hpp"
 
 namespace eomgen {
 
@@ -235,12 +234,12 @@ void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
     }
 }
 
-void lagrange_section(Writer& w, bool steps) {
+void lagrange_section(Writer& w, const ex* lagrangian) {
     const Dynamics& d = w.d_;
     auto& out = w.out;
     const int n = w.model_.dof();
     out << "<h2>The Lagrangian and the Lagrange equations</h2>\n";
-    if (!steps) {
+    if (!lagrangian) {
         out << "<p class=\"note\">The intermediate steps (the per-link energies and the literal Lagrange derivatives) are "
                "left out"
             << (d.simplified ? " for a model of " + std::to_string(n) + " coordinates; the results follow."
@@ -250,7 +249,7 @@ void lagrange_section(Writer& w, bool steps) {
     }
     out << "<p>Summing over the links, T = &#x3A3; T<sub>i</sub> and V = &#x3A3; V<sub>i</sub>:</p>\n";
     w.equations({{mi("T"), d.T, ""}, {mi("V"), d.V, ""}, {kLagrangian + mo("=") + mi("T") + mo("&#x2212;") + mi("V"),
-                                                         trig_canonical(d.T - d.V), ""}});
+                                                         *lagrangian, ""}});
     out << "<p>For each coordinate, "
         << math(sub(kTau, "i") + mo("=") + "<mfrac><mi>d</mi><mrow><mi>d</mi><mi>t</mi></mrow></mfrac>" +
                 partial(kLagrangian, sub(dotted(mi("q")), "i")) + mo("&#x2212;") + partial(kLagrangian, sub(mi("q"), "i")))
@@ -285,18 +284,15 @@ void newton_euler_section(Writer& w, const std::vector<LinkMotion>& motion) {
         const std::string k = std::to_string(i + 1);
         const std::string parent = m.links[i].parent < 0 ? "0" : std::to_string(m.links[i].parent + 1);
         out << "<h3>Link " << k << ": <code>" << xml_escape(m.links[i].name) << "</code></h3>\n";
-        auto three = [&](const std::string& base, const Vec3& v, bool canonical) {
+        auto three = [&](const std::string& base, const Vec3& v) {
             for (int c = 0; c < 3; ++c)
-                w.equations({{sub("<mrow><mo>(</mo>" + base + "<mo>)</mo></mrow>", axis[c]),
-                              canonical ? trig_canonical(v[c]) : v[c], ""}});
+                w.equations({{sub("<mrow><mo>(</mo>" + base + "<mo>)</mo></mrow>", axis[c]), v[c], ""}});
         };
-        three(sub(kOmega, k), lm.omega, false);
-        three(sub(dotted(kOmega), k), lm.omega_dot, false);
-        three(sub(dotted(mi("v")), "c" + k), lm.acceleration, false);
-        three("<msub><mi>f</mi><mrow><mn>" + parent + "</mn><mo>,</mo><mn>" + k + "</mn></mrow></msub>",
-              d.reactions[i].force, true);
-        three("<msub><mi>n</mi><mrow><mn>" + parent + "</mn><mo>,</mo><mn>" + k + "</mn></mrow></msub>",
-              d.reactions[i].moment, true);
+        three(sub(kOmega, k), lm.omega);
+        three(sub(dotted(kOmega), k), lm.omega_dot);
+        three(sub(dotted(mi("v")), "c" + k), lm.acceleration);
+        three("<msub><mi>f</mi><mrow><mn>" + parent + "</mn><mo>,</mo><mn>" + k + "</mn></mrow></msub>", lm.force);
+        three("<msub><mi>n</mi><mrow><mn>" + parent + "</mn><mo>,</mo><mn>" + k + "</mn></mrow></msub>", lm.moment);
         const int qi = m.coordinate_index(static_cast<int>(i));
         if (qi >= 0) w.equations({{sub(kTau, idx(qi)), d.tau[qi], ""}});
     }

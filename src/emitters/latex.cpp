@@ -14,7 +14,6 @@
 #include "simplification/canonical_order.hpp"
 #include "simplification/cse.hpp"
 #include "simplification/shared_expression.hpp"
-#include "simplification/trig_canonical.hpp"
 #include "simplification/expansion_budget.hpp"
 
 namespace eomgen {
@@ -269,7 +268,8 @@ void links_section(Writer& w, const std::vector<LinkEnergy>& links) {
     }
 }
 
-void lagrange_section(Writer& w, bool steps) {
+void lagrange_section(Writer& w, const ex* lagrangian) {
+    const bool steps = lagrangian != nullptr;
     const Model& m = w.model_;
     const Dynamics& d = w.d_;
     auto& out = w.out;
@@ -277,7 +277,7 @@ void lagrange_section(Writer& w, bool steps) {
     out << "\\section{The Lagrangian and the Lagrange equations}\n";
     if (steps) {
         out << "Summing over the links, $T = \\sum_i T_i$ and $V = \\sum_i V_i$:\n";
-        w.equations({{"T", d.T}, {"V", d.V}, {"\\mathcal{L} = T - V", trig_canonical(d.T - d.V)}});
+        w.equations({{"T", d.T}, {"V", d.V}, {"\\mathcal{L} = T - V", *lagrangian}});
         out << "For each coordinate, $\\tau_i = \\frac{d}{dt}\\frac{\\partial\\mathcal{L}}{\\partial\\dot q_i} - "
                "\\frac{\\partial\\mathcal{L}}{\\partial q_i}"
             << "$ (plus the damping force where a joint has one"
@@ -338,7 +338,6 @@ void newton_euler_section(Writer& w, const std::vector<LinkMotion>& motion) {
         out << "\\emph{The per-link quantities are left out for a model of this size; the results follow.}\n\n";
         return;
     }
-    auto canonical3 = [](const Vec3& v) { return ExVector{trig_canonical(v[0]), trig_canonical(v[1]), trig_canonical(v[2])}; };
     auto vector3 = [](const Vec3& v) { return ExVector{v[0], v[1], v[2]}; };
     const char* axis[3] = {"x", "y", "z"};
     for (size_t i = 0; i < m.links.size(); ++i) {
@@ -353,8 +352,8 @@ void newton_euler_section(Writer& w, const std::vector<LinkMotion>& motion) {
         w.vector("\\dot\\omega_{" + k + "}", vector3(lm.omega_dot), named("\\dot\\omega_{" + k + "}"));
         w.vector("\\dot v_{c_{" + k + "}}", vector3(lm.acceleration), named("\\dot v_{c_{" + k + "}}"));
         const std::string f = "f_{" + parent + "," + k + "}", nn = "n_{" + parent + "," + k + "}";
-        w.vector(f, canonical3(d.reactions[i].force), named(f));
-        w.vector(nn, canonical3(d.reactions[i].moment), named(nn));
+        w.vector(f, vector3(lm.force), named(f));
+        w.vector(nn, vector3(lm.moment), named(nn));
         const int qi = m.coordinate_index(static_cast<int>(i));
         if (qi >= 0) {
             const bool revolute = m.links[i].joint.type == JointType::Revolute;

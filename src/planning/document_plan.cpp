@@ -47,7 +47,7 @@ std::vector<LinkMotion> link_motion(const Model& m) {
             omega_dot[c] = time_derivative(m, omega[c]);
             a[c] = time_derivative(m, v[c]);
         }
-        motion.push_back({canonical(omega), canonical(omega_dot), canonical(a)});
+        motion.push_back({canonical(omega), canonical(omega_dot), canonical(a), {}, {}});
     }
     return motion;
 }
@@ -100,6 +100,12 @@ DocumentPlan plan_document(const Model& model, const Dynamics& d, const Regresso
     for (AppliedLoad& l : plan.loads)
         for (Vec3* v : {&l.force, &l.point, &l.torque}) add_fields(fields, *v);
     clean(fields);
+    // As the results are: canonical, without the cleaning above.
+    if (!plan.energies.empty()) plan.lagrangian = trig_canonical(d.T - d.V);
+    for (size_t i = 0; i < plan.motion.size(); ++i) {
+        plan.motion[i].force = canonical(d.reactions[i].force);
+        plan.motion[i].moment = canonical(d.reactions[i].moment);
+    }
     return plan;
 }
 

@@ -1,10 +1,13 @@
-// The derivation document's plan: the per-link quantities the LaTeX document shows
-// as the steps of the derivation, derived here so that the document's emitter
-// only prints. A Lagrange derivation shows each link's energies (link_energy.hpp);
-// a Newton–Euler derivation shows each link's angular velocity and acceleration and
-// the acceleration of its centre of mass, then the parent's reaction force and
-// moment (Dynamics::reactions). Steps are shown for small models in closed form
-// only (at most kMaxStepsDof coordinates); otherwise the document gives the results.
+// The derivation documents' plan: what the LaTeX and the HTML document show beyond
+// the results, derived here so that their emitters only print (each with its own
+// section functions, called in one order by print_sections, so that neither lacks a
+// section), every expression already in the form printed. A Lagrange derivation
+// shows each link's energies (link_energy.hpp) and the Lagrangian; a Newton–Euler
+// derivation shows each link's angular velocity and acceleration and the
+// acceleration of its centre of mass, then the parent's reaction force and moment
+// (Dynamics::reactions); with the regressor, the base parameters as combinations of
+// the standard ones. Steps are shown for small models in closed form only (at most
+// kMaxStepsDof coordinates); otherwise the documents give the results.
 #pragma once
 
 #include <optional>
@@ -30,6 +33,7 @@ struct LinkMotion {
     Vec3 omega;         // angular velocity ω_i
     Vec3 omega_dot;     // angular acceleration ω̇_i
     Vec3 acceleration;  // acceleration of the centre of mass v̇_ci
+    Vec3 force, moment;  // the parent's reaction force f_p,i and moment n_p,i on the link
 };
 
 /// One term of a base parameter: `coefficient` times the standard parameter `name`
@@ -56,6 +60,8 @@ struct DocumentPlan {
     std::vector<LinkEnergy> energies;
     /// Newton–Euler steps: one entry per link, model order; empty when not shown.
     std::vector<LinkMotion> motion;
+    /// With the Lagrange steps: the Lagrangian T − V, trig-canonical.
+    GiNaC::ex lagrangian;
     /// The model's loads in base axes (trig-canonical when d is simplified), for the
     /// virtual-work step; empty without loads.
     std::vector<AppliedLoad> loads;
@@ -81,7 +87,8 @@ RegressorDocument plan_regressor_document(const Model& model, const RegressorRes
 /// lookup beside its writer type: model_section(w) (links, joints, parameters,
 /// coordinates); newton_euler_section(w, plan.motion) for a Newton–Euler derivation,
 /// else links_section(w, plan.energies) when the plan has every link's energies and
-/// lagrange_section(w, steps), each preceded by loads_section(w, plan.loads) for a model
+/// lagrange_section(w, lagrangian) (the plan's Lagrangian with the steps, else null),
+/// each preceded by loads_section(w, plan.loads) for a model
 /// with loads; results_section(w) (M, H, G, D and the centripetal and
 /// Coriolis coefficients); linearize_section(w, *lin) when `lin` is not null;
 /// regressor_section(w, *plan.regressor) when the plan has the inertial parameters.
@@ -95,7 +102,7 @@ void print_sections(Writer& w, const Model& model, const Dynamics& d, const Docu
         const bool steps = plan.energies.size() == model.links.size();
         if (steps) links_section(w, plan.energies);
         if (!plan.loads.empty()) loads_section(w, plan.loads);
-        lagrange_section(w, steps);
+        lagrange_section(w, steps ? &plan.lagrangian : nullptr);
     }
     results_section(w);
     if (lin) linearize_section(w, *lin);
