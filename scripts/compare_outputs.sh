@@ -7,9 +7,12 @@
 # Without MODELs: the shipped models, the datasheets, the determinism and textbook
 # models and the coupled hand. For each model: the summary, --cpp, --json, --latex,
 # --c, --python, --html and --matlab with --regressor --adaptive, and --stats without
-# its times; then derive with other options (methods, linearization, baking,
-# namespaces, URDF locks, errors) and simulate runs (CSV and report without the wall
-# time). --pdf is compared as well (its dates are fixed: the same bytes every run).
+# its times; the documents without the regressor by both methods for small models;
+# then derive with other options (methods, linearization, baking, namespaces, URDF
+# locks, errors), simulate runs (CSV and report without the wall time; of a plot,
+# that it is a PNG) and identify runs (on data simulated by NEW: the summary, the
+# JSON, weights, estimated accelerations, data that excite nothing, a bad file).
+# --pdf is compared as well (its dates are fixed: the same bytes every run).
 # Prints "same" or "DIFF" per case (with the files that differ); exit status 1 on any DIFF.
 set -uo pipefail
 if [ $# -lt 2 ]; then
